@@ -1,0 +1,75 @@
+#pragma once
+#include <cstddef>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cellmap/data.hpp"
+#include "cellmap/error.hpp"
+#include "cellmap/types/metrics.hpp"
+
+namespace spdlog {
+class logger;
+}
+
+namespace cellmap {
+
+// What a running node sees of the engine. Implemented by the engine; a plugin only calls it.
+class Context {
+ public:
+  virtual ~Context() = default;
+
+  virtual const std::string& node_id() const = 0;
+  virtual spdlog::logger& log() = 0;
+  // Threads this node may use (the engine's budget for it); OpenMP regions should pass it to num_threads.
+  virtual int threads() const = 0;
+
+  // The value wired into a required or optional input; nullptr when an optional input is not wired.
+  template <class T>
+  std::shared_ptr<const T> input(const std::string& port) const {
+    auto v = inputs_raw(port);
+    if (v.empty()) return nullptr;
+    return checked_cast<T>(v.front(), port);
+  }
+  // Every value wired into a multi-input port, in graph order.
+  template <class T>
+  std::vector<std::shared_ptr<const T>> inputs(const std::string& port) const {
+    std::vector<std::shared_ptr<const T>> out;
+    for (auto& v : inputs_raw(port)) out.push_back(checked_cast<T>(v, port));
+    return out;
+  }
+  template <class T>
+  void output(const std::string& port, std::shared_ptr<const T> value) {
+    output_raw(port, std::static_pointer_cast<const Data>(std::move(value)));
+  }
+  template <class T>
+  void output(const std::string& port, std::shared_ptr<T> value) {
+    output(port, std::shared_ptr<const T>(std::move(value)));
+  }
+
+  // A figure for the run report, under "<node id>.<name>".
+  virtual void metric(const std::string& name, MetricValue value) = 0;
+  // Fraction done, 0..1; cheap and thread-safe: call it from inner loops. Throws Cancelled after an interrupt.
+  virtual void progress(double fraction) = 0;
+  virtual bool cancelled() const = 0;
+
+  // Where to write an output file that must end at `final_path`: the engine renames it into place only when
+  // the whole run succeeds, so a failed run never leaves a half-written file nor replaces a good one.
+  virtual std::filesystem::path stage_file(const std::filesystem::path& final_path) = 0;
+
+ protected:
+  virtual std::vector<DataPtr> inputs_raw(const std::string& port) const = 0;
+  virtual void output_raw(const std::string& port, DataPtr value) = 0;
+
+ private:
+  template <class T>
+  static std::shared_ptr<const T> checked_cast(const DataPtr& v, const std::string& port) {
+    if (!v || v->type_name() != T::kType)
+      throw Error("input '" + port + "' holds " + (v ? std::string(v->type_name()) : "nothing") +
+                  ", expected " + std::string(T::kType));
+    return std::static_pointer_cast<const T>(v);
+  }
+};
+
+}  // namespace cellmap

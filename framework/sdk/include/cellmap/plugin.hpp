@@ -1,0 +1,59 @@
+#pragma once
+#include <cstdint>
+#include <memory>
+
+#include "cellmap/node.hpp"
+#include "cellmap/data.hpp"
+#include "cellmap/version.hpp"
+
+// The one C entry point a plugin exports. The host reads magic, abi_version and fingerprint before it touches
+// anything C++; only when all match does it call register_all.
+extern "C" {
+#define CELLMAP_PLUGIN_MAGIC 0x50414d43u /* "CMAP" */
+#define CELLMAP_PLUGIN_ENTRY_NAME "cellmap_plugin_entry"
+struct cellmap_plugin_descriptor {
+  std::uint32_t magic;
+  std::uint32_t abi_version;
+  const char* fingerprint;
+  const char* name;
+  const char* version;
+  const char* summary;
+  void (*register_all)(void* registry);  // cellmap::Registry*
+};
+typedef const struct cellmap_plugin_descriptor* (*cellmap_plugin_entry_fn)(void);
+}
+
+namespace cellmap {
+
+class Registry {
+ public:
+  virtual ~Registry() = default;
+  virtual void add_node(NodeSpec spec, NodeFactory factory) = 0;
+  virtual void add_type(TypeSpec spec) = 0;
+
+  // T has `static NodeSpec spec()` and a constructor taking `const Params&`.
+  template <class T>
+  void add() {
+    add_node(T::spec(), [](const Params& p) -> std::unique_ptr<Node> { return std::make_unique<T>(p); });
+  }
+  template <class T>
+  void add_type(std::string doc) {
+    add_type(TypeSpec{std::string(T::kType), std::move(doc)});
+  }
+};
+
+}  // namespace cellmap
+
+#define CELLMAP_EXPORT __attribute__((visibility("default")))
+
+// Usage, once per plugin:  CELLMAP_PLUGIN("io", "0.1.0", "File readers and writers") { registry.add<ReadCloud>(); }
+#define CELLMAP_PLUGIN(NAME, VERSION, SUMMARY)                                                         \
+  static void cellmap_register_nodes_(::cellmap::Registry& registry);                                 \
+  static void cellmap_register_c_(void* r) { cellmap_register_nodes_(*static_cast<::cellmap::Registry*>(r)); } \
+  extern "C" CELLMAP_EXPORT const cellmap_plugin_descriptor* cellmap_plugin_entry(void) {             \
+    static const cellmap_plugin_descriptor d = {CELLMAP_PLUGIN_MAGIC, CELLMAP_ABI_VERSION,             \
+                                                CELLMAP_BUILD_FINGERPRINT, NAME, VERSION, SUMMARY,     \
+                                                &cellmap_register_c_};                                \
+    return &d;                                                                                         \
+  }                                                                                                    \
+  static void cellmap_register_nodes_(::cellmap::Registry& registry)

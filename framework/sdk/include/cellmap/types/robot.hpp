@@ -1,0 +1,42 @@
+#pragma once
+#include <Eigen/Geometry>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cellmap/types/mesh.hpp"
+
+namespace cellmap {
+
+// One geometry of a link, in the link frame.
+struct LinkShape {
+  enum class Kind { Mesh, Box, Cylinder, Sphere };
+  Kind kind = Kind::Mesh;
+  Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();  // shape frame in the link frame
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();  // box: x y z; cylinder: radius, length, 0; sphere: radius, 0, 0
+  std::shared_ptr<const TriangleMesh> mesh;        // Kind::Mesh: vertices in the shape frame, scale applied
+  std::string source;                              // mesh file, for messages
+};
+
+struct RobotLink {
+  std::string name;
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  // link frame in the base frame, after kinematics
+  std::vector<LinkShape> shapes;
+};
+
+// A robot posed at one joint configuration, everything in its base frame.
+struct RobotModel final : Data {
+  CELLMAP_DATA_TYPE("robot")
+
+  std::string name;
+  std::string base_frame;
+  std::string urdf_path;
+  std::map<std::string, double> joints;  // every non-fixed joint's position
+  std::vector<RobotLink> links;
+
+  std::size_t bytes() const override;
+  std::string summary() const override;
+};
+
+}  // namespace cellmap

@@ -1,0 +1,79 @@
+#include <fmt/format.h>
+#include <octomap/OcTree.h>
+
+#include "cellmap/types/depth.hpp"
+#include "cellmap/types/edits.hpp"
+#include "cellmap/types/metrics.hpp"
+#include "cellmap/types/occupancy.hpp"
+#include "cellmap/types/robot.hpp"
+#include "cellmap/types/zones.hpp"
+
+namespace cellmap {
+
+std::size_t DepthSequence::bytes() const {
+  return rays.capacity() * sizeof(Eigen::Vector3f) + frames.capacity() * sizeof(Frame);
+}
+
+std::string DepthSequence::summary() const {
+  return fmt::format("{} frames of {}x{}", frames.size(), width, height);
+}
+
+std::size_t RobotModel::bytes() const {
+  std::size_t b = 0;
+  for (const auto& l : links)
+    for (const auto& s : l.shapes) b += s.mesh ? s.mesh->bytes() : 0;
+  return b;
+}
+
+std::string RobotModel::summary() const {
+  return fmt::format("{}: {} links, {} joints, base {}", name, links.size(), joints.size(), base_frame);
+}
+
+std::size_t OccupancyMap::bytes() const { return tree ? tree->memoryUsage() : 0; }
+
+std::string OccupancyMap::summary() const {
+  if (!tree) return "empty";
+  return fmt::format("{} leaves at {} m, frame {}", tree->getNumLeafNodes(), tree->getResolution(), frame);
+}
+
+std::size_t ZoneSet::bytes() const { return zones.capacity() * sizeof(Zone); }
+
+std::string ZoneSet::summary() const { return fmt::format("{} zones, frame {}", zones.size(), frame); }
+
+std::string_view to_string(Zone::Kind k) {
+  switch (k) {
+    case Zone::Kind::KeepOut: return "keep_out";
+    case Zone::Kind::ReducedSpeed: return "reduced_speed";
+    case Zone::Kind::AllowedContact: return "allowed_contact";
+    case Zone::Kind::Monitoring: return "monitoring";
+  }
+  return "?";
+}
+
+std::string_view to_string(Zone::Shape s) {
+  switch (s) {
+    case Zone::Shape::Box: return "box";
+    case Zone::Shape::Cylinder: return "cylinder";
+    case Zone::Shape::Sphere: return "sphere";
+    case Zone::Shape::Prism: return "prism";
+    case Zone::Shape::HalfSpace: return "half_space";
+  }
+  return "?";
+}
+
+std::string VoxelEditSet::summary() const { return fmt::format("{} edits, frame {}", edits.size(), frame); }
+
+std::string_view to_string(VoxelEdit::Op op) {
+  switch (op) {
+    case VoxelEdit::Op::Add: return "add";
+    case VoxelEdit::Op::Remove: return "remove";
+    case VoxelEdit::Op::Move: return "move";
+    case VoxelEdit::Op::FillBox: return "fill_box";
+    case VoxelEdit::Op::ClearBox: return "clear_box";
+  }
+  return "?";
+}
+
+std::string MetricReport::summary() const { return fmt::format("{} metrics", values.size()); }
+
+}  // namespace cellmap

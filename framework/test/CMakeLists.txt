@@ -1,0 +1,1 @@
+# framework unit tests come here
