@@ -57,8 +57,14 @@ add_subdirectory(runner)
 # Every folder under plugins/ with a CMakeLists.txt is a plugin: adding one touches no file here.
 file(GLOB cellmap_plugin_lists CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/plugins/*/CMakeLists.txt)
 list(SORT cellmap_plugin_lists)
+# CELLMAP_PLUGINS limits the build to some plugins, e.g. -DCELLMAP_PLUGINS="io;filters" (default: all).
+set(CELLMAP_PLUGINS "" CACHE STRING "Plugins to build (semicolon list); empty builds every folder under plugins/")
 foreach(list_file ${cellmap_plugin_lists})
   get_filename_component(dir ${list_file} DIRECTORY)
+  get_filename_component(plugin_name ${dir} NAME)
+  if(CELLMAP_PLUGINS AND NOT plugin_name IN_LIST CELLMAP_PLUGINS)
+    continue()
+  endif()
   add_subdirectory(${dir})
 endforeach()
 

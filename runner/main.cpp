@@ -1,1 +1,131 @@
-int main() { return 0; }
+// cellmap: runs, checks and explains graphs of plugin nodes.
+#include <CLI/CLI.hpp>
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+#include <unistd.h>
+
+#include <csignal>
+#include <filesystem>
+#include <iostream>
+
+#include "cellmap/engine/engine.hpp"
+#include "cellmap/version.hpp"
+
+namespace fs = std::filesystem;
+using cellmap::engine::Engine;
+
+namespace cellmap::engine {
+// Defined in the executor: seen by running nodes through Context.
+extern std::atomic<bool> g_cancel;
+std::vector<fs::path> plugin_search_path(const std::vector<fs::path>& explicit_dirs);
+}  // namespace cellmap::engine
+
+namespace {
+
+void on_signal(int) {
+  if (cellmap::engine::g_cancel.exchange(true)) _exit(cellmap::engine::kExitInterrupted);
+  const char msg[] = "\ninterrupt: stopping after the running nodes; press again to abort\n";
+  (void)!write(STDERR_FILENO, msg, sizeof msg - 1);
+}
+
+std::vector<std::pair<std::string, std::string>> parse_sets(const std::vector<std::string>& sets) {
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const auto& s : sets) {
+    const auto eq = s.find('=');
+    if (eq == std::string::npos || eq == 0) throw CLI::ValidationError("--set", "expects name=value, got '" + s + "'");
+    out.emplace_back(s.substr(0, eq), s.substr(eq + 1));
+  }
+  return out;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"cellmap " CELLMAP_VERSION
+               ": turns a head-mounted display's recording into a robot work cell.\n"
+               "Runs YAML graphs of plugin nodes; see `cellmap plugins` and `cellmap describe TYPE`."};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("cellmap ") + CELLMAP_VERSION + " (" + CELLMAP_BUILD_FINGERPRINT + ")");
+  std::vector<std::string> plugin_paths;
+  bool verbose = false, quiet = false;
+  app.add_option("--plugin-path", plugin_paths, "Folder of plugin libraries, searched before CELLMAP_PLUGIN_PATH and the installed folder (repeatable)")
+      ->check(CLI::ExistingDirectory);
+  app.add_flag("-v,--verbose", verbose, "Log debug messages");
+  app.add_flag("-q,--quiet", quiet, "Log warnings and errors only");
+
+  std::string graph;
+  std::vector<std::string> sets;
+  std::string out_dir;
+  int jobs = 0;
+  auto add_graph_opts = [&](CLI::App* c, bool with_out) {
+    c->add_option("graph", graph, "Graph file (YAML)")->required()->check(CLI::ExistingFile);
+    c->add_option("--set", sets, "Override a graph parameter: name=value (repeatable)");
+    if (with_out) {
+      c->add_option("--out", out_dir, "Output folder (default ./cellmap-out/<graph name>)");
+      c->add_option("-j,--jobs", jobs, "Threads for the whole run (default: every core)")->check(CLI::Range(1, 1024));
+    }
+  };
+  auto* run = app.add_subcommand("run", "Validate a graph, then run it and write its outputs and run-report.json");
+  add_graph_opts(run, true);
+  auto* validate = app.add_subcommand("validate", "Check a graph without running it (exit 2 and one line per error)");
+  add_graph_opts(validate, false);
+  auto* dot = app.add_subcommand("dot", "Print a graph as Graphviz dot");
+  add_graph_opts(dot, false);
+  auto* plugins = app.add_subcommand("plugins", "List every node type with its summary and the plugin it came from");
+  std::string type;
+  auto* describe = app.add_subcommand("describe", "Print a node type's ports and parameters (type, default, range, unit)");
+  describe->add_option("type", type, "Node type, e.g. filter.voxel_grid")->required();
+  auto* schema = app.add_subcommand("schema", "Print a JSON Schema of graphs for the loaded plugins (for editors)");
+  std::string check_dir;
+  auto* check = app.add_subcommand("check", "Run every *.fixture.yaml below a folder and report pass or fail");
+  check->add_option("dir", check_dir, "Folder of fixtures")->required()->check(CLI::ExistingDirectory);
+  check->add_option("-j,--jobs", jobs, "Threads for each run")->check(CLI::Range(1, 1024));
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+
+  auto logger = spdlog::stderr_color_mt("cellmap");
+  spdlog::set_default_logger(logger);
+  spdlog::set_pattern("[%H:%M:%S.%e] %^%l%$ %v");
+  spdlog::set_level(verbose ? spdlog::level::debug : quiet ? spdlog::level::warn : spdlog::level::info);
+
+  std::vector<fs::path> explicit_dirs(plugin_paths.begin(), plugin_paths.end());
+  Engine engine(cellmap::engine::plugin_search_path(explicit_dirs));
+  if (!check->parsed() && !plugins->parsed())
+    for (const auto& w : engine.load_warnings()) spdlog::warn("{}", w);
+
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+
+  try {
+    cellmap::engine::RunRequest req;
+    req.graph = graph;
+    req.sets = parse_sets(sets);
+    req.out_dir = out_dir;
+    req.jobs = jobs;
+    if (run->parsed()) return engine.run(req, std::cout, std::cerr);
+    if (validate->parsed()) {
+      req.validate_only = true;
+      return engine.run(req, std::cout, std::cerr);
+    }
+    if (dot->parsed()) return engine.dot(req, std::cout, std::cerr);
+    if (plugins->parsed()) return engine.list_plugins(std::cout, std::cerr);
+    if (describe->parsed()) return engine.describe(type, std::cout, std::cerr);
+    if (schema->parsed()) return engine.schema(std::cout);
+    if (check->parsed()) {
+      std::error_code ec;
+      const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+      return engine.check(check_dir, ec ? fs::path(argv[0]) : self, explicit_dirs, jobs, std::cout);
+    }
+  } catch (const CLI::ValidationError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return cellmap::engine::kExitInvalid;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return cellmap::engine::kExitFailed;
+  }
+  return 0;
+}

@@ -1,0 +1,3 @@
+#include "translate.hpp"
+
+CELLMAP_PLUGIN("example", "1.0.0", "An out-of-tree example plugin") { registry.add<example::Translate>(); }

@@ -1,0 +1,49 @@
+#pragma once
+#include <filesystem>
+#include <iosfwd>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace cellmap::engine {
+
+class EngineRegistry;
+
+struct RunRequest {
+  std::filesystem::path graph;
+  std::vector<std::pair<std::string, std::string>> sets;  // --set name=value
+  std::filesystem::path out_dir;                          // empty: ./cellmap-out/<graph stem>
+  int jobs = 0;                                           // 0: every core
+  bool validate_only = false;
+};
+
+// Exit statuses the runner returns.
+constexpr int kExitOk = 0;
+constexpr int kExitFailed = 1;    // a node failed while running
+constexpr int kExitInvalid = 2;   // the graph did not validate, nothing was run or written
+constexpr int kExitInterrupted = 130;
+
+// The runner's whole behaviour behind its command line: one Engine per process.
+class Engine {
+ public:
+  explicit Engine(const std::vector<std::filesystem::path>& plugin_dirs);
+  ~Engine();
+
+  int run(const RunRequest& req, std::ostream& out, std::ostream& err);
+  int list_plugins(std::ostream& out, std::ostream& err) const;
+  int describe(const std::string& type, std::ostream& out, std::ostream& err) const;
+  int schema(std::ostream& out) const;
+  int dot(const RunRequest& req, std::ostream& out, std::ostream& err);
+  // Runs every *.fixture.yaml below dir through `runner` (this executable) and prints PASS/FAIL lines.
+  int check(const std::filesystem::path& dir, const std::filesystem::path& runner,
+            const std::vector<std::filesystem::path>& plugin_dirs, int jobs, std::ostream& out) const;
+
+  // Plugins that were refused, one line each, for the runner to warn about.
+  std::vector<std::string> load_warnings() const;
+
+ private:
+  std::unique_ptr<EngineRegistry> registry_;
+};
+
+}  // namespace cellmap::engine

@@ -1,0 +1,144 @@
+#include "cellmap/engine/engine.hpp"
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+#include <unistd.h>
+
+#include <fstream>
+#include <ostream>
+#include <thread>
+
+#include "executor.hpp"
+#include "graph.hpp"
+#include "plan.hpp"
+#include "plugin_loader.hpp"
+#include "registry.hpp"
+#include "report.hpp"
+#include "staging.hpp"
+
+namespace fs = std::filesystem;
+
+namespace cellmap::engine {
+
+Engine::Engine(const std::vector<fs::path>& plugin_dirs) : registry_(std::make_unique<EngineRegistry>()) {
+  load_plugins(plugin_dirs, *registry_);
+}
+
+Engine::~Engine() = default;
+
+std::vector<std::string> Engine::load_warnings() const {
+  std::vector<std::string> out;
+  for (const auto& f : registry_->failures()) out.push_back(fmt::format("plugin {} not loaded: {}", f.library, f.reason));
+  return out;
+}
+
+namespace {
+
+fs::path default_out(const fs::path& graph) { return fs::current_path() / "cellmap-out" / graph.stem(); }
+
+std::vector<Override> overrides(const RunRequest& req) {
+  std::vector<Override> o;
+  for (const auto& [k, v] : req.sets) o.push_back({k, v});
+  return o;
+}
+
+void print(const Diagnostics& d, std::ostream& err) {
+  for (const auto& l : d.lines()) err << l << "\n";
+}
+
+}  // namespace
+
+int Engine::run(const RunRequest& req, std::ostream& out, std::ostream& err) {
+  const fs::path out_dir = fs::absolute(req.out_dir.empty() ? default_out(req.graph) : req.out_dir);
+  Diagnostics diag;
+  Graph g = load_graph(req.graph, overrides(req), diag);
+  if (!diag.empty()) {
+    print(diag, err);
+    return kExitInvalid;
+  }
+  auto plan = make_plan(std::move(g), *registry_, PlanOptions{out_dir, true}, diag);
+  if (!diag.empty()) {
+    print(diag, err);
+    return kExitInvalid;
+  }
+  if (req.validate_only) {
+    out << fmt::format("{}: ok, {} nodes\n", req.graph.string(), plan->nodes.size());
+    return kExitOk;
+  }
+
+  const int jobs = req.jobs > 0 ? req.jobs : std::max(1u, std::thread::hardware_concurrency());
+  Staging staging;
+  ExecOptions eo{jobs, static_cast<bool>(isatty(STDERR_FILENO)) && !std::getenv("CI")};
+  spdlog::info("running {} ({} nodes, {} jobs) into {}", req.graph.string(), plan->nodes.size(), jobs, out_dir.string());
+  RunResult rr = execute(*plan, eo, staging);
+  if (!rr.ok) {
+    staging.discard();
+    print_table(rr, out);
+    err << "error: " << rr.error << "\n";
+    return rr.cancelled ? kExitInterrupted : kExitFailed;
+  }
+  std::vector<fs::path> written;
+  try {
+    const fs::path report_path = out_dir / "run-report.json";
+    const fs::path tmp = staging.stage(report_path);
+    // Outputs are listed by where they will be; the report is staged last and committed with them.
+    std::vector<fs::path> finals = staging.finals();
+    finals.pop_back();
+    {
+      std::ofstream f(tmp);
+      f << make_report(*plan, rr, *registry_, finals, jobs).dump(2) << "\n";
+      if (!f) throw Error("cannot write " + report_path.string());
+    }
+    written = staging.commit();
+  } catch (const Error& e) {
+    staging.discard();
+    err << "error: " << e.what() << "\n";
+    return kExitFailed;
+  }
+  print_table(rr, out);
+  spdlog::info("wrote {} files into {}", written.size(), out_dir.string());
+  return kExitOk;
+}
+
+int Engine::dot(const RunRequest& req, std::ostream& out, std::ostream& err) {
+  Diagnostics diag;
+  Graph g = load_graph(req.graph, overrides(req), diag);
+  if (!diag.empty()) {
+    print(diag, err);
+    return kExitInvalid;
+  }
+  auto plan = make_plan(std::move(g), *registry_, PlanOptions{fs::current_path(), false}, diag);
+  if (!diag.empty()) {
+    print(diag, err);
+    return kExitInvalid;
+  }
+  out << "digraph \"" << req.graph.stem().string() << "\" {\n  rankdir=LR;\n  node [shape=record, fontname=\"Helvetica\"];\n";
+  for (std::size_t i = 0; i < plan->nodes.size(); ++i) {
+    const auto& pn = plan->nodes[i];
+    out << fmt::format("  n{} [label=\"{{{}|{}}}\"];\n", i, pn.graph->id, pn.graph->type);
+  }
+  for (std::size_t i = 0; i < plan->nodes.size(); ++i)
+    for (const auto& [port, sources] : plan->nodes[i].inputs)
+      for (const auto& s : sources) {
+        std::string type;
+        for (const auto& p : plan->nodes[s.node].reg->spec.outputs)
+          if (p.name == s.port) type = p.type;
+        out << fmt::format("  n{} -> n{} [label=\"{}→{} ({})\"];\n", s.node, i, s.port, port, type);
+      }
+  out << "}\n";
+  return kExitOk;
+}
+
+int Engine::list_plugins(std::ostream& out, std::ostream& err) const {
+  for (const auto& p : registry_->plugins())
+    out << fmt::format("plugin {} {} — {}\n  library: {}\n", p->name, p->version, p->summary, p->library);
+  out << "\n";
+  std::size_t w = 0;
+  for (const auto& [type, _] : registry_->nodes()) w = std::max(w, type.size());
+  for (const auto& [type, rn] : registry_->nodes())
+    out << fmt::format("{:<{}}  {}  [{}]\n", type, w, rn.spec.summary, rn.plugin ? rn.plugin->name : "engine");
+  for (const auto& f : registry_->failures()) err << fmt::format("warning: plugin {} not loaded: {}\n", f.library, f.reason);
+  return registry_->nodes().empty() ? kExitFailed : kExitOk;
+}
+
+}  // namespace cellmap::engine

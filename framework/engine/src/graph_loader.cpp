@@ -1,0 +1,464 @@
+#include <fmt/format.h>
+
+#include <cstring>
+#include <fstream>
+#include <optional>
+#include <regex>
+#include <set>
+#include <sstream>
+
+#include "cellmap/engine/suggest.hpp"
+#include "graph.hpp"
+#include "yaml_util.hpp"
+
+namespace fs = std::filesystem;
+
+namespace cellmap::engine {
+
+namespace {
+
+struct ParamDef {
+  YAML::Node value;
+  Location where;
+  fs::path base_dir;
+};
+using Scope = std::map<std::string, ParamDef>;
+
+struct SubGraph {
+  std::vector<GraphNode> nodes;
+  std::map<std::string, Wire> outputs;         // declared outputs, qualified
+  std::map<std::string, std::string> inputs;   // declared inputs: name -> doc
+};
+
+const std::regex kWhole(R"(^\$\{([A-Za-z_][A-Za-z0-9_]*)\}$)");
+const std::regex kAny(R"(\$\{([^}]*)\})");
+const std::regex kId(R"(^[A-Za-z_][A-Za-z0-9_\-]*$)");
+
+std::vector<std::string> keys_of(const Scope& s) {
+  std::vector<std::string> k;
+  for (const auto& [n, _] : s) k.push_back(n);
+  return k;
+}
+
+class Loader {
+ public:
+  Loader(Diagnostics& d, Graph& g) : diag_(d), graph_(g) {}
+
+  // Loads `file` with the caller's parameter overrides; node ids get `prefix`.
+  bool load(const fs::path& file, const Scope& overrides, const std::string& prefix, SubGraph& out,
+            Scope* effective = nullptr) {
+    const std::string fname = file.lexically_normal().string();
+    for (const auto& s : stack_)
+      if (fs::weakly_canonical(s) == fs::weakly_canonical(file)) {
+        diag_.error(Location{fname, 0, 0}, "graph includes itself (include cycle through " + s.string() + ")");
+        return false;
+      }
+    YAML::Node root;
+    try {
+      std::ifstream in(file);
+      if (!in) {
+        diag_.error(Location{fname, 0, 0}, "cannot read graph file: " + std::string(std::strerror(errno)));
+        return false;
+      }
+      root = YAML::Load(in);
+    } catch (const YAML::ParserException& e) {
+      diag_.error(location(fname, e.mark), "YAML syntax error: " + e.msg);
+      return false;
+    }
+    graph_.files.push_back(file);
+    if (!root.IsMap()) {
+      diag_.error(location(fname, root), "a graph file must be a map with 'nodes' (got " + describe(root) + ")");
+      return false;
+    }
+    stack_.push_back(file);
+    file_ = fname;
+    const fs::path dir = file.parent_path();
+
+    static const std::vector<std::string> kTop = {"cellmap", "description", "params", "inputs", "outputs", "nodes"};
+    for (const auto& kv : root) {
+      const auto key = kv.first.Scalar();
+      if (std::find(kTop.begin(), kTop.end(), key) == kTop.end())
+        diag_.error(location(fname, kv.first), "unknown top-level key '" + key + "'" + did_you_mean(key, kTop));
+    }
+    if (auto v = root["cellmap"]; v && (v.IsScalar() && v.Scalar() != "1"))
+      diag_.error(location(fname, v), "graph format version " + v.Scalar() + " is not supported (this runner reads 1)");
+
+    Scope scope;
+    if (auto params = root["params"]) {
+      if (!params.IsMap()) diag_.error(location(fname, params), "'params' must be a map of name: value");
+      else
+        for (const auto& kv : params) {
+          const std::string name = kv.first.Scalar();
+          scope[name] = ParamDef{substitute(kv.second, scope, dir).first, location(fname, kv.second), dir};
+        }
+    }
+    for (const auto& [name, def] : overrides) {
+      if (!scope.count(name)) {
+        diag_.error(def.where, fmt::format("the graph {} has no parameter '{}'{}", fname, name,
+                                           did_you_mean(name, keys_of(scope))));
+        continue;
+      }
+      scope[name] = def;
+    }
+    if (effective) *effective = scope;
+
+    if (auto ins = root["inputs"]) {
+      if (!ins.IsMap()) diag_.error(location(fname, ins), "'inputs' must be a map of name: doc");
+      else
+        for (const auto& kv : ins) out.inputs[kv.first.Scalar()] = kv.second.IsScalar() ? kv.second.Scalar() : "";
+    }
+
+    auto nodes = root["nodes"];
+    if (!nodes) {
+      diag_.error(location(fname, root), "graph has no 'nodes' list");
+      stack_.pop_back();
+      return false;
+    }
+    if (!nodes.IsSequence()) {
+      diag_.error(location(fname, nodes), "'nodes' must be a list (each item: id, type, params, inputs)");
+      stack_.pop_back();
+      return false;
+    }
+
+    // Pass 1: collect nodes and load includes, so a wire may name an include that is listed later.
+    std::map<std::string, SubGraph> includes;
+    std::map<std::string, Location> include_where;
+    struct Pending {
+      std::size_t first, count;  // range in out.nodes
+      std::vector<InputBinding> bindings;
+      std::string id;
+    };
+    std::vector<Pending> pending_includes;
+    std::map<std::string, std::vector<std::pair<YAML::Node, std::string>>> local_wires;  // per node index
+    std::vector<std::vector<std::tuple<std::string, YAML::Node>>> node_inputs;
+
+    std::vector<std::size_t> own;  // indices of this file's own nodes
+    for (const auto& item : nodes) {
+      if (!item.IsMap()) {
+        diag_.error(location(fname, item), "a node must be a map with id and type (got " + describe(item) + ")");
+        continue;
+      }
+      static const std::vector<std::string> kNodeKeys = {"id", "type", "include", "params", "inputs", "doc"};
+      for (const auto& kv : item)
+        if (std::find(kNodeKeys.begin(), kNodeKeys.end(), kv.first.Scalar()) == kNodeKeys.end())
+          diag_.error(location(fname, kv.first),
+                      "unknown node key '" + kv.first.Scalar() + "'" + did_you_mean(kv.first.Scalar(), kNodeKeys));
+      auto id = item["id"];
+      if (!id || !id.IsScalar()) {
+        diag_.error(location(fname, item), "node has no 'id'");
+        continue;
+      }
+      if (!std::regex_match(id.Scalar(), kId)) {
+        diag_.error(location(fname, id), "node id '" + id.Scalar() +
+                                             "' must start with a letter or _ and hold only letters, digits, _ and -");
+        continue;
+      }
+      if (id.Scalar() == "graph") {
+        diag_.error(location(fname, id), "node id 'graph' is reserved (it names a sub-graph's inputs)");
+        continue;
+      }
+      const std::string qid = prefix + id.Scalar();
+
+      if (auto inc = item["include"]) {
+        if (item["type"]) diag_.error(location(fname, item["type"]), "a node has either 'type' or 'include', not both");
+        const auto [incv, incdir] = substitute(inc, scope, dir);
+        fs::path sub = incv.IsScalar() ? fs::path(incv.Scalar()) : fs::path();
+        if (sub.is_relative()) sub = incdir / sub;
+        if (!fs::exists(sub)) {
+          diag_.error(location(fname, inc), "included graph '" + sub.lexically_normal().string() + "' does not exist");
+          continue;
+        }
+        Scope sub_over;
+        if (auto ps = item["params"]) {
+          if (!ps.IsMap()) diag_.error(location(fname, ps), "'params' must be a map");
+          else
+            for (const auto& kv : ps) {
+              auto [v, base] = substitute(kv.second, scope, dir);
+              sub_over[kv.first.Scalar()] = ParamDef{v, location(fname, kv.first), base};
+            }
+        }
+        SubGraph sg;
+        const std::string saved = file_;
+        Loader child(diag_, graph_);
+        child.stack_ = stack_;
+        child.load(sub, sub_over, qid + "/", sg);
+        file_ = saved;
+        Pending p{out.nodes.size(), sg.nodes.size(), {}, id.Scalar()};
+        if (auto ins = item["inputs"]) p.bindings = parse_inputs(ins, prefix, includes_pending_, dir);
+        for (const auto& b : p.bindings)
+          if (!sg.inputs.count(b.port)) {
+            std::vector<std::string> names;
+            for (const auto& [n, _] : sg.inputs) names.push_back(n);
+            diag_.error(b.where, fmt::format("sub-graph '{}' ({}) has no input '{}'{}", id.Scalar(),
+                                             sub.lexically_normal().string(), b.port, did_you_mean(b.port, names)));
+          }
+        for (auto& n : sg.nodes) out.nodes.push_back(std::move(n));
+        if (includes.count(id.Scalar()) || seen_ids_.count(qid))
+          diag_.error(location(fname, id), "duplicate node id '" + id.Scalar() + "'");
+        seen_ids_.insert(qid);
+        includes[id.Scalar()] = SubGraph{{}, sg.outputs, sg.inputs};
+        include_where[id.Scalar()] = location(fname, inc);
+        pending_includes.push_back(std::move(p));
+        continue;
+      }
+
+      GraphNode n;
+      n.id = qid;
+      n.where = location(fname, id);
+      auto type = item["type"];
+      if (!type || !type.IsScalar()) {
+        diag_.error(location(fname, item), "node '" + id.Scalar() + "' has no 'type'");
+        continue;
+      }
+      n.type = type.Scalar();
+      n.type_where = location(fname, type);
+      if (auto ps = item["params"]) {
+        if (!ps.IsMap()) diag_.error(location(fname, ps), "'params' must be a map of name: value");
+        else
+          for (const auto& kv : ps) {
+            auto [v, base] = substitute(kv.second, scope, dir);
+            n.params[kv.first.Scalar()] = RawParam{v, location(fname, kv.second), base};
+            n.param_key_where[kv.first.Scalar()] = location(fname, kv.first);
+          }
+      }
+      if (auto ins = item["inputs"]) n.inputs = parse_inputs(ins, prefix, includes_pending_, dir);
+      if (seen_ids_.count(qid)) {
+        // Duplicates are reported by the validator with both places; keep the node so it can say so.
+      }
+      seen_ids_.insert(qid);
+      own.push_back(out.nodes.size());
+      out.nodes.push_back(std::move(n));
+    }
+
+    // Pass 2: a wire naming an include goes to the include's output; graph.X stays for the caller.
+    auto resolve = [&](Wire& w) {
+      const std::string local = w.node.substr(prefix.size());
+      if (w.node.rfind(prefix, 0) == 0 && includes.count(local)) {
+        const auto& sg = includes[local];
+        auto it = sg.outputs.find(w.port);
+        if (it == sg.outputs.end()) {
+          std::vector<std::string> names;
+          for (const auto& [k, _] : sg.outputs) names.push_back(k);
+          diag_.error(w.where, fmt::format("sub-graph '{}' has no output '{}'{}", local, w.port,
+                                           did_you_mean(w.port, names)));
+          return;
+        }
+        const Location at = w.where;
+        w = it->second;
+        w.where = at;
+      }
+    };
+    for (auto i : own)
+      for (auto& b : out.nodes[i].inputs)
+        for (auto& w : b.wires) resolve(w);
+    // Include bindings are in this scope: resolve them, then hand them to the sub-graph's graph.X wires.
+    for (auto& p : pending_includes) {
+      for (auto& b : p.bindings)
+        for (auto& w : b.wires) resolve(w);
+      const std::string marker = prefix + p.id + "/graph";
+      for (std::size_t k = p.first; k < p.first + p.count; ++k)
+        for (auto& b : out.nodes[k].inputs) {
+          std::vector<Wire> replaced;
+          for (auto& w : b.wires) {
+            if (w.node != marker) { replaced.push_back(w); continue; }
+            auto it = std::find_if(p.bindings.begin(), p.bindings.end(),
+                                   [&](const InputBinding& ib) { return ib.port == w.port; });
+            if (it == p.bindings.end()) {
+              // Left unwired: the validator reports the required input as not connected.
+              continue;
+            }
+            for (auto wi : it->wires) replaced.push_back(wi);
+          }
+          b.wires = std::move(replaced);
+        }
+      for (auto& [name, w] : includes[p.id].outputs)
+        if (w.node == marker) {
+          auto it = std::find_if(p.bindings.begin(), p.bindings.end(),
+                                 [&, n = w.port](const InputBinding& ib) { return ib.port == n; });
+          if (it != p.bindings.end() && !it->wires.empty()) w = it->wires.front();
+        }
+    }
+    // Wires into bindings after an include's outputs may themselves go through another include.
+    for (auto& p : pending_includes)
+      for (std::size_t k = p.first; k < p.first + p.count; ++k)
+        for (auto& b : out.nodes[k].inputs)
+          for (auto& w : b.wires) resolve(w);
+
+    if (auto outs = root["outputs"]) {
+      if (!outs.IsMap()) diag_.error(location(fname, outs), "'outputs' must be a map of name: node.port");
+      else
+        for (const auto& kv : outs) {
+          auto w = parse_wire(kv.second, prefix, dir);
+          if (!w) continue;
+          resolve(*w);
+          out.outputs[kv.first.Scalar()] = *w;
+        }
+    }
+    (void)include_where;
+    stack_.pop_back();
+    return true;
+  }
+
+  std::vector<fs::path> stack_;
+
+ private:
+  std::pair<YAML::Node, fs::path> substitute(const YAML::Node& n, const Scope& scope, const fs::path& dir) {
+    if (n.IsScalar()) {
+      const std::string& s = n.Scalar();
+      std::smatch m;
+      if (std::regex_match(s, m, kWhole)) {
+        auto it = scope.find(m[1]);
+        if (it == scope.end()) {
+          diag_.error(location(file_, n), fmt::format("undefined parameter '${{{}}}'{}", std::string(m[1]),
+                                                      did_you_mean(m[1], keys_of(scope))));
+          return {n, dir};
+        }
+        return {it->second.value, it->second.base_dir};
+      }
+      if (s.find("${") == std::string::npos) return {n, dir};
+      std::string outs;
+      auto begin = s.cbegin();
+      for (std::sregex_iterator it(s.begin(), s.end(), kAny), end; it != end; ++it) {
+        outs.append(begin, s.cbegin() + it->position());
+        const std::string name = (*it)[1];
+        auto def = scope.find(name);
+        if (def == scope.end()) {
+          diag_.error(location(file_, n), fmt::format("undefined parameter '${{{}}}'{}", name,
+                                                      did_you_mean(name, keys_of(scope))));
+        } else if (!def->second.value.IsScalar()) {
+          diag_.error(location(file_, n), fmt::format("'${{{}}}' is {} and cannot be part of a string", name,
+                                                      describe(def->second.value)));
+        } else {
+          outs += def->second.value.Scalar();
+        }
+        begin = s.cbegin() + it->position() + it->length();
+      }
+      outs.append(begin, s.cend());
+      return {YAML::Node(outs), dir};
+    }
+    if (n.IsSequence()) {
+      YAML::Node seq(YAML::NodeType::Sequence);
+      bool changed = false;
+      for (const auto& e : n) {
+        auto [v, _] = substitute(e, scope, dir);
+        changed |= !(v == e);
+        seq.push_back(v);
+      }
+      return {changed ? seq : n, dir};
+    }
+    if (n.IsMap()) {
+      YAML::Node map(YAML::NodeType::Map);
+      bool changed = false;
+      for (const auto& kv : n) {
+        auto [v, _] = substitute(kv.second, scope, dir);
+        changed |= !(v == kv.second);
+        map[kv.first.Scalar()] = v;
+      }
+      return {changed ? map : n, dir};
+    }
+    return {n, dir};
+  }
+
+  std::optional<Wire> parse_wire(const YAML::Node& n, const std::string& prefix, const fs::path&) {
+    if (!n.IsScalar()) {
+      diag_.error(location(file_, n), "a wire must be 'node.port' (got " + describe(n) + ")");
+      return std::nullopt;
+    }
+    const std::string& s = n.Scalar();
+    const auto dot = s.rfind('.');
+    if (dot == std::string::npos || dot == 0 || dot + 1 == s.size()) {
+      diag_.error(location(file_, n), "a wire must be 'node.port' (got '" + s + "')");
+      return std::nullopt;
+    }
+    return Wire{prefix + s.substr(0, dot), s.substr(dot + 1), location(file_, n)};
+  }
+
+  std::vector<InputBinding> parse_inputs(const YAML::Node& ins, const std::string& prefix,
+                                         const std::set<std::string>&, const fs::path& dir) {
+    std::vector<InputBinding> out;
+    if (!ins.IsMap()) {
+      diag_.error(location(file_, ins), "'inputs' must be a map of port: node.port (or a list of them)");
+      return out;
+    }
+    for (const auto& kv : ins) {
+      InputBinding b{kv.first.Scalar(), location(file_, kv.first), {}};
+      if (kv.second.IsSequence()) {
+        for (const auto& e : kv.second)
+          if (auto w = parse_wire(e, prefix, dir)) b.wires.push_back(*w);
+      } else if (auto w = parse_wire(kv.second, prefix, dir)) {
+        b.wires.push_back(*w);
+      }
+      out.push_back(std::move(b));
+    }
+    return out;
+  }
+
+  Diagnostics& diag_;
+  Graph& graph_;
+  std::string file_;
+  std::set<std::string> seen_ids_;
+  std::set<std::string> includes_pending_;
+};
+
+std::string emit(const YAML::Node& n) {
+  YAML::Emitter e;
+  e.SetMapFormat(YAML::Flow);
+  e.SetSeqFormat(YAML::Flow);
+  e << n;
+  return e.c_str();
+}
+
+}  // namespace
+
+Graph load_graph(const fs::path& file, const std::vector<Override>& sets, Diagnostics& diag) {
+  Graph g;
+  g.file = file;
+  Scope over;
+  for (const auto& s : sets) {
+    YAML::Node v;
+    try {
+      v = YAML::Load(s.text);
+    } catch (const YAML::Exception& e) {
+      diag.error({}, fmt::format("--set {}={}: not a YAML value: {}", s.name, s.text, e.msg));
+      continue;
+    }
+    over[s.name] = ParamDef{v, Location{"--set " + s.name, 0, 0}, fs::current_path()};
+  }
+  Loader loader(diag, g);
+  SubGraph sg;
+  Scope effective;
+  loader.load(file, over, "", sg, &effective);
+  for (auto& n : sg.nodes)
+    for (auto& b : n.inputs)
+      for (auto& w : b.wires)
+        if (w.node == "graph")
+          diag.error(w.where, "'graph." + w.port + "' names a sub-graph input, but this graph is not included by another");
+  for (const auto& [k, d] : effective) g.params[k] = d.value.IsScalar() ? d.value.Scalar() : emit(d.value);
+  g.nodes = std::move(sg.nodes);
+  return g;
+}
+
+std::string Graph::canonical() const {
+  std::ostringstream os;
+  for (const auto& n : nodes) {
+    os << n.id << " " << n.type << "\n";
+    for (const auto& [k, p] : n.params) os << "  " << k << ": " << emit(p.value) << "\n";
+    for (const auto& b : n.inputs) {
+      os << "  <" << b.port << ":";
+      for (const auto& w : b.wires) os << " " << w.node << "." << w.port;
+      os << "\n";
+    }
+  }
+  return os.str();
+}
+
+std::string Graph::hash() const {
+  std::uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : canonical()) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  return fmt::format("fnv1a64:{:016x}", h);
+}
+
+}  // namespace cellmap::engine

@@ -1,0 +1,29 @@
+#pragma once
+#include <filesystem>
+#include <mutex>
+#include <vector>
+
+namespace cellmap::engine {
+
+// Output files are written under temporary names beside their final place and renamed into place together when
+// the run succeeds; on failure or interrupt they are removed, so no half-written file is left and no good earlier
+// file is replaced.
+class Staging {
+ public:
+  ~Staging();
+  std::filesystem::path stage(const std::filesystem::path& final_path);
+  // Renames every staged file into place; returns the final paths.
+  std::vector<std::filesystem::path> commit();
+  void discard();
+  std::vector<std::filesystem::path> finals();
+  // Async-signal-safe enough for a SIGINT handler: unlinks the temporary files.
+  void discard_from_signal() noexcept;
+
+ private:
+  std::mutex mu_;
+  std::vector<std::pair<std::filesystem::path, std::filesystem::path>> files_;  // tmp, final
+  std::vector<std::string> tmp_names_;
+  bool done_ = false;
+};
+
+}  // namespace cellmap::engine
