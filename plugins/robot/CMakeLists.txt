@@ -1,0 +1,54 @@
+# robot: URDF model, seed pose, registration of the robot into the map (ICP + Ceres), self-filter.
+find_package(urdfdom REQUIRED)
+find_package(assimp REQUIRED)
+find_package(Ceres REQUIRED)
+
+cellmap_add_plugin(robot
+  SOURCES
+    src/plugin.cpp
+    src/kdtree.cpp
+    src/mesh_io.cpp
+    src/uri.cpp
+    src/urdf_load.cpp
+    src/kinematics.cpp
+    src/sampling.cpp
+    src/pose_io.cpp
+    src/icp.cpp
+    src/refine.cpp
+    src/registration.cpp
+    src/shapes.cpp
+    src/self_filter.cpp
+    src/model_node.cpp
+    src/seed_node.cpp
+    src/register_node.cpp
+    src/self_filter_node.cpp
+  LIBRARIES
+    urdfdom::urdfdom_model assimp::assimp Ceres::ceres yaml-cpp
+    OpenMP::OpenMP_CXX fmt::fmt)
+
+cellmap_add_plugin_test(robot
+  SOURCES
+    test/synthetic_cell.cpp
+    test/test_context.cpp
+    test/model_test.cpp
+    test/seed_test.cpp
+    test/register_test.cpp
+    test/self_filter_test.cpp
+  LIBRARIES cellmap_robot)
+if(TARGET test_robot)
+  target_include_directories(test_robot PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/test)
+endif()
+
+if(TARGET cellmap OR CELLMAP_RUNNER)
+  cellmap_add_fixtures(robot.graphs ${CMAKE_CURRENT_SOURCE_DIR}/test/graphs)
+endif()
+
+if(CELLMAP_BUILD_BENCHMARKS)
+  # PCL's registration headers are heavy (15 s, 900 MB per unit): only the benchmark includes them.
+  find_package(PCL 1.13 REQUIRED COMPONENTS common kdtree search registration)
+  add_executable(bench_robot bench/bench_register.cpp test/synthetic_cell.cpp)
+  target_include_directories(bench_robot PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/test ${PCL_INCLUDE_DIRS})
+  target_compile_definitions(bench_robot PRIVATE ${PCL_DEFINITIONS})
+  target_link_libraries(bench_robot PRIVATE cellmap_robot pcl_common pcl_kdtree pcl_search pcl_registration
+    benchmark::benchmark)
+endif()

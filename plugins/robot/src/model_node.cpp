@@ -1,0 +1,61 @@
+#include "model_node.hpp"
+
+#include "sampling.hpp"
+
+namespace cellmap::robot {
+
+NodeSpec ModelNode::spec() {
+  return NodeSpec("robot.model", "Load a URDF with its meshes, pose it at given joint positions, sample its surface")
+      .describe(
+          "Reads the URDF with urdfdom and every mesh it references with assimp (STL binary/ASCII, COLLADA, OBJ; "
+          "mesh scale honoured; box, cylinder and sphere primitives). Mesh URIs: package://NAME/... through "
+          "`packages`, then ROS_PACKAGE_PATH; file://; paths relative to the URDF. Forward kinematics at "
+          "`joints`; mimic joints follow their leader. The cloud is the robot surface sampled at `density` "
+          "points per m2 (area-weighted, repeatable by `seed`) with outward normals, in the base frame.")
+      .output<RobotModel>("robot", "the posed robot: every link's pose and shapes in the base frame")
+      .output<PointCloud>("cloud", "the robot's surface, sampled, with normals, in the base frame")
+      .param(ParamSpec::input_path("urdf").describe("the URDF file (already expanded, no xacro)"))
+      .param(ParamSpec::string_map("packages")
+                 .describe("ROS package name -> folder for package:// URIs; relative folders resolve against "
+                           "the URDF's folder"))
+      .param(ParamSpec::boolean("use_ros_package_path", true)
+                 .describe("look up packages missing from `packages` on ROS_PACKAGE_PATH"))
+      .param(ParamSpec::choice("geometry", "collision", {"collision", "visual"})
+                 .describe("which link geometry to load"))
+      .param(ParamSpec::real_map("joints")
+                 .with_unit("rad or m")
+                 .describe("joint name -> position; unlisted joints sit at 0 clamped into their limits; "
+                           "values are checked against the URDF limits"))
+      .param(ParamSpec::string("base_frame", "")
+                 .describe("link whose frame the outputs are in; empty: the URDF's root link"))
+      .param(ParamSpec::real("density", 20000).range(1, 1e7).with_unit("points/m2")
+                 .describe("surface sampling density of the cloud"))
+      .param(ParamSpec::integer("seed", 1).at_least(0).describe("random seed of the sampling"));
+}
+
+ModelNode::ModelNode(const Params& p)
+    : urdf_(p.get<std::filesystem::path>("urdf")),
+      lookup_{p.get<std::map<std::string, std::string>>("packages"), p.get<bool>("use_ros_package_path")},
+      geometry_(p.get<std::string>("geometry") == "visual" ? Geometry::Visual : Geometry::Collision),
+      joints_(p.get<std::map<std::string, double>>("joints")),
+      base_frame_(p.get<std::string>("base_frame")),
+      density_(p.get<double>("density")),
+      seed_(static_cast<std::uint64_t>(p.get<std::int64_t>("seed"))) {}
+
+void ModelNode::run(Context& ctx) {
+  const RobotDescription desc = load_urdf(urdf_, geometry_, lookup_);
+  ctx.progress(0.6);
+  auto model = pose_robot(desc, joints_, base_frame_);
+  SampleStats stats;
+  auto cloud = sample_robot(*model, density_, seed_, &stats);
+  ctx.metric("links", static_cast<std::int64_t>(model->links.size()));
+  ctx.metric("movable_joints", static_cast<std::int64_t>(model->joints.size()));
+  ctx.metric("shapes", static_cast<std::int64_t>(stats.shapes));
+  ctx.metric("triangles", static_cast<std::int64_t>(stats.triangles));
+  ctx.metric("area", stats.area);
+  ctx.metric("points", static_cast<std::int64_t>(cloud->size()));
+  ctx.output("robot", std::move(model));
+  ctx.output("cloud", std::move(cloud));
+}
+
+}  // namespace cellmap::robot

@@ -1,0 +1,113 @@
+#include "refine.hpp"
+
+#include <ceres/ceres.h>
+#include <ceres/covariance.h>
+#include <ceres/manifold.h>
+
+#include <algorithm>
+
+namespace cellmap::robot {
+
+namespace {
+struct PointToPlane {
+  PointToPlane(const Eigen::Vector3d& p, const Eigen::Vector3d& q, const Eigen::Vector3d& n) : p_(p), q_(q), n_(n) {}
+  template <class T>
+  bool operator()(const T* quat, const T* trans, T* residual) const {
+    Eigen::Map<const Eigen::Quaternion<T>> qr(quat);
+    Eigen::Map<const Eigen::Matrix<T, 3, 1>> t(trans);
+    const Eigen::Matrix<T, 3, 1> x = qr * p_.cast<T>() + t;
+    residual[0] = n_.cast<T>().dot(x - q_.cast<T>());
+    return true;
+  }
+  Eigen::Vector3d p_, q_, n_;
+};
+
+struct Pair {
+  Eigen::Vector3d p, q, n;
+};
+
+std::vector<Pair> associate(const std::vector<Eigen::Vector3f>& src, const ModelIndex& model,
+                            const Eigen::Isometry3d& T, double dmax, int threads) {
+  const Eigen::Matrix3f R = T.linear().cast<float>();
+  const Eigen::Vector3f t = T.translation().cast<float>();
+  const float d2 = static_cast<float>(dmax * dmax);
+  std::vector<std::int32_t> match(src.size(), -1);
+#pragma omp parallel for num_threads(threads) schedule(static)
+  for (long i = 0; i < static_cast<long>(src.size()); ++i) match[i] = model.tree.nearest(R * src[i] + t, d2).index;
+  std::vector<Pair> pairs;
+  for (std::size_t i = 0; i < src.size(); ++i)
+    if (match[i] >= 0)
+      pairs.push_back({src[i].cast<double>(), (*model.points)[match[i]].cast<double>(),
+                       (*model.normals)[match[i]].cast<double>()});
+  return pairs;
+}
+}  // namespace
+
+RefineResult refine_ceres(const std::vector<Eigen::Vector3f>& source_all, const ModelIndex& model,
+                          const Eigen::Isometry3d& init, const RefineOptions& opt) {
+  RefineResult res;
+  res.base_from_map = init;
+  std::vector<Eigen::Vector3f> source;
+  const std::size_t stride = std::max<std::size_t>(1, (source_all.size() + opt.max_points - 1) / opt.max_points);
+  for (std::size_t i = 0; i < source_all.size(); i += stride) source.push_back(source_all[i]);
+
+  Eigen::Quaterniond q(init.linear());
+  Eigen::Vector3d t = init.translation();
+  std::vector<Pair> pairs;
+  for (int outer = 0; outer < opt.outer_iterations; ++outer) {
+    const Eigen::Isometry3d before = res.base_from_map;
+    pairs = associate(source, model, res.base_from_map, opt.max_distance, opt.threads);
+    res.correspondences = pairs.size();
+    if (pairs.size() < 6) return res;
+    ceres::Problem::Options popt;
+    popt.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+    ceres::Problem problem(popt);
+    ceres::HuberLoss loss(opt.loss_scale);
+    for (const auto& pr : pairs)
+      problem.AddResidualBlock(
+          new ceres::AutoDiffCostFunction<PointToPlane, 1, 4, 3>(new PointToPlane(pr.p, pr.q, pr.n)), &loss,
+          q.coeffs().data(), t.data());
+    problem.SetManifold(q.coeffs().data(), new ceres::EigenQuaternionManifold);
+    ceres::Solver::Options so;
+    so.linear_solver_type = ceres::DENSE_QR;
+    so.max_num_iterations = opt.solver_iterations;
+    so.num_threads = opt.threads;
+    so.function_tolerance = 1e-10;
+    so.parameter_tolerance = 1e-10;
+    ceres::Solver::Summary summary;
+    ceres::Solve(so, &problem, &summary);
+    res.iterations += static_cast<int>(summary.iterations.size());
+    res.base_from_map.linear() = q.normalized().toRotationMatrix();
+    res.base_from_map.translation() = t;
+
+    const bool last = outer + 1 == opt.outer_iterations;
+    const Eigen::Isometry3d d = before.inverse() * res.base_from_map;
+    const bool settled = Eigen::AngleAxisd(d.linear()).angle() < 1e-6 && d.translation().norm() < 1e-6;
+    if (last || settled) {
+      ceres::Covariance::Options copt;
+      copt.algorithm_type = ceres::DENSE_SVD;
+      copt.num_threads = opt.threads;
+      ceres::Covariance cov(copt);
+      std::vector<std::pair<const double*, const double*>> blocks = {
+          {q.coeffs().data(), q.coeffs().data()}, {q.coeffs().data(), t.data()}, {t.data(), t.data()}};
+      if (cov.Compute(blocks, &problem)) {
+        Eigen::Matrix<double, 6, 6, Eigen::RowMajor> c;
+        const double* ptrs[2] = {q.coeffs().data(), t.data()};
+        res.covariance_ok = cov.GetCovarianceMatrixInTangentSpace({ptrs[0], ptrs[1]}, c.data());
+        // Ceres assumes unit residual variance; scale by the measured one.
+        double ss = 0;
+        std::size_t m = 0;
+        for (const auto& pr : pairs) {
+          const double r = pr.n.dot(res.base_from_map * pr.p - pr.q);
+          if (std::abs(r) < 3 * opt.loss_scale) { ss += r * r; ++m; }
+        }
+        const double var = m > 6 ? ss / static_cast<double>(m - 6) : 0.0;
+        res.covariance = c * var;
+      }
+      break;
+    }
+  }
+  return res;
+}
+
+}  // namespace cellmap::robot

@@ -1,0 +1,106 @@
+#include "register_node.hpp"
+
+#include <cmath>
+
+#include "frames.hpp"
+
+namespace cellmap::robot {
+
+NodeSpec RegisterNode::spec() {
+  return NodeSpec("robot.register", "Register the robot's model cloud into the map from a seed (ICP + Ceres)")
+      .describe(
+          "Crops the map to a sphere around the seed, runs a robust point-to-plane ICP (own k-d tree) of the map "
+          "points onto the robot cloud from the seed and from each yaw restart, keeps the restart with the "
+          "highest inlier ratio, then refines it with Ceres (point-to-plane residuals, Huber loss, rotation on "
+          "EigenQuaternionManifold) and estimates the 6x6 covariance with ceres::Covariance. The output "
+          "`transform` maps MAP points into the ROBOT BASE frame: p_base = transform * p_map (source_frame = "
+          "the map cloud's frame, target_frame = the robot cloud's frame); its inverse is the base's pose in "
+          "the map. Fails when the inlier ratio is below min_fitness or the RMSE above max_rmse.")
+      .input<PointCloud>("map", "the map cloud (e.g. the headset's), in the map frame")
+      .input<PointCloud>("robot", "the robot's sampled cloud with normals, in its base frame (robot.model)")
+      .input<RigidTransform>("seed", "the seed pose (robot.seed): base -> map, or its inverse")
+      .output<RigidTransform>("transform", "map -> robot base: p_base = transform * p_map")
+      .param(ParamSpec::real("crop_radius", 0).range(0, 100).with_unit("m")
+                 .describe("map points farther than this from the seed are ignored; 0: the robot cloud's reach "
+                           "from its base plus crop_margin"))
+      .param(ParamSpec::real("crop_margin", 0.4).range(0, 10).with_unit("m").describe("see crop_radius"))
+      .param(ParamSpec::vector("yaw_restarts", {}).range(-180, 180).with_unit("deg")
+                 .describe("extra start yaws about the seed's z axis (the seed itself is always tried); the "
+                           "best inlier ratio wins"))
+      .param(ParamSpec::boolean("upright", true)
+                 .describe("coarse ICP estimates x y z yaw only (gravity-aligned map and upright robot); the "
+                           "Ceres refinement is always 6-DoF"))
+      .param(ParamSpec::integer("coarse_points", 4000).range(100, 1000000)
+                 .describe("map points the coarse ICP uses"))
+      .param(ParamSpec::real("coarse_max_distance", 0.30).range(0.001, 5).with_unit("m")
+                 .describe("coarse correspondence bound at the first iteration"))
+      .param(ParamSpec::real("coarse_min_distance", 0.02).range(0.001, 5).with_unit("m")
+                 .describe("coarse correspondence bound after annealing"))
+      .param(ParamSpec::integer("coarse_iterations", 40).range(1, 1000).describe("coarse ICP iteration cap"))
+      .param(ParamSpec::real("refine_distance", 0.02).range(0.001, 1).with_unit("m")
+                 .describe("Ceres correspondence bound"))
+      .param(ParamSpec::real("loss_scale", 0.005).range(1e-5, 1).with_unit("m").describe("Huber loss threshold"))
+      .param(ParamSpec::integer("refine_rounds", 4).range(1, 100)
+                 .describe("Ceres solves, re-associating correspondences between them"))
+      .param(ParamSpec::real("inlier_distance", 0.01).range(1e-4, 1).with_unit("m")
+                 .describe("pairs closer than this are inliers for fitness and RMSE"))
+      .param(ParamSpec::real("min_fitness", 0.2).range(0, 1)
+                 .describe("fail when fewer robot-cloud points than this share have a map point within "
+                           "inlier_distance (hidden robot parts lower it)"))
+      .param(ParamSpec::real("max_rmse", 0.006).range(0, 1).with_unit("m")
+                 .describe("fail when the point-to-plane RMSE of the inliers is above this"));
+}
+
+RegisterNode::RegisterNode(const Params& p) {
+  opt_.crop_radius = p.get<double>("crop_radius");
+  opt_.crop_margin = p.get<double>("crop_margin");
+  for (double d : p.get<std::vector<double>>("yaw_restarts")) opt_.yaw_restarts.push_back(d * M_PI / 180.0);
+  opt_.coarse.upright = p.get<bool>("upright");
+  opt_.coarse_points = p.get<int>("coarse_points");
+  opt_.coarse.max_distance_start = p.get<double>("coarse_max_distance");
+  opt_.coarse.max_distance_end = p.get<double>("coarse_min_distance");
+  if (opt_.coarse.max_distance_end > opt_.coarse.max_distance_start)
+    throw ParamError("coarse_min_distance", "coarse_min_distance is larger than coarse_max_distance");
+  opt_.coarse.max_iterations = p.get<int>("coarse_iterations");
+  opt_.coarse.anneal_iterations = std::max(1, opt_.coarse.max_iterations / 2);
+  opt_.refine.max_distance = p.get<double>("refine_distance");
+  opt_.refine.loss_scale = p.get<double>("loss_scale");
+  opt_.refine.outer_iterations = p.get<int>("refine_rounds");
+  opt_.inlier_distance = p.get<double>("inlier_distance");
+  opt_.min_fitness = p.get<double>("min_fitness");
+  opt_.max_rmse = p.get<double>("max_rmse");
+}
+
+void RegisterNode::run(Context& ctx) {
+  auto map = ctx.input<PointCloud>("map");
+  auto robot = ctx.input<PointCloud>("robot");
+  auto seed_in = ctx.input<RigidTransform>("seed");
+  const Eigen::Isometry3d seed = base_from_map(*seed_in, map->frame, "seed").inverse();
+  RegistrationOptions opt = opt_;
+  opt.threads = ctx.threads();
+  opt.progress = [&ctx](double f) { ctx.progress(f); };
+  const RegistrationResult r = register_robot(*map, *robot, seed, opt);
+
+  ctx.metric("crop_points", static_cast<std::int64_t>(r.crop_points));
+  ctx.metric("fitness", r.fitness);
+  ctx.metric("rmse", r.rmse);
+  ctx.metric("iterations", static_cast<std::int64_t>(r.iterations));
+  if (!r.ok) throw Error("robot.register: " + r.failure);
+  ctx.metric("correspondences", static_cast<std::int64_t>(r.correspondences));
+  ctx.metric("restart_yaw_deg", r.restart_yaw * 180.0 / M_PI);
+  ctx.metric("covariance", std::vector<double>(r.covariance.data(), r.covariance.data() + 36));
+  ctx.metric("sigma_translation", std::sqrt(r.covariance.bottomRightCorner<3, 3>().trace()));
+  ctx.metric("sigma_rotation_deg", std::sqrt(r.covariance.topLeftCorner<3, 3>().trace()) * 180.0 / M_PI);
+  const Eigen::Isometry3d pose = r.base_from_map.inverse();
+  const Eigen::Isometry3d correction = seed.inverse() * pose;
+  ctx.metric("seed_offset", correction.translation().norm());
+  ctx.metric("seed_offset_deg", Eigen::AngleAxisd(correction.linear()).angle() * 180.0 / M_PI);
+
+  auto out = std::make_shared<RigidTransform>();
+  out->transform = r.base_from_map;
+  out->source_frame = map->frame;
+  out->target_frame = robot->frame;
+  ctx.output("transform", std::move(out));
+}
+
+}  // namespace cellmap::robot

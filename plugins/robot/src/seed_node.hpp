@@ -1,0 +1,21 @@
+#pragma once
+#include <Eigen/Geometry>
+
+#include "cellmap/sdk.hpp"
+
+namespace cellmap::robot {
+
+// robot.seed: the hologram's pose (where the user put the robot's base) as a transform base -> map.
+class SeedNode final : public Node {
+ public:
+  static NodeSpec spec();
+  explicit SeedNode(const Params& p);
+  void run(Context& ctx) override;
+
+ private:
+  std::filesystem::path file_;
+  Eigen::Isometry3d pose_ = Eigen::Isometry3d::Identity();
+  std::string base_frame_, map_frame_;
+};
+
+}  // namespace cellmap::robot

@@ -1,0 +1,64 @@
+#include "self_filter_node.hpp"
+
+#include "frames.hpp"
+#include "self_filter.hpp"
+
+namespace cellmap::robot {
+
+NodeSpec SelfFilterNode::spec() {
+  return NodeSpec("robot.self_filter", "Remove the robot's own points from the map")
+      .describe(
+          "method=distance removes map points within `distance` of the robot's sampled cloud (nearest "
+          "neighbour, needs `robot_cloud`); method=shapes removes map points inside the link shapes grown by "
+          "`scale` then `padding` as robot_body_filter grows them (needs `robot`). `transform` places the robot "
+          "in the map: robot.register's output (map -> base) or its inverse.")
+      .input<PointCloud>("cloud", "the map cloud")
+      .input<RigidTransform>("transform", "map -> robot base (robot.register)")
+      .optional_input<RobotModel>("robot", "the posed robot (robot.model), for method=shapes")
+      .optional_input<PointCloud>("robot_cloud", "the robot's sampled cloud (robot.model), for method=distance")
+      .output<PointCloud>("cloud", "the map without the robot")
+      .output<PointCloud>("removed", "the points taken out")
+      .param(ParamSpec::choice("method", "distance", {"distance", "shapes"}).describe("see the node doc"))
+      .param(ParamSpec::real("distance", 0.02).range(0, 1).with_unit("m")
+                 .describe("method=distance: removal radius around each robot-cloud point"))
+      .param(ParamSpec::real("padding", 0.02).range(0, 1).with_unit("m")
+                 .describe("method=shapes: added to every link shape after scaling"))
+      .param(ParamSpec::real("scale", 1.0).range(0.1, 10).describe("method=shapes: shape size multiplier"));
+}
+
+SelfFilterNode::SelfFilterNode(const Params& p) : shapes_(p.get<std::string>("method") == "shapes") {
+  if (shapes_) {
+    padding_ = p.get<double>("padding");
+    scale_ = p.get<double>("scale");
+  } else {
+    distance_ = p.get<double>("distance");
+  }
+}
+
+void SelfFilterNode::run(Context& ctx) {
+  auto map = ctx.input<PointCloud>("cloud");
+  map->check_consistent("input 'cloud'");
+  const Eigen::Isometry3d T = base_from_map(*ctx.input<RigidTransform>("transform"), map->frame, "transform");
+  std::vector<char> keep;
+  if (shapes_) {
+    auto robot = ctx.input<RobotModel>("robot");
+    if (!robot) throw Error("robot.self_filter: method=shapes needs the 'robot' input wired");
+    keep = keep_outside_shapes(*map, *robot, T, padding_, scale_, ctx.threads());
+  } else {
+    auto rc = ctx.input<PointCloud>("robot_cloud");
+    if (!rc) throw Error("robot.self_filter: method=distance needs the 'robot_cloud' input wired");
+    if (rc->empty()) throw Error("input 'robot_cloud': cloud is empty");
+    keep = keep_far_from_cloud(*map, *rc, T, distance_, ctx.threads());
+  }
+  std::vector<char> drop(keep.size());
+  for (std::size_t i = 0; i < keep.size(); ++i) drop[i] = !keep[i];
+  auto out = std::make_shared<PointCloud>(apply_keep(*map, keep));
+  auto removed = std::make_shared<PointCloud>(apply_keep(*map, drop));
+  ctx.metric("points_in", static_cast<std::int64_t>(map->size()));
+  ctx.metric("points_removed", static_cast<std::int64_t>(removed->size()));
+  ctx.metric("points_out", static_cast<std::int64_t>(out->size()));
+  ctx.output("cloud", std::move(out));
+  ctx.output("removed", std::move(removed));
+}
+
+}  // namespace cellmap::robot

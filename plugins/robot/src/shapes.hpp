@@ -1,0 +1,36 @@
+#pragma once
+#include <Eigen/Geometry>
+#include <vector>
+
+#include "cellmap/types/robot.hpp"
+
+namespace cellmap::robot {
+
+// A link shape grown as robot_body_filter (geometric_shapes bodies) grows it: every dimension times `scale`,
+// then `padding` metres added (box half-extents, cylinder radius and half-length, sphere radius). A mesh is
+// scaled about its vertex centroid and padded by `padding` along the surface (a Minkowski sum, tested on the
+// mesh itself, where geometric_shapes pads its convex hull; ours is tighter around concave links).
+class InflatedShape {
+ public:
+  InflatedShape(const LinkShape& shape, const Eigen::Isometry3d& shape_in_base, double padding, double scale);
+  bool contains(const Eigen::Vector3d& p_base) const;
+
+ private:
+  bool mesh_contains(const Eigen::Vector3d& p) const;
+  LinkShape::Kind kind_;
+  Eigen::Isometry3d base_to_shape_;
+  Eigen::Vector3d half_ = Eigen::Vector3d::Zero();  // box half-extents; cylinder radius, half length; sphere radius
+  double padding_ = 0;
+  std::vector<Eigen::Vector3d> vertices_;          // mesh, scaled, shape frame
+  const std::vector<std::array<std::uint32_t, 3>>* triangles_ = nullptr;
+  Eigen::AlignedBox3d box_;                         // mesh bounds, padded
+};
+
+// Every shape of every link, inflated.
+std::vector<InflatedShape> inflate_robot(const RobotModel& robot, double padding, double scale);
+
+// Distance from p to triangle abc (Ericson's closest-point regions).
+double point_triangle_distance(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                               const Eigen::Vector3d& c);
+
+}  // namespace cellmap::robot

@@ -1,0 +1,152 @@
+#include <fmt/format.h>
+
+#include <urdf_parser/urdf_parser.h>
+
+#include <functional>
+
+#include "cellmap/error.hpp"
+#include "description.hpp"
+#include "mesh_io.hpp"
+
+namespace cellmap::robot {
+namespace fs = std::filesystem;
+
+namespace {
+Eigen::Isometry3d to_iso(const urdf::Pose& p) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.translation() = Eigen::Vector3d(p.position.x, p.position.y, p.position.z);
+  t.linear() = Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z).normalized().toRotationMatrix();
+  return t;
+}
+
+JointDesc::Type to_type(int t) {
+  switch (t) {
+    case urdf::Joint::REVOLUTE: return JointDesc::Type::Revolute;
+    case urdf::Joint::CONTINUOUS: return JointDesc::Type::Continuous;
+    case urdf::Joint::PRISMATIC: return JointDesc::Type::Prismatic;
+    case urdf::Joint::FLOATING: return JointDesc::Type::Floating;
+    case urdf::Joint::PLANAR: return JointDesc::Type::Planar;
+    default: return JointDesc::Type::Fixed;
+  }
+}
+
+struct MeshCache {
+  std::map<std::pair<std::string, std::array<double, 3>>, std::shared_ptr<const TriangleMesh>> meshes;
+};
+
+LinkShape make_shape(const urdf::Geometry& g, const urdf::Pose& origin, const std::string& link,
+                     const fs::path& urdf, const PackageLookup& lookup, MeshCache& cache) {
+  LinkShape s;
+  s.origin = to_iso(origin);
+  switch (g.type) {
+    case urdf::Geometry::BOX: {
+      const auto& b = static_cast<const urdf::Box&>(g);
+      s.kind = LinkShape::Kind::Box;
+      s.size = Eigen::Vector3d(b.dim.x, b.dim.y, b.dim.z);
+      break;
+    }
+    case urdf::Geometry::CYLINDER: {
+      const auto& c = static_cast<const urdf::Cylinder&>(g);
+      s.kind = LinkShape::Kind::Cylinder;
+      s.size = Eigen::Vector3d(c.radius, c.length, 0);
+      break;
+    }
+    case urdf::Geometry::SPHERE: {
+      s.kind = LinkShape::Kind::Sphere;
+      s.size = Eigen::Vector3d(static_cast<const urdf::Sphere&>(g).radius, 0, 0);
+      break;
+    }
+    case urdf::Geometry::MESH: {
+      const auto& m = static_cast<const urdf::Mesh&>(g);
+      s.kind = LinkShape::Kind::Mesh;
+      const Eigen::Vector3d scale(m.scale.x, m.scale.y, m.scale.z);
+      fs::path path;
+      try {
+        path = resolve_uri(m.filename, urdf.parent_path(), lookup);
+      } catch (const Error& e) {
+        throw Error(fmt::format("{}: link '{}': {}", urdf.string(), link, e.what()));
+      }
+      s.source = path.string();
+      const auto key = std::make_pair(path.string(), std::array<double, 3>{scale.x(), scale.y(), scale.z()});
+      auto& slot = cache.meshes[key];
+      if (!slot) {
+        if (!fs::is_regular_file(path))
+          throw Error(fmt::format("{}: link '{}': mesh '{}' not found (resolved to {})", urdf.string(), link,
+                                  m.filename, path.string()));
+        try {
+          slot = load_mesh(path, scale);
+        } catch (const Error& e) {
+          throw Error(fmt::format("{}: link '{}': {}", urdf.string(), link, e.what()));
+        }
+      }
+      s.mesh = slot;
+      s.size = scale;
+      break;
+    }
+  }
+  return s;
+}
+}  // namespace
+
+RobotDescription load_urdf(const fs::path& urdf, Geometry geometry, const PackageLookup& lookup) {
+  if (!fs::is_regular_file(urdf)) throw Error(urdf.string() + ": file not found");
+  urdf::ModelInterfaceSharedPtr model = urdf::parseURDFFile(urdf.string());
+  // urdfdom reports the reason only on its console; the file name is what the user can act on.
+  if (!model) throw Error(urdf.string() + ": not a valid URDF (urdfdom could not parse it)");
+  if (!model->getRoot()) throw Error(urdf.string() + ": URDF has no root link");
+
+  RobotDescription d;
+  d.name = model->getName();
+  d.urdf_path = urdf.string();
+  d.root = model->getRoot()->name;
+  MeshCache cache;
+
+  // Depth-first from the root, so every joint's parent is posed before it.
+  std::function<void(const urdf::LinkConstSharedPtr&)> visit = [&](const urdf::LinkConstSharedPtr& link) {
+    RobotLink rl;
+    rl.name = link->name;
+    if (geometry == Geometry::Collision) {
+      for (const auto& c : link->collision_array)
+        if (c && c->geometry) rl.shapes.push_back(make_shape(*c->geometry, c->origin, link->name, urdf, lookup, cache));
+    } else {
+      for (const auto& v : link->visual_array)
+        if (v && v->geometry) rl.shapes.push_back(make_shape(*v->geometry, v->origin, link->name, urdf, lookup, cache));
+    }
+    d.links.push_back(std::move(rl));
+    for (const auto& child : link->child_links) {
+      const auto& j = child->parent_joint;
+      JointDesc jd;
+      jd.name = j->name;
+      jd.parent = j->parent_link_name;
+      jd.child = j->child_link_name;
+      jd.type = to_type(j->type);
+      jd.origin = to_iso(j->parent_to_joint_origin_transform);
+      jd.axis = Eigen::Vector3d(j->axis.x, j->axis.y, j->axis.z);
+      if (jd.movable() && jd.axis.norm() < 1e-12)
+        throw Error(fmt::format("{}: joint '{}' has a zero axis", urdf.string(), jd.name));
+      if (jd.movable()) jd.axis.normalize();
+      if ((jd.type == JointDesc::Type::Revolute || jd.type == JointDesc::Type::Prismatic) && j->limits) {
+        jd.limited = true;
+        jd.lower = j->limits->lower;
+        jd.upper = j->limits->upper;
+      }
+      if (j->mimic) {
+        jd.mimic = j->mimic->joint_name;
+        jd.multiplier = j->mimic->multiplier;
+        jd.offset = j->mimic->offset;
+      }
+      if (jd.type == JointDesc::Type::Floating || jd.type == JointDesc::Type::Planar)
+        throw Error(fmt::format("{}: joint '{}': floating and planar joints are not supported", urdf.string(),
+                                jd.name));
+      d.joints.push_back(std::move(jd));
+      visit(child);
+    }
+  };
+  visit(model->getRoot());
+  for (const auto& j : d.joints)
+    if (!j.mimic.empty() && std::none_of(d.joints.begin(), d.joints.end(), [&](auto& o) { return o.name == j.mimic; }))
+      throw Error(fmt::format("{}: joint '{}' mimics unknown joint '{}'", urdf.string(), j.name, j.mimic));
+  return d;
+}
+
+}  // namespace cellmap::robot

@@ -1,0 +1,20 @@
+#pragma once
+#include <filesystem>
+#include <map>
+#include <string>
+
+namespace cellmap::robot {
+
+struct PackageLookup {
+  // Package name -> folder; relative folders resolve against the URDF's folder.
+  std::map<std::string, std::string> packages;
+  bool use_ros_package_path = true;
+};
+
+// Resolves a URDF mesh reference: package://NAME/rest (the `packages` map first, then ROS_PACKAGE_PATH),
+// file:///abs/path, or a plain path (relative to the URDF's folder). Throws Error naming the URI when a
+// package cannot be found. The file itself is not checked here.
+std::filesystem::path resolve_uri(const std::string& uri, const std::filesystem::path& urdf_dir,
+                                  const PackageLookup& lookup);
+
+}  // namespace cellmap::robot

@@ -1,0 +1,239 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+
+#include "model_node.hpp"
+#include "sampling.hpp"
+#include "synthetic_cell.hpp"
+#include "test_context.hpp"
+#include "uri.hpp"
+
+namespace cellmap::robot::test {
+namespace {
+namespace fs = std::filesystem;
+
+const RobotLink& link(const RobotModel& m, const std::string& name) {
+  for (const auto& l : m.links)
+    if (l.name == name) return l;
+  throw std::runtime_error("no link " + name);
+}
+
+std::size_t count_kind(const RobotModel& m, LinkShape::Kind k) {
+  std::size_t n = 0;
+  for (const auto& l : m.links)
+    for (const auto& s : l.shapes) n += s.kind == k;
+  return n;
+}
+
+std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+fs::path temp_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("cellmap_robot_" + name + "_" + std::to_string(::getpid()));
+  fs::create_directories(d);
+  return d;
+}
+
+TEST(Model, Ur5LoadsEveryMeshBothGeometries) {
+  for (Geometry g : {Geometry::Collision, Geometry::Visual}) {
+    const auto d = load_urdf(ur5_urdf(), g, example_packages());
+    auto m = pose_robot(d, {});
+    EXPECT_EQ(m->links.size(), 11u);
+    EXPECT_EQ(m->joints.size(), 6u);
+    EXPECT_EQ(count_kind(*m, LinkShape::Kind::Mesh), 7u);
+    for (const auto& l : m->links)
+      for (const auto& s : l.shapes)
+        if (s.kind == LinkShape::Kind::Mesh) {
+          EXPECT_TRUE(fs::is_regular_file(s.source)) << s.source;
+          EXPECT_GT(s.mesh->triangles.size(), 50u) << s.source;
+        }
+  }
+  // ee_link's only collision geometry is a 1 cm box.
+  auto m = pose_robot(load_urdf(ur5_urdf(), Geometry::Collision, example_packages()), {});
+  EXPECT_EQ(count_kind(*m, LinkShape::Kind::Box), 1u);
+  EXPECT_NEAR(link(*m, "ee_link").shapes.at(0).size.x(), 0.01, 1e-12);
+}
+
+TEST(Model, PandaLoadsEveryMeshAndBoxes) {
+  auto c = pose_robot(load_urdf(panda_urdf(), Geometry::Collision, example_packages()), {});
+  EXPECT_EQ(c->links.size(), 13u);
+  EXPECT_EQ(c->joints.size(), 9u);  // 7 arm + 2 fingers (one mimic)
+  EXPECT_EQ(count_kind(*c, LinkShape::Kind::Mesh), 9u);
+  EXPECT_EQ(count_kind(*c, LinkShape::Kind::Box), 8u);
+  auto v = pose_robot(load_urdf(panda_urdf(), Geometry::Visual, example_packages()), {});
+  EXPECT_EQ(count_kind(*v, LinkShape::Kind::Mesh), 11u);
+  // panda_joint4's limits exclude 0: the default sits on the nearer limit.
+  EXPECT_NEAR(c->joints.at("panda_joint4"), -0.0698, 1e-12);
+}
+
+TEST(Model, ColladaAndStlOfTheSameLinkAgree) {
+  // COLLADA's Z_UP must not be rotated to Y-up: the visual and collision meshes of a link overlap.
+  auto c = pose_robot(load_urdf(ur5_urdf(), Geometry::Collision, example_packages()), {});
+  auto v = pose_robot(load_urdf(ur5_urdf(), Geometry::Visual, example_packages()), {});
+  for (const char* name : {"upper_arm_link", "forearm_link", "base_link"}) {
+    Eigen::AlignedBox3f bc, bv;
+    for (const auto& p : link(*c, name).shapes.at(0).mesh->vertices) bc.extend(p);
+    for (const auto& p : link(*v, name).shapes.at(0).mesh->vertices) bv.extend(p);
+    EXPECT_LT((bc.min() - bv.min()).cwiseAbs().maxCoeff(), 0.02) << name;
+    EXPECT_LT((bc.max() - bv.max()).cwiseAbs().maxCoeff(), 0.02) << name;
+  }
+}
+
+// Expected positions worked out by hand from the URDF joint origins (see the README's FK note):
+// at zero, ee_link = (0, 0, 0.089159) + (0, 0.13585, 0) + Ry(90°)(0, -0.1197, 0.425) + Ry(90°)(0, 0, 0.39225)
+//                    + Ry(180°)(0, 0.093, 0) + Ry(180°)(0, 0, 0.09465) + Ry(180°)(0, 0.0823, 0)
+//                  = (0.81725, 0.19145, -0.005491).
+TEST(Model, Ur5ForwardKinematicsMatchesHandComputation) {
+  const auto d = load_urdf(ur5_urdf(), Geometry::Collision, example_packages());
+  const Eigen::Vector3d zero(0.81725, 0.19145, 0.089159 - 0.09465);
+  auto m0 = pose_robot(d, {});
+  EXPECT_LT((link(*m0, "ee_link").pose.translation() - zero).norm(), 1e-6);
+  // Panning by 90° turns (x, y) into (-y, x); the lift by -90° points the arm straight up.
+  auto m1 = pose_robot(d, {{"shoulder_pan_joint", M_PI / 2}});
+  EXPECT_LT((link(*m1, "ee_link").pose.translation() - Eigen::Vector3d(-zero.y(), zero.x(), zero.z())).norm(), 1e-6);
+  auto m2 = pose_robot(d, {{"shoulder_lift_joint", -M_PI / 2}});
+  // Lifted: upper arm and forearm along +z, then the wrist offsets: wrist_1 at z = 0.089159 + 0.425 + 0.39225,
+  // wrist_2's 0.093 along y, wrist_3's 0.09465 along x (Ry(90°) after the lift), ee's 0.0823 along y.
+  const Eigen::Vector3d up(0.09465, 0.13585 - 0.1197 + 0.093 + 0.0823, 0.089159 + 0.425 + 0.39225);
+  EXPECT_LT((link(*m2, "ee_link").pose.translation() - up).norm(), 1e-6) << link(*m2, "ee_link").pose.translation().transpose();
+}
+
+TEST(Model, MimicJointFollowsItsLeader) {
+  const auto d = load_urdf(panda_urdf(), Geometry::Collision, example_packages());
+  auto m = pose_robot(d, {{"panda_finger_joint1", 0.03}, {"panda_joint4", -1.5}});
+  EXPECT_NEAR(m->joints.at("panda_finger_joint2"), 0.03, 1e-12);
+  const Eigen::Isometry3d hand = link(*m, "panda_hand").pose;
+  const Eigen::Vector3d l = hand.inverse() * link(*m, "panda_leftfinger").pose.translation();
+  const Eigen::Vector3d r = hand.inverse() * link(*m, "panda_rightfinger").pose.translation();
+  EXPECT_LT((l - Eigen::Vector3d(0, 0.03, 0.0584)).norm(), 1e-9);
+  EXPECT_LT((r - Eigen::Vector3d(0, -0.03, 0.0584)).norm(), 1e-9);
+}
+
+TEST(Model, JointErrorsNameTheJoint) {
+  const auto d = load_urdf(panda_urdf(), Geometry::Collision, example_packages());
+  const auto unknown = error_of([&] { pose_robot(d, {{"panda_joint9", 0.1}}); });
+  EXPECT_NE(unknown.find("joint 'panda_joint9' does not exist"), std::string::npos) << unknown;
+  EXPECT_NE(unknown.find("panda.urdf"), std::string::npos) << unknown;
+  const auto limit = error_of([&] { pose_robot(d, {{"panda_joint4", 0.5}}); });
+  EXPECT_NE(limit.find("joint 'panda_joint4': value 0.5 is outside its limits [-3.0718, -0.0698]"), std::string::npos)
+      << limit;
+  const auto finger = error_of([&] { pose_robot(d, {{"panda_finger_joint1", 0.05}}); });
+  EXPECT_NE(finger.find("panda_finger_joint1"), std::string::npos) << finger;
+  const auto mimic = error_of([&] { pose_robot(d, {{"panda_finger_joint2", 0.01}}); });
+  EXPECT_NE(mimic.find("mimics 'panda_finger_joint1'"), std::string::npos) << mimic;
+  const auto fixed = error_of([&] { pose_robot(d, {{"panda_joint8", 0.01}}); });
+  EXPECT_NE(fixed.find("'panda_joint8' is fixed"), std::string::npos) << fixed;
+}
+
+// A URDF written by the test: ASCII STL and OBJ meshes, scale, file:// and relative URIs, primitives.
+struct Handmade {
+  fs::path dir = temp_dir("handmade");
+  fs::path urdf = dir / "handmade.urdf";
+  Handmade(const std::string& extra_mesh = "") {
+    fs::create_directories(dir / "meshes");
+    // A closed tetrahedron with a right-angled corner at the origin, legs 0.1 m.
+    std::ofstream(dir / "meshes/tet.stl") << "solid tet\n"
+        " facet normal 0 0 -1\n  outer loop\n   vertex 0 0 0\n   vertex 0 0.1 0\n   vertex 0.1 0 0\n  endloop\n endfacet\n"
+        " facet normal 0 -1 0\n  outer loop\n   vertex 0 0 0\n   vertex 0.1 0 0\n   vertex 0 0 0.1\n  endloop\n endfacet\n"
+        " facet normal -1 0 0\n  outer loop\n   vertex 0 0 0\n   vertex 0 0 0.1\n   vertex 0 0.1 0\n  endloop\n endfacet\n"
+        " facet normal 1 1 1\n  outer loop\n   vertex 0.1 0 0\n   vertex 0 0.1 0\n   vertex 0 0 0.1\n  endloop\n endfacet\n"
+        "endsolid tet\n";
+    std::ofstream(dir / "meshes/quad.obj") << "o quad\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n";
+    std::ofstream(urdf) << "<robot name=\"handmade\">\n"
+        "<link name=\"base\"><collision><geometry><mesh filename=\"meshes/tet.stl\" scale=\"2 2 2\"/></geometry></collision></link>\n"
+        "<link name=\"plate\"><collision><geometry><mesh filename=\"file://" + (dir / "meshes/quad.obj").string() +
+        "\" scale=\"0.5 0.2 1\"/></geometry></collision></link>\n"
+        "<link name=\"prims\">\n"
+        " <collision><origin xyz=\"0 0 0.5\"/><geometry><box size=\"0.1 0.2 0.3\"/></geometry></collision>\n"
+        " <collision><origin xyz=\"0.5 0 0.5\"/><geometry><cylinder radius=\"0.05\" length=\"0.2\"/></geometry></collision>\n"
+        " <collision><origin xyz=\"-0.5 0 0.5\"/><geometry><sphere radius=\"0.1\"/></geometry></collision>\n"
+        + extra_mesh + "</link>\n"
+        "<joint name=\"j1\" type=\"prismatic\"><parent link=\"base\"/><child link=\"plate\"/><axis xyz=\"0 0 1\"/>"
+        "<limit lower=\"0\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint>\n"
+        "<joint name=\"j2\" type=\"continuous\"><parent link=\"plate\"/><child link=\"prims\"/><axis xyz=\"0 0 1\"/></joint>\n"
+        "</robot>\n";
+  }
+  ~Handmade() { fs::remove_all(dir); }
+};
+
+TEST(Model, AsciiStlObjScalePrimitivesAndAreas) {
+  Handmade h;
+  const auto d = load_urdf(h.urdf, Geometry::Collision, {});
+  auto m = pose_robot(d, {{"j1", 0.25}, {"j2", 1.0}});
+  EXPECT_EQ(count_kind(*m, LinkShape::Kind::Mesh), 2u);
+  // Tetrahedron with legs 0.2 after scale 2: three right triangles 0.02 m² each plus the slanted face.
+  const double tet = 3 * 0.02 + std::sqrt(3.0) / 2 * 0.2 * 0.2;
+  const double plate = 0.5 * 0.2;
+  const double box = 2 * (0.1 * 0.2 + 0.2 * 0.3 + 0.1 * 0.3);
+  const double cyl = 2 * M_PI * 0.05 * 0.2 + 2 * M_PI * 0.05 * 0.05;
+  const double sph = 4 * M_PI * 0.01;
+  SampleStats st;
+  const double density = 200000;
+  auto cloud = sample_robot(*m, density, 3, &st);
+  EXPECT_NEAR(st.area, tet + plate + box + cyl + sph, 1e-6);
+  const double expected = st.area * density;
+  EXPECT_NEAR(static_cast<double>(cloud->size()), expected, 4 * std::sqrt(expected) + 10);
+  // The plate rides the prismatic joint: its points lie at z = 0.25.
+  const Eigen::Vector3d plate_pos = link(*m, "plate").pose.translation();
+  EXPECT_NEAR(plate_pos.z(), 0.25, 1e-12);
+  // Sphere points sit on the sphere, posed by both joints.
+  const Eigen::Isometry3d prims = link(*m, "prims").pose;
+  const Eigen::Vector3d centre = prims * Eigen::Vector3d(-0.5, 0, 0.5);
+  std::size_t on_sphere = 0;
+  for (const auto& p : cloud->points) on_sphere += std::abs((p.cast<double>() - centre).norm() - 0.1) < 1e-5;
+  EXPECT_NEAR(static_cast<double>(on_sphere), sph * density, 4 * std::sqrt(sph * density) + 10);
+}
+
+TEST(Model, MissingMeshNamesUrdfLinkAndPath) {
+  Handmade h("<collision><geometry><mesh filename=\"meshes/gone.stl\"/></geometry></collision>\n");
+  const auto msg = error_of([&] { load_urdf(h.urdf, Geometry::Collision, {}); });
+  EXPECT_NE(msg.find(h.urdf.string()), std::string::npos) << msg;
+  EXPECT_NE(msg.find("link 'prims'"), std::string::npos) << msg;
+  EXPECT_NE(msg.find((h.dir / "meshes/gone.stl").string()), std::string::npos) << msg;
+  // An unknown package names the package.
+  const auto pkg = error_of([&] { load_urdf(ur5_urdf(), Geometry::Collision, PackageLookup{{}, false}); });
+  EXPECT_NE(pkg.find("package 'example-robot-data'"), std::string::npos) << pkg;
+  EXPECT_NE(pkg.find("link 'base_link'"), std::string::npos) << pkg;
+}
+
+TEST(Model, RosPackagePathResolvesPackages) {
+  const std::string parent = fs::absolute(robots_dir()).lexically_normal().parent_path().string();
+  ::setenv("ROS_PACKAGE_PATH", ("/nonexistent:" + parent).c_str(), 1);
+  const auto p = resolve_uri("package://example-robot-data/robots/x.stl", "/tmp", {});
+  ::unsetenv("ROS_PACKAGE_PATH");
+  EXPECT_EQ(p, fs::path(parent) / "example-robot-data/robots/x.stl");
+  // The `packages` map wins over ROS_PACKAGE_PATH; relative folders resolve against the URDF's folder.
+  EXPECT_EQ(resolve_uri("package://pkg/a.stl", "/u/v", {{{"pkg", "../w"}}, true}), fs::path("/u/w/a.stl"));
+}
+
+TEST(Model, NodeOutputsRobotAndCloud) {
+  ParamsFor pf(ModelNode::spec(),
+               {{"urdf", ur5_urdf().string()},
+                {"packages", std::map<std::string, std::string>{{"example-robot-data", fs::absolute(robots_dir()).string()}}},
+                {"joints", std::map<std::string, double>{{"shoulder_lift_joint", -1.2}, {"elbow_joint", 1.0}}},
+                {"base_frame", std::string("base_link")},
+                {"density", 5000.0}});
+  ModelNode node(pf.params);
+  EXPECT_TRUE(pf.params.unread().empty());
+  TestContext ctx;
+  node.run(ctx);
+  auto robot = ctx.out<RobotModel>("robot");
+  auto cloud = ctx.out<PointCloud>("cloud");
+  ASSERT_TRUE(robot && cloud);
+  EXPECT_EQ(robot->base_frame, "base_link");
+  EXPECT_EQ(cloud->frame, "base_link");
+  EXPECT_TRUE(cloud->has_normals());
+  EXPECT_EQ(ctx.real_metric("links"), 11);
+  EXPECT_NEAR(ctx.real_metric("points"), ctx.real_metric("area") * 5000, 4 * std::sqrt(ctx.real_metric("area") * 5000));
+  EXPECT_NEAR(robot->joints.at("elbow_joint"), 1.0, 1e-12);
+}
+
+}  // namespace
+}  // namespace cellmap::robot::test
