@@ -1,0 +1,90 @@
+#include <octomap/OcTree.h>
+
+#include "build.hpp"
+#include "nodes.hpp"
+
+namespace cellmap::occupancy {
+
+NodeSpec BuildNode::spec() {
+  return NodeSpec("occupancy.build", "An OctoMap of a cloud (marking) or of scans with sensor origins (ray casting)")
+      .optional_input<PointCloud>("cloud", "mode mark: points in the robot base frame, downsampled at `leaf`")
+      .optional_input<ScanSet>("scans", "mode raycast: scans with their sensor origins, in the base frame")
+      .output<OccupancyMap>("occupancy", "the map; finest voxel size `leaf`")
+      .param(ParamSpec::choice("mode", "mark", {"mark", "raycast"})
+                 .describe("mark: every voxel holding a point is occupied, all else unknown. raycast: free "
+                           "space carved from each sensor origin, as OctoMap's insertPointCloud(discretize) does"))
+      .param(ParamSpec::real("leaf", 0.05).range(0.001, 10).with_unit("m").describe("voxel size D_leaf"))
+      .param(ParamSpec::real("prob_hit", 0.7).range(0.5, 1.0).describe("occupancy probability of a hit"))
+      .param(ParamSpec::real("prob_miss", 0.4).range(0.0, 0.5).describe("raycast: probability of a miss"))
+      .param(ParamSpec::real("clamp_min", 0.1192).range(0.0, 0.5).describe("lower clamping probability"))
+      .param(ParamSpec::real("clamp_max", 0.971).range(0.5, 1.0).describe("upper clamping probability"))
+      .param(ParamSpec::real("max_range", -1.0).at_least(-1.0).with_unit("m")
+                 .describe("raycast: rays longer than this are cut and carve free space only; -1: unlimited"))
+      .param(ParamSpec::string("frame", "base_link").describe("the frame the input must be in (the robot base)"))
+      .describe("The map MoveIt gets: build it in the robot's base frame, after filter.transform, filter.crop, "
+                "filter.voxel_grid and robot.self_filter. Reports occupied and free cells (finest voxels), "
+                "leaves and, for raycast, unique endpoints.");
+}
+
+BuildNode::BuildNode(const Params& p) {
+  raycast_ = p.get<std::string>("mode") == "raycast";
+  leaf_ = p.get<double>("leaf");
+  model_.prob_hit = p.get<double>("prob_hit");
+  model_.clamp_min = p.get<double>("clamp_min");
+  model_.clamp_max = p.get<double>("clamp_max");
+  if (raycast_) {
+    model_.prob_miss = p.get<double>("prob_miss");
+    max_range_ = p.get<double>("max_range");
+    if (max_range_ < 0 && max_range_ != -1.0) throw ParamError("max_range", "max_range must be -1 or >= 0");
+  }
+  if (model_.clamp_min >= model_.clamp_max) throw ParamError("clamp_min", "clamp_min must be below clamp_max");
+  frame_ = p.get<std::string>("frame");
+}
+
+void BuildNode::run(Context& ctx) {
+  auto cloud = ctx.input<PointCloud>("cloud");
+  auto scans = ctx.input<ScanSet>("scans");
+  std::shared_ptr<octomap::OcTree> tree;
+  if (!raycast_) {
+    if (!cloud) throw Error("occupancy.build: mode 'mark' needs the 'cloud' input");
+    if (scans) throw Error("occupancy.build: mode 'mark' takes 'cloud' only; wire 'scans' with mode 'raycast'");
+    if (cloud->frame != frame_)
+      throw Error("occupancy.build: cloud is in frame '" + cloud->frame + "', expected '" + frame_ +
+                  "' (transform it first)");
+    MarkStats st;
+    tree = mark_points(cloud->points, leaf_, model_, ctx.threads(), "cloud", &st);
+    ctx.metric("points", std::int64_t(st.points));
+  } else {
+    if (!scans) throw Error("occupancy.build: mode 'raycast' needs the 'scans' input");
+    if (cloud) throw Error("occupancy.build: mode 'raycast' takes 'scans' only; wire 'cloud' with mode 'mark'");
+    if (scans->frame != frame_)
+      throw Error("occupancy.build: scans are in frame '" + scans->frame + "', expected '" + frame_ + "'");
+    std::vector<RayScan> rs;
+    for (std::size_t i = 0; i < scans->scans.size(); ++i) {
+      const auto& s = scans->scans[i];
+      if (!s.cloud) throw Error("scans: scan " + std::to_string(i) + " has no cloud");
+      rs.push_back({s.origin.cast<float>(), &s.cloud->points});
+    }
+    RaycastStats st;
+    tree = raycast_scans(rs, leaf_, model_, max_range_, ctx.threads(), "scans", &st,
+                         [&](double f) { ctx.progress(f); });
+    ctx.metric("points", std::int64_t(st.points));
+    ctx.metric("endpoints", std::int64_t(st.endpoints));
+  }
+  ctx.metric("leaf", leaf_);
+  publish_map(ctx, std::move(tree), frame_);
+}
+
+void publish_map(Context& ctx, std::shared_ptr<const octomap::OcTree> tree, const std::string& frame) {
+  const CellCounts c = count_cells(*tree);
+  ctx.metric("occupied", std::int64_t(c.occupied));
+  ctx.metric("free", std::int64_t(c.free));
+  ctx.metric("leaves", std::int64_t(c.leaves));
+  ctx.metric("resolution", tree->getResolution());
+  auto map = std::make_shared<OccupancyMap>();
+  map->tree = std::move(tree);
+  map->frame = frame;
+  ctx.output("occupancy", std::move(map));
+}
+
+}  // namespace cellmap::occupancy
