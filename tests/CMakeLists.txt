@@ -1,2 +1,7 @@
 # Framework-level graph fixtures, run through the real runner.
 cellmap_add_fixtures(framework.graphs ${CMAKE_CURRENT_SOURCE_DIR}/graphs)
+
+# A third-party plugin built against the installed SDK, run by the installed runner.
+add_test(NAME sdk.out_of_tree_plugin
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sdk/out_of_tree_plugin.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(sdk.out_of_tree_plugin PROPERTIES TIMEOUT 300)

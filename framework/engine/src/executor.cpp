@@ -189,18 +189,18 @@ RunResult execute(Plan& plan, const ExecOptions& opt, Staging& staging) {
       const bool overlapped = running > 1;
       for (std::size_t k = 0; k < n; ++k)
         if (k != i && slots[k].running.load()) rr.nodes[k].overlapped = true;
-      lock.unlock();
-
       auto& pn = plan.nodes[i];
       auto& res = rr.nodes[i];
       auto& slot = slots[i];
       res.threads = threads;
       res.overlapped = overlapped;
-      spdlog::info("{} ({}) started", res.id, res.type);
       slot.start = Clock::now();
       slot.last_print = slot.start;
-      slot.peak.store(current_rss_bytes());
       slot.running.store(true);
+      lock.unlock();
+
+      spdlog::info("{} ({}) started", res.id, res.type);
+      slot.peak.store(current_rss_bytes());
       const double c0 = process_cpu_seconds();
       std::string err;
       bool cancelled = false;
