@@ -1,0 +1,58 @@
+# io: file readers and writers written here, so the plugin loads without PCL's VTK-heavy pcl_io.
+find_package(PCL 1.13 QUIET COMPONENTS common io)
+
+cellmap_add_plugin(io
+  SOURCES
+    src/plugin.cpp
+    src/file_buffer.cpp
+    src/lzf.cpp
+    src/numbers.cpp
+    src/pcd_header.cpp
+    src/pcd_reader.cpp
+    src/pcd_writer.cpp
+    src/ply_header.cpp
+    src/ply_reader.cpp
+    src/ply_writer.cpp
+    src/xyz.cpp
+    src/obj_reader.cpp
+    src/obj_writer.cpp
+    src/stl.cpp
+    src/cloud_files.cpp
+    src/mesh_files.cpp
+    src/octomap_files.cpp
+    src/cloud_stats.cpp
+    src/node_read_cloud.cpp
+    src/node_write_cloud.cpp
+    src/node_read_mesh.cpp
+    src/node_write_mesh.cpp
+    src/node_octomap.cpp
+    src/node_cloud_stats.cpp
+  LIBRARIES octomap octomath OpenMP::OpenMP_CXX fmt::fmt)
+
+# PCL is linked by the tests only, as the reference the readers are checked against.
+cellmap_add_plugin_test(io
+  SOURCES
+    test/helpers.cpp
+    test/test_lzf.cpp
+    test/test_pcd.cpp
+    test/test_ply.cpp
+    test/test_xyz.cpp
+    test/test_mesh.cpp
+    test/test_octomap.cpp
+    test/test_tools.cpp
+    test/test_corrupt.cpp
+    test/test_nodes.cpp
+  LIBRARIES cellmap_io pcl_common pcl_io octomap octomath spdlog::spdlog fmt::fmt)
+if(TARGET test_io)
+  target_include_directories(test_io PRIVATE ${PCL_INCLUDE_DIRS})
+  target_compile_definitions(test_io PRIVATE ${PCL_DEFINITIONS})
+endif()
+
+cellmap_add_fixtures(io.graphs ${CMAKE_CURRENT_SOURCE_DIR}/test/graphs)
+
+if(CELLMAP_BUILD_BENCHMARKS)
+  add_executable(bench_io bench/bench_io.cpp)
+  target_link_libraries(bench_io PRIVATE cellmap_io pcl_common pcl_io benchmark::benchmark)
+  target_include_directories(bench_io PRIVATE ${PCL_INCLUDE_DIRS})
+  target_compile_definitions(bench_io PRIVATE ${PCL_DEFINITIONS})
+endif()

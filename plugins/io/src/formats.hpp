@@ -1,0 +1,63 @@
+#pragma once
+// The readers and writers, callable without the engine (the tests and benchmarks call them directly).
+#include <cstddef>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "cellmap/types/cloud.hpp"
+#include "cellmap/types/mesh.hpp"
+
+namespace cellmap::io {
+
+struct CloudReadOptions {
+  bool drop_nan = true;                     // false: a non-finite coordinate is an Error
+  std::function<void(double)> progress;     // fraction of the points done; may be empty
+};
+
+struct CloudReadResult {
+  std::shared_ptr<PointCloud> cloud;
+  std::string file_type;     // pcd, ply, xyz, obj, stl
+  std::string encoding;      // ascii, binary, binary_compressed, binary_little_endian, binary_big_endian
+  std::size_t nan_dropped = 0;
+};
+
+// `format`: auto (by extension), pcd, ply, xyz, obj, stl.
+CloudReadResult read_cloud_file(const std::filesystem::path& path, const std::string& format,
+                                const CloudReadOptions& options = {});
+CloudReadResult read_pcd(const std::filesystem::path& path, const CloudReadOptions& options = {});
+CloudReadResult read_ply_cloud(const std::filesystem::path& path, const CloudReadOptions& options = {});
+CloudReadResult read_xyz(const std::filesystem::path& path, const CloudReadOptions& options = {});
+
+// `format` as above (auto judged from `format_hint`, normally the final path, because `path` may be a
+// staging file with another extension). PCD encoding: ascii, binary, binary_compressed; PLY: ascii, binary.
+void write_cloud_file(const PointCloud& cloud, const std::filesystem::path& path, const std::string& format,
+                      const std::string& encoding, const std::filesystem::path& format_hint = {});
+void write_pcd(const PointCloud& cloud, const std::filesystem::path& path, const std::string& encoding);
+void write_ply_cloud(const PointCloud& cloud, const std::filesystem::path& path, const std::string& encoding);
+void write_xyz(const PointCloud& cloud, const std::filesystem::path& path);
+
+struct MeshReadResult {
+  std::shared_ptr<TriangleMesh> mesh;
+  std::string file_type;  // obj, ply, stl
+  std::string encoding;   // ascii, binary, binary_little_endian, ...
+};
+
+// `format`: auto, obj, ply, stl.
+MeshReadResult read_mesh_file(const std::filesystem::path& path, const std::string& format);
+MeshReadResult read_obj(const std::filesystem::path& path);
+MeshReadResult read_ply_mesh(const std::filesystem::path& path);
+MeshReadResult read_stl(const std::filesystem::path& path);
+
+// OBJ: ascii only; PLY and STL: ascii or binary.
+void write_mesh_file(const TriangleMesh& mesh, const std::filesystem::path& path, const std::string& format,
+                     const std::string& encoding, const std::filesystem::path& format_hint = {});
+void write_obj(const TriangleMesh& mesh, const std::filesystem::path& path);
+void write_ply_mesh(const TriangleMesh& mesh, const std::filesystem::path& path, const std::string& encoding);
+void write_stl(const TriangleMesh& mesh, const std::filesystem::path& path, const std::string& encoding);
+
+// Lower-case extension without the dot ("pcd"); "" when there is none.
+std::string extension_of(const std::filesystem::path& path);
+
+}  // namespace cellmap::io

@@ -1,0 +1,39 @@
+#include "formats.hpp"
+#include "nodes.hpp"
+
+namespace cellmap::io {
+
+NodeSpec ReadCloud::spec() {
+  return NodeSpec("io.read_cloud", "Reads a point cloud from PCD, PLY, XYZ, OBJ or STL")
+      .describe("PCD v0.7/v.5 (ascii, binary, binary_compressed), PLY (ascii, binary little/big endian), XYZ "
+                "text, and the vertices of OBJ/STL meshes. Normals and colours are kept when the file has them. "
+                "Organized clouds' NaN points are dropped and counted, or refused.")
+      .output<PointCloud>("cloud", "the points, in file order")
+      .param(ParamSpec::input_path("path").describe("cloud file"))
+      .param(ParamSpec::choice("format", "auto", {"auto", "pcd", "ply", "xyz", "obj", "stl"})
+                 .describe("file format; auto: by extension (.txt/.pts/.asc read as xyz)"))
+      .param(ParamSpec::boolean("drop_nan", true)
+                 .describe("drop points with a NaN/inf coordinate (metric nan_dropped); false: such a point is an error"))
+      .param(ParamSpec::string("frame", "map").describe("frame the points are in"));
+}
+
+ReadCloud::ReadCloud(const Params& p)
+    : path_(p.get<std::filesystem::path>("path")),
+      format_(p.get<std::string>("format")),
+      frame_(p.get<std::string>("frame")),
+      drop_nan_(p.get<bool>("drop_nan")) {}
+
+void ReadCloud::run(Context& ctx) {
+  CloudReadOptions opt;
+  opt.drop_nan = drop_nan_;
+  opt.progress = [&ctx](double f) { ctx.progress(f); };
+  CloudReadResult r = read_cloud_file(path_, format_, opt);
+  r.cloud->frame = frame_;
+  ctx.metric("points", static_cast<std::int64_t>(r.cloud->size()));
+  ctx.metric("format", r.encoding == "ascii" && r.file_type != "pcd" && r.file_type != "ply" ? r.file_type : r.encoding);
+  ctx.metric("file_type", r.file_type);
+  ctx.metric("nan_dropped", static_cast<std::int64_t>(r.nan_dropped));
+  ctx.output("cloud", std::move(r.cloud));
+}
+
+}  // namespace cellmap::io

@@ -1,0 +1,43 @@
+#include <filesystem>
+
+#include "formats.hpp"
+#include "nodes.hpp"
+
+namespace cellmap::io {
+
+NodeSpec WriteCloud::spec() {
+  return NodeSpec("io.write_cloud", "Writes a point cloud as PCD, PLY or XYZ")
+      .describe("Normals and colours are written when the cloud has them (PCD fields normal_x.. and a "
+                "float-packed rgb as PCL writes it; PLY nx.. and uchar red/green/blue). XYZ holds positions only. "
+                "The file appears only when the whole run succeeds.")
+      .input<PointCloud>("cloud", "the points to write")
+      .param(ParamSpec::output_path("path").describe("output file"))
+      .param(ParamSpec::choice("format", "auto", {"auto", "pcd", "ply", "xyz"}).describe("auto: by extension"))
+      .param(ParamSpec::choice("encoding", "binary", {"binary", "ascii", "binary_compressed"})
+                 .describe("PCD: all three; PLY: binary (little endian) or ascii; not read for XYZ"));
+}
+
+WriteCloud::WriteCloud(const Params& p)
+    : path_(p.get<std::filesystem::path>("path")), format_(p.get<std::string>("format")) {
+  std::string f = format_ == "auto" ? extension_of(path_) : format_;
+  if (f != "pcd" && f != "ply" && f != "xyz")
+    throw ParamError("path", "cannot tell the cloud format from '" + path_.filename().string() +
+                                 "' (.pcd, .ply, .xyz); set `format`");
+  // XYZ has no encodings: a set `encoding` stays unread and the engine reports it.
+  if (f != "xyz") {
+    encoding_ = p.get<std::string>("encoding");
+    if (f == "ply" && encoding_ == "binary_compressed")
+      throw ParamError("encoding", "PLY has no binary_compressed encoding; use binary or ascii");
+  }
+  format_ = f;
+}
+
+void WriteCloud::run(Context& ctx) {
+  const auto cloud = ctx.input<PointCloud>("cloud");
+  const std::filesystem::path tmp = ctx.stage_file(path_);
+  write_cloud_file(*cloud, tmp, format_, encoding_, path_);
+  ctx.metric("points", static_cast<std::int64_t>(cloud->size()));
+  ctx.metric("bytes", static_cast<std::int64_t>(std::filesystem::file_size(tmp)));
+}
+
+}  // namespace cellmap::io

@@ -1,0 +1,107 @@
+#include "octomap_files.hpp"
+
+#include <fmt/format.h>
+#include <octomap/AbstractOcTree.h>
+#include <octomap/OcTree.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "file_buffer.hpp"
+#include "formats.hpp"
+#include "numbers.hpp"
+
+namespace cellmap::io {
+namespace {
+
+struct TreeHeader {
+  std::string id;
+  std::uint64_t size = 0;
+  double res = 0;
+};
+
+// Both formats start with text lines up to "data"; reading them here gives line-numbered errors that
+// liboctomap (which prints to stderr and returns null) cannot.
+TreeHeader parse_header(const FileBuffer& f, bool binary) {
+  const std::string& file = f.name();
+  const char* magic = binary ? "# Octomap OcTree binary file" : "# Octomap OcTree file";
+  LineCursor lines(f.data(), f.data() + f.size());
+  std::string_view line;
+  if (!lines.next(line) || trim(line).substr(0, std::strlen(magic)) != magic)
+    fail_line(file, 1, fmt::format("not an OctoMap {} file (expected '{}')", binary ? ".bt" : ".ot", magic));
+  TreeHeader h;
+  bool have_size = false, have_res = false;
+  while (lines.next(line)) {
+    const int n = lines.line_no();
+    Tokens t(trim(line));
+    std::string_view key, val;
+    if (!t.next(key) || key[0] == '#') continue;
+    if (key == "data") {
+      if (h.id.empty() && !binary) fail_line(file, n, "no 'id' line before 'data'");
+      if (!have_size) fail_line(file, n, "no 'size' line before 'data'");
+      if (!have_res) fail_line(file, n, "no 'res' line before 'data'");
+      return h;
+    }
+    if (!t.next(val)) fail_line(file, n, fmt::format("'{}' has no value", key));
+    if (key == "id") h.id = std::string(val);
+    else if (key == "size") {
+      if (!parse_uint(val, h.size)) fail_line(file, n, fmt::format("size '{}' is not a count", val));
+      have_size = true;
+    } else if (key == "res") {
+      if (!parse_double(val, h.res) || !(h.res > 0)) fail_line(file, n, fmt::format("res '{}' is not a positive length", val));
+      have_res = true;
+    } else {
+      fail_line(file, n, fmt::format("unknown header entry '{}'", key.substr(0, 40)));
+    }
+  }
+  fail(file, "truncated header: no 'data' line");
+}
+
+std::string pick(const std::filesystem::path& path, const std::string& format) {
+  if (format != "auto") return format;
+  const std::string e = extension_of(path);
+  if (e == "bt" || e == "ot") return e;
+  fail(path.string(), fmt::format("cannot tell the OctoMap format from the extension '.{}' (.bt or .ot); set `format`", e));
+}
+
+}  // namespace
+
+std::shared_ptr<octomap::OcTree> read_octomap(const std::filesystem::path& path, const std::string& format) {
+  const std::string fmt_ = pick(path, format);
+  if (fmt_ != "bt" && fmt_ != "ot") fail(path.string(), fmt::format("unknown OctoMap format '{}'", fmt_));
+  const bool binary = fmt_ == "bt";
+  TreeHeader h;
+  {
+    FileBuffer f(path);
+    h = parse_header(f, binary);
+  }
+  if (!h.id.empty() && h.id != "OcTree")
+    fail(path.string(), fmt::format("holds an octomap::{}, not an OcTree", h.id));
+  std::shared_ptr<octomap::OcTree> tree;
+  if (binary) {
+    tree = std::make_shared<octomap::OcTree>(h.res);
+    std::ifstream in(path, std::ios::binary);
+    if (!tree->readBinary(in)) fail(path.string(), "liboctomap could not read the binary tree");
+  } else {
+    std::unique_ptr<octomap::AbstractOcTree> t(octomap::AbstractOcTree::read(path.string()));
+    auto* oc = dynamic_cast<octomap::OcTree*>(t.get());
+    if (!oc) fail(path.string(), "liboctomap could not read the tree");
+    t.release();
+    tree.reset(oc);
+  }
+  if (tree->size() != h.size)
+    fail(path.string(), fmt::format("truncated: header says {} nodes, data holds {}", h.size, tree->size()));
+  return tree;
+}
+
+void write_octomap(const octomap::OcTree& tree, const std::filesystem::path& path, const std::string& format,
+                   const std::filesystem::path& format_hint) {
+  const std::string f = pick(format_hint.empty() ? path : format_hint, format);
+  bool ok = false;
+  if (f == "bt") ok = tree.writeBinaryConst(path.string());
+  else if (f == "ot") ok = tree.write(path.string());
+  else fail(path.string(), fmt::format("unknown OctoMap format '{}'", f));
+  if (!ok) fail(path.string(), "cannot write the tree");
+}
+
+}  // namespace cellmap::io
