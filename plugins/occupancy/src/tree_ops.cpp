@@ -62,13 +62,17 @@ void insert_sorted_cells(octomap::OcTree& tree, const std::vector<std::pair<std:
 
 namespace {
 
-void delete_subtree(octomap::OcTree& tree, octomap::OcTreeNode* node) {
+// Removes everything below `node`. OctoMap frees a child array only in pruneNode (a node destroyed with one
+// still allocated trips an assertion), so the subtree is made collapsible bottom-up and pruned.
+void collapse(octomap::OcTree& tree, octomap::OcTreeNode* node) {
   if (!tree.nodeHasChildren(node)) return;
   for (unsigned i = 0; i < 8; ++i) {
-    if (!tree.nodeChildExists(node, i)) continue;
-    delete_subtree(tree, tree.getNodeChild(node, i));
-    tree.deleteNodeChild(node, i);
+    octomap::OcTreeNode* c =
+        tree.nodeChildExists(node, i) ? tree.getNodeChild(node, i) : tree.createNodeChild(node, i);
+    collapse(tree, c);
+    c->setLogOdds(0.0f);
   }
+  tree.pruneNode(node);
 }
 
 }  // namespace
@@ -97,7 +101,7 @@ void set_node(octomap::OcTree& tree, const octomap::OcTreeKey& key, unsigned dep
     }
     node = tree.getNodeChild(node, idx);
   }
-  delete_subtree(tree, node);
+  collapse(tree, node);
   node->setLogOdds(log_odds);
 }
 

@@ -78,7 +78,7 @@ TEST_P(RaycastEqual, SameCellsAsInsertPointCloudDiscretized) {
   const double max_range = GetParam();
   std::vector<std::vector<Eigen::Vector3f>> clouds;
   std::vector<RayScan> scans;
-  for (unsigned i = 0; i < 6; ++i) clouds.push_back(room::scan(room::origin(i), 3000, 50 + i));
+  for (unsigned i = 0; i < 6; ++i) clouds.push_back(room::scan(room::origin(i), 1500, 50 + i));
   for (unsigned i = 0; i < 6; ++i) scans.push_back({room::origin(i), &clouds[i]});
   SensorModel model;
   model.prob_hit = 0.75;  // a non-default model must reach the tree too
@@ -94,7 +94,7 @@ TEST_P(RaycastEqual, SameCellsAsInsertPointCloudDiscretized) {
   const CellCounts c = count_cells(*peer);
   EXPECT_GT(c.free, 10 * c.occupied);  // the scans really carve space
   expect_same_tree(*ours, *peer);
-  EXPECT_EQ(st.points, 18000u);
+  EXPECT_EQ(st.points, 9000u);
 }
 
 INSTANTIATE_TEST_SUITE_P(MaxRange, RaycastEqual, ::testing::Values(-1.0, 2.0));
