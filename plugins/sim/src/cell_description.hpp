@@ -1,0 +1,26 @@
+#pragma once
+#include <Eigen/Geometry>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "geometry.hpp"
+
+namespace cellmap::sim {
+
+// A work cell as its YAML description says, everything in the cell frame (z up, floor top at z = 0).
+struct CellDescription {
+  std::string file;
+  std::string name = "cell";
+  std::vector<SceneObject> objects;
+  bool has_robot = false;
+  Eigen::Isometry3d cell_from_base = Eigen::Isometry3d::Identity();  // robot base_link in the cell frame
+  std::string robot_where;  // "file:line:col" of the robot section, for messages about it
+  Aabb floor;               // the floor's top face extent, where a walker may go
+};
+
+// Parses a description; every error is one line "file:line:col: what". The file name is used for messages only.
+CellDescription parse_cell(const std::string& yaml_text, const std::string& file_name);
+CellDescription load_cell(const std::filesystem::path& file);
+
+}  // namespace cellmap::sim

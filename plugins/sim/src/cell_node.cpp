@@ -1,0 +1,175 @@
+#include "cell_node.hpp"
+
+#include <memory>
+
+#include "ground_truth.hpp"
+
+namespace cellmap::sim {
+
+NodeSpec CellNode::spec() {
+  using P = ParamSpec;
+  NodeSpec s("sim.cell", "Synthetic work cell: HoloLens 2 long-throw recording, spatial mesh and ground truth");
+  s.describe(
+       "Builds the cell a YAML description gives (floor, walls, tables, boxes, cylinders, bars; an optional robot "
+       "wired into `robot` placed at the description's robot pose), walks a HoloLens 2 around it and renders the "
+       "long-throw depth camera through a real ray table with the paper's noise model. Writes the recording in the "
+       "StreamRecorder layout, a Device-Portal-like spatial mesh (OBJ, y up) and the ground truth.")
+      .optional_input<RobotModel>("robot", "robot posed in its base frame, placed at the description's `robot` pose")
+      .output<DepthSequence>("depth", "the rendered recording, poses with localisation error (world frame)")
+      .output<PointCloud>("cloud", "ground truth: dense laser-like cloud of the scene (world frame)")
+      .output<TriangleMesh>("mesh", "ground truth: scene mesh (world frame)")
+      .output<TriangleMesh>("spatial_mesh", "the HoloLens-like spatial-mapping mesh (world frame)")
+      .output<RigidTransform>("transform", "true robot base: base_link -> world")
+      .output<ZoneSet>("objects", "ground-truth occupancy: every object part as a named zone (base_link frame)");
+  s.param(P::input_path("description").make_required().describe("cell description YAML"));
+  s.param(P::input_path("calibration").make_optional().describe(
+      "hl2ss long-throw calibration folder (uv2xy.bin, extrinsics.bin); unset: a pinhole with the device's intrinsics"));
+  s.param(P::integer("seed", 1).range(0, 1e9).describe("random seed of noise, localisation error and mesh error"));
+  s.param(P::integer("frames", 90).range(1, 10000).describe("depth frames along the walk"));
+  s.param(P::real("fps", 5.0).range(0.1, 60).with_unit("Hz").describe("frame rate (timestamps)"));
+  s.param(P::real("walk_radius", 1.8).range(0.3, 20).with_unit("m").describe("distance of the walk from its centre"));
+  s.param(P::vector("walk_center", {}, 2).make_optional().with_unit("m").describe("x y of the walk's centre in the cell frame; unset: centre of the objects and robot"));
+  s.param(P::real("head_height", 1.6).range(0.3, 3).with_unit("m").describe("head height above the floor"));
+  s.param(P::real("look_height", 0.5).range(-1, 3).with_unit("m").describe("height of the point the walker looks at"));
+  s.param(P::real("arc", 300).range(0, 720).with_unit("deg").describe("angle walked around the centre"));
+  s.param(P::real("start_angle", 180).range(-360, 360).with_unit("deg").describe("start of the walk, about the centre from +x"));
+  s.param(P::real("head_sweep", 25).range(0, 90).with_unit("deg").describe("amplitude of the head's left/right scan"));
+  s.param(P::boolean("noise", true).describe("depth noise, bias, flying pixels and dropout; off: exact ranges (mm rounding stays)"));
+  s.param(P::real("range_std", 0.0025).range(0, 0.1).with_unit("m").describe("range noise standard deviation (Table I)"));
+  s.param(P::real("bias_center", 0.005).range(-0.1, 0.1).with_unit("m").describe("range bias on the optical axis (Table II)"));
+  s.param(P::real("bias_edge", 0.03).range(-0.2, 0.2).with_unit("m").describe("extra range bias at the widest ray, quadratic in the ray angle"));
+  s.param(P::real("flying_start", 3.3).range(0, 10).with_unit("m").describe("range beyond which flying pixels appear (Fig. 2)"));
+  s.param(P::real("flying_rate", 0.5).range(0, 10).with_unit("1/m").describe("fraction of pixels that fly per metre beyond flying_start"));
+  s.param(P::real("flying_std", 0.15).range(0, 2).with_unit("m").describe("range error of a flying pixel"));
+  s.param(P::real("edge_flying", 0.15).range(0, 1).describe("probability a pixel at a depth jump mixes both surfaces"));
+  s.param(P::real("dropout", 0.002).range(0, 1).describe("fraction of pixels lost at random"));
+  s.param(P::real("min_range", 0.2).range(0, 10).with_unit("m").describe("nearest valid range"));
+  s.param(P::real("max_range", 4.0).range(0.1, 20).with_unit("m").describe("farthest valid range"));
+  s.param(P::boolean("pose_noise", true).describe("localisation error on the reported poses"));
+  s.param(P::real("pose_jitter", 0.002).range(0, 1).with_unit("m").describe("per-frame position error, std per axis"));
+  s.param(P::real("pose_jitter_rotation", 0.1).range(0, 10).with_unit("deg").describe("per-frame orientation error, std per axis"));
+  s.param(P::real("pose_drift", 0.0005).range(0, 0.1).with_unit("m").describe("random-walk position drift per frame, std per axis"));
+  s.param(P::real("mesh_error", 0.05).range(0, 1).with_unit("m").describe("RMS vertex displacement of the spatial mesh"));
+  s.param(P::real("mesh_edge", 0.12).range(0.01, 2).with_unit("m").describe("longest edge of the spatial mesh's triangles"));
+  s.param(P::real("gt_spacing", 0.01).range(0.001, 0.5).with_unit("m").describe("point spacing of the ground-truth cloud"));
+  s.param(P::choice("layout", "folder", {"folder", "tar", "both"})
+              .describe("recording as the converter leaves it (folder `Depth Long Throw/`), as the device writes it (`Depth Long Throw.tar`), or both"));
+  s.param(P::output_path("recording", "recording").describe("recording folder; empty: not written"));
+  s.param(P::output_path("spatial_mesh_file", "spatial_mesh.obj").describe("spatial mesh OBJ; empty: not written"));
+  s.param(P::output_path("gt_mesh", "ground_truth/scene.obj").describe("ground-truth scene mesh OBJ (world frame); empty: not written"));
+  s.param(P::output_path("gt_cloud", "ground_truth/scene.pcd").describe("ground-truth cloud, .pcd or .ply (world frame); empty: not written"));
+  s.param(P::output_path("gt_pose", "ground_truth/robot_pose.yaml").describe("true robot base pose YAML; empty: not written"));
+  s.param(P::output_path("gt_objects", "ground_truth/objects.yaml").describe("ground-truth object occupancy YAML (base_link); empty: not written"));
+  return s;
+}
+
+CellNode::CellNode(const Params& p) {
+  description_ = p.get<std::filesystem::path>("description");
+  if (p.has("calibration")) sim_.calibration = p.get<std::filesystem::path>("calibration");
+  sim_.seed = static_cast<std::uint64_t>(p.get<std::int64_t>("seed"));
+  auto& w = sim_.walk;
+  w.frames = p.get<int>("frames");
+  sim_.fps = p.get<double>("fps");
+  w.radius = p.get<double>("walk_radius");
+  if (p.has("walk_center")) {
+    const auto c = p.get<std::vector<double>>("walk_center");
+    w.auto_center = false;
+    w.center = {c[0], c[1]};
+  }
+  w.head_height = p.get<double>("head_height");
+  w.look_height = p.get<double>("look_height");
+  w.arc_deg = p.get<double>("arc");
+  w.start_deg = p.get<double>("start_angle");
+  w.sweep_deg = p.get<double>("head_sweep");
+  auto& n = sim_.noise;
+  n.enabled = p.get<bool>("noise");
+  if (n.enabled) {
+    n.range_std = p.get<double>("range_std");
+    n.bias_center = p.get<double>("bias_center");
+    n.bias_edge = p.get<double>("bias_edge");
+    n.flying_start = p.get<double>("flying_start");
+    n.flying_rate = p.get<double>("flying_rate");
+    n.flying_std = p.get<double>("flying_std");
+    n.edge_flying = p.get<double>("edge_flying");
+    n.dropout = p.get<double>("dropout");
+  }
+  n.min_range = p.get<double>("min_range");
+  n.max_range = p.get<double>("max_range");
+  if (n.min_range >= n.max_range) throw ParamError("min_range", "min_range must be below max_range");
+  sim_.mesh.max_range = n.max_range;
+  sim_.pose_noise = p.get<bool>("pose_noise");
+  if (sim_.pose_noise) {
+    sim_.pose_error.jitter_translation = p.get<double>("pose_jitter");
+    sim_.pose_error.jitter_rotation_deg = p.get<double>("pose_jitter_rotation");
+    sim_.pose_error.drift_translation = p.get<double>("pose_drift");
+  }
+  sim_.mesh.error = p.get<double>("mesh_error");
+  sim_.mesh.edge = p.get<double>("mesh_edge");
+  sim_.gt_spacing = p.get<double>("gt_spacing");
+  const auto layout = p.get<std::string>("layout");
+  layout_ = layout == "tar" ? RecordingLayout::Tar : layout == "both" ? RecordingLayout::Both : RecordingLayout::Folder;
+  recording_ = p.get<std::string>("recording");
+  spatial_mesh_ = p.get<std::string>("spatial_mesh_file");
+  gt_mesh_ = p.get<std::string>("gt_mesh");
+  gt_cloud_ = p.get<std::string>("gt_cloud");
+  gt_pose_ = p.get<std::string>("gt_pose");
+  gt_objects_ = p.get<std::string>("gt_objects");
+  if (!gt_cloud_.empty()) {
+    const auto ext = std::filesystem::path(gt_cloud_).extension();
+    if (ext != ".pcd" && ext != ".ply") throw ParamError("gt_cloud", "gt_cloud must end in .pcd or .ply");
+  }
+}
+
+void CellNode::run(Context& ctx) {
+  const CellDescription cell = load_cell(description_);
+  const auto robot = ctx.input<RobotModel>("robot");
+  auto r = std::make_shared<SimResult>(
+      simulate(cell, robot.get(), sim_, ctx.threads(), [&](double f) { ctx.progress(0.8 * f); }));
+
+  if (!recording_.empty()) write_recording(ctx.stage_file(recording_), r->rays, recording_frames(*r), layout_);
+  if (!spatial_mesh_.empty())
+    write_obj(r->spatial, ctx.stage_file(spatial_mesh_), "spatial mapping mesh of cell '" + cell.name + "' (sim.cell), y up, metres");
+  if (!gt_mesh_.empty()) write_obj(r->scene_mesh, ctx.stage_file(gt_mesh_), "ground-truth scene of cell '" + cell.name + "' (sim.cell), world frame, y up");
+  if (!gt_cloud_.empty()) write_cloud(r->ground_truth, ctx.stage_file(gt_cloud_));
+  if (!gt_pose_.empty()) write_pose_yaml(r->world_from_base, r->world_from_cell, ctx.stage_file(gt_pose_));
+  if (!gt_objects_.empty()) write_objects_yaml(r->scene, ctx.stage_file(gt_objects_));
+  ctx.progress(1.0);
+
+  auto depth = std::make_shared<DepthSequence>();
+  depth->width = r->rays.width;
+  depth->height = r->rays.height;
+  depth->rays = r->rays.rays;
+  depth->frame = "world";
+  for (std::size_t i = 0; i < r->frames.size(); ++i)
+    depth->frames.push_back({r->ticks[i], r->cameras_reported[i], "sim.cell frame " + std::to_string(i)});
+  std::shared_ptr<const SimResult> keep = r;
+  depth->load = [keep](std::size_t i, DepthImage& out) {
+    if (i >= keep->frames.size()) throw Error("sim.cell recording: frame " + std::to_string(i) + " does not exist");
+    out.depth = keep->frames[i].depth;
+    out.brightness = keep->frames[i].ab;
+  };
+
+  auto tf = std::make_shared<RigidTransform>();
+  tf->transform = r->world_from_base;
+  tf->source_frame = "base_link";
+  tf->target_frame = "world";
+
+  ctx.metric("frames", static_cast<std::int64_t>(r->frames.size()));
+  ctx.metric("valid_fraction", double(r->valid) / double(r->frames.size() * r->rays.rays.size()));
+  ctx.metric("flying_pixels", static_cast<std::int64_t>(r->flying));
+  ctx.metric("render_seconds", r->render_seconds);
+  ctx.metric("scene_triangles", static_cast<std::int64_t>(r->scene.mesh.triangles.size()));
+  ctx.metric("gt_points", static_cast<std::int64_t>(r->ground_truth.size()));
+  ctx.metric("spatial_triangles", static_cast<std::int64_t>(r->spatial.triangles.size()));
+  ctx.metric("spatial_objects", static_cast<std::int64_t>(r->spatial.group_names.size()));
+  ctx.metric("objects", static_cast<std::int64_t>(cell.objects.size()));
+
+  ctx.output("depth", depth);
+  ctx.output("cloud", std::make_shared<PointCloud>(r->ground_truth));
+  ctx.output("mesh", std::make_shared<TriangleMesh>(r->scene_mesh));
+  ctx.output("spatial_mesh", std::make_shared<TriangleMesh>(r->spatial));
+  ctx.output("transform", tf);
+  ctx.output("objects", std::make_shared<ZoneSet>(r->objects));
+}
+
+}  // namespace cellmap::sim

@@ -1,0 +1,24 @@
+#pragma once
+#include <filesystem>
+#include <string>
+
+#include "cellmap/sdk.hpp"
+#include "simulate.hpp"
+
+namespace cellmap::sim {
+
+// sim.cell: a synthetic work cell seen by a HoloLens 2 walking around it.
+class CellNode final : public Node {
+ public:
+  static NodeSpec spec();
+  explicit CellNode(const Params& p);
+  void run(Context& ctx) override;
+
+ private:
+  std::filesystem::path description_;
+  SimParams sim_;
+  RecordingLayout layout_ = RecordingLayout::Folder;
+  std::string recording_, spatial_mesh_, gt_mesh_, gt_cloud_, gt_pose_, gt_objects_;
+};
+
+}  // namespace cellmap::sim

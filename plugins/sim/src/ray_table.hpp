@@ -1,0 +1,24 @@
+#pragma once
+#include <Eigen/Geometry>
+#include <filesystem>
+#include <vector>
+
+namespace cellmap::sim {
+
+// The long-throw camera's pixel rays (unit vectors in the camera frame: x right, y down, z forward) and its
+// mounting on the HoloLens rig.
+struct RayTable {
+  int width = 320;
+  int height = 288;
+  std::vector<Eigen::Vector3f> rays;  // width*height, row-major; a zero ray never measures
+  Eigen::Isometry3d rig_to_camera = Eigen::Isometry3d::Identity();  // p_camera = rig_to_camera * p_rig
+  double max_angle = 0;  // widest ray's angle from the optical axis, radians
+};
+
+// Reads hl2ss's calibration folder: uv2xy.bin (288x320x2 float32 unit-plane x,y) and, when present,
+// extrinsics.bin (4x4 float32, row-vector convention, rig to camera).
+RayTable load_ray_table(const std::filesystem::path& folder);
+// A distortion-free stand-in with the real device's intrinsics (fx 174.3, fy 181.2, cx 163.8, cy 171.1).
+RayTable pinhole_ray_table();
+
+}  // namespace cellmap::sim
