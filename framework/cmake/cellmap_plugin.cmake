@@ -17,6 +17,8 @@ function(cellmap_add_plugin name)
   endif()
   target_link_libraries(${target} PRIVATE ${P_LIBRARIES})
   target_include_directories(${target} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  # A symbol left undefined would only fail at dlopen, in front of a user: make it fail the link instead.
+  target_link_options(${target} PRIVATE -Wl,--no-undefined)
   if(NOT CELLMAP_PLUGIN_OUTPUT_DIR)
     set(CELLMAP_PLUGIN_OUTPUT_DIR ${CMAKE_BINARY_DIR}/plugins)
   endif()
