@@ -1,5 +1,6 @@
 #pragma once
 #include <Eigen/Core>
+#include <Eigen/Geometry>  // cross(), transforms: without it cross() links to a missing symbol
 #include <array>
 #include <cstdint>
 #include <vector>
