@@ -1,0 +1,15 @@
+cellmap_add_plugin(zones
+  SOURCES
+    src/plugin.cpp
+    src/nodes.cpp
+    src/yaml_util.cpp
+    src/zone_read.cpp
+    src/zone_write.cpp
+    src/moveit_scene.cpp
+  LIBRARIES yaml-cpp fmt::fmt)
+
+cellmap_add_plugin_test(zones
+  SOURCES test/test_zones.cpp test/test_scene.cpp
+  LIBRARIES cellmap_zones)
+
+cellmap_add_fixtures(zones.graphs ${CMAKE_CURRENT_SOURCE_DIR}/test/graphs)

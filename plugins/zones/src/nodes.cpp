@@ -1,0 +1,81 @@
+#include <fstream>
+
+#include "nodes.hpp"
+#include "zone_file.hpp"
+
+namespace cellmap::zones {
+
+void write_staged(Context& ctx, const std::string& path, const std::string& text) {
+  const auto tmp = ctx.stage_file(path);
+  std::ofstream f(tmp);
+  if (!f) throw Error(path + ": cannot open for writing");
+  f << text;
+  if (!f.flush()) throw Error(path + ": write failed");
+}
+
+NodeSpec ReadNode::spec() {
+  return NodeSpec("zones.read", "Reads a zone file (YAML): named safety zones, validated with located errors")
+      .output<ZoneSet>("zones", "the zones, in file order")
+      .param(ParamSpec::input_path("path").make_required().describe("the zone file"))
+      .describe("Shapes box, cylinder, sphere, convex prism, half_space; kinds keep_out, reduced_speed, "
+                "allowed_contact, monitoring. See plugins/zones/README.md for the schema.");
+}
+ReadNode::ReadNode(const Params& p) { path_ = p.get<std::filesystem::path>("path").string(); }
+void ReadNode::run(Context& ctx) {
+  auto set = std::make_shared<ZoneSet>(read_zones(path_));
+  ctx.metric("zones", std::int64_t(set->zones.size()));
+  ctx.output("zones", std::move(set));
+}
+
+NodeSpec WriteNode::spec() {
+  return NodeSpec("zones.write", "Writes zones as a zone file that zones.read reads back to the same zones")
+      .input<ZoneSet>("zones", "the zones")
+      .param(ParamSpec::output_path("path", "zones.yaml").describe("the zone file to write"));
+}
+WriteNode::WriteNode(const Params& p) { path_ = p.get<std::filesystem::path>("path").string(); }
+void WriteNode::run(Context& ctx) {
+  auto set = ctx.input<ZoneSet>("zones");
+  write_staged(ctx, path_, zones_to_yaml(*set));
+  ctx.metric("zones", std::int64_t(set->zones.size()));
+}
+
+NodeSpec ExportMoveitNode::spec() {
+  return NodeSpec("zones.export_moveit", "Keep-out zones as MoveIt collision objects (.scene) and all zones as controller YAML")
+      .input<ZoneSet>("zones", "zones in the robot base frame")
+      .param(ParamSpec::output_path("scene", "zones.scene").describe("MoveIt planning-scene text file"))
+      .param(ParamSpec::output_path("controller", "zones_controller.yaml")
+                 .describe("every zone with kind, shape, pose, parameters and bounding box, for a controller"))
+      .param(ParamSpec::string("scene_name", "cellmap_zones").describe("the scene's name line"))
+      .param(ParamSpec::string("frame", "base_link").describe("the planning frame the zones must be in"))
+      .param(ParamSpec::real("half_space_size", 10.0).range(0.1, 1000).with_unit("m")
+                 .describe("side of the box that stands for a half-space"))
+      .param(ParamSpec::real("half_space_thickness", 0.1).range(0.001, 100).with_unit("m")
+                 .describe("depth of that box into the half-space"))
+      .describe("Prisms become closed meshes. Load the scene in RViz's MoveIt panel (Scene Objects > Import) "
+                "or with PlanningScene::loadGeometryFromStream. Reports objects and zones.");
+}
+ExportMoveitNode::ExportMoveitNode(const Params& p) {
+  scene_path_ = p.get<std::filesystem::path>("scene").string();
+  controller_path_ = p.get<std::filesystem::path>("controller").string();
+  scene_name_ = p.get<std::string>("scene_name");
+  frame_ = p.get<std::string>("frame");
+  opt_.half_space_size = p.get<double>("half_space_size");
+  opt_.half_space_thickness = p.get<double>("half_space_thickness");
+  if (scene_name_.empty() || scene_name_.find('\n') != std::string::npos)
+    throw ParamError("scene_name", "scene_name must be one non-empty line");
+}
+void ExportMoveitNode::run(Context& ctx) {
+  auto set = ctx.input<ZoneSet>("zones");
+  if (set->frame != frame_)
+    throw Error("zones.export_moveit: zones are in frame '" + set->frame + "', the planning frame is '" + frame_ + "'");
+  for (const Zone& z : set->zones)
+    if (!z.frame.empty() && z.frame != frame_)
+      throw Error("zones.export_moveit: zone '" + z.name + "' is in frame '" + z.frame + "', expected '" + frame_ + "'");
+  const Scene scene = scene_from_zones(*set, scene_name_, opt_);
+  write_staged(ctx, scene_path_, scene_to_text(scene));
+  write_staged(ctx, controller_path_, zones_to_yaml(*set, true));
+  ctx.metric("objects", std::int64_t(scene.objects.size()));
+  ctx.metric("zones", std::int64_t(set->zones.size()));
+}
+
+}  // namespace cellmap::zones

@@ -1,0 +1,61 @@
+#include "yaml_util.hpp"
+
+#include <cmath>
+#include <filesystem>
+
+namespace cellmap::zones {
+
+std::string YamlReader::where(const YAML::Node& n) const {
+  const YAML::Mark m = n.Mark();
+  if (m.line < 0) return file;
+  return file + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1);
+}
+
+void YamlReader::fail(const YAML::Node& n, const std::string& msg) const { throw Error(where(n) + ": " + msg); }
+
+YAML::Node YamlReader::load() const {
+  if (!std::filesystem::is_regular_file(file)) throw Error(file + ": no such file");
+  try {
+    return YAML::LoadFile(file);
+  } catch (const YAML::Exception& e) {
+    throw Error(file + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) + ": " + e.msg);
+  }
+}
+
+double YamlReader::real(const YAML::Node& n, const std::string& field) const {
+  if (!n.IsScalar()) fail(n, field + " must be a number");
+  double v;
+  if (!YAML::convert<double>::decode(n, v) || !std::isfinite(v))
+    fail(n, field + " must be a finite number, got '" + n.Scalar() + "'");
+  return v;
+}
+
+Eigen::Vector3d YamlReader::vec3(const YAML::Node& n, const std::string& field) const {
+  if (!n.IsSequence() || n.size() != 3) fail(n, field + " must be a list of 3 numbers");
+  return {real(n[0], field + "[0]"), real(n[1], field + "[1]"), real(n[2], field + "[2]")};
+}
+
+std::string YamlReader::str(const YAML::Node& n, const std::string& field) const {
+  if (!n.IsScalar()) fail(n, field + " must be a string");
+  return n.Scalar();
+}
+
+void YamlReader::only_keys(const YAML::Node& n, const std::set<std::string>& allowed, const std::string& what) const {
+  if (!n.IsMap()) fail(n, what + " must be a mapping");
+  for (auto it = n.begin(); it != n.end(); ++it) {
+    const std::string k = it->first.Scalar();
+    if (!allowed.count(k)) {
+      std::string list;
+      for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+      fail(it->first, what + ": unknown key '" + k + "' (expected one of: " + list + ")");
+    }
+  }
+}
+
+YAML::Node YamlReader::required(const YAML::Node& map, const std::string& key, const std::string& what) const {
+  YAML::Node v = map[key];
+  if (!v) fail(map, what + ": missing '" + key + "'");
+  return v;
+}
+
+}  // namespace cellmap::zones

@@ -1,0 +1,27 @@
+#pragma once
+// Reading YAML (and JSON, which yaml-cpp parses too) with errors that point at the offending node.
+#include <yaml-cpp/yaml.h>
+
+#include <Eigen/Core>
+#include <set>
+#include <string>
+
+#include "cellmap/error.hpp"
+
+namespace cellmap::zones {
+
+struct YamlReader {
+  std::string file;
+
+  std::string where(const YAML::Node& n) const;  // "file:line:col"
+  [[noreturn]] void fail(const YAML::Node& n, const std::string& msg) const;
+  YAML::Node load() const;  // throws a located Error on a syntax error or a missing file
+  double real(const YAML::Node& n, const std::string& field) const;
+  Eigen::Vector3d vec3(const YAML::Node& n, const std::string& field) const;
+  std::string str(const YAML::Node& n, const std::string& field) const;
+  // Fails on a key of map `n` that is not in `allowed`.
+  void only_keys(const YAML::Node& n, const std::set<std::string>& allowed, const std::string& what) const;
+  YAML::Node required(const YAML::Node& map, const std::string& key, const std::string& what) const;
+};
+
+}  // namespace cellmap::zones
