@@ -1,0 +1,16 @@
+cellmap_add_plugin(eval
+  SOURCES src/plugin.cpp src/kdtree.cpp src/cloud_distance.cpp src/cloud_distance_node.cpp src/objects.cpp
+          src/voxel_eval.cpp src/voxels_node.cpp src/referencing.cpp src/referencing_node.cpp
+  LIBRARIES yaml-cpp octomap octomath OpenMP::OpenMP_CXX spdlog::spdlog)
+target_include_directories(cellmap_eval PUBLIC ${OCTOMAP_INCLUDE_DIRS})
+
+cellmap_add_plugin_test(eval
+  SOURCES test/test_eval.cpp
+  LIBRARIES cellmap_eval octomap octomath)
+
+cellmap_add_fixtures(eval.graphs ${CMAKE_CURRENT_SOURCE_DIR}/test/graphs)
+
+if(CELLMAP_BUILD_BENCHMARKS)
+  add_executable(bench_eval bench/bench_eval.cpp)
+  target_link_libraries(bench_eval PRIVATE cellmap_eval benchmark::benchmark)
+endif()

@@ -1,0 +1,22 @@
+#pragma once
+#include <string>
+
+#include "cellmap/sdk.hpp"
+
+namespace cellmap::eval {
+
+// eval.cloud_distance: nearest-neighbour distances of a cloud to a reference, restricted to the overlap.
+class CloudDistanceNode final : public Node {
+ public:
+  static NodeSpec spec();
+  explicit CloudDistanceNode(const Params& p);
+  void run(Context& ctx) override;
+
+ private:
+  double max_distance_ = 0, histogram_max_ = 0;
+  int bins_ = 50;
+  bool both_ = true;
+  std::string csv_;
+};
+
+}  // namespace cellmap::eval

@@ -1,0 +1,43 @@
+#include "referencing_node.hpp"
+
+#include "referencing.hpp"
+
+namespace cellmap::eval {
+
+NodeSpec ReferencingNode::spec() {
+  using P = ParamSpec;
+  NodeSpec s("eval.referencing", "Error of a referencing transform against the true one, in mm and degrees");
+  s.input<RigidTransform>("transform", "the estimate (e.g. robot.register's base_link -> map)")
+      .optional_input<RigidTransform>("truth", "the true transform (sim.cell `transform`)")
+      .output<MetricReport>("metrics", "the errors, for a report node");
+  s.param(P::input_path("truth_file").make_optional().describe("pose YAML with a 4x4 `matrix` (sim.cell's gt_pose); instead of the `truth` input"));
+  s.param(P::boolean("invert", false).describe("the estimate maps the other way (target -> source): invert it first"));
+  return s;
+}
+
+ReferencingNode::ReferencingNode(const Params& p) : invert_(p.get<bool>("invert")) {
+  if (p.has("truth_file")) truth_file_ = p.get<std::filesystem::path>("truth_file");
+}
+
+void ReferencingNode::run(Context& ctx) {
+  const auto est = ctx.input<RigidTransform>("transform");
+  const auto truth = ctx.input<RigidTransform>("truth");
+  if (truth && truth_file_) throw Error("eval.referencing: give the truth either as the `truth` input or as truth_file, not both");
+  if (!truth && !truth_file_) throw Error("eval.referencing: no truth: wire `truth` or set truth_file");
+  const Eigen::Isometry3d T = truth ? truth->transform : read_pose_yaml(*truth_file_);
+  const Eigen::Isometry3d E = invert_ ? est->transform.inverse() : est->transform;
+  const TransformError e = transform_error(E, T);
+  auto report = std::make_shared<MetricReport>();
+  auto put = [&](const std::string& n, double v) {
+    ctx.metric(n, v);
+    report->values.emplace_back(n, MetricValue(v));
+  };
+  put("translation_mm", e.translation_mm);
+  put("rotation_deg", e.rotation_deg);
+  put("dx_mm", e.translation_xyz_mm.x());
+  put("dy_mm", e.translation_xyz_mm.y());
+  put("dz_mm", e.translation_xyz_mm.z());
+  ctx.output("metrics", report);
+}
+
+}  // namespace cellmap::eval

@@ -1,0 +1,21 @@
+#pragma once
+#include <filesystem>
+#include <optional>
+
+#include "cellmap/sdk.hpp"
+
+namespace cellmap::eval {
+
+// eval.referencing: error of a referencing transform against the true one.
+class ReferencingNode final : public Node {
+ public:
+  static NodeSpec spec();
+  explicit ReferencingNode(const Params& p);
+  void run(Context& ctx) override;
+
+ private:
+  std::optional<std::filesystem::path> truth_file_;
+  bool invert_ = false;
+};
+
+}  // namespace cellmap::eval

@@ -1,0 +1,82 @@
+#include "voxels_node.hpp"
+
+#include <octomap/OcTree.h>
+
+#include <spdlog/spdlog.h>
+
+#include <fstream>
+
+namespace cellmap::eval {
+
+NodeSpec VoxelsNode::spec() {
+  using P = ParamSpec;
+  NodeSpec s("eval.voxels", "False-positive / false-negative voxels of an occupancy map against ground-truth objects");
+  s.describe(
+       "Counts, per object and in total, the map's occupied voxels that no object fills (false positives, given to "
+       "the nearest evaluated object within margin) and the voxels an object fills that the map does not mark "
+       "occupied (false negatives), as the paper's Table V. A false negative no path through space free in the "
+       "map and in truth can reach (behind occupied voxels, inside the object, under a table top) is counted as "
+       "hidden, apart from a reachable one. Ground truth comes from `objects` (sim.cell's output) or objects_file.")
+      .input<OccupancyMap>("map", "the occupancy map, in the objects' frame (base_link)")
+      .optional_input<ZoneSet>("objects", "ground-truth objects as zones (sim.cell `objects`)")
+      .output<MetricReport>("metrics", "the counts, for a report node");
+  s.param(P::input_path("objects_file").make_optional().describe("ground-truth objects YAML (sim.cell's gt_objects); instead of the `objects` input"));
+  s.param(P::string_list("evaluate", {}).describe("names of the objects to count; empty: all but floor and walls"));
+  s.param(P::real("margin", 0.1).range(0, 10).with_unit("m").describe("how far from an object's box a false positive still belongs to it"));
+  s.param(P::integer("samples", 4).range(1, 16).describe("samples per voxel axis to decide whether an object fills a voxel"));
+  s.param(P::real("min_overlap", 0.0).range(0, 0.999).describe("fraction of a voxel an object must fill (strictly more) to count as truly occupied"));
+  s.param(P::output_path("csv", "").describe("per-object table CSV; empty: not written"));
+  return s;
+}
+
+VoxelsNode::VoxelsNode(const Params& p) {
+  if (p.has("objects_file")) objects_file_ = p.get<std::filesystem::path>("objects_file");
+  params_.evaluate = p.get<std::vector<std::string>>("evaluate");
+  params_.margin = p.get<double>("margin");
+  params_.samples = p.get<int>("samples");
+  params_.min_overlap = p.get<double>("min_overlap");
+  csv_ = p.get<std::string>("csv");
+}
+
+void VoxelsNode::run(Context& ctx) {
+  const auto map = ctx.input<OccupancyMap>("map");
+  const auto zones = ctx.input<ZoneSet>("objects");
+  if (!map->tree) throw Error("eval.voxels: input 'map' holds no tree");
+  if (zones && objects_file_) throw Error("eval.voxels: give the ground truth either as the `objects` input or as objects_file, not both");
+  if (!zones && !objects_file_) throw Error("eval.voxels: no ground truth: wire `objects` or set objects_file");
+  std::string frame;
+  const auto objects = zones ? objects_from_zones(*zones) : read_objects_yaml(*objects_file_, &frame);
+  if (zones) frame = zones->frame;
+  if (!frame.empty() && frame != map->frame)
+    ctx.log().warn("map is in frame '{}', ground truth in '{}': counts assume they are the same", map->frame, frame);
+  const VoxelReport r = evaluate_voxels(*map->tree, objects, params_);
+
+  auto report = std::make_shared<MetricReport>();
+  auto put = [&](const std::string& name, std::int64_t v) {
+    ctx.metric(name, v);
+    report->values.emplace_back(name, MetricValue(v));
+  };
+  auto counts = [&](const std::string& prefix, const VoxelCounts& c) {
+    put(prefix + "truth", static_cast<std::int64_t>(c.truth));
+    put(prefix + "fp", static_cast<std::int64_t>(c.fp));
+    put(prefix + "fn", static_cast<std::int64_t>(c.fn));
+    put(prefix + "fn_reachable", static_cast<std::int64_t>(c.fn_reachable));
+    put(prefix + "fn_hidden", static_cast<std::int64_t>(c.fn_hidden));
+    put(prefix + "fn_unknown", static_cast<std::int64_t>(c.fn_unknown));
+  };
+  counts("", r.total);
+  put("fp_elsewhere", static_cast<std::int64_t>(r.fp_elsewhere));
+  for (const auto& c : r.objects) counts(c.name + ".", c);
+  ctx.metric("resolution", r.resolution);
+  if (!csv_.empty()) {
+    std::ofstream out(ctx.stage_file(csv_));
+    out << "object,truth,fp,fn,fn_reachable,fn_hidden,fn_unknown\n";
+    for (const auto* c : {&r.total}) out << c->name << "," << c->truth << "," << c->fp << "," << c->fn << "," << c->fn_reachable << "," << c->fn_hidden << "," << c->fn_unknown << "\n";
+    for (const auto& c : r.objects)
+      out << c.name << "," << c.truth << "," << c.fp << "," << c.fn << "," << c.fn_reachable << "," << c.fn_hidden << "," << c.fn_unknown << "\n";
+    if (!out) throw Error(csv_ + ": write failed");
+  }
+  ctx.output("metrics", report);
+}
+
+}  // namespace cellmap::eval

@@ -1,0 +1,24 @@
+#pragma once
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "cellmap/sdk.hpp"
+#include "voxel_eval.hpp"
+
+namespace cellmap::eval {
+
+// eval.voxels: false-positive and false-negative voxels of an occupancy map against ground-truth objects.
+class VoxelsNode final : public Node {
+ public:
+  static NodeSpec spec();
+  explicit VoxelsNode(const Params& p);
+  void run(Context& ctx) override;
+
+ private:
+  std::optional<std::filesystem::path> objects_file_;
+  VoxelParams params_;
+  std::string csv_;
+};
+
+}  // namespace cellmap::eval
