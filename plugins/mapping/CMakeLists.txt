@@ -1,0 +1,55 @@
+find_package(PNG REQUIRED)
+
+cellmap_add_plugin(mapping
+  SOURCES
+    src/plugin.cpp
+    src/mesh_sampling.cpp
+    src/mesh_sampler_node.cpp
+    src/image_io.cpp
+    src/tar_index.cpp
+    src/text_lines.cpp
+    src/pose_files.cpp
+    src/ray_tables.cpp
+    src/frame_store.cpp
+    src/stream_recorder.cpp
+    src/read_stream_recorder_node.cpp
+    src/hl2ss_reader.cpp
+    src/read_hl2ss_node.cpp
+    src/tum_reader.cpp
+    src/read_tum_node.cpp
+    src/depth_folder_reader.cpp
+    src/read_depth_folder_node.cpp
+    src/voxel_map.cpp
+    src/icp.cpp
+    src/depth_fusion.cpp
+    src/depth_fuser_node.cpp
+  LIBRARIES PNG::PNG OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json fmt::fmt)
+
+# PCL's k-d tree is the independent judge of "frames agree" in the fusion tests; the plugin itself never uses PCL.
+find_package(PCL 1.13 QUIET COMPONENTS common kdtree)
+cellmap_add_plugin_test(mapping
+  SOURCES
+    test/test_util.cpp
+    test/test_mesh_sampling.cpp
+    test/test_ray_tables.cpp
+    test/test_rgbd_readers.cpp
+    test/test_depth_fusion.cpp
+    test/test_bad_input.cpp
+  LIBRARIES cellmap_mapping OpenMP::OpenMP_CXX pcl_common pcl_kdtree fmt::fmt)
+if(TARGET test_mapping)
+  target_include_directories(test_mapping PRIVATE ${PCL_INCLUDE_DIRS})
+endif()
+
+if(TARGET cellmap)
+  cellmap_add_fixtures(mapping.graphs ${CMAKE_CURRENT_SOURCE_DIR}/test/graphs)
+endif()
+
+if(CELLMAP_BUILD_BENCHMARKS)
+  find_package(Open3D QUIET)
+  add_executable(bench_mapping bench/bench_mapping.cpp)
+  target_link_libraries(bench_mapping PRIVATE cellmap_mapping benchmark::benchmark OpenMP::OpenMP_CXX fmt::fmt)
+  if(Open3D_FOUND)
+    target_link_libraries(bench_mapping PRIVATE Open3D::Open3D)
+    target_compile_definitions(bench_mapping PRIVATE MAPPING_HAVE_OPEN3D=1)
+  endif()
+endif()

@@ -1,0 +1,96 @@
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+
+#include "nodes.hpp"
+
+namespace cellmap::mapping {
+
+NodeSpec DepthFuserNode::spec() {
+  return NodeSpec("mapping.depth_fuser", "Fuses posed depth frames into one cloud and per-frame scans")
+      .describe(
+          "Unprojects every frame (point = pose * depth * scale * ray), keeping pixels whose range from the sensor "
+          "is inside [min_range, max_range] (the paper's 1 m and 3.3 m), every `stride`-th pixel, and optionally "
+          "only pixels with active brightness >= min_brightness. Frames run in parallel, a chunk at a time, so "
+          "memory holds the output and one chunk of pixels. With `icp`, each frame is first registered "
+          "(point-to-plane, seeded by the device pose) against the map fused so far, frame after frame; the "
+          "per-frame corrections are reported.")
+      .input<DepthSequence>("depth", "posed depth frames from a reader")
+      .output<PointCloud>("cloud", "all frames' points in the world frame")
+      .output<ScanSet>("scans", "one scan per frame with its sensor origin, for free-space ray casting")
+      .param(ParamSpec::real("min_range", 1.0).range(0, 100).with_unit("m").describe("nearer points are dropped"))
+      .param(ParamSpec::real("max_range", 3.3).range(0, 100).with_unit("m").describe("farther points are dropped"))
+      .param(ParamSpec::integer("stride", 1).range(1, 64).with_unit("px").describe("use every n-th row and column"))
+      .param(ParamSpec::real("min_brightness", 0).make_optional().range(0, 65535)
+                 .describe("drop pixels with lower active brightness; frames must have brightness images"))
+      .param(ParamSpec::boolean("icp", false).describe("refine each frame's pose against the map so far"))
+      .param(ParamSpec::real("icp_voxel", 0.05).range(0.005, 1).with_unit("m")
+                 .describe("voxel of the ICP map (surface elements are fitted over 3x3x3 voxels)"))
+      .param(ParamSpec::real("icp_max_distance", 0.05).range(0.001, 1).with_unit("m")
+                 .describe("correspondence gate; at most icp_voxel"))
+      .param(ParamSpec::integer("icp_iterations", 20).range(1, 200).describe("Gauss-Newton steps per frame"))
+      .param(ParamSpec::integer("icp_points", 3000).range(50, 1000000).with_unit("points")
+                 .describe("points of each frame used to register it"));
+}
+
+DepthFuserNode::DepthFuserNode(const Params& p) {
+  options_.min_range = p.get<double>("min_range");
+  options_.max_range = p.get<double>("max_range");
+  if (options_.min_range >= options_.max_range)
+    throw ParamError("max_range", fmt::format("max_range {} must exceed min_range {}", options_.max_range,
+                                              options_.min_range));
+  options_.stride = p.get<int>("stride");
+  options_.min_brightness = p.get_optional<double>("min_brightness");
+  options_.icp = p.get<bool>("icp");
+  if (options_.icp) {
+    options_.icp_voxel = p.get<double>("icp_voxel");
+    options_.icp_max_distance = p.get<double>("icp_max_distance");
+    if (options_.icp_max_distance > options_.icp_voxel)
+      throw ParamError("icp_max_distance", fmt::format("icp_max_distance {} exceeds icp_voxel {}: the search covers "
+                                                       "one voxel around a point", options_.icp_max_distance,
+                                                       options_.icp_voxel));
+    options_.icp_iterations = p.get<int>("icp_iterations");
+    options_.icp_points = p.get<std::size_t>("icp_points");
+  }
+}
+
+void DepthFuserNode::run(Context& ctx) {
+  const auto seq = ctx.input<DepthSequence>("depth");
+  const auto t0 = std::chrono::steady_clock::now();
+  FusionResult r = fuse_depth(*seq, options_, ctx.threads(), [&](double f) { ctx.progress(f); });
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  ctx.metric("frames", static_cast<std::int64_t>(seq->frames.size()));
+  ctx.metric("pixels", static_cast<std::int64_t>(r.pixels));
+  ctx.metric("points", static_cast<std::int64_t>(r.cloud->size()));
+  ctx.metric("seconds", seconds);
+  ctx.metric("points_per_second", seconds > 0 ? r.cloud->size() / seconds : 0.0);
+  if (options_.icp) {
+    std::vector<double> t, a;
+    std::int64_t unregistered = 0;
+    double tsum = 0, asum = 0, tmax = 0, amax = 0;
+    for (std::size_t i = 0; i < r.corrections.size(); ++i) {
+      const auto& c = r.corrections[i];
+      t.push_back(c.translation);
+      a.push_back(c.angle);
+      // The first frame seeds the map and has nothing to register against.
+      if (!c.registered && i > 0) ++unregistered;
+      tsum += c.translation;
+      asum += c.angle;
+      tmax = std::max(tmax, c.translation);
+      amax = std::max(amax, c.angle);
+    }
+    const double n = std::max<std::size_t>(1, r.corrections.size() > 1 ? r.corrections.size() - 1 : 1);
+    ctx.metric("icp_mean_translation", tsum / n);
+    ctx.metric("icp_max_translation", tmax);
+    ctx.metric("icp_mean_angle", asum / n);
+    ctx.metric("icp_max_angle", amax);
+    ctx.metric("icp_translation", t);
+    ctx.metric("icp_angle", a);
+    ctx.metric("icp_unregistered", unregistered);
+  }
+  ctx.output("cloud", r.cloud);
+  ctx.output("scans", r.scans);
+}
+
+}  // namespace cellmap::mapping

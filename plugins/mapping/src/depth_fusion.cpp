@@ -1,0 +1,163 @@
+#include "depth_fusion.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <exception>
+
+#include "cellmap/error.hpp"
+#include "icp.hpp"
+#include "voxel_map.hpp"
+
+namespace cellmap::mapping {
+
+std::vector<float> ray_norms(const DepthSequence& seq) {
+  std::vector<float> n(seq.rays.size());
+  for (std::size_t i = 0; i < n.size(); ++i) n[i] = seq.rays[i].norm();
+  return n;
+}
+
+void check_sequence(const DepthSequence& seq) {
+  const std::size_t px = static_cast<std::size_t>(seq.width) * seq.height;
+  if (seq.width <= 0 || seq.height <= 0) throw Error(fmt::format("depth sequence: size {}x{}", seq.width, seq.height));
+  if (seq.rays.size() != px)
+    throw Error(fmt::format("depth sequence: {} rays for {}x{} pixels", seq.rays.size(), seq.width, seq.height));
+  if (!seq.load) throw Error("depth sequence: no frame loader");
+  if (seq.frames.empty()) throw Error("depth sequence: no frames");
+  if (!(seq.depth_scale > 0)) throw Error(fmt::format("depth sequence: depth scale {}", seq.depth_scale));
+}
+
+void unproject_frame(const DepthSequence& seq, std::size_t index, const DepthImage& im, const FusionOptions& o,
+                     const std::vector<float>& norms, const Eigen::Isometry3d& pose,
+                     std::vector<Eigen::Vector3f>& out) {
+  const std::size_t px = static_cast<std::size_t>(seq.width) * seq.height;
+  const std::string& src = seq.frames[index].source;
+  if (im.depth.size() != px)
+    throw Error(fmt::format("{}: {} depth pixels, expected {}x{}", src, im.depth.size(), seq.width, seq.height));
+  const bool bright = o.min_brightness.has_value();
+  if (bright && im.brightness.size() != px)
+    throw Error(fmt::format("{}: min_brightness is set but the frame has no active-brightness image", src));
+  const Eigen::Matrix3f R = pose.linear().cast<float>();
+  const Eigen::Vector3f t = pose.translation().cast<float>();
+  const float scale = static_cast<float>(seq.depth_scale);
+  const float lo = static_cast<float>(o.min_range), hi = static_cast<float>(o.max_range);
+  const float ab_min = bright ? static_cast<float>(*o.min_brightness) : 0.0f;
+  const int s = std::max(1, o.stride);
+  out.clear();
+  out.reserve(px / (static_cast<std::size_t>(s) * s) + seq.width);
+  for (int v = 0; v < seq.height; v += s) {
+    const std::size_t row = static_cast<std::size_t>(v) * seq.width;
+    for (int u = 0; u < seq.width; u += s) {
+      const std::size_t i = row + u;
+      const std::uint16_t d = im.depth[i];
+      if (d == 0) continue;
+      const float metres = d * scale;
+      const float range = metres * norms[i];
+      // A zero ray has zero range and falls below any positive minimum; with min_range 0 it is caught here.
+      if (range < lo || range > hi || norms[i] == 0.0f) continue;
+      if (bright && im.brightness[i] < ab_min) continue;
+      out.push_back(R * (metres * seq.rays[i]) + t);
+    }
+  }
+}
+
+namespace {
+
+// How far the sensor moved and turned: independent of where the world origin happens to be.
+Eigen::Vector3d correction_of(const Eigen::Isometry3d& refined, const Eigen::Isometry3d& device, double& angle) {
+  angle = Eigen::AngleAxisd(refined.linear() * device.linear().transpose()).angle() * 180.0 / M_PI;
+  return refined.translation() - device.translation();
+}
+
+// Runs f(i) for frames [begin, end) in parallel; rethrows the error of the lowest failing frame.
+template <class F>
+void parallel_frames(std::size_t begin, std::size_t end, int threads, F&& f) {
+  std::vector<std::exception_ptr> errors(end - begin);
+  const std::int64_t n = static_cast<std::int64_t>(end - begin);
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
+  for (std::int64_t k = 0; k < n; ++k) {
+    try {
+      f(begin + static_cast<std::size_t>(k));
+    } catch (...) {
+      errors[static_cast<std::size_t>(k)] = std::current_exception();
+    }
+  }
+  for (auto& e : errors)
+    if (e) std::rethrow_exception(e);
+}
+
+}  // namespace
+
+FusionResult fuse_depth(const DepthSequence& seq, const FusionOptions& o, int threads,
+                        const std::function<void(double)>& progress) {
+  check_sequence(seq);
+  threads = std::max(1, threads);
+  const std::vector<float> norms = ray_norms(seq);
+  const std::size_t frames = seq.frames.size();
+  const std::size_t chunk = o.chunk_frames ? o.chunk_frames : static_cast<std::size_t>(4 * threads);
+  FusionResult r;
+  r.cloud = std::make_shared<PointCloud>();
+  r.scans = std::make_shared<ScanSet>();
+  r.cloud->frame = r.scans->frame = seq.frame;
+  r.poses.resize(frames);
+  r.corrections.resize(frames);
+  std::vector<std::shared_ptr<PointCloud>> clouds(frames);
+  std::unique_ptr<VoxelMap> map;
+  if (o.icp) map = std::make_unique<VoxelMap>(o.icp_voxel);
+  IcpOptions icp;
+  icp.max_distance = o.icp_max_distance;
+  icp.iterations = o.icp_iterations;
+  const int s = std::max(1, o.stride);
+  const std::size_t per_frame =
+      static_cast<std::size_t>((seq.width + s - 1) / s) * static_cast<std::size_t>((seq.height + s - 1) / s);
+
+  for (std::size_t begin = 0; begin < frames; begin += chunk) {
+    const std::size_t end = std::min(frames, begin + chunk);
+    // With ICP the points stay in the camera frame until the frame's pose is refined.
+    parallel_frames(begin, end, threads, [&](std::size_t i) {
+      thread_local DepthImage image;
+      seq.load(i, image);
+      auto cloud = std::make_shared<PointCloud>();
+      cloud->frame = seq.frame;
+      unproject_frame(seq, i, image, o, norms, o.icp ? Eigen::Isometry3d::Identity() : seq.frames[i].camera_to_world,
+                      cloud->points);
+      clouds[i] = std::move(cloud);
+    });
+    for (std::size_t i = begin; i < end; ++i) {
+      r.poses[i] = seq.frames[i].camera_to_world;
+      if (!o.icp) continue;
+      auto& pts = clouds[i]->points;
+      if (map->size() > 0 && !pts.empty()) {
+        std::vector<Eigen::Vector3f> sample;
+        const std::size_t step = std::max<std::size_t>(1, pts.size() / std::max<std::size_t>(1, o.icp_points));
+        for (std::size_t k = 0; k < pts.size(); k += step) sample.push_back(pts[k]);
+        const IcpResult res = point_to_plane_icp(sample, r.poses[i], *map, icp, threads);
+        if (res.registered) {
+          double angle = 0;
+          r.corrections[i].translation = correction_of(res.pose, r.poses[i], angle).norm();
+          r.corrections[i].angle = angle;
+          r.corrections[i].registered = true;
+          r.poses[i] = res.pose;
+        }
+      }
+      const Eigen::Matrix3f R = r.poses[i].linear().cast<float>();
+      const Eigen::Vector3f t = r.poses[i].translation().cast<float>();
+      for (auto& p : pts) p = R * p + t;
+      map->insert(pts, threads);
+    }
+    if (progress) progress(static_cast<double>(end) / frames);
+  }
+  std::size_t total = 0;
+  for (const auto& c : clouds) total += c->size();
+  r.cloud->points.reserve(total);
+  r.scans->scans.reserve(frames);
+  for (std::size_t i = 0; i < frames; ++i) {
+    r.cloud->points.insert(r.cloud->points.end(), clouds[i]->points.begin(), clouds[i]->points.end());
+    r.scans->scans.push_back({r.poses[i].translation(), clouds[i]});
+  }
+  r.pixels = per_frame * frames;
+  return r;
+}
+
+}  // namespace cellmap::mapping

@@ -1,0 +1,59 @@
+#pragma once
+#include <Eigen/Geometry>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "cellmap/types/cloud.hpp"
+#include "cellmap/types/depth.hpp"
+#include "cellmap/types/scans.hpp"
+
+namespace cellmap::mapping {
+
+struct FusionOptions {
+  double min_range = 1.0;   // metres from the sensor, along the ray
+  double max_range = 3.3;
+  int stride = 1;           // every stride-th pixel in both directions
+  std::optional<double> min_brightness;  // drop pixels whose active brightness is below this
+  bool icp = false;
+  double icp_voxel = 0.05;         // map voxel for ICP, metres
+  double icp_max_distance = 0.05;  // correspondence gate, metres (<= icp_voxel)
+  int icp_iterations = 20;
+  std::size_t icp_points = 3000;   // source points per frame used by ICP
+  std::size_t chunk_frames = 0;    // frames loaded at once; 0: 4 per thread
+};
+
+struct FrameCorrection {
+  double translation = 0;  // metres the sensor origin moved
+  double angle = 0;        // degrees it turned
+  bool registered = false;
+};
+
+struct FusionResult {
+  std::shared_ptr<PointCloud> cloud;
+  std::shared_ptr<ScanSet> scans;
+  std::vector<Eigen::Isometry3d> poses;      // camera_to_world used for each frame
+  std::vector<FrameCorrection> corrections;  // per frame, when ICP ran
+  std::size_t pixels = 0;                    // pixels looked at (after stride)
+};
+
+// Unprojects one frame: keeps pixels with a ray, a depth, a range inside [min, max] and enough brightness, and
+// writes pose * point. Throws Error naming the frame when it asks for brightness the frame lacks.
+void unproject_frame(const DepthSequence& seq, std::size_t index, const DepthImage& image, const FusionOptions& o,
+                     const std::vector<float>& ray_norms, const Eigen::Isometry3d& pose,
+                     std::vector<Eigen::Vector3f>& out);
+
+// Length of every ray: range = depth * scale * |ray| for both range and z-depth sensors.
+std::vector<float> ray_norms(const DepthSequence& seq);
+
+// Fuses all frames: in parallel over frames, chunk by chunk so only a chunk's pixels are ever loaded; with ICP,
+// frames are registered one after another against the map fused so far (the search itself is parallel).
+// `progress` is called from the calling thread between chunks with the fraction done.
+FusionResult fuse_depth(const DepthSequence& seq, const FusionOptions& options, int threads,
+                        const std::function<void(double)>& progress = {});
+
+// Checks that a sequence is usable (rays match the size, a load function, frames present); Error otherwise.
+void check_sequence(const DepthSequence& seq);
+
+}  // namespace cellmap::mapping

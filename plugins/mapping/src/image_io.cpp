@@ -1,0 +1,242 @@
+#include "image_io.hpp"
+
+#include <fmt/format.h>
+#include <png.h>
+
+#include <cctype>
+#include <csetjmp>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+
+#include "cellmap/error.hpp"
+
+namespace cellmap::mapping {
+
+std::vector<unsigned char> read_file_bytes(const std::filesystem::path& file, const std::string& what) {
+  std::ifstream in(file, std::ios::binary | std::ios::ate);
+  if (!in) throw Error(what + ": cannot open");
+  const auto size = static_cast<std::size_t>(in.tellg());
+  std::vector<unsigned char> bytes(size);
+  in.seekg(0);
+  if (size && !in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(size)))
+    throw Error(what + ": read failed");
+  return bytes;
+}
+
+namespace {
+
+// Netpbm header: magic, then three integers separated by whitespace and #-comments, then one whitespace byte.
+struct PgmHeader {
+  ImageSize size;
+  int maxval = 0;
+  std::size_t data_offset = 0;
+};
+
+PgmHeader parse_pgm_header(const unsigned char* d, std::size_t n, const std::string& what) {
+  if (n < 2 || d[0] != 'P' || d[1] != '5') throw Error(what + ": not a binary PGM (magic is not P5)");
+  std::size_t i = 2;
+  long values[3] = {0, 0, 0};
+  const char* names[3] = {"width", "height", "maxval"};
+  for (int k = 0; k < 3; ++k) {
+    for (;;) {
+      while (i < n && std::isspace(d[i])) ++i;
+      if (i < n && d[i] == '#') {
+        while (i < n && d[i] != '\n') ++i;
+        continue;
+      }
+      break;
+    }
+    if (i >= n || !std::isdigit(d[i])) throw Error(fmt::format("{}: PGM header: {} missing", what, names[k]));
+    long v = 0;
+    while (i < n && std::isdigit(d[i])) {
+      v = v * 10 + (d[i] - '0');
+      if (v > 1000000) throw Error(fmt::format("{}: PGM header: {} too large", what, names[k]));
+      ++i;
+    }
+    values[k] = v;
+  }
+  if (i >= n || !std::isspace(d[i])) throw Error(what + ": PGM header: no whitespace after maxval");
+  PgmHeader h;
+  h.size = {static_cast<int>(values[0]), static_cast<int>(values[1])};
+  h.maxval = static_cast<int>(values[2]);
+  h.data_offset = i + 1;
+  if (h.size.width <= 0 || h.size.height <= 0)
+    throw Error(fmt::format("{}: PGM header: size {}x{}", what, h.size.width, h.size.height));
+  if (h.maxval <= 0 || h.maxval > 65535) throw Error(fmt::format("{}: PGM header: maxval {}", what, h.maxval));
+  return h;
+}
+
+}  // namespace
+
+ImageSize decode_pgm(const unsigned char* d, std::size_t n, const std::string& what, std::vector<std::uint16_t>& out) {
+  const PgmHeader h = parse_pgm_header(d, n, what);
+  const std::size_t pixels = static_cast<std::size_t>(h.size.width) * h.size.height;
+  const std::size_t bytes_per = h.maxval > 255 ? 2 : 1;
+  const std::size_t have = n - h.data_offset;
+  if (have < pixels * bytes_per)
+    throw Error(fmt::format("{}: truncated: {} of {} pixel bytes ({}x{}, maxval {})", what, have, pixels * bytes_per,
+                            h.size.width, h.size.height, h.maxval));
+  out.resize(pixels);
+  const unsigned char* p = d + h.data_offset;
+  if (bytes_per == 2) {
+    for (std::size_t i = 0; i < pixels; ++i)
+      out[i] = static_cast<std::uint16_t>((p[2 * i] << 8) | p[2 * i + 1]);
+  } else {
+    for (std::size_t i = 0; i < pixels; ++i) out[i] = p[i];
+  }
+  return h.size;
+}
+
+ImageSize pgm_size(const std::filesystem::path& file, const std::string& what) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw Error(what + ": cannot open");
+  std::vector<unsigned char> head(512);
+  in.read(reinterpret_cast<char*>(head.data()), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<std::size_t>(in.gcount()));
+  return parse_pgm_header(head.data(), head.size(), what).size;
+}
+
+namespace {
+
+struct PngSource {
+  const unsigned char* data;
+  std::size_t size;
+  std::size_t pos;
+  char error[256];
+};
+
+void png_error_fn(png_structp png, png_const_charp msg) {
+  auto* src = static_cast<PngSource*>(png_get_error_ptr(png));
+  std::snprintf(src->error, sizeof(src->error), "%s", msg);
+  png_longjmp(png, 1);
+}
+void png_warning_fn(png_structp, png_const_charp) {}
+
+void png_read_fn(png_structp png, png_bytep out, png_size_t len) {
+  auto* src = static_cast<PngSource*>(png_get_io_ptr(png));
+  if (src->pos + len > src->size) png_error(png, "truncated (file ends inside the image data)");
+  std::memcpy(out, src->data + src->pos, len);
+  src->pos += len;
+}
+
+// libpng reports errors by longjmp: nothing in this frame may need a destructor, so the caller owns all memory.
+// Returns 0 on success, 1 on a libpng error, 2 on an unsupported format (message in src->error).
+int png_decode_raw(PngSource* src, bool header_only, int* w, int* h, int* depth, int* colour, std::uint16_t* pixels,
+                   std::size_t capacity) {
+  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, src, png_error_fn, png_warning_fn);
+  if (!png) return 1;
+  png_infop info = png_create_info_struct(png);
+  if (!info) {
+    png_destroy_read_struct(&png, nullptr, nullptr);
+    return 1;
+  }
+  if (setjmp(png_jmpbuf(png))) {
+    png_destroy_read_struct(&png, &info, nullptr);
+    return 1;
+  }
+  png_set_read_fn(png, src, png_read_fn);
+  png_read_info(png, info);
+  *w = static_cast<int>(png_get_image_width(png, info));
+  *h = static_cast<int>(png_get_image_height(png, info));
+  *depth = png_get_bit_depth(png, info);
+  *colour = png_get_color_type(png, info);
+  if (header_only || !pixels) {
+    png_destroy_read_struct(&png, &info, nullptr);
+    return 0;
+  }
+  if (*colour != PNG_COLOR_TYPE_GRAY || (*depth != 16 && *depth != 8) ||
+      static_cast<std::size_t>(*w) * static_cast<std::size_t>(*h) > capacity) {
+    png_destroy_read_struct(&png, &info, nullptr);
+    return 2;
+  }
+  if (*depth == 16) {
+    const std::uint16_t one = 1;
+    if (*reinterpret_cast<const unsigned char*>(&one) == 1) png_set_swap(png);
+  } else {
+    png_set_expand_16(png);  // widens 8-bit grey to 16 bits, v -> v * 257
+  }
+  const int passes = png_set_interlace_handling(png);
+  png_read_update_info(png, info);
+  for (int pass = passes; pass > 0; --pass)
+    for (int y = 0; y < *h; ++y) png_read_row(png, reinterpret_cast<png_bytep>(pixels + static_cast<std::size_t>(y) * *w), nullptr);
+  png_read_end(png, nullptr);
+  png_destroy_read_struct(&png, &info, nullptr);
+  return 0;
+}
+
+}  // namespace
+
+ImageSize decode_png(const unsigned char* data, std::size_t size, const std::string& what,
+                     std::vector<std::uint16_t>& out) {
+  if (size < 8 || png_sig_cmp(data, 0, 8) != 0) throw Error(what + ": not a PNG (bad signature)");
+  PngSource src{data, size, 0, {0}};
+  int w = 0, h = 0, depth = 0, colour = 0;
+  if (png_decode_raw(&src, true, &w, &h, &depth, &colour, nullptr, 0) != 0)
+    throw Error(fmt::format("{}: corrupt PNG: {}", what, src.error));
+  if (colour != PNG_COLOR_TYPE_GRAY || (depth != 16 && depth != 8))
+    throw Error(fmt::format("{}: expected a greyscale 16-bit depth PNG, got colour type {} with {} bits", what,
+                            colour, depth));
+  out.assign(static_cast<std::size_t>(w) * h, 0);
+  src = PngSource{data, size, 0, {0}};
+  if (png_decode_raw(&src, false, &w, &h, &depth, &colour, out.data(), out.size()) != 0)
+    throw Error(fmt::format("{}: corrupt PNG: {}", what, src.error));
+  return {w, h};
+}
+
+ImageSize png_size(const std::filesystem::path& file, const std::string& what) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw Error(what + ": cannot open");
+  std::vector<unsigned char> head(4096);
+  in.read(reinterpret_cast<char*>(head.data()), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<std::size_t>(in.gcount()));
+  if (head.size() < 8 || png_sig_cmp(head.data(), 0, 8) != 0) throw Error(what + ": not a PNG (bad signature)");
+  PngSource src{head.data(), head.size(), 0, {0}};
+  int w = 0, h = 0, depth = 0, colour = 0;
+  if (png_decode_raw(&src, true, &w, &h, &depth, &colour, nullptr, 0) != 0)
+    throw Error(fmt::format("{}: corrupt PNG: {}", what, src.error));
+  return {w, h};
+}
+
+void load_depth_image(const std::filesystem::path& file, const std::string& what, ImageSize expect,
+                      std::vector<std::uint16_t>& out) {
+  const auto bytes = read_file_bytes(file, what);
+  const std::string ext = file.extension().string();
+  ImageSize got;
+  if (ext == ".png" || ext == ".PNG") got = decode_png(bytes.data(), bytes.size(), what, out);
+  else got = decode_pgm(bytes.data(), bytes.size(), what, out);
+  if (expect.width && (got.width != expect.width || got.height != expect.height))
+    throw Error(fmt::format("{}: image is {}x{}, expected {}x{}", what, got.width, got.height, expect.width,
+                            expect.height));
+}
+
+std::vector<unsigned char> encode_pgm16(int width, int height, const std::vector<std::uint16_t>& pixels) {
+  const std::string head = fmt::format("P5\n{} {}\n65535\n", width, height);
+  std::vector<unsigned char> out(head.begin(), head.end());
+  out.reserve(head.size() + pixels.size() * 2);
+  for (auto v : pixels) {
+    out.push_back(static_cast<unsigned char>(v >> 8));
+    out.push_back(static_cast<unsigned char>(v & 0xFF));
+  }
+  return out;
+}
+
+void write_pgm16(const std::filesystem::path& file, int width, int height, const std::vector<std::uint16_t>& pixels) {
+  const auto bytes = encode_pgm16(width, height, pixels);
+  std::ofstream out(file, std::ios::binary);
+  out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+  if (!out) throw Error(file.string() + ": write failed");
+}
+
+void write_png16(const std::filesystem::path& file, int width, int height, const std::vector<std::uint16_t>& pixels) {
+  png_image img;
+  std::memset(&img, 0, sizeof(img));
+  img.version = PNG_IMAGE_VERSION;
+  img.width = static_cast<png_uint_32>(width);
+  img.height = static_cast<png_uint_32>(height);
+  img.format = PNG_FORMAT_LINEAR_Y;  // 16-bit linear grey, written without gamma changes
+  if (!png_image_write_to_file(&img, file.c_str(), 0, pixels.data(), 0, nullptr))
+    throw Error(file.string() + ": PNG write failed: " + img.message);
+}
+
+}  // namespace cellmap::mapping

@@ -1,0 +1,39 @@
+#pragma once
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace cellmap::mapping {
+
+struct ImageSize {
+  int width = 0;
+  int height = 0;
+};
+
+// The whole file; throws Error naming `what` when it cannot be read.
+std::vector<unsigned char> read_file_bytes(const std::filesystem::path& file, const std::string& what);
+
+// Binary PGM (P5). maxval above 255 means two bytes per sample, big-endian (the Netpbm rule, and what
+// StreamRecorder writes); maxval up to 255 is widened. Throws Error "`what`: ..." for a bad header or short data.
+ImageSize decode_pgm(const unsigned char* data, std::size_t size, const std::string& what,
+                     std::vector<std::uint16_t>& out);
+
+// 16-bit greyscale PNG through libpng (8-bit greyscale is widened). Throws Error "`what`: ..." when corrupt.
+ImageSize decode_png(const unsigned char* data, std::size_t size, const std::string& what,
+                     std::vector<std::uint16_t>& out);
+// Only the header: size of the image, for readers that must know it before loading any frame.
+ImageSize png_size(const std::filesystem::path& file, const std::string& what);
+ImageSize pgm_size(const std::filesystem::path& file, const std::string& what);
+
+// Decodes by extension (.png or .pgm) into `out`; checks the size against `expect` when it is non-zero.
+void load_depth_image(const std::filesystem::path& file, const std::string& what, ImageSize expect,
+                      std::vector<std::uint16_t>& out);
+
+// Writers, for tests, benchmarks and synthetic recordings.
+std::vector<unsigned char> encode_pgm16(int width, int height, const std::vector<std::uint16_t>& pixels);
+void write_pgm16(const std::filesystem::path& file, int width, int height, const std::vector<std::uint16_t>& pixels);
+void write_png16(const std::filesystem::path& file, int width, int height, const std::vector<std::uint16_t>& pixels);
+
+}  // namespace cellmap::mapping

@@ -1,0 +1,53 @@
+#include <fmt/format.h>
+
+#include "nodes.hpp"
+
+namespace cellmap::mapping {
+
+NodeSpec MeshSamplerNode::spec() {
+  return NodeSpec("mapping.mesh_sampler", "Uniform random points on a triangle mesh (area-weighted)")
+      .describe(
+          "Picks a triangle with probability proportional to its area (alias table), then a uniform point in it "
+          "(barycentric coordinates with the square-root trick). Degenerate triangles never yield a point. The "
+          "same seed gives the same cloud whatever the thread count.")
+      .input<TriangleMesh>("mesh", "surface to sample, e.g. the HoloLens spatial-mapping mesh")
+      .output<PointCloud>("cloud", "sampled points (with normals when asked)")
+      .param(ParamSpec::choice("mode", "count", {"count", "density"})
+                 .describe("count: exactly `count` points; density: area x `density` points"))
+      .param(ParamSpec::integer("count", 1000000).range(1, 2e9).with_unit("points")
+                 .describe("number of points (mode count)"))
+      .param(ParamSpec::real("density", 10000).range(1e-6, 1e9).with_unit("points/m^2")
+                 .describe("points per square metre of surface (mode density)"))
+      .param(ParamSpec::integer("seed", 0).at_least(0).describe("random seed; same seed, same points"))
+      .param(ParamSpec::choice("normals", "none", {"none", "face", "vertex"})
+                 .describe("face: the triangle's normal (winding order); vertex: interpolated vertex normals"));
+}
+
+MeshSamplerNode::MeshSamplerNode(const Params& p) {
+  if (p.get<std::string>("mode") == "count") count_ = p.get<std::int64_t>("count");
+  else density_ = p.get<double>("density");
+  options_.seed = static_cast<std::uint64_t>(p.get<std::int64_t>("seed"));
+  const auto n = p.get<std::string>("normals");
+  options_.normals = n == "face" ? SampleNormals::Face : n == "vertex" ? SampleNormals::Vertex : SampleNormals::None;
+}
+
+void MeshSamplerNode::run(Context& ctx) {
+  const auto mesh = ctx.input<TriangleMesh>("mesh");
+  const std::string what = fmt::format("{}: input 'mesh'", ctx.node_id());
+  SampleOptions o = options_;
+  const double area = mesh->area();
+  o.count = count_ ? *count_ : count_for_density(area, density_);
+  if (o.count == 0)
+    throw Error(fmt::format("{}: density {} on {:.4g} m^2 gives no points", what, density_, area));
+  auto cloud = std::make_shared<PointCloud>(sample_mesh(*mesh, o, ctx.threads(), what));
+  std::int64_t degenerate = 0;
+  for (double a : triangle_areas(*mesh, ctx.threads(), what)) degenerate += a == 0.0;
+  ctx.metric("points", static_cast<std::int64_t>(cloud->size()));
+  ctx.metric("triangles", static_cast<std::int64_t>(mesh->triangles.size()));
+  ctx.metric("degenerate_triangles", degenerate);
+  ctx.metric("area", area);
+  ctx.metric("density", area > 0 ? cloud->size() / area : 0.0);
+  ctx.output("cloud", std::move(cloud));
+}
+
+}  // namespace cellmap::mapping

@@ -1,0 +1,31 @@
+#pragma once
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace cellmap::mapping {
+
+// z-depth camera: ray of pixel (u, v) is ((u - cx) / fx, (v - cy) / fy, 1), u the column, pixel centres at integers.
+std::vector<Eigen::Vector3f> pinhole_rays(int width, int height, double fx, double fy, double cx, double cy);
+
+// StreamRecorder `*_lut.bin`: width*height float32 (x, y, z) unit rays, row-major. A ray with z = 0 (or not
+// finite) is a pixel that never measures and becomes the zero ray. Throws Error for a file of the wrong size.
+std::vector<Eigen::Vector3f> read_lut(const std::filesystem::path& file, const std::string& what, int width,
+                                      int height);
+void write_lut(const std::filesystem::path& file, const std::vector<Eigen::Vector3f>& rays);
+
+// hl2ss calibration folder of one Research Mode depth camera.
+struct Hl2ssCalibration {
+  int width = 0;
+  int height = 0;
+  std::vector<Eigen::Vector3f> rays;  // normalize([x, y, 1]) from uv2xy.bin
+  double depth_scale = 0.001;         // metres per unit: 1 / scale.bin
+  Eigen::Isometry3d rig_to_camera = Eigen::Isometry3d::Identity();  // extrinsics.bin, transposed to column form
+};
+// uv2xy.bin is height x width x 2 float32; scale.bin one float32; extrinsics.bin 4x4 float32 stored in the
+// row-vector convention (p_cam^T = p_rig^T * E), so the column-form rig-to-camera matrix is E^T.
+Hl2ssCalibration read_hl2ss_calibration(const std::filesystem::path& folder, int width, int height);
+
+}  // namespace cellmap::mapping

@@ -1,0 +1,152 @@
+#include <gtest/gtest.h>
+#include <pcl/kdtree/kdtree_flann.h>
+#include <pcl/point_types.h>
+
+#include <algorithm>
+#include <cstring>
+#include <fstream>
+
+#include "depth_folder_reader.hpp"
+#include "depth_fusion.hpp"
+#include "pose_files.hpp"
+#include "test_util.hpp"
+
+namespace cellmap::mapping {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path redwood() { return test::data_dir() / "rgbd/redwood-icl-livingroom-5"; }
+
+std::shared_ptr<DepthSequence> redwood_sequence(const fs::path& trajectory) {
+  DepthFolderOptions o;
+  o.folder = redwood();
+  o.trajectory = trajectory;
+  o.intrinsics = redwood() / "camera_primesense.json";
+  return read_depth_folder(o);
+}
+
+// Median distance from each point of `a` to its nearest neighbour in `b` (PCL's k-d tree is the judge).
+double median_nn(const PointCloud& a, const PointCloud& b) {
+  pcl::PointCloud<pcl::PointXYZ>::Ptr pb(new pcl::PointCloud<pcl::PointXYZ>);
+  for (const auto& p : b.points) pb->push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
+  pcl::KdTreeFLANN<pcl::PointXYZ> tree;
+  tree.setInputCloud(pb);
+  std::vector<double> d;
+  std::vector<int> idx(1);
+  std::vector<float> sq(1);
+  for (std::size_t i = 0; i < a.size(); i += 7) {
+    tree.nearestKSearch(pcl::PointXYZ(a.points[i].x(), a.points[i].y(), a.points[i].z()), 1, idx, sq);
+    d.push_back(std::sqrt(sq[0]));
+  }
+  std::nth_element(d.begin(), d.begin() + d.size() / 2, d.end());
+  return d[d.size() / 2];
+}
+
+FusionOptions wide() {
+  FusionOptions f;
+  f.min_range = 0.3;
+  f.max_range = 5.0;
+  return f;
+}
+
+void write_log(const fs::path& file, const std::vector<Eigen::Isometry3d>& poses) {
+  std::string s;
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    s += std::to_string(i) + " " + std::to_string(i) + " " + std::to_string(i + 1) + "\n";
+    const Eigen::Matrix4d m = poses[i].matrix();
+    for (int r = 0; r < 4; ++r) {
+      char line[200];
+      std::snprintf(line, sizeof(line), "%.17g %.17g %.17g %.17g\n", m(r, 0), m(r, 1), m(r, 2), m(r, 3));
+      s += line;
+    }
+  }
+  test::write_text(file, s);
+}
+
+TEST(RedwoodFusion, OverlappingFramesAgreeWithTrajectoryLog) {
+  const auto seq = redwood_sequence(redwood() / "trajectory.log");
+  const auto r = fuse_depth(*seq, wide(), 2);
+  ASSERT_EQ(r.scans->scans.size(), 5u);
+  EXPECT_GT(r.cloud->size(), 5u * 200000u);
+  for (int i = 0; i + 1 < 5; ++i) {
+    const double m = median_nn(*r.scans->scans[i + 1].cloud, *r.scans->scans[i].cloud);
+    EXPECT_LT(m, 0.01) << "frames " << i << " and " << i + 1;
+  }
+  EXPECT_LT(median_nn(*r.scans->scans[4].cloud, *r.scans->scans[0].cloud), 0.01);
+}
+
+TEST(RedwoodFusion, TheCameraConventionIsCheckedNotAssumed) {
+  // Read as world-to-camera instead, the same poses tear the frames apart: the agreement test above can fail.
+  const auto seq = redwood_sequence(redwood() / "trajectory.log");
+  std::vector<Eigen::Isometry3d> inverted;
+  for (const auto& f : seq->frames) inverted.push_back(f.camera_to_world.inverse());
+  const fs::path dir = test::fresh_dir("redwood_inverted");
+  write_log(dir / "inverted.log", inverted);
+  const auto bad = redwood_sequence(dir / "inverted.log");
+  const auto r = fuse_depth(*bad, wide(), 2);
+  EXPECT_GT(median_nn(*r.scans->scans[4].cloud, *r.scans->scans[0].cloud), 0.02);
+}
+
+TEST(RedwoodFusion, ResultDoesNotDependOnThreadsOrChunks) {
+  const auto seq = redwood_sequence(redwood() / "trajectory.log");
+  FusionOptions a = wide();
+  a.chunk_frames = 1;
+  const auto one = fuse_depth(*seq, a, 1);
+  FusionOptions b = wide();
+  const auto two = fuse_depth(*seq, b, 2);
+  ASSERT_EQ(one.cloud->size(), two.cloud->size());
+  EXPECT_EQ(0, std::memcmp(one.cloud->points.data(), two.cloud->points.data(), one.cloud->size() * 12));
+}
+
+TEST(RedwoodFusion, RangeCutOffAndStride) {
+  const auto seq = redwood_sequence(redwood() / "trajectory.log");
+  FusionOptions f;  // the paper's 1 m to 3.3 m
+  const auto r = fuse_depth(*seq, f, 2);
+  for (std::size_t s = 0; s < 5; ++s)
+    for (const auto& p : r.scans->scans[s].cloud->points) {
+      const double range = (p.cast<double>() - r.scans->scans[s].origin).norm();
+      ASSERT_GE(range, 1.0 - 1e-4);
+      ASSERT_LE(range, 3.3 + 1e-4);
+    }
+  FusionOptions g = f;
+  g.stride = 2;
+  const auto q = fuse_depth(*seq, g, 2);
+  EXPECT_NEAR(static_cast<double>(q.cloud->size()) / r.cloud->size(), 0.25, 0.02);
+  EXPECT_EQ(q.pixels, 5u * 320u * 240u);
+}
+
+TEST(RedwoodFusion, IcpUndoesAPerturbedDevicePose) {
+  const auto truth = redwood_sequence(redwood() / "trajectory.log");
+  std::vector<Eigen::Isometry3d> noisy;
+  for (std::size_t i = 0; i < truth->frames.size(); ++i) {
+    Eigen::Isometry3d e = Eigen::Isometry3d::Identity();
+    if (i > 0) {
+      e.linear() = Eigen::AngleAxisd(0.8 * M_PI / 180.0, Eigen::Vector3d(0.3, 1, 0.2).normalized()).toRotationMatrix();
+      e.translation() = Eigen::Vector3d(0.015, -0.01, 0.012) * (i % 2 ? 1.0 : -1.0);
+    }
+    noisy.push_back(e * truth->frames[i].camera_to_world);
+  }
+  const fs::path dir = test::fresh_dir("redwood_noisy");
+  write_log(dir / "noisy.log", noisy);
+  const auto seq = redwood_sequence(dir / "noisy.log");
+  FusionOptions f = wide();
+  f.icp = true;
+  const auto r = fuse_depth(*seq, f, 2);
+  EXPECT_FALSE(r.corrections[0].registered);
+  for (std::size_t i = 1; i < 5; ++i) {
+    EXPECT_TRUE(r.corrections[i].registered);
+    const Eigen::Isometry3d err = r.poses[i] * truth->frames[i].camera_to_world.inverse();
+    const double angle = Eigen::AngleAxisd(err.linear()).angle() * 180.0 / M_PI;
+    // Position error at the scene (about 2 m ahead) counts the rotation in too.
+    const Eigen::Vector3d ahead = truth->frames[i].camera_to_world * Eigen::Vector3d(0, 0, 2);
+    EXPECT_LT((err * ahead - ahead).norm(), 0.005) << "frame " << i;
+    EXPECT_LT(angle, 0.25) << "frame " << i;
+    EXPECT_GT(r.corrections[i].translation, 0.005) << "frame " << i;
+  }
+  const auto untouched = fuse_depth(*truth, f, 2);
+  for (std::size_t i = 1; i < 5; ++i) EXPECT_LT(untouched.corrections[i].angle, 0.1) << "frame " << i;
+}
+
+}  // namespace
+}  // namespace cellmap::mapping
