@@ -1,0 +1,119 @@
+#include "cell_grid.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include <fmt/format.h>
+
+#include "cellmap/error.hpp"
+#include "radix_sort.hpp"
+
+namespace cellmap::filters {
+namespace {
+
+constexpr std::uint64_t kEmpty = std::numeric_limits<std::uint64_t>::max();
+
+// Narrow keys halve the sort's memory traffic: most clouds need fewer than 2^32 cells.
+template <class Key, class KeyOf>
+void sort_into(std::size_t n, const KeyOf& key_of, int bits, int threads, std::vector<std::uint32_t>& order,
+               std::vector<std::uint32_t>& start, std::vector<std::uint64_t>& cell_key) {
+  std::vector<Key> keys(n);
+  order.resize(n);
+#pragma omp parallel for num_threads(threads) schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    keys[i] = static_cast<Key>(key_of(i));
+    order[i] = static_cast<std::uint32_t>(i);
+  }
+  radix_sort(keys, order, bits, threads);
+  for (std::size_t i = 0; i < n; ++i)
+    if (i == 0 || keys[i] != keys[i - 1]) {
+      start.push_back(static_cast<std::uint32_t>(i));
+      cell_key.push_back(keys[i]);
+    }
+  start.push_back(static_cast<std::uint32_t>(n));
+}
+
+}  // namespace
+
+CellGrid::CellGrid(const std::vector<Eigen::Vector3f>& points, double cell, int threads)
+    : cell_(cell), inv_(1.0 / cell) {
+  const std::size_t n = points.size();
+  if (n > std::numeric_limits<std::uint32_t>::max() - 1) throw Error("cloud has more than 4 billion points");
+  if (!(cell > 0) || !std::isfinite(inv_)) throw Error(fmt::format("grid cell size {} is not positive", cell));
+  double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
+  for (const auto& p : points)
+    for (int a = 0; a < 3; ++a) {
+      lo[a] = std::min(lo[a], static_cast<double>(p[a]));
+      hi[a] = std::max(hi[a], static_cast<double>(p[a]));
+    }
+  unsigned __int128 total = 1;
+  for (int a = 0; a < 3; ++a) {
+    const double l = std::floor(lo[a] * inv_), h = std::floor(hi[a] * inv_);
+    // 2^52: every cell coordinate is an exact double and the differences below cannot overflow.
+    if (std::abs(l) > 4.5e15 || std::abs(h) > 4.5e15)
+      throw Error(fmt::format("cell size {} m is too small for coordinates up to {} m (cell index beyond 2^52)",
+                              cell, std::max(std::abs(lo[a]), std::abs(hi[a]))));
+    lo_[a] = static_cast<std::int64_t>(l);
+    dim_[a] = static_cast<std::uint64_t>(static_cast<std::int64_t>(h) - lo_[a] + 1);
+    total *= dim_[a];
+  }
+  if (total > static_cast<unsigned __int128>(std::numeric_limits<std::uint64_t>::max() / 2))
+    throw Error(fmt::format("cell size {} m is too small for an extent of {} x {} x {} m (more than 2^63 cells)", cell,
+                            hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]));
+  const int bits = bits_for(total);
+  const auto key_of = [&](std::size_t i) { return linear(coords_of(points[i])); };
+  if (bits <= 32)
+    sort_into<std::uint32_t>(n, key_of, bits, threads, order_, start_, cell_key_);
+  else
+    sort_into<std::uint64_t>(n, key_of, bits, threads, order_, start_, cell_key_);
+
+  sorted_.resize(n);
+#pragma omp parallel for num_threads(threads) schedule(static)
+  for (std::size_t i = 0; i < n; ++i) sorted_[i] = points[order_[i]];
+
+  std::size_t slots = 16;
+  slot_shift_ = 60;
+  while (slots < 2 * cell_key_.size()) { slots *= 2; --slot_shift_; }
+  slot_key_.assign(slots, kEmpty);
+  slot_cell_.assign(slots, 0);
+  for (std::size_t c = 0; c < cell_key_.size(); ++c) {
+    std::size_t s = (cell_key_[c] * 0x9E3779B97F4A7C15ull) >> slot_shift_;
+    while (slot_key_[s] != kEmpty) s = (s + 1) & (slots - 1);
+    slot_key_[s] = cell_key_[c];
+    slot_cell_[s] = static_cast<std::uint32_t>(c);
+  }
+}
+
+CellGrid::Coords CellGrid::coords_of(const Eigen::Vector3f& p) const {
+  Coords k;
+  for (int a = 0; a < 3; ++a) {
+    const auto c = static_cast<std::int64_t>(std::floor(static_cast<double>(p[a]) * inv_)) - lo_[a];
+    k[a] = c;
+  }
+  return k;
+}
+
+CellGrid::Coords CellGrid::coords_of_cell(std::size_t c) const {
+  std::uint64_t key = cell_key_[c];
+  Coords k;
+  k[0] = static_cast<std::int64_t>(key % dim_[0]);
+  key /= dim_[0];
+  k[1] = static_cast<std::int64_t>(key % dim_[1]);
+  k[2] = static_cast<std::int64_t>(key / dim_[1]);
+  return k;
+}
+
+std::int64_t CellGrid::find(const Coords& k) const {
+  for (int a = 0; a < 3; ++a)
+    if (k[a] < 0 || static_cast<std::uint64_t>(k[a]) >= dim_[a]) return -1;
+  const std::uint64_t key = linear(k);
+  const std::size_t mask = slot_key_.size() - 1;
+  std::size_t s = (key * 0x9E3779B97F4A7C15ull) >> slot_shift_;
+  while (true) {
+    if (slot_key_[s] == key) return slot_cell_[s];
+    if (slot_key_[s] == kEmpty) return -1;
+    s = (s + 1) & mask;
+  }
+}
+
+}  // namespace cellmap::filters

@@ -1,0 +1,31 @@
+#pragma once
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cellmap/sdk.hpp"
+
+namespace cellmap::filters {
+
+enum class NanPolicy { Reject, Drop };
+
+// The `nan` parameter every node declares, and its reading.
+ParamSpec nan_param();
+NanPolicy read_nan(const Params& p);
+
+// The cloud a node works on: `in` itself when every point is finite, else (policy Drop) a copy without the
+// non-finite points. Throws a one-line Error naming the port and the first bad point (policy Reject), or when
+// the cloud is empty or nothing finite is left.
+std::shared_ptr<const PointCloud> usable_cloud(const std::shared_ptr<const PointCloud>& in, const std::string& port,
+                                               NanPolicy policy, std::size_t* dropped = nullptr);
+
+// The points at `idx` (in that order) with their normals and colours; frame copied.
+PointCloud select_points(const PointCloud& in, const std::vector<std::uint32_t>& idx);
+// The points whose mask entry is non-zero, in input order.
+PointCloud select_mask(const PointCloud& in, const std::vector<std::uint8_t>& keep);
+
+// Throws Error("<what> is empty") for a cloud without points.
+void require_points(const PointCloud& c, const std::string& what);
+
+}  // namespace cellmap::filters

@@ -1,0 +1,58 @@
+#include "merge.hpp"
+
+#include <fmt/format.h>
+
+namespace cellmap::filters {
+
+PointCloud merge_clouds(const std::vector<std::shared_ptr<const PointCloud>>& parts) {
+  if (parts.empty()) throw Error("input 'clouds' has no cloud wired");
+  PointCloud out;
+  out.frame = parts[0]->frame;
+  bool normals = true, colors = true;
+  std::size_t total = 0;
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    if (parts[i]->frame != out.frame)
+      throw Error(fmt::format("input 'clouds': cloud {} is in frame '{}', cloud 0 in '{}'", i, parts[i]->frame, out.frame));
+    normals = normals && parts[i]->has_normals();
+    colors = colors && parts[i]->has_colors();
+    total += parts[i]->size();
+  }
+  out.points.reserve(total);
+  for (const auto& p : parts) {
+    out.points.insert(out.points.end(), p->points.begin(), p->points.end());
+    if (normals) out.normals.insert(out.normals.end(), p->normals.begin(), p->normals.end());
+    if (colors) out.colors.insert(out.colors.end(), p->colors.begin(), p->colors.end());
+  }
+  return out;
+}
+
+NodeSpec MergeNode::spec() {
+  return NodeSpec("filter.merge", "Concatenates clouds of the same frame")
+      .describe("Points in wiring order. Normals and colours survive only when every input has them (the "
+                "normals_kept / colors_kept metrics say). Clouds in different frames are refused: transform them first.")
+      .multi_input<PointCloud>("clouds", "clouds to concatenate, in order")
+      .output<PointCloud>("cloud", "all points")
+      .param(nan_param());
+}
+
+MergeNode::MergeNode(const Params& p) { nan_ = read_nan(p); }
+
+void MergeNode::run(Context& ctx) {
+  auto raw = ctx.inputs<PointCloud>("clouds");
+  std::vector<std::shared_ptr<const PointCloud>> parts;
+  std::size_t dropped = 0;
+  for (std::size_t i = 0; i < raw.size(); ++i) {
+    std::size_t d = 0;
+    parts.push_back(usable_cloud(raw[i], fmt::format("clouds[{}]", i), nan_, &d));
+    dropped += d;
+  }
+  auto out = std::make_shared<PointCloud>(merge_clouds(parts));
+  ctx.metric("inputs", static_cast<std::int64_t>(parts.size()));
+  ctx.metric("points_out", static_cast<std::int64_t>(out->size()));
+  ctx.metric("normals_kept", static_cast<std::int64_t>(out->has_normals()));
+  ctx.metric("colors_kept", static_cast<std::int64_t>(out->has_colors()));
+  ctx.metric("nan_dropped", static_cast<std::int64_t>(dropped));
+  ctx.output("cloud", std::move(out));
+}
+
+}  // namespace cellmap::filters

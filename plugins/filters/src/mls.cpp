@@ -1,0 +1,190 @@
+#include "mls.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+#include <fmt/format.h>
+
+#include "cell_grid.hpp"
+#include "pcl_distance.hpp"
+
+namespace cellmap::filters {
+namespace {
+
+constexpr int kMaxOrder = 5;
+using Coeffs = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 21, 1>;
+using Normal = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 21, 21>;
+
+struct Fit {
+  Eigen::Vector3d point, normal;
+  bool polynomial;
+};
+
+// PCL's MLSResult::computeMLSSurface + projectQueryPoint(SIMPLE) for one point and its neighbours.
+Fit fit_point(const Eigen::Vector3f& query, const std::vector<Eigen::Vector3f>& nb, double r2, int order) {
+  const Eigen::Vector3d q0 = query.cast<double>();
+  const double m = static_cast<double>(nb.size());
+  // Sums about the query point: neighbours are within radius of it, so no cancellation.
+  Eigen::Vector3d s = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d ss = Eigen::Matrix3d::Zero();
+  for (const auto& p : nb) {
+    const Eigen::Vector3d d = p.cast<double>() - q0;
+    s += d;
+    ss.noalias() += d * d.transpose();
+  }
+  const Eigen::Vector3d c = s / m;
+  Eigen::Matrix3d cov = ss / m - c * c.transpose();
+  const double scale = cov.cwiseAbs().maxCoeff();
+  Eigen::Vector3d n(0, 0, 1);
+  if (scale > 0) {
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
+    es.computeDirect(cov / scale);
+    n = es.eigenvectors().col(0);
+  }
+  if (!n.allFinite()) return {q0, Eigen::Vector3d::Zero(), false};
+  const Eigen::Vector3d centroid = q0 + c;
+  const Eigen::Vector3d mean = q0 - (q0 - centroid).dot(n) * n;
+  const int nc = (order + 1) * (order + 2) / 2;
+  if (order < 2 || static_cast<int>(nb.size()) < nc) return {mean, n, false};
+
+  const Eigen::Vector3d v_axis = n.unitOrthogonal();
+  const Eigen::Vector3d u_axis = n.cross(v_axis);
+  // mom[a][b] = sum w u^a v^b (a+b <= 2 order), rhs[a][b] = sum w f u^a v^b (a+b <= order).
+  double mom[2 * kMaxOrder + 1][2 * kMaxOrder + 1] = {};
+  double rhs[kMaxOrder + 1][kMaxOrder + 1] = {};
+  const int o2 = 2 * order;
+  for (const auto& p : nb) {
+    const Eigen::Vector3d d = p.cast<double>() - mean;
+    const double w = std::exp(-d.squaredNorm() / r2);
+    const double u = d.dot(u_axis), v = d.dot(v_axis), f = d.dot(n);
+    double up = w;
+    for (int a = 0; a <= o2; ++a) {
+      double t = up;
+      for (int b = 0; a + b <= o2; ++b) {
+        mom[a][b] += t;
+        if (a + b <= order) rhs[a][b] += t * f;
+        t *= v;
+      }
+      up *= u;
+    }
+  }
+  // Terms in PCL's order: u^i v^j for i = 0..order, j = 0..order-i.
+  int ta[21], tb[21], j = 0;
+  for (int a = 0; a <= order; ++a)
+    for (int b = 0; b <= order - a; ++b) { ta[j] = a; tb[j] = b; ++j; }
+  Normal A(nc, nc);
+  Coeffs rv(nc);
+  for (int x = 0; x < nc; ++x) {
+    rv[x] = rhs[ta[x]][tb[x]];
+    for (int y = 0; y < nc; ++y) A(x, y) = mom[ta[x] + ta[y]][tb[x] + tb[y]];
+  }
+  const Coeffs cf = A.llt().solve(rv);
+  if (!std::isfinite(cf[0])) return {mean, n, false};
+  Eigen::Vector3d normal = n - cf[order + 1] * u_axis - cf[1] * v_axis;
+  return {mean + cf[0] * n, normal.normalized(), true};
+}
+
+}  // namespace
+
+MlsOutput mls_smooth(const PointCloud& in, const MlsOptions& o) {
+  require_points(in, "MLS input");
+  if (!(o.radius > 0)) throw Error(fmt::format("MLS radius {} is not positive", o.radius));
+  if (o.order < 0 || o.order > kMaxOrder) throw Error(fmt::format("MLS order {} is outside 0..{}", o.order, kMaxOrder));
+  const std::size_t n = in.size();
+  const int threads = std::max(1, o.threads);
+  const float r2f = static_cast<float>(o.radius * o.radius);
+  const double r2 = o.radius * o.radius;
+  // A hair over radius: every neighbour is in the 27 cells around, float rounding included.
+  CellGrid grid(in.points, o.radius * (1.0 + 1e-5), threads);
+  const auto& s = grid.sorted();
+  const auto& order = grid.order();
+
+  std::vector<Eigen::Vector3f> pos(n), nrm(o.normals ? n : 0);
+  std::vector<std::uint8_t> state(n, 0);  // 0 dropped, 1 plane only, 2 polynomial
+#pragma omp parallel num_threads(threads)
+  {
+    std::vector<Eigen::Vector3f> cand, nb;
+#pragma omp for schedule(dynamic, 16)
+    for (std::size_t c = 0; c < grid.cells(); ++c) {
+      const auto k = grid.coords_of_cell(c);
+      cand.clear();
+      for (int dz = -1; dz <= 1; ++dz)
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dx = -1; dx <= 1; ++dx) {
+            const auto id = grid.find({k[0] + dx, k[1] + dy, k[2] + dz});
+            if (id >= 0) cand.insert(cand.end(), s.begin() + grid.begin(id), s.begin() + grid.end(id));
+          }
+      for (std::uint32_t j = grid.begin(c); j < grid.end(c); ++j) {
+        const Eigen::Vector3f& p = s[j];
+        nb.clear();
+        for (const auto& q : cand)
+          if (flann_sq_dist(p, q) < r2f) nb.push_back(q);
+        if (nb.size() < 3) continue;
+        const Fit f = fit_point(p, nb, r2, o.order);
+        const auto i = order[j];
+        pos[i] = f.point.cast<float>();
+        if (o.normals) nrm[i] = f.normal.cast<float>();
+        state[i] = f.polynomial ? 2 : 1;
+      }
+    }
+  }
+  MlsOutput out;
+  out.cloud.frame = in.frame;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!state[i]) { ++out.too_few; continue; }
+    if (state[i] == 1 && o.order >= 2) ++out.plane_only;
+    out.source.push_back(static_cast<std::uint32_t>(i));
+    out.cloud.points.push_back(pos[i]);
+    if (o.normals) out.cloud.normals.push_back(nrm[i]);
+    else if (in.has_normals()) out.cloud.normals.push_back(in.normals[i]);
+    if (in.has_colors()) out.cloud.colors.push_back(in.colors[i]);
+  }
+  return out;
+}
+
+NodeSpec MlsNode::spec() {
+  return NodeSpec("filter.mls", "Moving least squares smoothing onto a local polynomial surface")
+      .describe("pcl::MovingLeastSquares's result (no upsampling, SIMPLE projection, Gaussian weight with the "
+                "search radius): each point moves along the local plane normal onto the weighted polynomial fit "
+                "of its neighbours within radius. Points with fewer than 3 points within radius (itself "
+                "included) are dropped, as PCL drops them.")
+      .input<PointCloud>("cloud", "points to smooth")
+      .output<PointCloud>("cloud", "smoothed points, input order; with MLS normals when normals is true")
+      .param(ParamSpec::real("radius", 0.03).range(1e-6, 100).with_unit("m").describe("search radius"))
+      .param(ParamSpec::integer("order", 2).range(0, kMaxOrder).describe(
+          "polynomial order; 0 or 1 projects onto the local plane"))
+      .param(ParamSpec::boolean("normals", false).describe("give the output the MLS surface normals"))
+      .param(nan_param());
+}
+
+MlsNode::MlsNode(const Params& p) {
+  options_.radius = p.get<double>("radius");
+  if (!(options_.radius > 0)) throw ParamError("radius", "radius must be positive");
+  options_.order = p.get<int>("order");
+  if (options_.order < 0 || options_.order > kMaxOrder) throw ParamError("order", "order must be 0..5");
+  options_.normals = p.get<bool>("normals");
+  nan_ = read_nan(p);
+}
+
+void MlsNode::run(Context& ctx) {
+  std::size_t dropped = 0;
+  auto in = usable_cloud(ctx.input<PointCloud>("cloud"), "cloud", nan_, &dropped);
+  auto o = options_;
+  o.threads = ctx.threads();
+  auto r = mls_smooth(*in, o);
+  ctx.progress(0.95);
+  double sq = 0;
+  for (std::size_t i = 0; i < r.source.size(); ++i)
+    sq += (r.cloud.points[i] - in->points[r.source[i]]).cast<double>().squaredNorm();
+  ctx.metric("points_in", static_cast<std::int64_t>(in->size()));
+  ctx.metric("points_out", static_cast<std::int64_t>(r.cloud.size()));
+  ctx.metric("too_few_neighbors", static_cast<std::int64_t>(r.too_few));
+  ctx.metric("plane_only", static_cast<std::int64_t>(r.plane_only));
+  ctx.metric("rms_displacement", r.source.empty() ? 0.0 : std::sqrt(sq / static_cast<double>(r.source.size())));
+  ctx.metric("nan_dropped", static_cast<std::int64_t>(dropped));
+  ctx.output("cloud", std::make_shared<PointCloud>(std::move(r.cloud)));
+}
+
+}  // namespace cellmap::filters

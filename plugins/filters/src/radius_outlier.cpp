@@ -1,0 +1,98 @@
+#include "radius_outlier.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "cell_grid.hpp"
+#include "pcl_distance.hpp"
+
+namespace cellmap::filters {
+
+std::vector<std::uint8_t> radius_outlier_keep(const std::vector<Eigen::Vector3f>& points, const RadiusOutlierOptions& o) {
+  const std::size_t n = points.size();
+  if (!(o.radius > 0)) throw Error(fmt::format("radius {} is not positive", o.radius));
+  const std::uint32_t need = static_cast<std::uint32_t>(std::max(0, o.min_neighbors)) + 1;  // counts the point itself
+  std::vector<std::uint8_t> keep(n, 1);
+  if (n == 0 || need <= 1) return keep;
+  const double r2 = o.radius * o.radius;
+  // A hair under radius/2: any two points of one cell are closer than radius even after float rounding, and a
+  // neighbour is never more than two cells away.
+  const double cell = o.radius * 0.5 * (1.0 + 1e-5);
+  const int threads = std::max(1, o.threads);
+  CellGrid grid(points, cell, threads);
+  const auto& s = grid.sorted();
+  const auto& order = grid.order();
+  const double prune = r2 * (1.0 + 1e-5);
+
+#pragma omp parallel num_threads(threads)
+  {
+    std::vector<std::pair<std::int64_t, Eigen::Vector3d>> around;
+#pragma omp for schedule(dynamic, 64)
+    for (std::size_t c = 0; c < grid.cells(); ++c) {
+      const std::uint32_t own = grid.count(c);
+      if (own >= need) continue;
+      const auto k = grid.coords_of_cell(c);
+      around.clear();
+      for (int dz = -2; dz <= 2; ++dz)
+        for (int dy = -2; dy <= 2; ++dy)
+          for (int dx = -2; dx <= 2; ++dx) {
+            if (!dx && !dy && !dz) continue;
+            const CellGrid::Coords q{k[0] + dx, k[1] + dy, k[2] + dz};
+            const auto id = grid.find(q);
+            if (id >= 0)
+              around.emplace_back(id, Eigen::Vector3d(grid.corner(0, q[0]), grid.corner(1, q[1]), grid.corner(2, q[2])));
+          }
+      for (std::uint32_t j = grid.begin(c); j < grid.end(c); ++j) {
+        const Eigen::Vector3f& p = s[j];
+        std::uint32_t found = own;
+        for (const auto& [id, lo] : around) {
+          if (box_sq_dist(p, lo, cell) > prune) continue;
+          for (std::uint32_t q = grid.begin(id), e = grid.end(id); q < e; ++q)
+            if (static_cast<double>(flann_sq_dist(p, s[q])) <= r2 && ++found >= need) break;
+          if (found >= need) break;
+        }
+        keep[order[j]] = found >= need;
+      }
+    }
+  }
+  return keep;
+}
+
+NodeSpec RadiusOutlierNode::spec() {
+  return NodeSpec("filter.radius_outlier", "Removes points with too few neighbours within a radius")
+      .describe("Keeps exactly the points pcl::RadiusOutlierRemoval keeps: those with at least min_neighbors other "
+                "points within radius.")
+      .input<PointCloud>("cloud", "points to clean")
+      .output<PointCloud>("cloud", "the points that have enough neighbours, in input order")
+      .param(ParamSpec::real("radius", 0.05).range(1e-6, 100).with_unit("m").describe("neighbourhood radius"))
+      .param(ParamSpec::integer("min_neighbors", 9).range(0, 100000).describe(
+          "other points needed within radius for a point to stay"))
+      .param(nan_param());
+}
+
+RadiusOutlierNode::RadiusOutlierNode(const Params& p) {
+  options_.radius = p.get<double>("radius");
+  if (!(options_.radius > 0)) throw ParamError("radius", "radius must be positive");
+  options_.min_neighbors = p.get<int>("min_neighbors");
+  if (options_.min_neighbors < 0) throw ParamError("min_neighbors", "min_neighbors must not be negative");
+  nan_ = read_nan(p);
+}
+
+void RadiusOutlierNode::run(Context& ctx) {
+  std::size_t dropped = 0;
+  auto in = usable_cloud(ctx.input<PointCloud>("cloud"), "cloud", nan_, &dropped);
+  auto o = options_;
+  o.threads = ctx.threads();
+  const auto keep = radius_outlier_keep(in->points, o);
+  ctx.progress(0.9);
+  auto out = std::make_shared<PointCloud>(select_mask(*in, keep));
+  ctx.metric("points_in", static_cast<std::int64_t>(in->size()));
+  ctx.metric("points_out", static_cast<std::int64_t>(out->size()));
+  ctx.metric("removed", static_cast<std::int64_t>(in->size() - out->size()));
+  ctx.metric("nan_dropped", static_cast<std::int64_t>(dropped));
+  ctx.output("cloud", std::move(out));
+}
+
+}  // namespace cellmap::filters

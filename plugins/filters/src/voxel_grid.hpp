@@ -1,0 +1,39 @@
+#pragma once
+#include <cstdint>
+
+#include "cellmap/sdk.hpp"
+#include "cloud_checks.hpp"
+
+namespace cellmap::filters {
+
+struct VoxelGridOptions {
+  double leaf = 0.01;          // m, edge of a cubic voxel
+  bool nearest = false;        // false: the centroid; true: the input point nearest the centroid
+  std::size_t min_points = 1;  // voxels with fewer points give no output
+  int threads = 1;
+};
+
+struct VoxelGridStats {
+  std::size_t voxels = 0;       // occupied voxels, before min_points
+  bool float_indexing = false;  // true: PCL's float arithmetic floor(x * (1/leaf)); false: double (huge extents)
+};
+
+// One point per occupied voxel. Voxels are those of PCL's VoxelGrid: floor(p * (1/leaf)) per axis, counted from
+// the cloud's minimum, output in PCL's order (x fastest, then y, then z). Indices are 64-bit (or, beyond 2^64
+// voxels, compared as triples), so a huge extent with a tiny leaf downsamples correctly where PCL passes the
+// cloud through. Throws Error when a voxel coordinate itself would exceed 2^52. Normals are averaged and
+// renormalised, colours averaged per channel. `in` must be finite and not empty.
+PointCloud voxel_grid(const PointCloud& in, const VoxelGridOptions& options, VoxelGridStats* stats = nullptr);
+
+class VoxelGridNode final : public Node {
+ public:
+  static NodeSpec spec();
+  explicit VoxelGridNode(const Params& p);
+  void run(Context& ctx) override;
+
+ private:
+  VoxelGridOptions options_;
+  NanPolicy nan_;
+};
+
+}  // namespace cellmap::filters

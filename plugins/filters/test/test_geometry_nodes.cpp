@@ -1,0 +1,128 @@
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "crop.hpp"
+#include "harness.hpp"
+#include "merge.hpp"
+#include "transform.hpp"
+
+using namespace cellmap;
+using namespace cellmap::filters;
+
+namespace {
+
+std::shared_ptr<PointCloud> grid_cloud() {
+  auto c = std::make_shared<PointCloud>();
+  for (int x = -5; x <= 5; ++x)
+    for (int y = -5; y <= 5; ++y)
+      for (int z = -5; z <= 5; ++z) c->points.emplace_back(0.1f * x, 0.1f * y, 0.1f * z);
+  return c;
+}
+
+std::size_t crop_count(const std::map<std::string, ParamValue>& params) {
+  test::Harness h;
+  h.set("cloud", grid_cloud());
+  test::make_node<CropNode>(params)->run(h);
+  return h.out<PointCloud>("cloud")->size();
+}
+
+}  // namespace
+
+TEST(Crop, BoxSphereAndHalfSpaceKeepTheRightPoints) {
+  using V = std::vector<double>;
+  EXPECT_EQ(crop_count({{"min", V{-0.05, -0.05, -0.05}}, {"max", V{0.25, 0.25, 0.25}}}), 27u);
+  EXPECT_EQ(crop_count({{"min", V{-0.05, -0.05, -0.05}}, {"max", V{0.25, 0.25, 0.25}}, {"keep", std::string("outside")}}),
+            1331u - 27u);
+  EXPECT_EQ(crop_count({{"shape", std::string("sphere")}, {"radius", 0.105}}), 7u);
+  EXPECT_EQ(crop_count({{"shape", std::string("halfspace")}, {"plane", V{0, 0, 1, -0.05}}}), 6u * 121u);
+  EXPECT_THROW(crop_count({{"shape", std::string("box")}, {"radius", 1.0}}), Error) << "radius is not read for a box";
+}
+
+TEST(Transform, HoloLensYUpBecomesZUpForCloudAndMesh) {
+  auto cloud = std::make_shared<PointCloud>();
+  cloud->points = {{0, 1, 0}, {0, 0, -1}, {1, 0, 0}};
+  cloud->normals = {{0, 1, 0}, {0, 0, -1}, {1, 0, 0}};
+  auto mesh = std::make_shared<TriangleMesh>();
+  mesh->vertices = {{0, 1, 0}, {0, 0, -1}, {1, 0, 0}};
+  mesh->triangles = {{0, 1, 2}};
+  test::Harness h;
+  h.set("cloud", cloud);
+  h.set("mesh", mesh);
+  test::make_node<TransformNode>({{"preset", std::string("y_up_to_z_up")}})->run(h);
+  const auto c = h.out<PointCloud>("cloud");
+  const auto m = h.out<TriangleMesh>("mesh");
+  EXPECT_TRUE(c->points[0].isApprox(Eigen::Vector3f(0, 0, 1)));  // up stays up
+  EXPECT_TRUE(c->points[1].isApprox(Eigen::Vector3f(0, 1, 0)));  // HoloLens forward is +y
+  EXPECT_TRUE(c->points[2].isApprox(Eigen::Vector3f(1, 0, 0)));
+  EXPECT_TRUE(c->normals[0].isApprox(Eigen::Vector3f(0, 0, 1)));
+  EXPECT_TRUE(m->vertices[0].isApprox(Eigen::Vector3f(0, 0, 1)));
+  EXPECT_TRUE(m->vertices[1].isApprox(Eigen::Vector3f(0, 1, 0)));
+  // z_up_to_y_up undoes it.
+  test::Harness back;
+  back.set("cloud", c);
+  test::make_node<TransformNode>({{"preset", std::string("z_up_to_y_up")}})->run(back);
+  for (std::size_t i = 0; i < 3; ++i) EXPECT_TRUE(back.out<PointCloud>("cloud")->points[i].isApprox(cloud->points[i]));
+  EXPECT_TRUE(back.out<TriangleMesh>("mesh")->vertices.empty()) << "no mesh wired: empty mesh out";
+}
+
+TEST(Transform, RpyQuaternionAndMatrixAgree) {
+  const double yaw = 0.7;
+  using V = std::vector<double>;
+  const auto a = test::make_node<TransformNode>({{"translation", V{1, 2, 3}}, {"rpy", V{0, 0, yaw}}})->transform();
+  const auto b = test::make_node<TransformNode>(
+                     {{"translation", V{1, 2, 3}}, {"quaternion", V{0, 0, std::sin(yaw / 2), std::cos(yaw / 2)}}})
+                     ->transform();
+  V m(16);
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) m[4 * r + c] = a.matrix()(r, c);
+  const auto d = test::make_node<TransformNode>({{"matrix", m}})->transform();
+  EXPECT_TRUE(a.matrix().isApprox(b.matrix(), 1e-12));
+  EXPECT_TRUE(a.matrix().isApprox(d.matrix(), 1e-12));
+  EXPECT_NEAR((a * Eigen::Vector3d(1, 0, 0) - Eigen::Vector3d(1 + std::cos(yaw), 2 + std::sin(yaw), 3)).norm(), 0, 1e-12);
+  EXPECT_THROW(test::make_node<TransformNode>({{"matrix", V(16, 1.0)}}), ParamError) << "not rigid";
+  EXPECT_THROW(test::make_node<TransformNode>({{"matrix", m}, {"rpy", V{0, 0, 1}}}), ParamError);
+  EXPECT_THROW(test::make_node<TransformNode>({{"rpy", V{0, 0, 1}}, {"quaternion", V{0, 0, 0, 1}}}), ParamError);
+}
+
+TEST(Transform, NeedsAnInput) {
+  test::Harness h;
+  EXPECT_THROW(test::make_node<TransformNode>({})->run(h), Error);
+}
+
+TEST(Merge, ConcatenatesAndRefusesMixedFrames) {
+  auto a = grid_cloud();
+  auto b = grid_cloud();
+  b->colors.assign(b->size(), 0xff0000u);
+  test::Harness h;
+  h.set("clouds", a);
+  h.set("clouds", b);
+  test::make_node<MergeNode>({})->run(h);
+  EXPECT_EQ(h.out<PointCloud>("cloud")->size(), 2 * 1331u);
+  EXPECT_FALSE(h.out<PointCloud>("cloud")->has_colors()) << "only one part had colours";
+  auto c = grid_cloud();
+  c->frame = "hololens";
+  test::Harness bad;
+  bad.set("clouds", a);
+  bad.set("clouds", c);
+  try {
+    test::make_node<MergeNode>({})->run(bad);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_STREQ(e.what(), "input 'clouds': cloud 1 is in frame 'hololens', cloud 0 in 'map'");
+  }
+}
+
+TEST(Merge, NanPolicyPerInput) {
+  auto a = grid_cloud();
+  a->points[3] = {0, NAN, 0};
+  test::Harness h;
+  h.set("clouds", grid_cloud());
+  h.set("clouds", a);
+  try {
+    test::make_node<MergeNode>({})->run(h);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("input 'clouds[1]': point 3 is not finite"), std::string::npos) << e.what();
+  }
+}

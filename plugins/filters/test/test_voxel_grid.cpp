@@ -1,0 +1,146 @@
+#include <random>
+#include <set>
+
+#include <gtest/gtest.h>
+#include <pcl/filters/voxel_grid.h>
+
+#include "harness.hpp"
+#include "voxel_grid.hpp"
+
+using namespace cellmap;
+using namespace cellmap::filters;
+
+namespace {
+
+void expect_same_as_pcl(const std::string& file, double leaf) {
+  auto t = test::load_test_cloud(file);
+  pcl::VoxelGrid<pcl::PointXYZ> vg;
+  vg.setInputCloud(t.pcl);
+  vg.setLeafSize(static_cast<float>(leaf), static_cast<float>(leaf), static_cast<float>(leaf));
+  pcl::PointCloud<pcl::PointXYZ> ref;
+  vg.filter(ref);
+  ASSERT_LT(ref.size(), t.pcl->size()) << "PCL must downsample here for the comparison to mean anything";
+  const auto ours = voxel_grid(t.ours, {leaf, false, 1, 2});
+  ASSERT_EQ(ours.size(), ref.size()) << file;
+  double worst = 0;
+  for (std::size_t i = 0; i < ref.size(); ++i)
+    worst = std::max(worst, (ours.points[i] - ref[i].getVector3fMap()).cast<double>().cwiseAbs().maxCoeff());
+  EXPECT_LE(worst, 1e-6) << file << ": worst centroid difference";
+}
+
+PointCloud to_cloud(const std::vector<Eigen::Vector3f>& pts) {
+  PointCloud c;
+  c.points = pts;
+  return c;
+}
+
+pcl::PointCloud<pcl::PointXYZ>::Ptr to_pcl(const PointCloud& c) {
+  pcl::PointCloud<pcl::PointXYZ>::Ptr p(new pcl::PointCloud<pcl::PointXYZ>);
+  for (const auto& q : c.points) p->push_back({q.x(), q.y(), q.z()});
+  return p;
+}
+
+// Voxels of known centres with three points each well inside, and two far points: every voxel is known.
+PointCloud known_voxels(double leaf, int voxels, float far, std::set<std::array<long, 3>>& truth) {
+  std::mt19937 rng(7);
+  std::uniform_int_distribution<long> cell(-400, 400);
+  std::vector<Eigen::Vector3f> pts;
+  while (static_cast<int>(truth.size()) < voxels) {
+    const std::array<long, 3> k{cell(rng), cell(rng), cell(rng)};
+    if (!truth.insert(k).second) continue;
+    for (int j = 0; j < 3; ++j) {
+      const double off[3][3] = {{0.3, 0.5, 0.5}, {0.5, 0.3, 0.6}, {0.6, 0.6, 0.4}};
+      pts.emplace_back(static_cast<float>((k[0] + off[j][0]) * leaf), static_cast<float>((k[1] + off[j][1]) * leaf),
+                       static_cast<float>((k[2] + off[j][2]) * leaf));
+    }
+  }
+  pts.emplace_back(far, far, far);
+  pts.emplace_back(-far, -far, -far);
+  return to_cloud(pts);
+}
+
+}  // namespace
+
+TEST(VoxelGrid, SameVoxelsAndCentroidsAsPclOnTableScene) { expect_same_as_pcl("table_scene_mug_stereo_textured.pcd", 0.01); }
+TEST(VoxelGrid, SameVoxelsAndCentroidsAsPclOnOffice) { expect_same_as_pcl("office1.pcd", 0.02); }
+TEST(VoxelGrid, SameVoxelsAndCentroidsAsPclOnMilk) { expect_same_as_pcl("milk.pcd", 0.005); }
+
+TEST(VoxelGrid, HugeExtentTinyLeafDownsamplesWherePclPassesThrough) {
+  for (const float far : {1000.0f, 5.0e6f}) {
+    const double leaf = 1e-3;
+    std::set<std::array<long, 3>> truth;
+    const auto cloud = known_voxels(leaf, 2000, far, truth);
+    pcl::PointCloud<pcl::PointXYZ> ref;
+    if (far < 2000) {
+      pcl::VoxelGrid<pcl::PointXYZ> vg;
+      vg.setInputCloud(to_pcl(cloud));
+      vg.setLeafSize(leaf, leaf, leaf);
+      vg.filter(ref);
+    }
+    // Beyond this PCL's own guard overflows int64, so only the first case says what PCL does.
+    if (far < 2000) EXPECT_EQ(ref.size(), cloud.size()) << "PCL's overflow guard passes the cloud through";
+    VoxelGridStats stats;
+    const auto ours = voxel_grid(cloud, {leaf, false, 1, 2}, &stats);
+    ASSERT_EQ(ours.size(), truth.size() + 2) << "far " << far;
+    EXPECT_EQ(stats.float_indexing, far < 2000) << "far " << far;
+    // Each near voxel's output is the mean of its three points.
+    std::size_t checked = 0;
+    for (const auto& p : ours.points) {
+      if (p.cwiseAbs().maxCoeff() > 1) continue;
+      const std::array<long, 3> k{static_cast<long>(std::floor(p.x() / leaf)), static_cast<long>(std::floor(p.y() / leaf)),
+                                  static_cast<long>(std::floor(p.z() / leaf))};
+      ASSERT_TRUE(truth.count(k));
+      EXPECT_NEAR(p.x(), (k[0] + 1.4 / 3) * leaf, 2e-6);
+      EXPECT_NEAR(p.z(), (k[2] + 0.5) * leaf, 2e-6);
+      ++checked;
+    }
+    EXPECT_EQ(checked, truth.size());
+  }
+}
+
+TEST(VoxelGrid, LeafTooSmallForTheCoordinatesIsAClearError) {
+  const auto cloud = to_cloud({{0, 0, 0}, {1e5f, 0, 0}});
+  try {
+    voxel_grid(cloud, {1e-12, false, 1, 1});
+    FAIL() << "expected an error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("too small"), std::string::npos) << e.what();
+  }
+}
+
+TEST(VoxelGrid, NearestRepresentativeIsAnInputPoint) {
+  auto t = test::load_test_cloud("milk.pcd");
+  const auto ours = voxel_grid(t.ours, {0.01, true, 1, 2});
+  const auto centroids = voxel_grid(t.ours, {0.01, false, 1, 2});
+  ASSERT_EQ(ours.size(), centroids.size());
+  std::set<std::array<float, 3>> input;
+  for (const auto& p : t.ours.points) input.insert({p.x(), p.y(), p.z()});
+  for (std::size_t i = 0; i < ours.size(); ++i) {
+    EXPECT_TRUE(input.count({ours.points[i].x(), ours.points[i].y(), ours.points[i].z()}));
+    EXPECT_LT((ours.points[i] - centroids.points[i]).norm(), 0.01 * std::sqrt(3.0));
+  }
+}
+
+TEST(VoxelGrid, NodeRejectsNanUnlessToldToDrop) {
+  auto cloud = std::make_shared<PointCloud>();
+  cloud->points = {{0, 0, 0}, {0.001f, 0, 0}, {NAN, 0, 0}, {1, 1, 1}};
+  {
+    test::Harness h;
+    h.set("cloud", cloud);
+    auto node = test::make_node<VoxelGridNode>({{"leaf", 0.1}});
+    try {
+      node->run(h);
+      FAIL();
+    } catch (const Error& e) {
+      EXPECT_STREQ(e.what(), "input 'cloud': point 2 is not finite (nan 0 0); set nan: drop to remove such points");
+    }
+  }
+  test::Harness h;
+  h.set("cloud", cloud);
+  test::make_node<VoxelGridNode>({{"leaf", 0.1}, {"nan", std::string("drop")}})->run(h);
+  EXPECT_EQ(h.out<PointCloud>("cloud")->size(), 2u);
+  EXPECT_EQ(std::get<std::int64_t>(h.metrics.at("nan_dropped")), 1);
+  test::Harness e;
+  e.set("cloud", std::make_shared<PointCloud>());
+  EXPECT_THROW(test::make_node<VoxelGridNode>({})->run(e), Error);
+}
