@@ -13,3 +13,16 @@ runner="$work/prefix/bin/cellmap"
 export CELLMAP_PLUGIN_PATH="$work/build/plugins"
 "$runner" plugins | grep -q '^example.translate ' || { echo "FAIL: installed runner does not list example.translate"; exit 1; }
 "$runner" check "$src_dir/docs/example-plugin/test"
+
+# A plugin built another way (debug) is refused before anything in it runs, naming both fingerprints.
+cmake -S "$src_dir/docs/example-plugin" -B "$work/debug" -G Ninja -DCMAKE_PREFIX_PATH="$work/prefix" -DCMAKE_BUILD_TYPE=Debug >/dev/null
+cmake --build "$work/debug" >/dev/null
+msg=$(CELLMAP_PLUGIN_PATH="$work/debug/plugins" "$runner" plugins 2>&1 >/dev/null)
+echo "$msg" | grep -q "build fingerprint mismatch: plugin '.*; debug', runner '.*; release'" ||
+  { echo "FAIL: debug plugin not refused with both fingerprints: $msg"; exit 1; }
+# A library the loader cannot open is reported with the loader's own reason.
+mkdir -p "$work/broken" && yes "not an ELF file" | head -c 4096 > "$work/broken/libcellmap_broken.so"
+msg=$(CELLMAP_PLUGIN_PATH="$work/broken" "$runner" plugins 2>&1 >/dev/null)
+echo "$msg" | grep -q "libcellmap_broken.so not loaded: dlopen failed: .*libcellmap_broken.so: invalid ELF header" ||
+  { echo "FAIL: dlerror not shown: $msg"; exit 1; }
+echo "out-of-tree plugin: built, loaded, ran; mismatched and broken libraries refused with their reasons"

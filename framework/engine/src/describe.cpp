@@ -86,8 +86,10 @@ int Engine::describe(const std::string& type, std::ostream& out, std::ostream& e
   if (s.params.empty()) out << "  (none)\n";
   for (const auto& p : s.params) {
     const std::string def = p.required ? "required" : p.default_value ? "default " + value_text(*p.default_value) : "optional";
-    out << fmt::format("  {:<16} {:<12} {}{}{}\n", p.name, to_string(p.type), def,
-                       range_text(p).empty() ? "" : ", range " + range_text(p), p.unit.empty() ? "" : ", unit " + p.unit);
+    const std::string range = range_text(p).empty() ? ""
+                              : (p.type == ParamType::Choice ? ", one of " : ", range ") + range_text(p);
+    out << fmt::format("  {:<16} {:<12} {}{}{}\n", p.name, to_string(p.type), def, range,
+                       p.unit.empty() ? "" : ", unit " + p.unit);
     if (p.length >= 0) out << fmt::format("  {:<16} {} numbers\n", "", p.length);
     if (!p.doc.empty()) out << fmt::format("  {:<16} {}\n", "", p.doc);
   }

@@ -1,0 +1,4 @@
+cellmap: 1
+nodes:
+  - id: read
+    type: io.read_cloud

@@ -1,0 +1,4 @@
+cellmap: 1
+nodes:
+  - id: stats
+    type: io.cloud_stats

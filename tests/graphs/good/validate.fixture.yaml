@@ -1,0 +1,5 @@
+graph: branches.yaml
+command: validate
+expect:
+  exit: 0
+  nothing_written: true
