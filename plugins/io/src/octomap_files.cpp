@@ -81,11 +81,12 @@ std::shared_ptr<octomap::OcTree> read_octomap(const std::filesystem::path& path,
   if (binary) {
     tree = std::make_shared<octomap::OcTree>(h.res);
     std::ifstream in(path, std::ios::binary);
-    if (!tree->readBinary(in)) fail(path.string(), "liboctomap could not read the binary tree");
+    if (!tree->readBinary(in))
+      fail(path.string(), fmt::format("truncated: header says {} nodes, liboctomap could not read them", h.size));
   } else {
     std::unique_ptr<octomap::AbstractOcTree> t(octomap::AbstractOcTree::read(path.string()));
     auto* oc = dynamic_cast<octomap::OcTree*>(t.get());
-    if (!oc) fail(path.string(), "liboctomap could not read the tree");
+    if (!oc) fail(path.string(), fmt::format("truncated: header says {} nodes, liboctomap could not read them", h.size));
     t.release();
     tree.reset(oc);
   }

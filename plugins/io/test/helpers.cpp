@@ -1,5 +1,6 @@
 #include "helpers.hpp"
 
+#include <gtest/gtest.h>
 #include <spdlog/spdlog.h>
 
 #include <array>
@@ -22,16 +23,17 @@ fs::path data_dir() {
 fs::path pcl_test(const std::string& name) { return data_dir() / "clouds" / "pcl-test" / name; }
 
 namespace {
-struct Cleanup {
+// Removes the temp folders when the tests end (a gtest environment: its TearDown runs inside main).
+struct Cleanup : ::testing::Environment {
   std::vector<fs::path> dirs;
-  ~Cleanup() {
+  void TearDown() override {
     std::error_code ec;
     for (auto& d : dirs) fs::remove_all(d, ec);
   }
 };
 Cleanup& cleanup() {
-  static Cleanup c;
-  return c;
+  static Cleanup* c = static_cast<Cleanup*>(::testing::AddGlobalTestEnvironment(new Cleanup));
+  return *c;
 }
 }  // namespace
 
