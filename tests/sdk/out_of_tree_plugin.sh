@@ -21,7 +21,7 @@ msg=$(CELLMAP_PLUGIN_PATH="$work/debug/plugins" "$runner" plugins 2>&1 >/dev/nul
 echo "$msg" | grep -q "build fingerprint mismatch: plugin '.*; debug', runner '.*; release'" ||
   { echo "FAIL: debug plugin not refused with both fingerprints: $msg"; exit 1; }
 # A library the loader cannot open is reported with the loader's own reason.
-mkdir -p "$work/broken" && yes "not an ELF file" | head -c 4096 > "$work/broken/libcellmap_broken.so"
+mkdir -p "$work/broken" && head -c 4096 /dev/zero | tr "\0" x > "$work/broken/libcellmap_broken.so"
 msg=$(CELLMAP_PLUGIN_PATH="$work/broken" "$runner" plugins 2>&1 >/dev/null)
 echo "$msg" | grep -q "libcellmap_broken.so not loaded: dlopen failed: .*libcellmap_broken.so: invalid ELF header" ||
   { echo "FAIL: dlerror not shown: $msg"; exit 1; }
