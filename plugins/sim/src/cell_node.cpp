@@ -54,12 +54,13 @@ NodeSpec CellNode::spec() {
   s.param(P::real("gt_spacing", 0.01).range(0.001, 0.5).with_unit("m").describe("point spacing of the ground-truth cloud"));
   s.param(P::choice("layout", "folder", {"folder", "tar", "both"})
               .describe("recording as the converter leaves it (folder `Depth Long Throw/`), as the device writes it (`Depth Long Throw.tar`), or both"));
-  s.param(P::output_path("recording", "recording").describe("recording folder; empty: not written"));
-  s.param(P::output_path("spatial_mesh_file", "spatial_mesh.obj").describe("spatial mesh OBJ; empty: not written"));
-  s.param(P::output_path("gt_mesh", "ground_truth/scene.obj").describe("ground-truth scene mesh OBJ (world frame); empty: not written"));
-  s.param(P::output_path("gt_cloud", "ground_truth/scene.pcd").describe("ground-truth cloud, .pcd or .ply (world frame); empty: not written"));
-  s.param(P::output_path("gt_pose", "ground_truth/robot_pose.yaml").describe("true robot base pose YAML; empty: not written"));
-  s.param(P::output_path("gt_objects", "ground_truth/objects.yaml").describe("ground-truth object occupancy YAML (base_link); empty: not written"));
+  s.param(P::boolean("write_files", true).describe("write the recording, mesh and ground-truth files; off: in-memory outputs only"));
+  s.param(P::output_path("recording", "recording").describe("recording folder"));
+  s.param(P::output_path("spatial_mesh_file", "spatial_mesh.obj").describe("spatial mesh OBJ"));
+  s.param(P::output_path("gt_mesh", "ground_truth/scene.obj").describe("ground-truth scene mesh OBJ (world frame)"));
+  s.param(P::output_path("gt_cloud", "ground_truth/scene.pcd").describe("ground-truth cloud, .pcd or .ply (world frame)"));
+  s.param(P::output_path("gt_pose", "ground_truth/robot_pose.yaml").describe("true robot base pose YAML"));
+  s.param(P::output_path("gt_objects", "ground_truth/objects.yaml").describe("ground-truth object occupancy YAML (base_link)"));
   return s;
 }
 
@@ -108,12 +109,14 @@ CellNode::CellNode(const Params& p) {
   sim_.gt_spacing = p.get<double>("gt_spacing");
   const auto layout = p.get<std::string>("layout");
   layout_ = layout == "tar" ? RecordingLayout::Tar : layout == "both" ? RecordingLayout::Both : RecordingLayout::Folder;
-  recording_ = p.get<std::string>("recording");
-  spatial_mesh_ = p.get<std::string>("spatial_mesh_file");
-  gt_mesh_ = p.get<std::string>("gt_mesh");
-  gt_cloud_ = p.get<std::string>("gt_cloud");
-  gt_pose_ = p.get<std::string>("gt_pose");
-  gt_objects_ = p.get<std::string>("gt_objects");
+  if (p.get<bool>("write_files")) {
+    recording_ = p.get<std::string>("recording");
+    spatial_mesh_ = p.get<std::string>("spatial_mesh_file");
+    gt_mesh_ = p.get<std::string>("gt_mesh");
+    gt_cloud_ = p.get<std::string>("gt_cloud");
+    gt_pose_ = p.get<std::string>("gt_pose");
+    gt_objects_ = p.get<std::string>("gt_objects");
+  }
   if (!gt_cloud_.empty()) {
     const auto ext = std::filesystem::path(gt_cloud_).extension();
     if (ext != ".pcd" && ext != ".ply") throw ParamError("gt_cloud", "gt_cloud must end in .pcd or .ply");
@@ -130,7 +133,7 @@ void CellNode::run(Context& ctx) {
   if (!spatial_mesh_.empty())
     write_obj(r->spatial, ctx.stage_file(spatial_mesh_), "spatial mapping mesh of cell '" + cell.name + "' (sim.cell), y up, metres");
   if (!gt_mesh_.empty()) write_obj(r->scene_mesh, ctx.stage_file(gt_mesh_), "ground-truth scene of cell '" + cell.name + "' (sim.cell), world frame, y up");
-  if (!gt_cloud_.empty()) write_cloud(r->ground_truth, ctx.stage_file(gt_cloud_));
+  if (!gt_cloud_.empty()) write_cloud(r->ground_truth, ctx.stage_file(gt_cloud_), std::filesystem::path(gt_cloud_).extension().string());
   if (!gt_pose_.empty()) write_pose_yaml(r->world_from_base, r->world_from_cell, ctx.stage_file(gt_pose_));
   if (!gt_objects_.empty()) write_objects_yaml(r->scene, ctx.stage_file(gt_objects_));
   ctx.progress(1.0);

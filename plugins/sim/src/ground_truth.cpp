@@ -151,8 +151,9 @@ void write_obj(const TriangleMesh& m, const fs::path& file, const std::string& h
   if (!out) throw Error(file.string() + ": write failed");
 }
 
-void write_cloud(const PointCloud& c, const fs::path& file) {
-  const auto ext = file.extension().string();
+void write_cloud(const PointCloud& c, const fs::path& file, std::string format) {
+  // A staged file has a temporary name: the caller passes the final extension.
+  const auto ext = format.empty() ? file.extension().string() : format;
   const bool normals = c.has_normals();
   const int fields = normals ? 6 : 3;
   std::vector<float> data(c.size() * fields);

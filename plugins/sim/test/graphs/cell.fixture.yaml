@@ -1,0 +1,18 @@
+graph: cell.yaml
+expect:
+  metrics:
+    sim.frames: {equals: 12}
+    sim.objects: {equals: 8}
+    sim.valid_fraction: {min: 0.3, max: 1.0}
+    sim.gt_points: {min: 100000}
+    sim.spatial_objects: {min: 4}
+  files:
+    - recording/Depth Long Throw_lut.bin
+    - recording/Depth Long Throw_extrinsics.txt
+    - recording/Depth Long Throw_rig2world.txt
+    - recording/Depth Long Throw.tar
+    - spatial_mesh.obj
+    - ground_truth/scene.obj
+    - ground_truth/scene.pcd
+    - ground_truth/robot_pose.yaml
+    - ground_truth/objects.yaml
