@@ -42,12 +42,11 @@ FileBuffer::~FileBuffer() {
   if (map_) ::munmap(map_, size_);
 }
 
-void fail(const std::string& file, const std::string& what) {
-  throw Error(Location{file, 0, 0}, fmt::format("{}: {}", file, what));
-}
+// No Location: the engine would print it in front of a message that already names the file.
+void fail(const std::string& file, const std::string& what) { throw Error(fmt::format("{}: {}", file, what)); }
 
 void fail_line(const std::string& file, int line, const std::string& what) {
-  throw Error(Location{file, line, 0}, fmt::format("{}: line {}: {}", file, line, what));
+  throw Error(fmt::format("{}: line {}: {}", file, line, what));
 }
 
 std::string_view trim(std::string_view s) {
