@@ -26,32 +26,45 @@ std::vector<std::uint8_t> radius_outlier_keep(const std::vector<Eigen::Vector3f>
   const auto& order = grid.order();
   const double prune = r2 * (1.0 + 1e-5);
 
+  // The 124 cells around, nearest first, so a point usually has its neighbours after a few of them; each is
+  // looked up in the hash table only when a point of the cell first needs it.
+  struct Offset {
+    int dx, dy, dz;
+  };
+  std::vector<Offset> offsets;
+  for (int dz = -2; dz <= 2; ++dz)
+    for (int dy = -2; dy <= 2; ++dy)
+      for (int dx = -2; dx <= 2; ++dx)
+        if (dx || dy || dz) offsets.push_back({dx, dy, dz});
+  const auto gap = [](const Offset& o) {
+    const auto g = [](int d) { return std::max(0, std::abs(d) - 1); };
+    return g(o.dx) * g(o.dx) + g(o.dy) * g(o.dy) + g(o.dz) * g(o.dz);
+  };
+  std::stable_sort(offsets.begin(), offsets.end(), [&](const Offset& a, const Offset& b) { return gap(a) < gap(b); });
+  constexpr std::int64_t kUnknown = -2;
+
 #pragma omp parallel num_threads(threads)
   {
-    std::vector<std::pair<std::int64_t, Eigen::Vector3d>> around;
+    std::vector<std::int64_t> id(offsets.size());
+    std::vector<Eigen::Vector3d> lo(offsets.size());
 #pragma omp for schedule(dynamic, 64)
     for (std::size_t c = 0; c < grid.cells(); ++c) {
       const std::uint32_t own = grid.count(c);
       if (own >= need) continue;
       const auto k = grid.coords_of_cell(c);
-      around.clear();
-      for (int dz = -2; dz <= 2; ++dz)
-        for (int dy = -2; dy <= 2; ++dy)
-          for (int dx = -2; dx <= 2; ++dx) {
-            if (!dx && !dy && !dz) continue;
-            const CellGrid::Coords q{k[0] + dx, k[1] + dy, k[2] + dz};
-            const auto id = grid.find(q);
-            if (id >= 0)
-              around.emplace_back(id, Eigen::Vector3d(grid.corner(0, q[0]), grid.corner(1, q[1]), grid.corner(2, q[2])));
-          }
+      std::fill(id.begin(), id.end(), kUnknown);
       for (std::uint32_t j = grid.begin(c); j < grid.end(c); ++j) {
         const Eigen::Vector3f& p = s[j];
         std::uint32_t found = own;
-        for (const auto& [id, lo] : around) {
-          if (box_sq_dist(p, lo, cell) > prune) continue;
-          for (std::uint32_t q = grid.begin(id), e = grid.end(id); q < e; ++q)
+        for (std::size_t o = 0; o < offsets.size() && found < need; ++o) {
+          if (id[o] == kUnknown) {
+            const CellGrid::Coords q{k[0] + offsets[o].dx, k[1] + offsets[o].dy, k[2] + offsets[o].dz};
+            id[o] = grid.find(q);
+            lo[o] = Eigen::Vector3d(grid.corner(0, q[0]), grid.corner(1, q[1]), grid.corner(2, q[2]));
+          }
+          if (id[o] < 0 || box_sq_dist(p, lo[o], cell) > prune) continue;
+          for (std::uint32_t q = grid.begin(id[o]), e = grid.end(id[o]); q < e; ++q)
             if (static_cast<double>(flann_sq_dist(p, s[q])) <= r2 && ++found >= need) break;
-          if (found >= need) break;
         }
         keep[order[j]] = found >= need;
       }
