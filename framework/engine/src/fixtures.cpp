@@ -118,13 +118,15 @@ Outcome run_fixture(const fs::path& fixture, const fs::path& runner, const std::
   }
   const fs::path tmp = made;
   const fs::path out_dir = tmp / "out";
-  std::vector<std::string> args = {fs::absolute(runner).string(), command, f["graph"].Scalar()};
+  std::vector<std::string> args = {fs::absolute(runner).string()};
+  for (const auto& d : plugin_dirs) { args.push_back("--plugin-path"); args.push_back(fs::absolute(d).string()); }
+  args.push_back(command);
+  args.push_back(f["graph"].Scalar());
   if (command == "run") {
     args.push_back("--out");
     args.push_back(out_dir.string());
     if (jobs > 0) { args.push_back("--jobs"); args.push_back(std::to_string(jobs)); }
   }
-  for (const auto& d : plugin_dirs) { args.push_back("--plugin-path"); args.push_back(fs::absolute(d).string()); }
   if (auto sets = f["set"])
     for (const auto& kv : sets) {
       args.push_back("--set");

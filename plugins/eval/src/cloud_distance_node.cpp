@@ -23,7 +23,7 @@ NodeSpec CloudDistanceNode::spec() {
   s.param(P::integer("bins", 50).range(1, 10000).describe("histogram bins"));
   s.param(P::real("histogram_max", 0.0).at_least(0).with_unit("m").describe("histogram upper end; 0: max_distance, else the largest distance"));
   s.param(P::boolean("both_directions", true).describe("also reference -> cloud (Hausdorff both ways); off halves the time"));
-  s.param(P::output_path("csv", "").describe("histogram CSV; empty: not written"));
+  s.param(P::output_path("csv").make_optional().describe("histogram CSV; unset: not written"));
   return s;
 }
 
@@ -32,7 +32,7 @@ CloudDistanceNode::CloudDistanceNode(const Params& p)
       histogram_max_(p.get<double>("histogram_max")),
       bins_(p.get<int>("bins")),
       both_(p.get<bool>("both_directions")),
-      csv_(p.get<std::string>("csv")) {}
+      csv_(p.get_optional<std::string>("csv").value_or("")) {}
 
 namespace {
 void check(const PointCloud& c, const std::string& port) {

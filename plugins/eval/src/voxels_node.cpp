@@ -25,7 +25,7 @@ NodeSpec VoxelsNode::spec() {
   s.param(P::real("margin", 0.1).range(0, 10).with_unit("m").describe("how far from an object's box a false positive still belongs to it"));
   s.param(P::integer("samples", 4).range(1, 16).describe("samples per voxel axis to decide whether an object fills a voxel"));
   s.param(P::real("min_overlap", 0.0).range(0, 0.999).describe("fraction of a voxel an object must fill (strictly more) to count as truly occupied"));
-  s.param(P::output_path("csv", "").describe("per-object table CSV; empty: not written"));
+  s.param(P::output_path("csv").make_optional().describe("per-object table CSV; unset: not written"));
   return s;
 }
 
@@ -35,7 +35,7 @@ VoxelsNode::VoxelsNode(const Params& p) {
   params_.margin = p.get<double>("margin");
   params_.samples = p.get<int>("samples");
   params_.min_overlap = p.get<double>("min_overlap");
-  csv_ = p.get<std::string>("csv");
+  csv_ = p.get_optional<std::string>("csv").value_or("");
 }
 
 void VoxelsNode::run(Context& ctx) {
