@@ -7,6 +7,7 @@
 #include <exception>
 
 #include "cellmap/error.hpp"
+#include "huge_pages.hpp"
 #include "icp.hpp"
 #include "voxel_map.hpp"
 
@@ -148,14 +149,17 @@ FusionResult fuse_depth(const DepthSequence& seq, const FusionOptions& o, int th
     }
     if (progress) progress(static_cast<double>(end) / frames);
   }
-  std::size_t total = 0;
-  for (const auto& c : clouds) total += c->size();
-  r.cloud->points.reserve(total);
+  std::vector<std::size_t> offset(frames + 1, 0);
+  for (std::size_t i = 0; i < frames; ++i) offset[i + 1] = offset[i] + clouds[i]->size();
+  r.cloud->points.reserve(offset[frames]);
+  advise_huge_pages(r.cloud->points.data(), offset[frames] * sizeof(Eigen::Vector3f));
+  r.cloud->points.resize(offset[frames]);
+  const std::int64_t nf = static_cast<std::int64_t>(frames);
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 4)
+  for (std::int64_t i = 0; i < nf; ++i)
+    std::copy(clouds[i]->points.begin(), clouds[i]->points.end(), r.cloud->points.begin() + offset[i]);
   r.scans->scans.reserve(frames);
-  for (std::size_t i = 0; i < frames; ++i) {
-    r.cloud->points.insert(r.cloud->points.end(), clouds[i]->points.begin(), clouds[i]->points.end());
-    r.scans->scans.push_back({r.poses[i].translation(), clouds[i]});
-  }
+  for (std::size_t i = 0; i < frames; ++i) r.scans->scans.push_back({r.poses[i].translation(), clouds[i]});
   r.pixels = per_frame * frames;
   return r;
 }

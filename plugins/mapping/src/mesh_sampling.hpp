@@ -6,6 +6,7 @@
 
 #include "cellmap/types/cloud.hpp"
 #include "cellmap/types/mesh.hpp"
+#include "huge_pages.hpp"
 
 namespace cellmap::mapping {
 
@@ -24,16 +25,22 @@ struct SampleOptions {
 // Walker/Vose alias table over the entries with positive weight: O(1) per draw, and an entry of weight 0 is not
 // in the table at all, so it can never be drawn (no rounding can pick a degenerate triangle).
 struct AliasTable {
-  std::vector<std::uint32_t> threshold;  // accept slot i when a uniform 32-bit value is below this
-  std::vector<std::uint32_t> alias;      // slot index taken otherwise
-  std::vector<std::uint32_t> entry;      // slot -> original index
+  // One slot per positive entry, in one record so a draw touches one cache line.
+  struct Slot {
+    std::uint32_t threshold;  // take `own` when a uniform 32-bit value is below this, else `other`
+    std::uint32_t own;        // original index of this slot's entry
+    std::uint32_t other;      // original index of the alias entry
+  };
+  HugeVector<Slot> slots;
   double total = 0;
-  std::size_t size() const { return entry.size(); }
+  std::size_t size() const { return slots.size(); }
 };
-AliasTable build_alias_table(const std::vector<double>& weights);
+AliasTable build_alias_table(const double* weights, std::size_t count);
+inline AliasTable build_alias_table(const std::vector<double>& w) { return build_alias_table(w.data(), w.size()); }
 
 // Area of every triangle; throws Error naming `what` and the triangle for a non-finite vertex.
 std::vector<double> triangle_areas(const TriangleMesh& mesh, int threads, const std::string& what);
+void triangle_areas(const TriangleMesh& mesh, int threads, const std::string& what, double* out);
 
 // Number of samples for `density` points per square metre on `area` square metres (rounded to nearest).
 std::size_t count_for_density(double area, double density);
