@@ -14,6 +14,7 @@ cellmap_add_plugin(robot
     src/sampling.cpp
     src/pose_io.cpp
     src/icp.cpp
+    src/grid_search.cpp
     src/refine.cpp
     src/registration.cpp
     src/shapes.cpp

@@ -39,7 +39,8 @@ CoarseResult coarse_icp(const std::vector<Eigen::Vector3f>& source, const ModelI
     Mat6 H = Mat6::Zero();
     Vec6 g = Vec6::Zero();
     std::size_t used = 0;
-#pragma omp parallel num_threads(opt.threads)
+    // Small sets run serially: a barrier per iteration costs more than it saves on a busy machine.
+#pragma omp parallel num_threads(opt.threads) if (n > 20000)
     {
       Mat6 Hl = Mat6::Zero();
       Vec6 gl = Vec6::Zero();

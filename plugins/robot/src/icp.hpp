@@ -14,7 +14,7 @@ struct ModelIndex {
 };
 
 struct CoarseOptions {
-  double max_distance_start = 0.30;  // m, correspondence bound at the first iteration
+  double max_distance_start = 0.10;  // m, correspondence bound at the first iteration
   double max_distance_end = 0.02;    // m, reached geometrically after `anneal_iterations`
   int anneal_iterations = 20;
   int max_iterations = 40;

@@ -50,12 +50,17 @@ std::int32_t KdTree::build(std::int32_t begin, std::int32_t end, int depth) {
 KdTree::Hit KdTree::nearest(const Eigen::Vector3f& q, float max_dist2) const {
   Hit best;
   best.dist2 = max_dist2;
-  if (!nodes_.empty()) nearest_rec(0, q, best);
+  Eigen::Vector3f off = Eigen::Vector3f::Zero();
+  if (!nodes_.empty()) nearest_rec(0, q, 0.0f, off, best);
   if (best.index < 0) best.dist2 = std::numeric_limits<float>::infinity();
   return best;
 }
 
-void KdTree::nearest_rec(std::int32_t node, const Eigen::Vector3f& q, Hit& best) const {
+// `rd` is the squared distance from q to the node's cell along the split planes seen so far and `off` its
+// per-axis parts (Arya & Mount's incremental distance): far cells are skipped on the whole offset, not on
+// one axis, which matters when most queries have no neighbour within the bound.
+void KdTree::nearest_rec(std::int32_t node, const Eigen::Vector3f& q, float rd, Eigen::Vector3f& off,
+                         Hit& best) const {
   const NodeRec& n = nodes_[node];
   if (n.right < 0) {
     for (std::int32_t i = n.begin; i < n.end; ++i) {
@@ -70,8 +75,14 @@ void KdTree::nearest_rec(std::int32_t node, const Eigen::Vector3f& q, Hit& best)
   const float diff = q[n.axis] - n.split;
   const std::int32_t near_child = diff < 0 ? node + 1 : n.right;
   const std::int32_t far_child = diff < 0 ? n.right : node + 1;
-  nearest_rec(near_child, q, best);
-  if (diff * diff < best.dist2) nearest_rec(far_child, q, best);
+  nearest_rec(near_child, q, rd, off, best);
+  const float old = off[n.axis];
+  const float far_rd = rd - old * old + diff * diff;
+  if (far_rd < best.dist2) {
+    off[n.axis] = diff;
+    nearest_rec(far_child, q, far_rd, off, best);
+    off[n.axis] = old;
+  }
 }
 
 void KdTree::radius(const Eigen::Vector3f& q, float r, std::vector<std::int32_t>& out) const {

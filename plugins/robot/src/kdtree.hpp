@@ -33,7 +33,7 @@ class KdTree {
     std::int8_t axis = 0;
   };
   std::int32_t build(std::int32_t begin, std::int32_t end, int depth);
-  void nearest_rec(std::int32_t node, const Eigen::Vector3f& q, Hit& best) const;
+  void nearest_rec(std::int32_t node, const Eigen::Vector3f& q, float rd, Eigen::Vector3f& off, Hit& best) const;
   void radius_rec(std::int32_t node, const Eigen::Vector3f& q, float r2, std::vector<std::int32_t>& out) const;
 
   const std::vector<Eigen::Vector3f>* pts_ = nullptr;

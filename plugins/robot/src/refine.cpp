@@ -71,7 +71,7 @@ RefineResult refine_ceres(const std::vector<Eigen::Vector3f>& source_all, const 
     ceres::Solver::Options so;
     so.linear_solver_type = ceres::DENSE_QR;
     so.max_num_iterations = opt.solver_iterations;
-    so.num_threads = opt.threads;
+    so.num_threads = pairs.size() > 20000 ? opt.threads : 1;  // threads cost more than they save on small problems
     so.function_tolerance = 1e-10;
     so.parameter_tolerance = 1e-10;
     ceres::Solver::Summary summary;
@@ -86,7 +86,7 @@ RefineResult refine_ceres(const std::vector<Eigen::Vector3f>& source_all, const 
     if (last || settled) {
       ceres::Covariance::Options copt;
       copt.algorithm_type = ceres::DENSE_SVD;
-      copt.num_threads = opt.threads;
+      copt.num_threads = 1;
       ceres::Covariance cov(copt);
       std::vector<std::pair<const double*, const double*>> blocks = {
           {q.coeffs().data(), q.coeffs().data()}, {q.coeffs().data(), t.data()}, {t.data(), t.data()}};

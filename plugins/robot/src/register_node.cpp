@@ -9,9 +9,10 @@ namespace cellmap::robot {
 NodeSpec RegisterNode::spec() {
   return NodeSpec("robot.register", "Register the robot's model cloud into the map from a seed (ICP + Ceres)")
       .describe(
-          "Crops the map to a sphere around the seed, runs a robust point-to-plane ICP (own k-d tree) of the map "
-          "points onto the robot cloud from the seed and from each yaw restart, keeps the restart with the "
-          "highest inlier ratio, then refines it with Ceres (point-to-plane residuals, Huber loss, rotation on "
+          "Crops the map to a sphere around the seed; scores an x/y/yaw grid of poses around the seed (and each "
+          "yaw restart) against a voxel occupancy of the crop; runs a robust point-to-plane ICP (own k-d tree) of "
+          "the map points onto the robot cloud from the best few (or, search=false, from the seed and each yaw "
+          "restart), keeps the run with the highest inlier ratio, then refines it with Ceres (point-to-plane residuals, Huber loss, rotation on "
           "EigenQuaternionManifold) and estimates the 6x6 covariance with ceres::Covariance. The output "
           "`transform` maps MAP points into the ROBOT BASE frame: p_base = transform * p_map (source_frame = "
           "the map cloud's frame, target_frame = the robot cloud's frame); its inverse is the base's pose in "
@@ -27,12 +28,23 @@ NodeSpec RegisterNode::spec() {
       .param(ParamSpec::vector("yaw_restarts", {}).range(-180, 180).with_unit("deg")
                  .describe("extra start yaws about the seed's z axis (the seed itself is always tried); the "
                            "best inlier ratio wins"))
+      .param(ParamSpec::boolean("search", true)
+                 .describe("before ICP, score every pose on an x/y/yaw grid around the seed (and each yaw "
+                           "restart) against a voxel occupancy of the map and start ICP from the best few"))
+      .param(ParamSpec::real("search_radius", 0.35).range(0, 5).with_unit("m")
+                 .describe("search: horizontal offsets tried around the seed"))
+      .param(ParamSpec::real("search_step", 0.05).range(0.005, 1).with_unit("m").describe("search: grid step"))
+      .param(ParamSpec::real("search_yaw", 35).range(0, 180).with_unit("deg")
+                 .describe("search: yaw offsets tried around the seed, both ways"))
+      .param(ParamSpec::real("search_yaw_step", 5).range(0.1, 90).with_unit("deg").describe("search: yaw step"))
+      .param(ParamSpec::integer("search_candidates", 3).range(1, 50)
+                 .describe("search: distinct best poses refined by ICP; the best inlier ratio wins"))
       .param(ParamSpec::boolean("upright", true)
                  .describe("coarse ICP estimates x y z yaw only (gravity-aligned map and upright robot); the "
                            "Ceres refinement is always 6-DoF"))
       .param(ParamSpec::integer("coarse_points", 4000).range(100, 1000000)
                  .describe("map points the coarse ICP uses"))
-      .param(ParamSpec::real("coarse_max_distance", 0.30).range(0.001, 5).with_unit("m")
+      .param(ParamSpec::real("coarse_max_distance", 0.10).range(0.001, 5).with_unit("m")
                  .describe("coarse correspondence bound at the first iteration"))
       .param(ParamSpec::real("coarse_min_distance", 0.02).range(0.001, 5).with_unit("m")
                  .describe("coarse correspondence bound after annealing"))
@@ -55,6 +67,14 @@ RegisterNode::RegisterNode(const Params& p) {
   opt_.crop_radius = p.get<double>("crop_radius");
   opt_.crop_margin = p.get<double>("crop_margin");
   for (double d : p.get<std::vector<double>>("yaw_restarts")) opt_.yaw_restarts.push_back(d * M_PI / 180.0);
+  opt_.search = p.get<bool>("search");
+  if (opt_.search) {
+    opt_.grid.radius = p.get<double>("search_radius");
+    opt_.grid.step = p.get<double>("search_step");
+    opt_.grid.yaw = p.get<double>("search_yaw") * M_PI / 180.0;
+    opt_.grid.yaw_step = p.get<double>("search_yaw_step") * M_PI / 180.0;
+    opt_.grid.candidates = p.get<int>("search_candidates");
+  }
   opt_.coarse.upright = p.get<bool>("upright");
   opt_.coarse_points = p.get<int>("coarse_points");
   opt_.coarse.max_distance_start = p.get<double>("coarse_max_distance");
@@ -88,6 +108,8 @@ void RegisterNode::run(Context& ctx) {
   if (!r.ok) throw Error("robot.register: " + r.failure);
   ctx.metric("correspondences", static_cast<std::int64_t>(r.correspondences));
   ctx.metric("restart_yaw_deg", r.restart_yaw * 180.0 / M_PI);
+  ctx.metric("starts", static_cast<std::int64_t>(r.starts));
+  ctx.metric("search_score", r.search_score);
   ctx.metric("covariance", std::vector<double>(r.covariance.data(), r.covariance.data() + 36));
   ctx.metric("sigma_translation", std::sqrt(r.covariance.bottomRightCorner<3, 3>().trace()));
   ctx.metric("sigma_rotation_deg", std::sqrt(r.covariance.topLeftCorner<3, 3>().trace()) * 180.0 / M_PI);

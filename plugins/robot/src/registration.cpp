@@ -9,6 +9,7 @@
 
 #include "cellmap/error.hpp"
 
+
 namespace cellmap::robot {
 
 namespace {
@@ -24,7 +25,7 @@ void check_cloud(const PointCloud& c, const std::string& what, bool need_normals
 
 void score_fit(const std::vector<Eigen::Vector3f>& crop, const KdTree& crop_tree, const ModelIndex& model,
                const Eigen::Isometry3d& base_from_map, double inlier_distance, int threads, double& fitness,
-               double& rmse) {
+               double* rmse) {
   const float d2 = static_cast<float>(inlier_distance * inlier_distance);
   const Eigen::Isometry3f map_from_base = base_from_map.inverse().cast<float>();
   const Eigen::Isometry3f bfm = base_from_map.cast<float>();
@@ -34,6 +35,7 @@ void score_fit(const std::vector<Eigen::Vector3f>& crop, const KdTree& crop_tree
   for (long i = 0; i < static_cast<long>(mp.size()); ++i)
     if (crop_tree.nearest(map_from_base * mp[i], d2).index >= 0) ++covered;
   fitness = static_cast<double>(covered) / static_cast<double>(mp.size());
+  if (!rmse) return;
   double ss = 0;
   long m = 0;
 #pragma omp parallel for num_threads(threads) reduction(+ : ss, m) schedule(static)
@@ -45,7 +47,7 @@ void score_fit(const std::vector<Eigen::Vector3f>& crop, const KdTree& crop_tree
     ss += r * r;
     ++m;
   }
-  rmse = m > 0 ? std::sqrt(ss / static_cast<double>(m)) : std::numeric_limits<double>::infinity();
+  *rmse = m > 0 ? std::sqrt(ss / static_cast<double>(m)) : std::numeric_limits<double>::infinity();
 }
 
 RegistrationResult register_robot(const PointCloud& map, const PointCloud& robot, const Eigen::Isometry3d& seed,
@@ -87,27 +89,46 @@ RegistrationResult register_robot(const PointCloud& map, const PointCloud& robot
     }
   }
 
-  std::vector<double> yaws{0.0};
+  std::vector<Eigen::Isometry3d> starts;
+  starts.push_back(seed);
   for (double y : opt.yaw_restarts)
-    if (std::abs(y) > 1e-9) yaws.push_back(y);
-  CoarseOptions copt = opt.coarse;
-  copt.threads = opt.threads;
-  double best_fit = -1, best_rmse = 0;
-  CoarseResult best;
-  for (std::size_t k = 0; k < yaws.size(); ++k) {
-    const Eigen::Isometry3d start = seed * Eigen::Isometry3d(Eigen::AngleAxisd(yaws[k], Eigen::Vector3d::UnitZ()));
-    const CoarseResult c = coarse_icp(coarse_src, model, start.inverse(), copt);
-    double fit, rmse;
-    score_fit(crop, crop_tree, model, c.base_from_map, opt.inlier_distance * 2, opt.threads, fit, rmse);
-    if (fit > best_fit) {
-      best_fit = fit;
-      best_rmse = rmse;
-      best = c;
-      res.restart_yaw = yaws[k];
+    if (std::abs(y) > 1e-9) starts.push_back(seed * Eigen::Isometry3d(Eigen::AngleAxisd(y, Eigen::Vector3d::UnitZ())));
+  std::vector<double> scores(starts.size(), 0.0);
+  if (opt.search) {
+    SearchOptions so = opt.grid;
+    so.threads = opt.threads;
+    const auto cands = grid_search(crop, robot.points, starts, so);
+    starts.clear();
+    scores.clear();
+    for (const auto& c : cands) {
+      starts.push_back(c.base_in_map);
+      scores.push_back(c.score);
     }
-    progress(0.7 * static_cast<double>(k + 1) / static_cast<double>(yaws.size()));
   }
-  (void)best_rmse;
+  progress(0.2);
+  if (starts.empty()) {
+    res.failure = "the grid search produced no start pose (search_radius smaller than search_step?)";
+    return res;
+  }
+  CoarseOptions copt = opt.coarse;
+  copt.threads = 1;
+  // One ICP per thread: the starts are independent, and coarse-grained work keeps the threads busy.
+  std::vector<CoarseResult> runs(starts.size());
+  std::vector<double> fits(starts.size(), -1);
+#pragma omp parallel for num_threads(opt.threads) schedule(dynamic, 1)
+  for (long k = 0; k < static_cast<long>(starts.size()); ++k) {
+    runs[k] = coarse_icp(coarse_src, model, starts[k].inverse(), copt);
+    score_fit(crop, crop_tree, model, runs[k].base_from_map, opt.inlier_distance * 2, 1, fits[k], nullptr);
+  }
+  std::size_t win = 0;
+  for (std::size_t k = 1; k < starts.size(); ++k)
+    if (fits[k] > fits[win]) win = k;
+  const CoarseResult best = runs.at(win);
+  const Eigen::Vector3d fwd = (seed.linear().transpose() * starts[win].linear()).col(0);
+  res.restart_yaw = std::atan2(fwd.y(), fwd.x());
+  res.search_score = scores[win];
+  progress(0.8);
+  res.starts = static_cast<int>(starts.size());
   res.coarse_iterations = best.iterations;
 
   RefineOptions ropt = opt.refine;
@@ -119,7 +140,7 @@ RegistrationResult register_robot(const PointCloud& map, const PointCloud& robot
   res.covariance_ok = fine.covariance_ok;
   res.iterations = best.iterations + fine.iterations;
   res.correspondences = fine.correspondences;
-  score_fit(crop, crop_tree, model, res.base_from_map, opt.inlier_distance, opt.threads, res.fitness, res.rmse);
+  score_fit(crop, crop_tree, model, res.base_from_map, opt.inlier_distance, opt.threads, res.fitness, &res.rmse);
   progress(1.0);
 
   if (res.fitness < opt.min_fitness)

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "cellmap/types/cloud.hpp"
+#include "grid_search.hpp"
 #include "icp.hpp"
 #include "refine.hpp"
 
@@ -13,11 +14,13 @@ namespace cellmap::robot {
 struct RegistrationOptions {
   double crop_radius = 0;         // m around the seed; 0: the robot cloud's reach from its base + crop_margin
   double crop_margin = 0.4;       // m
-  int coarse_points = 4000;       // map points the coarse ICP uses (a fixed-seed random subset of the crop)
+  int coarse_points = 3000;       // map points the coarse ICP uses (a fixed-seed random subset of the crop)
   std::vector<double> yaw_restarts;  // rad, offsets about the seed's z axis tried besides 0
   double inlier_distance = 0.01;  // m: fitness and RMSE count pairs closer than this
   double min_fitness = 0.2;       // fail below this inlier ratio
   double max_rmse = 0.006;        // m: fail above this RMSE
+  bool search = true;             // grid search over x, y, yaw before ICP (else ICP from the starts directly)
+  SearchOptions grid;
   CoarseOptions coarse;
   RefineOptions refine;
   int threads = 1;
@@ -32,7 +35,9 @@ struct RegistrationResult {
   double rmse = 0;     // m, point-to-plane, over map points within inlier_distance of the robot cloud
   int iterations = 0;  // coarse (best restart) + Ceres
   int coarse_iterations = 0;
-  double restart_yaw = 0;  // rad, the restart that won
+  double restart_yaw = 0;  // rad, yaw of the winning ICP start relative to the seed
+  int starts = 0;          // ICP runs
+  double search_score = 0; // grid score of the winning start
   std::size_t crop_points = 0;
   std::size_t correspondences = 0;
   bool ok = false;
@@ -49,6 +54,6 @@ RegistrationResult register_robot(const PointCloud& map, const PointCloud& robot
 // Fitness and RMSE as register_robot defines them, for a given base_from_map.
 void score_fit(const std::vector<Eigen::Vector3f>& crop, const KdTree& crop_tree, const ModelIndex& model,
                const Eigen::Isometry3d& base_from_map, double inlier_distance, int threads, double& fitness,
-               double& rmse);
+               double* rmse);
 
 }  // namespace cellmap::robot

@@ -1,1 +1,146 @@
+#include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
+
+#include <cstdlib>
+
+#include "register_node.hpp"
+#include "registration.hpp"
+#include "test_context.hpp"
+#include "sampling.hpp"
+#include "trials.hpp"
+
+namespace cellmap::robot::test {
+namespace {
+
+struct Fixture {
+  std::shared_ptr<RobotModel> robot;
+  std::shared_ptr<PointCloud> model_cloud;
+  Cell cell;
+};
+
+Fixture make_fixture(const Scenario& s) {
+  Fixture f;
+  f.robot = pose_robot(load_urdf(s.urdf, Geometry::Collision, example_packages()), s.joints);
+  f.model_cloud = sample_robot(*f.robot, 20000, 1);
+  CellOptions co;
+  co.base_in_map = s.base_in_map;
+  f.cell = make_cell(*f.robot, co);
+  return f;
+}
+
+RegistrationOptions test_options() {
+  RegistrationOptions o;
+  o.threads = 2;
+  return o;
+}
+
+TEST(Register, ReachesTruePoseFromPerturbedSeeds) {
+  // 20 seeds per robot, 40 in all; ROBOT_TRIALS changes it for a longer measurement.
+  const int per_cell = std::getenv("ROBOT_TRIALS") ? std::atoi(std::getenv("ROBOT_TRIALS")) : 20;
+  int total = 0, good = 0;
+  for (const auto& s : scenarios()) {
+    const Fixture f = make_fixture(s);
+    std::size_t robot_pts = 0;
+    for (char c : f.cell.is_robot) robot_pts += c;
+    std::mt19937_64 rng(99);
+    int cell_good = 0;
+    double worst_t = 0, worst_r = 0;
+    for (int k = 0; k < per_cell; ++k) {
+      const auto seed = perturbed_seed(s.base_in_map, rng, 0.30, 30 * M_PI / 180);
+      const auto r = register_robot(f.cell.map, *f.model_cloud, seed, test_options());
+      double et, er;
+      pose_error(r.base_from_map, s.base_in_map, et, er);
+      const bool hit = r.ok && et < 0.01 && er < 0.5;
+      cell_good += hit;
+      if (r.ok) { worst_t = std::max(worst_t, et); worst_r = std::max(worst_r, er); }
+      if (!hit)
+        std::printf("  %s trial %d: ok=%d err %.4f m %.3f deg fitness %.3f rmse %.4f restart %.0f deg %s\n",
+                    s.name.c_str(), k, r.ok, et, er, r.fitness, r.rmse, r.restart_yaw * 180 / M_PI, r.failure.c_str());
+    }
+    std::printf("%s: map %zu points (%zu robot), %d/%d within 1 cm and 0.5 deg; worst accepted %.4f m %.3f deg\n",
+                s.name.c_str(), f.cell.map.size(), robot_pts, cell_good, per_cell, worst_t, worst_r);
+    total += per_cell;
+    good += cell_good;
+  }
+  std::printf("all: %d/%d (%.1f%%)\n", good, total, 100.0 * good / total);
+  EXPECT_GE(good, static_cast<int>(std::ceil(0.95 * total)));
+}
+
+TEST(Register, CovarianceIsSmallAndPositive) {
+  const Fixture f = make_fixture(scenarios()[0]);
+  std::mt19937_64 rng(3);
+  const auto r = register_robot(f.cell.map, *f.model_cloud, perturbed_seed(f.cell.base_in_map, rng, 0.2, 0.3),
+                                test_options());
+  ASSERT_TRUE(r.ok) << r.failure;
+  ASSERT_TRUE(r.covariance_ok);
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> es(r.covariance);
+  EXPECT_GT(es.eigenvalues().minCoeff(), 0.0);
+  // 2 mm noise over about a thousand inliers: sub-millimetre, sub-0.1 degree standard deviations.
+  EXPECT_LT(std::sqrt(r.covariance.bottomRightCorner<3, 3>().trace()), 0.002);
+  EXPECT_LT(std::sqrt(r.covariance.topLeftCorner<3, 3>().trace()) * 180 / M_PI, 0.2);
+  EXPECT_GT(r.fitness, 0.2);
+  EXPECT_LT(r.rmse, 0.004);
+}
+
+TEST(Register, MapWithoutTheRobotFailsClearly) {
+  Fixture f = make_fixture(scenarios()[0]);
+  PointCloud empty_cell;
+  for (std::size_t i = 0; i < f.cell.map.size(); ++i)
+    if (!f.cell.is_robot[i]) empty_cell.points.push_back(f.cell.map.points[i]);
+  const auto r = register_robot(empty_cell, *f.model_cloud, f.cell.base_in_map, test_options());
+  EXPECT_FALSE(r.ok);
+  EXPECT_NE(r.failure.find("poor fit"), std::string::npos) << r.failure;
+}
+
+TEST(Register, NodePublishesMapToBaseAndFailsOnPoorFit) {
+  const auto s = scenarios()[1];
+  Fixture f = make_fixture(s);
+  auto map = std::make_shared<PointCloud>(f.cell.map);
+  auto seed = std::make_shared<RigidTransform>();
+  std::mt19937_64 rng(11);
+  seed->transform = perturbed_seed(s.base_in_map, rng, 0.25, 0.4);
+  seed->source_frame = "panda_link0";
+  seed->target_frame = "map";
+  {
+    ParamsFor pf(RegisterNode::spec(), {});
+    RegisterNode node(pf.params);
+    TestContext ctx;
+    ctx.set_input("map", map);
+    ctx.set_input("robot", f.model_cloud);
+    ctx.set_input("seed", seed);
+    node.run(ctx);
+    auto t = ctx.out<RigidTransform>("transform");
+    ASSERT_TRUE(t);
+    EXPECT_EQ(t->source_frame, "map");
+    EXPECT_EQ(t->target_frame, f.model_cloud->frame);
+    double et, er;
+    pose_error(t->transform, s.base_in_map, et, er);
+    EXPECT_LT(et, 0.01);
+    EXPECT_LT(er, 0.5);
+    // p_base = transform * p_map: the true base origin in the map lands on the base frame's origin.
+    EXPECT_LT((t->transform * s.base_in_map.translation()).norm(), 0.01);
+    EXPECT_EQ(std::get<std::vector<double>>(ctx.metrics.at("covariance")).size(), 36u);
+    EXPECT_GT(ctx.real_metric("fitness"), 0.2);
+  }
+  {
+    // An RMSE bound tighter than the 2 mm noise allows cannot be met: a clear error, no output.
+    ParamsFor pf(RegisterNode::spec(), {{"max_rmse", 0.0005}});
+    RegisterNode node(pf.params);
+    TestContext ctx;
+    ctx.set_input("map", map);
+    ctx.set_input("robot", f.model_cloud);
+    ctx.set_input("seed", seed);
+    try {
+      node.run(ctx);
+      ADD_FAILURE() << "no error";
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("robot.register: poor fit: rmse"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("above max_rmse 0.0005 m"), std::string::npos) << e.what();
+    }
+    EXPECT_FALSE(ctx.out<RigidTransform>("transform"));
+  }
+}
+
+}  // namespace
+}  // namespace cellmap::robot::test

@@ -1,1 +1,117 @@
+#include <gtest/gtest.h>
 
+#include <fstream>
+
+#include "pose_io.hpp"
+#include "seed_node.hpp"
+#include "test_context.hpp"
+
+namespace cellmap::robot::test {
+namespace {
+namespace fs = std::filesystem;
+
+fs::path write(const std::string& name, const std::string& text) {
+  const fs::path p = fs::temp_directory_path() / ("cellmap_robot_seed_" + std::to_string(::getpid()) + "_" + name);
+  std::ofstream(p) << text;
+  return p;
+}
+
+std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+const Eigen::Isometry3d kTruth = [] {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.translation() = Eigen::Vector3d(1.5, -0.25, 0.75);
+  t.linear() = Eigen::AngleAxisd(0.5, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  return t;
+}();
+
+TEST(Seed, RpyAndQuaternionAgree) {
+  const auto a = pose_from_rpy({1.5, -0.25, 0.75}, {0, 0, 0.5});
+  const auto b = pose_from_quaternion({1.5, -0.25, 0.75}, {0, 0, std::sin(0.25), std::cos(0.25)}, "q");
+  EXPECT_TRUE(a.isApprox(kTruth, 1e-12));
+  EXPECT_TRUE(b.isApprox(kTruth, 1e-12));
+  // URDF's rpy: roll about X first, then pitch about Y, then yaw about Z, all fixed axes.
+  const auto c = pose_from_rpy({0, 0, 0}, {M_PI / 2, 0, M_PI / 2});
+  EXPECT_TRUE((c.linear() * Eigen::Vector3d::UnitX()).isApprox(Eigen::Vector3d::UnitY(), 1e-12));
+  EXPECT_TRUE((c.linear() * Eigen::Vector3d::UnitY()).isApprox(Eigen::Vector3d::UnitZ(), 1e-12));
+}
+
+TEST(Seed, ReadsMatrixYamlAndQuaternionJson) {
+  const auto yaml = write("m.yaml",
+                          "# hologram pose\nmatrix:\n"
+                          "  - [0.8775825618903728, -0.479425538604203, 0, 1.5]\n"
+                          "  - [0.479425538604203, 0.8775825618903728, 0, -0.25]\n"
+                          "  - [0, 0, 1, 0.75]\n  - [0, 0, 0, 1]\n");
+  EXPECT_TRUE(read_pose_file(yaml).isApprox(kTruth, 1e-9));
+  const auto json = write("q.json", "{\"pose\": {\"position\": {\"x\": 1.5, \"y\": -0.25, \"z\": 0.75},\n"
+                                    " \"orientation\": {\"x\": 0, \"y\": 0, \"z\": " + std::to_string(std::sin(0.25)) +
+                                    ", \"w\": " + std::to_string(std::cos(0.25)) + "}}}\n");
+  EXPECT_TRUE(read_pose_file(json).isApprox(kTruth, 1e-5));
+  const auto flat = write("flat.json", "[0.8775825618903728, -0.479425538604203, 0, 1.5, 0.479425538604203, "
+                                       "0.8775825618903728, 0, -0.25, 0, 0, 1, 0.75, 0, 0, 0, 1]");
+  EXPECT_TRUE(read_pose_file(flat).isApprox(kTruth, 1e-9));
+  for (const auto& p : {yaml, json, flat}) fs::remove(p);
+}
+
+TEST(Seed, NonRigidOrBrokenFilesAreErrors) {
+  const auto scaled = write("scaled.yaml", "matrix: [[2, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]\n");
+  auto msg = error_of([&] { read_pose_file(scaled); });
+  EXPECT_NE(msg.find(scaled.string() + ": matrix: not a rigid transform"), std::string::npos) << msg;
+  const auto quat = write("q.yaml", "position: [0, 0, 0]\norientation: [0, 0, 0.5, 0.5]\n");
+  msg = error_of([&] { read_pose_file(quat); });
+  EXPECT_NE(msg.find(quat.string() + ": line 2: orientation"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("not unit"), std::string::npos) << msg;
+  const auto rows = write("rows.yaml", "matrix:\n  - [1, 0, 0, 0]\n  - [0, 1, 0]\n  - [0, 0, 1, 0]\n  - [0, 0, 0, 1]\n");
+  msg = error_of([&] { read_pose_file(rows); });
+  EXPECT_NE(msg.find(rows.string() + ": line 3: matrix row 2: expected 4 values, got 3"), std::string::npos) << msg;
+  const auto text = write("nan.json", "{\"position\": [0, \"x\", 0], \"orientation\": [0, 0, 0, 1]}");
+  msg = error_of([&] { read_pose_file(text); });
+  EXPECT_NE(msg.find("position: 'x' is not a finite number"), std::string::npos) << msg;
+  const auto skew = write("skew.yaml", "matrix: [[1, 0.1, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]\n");
+  msg = error_of([&] { read_pose_file(skew); });
+  EXPECT_NE(msg.find("not a rigid transform"), std::string::npos) << msg;
+  for (const auto& p : {scaled, quat, rows, text, skew}) fs::remove(p);
+}
+
+TEST(Seed, NodeFromParamsAndFromFile) {
+  {
+    ParamsFor pf(SeedNode::spec(), {{"xyz", std::vector<double>{1.5, -0.25, 0.75}},
+                                    {"rpy", std::vector<double>{0, 0, 0.5}}});
+    SeedNode node(pf.params);
+    EXPECT_TRUE(pf.params.unread().empty());
+    TestContext ctx;
+    node.run(ctx);
+    auto t = ctx.out<RigidTransform>("transform");
+    ASSERT_TRUE(t);
+    EXPECT_TRUE(t->transform.isApprox(kTruth, 1e-12));
+    EXPECT_EQ(t->source_frame, "base_link");
+    EXPECT_EQ(t->target_frame, "map");
+    EXPECT_NEAR(ctx.real_metric("yaw_deg"), 0.5 * 180 / M_PI, 1e-9);
+  }
+  {
+    const auto file = write("node.yaml", "position: [1.5, -0.25, 0.75]\nrotation: {x: 0, y: 0, z: " +
+                                             std::to_string(std::sin(0.25)) + ", w: " + std::to_string(std::cos(0.25)) + "}\n");
+    ParamsFor pf(SeedNode::spec(), {{"file", file.string()}});
+    SeedNode node(pf.params);
+    TestContext ctx;
+    node.run(ctx);
+    EXPECT_TRUE(ctx.out<RigidTransform>("transform")->transform.isApprox(kTruth, 1e-5));
+    fs::remove(file);
+  }
+  {
+    ParamsFor pf(SeedNode::spec(), {{"file", std::string("x.yaml")}, {"rpy", std::vector<double>{0, 0, 1}}});
+    EXPECT_THROW(SeedNode node(pf.params), ParamError);
+    ParamsFor bad(SeedNode::spec(), {{"quaternion", std::vector<double>{0, 0, 0, 2}}});
+    EXPECT_THROW(SeedNode node(bad.params), ParamError);
+  }
+}
+
+}  // namespace
+}  // namespace cellmap::robot::test
