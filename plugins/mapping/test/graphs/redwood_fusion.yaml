@@ -1,0 +1,16 @@
+cellmap: 1
+description: The 5 Redwood (Augmented ICL-NUIM) frames with their trajectory.log, fused.
+params:
+  data: ../../../../../shared/data
+  icp: false
+nodes:
+  - id: read
+    type: mapping.read_depth_folder
+    params:
+      folder: "${data}/rgbd/redwood-icl-livingroom-5"
+      trajectory: "${data}/rgbd/redwood-icl-livingroom-5/trajectory.log"
+      intrinsics: "${data}/rgbd/redwood-icl-livingroom-5/camera_primesense.json"
+  - id: fuse
+    type: mapping.depth_fuser
+    inputs: {depth: read.depth}
+    params: {min_range: 0.3, max_range: 5.0, icp: "${icp}"}

@@ -1,0 +1,11 @@
+graph: redwood_fusion.yaml
+set:
+  icp: true
+expect:
+  exit: 0
+  metrics:
+    fuse.points: {min: 1330000, max: 1350000}
+    fuse.icp_unregistered: {equals: 0}
+    # The poses are ground truth: ICP may move a frame by sensor noise only (measured 5 mm, 0.08 degrees).
+    fuse.icp_max_translation: {min: 0.0, max: 0.01}
+    fuse.icp_max_angle: {min: 0.0, max: 0.2}
