@@ -210,7 +210,7 @@ int main(int argc, char** argv) {
   MedianReporter rep;
   benchmark::RunSpecifiedBenchmarks(&rep);
   auto get = [&](const std::string& n) { auto it = rep.ms.find(n); return it == rep.ms.end() ? NAN : it->second; };
-  const double ours1 = get("sampler/ours/threads:1/real_time"), ours2 = get("sampler/ours/threads:2/real_time");
+  const double ours1 = get("sampler/ours/threads/1/real_time"), ours2 = get("sampler/ours/threads/2/real_time");
   const double o3d = get("sampler/open3d_SamplePointsUniformly/real_time");
   const double pcl = get("sampler/pcl_mesh_sampling_process/iterations:1/real_time");
   std::printf("\nmedians (ms): ours 1 thread %.1f, ours 2 threads %.1f, Open3D %.1f, pcl_mesh_sampling process %.1f\n",
