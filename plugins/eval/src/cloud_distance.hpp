@@ -8,7 +8,8 @@ namespace cellmap::eval {
 // Distance from every point of `compared` to its nearest neighbour in `reference` (CloudCompare's C2C without a
 // local model), in metres.
 std::vector<float> nearest_distances(const std::vector<Eigen::Vector3f>& compared,
-                                     const std::vector<Eigen::Vector3f>& reference, int threads);
+                                     const std::vector<Eigen::Vector3f>& reference, int threads,
+                                     double max_distance = 0);
 
 struct DistanceStats {
   std::size_t count = 0;     // distances used (inside the overlap)

@@ -51,10 +51,10 @@ void CloudDistanceNode::run(Context& ctx) {
   if (a->frame != b->frame)
     ctx.log().warn("cloud is in frame '{}', reference in '{}': distances assume they are the same", a->frame, b->frame);
   const auto t0 = std::chrono::steady_clock::now();
-  const DistanceStats ab = summarize(nearest_distances(a->points, b->points, ctx.threads()), max_distance_, bins_, histogram_max_);
+  const DistanceStats ab = summarize(nearest_distances(a->points, b->points, ctx.threads(), max_distance_), max_distance_, bins_, histogram_max_);
   ctx.progress(both_ ? 0.5 : 1.0);
   DistanceStats ba;
-  if (both_) ba = summarize(nearest_distances(b->points, a->points, ctx.threads()), max_distance_, bins_, histogram_max_);
+  if (both_) ba = summarize(nearest_distances(b->points, a->points, ctx.threads(), max_distance_), max_distance_, bins_, histogram_max_);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (!csv_.empty()) write_histogram_csv(ctx.stage_file(csv_), ab, ba);
 

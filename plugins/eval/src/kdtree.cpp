@@ -75,10 +75,12 @@ void KdTree::search(std::uint32_t n, const Eigen::Vector3f& q, std::uint32_t& be
   if (diff * diff < best_d2) search(far, q, best, best_d2);
 }
 
-std::pair<std::uint32_t, float> KdTree::nearest(const Eigen::Vector3f& q) const {
-  std::uint32_t best = 0;
-  float d2 = std::numeric_limits<float>::max();
+std::pair<std::uint32_t, float> KdTree::nearest(const Eigen::Vector3f& q, float max_d2) const {
+  constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+  std::uint32_t best = kNone;
+  float d2 = max_d2;
   search(0, q, best, d2);
+  if (best == kNone) return {kNone, std::numeric_limits<float>::infinity()};
   return {index_[best], d2};
 }
 

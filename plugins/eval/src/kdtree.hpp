@@ -1,6 +1,7 @@
 #pragma once
 #include <Eigen/Core>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 namespace cellmap::eval {
@@ -9,8 +10,10 @@ namespace cellmap::eval {
 class KdTree {
  public:
   explicit KdTree(const std::vector<Eigen::Vector3f>& points);
-  // Index of the nearest point and its squared distance.
-  std::pair<std::uint32_t, float> nearest(const Eigen::Vector3f& q) const;
+  // Index of the nearest point and its squared distance. With a bound, only points within sqrt(max_d2) are
+  // looked at (the search prunes far more), and a query with none gets squared distance infinity.
+  std::pair<std::uint32_t, float> nearest(const Eigen::Vector3f& q,
+                                          float max_d2 = std::numeric_limits<float>::max()) const;
   std::size_t size() const { return pts_.size(); }
 
  private:

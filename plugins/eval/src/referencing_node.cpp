@@ -12,10 +12,14 @@ NodeSpec ReferencingNode::spec() {
       .output<MetricReport>("metrics", "the errors, for a report node");
   s.param(P::input_path("truth_file").make_optional().describe("pose YAML with a 4x4 `matrix` (sim.cell's gt_pose); instead of the `truth` input"));
   s.param(P::boolean("invert", false).describe("the estimate maps the other way (target -> source): invert it first"));
+  s.param(P::choice("truth_preset", "none", {"none", "y_up_to_z_up"})
+              .describe("frame change applied to the truth's target frame first: y_up_to_z_up compares a HoloLens "
+                        "world (y up) truth with a map made z-up by filter.transform's preset of the same name"));
   return s;
 }
 
-ReferencingNode::ReferencingNode(const Params& p) : invert_(p.get<bool>("invert")) {
+ReferencingNode::ReferencingNode(const Params& p)
+    : invert_(p.get<bool>("invert")), y_up_(p.get<std::string>("truth_preset") == "y_up_to_z_up") {
   if (p.has("truth_file")) truth_file_ = p.get<std::filesystem::path>("truth_file");
 }
 
@@ -24,7 +28,13 @@ void ReferencingNode::run(Context& ctx) {
   const auto truth = ctx.input<RigidTransform>("truth");
   if (truth && truth_file_) throw Error("eval.referencing: give the truth either as the `truth` input or as truth_file, not both");
   if (!truth && !truth_file_) throw Error("eval.referencing: no truth: wire `truth` or set truth_file");
-  const Eigen::Isometry3d T = truth ? truth->transform : read_pose_yaml(*truth_file_);
+  Eigen::Isometry3d T = truth ? truth->transform : read_pose_yaml(*truth_file_);
+  if (y_up_) {
+    // (x, y, z) -> (x, -z, y), as filter.transform's y_up_to_z_up.
+    Eigen::Isometry3d P = Eigen::Isometry3d::Identity();
+    P.linear() << 1, 0, 0, 0, 0, -1, 0, 1, 0;
+    T = P * T;
+  }
   const Eigen::Isometry3d E = invert_ ? est->transform.inverse() : est->transform;
   const TransformError e = transform_error(E, T);
   auto report = std::make_shared<MetricReport>();

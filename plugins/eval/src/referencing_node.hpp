@@ -15,6 +15,7 @@ class ReferencingNode final : public Node {
 
  private:
   std::optional<std::filesystem::path> truth_file_;
+  bool y_up_ = false;
   bool invert_ = false;
 };
 

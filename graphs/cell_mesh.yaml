@@ -1,0 +1,43 @@
+cellmap: 1
+description: >
+  Mesh-sampled mapping: the HoloLens spatial-mapping mesh (Device Portal OBJ, y up) sampled by area, turned
+  z-up, cleaned, and made into the robot's workspace. Identical to cell_raw_depth.yaml after the mapping nodes.
+params:
+  mesh: ../cellmap-out/demo/cell/spatial_mesh.obj
+  density: 40000        # points per square metre of mesh
+  sample_seed: 1
+  seed_file: cells/demo_seed.yaml
+  urdf: robots/cellbot/cellbot.urdf
+outputs:
+  map: clean.cloud
+  transform: workspace.transform
+  occupancy: workspace.occupancy
+  unpadded: workspace.unpadded
+nodes:
+  - id: mesh
+    type: io.read_mesh
+    params: {path: "${mesh}"}
+  - id: zup
+    type: filter.transform
+    inputs: {mesh: mesh.mesh}
+    params: {preset: y_up_to_z_up, frame: map}
+  - id: sample
+    type: mapping.mesh_sampler
+    inputs: {mesh: zup.mesh}
+    params: {mode: density, density: "${density}", seed: "${sample_seed}"}
+  - id: clean
+    include: common/clean.yaml
+    inputs: {cloud: sample.cloud}
+  - id: robot
+    include: cells/demo_robot.yaml
+    params: {urdf: "${urdf}"}
+  - id: seed
+    type: robot.seed
+    params: {file: "${seed_file}"}
+  - id: workspace
+    include: common/workspace.yaml
+    inputs: {cloud: clean.cloud, robot_cloud: robot.cloud, seed: seed.transform}
+  - id: write_map
+    type: io.write_cloud
+    inputs: {cloud: clean.cloud}
+    params: {path: map.pcd}

@@ -1,0 +1,44 @@
+cellmap: 1
+description: >
+  Raw-depth mapping: the HoloLens 2 long-throw frames of a StreamRecorder recording fused with the device's
+  poses (1 m to 3.3 m), turned z-up, cleaned, and made into the robot's workspace. Identical to cell_mesh.yaml
+  after the mapping nodes.
+params:
+  recording: ../cellmap-out/demo/cell/recording
+  stride: 1
+  icp: false
+  seed_file: cells/demo_seed.yaml
+  urdf: robots/cellbot/cellbot.urdf
+outputs:
+  map: clean.cloud
+  transform: workspace.transform
+  occupancy: workspace.occupancy
+  unpadded: workspace.unpadded
+nodes:
+  - id: recording
+    type: mapping.read_stream_recorder
+    params: {folder: "${recording}"}
+  - id: fuse
+    type: mapping.depth_fuser
+    inputs: {depth: recording.depth}
+    params: {min_range: 1.0, max_range: 3.3, stride: "${stride}", icp: "${icp}"}
+  - id: zup
+    type: filter.transform
+    inputs: {cloud: fuse.cloud}
+    params: {preset: y_up_to_z_up, frame: map}
+  - id: clean
+    include: common/clean.yaml
+    inputs: {cloud: zup.cloud}
+  - id: robot
+    include: cells/demo_robot.yaml
+    params: {urdf: "${urdf}"}
+  - id: seed
+    type: robot.seed
+    params: {file: "${seed_file}"}
+  - id: workspace
+    include: common/workspace.yaml
+    inputs: {cloud: clean.cloud, robot_cloud: robot.cloud, seed: seed.transform}
+  - id: write_map
+    type: io.write_cloud
+    inputs: {cloud: clean.cloud}
+    params: {path: map.pcd}

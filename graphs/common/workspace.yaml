@@ -1,0 +1,82 @@
+cellmap: 1
+description: >
+  From a cleaned map to what the planner and the controller load: the robot found from its seed, the map in the
+  robot's base frame cropped to its reach, the robot's own points removed, an OctoMap at the planner's leaf size
+  with the user's edits, padded, allowed-contact zones cleared; .bt/.ot, zones and a MoveIt scene written.
+params:
+  reach: 1.3            # D_reach: radius of the robot's reach about its base [m]
+  leaf: 0.05            # D_leaf: the planner's voxel size [m]
+  pad_levels: 1
+  self_distance: 0.03   # map points this close to the robot's surface are the robot's own [m]
+  zones: ../cells/demo_zones.yaml
+  edits: ../cells/demo_edits.yaml
+inputs:
+  cloud: cleaned map, z up, map frame
+  robot_cloud: the robot's sampled surface in its base frame (robot.model)
+  seed: the seed hologram's pose (robot.seed)
+outputs:
+  transform: register.transform
+  cloud: voxel.cloud
+  occupancy: contact.occupancy
+  unpadded: edit.occupancy
+  zones: zones.zones
+nodes:
+  - id: register
+    type: robot.register
+    inputs: {map: graph.cloud, robot: graph.robot_cloud, seed: graph.seed}
+  - id: self
+    type: robot.self_filter
+    inputs: {cloud: graph.cloud, transform: register.transform, robot_cloud: graph.robot_cloud}
+    params: {distance: "${self_distance}"}
+  - id: to_base
+    type: filter.transform
+    inputs: {cloud: self.cloud, transform: register.transform}
+    params: {frame: base_link}
+  - id: reach
+    type: filter.crop
+    inputs: {cloud: to_base.cloud}
+    params: {shape: sphere, center: [0, 0, 0], radius: "${reach}"}
+  - id: voxel
+    type: filter.voxel_grid
+    inputs: {cloud: reach.cloud}
+    params: {leaf: "${leaf}"}
+  - id: build
+    type: occupancy.build
+    inputs: {cloud: voxel.cloud}
+    params: {mode: mark, leaf: "${leaf}"}
+  - id: edits
+    type: occupancy.read_edits
+    params: {path: "${edits}"}
+  - id: edit
+    type: occupancy.edit
+    inputs: {occupancy: build.occupancy, voxel_edits: edits.voxel_edits}
+  - id: pad
+    type: occupancy.pad
+    inputs: {occupancy: edit.occupancy}
+    params: {levels: "${pad_levels}"}
+  - id: zones
+    type: zones.read
+    params: {path: "${zones}"}
+  - id: contact
+    type: occupancy.apply_zones
+    inputs: {occupancy: pad.occupancy, zones: zones.zones}
+  - id: write_bt
+    type: io.write_octomap
+    inputs: {map: contact.occupancy}
+    params: {path: workspace.bt}
+  - id: write_ot
+    type: io.write_octomap
+    inputs: {map: contact.occupancy}
+    params: {path: workspace.ot}
+  - id: write_cloud
+    type: io.write_cloud
+    inputs: {cloud: voxel.cloud}
+    params: {path: workspace_cloud.pcd}
+  - id: write_zones
+    type: zones.write
+    inputs: {zones: zones.zones}
+    params: {path: zones.yaml}
+  - id: moveit
+    type: zones.export_moveit
+    inputs: {zones: zones.zones}
+    params: {scene: zones.scene, controller: zones_controller.yaml}

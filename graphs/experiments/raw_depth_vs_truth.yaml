@@ -1,0 +1,13 @@
+cellmap: 1
+description: The raw-depth pipeline on a simulated cell, measured against the cell's ground truth.
+params:
+  cell: ../../cellmap-out/demo/cell
+  icp: false
+nodes:
+  - id: pipeline
+    include: ../cell_raw_depth.yaml
+    params: {recording: "${cell}/recording", icp: "${icp}"}
+  - id: eval
+    include: ../common/evaluate.yaml
+    params: {cell: "${cell}"}
+    inputs: {map: pipeline.map, transform: pipeline.transform, occupancy: pipeline.occupancy, unpadded: pipeline.unpadded}

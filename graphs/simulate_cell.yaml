@@ -1,0 +1,15 @@
+cellmap: 1
+description: >
+  Generates a HoloLens 2 session of the demo cell: a long-throw recording in the StreamRecorder layout, a
+  Device-Portal-like spatial-mapping mesh, and the ground truth (scene cloud and mesh, robot pose, objects).
+params:
+  cell: cells/demo_cell.yaml
+  frames: 90
+  seed: 1
+nodes:
+  - id: robot
+    include: cells/demo_robot.yaml
+  - id: sim
+    type: sim.cell
+    inputs: {robot: robot.robot}
+    params: {description: "${cell}", frames: "${frames}", seed: "${seed}"}
