@@ -98,11 +98,13 @@ std::shared_ptr<octomap::OcTree> read_octomap(const std::filesystem::path& path,
 void write_octomap(const octomap::OcTree& tree, const std::filesystem::path& path, const std::string& format,
                    const std::filesystem::path& format_hint) {
   const std::string f = pick(format_hint.empty() ? path : format_hint, format);
-  bool ok = false;
-  if (f == "bt") ok = tree.writeBinaryConst(path.string());
-  else if (f == "ot") ok = tree.write(path.string());
-  else fail(path.string(), fmt::format("unknown OctoMap format '{}'", f));
-  if (!ok) fail(path.string(), "cannot write the tree");
+  if (f != "bt" && f != "ot") fail(path.string(), fmt::format("unknown OctoMap format '{}'", f));
+  // The stream overloads: the file-name ones print "done." on stdout, in the middle of the runner's table.
+  std::ofstream out(path, std::ios::binary);
+  if (!out) fail(path.string(), "cannot open for writing");
+  const bool ok = f == "bt" ? tree.writeBinaryConst(out) : tree.write(out);
+  out.close();
+  if (!ok || !out) fail(path.string(), "cannot write the tree");
 }
 
 }  // namespace cellmap::io
