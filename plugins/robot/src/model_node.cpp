@@ -16,8 +16,8 @@ NodeSpec ModelNode::spec() {
       .output<PointCloud>("cloud", "the robot's surface, sampled, with normals, in the base frame")
       .param(ParamSpec::input_path("urdf").describe("the URDF file (already expanded, no xacro)"))
       .param(ParamSpec::string_map("packages")
-                 .describe("ROS package name -> folder for package:// URIs; relative folders resolve against "
-                           "the URDF's folder"))
+                 .describe("ROS package name -> folder for package:// URIs; relative folders are relative to "
+                           "the graph file's folder"))
       .param(ParamSpec::boolean("use_ros_package_path", true)
                  .describe("look up packages missing from `packages` on ROS_PACKAGE_PATH"))
       .param(ParamSpec::choice("geometry", "collision", {"collision", "visual"})

@@ -35,9 +35,9 @@ fs::path resolve_uri(const std::string& uri, const fs::path& urdf_dir, const Pac
     const std::string inner = slash == std::string::npos ? std::string() : rest.substr(slash + 1);
     if (name.empty()) throw Error("mesh URI '" + uri + "' has no package name");
     if (auto it = lookup.packages.find(name); it != lookup.packages.end()) {
-      fs::path root(it->second);
-      if (root.is_relative()) root = urdf_dir / root;
-      return (root / inner).lexically_normal();
+      // A relative folder is taken as given (relative to the working directory): the engine has already
+      // resolved a graph's string-map values against the graph file's folder.
+      return (fs::path(it->second) / inner).lexically_normal();
     }
     if (lookup.use_ros_package_path)
       if (auto root = from_ros_package_path(name)) return (*root / inner).lexically_normal();

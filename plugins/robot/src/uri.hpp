@@ -6,7 +6,8 @@
 namespace cellmap::robot {
 
 struct PackageLookup {
-  // Package name -> folder; relative folders resolve against the URDF's folder.
+  // Package name -> folder; a relative folder is relative to the working directory (in a graph, the engine
+  // resolves it against the graph file's folder first).
   std::map<std::string, std::string> packages;
   bool use_ros_package_path = true;
 };

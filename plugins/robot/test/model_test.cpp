@@ -209,8 +209,10 @@ TEST(Model, RosPackagePathResolvesPackages) {
   const auto p = resolve_uri("package://example-robot-data/robots/x.stl", "/tmp", {});
   ::unsetenv("ROS_PACKAGE_PATH");
   EXPECT_EQ(p, fs::path(parent) / "example-robot-data/robots/x.stl");
-  // The `packages` map wins over ROS_PACKAGE_PATH; relative folders resolve against the URDF's folder.
-  EXPECT_EQ(resolve_uri("package://pkg/a.stl", "/u/v", {{{"pkg", "../w"}}, true}), fs::path("/u/w/a.stl"));
+  // The `packages` map wins over ROS_PACKAGE_PATH; plain paths resolve against the URDF's folder.
+  EXPECT_EQ(resolve_uri("package://pkg/a.stl", "/u/v", {{{"pkg", "/w"}}, true}), fs::path("/w/a.stl"));
+  EXPECT_EQ(resolve_uri("../m/a.stl", "/u/v", {}), fs::path("/u/m/a.stl"));
+  EXPECT_EQ(resolve_uri("file:///abs/a.stl", "/u/v", {}), fs::path("/abs/a.stl"));
 }
 
 TEST(Model, NodeOutputsRobotAndCloud) {
