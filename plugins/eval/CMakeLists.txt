@@ -1,7 +1,8 @@
 cellmap_add_plugin(eval
   SOURCES src/plugin.cpp src/kdtree.cpp src/cloud_distance.cpp src/cloud_distance_node.cpp src/objects.cpp
           src/voxel_eval.cpp src/voxels_node.cpp src/referencing.cpp src/referencing_node.cpp
-  LIBRARIES yaml-cpp octomap octomath OpenMP::OpenMP_CXX spdlog::spdlog)
+          src/report.cpp src/report_node.cpp
+  LIBRARIES yaml-cpp octomap octomath OpenMP::OpenMP_CXX spdlog::spdlog nlohmann_json::nlohmann_json)
 target_include_directories(cellmap_eval PUBLIC ${OCTOMAP_INCLUDE_DIRS})
 
 cellmap_add_plugin_test(eval
