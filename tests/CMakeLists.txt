@@ -5,3 +5,7 @@ cellmap_add_fixtures(framework.graphs ${CMAKE_CURRENT_SOURCE_DIR}/graphs)
 add_test(NAME sdk.out_of_tree_plugin
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sdk/out_of_tree_plugin.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(sdk.out_of_tree_plugin PROPERTIES TIMEOUT 300)
+
+# The demo's graphs end to end, and their files opened by OctoMap's and PCL's own tools.
+add_test(NAME demo.outputs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/demo/demo_outputs.sh $<TARGET_FILE:cellmap> ${PROJECT_SOURCE_DIR})
+set_tests_properties(demo.outputs PROPERTIES TIMEOUT 600)

@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# Runs the demo's graphs (fewer frames) and opens what they write in the tools each file is meant for:
+# OctoMap's own tools for the .bt/.ot, PCL's for the clouds; checks the MoveIt scene's structure and the report.
+set -euo pipefail
+cellmap=$1
+src=$2
+out=$(mktemp -d /tmp/cellmap-demo-XXXXXX)
+trap 'rm -rf "$out"' EXIT
+bash "$src/graphs/run_demo.sh" "$cellmap" "$out" 30 >/dev/null
+for run in raw_depth mesh; do
+  d="$out/$run"
+  convert_octree "$d/workspace.bt" "$out/$run.ot" >/dev/null && [ -s "$out/$run.ot" ] || { echo "FAIL: convert_octree on $run/workspace.bt"; exit 1; }
+  edit_octree -o "$out/$run-edit.bt" "$d/workspace.bt" >/dev/null || { echo "FAIL: edit_octree on $run/workspace.bt"; exit 1; }
+  compare_octrees "$d/workspace.ot" "$d/workspace.ot" | grep -q "KLD: 0" || { echo "FAIL: compare_octrees on $run/workspace.ot"; exit 1; }
+  pcl_pcd2ply "$d/map.pcd" "$out/$run.ply" >/dev/null || { echo "FAIL: pcl_pcd2ply on $run/map.pcd"; exit 1; }
+  head -1 "$d/zones.scene" | grep -q "cellmap_zones" && grep -q "^\* walkway" "$d/zones.scene" && tail -1 "$d/zones.scene" | grep -qx "\." ||
+    { echo "FAIL: $run/zones.scene is not a MoveIt scene with the keep-out zones"; exit 1; }
+done
+grep -q "Table V" "$out/report.md" && ls "$out"/histogram_*.svg "$out"/timings_*.svg >/dev/null ||
+  { echo "FAIL: report.md or its pictures missing"; exit 1; }
+echo "demo outputs: .bt/.ot open in convert_octree, edit_octree, compare_octrees; clouds in pcl_pcd2ply; scene and report present"
