@@ -8,6 +8,7 @@ params:
   sample_seed: 1
   seed_file: cells/demo_seed.yaml
   urdf: robots/cellbot/cellbot.urdf
+  clean: common/clean.yaml    # common/clean_basic.yaml: without MLS and planes
 outputs:
   map: clean.cloud
   transform: workspace.transform
@@ -26,7 +27,7 @@ nodes:
     inputs: {mesh: zup.mesh}
     params: {mode: density, density: "${density}", seed: "${sample_seed}"}
   - id: clean
-    include: common/clean.yaml
+    include: "${clean}"
     inputs: {cloud: sample.cloud}
   - id: robot
     include: cells/demo_robot.yaml

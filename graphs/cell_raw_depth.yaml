@@ -9,6 +9,7 @@ params:
   icp: false
   seed_file: cells/demo_seed.yaml
   urdf: robots/cellbot/cellbot.urdf
+  clean: common/clean.yaml    # common/clean_basic.yaml: without MLS and planes
 outputs:
   map: clean.cloud
   transform: workspace.transform
@@ -27,7 +28,7 @@ nodes:
     inputs: {cloud: fuse.cloud}
     params: {preset: y_up_to_z_up, frame: map}
   - id: clean
-    include: common/clean.yaml
+    include: "${clean}"
     inputs: {cloud: zup.cloud}
   - id: robot
     include: cells/demo_robot.yaml

@@ -2,7 +2,6 @@ cellmap: 1
 description: The mesh-sampled pipeline on a simulated cell, measured against the cell's ground truth.
 params:
   cell: ../../cellmap-out/demo/cell
-  pad_levels: 1
 nodes:
   - id: pipeline
     include: ../cell_mesh.yaml

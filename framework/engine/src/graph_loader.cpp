@@ -181,8 +181,13 @@ class Loader {
         const std::string saved = file_;
         Loader child(diag_, graph_);
         child.stack_ = stack_;
-        child.load(sub, sub_over, qid + "/", sg);
+        const bool loaded = child.load(sub, sub_over, qid + "/", sg);
         file_ = saved;
+        if (!loaded) {
+          // Its own errors are reported; wires to it would only repeat them.
+          failed_includes_.insert(id.Scalar());
+          continue;
+        }
         Pending p{out.nodes.size(), sg.nodes.size(), {}, id.Scalar()};
         if (auto ins = item["inputs"]) p.bindings = parse_inputs(ins, prefix, includes_pending_, dir);
         for (const auto& b : p.bindings)
@@ -233,6 +238,10 @@ class Loader {
     // Pass 2: a wire naming an include goes to the include's output; graph.X stays for the caller.
     auto resolve = [&](Wire& w) {
       const std::string local = w.node.substr(prefix.size());
+      if (w.node.rfind(prefix, 0) == 0 && failed_includes_.count(local)) {
+        w.node = "";  // unresolvable; the include's own errors say why
+        return;
+      }
       if (w.node.rfind(prefix, 0) == 0 && includes.count(local)) {
         const auto& sg = includes[local];
         auto it = sg.outputs.find(w.port);
@@ -398,6 +407,7 @@ class Loader {
   std::string file_;
   std::set<std::string> seen_ids_;
   std::set<std::string> includes_pending_;
+  std::set<std::string> failed_includes_;
 };
 
 std::string emit(const YAML::Node& n) {

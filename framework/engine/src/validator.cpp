@@ -258,6 +258,7 @@ std::unique_ptr<Plan> make_plan(Graph graph, const EngineRegistry& registry, con
         diag.error(b.where, fmt::format("input '{}' of {} takes one wire, got {}", b.port, node_label(n), b.wires.size()));
       std::vector<Source> sources;
       for (const auto& w : b.wires) {
+        if (w.node.empty()) continue;  // into a sub-graph that failed to load: already reported
         auto src = index.find(w.node);
         if (src == index.end()) {
           diag.error(w.where, fmt::format("input '{}' of {} is wired to '{}', but there is no node '{}'{}", b.port,

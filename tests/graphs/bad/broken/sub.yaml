@@ -1,0 +1,2 @@
+cellmap: 1
+nodes: [

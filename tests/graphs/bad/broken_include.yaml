@@ -1,0 +1,7 @@
+cellmap: 1
+nodes:
+  - id: sub
+    include: broken/sub.yaml
+  - id: stats
+    type: io.cloud_stats
+    inputs: {cloud: sub.cloud}
