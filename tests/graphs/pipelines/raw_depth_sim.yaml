@@ -6,6 +6,8 @@ params:
   graphs: ../../../graphs
   data: ../../../../shared/data
   frames: 30
+  icp: false
+  clean: ../../../graphs/common/clean.yaml
 nodes:
   - id: robot
     include: ../../../graphs/cells/demo_robot.yaml
@@ -20,13 +22,13 @@ nodes:
   - id: fuse
     type: mapping.depth_fuser
     inputs: {depth: sim.depth}
-    params: {min_range: 1.0, max_range: 3.3}
+    params: {min_range: 1.0, max_range: 3.3, icp: "${icp}"}
   - id: zup
     type: filter.transform
     inputs: {cloud: fuse.cloud}
     params: {preset: y_up_to_z_up, frame: map}
   - id: clean
-    include: ../../../graphs/common/clean.yaml
+    include: "${clean}"
     inputs: {cloud: zup.cloud}
   - id: seed
     type: robot.seed
