@@ -1,12 +1,14 @@
 // Registration of the robot into synthetic cells: ours (grid search + ICP + Ceres) against PCL's
 // IterativeClosestPoint (point-to-point) and IterativeClosestPointWithNormals (point-to-plane), same seeds, same
-// run. One benchmark iteration registers every seed of both cells; counters give the success rate
-// (within 1 cm and 0.5°) and the mean time per registration.
+// run. One benchmark iteration registers every seed of both cells (10 each); counters give the success rate
+// (within 1 cm and 0.5°) and the median time of one registration. PCL takes seconds per registration, so
+// one repetition: the median is over the 20 registrations.
 #include <benchmark/benchmark.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 #include <pcl/registration/icp.h>
 
+#include <algorithm>
 #include <chrono>
 
 #include "registration.hpp"
@@ -17,7 +19,7 @@ namespace rt = cellmap::robot::test;
 using cellmap::PointCloud;
 
 namespace {
-constexpr int kSeedsPerCell = 20;
+constexpr int kSeedsPerCell = 10;
 
 struct Case {
   std::shared_ptr<PointCloud> model;
@@ -64,9 +66,13 @@ bool success(const Eigen::Isometry3d& base_from_map, const Eigen::Isometry3d& tr
   return et < 0.01 && er < 0.5;
 }
 
-void report(benchmark::State& state, int ok, int n, double seconds) {
-  state.counters["success_rate"] = static_cast<double>(ok) / n;
-  state.counters["ms_per_registration"] = 1000.0 * seconds / n;
+// Success rate and the median time of one registration over all seeds of both cells.
+void report(benchmark::State& state, int ok, std::vector<double> seconds) {
+  std::sort(seconds.begin(), seconds.end());
+  const std::size_t n = seconds.size();
+  state.counters["success_rate"] = static_cast<double>(ok) / static_cast<double>(n);
+  state.counters["median_ms"] = 1000.0 * (n % 2 ? seconds[n / 2] : 0.5 * (seconds[n / 2 - 1] + seconds[n / 2]));
+  state.counters["registrations"] = static_cast<double>(n);
 }
 
 void BM_Ours(benchmark::State& state) {
@@ -75,15 +81,16 @@ void BM_Ours(benchmark::State& state) {
   cellmap::robot::RegistrationOptions opt;
   opt.threads = static_cast<int>(state.range(1));
   for (auto _ : state) {
-    int ok = 0, n = 0;
-    const auto t0 = std::chrono::steady_clock::now();
+    int ok = 0;
+    std::vector<double> seconds;
     for (const auto& c : cs)
       for (const auto& seed : c.seeds[level]) {
+        const auto t0 = std::chrono::steady_clock::now();
         const auto r = cellmap::robot::register_robot(c.cell.map, *c.model, seed, opt);
+        seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
         ok += r.ok && success(r.base_from_map, c.cell.base_in_map);
-        ++n;
       }
-    report(state, ok, n, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    report(state, ok, seconds);
   }
 }
 
@@ -92,8 +99,8 @@ void run_pcl(benchmark::State& state, bool normals) {
   const int level = static_cast<int>(state.range(0));
   const auto& cs = cases();
   for (auto _ : state) {
-    int ok = 0, n = 0;
-    double seconds = 0;
+    int ok = 0;
+    std::vector<double> seconds;
     for (const auto& c : cs) {
       typename pcl::PointCloud<P>::Ptr target(new pcl::PointCloud<P>);
       for (std::size_t i = 0; i < c.model->size(); ++i) {
@@ -125,14 +132,13 @@ void run_pcl(benchmark::State& state, bool normals) {
         icp.setEuclideanFitnessEpsilon(1e-10);
         pcl::PointCloud<P> aligned;
         icp.align(aligned, c.seeds[level][k].inverse().matrix().cast<float>());
-        seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
         Eigen::Isometry3d T(icp.getFinalTransformation().template cast<double>());
         ok += icp.hasConverged() && success(T, c.cell.base_in_map);
-        ++n;
       }
     }
     (void)normals;
-    report(state, ok, n, seconds);
+    report(state, ok, seconds);
   }
 }
 
@@ -145,7 +151,7 @@ void BM_PclIcpPointToPlane(benchmark::State& state) {
 }  // namespace
 
 // Args: perturbation level (0: up to 15 cm / 15°, 1: up to 30 cm / 30°), threads (ours).
-BENCHMARK(BM_Ours)->Args({0, 1})->Args({1, 1})->Args({1, 2})->Iterations(1)->Repetitions(3)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_PclIcp)->Arg(0)->Arg(1)->Iterations(1)->Repetitions(3)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_PclIcpPointToPlane)->Arg(0)->Arg(1)->Iterations(1)->Repetitions(3)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Ours)->Args({0, 1})->Args({1, 1})->Args({1, 2})->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_PclIcp)->Arg(0)->Arg(1)->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_PclIcpPointToPlane)->Arg(0)->Arg(1)->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_MAIN();

@@ -42,7 +42,7 @@ NodeSpec RegisterNode::spec() {
       .param(ParamSpec::boolean("upright", true)
                  .describe("coarse ICP estimates x y z yaw only (gravity-aligned map and upright robot); the "
                            "Ceres refinement is always 6-DoF"))
-      .param(ParamSpec::integer("coarse_points", 4000).range(100, 1000000)
+      .param(ParamSpec::integer("coarse_points", 3000).range(100, 1000000)
                  .describe("map points the coarse ICP uses"))
       .param(ParamSpec::real("coarse_max_distance", 0.10).range(0.001, 5).with_unit("m")
                  .describe("coarse correspondence bound at the first iteration"))

@@ -67,6 +67,33 @@ TEST(Register, ReachesTruePoseFromPerturbedSeeds) {
   EXPECT_GE(good, static_cast<int>(std::ceil(0.95 * total)));
 }
 
+TEST(Register, YawRestartsWidenTheBasinWithoutSearch) {
+  const Fixture f = make_fixture(scenarios()[0]);
+  int plain = 0, restarted = 0;
+  const int n = 6;
+  for (int k = 0; k < n; ++k) {
+    // Seeds turned 40° either way and moved 15 cm: beyond plain ICP's reach here.
+    const double yaw = (k % 2 ? 1 : -1) * 40 * M_PI / 180;
+    Eigen::Isometry3d seed = f.cell.base_in_map;
+    seed.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix() * seed.linear();
+    seed.translation() += 0.15 * Eigen::Vector3d(std::cos(k), std::sin(k), 0);
+    RegistrationOptions o = test_options();
+    o.search = false;
+    auto ok = [&](const RegistrationResult& r) {
+      double et, er;
+      pose_error(r.base_from_map, f.cell.base_in_map, et, er);
+      return r.ok && et < 0.01 && er < 0.5;
+    };
+    plain += ok(register_robot(f.cell.map, *f.model_cloud, seed, o));
+    o.yaw_restarts = {-30 * M_PI / 180, 30 * M_PI / 180};
+    restarted += ok(register_robot(f.cell.map, *f.model_cloud, seed, o));
+  }
+  std::printf("search off, seeds 40 deg, 15 cm off: %d/%d plain, %d/%d with yaw restarts of +-30 deg\n", plain, n,
+              restarted, n);
+  EXPECT_GE(restarted, n - 1);
+  EXPECT_GT(restarted, plain);
+}
+
 TEST(Register, CovarianceIsSmallAndPositive) {
   const Fixture f = make_fixture(scenarios()[0]);
   std::mt19937_64 rng(3);
