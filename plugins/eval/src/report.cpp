@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -142,6 +143,28 @@ std::string report_markdown(const std::vector<RunSummary>& runs, const ReportNam
         md << "| " << r.label << ", " << what << " | " << num(r, v + ".fp", "{:.0f}") << " | "
            << num(r, v + ".fn", "{:.0f}") << " | " << num(r, v + ".fn_hidden", "{:.0f}") << " | "
            << num(r, v + ".fn_reachable", "{:.0f}") << " |\n";
+  if (!n.group.empty()) {
+    for (const auto& [v, what] : {std::pair{n.voxels, "unpadded"}, std::pair{n.voxels_padded, "1 level of padding"}}) {
+      std::vector<double> fp, fn;
+      for (const auto& r : runs)
+        if (r.label.rfind(n.group, 0) == 0 && metric(r, v + ".fp")) {
+          fp.push_back(metric(r, v + ".fp")->get<double>());
+          fn.push_back(metric(r, v + ".fn")->get<double>());
+        }
+      if (fp.empty()) continue;
+      auto stats = [](const std::vector<double>& x) {
+        double m = 0, q = 0;
+        for (double a : x) m += a;
+        m /= static_cast<double>(x.size());
+        for (double a : x) q += (a - m) * (a - m);
+        return std::pair{m, x.size() > 1 ? std::sqrt(q / static_cast<double>(x.size() - 1)) : 0.0};
+      };
+      const auto [fpm, fps] = stats(fp);
+      const auto [fnm, fns] = stats(fn);
+      md << fmt::format("| ours: {} maps '{}*', {}, mean ± sd | {:.2f} ± {:.2f} | {:.2f} ± {:.2f} | | |\n", fp.size(),
+                        n.group, what, fpm, fps, fnm, fns);
+    }
+  }
   md << "\nPadded maps are counted in their finest (half-size) voxels.\n";
 
   for (const auto& r : runs) {

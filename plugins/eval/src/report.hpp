@@ -20,6 +20,7 @@ struct ReportNames {
   std::string referencing = "eval/referencing";
   std::string voxels = "eval/voxels";
   std::string voxels_padded = "eval/voxels_padded";
+  std::string group;  // runs whose label starts with it are also summarised as mean and sd (Table V's 12 maps)
 };
 
 RunSummary read_run(const std::string& label, const std::filesystem::path& path);

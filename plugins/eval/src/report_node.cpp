@@ -13,6 +13,7 @@ NodeSpec ReportNode::spec() {
       .param(P::string("referencing_node", "eval/referencing").describe("node id of the eval.referencing"))
       .param(P::string("voxels_node", "eval/voxels").describe("node id of the eval.voxels on the unpadded map"))
       .param(P::string("voxels_padded_node", "eval/voxels_padded").describe("node id of the eval.voxels on the padded map"))
+      .param(P::string("group", "").describe("label prefix of runs also summarised as mean and sd in Table V (e.g. 'seed'); empty: none"))
       .describe("Per run: cloud-to-ground-truth distances next to Tables III/IV, the referencing error, false "
                 "positive/negative voxels next to Table V, a distance histogram and per-stage timings (SVG).");
 }
@@ -24,6 +25,7 @@ ReportNode::ReportNode(const Params& p)
   names_.referencing = p.get<std::string>("referencing_node");
   names_.voxels = p.get<std::string>("voxels_node");
   names_.voxels_padded = p.get<std::string>("voxels_padded_node");
+  names_.group = p.get<std::string>("group");
 }
 
 void ReportNode::run(Context& ctx) {
