@@ -3,12 +3,13 @@ add_library(cellmap_sdk SHARED
   sdk/src/error.cpp
   sdk/src/params.cpp
   sdk/src/types_geometry.cpp
-  sdk/src/types_cell.cpp)
+  sdk/src/types_cell.cpp
+  sdk/src/yaml_reader.cpp)
 add_library(cellmap::sdk ALIAS cellmap_sdk)
 target_include_directories(cellmap_sdk PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/sdk/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(cellmap_sdk PUBLIC Eigen3::Eigen spdlog::spdlog fmt::fmt PRIVATE octomap)
+target_link_libraries(cellmap_sdk PUBLIC Eigen3::Eigen spdlog::spdlog fmt::fmt yaml-cpp PRIVATE octomap)
 set_target_properties(cellmap_sdk PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0 EXPORT_NAME sdk)
 
 # The engine: graph loading, validation, plugin loading, execution, reports. Only the runner links it.

@@ -5,7 +5,6 @@ cellmap_add_plugin(occupancy
     src/tree_ops.cpp
     src/build.cpp
     src/pad.cpp
-    src/yaml_util.cpp
     src/edits_io.cpp
     src/edits_apply.cpp
     src/zone_clear.cpp

@@ -2,7 +2,6 @@ cellmap_add_plugin(zones
   SOURCES
     src/plugin.cpp
     src/nodes.cpp
-    src/yaml_util.cpp
     src/zone_read.cpp
     src/zone_write.cpp
     src/moveit_scene.cpp

@@ -4,7 +4,7 @@
 #include <sstream>
 
 #include "edits.hpp"
-#include "yaml_util.hpp"
+#include "cellmap/yaml_reader.hpp"
 
 namespace cellmap::occupancy {
 

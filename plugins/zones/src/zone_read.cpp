@@ -5,7 +5,7 @@
 #include <set>
 #include <sstream>
 
-#include "yaml_util.hpp"
+#include "cellmap/yaml_reader.hpp"
 #include "zone_file.hpp"
 
 namespace cellmap::zones {

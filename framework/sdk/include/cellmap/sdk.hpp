@@ -8,3 +8,4 @@
 #include "cellmap/plugin.hpp"
 #include "cellmap/types.hpp"
 #include "cellmap/version.hpp"
+#include "cellmap/yaml_reader.hpp"

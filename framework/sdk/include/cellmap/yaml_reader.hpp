@@ -1,5 +1,6 @@
 #pragma once
-// Reading YAML (and JSON, which yaml-cpp parses too) with errors that point at the offending node.
+// Reading a user's YAML (and JSON, which yaml-cpp parses too) with errors that point at the offending node:
+// every message is "file:line:col: what". Plugins that read edit, zone, pose or description files share it.
 #include <yaml-cpp/yaml.h>
 
 #include <Eigen/Core>
@@ -8,7 +9,7 @@
 
 #include "cellmap/error.hpp"
 
-namespace cellmap::occupancy {
+namespace cellmap {
 
 struct YamlReader {
   std::string file;
@@ -24,4 +25,4 @@ struct YamlReader {
   YAML::Node required(const YAML::Node& map, const std::string& key, const std::string& what) const;
 };
 
-}  // namespace cellmap::occupancy
+}  // namespace cellmap

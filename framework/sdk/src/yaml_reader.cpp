@@ -1,9 +1,9 @@
-#include "yaml_util.hpp"
+#include "cellmap/yaml_reader.hpp"
 
 #include <cmath>
 #include <filesystem>
 
-namespace cellmap::occupancy {
+namespace cellmap {
 
 std::string YamlReader::where(const YAML::Node& n) const {
   const YAML::Mark m = n.Mark();
@@ -58,4 +58,4 @@ YAML::Node YamlReader::required(const YAML::Node& map, const std::string& key, c
   return v;
 }
 
-}  // namespace cellmap::occupancy
+}  // namespace cellmap
