@@ -11,7 +11,8 @@ for run in raw_depth mesh; do
   d="$out/$run"
   convert_octree "$d/workspace.bt" "$out/$run.ot" >/dev/null && [ -s "$out/$run.ot" ] || { echo "FAIL: convert_octree on $run/workspace.bt"; exit 1; }
   edit_octree -o "$out/$run-edit.bt" "$d/workspace.bt" >/dev/null || { echo "FAIL: edit_octree on $run/workspace.bt"; exit 1; }
-  compare_octrees "$d/workspace.ot" "$d/workspace.ot" | grep -q "KLD: 0" || { echo "FAIL: compare_octrees on $run/workspace.ot"; exit 1; }
+  cmp_out=$(compare_octrees "$d/workspace.ot" "$d/workspace.ot")
+  grep -q "KLD: 0" <<<"$cmp_out" || { echo "FAIL: compare_octrees on $run/workspace.ot"; exit 1; }
   pcl_pcd2ply "$d/map.pcd" "$out/$run.ply" >/dev/null || { echo "FAIL: pcl_pcd2ply on $run/map.pcd"; exit 1; }
   head -1 "$d/zones.scene" | grep -q "cellmap_zones" && grep -q "^\* walkway" "$d/zones.scene" && tail -1 "$d/zones.scene" | grep -qx "\." ||
     { echo "FAIL: $run/zones.scene is not a MoveIt scene with the keep-out zones"; exit 1; }

@@ -11,7 +11,8 @@ cmake -S "$src_dir/docs/example-plugin" -B "$work/build" -G Ninja -DCMAKE_PREFIX
 cmake --build "$work/build" >/dev/null
 runner="$work/prefix/bin/cellmap"
 export CELLMAP_PLUGIN_PATH="$work/build/plugins"
-"$runner" plugins | grep -q '^example.translate ' || { echo "FAIL: installed runner does not list example.translate"; exit 1; }
+listing=$("$runner" plugins)
+grep -q '^example.translate ' <<<"$listing" || { echo "FAIL: installed runner does not list example.translate"; exit 1; }
 "$runner" check "$src_dir/docs/example-plugin/test"
 
 # A plugin built another way (debug) is refused before anything in it runs, naming both fingerprints.
