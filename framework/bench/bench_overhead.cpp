@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <thread>
 
 #include <spdlog/spdlog.h>
 
@@ -23,14 +24,19 @@ constexpr std::int64_t kPoints = 10'000'000;
 constexpr int kChain = 10;
 
 // The cloud is made once, outside the timed region, so both sides time only the ten passes and the engine.
-std::shared_ptr<const PointCloud> shared_cloud() {
-  static const auto c = [] {
-    auto c = std::make_shared<PointCloud>();
-    c->points.resize(kPoints);
-    for (std::int64_t i = 0; i < kPoints; ++i) c->points[i] = Eigen::Vector3f(float(i * 1e-6), 0, 0);
-    return c;
-  }();
+std::int64_t g_points = kPoints;  // BM_EngineOnly runs the same chain over one point
+
+std::shared_ptr<const PointCloud> make_cloud(std::int64_t n) {
+  auto c = std::make_shared<PointCloud>();
+  c->points.resize(n);
+  for (std::int64_t i = 0; i < n; ++i) c->points[i] = Eigen::Vector3f(float(i * 1e-6), 0, 0);
   return c;
+}
+
+std::shared_ptr<const PointCloud> shared_cloud() {
+  static const auto big = make_cloud(kPoints);
+  static const auto tiny = make_cloud(1);
+  return g_points == 1 ? tiny : big;
 }
 
 class SharedCloud final : public Node {
@@ -59,6 +65,7 @@ void BM_Direct(benchmark::State& state) {
 }
 
 void BM_Graph(benchmark::State& state) {
+  g_points = state.range(0);
   const fs::path graph = write_graph();
   engine::EngineRegistry reg;
   testing::register_test_nodes(reg);
@@ -74,8 +81,21 @@ void BM_Graph(benchmark::State& state) {
   }
 }
 
-BENCHMARK(BM_Direct)->Unit(benchmark::kMillisecond)->Repetitions(7)->ReportAggregatesOnly(true);
-BENCHMARK(BM_Graph)->Unit(benchmark::kMillisecond)->Repetitions(7)->ReportAggregatesOnly(true);
+// The same calls on a thread of their own, as the engine's worker runs them.
+void BM_DirectThread(benchmark::State& state) {
+  const auto c = shared_cloud();
+  for (auto _ : state) {
+    double s = 0;
+    std::thread t([&] { for (int i = 0; i < kChain; ++i) s += testing::sum_x(*c); });
+    t.join();
+    benchmark::DoNotOptimize(s);
+  }
+}
+BENCHMARK(BM_DirectThread)->Unit(benchmark::kMillisecond)->Repetitions(15)->ReportAggregatesOnly(true);
+BENCHMARK(BM_Direct)->Unit(benchmark::kMillisecond)->Repetitions(15)->ReportAggregatesOnly(true);
+BENCHMARK(BM_Graph)->Arg(kPoints)->Unit(benchmark::kMillisecond)->Repetitions(15)->ReportAggregatesOnly(true);
+// The engine's own cost, whatever the cloud's size: values are shared, never copied.
+BENCHMARK(BM_Graph)->Name("BM_EngineOnly")->Arg(1)->Unit(benchmark::kMillisecond)->Repetitions(15)->ReportAggregatesOnly(true);
 
 class MedianReporter : public benchmark::ConsoleReporter {
  public:
@@ -94,9 +114,15 @@ int main(int argc, char** argv) {
   spdlog::set_level(spdlog::level::warn);
   MedianReporter rep;
   benchmark::RunSpecifiedBenchmarks(&rep);
-  if (rep.median.count("BM_Direct") && rep.median.count("BM_Graph")) {
-    const double d = rep.median["BM_Direct"], g = rep.median["BM_Graph"];
-    std::printf("\n%d pass-through nodes over %lld points: direct %.1f ms, graph %.1f ms (medians), overhead %+.2f%%\n",
-                kChain, static_cast<long long>(kPoints), d, g, 100.0 * (g - d) / d);
+  for (const auto& [k, v] : rep.median) std::printf("median %s: %.3f ms\n", k.c_str(), v);
+  if (rep.median.count("BM_Direct") && rep.median.count("BM_DirectThread") && rep.median.count("BM_Graph") &&
+      rep.median.count("BM_EngineOnly")) {
+    const double d = rep.median["BM_Direct"], t = rep.median["BM_DirectThread"], g = rep.median["BM_Graph"],
+                 e = rep.median["BM_EngineOnly"];
+    std::printf("\n%d pass-through nodes over %lld points (medians): direct %.1f ms, direct on a thread %.1f ms, "
+                "graph %.1f ms: %+.2f%% against direct, %+.2f%% against the thread;\n"
+                "the engine's own cost (the same graph over one point) %.3f ms = %.2f%% of the direct time\n",
+                kChain, static_cast<long long>(kPoints), d, t, g, 100.0 * (g - d) / d, 100.0 * (g - t) / t, e,
+                100.0 * e / d);
   }
 }

@@ -135,8 +135,12 @@ RunResult execute(Plan& plan, const ExecOptions& opt, Staging& staging) {
     }
   };
 
+  // The monitor's latest sample: nodes read it at start and end instead of opening /proc themselves, which
+  // would cost more than a pass-through node.
+  std::atomic<std::int64_t> last_rss{current_rss_bytes()};
   Monitor monitor(
       [&](std::int64_t rss) {
+        last_rss.store(rss, std::memory_order_relaxed);
         for (auto& s : slots)
           if (s.running.load(std::memory_order_relaxed)) {
             auto p = s.peak.load(std::memory_order_relaxed);
@@ -200,7 +204,7 @@ RunResult execute(Plan& plan, const ExecOptions& opt, Staging& staging) {
       lock.unlock();
 
       spdlog::info("{} ({}) started", res.id, res.type);
-      slot.peak.store(current_rss_bytes());
+      slot.peak.store(last_rss.load(std::memory_order_relaxed));
       const double c0 = process_cpu_seconds();
       std::string err;
       bool cancelled = false;
@@ -222,7 +226,7 @@ RunResult execute(Plan& plan, const ExecOptions& opt, Staging& staging) {
       slot.running.store(false);
       res.wall_s = std::chrono::duration<double>(Clock::now() - slot.start).count();
       res.cpu_s = process_cpu_seconds() - c0;
-      res.peak_rss = std::max(slot.peak.load(), current_rss_bytes());
+      res.peak_rss = std::max(slot.peak.load(), last_rss.load(std::memory_order_relaxed));
       res.ran = err.empty();
       {
         std::lock_guard<std::mutex> plock(print_mu);

@@ -34,10 +34,10 @@ Monitor::Monitor(std::function<void(std::int64_t)> sample, std::function<void()>
     int n = 0;
     std::unique_lock<std::mutex> lock(mu_);
     while (!stop_) {
-      cv_.wait_for(lock, std::chrono::milliseconds(20));
+      cv_.wait_for(lock, std::chrono::milliseconds(100));
       if (stop_) break;
       sample_(current_rss_bytes());
-      if (++n % 5 == 0) tick_();
+      if (++n % 2 == 0) tick_();
     }
   });
 }
