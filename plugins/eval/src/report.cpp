@@ -68,7 +68,7 @@ std::string histogram_svg(const std::vector<double>& counts, double bin_width, c
   const int w = 720, h = 260, left = 50, bottom = 30, top = 30;
   double mx = 1;
   for (double c : counts) mx = std::max(mx, c);
-  const double bw = static_cast<double>(w - left - 10) / std::max<std::size_t>(1, counts.size());
+  const double bw = static_cast<double>(w - left - 40) / std::max<std::size_t>(1, counts.size());
   std::ostringstream s;
   s << fmt::format("<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{}\" height=\"{}\" font-family=\"sans-serif\" "
                    "font-size=\"11\">\n<text x=\"4\" y=\"16\" font-size=\"13\">{}</text>\n", w, h, title);
@@ -78,7 +78,7 @@ std::string histogram_svg(const std::vector<double>& counts, double bin_width, c
                      left + bw * static_cast<double>(i), h - bottom - bh, std::max(0.5, bw - 1), bh);
   }
   for (int t = 0; t <= 4; ++t) {
-    const double x = left + (w - left - 10) * t / 4.0;
+    const double x = left + (w - left - 40) * t / 4.0;
     s << fmt::format("<text x=\"{:.0f}\" y=\"{}\" text-anchor=\"middle\">{:.1f} cm</text>\n", x, h - 10,
                      100.0 * bin_width * static_cast<double>(counts.size()) * t / 4.0);
   }
