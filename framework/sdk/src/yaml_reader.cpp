@@ -1,5 +1,7 @@
 #include "cellmap/yaml_reader.hpp"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <filesystem>
 
@@ -57,5 +59,16 @@ YAML::Node YamlReader::required(const YAML::Node& map, const std::string& key, c
   if (!v) fail(map, what + ": missing '" + key + "'");
   return v;
 }
+
+std::string yaml_quoted(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+
+std::string yaml_vector(const Eigen::Vector3d& v) { return fmt::format("[{}, {}, {}]", v[0], v[1], v[2]); }
 
 }  // namespace cellmap

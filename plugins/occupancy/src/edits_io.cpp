@@ -48,22 +48,6 @@ VoxelEditSet read_edits(const std::string& path) {
   return set;
 }
 
-namespace {
-
-// fmt's shortest round-trip form: reading it back gives the same double.
-std::string num3(const Eigen::Vector3d& v) { return fmt::format("[{}, {}, {}]", v[0], v[1], v[2]); }
-
-std::string quoted(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  return out + "\"";
-}
-
-}  // namespace
-
 std::string edits_to_text(const VoxelEditSet& set, bool json) {
   std::ostringstream o;
   const char* sep = json ? ", " : ", ";
@@ -73,23 +57,23 @@ std::string edits_to_text(const VoxelEditSet& set, bool json) {
     std::string body = "{" + q + "op" + q + ": " + q + op + q;
     switch (e.op) {
       case VoxelEdit::Op::Add:
-      case VoxelEdit::Op::Remove: body += sep + q + "at" + q + ": " + num3(e.a); break;
+      case VoxelEdit::Op::Remove: body += sep + q + "at" + q + ": " + yaml_vector(e.a); break;
       case VoxelEdit::Op::Move:
-        body += sep + q + "from" + q + ": " + num3(e.a) + sep + q + "to" + q + ": " + num3(e.b);
+        body += sep + q + "from" + q + ": " + yaml_vector(e.a) + sep + q + "to" + q + ": " + yaml_vector(e.b);
         break;
       case VoxelEdit::Op::FillBox:
       case VoxelEdit::Op::ClearBox:
-        body += sep + q + "min" + q + ": " + num3(e.a) + sep + q + "max" + q + ": " + num3(e.b);
+        body += sep + q + "min" + q + ": " + yaml_vector(e.a) + sep + q + "max" + q + ": " + yaml_vector(e.b);
         break;
     }
     return body + "}";
   };
   if (json) {
-    o << "{\n  \"frame\": " << quoted(set.frame) << ",\n  \"edits\": [";
+    o << "{\n  \"frame\": " << yaml_quoted(set.frame) << ",\n  \"edits\": [";
     for (std::size_t i = 0; i < set.edits.size(); ++i) o << (i ? ",\n    " : "\n    ") << item(set.edits[i]);
     o << (set.edits.empty() ? "]\n}\n" : "\n  ]\n}\n");
   } else {
-    o << "frame: " << quoted(set.frame) << "\nedits:" << (set.edits.empty() ? " []\n" : "\n");
+    o << "frame: " << yaml_quoted(set.frame) << "\nedits:" << (set.edits.empty() ? " []\n" : "\n");
     for (const auto& e : set.edits) o << "  - " << item(e) << "\n";
   }
   return o.str();

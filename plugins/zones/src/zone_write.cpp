@@ -3,23 +3,10 @@
 #include <Eigen/Geometry>
 #include <sstream>
 
+#include "cellmap/yaml_reader.hpp"
 #include "zone_file.hpp"
 
 namespace cellmap::zones {
-namespace {
-
-std::string v3(const Eigen::Vector3d& v) { return fmt::format("[{}, {}, {}]", v[0], v[1], v[2]); }
-
-std::string quoted(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  return out + "\"";
-}
-
-}  // namespace
 
 bool zone_bounds(const Zone& z, Eigen::Vector3d& lo, Eigen::Vector3d& hi) {
   std::vector<Eigen::Vector3d> corners;
@@ -57,17 +44,17 @@ bool zone_bounds(const Zone& z, Eigen::Vector3d& lo, Eigen::Vector3d& hi) {
 
 std::string zones_to_yaml(const ZoneSet& set, bool with_aabb) {
   std::ostringstream o;
-  o << "frame: " << quoted(set.frame) << "\nzones:" << (set.zones.empty() ? " []\n" : "\n");
+  o << "frame: " << yaml_quoted(set.frame) << "\nzones:" << (set.zones.empty() ? " []\n" : "\n");
   for (const Zone& z : set.zones) {
-    o << "  - name: " << quoted(z.name) << "\n";
+    o << "  - name: " << yaml_quoted(z.name) << "\n";
     o << "    kind: " << to_string(z.kind) << "\n";
     o << "    shape: " << to_string(z.shape) << "\n";
-    if (!z.frame.empty()) o << "    frame: " << quoted(z.frame) << "\n";
+    if (!z.frame.empty()) o << "    frame: " << yaml_quoted(z.frame) << "\n";
     const Eigen::Quaterniond q(z.pose.linear());
-    o << "    position: " << v3(z.pose.translation()) << "\n";
+    o << "    position: " << yaml_vector(z.pose.translation()) << "\n";
     o << fmt::format("    orientation: [{}, {}, {}, {}]\n", q.x(), q.y(), q.z(), q.w());
     switch (z.shape) {
-      case Zone::Shape::Box: o << "    size: " << v3(z.size) << "\n"; break;
+      case Zone::Shape::Box: o << "    size: " << yaml_vector(z.size) << "\n"; break;
       case Zone::Shape::Cylinder: o << fmt::format("    radius: {}\n    height: {}\n", z.size.x(), z.size.y()); break;
       case Zone::Shape::Sphere: o << fmt::format("    radius: {}\n", z.size.x()); break;
       case Zone::Shape::Prism: {
@@ -77,15 +64,15 @@ std::string zones_to_yaml(const ZoneSet& set, bool with_aabb) {
         o << fmt::format("]\n    z_min: {}\n    z_max: {}\n", z.z_min, z.z_max);
         break;
       }
-      case Zone::Shape::HalfSpace: o << "    normal: " << v3(z.normal) << fmt::format("\n    offset: {}\n", z.offset); break;
+      case Zone::Shape::HalfSpace: o << "    normal: " << yaml_vector(z.normal) << fmt::format("\n    offset: {}\n", z.offset); break;
     }
     if (z.kind == Zone::Kind::ReducedSpeed) o << fmt::format("    speed_limit: {}\n", z.speed_limit);
     if (!z.attributes.empty()) {
       o << "    attributes:\n";
-      for (const auto& [k, v] : z.attributes) o << "      " << quoted(k) << ": " << quoted(v) << "\n";
+      for (const auto& [k, v] : z.attributes) o << "      " << yaml_quoted(k) << ": " << yaml_quoted(v) << "\n";
     }
     Eigen::Vector3d lo, hi;
-    if (with_aabb && zone_bounds(z, lo, hi)) o << "    aabb: {min: " << v3(lo) << ", max: " << v3(hi) << "}\n";
+    if (with_aabb && zone_bounds(z, lo, hi)) o << "    aabb: {min: " << yaml_vector(lo) << ", max: " << yaml_vector(hi) << "}\n";
   }
   return o.str();
 }

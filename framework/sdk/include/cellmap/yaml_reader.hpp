@@ -25,4 +25,9 @@ struct YamlReader {
   YAML::Node required(const YAML::Node& map, const std::string& key, const std::string& what) const;
 };
 
+// Writing such files so that reading them back gives the same values: a string quoted and escaped, a vector in
+// the shortest form that parses back to the same doubles.
+std::string yaml_quoted(const std::string& s);
+std::string yaml_vector(const Eigen::Vector3d& v);
+
 }  // namespace cellmap
