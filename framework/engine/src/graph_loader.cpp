@@ -122,15 +122,12 @@ class Loader {
 
     // Pass 1: collect nodes and load includes, so a wire may name an include that is listed later.
     std::map<std::string, SubGraph> includes;
-    std::map<std::string, Location> include_where;
     struct Pending {
       std::size_t first, count;  // range in out.nodes
       std::vector<InputBinding> bindings;
       std::string id;
     };
     std::vector<Pending> pending_includes;
-    std::map<std::string, std::vector<std::pair<YAML::Node, std::string>>> local_wires;  // per node index
-    std::vector<std::vector<std::tuple<std::string, YAML::Node>>> node_inputs;
 
     std::vector<std::size_t> own;  // indices of this file's own nodes
     for (const auto& item : nodes) {
@@ -189,7 +186,7 @@ class Loader {
           continue;
         }
         Pending p{out.nodes.size(), sg.nodes.size(), {}, id.Scalar()};
-        if (auto ins = item["inputs"]) p.bindings = parse_inputs(ins, prefix, includes_pending_, dir);
+        if (auto ins = item["inputs"]) p.bindings = parse_inputs(ins, prefix);
         for (const auto& b : p.bindings)
           if (!sg.inputs.count(b.port)) {
             std::vector<std::string> names;
@@ -202,7 +199,6 @@ class Loader {
           diag_.error(location(fname, id), "duplicate node id '" + id.Scalar() + "'");
         seen_ids_.insert(qid);
         includes[id.Scalar()] = SubGraph{{}, sg.outputs, sg.inputs};
-        include_where[id.Scalar()] = location(fname, inc);
         pending_includes.push_back(std::move(p));
         continue;
       }
@@ -226,10 +222,8 @@ class Loader {
             n.param_key_where[kv.first.Scalar()] = location(fname, kv.first);
           }
       }
-      if (auto ins = item["inputs"]) n.inputs = parse_inputs(ins, prefix, includes_pending_, dir);
-      if (seen_ids_.count(qid)) {
-        // Duplicates are reported by the validator with both places; keep the node so it can say so.
-      }
+      if (auto ins = item["inputs"]) n.inputs = parse_inputs(ins, prefix);
+      // A duplicate id is kept: the validator reports it with both places.
       seen_ids_.insert(qid);
       own.push_back(out.nodes.size());
       out.nodes.push_back(std::move(n));
@@ -297,13 +291,12 @@ class Loader {
       if (!outs.IsMap()) diag_.error(location(fname, outs), "'outputs' must be a map of name: node.port");
       else
         for (const auto& kv : outs) {
-          auto w = parse_wire(kv.second, prefix, dir);
+          auto w = parse_wire(kv.second, prefix);
           if (!w) continue;
           resolve(*w);
           out.outputs[kv.first.Scalar()] = *w;
         }
     }
-    (void)include_where;
     stack_.pop_back();
     return true;
   }
@@ -368,7 +361,7 @@ class Loader {
     return {n, dir};
   }
 
-  std::optional<Wire> parse_wire(const YAML::Node& n, const std::string& prefix, const fs::path&) {
+  std::optional<Wire> parse_wire(const YAML::Node& n, const std::string& prefix) {
     if (!n.IsScalar()) {
       diag_.error(location(file_, n), "a wire must be 'node.port' (got " + describe(n) + ")");
       return std::nullopt;
@@ -382,8 +375,7 @@ class Loader {
     return Wire{prefix + s.substr(0, dot), s.substr(dot + 1), location(file_, n)};
   }
 
-  std::vector<InputBinding> parse_inputs(const YAML::Node& ins, const std::string& prefix,
-                                         const std::set<std::string>&, const fs::path& dir) {
+  std::vector<InputBinding> parse_inputs(const YAML::Node& ins, const std::string& prefix) {
     std::vector<InputBinding> out;
     if (!ins.IsMap()) {
       diag_.error(location(file_, ins), "'inputs' must be a map of port: node.port (or a list of them)");
@@ -393,8 +385,8 @@ class Loader {
       InputBinding b{kv.first.Scalar(), location(file_, kv.first), {}};
       if (kv.second.IsSequence()) {
         for (const auto& e : kv.second)
-          if (auto w = parse_wire(e, prefix, dir)) b.wires.push_back(*w);
-      } else if (auto w = parse_wire(kv.second, prefix, dir)) {
+          if (auto w = parse_wire(e, prefix)) b.wires.push_back(*w);
+      } else if (auto w = parse_wire(kv.second, prefix)) {
         b.wires.push_back(*w);
       }
       out.push_back(std::move(b));
@@ -406,7 +398,6 @@ class Loader {
   Graph& graph_;
   std::string file_;
   std::set<std::string> seen_ids_;
-  std::set<std::string> includes_pending_;
   std::set<std::string> failed_includes_;
 };
 

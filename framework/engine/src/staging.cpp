@@ -23,7 +23,6 @@ fs::path Staging::stage(const fs::path& final_path) {
   const fs::path tmp = final_path.parent_path() /
                        fmt::format(".{}.cellmap-{}-{}.tmp", final_path.filename().string(), getpid(), files_.size());
   files_.emplace_back(tmp, final_path);
-  tmp_names_.push_back(tmp.string());
   return tmp;
 }
 
@@ -66,10 +65,6 @@ void Staging::discard() {
     fs::remove_all(tmp, ec);
   }
   done_ = true;
-}
-
-void Staging::discard_from_signal() noexcept {
-  for (const auto& n : tmp_names_) ::unlink(n.c_str());
 }
 
 }  // namespace cellmap::engine

@@ -16,13 +16,10 @@ class Staging {
   std::vector<std::filesystem::path> commit();
   void discard();
   std::vector<std::filesystem::path> finals();
-  // Async-signal-safe enough for a SIGINT handler: unlinks the temporary files.
-  void discard_from_signal() noexcept;
 
  private:
   std::mutex mu_;
   std::vector<std::pair<std::filesystem::path, std::filesystem::path>> files_;  // tmp, final
-  std::vector<std::string> tmp_names_;
   bool done_ = false;
 };
 
