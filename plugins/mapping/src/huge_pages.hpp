@@ -24,11 +24,15 @@ inline void advise_huge_pages(void* data, std::size_t bytes) {
 
 #include <cstdlib>
 #include <new>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace cellmap::mapping {
 
 // For large scratch arrays: 2 MiB-aligned and advised for huge pages, so filling them costs a fault per 2 MiB.
+// resize() leaves new elements default-initialised (unwritten), so the threads that fill an array are the ones
+// that fault its pages in, instead of one thread zeroing it first.
 template <class T>
 struct HugePageAllocator {
   using value_type = T;
@@ -48,6 +52,10 @@ struct HugePageAllocator {
     return static_cast<T*>(p);
   }
   void deallocate(T* p, std::size_t) { std::free(p); }
+  template <class U>
+  void construct(U* p) noexcept(std::is_nothrow_default_constructible_v<U>) { ::new (static_cast<void*>(p)) U; }
+  template <class U, class... Args>
+  void construct(U* p, Args&&... args) { ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...); }
   template <class U>
   bool operator==(const HugePageAllocator<U>&) const { return true; }
   template <class U>

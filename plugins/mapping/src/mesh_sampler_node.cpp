@@ -7,9 +7,10 @@ namespace cellmap::mapping {
 NodeSpec MeshSamplerNode::spec() {
   return NodeSpec("mapping.mesh_sampler", "Uniform random points on a triangle mesh (area-weighted)")
       .describe(
-          "Picks a triangle with probability proportional to its area (alias table), then a uniform point in it "
-          "(barycentric coordinates with the square-root trick). Degenerate triangles never yield a point. The "
-          "same seed gives the same cloud whatever the thread count.")
+          "Picks a triangle with probability proportional to its area, then a uniform point in it (barycentric "
+          "coordinates with the square-root trick). Degenerate triangles never yield a point. Draws go block by "
+          "block of 4096 triangles (a multinomial over the blocks, then guide tables inside each), so points come "
+          "grouped by block; the same seed gives the same cloud whatever the thread count.")
       .input<TriangleMesh>("mesh", "surface to sample, e.g. the HoloLens spatial-mapping mesh")
       .output<PointCloud>("cloud", "sampled points (with normals when asked)")
       .param(ParamSpec::choice("mode", "count", {"count", "density"})
@@ -35,13 +36,13 @@ void MeshSamplerNode::run(Context& ctx) {
   const auto mesh = ctx.input<TriangleMesh>("mesh");
   const std::string what = fmt::format("{}: input 'mesh'", ctx.node_id());
   SampleOptions o = options_;
-  const double area = mesh->area();
+  const MeshAreas areas = measure_areas(*mesh, ctx.threads(), what);
+  const double area = areas.total;
   o.count = count_ ? *count_ : count_for_density(area, density_);
   if (o.count == 0)
     throw Error(fmt::format("{}: density {} on {:.4g} m^2 gives no points", what, density_, area));
-  auto cloud = std::make_shared<PointCloud>(sample_mesh(*mesh, o, ctx.threads(), what));
-  std::int64_t degenerate = 0;
-  for (double a : triangle_areas(*mesh, ctx.threads(), what)) degenerate += a == 0.0;
+  auto cloud = std::make_shared<PointCloud>(sample_mesh(*mesh, areas, o, ctx.threads(), what));
+  const auto degenerate = static_cast<std::int64_t>(areas.degenerate);
   ctx.metric("points", static_cast<std::int64_t>(cloud->size()));
   ctx.metric("triangles", static_cast<std::int64_t>(mesh->triangles.size()));
   ctx.metric("degenerate_triangles", degenerate);

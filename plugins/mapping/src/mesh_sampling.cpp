@@ -5,7 +5,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <exception>
 #include <limits>
 
 #include "cellmap/error.hpp"
@@ -13,81 +12,230 @@
 #include "rng.hpp"
 
 namespace cellmap::mapping {
+namespace {
 
-AliasTable build_alias_table(const double* weights, std::size_t count) {
-  AliasTable t;
-  HugeVector<std::uint32_t> entry;
-  entry.reserve(count);
-  for (std::size_t i = 0; i < count; ++i)
-    if (weights[i] > 0) {
-      entry.push_back(static_cast<std::uint32_t>(i));
-      t.total += weights[i];
-    }
-  const std::size_t n = entry.size();
-  if (n == 0) return t;
-  HugeVector<double> scaled(n);
-  // Small slots fill this stack from the front, large ones from the back.
-  HugeVector<std::uint32_t> stack(n);
-  std::size_t ns = 0, nl = 0;
-  for (std::size_t s = 0; s < n; ++s) {
-    scaled[s] = weights[entry[s]] * static_cast<double>(n) / t.total;
-    if (scaled[s] < 1.0) stack[ns++] = static_cast<std::uint32_t>(s);
-    else stack[n - 1 - nl++] = static_cast<std::uint32_t>(s);
+// Chen and Asau's guide table over a cumulative array: cell k holds the first entry a value in cell k can fall
+// in. At two cells per entry the value's entry is nearly always the guided one or one of the next two, which
+// two independent loads settle without a branch (a scan whose length varied from draw to draw cost a
+// mispredicted branch on most of them). An entry of weight 0 spans no value, so it is never drawn.
+class GuidedCumulative {
+ public:
+  // cumulative[0] = 0, cumulative[i + 1] = cumulative[i] + weight(i) for the n entries, and cumulative[n + 1] =
+  // infinity (so the look two ahead stays in bounds); `guide` has `cells` slots.
+  GuidedCumulative(const double* cumulative, std::size_t n, std::uint32_t* guide, std::size_t cells)
+      : cumulative_(cumulative), guide_(guide), total_(cumulative[n]), below_total_(std::nextafter(total_, 0.0)),
+        scale_(static_cast<double>(cells) / total_), last_cell_(static_cast<double>(cells - 1)) {
+    std::size_t k = 0;
+    for (std::size_t i = 0; i < n && k < cells; ++i)
+      for (const std::size_t reach = cell(cumulative[i + 1]); k <= reach; ++k) guide[k] = static_cast<std::uint32_t>(i);
   }
-  HugeVector<std::uint32_t> alias(n);
-  HugeVector<std::uint32_t> threshold(n, std::numeric_limits<std::uint32_t>::max());
-  const double two32 = 4294967296.0;
-  while (ns > 0 && nl > 0) {
-    const std::uint32_t s = stack[--ns];
-    const std::uint32_t l = stack[n - nl];
-    const double v = std::floor(scaled[s] * two32);
-    threshold[s] = v >= two32 - 1 ? std::numeric_limits<std::uint32_t>::max() : static_cast<std::uint32_t>(v);
-    alias[s] = l;
-    scaled[l] -= 1.0 - scaled[s];
-    if (scaled[l] < 1.0) {
-      --nl;
-      stack[ns++] = l;
+
+  // `random` is 64 uniform bits; the top 53 make the value.
+  std::size_t draw(std::uint64_t random) const {
+    double u = static_cast<double>(random >> 11) * 0x1.0p-53 * total_;
+    if (u >= total_) u = below_total_;
+    const std::size_t g = guide_[cell(u)];
+    std::size_t i = g + (cumulative_[g + 1] <= u) + (cumulative_[g + 2] <= u);
+    while (cumulative_[i + 1] <= u) ++i;
+    return i;
+  }
+
+ private:
+  // Monotone in x, and the same function builds and reads the table: that is what makes the forward scan exact.
+  std::size_t cell(double x) const { return static_cast<std::size_t>(std::min(x * scale_, last_cell_)); }
+
+  const double* cumulative_;
+  const std::uint32_t* guide_;
+  double total_, below_total_, scale_, last_cell_;
+};
+
+// Cumulative sums of `count` weights as GuidedCumulative wants them.
+template <class Weight>
+void fill_cumulative(const Weight* weight, std::size_t count, std::vector<double>& cumulative) {
+  cumulative.resize(count + 2);
+  double sum = 0;  // in a register: summing through the array waited on a store-to-load forward per element
+  cumulative[0] = 0;
+  for (std::size_t i = 0; i < count; ++i) {
+    sum += weight[i];
+    cumulative[i + 1] = sum;
+  }
+  cumulative[count + 1] = std::numeric_limits<double>::infinity();
+}
+
+constexpr double kFlat = 16.0 * std::numeric_limits<float>::epsilon();
+
+// 0 for a triangle too flat to hold a point; NaN for one with a non-finite vertex. Float vertices of a collinear
+// triangle are off the line by the float spacing at their coordinates, which leaves a residue of area: a
+// triangle no taller than 16 float steps there has none. `reach` bounds every |coordinate| of the mesh (or is
+// infinite): a triangle clear of the test with `reach` in place of its own span needs no span of its own.
+[[gnu::always_inline]] inline double triangle_area(const TriangleMesh& mesh, std::size_t i, double reach) {
+  const auto& t = mesh.triangles[i];
+  const Eigen::Vector3d a = mesh.vertices[t[0]].cast<double>();
+  const Eigen::Vector3d b = mesh.vertices[t[1]].cast<double>();
+  const Eigen::Vector3d c = mesh.vertices[t[2]].cast<double>();
+  const Eigen::Vector3d e1 = b - a, e2 = c - a;
+  const double cross2 = e1.cross(e2).squaredNorm();  // (2 area)^2
+  const double longest = std::max({e1.squaredNorm(), e2.squaredNorm(), (c - b).squaredNorm()});
+  // Height 2A / sqrt(longest) against 16 eps max(span, sqrt(longest)), squared: only a real area needs a root.
+  if (cross2 > kFlat * kFlat * std::max(reach * reach, longest) * longest) return 0.5 * std::sqrt(cross2);
+  if (!std::isfinite(cross2) || !std::isfinite(longest)) return std::numeric_limits<double>::quiet_NaN();
+  const double span = std::max({a.cwiseAbs().maxCoeff(), b.cwiseAbs().maxCoeff(), c.cwiseAbs().maxCoeff()});
+  return cross2 <= kFlat * kFlat * std::max(span * span, longest) * longest ? 0.0 : 0.5 * std::sqrt(cross2);
+}
+
+// The largest |coordinate| of any vertex; infinite when one is not finite, which sends every triangle down the
+// path that checks its own vertices.
+double mesh_reach(const TriangleMesh& mesh, int threads) {
+  const auto n = static_cast<std::int64_t>(3 * mesh.vertices.size());
+  const float* v = mesh.vertices.empty() ? nullptr : mesh.vertices.front().data();
+  float reach = 0;
+  std::int64_t nan = 0;
+#pragma omp parallel for simd num_threads(threads) reduction(max : reach) reduction(+ : nan) schedule(static)
+  for (std::int64_t k = 0; k < n; ++k) {
+    reach = std::max(reach, std::fabs(v[k]));  // an infinity wins this
+    nan += v[k] != v[k];
+  }
+  return nan == 0 && std::isfinite(reach) ? static_cast<double>(reach) : std::numeric_limits<double>::infinity();
+}
+
+std::size_t block_count(std::size_t triangles) { return (triangles + kTriangleBlock - 1) / kTriangleBlock; }
+
+// How many of the `n` samples fall in each block: n independent draws over the blocks' areas, counted.
+std::vector<std::size_t> samples_per_block(const MeshAreas& m, std::size_t n, std::uint64_t seed, int threads) {
+  const std::size_t blocks = m.block_total.size();
+  std::vector<std::size_t> count(blocks, 0);
+  if (blocks == 1) {
+    count[0] = n;
+    return count;
+  }
+  std::vector<double> cumulative;
+  fill_cumulative(m.block_total.data(), blocks, cumulative);
+  std::vector<std::uint32_t> guide(2 * blocks);
+  const GuidedCumulative table(cumulative.data(), blocks, guide.data(), guide.size());
+  const auto chunks = static_cast<std::int64_t>((n + kSampleChunk - 1) / kSampleChunk);
+#pragma omp parallel num_threads(threads)
+  {
+    std::vector<std::size_t> mine(blocks, 0);
+#pragma omp for schedule(static)
+    for (std::int64_t k = 0; k < chunks; ++k) {
+      WyRand g = stream_generator(seed, static_cast<std::uint64_t>(k));
+      const std::size_t draws = std::min(kSampleChunk, n - static_cast<std::size_t>(k) * kSampleChunk);
+      for (std::size_t j = 0; j < draws; ++j) ++mine[table.draw(g())];
+    }
+#pragma omp critical(mapping_block_counts)
+    for (std::size_t b = 0; b < blocks; ++b) count[b] += mine[b];
+  }
+  return count;
+}
+
+struct SampleTarget {
+  Eigen::Vector3f* points;
+  Eigen::Vector3f* normals;  // null: none asked for
+  std::uint32_t* triangle;   // null: not asked for
+};
+
+// `count` draws inside block `b`, written from `out` on.
+void sample_block(const TriangleMesh& mesh, const MeshAreas& m, std::size_t b, std::size_t count, SampleNormals normals,
+                  WyRand& g, std::vector<double>& cumulative, std::vector<std::uint32_t>& guide,
+                  const SampleTarget& out) {
+  const std::size_t first = b * kTriangleBlock;
+  const std::size_t size = std::min(kTriangleBlock, mesh.triangles.size() - first);
+  guide.resize(2 * size);
+  const auto* tris = mesh.triangles.data() + first;
+  const Eigen::Vector3f* vertices = mesh.vertices.data();
+  // The vertices of the block are prefetched in order, so the random draws below find them in cache instead of
+  // each first touch being a miss.
+  for (std::size_t i = 0; i < size; ++i) {
+    __builtin_prefetch(vertices + tris[i][0]);
+    __builtin_prefetch(vertices + tris[i][2]);
+  }
+  fill_cumulative(m.area.data() + first, size, cumulative);
+  const GuidedCumulative table(cumulative.data(), size, guide.data(), guide.size());
+
+  // In batches: draw a batch's triangles and prefetch them, then prefetch their vertices, then compute, so the
+  // first touches of the block's lines overlap instead of queueing one behind the other.
+  constexpr std::size_t kBatch = 32;
+  std::uint32_t tri[kBatch];
+  std::uint64_t bary[kBatch];
+  for (std::size_t b0 = 0; b0 < count; b0 += kBatch) {
+    const std::size_t n = std::min(kBatch, count - b0);
+    for (std::size_t j = 0; j < n; ++j) {
+      tri[j] = static_cast<std::uint32_t>(table.draw(g()));
+      bary[j] = g();
+      __builtin_prefetch(tris + tri[j]);
+    }
+    for (std::size_t j = 0; j < n; ++j) {
+      __builtin_prefetch(vertices + tris[tri[j]][0]);
+      __builtin_prefetch(vertices + tris[tri[j]][2]);
+    }
+    for (std::size_t j = 0; j < n; ++j) {
+      const std::size_t i = b0 + j;
+      const float r1 = static_cast<float>(bary[j] >> 40) * (1.0f / 16777216.0f);
+      const float r2 = static_cast<float>((bary[j] >> 16) & 0xFFFFFF) * (1.0f / 16777216.0f);
+      // The square root makes the density uniform over the triangle instead of crowding the first vertex.
+      const float sq = std::sqrt(r1);
+      const float w0 = 1.0f - sq, w1 = sq * (1.0f - r2), w2 = sq * r2;
+      const auto& t = tris[tri[j]];
+      const Eigen::Vector3f& p0 = vertices[t[0]];
+      const Eigen::Vector3f& p1 = vertices[t[1]];
+      const Eigen::Vector3f& p2 = vertices[t[2]];
+      out.points[i] = w0 * p0 + w1 * p1 + w2 * p2;
+      if (out.normals) {
+        Eigen::Vector3f nrm = Eigen::Vector3f::Zero();
+        if (normals == SampleNormals::Vertex)
+          nrm = w0 * mesh.vertex_normals[t[0]] + w1 * mesh.vertex_normals[t[1]] + w2 * mesh.vertex_normals[t[2]];
+        if (nrm.squaredNorm() < 1e-20f) nrm = (p1 - p0).cross(p2 - p0);
+        out.normals[i] = nrm.normalized();
+      }
+      if (out.triangle) out.triangle[i] = static_cast<std::uint32_t>(first + tri[j]);
     }
   }
-  // What is left has probability one up to rounding; aliasing it to itself keeps it exact.
-  for (std::size_t k = 0; k < ns; ++k) alias[stack[k]] = stack[k];
-  for (std::size_t k = 0; k < nl; ++k) alias[stack[n - 1 - k]] = stack[n - 1 - k];
-  for (std::size_t k = 0; k < ns; ++k) threshold[stack[k]] = std::numeric_limits<std::uint32_t>::max();
-  t.slots.resize(n);
-  for (std::size_t s = 0; s < n; ++s) t.slots[s] = {threshold[s], entry[s], entry[alias[s]]};
-  return t;
+}
+
+}  // namespace
+
+MeshAreas measure_areas(const TriangleMesh& mesh, int threads, const std::string& what) {
+  mesh.check_consistent(what);
+  const std::size_t n = mesh.triangles.size();
+  const std::size_t blocks = block_count(n);
+  MeshAreas m;
+  m.area.resize(n);
+  m.block_total.assign(blocks, 0.0);
+  std::vector<std::size_t> degenerate(blocks, 0);
+  std::int64_t bad = -1;
+  const double reach = mesh_reach(mesh, threads);
+#pragma omp parallel for num_threads(threads) schedule(static)
+  for (std::int64_t b = 0; b < static_cast<std::int64_t>(blocks); ++b) {
+    const std::size_t first = static_cast<std::size_t>(b) * kTriangleBlock, last = std::min(n, first + kTriangleBlock);
+    double sum = 0;
+    std::size_t flat = 0;
+    for (std::size_t i = first; i < last; ++i) {
+      double a = triangle_area(mesh, i, reach);
+      if (std::isnan(a)) {
+#pragma omp critical(mapping_bad_triangle)
+        if (bad < 0 || static_cast<std::int64_t>(i) < bad) bad = static_cast<std::int64_t>(i);
+        a = 0;
+      }
+      const auto stored = static_cast<float>(a);
+      m.area[i] = stored;
+      // Summed as the block's draws sum them, so both see the same total to the last bit.
+      sum += stored;
+      flat += stored == 0;
+    }
+    m.block_total[b] = sum;
+    degenerate[b] = flat;
+  }
+  if (bad >= 0) throw Error(fmt::format("{}: triangle {} has a non-finite vertex", what, bad));
+  for (std::size_t b = 0; b < blocks; ++b) {
+    m.total += m.block_total[b];
+    m.degenerate += degenerate[b];
+  }
+  return m;
 }
 
 std::vector<double> triangle_areas(const TriangleMesh& mesh, int threads, const std::string& what) {
-  std::vector<double> area(mesh.triangles.size());
-  triangle_areas(mesh, threads, what, area.data());
-  return area;
-}
-
-void triangle_areas(const TriangleMesh& mesh, int threads, const std::string& what, double* area) {
-  const std::int64_t n = static_cast<std::int64_t>(mesh.triangles.size());
-  std::int64_t bad = -1;
-#pragma omp parallel for num_threads(threads) schedule(static)
-  for (std::int64_t i = 0; i < n; ++i) {
-    const auto& t = mesh.triangles[i];
-    const Eigen::Vector3d a = mesh.vertices[t[0]].cast<double>();
-    const Eigen::Vector3d b = mesh.vertices[t[1]].cast<double>();
-    const Eigen::Vector3d c = mesh.vertices[t[2]].cast<double>();
-    const double v = 0.5 * (b - a).cross(c - a).norm();
-    const double longest = std::max({(b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm()});
-    if (!std::isfinite(v) || !std::isfinite(longest)) {
-#pragma omp critical(mapping_bad_triangle)
-      if (bad < 0 || i < bad) bad = i;
-      area[i] = 0;
-    } else {
-      // Float vertices of a collinear triangle are off the line by the float spacing at their coordinates, which
-      // leaves a residue of area: a triangle no taller than a few float steps there has no area.
-      const double span = std::max({a.cwiseAbs().maxCoeff(), b.cwiseAbs().maxCoeff(), c.cwiseAbs().maxCoeff()});
-      const double height = longest > 0 ? 2.0 * v / std::sqrt(longest) : 0.0;
-      area[i] = height <= 16.0 * std::numeric_limits<float>::epsilon() * std::max(span, std::sqrt(longest)) ? 0.0 : v;
-    }
-  }
-  if (bad >= 0) throw Error(fmt::format("{}: triangle {} has a non-finite vertex", what, bad));
+  const MeshAreas m = measure_areas(mesh, threads, what);
+  return {m.area.begin(), m.area.end()};
 }
 
 std::size_t count_for_density(double area, double density) {
@@ -96,85 +244,48 @@ std::size_t count_for_density(double area, double density) {
 
 PointCloud sample_mesh(const TriangleMesh& mesh, const SampleOptions& o, int threads, const std::string& what,
                        std::vector<std::uint32_t>* triangle_of_point) {
-  mesh.check_consistent(what);
+  return sample_mesh(mesh, measure_areas(mesh, threads, what), o, threads, what, triangle_of_point);
+}
+
+PointCloud sample_mesh(const TriangleMesh& mesh, const MeshAreas& m, const SampleOptions& o, int threads,
+                       const std::string& what, std::vector<std::uint32_t>* triangle_of_point) {
   if (mesh.triangles.empty()) throw Error(what + ": mesh has no triangles");
   if (o.normals == SampleNormals::Vertex && mesh.vertex_normals.empty())
     throw Error(what + ": vertex normals asked for, but the mesh has none");
-  AliasTable table;
-  {
-    HugeVector<double> area(mesh.triangles.size());
-    triangle_areas(mesh, threads, what, area.data());
-    table = build_alias_table(area.data(), area.size());
-  }
-  if (table.size() == 0) throw Error(what + ": every triangle is degenerate (total area 0)");
+  if (!(m.total > 0)) throw Error(what + ": every triangle is degenerate (total area 0)");
+
+  const std::size_t n = o.count;
+  const std::vector<std::size_t> count = samples_per_block(m, n, o.seed, threads);
+  std::vector<std::size_t> offset(count.size() + 1, 0);
+  for (std::size_t b = 0; b < count.size(); ++b) offset[b + 1] = offset[b] + count[b];
 
   PointCloud cloud;
   cloud.frame = mesh.frame;
-  const std::size_t n = o.count;
+  // Eigen vectors are left unset by resize(), so the sampling threads are the first to touch these pages.
   cloud.points.reserve(n);
   advise_huge_pages(cloud.points.data(), n * sizeof(Eigen::Vector3f));
   cloud.points.resize(n);
-  const bool normals = o.normals != SampleNormals::None;
-  if (normals) {
+  if (o.normals != SampleNormals::None) {
     cloud.normals.reserve(n);
     advise_huge_pages(cloud.normals.data(), n * sizeof(Eigen::Vector3f));
     cloud.normals.resize(n);
   }
   if (triangle_of_point) triangle_of_point->resize(n);
-  const std::int64_t chunks = static_cast<std::int64_t>((n + kSampleChunk - 1) / kSampleChunk);
-  const std::uint64_t slots = table.size();
-  const AliasTable::Slot* slot_table = table.slots.data();
 
-#pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
-  for (std::int64_t k = 0; k < chunks; ++k) {
-    SplitMix64 g = chunk_generator(o.seed, static_cast<std::uint64_t>(k));
-    const std::size_t begin = static_cast<std::size_t>(k) * kSampleChunk;
-    const std::size_t end = std::min(n, begin + kSampleChunk);
-    // In batches: draw every slot first and prefetch, then the triangles, so the cache misses of a batch
-    // overlap instead of queueing one behind the other.
-    constexpr std::size_t kBatch = 32;
-    std::uint32_t tri[kBatch];
-    std::uint64_t bary[kBatch];
-    for (std::size_t b0 = begin; b0 < end; b0 += kBatch) {
-      const std::size_t m = std::min(kBatch, end - b0);
-      std::uint64_t x[kBatch];
-      for (std::size_t j = 0; j < m; ++j) {
-        x[j] = g();
-        bary[j] = g();
-        __builtin_prefetch(slot_table + (((x[j] >> 32) * slots) >> 32));
-      }
-      for (std::size_t j = 0; j < m; ++j) {
-        const AliasTable::Slot& s = slot_table[((x[j] >> 32) * slots) >> 32];
-        tri[j] = static_cast<std::uint32_t>(x[j]) < s.threshold ? s.own : s.other;
-        __builtin_prefetch(mesh.triangles.data() + tri[j]);
-      }
-      for (std::size_t j = 0; j < m; ++j) {
-        const auto& t = mesh.triangles[tri[j]];
-        __builtin_prefetch(mesh.vertices.data() + t[0]);
-        __builtin_prefetch(mesh.vertices.data() + t[2]);
-      }
-      for (std::size_t j = 0; j < m; ++j) {
-        const std::size_t i = b0 + j;
-        const std::uint64_t y = bary[j];
-        const float r1 = static_cast<float>(y >> 40) * (1.0f / 16777216.0f);
-        const float r2 = static_cast<float>((y >> 16) & 0xFFFFFF) * (1.0f / 16777216.0f);
-        // The square root makes the density uniform over the triangle instead of crowding the first vertex.
-        const float sq = std::sqrt(r1);
-        const float w0 = 1.0f - sq, w1 = sq * (1.0f - r2), w2 = sq * r2;
-        const auto& t = mesh.triangles[tri[j]];
-        const Eigen::Vector3f& a = mesh.vertices[t[0]];
-        const Eigen::Vector3f& b = mesh.vertices[t[1]];
-        const Eigen::Vector3f& c = mesh.vertices[t[2]];
-        cloud.points[i] = w0 * a + w1 * b + w2 * c;
-        if (normals) {
-          Eigen::Vector3f nrm = Eigen::Vector3f::Zero();
-          if (o.normals == SampleNormals::Vertex)
-            nrm = w0 * mesh.vertex_normals[t[0]] + w1 * mesh.vertex_normals[t[1]] + w2 * mesh.vertex_normals[t[2]];
-          if (nrm.squaredNorm() < 1e-20f) nrm = (b - a).cross(c - a);
-          cloud.normals[i] = nrm.normalized();
-        }
-        if (triangle_of_point) (*triangle_of_point)[i] = tri[j];
-      }
+  const auto blocks = static_cast<std::int64_t>(count.size());
+#pragma omp parallel num_threads(threads)
+  {
+    std::vector<double> cumulative;
+    std::vector<std::uint32_t> guide;
+#pragma omp for schedule(dynamic, 1)
+    for (std::int64_t b = 0; b < blocks; ++b) {
+      if (count[b] == 0) continue;
+      // A stream of its own per block, apart from the streams that drew the block counts.
+      WyRand g = stream_generator(~o.seed, static_cast<std::uint64_t>(b));
+      const std::size_t at = offset[b];
+      const SampleTarget out{cloud.points.data() + at, cloud.normals.empty() ? nullptr : cloud.normals.data() + at,
+                             triangle_of_point ? triangle_of_point->data() + at : nullptr};
+      sample_block(mesh, m, static_cast<std::size_t>(b), count[b], o.normals, g, cumulative, guide, out);
     }
   }
   return cloud;
