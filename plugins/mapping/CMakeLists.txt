@@ -3,6 +3,7 @@ find_package(PNG REQUIRED)
 cellmap_add_plugin(mapping
   SOURCES
     src/plugin.cpp
+    src/binomial.cpp
     src/mesh_sampling.cpp
     src/mesh_sampler_node.cpp
     src/image_io.cpp
@@ -24,6 +25,9 @@ cellmap_add_plugin(mapping
     src/depth_fusion.cpp
     src/depth_fuser_node.cpp
   LIBRARIES PNG::PNG OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json fmt::fmt)
+# Nothing here reads errno or traps on floating-point exceptions; with both assumed, the compiler vectorises the
+# sampler's area pass (square roots and selects). Neither changes a computed value.
+target_compile_options(cellmap_mapping PRIVATE -fno-math-errno -fno-trapping-math)
 
 # PCL's k-d tree is the independent judge of "frames agree" in the fusion tests; the plugin itself never uses PCL.
 find_package(PCL 1.13 QUIET COMPONENTS common kdtree)

@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "cellmap/error.hpp"
+#include "binomial.hpp"
 #include "huge_pages.hpp"
 #include "rng.hpp"
 
@@ -66,9 +67,9 @@ constexpr double kFlat = 16.0 * std::numeric_limits<float>::epsilon();
 
 // 0 for a triangle too flat to hold a point; NaN for one with a non-finite vertex. Float vertices of a collinear
 // triangle are off the line by the float spacing at their coordinates, which leaves a residue of area: a
-// triangle no taller than 16 float steps there has none. `reach` bounds every |coordinate| of the mesh (or is
-// infinite): a triangle clear of the test with `reach` in place of its own span needs no span of its own.
-[[gnu::always_inline]] inline double triangle_area(const TriangleMesh& mesh, std::size_t i, double reach) {
+// triangle no taller than 16 float steps there has none. Height 2A / sqrt(longest) is compared with
+// 16 eps max(span, sqrt(longest)), squared so that only a real area needs a root.
+double triangle_area(const TriangleMesh& mesh, std::size_t i) {
   const auto& t = mesh.triangles[i];
   const Eigen::Vector3d a = mesh.vertices[t[0]].cast<double>();
   const Eigen::Vector3d b = mesh.vertices[t[1]].cast<double>();
@@ -76,8 +77,6 @@ constexpr double kFlat = 16.0 * std::numeric_limits<float>::epsilon();
   const Eigen::Vector3d e1 = b - a, e2 = c - a;
   const double cross2 = e1.cross(e2).squaredNorm();  // (2 area)^2
   const double longest = std::max({e1.squaredNorm(), e2.squaredNorm(), (c - b).squaredNorm()});
-  // Height 2A / sqrt(longest) against 16 eps max(span, sqrt(longest)), squared: only a real area needs a root.
-  if (cross2 > kFlat * kFlat * std::max(reach * reach, longest) * longest) return 0.5 * std::sqrt(cross2);
   if (!std::isfinite(cross2) || !std::isfinite(longest)) return std::numeric_limits<double>::quiet_NaN();
   const double span = std::max({a.cwiseAbs().maxCoeff(), b.cwiseAbs().maxCoeff(), c.cwiseAbs().maxCoeff()});
   return cross2 <= kFlat * kFlat * std::max(span * span, longest) * longest ? 0.0 : 0.5 * std::sqrt(cross2);
@@ -98,32 +97,64 @@ double mesh_reach(const TriangleMesh& mesh, int threads) {
   return nan == 0 && std::isfinite(reach) ? static_cast<double>(reach) : std::numeric_limits<double>::infinity();
 }
 
+constexpr std::size_t kAreaBatch = 16;
+
+// Areas of triangles [first, first + n), n <= kAreaBatch. Gathered into arrays and computed in a plain float loop
+// so the compiler vectorises it four wide (one triangle at a time in double was instruction-bound at about 100
+// instructions each). Float costs the area a relative error near 1.2e-7 * L^2 / 2A (L the longest edge): 1e-6 for
+// a 10:1 sliver, far below what any sample count could show. The flatness test is taken with a margin of 2.25
+// over triangle_area's, more than float's error in the cross product, and with `reach` (a bound on every
+// |coordinate|, or infinity) in place of the triangle's own span; a triangle inside the margin, or with a
+// non-finite vertex, goes through triangle_area in double.
+void batch_areas(const TriangleMesh& mesh, std::size_t first, std::size_t n, double reach, float* out) {
+  alignas(32) float ax[kAreaBatch], ay[kAreaBatch], az[kAreaBatch], bx[kAreaBatch], by[kAreaBatch],
+      bz[kAreaBatch], cx[kAreaBatch], cy[kAreaBatch], cz[kAreaBatch];
+  for (std::size_t j = 0; j < n; ++j) {
+    const auto& t = mesh.triangles[first + j];
+    const Eigen::Vector3f &a = mesh.vertices[t[0]], &b = mesh.vertices[t[1]], &c = mesh.vertices[t[2]];
+    ax[j] = a.x(), ay[j] = a.y(), az[j] = a.z();
+    bx[j] = b.x(), by[j] = b.y(), bz[j] = b.z();
+    cx[j] = c.x(), cy[j] = c.y(), cz[j] = c.z();
+  }
+  const float limit = static_cast<float>(2.25 * kFlat * kFlat);
+  const float reach2 = reach < 1e18 ? static_cast<float>(reach * reach) : std::numeric_limits<float>::infinity();
+#pragma omp simd
+  for (std::size_t j = 0; j < n; ++j) {
+    const float e1x = bx[j] - ax[j], e1y = by[j] - ay[j], e1z = bz[j] - az[j];
+    const float e2x = cx[j] - ax[j], e2y = cy[j] - ay[j], e2z = cz[j] - az[j];
+    const float px = e1y * e2z - e1z * e2y, py = e1z * e2x - e1x * e2z, pz = e1x * e2y - e1y * e2x;
+    const float cross2 = px * px + py * py + pz * pz;
+    const float fx = cx[j] - bx[j], fy = cy[j] - by[j], fz = cz[j] - bz[j];
+    const float l1 = e1x * e1x + e1y * e1y + e1z * e1z, l2 = e2x * e2x + e2y * e2y + e2z * e2z;
+    const float l3 = fx * fx + fy * fy + fz * fz;
+    const float l12 = l1 < l2 ? l2 : l1;
+    const float longest = l12 < l3 ? l3 : l12;
+    const float scale = reach2 < longest ? longest : reach2;
+    const float area = 0.5f * std::sqrt(cross2);  // unconditionally: a conditional root stops vectorisation
+    // Products of squares can leave float's range; those triangles take the double path.
+    const float bound = limit * scale * longest;
+    out[j] = cross2 > bound && bound > 0 && cross2 < 1e36f ? area : -1.0f;
+  }
+  for (std::size_t j = 0; j < n; ++j)
+    if (!(out[j] >= 0)) out[j] = static_cast<float>(triangle_area(mesh, first + j));
+}
+
 std::size_t block_count(std::size_t triangles) { return (triangles + kTriangleBlock - 1) / kTriangleBlock; }
 
-// How many of the `n` samples fall in each block: n independent draws over the blocks' areas, counted.
-std::vector<std::size_t> samples_per_block(const MeshAreas& m, std::size_t n, std::uint64_t seed, int threads) {
+// How many of the `n` samples fall in each block: a multinomial over the blocks' areas, as one binomial per
+// block of what is left (so a few thousand steps, not a draw per sample).
+std::vector<std::size_t> samples_per_block(const MeshAreas& m, std::size_t n, std::uint64_t seed) {
   const std::size_t blocks = m.block_total.size();
+  std::vector<double> rest(blocks + 1, 0.0);  // area of blocks b and after; summed from the end, so no cancellation
+  for (std::size_t b = blocks; b-- > 0;) rest[b] = rest[b + 1] + m.block_total[b];
   std::vector<std::size_t> count(blocks, 0);
-  if (blocks == 1) {
-    count[0] = n;
-    return count;
-  }
-  std::vector<double> cumulative;
-  fill_cumulative(m.block_total.data(), blocks, cumulative);
-  std::vector<std::uint32_t> guide(2 * blocks);
-  const GuidedCumulative table(cumulative.data(), blocks, guide.data(), guide.size());
-  const auto chunks = static_cast<std::int64_t>((n + kSampleChunk - 1) / kSampleChunk);
-#pragma omp parallel num_threads(threads)
-  {
-    std::vector<std::size_t> mine(blocks, 0);
-#pragma omp for schedule(static)
-    for (std::int64_t k = 0; k < chunks; ++k) {
-      WyRand g = stream_generator(seed, static_cast<std::uint64_t>(k));
-      const std::size_t draws = std::min(kSampleChunk, n - static_cast<std::size_t>(k) * kSampleChunk);
-      for (std::size_t j = 0; j < draws; ++j) ++mine[table.draw(g())];
-    }
-#pragma omp critical(mapping_block_counts)
-    for (std::size_t b = 0; b < blocks; ++b) count[b] += mine[b];
+  WyRand g = stream_generator(seed, 0);
+  std::size_t left = n;
+  for (std::size_t b = 0; b < blocks && left > 0; ++b) {
+    if (!(m.block_total[b] > 0)) continue;
+    // The last block with area has all of `rest`, so p is 1 there and nothing is left over.
+    count[b] = static_cast<std::size_t>(binomial(left, m.block_total[b] / rest[b], g));
+    left -= count[b];
   }
   return count;
 }
@@ -152,8 +183,8 @@ void sample_block(const TriangleMesh& mesh, const MeshAreas& m, std::size_t b, s
   fill_cumulative(m.area.data() + first, size, cumulative);
   const GuidedCumulative table(cumulative.data(), size, guide.data(), guide.size());
 
-  // In batches: draw a batch's triangles and prefetch them, then prefetch their vertices, then compute, so the
-  // first touches of the block's lines overlap instead of queueing one behind the other.
+  // In batches: the draws of a batch are independent of each other, so their table lookups overlap before the
+  // points are computed.
   constexpr std::size_t kBatch = 32;
   std::uint32_t tri[kBatch];
   std::uint64_t bary[kBatch];
@@ -162,11 +193,6 @@ void sample_block(const TriangleMesh& mesh, const MeshAreas& m, std::size_t b, s
     for (std::size_t j = 0; j < n; ++j) {
       tri[j] = static_cast<std::uint32_t>(table.draw(g()));
       bary[j] = g();
-      __builtin_prefetch(tris + tri[j]);
-    }
-    for (std::size_t j = 0; j < n; ++j) {
-      __builtin_prefetch(vertices + tris[tri[j]][0]);
-      __builtin_prefetch(vertices + tris[tri[j]][2]);
     }
     for (std::size_t j = 0; j < n; ++j) {
       const std::size_t i = b0 + j;
@@ -207,22 +233,26 @@ MeshAreas measure_areas(const TriangleMesh& mesh, int threads, const std::string
 #pragma omp parallel for num_threads(threads) schedule(static)
   for (std::int64_t b = 0; b < static_cast<std::int64_t>(blocks); ++b) {
     const std::size_t first = static_cast<std::size_t>(b) * kTriangleBlock, last = std::min(n, first + kTriangleBlock);
-    double sum = 0;
+    double sum[2] = {0, 0};  // two chains, so the adds do not wait on each other
     std::size_t flat = 0;
-    for (std::size_t i = first; i < last; ++i) {
-      double a = triangle_area(mesh, i, reach);
-      if (std::isnan(a)) {
+    for (std::size_t i0 = first; i0 < last; i0 += kAreaBatch) {
+      const std::size_t count = std::min(kAreaBatch, last - i0);
+      float area[kAreaBatch];
+      batch_areas(mesh, i0, count, reach, area);
+      for (std::size_t j = 0; j < count; ++j) {
+        if (std::isnan(area[j])) {
+          const auto i = static_cast<std::int64_t>(i0 + j);
 #pragma omp critical(mapping_bad_triangle)
-        if (bad < 0 || static_cast<std::int64_t>(i) < bad) bad = static_cast<std::int64_t>(i);
-        a = 0;
+          if (bad < 0 || i < bad) bad = i;
+          area[j] = 0;
+        }
+        const float stored = area[j];
+        m.area[i0 + j] = stored;
+        sum[j & 1] += stored;
+        flat += stored == 0;
       }
-      const auto stored = static_cast<float>(a);
-      m.area[i] = stored;
-      // Summed as the block's draws sum them, so both see the same total to the last bit.
-      sum += stored;
-      flat += stored == 0;
     }
-    m.block_total[b] = sum;
+    m.block_total[b] = sum[0] + sum[1];
     degenerate[b] = flat;
   }
   if (bad >= 0) throw Error(fmt::format("{}: triangle {} has a non-finite vertex", what, bad));
@@ -255,7 +285,7 @@ PointCloud sample_mesh(const TriangleMesh& mesh, const MeshAreas& m, const Sampl
   if (!(m.total > 0)) throw Error(what + ": every triangle is degenerate (total area 0)");
 
   const std::size_t n = o.count;
-  const std::vector<std::size_t> count = samples_per_block(m, n, o.seed, threads);
+  const std::vector<std::size_t> count = samples_per_block(m, n, o.seed);
   std::vector<std::size_t> offset(count.size() + 1, 0);
   for (std::size_t b = 0; b < count.size(); ++b) offset[b + 1] = offset[b] + count[b];
 

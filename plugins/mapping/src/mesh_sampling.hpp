@@ -10,14 +10,11 @@
 
 namespace cellmap::mapping {
 
-// Triangles are sampled a block at a time: first how many samples each block gets (a multinomial draw over the
+// Triangles are sampled a block at a time: first how many samples each block gets (a multinomial over the
 // blocks' areas), then that many draws inside the block. A block's triangles, vertices and cumulative areas fit
-// in L2, so a draw costs no DRAM miss; drawing straight from the whole mesh cost four (measured: 45 ms against
-// 11 ms for 1M samples on 1M triangles).
+// in L2, so a draw costs no DRAM miss; drawing straight from the whole mesh cost four. Every block draws from
+// its own generator seeded by (seed, block), so the same seed gives the same points whatever the thread count.
 constexpr std::size_t kTriangleBlock = 4096;
-// The block counts are drawn in chunks of this many samples, each chunk and each block from its own generator
-// seeded by (seed, index), so the same seed gives the same points whatever the thread count.
-constexpr std::size_t kSampleChunk = 1u << 16;
 
 enum class SampleNormals { None, Face, Vertex };
 

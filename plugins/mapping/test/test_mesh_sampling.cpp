@@ -138,7 +138,7 @@ TEST(MeshSampler, SameSeedSameCloudAtOneAndTwoThreads) {
     m.triangles.push_back({b, b + 1, b + 2});
   }
   SampleOptions o;
-  o.count = 3 * kSampleChunk + 123;  // several chunks, so the threads really share the work
+  o.count = 200000;
   o.seed = 42;
   o.normals = SampleNormals::Face;
   const PointCloud one = sample_mesh(m, o, 1, "m");
