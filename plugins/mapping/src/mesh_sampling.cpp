@@ -15,26 +15,45 @@
 namespace cellmap::mapping {
 namespace {
 
-// Chen and Asau's guide table over a cumulative array: cell k holds the first entry a value in cell k can fall
-// in. At two cells per entry the value's entry is nearly always the guided one or one of the next two, which
-// two independent loads settle without a branch (a scan whose length varied from draw to draw cost a
-// mispredicted branch on most of them). An entry of weight 0 spans no value, so it is never drawn.
+// Chen and Asau's guide table over the cumulative weights of a block: cell k holds the first entry a value in
+// cell k can fall in. At two cells per entry the value's entry is nearly always the guided one or one of the
+// next two, which two independent loads settle without a branch (a scan whose length varied from draw to draw
+// cost a mispredicted branch on most of them). An entry of weight 0 spans no value, so it is never drawn.
 class GuidedCumulative {
  public:
-  // cumulative[0] = 0, cumulative[i + 1] = cumulative[i] + weight(i) for the n entries, and cumulative[n + 1] =
-  // infinity (so the look two ahead stays in bounds); `guide` has `cells` slots.
-  GuidedCumulative(const double* cumulative, std::size_t n, std::uint32_t* guide, std::size_t cells)
-      : cumulative_(cumulative), guide_(guide), total_(cumulative[n]), below_total_(std::nextafter(total_, 0.0)),
-        scale_(static_cast<double>(cells) / total_), last_cell_(static_cast<double>(cells - 1)) {
-    std::size_t k = 0;
-    for (std::size_t i = 0; i < n && k < cells; ++i)
-      for (const std::size_t reach = cell(cumulative[i + 1]); k <= reach; ++k) guide[k] = static_cast<std::uint32_t>(i);
+  // Over `n` weights; `estimate` is any positive number near their sum (it only sets the cell width). `visit(i)`
+  // is called for each entry on the way, so the caller can prefetch what entry i will need in the same pass.
+  template <class Weight, class Visit>
+  GuidedCumulative(const Weight* weight, std::size_t n, double estimate, std::vector<double>& cumulative,
+                   std::vector<std::uint32_t>& guide, Visit visit)
+      : scale_(2.0 * static_cast<double>(n) / estimate), last_cell_(2.0 * static_cast<double>(n) - 1.0) {
+    cumulative.resize(n + 2);
+    guide.assign(2 * n, 0);  // first the number of entries ending in each cell, then their running count
+    double sum = 0;
+    cumulative[0] = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      visit(i);
+      sum += weight[i];
+      cumulative[i + 1] = sum;
+      ++guide[cell(sum)];
+    }
+    cumulative[n + 1] = std::numeric_limits<double>::infinity();  // so the look two ahead stays in bounds
+    // The first entry ending in cell k or later is the number of entries ending before cell k.
+    std::uint32_t before = 0;
+    for (auto& g : guide) {
+      const std::uint32_t here = g;
+      g = before;
+      before += here;
+    }
+    cumulative_ = cumulative.data();
+    guide_ = guide.data();
+    // Top 53 bits times this stay below the total, rounding included, so a draw never lands past the last entry.
+    step_ = std::nextafter(sum, 0.0) * 0x1.0p-53;
   }
 
   // `random` is 64 uniform bits; the top 53 make the value.
   std::size_t draw(std::uint64_t random) const {
-    double u = static_cast<double>(random >> 11) * 0x1.0p-53 * total_;
-    if (u >= total_) u = below_total_;
+    const double u = static_cast<double>(random >> 11) * step_;
     const std::size_t g = guide_[cell(u)];
     std::size_t i = g + (cumulative_[g + 1] <= u) + (cumulative_[g + 2] <= u);
     while (cumulative_[i + 1] <= u) ++i;
@@ -43,25 +62,14 @@ class GuidedCumulative {
 
  private:
   // Monotone in x, and the same function builds and reads the table: that is what makes the forward scan exact.
-  std::size_t cell(double x) const { return static_cast<std::size_t>(std::min(x * scale_, last_cell_)); }
-
-  const double* cumulative_;
-  const std::uint32_t* guide_;
-  double total_, below_total_, scale_, last_cell_;
-};
-
-// Cumulative sums of `count` weights as GuidedCumulative wants them.
-template <class Weight>
-void fill_cumulative(const Weight* weight, std::size_t count, std::vector<double>& cumulative) {
-  cumulative.resize(count + 2);
-  double sum = 0;  // in a register: summing through the array waited on a store-to-load forward per element
-  cumulative[0] = 0;
-  for (std::size_t i = 0; i < count; ++i) {
-    sum += weight[i];
-    cumulative[i + 1] = sum;
+  std::size_t cell(double x) const {
+    return static_cast<std::size_t>(static_cast<std::int64_t>(std::min(x * scale_, last_cell_)));
   }
-  cumulative[count + 1] = std::numeric_limits<double>::infinity();
-}
+
+  const double* cumulative_ = nullptr;
+  const std::uint32_t* guide_ = nullptr;
+  double scale_, last_cell_, step_ = 0;
+};
 
 constexpr double kFlat = 16.0 * std::numeric_limits<float>::epsilon();
 
@@ -171,17 +179,14 @@ void sample_block(const TriangleMesh& mesh, const MeshAreas& m, std::size_t b, s
                   const SampleTarget& out) {
   const std::size_t first = b * kTriangleBlock;
   const std::size_t size = std::min(kTriangleBlock, mesh.triangles.size() - first);
-  guide.resize(2 * size);
   const auto* tris = mesh.triangles.data() + first;
   const Eigen::Vector3f* vertices = mesh.vertices.data();
-  // The vertices of the block are prefetched in order, so the random draws below find them in cache instead of
-  // each first touch being a miss.
-  for (std::size_t i = 0; i < size; ++i) {
+  // The block's vertices are prefetched in order while the table is built, so the random draws below find them
+  // in cache instead of each first touch being a miss.
+  const GuidedCumulative table(m.area.data() + first, size, m.block_total[b], cumulative, guide, [&](std::size_t i) {
     __builtin_prefetch(vertices + tris[i][0]);
     __builtin_prefetch(vertices + tris[i][2]);
-  }
-  fill_cumulative(m.area.data() + first, size, cumulative);
-  const GuidedCumulative table(cumulative.data(), size, guide.data(), guide.size());
+  });
 
   // In batches: the draws of a batch are independent of each other, so their table lookups overlap before the
   // points are computed.
