@@ -35,6 +35,7 @@ cellmap_add_plugin_test(mapping
   SOURCES
     test/test_util.cpp
     test/test_mesh_sampling.cpp
+    test/test_binomial.cpp
     test/test_ray_tables.cpp
     test/test_rgbd_readers.cpp
     test/test_depth_fusion.cpp

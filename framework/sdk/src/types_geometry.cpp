@@ -49,6 +49,11 @@ void TriangleMesh::check_consistent(const std::string& what) const {
     for (auto v : triangles[i])
       if (v >= n)
         throw Error(fmt::format("{}: triangle {} refers to vertex {} of {}", what, i, v, n));
+  check_sizes(what);
+}
+
+void TriangleMesh::check_sizes(const std::string& what) const {
+  const auto n = vertices.size();
   if (!vertex_normals.empty() && vertex_normals.size() != n)
     throw Error(fmt::format("{}: {} normals for {} vertices", what, vertex_normals.size(), n));
   if (!triangle_group.empty() && triangle_group.size() != triangles.size())

@@ -221,20 +221,3 @@ int main(int argc, char** argv) {
   benchmark::Shutdown();
   return 0;
 }
-namespace {
-void BM_TmpAreas(benchmark::State& st) {
-  const auto& m = mesh();
-  for (auto _ : st) { auto a = measure_areas(m, 1, "x"); benchmark::DoNotOptimize(a.area.data()); }
-}
-BENCHMARK(BM_TmpAreas)->Unit(benchmark::kMillisecond);
-void BM_TmpCheck(benchmark::State& st) {
-  const auto& m = mesh();
-  for (auto _ : st) { m.check_consistent("x"); }
-}
-BENCHMARK(BM_TmpCheck)->Unit(benchmark::kMillisecond);
-void BM_TmpTouch(benchmark::State& st) {
-  const auto& m = mesh();
-  for (auto _ : st) { std::uint64_t s = 0; for (const auto& t : m.triangles) s += t[0] + t[1] + t[2]; for (const auto& v : m.vertices) s += (std::uint64_t)v.x(); benchmark::DoNotOptimize(s); }
-}
-BENCHMARK(BM_TmpTouch)->Unit(benchmark::kMillisecond);
-}

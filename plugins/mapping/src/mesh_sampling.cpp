@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 
@@ -114,11 +115,14 @@ constexpr std::size_t kAreaBatch = 16;
 // over triangle_area's, more than float's error in the cross product, and with `reach` (a bound on every
 // |coordinate|, or infinity) in place of the triangle's own span; a triangle inside the margin, or with a
 // non-finite vertex, goes through triangle_area in double.
-void batch_areas(const TriangleMesh& mesh, std::size_t first, std::size_t n, double reach, float* out) {
+// Returns false when a triangle refers to a vertex that does not exist (its area is then not computed).
+bool batch_areas(const TriangleMesh& mesh, std::size_t first, std::size_t n, double reach, float* out) {
   alignas(32) float ax[kAreaBatch], ay[kAreaBatch], az[kAreaBatch], bx[kAreaBatch], by[kAreaBatch],
       bz[kAreaBatch], cx[kAreaBatch], cy[kAreaBatch], cz[kAreaBatch];
+  const std::size_t vertices = mesh.vertices.size();
   for (std::size_t j = 0; j < n; ++j) {
     const auto& t = mesh.triangles[first + j];
+    if (t[0] >= vertices || t[1] >= vertices || t[2] >= vertices) return false;
     const Eigen::Vector3f &a = mesh.vertices[t[0]], &b = mesh.vertices[t[1]], &c = mesh.vertices[t[2]];
     ax[j] = a.x(), ay[j] = a.y(), az[j] = a.z();
     bx[j] = b.x(), by[j] = b.y(), bz[j] = b.z();
@@ -145,6 +149,7 @@ void batch_areas(const TriangleMesh& mesh, std::size_t first, std::size_t n, dou
   }
   for (std::size_t j = 0; j < n; ++j)
     if (!(out[j] >= 0)) out[j] = static_cast<float>(triangle_area(mesh, first + j));
+  return true;
 }
 
 std::size_t block_count(std::size_t triangles) { return (triangles + kTriangleBlock - 1) / kTriangleBlock; }
@@ -226,7 +231,7 @@ void sample_block(const TriangleMesh& mesh, const MeshAreas& m, std::size_t b, s
 }  // namespace
 
 MeshAreas measure_areas(const TriangleMesh& mesh, int threads, const std::string& what) {
-  mesh.check_consistent(what);
+  mesh.check_sizes(what);  // the indices are checked on the way, in parallel
   const std::size_t n = mesh.triangles.size();
   const std::size_t blocks = block_count(n);
   MeshAreas m;
@@ -234,6 +239,7 @@ MeshAreas measure_areas(const TriangleMesh& mesh, int threads, const std::string
   m.block_total.assign(blocks, 0.0);
   std::vector<std::size_t> degenerate(blocks, 0);
   std::int64_t bad = -1;
+  std::atomic<bool> out_of_range{false};
   const double reach = mesh_reach(mesh, threads);
 #pragma omp parallel for num_threads(threads) schedule(static)
   for (std::int64_t b = 0; b < static_cast<std::int64_t>(blocks); ++b) {
@@ -243,7 +249,10 @@ MeshAreas measure_areas(const TriangleMesh& mesh, int threads, const std::string
     for (std::size_t i0 = first; i0 < last; i0 += kAreaBatch) {
       const std::size_t count = std::min(kAreaBatch, last - i0);
       float area[kAreaBatch];
-      batch_areas(mesh, i0, count, reach, area);
+      if (!batch_areas(mesh, i0, count, reach, area)) {
+        out_of_range.store(true, std::memory_order_relaxed);
+        break;
+      }
       for (std::size_t j = 0; j < count; ++j) {
         if (std::isnan(area[j])) {
           const auto i = static_cast<std::int64_t>(i0 + j);
@@ -260,6 +269,7 @@ MeshAreas measure_areas(const TriangleMesh& mesh, int threads, const std::string
     m.block_total[b] = sum[0] + sum[1];
     degenerate[b] = flat;
   }
+  if (out_of_range) mesh.check_consistent(what);  // throws, naming the first such triangle
   if (bad >= 0) throw Error(fmt::format("{}: triangle {} has a non-finite vertex", what, bad));
   for (std::size_t b = 0; b < blocks; ++b) {
     m.total += m.block_total[b];

@@ -63,6 +63,61 @@ TEST(MeshSampler, PointsPerTriangleFollowAreaChiSquare) {
   EXPECT_LT(chi2, chi2_critical_001(tris.size() - 1.0)) << "points per triangle do not follow area";
 }
 
+// A grid whose triangles shrink from block to block, so both the counts per block (a multinomial over the blocks)
+// and the draws inside each are tested; the source triangle of each point is reported by the sampler.
+TEST(MeshSampler, PointsPerTriangleFollowAreaAcrossBlocks) {
+  TriangleMesh m;
+  const int cols = 100, rows = 64;  // 12,800 triangles: three full blocks and part of a fourth
+  for (int j = 0; j <= rows; ++j)
+    for (int i = 0; i <= cols; ++i) {
+      const float y = 0.02f * j + 0.0004f * j * j;  // rows grow taller, so blocks differ in area
+      m.vertices.emplace_back(0.01f * i + 0.002f * std::sin(1.3f * j), y, 0.1f * std::sin(0.3f * i));
+    }
+  for (int j = 0; j < rows; ++j)
+    for (int i = 0; i < cols; ++i) {
+      const auto a = static_cast<std::uint32_t>(j * (cols + 1) + i);
+      m.triangles.push_back({a, a + 1, a + cols + 2});
+      m.triangles.push_back({a, a + cols + 2, a + cols + 1});
+    }
+  ASSERT_GT(m.triangles.size(), 3 * kTriangleBlock);
+  SampleOptions o;
+  o.count = 1000000;
+  o.seed = 11;
+  std::vector<std::uint32_t> tri_of;
+  const PointCloud c = sample_mesh(m, o, 2, "grid", &tri_of);
+  ASSERT_EQ(tri_of.size(), o.count);
+  const auto area = triangle_areas(m, 2, "grid");
+  double total = 0;
+  for (double a : area) total += a;
+  std::vector<double> count(area.size(), 0), block(4, 0), block_area(4, 0);
+  for (auto t : tri_of) count[t] += 1, block[t / kTriangleBlock] += 1;
+  for (std::size_t t = 0; t < area.size(); ++t) block_area[t / kTriangleBlock] += area[t];
+  double chi2 = 0, chi2_blocks = 0;
+  for (std::size_t t = 0; t < area.size(); ++t) {
+    const double e = o.count * area[t] / total;
+    ASSERT_GT(e, 5.0);
+    chi2 += (count[t] - e) * (count[t] - e) / e;
+  }
+  for (int b = 0; b < 4; ++b) {
+    const double e = o.count * block_area[b] / total;
+    chi2_blocks += (block[b] - e) * (block[b] - e) / e;
+  }
+  EXPECT_LT(chi2, chi2_critical_001(area.size() - 1.0)) << "points per triangle do not follow area";
+  EXPECT_LT(chi2_blocks, 16.27) << "points per block do not follow area";  // chi-square, 3 dof, p = 0.001
+  // Each point lies in the triangle it is said to come from.
+  for (std::size_t i = 0; i < c.size(); i += 101) {
+    const auto& t = m.triangles[tri_of[i]];
+    const Eigen::Vector3f a = m.vertices[t[0]], e1 = m.vertices[t[1]] - a, e2 = m.vertices[t[2]] - a;
+    const Eigen::Vector3f n = e1.cross(e2);
+    const Eigen::Vector3f d = c.points[i] - a;
+    EXPECT_LT(std::abs(d.dot(n.normalized())), 1e-5f);
+    const float s = d.cross(e2).dot(n) / n.squaredNorm(), r = e1.cross(d).dot(n) / n.squaredNorm();
+    EXPECT_GE(s, -1e-4f);
+    EXPECT_GE(r, -1e-4f);
+    EXPECT_LE(s + r, 1.0f + 1e-4f);
+  }
+}
+
 TEST(MeshSampler, UniformInsideATriangleChiSquare) {
   // An obtuse triangle cut into 16 congruent sub-triangles: equal areas, so equal expected counts.
   const Eigen::Vector3f a(0, 0, 0), b(3, 0.2f, 0.1f), c(-1, 1, 0.4f);
@@ -130,7 +185,7 @@ TEST(MeshSampler, DegenerateTrianglesNeverYieldAPoint) {
 
 TEST(MeshSampler, SameSeedSameCloudAtOneAndTwoThreads) {
   TriangleMesh m;
-  for (int i = 0; i < 1000; ++i) {
+  for (int i = 0; i < 10000; ++i) {  // several blocks, so the threads really share the work
     m.vertices.emplace_back(i * 0.01f, 0, 0);
     m.vertices.emplace_back(i * 0.01f, 1 + 0.001f * i, 0);
     m.vertices.emplace_back(i * 0.01f + 0.01f, 0, 0.3f);
@@ -140,6 +195,7 @@ TEST(MeshSampler, SameSeedSameCloudAtOneAndTwoThreads) {
   SampleOptions o;
   o.count = 200000;
   o.seed = 42;
+  ASSERT_GT(m.triangles.size(), 2 * kTriangleBlock);
   o.normals = SampleNormals::Face;
   const PointCloud one = sample_mesh(m, o, 1, "m");
   const PointCloud two = sample_mesh(m, o, 2, "m");

@@ -25,6 +25,8 @@ struct TriangleMesh final : Data {
   double area() const;
   // Throws Error naming `what` when an index is out of range or a per-element array has the wrong length.
   void check_consistent(const std::string& what) const;
+  // Only the lengths (constant time), for a caller that checks the indices in a pass of its own.
+  void check_sizes(const std::string& what) const;
 };
 
 }  // namespace cellmap
