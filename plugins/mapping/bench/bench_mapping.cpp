@@ -4,6 +4,7 @@
 #include <benchmark/benchmark.h>
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -39,7 +40,8 @@ fs::path scratch() {
   return p;
 }
 
-// A rolling 10 m x 10 m "room floor" of 708 x 708 vertices: 1,000,000 triangles of uneven area.
+// A rolling 10 m x 10 m "room floor" of 708 x 708 vertices: 1,000,000 triangles of uneven area, the last 302 of
+// them degenerate (all three corners on vertex 0).
 const TriangleMesh& mesh() {
   static const TriangleMesh m = [] {
     TriangleMesh t;
@@ -203,6 +205,53 @@ class MedianReporter : public benchmark::ConsoleReporter {
   }
 };
 
+// Uniformity, once and untimed: our points per triangle against area (chi-square over groups of 100 triangles;
+// z near 0 is what independent draws give), and our cloud against Open3D's over a 50 x 50 grid on the floor
+// (two-sample chi-square). Open3D gives triangle i round(N F(i)) - round(N F(i-1)) points (F the cumulative
+// area), a fixed share rather than independent draws, so its counts vary less than independent samples and the
+// two-sample z comes out well below 0: the same density, with less spread in Open3D's.
+void report_uniformity() {
+  const auto& m = mesh();
+  SampleOptions o;
+  o.count = kSamples;
+  o.seed = 5;
+  std::vector<std::uint32_t> tri_of;
+  const PointCloud ours = sample_mesh(m, o, 2, "bench", &tri_of);
+  const auto area = triangle_areas(m, 2, "bench");
+  const std::size_t groups = area.size() / 100;
+  std::vector<double> seen(groups, 0), expected(groups, 0);
+  double total = 0;
+  for (double a : area) total += a;
+  for (std::size_t t = 0; t < area.size(); ++t) expected[t / 100] += kSamples * area[t] / total;
+  for (auto t : tri_of) seen[t / 100] += 1;
+  double chi2 = 0, dof = -1;
+  for (std::size_t g = 0; g < groups; ++g)
+    if (expected[g] > 0) chi2 += (seen[g] - expected[g]) * (seen[g] - expected[g]) / expected[g], dof += 1;
+  std::printf("uniformity: ours, points per 100 triangles vs area: chi2 %.0f on %.0f dof (z = %+.2f)\n", chi2, dof,
+              (chi2 - dof) / std::sqrt(2 * dof));
+#ifdef MAPPING_HAVE_OPEN3D
+  open3d::geometry::TriangleMesh o3;
+  for (const auto& v : m.vertices) o3.vertices_.emplace_back(v.cast<double>());
+  for (const auto& t : m.triangles) o3.triangles_.emplace_back(t[0], t[1], t[2]);
+  const auto theirs = o3.SamplePointsUniformly(kSamples);
+  constexpr int kCells = 50;
+  std::vector<double> a(kCells * kCells, 0), b(kCells * kCells, 0);
+  auto cell = [](double x, double y) {
+    const int i = std::clamp(static_cast<int>(x / 10.0 * kCells), 0, kCells - 1);
+    const int j = std::clamp(static_cast<int>(y / 10.0 * kCells), 0, kCells - 1);
+    return j * kCells + i;
+  };
+  for (const auto& p : ours.points) a[cell(p.x(), p.y())] += 1;
+  for (const auto& p : theirs->points_) b[cell(p.x(), p.y())] += 1;
+  double two = 0;
+  int used = 0;
+  for (std::size_t k = 0; k < a.size(); ++k)
+    if (a[k] + b[k] > 0) two += (a[k] - b[k]) * (a[k] - b[k]) / (a[k] + b[k]), ++used;
+  std::printf("uniformity: ours vs Open3D over a %dx%d grid: two-sample chi2 %.0f on %d dof (z = %+.2f)\n", kCells,
+              kCells, two, used - 1, (two - (used - 1)) / std::sqrt(2.0 * (used - 1)));
+#endif
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -218,6 +267,7 @@ int main(int argc, char** argv) {
   std::printf("ratios: Open3D / ours(2) = %.1fx, pcl_mesh_sampling / ours(2) = %.1fx, faster peer / ours(2) = %.1fx\n",
               o3d / ours2, pcl / ours2, std::fmin(o3d, pcl) / ours2);
   for (const auto& [n, v] : rep.pts) std::printf("%s: %.1f M points/s\n", n.c_str(), v / 1e6);
+  if (!std::isnan(ours2)) report_uniformity();
   benchmark::Shutdown();
   return 0;
 }
