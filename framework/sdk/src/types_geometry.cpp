@@ -61,16 +61,22 @@ void TriangleMesh::check_sizes(const std::string& what) const {
                             triangles.size()));
 }
 
+PointSpan ScanSet::points_of(std::size_t i) const {
+  const std::size_t n = cloud ? cloud->size() : 0;
+  const Scan& s = scans.at(i);
+  if (s.begin > s.end || s.end > n)
+    throw Error(fmt::format("scans: scan {} covers points [{}, {}) of a cloud of {}", i, s.begin, s.end, n));
+  return {cloud->points.data() + s.begin, s.end - s.begin};
+}
+
 std::size_t ScanSet::points() const {
   std::size_t n = 0;
-  for (const auto& s : scans) n += s.cloud ? s.cloud->size() : 0;
+  for (const auto& s : scans) n += s.end > s.begin ? s.end - s.begin : 0;
   return n;
 }
 
 std::size_t ScanSet::bytes() const {
-  std::size_t b = scans.capacity() * sizeof(Scan);
-  for (const auto& s : scans) b += s.cloud ? s.cloud->bytes() : 0;
-  return b;
+  return scans.capacity() * sizeof(Scan) + (cloud ? cloud->bytes() : 0);
 }
 
 std::string ScanSet::summary() const { return fmt::format("{} scans, {} points", scans.size(), points()); }

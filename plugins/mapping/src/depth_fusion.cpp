@@ -98,12 +98,15 @@ FusionResult fuse_depth(const DepthSequence& seq, const FusionOptions& o, int th
   const std::size_t frames = seq.frames.size();
   const std::size_t chunk = o.chunk_frames ? o.chunk_frames : static_cast<std::size_t>(4 * threads);
   FusionResult r;
-  r.cloud = std::make_shared<PointCloud>();
+  auto cloud = std::make_shared<PointCloud>();
   r.scans = std::make_shared<ScanSet>();
-  r.cloud->frame = r.scans->frame = seq.frame;
+  cloud->frame = r.scans->frame = seq.frame;
   r.poses.resize(frames);
   r.corrections.resize(frames);
-  std::vector<std::shared_ptr<PointCloud>> clouds(frames);
+  r.scans->scans.resize(frames);
+  // Only one chunk of frames is held apart from the output; the output is also the scans' cloud, so the points
+  // exist once (the fused cloud and the scans used to be two copies).
+  std::vector<std::vector<Eigen::Vector3f>> pending(chunk);
   std::unique_ptr<VoxelMap> map;
   if (o.icp) map = std::make_unique<VoxelMap>(o.icp_voxel);
   IcpOptions icp;
@@ -112,6 +115,7 @@ FusionResult fuse_depth(const DepthSequence& seq, const FusionOptions& o, int th
   const int s = std::max(1, o.stride);
   const std::size_t per_frame =
       static_cast<std::size_t>((seq.width + s - 1) / s) * static_cast<std::size_t>((seq.height + s - 1) / s);
+  auto& points = cloud->points;
 
   for (std::size_t begin = 0; begin < frames; begin += chunk) {
     const std::size_t end = std::min(frames, begin + chunk);
@@ -119,47 +123,57 @@ FusionResult fuse_depth(const DepthSequence& seq, const FusionOptions& o, int th
     parallel_frames(begin, end, threads, [&](std::size_t i) {
       thread_local DepthImage image;
       seq.load(i, image);
-      auto cloud = std::make_shared<PointCloud>();
-      cloud->frame = seq.frame;
       unproject_frame(seq, i, image, o, norms, o.icp ? Eigen::Isometry3d::Identity() : seq.frames[i].camera_to_world,
-                      cloud->points);
-      clouds[i] = std::move(cloud);
+                      pending[i - begin]);
     });
-    for (std::size_t i = begin; i < end; ++i) {
-      r.poses[i] = seq.frames[i].camera_to_world;
-      if (!o.icp) continue;
-      auto& pts = clouds[i]->points;
-      if (map->size() > 0 && !pts.empty()) {
-        std::vector<Eigen::Vector3f> sample;
-        const std::size_t step = std::max<std::size_t>(1, pts.size() / std::max<std::size_t>(1, o.icp_points));
-        for (std::size_t k = 0; k < pts.size(); k += step) sample.push_back(pts[k]);
-        const IcpResult res = point_to_plane_icp(sample, r.poses[i], *map, icp, threads);
-        if (res.registered) {
-          double angle = 0;
-          r.corrections[i].translation = correction_of(res.pose, r.poses[i], angle).norm();
-          r.corrections[i].angle = angle;
-          r.corrections[i].registered = true;
-          r.poses[i] = res.pose;
-        }
-      }
-      const Eigen::Matrix3f R = r.poses[i].linear().cast<float>();
-      const Eigen::Vector3f t = r.poses[i].translation().cast<float>();
-      for (auto& p : pts) p = R * p + t;
-      map->insert(pts, threads);
+    if (begin == 0) {
+      // Room for the whole recording at the first chunk's rate plus a quarter, so the output is rarely moved.
+      std::size_t seen = 0;
+      for (std::size_t i = 0; i < end; ++i) seen += pending[i].size();
+      const std::size_t estimate = seen / end * frames + seen / end * frames / 4 + seen;
+      points.reserve(std::min(estimate, per_frame * frames));
+      advise_huge_pages(points.data(), points.capacity() * sizeof(Eigen::Vector3f));
     }
+    for (std::size_t i = begin; i < end; ++i) {
+      auto& pts = pending[i - begin];
+      r.poses[i] = seq.frames[i].camera_to_world;
+      if (o.icp) {
+        if (map->size() > 0 && !pts.empty()) {
+          std::vector<Eigen::Vector3f> sample;
+          const std::size_t step = std::max<std::size_t>(1, pts.size() / std::max<std::size_t>(1, o.icp_points));
+          for (std::size_t k = 0; k < pts.size(); k += step) sample.push_back(pts[k]);
+          const IcpResult res = point_to_plane_icp(sample, r.poses[i], *map, icp, threads);
+          if (res.registered) {
+            double angle = 0;
+            r.corrections[i].translation = correction_of(res.pose, r.poses[i], angle).norm();
+            r.corrections[i].angle = angle;
+            r.corrections[i].registered = true;
+            r.poses[i] = res.pose;
+          }
+        }
+        const Eigen::Matrix3f R = r.poses[i].linear().cast<float>();
+        const Eigen::Vector3f t = r.poses[i].translation().cast<float>();
+        for (auto& p : pts) p = R * p + t;
+        map->insert(pts, threads);
+      }
+    }
+    // Appended in parallel: the copy also first-touches the output's pages, which costs more than the copy.
+    std::size_t at = points.size();
+    for (std::size_t i = begin; i < end; ++i) {
+      const std::size_t n = pending[i - begin].size();
+      r.scans->scans[i] = {r.poses[i].translation(), at, at + n};
+      at += n;
+    }
+    if (at > points.capacity()) points.reserve(std::max(at, points.capacity() + points.capacity() / 2));
+    points.resize(at);  // Eigen vectors are left unset, so this touches nothing
+    parallel_frames(begin, end, threads, [&](std::size_t i) {
+      const auto& pts = pending[i - begin];
+      std::copy(pts.begin(), pts.end(), points.begin() + static_cast<std::ptrdiff_t>(r.scans->scans[i].begin));
+    });
     if (progress) progress(static_cast<double>(end) / frames);
   }
-  std::vector<std::size_t> offset(frames + 1, 0);
-  for (std::size_t i = 0; i < frames; ++i) offset[i + 1] = offset[i] + clouds[i]->size();
-  r.cloud->points.reserve(offset[frames]);
-  advise_huge_pages(r.cloud->points.data(), offset[frames] * sizeof(Eigen::Vector3f));
-  r.cloud->points.resize(offset[frames]);
-  const std::int64_t nf = static_cast<std::int64_t>(frames);
-#pragma omp parallel for num_threads(threads) schedule(dynamic, 4)
-  for (std::int64_t i = 0; i < nf; ++i)
-    std::copy(clouds[i]->points.begin(), clouds[i]->points.end(), r.cloud->points.begin() + offset[i]);
-  r.scans->scans.reserve(frames);
-  for (std::size_t i = 0; i < frames; ++i) r.scans->scans.push_back({r.poses[i].translation(), clouds[i]});
+  r.cloud = cloud;
+  r.scans->cloud = cloud;
   r.pixels = per_frame * frames;
   return r;
 }

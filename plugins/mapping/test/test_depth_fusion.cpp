@@ -27,16 +27,16 @@ std::shared_ptr<DepthSequence> redwood_sequence(const fs::path& trajectory) {
 }
 
 // Median distance from each point of `a` to its nearest neighbour in `b` (PCL's k-d tree is the judge).
-double median_nn(const PointCloud& a, const PointCloud& b) {
+double median_nn(PointSpan a, PointSpan b) {
   pcl::PointCloud<pcl::PointXYZ>::Ptr pb(new pcl::PointCloud<pcl::PointXYZ>);
-  for (const auto& p : b.points) pb->push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
+  for (const auto& p : b) pb->push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
   pcl::KdTreeFLANN<pcl::PointXYZ> tree;
   tree.setInputCloud(pb);
   std::vector<double> d;
   std::vector<int> idx(1);
   std::vector<float> sq(1);
   for (std::size_t i = 0; i < a.size(); i += 7) {
-    tree.nearestKSearch(pcl::PointXYZ(a.points[i].x(), a.points[i].y(), a.points[i].z()), 1, idx, sq);
+    tree.nearestKSearch(pcl::PointXYZ(a[i].x(), a[i].y(), a[i].z()), 1, idx, sq);
     d.push_back(std::sqrt(sq[0]));
   }
   std::nth_element(d.begin(), d.begin() + d.size() / 2, d.end());
@@ -69,11 +69,20 @@ TEST(RedwoodFusion, OverlappingFramesAgreeWithTrajectoryLog) {
   const auto r = fuse_depth(*seq, wide(), 2);
   ASSERT_EQ(r.scans->scans.size(), 5u);
   EXPECT_GT(r.cloud->size(), 5u * 200000u);
+  // The scans are the fused cloud, frame after frame: one copy of the points, every point in exactly one scan.
+  EXPECT_EQ(r.scans->cloud.get(), r.cloud.get());
+  std::size_t next = 0;
+  for (const auto& scan : r.scans->scans) {
+    EXPECT_EQ(scan.begin, next);
+    EXPECT_GT(scan.end, scan.begin);
+    next = scan.end;
+  }
+  EXPECT_EQ(next, r.cloud->size());
   for (int i = 0; i + 1 < 5; ++i) {
-    const double m = median_nn(*r.scans->scans[i + 1].cloud, *r.scans->scans[i].cloud);
+    const double m = median_nn(r.scans->points_of(i + 1), r.scans->points_of(i));
     EXPECT_LT(m, 0.01) << "frames " << i << " and " << i + 1;
   }
-  EXPECT_LT(median_nn(*r.scans->scans[4].cloud, *r.scans->scans[0].cloud), 0.01);
+  EXPECT_LT(median_nn(r.scans->points_of(4), r.scans->points_of(0)), 0.01);
 }
 
 TEST(RedwoodFusion, TheCameraConventionIsCheckedNotAssumed) {
@@ -85,7 +94,7 @@ TEST(RedwoodFusion, TheCameraConventionIsCheckedNotAssumed) {
   write_log(dir / "inverted.log", inverted);
   const auto bad = redwood_sequence(dir / "inverted.log");
   const auto r = fuse_depth(*bad, wide(), 2);
-  EXPECT_GT(median_nn(*r.scans->scans[4].cloud, *r.scans->scans[0].cloud), 0.02);
+  EXPECT_GT(median_nn(r.scans->points_of(4), r.scans->points_of(0)), 0.02);
 }
 
 TEST(RedwoodFusion, ResultDoesNotDependOnThreadsOrChunks) {
@@ -104,7 +113,7 @@ TEST(RedwoodFusion, RangeCutOffAndStride) {
   FusionOptions f;  // the paper's 1 m to 3.3 m
   const auto r = fuse_depth(*seq, f, 2);
   for (std::size_t s = 0; s < 5; ++s)
-    for (const auto& p : r.scans->scans[s].cloud->points) {
+    for (const auto& p : r.scans->points_of(s)) {
       const double range = (p.cast<double>() - r.scans->scans[s].origin).norm();
       ASSERT_GE(range, 1.0 - 1e-4);
       ASSERT_LE(range, 3.3 + 1e-4);

@@ -78,7 +78,7 @@ void expect_points(const DepthSequence& seq) {
     std::vector<Eigen::Vector3d> want;
     for (std::size_t i = 0; i < d.size(); ++i)
       if (d[i]) want.push_back(truth.point(i, d[i], rig_pose(f)));
-    const auto& got = r.scans->scans[f].cloud->points;
+    const PointSpan got = r.scans->points_of(f);
     ASSERT_EQ(got.size(), want.size()) << "frame " << f;
     double worst = 0;
     for (std::size_t k = 0; k < want.size(); ++k) worst = std::max(worst, (got[k].cast<double>() - want[k]).norm());

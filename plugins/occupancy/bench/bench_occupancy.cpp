@@ -31,7 +31,7 @@ const Scans& scans() {
     Scans s;
     for (unsigned i = 0; i < 50; ++i) s.points.push_back(room::scan(room::origin(i), 20'000, 300 + i));
     for (unsigned i = 0; i < 50; ++i) {
-      s.scans.push_back({room::origin(i), &s.points[i]});
+      s.scans.push_back({room::origin(i), s.points[i]});
       octomap::Pointcloud pc;
       for (const auto& p : s.points[i]) pc.push_back(p[0], p[1], p[2]);
       s.peer.push_back(std::move(pc));

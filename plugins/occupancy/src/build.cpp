@@ -107,7 +107,7 @@ std::unique_ptr<octomap::OcTree> raycast_scans(const std::vector<RayScan>& scans
 
   // Check every point up front: OctoMap would wrap keys of far points silently.
   for (std::size_t s = 0; s < scans.size(); ++s) {
-    const auto& pts = *scans[s].points;
+    const PointSpan pts = scans[s].points;
     const std::string w = what + ": scan " + std::to_string(s);
     if (pts.empty()) throw Error(w + ": no points");
     if (!finite(scans[s].origin)) throw Error(w + ": sensor origin is not finite");
@@ -126,7 +126,7 @@ std::unique_ptr<octomap::OcTree> raycast_scans(const std::vector<RayScan>& scans
     std::vector<octomap::point3d> centers;
 #pragma omp for schedule(dynamic, 1)
     for (std::size_t s = 0; s < scans.size(); ++s) {
-      const auto& pts = *scans[s].points;
+      const PointSpan pts = scans[s].points;
       const octomap::point3d origin(scans[s].origin[0], scans[s].origin[1], scans[s].origin[2]);
       endpoints.clear();
       free_cells.clear();
@@ -187,7 +187,7 @@ std::unique_ptr<octomap::OcTree> raycast_scans(const std::vector<RayScan>& scans
   if (stats) {
     *stats = {};
     for (std::size_t s = 0; s < scans.size(); ++s) {
-      stats->points += scans[s].points->size();
+      stats->points += scans[s].points.size();
       stats->endpoints += updates[s].endpoints;
       for (std::size_t sh = 0; sh < shards; ++sh) {
         stats->free_updates += updates[s].free[sh].size();

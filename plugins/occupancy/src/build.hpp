@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "cellmap/types/scans.hpp"
 #include "tree_ops.hpp"
 
 namespace cellmap::occupancy {
@@ -25,7 +26,7 @@ std::unique_ptr<octomap::OcTree> mark_points(const std::vector<Eigen::Vector3f>&
 
 struct RayScan {
   Eigen::Vector3f origin;
-  const std::vector<Eigen::Vector3f>* points;
+  PointSpan points;
 };
 
 struct RaycastStats {

@@ -60,11 +60,8 @@ void BuildNode::run(Context& ctx) {
     if (scans->frame != frame_)
       throw Error("occupancy.build: scans are in frame '" + scans->frame + "', expected '" + frame_ + "'");
     std::vector<RayScan> rs;
-    for (std::size_t i = 0; i < scans->scans.size(); ++i) {
-      const auto& s = scans->scans[i];
-      if (!s.cloud) throw Error("scans: scan " + std::to_string(i) + " has no cloud");
-      rs.push_back({s.origin.cast<float>(), &s.cloud->points});
-    }
+    for (std::size_t i = 0; i < scans->scans.size(); ++i)
+      rs.push_back({scans->scans[i].origin.cast<float>(), scans->points_of(i)});
     RaycastStats st;
     tree = raycast_scans(rs, leaf_, model_, max_range_, ctx.threads(), "scans", &st,
                          [&](double f) { ctx.progress(f); });

@@ -79,7 +79,7 @@ TEST_P(RaycastEqual, SameCellsAsInsertPointCloudDiscretized) {
   std::vector<std::vector<Eigen::Vector3f>> clouds;
   std::vector<RayScan> scans;
   for (unsigned i = 0; i < 6; ++i) clouds.push_back(room::scan(room::origin(i), 1500, 50 + i));
-  for (unsigned i = 0; i < 6; ++i) scans.push_back({room::origin(i), &clouds[i]});
+  for (unsigned i = 0; i < 6; ++i) scans.push_back({room::origin(i), clouds[i]});
   SensorModel model;
   model.prob_hit = 0.75;  // a non-default model must reach the tree too
   model.clamp_max = 0.95;
@@ -103,7 +103,7 @@ TEST(Raycast, SingleThreadEqualsTwo) {
   std::vector<std::vector<Eigen::Vector3f>> clouds;
   std::vector<RayScan> scans;
   for (unsigned i = 0; i < 5; ++i) clouds.push_back(room::scan(room::origin(i), 2000, 90 + i));
-  for (unsigned i = 0; i < 5; ++i) scans.push_back({room::origin(i), &clouds[i]});
+  for (unsigned i = 0; i < 5; ++i) scans.push_back({room::origin(i), clouds[i]});
   auto a = raycast_scans(scans, 0.1, {}, -1, 1, "s");
   auto b = raycast_scans(scans, 0.1, {}, -1, 3, "s");
   EXPECT_EQ(leaves_of(*a), leaves_of(*b));
@@ -111,7 +111,7 @@ TEST(Raycast, SingleThreadEqualsTwo) {
 
 TEST(Raycast, RejectsBadScan) {
   std::vector<Eigen::Vector3f> pts = {{1, 1, 1}, {1, 2, NAN}};
-  std::vector<RayScan> scans = {{{0, 0, 0}, &pts}};
+  std::vector<RayScan> scans = {{{0, 0, 0}, pts}};
   try {
     raycast_scans(scans, 0.05, {}, -1, 1, "scans");
     FAIL();

@@ -49,7 +49,7 @@ TEST(OctomapTools, ReadWhatWeWrite) {
   std::vector<std::vector<Eigen::Vector3f>> clouds;
   std::vector<RayScan> scans;
   for (unsigned i = 0; i < 2; ++i) clouds.push_back(room::scan(room::origin(i), 1000, 7 + i));
-  for (unsigned i = 0; i < 2; ++i) scans.push_back({room::origin(i), &clouds[i]});
+  for (unsigned i = 0; i < 2; ++i) scans.push_back({room::origin(i), clouds[i]});
   auto built = raycast_scans(scans, 0.1, {}, -1, 2, "scans");
   auto padded = pad(*built, 1);
   const std::string bt = (dir / "map.bt").string(), ot = (dir / "map.ot").string();

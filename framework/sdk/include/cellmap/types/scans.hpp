@@ -1,23 +1,44 @@
 #pragma once
 #include <Eigen/Core>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "cellmap/types/cloud.hpp"
 
 namespace cellmap {
 
-// Scans with the sensor origin each was taken from, so free space can be carved by ray casting.
+// A run of points inside a cloud, not owning them.
+struct PointSpan {
+  const Eigen::Vector3f* first = nullptr;
+  std::size_t count = 0;
+
+  PointSpan() = default;
+  PointSpan(const Eigen::Vector3f* data, std::size_t n) : first(data), count(n) {}
+  // Implicit on purpose: a whole vector of points is a span too.
+  PointSpan(const std::vector<Eigen::Vector3f>& v) : first(v.data()), count(v.size()) {}  // NOLINT
+  std::size_t size() const { return count; }
+  bool empty() const { return count == 0; }
+  const Eigen::Vector3f& operator[](std::size_t i) const { return first[i]; }
+  const Eigen::Vector3f* begin() const { return first; }
+  const Eigen::Vector3f* end() const { return first + count; }
+};
+
+// Scans with the sensor origin each was taken from, so free space can be carved by ray casting. All scans' points
+// live in one cloud, scan after scan, so a fuser hands out the same points as its fused cloud without a copy.
 struct ScanSet final : Data {
   CELLMAP_DATA_TYPE("scans")
 
   struct Scan {
     Eigen::Vector3d origin = Eigen::Vector3d::Zero();
-    std::shared_ptr<const PointCloud> cloud;  // in `frame`
+    std::size_t begin = 0, end = 0;  // its points: cloud->points[begin, end)
   };
+  std::shared_ptr<const PointCloud> cloud;  // in `frame`
   std::vector<Scan> scans;
   std::string frame = "map";
 
+  // Points of scan i; throws Error when its range is not inside the cloud.
+  PointSpan points_of(std::size_t i) const;
   std::size_t points() const;
   std::size_t bytes() const override;
   std::string summary() const override;
