@@ -1,5 +1,6 @@
 # io: file readers and writers written here, so the plugin loads without PCL's VTK-heavy pcl_io.
 find_package(PCL 1.13 QUIET COMPONENTS common io)
+find_package(EXPAT REQUIRED)  # the XML section of E57 files
 
 cellmap_add_plugin(io
   SOURCES
@@ -17,6 +18,8 @@ cellmap_add_plugin(io
     src/obj_reader.cpp
     src/obj_writer.cpp
     src/stl.cpp
+    src/xml_tree.cpp
+    src/e57_reader.cpp
     src/cloud_files.cpp
     src/mesh_files.cpp
     src/octomap_files.cpp
@@ -27,7 +30,7 @@ cellmap_add_plugin(io
     src/node_write_mesh.cpp
     src/node_octomap.cpp
     src/node_cloud_stats.cpp
-  LIBRARIES octomap octomath OpenMP::OpenMP_CXX fmt::fmt)
+  LIBRARIES octomap octomath EXPAT::EXPAT OpenMP::OpenMP_CXX fmt::fmt)
 
 # PCL is linked by the tests only, as the reference the readers are checked against.
 cellmap_add_plugin_test(io
@@ -37,6 +40,7 @@ cellmap_add_plugin_test(io
     test/test_pcd.cpp
     test/test_ply.cpp
     test/test_xyz.cpp
+    test/test_e57.cpp
     test/test_mesh.cpp
     test/test_octomap.cpp
     test/test_tools.cpp

@@ -43,12 +43,13 @@ CloudReadResult stl_as_cloud(const std::filesystem::path& path, const CloudReadO
 
 CloudReadResult read_cloud_file(const std::filesystem::path& path, const std::string& format,
                                 const CloudReadOptions& options) {
-  const std::string f = resolve(path, format, {"pcd", "ply", "xyz", "obj", "stl"});
+  const std::string f = resolve(path, format, {"pcd", "ply", "xyz", "obj", "stl", "e57"});
   if (f == "pcd") return read_pcd(path, options);
   if (f == "ply") return read_ply_cloud(path, options);
   if (f == "xyz") return read_xyz(path, options);
   if (f == "obj") return read_obj_cloud(path, options);
   if (f == "stl") return stl_as_cloud(path, options);
+  if (f == "e57") return read_e57(path, options);
   fail(path.string(), fmt::format("unknown cloud format '{}'", f));
 }
 

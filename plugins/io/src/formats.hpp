@@ -18,17 +18,20 @@ struct CloudReadOptions {
 
 struct CloudReadResult {
   std::shared_ptr<PointCloud> cloud;
-  std::string file_type;     // pcd, ply, xyz, obj, stl
+  std::string file_type;     // pcd, ply, xyz, obj, stl, e57
   std::string encoding;      // ascii, binary, binary_compressed, binary_little_endian, binary_big_endian
   std::size_t nan_dropped = 0;
 };
 
-// `format`: auto (by extension), pcd, ply, xyz, obj, stl.
+// `format`: auto (by extension), pcd, ply, xyz, obj, stl, e57.
 CloudReadResult read_cloud_file(const std::filesystem::path& path, const std::string& format,
                                 const CloudReadOptions& options = {});
 CloudReadResult read_pcd(const std::filesystem::path& path, const CloudReadOptions& options = {});
 CloudReadResult read_ply_cloud(const std::filesystem::path& path, const CloudReadOptions& options = {});
 CloudReadResult read_xyz(const std::filesystem::path& path, const CloudReadOptions& options = {});
+// Every scan of the file, each moved by its pose into the file's common frame; records whose invalid state is
+// set are skipped; colours when every scan has colorRed/Green/Blue.
+CloudReadResult read_e57(const std::filesystem::path& path, const CloudReadOptions& options = {});
 
 // `format` as above (auto judged from `format_hint`, normally the final path, because `path` may be a
 // staging file with another extension). PCD encoding: ascii, binary, binary_compressed; PLY: ascii, binary.

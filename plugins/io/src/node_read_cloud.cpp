@@ -10,7 +10,7 @@ NodeSpec ReadCloud::spec() {
                 "Organized clouds' NaN points are dropped and counted, or refused.")
       .output<PointCloud>("cloud", "the points, in file order")
       .param(ParamSpec::input_path("path").describe("cloud file"))
-      .param(ParamSpec::choice("format", "auto", {"auto", "pcd", "ply", "xyz", "obj", "stl"})
+      .param(ParamSpec::choice("format", "auto", {"auto", "pcd", "ply", "xyz", "obj", "stl", "e57"})
                  .describe("file format; auto: by extension (.txt/.pts/.asc read as xyz)"))
       .param(ParamSpec::boolean("drop_nan", true)
                  .describe("drop points with a NaN/inf coordinate (metric nan_dropped); false: such a point is an error"))
