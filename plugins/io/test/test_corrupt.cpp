@@ -187,5 +187,5 @@ TEST(Corrupt, NotThatFormatAtAll) {
             (dir / "x.ply").string() + ": line 1: not a PLY file (no 'ply' magic)");
   EXPECT_EQ(error_of([&] { io::read_cloud_file(dir / "x.las", "auto"); }),
             (dir / "x.las").string() +
-                ": cannot tell the format from the extension '.las' (known: .pcd, .ply, .xyz, .obj, .stl); set `format`");
+                ": cannot tell the format from the extension '.las' (known: .pcd, .ply, .xyz, .obj, .stl, .e57); set `format`");
 }
