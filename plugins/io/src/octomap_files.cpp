@@ -99,10 +99,23 @@ void write_octomap(const octomap::OcTree& tree, const std::filesystem::path& pat
                    const std::filesystem::path& format_hint) {
   const std::string f = pick(format_hint.empty() ? path : format_hint, format);
   if (f != "bt" && f != "ot") fail(path.string(), fmt::format("unknown OctoMap format '{}'", f));
-  // The stream overloads: the file-name ones print "done." on stdout, in the middle of the runner's table.
+  // Stream overloads only, and the .bt header written here: Debian's liboctomap is built with its debug
+  // output on, and its writeBinary/writeBinaryConst print " done." on stderr in the middle of the runner's table.
+  // The header is the library's own, byte for byte, so its readers and octovis take the file unchanged.
   std::ofstream out(path, std::ios::binary);
   if (!out) fail(path.string(), "cannot open for writing");
-  const bool ok = f == "bt" ? tree.writeBinaryConst(out) : tree.write(out);
+  bool ok = true;
+  if (f == "bt") {
+    out << "# Octomap OcTree binary file\n# (feel free to add / change comments, but leave the first line as it "
+           "is!)\n#\n";
+    out << "id " << tree.getTreeType() << std::endl;
+    out << "size " << tree.size() << std::endl;
+    out << "res " << tree.getResolution() << std::endl;
+    out << "data" << std::endl;
+    tree.writeBinaryData(out);
+  } else {
+    ok = tree.write(out);
+  }
   out.close();
   if (!ok || !out) fail(path.string(), "cannot write the tree");
 }

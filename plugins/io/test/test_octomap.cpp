@@ -3,6 +3,7 @@
 #include <octomap/OcTree.h>
 
 #include <regex>
+#include <sstream>
 
 #include "cellmap/error.hpp"
 #include "helpers.hpp"
@@ -56,6 +57,10 @@ TEST(Octomap, RoundTripsBothFormats) {
   // .ot keeps log-odds exactly.
   const auto ot = cellmap::io::read_octomap(dir / "m.ot");
   EXPECT_TRUE(*ot == t);
+  // Our .bt (header written here, so liboctomap prints nothing) is the library's own output byte for byte.
+  std::ostringstream library;
+  ASSERT_TRUE(t.writeBinaryConst(library));
+  EXPECT_EQ(iotest::read_text(dir / "m.bt"), library.str());
 }
 
 TEST(Octomap, OctomapToolsOpenWhatWeWrite) {
