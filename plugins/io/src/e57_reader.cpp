@@ -10,7 +10,7 @@
 #include <cstdint>
 #include <cstring>
 #include <limits>
-#include <optional>
+#include <type_traits>
 #include <vector>
 
 #include "cloud_builder.hpp"
@@ -107,21 +107,14 @@ double number(const XmlNode& n, const std::string& file, const std::string& what
   fail(file, fmt::format("XML line {}: {} '{}' is not a number", n.line, what, n.text));
 }
 
-std::int64_t integer_attribute(const XmlNode& n, const char* key, std::int64_t fallback, const std::string& file) {
+// An attribute as a number (integer when T is), `fallback` when absent.
+template <class T>
+T attribute(const XmlNode& n, const char* key, T fallback, const std::string& file) {
   const std::string* s = n.attribute(key);
   if (!s) return fallback;
   try {
-    return std::stoll(*s);
-  } catch (const std::exception&) {
-    fail(file, fmt::format("XML line {}: {} {}='{}' is not an integer", n.line, n.name, key, *s));
-  }
-}
-
-double real_attribute(const XmlNode& n, const char* key, double fallback, const std::string& file) {
-  const std::string* s = n.attribute(key);
-  if (!s) return fallback;
-  try {
-    return std::stod(*s);
+    if constexpr (std::is_integral_v<T>) return static_cast<T>(std::stoll(*s));
+    else return static_cast<T>(std::stod(*s));
   } catch (const std::exception&) {
     fail(file, fmt::format("XML line {}: {} {}='{}' is not a number", n.line, n.name, key, *s));
   }
@@ -141,14 +134,14 @@ Field field_of(const XmlNode& n, const std::string& file) {
     fail(file, fmt::format("XML line {}: record field '{}' has type '{}' (Float, Integer or ScaledInteger)", n.line,
                            n.name, t));
   f.kind = t == "Integer" ? Field::Kind::Integer : Field::Kind::Scaled;
-  f.minimum = integer_attribute(n, "minimum", std::numeric_limits<std::int64_t>::min(), file);
-  f.maximum = integer_attribute(n, "maximum", std::numeric_limits<std::int64_t>::max(), file);
+  f.minimum = attribute<std::int64_t>(n, "minimum", std::numeric_limits<std::int64_t>::min(), file);
+  f.maximum = attribute<std::int64_t>(n, "maximum", std::numeric_limits<std::int64_t>::max(), file);
   if (f.maximum < f.minimum)
     fail(file, fmt::format("XML line {}: field '{}' has maximum {} below minimum {}", n.line, n.name, f.maximum,
                            f.minimum));
   if (f.kind == Field::Kind::Scaled) {
-    f.scale = real_attribute(n, "scale", 1.0, file);
-    f.offset = real_attribute(n, "offset", 0.0, file);
+    f.scale = attribute(n, "scale", 1.0, file);
+    f.offset = attribute(n, "offset", 0.0, file);
   }
   const auto range = static_cast<std::uint64_t>(f.maximum) - static_cast<std::uint64_t>(f.minimum);
   f.bits = range == 0 ? 0 : 64 - __builtin_clzll(range);
@@ -219,8 +212,8 @@ std::vector<Scan> scans_of(const XmlNode& root, const std::string& file) {
     const std::string what = fmt::format("data3D {}", scans.size());
     if (!points || !points->attribute("type") || *points->attribute("type") != "CompressedVector")
       fail(file, fmt::format("XML line {}: {} has no CompressedVector 'points'", child->line, what));
-    s.records = static_cast<std::uint64_t>(integer_attribute(*points, "recordCount", -1, file));
-    s.offset = static_cast<std::uint64_t>(integer_attribute(*points, "fileOffset", -1, file));
+    s.records = static_cast<std::uint64_t>(attribute<std::int64_t>(*points, "recordCount", -1, file));
+    s.offset = static_cast<std::uint64_t>(attribute<std::int64_t>(*points, "fileOffset", -1, file));
     if (!points->attribute("recordCount") || !points->attribute("fileOffset"))
       fail(file, fmt::format("XML line {}: {} points lack recordCount or fileOffset", points->line, what));
     const XmlNode* prototype = points->child("prototype");

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -17,6 +18,29 @@ double chi2_critical_001(double k) {
   const double z = 3.0902;
   const double a = 2.0 / (9.0 * k);
   return k * std::pow(1.0 - a + z * std::sqrt(a), 3.0);
+}
+
+// Chi-square of counts per cell against expectations proportional to `weight` (n draws in all).
+double chi2_against(const std::vector<double>& count, const std::vector<double>& weight, double n) {
+  double total = 0, chi2 = 0;
+  for (double w : weight) total += w;
+  for (std::size_t k = 0; k < count.size(); ++k) {
+    const double e = n * weight[k] / total;
+    chi2 += (count[k] - e) * (count[k] - e) / e;
+  }
+  return chi2;
+}
+
+// `count` points with seed `seed` on two threads; `source` receives each point's triangle.
+PointCloud sample_with_sources(const TriangleMesh& m, std::size_t count, std::uint64_t seed,
+                               std::vector<std::uint32_t>& source) {
+  SampleOptions o;
+  o.count = count;
+  o.seed = seed;
+  PointCloud c = sample_mesh(m, o, 2, "mesh", &source);
+  EXPECT_EQ(c.size(), count);
+  EXPECT_EQ(source.size(), count);
+  return c;
 }
 
 // Triangle i lives alone in the strip x in [10 i + 2, 10 i + 7], so a point's strip names its triangle (the
@@ -38,15 +62,10 @@ TEST(MeshSampler, PointsPerTriangleFollowAreaChiSquare) {
     tris.push_back({Eigen::Vector2f(0, 0), Eigen::Vector2f(w, 0.3f * h), Eigen::Vector2f(0.2f * w, h)});
   }
   const TriangleMesh m = strip_mesh(tris);
-  SampleOptions o;
-  o.count = 400000;
-  o.seed = 7;
+  const std::size_t n = 400000;
   std::vector<std::uint32_t> tri_of;
-  const PointCloud c = sample_mesh(m, o, 2, "strips", &tri_of);
-  ASSERT_EQ(c.size(), o.count);
+  const PointCloud c = sample_with_sources(m, n, 7, tri_of);
   const auto area = triangle_areas(m, 1, "strips");
-  double total = 0;
-  for (double a : area) total += a;
   std::vector<double> count(tris.size(), 0);
   for (std::size_t i = 0; i < c.size(); ++i) {
     const int strip = static_cast<int>(std::floor(c.points[i].x() / 10.0f));
@@ -55,12 +74,8 @@ TEST(MeshSampler, PointsPerTriangleFollowAreaChiSquare) {
     ASSERT_EQ(static_cast<std::uint32_t>(strip), tri_of[i]);
     count[strip] += 1;
   }
-  double chi2 = 0;
-  for (std::size_t t = 0; t < tris.size(); ++t) {
-    const double e = o.count * area[t] / total;
-    chi2 += (count[t] - e) * (count[t] - e) / e;
-  }
-  EXPECT_LT(chi2, chi2_critical_001(tris.size() - 1.0)) << "points per triangle do not follow area";
+  EXPECT_LT(chi2_against(count, area, n), chi2_critical_001(tris.size() - 1.0))
+      << "points per triangle do not follow area";
 }
 
 // A grid whose triangles shrink from block to block, so both the counts per block (a multinomial over the blocks)
@@ -80,30 +95,21 @@ TEST(MeshSampler, PointsPerTriangleFollowAreaAcrossBlocks) {
       m.triangles.push_back({a, a + cols + 2, a + cols + 1});
     }
   ASSERT_GT(m.triangles.size(), 3 * kTriangleBlock);
-  SampleOptions o;
-  o.count = 1000000;
-  o.seed = 11;
+  const std::size_t n = 1000000;
   std::vector<std::uint32_t> tri_of;
-  const PointCloud c = sample_mesh(m, o, 2, "grid", &tri_of);
-  ASSERT_EQ(tri_of.size(), o.count);
+  const PointCloud c = sample_with_sources(m, n, 11, tri_of);
   const auto area = triangle_areas(m, 2, "grid");
+  const double smallest = *std::min_element(area.begin(), area.end());
   double total = 0;
   for (double a : area) total += a;
+  ASSERT_GT(n * smallest / total, 5.0);  // every cell big enough for the chi-square
   std::vector<double> count(area.size(), 0), block(4, 0), block_area(4, 0);
   for (auto t : tri_of) count[t] += 1, block[t / kTriangleBlock] += 1;
   for (std::size_t t = 0; t < area.size(); ++t) block_area[t / kTriangleBlock] += area[t];
-  double chi2 = 0, chi2_blocks = 0;
-  for (std::size_t t = 0; t < area.size(); ++t) {
-    const double e = o.count * area[t] / total;
-    ASSERT_GT(e, 5.0);
-    chi2 += (count[t] - e) * (count[t] - e) / e;
-  }
-  for (int b = 0; b < 4; ++b) {
-    const double e = o.count * block_area[b] / total;
-    chi2_blocks += (block[b] - e) * (block[b] - e) / e;
-  }
-  EXPECT_LT(chi2, chi2_critical_001(area.size() - 1.0)) << "points per triangle do not follow area";
-  EXPECT_LT(chi2_blocks, 16.27) << "points per block do not follow area";  // chi-square, 3 dof, p = 0.001
+  EXPECT_LT(chi2_against(count, area, n), chi2_critical_001(area.size() - 1.0))
+      << "points per triangle do not follow area";
+  EXPECT_LT(chi2_against(block, block_area, n), 16.27)  // chi-square, 3 dof, p = 0.001
+      << "points per block do not follow area";
   // Each point lies in the triangle it is said to come from.
   for (std::size_t i = 0; i < c.size(); i += 101) {
     const auto& t = m.triangles[tri_of[i]];
