@@ -62,7 +62,8 @@ void TriangleMesh::check_sizes(const std::string& what) const {
 }
 
 PointSpan ScanSet::points_of(std::size_t i) const {
-  const std::size_t n = cloud ? cloud->size() : 0;
+  if (!cloud) throw Error(fmt::format("scans: {} scans but no cloud holding their points", scans.size()));
+  const std::size_t n = cloud->size();
   const Scan& s = scans.at(i);
   if (s.begin > s.end || s.end > n)
     throw Error(fmt::format("scans: scan {} covers points [{}, {}) of a cloud of {}", i, s.begin, s.end, n));

@@ -1,6 +1,6 @@
 #include "binomial.hpp"
 
-#include <math.h>  // lgamma_r: std::lgamma writes the global signgam, a race when nodes run side by side
+#include <math.h>  // lgamma_r and M_PI: std::lgamma writes the global signgam, a race when nodes run side by side
 
 #include <algorithm>
 #include <cmath>
@@ -9,12 +9,45 @@ namespace cellmap::mapping {
 
 namespace {
 
-double log_choose(double n, double k) {
+// log(n!) - log(sqrt(2 pi n) (n / e)^n), Stirling's error: a series for large n, lgamma (exact enough there)
+// for small n.
+double stirling_error(double n) {
+  if (n > 15) {
+    const double nn = n * n;
+    return (1.0 / 12 - (1.0 / 360 - (1.0 / 1260 - (1.0 / 1680 - 1.0 / (1188 * nn)) / nn) / nn) / nn) / n;
+  }
   int sign = 0;
-  return lgamma_r(n + 1, &sign) - lgamma_r(k + 1, &sign) - lgamma_r(n - k + 1, &sign);
+  return lgamma_r(n + 1, &sign) - (n + 0.5) * std::log(n) + n - 0.5 * std::log(2 * M_PI);
 }
 
+// x log(x / m) + m - x without the cancellation of its terms near x = m.
+double deviance(double x, double m) {
+  if (std::abs(x - m) < 0.1 * (x + m)) {
+    double v = (x - m) / (x + m), s = (x - m) * v, term = 2 * x * v;
+    v *= v;
+    for (int j = 1; j < 1000; ++j) {
+      term *= v;
+      const double next = s + term / (2 * j + 1);
+      if (next == s) return next;
+      s = next;
+    }
+    return s;
+  }
+  return x * std::log(x / m) + m - x;
+}
+
+// Loader's saddle-point form ("Fast and accurate computation of binomial probabilities", 2000): relative error
+// near 1e-15 at any n, where differences of lgamma lose about log10(n) digits (3e-5 at n = 1e10).
 }  // namespace
+
+double binomial_probability(double n, double k, double p) {
+  if (k == 0) return std::exp(n * std::log1p(-p));
+  if (k == n) return std::exp(n * std::log(p));
+  const double q = 1 - p;
+  const double lc = stirling_error(n) - stirling_error(k) - stirling_error(n - k) - deviance(k, n * p) -
+                    deviance(n - k, n * q);
+  return std::exp(lc) * std::sqrt(n / (2 * M_PI * k * (n - k)));
+}
 
 std::uint64_t binomial(std::uint64_t n, double p, WyRand& g) {
   if (n == 0 || !(p > 0)) return 0;
@@ -22,7 +55,7 @@ std::uint64_t binomial(std::uint64_t n, double p, WyRand& g) {
   const double nd = static_cast<double>(n);
   const auto mode = std::min<std::uint64_t>(n, static_cast<std::uint64_t>(std::floor((nd + 1) * p)));
   const double md = static_cast<double>(mode);
-  const double at_mode = std::exp(log_choose(nd, md) + md * std::log(p) + (nd - md) * std::log1p(-p));
+  const double at_mode = binomial_probability(nd, md, p);
   const double odds = p / (1 - p);
   double u = static_cast<double>(g() >> 11) * 0x1.0p-53;
   // Outcomes are taken in the order mode, mode + 1, mode - 1, mode + 2, ...; any fixed order gives the

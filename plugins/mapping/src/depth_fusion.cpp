@@ -106,7 +106,7 @@ FusionResult fuse_depth(const DepthSequence& seq, const FusionOptions& o, int th
   r.scans->scans.resize(frames);
   // Only one chunk of frames is held apart from the output; the output is also the scans' cloud, so the points
   // exist once (the fused cloud and the scans used to be two copies).
-  std::vector<std::vector<Eigen::Vector3f>> pending(chunk);
+  std::vector<std::vector<Eigen::Vector3f>> pending(std::min(chunk, frames));
   std::unique_ptr<VoxelMap> map;
   if (o.icp) map = std::make_unique<VoxelMap>(o.icp_voxel);
   IcpOptions icp;

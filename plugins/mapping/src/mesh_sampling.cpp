@@ -110,11 +110,11 @@ constexpr std::size_t kAreaBatch = 16;
 
 // Areas of triangles [first, first + n), n <= kAreaBatch. Gathered into arrays and computed in a plain float loop
 // so the compiler vectorises it four wide (one triangle at a time in double was instruction-bound at about 100
-// instructions each). Float costs the area a relative error near 1.2e-7 * L^2 / 2A (L the longest edge): 1e-6 for
-// a 10:1 sliver, far below what any sample count could show. The flatness test is taken with a margin of 2.25
-// over triangle_area's, more than float's error in the cross product, and with `reach` (a bound on every
-// |coordinate|, or infinity) in place of the triangle's own span; a triangle inside the margin, or with a
-// non-finite vertex, goes through triangle_area in double.
+// instructions each). Float costs the area a relative error near 1.2e-7 * L / h (L the longest edge, h the
+// height over it), so only triangles with h > L / 100 take this path: at most 1.2e-5, far below what any sample
+// count could show; a thinner sliver goes through triangle_area in double, as does one inside the flatness
+// test's margin (2.25 over triangle_area's, more than float's error in the cross product, and with `reach`, a
+// bound on every |coordinate| or infinity, in place of the triangle's own span) or one with a non-finite vertex.
 // Returns false when a triangle refers to a vertex that does not exist (its area is then not computed).
 bool batch_areas(const TriangleMesh& mesh, std::size_t first, std::size_t n, double reach, float* out) {
   alignas(32) float ax[kAreaBatch], ay[kAreaBatch], az[kAreaBatch], bx[kAreaBatch], by[kAreaBatch],
@@ -145,7 +145,8 @@ bool batch_areas(const TriangleMesh& mesh, std::size_t first, std::size_t n, dou
     const float area = 0.5f * std::sqrt(cross2);  // unconditionally: a conditional root stops vectorisation
     // Products of squares can leave float's range; those triangles take the double path.
     const float bound = limit * scale * longest;
-    out[j] = cross2 > bound && bound > 0 && cross2 < 1e36f ? area : -1.0f;
+    const bool stout = cross2 > 1e-4f * longest * longest;  // (2A)^2 = (L h)^2 > (L^2 / 100)^2
+    out[j] = cross2 > bound && bound > 0 && stout && cross2 < 1e36f ? area : -1.0f;
   }
   for (std::size_t j = 0; j < n; ++j)
     if (!(out[j] >= 0)) out[j] = static_cast<float>(triangle_area(mesh, first + j));
@@ -298,11 +299,17 @@ PointCloud sample_mesh(const TriangleMesh& mesh, const MeshAreas& m, const Sampl
   if (o.normals == SampleNormals::Vertex && mesh.vertex_normals.empty())
     throw Error(what + ": vertex normals asked for, but the mesh has none");
   if (!(m.total > 0)) throw Error(what + ": every triangle is degenerate (total area 0)");
+  if (!std::isfinite(m.total)) throw Error(what + ": the mesh's area overflows (coordinates near 1e19 or more)");
+  if (m.area.size() != mesh.triangles.size())
+    throw Error(fmt::format("{}: {} areas for {} triangles (measured on another mesh)", what, m.area.size(),
+                            mesh.triangles.size()));
 
   const std::size_t n = o.count;
   const std::vector<std::size_t> count = samples_per_block(m, n, o.seed);
   std::vector<std::size_t> offset(count.size() + 1, 0);
   for (std::size_t b = 0; b < count.size(); ++b) offset[b + 1] = offset[b] + count[b];
+  if (offset.back() != n)  // cannot happen with finite areas; a cloud with unset points must never leave here
+    throw Error(fmt::format("{}: the block counts add up to {}, not {}", what, offset.back(), n));
 
   PointCloud cloud;
   cloud.frame = mesh.frame;

@@ -63,6 +63,19 @@ TEST(Binomial, MeanAndVarianceForLargeN) {
   }
 }
 
+// The probabilities the search walks through must add up to one at the sampler's largest n and beyond: the
+// lgamma differences used before lost 1.7e-6 of the mass at n = 1e9.
+TEST(Binomial, ProbabilitiesAddUpToOneAtLargeN) {
+  for (const double n : {1e9, 1e10}) {
+    const double p = 0.37, sigma = std::sqrt(n * p * (1 - p)), mode = std::floor((n + 1) * p);
+    double sum = 0;
+    for (double k = mode - 40 * sigma; k <= mode + 40 * sigma; k += 1) sum += binomial_probability(n, k, p);
+    EXPECT_NEAR(sum, 1.0, 1e-9) << "n " << n;
+  }
+  EXPECT_NEAR(binomial_probability(20, 6, 0.3), std::exp(log_pmf(20, 6, 0.3)), 1e-13);
+  EXPECT_NEAR(binomial_probability(7, 7, 0.95), std::pow(0.95, 7), 1e-13);
+}
+
 TEST(Binomial, EdgesAreExact) {
   WyRand g(1);
   EXPECT_EQ(binomial(0, 0.5, g), 0u);
