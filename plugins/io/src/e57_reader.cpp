@@ -10,16 +10,20 @@
 #include <cstdint>
 #include <cstring>
 #include <limits>
+#include <algorithm>
 #include <type_traits>
 #include <vector>
 
 #include "cloud_builder.hpp"
 #include "file_buffer.hpp"
 #include "formats.hpp"
+#include "numbers.hpp"
 #include "xml_tree.hpp"
 
 namespace cellmap::io {
 namespace {
+
+}  // namespace
 
 std::uint32_t crc32c(const unsigned char* p, std::size_t n) {
   static const auto table = [] {
@@ -35,6 +39,8 @@ std::uint32_t crc32c(const unsigned char* p, std::size_t n) {
   for (std::size_t i = 0; i < n; ++i) c = table[(c ^ p[i]) & 0xFF] ^ (c >> 8);
   return c ^ 0xFFFFFFFFu;
 }
+
+namespace {
 
 // The file with the page checksums verified and removed: what E57 calls logical addresses index this.
 class LogicalFile {
@@ -95,29 +101,29 @@ struct Field {
   std::int64_t minimum = 0, maximum = 0;
   double scale = 1, offset = 0;
   int bits = 0;
+  double low = 0, high = 0;  // the declared range in the field's units (scaled, for a ScaledInteger)
 };
 
 double number(const XmlNode& n, const std::string& file, const std::string& what) {
-  try {
-    std::size_t used = 0;
-    const double v = std::stod(n.text, &used);
-    if (std::string_view(n.text).substr(used).find_first_not_of(" \t\r\n") == std::string_view::npos) return v;
-  } catch (const std::exception&) {
-  }
+  double v = 0;
+  if (parse_double(trim(n.text), v)) return v;
   fail(file, fmt::format("XML line {}: {} '{}' is not a number", n.line, what, n.text));
 }
 
-// An attribute as a number (integer when T is), `fallback` when absent.
+// An attribute as a number (a whole token; integer when T is), `fallback` when absent.
 template <class T>
 T attribute(const XmlNode& n, const char* key, T fallback, const std::string& file) {
   const std::string* s = n.attribute(key);
   if (!s) return fallback;
-  try {
-    if constexpr (std::is_integral_v<T>) return static_cast<T>(std::stoll(*s));
-    else return static_cast<T>(std::stod(*s));
-  } catch (const std::exception&) {
-    fail(file, fmt::format("XML line {}: {} {}='{}' is not a number", n.line, n.name, key, *s));
-  }
+  bool ok = false;
+  T v{};
+  if constexpr (std::is_same_v<T, std::uint64_t>) ok = parse_uint(trim(*s), v);
+  else if constexpr (std::is_integral_v<T>) ok = parse_int(trim(*s), v);
+  else ok = parse_double(trim(*s), v);
+  if (!ok)
+    fail(file, fmt::format("XML line {}: {} {}='{}' is not {}", n.line, n.name, key, *s,
+                           std::is_same_v<T, std::uint64_t> ? "a count" : std::is_integral_v<T> ? "an integer" : "a number"));
+  return v;
 }
 
 Field field_of(const XmlNode& n, const std::string& file) {
@@ -128,6 +134,8 @@ Field field_of(const XmlNode& n, const std::string& file) {
   if (t == "Float") {
     const std::string* p = n.attribute("precision");
     f.kind = p && *p == "single" ? Field::Kind::Float32 : Field::Kind::Float64;
+    f.low = attribute(n, "minimum", 0.0, file);
+    f.high = attribute(n, "maximum", 0.0, file);
     return f;
   }
   if (t != "Integer" && t != "ScaledInteger")
@@ -145,18 +153,21 @@ Field field_of(const XmlNode& n, const std::string& file) {
   }
   const auto range = static_cast<std::uint64_t>(f.maximum) - static_cast<std::uint64_t>(f.minimum);
   f.bits = range == 0 ? 0 : 64 - __builtin_clzll(range);
+  f.low = static_cast<double>(f.minimum) * f.scale + f.offset;
+  f.high = static_cast<double>(f.maximum) * f.scale + f.offset;
   return f;
 }
 
 // Every value of one field, from its bytestream (the buffers of all packets, in order).
 std::vector<double> decode(const Field& f, std::vector<unsigned char> bytes, std::uint64_t count,
                            const std::string& file, const std::string& what) {
-  std::vector<double> out(count);
   const int width = f.kind == Field::Kind::Float32 ? 32 : f.kind == Field::Kind::Float64 ? 64 : f.bits;
-  const std::uint64_t need = (count * static_cast<std::uint64_t>(width) + 7) / 8;
-  if (bytes.size() < need)
-    fail(file, fmt::format("{}: {} values of {} bits need {} bytes, the file holds {}", what, count, width, need,
+  // Checked before anything is allocated, and without overflow: a forged recordCount is an Error, not bad_alloc.
+  const std::uint64_t fit = width > 0 ? bytes.size() * 8 / static_cast<std::uint64_t>(width) : 1ull << 32;
+  if (count > fit)
+    fail(file, fmt::format("{}: {} values of {} bits, but its bytestream holds {} bytes", what, count, width,
                            bytes.size()));
+  std::vector<double> out(count);
   if (f.kind == Field::Kind::Float32 || f.kind == Field::Kind::Float64) {
     for (std::uint64_t i = 0; i < count; ++i)
       out[i] = f.kind == Field::Kind::Float32 ? load_le<float>(reinterpret_cast<const char*>(&bytes[4 * i]))
@@ -179,6 +190,7 @@ std::vector<double> decode(const Field& f, std::vector<unsigned char> bytes, std
 
 struct Scan {
   std::vector<Field> fields;
+  const XmlNode* color_limits = nullptr;  // inside the parsed XML, which outlives the scans
   std::uint64_t records = 0, offset = 0;
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
   int line = 0;
@@ -212,14 +224,15 @@ std::vector<Scan> scans_of(const XmlNode& root, const std::string& file) {
     const std::string what = fmt::format("data3D {}", scans.size());
     if (!points || !points->attribute("type") || *points->attribute("type") != "CompressedVector")
       fail(file, fmt::format("XML line {}: {} has no CompressedVector 'points'", child->line, what));
-    s.records = static_cast<std::uint64_t>(attribute<std::int64_t>(*points, "recordCount", -1, file));
-    s.offset = static_cast<std::uint64_t>(attribute<std::int64_t>(*points, "fileOffset", -1, file));
+    s.records = attribute<std::uint64_t>(*points, "recordCount", 0, file);
+    s.offset = attribute<std::uint64_t>(*points, "fileOffset", 0, file);
     if (!points->attribute("recordCount") || !points->attribute("fileOffset"))
       fail(file, fmt::format("XML line {}: {} points lack recordCount or fileOffset", points->line, what));
     const XmlNode* prototype = points->child("prototype");
     if (!prototype) fail(file, fmt::format("XML line {}: {} points have no prototype", points->line, what));
     for (const auto& f : prototype->children) s.fields.push_back(field_of(*f, file));
     s.pose = pose_of(child->child("pose"), file);
+    s.color_limits = child->child("colorLimits");
     scans.push_back(std::move(s));
   }
   return scans;
@@ -239,6 +252,8 @@ std::vector<std::vector<unsigned char>> bytestreams(const LogicalFile& f, const 
   while (at < end) {
     const unsigned char* p = f.span(at, 4, what + " packet");
     const std::uint64_t size = load_le<std::uint16_t>(reinterpret_cast<const char*>(p + 2)) + 1ull;
+    if (at + size > end)
+      fail(f.name(), fmt::format("{}: a packet at logical offset {} runs past the end of its section", what, at));
     if (p[0] == 1) {
       p = f.span(at, size, what + " data packet");
       const auto count = load_le<std::uint16_t>(reinterpret_cast<const char*>(p + 4));
@@ -280,7 +295,8 @@ CloudReadResult read_e57(const std::filesystem::path& path, const CloudReadOptio
   for (const auto& s : scans)
     colours = colours && find(s.fields, "colorRed") >= 0 && find(s.fields, "colorGreen") >= 0 &&
               find(s.fields, "colorBlue") >= 0;
-  CloudBuilder b(name, options, false, colours, total);
+  // A reservation, not a promise: capped by the file's size, so a forged recordCount cannot allocate first.
+  CloudBuilder b(name, options, false, colours, std::min<std::uint64_t>(total, buffer.size()));
   std::size_t index = 0;
   for (std::size_t k = 0; k < scans.size(); ++k) {
     const Scan& s = scans[k];
@@ -305,10 +321,18 @@ CloudReadResult read_e57(const std::filesystem::path& path, const CloudReadOptio
     double lo[3] = {0, 0, 0}, span[3] = {1, 1, 1};
     if (colours)
       for (int c = 0; c < 3; ++c) {
-        const int i = find(s.fields, c == 0 ? "colorRed" : c == 1 ? "colorGreen" : "colorBlue");
-        rgb[c] = column(i);
-        lo[c] = static_cast<double>(s.fields[i].minimum);
-        span[c] = std::max(1.0, static_cast<double>(s.fields[i].maximum) - lo[c]);
+        const char* channel = c == 0 ? "Red" : c == 1 ? "Green" : "Blue";
+        const Field& f = s.fields[find(s.fields, (std::string("color") + channel).c_str())];
+        rgb[c] = column(find(s.fields, (std::string("color") + channel).c_str()));
+        // The scan's colorLimits when it has them, else the field's declared range, else 0-255.
+        double low = f.low, high = f.high;
+        if (s.color_limits) {
+          if (const XmlNode* n = s.color_limits->child(std::string("color") + channel + "Minimum")) low = number(*n, name, "colour limit");
+          if (const XmlNode* n = s.color_limits->child(std::string("color") + channel + "Maximum")) high = number(*n, name, "colour limit");
+        }
+        if (!(high > low)) low = 0, high = 255;
+        lo[c] = low;
+        span[c] = high - low;
       }
     for (std::uint64_t r = 0; r < s.records; ++r, ++index) {
       if (!state.empty() && state[r] != 0) continue;  // 1: direction only, 2: no return

@@ -1,6 +1,7 @@
 #pragma once
 // The readers and writers, callable without the engine (the tests and benchmarks call them directly).
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <memory>
@@ -32,6 +33,8 @@ CloudReadResult read_xyz(const std::filesystem::path& path, const CloudReadOptio
 // Every scan of the file, each moved by its pose into the file's common frame; records whose invalid state is
 // set are skipped; colours when every scan has colorRed/Green/Blue.
 CloudReadResult read_e57(const std::filesystem::path& path, const CloudReadOptions& options = {});
+// CRC-32C (Castagnoli), the checksum at the end of every E57 page (stored big-endian).
+std::uint32_t crc32c(const unsigned char* data, std::size_t n);
 
 // `format` as above (auto judged from `format_hint`, normally the final path, because `path` may be a
 // staging file with another extension). PCD encoding: ascii, binary, binary_compressed; PLY: ascii, binary.

@@ -3,6 +3,8 @@
 #include <expat.h>
 #include <fmt/format.h>
 
+#include <algorithm>
+
 #include "file_buffer.hpp"
 
 namespace cellmap::io {
@@ -54,7 +56,14 @@ std::unique_ptr<XmlNode> parse_xml(std::string_view text, const std::string& fil
   XML_SetUserData(b.parser, &b);
   XML_SetElementHandler(b.parser, on_start, on_end);
   XML_SetCharacterDataHandler(b.parser, on_text);
-  const bool ok = XML_Parse(b.parser, text.data(), static_cast<int>(text.size()), XML_TRUE) == XML_STATUS_OK;
+  // In pieces: XML_Parse takes an int length.
+  constexpr std::size_t kPiece = 1u << 28;
+  bool ok = true;
+  for (std::size_t at = 0; ok && (at < text.size() || at == 0); at += kPiece) {
+    const std::size_t n = std::min(kPiece, text.size() - at);
+    ok = XML_Parse(b.parser, text.data() + at, static_cast<int>(n), at + n >= text.size()) == XML_STATUS_OK;
+    if (text.empty()) break;
+  }
   const std::string why = ok ? "" : fmt::format("XML line {}, column {}: {}", XML_GetCurrentLineNumber(b.parser),
                                                 XML_GetCurrentColumnNumber(b.parser) + 1,
                                                 XML_ErrorString(XML_GetErrorCode(b.parser)));

@@ -66,6 +66,18 @@ TEST(E57, CorruptTruncatedAndForeignFilesAreOneLineErrors) {
   EXPECT_EQ(error_of(dir / "short.e57"), (dir / "short.e57").string() + ": truncated or padded: the header gives " +
                                              std::to_string(b.size()) + " bytes, the file has " +
                                              std::to_string(b.size() - 1024));
+  // A forged recordCount (the page's checksum made to match): an error naming the field, not an allocation.
+  std::string forged = b;
+  const auto at = forged.find("recordCount=\"30571\"");
+  ASSERT_NE(at, std::string::npos);
+  forged.replace(at, 19, "recordCount=\"99999\"");
+  const std::size_t page = at / 1024 * 1024;
+  const std::uint32_t crc = crc32c(reinterpret_cast<const unsigned char*>(forged.data() + page), 1020);
+  for (int k = 0; k < 4; ++k) forged[page + 1020 + k] = static_cast<char>(crc >> (24 - 8 * k));
+  iotest::write_bytes(dir / "forged.e57", forged);
+  EXPECT_EQ(error_of(dir / "forged.e57"), (dir / "forged.e57").string() +
+                                              ": data3D 0 cartesianX: 99999 values of 64 bits, but its bytestream "
+                                              "holds 244568 bytes");
   iotest::write_bytes(dir / "cloud.e57", "ply\nformat ascii 1.0\n");
   EXPECT_EQ(error_of(dir / "cloud.e57"), (dir / "cloud.e57").string() + ": not an E57 file (no ASTM-E57 signature)");
 }
