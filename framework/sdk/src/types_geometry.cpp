@@ -70,6 +70,32 @@ PointSpan ScanSet::points_of(std::size_t i) const {
   return {cloud->points.data() + s.begin, s.end - s.begin};
 }
 
+ScanSet ScanSet::subset(const std::vector<char>& keep) const {
+  if (!cloud) throw Error(fmt::format("scans: {} scans but no cloud holding their points", scans.size()));
+  if (keep.size() != cloud->size())
+    throw Error(fmt::format("scans: {} keep flags for {} points", keep.size(), cloud->size()));
+  auto out = std::make_shared<PointCloud>();
+  out->frame = cloud->frame;
+  const bool normals = !cloud->normals.empty(), colors = !cloud->colors.empty();
+  ScanSet r;
+  r.frame = frame;
+  r.scans.reserve(scans.size());
+  for (std::size_t i = 0; i < scans.size(); ++i) {
+    points_of(i);  // checks the range
+    Scan s{scans[i].origin, out->points.size(), 0};
+    for (std::size_t k = scans[i].begin; k < scans[i].end; ++k) {
+      if (!keep[k]) continue;
+      out->points.push_back(cloud->points[k]);
+      if (normals) out->normals.push_back(cloud->normals[k]);
+      if (colors) out->colors.push_back(cloud->colors[k]);
+    }
+    s.end = out->points.size();
+    r.scans.push_back(s);
+  }
+  r.cloud = std::move(out);
+  return r;
+}
+
 std::size_t ScanSet::points() const {
   std::size_t n = 0;
   for (const auto& s : scans) n += s.end > s.begin ? s.end - s.begin : 0;

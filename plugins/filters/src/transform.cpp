@@ -48,13 +48,17 @@ NodeSpec TransformNode::spec() {
       .describe("Applies p' = T_input * T_given * T_preset * p: first the preset (y_up_to_z_up turns HoloLens "
                 "world coordinates, right-handed y-up with -z forward, into the z-up cell frame: (x, y, z) -> "
                 "(x, -z, y)), then the given transform (translation with rpy or quaternion, or a 4x4 matrix), "
-                "then the transform wired into the optional 'transform' input. Wire a cloud, a mesh or both; an "
-                "output whose input is not wired is published empty.")
+                "then the transform wired into the optional 'transform' input. Wire a cloud, a mesh, scans or "
+                "any of them together; an output whose input is not wired is published empty. Scans whose points "
+                "are the wired cloud (the depth fuser's two outputs) share the transformed cloud instead of a "
+                "second copy.")
       .optional_input<PointCloud>("cloud", "points to transform")
       .optional_input<TriangleMesh>("mesh", "mesh to transform (e.g. a HoloLens spatial-mapping mesh)")
+      .optional_input<ScanSet>("scans", "scans with their sensor origins (mapping.depth_fuser), for ray casting")
       .optional_input<RigidTransform>("transform", "applied last, e.g. a registration result")
       .output<PointCloud>("cloud", "transformed points (empty when no cloud is wired)")
       .output<TriangleMesh>("mesh", "transformed mesh (empty when no mesh is wired)")
+      .output<ScanSet>("scans", "transformed scans and origins (empty when no scans are wired)")
       .param(ParamSpec::choice("preset", "none", {"none", "y_up_to_z_up", "z_up_to_y_up"})
                  .describe("frame change applied first"))
       .param(ParamSpec::vector("translation", {0, 0, 0}, 3).with_unit("m").describe("translation of the given transform"))
@@ -107,13 +111,16 @@ TransformNode::TransformNode(const Params& p) {
 void TransformNode::run(Context& ctx) {
   auto cloud_in = ctx.input<PointCloud>("cloud");
   auto mesh_in = ctx.input<TriangleMesh>("mesh");
-  if (!cloud_in && !mesh_in) throw Error("filter.transform: wire a 'cloud' or a 'mesh' input");
+  auto scans_in = ctx.input<ScanSet>("scans");
+  if (!cloud_in && !mesh_in && !scans_in) throw Error("filter.transform: wire a 'cloud', a 'mesh' or a 'scans' input");
   Eigen::Isometry3d t = transform_;
   if (auto tin = ctx.input<RigidTransform>("transform")) t = tin->transform * t;
   auto cloud = std::make_shared<PointCloud>();
+  bool cloud_is_scans = false;  // the transformed cloud is also the scans' points
   if (cloud_in) {
     std::size_t dropped = 0;
     auto in = usable_cloud(cloud_in, "cloud", nan_, &dropped);
+    cloud_is_scans = scans_in && scans_in->cloud.get() == cloud_in.get() && dropped == 0;
     *cloud = transform_cloud(*in, t);
     ctx.metric("points", static_cast<std::int64_t>(cloud->size()));
     ctx.metric("nan_dropped", static_cast<std::int64_t>(dropped));
@@ -132,12 +139,29 @@ void TransformNode::run(Context& ctx) {
     cloud->frame = *frame_;
     mesh->frame = *frame_;
   }
+  auto scans = std::make_shared<ScanSet>();
+  if (scans_in) {
+    if (!scans_in->cloud) throw Error("input 'scans': no cloud holding the scans' points");
+    // Ray casting checks every point, so the scans are moved as they are, without the NaN policy's copy.
+    if (cloud_is_scans) {
+      scans->cloud = cloud;
+    } else {
+      auto moved = std::make_shared<PointCloud>(transform_cloud(*scans_in->cloud, t));
+      if (frame_) moved->frame = *frame_;
+      scans->cloud = std::move(moved);
+    }
+    scans->scans = scans_in->scans;
+    for (auto& sc : scans->scans) sc.origin = t * sc.origin;
+    scans->frame = frame_ ? *frame_ : scans_in->frame;
+    ctx.metric("scans", static_cast<std::int64_t>(scans->scans.size()));
+  }
   std::vector<double> m(16);
   for (int r = 0; r < 4; ++r)
     for (int c = 0; c < 4; ++c) m[4 * r + c] = t.matrix()(r, c);
   ctx.metric("matrix", m);
   ctx.output("cloud", std::move(cloud));
   ctx.output("mesh", std::move(mesh));
+  ctx.output("scans", std::move(scans));
 }
 
 }  // namespace cellmap::filters

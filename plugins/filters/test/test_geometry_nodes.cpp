@@ -85,6 +85,40 @@ TEST(Transform, RpyQuaternionAndMatrixAgree) {
   EXPECT_THROW(test::make_node<TransformNode>({{"rpy", V{0, 0, 1}}, {"quaternion", V{0, 0, 0, 1}}}), ParamError);
 }
 
+// The fuser's cloud and scans are one set of points: transformed once, shared by both outputs; scans of their
+// own cloud are moved on their own; origins move with them; a subset renumbers the ranges.
+TEST(Transform, ScansMoveWithTheirCloudAndShareIt) {
+  auto cloud = std::make_shared<PointCloud>();
+  cloud->points = {{0, 1, 0}, {0, 0, -1}, {1, 0, 0}, {2, 0, 0}};
+  auto scans = std::make_shared<ScanSet>();
+  scans->cloud = cloud;
+  scans->scans = {{Eigen::Vector3d(0, 1, 0), 0, 1}, {Eigen::Vector3d(0, 0, -1), 1, 4}};
+  test::Harness h;
+  h.set("cloud", cloud);
+  h.set("scans", scans);
+  test::make_node<TransformNode>({{"preset", std::string("y_up_to_z_up")}, {"frame", std::string("map")}})->run(h);
+  const auto c = h.out<PointCloud>("cloud");
+  const auto s = h.out<ScanSet>("scans");
+  EXPECT_EQ(s->cloud.get(), c.get()) << "one copy of the points";
+  EXPECT_EQ(s->frame, "map");
+  EXPECT_TRUE(s->scans[0].origin.isApprox(Eigen::Vector3d(0, 0, 1)));
+  EXPECT_TRUE(s->scans[1].origin.isApprox(Eigen::Vector3d(0, 1, 0)));
+  EXPECT_TRUE(s->points_of(1)[0].isApprox(Eigen::Vector3f(0, 1, 0)));
+  // Scans alone: their own cloud is moved.
+  test::Harness alone;
+  alone.set("scans", scans);
+  test::make_node<TransformNode>({{"translation", std::vector<double>{1, 0, 0}}})->run(alone);
+  const auto moved = alone.out<ScanSet>("scans");
+  EXPECT_TRUE(moved->points_of(1)[2].isApprox(Eigen::Vector3f(3, 0, 0)));
+  EXPECT_TRUE(alone.out<PointCloud>("cloud")->empty());
+  const ScanSet kept = moved->subset({1, 0, 1, 1});
+  ASSERT_EQ(kept.scans.size(), 2u);
+  EXPECT_EQ(kept.points_of(0).size(), 1u);
+  EXPECT_EQ(kept.points_of(1).size(), 2u);
+  EXPECT_TRUE(kept.points_of(1)[0].isApprox(Eigen::Vector3f(2, 0, 0)));
+  EXPECT_THROW(moved->subset({1, 0}), Error);
+}
+
 TEST(Transform, NeedsAnInput) {
   test::Harness h;
   EXPECT_THROW(test::make_node<TransformNode>({})->run(h), Error);

@@ -16,8 +16,11 @@ NodeSpec SelfFilterNode::spec() {
       .input<RigidTransform>("transform", "map -> robot base (robot.register)")
       .optional_input<RobotModel>("robot", "the posed robot (robot.model), for method=shapes")
       .optional_input<PointCloud>("robot_cloud", "the robot's sampled cloud (robot.model), for method=distance")
+      .optional_input<ScanSet>("scans", "scans (mapping.depth_fuser) to take the robot out of as well, for ray "
+                                        "casting: the robot's own points must not become obstacles")
       .output<PointCloud>("cloud", "the map without the robot")
       .output<PointCloud>("removed", "the points taken out")
+      .output<ScanSet>("scans", "the scans without the robot's points (empty when no scans are wired)")
       .param(ParamSpec::choice("method", "distance", {"distance", "shapes"}).describe("see the node doc"))
       .param(ParamSpec::real("distance", 0.02).range(0, 1).with_unit("m")
                  .describe("method=distance: removal radius around each robot-cloud point"))
@@ -39,16 +42,26 @@ void SelfFilterNode::run(Context& ctx) {
   auto map = ctx.input<PointCloud>("cloud");
   map->check_consistent("input 'cloud'");
   const Eigen::Isometry3d T = base_from_map(*ctx.input<RigidTransform>("transform"), map->frame, "transform");
-  std::vector<char> keep;
-  if (shapes_) {
-    auto robot = ctx.input<RobotModel>("robot");
-    if (!robot) throw Error("robot.self_filter: method=shapes needs the 'robot' input wired");
-    keep = keep_outside_shapes(*map, *robot, T, padding_, scale_, ctx.threads());
-  } else {
-    auto rc = ctx.input<PointCloud>("robot_cloud");
-    if (!rc) throw Error("robot.self_filter: method=distance needs the 'robot_cloud' input wired");
-    if (rc->empty()) throw Error("input 'robot_cloud': cloud is empty");
-    keep = keep_far_from_cloud(*map, *rc, T, distance_, ctx.threads());
+  auto robot = ctx.input<RobotModel>("robot");
+  auto rc = ctx.input<PointCloud>("robot_cloud");
+  if (shapes_ && !robot) throw Error("robot.self_filter: method=shapes needs the 'robot' input wired");
+  if (!shapes_ && !rc) throw Error("robot.self_filter: method=distance needs the 'robot_cloud' input wired");
+  if (!shapes_ && rc->empty()) throw Error("input 'robot_cloud': cloud is empty");
+  auto keep_of = [&](const PointCloud& c, const Eigen::Isometry3d& base_from) {
+    return shapes_ ? keep_outside_shapes(c, *robot, base_from, padding_, scale_, ctx.threads())
+                   : keep_far_from_cloud(c, *rc, base_from, distance_, ctx.threads());
+  };
+  const std::vector<char> keep = keep_of(*map, T);
+  auto scans = std::make_shared<ScanSet>();
+  if (auto in = ctx.input<ScanSet>("scans")) {
+    if (!in->cloud) throw Error("input 'scans': no cloud holding the scans' points");
+    // The fuser's scans are often the very cloud filtered above; then its flags serve both.
+    const std::vector<char> scan_keep =
+        in->cloud.get() == map.get()
+            ? keep
+            : keep_of(*in->cloud, base_from_map(*ctx.input<RigidTransform>("transform"), in->frame, "transform"));
+    *scans = in->subset(scan_keep);
+    ctx.metric("scan_points_removed", static_cast<std::int64_t>(in->points() - scans->points()));
   }
   std::vector<char> drop(keep.size());
   for (std::size_t i = 0; i < keep.size(); ++i) drop[i] = !keep[i];
@@ -59,6 +72,7 @@ void SelfFilterNode::run(Context& ctx) {
   ctx.metric("points_out", static_cast<std::int64_t>(out->size()));
   ctx.output("cloud", std::move(out));
   ctx.output("removed", std::move(removed));
+  ctx.output("scans", std::move(scans));
 }
 
 }  // namespace cellmap::robot

@@ -39,6 +39,9 @@ struct ScanSet final : Data {
 
   // Points of scan i; throws Error when its range is not inside the cloud.
   PointSpan points_of(std::size_t i) const;
+  // The scans with only the points whose `keep` entry (one per cloud point) is non-zero, ranges renumbered;
+  // normals and colours follow their points. Throws Error when `keep` is not one per point.
+  ScanSet subset(const std::vector<char>& keep) const;
   std::size_t points() const;
   std::size_t bytes() const override;
   std::string summary() const override;
