@@ -45,8 +45,12 @@ void unproject_frame(const DepthSequence& seq, std::size_t index, const DepthIma
   const float lo = static_cast<float>(o.min_range), hi = static_cast<float>(o.max_range);
   const float ab_min = bright ? static_cast<float>(*o.min_brightness) : 0.0f;
   const int s = std::max(1, o.stride);
-  out.clear();
-  out.reserve(px / (static_cast<std::size_t>(s) * s) + seq.width);
+  // Filled through a vector on this thread's stack: the callers keep one vector per frame side by side, and
+  // pushing through their headers made two threads share those cache lines on every point.
+  std::vector<Eigen::Vector3f> points;
+  points.swap(out);
+  points.clear();
+  points.reserve(px / (static_cast<std::size_t>(s) * s) + seq.width);
   for (int v = 0; v < seq.height; v += s) {
     const std::size_t row = static_cast<std::size_t>(v) * seq.width;
     for (int u = 0; u < seq.width; u += s) {
@@ -58,9 +62,10 @@ void unproject_frame(const DepthSequence& seq, std::size_t index, const DepthIma
       // A zero ray has zero range and falls below any positive minimum; with min_range 0 it is caught here.
       if (range < lo || range > hi || norms[i] == 0.0f) continue;
       if (bright && im.brightness[i] < ab_min) continue;
-      out.push_back(R * (metres * seq.rays[i]) + t);
+      points.push_back(R * (metres * seq.rays[i]) + t);
     }
   }
+  out.swap(points);
 }
 
 namespace {
