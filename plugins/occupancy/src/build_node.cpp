@@ -20,6 +20,9 @@ NodeSpec BuildNode::spec() {
       .param(ParamSpec::real("clamp_max", 0.971).range(0.5, 1.0).describe("upper clamping probability"))
       .param(ParamSpec::real("max_range", -1.0).at_least(-1.0).with_unit("m")
                  .describe("raycast: rays longer than this are cut and carve free space only; -1: unlimited"))
+      .param(ParamSpec::real("keep_radius", 0).at_least(0).with_unit("m")
+                 .describe("drop every voxel whose centre is farther than this from the frame's origin, after "
+                           "building: the robot's reach for a ray-cast map, whose rays start far away; 0: keep all"))
       .param(ParamSpec::string("frame", "base_link").describe("the frame the input must be in (the robot base)"))
       .describe("The map MoveIt gets: build it in the robot's base frame, after filter.transform, filter.crop, "
                 "filter.voxel_grid and robot.self_filter. Reports occupied and free cells (finest voxels), "
@@ -37,6 +40,7 @@ BuildNode::BuildNode(const Params& p) {
     max_range_ = p.get<double>("max_range");
     if (max_range_ < 0 && max_range_ != -1.0) throw ParamError("max_range", "max_range must be -1 or >= 0");
   }
+  keep_radius_ = p.get<double>("keep_radius");
   if (model_.clamp_min >= model_.clamp_max) throw ParamError("clamp_min", "clamp_min must be below clamp_max");
   frame_ = p.get<std::string>("frame");
 }
@@ -69,6 +73,7 @@ void BuildNode::run(Context& ctx) {
     ctx.metric("endpoints", std::int64_t(st.endpoints));
   }
   ctx.metric("leaf", leaf_);
+  if (keep_radius_ > 0) ctx.metric("cropped_cells", static_cast<std::int64_t>(crop_to_sphere(*tree, keep_radius_)));
   publish_map(ctx, std::move(tree), frame_);
 }
 

@@ -19,6 +19,7 @@ class BuildNode final : public Node {
   double leaf_ = 0.05;
   SensorModel model_;
   double max_range_ = -1.0;
+  double keep_radius_ = 0;
   std::string frame_;
 };
 

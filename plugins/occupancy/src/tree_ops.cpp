@@ -1,6 +1,7 @@
 #include "tree_ops.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "key_table.hpp"
 
@@ -103,6 +104,49 @@ void set_node(octomap::OcTree& tree, const octomap::OcTreeKey& key, unsigned dep
   }
   collapse(tree, node);
   node->setLogOdds(log_odds);
+}
+
+namespace {
+
+// Copies the cube (centre c, half size h, at `depth`) holding `log_odds` into `out` where it lies within the
+// sphere: whole when all of it does, split into its eight children when it straddles, dropped when outside; a
+// finest cell goes by its centre. Returns the finest cells dropped.
+std::uint64_t copy_within(octomap::OcTree& out, const octomap::point3d& c, double h, unsigned depth, float log_odds,
+                          double r2) {
+  const unsigned D = out.getTreeDepth();
+  double near2 = 0, far2 = 0;
+  for (int a = 0; a < 3; ++a) {
+    const double lo = std::abs(double(c(a))) - (depth == D ? 0.0 : h), hi = std::abs(double(c(a))) + h;
+    near2 += lo > 0 ? lo * lo : 0;
+    far2 += hi * hi;
+  }
+  if (near2 > r2) return std::uint64_t(1) << (3 * (D - depth));
+  if (far2 <= r2 || depth == D) {
+    set_node(out, out.coordToKey(c, depth), depth, log_odds);
+    return 0;
+  }
+  std::uint64_t dropped = 0;
+  const double q = h / 2;
+  for (int i = 0; i < 8; ++i) {
+    const octomap::point3d child(c.x() + ((i & 1) ? q : -q), c.y() + ((i & 2) ? q : -q), c.z() + ((i & 4) ? q : -q));
+    dropped += copy_within(out, child, q, depth + 1, log_odds, r2);
+  }
+  return dropped;
+}
+
+}  // namespace
+
+std::uint64_t crop_to_sphere(octomap::OcTree& tree, double radius) {
+  // Built afresh rather than by deleteNode, whose pruned-node handling trips liboctomap's own assertions here.
+  auto out = make_tree_like(tree, tree.getResolution());
+  std::uint64_t dropped = 0;
+  for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it)
+    dropped += copy_within(*out, it.getCoordinate(), it.getSize() / 2, it.getDepth(), it->getLogOdds(),
+                           radius * radius);
+  out->updateInnerOccupancy();
+  out->prune();
+  tree.swapContent(*out);
+  return dropped;
 }
 
 CellCounts count_cells(const octomap::OcTree& tree) {

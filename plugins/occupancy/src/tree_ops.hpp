@@ -33,6 +33,11 @@ void insert_sorted_cells(octomap::OcTree& tree, const std::vector<std::pair<std:
 // updated: call tree.updateInnerOccupancy() after a batch.
 void set_node(octomap::OcTree& tree, const octomap::OcTreeKey& key, unsigned depth, float log_odds);
 
+// Deletes every finest cell whose centre is farther than `radius` from the origin (the robot base, for its reach),
+// splitting coarse leaves that straddle the sphere; inner nodes are updated and the tree pruned. Returns the
+// number of finest cells deleted.
+std::uint64_t crop_to_sphere(octomap::OcTree& tree, double radius);
+
 struct CellCounts {
   std::uint64_t occupied = 0;  // finest-resolution cells
   std::uint64_t free = 0;

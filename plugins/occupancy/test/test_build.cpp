@@ -119,3 +119,34 @@ TEST(Raycast, RejectsBadScan) {
     EXPECT_STREQ(e.what(), "scans: scan 0: point 1 is not finite");
   }
 }
+
+// Cropping to the reach keeps exactly the finest cells whose centres are within the radius, coarse free leaves
+// across the sphere included (they are split, not kept or dropped whole).
+TEST(Crop, KeepsTheCellsWithinTheRadius) {
+  std::vector<std::vector<Eigen::Vector3f>> clouds;
+  std::vector<RayScan> scans;
+  for (unsigned i = 0; i < 3; ++i) clouds.push_back(room::scan(room::origin(i), 3000, 40 + i));
+  for (unsigned i = 0; i < 3; ++i) scans.push_back({room::origin(i), clouds[i]});
+  auto tree = raycast_scans(scans, 0.1, {}, -1, 2, "s");
+  const double radius = 1.3;
+  // Every finest cell of the uncropped tree, counted by which side of the sphere its centre lies.
+  std::uint64_t in_occupied = 0, in_free = 0, out = 0;
+  for (auto it = tree->begin_leafs(), end = tree->end_leafs(); it != end; ++it) {
+    const double h = it.getSize() / 2, step = tree->getResolution();
+    const auto c = it.getCoordinate();
+    for (double x = c.x() - h + step / 2; x < c.x() + h; x += step)
+      for (double y = c.y() - h + step / 2; y < c.y() + h; y += step)
+        for (double z = c.z() - h + step / 2; z < c.z() + h; z += step) {
+          if (x * x + y * y + z * z > radius * radius) ++out;
+          else if (tree->isNodeOccupied(*it)) ++in_occupied;
+          else ++in_free;
+        }
+  }
+  ASSERT_GT(out, 0u);
+  ASSERT_GT(in_free, 0u);
+  const std::uint64_t dropped = crop_to_sphere(*tree, radius);
+  EXPECT_EQ(dropped, out);
+  const CellCounts after = count_cells(*tree);
+  EXPECT_EQ(after.occupied, in_occupied);
+  EXPECT_EQ(after.free, in_free);
+}

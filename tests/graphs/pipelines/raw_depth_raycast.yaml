@@ -2,7 +2,8 @@ cellmap: 1
 description: >
   Free-space ray casting from YAML: the fuser's scans turned z-up with its cloud (one copy, shared), the robot
   found in the cleaned map, its own points taken out of the scans, the scans moved into the robot's base frame
-  and ray-cast into an OctoMap; measured against the simulated cuboid like the marking pipeline.
+  and ray-cast into an OctoMap kept to the robot's reach (1.3 m); measured against the simulated cuboid like
+  the marking pipeline.
 params:
   graphs: ../../../graphs
   data: ../../../../shared/data
@@ -47,7 +48,7 @@ nodes:
   - id: build
     type: occupancy.build
     inputs: {scans: to_base.scans}
-    params: {mode: raycast, leaf: "${leaf}", max_range: 3.5}
+    params: {mode: raycast, leaf: "${leaf}", max_range: 3.5, keep_radius: 1.3}
   - id: voxels
     type: eval.voxels
     inputs: {map: build.occupancy, objects: sim.objects}
