@@ -120,14 +120,21 @@ TEST(Raycast, RejectsBadScan) {
   }
 }
 
+// `n` room scans of `points` points each, from the room's first origins; the clouds stay alive with the scans.
+struct RoomScans {
+  std::vector<std::vector<Eigen::Vector3f>> clouds;
+  std::vector<RayScan> scans;
+  RoomScans(unsigned n, std::size_t points, unsigned seed) {
+    for (unsigned i = 0; i < n; ++i) clouds.push_back(room::scan(room::origin(i), points, seed + i));
+    for (unsigned i = 0; i < n; ++i) scans.push_back({room::origin(i), clouds[i]});
+  }
+};
+
 // Cropping to the reach keeps exactly the finest cells whose centres are within the radius, coarse free leaves
 // across the sphere included (they are split, not kept or dropped whole).
 TEST(Crop, KeepsTheCellsWithinTheRadius) {
-  std::vector<std::vector<Eigen::Vector3f>> clouds;
-  std::vector<RayScan> scans;
-  for (unsigned i = 0; i < 3; ++i) clouds.push_back(room::scan(room::origin(i), 3000, 40 + i));
-  for (unsigned i = 0; i < 3; ++i) scans.push_back({room::origin(i), clouds[i]});
-  auto tree = raycast_scans(scans, 0.1, {}, -1, 2, "s");
+  const RoomScans room_scans(3, 3000, 40);
+  auto tree = raycast_scans(room_scans.scans, 0.1, {}, -1, 2, "s");
   const double radius = 1.3;
   // Every finest cell of the uncropped tree, counted by which side of the sphere its centre lies.
   std::uint64_t in_occupied = 0, in_free = 0, out = 0;
