@@ -28,15 +28,13 @@ PinholeIntrinsics read_open3d_intrinsics(const std::filesystem::path& file) {
     k.height = j.at("height").get<int>();
     const auto m = j.at("intrinsic_matrix").get<std::vector<double>>();
     if (m.size() != 9) throw Error(fmt::format("{}: intrinsic_matrix has {} values, expected 9", what, m.size()));
-    k.fx = m[0];
-    k.fy = m[4];
-    k.cx = m[6];
-    k.cy = m[7];
+    k.camera = {m[0], m[4], m[6], m[7]};
   } catch (const nlohmann::json::exception& e) {
     throw Error(fmt::format("{}: {}", what, e.what()));
   }
-  if (k.width <= 0 || k.height <= 0 || !(k.fx > 0) || !(k.fy > 0))
-    throw Error(fmt::format("{}: implausible intrinsics {}x{}, fx {}, fy {}", what, k.width, k.height, k.fx, k.fy));
+  if (k.width <= 0 || k.height <= 0 || !(k.camera.fx > 0) || !(k.camera.fy > 0))
+    throw Error(fmt::format("{}: implausible intrinsics {}x{}, fx {}, fy {}", what, k.width, k.height, k.camera.fx,
+                            k.camera.fy));
   return k;
 }
 
@@ -89,19 +87,19 @@ std::shared_ptr<DepthSequence> read_depth_folder(const DepthFolderOptions& o) {
       throw Error(o.folder.string() + ": no *.depth.png frames (7-Scenes layout); set trajectory for Redwood");
   }
 
-  double fx = o.fx, fy = o.fy, cx = o.cx, cy = o.cy;
+  Pinhole camera = o.camera;
   store->size = png_size(store->items.front().depth, store->items.front().depth.string());
   if (o.intrinsics) {
     const auto k = read_open3d_intrinsics(*o.intrinsics);
     if (k.width != store->size.width || k.height != store->size.height)
       throw Error(fmt::format("{}: intrinsics are for {}x{}, the images are {}x{}", o.intrinsics->string(), k.width,
                               k.height, store->size.width, store->size.height));
-    fx = k.fx; fy = k.fy; cx = k.cx; cy = k.cy;
+    camera = k.camera;
   }
   auto seq = std::make_shared<DepthSequence>();
   seq->width = store->size.width;
   seq->height = store->size.height;
-  seq->rays = pinhole_rays(seq->width, seq->height, fx, fy, cx, cy);
+  seq->rays = pinhole_rays(seq->width, seq->height, camera);
   seq->depth_scale = o.depth_scale;
   seq->range_along_ray = false;
   for (std::size_t i = 0; i < store->items.size(); ++i) {

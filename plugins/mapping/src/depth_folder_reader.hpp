@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "cellmap/types/depth.hpp"
+#include "ray_tables.hpp"
 
 namespace cellmap::mapping {
 
@@ -16,7 +17,7 @@ struct DepthFolderOptions {
   std::filesystem::path folder;
   std::optional<std::filesystem::path> trajectory;
   std::optional<std::filesystem::path> intrinsics;
-  double fx = 525.0, fy = 525.0, cx = 319.5, cy = 239.5;
+  Pinhole camera;  // read only without `intrinsics`
   double depth_scale = 0.001;
 };
 
@@ -24,7 +25,7 @@ std::shared_ptr<DepthSequence> read_depth_folder(const DepthFolderOptions& optio
 
 struct PinholeIntrinsics {
   int width = 0, height = 0;
-  double fx = 0, fy = 0, cx = 0, cy = 0;
+  Pinhole camera;
 };
 // Open3D's PinholeCameraIntrinsic JSON: width, height and a column-major 3x3 `intrinsic_matrix`.
 PinholeIntrinsics read_open3d_intrinsics(const std::filesystem::path& file);

@@ -78,5 +78,8 @@ class DepthFuserNode final : public Node {
 
 // Figures every depth reader reports.
 void report_sequence(Context& ctx, const DepthSequence& seq);
+// fx, fy, cx, cy of the readers that take a pinhole camera as parameters, declared and read in one place.
+NodeSpec& add_pinhole_params(NodeSpec& spec);
+Pinhole read_pinhole_params(const Params& p);
 
 }  // namespace cellmap::mapping

@@ -7,8 +7,13 @@
 
 namespace cellmap::mapping {
 
-// z-depth camera: ray of pixel (u, v) is ((u - cx) / fx, (v - cy) / fy, 1), u the column, pixel centres at integers.
-std::vector<Eigen::Vector3f> pinhole_rays(int width, int height, double fx, double fy, double cx, double cy);
+// A z-depth pinhole camera in pixels; the defaults are the Kinect v1's (TUM, Redwood).
+struct Pinhole {
+  double fx = 525.0, fy = 525.0, cx = 319.5, cy = 239.5;
+};
+
+// Ray of pixel (u, v) is ((u - cx) / fx, (v - cy) / fy, 1), u the column, pixel centres at integers.
+std::vector<Eigen::Vector3f> pinhole_rays(int width, int height, const Pinhole& k);
 
 // StreamRecorder `*_lut.bin`: width*height float32 (x, y, z) unit rays, row-major. A ray with z = 0 (or not
 // finite) is a pixel that never measures and becomes the zero ray. Throws Error for a file of the wrong size.

@@ -3,7 +3,7 @@
 namespace cellmap::mapping {
 
 NodeSpec ReadDepthFolderNode::spec() {
-  return NodeSpec("mapping.read_depth_folder", "Folder of depth PNGs with one camera-to-world pose per frame")
+  NodeSpec spec = NodeSpec("mapping.read_depth_folder", "Folder of depth PNGs with one camera-to-world pose per frame")
       .describe(
           "Redwood/Open3D layout: set `trajectory` to the .log (\"i j n\" then 4 rows per frame); the images are "
           "the folder's PNGs (or its depth/ subfolder's), sorted by name. 7-Scenes layout: leave `trajectory` "
@@ -14,12 +14,9 @@ NodeSpec ReadDepthFolderNode::spec() {
       .param(ParamSpec::input_path("trajectory").make_optional().describe("Redwood .log trajectory"))
       .param(ParamSpec::input_path("intrinsics").make_optional()
                  .describe("Open3D PinholeCameraIntrinsic JSON (e.g. camera_primesense.json)"))
-      .param(ParamSpec::real("fx", 525.0).at_least(1e-6).with_unit("px").describe("focal length x"))
-      .param(ParamSpec::real("fy", 525.0).at_least(1e-6).with_unit("px").describe("focal length y"))
-      .param(ParamSpec::real("cx", 319.5).with_unit("px").describe("principal point x (column)"))
-      .param(ParamSpec::real("cy", 239.5).with_unit("px").describe("principal point y (row)"))
       .param(ParamSpec::real("depth_scale", 0.001).range(1e-9, 1).with_unit("m/unit")
                  .describe("metres per depth unit (Redwood, 7-Scenes: 0.001)"));
+  return add_pinhole_params(spec);
 }
 
 ReadDepthFolderNode::ReadDepthFolderNode(const Params& p) {
@@ -28,10 +25,7 @@ ReadDepthFolderNode::ReadDepthFolderNode(const Params& p) {
   if (p.has("intrinsics")) {
     options_.intrinsics = p.get<std::filesystem::path>("intrinsics");
   } else {
-    options_.fx = p.get<double>("fx");
-    options_.fy = p.get<double>("fy");
-    options_.cx = p.get<double>("cx");
-    options_.cy = p.get<double>("cy");
+    options_.camera = read_pinhole_params(p);
   }
   options_.depth_scale = p.get<double>("depth_scale");
 }

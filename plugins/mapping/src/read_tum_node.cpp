@@ -3,7 +3,7 @@
 namespace cellmap::mapping {
 
 NodeSpec ReadTumNode::spec() {
-  return NodeSpec("mapping.read_tum", "TUM RGB-D depth sequence with groundtruth poses")
+  NodeSpec spec = NodeSpec("mapping.read_tum", "TUM RGB-D depth sequence with groundtruth poses")
       .describe(
           "Frames from `depth_list` (\"timestamp path\" lines; when absent, depth/<timestamp>.png), each with the "
           "groundtruth pose (\"timestamp tx ty tz qx qy qz qw\") nearest in time within `tolerance`. Pinhole "
@@ -14,12 +14,9 @@ NodeSpec ReadTumNode::spec() {
       .param(ParamSpec::string("groundtruth", "groundtruth.txt").describe("pose file, relative to folder"))
       .param(ParamSpec::real("tolerance", 0.02).range(0, 10).with_unit("s")
                  .describe("largest time between a frame and its pose"))
-      .param(ParamSpec::real("fx", 525.0).at_least(1e-6).with_unit("px").describe("focal length x"))
-      .param(ParamSpec::real("fy", 525.0).at_least(1e-6).with_unit("px").describe("focal length y"))
-      .param(ParamSpec::real("cx", 319.5).with_unit("px").describe("principal point x (column)"))
-      .param(ParamSpec::real("cy", 239.5).with_unit("px").describe("principal point y (row)"))
       .param(ParamSpec::real("depth_scale", 0.0002).range(1e-9, 1).with_unit("m/unit")
                  .describe("metres per depth unit"));
+  return add_pinhole_params(spec);
 }
 
 ReadTumNode::ReadTumNode(const Params& p) {
@@ -27,10 +24,7 @@ ReadTumNode::ReadTumNode(const Params& p) {
   options_.depth_list = p.get<std::string>("depth_list");
   options_.groundtruth = p.get<std::string>("groundtruth");
   options_.tolerance = p.get<double>("tolerance");
-  options_.fx = p.get<double>("fx");
-  options_.fy = p.get<double>("fy");
-  options_.cx = p.get<double>("cx");
-  options_.cy = p.get<double>("cy");
+  options_.camera = read_pinhole_params(p);
   options_.depth_scale = p.get<double>("depth_scale");
 }
 

@@ -69,7 +69,7 @@ std::shared_ptr<DepthSequence> read_tum(const TumOptions& o) {
   auto seq = std::make_shared<DepthSequence>();
   seq->width = store->size.width;
   seq->height = store->size.height;
-  seq->rays = pinhole_rays(seq->width, seq->height, o.fx, o.fy, o.cx, o.cy);
+  seq->rays = pinhole_rays(seq->width, seq->height, o.camera);
   seq->depth_scale = o.depth_scale;
   seq->range_along_ray = false;
   for (const auto& f : listed) {

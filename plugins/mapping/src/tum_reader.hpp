@@ -4,6 +4,7 @@
 #include <string>
 
 #include "cellmap/types/depth.hpp"
+#include "ray_tables.hpp"
 
 namespace cellmap::mapping {
 
@@ -16,7 +17,7 @@ struct TumOptions {
   std::string depth_list = "depth.txt";
   std::string groundtruth = "groundtruth.txt";
   double tolerance = 0.02;
-  double fx = 525.0, fy = 525.0, cx = 319.5, cy = 239.5;
+  Pinhole camera;
   double depth_scale = 1.0 / 5000.0;
 };
 
