@@ -2,7 +2,7 @@
 #   Builds the plugin library libcellmap_NAME.so into the plugin folder the runner searches. It is an ordinary
 #   shared library, so the plugin's own tests can link it and call its functions directly.
 # cellmap_add_plugin_test(NAME SOURCES src... [LIBRARIES lib...])
-#   A GoogleTest executable registered with CTest (run from the source tree's root, so ../shared/data resolves).
+#   A GoogleTest executable registered with CTest (run from the source tree's root, so tests/data resolves).
 # cellmap_add_fixtures(NAME DIR)
 #   Registers `cellmap check DIR` as a CTest test: every *.fixture.yaml in DIR runs through the real runner.
 # Used in-tree and, installed, by third-party plugins (find_package(cellmap)).

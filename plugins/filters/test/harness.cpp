@@ -18,7 +18,7 @@ spdlog::logger& Harness::log() {
 
 std::string data_dir() {
   const char* src = std::getenv("CELLMAP_SOURCE_DIR");
-  return std::string(src ? src : ".") + "/../shared/data/clouds/pcl-test/";
+  return std::string(src ? src : ".") + "/tests/data/clouds/pcl-test/";
 }
 
 TestCloud load_test_cloud(const std::string& name) {

@@ -54,7 +54,7 @@ std::unique_ptr<T> make_node(const std::map<std::string, ParamValue>& values) {
   return node;
 }
 
-// A PCL test cloud, NaNs removed, as PCL and as our type. `name` is relative to ../shared/data/clouds/pcl-test.
+// A PCL test cloud, NaNs removed, as PCL and as our type. `name` is relative to tests/data/clouds/pcl-test.
 struct TestCloud {
   pcl::PointCloud<pcl::PointXYZ>::Ptr pcl;
   PointCloud ours;

@@ -15,7 +15,7 @@ namespace fs = std::filesystem;
 namespace {
 
 fs::path largest_cloud() {
-  fs::path dir = fs::path("..") / "shared" / "data" / "clouds" / "pcl-test";
+  fs::path dir = fs::path("tests") / "data" / "clouds" / "pcl-test";
   if (const char* s = std::getenv("CELLMAP_SOURCE_DIR")) dir = fs::path(s) / dir;
   fs::path best;
   std::uintmax_t size = 0;

@@ -14,10 +14,10 @@ namespace iotest {
 
 fs::path data_dir() {
   if (const char* s = std::getenv("CELLMAP_SOURCE_DIR")) {
-    const fs::path p = fs::path(s) / ".." / "shared" / "data";
+    const fs::path p = fs::path(s) / "tests" / "data";
     if (fs::exists(p)) return p;
   }
-  return fs::path("..") / "shared" / "data";
+  return fs::path("tests") / "data";
 }
 
 fs::path pcl_test(const std::string& name) { return data_dir() / "clouds" / "pcl-test" / name; }

@@ -11,7 +11,7 @@ namespace iotest {
 
 namespace fs = std::filesystem;
 
-// ../shared/data from the repository root (ctest runs there; CELLMAP_SOURCE_DIR says where it is).
+// tests/data from the repository root (ctest runs there; CELLMAP_SOURCE_DIR says where it is).
 fs::path data_dir();
 fs::path pcl_test(const std::string& name);
 // A fresh empty folder under the system temp dir, removed at exit.

@@ -135,7 +135,7 @@ std::vector<std::vector<std::uint16_t>> depth_frames() {
 
 DepthSequence memory_sequence() {
   static const auto frames = depth_frames();
-  const auto cal = read_hl2ss_calibration("../shared/data/hololens2/longthrow-calibration/calibration/rm_depth_longthrow", W, H);
+  const auto cal = read_hl2ss_calibration("tests/data/hololens2/longthrow-calibration/calibration/rm_depth_longthrow", W, H);
   DepthSequence s;
   s.width = W;
   s.height = H;

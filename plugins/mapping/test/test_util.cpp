@@ -14,7 +14,7 @@ namespace cellmap::mapping::test {
 std::filesystem::path data_dir() {
   const char* src = std::getenv("CELLMAP_SOURCE_DIR");
   const std::filesystem::path root = src ? std::filesystem::path(src) : std::filesystem::current_path();
-  return root / ".." / "shared" / "data";
+  return root / "tests" / "data";
 }
 
 std::filesystem::path fresh_dir(const std::string& name) {

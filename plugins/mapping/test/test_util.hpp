@@ -7,7 +7,7 @@
 
 namespace cellmap::mapping::test {
 
-// ../shared/data from the repository root (tests run there; CELLMAP_SOURCE_DIR says where it is).
+// tests/data from the repository root (tests run there; CELLMAP_SOURCE_DIR says where it is).
 std::filesystem::path data_dir();
 // An empty folder for one test, removed at the start of the next run.
 std::filesystem::path fresh_dir(const std::string& name);

@@ -9,8 +9,8 @@ namespace cellmap::robot::test {
 namespace fs = std::filesystem;
 
 fs::path shared_data() {
-  if (const char* src = std::getenv("CELLMAP_SOURCE_DIR")) return fs::path(src) / ".." / "shared" / "data";
-  return fs::path("..") / "shared" / "data";
+  if (const char* src = std::getenv("CELLMAP_SOURCE_DIR")) return fs::path(src) / "tests" / "data";
+  return fs::path("tests") / "data";
 }
 fs::path robots_dir() { return shared_data() / "robots" / "example-robot-data"; }
 fs::path ur5_urdf() { return robots_dir() / "robots/ur_description/urdf/ur5_robot.urdf"; }

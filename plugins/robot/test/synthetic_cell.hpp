@@ -12,7 +12,7 @@
 
 namespace cellmap::robot::test {
 
-// ../shared/data, found from CELLMAP_SOURCE_DIR or the working directory (the repo root in CTest).
+// tests/data, found from CELLMAP_SOURCE_DIR or the working directory (the repo root in CTest).
 std::filesystem::path shared_data();
 std::filesystem::path robots_dir();  // .../robots/example-robot-data
 std::filesystem::path ur5_urdf();

@@ -21,7 +21,7 @@ robot: {position: [0, 0, 0]}
 static void BM_SimulateCell90Frames(benchmark::State& state) {
   const auto cell = cellmap::sim::parse_cell(kCell, "bench.yaml");
   cellmap::sim::SimParams p;
-  p.calibration = "../shared/data/hololens2/longthrow-calibration/calibration/rm_depth_longthrow";
+  p.calibration = "tests/data/hololens2/longthrow-calibration/calibration/rm_depth_longthrow";
   for (auto _ : state) {
     auto r = cellmap::sim::simulate(cell, nullptr, p, 2);
     benchmark::DoNotOptimize(r.valid);

@@ -24,7 +24,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const fs::path kCalibration = "../shared/data/hololens2/longthrow-calibration/calibration/rm_depth_longthrow";
+const fs::path kCalibration = "tests/data/hololens2/longthrow-calibration/calibration/rm_depth_longthrow";
 
 const char* kCell = R"(name: test_cell
 floor: {size: [5, 5], center: [0.5, 0]}

@@ -1,7 +1,7 @@
 cellmap: 1
 description: Two independent branches from one reader; they run in parallel.
 params:
-  data: ../../../../shared/data
+  data: ../../../tests/data
 nodes:
   - id: bunny
     type: io.read_cloud

@@ -1,7 +1,7 @@
 cellmap: 1
 description: Reads PCL's organized table scene (binary_compressed PCD), summarises and writes it through a shared sub-graph.
 params:
-  data: ../../../../shared/data
+  data: ../../../tests/data
   cloud: ${data}/clouds/pcl-test/table_scene_mug_stereo_textured.pcd
 nodes:
   - id: read

@@ -1,6 +1,6 @@
 graph: read_write.yaml
 set:
-  cloud: ../../../../shared/data/clouds/pcl-test/bunny.pcd
+  cloud: ../../../tests/data/clouds/pcl-test/bunny.pcd
 expect:
   metrics:
     read.points: {equals: 397}

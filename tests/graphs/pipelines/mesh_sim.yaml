@@ -4,7 +4,7 @@ description: >
   measured against the simulation's ground truth.
 params:
   graphs: ../../../graphs
-  data: ../../../../shared/data
+  data: ../../../tests/data
   frames: 30
 nodes:
   - id: robot

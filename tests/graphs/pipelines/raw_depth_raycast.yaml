@@ -6,7 +6,7 @@ description: >
   the marking pipeline.
 params:
   graphs: ../../../graphs
-  data: ../../../../shared/data
+  data: ../../../tests/data
   frames: 30
   leaf: 0.05
 nodes:

@@ -1,6 +1,6 @@
 cellmap: 1
 params:
-  data: ../../../../../shared/data
+  data: ../../../../tests/data
 nodes:
   - id: read
     type: io.read_cloud

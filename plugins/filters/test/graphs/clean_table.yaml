@@ -1,7 +1,7 @@
 cellmap: 1
 description: The paper's cleaning chain on PCL's real table scene; the table is found and the mug's base projected onto it.
 params:
-  data: ../../../../../shared/data
+  data: ../../../../tests/data
   cloud: ${data}/clouds/pcl-test/table_scene_mug_stereo_textured.pcd
 nodes:
   - id: read

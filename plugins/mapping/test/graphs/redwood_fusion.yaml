@@ -1,7 +1,7 @@
 cellmap: 1
 description: The 5 Redwood (Augmented ICL-NUIM) frames with their trajectory.log, fused.
 params:
-  data: ../../../../../shared/data
+  data: ../../../../tests/data
   icp: false
 nodes:
   - id: read

@@ -1,7 +1,7 @@
 cellmap: 1
 description: The UR5 from example-robot-data, posed and sampled.
 params:
-  data: ../../../../../shared/data
+  data: ../../../../tests/data
 nodes:
   - id: model
     type: robot.model

@@ -1,6 +1,6 @@
 cellmap: 1
 params:
-  data: ../../../../../shared/data
+  data: ../../../../tests/data
 nodes:
   - id: model
     type: robot.model

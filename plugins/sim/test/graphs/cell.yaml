@@ -1,7 +1,7 @@
 cellmap: 1
 description: A synthetic cell rendered along a short walk; recording, spatial mesh and ground truth written.
 params:
-  data: ../../../../../shared/data
+  data: ../../../../tests/data
   frames: 12
 nodes:
   - id: sim

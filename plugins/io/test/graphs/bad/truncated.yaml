@@ -3,7 +3,7 @@ description: A PCD whose data stops after 3 of its 10 points fails the run; the 
 nodes:
   - id: good
     type: io.read_cloud
-    params: {path: ../../../../../../shared/data/clouds/pcl-test/bunny.pcd}
+    params: {path: ../../../../../tests/data/clouds/pcl-test/bunny.pcd}
   - id: write_good
     type: io.write_cloud
     inputs: {cloud: good.cloud}

@@ -3,7 +3,7 @@ description: XYZ has no encodings, so a set `encoding` is never read and the gra
 nodes:
   - id: read
     type: io.read_cloud
-    params: {path: ../../../../../../shared/data/clouds/pcl-test/bunny.pcd}
+    params: {path: ../../../../../tests/data/clouds/pcl-test/bunny.pcd}
   - id: write
     type: io.write_cloud
     inputs: {cloud: read.cloud}

@@ -1,7 +1,7 @@
 cellmap: 1
 description: A laser scan as E57 (libe57.org's bunny, scaled 32-bit integers) read and written as PCD, as a ground truth for eval.
 params:
-  data: ../../../../../../shared/data
+  data: ../../../../../tests/data
 nodes:
   - id: read
     type: io.read_cloud

@@ -1,7 +1,7 @@
 cellmap: 1
 description: PCL's cube.ply as a mesh, written as OBJ and binary STL.
 params:
-  data: ../../../../../../shared/data
+  data: ../../../../../tests/data
 nodes:
   - id: read
     type: io.read_mesh

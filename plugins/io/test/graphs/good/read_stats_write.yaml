@@ -1,7 +1,7 @@
 cellmap: 1
 description: PCL's organized table scene (binary_compressed, NaNs dropped) through stats to PCD and PLY.
 params:
-  data: ../../../../../../shared/data
+  data: ../../../../../tests/data
 nodes:
   - id: read
     type: io.read_cloud
