@@ -31,7 +31,6 @@ set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
 set(CELLMAP_PLUGIN_SUBDIR ${CMAKE_INSTALL_LIBDIR}/cellmap/plugins)
 set(CELLMAP_PLUGIN_OUTPUT_DIR ${PROJECT_BINARY_DIR}/${CELLMAP_PLUGIN_SUBDIR})
-set(CELLMAP_SHARED_DATA ${PROJECT_SOURCE_DIR}/tests/data)
 
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
@@ -67,6 +66,10 @@ foreach(list_file ${cellmap_plugin_lists})
   endif()
   add_subdirectory(${dir})
 endforeach()
+
+# `runtime`: the runner and every plugin, without tests or benchmarks; what the demo runs (.ci/demo builds it).
+get_property(cellmap_plugin_targets GLOBAL PROPERTY CELLMAP_PLUGIN_TARGETS)
+add_custom_target(runtime DEPENDS cellmap ${cellmap_plugin_targets})
 
 if(CELLMAP_BUILD_TESTS)
   add_subdirectory(tests)

@@ -7,8 +7,11 @@ params:
   recording: ../cellmap-out/demo/cell/recording
   stride: 1
   icp: false
-  seed_file: cells/demo_seed.yaml
+  seed_file: cells/demo_seed.yaml      # the seed hologram's pose: where registration starts
+  robot: cells/demo_robot.yaml        # sub-graph: robot.model with the URDF and the joint values
   urdf: robots/cellbot/cellbot.urdf
+  zones: cells/demo_zones.yaml        # safety zones (zones.read), robot base frame
+  edits: cells/demo_edits.yaml        # the user's voxel edits (occupancy.read_edits), robot base frame
   clean: common/clean.yaml    # common/clean_basic.yaml: without MLS and planes
 outputs:
   map: clean.cloud
@@ -31,13 +34,14 @@ nodes:
     include: "${clean}"
     inputs: {cloud: zup.cloud}
   - id: robot
-    include: cells/demo_robot.yaml
+    include: "${robot}"
     params: {urdf: "${urdf}"}
   - id: seed
     type: robot.seed
     params: {file: "${seed_file}"}
   - id: workspace
     include: common/workspace.yaml
+    params: {zones: "${zones}", edits: "${edits}"}
     inputs: {cloud: clean.cloud, robot_cloud: robot.cloud, seed: seed.transform}
   - id: write_map
     type: io.write_cloud

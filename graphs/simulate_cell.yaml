@@ -6,10 +6,12 @@ params:
   cell: cells/demo_cell.yaml
   frames: 90
   seed: 1
+  # One real HoloLens 2's long-throw ray table (hl2ss layout): the depth frames are rendered through it.
+  calibration: ../tests/data/hololens2/longthrow-calibration/calibration/rm_depth_longthrow
 nodes:
   - id: robot
     include: cells/demo_robot.yaml
   - id: sim
     type: sim.cell
     inputs: {robot: robot.robot}
-    params: {description: "${cell}", frames: "${frames}", seed: "${seed}"}
+    params: {description: "${cell}", frames: "${frames}", seed: "${seed}", calibration: "${calibration}"}

@@ -10,6 +10,7 @@
 
 #include "cellmap/engine/engine.hpp"
 #include "cellmap/version.hpp"
+#include "new_cell.hpp"
 
 namespace fs = std::filesystem;
 using cellmap::engine::Engine;
@@ -80,6 +81,8 @@ int main(int argc, char** argv) {
   auto* check = app.add_subcommand("check", "Run every *.fixture.yaml below a folder and report pass or fail");
   check->add_option("dir", check_dir, "Folder of fixtures")->required()->check(CLI::ExistingDirectory);
   check->add_option("-j,--jobs", jobs, "Threads for each run")->check(CLI::Range(1, 1024));
+  cellmap::runner::NewCellOptions cell;
+  auto* new_cell = cellmap::runner::add_new_cell_command(app, cell);
 
   try {
     app.parse(argc, argv);
@@ -107,6 +110,16 @@ int main(int argc, char** argv) {
     req.out_dir = out_dir;
     req.jobs = jobs;
     if (run->parsed()) return engine.run(req, std::cout, std::cerr);
+    if (new_cell->parsed()) {
+      req.graph = cellmap::runner::write_new_cell(cell, std::cout);
+      req.validate_only = true;
+      const int rc = engine.run(req, std::cout, std::cerr);
+      if (rc == 0)
+        std::cout << "next: fill in " << (req.graph.parent_path() / "seed.yaml").string() << ", then
+  cellmap run "
+                  << req.graph.string() << " --out " << (req.graph.parent_path() / "out").string() << "\n";
+      return rc;
+    }
     if (validate->parsed()) {
       req.validate_only = true;
       return engine.run(req, std::cout, std::cerr);

@@ -9,3 +9,6 @@ set_tests_properties(sdk.out_of_tree_plugin PROPERTIES TIMEOUT 300)
 # The demo's graphs end to end, and their files opened by OctoMap's and PCL's own tools.
 add_test(NAME demo.outputs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/demo/demo_outputs.sh $<TARGET_FILE:cellmap> ${PROJECT_SOURCE_DIR})
 set_tests_properties(demo.outputs PROPERTIES TIMEOUT 600)
+
+# Nothing in the tree names a folder outside the repository: a plain clone must pass alone.
+add_test(NAME repo.stands_alone COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/no_outside_paths.sh ${PROJECT_SOURCE_DIR})

@@ -1,6 +1,7 @@
 # cellmap_add_plugin(NAME SOURCES src... [LIBRARIES lib...])
 #   Builds the plugin library libcellmap_NAME.so into the plugin folder the runner searches. It is an ordinary
-#   shared library, so the plugin's own tests can link it and call its functions directly.
+#   shared library, so the plugin's own tests can link it and call its functions directly. Its target is listed
+#   in the global property CELLMAP_PLUGIN_TARGETS (the in-tree `runtime` target builds them all).
 # cellmap_add_plugin_test(NAME SOURCES src... [LIBRARIES lib...])
 #   A GoogleTest executable registered with CTest (run from the source tree's root, so tests/data resolves).
 # cellmap_add_fixtures(NAME DIR)
@@ -10,6 +11,7 @@ function(cellmap_add_plugin name)
   cmake_parse_arguments(P "" "" "SOURCES;LIBRARIES" ${ARGN})
   set(target cellmap_${name})
   add_library(${target} SHARED ${P_SOURCES})
+  set_property(GLOBAL APPEND PROPERTY CELLMAP_PLUGIN_TARGETS ${target})
   if(TARGET cellmap_sdk)
     target_link_libraries(${target} PUBLIC cellmap_sdk)
   else()

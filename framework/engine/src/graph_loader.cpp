@@ -83,13 +83,16 @@ class Loader {
     if (auto v = root["cellmap"]; v && (v.IsScalar() && v.Scalar() != "1"))
       diag_.error(location(fname, v), "graph format version " + v.Scalar() + " is not supported (this runner reads 1)");
 
+    // An override replaces the declaration before later declarations are substituted, so a parameter built
+    // from it (cloud: "${base}/x.pcd") follows a --set of base.
     Scope scope;
     if (auto params = root["params"]) {
       if (!params.IsMap()) diag_.error(location(fname, params), "'params' must be a map of name: value");
       else
         for (const auto& kv : params) {
           const std::string name = kv.first.Scalar();
-          scope[name] = ParamDef{substitute(kv.second, scope, dir).first, location(fname, kv.second), dir};
+          if (auto o = overrides.find(name); o != overrides.end()) scope[name] = o->second;
+          else scope[name] = ParamDef{substitute(kv.second, scope, dir).first, location(fname, kv.second), dir};
         }
     }
     for (const auto& [name, def] : overrides) {

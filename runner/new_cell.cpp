@@ -1,0 +1,179 @@
+#include "new_cell.hpp"
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <ostream>
+
+#include "cellmap/error.hpp"
+#include "cellmap/yaml_reader.hpp"
+
+namespace fs = std::filesystem;
+
+namespace cellmap::runner {
+
+namespace {
+
+fs::path exe_dir() {
+  std::error_code ec;
+  const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+  return ec ? fs::path() : self.parent_path();
+}
+
+// All files are checked before any is written, so a refusal leaves the folder as it was.
+void write_atomically(const fs::path& path, const std::string& text) {
+  const fs::path tmp = path.string() + fmt::format(".tmp-{}", getpid());
+  {
+    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
+    f << text;
+    f.flush();
+    if (!f) {
+      std::error_code ec;
+      fs::remove(tmp, ec);
+      throw Error(fmt::format("{}: cannot write", path.string()));
+    }
+  }
+  fs::rename(tmp, path);
+}
+
+std::string joints_yaml(const std::vector<std::string>& joints) {
+  if (joints.empty()) return "{}";
+  std::string s = "{";
+  for (std::size_t i = 0; i < joints.size(); ++i) {
+    const auto eq = joints[i].find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw Error(fmt::format("--joint {}: expected NAME=RADIANS", joints[i]));
+    const std::string value = joints[i].substr(eq + 1);
+    char* end = nullptr;
+    const double v = std::strtod(value.c_str(), &end);
+    if (value.empty() || *end != '\0' || !std::isfinite(v))
+      throw Error(fmt::format("--joint {}: '{}' is not a finite number of radians", joints[i], value));
+    s += fmt::format("{}{}: {}", i ? ", " : "", yaml_quoted(joints[i].substr(0, eq)), value);
+  }
+  return s + "}";
+}
+
+std::string seed_yaml(const std::vector<double>& seed) {
+  if (seed.empty())
+    return "# Where the robot's base stands in the map (z up, metres), as the seed hologram was placed on the\n"
+           "# headset or as read off the map. Registration starts here and searches about 30 cm and 30 degrees\n"
+           "# around it. FILL IN before the first run: the values below are a placeholder.\n"
+           "position: [0, 0, 0]\n"
+           "orientation: [0, 0, 0, 1]   # qx qy qz qw\n";
+  const double half = seed[3] * M_PI / 360.0;
+  return fmt::format(
+      "# Where the robot's base stands in the map (z up, metres): registration starts here and searches about\n"
+      "# 30 cm and 30 degrees around it. Written by `cellmap new-cell --seed {} {} {} {}` (yaw in degrees).\n"
+      "position: [{}, {}, {}]\n"
+      "orientation: [0, 0, {}, {}]   # qx qy qz qw\n",
+      seed[0], seed[1], seed[2], seed[3], seed[0], seed[1], seed[2], std::sin(half), std::cos(half));
+}
+
+}  // namespace
+
+fs::path shipped_graphs_dir() {
+  if (const char* env = std::getenv("CELLMAP_GRAPHS")) return env;
+  const fs::path installed = exe_dir() / ".." / "share" / "cellmap" / "graphs";
+  if (fs::exists(installed / "cell_raw_depth.yaml")) return installed.lexically_normal();
+  return CELLMAP_SOURCE_GRAPHS;
+}
+
+CLI::App* add_new_cell_command(CLI::App& app, NewCellOptions& o) {
+  auto* c = app.add_subcommand("new-cell",
+                               "Write a folder with a graph for your cell (the shipped raw-depth or mesh pipeline), "
+                               "its robot, a seed to fill in and empty zone and edit files; then validate it");
+  c->add_option("--urdf", o.urdf, "The robot's URDF (package:// meshes are found beside it or on ROS_PACKAGE_PATH)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  auto* rec = c->add_option("--recording", o.recording, "A StreamRecorder recording folder (raw-depth mapping)")
+                  ->check(CLI::ExistingDirectory);
+  auto* mesh = c->add_option("--mesh", o.mesh, "A Device Portal spatial-mapping mesh, OBJ (mesh-sampled mapping)")
+                   ->check(CLI::ExistingFile);
+  rec->excludes(mesh);
+  mesh->excludes(rec);
+  c->add_option("--joint", o.joints, "A joint value as the robot stood during the recording: NAME=RADIANS (repeatable)");
+  c->add_option("--seed", o.seed, "The seed pose in the map: X Y Z YAW_DEGREES (default: a placeholder to fill in)")
+      ->expected(4);
+  c->add_option("--out", o.out, "The cell folder to write")->required();
+  c->add_flag("--force", o.force, "Replace files of an earlier new-cell in that folder");
+  return c;
+}
+
+fs::path write_new_cell(const NewCellOptions& o, std::ostream& out) {
+  if (o.recording.empty() == o.mesh.empty()) throw Error("new-cell: give one of --recording DIR or --mesh FILE");
+  for (double v : o.seed)
+    if (!std::isfinite(v)) throw Error("new-cell: --seed values must be finite numbers");
+  const fs::path graphs = shipped_graphs_dir();
+  const bool raw = !o.recording.empty();
+  const fs::path pipeline = graphs / (raw ? "cell_raw_depth.yaml" : "cell_mesh.yaml");
+  if (!fs::exists(pipeline))
+    throw Error(fmt::format("new-cell: the shipped pipeline {} is missing (set CELLMAP_GRAPHS to the graphs folder)",
+                            pipeline.string()));
+  const fs::path dir = o.out;
+  const fs::path abs_urdf = fs::absolute(o.urdf).lexically_normal();
+  const fs::path abs_input = fs::absolute(raw ? o.recording : o.mesh).lexically_normal();
+
+  const std::string robot = fmt::format(
+      "cellmap: 1\n"
+      "description: The cell's robot as it stood during the recording, posed and sampled for registration.\n"
+      "params:\n"
+      "  urdf: {}\n"
+      "outputs:\n"
+      "  robot: model.robot\n"
+      "  cloud: model.cloud\n"
+      "nodes:\n"
+      "  - id: model\n"
+      "    type: robot.model\n"
+      "    params:\n"
+      "      urdf: \"${{urdf}}\"\n"
+      "      joints: {}   # radians; a joint left out stands at 0 (or its nearer limit)\n"
+      "      density: 20000\n",
+      yaml_quoted(abs_urdf.string()), joints_yaml(o.joints));
+  const std::string graph = fmt::format(
+      "cellmap: 1\n"
+      "description: >\n"
+      "  This cell, mapped by the shipped {} pipeline. Fill in seed.yaml, then:\n"
+      "  cellmap run cell.yaml --out out/   (zones.yaml and edits.yaml start empty; add yours)\n"
+      "params:\n"
+      "  {}: {}\n"
+      "  urdf: {}\n"
+      "nodes:\n"
+      "  - id: cell\n"
+      "    include: {}\n"
+      "    params:\n"
+      "      {}: \"${{{}}}\"\n"
+      "      urdf: \"${{urdf}}\"\n"
+      "      robot: robot.yaml\n"
+      "      seed_file: seed.yaml\n"
+      "      zones: zones.yaml\n"
+      "      edits: edits.yaml\n",
+      raw ? "raw-depth" : "mesh-sampled", raw ? "recording" : "mesh", yaml_quoted(abs_input.string()),
+      yaml_quoted(abs_urdf.string()), yaml_quoted(pipeline.string()), raw ? "recording" : "mesh",
+      raw ? "recording" : "mesh");
+  const std::vector<std::pair<std::string, std::string>> files = {
+      {"cell.yaml", graph},
+      {"robot.yaml", robot},
+      {"seed.yaml", seed_yaml(o.seed)},
+      {"zones.yaml", "# Safety zones in the robot base frame (see `cellmap describe zones.read`). None yet.\n"
+                     "frame: base_link\nzones: []\n"},
+      {"edits.yaml", "# Voxel edits in the robot base frame (see `cellmap describe occupancy.read_edits`). None yet.\n"
+                     "frame: base_link\nedits: []\n"},
+  };
+  if (fs::exists(dir) && !fs::is_directory(dir)) throw Error(fmt::format("new-cell: {} is not a folder", dir.string()));
+  if (!o.force)
+    for (const auto& [name, _] : files)
+      if (fs::exists(dir / name))
+        throw Error(fmt::format("new-cell: {} exists; pass --force to replace the cell's files",
+                                (dir / name).string()));
+  fs::create_directories(dir);
+  for (const auto& [name, text] : files) write_atomically(dir / name, text);
+  out << fmt::format("new-cell: wrote {}/{{cell,robot,seed,zones,edits}}.yaml ({} mapping)\n", dir.string(),
+                     raw ? "raw-depth" : "mesh-sampled");
+  return dir / "cell.yaml";
+}
+
+}  // namespace cellmap::runner

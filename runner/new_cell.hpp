@@ -1,0 +1,34 @@
+// `cellmap new-cell`: an integrator's first step, a folder holding a graph for their cell and the files it reads.
+#pragma once
+#include <filesystem>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+namespace CLI {
+class App;
+}
+
+namespace cellmap::runner {
+
+struct NewCellOptions {
+  std::string urdf;
+  std::string recording;                  // a StreamRecorder folder: raw-depth mapping
+  std::string mesh;                       // a Device Portal spatial-mapping mesh: mesh-sampled mapping
+  std::vector<std::string> joints;        // name=radians
+  std::vector<double> seed;               // x y z yaw_degrees, in the map (z up)
+  std::string out;
+  bool force = false;
+};
+
+// Declares the subcommand and its options on `app`, bound to `o`.
+CLI::App* add_new_cell_command(CLI::App& app, NewCellOptions& o);
+
+// Where the shipped graphs are: $CELLMAP_GRAPHS, the install's share/cellmap/graphs, or the source tree's.
+std::filesystem::path shipped_graphs_dir();
+
+// Writes the cell folder (graph, robot sub-graph, seed, empty zones and edits), each file atomically; refuses to
+// replace an existing file without `force`. Returns the graph's path; throws cellmap::Error on bad input.
+std::filesystem::path write_new_cell(const NewCellOptions& o, std::ostream& out);
+
+}  // namespace cellmap::runner
