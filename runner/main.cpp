@@ -115,8 +115,7 @@ int main(int argc, char** argv) {
       req.validate_only = true;
       const int rc = engine.run(req, std::cout, std::cerr);
       if (rc == 0)
-        std::cout << "next: fill in " << (req.graph.parent_path() / "seed.yaml").string() << ", then
-  cellmap run "
+        std::cout << "next: fill in " << (req.graph.parent_path() / "seed.yaml").string() << ", then\n  cellmap run "
                   << req.graph.string() << " --out " << (req.graph.parent_path() / "out").string() << "\n";
       return rc;
     }

@@ -40,21 +40,35 @@ void write_atomically(const fs::path& path, const std::string& text) {
   fs::rename(tmp, path);
 }
 
-std::string joints_yaml(const std::vector<std::string>& joints) {
-  if (joints.empty()) return "{}";
+// "NAME=VALUE" arguments as a YAML flow map; `value` checks one value and gives its YAML text.
+template <class F>
+std::string assignments_yaml(const std::vector<std::string>& args, const char* flag, const char* form, F value) {
   std::string s = "{";
-  for (std::size_t i = 0; i < joints.size(); ++i) {
-    const auto eq = joints[i].find('=');
-    if (eq == std::string::npos || eq == 0)
-      throw Error(fmt::format("--joint {}: expected NAME=RADIANS", joints[i]));
-    const std::string value = joints[i].substr(eq + 1);
-    char* end = nullptr;
-    const double v = std::strtod(value.c_str(), &end);
-    if (value.empty() || *end != '\0' || !std::isfinite(v))
-      throw Error(fmt::format("--joint {}: '{}' is not a finite number of radians", joints[i], value));
-    s += fmt::format("{}{}: {}", i ? ", " : "", yaml_quoted(joints[i].substr(0, eq)), value);
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const auto eq = args[i].find('=');
+    if (eq == std::string::npos || eq == 0 || eq + 1 == args[i].size())
+      throw Error(fmt::format("{} {}: expected {}", flag, args[i], form));
+    s += fmt::format("{}{}: {}", i ? ", " : "", yaml_quoted(args[i].substr(0, eq)), value(args[i], args[i].substr(eq + 1)));
   }
   return s + "}";
+}
+
+std::string joints_yaml(const std::vector<std::string>& joints) {
+  return assignments_yaml(joints, "--joint", "NAME=RADIANS", [](const std::string& arg, const std::string& v) {
+    char* end = nullptr;
+    const double x = std::strtod(v.c_str(), &end);
+    if (*end != '\0' || !std::isfinite(x))
+      throw Error(fmt::format("--joint {}: '{}' is not a finite number of radians", arg, v));
+    return v;
+  });
+}
+
+std::string packages_yaml(const std::vector<std::string>& packages) {
+  return assignments_yaml(packages, "--package", "NAME=FOLDER", [](const std::string& arg, const std::string& v) {
+    const fs::path dir = fs::absolute(v).lexically_normal();
+    if (!fs::is_directory(dir)) throw Error(fmt::format("--package {}: {} is not a folder", arg, dir.string()));
+    return yaml_quoted(dir.string());
+  });
 }
 
 std::string seed_yaml(const std::vector<double>& seed) {
@@ -86,7 +100,7 @@ CLI::App* add_new_cell_command(CLI::App& app, NewCellOptions& o) {
   auto* c = app.add_subcommand("new-cell",
                                "Write a folder with a graph for your cell (the shipped raw-depth or mesh pipeline), "
                                "its robot, a seed to fill in and empty zone and edit files; then validate it");
-  c->add_option("--urdf", o.urdf, "The robot's URDF (package:// meshes are found beside it or on ROS_PACKAGE_PATH)")
+  c->add_option("--urdf", o.urdf, "The robot's URDF")
       ->required()
       ->check(CLI::ExistingFile);
   auto* rec = c->add_option("--recording", o.recording, "A StreamRecorder recording folder (raw-depth mapping)")
@@ -96,6 +110,9 @@ CLI::App* add_new_cell_command(CLI::App& app, NewCellOptions& o) {
   rec->excludes(mesh);
   mesh->excludes(rec);
   c->add_option("--joint", o.joints, "A joint value as the robot stood during the recording: NAME=RADIANS (repeatable)");
+  c->add_option("--package", o.packages,
+                "Where a ROS package of the URDF's package:// mesh URIs is: NAME=FOLDER (repeatable; "
+                "ROS_PACKAGE_PATH is searched after these)");
   c->add_option("--seed", o.seed, "The seed pose in the map: X Y Z YAW_DEGREES (default: a placeholder to fill in)")
       ->expected(4);
   c->add_option("--out", o.out, "The cell folder to write")->required();
@@ -131,8 +148,9 @@ fs::path write_new_cell(const NewCellOptions& o, std::ostream& out) {
       "    params:\n"
       "      urdf: \"${{urdf}}\"\n"
       "      joints: {}   # radians; a joint left out stands at 0 (or its nearer limit)\n"
+      "      packages: {}   # ROS package -> folder, for package:// mesh URIs\n"
       "      density: 20000\n",
-      yaml_quoted(abs_urdf.string()), joints_yaml(o.joints));
+      yaml_quoted(abs_urdf.string()), joints_yaml(o.joints), packages_yaml(o.packages));
   const std::string graph = fmt::format(
       "cellmap: 1\n"
       "description: >\n"

@@ -16,6 +16,7 @@ struct NewCellOptions {
   std::string recording;                  // a StreamRecorder folder: raw-depth mapping
   std::string mesh;                       // a Device Portal spatial-mapping mesh: mesh-sampled mapping
   std::vector<std::string> joints;        // name=radians
+  std::vector<std::string> packages;      // name=folder, for package:// mesh URIs
   std::vector<double> seed;               // x y z yaw_degrees, in the map (z up)
   std::string out;
   bool force = false;

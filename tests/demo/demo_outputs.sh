@@ -19,4 +19,18 @@ for run in raw_depth mesh; do
 done
 grep -q "Table V" "$out/report.md" && ls "$out"/histogram_*.svg "$out"/timings_*.svg >/dev/null ||
   { echo "FAIL: report.md or its pictures missing"; exit 1; }
-echo "demo outputs: .bt/.ot open in convert_octree, edit_octree, compare_octrees; clouds in pcl_pcd2ply; scene and report present"
+# An integrator's first day: a cell folder from the demo's recording and robot, run as written.
+nc=$out/newcell
+joints=(--joint shoulder_lift_joint=-1.2 --joint elbow_joint=1.0 --joint wrist_1_joint=-0.9 --joint wrist_2_joint=0.4)
+"$cellmap" -q new-cell --urdf "$src/graphs/robots/cellbot/cellbot.urdf" --recording "$out/cell/recording" \
+  "${joints[@]}" --seed 0.69 1.54 -1.6 101 --out "$nc" >/dev/null || { echo "FAIL: new-cell --recording"; exit 1; }
+"$cellmap" -q run "$nc/cell.yaml" --out "$nc/out" >/dev/null || { echo "FAIL: the new cell's graph does not run"; exit 1; }
+convert_octree "$nc/out/workspace.bt" "$out/newcell.ot" >/dev/null || { echo "FAIL: the new cell's workspace.bt"; exit 1; }
+before=$(md5sum "$nc"/*.yaml)
+msg=$("$cellmap" -q new-cell --urdf "$src/graphs/robots/cellbot/cellbot.urdf" --mesh "$out/cell/spatial_mesh.obj" \
+  --out "$nc" 2>&1) && { echo "FAIL: new-cell replaced a cell without --force"; exit 1; }
+grep -qx "error: new-cell: $nc/cell.yaml exists; pass --force to replace the cell's files" <<<"$msg" &&
+  [ "$before" = "$(md5sum "$nc"/*.yaml)" ] || { echo "FAIL: new-cell over an existing cell said: $msg"; exit 1; }
+"$cellmap" -q new-cell --urdf "$src/graphs/robots/cellbot/cellbot.urdf" --mesh "$out/cell/spatial_mesh.obj" \
+  --out "$out/meshcell" >/dev/null || { echo "FAIL: new-cell --mesh does not validate"; exit 1; }
+echo "demo outputs: .bt/.ot open in convert_octree, edit_octree, compare_octrees; clouds in pcl_pcd2ply; scene and report present; new-cell writes cells that validate and run"
