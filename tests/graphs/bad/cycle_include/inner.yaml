@@ -1,0 +1,4 @@
+cellmap: 1
+nodes:
+  - id: outer
+    include: ../include_cycle.yaml

@@ -1,0 +1,5 @@
+cellmap: 2
+nodes:
+  - id: read
+    type: io.read_cloud
+    params: {path: ../../data/cube.xyz}

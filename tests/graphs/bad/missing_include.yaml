@@ -1,0 +1,4 @@
+cellmap: 1
+nodes:
+  - id: summary
+    include: ../common/summarize.yaml

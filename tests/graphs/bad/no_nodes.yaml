@@ -1,0 +1,2 @@
+cellmap: 1
+description: a graph without its node list

@@ -1,0 +1,4 @@
+cellmap: 1
+nodes:
+  - id: read
+    params: {path: ../../data/cube.xyz}

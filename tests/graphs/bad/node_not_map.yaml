@@ -1,0 +1,3 @@
+cellmap: 1
+nodes:
+  - read

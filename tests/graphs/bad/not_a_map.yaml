@@ -1,0 +1,2 @@
+- id: read
+  type: io.read_cloud

@@ -1,0 +1,9 @@
+cellmap: 1
+nodes:
+  - id: read
+    type: io.read_cloud
+    params: {path: ../../data/cube.xyz}
+  - id: voxel
+    type: filter.voxel_grid
+    inputs: {cloud: read.cloud}
+    params: {leaf: 1cm}

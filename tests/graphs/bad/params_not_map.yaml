@@ -1,0 +1,5 @@
+cellmap: 1
+nodes:
+  - id: read
+    type: io.read_cloud
+    params: [../../data/cube.xyz]

@@ -1,0 +1,5 @@
+cellmap: 1
+nodes:
+  - id: graph
+    type: io.read_cloud
+    params: {path: ../../data/cube.xyz}

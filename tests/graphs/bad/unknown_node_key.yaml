@@ -1,0 +1,6 @@
+cellmap: 1
+nodes:
+  - id: read
+    type: io.read_cloud
+    params: {path: ../../data/cube.xyz}
+    docs: a misspelt node key

@@ -1,0 +1,11 @@
+cellmap: 1
+nodes:
+  - id: read
+    type: io.read_cloud
+    params: {path: ../../data/cube.xyz}
+  - id: summary
+    include: ../common/summarise.yaml
+    inputs: {cloud: read.cloud}
+  - id: stats
+    type: io.cloud_stats
+    inputs: {cloud: summary.clod}
