@@ -1,6 +1,8 @@
 #pragma once
 // Reading a user's YAML (and JSON, which yaml-cpp parses too) with errors that point at the offending node:
-// every message is "file:line:col: what". Plugins that read edit, zone, pose or description files share it.
+// every message is "file:line:col: what". The edit reader (occupancy) and the zone reader (zones) use it. Pose,
+// cell-description and object files are not read through it yet: robot/src/pose_io.cpp ("file: line N: what", no
+// column), sim/src/cell_description.cpp, eval/src/objects.cpp and eval/src/referencing.cpp keep readers of their own.
 #include <yaml-cpp/yaml.h>
 
 #include <Eigen/Core>
