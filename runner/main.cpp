@@ -87,7 +87,8 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // --help and --version exit 0; a bad argument (a missing graph file, say) is the caller's input: exit 2.
+    return app.exit(e) == 0 ? 0 : cellmap::engine::kExitInvalid;
   }
 
   auto logger = spdlog::stderr_color_mt("cellmap");
