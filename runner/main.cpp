@@ -39,6 +39,31 @@ std::vector<std::pair<std::string, std::string>> parse_sets(const std::vector<st
   return out;
 }
 
+// Here, not in new_cell.cpp: CLI11 is header-only and costs 8 s of compile in every file that includes it.
+CLI::App* add_new_cell_command(CLI::App& app, cellmap::runner::NewCellOptions& o) {
+  auto* c = app.add_subcommand("new-cell",
+                               "Write a folder with a graph for your cell (the shipped raw-depth or mesh pipeline), "
+                               "its robot, a seed to fill in and empty zone and edit files; then validate it");
+  c->add_option("--urdf", o.urdf, "The robot's URDF")
+      ->required()
+      ->check(CLI::ExistingFile);
+  auto* rec = c->add_option("--recording", o.recording, "A StreamRecorder recording folder (raw-depth mapping)")
+                  ->check(CLI::ExistingDirectory);
+  auto* mesh = c->add_option("--mesh", o.mesh, "A Device Portal spatial-mapping mesh, OBJ (mesh-sampled mapping)")
+                   ->check(CLI::ExistingFile);
+  rec->excludes(mesh);
+  mesh->excludes(rec);
+  c->add_option("--joint", o.joints, "A joint value as the robot stood during the recording: NAME=RADIANS (repeatable)");
+  c->add_option("--package", o.packages,
+                "Where a ROS package of the URDF's package:// mesh URIs is: NAME=FOLDER (repeatable; "
+                "ROS_PACKAGE_PATH is searched after these)");
+  c->add_option("--seed", o.seed, "The seed pose in the map: X Y Z YAW_DEGREES (default: a placeholder to fill in)")
+      ->expected(4);
+  c->add_option("--out", o.out, "The cell folder to write")->required();
+  c->add_flag("--force", o.force, "Replace files of an earlier new-cell in that folder");
+  return c;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -82,7 +107,7 @@ int main(int argc, char** argv) {
   check->add_option("dir", check_dir, "Folder of fixtures")->required()->check(CLI::ExistingDirectory);
   check->add_option("-j,--jobs", jobs, "Threads for each run")->check(CLI::Range(1, 1024));
   cellmap::runner::NewCellOptions cell;
-  auto* new_cell = cellmap::runner::add_new_cell_command(app, cell);
+  auto* new_cell = add_new_cell_command(app, cell);
 
   try {
     app.parse(argc, argv);

@@ -1,6 +1,5 @@
 #include "new_cell.hpp"
 
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
 #include <unistd.h>
 
@@ -94,30 +93,6 @@ fs::path shipped_graphs_dir() {
   const fs::path installed = exe_dir() / ".." / "share" / "cellmap" / "graphs";
   if (fs::exists(installed / "cell_raw_depth.yaml")) return installed.lexically_normal();
   return CELLMAP_SOURCE_GRAPHS;
-}
-
-CLI::App* add_new_cell_command(CLI::App& app, NewCellOptions& o) {
-  auto* c = app.add_subcommand("new-cell",
-                               "Write a folder with a graph for your cell (the shipped raw-depth or mesh pipeline), "
-                               "its robot, a seed to fill in and empty zone and edit files; then validate it");
-  c->add_option("--urdf", o.urdf, "The robot's URDF")
-      ->required()
-      ->check(CLI::ExistingFile);
-  auto* rec = c->add_option("--recording", o.recording, "A StreamRecorder recording folder (raw-depth mapping)")
-                  ->check(CLI::ExistingDirectory);
-  auto* mesh = c->add_option("--mesh", o.mesh, "A Device Portal spatial-mapping mesh, OBJ (mesh-sampled mapping)")
-                   ->check(CLI::ExistingFile);
-  rec->excludes(mesh);
-  mesh->excludes(rec);
-  c->add_option("--joint", o.joints, "A joint value as the robot stood during the recording: NAME=RADIANS (repeatable)");
-  c->add_option("--package", o.packages,
-                "Where a ROS package of the URDF's package:// mesh URIs is: NAME=FOLDER (repeatable; "
-                "ROS_PACKAGE_PATH is searched after these)");
-  c->add_option("--seed", o.seed, "The seed pose in the map: X Y Z YAW_DEGREES (default: a placeholder to fill in)")
-      ->expected(4);
-  c->add_option("--out", o.out, "The cell folder to write")->required();
-  c->add_flag("--force", o.force, "Replace files of an earlier new-cell in that folder");
-  return c;
 }
 
 fs::path write_new_cell(const NewCellOptions& o, std::ostream& out) {

@@ -5,10 +5,6 @@
 #include <string>
 #include <vector>
 
-namespace CLI {
-class App;
-}
-
 namespace cellmap::runner {
 
 struct NewCellOptions {
@@ -21,9 +17,6 @@ struct NewCellOptions {
   std::string out;
   bool force = false;
 };
-
-// Declares the subcommand and its options on `app`, bound to `o`.
-CLI::App* add_new_cell_command(CLI::App& app, NewCellOptions& o);
 
 // Where the shipped graphs are: $CELLMAP_GRAPHS, the install's share/cellmap/graphs, or the source tree's.
 std::filesystem::path shipped_graphs_dir();
