@@ -10,6 +10,7 @@
 
 #include "cellmap/engine/engine.hpp"
 #include "cellmap/version.hpp"
+#include "serve/serve_command.hpp"
 
 namespace fs = std::filesystem;
 using cellmap::engine::Engine;
@@ -81,6 +82,11 @@ int main(int argc, char** argv) {
   check->add_option("dir", check_dir, "Folder of fixtures")->required()->check(CLI::ExistingDirectory);
   check->add_option("-j,--jobs", jobs, "Threads for each run")->check(CLI::Range(1, 1024));
 
+  cellmap::serve::ServeOptions serve_opt;
+  auto* serve = app.add_subcommand("serve", "Run a graph, then serve a page that shows and edits the cell, re-running on save");
+  add_graph_opts(serve, true);
+  cellmap::serve::add_serve_options(*serve, serve_opt);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -107,6 +113,7 @@ int main(int argc, char** argv) {
     req.out_dir = out_dir;
     req.jobs = jobs;
     if (run->parsed()) return engine.run(req, std::cout, std::cerr);
+    if (serve->parsed()) return cellmap::serve::serve(engine, req, serve_opt);
     if (validate->parsed()) {
       req.validate_only = true;
       return engine.run(req, std::cout, std::cerr);

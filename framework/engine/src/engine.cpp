@@ -8,7 +8,9 @@
 #include <ostream>
 #include <thread>
 
+#include "cellmap/engine/node_cache.hpp"
 #include "executor.hpp"
+#include "node_key.hpp"
 #include "graph.hpp"
 #include "plan.hpp"
 #include "plugin_loader.hpp"
@@ -48,7 +50,7 @@ void print(const Diagnostics& d, std::ostream& err) {
 
 }  // namespace
 
-int Engine::run(const RunRequest& req, std::ostream& out, std::ostream& err) {
+int Engine::run(const RunRequest& req, std::ostream& out, std::ostream& err, const RunHooks& hooks) {
   const fs::path out_dir = fs::absolute(req.out_dir.empty() ? default_out(req.graph) : req.out_dir);
   Diagnostics diag;
   Graph g = load_graph(req.graph, overrides(req), diag);
@@ -69,6 +71,21 @@ int Engine::run(const RunRequest& req, std::ostream& out, std::ostream& err) {
   const int jobs = req.jobs > 0 ? req.jobs : std::max(1u, std::thread::hardware_concurrency());
   Staging staging;
   ExecOptions eo{jobs, static_cast<bool>(isatty(STDERR_FILENO)) && !std::getenv("CI")};
+  std::vector<std::string> keys;
+  if (hooks.cache) {
+    keys = node_keys(*plan);
+    eo.cache = hooks.cache;
+    eo.keys = &keys;
+  }
+  if (hooks.on_node)
+    eo.on_outputs = [&](std::size_t i, const std::map<std::string, DataPtr>& outs, const NodeResult& r) {
+      NodeView v{r.id, r.type, outs, r.metrics, r.cached, {}};
+      for (const auto& [port, sources] : plan->nodes[i].inputs) {
+        v.inputs.push_back({port, {}});
+        for (const auto& src : sources) v.inputs.back().second.push_back(plan->nodes[src.node].graph->id + "." + src.port);
+      }
+      hooks.on_node(v);
+    };
   spdlog::info("running {} ({} nodes, {} jobs) into {}", req.graph.string(), plan->nodes.size(), jobs, out_dir.string());
   RunResult rr = execute(*plan, eo, staging);
   if (!rr.ok) {
@@ -95,9 +112,31 @@ int Engine::run(const RunRequest& req, std::ostream& out, std::ostream& err) {
     err << "error: " << e.what() << "\n";
     return kExitFailed;
   }
+  // Only now are a writer's files in place, so only now can its entry vouch for them.
+  if (hooks.cache)
+    for (auto& [i, entry] : rr.fresh) {
+      for (const auto& f : plan->nodes[i].output_files) entry.files.emplace_back(f.path, NodeCache::stamp(f.path));
+      hooks.cache->store(plan->nodes[i].graph->id, std::move(entry));
+    }
   print_table(rr, out);
   spdlog::info("wrote {} files into {}", written.size(), out_dir.string());
   return kExitOk;
+}
+
+std::vector<InputFile> Engine::input_files(const RunRequest& req) {
+  Diagnostics diag;
+  Graph g = load_graph(req.graph, overrides(req), diag);
+  std::unique_ptr<Plan> plan;
+  if (diag.empty()) plan = make_plan(std::move(g), *registry_, PlanOptions{fs::current_path(), false}, diag);
+  if (!diag.empty()) {
+    std::string lines;
+    for (const auto& l : diag.lines()) lines += (lines.empty() ? "" : "\n") + l;
+    throw Error(lines);
+  }
+  std::vector<InputFile> out;
+  for (const auto& pn : plan->nodes)
+    for (const auto& f : pn.input_files) out.push_back({pn.graph->id, pn.graph->type, f.param, f.path});
+  return out;
 }
 
 int Engine::dot(const RunRequest& req, std::ostream& out, std::ostream& err) {

@@ -8,6 +8,7 @@
 #include <deque>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 #include "cellmap/context.hpp"
@@ -208,7 +209,13 @@ RunResult execute(Plan& plan, const ExecOptions& opt, Staging& staging) {
       const double c0 = process_cpu_seconds();
       std::string err;
       bool cancelled = false;
-      try {
+      std::optional<NodeCache::Entry> hit;
+      if (opt.cache && opt.keys) hit = opt.cache->find(res.id, (*opt.keys)[i]);
+      if (hit) {
+        slot.outputs = hit->outputs;
+        res.metrics = hit->metrics;
+        res.cached = true;
+      } else try {
         NodeContext ctx(pn, slots, slot, staging, threads, res, metrics_mu);
         pn.instance->run(ctx);
         for (const auto& p : pn.reg->spec.outputs)
@@ -238,7 +245,9 @@ RunResult execute(Plan& plan, const ExecOptions& opt, Staging& staging) {
           res.outputs.emplace_back(port, v->summary());
           summary += fmt::format("{}{}: {}", summary.empty() ? "" : "; ", port, v->summary());
         }
-        spdlog::info("{} done in {:.3f} s{}{}", res.id, res.wall_s, summary.empty() ? "" : ": ", summary);
+        spdlog::info("{} {} in {:.3f} s{}{}", res.id, hit ? "from the cache" : "done", res.wall_s,
+                     summary.empty() ? "" : ": ", summary);
+        if (opt.on_outputs) opt.on_outputs(i, slot.outputs, res);
       }
 
       lock.lock();
@@ -253,6 +262,8 @@ RunResult execute(Plan& plan, const ExecOptions& opt, Staging& staging) {
                      fmt::format("node '{}' ({}, {}): {}", g.id, g.type, g.where.str(), err);
         }
       } else {
+        if (opt.cache && opt.keys && !hit)
+          rr.fresh.push_back({i, NodeCache::Entry{(*opt.keys)[i], slot.outputs, res.metrics, {}}});
         // Release inputs no one else needs, so a long chain holds at most what is still to be consumed.
         for (const auto& [port, sources] : pn.inputs)
           for (const auto& s : sources)

@@ -2,9 +2,12 @@
 #include <atomic>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
+#include "cellmap/engine/node_cache.hpp"
 #include "cellmap/types/metrics.hpp"
 #include "plan.hpp"
 #include "staging.hpp"
@@ -15,6 +18,7 @@ struct NodeResult {
   std::string id;
   std::string type;
   bool ran = false;
+  bool cached = false;      // its values came from the NodeCache; it did not run
   double wall_s = 0;
   double cpu_s = 0;         // process CPU time while the node ran (shared with nodes that overlapped it)
   std::int64_t peak_rss = 0;
@@ -32,11 +36,18 @@ struct RunResult {
   double wall_s = 0;
   double cpu_s = 0;
   std::int64_t peak_rss = 0;
+  // Values of the nodes that ran, for the caller to put in the cache once the run's files are committed.
+  std::vector<std::pair<std::size_t, NodeCache::Entry>> fresh;
 };
 
 struct ExecOptions {
   int jobs = 2;
   bool tty = false;  // draw progress bars; otherwise plain progress lines
+  const NodeCache* cache = nullptr;            // with keys: a hit publishes the remembered values
+  const std::vector<std::string>* keys = nullptr;
+  // Called on the node's thread with everything it published, before any of it is released.
+  std::function<void(std::size_t node, const std::map<std::string, DataPtr>& outputs, const NodeResult& result)>
+      on_outputs;
 };
 
 // Set from a signal handler; the running nodes see it through Context::progress/cancelled.

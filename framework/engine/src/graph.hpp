@@ -41,6 +41,7 @@ struct GraphNode {
   std::map<std::string, RawParam> params;
   std::map<std::string, Location> param_key_where;
   std::vector<InputBinding> inputs;
+  std::string canonical() const;  // id, type, parameter values as YAML, wires: one node's part of Graph::canonical
 };
 
 // A graph with every include flattened into one list of nodes.

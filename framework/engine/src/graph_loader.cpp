@@ -439,18 +439,22 @@ Graph load_graph(const fs::path& file, const std::vector<Override>& sets, Diagno
   return g;
 }
 
-std::string Graph::canonical() const {
+std::string GraphNode::canonical() const {
   std::ostringstream os;
-  for (const auto& n : nodes) {
-    os << n.id << " " << n.type << "\n";
-    for (const auto& [k, p] : n.params) os << "  " << k << ": " << emit(p.value) << "\n";
-    for (const auto& b : n.inputs) {
-      os << "  <" << b.port << ":";
-      for (const auto& w : b.wires) os << " " << w.node << "." << w.port;
-      os << "\n";
-    }
+  os << id << " " << type << "\n";
+  for (const auto& [k, p] : params) os << "  " << k << ": " << emit(p.value) << "\n";
+  for (const auto& b : inputs) {
+    os << "  <" << b.port << ":";
+    for (const auto& w : b.wires) os << " " << w.node << "." << w.port;
+    os << "\n";
   }
   return os.str();
+}
+
+std::string Graph::canonical() const {
+  std::string s;
+  for (const auto& n : nodes) s += n.canonical();
+  return s;
 }
 
 std::string Graph::hash() const {

@@ -1,14 +1,20 @@
 #pragma once
 #include <filesystem>
+#include <functional>
+#include <map>
 #include <iosfwd>
 #include <memory>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "cellmap/data.hpp"
+#include "cellmap/types/metrics.hpp"
+
 namespace cellmap::engine {
 
 class EngineRegistry;
+class NodeCache;
 
 struct RunRequest {
   std::filesystem::path graph;
@@ -16,6 +22,29 @@ struct RunRequest {
   std::filesystem::path out_dir;                          // empty: ./cellmap-out/<graph stem>
   int jobs = 0;                                           // 0: every core
   bool validate_only = false;
+};
+
+// One node of a run as a caller of Engine::run sees it (cellmap serve shows these values).
+struct NodeView {
+  std::string id;
+  std::string type;
+  const std::map<std::string, DataPtr>& outputs;
+  const std::vector<std::pair<std::string, MetricValue>>& metrics;
+  bool cached;
+  std::vector<std::pair<std::string, std::vector<std::string>>> inputs;  // port, its sources as "node.port"
+};
+
+struct RunHooks {
+  NodeCache* cache = nullptr;               // remembered values: only what changed runs again
+  std::function<void(const NodeView&)> on_node;  // after each node, on its thread, in any order
+};
+
+// A file an input-path parameter names.
+struct InputFile {
+  std::string node;   // fully qualified node id
+  std::string type;   // node type
+  std::string param;
+  std::filesystem::path path;  // resolved
 };
 
 // Exit statuses the runner returns.
@@ -30,7 +59,9 @@ class Engine {
   explicit Engine(const std::vector<std::filesystem::path>& plugin_dirs);
   ~Engine();
 
-  int run(const RunRequest& req, std::ostream& out, std::ostream& err);
+  int run(const RunRequest& req, std::ostream& out, std::ostream& err, const RunHooks& hooks = {});
+  // The files the graph reads, after --set and path resolution; throws Error with the diagnostics if invalid.
+  std::vector<InputFile> input_files(const RunRequest& req);
   int list_plugins(std::ostream& out, std::ostream& err) const;
   int describe(const std::string& type, std::ostream& out, std::ostream& err) const;
   int schema(std::ostream& out) const;

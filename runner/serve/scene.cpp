@@ -1,0 +1,175 @@
+#include "scene.hpp"
+
+#include <octomap/OcTree.h>
+
+#include <Eigen/Geometry>
+#include <atomic>
+#include <cmath>
+#include <cstring>
+
+#include "cellmap/types/cloud.hpp"
+#include "cellmap/types/occupancy.hpp"
+#include "cellmap/types/transform.hpp"
+
+namespace cellmap::serve {
+
+using json = nlohmann::ordered_json;
+
+void Capture::add(const engine::NodeView& v) {
+  std::lock_guard<std::mutex> lock(mu_);
+  for (const auto& [port, value] : v.outputs) values[v.id + "." + port] = value;
+  Node n;
+  n.type = v.type;
+  n.cached = v.cached;
+  for (const auto& [port, sources] : v.inputs) n.inputs[port] = sources;
+  for (const auto& [k, m] : v.metrics) n.metrics[k] = std::visit([](const auto& x) { return json(x); }, m);
+  nodes[v.id] = std::move(n);
+}
+
+std::string Capture::find(const std::string& type) const {
+  for (const auto& [id, n] : nodes)
+    if (n.type == type) return id;
+  return {};
+}
+
+DataPtr Capture::input(const std::string& node, const std::string& port) const {
+  auto n = nodes.find(node);
+  if (n == nodes.end()) return nullptr;
+  auto p = n->second.inputs.find(port);
+  if (p == n->second.inputs.end() || p->second.empty()) return nullptr;
+  auto v = values.find(p->second.front());
+  return v == values.end() ? nullptr : v->second;
+}
+
+namespace {
+
+std::atomic<std::uint64_t> g_version{1};
+
+template <class T>
+std::shared_ptr<const T> as(const DataPtr& d) {
+  return d && d->type_name() == T::kType ? std::static_pointer_cast<const T>(d) : nullptr;
+}
+
+void put(std::string& out, float f) { out.append(reinterpret_cast<const char*>(&f), sizeof f); }
+
+std::shared_ptr<Buffer> cloud_buffer(const PointCloud& c, const Eigen::Isometry3d& to_base, std::size_t max_points) {
+  auto b = std::make_shared<Buffer>();
+  const std::size_t step = std::max<std::size_t>(1, (c.size() + max_points - 1) / std::max<std::size_t>(1, max_points));
+  b->bytes.reserve(c.size() / step * 12 + 12);
+  const Eigen::Isometry3f t = to_base.cast<float>();
+  for (std::size_t i = 0; i < c.size(); i += step) {
+    const Eigen::Vector3f p = t * c.points[i];
+    put(b->bytes, p.x());
+    put(b->bytes, p.y());
+    put(b->bytes, p.z());
+    ++b->count;
+  }
+  return b;
+}
+
+// Occupied leaves as x y z size; the page tells padding levels apart by size.
+std::shared_ptr<Buffer> voxel_buffer(const octomap::OcTree& tree) {
+  auto b = std::make_shared<Buffer>();
+  b->stride = 4;
+  for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it) {
+    if (!tree.isNodeOccupied(*it)) continue;
+    put(b->bytes, static_cast<float>(it.getX()));
+    put(b->bytes, static_cast<float>(it.getY()));
+    put(b->bytes, static_cast<float>(it.getZ()));
+    put(b->bytes, static_cast<float>(it.getSize()));
+    ++b->count;
+  }
+  return b;
+}
+
+json matrix_json(const Eigen::Isometry3d& t) {
+  json m = json::array();
+  for (int c = 0; c < 4; ++c)  // column-major, as three.js Matrix4.fromArray reads it
+    for (int r = 0; r < 4; ++r) m.push_back(t.matrix()(r, c));
+  return m;
+}
+
+json pose_json(const Eigen::Isometry3d& t) {
+  const Eigen::Quaterniond q(t.linear());
+  const Eigen::Vector3d p = t.translation();
+  return {{"position", {p.x(), p.y(), p.z()}}, {"orientation", {q.x(), q.y(), q.z(), q.w()}}};
+}
+
+}  // namespace
+
+std::shared_ptr<Scene> make_scene(const Capture& cap, const SceneOptions& opt, const Scene* previous) {
+  auto scene = std::make_shared<Scene>();
+  json& m = scene->meta;
+  const std::string reg = cap.find("robot.register");
+  Eigen::Isometry3d map_to_base = Eigen::Isometry3d::Identity();
+  std::shared_ptr<const RigidTransform> reg_t;
+  if (!reg.empty()) {
+    auto v = cap.values.find(reg + ".transform");
+    if (v != cap.values.end()) reg_t = as<RigidTransform>(v->second);
+    if (reg_t) map_to_base = reg_t->transform;
+    m["register"] = {{"node", reg}, {"metrics", cap.nodes.at(reg).metrics}};
+    if (reg_t) m["register"]["map_to_base"] = matrix_json(map_to_base);
+  }
+  m["frame"] = reg_t ? reg_t->target_frame : "map";
+
+  // Each buffer is rebuilt only when the values it is made of are other objects than last time.
+  auto reuse = [&](const std::string& name, std::vector<DataPtr> from) {
+    scene->sources[name] = from;
+    if (!previous) return false;
+    auto ps = previous->sources.find(name);
+    auto pb = previous->buffers.find(name);
+    if (ps == previous->sources.end() || pb == previous->buffers.end() || ps->second != from) return false;
+    scene->buffers[name] = pb->second;
+    return true;
+  };
+
+  if (!reg.empty()) {
+    auto map = as<PointCloud>(cap.input(reg, "map"));
+    if (map && !reuse("map", {map, reg_t})) {
+      auto b = cloud_buffer(*map, map_to_base, opt.max_map_points);
+      b->version = g_version++;
+      scene->buffers["map"] = b;
+    }
+    if (map) m["map_points"] = map->size();
+    auto robot = as<PointCloud>(cap.input(reg, "robot"));
+    if (robot && !reuse("robot", {robot})) {
+      auto b = cloud_buffer(*robot, Eigen::Isometry3d::Identity(), opt.max_robot_points);
+      b->version = g_version++;
+      scene->buffers["robot"] = b;
+    }
+    auto seed = as<RigidTransform>(cap.input(reg, "seed"));
+    if (seed) {
+      m["seed"] = pose_json(seed->transform);  // base -> map, as the seed file holds it
+      m["seed_in_base"] = matrix_json(map_to_base * seed->transform);
+    }
+  }
+
+  // The occupancy a writer saved last in the graph: the workspace with padding, edits and zones.
+  std::shared_ptr<const OccupancyMap> occ, unpadded;
+  for (const auto& [id, n] : cap.nodes)
+    if (n.type == "io.write_octomap")
+      if (auto o = as<OccupancyMap>(cap.input(id, "map"))) occ = o;
+  const std::string pad = cap.find("occupancy.pad");
+  if (!pad.empty()) unpadded = as<OccupancyMap>(cap.input(pad, "occupancy"));
+  if (occ && occ->tree) {
+    if (!reuse("voxels", {occ})) {
+      auto b = voxel_buffer(*occ->tree);
+      b->version = g_version++;
+      scene->buffers["voxels"] = b;
+    }
+    m["resolution"] = occ->tree->getResolution();
+  }
+  m["leaf"] = unpadded && unpadded->tree ? unpadded->tree->getResolution() : m.value("resolution", 0.05);
+
+  json bufs = json::object();
+  for (const auto& [name, b] : scene->buffers)
+    bufs[name] = {{"url", "/api/buffer/" + name + "?v=" + std::to_string(b->version)}, {"count", b->count},
+                  {"stride", b->stride}, {"version", b->version}};
+  m["buffers"] = bufs;
+  json nodes = json::object();
+  for (const auto& [id, n] : cap.nodes) nodes[id] = {{"type", n.type}, {"cached", n.cached}};
+  m["nodes"] = nodes;
+  return scene;
+}
+
+}  // namespace cellmap::serve

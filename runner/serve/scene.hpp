@@ -1,0 +1,63 @@
+#pragma once
+#include <nlohmann/json.hpp>
+
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "cellmap/data.hpp"
+#include "cellmap/engine/engine.hpp"
+
+namespace cellmap::serve {
+
+// What one run published, as the page needs it: every value by "node.port", and each node's type, wiring
+// and figures. Filled from Engine::run's on_node hook (any thread).
+class Capture {
+ public:
+  void add(const engine::NodeView& v);
+
+  struct Node {
+    std::string type;
+    std::map<std::string, std::vector<std::string>> inputs;
+    nlohmann::ordered_json metrics = nlohmann::ordered_json::object();
+    bool cached = false;
+  };
+  std::map<std::string, DataPtr> values;  // "node.port"
+  std::map<std::string, Node> nodes;      // by id
+
+  // The first node of a type, or "" when none.
+  std::string find(const std::string& type) const;
+  // The value wired into `node`'s input `port`, or null.
+  DataPtr input(const std::string& node, const std::string& port) const;
+
+ private:
+  std::mutex mu_;
+};
+
+// A binary buffer the page fetches (little-endian float32 rows); its version changes when its content does.
+struct Buffer {
+  std::string bytes;
+  std::size_t count = 0;   // rows
+  int stride = 3;          // floats per row
+  std::uint64_t version = 0;
+};
+
+// The page's view of the cell: metadata as JSON and the map, voxel and robot buffers.
+struct Scene {
+  nlohmann::ordered_json meta;
+  std::map<std::string, std::shared_ptr<const Buffer>> buffers;  // "map", "voxels", "robot"
+  // The values each buffer was made from, held so that "the same object" cannot mean a reused address.
+  std::map<std::string, std::vector<DataPtr>> sources;
+};
+
+struct SceneOptions {
+  std::size_t max_map_points = 2'000'000;   // the map cloud is decimated to at most this many points
+  std::size_t max_robot_points = 60'000;
+};
+
+// Makes the scene from a run; buffers whose source values did not change are taken from `previous`.
+std::shared_ptr<Scene> make_scene(const Capture& cap, const SceneOptions& opt, const Scene* previous);
+
+}  // namespace cellmap::serve

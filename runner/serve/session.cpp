@@ -1,0 +1,182 @@
+#include "session.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <sstream>
+#include <stdexcept>
+
+#include "atomic_write.hpp"
+
+namespace cellmap::serve {
+
+using json = nlohmann::ordered_json;
+using Clock = std::chrono::steady_clock;
+
+Session::Session(engine::Engine& engine, engine::RunRequest req, SceneOptions opt)
+    : engine_(engine), req_(std::move(req)), opt_(opt) {}
+
+void Session::start() {
+  std::vector<engine::InputFile> inputs;
+  try {
+    inputs = engine_.input_files(req_);
+  } catch (const std::exception& e) {
+    throw std::runtime_error(e.what());
+  }
+  // The first reader of each kind is the one the editor writes; a graph that reads none gets no such tool.
+  for (const auto& f : inputs) {
+    if (f.type == "occupancy.read_edits" && f.param == "path" && files_.edits.empty()) files_.edits = f.path;
+    if (f.type == "zones.read" && f.param == "path" && files_.zones.empty()) files_.zones = f.path;
+    if (f.type == "robot.seed" && f.param == "file" && files_.seed.empty()) files_.seed = f.path;
+  }
+  auto r = run_graph();
+  if (!r.ok) throw std::runtime_error(r.error);
+  std::lock_guard<std::mutex> lock(mu_);
+  scene_ = r.scene;
+  last_run_ = r.stats;
+  docs_ = read_docs();
+  known_texts_ = disk_texts();
+}
+
+Session::RunOutcome Session::run_graph() {
+  Capture cap;
+  engine::RunHooks hooks;
+  hooks.cache = &cache_;
+  hooks.on_node = [&](const engine::NodeView& v) { cap.add(v); };
+  std::ostringstream out, err;
+  const auto t0 = Clock::now();
+  const int status = engine_.run(req_, out, err, hooks);
+  const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+  RunOutcome r;
+  r.ok = status == engine::kExitOk;
+  std::string e = err.str();
+  while (!e.empty() && e.back() == '\n') e.pop_back();
+  if (e.rfind("error: ", 0) == 0) e = e.substr(7);
+  r.error = r.ok ? "" : (e.empty() ? "the graph failed" : e);
+  int cached = 0;
+  for (const auto& [id, n] : cap.nodes) cached += n.cached;
+  r.stats = {{"ok", r.ok}, {"error", r.error}, {"ms", ms}, {"nodes", cap.nodes.size()}, {"cached", cached}};
+  if (r.ok) {
+    std::shared_ptr<const Scene> prev;
+    {
+      std::lock_guard<std::mutex> lock(mu_);
+      prev = scene_;
+    }
+    r.scene = make_scene(cap, opt_, prev.get());
+  }
+  spdlog::info("serve: graph run {} in {:.0f} ms ({} of {} nodes from the cache){}", r.ok ? "done" : "failed", ms,
+               cached, cap.nodes.size(), r.ok ? "" : ": " + r.error);
+  return r;
+}
+
+json Session::read_docs() const {
+  json d = json::object();
+  auto one = [&](const char* name, const std::filesystem::path& p) {
+    if (p.empty()) return;
+    json f = {{"file", p.filename().string()}};
+    try {
+      f["doc"] = yaml_file_to_json(p);
+    } catch (const std::exception& e) {
+      f["doc"] = nullptr;
+      f["error"] = e.what();
+    }
+    d[name] = f;
+  };
+  one("edits", files_.edits);
+  one("zones", files_.zones);
+  one("seed", files_.seed);
+  return d;
+}
+
+std::string Session::disk_texts() const {
+  std::string s;
+  for (const auto* p : {&files_.edits, &files_.zones, &files_.seed})
+    if (!p->empty()) s += read_text(*p).value_or("<missing>") + '\0';
+  return s;
+}
+
+std::shared_ptr<const Scene> Session::scene() const {
+  std::lock_guard<std::mutex> lock(mu_);
+  return scene_;
+}
+
+std::uint64_t Session::revision() const {
+  std::lock_guard<std::mutex> lock(mu_);
+  return revision_;
+}
+
+json Session::state() const {
+  std::lock_guard<std::mutex> lock(mu_);
+  json s = scene_ ? scene_->meta : json::object();
+  s["revision"] = revision_;
+  s["files"] = docs_;
+  s["run"] = last_run_;
+  return s;
+}
+
+Session::Reply Session::save(const json& body) {
+  std::lock_guard<std::mutex> save_lock(save_mu_);
+  if (!body.is_object() || !body.contains("revision") || !body["revision"].is_number_unsigned())
+    return {400, {{"error", "the body needs a revision"}}};
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    // A file changed by someone else since this session last saw it is a new revision too.
+    if (disk_texts() != known_texts_) {
+      ++revision_;
+      docs_ = read_docs();
+      known_texts_ = disk_texts();
+      changed_.notify_all();
+    }
+    if (body["revision"].get<std::uint64_t>() != revision_)
+      return {409, {{"error", "the cell changed since this page loaded it (revision " +
+                                   std::to_string(body["revision"].get<std::uint64_t>()) + ", now " +
+                                   std::to_string(revision_) + "); reload and redo the change"},
+                    {"revision", revision_}}};
+  }
+  FileSwap swap;
+  try {
+    auto stage = [&](const char* key, const std::filesystem::path& file, std::string (*text)(const json&)) {
+      if (!body.contains(key) || body[key].is_null()) return;
+      if (file.empty()) throw std::invalid_argument(std::string("the graph reads no ") + key + " file");
+      std::string t = text(body[key]);
+      if (read_text(file) != t) swap.add(file, std::move(t));
+    };
+    stage("edits", files_.edits, edits_yaml);
+    stage("zones", files_.zones, zones_yaml);
+    stage("seed", files_.seed, seed_yaml);
+  } catch (const std::exception& e) {
+    return {400, {{"error", e.what()}}};
+  }
+  try {
+    swap.commit();
+  } catch (const std::exception& e) {
+    return {500, {{"error", e.what()}}};
+  }
+  auto r = run_graph();
+  if (!r.ok) {
+    swap.undo();
+    return {422, {{"error", r.error}, {"run", r.stats}}};
+  }
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    scene_ = r.scene;
+    last_run_ = r.stats;
+    docs_ = read_docs();
+    known_texts_ = disk_texts();
+    ++revision_;
+    changed_.notify_all();
+  }
+  return {200, state()};
+}
+
+bool Session::wait_change(std::uint64_t seen, std::chrono::milliseconds timeout) {
+  std::unique_lock<std::mutex> lock(mu_);
+  return changed_.wait_for(lock, timeout, [&] { return stopped_ || revision_ > seen; }) && !stopped_;
+}
+
+void Session::stop() {
+  std::lock_guard<std::mutex> lock(mu_);
+  stopped_ = true;
+  changed_.notify_all();
+}
+
+}  // namespace cellmap::serve

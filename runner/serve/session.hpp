@@ -1,0 +1,73 @@
+#pragma once
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <condition_variable>
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include "cell_files.hpp"
+#include "cellmap/engine/engine.hpp"
+#include "cellmap/engine/node_cache.hpp"
+#include "scene.hpp"
+
+namespace cellmap::serve {
+
+// One served cell: the graph, the files it reads that the editor may write, the node cache, and the latest
+// run's scene. Saves are serialised; each is checked against the revision the page started from.
+class Session {
+ public:
+  Session(engine::Engine& engine, engine::RunRequest req, SceneOptions opt);
+
+  // Finds the cell's files and runs the graph once. Throws std::runtime_error if the graph is invalid or fails.
+  void start();
+
+  std::shared_ptr<const Scene> scene() const;
+  nlohmann::ordered_json state() const;  // the scene's metadata, the files' contents, the revision and the last run
+  std::uint64_t revision() const;
+
+  struct Reply {
+    int status;  // HTTP status
+    nlohmann::ordered_json body;
+  };
+  // body: {revision, edits?, zones?, seed?}. 200 with the new state; 409 if the revision is not the current
+  // one (the files are left alone); 400 for a malformed body; 422 if the graph refused the files (they are put
+  // back as they were).
+  Reply save(const nlohmann::ordered_json& body);
+
+  // Blocks until the revision passes `seen` or the timeout ends; false on timeout or stop().
+  bool wait_change(std::uint64_t seen, std::chrono::milliseconds timeout);
+  void stop();
+
+  const CellFiles& files() const { return files_; }
+
+ private:
+  struct RunOutcome {
+    bool ok;
+    std::string error;
+    nlohmann::ordered_json stats;
+    std::shared_ptr<Scene> scene;
+  };
+  RunOutcome run_graph();
+  nlohmann::ordered_json read_docs() const;
+  std::string disk_texts() const;
+
+  engine::Engine& engine_;
+  engine::RunRequest req_;
+  SceneOptions opt_;
+  CellFiles files_;
+  engine::NodeCache cache_;
+
+  std::mutex save_mu_;  // one save (and run) at a time
+  mutable std::mutex mu_;
+  std::condition_variable changed_;
+  bool stopped_ = false;
+  std::uint64_t revision_ = 1;
+  std::shared_ptr<const Scene> scene_;
+  nlohmann::ordered_json docs_;      // the files as the page edits them
+  std::string known_texts_;  // the files' text as this session last read or wrote them
+  nlohmann::ordered_json last_run_;
+};
+
+}  // namespace cellmap::serve

@@ -1,0 +1,109 @@
+// The side panel: run status, referencing figures, the zone list and the selected zone's fields, the edit list.
+import { KIND_COLORS, KINDS } from './zones.js';
+import { LEVEL_COLORS } from './layers.js';
+
+const $ = (id) => document.getElementById(id);
+const hex = (c) => '#' + c.toString(16).padStart(6, '0');
+const esc = (s) => String(s).replace(/[&<>"]/g, (c) => ({ '&': '&amp;', '<': '&lt;', '>': '&gt;', '"': '&quot;' }[c]));
+const fmt = (v, d = 3) => (typeof v === 'number' ? v.toFixed(d) : v ?? '–');
+
+export function showStatus(state, dirty) {
+  const run = state.run || {};
+  $('status').innerHTML = `<div><b>revision ${state.revision}</b> · ${dirty ? '<span class="bad">unsaved changes</span>' : 'saved'}</div>
+    <div class="${run.ok ? 'ok' : 'bad'}">last run ${run.ok ? 'ok' : 'failed'}: ${fmt(run.ms, 0)} ms, ${run.cached ?? 0} of ${run.nodes ?? 0} nodes from the cache</div>
+    <div>${Object.values(state.files || {}).map((f) => esc(f.file)).join(' · ')}</div>
+    <div>map ${state.map_points ?? 0} points (${state.buffers?.map?.count ?? 0} shown) · ${state.buffers?.voxels?.count ?? 0} voxels · leaf ${state.leaf} m</div>`;
+}
+
+// robot.register's figures, and whether it had doubts worth a banner.
+export function showFigures(reg) {
+  const m = reg?.metrics || {};
+  $('figures').innerHTML = reg ? `
+    <div class="row"><label>fitness</label>${fmt(m.fitness)}</div>
+    <div class="row"><label>rmse</label>${fmt(m.rmse * 1000, 1)} mm</div>
+    <div class="row"><label>σ position</label>${fmt(m.sigma_translation * 1000, 1)} mm</div>
+    <div class="row"><label>σ rotation</label>${fmt(m.sigma_rotation_deg, 2)}°</div>
+    <div class="row"><label>seed offset</label>${fmt(m.seed_offset)} m, ${fmt(m.seed_offset_deg, 1)}°</div>` : 'no robot.register in this graph';
+  if (!reg) return null;
+  if (m.sigma_translation > 0.01 || m.sigma_rotation_deg > 1)
+    return `Referencing is uncertain (σ ${fmt(m.sigma_translation * 1000, 1)} mm, ${fmt(m.sigma_rotation_deg, 2)}°): check the robot against the map, move the seed and save.`;
+  return null;
+}
+
+export function zoneList(zones, selected, onSelect) {
+  const el = $('zone-list');
+  el.innerHTML = '';
+  for (const z of zones) {
+    const d = document.createElement('div');
+    d.className = 'zone-item' + (z.name === selected ? ' selected' : '');
+    d.dataset.zone = z.name;
+    d.innerHTML = `<span class="swatch" style="background:${hex(KIND_COLORS[z.kind] ?? 0x999999)}"></span>${esc(z.name)} <small>${esc(z.shape)} · ${esc(z.kind)}</small>`;
+    d.onclick = () => onSelect(z.name);
+    el.appendChild(d);
+  }
+}
+
+function numberRow(label, id, value, step = 0.05) {
+  return `<div class="row"><label>${label}</label><input id="${id}" type="number" step="${step}" value="${value ?? ''}"></div>`;
+}
+
+// The selected zone's fields; onChange(mutate) applies one change to the zone and records it for undo.
+export function zoneForm(zone, onChange, onDelete) {
+  const el = $('zone-form');
+  if (!zone) { el.innerHTML = '<small>Select a zone (click it or its name). Gizmo: W move · E rotate · S resize.</small>'; return; }
+  const p = zone.position || [0, 0, 0];
+  let html = `<div class="row"><label>name</label><input id="zone-name" type="text" value="${esc(zone.name)}"></div>
+    <div class="row"><label>kind</label><select id="zone-kind">${KINDS.map((k) => `<option${k === zone.kind ? ' selected' : ''}>${k}</option>`).join('')}</select></div>`;
+  if (zone.kind === 'reduced_speed') html += numberRow('speed m/s', 'zone-speed', zone.speed_limit ?? 0.25, 0.05);
+  if (zone.shape !== 'half_space') html += ['x', 'y', 'z'].map((a, i) => numberRow('position ' + a, 'zone-p' + a, p[i])).join('');
+  if (zone.shape === 'box') html += ['x', 'y', 'z'].map((a, i) => numberRow('size ' + a, 'zone-s' + a, zone.size[i])).join('');
+  if (zone.shape === 'cylinder' || zone.shape === 'sphere') html += numberRow('radius', 'zone-radius', zone.radius);
+  if (zone.shape === 'cylinder') html += numberRow('height', 'zone-height', zone.height);
+  if (zone.shape === 'prism') html += numberRow('z min', 'zone-zmin', zone.z_min) + numberRow('z max', 'zone-zmax', zone.z_max);
+  if (zone.shape === 'half_space') html += numberRow('offset', 'zone-offset', zone.offset);
+  html += '<div class="row"><button id="zone-delete">Delete zone</button></div>';
+  el.innerHTML = html;
+  const bind = (id, apply) => { const i = $(id); if (i) i.onchange = () => onChange((z) => apply(z, i)); };
+  const num = (i) => Number(i.value);
+  bind('zone-name', (z, i) => { z.name = i.value.trim() || z.name; });
+  bind('zone-kind', (z, i) => { z.kind = i.value; if (z.kind !== 'reduced_speed') delete z.speed_limit; else z.speed_limit ??= 0.25; });
+  bind('zone-speed', (z, i) => { z.speed_limit = num(i); });
+  ['x', 'y', 'z'].forEach((a, k) => {
+    bind('zone-p' + a, (z, i) => { z.position = [...(z.position || [0, 0, 0])]; z.position[k] = num(i); });
+    bind('zone-s' + a, (z, i) => { z.size[k] = Math.max(0.01, num(i)); });
+  });
+  bind('zone-radius', (z, i) => { z.radius = Math.max(0.01, num(i)); });
+  bind('zone-height', (z, i) => { z.height = Math.max(0.01, num(i)); });
+  bind('zone-zmin', (z, i) => { z.z_min = num(i); });
+  bind('zone-zmax', (z, i) => { z.z_max = num(i); });
+  bind('zone-offset', (z, i) => { z.offset = num(i); });
+  $('zone-delete').onclick = onDelete;
+}
+
+export function editList(edits, onDelete) {
+  const el = $('edit-list');
+  el.innerHTML = edits.length ? '' : '<small>none</small>';
+  edits.forEach((e, i) => {
+    const d = document.createElement('div');
+    d.className = 'edit-item';
+    const where = e.at ? e.at.join(' ') : e.min ? `${e.min.join(' ')} → ${e.max.join(' ')}` : `${e.from} → ${e.to}`;
+    d.innerHTML = `<span>${esc(e.op)} ${esc(where)}</span><button title="Delete this edit">✕</button>`;
+    d.querySelector('button').onclick = () => onDelete(i);
+    el.appendChild(d);
+  });
+}
+
+export function legend() {
+  $('legend').innerHTML = '<h3>Legend</h3>' +
+    LEVEL_COLORS.slice(0, 3).map((c, i) => `<div class="row"><span class="swatch" style="background:${hex(c)}"></span>${i ? 'padding level ' + i : 'occupied voxel'}</div>`).join('') +
+    KINDS.map((k) => `<div class="row"><span class="swatch" style="background:${hex(KIND_COLORS[k])}"></span>${k}</div>`).join('') +
+    '<div class="row"><span class="swatch" style="background:#39d0e0"></span>seed hologram</div>' +
+    '<small>Keys: O select · A add · R remove · F fill · C clear · M measure · H seed · Ctrl-Z / Ctrl-Shift-Z · Ctrl-S save</small>';
+}
+
+export function banner(text, error) {
+  const b = $('banner');
+  b.hidden = !text;
+  b.textContent = text || '';
+  b.className = error ? 'error' : '';
+}
