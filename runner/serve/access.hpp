@@ -11,6 +11,7 @@ class Access {
   Access(std::string host, int port);
 
   bool loopback() const { return token_.empty(); }
+  void set_port(int port) { port_ = port; }  // the one bound, when --port 0 asked for any
   const std::string& token() const { return token_; }
   // Reads: false when the Host header does not name this server (loopback only).
   bool host_ok(const std::string& host_header) const;

@@ -44,7 +44,7 @@ fs::path find_web_dir(const ServeOptions& opt) {
 
 int serve(engine::Engine& engine, const engine::RunRequest& req, const ServeOptions& opt) {
   const fs::path web = find_web_dir(opt);
-  Access access(opt.host, opt.port);
+  Access access(opt.host, opt.port);  // Http keeps a reference: the port is set once bound
   Session session(engine, req, SceneOptions{opt.max_map_points});
   try {
     session.start();
@@ -58,6 +58,7 @@ int serve(engine::Engine& engine, const engine::RunRequest& req, const ServeOpti
     std::cerr << "error: cannot listen on " << opt.host << ":" << opt.port << "\n";
     return engine::kExitFailed;
   }
+  access.set_port(port);
   const std::string shown = opt.host.find(':') != std::string::npos ? "[" + opt.host + "]" : opt.host;
   std::cout << "cellmap serve: http://" << shown << ":" << port << "/"
             << (access.loopback() ? "" : "?token=" + access.token()) << "\n";

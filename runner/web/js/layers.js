@@ -44,7 +44,13 @@ export class Layers {
   // rows of x y z size
   setVoxels(rows, leaf) {
     if (this.voxels) { this.root.remove(this.voxels); this.voxels.geometry.dispose(); this.voxels.dispose(); }
+    // The map's own voxels first, then the padding, so that hiding the padding is a shorter instance count.
     const n = rows.length / 4;
+    const order = [...Array(n).keys()].sort((a, b) => rows[b * 4 + 3] - rows[a * 4 + 3]);
+    const sorted = new Float32Array(rows.length);
+    order.forEach((k, i) => sorted.set(rows.subarray(k * 4, k * 4 + 4), i * 4));
+    rows = sorted;
+    this.ownVoxels = order.filter((k, i) => levelOf(rows[i * 4 + 3], leaf) === 0).length;
     const mesh = new THREE.InstancedMesh(new THREE.BoxGeometry(1, 1, 1), new THREE.MeshLambertMaterial(), Math.max(1, n));
     mesh.count = n;
     const m = new THREE.Matrix4(), c = new THREE.Color(), q = new THREE.Quaternion();
@@ -64,6 +70,8 @@ export class Layers {
     this.voxelData = rows;
     this.root.add(mesh);
   }
+
+  showPadding(on) { if (this.voxels) this.voxels.count = on ? this.voxelData.length / 4 : this.ownVoxels; }
 
   // The robot's sampled surface at the registered pose, and a copy as the seed hologram.
   setRobot(xyz, seedInBase) {

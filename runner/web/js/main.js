@@ -37,9 +37,10 @@ class App {
   leaf() { return this.state?.leaf ?? 0.05; }
   planeZ() { return Number($('plane-z').value) || 0; }
   boxHeight() { return Math.max(0.01, Number($('box-height').value) || 0.2); }
-  dirty() { return !!this.model && (!same(this.model.edits, this.baseline.edits) || !same(this.model.zones, this.baseline.zones) || !!this.model.seed); }
+  dirty() { return !!this.model && (!same(this.model.edits, this.baseline.edits) || !same(this.model.zones, this.baseline.zones) || !same(this.model.seed, this.baseline.seed)); }
 
-  async load(state) {
+  // keepHistory: after this page's own save, undo still goes back across it.
+  async load(state, keepHistory = false) {
     const t0 = performance.now();
     this.state = state;
     const bufs = state.buffers || {};
@@ -56,14 +57,16 @@ class App {
       edits: f.edits?.doc ?? null,
       zones: f.zones?.doc ?? null,
     };
-    this.model = { edits: structuredClone(this.baseline.edits), zones: structuredClone(this.baseline.zones), seed: null };
+    // The seed as robot.seed read it (whatever form its file has); written back only once moved.
+    this.baseline.seed = state.seed && f.seed ? { position: state.seed.position.map(r6), orientation: state.seed.orientation.map(r6) } : null;
+    this.model = { edits: structuredClone(this.baseline.edits), zones: structuredClone(this.baseline.zones), seed: structuredClone(this.baseline.seed) };
     if (this.model.edits && !this.model.edits.edits) this.model.edits.edits = [];
     if (this.model.zones && !this.model.zones.zones) this.model.zones.zones = [];
-    this.history.reset(this.model);
+    if (keepHistory) this.history.push(this.model);
+    else this.history.reset(this.model);
     const doubt = panel.showFigures(state.register);
     panel.banner(state.run && !state.run.ok ? 'The last run failed: ' + state.run.error : doubt, state.run && !state.run.ok);
     this.refresh();
-    this.view.render();
     this.timings.push({ revision: state.revision, ms: performance.now() - t0 });
   }
 
@@ -89,6 +92,7 @@ class App {
     for (const [id, layer] of [['show-map', this.layers.map], ['show-voxels', this.layers.voxels], ['show-robot', this.layers.robot], ['show-zones', this.zones.group]])
       if (layer) layer.visible = $(id).checked;
     this.layers.hologram.visible = $('show-robot').checked;
+    this.layers.showPadding($('show-padding').checked);
     this.view.requestRender();
   }
 
@@ -177,7 +181,7 @@ class App {
   redo() { const m = this.history.redo(); if (m) { this.model = m; this.afterHistory(); } }
   afterHistory() {
     if (this.selected && !this.zone(this.selected)) this.selected = null;
-    this.layers.setHologram(this.model.seed ? this.seedMatrix(this.model.seed) : new THREE.Matrix4().fromArray(this.state.seed_in_base));
+    if (this.model.seed && this.state.register) this.layers.setHologram(this.seedMatrix(this.model.seed));
     if (this.tools.tool === 'seed') this.attachSeed();
     this.refresh();
   }
@@ -190,7 +194,7 @@ class App {
     const body = { revision: this.state.revision };
     if (this.model.edits && !same(this.model.edits, this.baseline.edits)) body.edits = this.model.edits;
     if (this.model.zones && !same(this.model.zones, this.baseline.zones)) body.zones = this.model.zones;
-    if (this.model.seed) body.seed = this.model.seed;
+    if (this.model.seed && !same(this.model.seed, this.baseline.seed)) body.seed = this.model.seed;
     const t0 = performance.now();
     $('save').disabled = true;
     panel.banner('Saving and running the graph…');
@@ -198,7 +202,7 @@ class App {
     $('save').disabled = false;
     this.lastSave = { status: r.status, error: r.body.error, revision: r.body.revision };
     if (r.status === 200) {
-      await this.load(r.body);
+      await this.load(r.body, true);
       this.lastSave.ms = performance.now() - t0;
       panel.banner(null);
       const doubt = panel.showFigures(r.body.register);
@@ -232,7 +236,10 @@ function wire(app) {
   $('redo').onclick = () => app.redo();
   $('save').onclick = () => app.save();
   $('zone-add').onclick = () => app.addZone($('zone-shape').value);
-  for (const id of ['show-map', 'show-voxels', 'show-zones', 'show-robot']) $(id).onchange = () => app.refresh();
+  // View settings may come in the URL (?padding=0&zones=0), e.g. for a lighter page on a slow machine.
+  const q = new URLSearchParams(location.search);
+  for (const k of ['map', 'voxels', 'padding', 'zones', 'robot']) if (q.get(k) === '0') $('show-' + k).checked = false;
+  for (const id of ['show-map', 'show-voxels', 'show-padding', 'show-zones', 'show-robot']) $(id).onchange = () => app.refresh();
   const keys = { o: 'orbit', a: 'add', r: 'remove', f: 'fill', c: 'clear', m: 'measure', h: 'seed' };
   window.addEventListener('keydown', (e) => {
     if (e.target.matches('input, select, textarea')) return;

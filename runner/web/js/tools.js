@@ -53,11 +53,15 @@ export class Tools {
     if (!v || !v.visible) return null;
     const h = rc.intersectObject(v, false)[0];
     if (!h) return null;
+    // The work plane in front of the voxel wins: the click was meant for the plane.
+    const p = this.planeHit(rc);
+    if (p && this.tool === 'add' && p.distanceTo(rc.ray.origin) < h.distance) return null;
     const size = this.app.layers.voxelData[h.instanceId * 4 + 3];
     return { point: h.point, normal: h.face.normal.clone(), size };
   }
 
   down(e) {
+    document.activeElement?.blur?.();  // keys go back to the view after typing in the panel
     if (e.button !== 0 || this.gizmo.dragging) return;
     this.pressed = { x: e.clientX, y: e.clientY };
     if (this.tool === 'fill' || this.tool === 'clear') {

@@ -1,0 +1,158 @@
+// The cell editor in a real browser (Debian's chromium, headless, WebGL through SwiftShader) on the demo cell:
+// what it shows, and that what it saves is what the graph reads and writes.
+import { after, before, test } from 'node:test';
+import assert from 'node:assert/strict';
+import fs from 'node:fs';
+import path from 'node:path';
+import { browser, coverage, occupiedAt, occupiedLeaves, open, pixels, serve, workspace } from './harness.mjs';
+
+const until = async (page, fn, ms = 60000) => page.waitForFunction(fn, { timeout: ms });
+const warm = (d) => { for (let i = 0; i < d.length; i += 4) if (d[i] > 140 && d[i] - d[i + 2] > 70) return true; return false; };
+
+let ws, srv, b, ed, initial;
+
+before(async () => {
+  ws = workspace();
+  srv = await serve(ws);
+  b = await browser();
+  ed = await open(b, srv.url);
+  initial = {
+    scene: fs.readFileSync(path.join(ws.out, 'zones.scene'), 'utf8'),
+    zones: await ed.page.evaluate(() => window.cellmap.app.state.files.zones.doc),
+  };
+});
+
+after(async () => {
+  await b?.close();
+  srv?.stop();
+});
+
+// A page in a background tab gets no animation frames, which puppeteer's clicks and waits need.
+async function save(page) {
+  await page.bringToFront();
+  await page.evaluate(() => { window.cellmap.app.lastSave = null; });
+  await page.click('#save');
+  await until(page, () => window.cellmap.app.lastSave);
+  return page.evaluate(() => window.cellmap.app.lastSave);
+}
+
+test('1: the page loads without a console error and shows the voxels where the cuboid is', async () => {
+  const { page, errors } = ed;
+  await page.click('#show-zones');  // the translucent zones tint what is behind them
+  await page.evaluate(() => window.cellmap.app.view.render());
+  assert.deepEqual(errors, []);
+  const drawn = await coverage(page);
+  assert.ok(drawn > 0.3, `only ${(drawn * 100).toFixed(0)}% of the canvas is drawn`);
+  // The cuboid (20x20x30 cm) stands on the table at x 0.5, y 0.25, z 0.75-1.05 in the robot base frame.
+  const at = await page.evaluate(() => window.cellmap.project(0.5, 0.25, 0.9));
+  assert.ok(warm(await pixels(page, at.x, at.y)), 'no voxel-coloured pixel where the cuboid is');
+  const above = await page.evaluate(() => window.cellmap.project(0.5, 0.25, 1.5));
+  assert.ok(!warm(await pixels(page, above.x, above.y, 2)), 'voxel colour in the free space above the cuboid');
+  await page.click('#show-zones');
+});
+
+const cellCentre = [0.325, -0.475, 0.925];  // a free 5 cm cell beside the table, at table height
+
+test('2: a voxel added by clicking a free cell is in the saved edits file and occupied in the new workspace.bt', async () => {
+  const { page } = ed;
+  assert.ok(!occupiedAt(await occupiedLeaves(path.join(ws.out, 'workspace.bt')), cellCentre), 'the cell is not free to start with');
+  await page.click('[data-tool=add]');
+  await page.$eval('#plane-z', (el) => { el.value = '0.9'; });
+  const at = await page.evaluate(() => window.cellmap.project(0.325, -0.475, 0.9));
+  await page.mouse.click(at.x, at.y);
+  const edits = await page.evaluate(() => window.cellmap.app.model.edits.edits);
+  assert.deepEqual(edits[edits.length - 1], { op: 'add', at: cellCentre });
+  const r = await save(page);
+  assert.equal(r.status, 200, r.error);
+  assert.match(fs.readFileSync(ws.edits, 'utf8'), /\{op: add, at: \[0\.325, -0\.475, 0\.925\]\}/);
+  assert.ok(occupiedAt(await occupiedLeaves(path.join(ws.out, 'workspace.bt')), cellCentre), 'not occupied after the re-run');
+  await page.click('[data-tool=orbit]');
+});
+
+test('3: a zone moved in the panel is saved to the zone file, and the re-run writes it to zones.yaml and zones.scene', async () => {
+  const { page } = ed;
+  await page.click('.zone-item[data-zone=walkway]');
+  await page.$eval('#zone-px', (el) => { el.value = '-1.1'; el.dispatchEvent(new Event('change')); });
+  const r = await save(page);
+  assert.equal(r.status, 200, r.error);
+  assert.match(fs.readFileSync(ws.zones, 'utf8'), /name: walkway, kind: keep_out, shape: box, position: \[-1\.1, -1\.3, 1(\.0)?\]/);
+  assert.match(fs.readFileSync(path.join(ws.out, 'zones.yaml'), 'utf8'), /"walkway"[\s\S]*?position: \[-1\.1, -1\.3, 1\]/);
+  assert.match(fs.readFileSync(path.join(ws.out, 'zones.scene'), 'utf8'), /\* walkway\n-1\.1 -1\.3 1\n/);
+});
+
+test('4: undo, then a second save, restores the zone file and zones.scene', async () => {
+  const { page } = ed;
+  await page.click('#viewport canvas', { offset: { x: 5, y: 5 } });  // keys go to the page, not an input
+  await page.keyboard.down('Control');
+  await page.keyboard.press('z');
+  await page.keyboard.up('Control');
+  assert.equal(await page.evaluate(() => window.cellmap.app.zone('walkway').position[0]), -0.9);
+  const r = await save(page);
+  assert.equal(r.status, 200, r.error);
+  assert.deepEqual(await page.evaluate(() => window.cellmap.app.state.files.zones.doc), initial.zones);
+  assert.equal(fs.readFileSync(path.join(ws.out, 'zones.scene'), 'utf8'), initial.scene);
+  // The voxel added in test 2 is still in the edits file: undo went back one step only.
+  assert.match(fs.readFileSync(ws.edits, 'utf8'), /0\.325, -0\.475, 0\.925/);
+});
+
+test('6: a save from a stale page is refused (409), loses no edit, and the stale page reloads', async () => {
+  const stale = await open(b, srv.url + '?padding=0');  // at the current revision; light to render
+  // An unsaved edit on it (a clean page would just follow the other's save, pushed to it).
+  await stale.page.evaluate(() => window.cellmap.app.addEdit({ op: 'add', at: [0.425, -0.475, 0.925] }));
+  const { page } = ed;
+  await page.bringToFront();
+  await page.click('[data-tool=add]');
+  const at = await page.evaluate(() => window.cellmap.project(0.375, -0.475, 0.9));
+  await page.mouse.click(at.x, at.y);
+  assert.equal((await save(page)).status, 200);
+  const saved = fs.readFileSync(ws.edits, 'utf8');
+  assert.match(saved, /0\.375, -0\.475, 0\.925/);
+  // The stale page saves its voxel on top of a revision that is gone.
+  const nav = stale.page.waitForNavigation({ timeout: 20000 });
+  const r = await save(stale.page);
+  assert.equal(r.status, 409);
+  assert.equal(fs.readFileSync(ws.edits, 'utf8'), saved);
+  await nav;
+  await stale.page.bringToFront();
+  await until(stale.page, () => window.cellmap && window.cellmap.ready);
+  assert.equal(await stale.page.evaluate(() => window.cellmap.app.state.revision), await page.evaluate(() => window.cellmap.app.state.revision));
+  // Two saves sent at once from the same revision: one is written, the other refused.
+  const rev = await page.evaluate(() => window.cellmap.app.state.revision);
+  const doc = await page.evaluate(() => window.cellmap.app.state.files.edits.doc);
+  const post = (x) => fetch(srv.origin + '/api/save', { method: 'POST', headers: { 'Content-Type': 'application/json' },
+    body: JSON.stringify({ revision: rev, edits: { ...doc, edits: [...doc.edits, { op: 'add', at: [x, -0.475, 0.925] }] } }) });
+  const codes = (await Promise.all([post(0.475), post(0.525)])).map((x) => x.status).sort();
+  assert.deepEqual(codes, [200, 409]);
+  const text = fs.readFileSync(ws.edits, 'utf8');
+  assert.ok(text.includes('0.475, -0.475') !== text.includes('0.525, -0.475'), 'exactly one of the two edits is written');
+  // The browser logs the refused request itself; nothing else may go wrong.
+  assert.deepEqual(stale.errors.filter((e) => !/status of 409/.test(e)), []);
+  await stale.page.close();
+});
+
+test('5: on a non-loopback host a write without the token is refused (403) and writes nothing', async () => {
+  // 127.0.0.2 is not one of 127.0.0.1, ::1, localhost, so it needs the token; the traffic stays on loopback.
+  const ws2 = workspace();
+  const s2 = await serve(ws2, '127.0.0.2');
+  try {
+    assert.match(s2.token ?? '', /^[0-9a-f]{32}$/);
+    const before = fs.readFileSync(ws2.edits, 'utf8');
+    const state = await (await fetch(s2.origin + '/api/state')).json();
+    const body = JSON.stringify({ revision: state.revision, edits: { frame: 'base_link', edits: [] } });
+    const headers = { 'Content-Type': 'application/json' };
+    for (const token of [undefined, 'f'.repeat(32)]) {
+      const r = await fetch(s2.origin + '/api/save', { method: 'POST', headers: token ? { ...headers, 'X-Cellmap-Token': token } : headers, body });
+      assert.equal(r.status, 403);
+    }
+    assert.equal(fs.readFileSync(ws2.edits, 'utf8'), before);
+    const big = await fetch(s2.origin + '/api/save', { method: 'POST', headers: { ...headers, 'X-Cellmap-Token': s2.token }, body: 'x'.repeat(5 << 20) });
+    assert.equal(big.status, 413);
+    const ok = await fetch(s2.origin + '/api/save', { method: 'POST', headers: { ...headers, 'X-Cellmap-Token': s2.token }, body });
+    assert.equal(ok.status, 200);
+    const written = fs.readFileSync(ws2.edits, 'utf8');
+    assert.match(written, /^frame: base_link\nedits: \[\]$/m);
+    assert.doesNotMatch(written, /op:/);
+  } finally {
+    s2.stop();
+  }
+});

@@ -1,0 +1,112 @@
+// Starts `cellmap serve` on a copy of the repository's graphs (so the cell files it writes are the copy's) and
+// drives Debian's chromium headless through puppeteer-core.
+import { spawn } from 'node:child_process';
+import fs from 'node:fs';
+import os from 'node:os';
+import path from 'node:path';
+import puppeteer from 'puppeteer-core';
+
+export const root = path.resolve(path.dirname(new URL(import.meta.url).pathname), '../..');
+export const cellmap = process.env.CELLMAP || path.join(root, 'build/bin/cellmap');
+export const cell = process.env.CELLMAP_TEST_CELL;  // a simulated demo cell (run.sh makes one)
+
+// A fresh copy of graphs/ and an output folder; returns their paths.
+export function workspace() {
+  const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'cellmap-editor-'));
+  fs.cpSync(path.join(root, 'graphs'), path.join(dir, 'graphs'), { recursive: true });
+  return { dir, graphs: path.join(dir, 'graphs'), out: path.join(dir, 'out'),
+    edits: path.join(dir, 'graphs/cells/demo_edits.yaml'), zones: path.join(dir, 'graphs/cells/demo_zones.yaml') };
+}
+
+// Runs the demo's raw-depth pipeline under `cellmap serve`; resolves once it prints its address.
+export function serve(ws, host = '127.0.0.1', extra = []) {
+  const args = ['-q', 'serve', path.join(ws.graphs, 'cell_raw_depth.yaml'), '--set', `recording=${path.join(cell, 'recording')}`,
+    '--out', ws.out, '--host', host, '--port', '0', '--max-map-points', '300000', ...extra];
+  const proc = spawn(cellmap, args, { stdio: ['ignore', 'pipe', 'pipe'] });
+  let text = '', err = '';
+  proc.stderr.on('data', (d) => { err += d; });
+  return new Promise((resolve, reject) => {
+    const timer = setTimeout(() => { proc.kill(); reject(new Error('serve did not start in 180 s: ' + err)); }, 180000);
+    proc.on('exit', (code) => { clearTimeout(timer); reject(new Error(`serve exited ${code}: ${err}`)); });
+    proc.stdout.on('data', (d) => {
+      text += d;
+      const url = text.match(/cellmap serve: (http:\/\/\S+)/);
+      if (url && text.includes('writes:')) {
+        clearTimeout(timer);
+        proc.removeAllListeners('exit');
+        const token = (text.match(/token: (\w+)/) || [])[1];
+        resolve({ proc, url: url[1], origin: new URL(url[1]).origin, token, stop: () => proc.kill('SIGINT') });
+      }
+    });
+  });
+}
+
+export async function browser() {
+  return puppeteer.launch({ executablePath: process.env.CHROMIUM || '/usr/bin/chromium', headless: true,
+    args: ['--no-sandbox', '--disable-gpu', '--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--window-size=1200,760'] });
+}
+
+// A page on the editor, ready; `errors` collects console errors and uncaught exceptions.
+export async function open(b, url) {
+  const page = await b.newPage();
+  await page.setViewport({ width: 1200, height: 760 });
+  const errors = [];
+  page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
+  page.on('pageerror', (e) => errors.push(e.message));
+  await page.goto(url);
+  await page.waitForFunction('window.cellmap && window.cellmap.ready', { timeout: 120000 });
+  return { page, errors };
+}
+
+// RGBA pixels of the WebGL canvas around a page point (the renderer keeps its drawing buffer).
+export async function pixels(page, x, y, r = 4) {
+  return page.evaluate((x, y, r) => {
+    const gl = document.querySelector('#viewport canvas');
+    const rect = gl.getBoundingClientRect();
+    const c = document.createElement('canvas');
+    c.width = gl.width; c.height = gl.height;
+    const ctx = c.getContext('2d');
+    ctx.drawImage(gl, 0, 0);
+    const sx = gl.width / rect.width;
+    const px = Math.round((x - rect.left) * sx), py = Math.round((y - rect.top) * sx);
+    return Array.from(ctx.getImageData(px - r, py - r, 2 * r + 1, 2 * r + 1).data);
+  }, x, y, r);
+}
+
+// Every pixel of the canvas, subsampled: the share that is not the background.
+export async function coverage(page) {
+  return page.evaluate(() => {
+    const gl = document.querySelector('#viewport canvas');
+    const c = document.createElement('canvas');
+    c.width = gl.width; c.height = gl.height;
+    const ctx = c.getContext('2d');
+    ctx.drawImage(gl, 0, 0);
+    const d = ctx.getImageData(0, 0, c.width, c.height).data;
+    let other = 0, n = 0;
+    for (let i = 0; i < d.length; i += 4 * 7) {
+      ++n;
+      if (Math.abs(d[i] - 0x1b) + Math.abs(d[i + 1] - 0x1e) + Math.abs(d[i + 2] - 0x23) > 30) ++other;
+    }
+    return other / n;
+  });
+}
+
+// Occupied leaves of an OctoMap file, read by OctoMap's own bt2vrml: [{x, y, z, size}].
+export async function occupiedLeaves(bt) {
+  const tmp = fs.mkdtempSync(path.join(os.tmpdir(), 'cellmap-bt-'));
+  const copy = path.join(tmp, 'map.bt');
+  fs.copyFileSync(bt, copy);
+  await new Promise((resolve, reject) => {
+    const p = spawn('bt2vrml', [copy], { stdio: 'ignore' });
+    p.on('exit', (c) => (c === 0 ? resolve() : reject(new Error('bt2vrml failed'))));
+  });
+  const wrl = fs.readFileSync(copy + '.wrl', 'utf8');
+  fs.rmSync(tmp, { recursive: true });
+  const out = [];
+  for (const m of wrl.matchAll(/translation (\S+) (\S+) (\S+)\s+children \[ Shape \{ geometry Box \{ size (\S+)/g))
+    out.push({ x: +m[1], y: +m[2], z: +m[3], size: +m[4] });
+  return out;
+}
+
+export const occupiedAt = (leaves, [x, y, z]) =>
+  leaves.some((l) => Math.abs(l.x - x) <= l.size / 2 && Math.abs(l.y - y) <= l.size / 2 && Math.abs(l.z - z) <= l.size / 2);
