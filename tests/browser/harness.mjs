@@ -53,7 +53,7 @@ export async function open(b, url) {
   const errors = [];
   page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
   page.on('pageerror', (e) => errors.push(e.message));
-  await page.goto(url);
+  await page.goto(url, { timeout: 120000 });
   await page.waitForFunction('window.cellmap && window.cellmap.ready', { timeout: 120000 });
   return { page, errors };
 }

@@ -113,11 +113,7 @@ int Engine::run(const RunRequest& req, std::ostream& out, std::ostream& err, con
     return kExitFailed;
   }
   // Only now are a writer's files in place, so only now can its entry vouch for them.
-  if (hooks.cache)
-    for (auto& [i, entry] : rr.fresh) {
-      for (const auto& f : plan->nodes[i].output_files) entry.files.emplace_back(f.path, NodeCache::stamp(f.path));
-      hooks.cache->store(plan->nodes[i].graph->id, std::move(entry));
-    }
+  if (hooks.cache) remember(*plan, rr, *hooks.cache);
   print_table(rr, out);
   spdlog::info("wrote {} files into {}", written.size(), out_dir.string());
   return kExitOk;

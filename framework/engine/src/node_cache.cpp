@@ -104,4 +104,12 @@ std::vector<std::string> node_keys(const Plan& plan) {
   return keys;
 }
 
+void remember(const Plan& plan, RunResult& rr, NodeCache& cache) {
+  for (auto& [i, entry] : rr.fresh) {
+    for (const auto& f : plan.nodes[i].output_files) entry.files.emplace_back(f.path, NodeCache::stamp(f.path));
+    cache.store(plan.nodes[i].graph->id, std::move(entry));
+  }
+  rr.fresh.clear();
+}
+
 }  // namespace cellmap::engine

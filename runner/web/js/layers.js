@@ -80,7 +80,7 @@ export class Layers {
     if (!xyz) return;
     const g = new THREE.BufferGeometry();
     g.setAttribute('position', new THREE.BufferAttribute(xyz, 3));
-    this.robot = new THREE.Points(g, new THREE.PointsMaterial({ size: 0.01, color: 0xc8d0da }));
+    this.robot = new THREE.Points(g, new THREE.PointsMaterial({ size: 0.012, color: 0xb98cff }));
     this.robot.name = 'robot';
     this.root.add(this.robot);
     this.hologram.add(new THREE.Points(g, new THREE.PointsMaterial({ size: 0.008, color: 0x39d0e0, transparent: true, opacity: 0.55 })));

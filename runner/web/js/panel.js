@@ -97,6 +97,7 @@ export function legend() {
   $('legend').innerHTML = '<h3>Legend</h3>' +
     LEVEL_COLORS.slice(0, 3).map((c, i) => `<div class="row"><span class="swatch" style="background:${hex(c)}"></span>${i ? 'padding level ' + i : 'occupied voxel'}</div>`).join('') +
     KINDS.map((k) => `<div class="row"><span class="swatch" style="background:${hex(KIND_COLORS[k])}"></span>${k}</div>`).join('') +
+    '<div class="row"><span class="swatch" style="background:#b98cff"></span>robot, registered</div>' +
     '<div class="row"><span class="swatch" style="background:#39d0e0"></span>seed hologram</div>' +
     '<small>Keys: O select · A add · R remove · F fill · C clear · M measure · H seed · Ctrl-Z / Ctrl-Shift-Z · Ctrl-S save</small>';
 }

@@ -1,0 +1,70 @@
+#include "cellmap/engine/node_cache.hpp"
+
+#include "harness.hpp"
+#include "node_key.hpp"
+#include "staging.hpp"
+
+using cellmap::testing::Harness;
+namespace fs = std::filesystem;
+namespace eng = cellmap::engine;
+
+// Runs the graph as Engine::run does with a cache: keys first, values from the cache where the key matches,
+// the new values remembered once the files are committed.
+class NodeCacheTest : public Harness {
+ protected:
+  eng::RunResult run(std::vector<eng::Override> sets = {}) {
+    auto e = errors("g.yaml", sets);
+    EXPECT_TRUE(e.empty()) << (e.empty() ? "" : e[0]);
+    const auto keys = eng::node_keys(*plan);
+    eng::ExecOptions eo{2, false};
+    eo.cache = &cache;
+    eo.keys = &keys;
+    eng::Staging st;
+    auto rr = eng::execute(*plan, eo, st);
+    EXPECT_TRUE(rr.ok) << rr.error;
+    st.commit();
+    eng::remember(*plan, rr, cache);
+    return rr;
+  }
+  static std::vector<bool> cached(const eng::RunResult& rr) {
+    std::vector<bool> c;
+    for (const auto& n : rr.nodes) c.push_back(n.cached);
+    return c;
+  }
+  eng::NodeCache cache;
+};
+
+const char* kGraph =
+    "params: {n: 100}\n"
+    "nodes:\n  - id: a\n    type: test.line\n    params: {n: \"${n}\", step: 1}\n"
+    "  - id: b\n    type: test.sum_x\n    inputs: {cloud: a.cloud}\n"
+    "  - id: c\n    type: test.line\n    params: {n: 5}\n"
+    "  - id: w\n    type: test.write_count\n    inputs: {cloud: c.cloud}\n";
+
+TEST_F(NodeCacheTest, SecondRunTakesEveryNodeFromTheCacheWithItsFigures) {
+  write("g.yaml", kGraph);
+  auto first = run();
+  EXPECT_EQ(cached(first), (std::vector<bool>{false, false, false, false}));
+  auto second = run();
+  EXPECT_EQ(cached(second), (std::vector<bool>{true, true, true, true}));
+  ASSERT_EQ(second.nodes[1].metrics.size(), 1u);
+  EXPECT_DOUBLE_EQ(std::get<double>(second.nodes[1].metrics[0].second), 4950.0);
+}
+
+TEST_F(NodeCacheTest, AChangedParameterRunsItsNodeAndWhatItFeedsOnly) {
+  write("g.yaml", kGraph);
+  run();
+  auto rr = run({{"n", "10"}});
+  EXPECT_EQ(cached(rr), (std::vector<bool>{false, false, true, true}));
+  EXPECT_DOUBLE_EQ(std::get<double>(rr.nodes[1].metrics[0].second), 45.0);
+}
+
+TEST_F(NodeCacheTest, AWriterWhoseFileWasRemovedRunsAgain) {
+  write("g.yaml", kGraph);
+  run();
+  ASSERT_TRUE(fs::exists(dir / "out" / "count.txt"));
+  fs::remove(dir / "out" / "count.txt");
+  auto rr = run();
+  EXPECT_EQ(cached(rr), (std::vector<bool>{true, true, true, false}));
+  EXPECT_TRUE(fs::exists(dir / "out" / "count.txt"));
+}
