@@ -14,6 +14,7 @@ target_compile_definitions(cellmap PRIVATE CELLMAP_WEB_SOURCE_DIR="${CMAKE_CURRE
 # The page and the one three.js build it imports, served from the install (a cell's network often has no internet).
 install(DIRECTORY web/ DESTINATION ${CMAKE_INSTALL_DATADIR}/cellmap/web
   PATTERN node_modules EXCLUDE PATTERN package-lock.json EXCLUDE PATTERN package.json EXCLUDE)
-install(DIRECTORY web/node_modules/three/build DESTINATION ${CMAKE_INSTALL_DATADIR}/cellmap/web/node_modules/three OPTIONAL)
+install(DIRECTORY web/node_modules/three/build DESTINATION ${CMAKE_INSTALL_DATADIR}/cellmap/web/node_modules/three OPTIONAL
+  FILES_MATCHING PATTERN three.module.js PATTERN three.core.js)
 install(DIRECTORY web/node_modules/three/examples/jsm/controls
   DESTINATION ${CMAKE_INSTALL_DATADIR}/cellmap/web/node_modules/three/examples/jsm OPTIONAL)
