@@ -156,3 +156,19 @@ test('5: on a non-loopback host a write without the token is refused (403) and w
     s2.stop();
   }
 });
+
+test('7: on loopback, a request naming another host (DNS rebinding) is 403, and a write that is not JSON is 415', async () => {
+  const { request } = await import('node:http');
+  const u = new URL(srv.origin);
+  const send = (method, path, headers, body) => new Promise((resolve, reject) => {
+    const q = request({ host: u.hostname, port: u.port, method, path, headers }, (r) => { r.resume(); resolve(r.statusCode); });
+    q.on('error', reject);
+    q.end(body);
+  });
+  const before = fs.readFileSync(ws.edits, 'utf8');
+  assert.equal(await send('GET', '/api/state', { Host: `attacker.example:${u.port}` }), 403);
+  assert.equal(await send('POST', '/api/save', { Host: `attacker.example:${u.port}`, 'Content-Type': 'application/json' }, '{"revision": 1}'), 403);
+  assert.equal(await send('POST', '/api/save', { Host: u.host, 'Content-Type': 'text/plain' }, '{"revision": 1}'), 415);
+  assert.equal(await send('GET', '/api/state', { Host: u.host }), 200);
+  assert.equal(fs.readFileSync(ws.edits, 'utf8'), before);
+});
