@@ -11,6 +11,7 @@
 #include "cellmap/engine/engine.hpp"
 #include "cellmap/version.hpp"
 #include "new_cell.hpp"
+#include "serve/serve_command.hpp"
 
 namespace fs = std::filesystem;
 using cellmap::engine::Engine;
@@ -109,6 +110,11 @@ int main(int argc, char** argv) {
   cellmap::runner::NewCellOptions cell;
   auto* new_cell = add_new_cell_command(app, cell);
 
+  cellmap::serve::ServeOptions serve_opt;
+  auto* serve = app.add_subcommand("serve", "Run a graph, then serve a page that shows and edits the cell, re-running on save");
+  add_graph_opts(serve, true);
+  cellmap::serve::add_serve_options(*serve, serve_opt);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -145,6 +151,7 @@ int main(int argc, char** argv) {
                   << req.graph.string() << " --out " << (req.graph.parent_path() / "out").string() << "\n";
       return rc;
     }
+    if (serve->parsed()) return cellmap::serve::serve(engine, req, serve_opt);
     if (validate->parsed()) {
       req.validate_only = true;
       return engine.run(req, std::cout, std::cerr);

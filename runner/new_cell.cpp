@@ -1,15 +1,14 @@
 #include "new_cell.hpp"
 
 #include <fmt/format.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
 #include <ostream>
 
 #include "cellmap/error.hpp"
 #include "cellmap/yaml_reader.hpp"
+#include "serve/atomic_write.hpp"
 
 namespace fs = std::filesystem;
 
@@ -21,22 +20,6 @@ fs::path exe_dir() {
   std::error_code ec;
   const fs::path self = fs::read_symlink("/proc/self/exe", ec);
   return ec ? fs::path() : self.parent_path();
-}
-
-// All files are checked before any is written, so a refusal leaves the folder as it was.
-void write_atomically(const fs::path& path, const std::string& text) {
-  const fs::path tmp = path.string() + fmt::format(".tmp-{}", getpid());
-  {
-    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    f << text;
-    f.flush();
-    if (!f) {
-      std::error_code ec;
-      fs::remove(tmp, ec);
-      throw Error(fmt::format("{}: cannot write", path.string()));
-    }
-  }
-  fs::rename(tmp, path);
 }
 
 // "NAME=VALUE" arguments as a YAML flow map; `value` checks one value and gives its YAML text.
@@ -163,7 +146,8 @@ fs::path write_new_cell(const NewCellOptions& o, std::ostream& out) {
         throw Error(fmt::format("new-cell: {} exists; pass --force to replace the cell's files",
                                 (dir / name).string()));
   fs::create_directories(dir);
-  for (const auto& [name, text] : files) write_atomically(dir / name, text);
+  // Every file was checked above, so a refusal leaves the folder as it was.
+  for (const auto& [name, text] : files) serve::write_atomically(dir / name, text);
   out << fmt::format("new-cell: wrote {}/{{cell,robot,seed,zones,edits}}.yaml ({} mapping)\n", dir.string(),
                      raw ? "raw-depth" : "mesh-sampled");
   return dir / "cell.yaml";
