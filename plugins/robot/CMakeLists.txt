@@ -15,6 +15,7 @@ cellmap_add_plugin(robot
     src/pose_io.cpp
     src/icp.cpp
     src/grid_search.cpp
+    src/support.cpp
     src/refine.cpp
     src/registration.cpp
     src/shapes.cpp
@@ -23,9 +24,16 @@ cellmap_add_plugin(robot
     src/seed_node.cpp
     src/register_node.cpp
     src/self_filter_node.cpp
+    src/pose_writer.cpp
+    src/write_pose_node.cpp
+    src/self_volume.cpp
+    src/clear_self_node.cpp
   LIBRARIES
     urdfdom::urdfdom_model assimp::assimp Ceres::ceres yaml-cpp
     OpenMP::OpenMP_CXX fmt::fmt)
+# The self-volume test reads OctoMap trees, and eval.voxels links this library for it.
+target_link_libraries(cellmap_robot PUBLIC octomap octomath)
+target_include_directories(cellmap_robot PUBLIC ${OCTOMAP_INCLUDE_DIRS})
 
 cellmap_add_plugin_test(robot
   SOURCES
@@ -52,4 +60,10 @@ if(CELLMAP_BUILD_BENCHMARKS)
   target_compile_definitions(bench_robot PRIVATE ${PCL_DEFINITIONS})
   target_link_libraries(bench_robot PRIVATE cellmap_robot pcl_common pcl_kdtree pcl_search pcl_registration
     benchmark::benchmark)
+  # The trial matrix: maps from the simulator (sim plugin) and the mesh sampler (mapping plugin), in process.
+  add_executable(bench_robot_trials bench/bench_trials.cpp bench/sim_maps.cpp test/synthetic_cell.cpp)
+  target_include_directories(bench_robot_trials PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/test ${PCL_INCLUDE_DIRS})
+  target_compile_definitions(bench_robot_trials PRIVATE ${PCL_DEFINITIONS})
+  target_link_libraries(bench_robot_trials PRIVATE cellmap_robot cellmap_sim cellmap_mapping pcl_common pcl_kdtree
+    pcl_search pcl_registration)
 endif()

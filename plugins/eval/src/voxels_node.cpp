@@ -6,6 +6,8 @@
 
 #include <fstream>
 
+#include "self_volume.hpp"
+
 namespace cellmap::eval {
 
 NodeSpec VoxelsNode::spec() {
@@ -19,12 +21,15 @@ NodeSpec VoxelsNode::spec() {
        "hidden, apart from a reachable one. Ground truth comes from `objects` (sim.cell's output) or objects_file.")
       .input<OccupancyMap>("map", "the occupancy map, in the objects' frame (base_link)")
       .optional_input<ZoneSet>("objects", "ground-truth objects as zones (sim.cell `objects`)")
+      .optional_input<RobotModel>("robot", "the posed robot (robot.model), base frame: counts the occupied "
+                                           "voxels inside it (robot_inside)")
       .output<MetricReport>("metrics", "the counts, for a report node");
   s.param(P::input_path("objects_file").make_optional().describe("ground-truth objects YAML (sim.cell's gt_objects); instead of the `objects` input"));
   s.param(P::string_list("evaluate", {}).describe("names of the objects to count; empty: all but floor and walls"));
   s.param(P::real("margin", 0.1).range(0, 10).with_unit("m").describe("how far from an object's box a false positive still belongs to it"));
   s.param(P::integer("samples", 4).range(1, 16).describe("samples per voxel axis to decide whether an object fills a voxel"));
   s.param(P::real("min_overlap", 0.0).range(0, 0.999).describe("fraction of a voxel an object must fill (strictly more) to count as truly occupied"));
+  s.param(P::real("robot_padding", 0).range(0, 0.5).with_unit("m").describe("robot: its shapes are grown by this before voxels inside it are counted"));
   s.param(P::output_path("csv").make_optional().describe("per-object table CSV; unset: not written"));
   return s;
 }
@@ -36,6 +41,7 @@ VoxelsNode::VoxelsNode(const Params& p) {
   params_.samples = p.get<int>("samples");
   params_.min_overlap = p.get<double>("min_overlap");
   csv_ = p.get_optional<std::string>("csv").value_or("");
+  robot_padding_ = p.get<double>("robot_padding");
 }
 
 void VoxelsNode::run(Context& ctx) {
@@ -68,6 +74,10 @@ void VoxelsNode::run(Context& ctx) {
   put("fp_elsewhere", static_cast<std::int64_t>(r.fp_elsewhere));
   for (const auto& c : r.objects) counts(c.name + ".", c);
   ctx.metric("resolution", r.resolution);
+  if (const auto robot = ctx.input<RobotModel>("robot"))
+    // Voxels inside the robot: what puts a planner's start state in collision.
+    put("robot_inside", static_cast<std::int64_t>(
+                            robot::voxels_in_robot(*map->tree, *robot, robot_padding_, params_.samples, false).size()));
   if (!csv_.empty()) {
     std::ofstream out(ctx.stage_file(csv_));
     out << "object,truth,fp,fn,fn_reachable,fn_hidden,fn_unknown\n";

@@ -87,17 +87,18 @@ CoarseResult coarse_icp(const std::vector<Eigen::Vector3f>& source, const ModelI
     // A little damping keeps directions the visible geometry does not constrain from running away.
     const double damp = 1e-6 * H.trace() + 1e-12;
     if (opt.upright) {
-      // Unknowns: yaw (about the base z axis) and translation.
-      Eigen::Matrix4d H4;
-      Eigen::Vector4d g4;
+      // Unknowns: yaw (about the base z axis), x, y and (unless the support fixed it) z.
+      const int m = opt.fix_height ? 3 : 4;
+      Eigen::Matrix4d H4 = Eigen::Matrix4d::Identity();
+      Eigen::Vector4d g4 = Eigen::Vector4d::Zero();
       const int idx[4] = {2, 3, 4, 5};
-      for (int a = 0; a < 4; ++a) {
+      for (int a = 0; a < m; ++a) {
         g4[a] = g[idx[a]];
-        for (int b = 0; b < 4; ++b) H4(a, b) = H(idx[a], idx[b]);
+        for (int b = 0; b < m; ++b) H4(a, b) = H(idx[a], idx[b]);
       }
-      H4.diagonal().array() += damp;
+      H4.diagonal().head(m).array() += damp;
       const Eigen::Vector4d d4 = H4.ldlt().solve(-g4);
-      for (int a = 0; a < 4; ++a) delta[idx[a]] = d4[a];
+      for (int a = 0; a < m; ++a) delta[idx[a]] = d4[a];
     } else {
       Mat6 Hd = H;
       Hd.diagonal().array() += damp;

@@ -19,6 +19,7 @@ struct CoarseOptions {
   int anneal_iterations = 20;
   int max_iterations = 40;
   bool upright = true;               // estimate x y z yaw only (gravity-aligned map and robot)
+  bool fix_height = false;           // upright only: z too is held (the support plane fixed it)
   double point_weight = 0.1;         // share of point-to-point error added to point-to-plane, for stability far out
   int threads = 1;
 };

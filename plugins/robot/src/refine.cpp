@@ -6,6 +6,8 @@
 
 #include <algorithm>
 
+#include "support.hpp"
+
 namespace cellmap::robot {
 
 namespace {
@@ -20,6 +22,31 @@ struct PointToPlane {
     return true;
   }
   Eigen::Vector3d p_, q_, n_;
+};
+
+// The support plane's pull on the pose: the base's z axis, seen in the map (R^T e_z), along the plane normal, and
+// the base origin (-R^T t) at `height` above the plane; residuals pre-scaled by `w`.
+struct SupportPrior {
+  SupportPrior(const Eigen::Vector3d& n, const Eigen::Vector3d& up, double offset, double height, double w_h,
+               double w_t)
+      : n_(n), offset_(offset), height_(height), w_h_(w_h), w_t_(w_t) {
+    e1_ = up.unitOrthogonal();
+    e2_ = up.cross(e1_);
+  }
+  template <class T>
+  bool operator()(const T* quat, const T* trans, T* residual) const {
+    Eigen::Map<const Eigen::Quaternion<T>> qr(quat);
+    Eigen::Map<const Eigen::Matrix<T, 3, 1>> t(trans);
+    const Eigen::Quaternion<T> inv = qr.conjugate();
+    const Eigen::Matrix<T, 3, 1> z = inv * Eigen::Matrix<T, 3, 1>(T(0), T(0), T(1));
+    const Eigen::Matrix<T, 3, 1> o = -(inv * t);
+    residual[0] = T(w_h_) * (n_.cast<T>().dot(o) - T(offset_) - T(height_));
+    residual[1] = T(w_t_) * e1_.cast<T>().dot(z);
+    residual[2] = T(w_t_) * e2_.cast<T>().dot(z);
+    return true;
+  }
+  Eigen::Vector3d n_, e1_, e2_;
+  double offset_, height_, w_h_, w_t_;
 };
 
 struct Pair {
@@ -67,6 +94,27 @@ RefineResult refine_ceres(const std::vector<Eigen::Vector3f>& source_all, const 
       problem.AddResidualBlock(
           new ceres::AutoDiffCostFunction<PointToPlane, 1, 4, 3>(new PointToPlane(pr.p, pr.q, pr.n)), &loss,
           q.coeffs().data(), t.data());
+    // Residual sigma and correlation: what one pair is worth, so that the prior is weighed against the pairs
+    // as their information, and the covariance below is in real units.
+    {
+      double ss = 0;
+      std::size_t m = 0;
+      std::vector<Eigen::Vector3d> where;
+      where.reserve(pairs.size());
+      for (const auto& pr : pairs) {
+        const double r = pr.n.dot(res.base_from_map * pr.p - pr.q);
+        where.push_back(pr.p);
+        if (std::abs(r) < 3 * opt.loss_scale) { ss += r * r; ++m; }
+      }
+      res.sigma_residual = m > 6 ? std::sqrt(ss / static_cast<double>(m - 6)) : opt.loss_scale;
+      res.cells = std::max<std::size_t>(1, distinct_cells(where, opt.correlation_cell));
+    }
+    const double inflate = std::sqrt(static_cast<double>(pairs.size()) / static_cast<double>(res.cells));
+    const double unit = std::max(res.sigma_residual, 1e-4) * inflate;  // residual sigma of one independent pair
+    if (opt.prior)
+      problem.AddResidualBlock(new ceres::AutoDiffCostFunction<SupportPrior, 3, 4, 3>(new SupportPrior(
+                                   opt.normal, opt.up, opt.offset, opt.height, unit / opt.sigma_height, unit / opt.sigma_tilt)),
+                               nullptr, q.coeffs().data(), t.data());
     problem.SetManifold(q.coeffs().data(), new ceres::EigenQuaternionManifold);
     ceres::Solver::Options so;
     so.linear_solver_type = ceres::DENSE_QR;
@@ -94,15 +142,9 @@ RefineResult refine_ceres(const std::vector<Eigen::Vector3f>& source_all, const 
         Eigen::Matrix<double, 6, 6, Eigen::RowMajor> c;
         const double* ptrs[2] = {q.coeffs().data(), t.data()};
         res.covariance_ok = cov.GetCovarianceMatrixInTangentSpace({ptrs[0], ptrs[1]}, c.data());
-        // Ceres assumes unit residual variance; scale by the measured one.
-        double ss = 0;
-        std::size_t m = 0;
-        for (const auto& pr : pairs) {
-          const double r = pr.n.dot(res.base_from_map * pr.p - pr.q);
-          if (std::abs(r) < 3 * opt.loss_scale) { ss += r * r; ++m; }
-        }
-        const double var = m > 6 ? ss / static_cast<double>(m - 6) : 0.0;
-        res.covariance = c * var;
+        // Ceres assumes unit residual variance: scale by that of one independent pair (the prior's rows were
+        // divided by the same unit above).
+        res.covariance = c * (unit * unit);
       }
       break;
     }

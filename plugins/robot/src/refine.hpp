@@ -11,8 +11,15 @@ struct RefineOptions {
   double loss_scale = 0.005;    // m, Huber loss threshold
   int outer_iterations = 4;     // re-associations
   int solver_iterations = 15;   // Ceres iterations per association
-  int max_points = 20000;       // map points in the problem (evenly strided beyond this)
+  int max_points = 10000;       // map points in the problem (evenly strided beyond this)
   int threads = 1;
+  double correlation_cell = 0.05;  // m: residuals in one cell of this side count as one observation
+  // The support plane as a prior: the base's z axis along `normal` and its origin `height` above the plane
+  // (normal·p = offset in the map), to within sigma_height (m) and sigma_tilt (rad).
+  bool prior = false;
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
+  Eigen::Vector3d up = Eigen::Vector3d::UnitZ();  // the base's z axis the tilt prior pulls towards
+  double offset = 0, height = 0, sigma_height = 0.002, sigma_tilt = 0.003;
 };
 
 struct RefineResult {
@@ -23,10 +30,14 @@ struct RefineResult {
   bool covariance_ok = false;
   int iterations = 0;              // Ceres iterations, summed
   std::size_t correspondences = 0;  // in the last problem
+  std::size_t cells = 0;            // distinct correlation cells of those correspondences
+  double sigma_residual = 0;        // m, of the point-to-plane residuals
 };
 
 // Point-to-plane refinement with Ceres: rotation as a quaternion on EigenQuaternionManifold, Huber loss,
-// correspondences re-associated between solves; covariance by ceres::Covariance at the end.
+// correspondences re-associated between solves; covariance by ceres::Covariance at the end, with every residual
+// weighted by the measured residual sigma inflated by sqrt(pairs / cells) (residuals within a cell share the
+// map's local error), and the support prior at its own sigmas.
 RefineResult refine_ceres(const std::vector<Eigen::Vector3f>& source, const ModelIndex& model,
                           const Eigen::Isometry3d& init, const RefineOptions& opt);
 

@@ -4,6 +4,8 @@
 
 #include "frames.hpp"
 
+#include <spdlog/spdlog.h>
+
 namespace cellmap::robot {
 
 NodeSpec RegisterNode::spec() {
@@ -16,11 +18,22 @@ NodeSpec RegisterNode::spec() {
           "EigenQuaternionManifold) and estimates the 6x6 covariance with ceres::Covariance. The output "
           "`transform` maps MAP points into the ROBOT BASE frame: p_base = transform * p_map (source_frame = "
           "the map cloud's frame, target_frame = the robot cloud's frame); its inverse is the base's pose in "
-          "the map. Fails when the inlier ratio is below min_fitness or the RMSE above max_rmse.")
+          "the map. With `support`, the surface under the seed's base is found first and fixes z, roll and pitch (a "
+          "prior in the refinement); that surface and everything below it take no part in the fit. The winner is "
+          "compared with the best distinct rival pose (> doubt_distance or doubt_angle away, from the other starts "
+          "and from ICP probes around the winner); a margin below min_margin is a doubtful fit. Fails when the "
+          "inlier ratio is below min_fitness, the RMSE above max_rmse, or (on_doubt: fail) the fit is doubtful.")
       .input<PointCloud>("map", "the map cloud (e.g. the headset's), in the map frame")
       .input<PointCloud>("robot", "the robot's sampled cloud with normals, in its base frame (robot.model)")
       .input<RigidTransform>("seed", "the seed pose (robot.seed): base -> map, or its inverse")
       .output<RigidTransform>("transform", "map -> robot base: p_base = transform * p_map")
+      .output<MetricReport>("quality", "fitness, rmse, covariance (36, row-major), score, rival_score, margin, "
+                                       "doubtful: for robot.write_pose")
+      .param(ParamSpec::choice("map", "depth", {"depth", "mesh"})
+                 .describe("what the map was made from. mesh (a spatial mapping mesh: coarse triangles, a smooth "
+                           "error field) changes these defaults: inlier_distance 0.02, max_rmse 0.012, "
+                           "refine_distance 0.03, loss_scale 0.01, correlation_cell 0.12, support_clearance 0.025, "
+                           "map_error 0.02; a parameter set explicitly still wins"))
       .param(ParamSpec::real("crop_radius", 0).range(0, 100).with_unit("m")
                  .describe("map points farther than this from the seed are ignored; 0: the robot cloud's reach "
                            "from its base plus crop_margin"))
@@ -60,7 +73,28 @@ NodeSpec RegisterNode::spec() {
                  .describe("fail when fewer robot-cloud points than this share have a map point within "
                            "inlier_distance (hidden robot parts lower it)"))
       .param(ParamSpec::real("max_rmse", 0.006).range(0, 1).with_unit("m")
-                 .describe("fail when the point-to-plane RMSE of the inliers is above this"));
+                 .describe("fail when the point-to-plane RMSE of the inliers is above this"))
+      .param(ParamSpec::boolean("support", true)
+                 .describe("find the surface the robot stands on under the seed; it fixes z, roll and pitch, and "
+                           "it and everything below it leave the fit"))
+      .param(ParamSpec::real("support_clearance", 0.015).range(0, 0.2).with_unit("m")
+                 .describe("support: map points this close above the surface, and robot points this close to the "
+                           "base's underside, take no part in the fit"))
+      .param(ParamSpec::real("map_error", 0).range(0, 1).with_unit("m")
+                 .describe("RMS error of the map itself (a spatial mesh's smooth error field): no residual shows "
+                           "it, so it is added to the covariance"))
+      .param(ParamSpec::real("correlation_cell", 0.05).range(0.001, 1).with_unit("m")
+                 .describe("residuals within a cell of this side count as one observation in the covariance "
+                           "(a mesh: its triangle edge)"))
+      .param(ParamSpec::real("min_margin", 0.02).range(0, 1)
+                 .describe("doubtful when the best pose's score (share of robot points with a map point within "
+                           "2 inlier_distance) beats the best distinct rival's by less than this"))
+      .param(ParamSpec::real("doubt_distance", 0.03).range(0.001, 1).with_unit("m")
+                 .describe("a rival is at least this far from the best pose ..."))
+      .param(ParamSpec::real("doubt_angle", 3).range(0.01, 90).with_unit("deg").describe("... or turned this much"))
+      .param(ParamSpec::choice("on_doubt", "fail", {"fail", "warn"})
+                 .describe("a doubtful fit fails the node (one line naming both poses, their scores and what to "
+                           "do), or, warn, proceeds with `doubtful` = 1 in the run report"));
 }
 
 RegisterNode::RegisterNode(const Params& p) {
@@ -83,12 +117,24 @@ RegisterNode::RegisterNode(const Params& p) {
     throw ParamError("coarse_min_distance", "coarse_min_distance is larger than coarse_max_distance");
   opt_.coarse.max_iterations = p.get<int>("coarse_iterations");
   opt_.coarse.anneal_iterations = std::max(1, opt_.coarse.max_iterations / 2);
-  opt_.refine.max_distance = p.get<double>("refine_distance");
-  opt_.refine.loss_scale = p.get<double>("loss_scale");
+  const bool mesh = p.get<std::string>("map") == "mesh";
+  if (mesh) apply_mesh_preset(opt_, 0.02);
+  // With map: mesh, the preset's values stand unless the graph sets the parameter.
+  auto real = [&](const char* k, double& field) { if (!mesh || p.has(k)) field = p.get<double>(k); };
+  real("refine_distance", opt_.refine.max_distance);
+  real("loss_scale", opt_.refine.loss_scale);
   opt_.refine.outer_iterations = p.get<int>("refine_rounds");
-  opt_.inlier_distance = p.get<double>("inlier_distance");
+  real("inlier_distance", opt_.inlier_distance);
   opt_.min_fitness = p.get<double>("min_fitness");
-  opt_.max_rmse = p.get<double>("max_rmse");
+  real("max_rmse", opt_.max_rmse);
+  opt_.support = p.get<bool>("support");
+  real("support_clearance", opt_.support_clearance);
+  real("map_error", opt_.map_error);
+  real("correlation_cell", opt_.refine.correlation_cell);
+  opt_.min_margin = p.get<double>("min_margin");
+  opt_.doubt_distance = p.get<double>("doubt_distance");
+  opt_.doubt_angle = p.get<double>("doubt_angle") * M_PI / 180.0;
+  fail_on_doubt_ = p.get<std::string>("on_doubt") == "fail";
 }
 
 void RegisterNode::run(Context& ctx) {
@@ -101,22 +147,45 @@ void RegisterNode::run(Context& ctx) {
   opt.progress = [&ctx](double f) { ctx.progress(f); };
   const RegistrationResult r = register_robot(*map, *robot, seed, opt);
 
-  ctx.metric("crop_points", static_cast<std::int64_t>(r.crop_points));
-  ctx.metric("fitness", r.fitness);
-  ctx.metric("rmse", r.rmse);
-  ctx.metric("iterations", static_cast<std::int64_t>(r.iterations));
+  const double sigma_t = std::sqrt(r.covariance.bottomRightCorner<3, 3>().trace());
+  const double sigma_r = std::sqrt(r.covariance.topLeftCorner<3, 3>().trace()) * 180.0 / M_PI;
+  const std::vector<std::pair<std::string, MetricValue>> figures = {
+      {"crop_points", static_cast<std::int64_t>(r.crop_points)},
+      {"fitness", r.fitness},
+      {"rmse", r.rmse},
+      {"iterations", static_cast<std::int64_t>(r.iterations)},
+      {"support", static_cast<std::int64_t>(r.support)},
+      {"support_points", static_cast<std::int64_t>(r.support_points)},
+      {"score", r.score},
+      {"rival_score", r.rival_score},
+      {"margin", r.margin},
+      {"rival_distance", r.rival_distance},
+      {"rival_angle_deg", r.rival_angle * 180.0 / M_PI},
+      {"doubtful", static_cast<std::int64_t>(r.doubtful)},
+  };
+  for (const auto& [k, v] : figures) ctx.metric(k, v);
   if (!r.ok) throw Error("robot.register: " + r.failure);
+  if (r.doubtful && fail_on_doubt_) throw Error("robot.register: " + r.doubt);
+  if (r.doubtful) ctx.log().warn("robot.register: {} (on_doubt: warn, so the run goes on)", r.doubt);
   ctx.metric("correspondences", static_cast<std::int64_t>(r.correspondences));
   ctx.metric("restart_yaw_deg", r.restart_yaw * 180.0 / M_PI);
   ctx.metric("starts", static_cast<std::int64_t>(r.starts));
   ctx.metric("search_score", r.search_score);
-  ctx.metric("covariance", std::vector<double>(r.covariance.data(), r.covariance.data() + 36));
-  ctx.metric("sigma_translation", std::sqrt(r.covariance.bottomRightCorner<3, 3>().trace()));
-  ctx.metric("sigma_rotation_deg", std::sqrt(r.covariance.topLeftCorner<3, 3>().trace()) * 180.0 / M_PI);
+  const std::vector<double> cov(r.covariance.data(), r.covariance.data() + 36);  // symmetric: row = column major
+  ctx.metric("covariance", cov);
+  ctx.metric("sigma_translation", sigma_t);
+  ctx.metric("sigma_rotation_deg", sigma_r);
   const Eigen::Isometry3d pose = r.base_from_map.inverse();
   const Eigen::Isometry3d correction = seed.inverse() * pose;
   ctx.metric("seed_offset", correction.translation().norm());
   ctx.metric("seed_offset_deg", Eigen::AngleAxisd(correction.linear()).angle() * 180.0 / M_PI);
+
+  auto quality = std::make_shared<MetricReport>();
+  quality->values = figures;
+  quality->values.emplace_back("covariance", cov);
+  quality->values.emplace_back("sigma_translation", sigma_t);
+  quality->values.emplace_back("sigma_rotation_deg", sigma_r);
+  ctx.output("quality", std::move(quality));
 
   auto out = std::make_shared<RigidTransform>();
   out->transform = r.base_from_map;

@@ -13,6 +13,7 @@ class RegisterNode final : public Node {
 
  private:
   RegistrationOptions opt_;
+  bool fail_on_doubt_ = true;
 };
 
 }  // namespace cellmap::robot

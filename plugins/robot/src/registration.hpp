@@ -8,6 +8,7 @@
 #include "grid_search.hpp"
 #include "icp.hpp"
 #include "refine.hpp"
+#include "support.hpp"
 
 namespace cellmap::robot {
 
@@ -20,6 +21,21 @@ struct RegistrationOptions {
   double min_fitness = 0.2;       // fail below this inlier ratio
   double max_rmse = 0.006;        // m: fail above this RMSE
   bool search = true;             // grid search over x, y, yaw before ICP (else ICP from the starts directly)
+  bool support = true;            // find the surface under the base: it fixes z, roll and pitch
+  double support_clearance = 0.015;  // m: map points this close above the support (or below it) and robot points
+                                     // this close to the base's underside take no part in the fit
+  bool support_prior = true;      // the plane holds z, roll and pitch in the refinement too (else: only the search)
+  bool level = true;              // the tilt prior pulls the base's z axis to the map's z (gravity), not the plane's
+  double support_sigma_height = 0.002;  // m, floor of the support prior's height sigma
+  double support_sigma_tilt = 0.002;    // rad, floor of its tilt sigma
+  SupportOptions support_search;
+  double map_error = 0;           // m, RMS error of the map itself at the robot (a smooth field a fit cannot see);
+                                  // added to the covariance
+  double doubt_distance = 0.03;   // m: a rival pose is one this far from the best ...
+  double doubt_angle = 0.0524;    // rad (3°): ... or turned this much
+  double min_margin = 0.02;       // doubtful when the best score beats the rival's by less than this
+  double probe_distance = 0.06;   // m: ICP is restarted this far from the best pose (x, y) to look for rivals
+  double probe_angle = 0.14;      // rad (8°): ... and turned this much both ways
   SearchOptions grid;
   CoarseOptions coarse;
   RefineOptions refine;
@@ -40,6 +56,18 @@ struct RegistrationResult {
   double search_score = 0; // grid score of the winning start
   std::size_t crop_points = 0;
   std::size_t correspondences = 0;
+  bool support = false;           // the support plane was found and used
+  Eigen::Vector3d support_normal = Eigen::Vector3d::UnitZ();
+  double support_offset = 0;      // normal·p = offset in the map
+  std::size_t support_points = 0;
+  double score = 0;               // the winner's score (robot points with a map point within 2x inlier_distance)
+  double rival_score = 0;         // the best distinct rival's score
+  double margin = 0;              // score - rival_score
+  Eigen::Isometry3d rival_base_from_map = Eigen::Isometry3d::Identity();
+  double rival_distance = 0, rival_angle = 0;  // m, rad from the winner
+  bool doubtful = false;          // margin below min_margin (ok stays true; the caller decides)
+  std::string doubt;              // the one-line explanation when doubtful
+  double seconds_prepare = 0, seconds_search = 0, seconds_icp = 0, seconds_refine = 0;  // wall time per stage
   bool ok = false;
   std::string failure;  // why ok is false
 };
@@ -50,6 +78,15 @@ struct RegistrationResult {
 // no normals, non-finite values); a poor fit is reported through ok/failure.
 RegistrationResult register_robot(const PointCloud& map, const PointCloud& robot, const Eigen::Isometry3d& seed,
                                   const RegistrationOptions& opt);
+
+// The settings the spatial-mesh maps want (the mesh's triangles are coarse and its error is a smooth field of
+// `mesh_error` RMS): wider inlier and correlation bounds, the field in the covariance.
+void apply_mesh_preset(RegistrationOptions& opt, double mesh_error);
+
+// The score poses are compared by: the mean over robot points of max(0, 1 - (d / distance)²), d the distance
+// to the nearest map point. Smooth, so a pose a little off scores a little less, not the same.
+double kernel_score(const KdTree& map_tree, const ModelIndex& model, const Eigen::Isometry3d& base_from_map,
+                    double distance);
 
 // Fitness and RMSE as register_robot defines them, for a given base_from_map.
 void score_fit(const std::vector<Eigen::Vector3f>& crop, const KdTree& crop_tree, const ModelIndex& model,

@@ -103,9 +103,19 @@ TEST(Register, CovarianceIsSmallAndPositive) {
   ASSERT_TRUE(r.covariance_ok);
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> es(r.covariance);
   EXPECT_GT(es.eigenvalues().minCoeff(), 0.0);
-  // 2 mm noise over about a thousand inliers: sub-millimetre, sub-0.1 degree standard deviations.
-  EXPECT_LT(std::sqrt(r.covariance.bottomRightCorner<3, 3>().trace()), 0.002);
-  EXPECT_LT(std::sqrt(r.covariance.topLeftCorner<3, 3>().trace()) * 180 / M_PI, 0.2);
+  // Calibrated, not optimistic: residuals within a 5 cm cell count once, so 2 mm noise gives a few mm, and
+  // the true error lies inside 3 sigma.
+  const double st = std::sqrt(r.covariance.bottomRightCorner<3, 3>().trace());
+  const double sr = std::sqrt(r.covariance.topLeftCorner<3, 3>().trace()) * 180 / M_PI;
+  EXPECT_LT(st, 0.005);
+  EXPECT_LT(sr, 0.5);
+  double et, er;
+  pose_error(r.base_from_map, f.cell.base_in_map, et, er);
+  EXPECT_LT(et, 3 * st);
+  EXPECT_LT(er, 3 * sr);
+  // The robot stands on the table: the support was found and nothing else fits as well.
+  EXPECT_TRUE(r.support);
+  EXPECT_FALSE(r.doubtful) << r.doubt;
   EXPECT_GT(r.fitness, 0.2);
   EXPECT_LT(r.rmse, 0.004);
 }

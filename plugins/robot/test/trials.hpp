@@ -23,6 +23,20 @@ inline Eigen::Isometry3d perturbed_seed(const Eigen::Isometry3d& truth, std::mt1
   return s;
 }
 
+// A seed exactly `shift` m (horizontally, random direction) and `yaw` rad (random sign) off the truth, plus the
+// hand error of perturbed_seed: the trial matrix's "10 cm / 10 degrees off".
+inline Eigen::Isometry3d offset_seed(const Eigen::Isometry3d& truth, std::mt19937_64& rng, double shift, double yaw) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const double dir = 2 * M_PI * u(rng), sign = u(rng) < 0.5 ? -1.0 : 1.0;
+  const double tilt = (2 * u(rng) - 1) * M_PI / 180, tilt_dir = 2 * M_PI * u(rng);
+  Eigen::Isometry3d s = truth;
+  s.translation() += Eigen::Vector3d(shift * std::cos(dir), shift * std::sin(dir), 0.01 * (2 * u(rng) - 1));
+  s.linear() = Eigen::AngleAxisd(sign * yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix() *
+               Eigen::AngleAxisd(tilt, Eigen::Vector3d(std::cos(tilt_dir), std::sin(tilt_dir), 0)).toRotationMatrix() *
+               truth.linear();
+  return s;
+}
+
 // The two cells every registration test and the benchmark use.
 struct Scenario {
   std::string name;

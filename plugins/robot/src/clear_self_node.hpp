@@ -1,0 +1,19 @@
+#pragma once
+#include "cellmap/sdk.hpp"
+
+namespace cellmap::robot {
+
+// robot.clear_self: frees the occupied voxels that meet the robot's own shapes, so a planner does not start
+// in collision.
+class ClearSelfNode final : public Node {
+ public:
+  static NodeSpec spec();
+  explicit ClearSelfNode(const Params& p);
+  void run(Context& ctx) override;
+
+ private:
+  double padding_ = 0.02;
+  int samples_ = 5;
+};
+
+}  // namespace cellmap::robot

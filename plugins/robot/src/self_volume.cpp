@@ -1,0 +1,76 @@
+#include "self_volume.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include "shapes.hpp"
+
+namespace cellmap::robot {
+
+namespace {
+// The base-frame bounds of the robot's shapes, from their corners, vertices or radii.
+Eigen::AlignedBox3d robot_bounds(const RobotModel& robot) {
+  Eigen::AlignedBox3d box;
+  for (const auto& l : robot.links)
+    for (const auto& s : l.shapes) {
+      const Eigen::Isometry3d T = l.pose * s.origin;
+      if (s.kind == LinkShape::Kind::Mesh) {
+        for (const auto& v : s.mesh->vertices) box.extend(T * v.cast<double>());
+        continue;
+      }
+      const double r = s.kind == LinkShape::Kind::Box      ? s.size.norm() / 2
+                       : s.kind == LinkShape::Kind::Cylinder ? std::hypot(s.size[0], s.size[1] / 2)
+                                                             : s.size[0];
+      box.extend(T.translation() + Eigen::Vector3d::Constant(r));
+      box.extend(T.translation() - Eigen::Vector3d::Constant(r));
+    }
+  return box;
+}
+}  // namespace
+
+std::vector<octomap::OcTreeKey> voxels_in_robot(const octomap::OcTree& tree, const RobotModel& robot, double padding,
+                                                int samples, bool conservative) {
+  const double res = tree.getResolution();
+  const int n = std::max(2, samples);
+  const double spacing = res / (n - 1);
+  const double grow = padding + (conservative ? spacing * std::sqrt(3.0) / 2 : 0.0);
+  const auto shapes = inflate_robot(robot, grow, 1.0);
+  Eigen::AlignedBox3d box = robot_bounds(robot);
+  if (box.isEmpty()) return {};
+  box.min().array() -= grow + res;
+  box.max().array() += grow + res;
+
+  std::set<octomap::OcTreeKey, bool (*)(const octomap::OcTreeKey&, const octomap::OcTreeKey&)> found(
+      [](const octomap::OcTreeKey& a, const octomap::OcTreeKey& b) {
+        return std::lexicographical_compare(&a.k[0], &a.k[3], &b.k[0], &b.k[3]);
+      });
+  const octomap::point3d lo(box.min().x(), box.min().y(), box.min().z()), hi(box.max().x(), box.max().y(), box.max().z());
+  for (auto it = tree.begin_leafs_bbx(lo, hi), end = tree.end_leafs_bbx(); it != end; ++it) {
+    if (!tree.isNodeOccupied(*it)) continue;
+    // A pruned leaf stands for (size / res)³ finest voxels: test each.
+    const double size = it.getSize();
+    const int m = std::max(1, static_cast<int>(std::lround(size / res)));
+    const octomap::point3d c = it.getCoordinate();
+    for (int i = 0; i < m; ++i)
+      for (int j = 0; j < m; ++j)
+        for (int k = 0; k < m; ++k) {
+          const Eigen::Vector3d vc(c.x() - size / 2 + (i + 0.5) * res, c.y() - size / 2 + (j + 0.5) * res,
+                                   c.z() - size / 2 + (k + 0.5) * res);
+          if (!box.contains(vc)) continue;
+          bool hit = false;
+          for (int a = 0; a < n && !hit; ++a)
+            for (int b = 0; b < n && !hit; ++b)
+              for (int d = 0; d < n && !hit; ++d) {
+                const Eigen::Vector3d p = vc + Eigen::Vector3d(a * spacing - res / 2, b * spacing - res / 2,
+                                                               d * spacing - res / 2);
+                for (const auto& s : shapes)
+                  if (s.contains(p)) { hit = true; break; }
+              }
+          if (hit) found.insert(tree.coordToKey(octomap::point3d(vc.x(), vc.y(), vc.z())));
+        }
+  }
+  return {found.begin(), found.end()};
+}
+
+}  // namespace cellmap::robot

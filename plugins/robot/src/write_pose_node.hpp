@@ -1,0 +1,19 @@
+#pragma once
+#include <filesystem>
+
+#include "cellmap/sdk.hpp"
+
+namespace cellmap::robot {
+
+// robot.write_pose: the registered base pose, and the map -> base transform, as YAML and JSON.
+class WritePoseNode final : public Node {
+ public:
+  static NodeSpec spec();
+  explicit WritePoseNode(const Params& p);
+  void run(Context& ctx) override;
+
+ private:
+  std::filesystem::path yaml_, json_;
+};
+
+}  // namespace cellmap::robot
