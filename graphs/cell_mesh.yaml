@@ -6,6 +6,7 @@ params:
   mesh: ../cellmap-out/demo/cell/spatial_mesh.obj
   density: 40000        # points per square metre of mesh
   sample_seed: 1
+  map_error: 0.05       # RMS error of the spatial mesh [m] (sim.cell's mesh_error; ~5 cm for a HoloLens mesh)
   seed_file: cells/demo_seed.yaml
   urdf: robots/cellbot/cellbot.urdf
   clean: common/clean.yaml    # common/clean_basic.yaml: without MLS and planes
@@ -14,6 +15,7 @@ outputs:
   transform: workspace.transform
   occupancy: workspace.occupancy
   unpadded: workspace.unpadded
+  robot: robot.robot
 nodes:
   - id: mesh
     type: io.read_mesh
@@ -37,7 +39,8 @@ nodes:
     params: {file: "${seed_file}"}
   - id: workspace
     include: common/workspace.yaml
-    inputs: {cloud: clean.cloud, robot_cloud: robot.cloud, seed: seed.transform}
+    inputs: {cloud: clean.cloud, robot_cloud: robot.cloud, robot: robot.robot, seed: seed.transform}
+    params: {map: mesh, map_error: "${map_error}"}
   - id: write_map
     type: io.write_cloud
     inputs: {cloud: clean.cloud}

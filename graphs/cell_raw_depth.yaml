@@ -15,6 +15,7 @@ outputs:
   transform: workspace.transform
   occupancy: workspace.occupancy
   unpadded: workspace.unpadded
+  robot: robot.robot
 nodes:
   - id: recording
     type: mapping.read_stream_recorder
@@ -38,7 +39,7 @@ nodes:
     params: {file: "${seed_file}"}
   - id: workspace
     include: common/workspace.yaml
-    inputs: {cloud: clean.cloud, robot_cloud: robot.cloud, seed: seed.transform}
+    inputs: {cloud: clean.cloud, robot_cloud: robot.cloud, robot: robot.robot, seed: seed.transform}
   - id: write_map
     type: io.write_cloud
     inputs: {cloud: clean.cloud}

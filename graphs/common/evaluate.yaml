@@ -12,6 +12,7 @@ inputs:
   transform: the pipeline's referencing result (map -> base_link)
   occupancy: the pipeline's workspace map (base_link), padded
   unpadded: the same before padding
+  robot: the posed robot (robot.model), base frame
 nodes:
   - id: truth_cloud
     type: io.read_cloud
@@ -30,9 +31,9 @@ nodes:
     params: {truth_file: "${cell}/ground_truth/robot_pose.yaml", invert: true, truth_preset: y_up_to_z_up}
   - id: voxels
     type: eval.voxels
-    inputs: {map: graph.unpadded}
+    inputs: {map: graph.unpadded, robot: graph.robot}
     params: {objects_file: "${cell}/ground_truth/objects.yaml", evaluate: "${objects}", csv: voxels.csv}
   - id: voxels_padded
     type: eval.voxels
-    inputs: {map: graph.occupancy}
+    inputs: {map: graph.occupancy, robot: graph.robot}
     params: {objects_file: "${cell}/ground_truth/objects.yaml", evaluate: "${objects}", csv: voxels_padded.csv}

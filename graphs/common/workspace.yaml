@@ -2,28 +2,39 @@ cellmap: 1
 description: >
   From a cleaned map to what the planner and the controller load: the robot found from its seed, the map in the
   robot's base frame cropped to its reach, the robot's own points removed, an OctoMap at the planner's leaf size
-  with the user's edits, padded, allowed-contact zones cleared; .bt/.ot, zones and a MoveIt scene written.
+  with the user's edits, padded, allowed-contact zones cleared, the robot's own volume cleared; the registered
+  pose (robot_pose.yaml / .json), .bt/.ot, zones and a MoveIt scene written.
 params:
   reach: 1.3            # D_reach: radius of the robot's reach about its base [m]
   leaf: 0.05            # D_leaf: the planner's voxel size [m]
   pad_levels: 1
   self_distance: 0.03   # map points this close to the robot's surface are the robot's own [m]
+  self_padding: 0.02    # no occupied voxel may meet the robot's shapes grown by this [m]
+  map: depth            # what the map was made from: depth or mesh (robot.register's defaults for it)
+  map_error: 0          # RMS error of the map itself at the robot [m] (a spatial mesh's), for the covariance
+  on_doubt: fail        # a doubtful registration fails the run (warn: goes on, flagged in the report)
   zones: ../cells/demo_zones.yaml
   edits: ../cells/demo_edits.yaml
 inputs:
   cloud: cleaned map, z up, map frame
   robot_cloud: the robot's sampled surface in its base frame (robot.model)
+  robot: the posed robot (robot.model), for its own volume
   seed: the seed hologram's pose (robot.seed)
 outputs:
   transform: register.transform
   cloud: voxel.cloud
-  occupancy: contact.occupancy
+  occupancy: self_free.occupancy
   unpadded: edit.occupancy
   zones: zones.zones
 nodes:
   - id: register
     type: robot.register
     inputs: {map: graph.cloud, robot: graph.robot_cloud, seed: graph.seed}
+    params: {map: "${map}", map_error: "${map_error}", on_doubt: "${on_doubt}"}
+  - id: write_pose
+    type: robot.write_pose
+    inputs: {transform: register.transform, quality: register.quality}
+    params: {path: robot_pose.yaml, json: robot_pose.json}
   - id: self
     type: robot.self_filter
     inputs: {cloud: graph.cloud, transform: register.transform, robot_cloud: graph.robot_cloud}
@@ -60,13 +71,19 @@ nodes:
   - id: contact
     type: occupancy.apply_zones
     inputs: {occupancy: pad.occupancy, zones: zones.zones}
+  # Last, after padding, edits and zones: the robot's own volume is free, so the planner does not start in
+  # collision (the table's padding grows up into the base).
+  - id: self_free
+    type: robot.clear_self
+    inputs: {occupancy: contact.occupancy, robot: graph.robot}
+    params: {self_padding: "${self_padding}"}
   - id: write_bt
     type: io.write_octomap
-    inputs: {map: contact.occupancy}
+    inputs: {map: self_free.occupancy}
     params: {path: workspace.bt}
   - id: write_ot
     type: io.write_octomap
-    inputs: {map: contact.occupancy}
+    inputs: {map: self_free.occupancy}
     params: {path: workspace.ot}
   - id: write_cloud
     type: io.write_cloud

@@ -11,4 +11,4 @@ nodes:
   - id: eval
     include: ../common/evaluate.yaml
     params: {cell: "${cell}"}
-    inputs: {map: pipeline.map, transform: pipeline.transform, occupancy: pipeline.occupancy, unpadded: pipeline.unpadded}
+    inputs: {map: pipeline.map, transform: pipeline.transform, occupancy: pipeline.occupancy, unpadded: pipeline.unpadded, robot: pipeline.robot}

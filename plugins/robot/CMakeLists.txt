@@ -43,6 +43,7 @@ cellmap_add_plugin_test(robot
     test/seed_test.cpp
     test/register_test.cpp
     test/self_filter_test.cpp
+    test/pose_volume_test.cpp
   LIBRARIES cellmap_robot)
 if(TARGET test_robot)
   target_include_directories(test_robot PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/test)

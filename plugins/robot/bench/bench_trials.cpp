@@ -181,7 +181,7 @@ int main(int argc, char** argv) {
           rt::pose_error(r.base_from_map, sm.base_in_map, et, er);
           const double st = std::sqrt(r.covariance.bottomRightCorner<3, 3>().trace());
           const double sr = std::sqrt(r.covariance.topLeftCorner<3, 3>().trace()) * 180 / M_PI;
-          if (!r.ok) ++t.refused;
+          if (!r.ok || r.doubtful) ++t.refused;  // on_doubt: fail, the default
           else {
             (et <= bt && er <= br ? t.right : t.wrong)++;
             t.covered += et <= 3 * st && er <= 3 * sr;
@@ -200,7 +200,7 @@ int main(int argc, char** argv) {
           if (verbose)
             std::printf("  %s %s %d #%d: %s err %.1f mm %.2f deg sigma %.1f mm %.2f deg fit %.3f rmse %.4f margin %.3f "
                         "(rival %.3f at %.0f mm %.1f deg) %s\n",
-                        rc.name.c_str(), mc.name.c_str(), level, k, r.ok ? "ok " : "REF", et * 1000, er, st * 1000,
+                        rc.name.c_str(), mc.name.c_str(), level, k, !r.ok ? "REF" : r.doubtful ? "DBT" : "ok ", et * 1000, er, st * 1000,
                         sr, r.fitness, r.rmse, r.margin, r.rival_score, r.rival_distance * 1000,
                         r.rival_angle * 180 / M_PI, r.failure.c_str());
           if (k < pcl_seeds) {

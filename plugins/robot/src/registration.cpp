@@ -269,35 +269,6 @@ RegistrationResult register_robot(const PointCloud& map, const PointCloud& robot
   for (std::size_t k = 0; k < runs.size(); ++k)
     if (runs[k].score > runs[win].score) win = k;
   const Run& best = runs[win];
-  res.score = best.score;
-  res.rival_score = -1;
-  for (const auto& r : runs) {
-    double dm, da;
-    pose_distance(r.icp.base_from_map, best.icp.base_from_map, dm, da);
-    if ((dm > opt.doubt_distance || da > opt.doubt_angle) && r.score > res.rival_score) {
-      res.rival_score = r.score;
-      res.rival_base_from_map = r.icp.base_from_map * map_in_plane;
-      res.rival_distance = dm;
-      res.rival_angle = da;
-    }
-  }
-  if (res.rival_score < 0) {
-    // Every run came back: the nearest distinct poses are the probes' starts; the best of them is the rival.
-    for (const auto& r : runs) {
-      double dm, da;
-      pose_distance(r.start.inverse(), best.icp.base_from_map, dm, da);
-      if (!(dm > opt.doubt_distance || da > opt.doubt_angle)) continue;
-      const double sc = kernel_score(plane_tree, model, r.start.inverse(), score_distance);
-      if (sc > res.rival_score) {
-        res.rival_score = sc;
-        res.rival_base_from_map = r.start.inverse() * map_in_plane;
-        res.rival_distance = dm;
-        res.rival_angle = da;
-      }
-    }
-  }
-  res.rival_score = std::max(0.0, res.rival_score);
-  res.margin = res.score - res.rival_score;
   const Eigen::Vector3d fwd = (seed_p.linear().transpose() * best.start.linear()).col(0);
   res.restart_yaw = std::atan2(fwd.y(), fwd.x());
   res.search_score = best.search_score;
@@ -332,6 +303,39 @@ RegistrationResult register_robot(const PointCloud& map, const PointCloud& robot
     res.covariance.bottomRightCorner<3, 3>() += t2 * Eigen::Matrix3d::Identity();
     res.covariance.topLeftCorner<3, 3>() += rr * rr / 3 * Eigen::Matrix3d::Identity();
   }
+  // The best distinct rival: farther than doubt_distance / doubt_angle and outside the fit's own 3 sigma (a
+  // pose the covariance already allows is the same answer, not a rival).
+  const double far_m = std::max(opt.doubt_distance, 3 * std::sqrt(res.covariance.bottomRightCorner<3, 3>().trace()));
+  const double far_a = std::max(opt.doubt_angle, 3 * std::sqrt(res.covariance.topLeftCorner<3, 3>().trace()));
+  res.score = best.score;
+  res.rival_score = -1;
+  for (const auto& r : runs) {
+    double dm, da;
+    pose_distance(r.icp.base_from_map, best.icp.base_from_map, dm, da);
+    if ((dm > far_m || da > far_a) && r.score > res.rival_score) {
+      res.rival_score = r.score;
+      res.rival_base_from_map = r.icp.base_from_map * map_in_plane;
+      res.rival_distance = dm;
+      res.rival_angle = da;
+    }
+  }
+  if (res.rival_score < 0) {
+    // Every run came back: the nearest distinct poses are the probes' starts; the best of them is the rival.
+    for (const auto& r : runs) {
+      double dm, da;
+      pose_distance(r.start.inverse(), best.icp.base_from_map, dm, da);
+      if (!(dm > far_m || da > far_a)) continue;
+      const double sc = kernel_score(plane_tree, model, r.start.inverse(), score_distance);
+      if (sc > res.rival_score) {
+        res.rival_score = sc;
+        res.rival_base_from_map = r.start.inverse() * map_in_plane;
+        res.rival_distance = dm;
+        res.rival_angle = da;
+      }
+    }
+  }
+  res.rival_score = std::max(0.0, res.rival_score);
+  res.margin = res.score - res.rival_score;
   res.covariance_ok = fine.covariance_ok;
   res.iterations = best.icp.iterations + fine.iterations;
   res.correspondences = fine.correspondences;

@@ -33,7 +33,8 @@ nodes:
     params: {file: "${graphs}/cells/demo_seed.yaml"}
   - id: workspace
     include: ../../../graphs/common/workspace.yaml
-    inputs: {cloud: clean.cloud, robot_cloud: robot.cloud, seed: seed.transform}
+    inputs: {cloud: clean.cloud, robot_cloud: robot.cloud, robot: robot.robot, seed: seed.transform}
+    params: {map: mesh, map_error: 0.05}
   - id: truth_zup
     type: filter.transform
     inputs: {cloud: sim.cloud}
@@ -48,5 +49,9 @@ nodes:
     params: {invert: true, truth_preset: y_up_to_z_up}
   - id: voxels
     type: eval.voxels
-    inputs: {map: workspace.unpadded, objects: sim.objects}
+    inputs: {map: workspace.unpadded, objects: sim.objects, robot: robot.robot}
+    params: {evaluate: [cuboid]}
+  - id: voxels_final
+    type: eval.voxels
+    inputs: {map: workspace.occupancy, objects: sim.objects, robot: robot.robot}
     params: {evaluate: [cuboid]}

@@ -35,7 +35,7 @@ nodes:
     params: {file: "${graphs}/cells/demo_seed.yaml"}
   - id: workspace
     include: ../../../graphs/common/workspace.yaml
-    inputs: {cloud: clean.cloud, robot_cloud: robot.cloud, seed: seed.transform}
+    inputs: {cloud: clean.cloud, robot_cloud: robot.cloud, robot: robot.robot, seed: seed.transform}
   - id: truth_zup
     type: filter.transform
     inputs: {cloud: sim.cloud}
@@ -50,5 +50,9 @@ nodes:
     params: {invert: true, truth_preset: y_up_to_z_up}
   - id: voxels
     type: eval.voxels
-    inputs: {map: workspace.unpadded, objects: sim.objects}
+    inputs: {map: workspace.unpadded, objects: sim.objects, robot: robot.robot}
+    params: {evaluate: [cuboid]}
+  - id: voxels_final
+    type: eval.voxels
+    inputs: {map: workspace.occupancy, objects: sim.objects, robot: robot.robot}
     params: {evaluate: [cuboid]}

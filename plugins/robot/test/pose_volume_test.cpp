@@ -1,0 +1,100 @@
+#include <gtest/gtest.h>
+#include <octomap/OcTree.h>
+
+#include <fstream>
+
+#include "cellmap/types/occupancy.hpp"
+#include "clear_self_node.hpp"
+#include "pose_io.hpp"
+#include "pose_writer.hpp"
+#include "self_volume.hpp"
+#include "synthetic_cell.hpp"
+#include "test_context.hpp"
+
+namespace cellmap::robot::test {
+namespace {
+namespace fs = std::filesystem;
+
+Eigen::Isometry3d some_pose() {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.linear() = (Eigen::AngleAxisd(1.2, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitY()) *
+                Eigen::AngleAxisd(-0.2, Eigen::Vector3d::UnitX()))
+                   .toRotationMatrix();
+  t.translation() = Eigen::Vector3d(0.69, 1.54, 0.75);
+  return t;
+}
+
+TEST(WritePose, YamlAndJsonReadBackAsTheSameSeedPose) {
+  PoseRecord rec;
+  rec.base_in_map = some_pose();
+  rec.quality = {{"fitness", 0.5}, {"doubtful", std::int64_t(0)}, {"covariance", std::vector<double>(36, 1e-6)}};
+  for (const auto& [name, text] : {std::pair{"p.yaml", pose_yaml(rec)}, std::pair{"p.json", pose_json(rec)}}) {
+    const fs::path p = fs::temp_directory_path() / ("cellmap_write_pose_" + std::to_string(::getpid()) + name);
+    std::ofstream(p) << text;
+    const Eigen::Isometry3d back = read_pose_file(p);  // robot.seed's reader: `pose:` then its matrix
+    EXPECT_LT((back.matrix() - rec.base_in_map.matrix()).cwiseAbs().maxCoeff(), 1e-8) << name;
+    fs::remove(p);
+  }
+  // URDF rpy: R = Rz(yaw) Ry(pitch) Rx(roll).
+  const Eigen::Vector3d rpy = urdf_rpy(rec.base_in_map.linear());
+  EXPECT_NEAR(rpy.x(), -0.2, 1e-12);
+  EXPECT_NEAR(rpy.y(), 0.1, 1e-12);
+  EXPECT_NEAR(rpy.z(), 1.2, 1e-12);
+  const std::string y = pose_yaml(rec);
+  EXPECT_NE(y.find("urdf_origin: \"<origin xyz=\\\"0.69 1.54 0.75\\\" rpy=\\\"-0.2 0.1 1.2\\\"/>\""), std::string::npos) << y;
+  EXPECT_NE(y.find("map_to_base:"), std::string::npos);
+  EXPECT_NE(y.find("  fitness: 0.5"), std::string::npos);
+}
+
+// A 10 cm cube robot at the origin and a 2 cm map: occupied voxels inside it, touching it, and clear of it.
+std::shared_ptr<RobotModel> cube_robot() {
+  auto r = std::make_shared<RobotModel>();
+  r->base_frame = "base_link";
+  RobotLink l;
+  l.name = "base_link";
+  LinkShape s;
+  s.kind = LinkShape::Kind::Box;
+  s.size = Eigen::Vector3d(0.1, 0.1, 0.1);
+  s.origin.translation() = Eigen::Vector3d(0, 0, 0.05);
+  l.shapes.push_back(s);
+  r->links.push_back(l);
+  return r;
+}
+
+TEST(ClearSelf, FreesEveryVoxelMeetingTheGrownRobotAndNoFarOne) {
+  auto tree = std::make_shared<octomap::OcTree>(0.02);
+  // A table top under the robot (z in [-0.02, 0]) and a wall of voxels 0 .. 0.2 m away along x.
+  for (double x = -0.3; x <= 0.3; x += 0.02)
+    for (double y = -0.3; y <= 0.3; y += 0.02) tree->updateNode(octomap::point3d(x + 0.01, y + 0.01, -0.01), true);
+  for (double x = 0.0; x <= 0.2; x += 0.02) tree->updateNode(octomap::point3d(x + 0.01, 0.01, 0.05), true);
+  const auto robot = cube_robot();
+  // Unpadded, a voxel meets the closed cube when it touches it: the 6 x 6 table voxels under its 10 cm
+  // footprint (their top faces are its underside) and the wall voxels at x 0.01, 0.03, 0.05 (its face at 0.05).
+  const auto inside0 = voxels_in_robot(*tree, *robot, 0.0, 5, false);
+  EXPECT_EQ(inside0.size(), 39u);
+
+  TestContext ctx;
+  auto map = std::make_shared<OccupancyMap>();
+  map->tree = tree;
+  ctx.set_input("occupancy", map);
+  ctx.set_input("robot", robot);
+  ParamsFor pf(ClearSelfNode::spec(), {{"self_padding", 0.03}});
+  ClearSelfNode node(pf.params);
+  node.run(ctx);
+  const auto out = ctx.out<OccupancyMap>("occupancy");
+  ASSERT_TRUE(out && out->tree);
+  EXPECT_EQ(voxels_in_robot(*out->tree, *robot, 0.03, 8, false).size(), 0u);
+  EXPECT_GT(std::get<std::int64_t>(ctx.metrics.at("voxels_cleared")), 0);
+  // Far voxels stay: a table voxel 0.2 m from the cube and the wall's end.
+  auto occupied = [&](double x, double y, double z) {
+    const auto* n = out->tree->search(x, y, z);
+    return n && out->tree->isNodeOccupied(n);
+  };
+  EXPECT_TRUE(occupied(0.25, 0.25, -0.01));
+  EXPECT_TRUE(occupied(0.19, 0.01, 0.05));
+  // The table right under the robot met the padded base and was freed.
+  EXPECT_FALSE(occupied(0.01, 0.01, -0.01));
+}
+
+}  // namespace
+}  // namespace cellmap::robot::test
