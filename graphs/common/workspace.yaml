@@ -11,7 +11,7 @@ params:
   self_distance: 0.03   # map points this close to the robot's surface are the robot's own [m]
   self_padding: 0.02    # no occupied voxel may meet the robot's shapes grown by this [m]
   map: depth            # what the map was made from: depth or mesh (robot.register's defaults for it)
-  map_error: 0          # RMS error of the map itself at the robot [m] (a spatial mesh's), for the covariance
+  map_error: 0.005      # RMS error of the map itself at the robot [m] (raw depth's range bias; a mesh's field)
   on_doubt: fail        # a doubtful registration fails the run (warn: goes on, flagged in the report)
   zones: ../cells/demo_zones.yaml
   edits: ../cells/demo_edits.yaml

@@ -5,8 +5,9 @@
 //
 //   bench_robot_trials [--robots ur5,panda,cellbot,slender] [--maps raw,mesh1,mesh2,mesh5] [--levels 10,20,30]
 //                      [--seeds 10] [--pcl 2] [--frames 60] [--fields 5] [--threads 1] [--verbose]
-//                      [--no-support] [--no-prior] [--tilted]   (ablations: no support plane, plane only in
-//                      the search, tilt prior along the plane instead of gravity)
+//                      [--no-support] [--no-prior] [--tilted]   [--no-range-bias]   (ablations: no support
+//                      plane, plane only in the search, tilt prior along the plane instead of gravity; the raw-depth
+//                      map without the sensor's range bias)
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 #include <pcl/registration/icp.h>
@@ -120,7 +121,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> robots = {"ur5", "panda", "cellbot", "slender"}, maps = {"raw", "mesh1", "mesh2", "mesh5"};
   std::vector<int> levels = {10, 20, 30};
   int seeds = 10, pcl_seeds = 2, frames = 60, threads = 1, fields = 5;
-  bool verbose = false, no_support = false, no_prior = false, tilted = false;
+  bool verbose = false, no_support = false, no_prior = false, tilted = false, no_bias = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto next = [&]() -> std::string {
@@ -139,6 +140,7 @@ int main(int argc, char** argv) {
     else if (a == "--no-support") no_support = true;
     else if (a == "--no-prior") no_prior = true;
     else if (a == "--tilted") tilted = true;
+    else if (a == "--no-range-bias") no_bias = true;
     else { std::fprintf(stderr, "unknown option %s (see the header of bench_trials.cpp)\n", a.c_str()); return 2; }
   }
   std::vector<MapCase> map_cases;
@@ -157,7 +159,7 @@ int main(int argc, char** argv) {
     const auto robot = cellmap::robot::pose_robot(
         cellmap::robot::load_urdf(rc.urdf, cellmap::robot::Geometry::Collision, rt::example_packages()), rc.joints);
     const auto model = cellmap::robot::sample_robot(*robot, 20000, 1);
-    const rb::SimMaps sm = rb::simulate_maps(*robot, errors, fields, frames, 1, 2);
+    const rb::SimMaps sm = rb::simulate_maps(*robot, errors, fields, frames, 1, 2, !no_bias);
     double reach = 0;
     for (const auto& p : model->points) reach = std::max(reach, static_cast<double>(p.norm()));
     for (const auto& mc : map_cases) {

@@ -49,11 +49,12 @@ PointCloud voxel_centroids(const std::vector<Eigen::Vector3f>& pts, double leaf)
 }
 
 SimMaps simulate_maps(const RobotModel& robot, const std::vector<double>& mesh_errors, int fields, int frames,
-                      std::uint64_t seed, int threads) {
+                      std::uint64_t seed, int threads, bool range_bias) {
   const sim::CellDescription cell = sim::parse_cell(kCell, "trial_cell.yaml");
   sim::SimParams p;
   p.seed = seed;
   p.walk.frames = frames;
+  if (!range_bias) p.noise.bias_center = p.noise.bias_edge = 0;
   p.mesh.error = mesh_errors.empty() ? 0.0 : mesh_errors.front();
   const sim::SimResult r = sim::simulate(cell, &robot, p, threads);
   SimMaps out;

@@ -80,9 +80,10 @@ NodeSpec RegisterNode::spec() {
       .param(ParamSpec::real("support_clearance", 0.015).range(0, 0.2).with_unit("m")
                  .describe("support: map points this close above the surface, and robot points this close to the "
                            "base's underside, take no part in the fit"))
-      .param(ParamSpec::real("map_error", 0).range(0, 1).with_unit("m")
-                 .describe("RMS error of the map itself (a spatial mesh's smooth error field): no residual shows "
-                           "it, so it is added to the covariance"))
+      .param(ParamSpec::real("map_error", 0.005).range(0, 1).with_unit("m")
+                 .describe("RMS error of the map itself at the robot (the long-throw sensor's range bias, ~5 mm; a "
+                           "spatial mesh's smooth error field): no residual shows it, so it is added to the "
+                           "covariance"))
       .param(ParamSpec::real("correlation_cell", 0.05).range(0.001, 1).with_unit("m")
                  .describe("residuals within a cell of this side count as one observation in the covariance "
                            "(a mesh: its triangle edge)"))

@@ -29,8 +29,8 @@ struct RegistrationOptions {
   double support_sigma_height = 0.002;  // m, floor of the support prior's height sigma
   double support_sigma_tilt = 0.002;    // rad, floor of its tilt sigma
   SupportOptions support_search;
-  double map_error = 0;           // m, RMS error of the map itself at the robot (a smooth field a fit cannot see);
-                                  // added to the covariance
+  double map_error = 0.005;       // m, RMS error of the map itself at the robot (a smooth field a fit cannot see:
+                                  // the long-throw range bias, ~5 mm; a spatial mesh's field); added to the covariance
   double doubt_distance = 0.03;   // m: a rival pose is one this far from the best ...
   double doubt_angle = 0.0524;    // rad (3°): ... or turned this much
   double min_margin = 0.02;       // doubtful when the best score beats the rival's by less than this

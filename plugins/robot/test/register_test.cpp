@@ -103,11 +103,11 @@ TEST(Register, CovarianceIsSmallAndPositive) {
   ASSERT_TRUE(r.covariance_ok);
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> es(r.covariance);
   EXPECT_GT(es.eigenvalues().minCoeff(), 0.0);
-  // Calibrated, not optimistic: residuals within a 5 cm cell count once, so 2 mm noise gives a few mm, and
-  // the true error lies inside 3 sigma.
+  // Calibrated, not optimistic: residuals within a 5 cm cell count once and the map's own 5 mm error is added,
+  // so 2 mm noise gives a few mm, and the true error lies inside 3 sigma.
   const double st = std::sqrt(r.covariance.bottomRightCorner<3, 3>().trace());
   const double sr = std::sqrt(r.covariance.topLeftCorner<3, 3>().trace()) * 180 / M_PI;
-  EXPECT_LT(st, 0.005);
+  EXPECT_LT(st, 0.008);
   EXPECT_LT(sr, 0.5);
   double et, er;
   pose_error(r.base_from_map, f.cell.base_in_map, et, er);
