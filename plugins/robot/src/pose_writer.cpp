@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <variant>
 
@@ -55,7 +56,6 @@ std::string quoted(const std::string& s) {
 
 Entries transform_entries(const Eigen::Isometry3d& T) {
   const Eigen::Matrix4d m = T.matrix();
-  std::vector<double> rows;
   Entry matrix{"matrix"};
   for (int r = 0; r < 4; ++r) matrix.children.push_back(list("", {m(r, 0), m(r, 1), m(r, 2), m(r, 3)}));
   const Eigen::Quaterniond q(T.linear());

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <random>
 
@@ -286,8 +287,8 @@ RegistrationResult register_robot(const PointCloud& map, const PointCloud& robot
     ropt.offset = sp.offset;
     ropt.height = -min_z;
     const double cells = static_cast<double>(std::max<std::size_t>(1, sp.cells));
-    double spread = 0;  // RMS horizontal distance of the plane's cells from the foot, for the tilt's sigma
-    spread = std::max(0.1, opt.support_search.radius / std::sqrt(2.0));
+    // RMS horizontal distance of a disc's points from its centre: the lever arm the plane's tilt is known over.
+    const double spread = std::max(0.1, opt.support_search.radius / std::sqrt(2.0));
     ropt.sigma_height = std::max(opt.support_sigma_height, sp.rms / std::sqrt(cells));
     ropt.sigma_tilt = std::max(opt.support_sigma_tilt, sp.rms / (spread * std::sqrt(cells)));
   }
