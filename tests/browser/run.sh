@@ -4,7 +4,7 @@
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
-export CELLMAP=${1:-$root/build/bin/cellmap}
+export CELLMAP=$(realpath "${1:-$root/build/bin/cellmap}")
 if [ -z "${CELLMAP_TEST_CELL:-}" ]; then
   tmp=$(mktemp -d)
   trap 'rm -rf "$tmp"' EXIT
