@@ -344,7 +344,9 @@ class Loader {
       for (const auto& e : n) {
         auto [v, _] = substitute(e, scope, dir);
         changed |= !(v == e);
-        seq.push_back(v);
+        // A node of the parsed file carries the whole document's memory: adding it to a new node merges (copies)
+        // that memory, once per substituted parameter, which made validation quadratic in the graph's size.
+        seq.push_back(YAML::Clone(v));
       }
       return {changed ? seq : n, dir};
     }
@@ -354,7 +356,7 @@ class Loader {
       for (const auto& kv : n) {
         auto [v, _] = substitute(kv.second, scope, dir);
         changed |= !(v == kv.second);
-        map[kv.first.Scalar()] = v;
+        map[kv.first.Scalar()] = YAML::Clone(v);
       }
       return {changed ? map : n, dir};
     }

@@ -4,6 +4,7 @@
 #include <map>
 
 #include "cellmap/engine/suggest.hpp"
+#include "cellmap/real_text.hpp"
 #include "plan.hpp"
 #include "yaml_util.hpp"
 
@@ -26,12 +27,6 @@ bool scalar_as(const YAML::Node& n, T& out) {
   }
 }
 
-bool is_real_text(const std::string& s) {
-  if (s.empty()) return false;
-  char* end = nullptr;
-  std::strtod(s.c_str(), &end);
-  return end && *end == '\0';
-}
 
 class ParamConverter {
  public:
@@ -43,6 +38,13 @@ class ParamConverter {
       diag_.error(raw.where, fmt::format("parameter '{}' of {} must be {}, got {}", s.name, node_label(node_),
                                          want, describe(v)));
       return std::nullopt;
+    };
+    // nan, inf and 1e400 reach here as text (a --set value): refused with the parameter's line like any bad value.
+    auto real = [&](const YAML::Node& e, double& d, const char* want, const char* want_finite) {
+      const RealText r = e.IsScalar() ? parse_real_text(e.Scalar(), d) : RealText::NotANumber;
+      if (r == RealText::Number) return true;
+      fail(r == RealText::NotFinite ? want_finite : want);
+      return false;
     };
     switch (s.type) {
       case ParamType::Bool: {
@@ -57,9 +59,8 @@ class ParamConverter {
         return ParamValue(i);
       }
       case ParamType::Real: {
-        if (!v.IsScalar() || !is_real_text(v.Scalar())) return fail("a number");
-        const double d = v.as<double>();
-        if (!std::isfinite(d)) return fail("a finite number");
+        double d;
+        if (!real(v, d, "a number", "a finite number")) return std::nullopt;
         if (!in_range(s, d, raw)) return std::nullopt;
         return ParamValue(d);
       }
@@ -99,8 +100,9 @@ class ParamConverter {
         if (!v.IsSequence()) return fail("a list of numbers");
         std::vector<double> out;
         for (const auto& e : v) {
-          if (!e.IsScalar() || !is_real_text(e.Scalar())) return fail("a list of numbers");
-          out.push_back(e.as<double>());
+          double d;
+          if (!real(e, d, "a list of numbers", "a list of finite numbers")) return std::nullopt;
+          out.push_back(d);
           if (!in_range(s, out.back(), raw)) return std::nullopt;
         }
         if (s.length >= 0 && static_cast<int>(out.size()) != s.length) {
@@ -125,8 +127,9 @@ class ParamConverter {
         if (!v.IsMap()) return fail("a map of name: number");
         std::map<std::string, double> out;
         for (const auto& kv : v) {
-          if (!kv.second.IsScalar() || !is_real_text(kv.second.Scalar())) return fail("a map of name: number");
-          out[kv.first.Scalar()] = kv.second.as<double>();
+          double d;
+          if (!real(kv.second, d, "a map of name: number", "a map of name: finite number")) return std::nullopt;
+          out[kv.first.Scalar()] = d;
         }
         return ParamValue(out);
       }

@@ -1,12 +1,32 @@
 #include "cellmap/params.hpp"
+#include "cellmap/real_text.hpp"
 
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 
 namespace cellmap {
+
+RealText parse_real_text(const std::string& text, double& out) {
+  std::string t = text;
+  std::transform(t.begin(), t.end(), t.begin(), [](unsigned char c) { return std::tolower(c); });
+  const std::size_t sign = !t.empty() && (t[0] == '-' || t[0] == '+');
+  if (t.compare(sign, std::string::npos, ".nan") == 0 || t.compare(sign, std::string::npos, ".inf") == 0) {
+    out = std::numeric_limits<double>::quiet_NaN();
+    return RealText::NotFinite;
+  }
+  // strtod also reads hexadecimal ("0x10"), which YAML and every graph author would read as something else.
+  if (t.empty() || t.find('x') != std::string::npos || std::isspace(static_cast<unsigned char>(t[0])))
+    return RealText::NotANumber;
+  char* end = nullptr;
+  out = std::strtod(t.c_str(), &end);
+  if (!end || *end != '\0') return RealText::NotANumber;
+  return std::isfinite(out) ? RealText::Number : RealText::NotFinite;
+}
 
 std::string_view to_string(ParamType t) {
   switch (t) {

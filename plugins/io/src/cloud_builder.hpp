@@ -42,6 +42,11 @@ class CloudBuilder {
   void color(std::uint32_t c) { cloud_->colors.push_back(c & 0xffffffu); }
 
   CloudReadResult finish(std::string type, std::string encoding) {
+    if (cloud_->points.empty() && !opt_.allow_empty) {
+      if (dropped_ > 0)
+        fail(file_, fmt::format("every one of its {} points has a non-finite coordinate: no point to map", dropped_));
+      fail(file_, "holds no points: nothing to map");
+    }
     CloudReadResult r;
     if (dropped_ * 4 > cloud_->points.capacity()) {  // an organized cloud that was mostly NaN
       cloud_->points.shrink_to_fit();

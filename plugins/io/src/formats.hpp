@@ -14,6 +14,8 @@ namespace cellmap::io {
 
 struct CloudReadOptions {
   bool drop_nan = true;                     // false: a non-finite coordinate is an Error
+  // A file with no points, or whose every point is dropped, has nothing to map: an Error unless this is set.
+  bool allow_empty = false;
   std::function<void(double)> progress;     // fraction of the points done; may be empty
 };
 
@@ -50,9 +52,11 @@ struct MeshReadResult {
   std::string encoding;   // ascii, binary, binary_little_endian, ...
 };
 
-// `format`: auto, obj, ply, stl.
+// `format`: auto, obj, ply, stl. A file without a single face is an Error (nothing to sample or register).
 MeshReadResult read_mesh_file(const std::filesystem::path& path, const std::string& format);
 MeshReadResult read_obj(const std::filesystem::path& path);
+// Every mesh reader's last step: Error "FILE: ... no faces" when the mesh has no triangle.
+void require_faces(const TriangleMesh& mesh, const std::string& file);
 MeshReadResult read_ply_mesh(const std::filesystem::path& path);
 MeshReadResult read_stl(const std::filesystem::path& path);
 

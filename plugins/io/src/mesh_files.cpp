@@ -5,6 +5,13 @@
 
 namespace cellmap::io {
 
+void require_faces(const TriangleMesh& mesh, const std::string& file) {
+  if (!mesh.triangles.empty()) return;
+  if (mesh.vertices.empty()) fail(file, "no vertices and no faces: not a mesh");
+  fail(file, fmt::format("{} vertices but no faces: not a mesh (io.read_cloud reads vertices alone)",
+                         mesh.vertices.size()));
+}
+
 MeshReadResult read_mesh_file(const std::filesystem::path& path, const std::string& format) {
   std::string f = format;
   if (f == "auto") f = extension_of(path);

@@ -1,3 +1,5 @@
+#include <spdlog/spdlog.h>
+
 #include "formats.hpp"
 #include "nodes.hpp"
 
@@ -14,6 +16,9 @@ NodeSpec ReadCloud::spec() {
                  .describe("file format; auto: by extension (.txt/.pts/.asc read as xyz)"))
       .param(ParamSpec::boolean("drop_nan", true)
                  .describe("drop points with a NaN/inf coordinate (metric nan_dropped); false: such a point is an error"))
+      .param(ParamSpec::boolean("allow_empty", false)
+                 .describe("true: a file with no points, or whose every point is dropped, gives an empty cloud and "
+                           "a warning; false: it is an error (a mapping pipeline has nothing to map)"))
       .param(ParamSpec::string("frame", "map").describe("frame the points are in"));
 }
 
@@ -21,14 +26,19 @@ ReadCloud::ReadCloud(const Params& p)
     : path_(p.get<std::filesystem::path>("path")),
       format_(p.get<std::string>("format")),
       frame_(p.get<std::string>("frame")),
-      drop_nan_(p.get<bool>("drop_nan")) {}
+      drop_nan_(p.get<bool>("drop_nan")),
+      allow_empty_(p.get<bool>("allow_empty")) {}
 
 void ReadCloud::run(Context& ctx) {
   CloudReadOptions opt;
   opt.drop_nan = drop_nan_;
+  opt.allow_empty = allow_empty_;
   opt.progress = [&ctx](double f) { ctx.progress(f); };
   CloudReadResult r = read_cloud_file(path_, format_, opt);
   r.cloud->frame = frame_;
+  if (r.cloud->empty())
+    ctx.log().warn("{}: no points ({} dropped as non-finite); continuing with an empty cloud (allow_empty)",
+                   path_.string(), r.nan_dropped);
   ctx.metric("points", static_cast<std::int64_t>(r.cloud->size()));
   ctx.metric("format", r.encoding == "ascii" && r.file_type != "pcd" && r.file_type != "ply" ? r.file_type : r.encoding);
   ctx.metric("file_type", r.file_type);

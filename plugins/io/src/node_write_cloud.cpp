@@ -1,3 +1,5 @@
+#include <spdlog/spdlog.h>
+
 #include <filesystem>
 
 #include "formats.hpp"
@@ -34,6 +36,8 @@ WriteCloud::WriteCloud(const Params& p)
 
 void WriteCloud::run(Context& ctx) {
   const auto cloud = ctx.input<PointCloud>("cloud");
+  // An empty cloud is legitimate here (a crop that keeps nothing), but rarely what the author meant.
+  if (cloud->empty()) ctx.log().warn("{}: writing an empty cloud", path_.string());
   const std::filesystem::path tmp = ctx.stage_file(path_);
   write_cloud_file(*cloud, tmp, format_, encoding_, path_);
   ctx.metric("points", static_cast<std::int64_t>(cloud->size()));

@@ -16,6 +16,7 @@ class ReadCloud final : public Node {
   std::filesystem::path path_;
   std::string format_, frame_;
   bool drop_nan_ = true;
+  bool allow_empty_ = false;
 };
 
 class WriteCloud final : public Node {

@@ -141,6 +141,7 @@ MeshReadResult read_obj(const std::filesystem::path& path) {
   m->vertex_normals = std::move(d.vertex_normals);
   m->group_names = std::move(d.group_names);
   m->triangle_group = std::move(d.triangle_group);
+  require_faces(*m, f.name());
   return {m, "obj", "ascii"};
 }
 

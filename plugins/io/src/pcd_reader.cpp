@@ -98,6 +98,11 @@ CloudReadResult read_compressed(const FileBuffer& f, const PcdHeader& h, const R
   if (avail - 8 < csize)
     fail(f.name(), fmt::format("truncated: compressed block of {} bytes, file holds {} after the header", csize,
                                avail - 8));
+  // LZF's longest back-reference is 3 bytes for 264: a block that claims more than that ratio is corrupt, and
+  // must not get its claimed (up to 4 GB) buffer before the decompressor finds out.
+  if (need > std::size_t(csize) * 88 + 8)
+    fail(f.name(), fmt::format("compressed block of {} bytes cannot expand to the {} bytes the header's {} points need",
+                               csize, need, h.points));
   std::vector<std::uint8_t> buf(need);
   std::string err;
   const long got = lzf_decompress(reinterpret_cast<const std::uint8_t*>(p + 8), csize, buf.data(), need, err);

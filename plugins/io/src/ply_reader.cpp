@@ -135,6 +135,7 @@ MeshReadResult read_ply_mesh(const std::filesystem::path& path) {
       body.skip(e);
     }
   }
+  require_faces(*mesh, file);
   return {mesh, "ply", h.encoding_name};
 }
 

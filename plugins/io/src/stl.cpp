@@ -70,6 +70,7 @@ MeshReadResult read_binary(const FileBuffer& f) {
     }
     m->triangles.push_back(t);
   }
+  require_faces(*m, f.name());
   return {m, "stl", "binary"};
 }
 
@@ -130,6 +131,7 @@ MeshReadResult read_ascii(const FileBuffer& f) {
   // One solid is the usual case: a single group says nothing, so only several solids become groups.
   if (m->group_names.size() > 1) m->triangle_group = std::move(groups);
   else m->group_names.clear();
+  require_faces(*m, file);
   return {m, "stl", "ascii"};
 }
 

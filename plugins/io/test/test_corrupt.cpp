@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <limits>
 
 #include "formats.hpp"
 #include "helpers.hpp"
@@ -188,4 +189,53 @@ TEST(Corrupt, NotThatFormatAtAll) {
   EXPECT_EQ(error_of([&] { io::read_cloud_file(dir / "x.las", "auto"); }),
             (dir / "x.las").string() +
                 ": cannot tell the format from the extension '.las' (known: .pcd, .ply, .xyz, .obj, .stl, .e57); set `format`");
+}
+
+// Empty and all-invalid inputs have nothing to map: each reader says so in one line (issue 13).
+TEST(Corrupt, EmptyAndAllInvalidInputsAreRefused) {
+  const fs::path dir = temp_dir("empty_inputs");
+  const std::string head = "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 2\nHEIGHT 1\nPOINTS 2\nDATA ";
+  write_bytes(dir / "nan.pcd", head + "ascii\nnan 0 0\n1 inf 2\n");
+  EXPECT_EQ(error_of([&] { io::read_pcd(dir / "nan.pcd"); }),
+            (dir / "nan.pcd").string() + ": every one of its 2 points has a non-finite coordinate: no point to map");
+  const float nan = std::numeric_limits<float>::quiet_NaN(), bin[6] = {nan, 0, 0, 0, nan, 0};
+  write_bytes(dir / "nanb.pcd", head + "binary\n" + std::string(reinterpret_cast<const char*>(bin), sizeof bin));
+  EXPECT_EQ(error_of([&] { io::read_pcd(dir / "nanb.pcd"); }),
+            (dir / "nanb.pcd").string() + ": every one of its 2 points has a non-finite coordinate: no point to map");
+  io::CloudReadOptions allow;
+  allow.allow_empty = true;
+  const auto r = io::read_pcd(dir / "nanb.pcd", allow);
+  EXPECT_EQ(r.cloud->size(), 0u);
+  EXPECT_EQ(r.nan_dropped, 2u);
+
+  write_bytes(dir / "empty.xyz", "# nothing\n");
+  EXPECT_EQ(error_of([&] { io::read_xyz(dir / "empty.xyz"); }), (dir / "empty.xyz").string() + ": holds no points: nothing to map");
+  write_bytes(dir / "none.ply", "ply\nformat ascii 1.0\nelement vertex 0\nproperty float x\nproperty float y\nproperty float z\nend_header\n");
+  EXPECT_EQ(error_of([&] { io::read_ply_cloud(dir / "none.ply"); }), (dir / "none.ply").string() + ": holds no points: nothing to map");
+  EXPECT_EQ(error_of([&] { io::read_ply_mesh(dir / "none.ply"); }), (dir / "none.ply").string() + ": no vertices and no faces: not a mesh");
+
+  write_bytes(dir / "empty.obj", "# exported nothing\no empty\n");
+  EXPECT_EQ(error_of([&] { io::read_obj(dir / "empty.obj"); }), (dir / "empty.obj").string() + ": no vertices and no faces: not a mesh");
+  EXPECT_EQ(error_of([&] { io::read_mesh_file(dir / "empty.obj", "auto"); }), (dir / "empty.obj").string() + ": no vertices and no faces: not a mesh");
+  write_bytes(dir / "points.obj", "v 0 0 0\nv 1 0 0\n");
+  EXPECT_EQ(error_of([&] { io::read_obj(dir / "points.obj"); }),
+            (dir / "points.obj").string() + ": 2 vertices but no faces: not a mesh (io.read_cloud reads vertices alone)");
+  EXPECT_EQ(io::read_cloud_file(dir / "points.obj", "obj").cloud->size(), 2u);
+  write_bytes(dir / "empty.stl", "solid e\nendsolid e\n");
+  EXPECT_EQ(error_of([&] { io::read_stl(dir / "empty.stl"); }), (dir / "empty.stl").string() + ": no vertices and no faces: not a mesh");
+}
+
+// A compressed block claiming far more than LZF can expand to is refused before its buffer is allocated: a
+// 100M-point header over 10 bytes of data must not reserve 1.2 GB (allocation bounded by the file's size).
+TEST(Corrupt, CompressedPcdClaimingMoreThanLzfCanHold) {
+  const fs::path dir = temp_dir("lzf_claim");
+  std::string pcd = "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 100000000\nHEIGHT 1\n"
+                    "POINTS 100000000\nDATA binary_compressed\n";
+  const std::uint32_t sizes[2] = {10, 1200000000u};
+  pcd.append(reinterpret_cast<const char*>(sizes), sizeof sizes);
+  pcd.append(10, '\x01');
+  write_bytes(dir / "claim.pcd", pcd);
+  EXPECT_EQ(error_of([&] { io::read_pcd(dir / "claim.pcd"); }),
+            (dir / "claim.pcd").string() +
+                ": compressed block of 10 bytes cannot expand to the 1200000000 bytes the header's 100000000 points need");
 }

@@ -150,12 +150,20 @@ TEST(Pcd, RoundTripsAndPclReadsWhatWeWrite) {
       }
 }
 
-TEST(Pcd, EmptyCloudIsAllowed) {
+TEST(Pcd, EmptyCloudIsRefusedUnlessAllowed) {
   const fs::path dir = temp_dir("pcdempty");
+  io::CloudReadOptions allow;
+  allow.allow_empty = true;
   for (const char* enc : {"ascii", "binary", "binary_compressed"}) {
     const fs::path p = dir / (std::string(enc) + ".pcd");
-    io::write_pcd(PointCloud{}, p, enc);
-    EXPECT_EQ(io::read_pcd(p).cloud->size(), 0u) << enc;
+    io::write_pcd(PointCloud{}, p, enc);  // an empty cloud can be written (a crop that kept nothing)
+    try {
+      io::read_pcd(p);
+      ADD_FAILURE() << enc << ": an empty PCD was read";
+    } catch (const Error& e) {
+      EXPECT_EQ(std::string(e.what()), p.string() + ": holds no points: nothing to map") << enc;
+    }
+    EXPECT_EQ(io::read_pcd(p, allow).cloud->size(), 0u) << enc;
   }
 }
 

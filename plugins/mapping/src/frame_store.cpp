@@ -21,15 +21,12 @@ void load_one(const FrameStore& s, std::size_t index, const std::filesystem::pat
               std::vector<std::uint16_t>& out) {
   const std::string what = s.label(index, file);
   if (s.archive.empty()) {
-    load_depth_image(file, what, s.size, out);
+    load_depth_image(file, what, s.size, out, s.sixteen_bit);
     return;
   }
   if (member < 0 || static_cast<std::size_t>(member) >= s.members.size()) throw Error(what + ": not in the archive");
   const auto bytes = read_tar_member(s.archive, s.members[member]);
-  const ImageSize got = decode_pgm(bytes.data(), bytes.size(), what, out);
-  if (got.width != s.size.width || got.height != s.size.height)
-    throw Error(fmt::format("{}: image is {}x{}, expected {}x{}", what, got.width, got.height, s.size.width,
-                            s.size.height));
+  check_depth_image(decode_pgm(bytes.data(), bytes.size(), what, out), what, s.size, s.sixteen_bit);
 }
 
 }  // namespace

@@ -24,6 +24,8 @@ struct FrameStore {
   std::vector<TarMember> members;
   std::vector<Item> items;
   ImageSize size;
+  // StreamRecorder's depth and brightness frames are 16-bit: an 8-bit one is some other picture.
+  bool sixteen_bit = false;
 
   // Fills out.depth (and out.brightness when the frame has one); Error "<file> (frame i, timestamp t): ...".
   void load(std::size_t index, DepthImage& out) const;

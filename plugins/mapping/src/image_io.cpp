@@ -85,7 +85,7 @@ ImageSize decode_pgm(const unsigned char* d, std::size_t n, const std::string& w
   } else {
     for (std::size_t i = 0; i < pixels; ++i) out[i] = p[i];
   }
-  return h.size;
+  return {h.size.width, h.size.height, h.maxval};
 }
 
 ImageSize pgm_size(const std::filesystem::path& file, const std::string& what) {
@@ -181,7 +181,7 @@ ImageSize decode_png(const unsigned char* data, std::size_t size, const std::str
   src = PngSource{data, size, 0, {0}};
   if (png_decode_raw(&src, false, &w, &h, &depth, &colour, out.data(), out.size()) != 0)
     throw Error(fmt::format("{}: corrupt PNG: {}", what, src.error));
-  return {w, h};
+  return {w, h, (1 << depth) - 1};
 }
 
 ImageSize png_size(const std::filesystem::path& file, const std::string& what) {
@@ -198,16 +198,23 @@ ImageSize png_size(const std::filesystem::path& file, const std::string& what) {
   return {w, h};
 }
 
+void check_depth_image(const ImageSize& got, const std::string& what, ImageSize expect, bool sixteen_bit) {
+  if (expect.width && (got.width != expect.width || got.height != expect.height))
+    throw Error(fmt::format("{}: image is {}x{}, expected {}x{}", what, got.width, got.height, expect.width,
+                            expect.height));
+  if (sixteen_bit && got.maxval <= 255)
+    throw Error(fmt::format("{}: an 8-bit image (maxval {}), not a 16-bit depth frame (maxval 65535)", what,
+                            got.maxval));
+}
+
 void load_depth_image(const std::filesystem::path& file, const std::string& what, ImageSize expect,
-                      std::vector<std::uint16_t>& out) {
+                      std::vector<std::uint16_t>& out, bool sixteen_bit) {
   const auto bytes = read_file_bytes(file, what);
   const std::string ext = file.extension().string();
   ImageSize got;
   if (ext == ".png" || ext == ".PNG") got = decode_png(bytes.data(), bytes.size(), what, out);
   else got = decode_pgm(bytes.data(), bytes.size(), what, out);
-  if (expect.width && (got.width != expect.width || got.height != expect.height))
-    throw Error(fmt::format("{}: image is {}x{}, expected {}x{}", what, got.width, got.height, expect.width,
-                            expect.height));
+  check_depth_image(got, what, expect, sixteen_bit);
 }
 
 std::vector<unsigned char> encode_pgm16(int width, int height, const std::vector<std::uint16_t>& pixels) {

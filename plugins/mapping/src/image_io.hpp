@@ -10,6 +10,7 @@ namespace cellmap::mapping {
 struct ImageSize {
   int width = 0;
   int height = 0;
+  int maxval = 0;  // largest sample the file can hold: PGM's maxval, PNG's 2^bit_depth - 1; 0 when not decoded
 };
 
 // The whole file; throws Error naming `what` when it cannot be read.
@@ -27,9 +28,12 @@ ImageSize decode_png(const unsigned char* data, std::size_t size, const std::str
 ImageSize png_size(const std::filesystem::path& file, const std::string& what);
 ImageSize pgm_size(const std::filesystem::path& file, const std::string& what);
 
-// Decodes by extension (.png or .pgm) into `out`; checks the size against `expect` when it is non-zero.
+// Decodes by extension (.png or .pgm) into `out`; checks the size against `expect` when it is non-zero, and
+// (`sixteen_bit`) refuses an 8-bit image: a greyscale picture, not a depth frame.
 void load_depth_image(const std::filesystem::path& file, const std::string& what, ImageSize expect,
-                      std::vector<std::uint16_t>& out);
+                      std::vector<std::uint16_t>& out, bool sixteen_bit = false);
+// Error "`what`: ..." when the decoded image is not `expect` in size or (`sixteen_bit`) holds 8-bit samples.
+void check_depth_image(const ImageSize& got, const std::string& what, ImageSize expect, bool sixteen_bit);
 
 // Writers, for tests, benchmarks and synthetic recordings.
 std::vector<unsigned char> encode_pgm16(int width, int height, const std::vector<std::uint16_t>& pixels);

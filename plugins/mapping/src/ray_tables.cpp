@@ -39,10 +39,18 @@ std::vector<Eigen::Vector3f> read_lut(const std::filesystem::path& file, const s
                                       int height) {
   const std::size_t n = static_cast<std::size_t>(width) * height;
   const auto f = read_floats(file, what, n * 3, fmt::format("{}x{} float32 x,y,z rays", width, height));
-  std::vector<Eigen::Vector3f> rays(n);
+  std::vector<Eigen::Vector3f> rays(n, Eigen::Vector3f::Zero());
   for (std::size_t i = 0; i < n; ++i) {
     const Eigen::Vector3f r(f[3 * i], f[3 * i + 1], f[3 * i + 2]);
-    rays[i] = (r.allFinite() && r.z() != 0.0f) ? r : Eigen::Vector3f::Zero();
+    // All zeros is the table's "this pixel has no ray"; anything else must be a unit vector. A NaN or a scaled
+    // ray is a corrupt calibration, and fusing through it would put points at the wrong range.
+    if (r.isZero(0.0f)) continue;
+    const float len = r.norm();
+    if (!r.allFinite() || std::abs(len - 1.0f) > 1e-3f)
+      throw Error(fmt::format("{}: pixel ({}, {}): ray ({}, {}, {}) is {}", what, i % width, i / width, r.x(), r.y(),
+                              r.z(), r.allFinite() ? fmt::format("not a unit vector (length {:.6g})", len)
+                                                   : std::string("not finite")));
+    rays[i] = r.z() != 0.0f ? r : Eigen::Vector3f::Zero();
   }
   return rays;
 }

@@ -15,8 +15,9 @@ struct Pinhole {
 // Ray of pixel (u, v) is ((u - cx) / fx, (v - cy) / fy, 1), u the column, pixel centres at integers.
 std::vector<Eigen::Vector3f> pinhole_rays(int width, int height, const Pinhole& k);
 
-// StreamRecorder `*_lut.bin`: width*height float32 (x, y, z) unit rays, row-major. A ray with z = 0 (or not
-// finite) is a pixel that never measures and becomes the zero ray. Throws Error for a file of the wrong size.
+// StreamRecorder `*_lut.bin`: width*height float32 (x, y, z) unit rays, row-major. The zero ray, and a unit ray
+// with z = 0, are a pixel that never measures (the zero ray). Throws Error for a file of the wrong size and,
+// naming the pixel, for a ray that is not finite or not of unit length (within 1e-3).
 std::vector<Eigen::Vector3f> read_lut(const std::filesystem::path& file, const std::string& what, int width,
                                       int height);
 void write_lut(const std::filesystem::path& file, const std::vector<Eigen::Vector3f>& rays);

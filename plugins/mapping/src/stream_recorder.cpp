@@ -14,7 +14,8 @@ namespace cellmap::mapping {
 std::shared_ptr<DepthSequence> read_stream_recorder(const StreamRecorderOptions& o) {
   namespace fs = std::filesystem;
   auto store = std::make_shared<FrameStore>();
-  store->size = {o.width, o.height};
+  store->size = {o.width, o.height, 0};
+  store->sixteen_bit = true;
   const fs::path tar = o.folder / (o.sensor + ".tar");
   const fs::path dir = o.folder / o.sensor;
   std::vector<std::string> names;

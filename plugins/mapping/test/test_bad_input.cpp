@@ -197,5 +197,40 @@ TEST(BadInput, BrightnessThresholdWithoutBrightness) {
                   {"1000.pgm", "frame 0", "no active-brightness image"});
 }
 
+
+// An 8-bit PGM among 16-bit long-throw frames is some other picture: refused in a folder and in a tar.
+TEST(BadInput, EightBitPgmInALongThrowRecording) {
+  const fs::path dir = recording("bad_8bit");
+  std::string eight = "P5\n320 288\n255\n" + std::string(W * H, '\x40');
+  test::write_text(dir / "Depth Long Throw" / "1001.pgm", eight);
+  expect_one_line(fuse_error(dir), {"1001.pgm (frame 1, timestamp 1001)", "an 8-bit image (maxval 255), not a 16-bit depth frame"});
+  std::vector<std::pair<std::string, std::vector<unsigned char>>> m;
+  m.push_back({"1000.pgm", encode_pgm16(W, H, std::vector<std::uint16_t>(W * H, 9))});
+  m.push_back({"1001.pgm", std::vector<unsigned char>(eight.begin(), eight.end())});
+  m.push_back({"1002.pgm", encode_pgm16(W, H, std::vector<std::uint16_t>(W * H, 9))});
+  fs::remove_all(dir / "Depth Long Throw");
+  write_tar(dir / "Depth Long Throw.tar", m);
+  expect_one_line(fuse_error(dir), {"Depth Long Throw.tar:1001.pgm (frame 1, timestamp 1001)", "maxval 255"});
+}
+
+// A ray table entry that is NaN or not of unit length is a corrupt calibration; the zero ray is "no ray".
+TEST(BadInput, LutRayNotFiniteOrNotUnit) {
+  const fs::path dir = recording("bad_lut_ray");
+  std::vector<Eigen::Vector3f> lut(W * H, Eigen::Vector3f(0, 0, 1));
+  lut[5 * W + 7] = Eigen::Vector3f(std::nanf(""), 0, 1);
+  write_lut(dir / "Depth Long Throw_lut.bin", lut);
+  expect_one_line(fuse_error(dir), {"Depth Long Throw_lut.bin: pixel (7, 5): ray (nan, 0, 1) is not finite"});
+  lut[5 * W + 7] = Eigen::Vector3f(0, 0.6f, 0.6f);
+  write_lut(dir / "Depth Long Throw_lut.bin", lut);
+  expect_one_line(fuse_error(dir), {"pixel (7, 5): ray (0, 0.6, 0.6) is not a unit vector (length 0.848528)"});
+  lut[5 * W + 7] = Eigen::Vector3f::Zero();
+  write_lut(dir / "Depth Long Throw_lut.bin", lut);
+  StreamRecorderOptions o;
+  o.folder = dir;
+  const auto seq = read_stream_recorder(o);
+  EXPECT_EQ(seq->rays[5 * W + 7], Eigen::Vector3f::Zero());
+  EXPECT_EQ(seq->rays[0], Eigen::Vector3f(0, 0, 1));
+}
+
 }  // namespace
 }  // namespace cellmap::mapping

@@ -1,8 +1,18 @@
 #include <fmt/format.h>
 
+#include <console_bridge/console.h>
+#include <spdlog/spdlog.h>
 #include <urdf_parser/urdf_parser.h>
 
+#include <algorithm>
+#include <cstring>
+#include <fstream>
 #include <functional>
+#include <map>
+#include <mutex>
+#include <regex>
+#include <set>
+#include <sstream>
 
 #include "cellmap/error.hpp"
 #include "description.hpp"
@@ -27,6 +37,72 @@ JointDesc::Type to_type(int t) {
     case urdf::Joint::FLOATING: return JointDesc::Type::Floating;
     case urdf::Joint::PLANAR: return JointDesc::Type::Planar;
     default: return JointDesc::Type::Fixed;
+  }
+}
+
+// urdfdom says why it refused a file only through console_bridge. While it parses, its errors are collected
+// here for the error line and its warnings passed to the log; the handler is process-wide, hence the lock.
+class UrdfdomMessages final : public console_bridge::OutputHandler {
+ public:
+  explicit UrdfdomMessages(std::string file) : file_(std::move(file)) { console_bridge::useOutputHandler(this); }
+  ~UrdfdomMessages() override { console_bridge::restorePreviousOutputHandler(); }
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR) errors_ += (errors_.empty() ? "" : "; ") + text;
+    else if (level == console_bridge::CONSOLE_BRIDGE_LOG_WARN) spdlog::warn("{}: urdfdom: {}", file_, text);
+  }
+  const std::string& errors() const { return errors_; }
+
+ private:
+  std::string file_;
+  std::string errors_;
+};
+
+std::string read_text(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Line of the first <tag ... name="NAME"> in the XML, 0 when there is none (tinyxml's row is not exposed).
+int xml_line(const std::string& xml, const std::string& tag, const std::string& name) {
+  std::string quoted;
+  for (char c : name) quoted += std::string(std::strchr(".^$|()[]{}*+?\\", c) && c ? "\\" : "") + c;
+  const std::regex re("<" + tag + "\\s[^>]*name\\s*=\\s*[\"']" + quoted + "[\"']");
+  std::smatch m;
+  if (!std::regex_search(xml, m, re)) return 0;
+  return 1 + static_cast<int>(std::count(xml.begin(), xml.begin() + m.position(0), '\n'));
+}
+
+std::string located(const fs::path& urdf, int line) {
+  return line > 0 ? fmt::format("{}: line {}", urdf.string(), line) : urdf.string();
+}
+
+// The line urdfdom's reason points at: the joint it names, else the link.
+int line_of_reason(const std::string& xml, const std::string& reason) {
+  std::smatch m;
+  for (const char* tag : {"joint", "link"})
+    if (std::regex_search(reason, m, std::regex(std::string(tag) + " \\[([^\\]]*)\\]")))
+      if (const int l = xml_line(xml, tag, m[1].str())) return l;
+  return 0;
+}
+
+// urdfdom accepts a link that is the child of two joints (it keeps the last parent), and the tree walk below
+// would then recurse around the loop without end.
+void refuse_loops(const urdf::ModelInterface& model, const fs::path& urdf, const std::string& xml) {
+  std::map<std::string, std::string> parent_joint;
+  for (const auto& [name, j] : model.joints_) {
+    if (!j) continue;
+    auto [it, fresh] = parent_joint.emplace(j->child_link_name, name);
+    if (!fresh) {
+      const auto& [first, second] = std::minmax(it->second, name);
+      const int l1 = xml_line(xml, "joint", first), l2 = xml_line(xml, "joint", second);
+      const std::string& later = l2 >= l1 ? second : first;
+      throw Error(fmt::format("{}: joint '{}': link '{}' is already the child of joint '{}': a kinematic loop "
+                              "(a URDF is a tree, every link has one parent)",
+                              located(urdf, std::max(l1, l2)), later, j->child_link_name,
+                              later == first ? second : first));
+    }
   }
 }
 
@@ -90,10 +166,21 @@ LinkShape make_shape(const urdf::Geometry& g, const urdf::Pose& origin, const st
 
 RobotDescription load_urdf(const fs::path& urdf, Geometry geometry, const PackageLookup& lookup) {
   if (!fs::is_regular_file(urdf)) throw Error(urdf.string() + ": file not found");
-  urdf::ModelInterfaceSharedPtr model = urdf::parseURDFFile(urdf.string());
-  // urdfdom reports the reason only on its console; the file name is what the user can act on.
-  if (!model) throw Error(urdf.string() + ": not a valid URDF (urdfdom could not parse it)");
+  const std::string xml = read_text(urdf);
+  urdf::ModelInterfaceSharedPtr model;
+  std::string reason;
+  {
+    static std::mutex console_mu;
+    std::lock_guard<std::mutex> lock(console_mu);
+    UrdfdomMessages messages(urdf.string());
+    model = urdf::parseURDF(xml);
+    reason = messages.errors();
+  }
+  if (!model)
+    throw Error(fmt::format("{}: not a valid URDF: urdfdom: {}", located(urdf, line_of_reason(xml, reason)),
+                            reason.empty() ? "no reason given" : reason));
   if (!model->getRoot()) throw Error(urdf.string() + ": URDF has no root link");
+  refuse_loops(*model, urdf, xml);
 
   RobotDescription d;
   d.name = model->getName();
