@@ -9,3 +9,12 @@ set_tests_properties(sdk.out_of_tree_plugin PROPERTIES TIMEOUT 300)
 # The demo's graphs end to end, and their files opened by OctoMap's and PCL's own tools.
 add_test(NAME demo.outputs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/demo/demo_outputs.sh $<TARGET_FILE:cellmap> ${PROJECT_SOURCE_DIR})
 set_tests_properties(demo.outputs PROPERTIES TIMEOUT 600)
+
+# Robustness: bad input refused with located lines (fixtures), and SIGKILL at 20 moments of a run over an
+# earlier run's outputs (docs/robustness.md).
+cellmap_add_fixtures(robustness.graphs ${CMAKE_CURRENT_SOURCE_DIR}/robustness/graphs)
+add_test(NAME robustness.sigkill
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/robustness/sigkill.sh $<TARGET_FILE:cellmap> ${PROJECT_SOURCE_DIR})
+set_tests_properties(robustness.sigkill PROPERTIES TIMEOUT 900)
+add_test(NAME robustness.big_graph
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/robustness/big_graph.sh $<TARGET_FILE:cellmap> ${PROJECT_SOURCE_DIR} 10000)

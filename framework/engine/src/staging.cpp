@@ -1,13 +1,52 @@
 #include "staging.hpp"
 
 #include <fmt/format.h>
+#include <signal.h>
 #include <unistd.h>
+
+#include <cerrno>
+#include <cstdlib>
 
 #include "cellmap/error.hpp"
 
 namespace fs = std::filesystem;
 
 namespace cellmap::engine {
+
+namespace {
+
+bool process_gone(long pid) { return pid > 0 && pid != getpid() && kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH; }
+
+// The pid in ".<name>.cellmap-<pid>-<n>.tmp" or ".<name>.cellmap-old-<pid>", or 0 when `entry` is not one.
+long staged_pid(const std::string& entry, const std::string& name, bool& old) {
+  const std::string head = "." + name + ".cellmap-";
+  if (entry.compare(0, head.size(), head) != 0) return 0;
+  std::string rest = entry.substr(head.size());
+  old = rest.compare(0, 4, "old-") == 0;
+  if (old) rest.erase(0, 4);
+  char* end = nullptr;
+  const long pid = std::strtol(rest.c_str(), &end, 10);
+  if (end == rest.c_str()) return 0;
+  if (old ? *end != '\0' : (*end != '-' || rest.size() < 4 || rest.compare(rest.size() - 4, 4, ".tmp") != 0)) return 0;
+  return pid;
+}
+
+// A run killed (SIGKILL, power) leaves its staged files beside the outputs; the next run that writes the same
+// output removes them, and puts back an old folder output the dead run had moved aside but not yet replaced.
+void sweep_dead(const fs::path& final_path) {
+  std::error_code ec;
+  const std::string name = final_path.filename().string();
+  for (const auto& e : fs::directory_iterator(final_path.parent_path(), ec)) {
+    bool old = false;
+    const long pid = staged_pid(e.path().filename().string(), name, old);
+    if (!process_gone(pid)) continue;
+    std::error_code rc;
+    if (old && !fs::exists(final_path, rc)) fs::rename(e.path(), final_path, rc);
+    else fs::remove_all(e.path(), rc);
+  }
+}
+
+}  // namespace
 
 Staging::~Staging() {
   if (!done_) discard();
@@ -20,6 +59,7 @@ fs::path Staging::stage(const fs::path& final_path) {
   std::error_code ec;
   fs::create_directories(final_path.parent_path(), ec);
   if (ec) throw Error(fmt::format("cannot create folder {}: {}", final_path.parent_path().string(), ec.message()));
+  sweep_dead(final_path);
   const fs::path tmp = final_path.parent_path() /
                        fmt::format(".{}.cellmap-{}-{}.tmp", final_path.filename().string(), getpid(), files_.size());
   files_.emplace_back(tmp, final_path);

@@ -7,7 +7,8 @@ namespace cellmap::engine {
 
 // Output files are written under temporary names beside their final place and renamed into place together when
 // the run succeeds; on failure or interrupt they are removed, so no half-written file is left and no good earlier
-// file is replaced.
+// file is replaced. Temp names are ".<name>.cellmap-<pid>-<n>.tmp": a run killed outright leaves them, and the
+// next run staging the same output removes those of processes that no longer exist.
 class Staging {
  public:
   ~Staging();
