@@ -13,6 +13,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(CELLMAP_BUILD_TESTS "Build the tests" ON)
 option(CELLMAP_BUILD_BENCHMARKS "Build the benchmarks" ON)
+option(CELLMAP_BUILD_FUZZERS "Build the libFuzzer targets (clang; see .ci/fuzz)" OFF)
 
 find_program(CELLMAP_CCACHE ccache)
 if(CELLMAP_CCACHE)
@@ -70,4 +71,7 @@ endforeach()
 
 if(CELLMAP_BUILD_TESTS)
   add_subdirectory(tests)
+endif()
+if(CELLMAP_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()

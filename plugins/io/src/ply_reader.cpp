@@ -112,7 +112,7 @@ MeshReadResult read_ply_mesh(const std::filesystem::path& path) {
       for (std::uint64_t i = 0; i < e.count; ++i) {
         body.read(e, i, in, false);
         const auto& s = in.scalars;
-        const Eigen::Vector3f p(float(s[r.xyz[0]]), float(s[r.xyz[1]]), float(s[r.xyz[2]]));
+        const Eigen::Vector3f p{float(s[r.xyz[0]]), float(s[r.xyz[1]]), float(s[r.xyz[2]])};
         if (!p.allFinite()) fail(file, fmt::format("vertex {} has a non-finite coordinate", i));
         mesh->vertices.push_back(p);
         if (normals) mesh->vertex_normals.emplace_back(float(s[r.normal[0]]), float(s[r.normal[1]]), float(s[r.normal[2]]));
