@@ -219,7 +219,9 @@ std::unique_ptr<Plan> make_plan(Graph graph, const EngineRegistry& registry, con
     for (const auto& s : pn.specs) names.push_back(s.name);
     ParamConverter conv(diag, n);
     for (const auto& [name, raw] : n.params) {
-      auto it = std::find_if(pn.specs.begin(), pn.specs.end(), [&](const ParamSpec& s) { return s.name == name; });
+      // A structured binding cannot be captured before C++20 (clang refuses it): compare through a reference.
+      const std::string& key = name;
+      auto it = std::find_if(pn.specs.begin(), pn.specs.end(), [&](const ParamSpec& s) { return s.name == key; });
       if (it == pn.specs.end()) {
         diag.error(n.param_key_where.at(name), fmt::format("unknown parameter '{}' for {}{}", name, n.type,
                                                            did_you_mean(name, names)));
