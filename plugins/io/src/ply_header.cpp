@@ -137,7 +137,9 @@ void PlyBody::read(const PlyElement& e, std::uint64_t index, PlyInstance& out, b
     const PlyProperty& p = e.props[k];
     if (!p.list) { out.scalars[k] = number(p); continue; }
     const double c = number(p);
-    if (c < 0 || c != static_cast<double>(static_cast<std::int64_t>(c)))
+    // Checked before the cast: nan or 1e30 cast to an integer is undefined (found by fuzz_ply). No list in a
+    // line of text can hold more items than the file has bytes.
+    if (!(c >= 0 && c <= static_cast<double>(f_.size())) || c != static_cast<double>(static_cast<std::int64_t>(c)))
       fail_line(f_.name(), n, fmt::format("bad list length '{}' for {}", c, p.name));
     auto& l = out.lists[k];
     l.clear();

@@ -239,3 +239,20 @@ TEST(Corrupt, CompressedPcdClaimingMoreThanLzfCanHold) {
             (dir / "claim.pcd").string() +
                 ": compressed block of 10 bytes cannot expand to the 1200000000 bytes the header's 100000000 points need");
 }
+
+// fuzz_ply found it: an ascii list length of "nan" (or 1e30) was cast to an integer before being checked.
+TEST(Corrupt, PlyListLengthThatIsNotACount) {
+  const fs::path crash = fs::path("tests/fuzz/regressions/ply/nan_list_length.ply");
+  for (const char* len : {"nan", "1e30", "-inf"}) {
+    const fs::path dir = temp_dir("ply_list_len");
+    write_bytes(dir / "f.ply", std::string("ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                                           "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
+                                           "end_header\n0 0 0\n1 0 0\n0 1 0\n") + len + " 0 1 2\n");
+    EXPECT_EQ(error_of([&] { io::read_ply_mesh(dir / "f.ply"); }),
+              (dir / "f.ply").string() + ": line 13: bad list length '" + (std::string(len) == "1e30" ? "1e+30" : len) +
+                  "' for vertex_indices")
+        << len;
+  }
+  const std::string msg = error_of([&] { io::read_ply_cloud(crash); });
+  EXPECT_NE(msg.find("bad list length 'nan'"), std::string::npos) << msg;
+}
