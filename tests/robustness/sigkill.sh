@@ -27,10 +27,13 @@ bytes=$(du -sb "$out" | cut -f1)
 t0=$(date +%s%N)
 "$cellmap" run "$graph" --set seed=2 --out "$work/timing" >/dev/null 2>&1
 t_run=$(( ($(date +%s%N) - t0) / 1000000 ))
+# What the replacing run writes, to recognise an output a kill inside the final renames left already replaced.
+newer=$(cd "$work/timing" && sha256sum "${outputs[@]}" | grep -v ' run-report.json$')
 rm -rf "$work/timing"
 echo "earlier outputs: ${#outputs[@]} files, $bytes bytes; a replacing run takes $t_run ms"
 
 passed=0
+in_commit=0
 attempts=0
 for ((k = 1; k <= kills; ++k)); do
   attempts=$((attempts + 1))
@@ -53,7 +56,16 @@ for ((k = 1; k <= kills; ++k)); do
   wait "$pid" 2>/dev/null || true
   why=""
   now=$(sums 2>/dev/null) || why="an output is missing"
-  [ -z "$why" ] && [ "$now" != "$earlier" ] && why="an earlier output changed: $({ diff <(echo "$earlier") <(echo "$now") || true; } | tr '\n' ' ')"
+  # A kill inside the final renames (the commit) leaves some outputs replaced, each whole: every output must be
+  # the earlier file or the replacing run's, byte for byte; anything else is a half-written or foreign file.
+  replaced=0
+  if [ -z "$why" ] && [ "$now" != "$earlier" ]; then
+    while read -r sum name; do
+      if grep -qx "$sum  $name" <<<"$earlier"; then continue; fi
+      if grep -qx "$sum  $name" <<<"$newer"; then replaced=$((replaced + 1)); continue; fi
+      why="$why $name is neither the earlier file nor the replacing run's"
+    done <<<"$now"
+  fi
   # Anything beside the outputs must be a temp file named for the staging sweep: .<name>.cellmap-<pid>-<n>.tmp
   while read -r f; do
     case "$f" in
@@ -80,8 +92,13 @@ for ((k = 1; k <= kills; ++k)); do
     continue
   fi
   earlier=$(sums)
-  echo "kill $k at $delay_ms ms: earlier outputs intact, $left temp files left, removed by the next run"
+  if [ "$replaced" -gt 0 ]; then
+    echo "kill $k at $delay_ms ms: inside the commit: $replaced outputs already replaced, the rest earlier, each whole"
+    in_commit=$((in_commit + 1))
+  else
+    echo "kill $k at $delay_ms ms: earlier outputs intact, $left temp files left, removed by the next run"
+  fi
   passed=$((passed + 1))
 done
-echo "$passed of $kills kills passed"
+echo "$passed of $kills kills passed ($in_commit of them inside the final renames)"
 [ "$passed" -eq "$kills" ]

@@ -64,6 +64,9 @@ class Loader {
     } catch (const YAML::ParserException& e) {
       diag_.error(location(fname, e.mark), "YAML syntax error: " + e.msg);
       return false;
+    } catch (const std::ios_base::failure& e) {
+      diag_.error(Location{fname, 0, 0}, std::string("cannot read graph file: ") + e.what());
+      return false;
     }
     graph_.files.push_back(file);
     if (!root.IsMap()) {
@@ -163,6 +166,11 @@ class Loader {
         if (sub.is_relative()) sub = incdir / sub;
         if (!fs::exists(sub)) {
           diag_.error(location(fname, inc), "included graph '" + sub.lexically_normal().string() + "' does not exist");
+          continue;
+        }
+        // A folder opens as a stream and fails only when read, past the YAML parser's own errors (fuzz_graph).
+        if (!fs::is_regular_file(sub)) {
+          diag_.error(location(fname, inc), "included graph '" + sub.lexically_normal().string() + "' is not a file");
           continue;
         }
         Scope sub_over;
