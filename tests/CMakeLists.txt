@@ -12,3 +12,12 @@ set_tests_properties(demo.outputs PROPERTIES TIMEOUT 600)
 
 # Nothing in the tree names a folder outside the repository: a plain clone must pass alone.
 add_test(NAME repo.stands_alone COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/no_outside_paths.sh ${PROJECT_SOURCE_DIR})
+
+# Robustness: bad input refused with located lines (fixtures), and SIGKILL at 20 moments of a run over an
+# earlier run's outputs (docs/robustness.md).
+cellmap_add_fixtures(robustness.graphs ${CMAKE_CURRENT_SOURCE_DIR}/robustness/graphs)
+add_test(NAME robustness.sigkill
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/robustness/sigkill.sh $<TARGET_FILE:cellmap> ${PROJECT_SOURCE_DIR})
+set_tests_properties(robustness.sigkill PROPERTIES TIMEOUT 900)
+add_test(NAME robustness.big_graph
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/robustness/big_graph.sh $<TARGET_FILE:cellmap> ${PROJECT_SOURCE_DIR} 10000)

@@ -64,6 +64,9 @@ class Loader {
     } catch (const YAML::ParserException& e) {
       diag_.error(location(fname, e.mark), "YAML syntax error: " + e.msg);
       return false;
+    } catch (const std::ios_base::failure& e) {
+      diag_.error(Location{fname, 0, 0}, std::string("cannot read graph file: ") + e.what());
+      return false;
     }
     graph_.files.push_back(file);
     if (!root.IsMap()) {
@@ -166,6 +169,11 @@ class Loader {
         if (sub.is_relative()) sub = incdir / sub;
         if (!fs::exists(sub)) {
           diag_.error(location(fname, inc), "included graph '" + sub.lexically_normal().string() + "' does not exist");
+          continue;
+        }
+        // A folder opens as a stream and fails only when read, past the YAML parser's own errors (fuzz_graph).
+        if (!fs::is_regular_file(sub)) {
+          diag_.error(location(fname, inc), "included graph '" + sub.lexically_normal().string() + "' is not a file");
           continue;
         }
         Scope sub_over;
@@ -347,7 +355,9 @@ class Loader {
       for (const auto& e : n) {
         auto [v, _] = substitute(e, scope, dir);
         changed |= !(v == e);
-        seq.push_back(v);
+        // A node of the parsed file carries the whole document's memory: adding it to a new node merges (copies)
+        // that memory, once per substituted parameter, which made validation quadratic in the graph's size.
+        seq.push_back(YAML::Clone(v));
       }
       return {changed ? seq : n, dir};
     }
@@ -357,7 +367,7 @@ class Loader {
       for (const auto& kv : n) {
         auto [v, _] = substitute(kv.second, scope, dir);
         changed |= !(v == kv.second);
-        map[kv.first.Scalar()] = v;
+        map[kv.first.Scalar()] = YAML::Clone(v);
       }
       return {changed ? map : n, dir};
     }
