@@ -98,14 +98,10 @@ class Loader {
           else scope[name] = ParamDef{substitute(kv.second, scope, dir).first, location(fname, kv.second), dir};
         }
     }
-    for (const auto& [name, def] : overrides) {
-      if (!scope.count(name)) {
+    for (const auto& [name, def] : overrides)
+      if (!scope.count(name))
         diag_.error(def.where, fmt::format("the graph {} has no parameter '{}'{}", fname, name,
                                            did_you_mean(name, keys_of(scope))));
-        continue;
-      }
-      scope[name] = def;
-    }
     if (effective) *effective = scope;
 
     if (auto ins = root["inputs"]) {
