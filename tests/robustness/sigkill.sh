@@ -58,13 +58,20 @@ for ((k = 1; k <= kills; ++k)); do
   now=$(sums 2>/dev/null) || why="an output is missing"
   # A kill inside the final renames (the commit) leaves some outputs replaced, each whole: every output must be
   # the earlier file or the replacing run's, byte for byte; anything else is a half-written or foreign file.
+  # The report is committed last, so a new report means the kill came after the whole commit, before the exit:
+  # then every data output must be the replacing run's, and the report a whole one (it ends with its closing brace).
   replaced=0
+  report_new=0
   if [ -z "$why" ] && [ "$now" != "$earlier" ]; then
     while read -r sum name; do
       if grep -qx "$sum  $name" <<<"$earlier"; then continue; fi
       if grep -qx "$sum  $name" <<<"$newer"; then replaced=$((replaced + 1)); continue; fi
+      if [ "$name" = run-report.json ] && [ "$(tail -c 2 "$out/$name" | head -c 1)" = "}" ]; then report_new=1; continue; fi
       why="$why $name is neither the earlier file nor the replacing run's"
     done <<<"$now"
+    if [ "$report_new" -eq 1 ] && [ "$replaced" -ne $((${#outputs[@]} - 1)) ]; then
+      why="$why the new run-report.json is in place while $replaced of $((${#outputs[@]} - 1)) data outputs are"
+    fi
   fi
   # Anything beside the outputs must be a temp file named for the staging sweep: .<name>.cellmap-<pid>-<n>.tmp
   while read -r f; do
@@ -92,7 +99,10 @@ for ((k = 1; k <= kills; ++k)); do
     continue
   fi
   earlier=$(sums)
-  if [ "$replaced" -gt 0 ]; then
+  if [ "$report_new" -eq 1 ]; then
+    echo "kill $k at $delay_ms ms: after the whole commit, before the exit: every output is the replacing run's"
+    in_commit=$((in_commit + 1))
+  elif [ "$replaced" -gt 0 ]; then
     echo "kill $k at $delay_ms ms: inside the commit: $replaced outputs already replaced, the rest earlier, each whole"
     in_commit=$((in_commit + 1))
   else
