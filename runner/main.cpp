@@ -107,6 +107,10 @@ int main(int argc, char** argv) {
   auto* check = app.add_subcommand("check", "Run every *.fixture.yaml below a folder and report pass or fail");
   check->add_option("dir", check_dir, "Folder of fixtures")->required()->check(CLI::ExistingDirectory);
   check->add_option("-j,--jobs", jobs, "Threads for each run")->check(CLI::Range(1, 1024));
+  std::string recover_dir;
+  auto* recover = app.add_subcommand("recover", "Put back the earlier outputs a killed run was replacing, and remove its temp files");
+  recover->add_option("dir", recover_dir, "Output folder (cellmap run does this itself for its --out)")
+      ->required()->check(CLI::ExistingDirectory);
   cellmap::runner::NewCellOptions cell;
   auto* new_cell = add_new_cell_command(app, cell);
 
@@ -156,6 +160,7 @@ int main(int argc, char** argv) {
       req.validate_only = true;
       return engine.run(req, std::cout, std::cerr);
     }
+    if (recover->parsed()) return engine.recover(recover_dir, std::cout, std::cerr);
     if (dot->parsed()) return engine.dot(req, std::cout, std::cerr);
     if (plugins->parsed()) return engine.list_plugins(std::cout, std::cerr);
     if (describe->parsed()) return engine.describe(type, std::cout, std::cerr);

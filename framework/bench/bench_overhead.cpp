@@ -75,7 +75,7 @@ void BM_Graph(benchmark::State& state) {
     engine::Diagnostics d;
     auto plan = engine::make_plan(engine::load_graph(graph, {}, d), reg, {fs::temp_directory_path(), true}, d);
     if (!d.empty()) state.SkipWithError(d.lines().front().c_str());
-    engine::Staging st;
+    engine::Staging st(fs::temp_directory_path());
     auto rr = engine::execute(*plan, {1, false}, st);
     if (!rr.ok) state.SkipWithError(rr.error.c_str());
   }

@@ -1,4 +1,9 @@
 #include <nlohmann/json.hpp>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <fstream>
 
 #include "harness.hpp"
 #include "report.hpp"
@@ -19,7 +24,7 @@ class Executor : public Harness {
 TEST_F(Executor, RunsChainAndReportsMetrics) {
   write("g.yaml", "nodes:\n  - id: a\n    type: test.line\n    params: {n: 100, step: 1}\n"
                   "  - id: b\n    type: test.sum_x\n    inputs: {cloud: a.cloud}\n");
-  cellmap::engine::Staging st;
+  cellmap::engine::Staging st(dir / "out");
   auto rr = run("g.yaml", 2, st);
   ASSERT_TRUE(rr.ok) << rr.error;
   ASSERT_EQ(rr.nodes[1].metrics.size(), 1u);
@@ -36,7 +41,7 @@ TEST_F(Executor, IndependentBranchesRunInParallel) {
   write("g.yaml", "nodes:\n  - id: a\n    type: test.line\n"
                   "  - id: l\n    type: test.rendezvous\n    inputs: {cloud: a.cloud}\n"
                   "  - id: r\n    type: test.rendezvous\n    inputs: {cloud: a.cloud}\n");
-  cellmap::engine::Staging st;
+  cellmap::engine::Staging st(dir / "out");
   auto rr = run("g.yaml", 2, st);
   EXPECT_TRUE(rr.ok) << rr.error;
   EXPECT_TRUE(rr.nodes[1].overlapped && rr.nodes[2].overlapped);
@@ -47,7 +52,7 @@ TEST_F(Executor, OneJobRunsBranchesOneAfterAnother) {
   write("g.yaml", "nodes:\n  - id: a\n    type: test.line\n"
                   "  - id: l\n    type: test.rendezvous\n    inputs: {cloud: a.cloud}\n    params: {peers: 2, timeout_ms: 300}\n"
                   "  - id: r\n    type: test.rendezvous\n    inputs: {cloud: a.cloud}\n    params: {peers: 2, timeout_ms: 300}\n");
-  cellmap::engine::Staging st;
+  cellmap::engine::Staging st(dir / "out");
   auto rr = run("g.yaml", 1, st);
   EXPECT_FALSE(rr.ok);
   EXPECT_NE(rr.error.find("peers never ran at the same time"), std::string::npos) << rr.error;
@@ -59,7 +64,7 @@ TEST_F(Executor, FailedRunCommitsNothingAndKeepsTheOldFile) {
   write("g.yaml", "nodes:\n  - id: a\n    type: test.line\n"
                   "  - id: w\n    type: test.write_count\n    inputs: {cloud: a.cloud}\n    params: {fail: true}\n");
   {
-    cellmap::engine::Staging st;
+    cellmap::engine::Staging st(dir / "out");
     auto rr = run("g.yaml", 2, st);
     EXPECT_FALSE(rr.ok);
     EXPECT_EQ(rr.error, "node 'w' (test.write_count, " + (dir / "g.yaml").string() + ":4:9): asked to fail");
@@ -77,7 +82,7 @@ TEST_F(Executor, FailedRunCommitsNothingAndKeepsTheOldFile) {
 TEST_F(Executor, SuccessfulRunRenamesIntoPlace) {
   write("g.yaml", "nodes:\n  - id: a\n    type: test.line\n    params: {n: 42}\n"
                   "  - id: w\n    type: test.write_count\n    inputs: {cloud: a.cloud}\n");
-  cellmap::engine::Staging st;
+  cellmap::engine::Staging st(dir / "out");
   auto rr = run("g.yaml", 2, st);
   ASSERT_TRUE(rr.ok) << rr.error;
   EXPECT_FALSE(fs::exists(dir / "out" / "count.txt"));
@@ -87,4 +92,66 @@ TEST_F(Executor, SuccessfulRunRenamesIntoPlace) {
   int n = 0;
   in >> n;
   EXPECT_EQ(n, 42);
+}
+
+// A commit killed between two renames: run in a child that stops after `renames` of them and exits, as SIGKILL
+// would leave the folder; recover() in this process (the child is gone) must put every earlier output back.
+static void commit_and_die(const fs::path& out, std::size_t renames) {
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    try {
+      auto* st = new cellmap::engine::Staging(out);  // never destroyed: a killed process cleans nothing
+      for (const char* name : {"a.txt", "b.txt", "new.txt", "report.json"})
+        std::ofstream(st->stage(out / name)) << "new " << name;
+      st->commit(renames);
+    } catch (...) {
+      _exit(1);
+    }
+    _exit(0);
+  }
+  int status = 0;
+  waitpid(child, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "the committing child failed";
+}
+
+static std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+TEST_F(Executor, KillInsideTheCommitIsRolledBackByTheNextRun) {
+  for (std::size_t renames : {0u, 1u, 2u, 3u}) {
+    const fs::path out = dir / ("out" + std::to_string(renames));
+    fs::create_directories(out);
+    for (const char* name : {"a.txt", "b.txt", "report.json"}) std::ofstream(out / name) << "old " << name;
+    commit_and_die(out, renames);
+    int journals = 0;
+    for (auto& e : fs::directory_iterator(out)) journals += e.path().extension() == ".journal";
+    EXPECT_EQ(journals, 1) << "after " << renames << " renames";
+    const auto r = cellmap::engine::recover(out);
+    EXPECT_TRUE(r.problems.empty());
+    EXPECT_EQ(r.journals, 1);
+    for (const char* name : {"a.txt", "b.txt", "report.json"}) EXPECT_EQ(slurp(out / name), std::string("old ") + name);
+    std::vector<std::string> left;
+    for (auto& e : fs::directory_iterator(out)) left.push_back(e.path().filename().string());
+    std::sort(left.begin(), left.end());
+    EXPECT_EQ(left, (std::vector<std::string>{"a.txt", "b.txt", "report.json"})) << "after " << renames << " renames";
+    EXPECT_EQ(cellmap::engine::recover(out).journals, 0) << "a second recovery finds nothing to do";
+  }
+}
+
+TEST_F(Executor, CommitWithoutAKillLeavesNoJournalOrBackup) {
+  const fs::path out = dir / "out";
+  fs::create_directories(out);
+  std::ofstream(out / "a.txt") << "old";
+  {
+    cellmap::engine::Staging st(out);
+    std::ofstream(st.stage(out / "a.txt")) << "new";
+    st.commit();
+  }
+  std::vector<std::string> left;
+  for (auto& e : fs::directory_iterator(out)) left.push_back(e.path().filename().string());
+  EXPECT_EQ(left, std::vector<std::string>{"a.txt"});
+  EXPECT_EQ(slurp(out / "a.txt"), "new");
 }

@@ -19,7 +19,7 @@ class NodeCacheTest : public Harness {
     eng::ExecOptions eo{2, false};
     eo.cache = &cache;
     eo.keys = &keys;
-    eng::Staging st;
+    eng::Staging st(dir / "out");
     auto rr = eng::execute(*plan, eo, st);
     EXPECT_TRUE(rr.ok) << rr.error;
     st.commit();

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Kills `cellmap run` with SIGKILL at 20 moments spread from its first node to its last write, over the
-# outputs of an earlier run of the same graph (another seed). After every kill: each earlier output is
-# byte-identical, nothing else sits under an output name, and the next run removes the dead run's temp files.
+# outputs of an earlier run of the same graph (another seed). After every kill each output is whole and, once
+# `cellmap recover` has rolled back a half-done commit, every earlier output is byte-identical and nothing of the
+# killed run is left. A kill after the commit point leaves the replacing run's outputs, all of them.
 #   sigkill.sh CELLMAP SOURCE_DIR [KILLS]
 set -euo pipefail
 cellmap=$1
@@ -55,60 +56,59 @@ for ((k = 1; k <= kills; ++k)); do
   fi
   wait "$pid" 2>/dev/null || true
   why=""
-  now=$(sums 2>/dev/null) || why="an output is missing"
-  # A kill inside the final renames (the commit) leaves some outputs replaced, each whole: every output must be
-  # the earlier file or the replacing run's, byte for byte; anything else is a half-written or foreign file.
-  # The report is committed last, so a new report means the kill came after the whole commit, before the exit:
-  # then every data output must be the replacing run's, and the report a whole one (it ends with its closing brace).
-  replaced=0
-  report_new=0
-  if [ -z "$why" ] && [ "$now" != "$earlier" ]; then
-    while read -r sum name; do
-      if grep -qx "$sum  $name" <<<"$earlier"; then continue; fi
-      if grep -qx "$sum  $name" <<<"$newer"; then replaced=$((replaced + 1)); continue; fi
-      if [ "$name" = run-report.json ] && [ "$(tail -c 2 "$out/$name" | head -c 1)" = "}" ]; then report_new=1; continue; fi
-      why="$why $name is neither the earlier file nor the replacing run's"
-    done <<<"$now"
-    if [ "$report_new" -eq 1 ] && [ "$replaced" -ne $((${#outputs[@]} - 1)) ]; then
-      why="$why the new run-report.json is in place while $replaced of $((${#outputs[@]} - 1)) data outputs are"
-    fi
-  fi
-  # Anything beside the outputs must be a temp file named for the staging sweep: .<name>.cellmap-<pid>-<n>.tmp
+  journal=$(cd "$out" && find . -maxdepth 1 -name ".cellmap-commit-$pid.journal" | wc -l)
+  # Before any recovery: every output is whole, the earlier file or the replacing run's, and anything beside the
+  # outputs is named for the sweep: .<name>.cellmap-<pid>-<n>.tmp, .<name>.cellmap-bak-<pid>, the commit journal.
+  now=$(sums 2>/dev/null) || now=""
+  while read -r sum name; do
+    [ -z "$name" ] && continue
+    grep -qx "$sum  $name" <<<"$earlier" && continue
+    grep -qx "$sum  $name" <<<"$newer" && continue
+    [ "$name" = run-report.json ] && [ "$(tail -c 2 "$out/$name" | head -c 1)" = "}" ] && continue
+    why="$why $name is neither the earlier file nor the replacing run's"
+  done <<<"$now"
   while read -r f; do
     case "$f" in
       ./cloud_ascii.pcd|./cloud_binary.pcd|./cloud.ply|./nested/cloud.xyz|./voxel.pcd|./run-report.json) ;;
-      */.*.cellmap-"$pid"-*.tmp) ;;
+      */.*.cellmap-"$pid"-*.tmp|*/.*.cellmap-bak-"$pid"|./.cellmap-commit-"$pid".journal) ;;
       *) why="$why unexpected file $f" ;;
     esac
   done < <(cd "$out" && find . -type f | sort)
-  left=$(cd "$out" && find . -name "*.cellmap-$pid-*" | wc -l)
+  left=$(cd "$out" && find . -name "*.cellmap-*$pid*" | wc -l)
+  # The report is put in place last: a new report and no journal means the kill came after the commit point,
+  # before the exit. Then every data output must be the replacing run's.
+  committed=0
+  if [ "$journal" -eq 0 ] && [ -n "$now" ] && ! grep -q " run-report.json$" <<<"$(grep -xF -f <(echo "$earlier") <<<"$now")"; then
+    committed=1
+    [ "$(data_sums)" = "$newer" ] || why="$why the new report is in place beside earlier data outputs"
+  fi
   if [ -n "$why" ]; then
-    echo "kill $k at $delay_ms ms: FAIL: $why"
+    echo "kill $k at $delay_ms ms: FAIL:$why"
     continue
   fi
-  # The next run over the same folder sweeps the dead run's temp files away; with the earlier seed it writes
-  # the earlier outputs again, byte for byte.
-  "$cellmap" run "$graph" --set seed=1 --out "$out" >/dev/null 2>&1
-  remain=$(cd "$out" && find . -name "*.cellmap-$pid-*" | wc -l)
+  # `cellmap recover` (which every run does first for its --out) rolls a half-done commit back and removes the
+  # dead run's files: then the folder is the earlier outputs, byte for byte, and nothing else.
+  "$cellmap" recover "$out" 2>"$work/recover.err" || { echo "kill $k: FAIL: recover: $(cat "$work/recover.err")"; continue; }
+  remain=$(cd "$out" && find . -name ".*cellmap-*" | wc -l)
   if [ "$remain" -ne 0 ]; then
-    echo "kill $k at $delay_ms ms: FAIL: $remain temp files of the killed run left after the next run"
+    echo "kill $k at $delay_ms ms: FAIL: $remain files of the killed run left after recover"
     continue
   fi
-  if [ "$(data_sums)" != "$earlier_data" ]; then
-    echo "kill $k at $delay_ms ms: FAIL: the seed-1 rerun did not reproduce the earlier outputs"
+  if [ "$committed" -eq 1 ]; then
+    echo "kill $k at $delay_ms ms: after the commit point, before the exit: every output is the replacing run's"
+    "$cellmap" run "$graph" --set seed=1 --out "$out" >/dev/null 2>&1
+    earlier=$(sums)
+    [ "$(data_sums)" = "$earlier_data" ] || { echo "kill $k: FAIL: the seed-1 rerun did not reproduce the earlier outputs"; continue; }
+  elif [ "$(sums)" != "$earlier" ]; then
+    echo "kill $k at $delay_ms ms: FAIL: after recover the outputs are not the earlier ones"
     continue
-  fi
-  earlier=$(sums)
-  if [ "$report_new" -eq 1 ]; then
-    echo "kill $k at $delay_ms ms: after the whole commit, before the exit: every output is the replacing run's"
-    in_commit=$((in_commit + 1))
-  elif [ "$replaced" -gt 0 ]; then
-    echo "kill $k at $delay_ms ms: inside the commit: $replaced outputs already replaced, the rest earlier, each whole"
+  elif [ "$journal" -eq 1 ]; then
+    echo "kill $k at $delay_ms ms: inside the commit: rolled back to the earlier outputs, $left files of the killed run removed"
     in_commit=$((in_commit + 1))
   else
-    echo "kill $k at $delay_ms ms: earlier outputs intact, $left temp files left, removed by the next run"
+    echo "kill $k at $delay_ms ms: earlier outputs intact, $left files of the killed run removed"
   fi
   passed=$((passed + 1))
 done
-echo "$passed of $kills kills passed ($in_commit of them inside the final renames)"
+echo "$passed of $kills kills passed ($in_commit of them inside the commit, rolled back)"
 [ "$passed" -eq "$kills" ]

@@ -69,7 +69,8 @@ int Engine::run(const RunRequest& req, std::ostream& out, std::ostream& err, con
   }
 
   const int jobs = req.jobs > 0 ? req.jobs : std::max(1u, std::thread::hardware_concurrency());
-  Staging staging;
+  if (fs::is_directory(out_dir) && recover(out_dir, out, err) != kExitOk) return kExitFailed;
+  Staging staging(out_dir);
   ExecOptions eo{jobs, static_cast<bool>(isatty(STDERR_FILENO)) && !std::getenv("CI")};
   std::vector<std::string> keys;
   if (hooks.cache) {
@@ -116,6 +117,23 @@ int Engine::run(const RunRequest& req, std::ostream& out, std::ostream& err, con
   if (hooks.cache) remember(*plan, rr, *hooks.cache);
   print_table(rr, out);
   spdlog::info("wrote {} files into {}", written.size(), out_dir.string());
+  return kExitOk;
+}
+
+int Engine::recover(const fs::path& dir, std::ostream& out, std::ostream& err) {
+  if (!fs::is_directory(dir)) {
+    err << "error: " << dir.string() << ": not a folder\n";
+    return kExitInvalid;
+  }
+  const Recovery r = engine::recover(dir);
+  for (const auto& p : r.problems) err << "error: " << p << "\n";
+  if (!r.problems.empty()) return kExitFailed;
+  if (r.journals > 0)
+    spdlog::warn("{}: a run was killed while putting its outputs in place; rolled back to the earlier outputs ({} put back, "
+                 "{} of its files removed)", dir.string(), r.restored, r.removed);
+  else if (r.removed + r.restored > 0)
+    spdlog::info("{}: removed {} temporary files of runs that were killed", dir.string(), r.removed + r.restored);
+  (void)out;
   return kExitOk;
 }
 

@@ -1,11 +1,15 @@
 #include "staging.hpp"
 
+#include <fcntl.h>
 #include <fmt/format.h>
 #include <signal.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <sstream>
 
 #include "cellmap/error.hpp"
 
@@ -15,38 +19,112 @@ namespace cellmap::engine {
 
 namespace {
 
+constexpr const char* kJournalHead = "cellmap-commit 1";
+
 bool process_gone(long pid) { return pid > 0 && pid != getpid() && kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH; }
 
-// The pid in ".<name>.cellmap-<pid>-<n>.tmp" or ".<name>.cellmap-old-<pid>", or 0 when `entry` is not one.
-long staged_pid(const std::string& entry, const std::string& name, bool& old) {
-  const std::string head = "." + name + ".cellmap-";
-  if (entry.compare(0, head.size(), head) != 0) return 0;
-  std::string rest = entry.substr(head.size());
-  old = rest.compare(0, 4, "old-") == 0;
-  if (old) rest.erase(0, 4);
-  char* end = nullptr;
-  const long pid = std::strtol(rest.c_str(), &end, 10);
-  if (end == rest.c_str()) return 0;
-  if (old ? *end != '\0' : (*end != '-' || rest.size() < 4 || rest.compare(rest.size() - 4, 4, ".tmp") != 0)) return 0;
-  return pid;
+enum class Kind { none, temp, old_folder, backup, journal };
+
+// What a file named by a run's staging is, and the pid that named it: ".<name>.cellmap-<pid>-<n>.tmp",
+// ".<name>.cellmap-old-<pid>", ".<name>.cellmap-bak-<pid>", ".cellmap-commit-<pid>.journal[.tmp]".
+Kind staged_kind(const std::string& entry, long& pid) {
+  pid = 0;
+  auto number = [&](const std::string& s, std::size_t& end) {
+    char* e = nullptr;
+    pid = std::strtol(s.c_str(), &e, 10);
+    end = static_cast<std::size_t>(e - s.c_str());
+    return end > 0 && pid > 0;
+  };
+  std::size_t end = 0;
+  const std::string commit = ".cellmap-commit-";
+  if (entry.compare(0, commit.size(), commit) == 0) {
+    const std::string rest = entry.substr(commit.size());
+    if (!number(rest, end)) return Kind::none;
+    const std::string tail = rest.substr(end);
+    return tail == ".journal" || tail == ".journal.tmp" ? Kind::journal : Kind::none;
+  }
+  const auto at = entry.rfind(".cellmap-");
+  if (entry.empty() || entry[0] != '.' || at == std::string::npos || at == 0) return Kind::none;
+  std::string rest = entry.substr(at + 9);
+  for (const auto& [prefix, kind] : {std::pair{"old-", Kind::old_folder}, std::pair{"bak-", Kind::backup}})
+    if (rest.compare(0, 4, prefix) == 0) return number(rest.substr(4), end) && rest.size() == 4 + end ? kind : Kind::none;
+  if (!number(rest, end) || rest.size() < end + 5 || rest[end] != '-' || rest.compare(rest.size() - 4, 4, ".tmp") != 0)
+    return Kind::none;
+  return Kind::temp;
+}
+
+fs::path sibling(const fs::path& fin, const std::string& what) {
+  return fin.parent_path() / fmt::format(".{}.cellmap-{}-{}", fin.filename().string(), what, getpid());
 }
 
 // A run killed (SIGKILL, power) leaves its staged files beside the outputs; the next run that writes the same
 // output removes them, and puts back an old folder output the dead run had moved aside but not yet replaced.
 void sweep_dead(const fs::path& final_path) {
   std::error_code ec;
-  const std::string name = final_path.filename().string();
+  const std::string name = "." + final_path.filename().string() + ".cellmap-";
   for (const auto& e : fs::directory_iterator(final_path.parent_path(), ec)) {
-    bool old = false;
-    const long pid = staged_pid(e.path().filename().string(), name, old);
-    if (!process_gone(pid)) continue;
+    const std::string entry = e.path().filename().string();
+    long pid = 0;
+    const Kind kind = entry.compare(0, name.size(), name) == 0 ? staged_kind(entry, pid) : Kind::none;
+    if (kind == Kind::none || kind == Kind::journal || !process_gone(pid)) continue;
     std::error_code rc;
-    if (old && !fs::exists(final_path, rc)) fs::rename(e.path(), final_path, rc);
+    if (kind == Kind::old_folder && !fs::exists(final_path, rc)) fs::rename(e.path(), final_path, rc);
     else fs::remove_all(e.path(), rc);
   }
 }
 
+struct Entry {
+  fs::path fin, tmp, bak;  // bak empty: there was no earlier output
+};
+
+// Puts each earlier output back and removes what the commit had put in its place.
+void roll_back(const std::vector<Entry>& entries, Recovery& r) {
+  for (const auto& e : entries) {
+    std::error_code ec;
+    if (e.bak.empty()) {
+      if (fs::exists(e.fin, ec) && fs::remove_all(e.fin, ec) > 0) ++r.removed;
+    } else if (fs::exists(e.bak, ec)) {
+      if (fs::is_directory(e.bak, ec) && fs::exists(e.fin, ec)) fs::remove_all(e.fin, ec);
+      fs::rename(e.bak, e.fin, ec);
+      if (ec) r.problems.push_back(fmt::format("cannot put the earlier {} back from {}: {}", e.fin.string(), e.bak.string(), ec.message()));
+      else ++r.restored;
+    }
+    if (fs::remove_all(e.tmp, ec) > 0) ++r.removed;
+  }
+}
+
+bool read_journal(const fs::path& path, std::vector<Entry>& out) {
+  std::ifstream f(path);
+  std::string line;
+  if (!std::getline(f, line) || line != kJournalHead) return false;
+  while (std::getline(f, line)) {
+    std::istringstream fields(line);
+    std::string fin, tmp, bak;
+    if (!std::getline(fields, fin, '\t') || !std::getline(fields, tmp, '\t') || !std::getline(fields, bak)) return false;
+    out.push_back({fin, tmp, bak == "-" ? fs::path() : fs::path(bak)});
+  }
+  return true;
+}
+
+void write_journal(const fs::path& path, const std::vector<Entry>& entries) {
+  std::string text = std::string(kJournalHead) + "\n";
+  for (const auto& e : entries)
+    text += fmt::format("{}\t{}\t{}\n", e.fin.string(), e.tmp.string(), e.bak.empty() ? "-" : e.bak.string());
+  const fs::path tmp = path.string() + ".tmp";
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  bool ok = fd >= 0 && ::write(fd, text.data(), text.size()) == static_cast<ssize_t>(text.size()) && ::fsync(fd) == 0;
+  if (fd >= 0) ok = ::close(fd) == 0 && ok;
+  std::error_code ec;
+  if (ok) fs::rename(tmp, path, ec);
+  if (!ok || ec) {
+    fs::remove(tmp, ec);
+    throw Error(fmt::format("cannot write the commit journal {}: {}", path.string(), std::strerror(errno)));
+  }
+}
+
 }  // namespace
+
+Staging::Staging(fs::path journal_dir) : journal_dir_(std::move(journal_dir)) {}
 
 Staging::~Staging() {
   if (!done_) discard();
@@ -66,27 +144,59 @@ fs::path Staging::stage(const fs::path& final_path) {
   return tmp;
 }
 
-std::vector<fs::path> Staging::commit() {
+std::vector<fs::path> Staging::commit(std::size_t stop_after) {
   std::lock_guard<std::mutex> lock(mu_);
-  std::vector<fs::path> out;
+  std::vector<Entry> entries;
   for (const auto& [tmp, fin] : files_) {
     std::error_code ec;
     if (!fs::exists(tmp, ec)) throw Error(fmt::format("{}: the node that staged it wrote nothing", fin.string()));
+    entries.push_back({fin, tmp, {}});
   }
-  for (const auto& [tmp, fin] : files_) {
+  // Backups first: a hard link costs no copy, and the journal must never name a backup that does not exist.
+  for (auto& e : entries) {
     std::error_code ec;
-    // A folder output (a recording) replaces the old folder whole: rename() cannot overwrite a non-empty one.
-    fs::path old;
-    if (fs::is_directory(fin, ec) && !fs::is_empty(fin, ec)) {
-      old = fin.parent_path() / ("." + fin.filename().string() + ".cellmap-old-" + std::to_string(getpid()));
-      fs::rename(fin, old, ec);
-      if (ec) throw Error(fmt::format("cannot move the old {} aside: {}", fin.string(), ec.message()));
+    if (fs::is_directory(e.fin, ec)) {
+      if (!fs::is_empty(e.fin, ec)) e.bak = sibling(e.fin, "old");  // moved aside whole, just before its rename
+      continue;
     }
-    fs::rename(tmp, fin, ec);
-    if (!old.empty()) fs::remove_all(old, ec);
-    if (ec) throw Error(fmt::format("cannot move {} into place: {}", fin.string(), ec.message()));
-    out.push_back(fin);
+    if (!fs::exists(e.fin, ec)) continue;
+    e.bak = sibling(e.fin, "bak");
+    fs::remove(e.bak, ec);
+    fs::create_hard_link(e.fin, e.bak, ec);
+    if (ec) fs::copy_file(e.fin, e.bak, ec);  // a file system without hard links
+    if (ec) {
+      const std::string why = ec.message();
+      for (const auto& b : entries)
+        if (!b.bak.empty() && !fs::is_directory(b.bak, ec)) fs::remove(b.bak, ec);
+      throw Error(fmt::format("cannot keep a backup of {} while replacing it: {}", e.fin.string(), why));
+    }
   }
+  const fs::path journal = journal_dir_ / fmt::format(".cellmap-commit-{}.journal", getpid());
+  std::error_code jec;
+  fs::create_directories(journal_dir_, jec);
+  write_journal(journal, entries);
+
+  std::vector<fs::path> out;
+  for (const auto& e : entries) {
+    if (out.size() == stop_after) return out;
+    std::error_code ec, probe;
+    // A folder output (a recording) replaces the old folder whole: rename() cannot overwrite a non-empty one.
+    if (!e.bak.empty() && fs::is_directory(e.fin, probe)) fs::rename(e.fin, e.bak, ec);
+    if (!ec) fs::rename(e.tmp, e.fin, ec);
+    if (ec) {
+      const std::string why = fmt::format("cannot move {} into place: {}", e.fin.string(), ec.message());
+      Recovery r;
+      roll_back(entries, r);
+      fs::remove(journal, ec);
+      done_ = true;
+      throw Error(r.problems.empty() ? why + "; every earlier output is back" : why + "; " + r.problems.front());
+    }
+    out.push_back(e.fin);
+  }
+  std::error_code ec;
+  fs::remove(journal, ec);  // the commit point
+  for (const auto& e : entries)
+    if (!e.bak.empty()) fs::remove_all(e.bak, ec);
   done_ = true;
   return out;
 }
@@ -105,6 +215,49 @@ void Staging::discard() {
     fs::remove_all(tmp, ec);
   }
   done_ = true;
+}
+
+Recovery recover(const fs::path& dir) {
+  Recovery r;
+  std::error_code ec;
+  std::vector<fs::path> journals;
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    long pid = 0;
+    const std::string name = e.path().filename().string();
+    if (staged_kind(name, pid) == Kind::journal && process_gone(pid)) journals.push_back(e.path());
+  }
+  for (const auto& j : journals) {
+    std::vector<Entry> entries;
+    // A journal cut short was still being written: no output had been touched yet, and the sweep below
+    // removes the backups and temps.
+    if (j.extension() == ".journal" && read_journal(j, entries)) {
+      roll_back(entries, r);
+      ++r.journals;
+    }
+    if (r.problems.empty()) fs::remove(j, ec);
+  }
+  if (!r.problems.empty()) return r;  // keep the journal: what is left to undo must stay findable
+  std::vector<fs::path> dead;
+  for (auto it = fs::recursive_directory_iterator(dir, fs::directory_options::skip_permission_denied, ec);
+       !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
+    long pid = 0;
+    const Kind kind = staged_kind(it->path().filename().string(), pid);
+    if (kind == Kind::none || !process_gone(pid)) continue;
+    if (it->is_directory(ec)) it.disable_recursion_pending();
+    dead.push_back(it->path());
+  }
+  for (const auto& p : dead) {
+    long pid = 0;
+    std::error_code rc;
+    const fs::path fin = p.parent_path() / p.filename().string().substr(1, p.filename().string().rfind(".cellmap-") - 1);
+    if (staged_kind(p.filename().string(), pid) == Kind::old_folder && !fs::exists(fin, rc)) {
+      fs::rename(p, fin, rc);
+      ++r.restored;
+    } else if (fs::remove_all(p, rc) > 0) {
+      ++r.removed;
+    }
+  }
+  return r;
 }
 
 }  // namespace cellmap::engine

@@ -66,6 +66,9 @@ class Engine {
   int describe(const std::string& type, std::ostream& out, std::ostream& err) const;
   int schema(std::ostream& out) const;
   int dot(const RunRequest& req, std::ostream& out, std::ostream& err);
+  // Rolls back what runs killed while writing into `dir` left (a half-done commit, temp files); `run` does
+  // this first for its own output folder. Exit 0, or 1 with one line per file that could not be put back.
+  int recover(const std::filesystem::path& dir, std::ostream& out, std::ostream& err);
   // Runs every *.fixture.yaml below dir through `runner` (this executable) and prints PASS/FAIL lines.
   int check(const std::filesystem::path& dir, const std::filesystem::path& runner,
             const std::vector<std::filesystem::path>& plugin_dirs, int jobs, std::ostream& out) const;
