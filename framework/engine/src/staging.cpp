@@ -240,6 +240,8 @@ Recovery recover(const fs::path& dir) {
   std::vector<fs::path> dead;
   for (auto it = fs::recursive_directory_iterator(dir, fs::directory_options::skip_permission_denied, ec);
        !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
+    // Outputs sit a few folders below --out at most; an --out pointed at a large tree must not be walked whole.
+    if (it.depth() >= 3) it.disable_recursion_pending();
     long pid = 0;
     const Kind kind = staged_kind(it->path().filename().string(), pid);
     if (kind == Kind::none || !process_gone(pid)) continue;
