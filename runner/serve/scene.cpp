@@ -3,6 +3,7 @@
 #include <octomap/OcTree.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstring>
@@ -64,21 +65,53 @@ std::shared_ptr<Buffer> cloud_buffer(const PointCloud& c, const Eigen::Isometry3
     put(b->bytes, p.z());
     ++b->count;
   }
+  b->total = c.size();
   return b;
 }
 
-// Occupied leaves as x y z size; the page tells padding levels apart by size.
+// Whether every leaf under `n` is occupied: a face against such a region cannot be seen.
+bool solid(const octomap::OcTree& t, const octomap::OcTreeNode* n) {
+  if (!t.nodeHasChildren(n)) return t.isNodeOccupied(n);
+  for (unsigned i = 0; i < 8; ++i)
+    if (!t.nodeChildExists(n, i) || !solid(t, t.getNodeChild(n, i))) return false;
+  return true;
+}
+
+// Occupied leaves as x y z size and a mask of the faces that can be seen (bit k: kFaces[k]), the larger leaves
+// first (the page shows the map's own voxels, then each padding level, so hiding the padding is a shorter
+// count). A face against an all-occupied region is hidden; a leaf with none to show is left out. The page
+// draws only the faces: a software renderer's (CI's SwiftShader) time goes by the vertex.
 std::shared_ptr<Buffer> voxel_buffer(const octomap::OcTree& tree) {
-  auto b = std::make_shared<Buffer>();
-  b->stride = 4;
+  struct Row {
+    float x, y, z, size, faces;
+  };
+  std::vector<Row> rows;
+  std::size_t total = 0;
+  static const int kFaces[6][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
   for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it) {
     if (!tree.isNodeOccupied(*it)) continue;
-    put(b->bytes, static_cast<float>(it.getX()));
-    put(b->bytes, static_cast<float>(it.getY()));
-    put(b->bytes, static_cast<float>(it.getZ()));
-    put(b->bytes, static_cast<float>(it.getSize()));
-    ++b->count;
+    ++total;
+    const double size = it.getSize();
+    const octomap::point3d c = it.getCoordinate();
+    int mask = 0;
+    for (int k = 0; k < 6; ++k) {
+      const auto& f = kFaces[k];
+      octomap::OcTreeKey key;
+      const octomap::point3d n = c + octomap::point3d(f[0], f[1], f[2]) * static_cast<float>(size);
+      // search() gives the node at this depth or the leaf above it, null when that space is unknown.
+      const auto* node = tree.coordToKeyChecked(n, it.getDepth(), key) ? tree.search(key, it.getDepth()) : nullptr;
+      if (!node || !solid(tree, node)) mask |= 1 << k;
+    }
+    if (mask) rows.push_back({c.x(), c.y(), c.z(), static_cast<float>(size), static_cast<float>(mask)});
   }
+  std::stable_sort(rows.begin(), rows.end(), [](const Row& a, const Row& b) { return a.size > b.size; });
+  auto b = std::make_shared<Buffer>();
+  b->stride = 5;
+  b->bytes.reserve(rows.size() * sizeof(Row));
+  for (const auto& r : rows)
+    for (float f : {r.x, r.y, r.z, r.size, r.faces}) put(b->bytes, f);
+  b->count = rows.size();
+  b->total = total;
   return b;
 }
 
@@ -164,7 +197,7 @@ std::shared_ptr<Scene> make_scene(const Capture& cap, const SceneOptions& opt, c
   json bufs = json::object();
   for (const auto& [name, b] : scene->buffers)
     bufs[name] = {{"url", "/api/buffer/" + name + "?v=" + std::to_string(b->version)}, {"count", b->count},
-                  {"stride", b->stride}, {"version", b->version}};
+                  {"stride", b->stride}, {"version", b->version}, {"total", b->total}};
   m["buffers"] = bufs;
   json nodes = json::object();
   for (const auto& [id, n] : cap.nodes) nodes[id] = {{"type", n.type}, {"cached", n.cached}};

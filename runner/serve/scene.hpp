@@ -40,6 +40,7 @@ class Capture {
 struct Buffer {
   std::string bytes;
   std::size_t count = 0;   // rows
+  std::size_t total = 0;   // what the rows were chosen from (points of the cloud, occupied leaves)
   int stride = 3;          // floats per row
   std::uint64_t version = 0;
 };
@@ -53,7 +54,7 @@ struct Scene {
 };
 
 struct SceneOptions {
-  std::size_t max_map_points = 2'000'000;   // the map cloud is decimated to at most this many points
+  std::size_t max_map_points = 500'000;   // the map cloud is decimated to at most this many points
   std::size_t max_robot_points = 60'000;
 };
 

@@ -12,7 +12,7 @@ struct ServeOptions {
   std::string host = "127.0.0.1";
   int port = 8080;
   std::string web_dir;                  // empty: the installed page, else the source tree's
-  std::size_t max_map_points = 2'000'000;
+  std::size_t max_map_points = 500'000;
   std::size_t max_body = 4u << 20;      // bytes of one request body
 };
 

@@ -172,3 +172,22 @@ test('7: on loopback, a request naming another host (DNS rebinding) is 403, and 
   assert.equal(await send('GET', '/api/state', { Host: u.host }), 200);
   assert.equal(fs.readFileSync(ws.edits, 'utf8'), before);
 });
+
+test('8: "Enter AR" appears only where navigator.xr offers immersive-ar', async () => {
+  // The browser's WebXR API as a headset's browser (HoloLens 2 Edge) answers it, and as a desktop one does.
+  const xr = (modes) => (page) => page.evaluateOnNewDocument((modes) => {
+    Object.defineProperty(navigator, 'xr', { configurable: true,
+      value: { isSessionSupported: async (mode) => modes.includes(mode), requestSession: async () => { throw new Error('no device'); } } });
+  }, modes);
+  const shown = async (before) => {
+    const p = await open(b, srv.url + '?padding=0', before);
+    await p.page.waitForFunction(() => window.cellmap.arChecked, { timeout: 20000 });
+    const visible = await p.page.$eval('#enter-ar', (el) => !el.hidden && el.offsetWidth > 0);
+    assert.deepEqual(p.errors, []);
+    await p.page.close();
+    return visible;
+  };
+  assert.equal(await shown(xr(['immersive-ar', 'inline'])), true);
+  assert.equal(await shown(xr(['immersive-vr', 'inline'])), false);
+  assert.equal(await shown(null), false);  // headless chromium's own navigator.xr has no AR device
+});

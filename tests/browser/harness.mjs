@@ -46,9 +46,11 @@ export async function browser() {
     args: ['--no-sandbox', '--disable-gpu', '--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--window-size=1200,760'] });
 }
 
-// A page on the editor, ready; `errors` collects console errors and uncaught exceptions.
-export async function open(b, url) {
+// A page on the editor, ready; `errors` collects console errors and uncaught exceptions. `before(page)` runs
+// before the page loads (e.g. to give it browser APIs through evaluateOnNewDocument).
+export async function open(b, url, before = null) {
   const page = await b.newPage();
+  if (before) await before(page);
   await page.setViewport({ width: 1200, height: 760 });
   const errors = [];
   page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });

@@ -18,7 +18,7 @@ const r6 = (v) => Math.round(v * 1e6) / 1e6;
 class App {
   constructor() {
     this.view = new View($('viewport'));
-    this.layers = new Layers(this.view.cell);
+    this.layers = new Layers(this.view.cell, (obj) => this.view.setStill(obj));
     this.zones = new ZoneLayer(this.view.cell);
     this.overlay = new Overlay(this.view.cell);
     this.history = new History();
@@ -269,7 +269,7 @@ try {
     if (app.dirty()) panel.banner('The cell was saved from another page; saving here will be refused. Reload to see it.', true);
     else app.load(s);
   });
-  setupAR(app);
+  setupAR(app).finally(() => { window.cellmap.arChecked = true; });
   window.cellmap.ready = true;
 } catch (e) {
   panel.banner('Cannot load the cell: ' + e.message, true);

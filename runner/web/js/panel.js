@@ -12,7 +12,7 @@ export function showStatus(state, dirty) {
   $('status').innerHTML = `<div><b>revision ${state.revision}</b> · ${dirty ? '<span class="bad">unsaved changes</span>' : 'saved'}</div>
     <div class="${run.ok ? 'ok' : 'bad'}">last run ${run.ok ? 'ok' : 'failed'}: ${fmt(run.ms, 0)} ms, ${run.cached ?? 0} of ${run.nodes ?? 0} nodes from the cache</div>
     <div>${Object.values(state.files || {}).map((f) => esc(f.file)).join(' · ')}</div>
-    <div>map ${state.map_points ?? 0} points (${state.buffers?.map?.count ?? 0} shown) · ${state.buffers?.voxels?.count ?? 0} voxels · leaf ${state.leaf} m</div>`;
+    <div>map ${state.map_points ?? 0} points (${state.buffers?.map?.count ?? 0} shown) · ${state.buffers?.voxels?.total ?? 0} voxels (${state.buffers?.voxels?.count ?? 0} not enclosed) · leaf ${state.leaf} m</div>`;
 }
 
 // robot.register's figures, and whether it had doubts worth a banner.

@@ -56,7 +56,7 @@ export class Tools {
     // The work plane in front of the voxel wins: the click was meant for the plane.
     const p = this.planeHit(rc);
     if (p && this.tool === 'add' && p.distanceTo(rc.ray.origin) < h.distance) return null;
-    const size = this.app.layers.voxelData[h.instanceId * 4 + 3];
+    const size = this.app.layers.voxelSize(h);
     return { point: h.point, normal: h.face.normal.clone(), size };
   }
 

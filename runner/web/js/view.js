@@ -2,10 +2,37 @@
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 
+// Whether WebGL runs on the CPU (SwiftShader, llvmpipe: CI, virtual machines, remote desktops). There,
+// multisampling costs about half of every frame, so it is left off.
+export function softwareGL() {
+  const gl = document.createElement('canvas').getContext('webgl2');
+  const info = gl && gl.getExtension('WEBGL_debug_renderer_info');
+  const name = info ? gl.getParameter(info.UNMASKED_RENDERER_WEBGL) : '';
+  gl?.getExtension('WEBGL_lose_context')?.loseContext();
+  return /swiftshader|llvmpipe|software/i.test(name);
+}
+
+// A full-screen quad that writes a target's colour and depth back, so that what is drawn after it is hidden
+// behind the still layers as if they had been drawn in the same pass.
+function copyPass() {
+  const material = new THREE.ShaderMaterial({
+    uniforms: { tColor: { value: null }, tDepth: { value: null } },
+    vertexShader: 'varying vec2 vUv;\nvoid main() { vUv = uv; gl_Position = vec4(position.xy, 0.0, 1.0); }',
+    fragmentShader: 'uniform sampler2D tColor;\nuniform sampler2D tDepth;\nvarying vec2 vUv;\nvoid main() {\n' +
+      '  gl_FragColor = texture2D(tColor, vUv);\n  gl_FragDepth = texture2D(tDepth, vUv).x;\n  #include <colorspace_fragment>\n}',
+    depthTest: false, depthWrite: true });
+  const scene = new THREE.Scene();
+  const quad = new THREE.Mesh(new THREE.PlaneGeometry(2, 2), material);
+  quad.frustumCulled = false;
+  scene.add(quad);
+  return { scene, camera: new THREE.OrthographicCamera(-1, 1, 1, -1, 0, 1), material };
+}
+
 export class View {
   constructor(container) {
     this.container = container;
-    this.renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+    this.software = softwareGL();
+    this.renderer = new THREE.WebGLRenderer({ antialias: !this.software, preserveDrawingBuffer: true });
     this.renderer.setPixelRatio(window.devicePixelRatio);
     this.renderer.setClearColor(0x1b1e23);
     container.appendChild(this.renderer.domElement);
@@ -24,8 +51,13 @@ export class View {
     this.scene.add(sun);
     const grid = new THREE.GridHelper(6, 60, 0x556070, 0x30363f);
     grid.rotation.x = Math.PI / 2;  // GridHelper lies in xz; the cell's floor is xy
-    this.cell.add(grid);
-    this.cell.add(new THREE.AxesHelper(0.5));
+    const axes = new THREE.AxesHelper(0.5);
+    this.cell.add(grid, axes);
+    this.camera.layers.enableAll();
+    this.still = new Set();
+    this.stillVersion = 0;
+    this.setStill(grid, true);
+    this.setStill(axes, true);
     this.pending = false;
     new ResizeObserver(() => this.resize()).observe(container);
     this.resize();
@@ -45,7 +77,49 @@ export class View {
     requestAnimationFrame(() => { this.pending = false; this.render(); });
   }
 
-  render() { this.renderer.render(this.scene, this.camera); }
+  // What a save does not change (the map, the robot and its hologram, grid and axes) is "still": on a software
+  // renderer it is drawn once per camera pose into a colour and depth target, and each later frame copies that
+  // back and draws only the rest (the voxels, zones, edits). A voxel edit then costs the voxels' draw alone.
+  setStill(obj, on = true) {
+    if (!obj) return;
+    obj.traverse((o) => (on ? o.layers.set(1) : o.layers.set(0)));
+    if (on) this.still.add(obj); else this.still.delete(obj);
+    this.stillChanged();
+  }
+  stillChanged() { ++this.stillVersion; this.requestRender(); }
+
+  render() {
+    const r = this.renderer, cam = this.camera;
+    cam.layers.enableAll();
+    if (!this.software || r.xr.isPresenting) return r.render(this.scene, cam);
+    this.scene.updateMatrixWorld();
+    const size = r.getDrawingBufferSize(new THREE.Vector2());
+    const key = [...cam.matrixWorld.elements, ...cam.projectionMatrix.elements, size.x, size.y, this.stillVersion,
+      ...[...this.still].map((o) => o.visible && o.parent !== null)].join(',');
+    if (!this.stillTarget || this.stillTarget.width !== size.x || this.stillTarget.height !== size.y) {
+      this.stillTarget?.dispose();
+      this.stillTarget = new THREE.WebGLRenderTarget(size.x, size.y, { colorSpace: THREE.SRGBColorSpace,
+        depthTexture: new THREE.DepthTexture(size.x, size.y) });
+      this.copy ??= copyPass();
+      this.stillKey = null;
+    }
+    if (key !== this.stillKey) {
+      cam.layers.set(1);
+      r.setRenderTarget(this.stillTarget);
+      r.render(this.scene, cam);
+      r.setRenderTarget(null);
+      this.stillKey = key;
+    }
+    this.copy.material.uniforms.tColor.value = this.stillTarget.texture;
+    this.copy.material.uniforms.tDepth.value = this.stillTarget.depthTexture;
+    r.render(this.copy.scene, this.copy.camera);
+    cam.layers.set(0);
+    const auto = r.autoClear;
+    r.autoClear = false;
+    r.render(this.scene, cam);
+    r.autoClear = auto;
+    cam.layers.enableAll();
+  }
 
   // Top, front (looking along +x, as from in front of the robot's working side) and side (along +y).
   setView(name) {
@@ -70,6 +144,7 @@ export class View {
     const ndc = new THREE.Vector2(((event.clientX - r.left) / r.width) * 2 - 1, -((event.clientY - r.top) / r.height) * 2 + 1);
     const rc = new THREE.Raycaster();
     rc.setFromCamera(ndc, this.camera);
+    rc.layers.enableAll();
     rc.params.Points.threshold = 0.015;
     return rc;
   }
