@@ -20,7 +20,7 @@ target_include_directories(cellmap_engine PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/engine/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/engine/src)
-target_link_libraries(cellmap_engine PUBLIC cellmap_sdk PRIVATE yaml-cpp nlohmann_json::nlohmann_json
+target_link_libraries(cellmap_engine PUBLIC cellmap_sdk PRIVATE yaml-cpp nlohmann_json::nlohmann_json octomap
   Threads::Threads ${CMAKE_DL_LIBS})
 target_compile_definitions(cellmap_engine PRIVATE
   CELLMAP_PLUGIN_RELDIR="${CELLMAP_PLUGIN_SUBDIR}")

@@ -9,6 +9,7 @@
 #include <iostream>
 
 #include "cellmap/engine/engine.hpp"
+#include "cellmap/engine/node_cache.hpp"
 #include "cellmap/version.hpp"
 #include "new_cell.hpp"
 #include "serve/serve_command.hpp"
@@ -94,6 +95,9 @@ int main(int argc, char** argv) {
   };
   auto* run = app.add_subcommand("run", "Validate a graph, then run it and write its outputs and run-report.json");
   add_graph_opts(run, true);
+  std::string cache_dir;
+  run->add_option("--cache", cache_dir, "Keep nodes' values in this folder and reuse them while a node's type, "
+                  "parameters and inputs are unchanged");
   auto* validate = app.add_subcommand("validate", "Check a graph without running it (exit 2 and one line per error)");
   add_graph_opts(validate, false);
   auto* dot = app.add_subcommand("dot", "Print a graph as Graphviz dot");
@@ -141,6 +145,12 @@ int main(int argc, char** argv) {
     req.sets = parse_sets(sets);
     req.out_dir = out_dir;
     req.jobs = jobs;
+    if (run->parsed() && !cache_dir.empty()) {
+      cellmap::engine::NodeCache cache{fs::path(cache_dir)};
+      cellmap::engine::RunHooks hooks;
+      hooks.cache = &cache;
+      return engine.run(req, std::cout, std::cerr, hooks);
+    }
     if (run->parsed()) return engine.run(req, std::cout, std::cerr);
     if (new_cell->parsed()) {
       req.graph = cellmap::runner::write_new_cell(cell, std::cout);

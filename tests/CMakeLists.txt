@@ -21,3 +21,8 @@ add_test(NAME robustness.sigkill
 set_tests_properties(robustness.sigkill PROPERTIES TIMEOUT 900)
 add_test(NAME robustness.big_graph
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/robustness/big_graph.sh $<TARGET_FILE:cellmap> ${PROJECT_SOURCE_DIR} 10000)
+
+# The node cache on disk (`cellmap run --cache DIR`): a second run hits and writes the same bytes; damaged entries
+# are misses with a warning (docs/graphs.md).
+add_test(NAME cache.disk COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cache/disk_cache.sh $<TARGET_FILE:cellmap> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cache.disk PROPERTIES TIMEOUT 600)

@@ -16,9 +16,14 @@ namespace cellmap::engine {
 // values, the content of the files it reads and its inputs' keys (so a key stands for the content of everything
 // upstream). A run that finds a node's key here publishes the remembered values instead of running the node:
 // after one file changes, only the nodes it feeds run again. In memory, for one process (`cellmap serve`, or a
-// caller running a graph several times); one entry per node id, the latest.
+// caller running a graph several times); one entry per node id, the latest. With a folder (`cellmap run --cache
+// DIR`) each entry whose values all have a file form is also kept there, one file per key, and found again by a
+// later process. A file that is not one whole entry (truncated, corrupt, another key) is a miss with a warning.
 class NodeCache {
  public:
+  NodeCache() = default;
+  explicit NodeCache(std::filesystem::path dir) : dir_(std::move(dir)) {}
+
   struct Entry {
     std::string key;
     std::map<std::string, DataPtr> outputs;
@@ -35,6 +40,11 @@ class NodeCache {
   static std::string stamp(const std::filesystem::path& p);
 
  private:
+  std::optional<Entry> load(const std::string& key) const;
+  void save(const Entry& entry) const;
+  bool current(const Entry& e) const;
+
+  std::filesystem::path dir_;
   mutable std::mutex mu_;
   std::map<std::string, Entry> entries_;
 };
