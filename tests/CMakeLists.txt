@@ -19,6 +19,10 @@ cellmap_add_fixtures(robustness.graphs ${CMAKE_CURRENT_SOURCE_DIR}/robustness/gr
 add_test(NAME robustness.sigkill
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/robustness/sigkill.sh $<TARGET_FILE:cellmap> ${PROJECT_SOURCE_DIR})
 set_tests_properties(robustness.sigkill PROPERTIES TIMEOUT 900)
+# SIGKILL of `cellmap serve` during saves: the cell files are as before the save or as after it, never mixed.
+add_test(NAME robustness.serve_sigkill
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/robustness/serve_sigkill.sh $<TARGET_FILE:cellmap> ${PROJECT_SOURCE_DIR})
+set_tests_properties(robustness.serve_sigkill PROPERTIES TIMEOUT 900)
 add_test(NAME robustness.big_graph
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/robustness/big_graph.sh $<TARGET_FILE:cellmap> ${PROJECT_SOURCE_DIR} 10000)
 

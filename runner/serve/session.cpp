@@ -28,6 +28,14 @@ void Session::start() {
     if (f.type == "zones.read" && f.param == "path" && files_.zones.empty()) files_.zones = f.path;
     if (f.type == "robot.seed" && f.param == "file" && files_.seed.empty()) files_.seed = f.path;
   }
+  // The journal of a save in progress lives beside the first of the files; one left behind is a save a crash
+  // cut short, undone here before anything reads the files.
+  for (const auto* f : {&files_.edits, &files_.zones, &files_.seed})
+    if (!f->empty() && journal_.empty()) journal_ = f->parent_path() / ".cellmap-save.journal";
+  if (!journal_.empty() && FileSwap::recover(journal_))
+    spdlog::warn("{}: a save was cut short; its files are back as they were before it", journal_.string());
+  for (const auto* f : {&files_.edits, &files_.zones, &files_.seed, &journal_})
+    if (!f->empty()) remove_stale_temps(*f);
   auto r = run_graph();
   if (!r.ok) throw std::runtime_error(r.error);
   std::lock_guard<std::mutex> lock(mu_);
@@ -132,7 +140,7 @@ Session::Reply Session::save(const json& body) {
                                    std::to_string(revision_) + "); reload and redo the change"},
                     {"revision", revision_}}};
   }
-  FileSwap swap;
+  FileSwap swap(journal_);
   try {
     auto stage = [&](const char* key, const std::filesystem::path& file, std::string (*text)(const json&)) {
       if (!body.contains(key) || body[key].is_null()) return;
@@ -149,6 +157,11 @@ Session::Reply Session::save(const json& body) {
   try {
     swap.commit();
   } catch (const std::exception& e) {
+    try {
+      swap.undo();
+    } catch (const std::exception&) {
+      // The journal stays: the next start puts the files back.
+    }
     return {500, {{"error", e.what()}}};
   }
   auto r = run_graph();
@@ -156,6 +169,7 @@ Session::Reply Session::save(const json& body) {
     swap.undo();
     return {422, {{"error", r.error}, {"run", r.stats}}};
   }
+  swap.finish();
   {
     std::lock_guard<std::mutex> lock(mu_);
     scene_ = r.scene;

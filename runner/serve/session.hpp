@@ -57,6 +57,7 @@ class Session {
   engine::RunRequest req_;
   SceneOptions opt_;
   CellFiles files_;
+  std::filesystem::path journal_;  // of the save in progress (FileSwap)
   engine::NodeCache cache_;
 
   std::mutex save_mu_;  // one save (and run) at a time

@@ -19,8 +19,9 @@ run() {  # run OUT [--set ...]: stderr kept in $work/err
     >/dev/null 2>"$work/err" || { cat "$work/err"; echo "FAIL: the run into $out failed"; exit 1; }
 }
 # Nodes of the last run's report that ran, as "id" lines, and how many came from the cache.
-ran() { python3 -c 'import json,sys; [print(n["id"]) for n in json.load(open(sys.argv[1]))["nodes"] if n["ran"] and not n["cached"]]' "$1/run-report.json"; }
-cached() { python3 -c 'import json,sys; print(sum(n["cached"] for n in json.load(open(sys.argv[1]))["nodes"]))' "$1/run-report.json"; }
+report() { node -e "const r = JSON.parse(require('fs').readFileSync(process.argv[1], 'utf8')); $2" "$1/run-report.json"; }
+ran() { report "$1" 'for (const n of r.nodes) if (n.ran && !n.cached) console.log(n.id)'; }
+cached() { report "$1" 'console.log(r.nodes.filter((n) => n.cached).length)'; }
 # Every output's checksum but the report's (it holds timings).
 sums() { (cd "$1" && find . -type f ! -name run-report.json | sort | xargs sha256sum); }
 fail() { echo "FAIL: $*"; exit 1; }
