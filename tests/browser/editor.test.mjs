@@ -191,3 +191,25 @@ test('8: "Enter AR" appears only where navigator.xr offers immersive-ar', async 
   assert.equal(await shown(xr(['immersive-vr', 'inline'])), false);
   assert.equal(await shown(null), false);  // headless chromium's own navigator.xr has no AR device
 });
+
+test('9: a prism zone\'s polygon and height edited in the panel reach the zone file and zones.yaml; a concave one is refused', async () => {
+  const { page } = ed;
+  await page.bringToFront();
+  const setPrism = async (poly, zmax) => {
+    await page.click('.zone-item[data-zone=cell_area]');
+    await page.$eval('#zone-polygon', (el, v) => { el.value = v; el.dispatchEvent(new Event('change')); }, poly);
+    if (zmax !== undefined) await page.$eval('#zone-zmax', (el, v) => { el.value = v; el.dispatchEvent(new Event('change')); }, zmax);
+  };
+  await setPrism('-0.6 -1; 1.8 -1; 1.8 1; -0.6 1', '2.2');
+  assert.deepEqual(await page.evaluate(() => window.cellmap.app.zone('cell_area').polygon), [[-0.6, -1], [1.8, -1], [1.8, 1], [-0.6, 1]]);
+  const r = await save(page);
+  assert.equal(r.status, 200, r.error);
+  assert.match(fs.readFileSync(ws.zones, 'utf8'), /name: cell_area, kind: monitoring, shape: prism, polygon: \[\[-0\.6, -1\], \[1\.8, -1\], \[1\.8, 1\], \[-0\.6, 1\]\], z_min: 0(\.0)?, z_max: 2\.2/);
+  assert.match(fs.readFileSync(path.join(ws.out, 'zones.yaml'), 'utf8'), /"cell_area"[\s\S]*?1\.8[\s\S]*?2\.2/);
+  const saved = fs.readFileSync(ws.zones, 'utf8');
+  await setPrism('-0.6 -1; 1.8 -1; 0.5 0; 1.8 1; -0.6 1');  // a notch: not convex
+  const bad = await save(page);
+  assert.equal(bad.status, 422);
+  assert.match(bad.error, /cell_area|convex/);
+  assert.equal(fs.readFileSync(ws.zones, 'utf8'), saved);
+});

@@ -171,6 +171,11 @@ class App {
         if (z.shape === 'box') z.size = z.size.map((v, i) => r6(Math.max(0.01, v * s.getComponent(i))));
         if (z.shape === 'sphere') z.radius = r6(z.radius * Math.max(s.x, s.y, s.z));
         if (z.shape === 'cylinder') { z.radius = r6(z.radius * Math.max(s.x, s.y)); z.height = r6(z.height * s.z); }
+        if (z.shape === 'prism') {  // the polygon about the zone's origin, the height range along its z
+          z.polygon = z.polygon.map(([x, y]) => [r6(x * s.x), r6(y * s.y)]);
+          z.z_min = r6(z.z_min * s.z);
+          z.z_max = r6(z.z_max * s.z);
+        }
         obj.scale.set(1, 1, 1);
       }
     }

@@ -47,6 +47,13 @@ function numberRow(label, id, value, step = 0.05) {
   return `<div class="row"><label>${label}</label><input id="${id}" type="number" step="${step}" value="${value ?? ''}"></div>`;
 }
 
+// "x y; x y; ..." as [[x, y], ...]; null unless every vertex is two numbers and there are at least three.
+// Convexity is zones.read's to check: a concave polygon is refused at save with its line.
+export function parsePolygon(text) {
+  const poly = text.split(';').map((v) => v.trim()).filter(Boolean).map((v) => v.split(/[\s,]+/).map(Number));
+  return poly.length >= 3 && poly.every((v) => v.length === 2 && v.every(Number.isFinite)) ? poly : null;
+}
+
 // The selected zone's fields; onChange(mutate) applies one change to the zone and records it for undo.
 export function zoneForm(zone, onChange, onDelete) {
   const el = $('zone-form');
@@ -59,7 +66,11 @@ export function zoneForm(zone, onChange, onDelete) {
   if (zone.shape === 'box') html += ['x', 'y', 'z'].map((a, i) => numberRow('size ' + a, 'zone-s' + a, zone.size[i])).join('');
   if (zone.shape === 'cylinder' || zone.shape === 'sphere') html += numberRow('radius', 'zone-radius', zone.radius);
   if (zone.shape === 'cylinder') html += numberRow('height', 'zone-height', zone.height);
-  if (zone.shape === 'prism') html += numberRow('z min', 'zone-zmin', zone.z_min) + numberRow('z max', 'zone-zmax', zone.z_max);
+  if (zone.shape === 'prism') {
+    const poly = (zone.polygon || []).map((v) => v.join(' ')).join('; ');
+    html += `<div class="row"><label title="convex, x y per vertex in the zone's frame, ; between vertices">polygon</label><input id="zone-polygon" type="text" value="${esc(poly)}"></div>` +
+      numberRow('z min', 'zone-zmin', zone.z_min) + numberRow('z max', 'zone-zmax', zone.z_max);
+  }
   if (zone.shape === 'half_space') html += numberRow('offset', 'zone-offset', zone.offset);
   html += '<div class="row"><button id="zone-delete">Delete zone</button></div>';
   el.innerHTML = html;
@@ -74,6 +85,11 @@ export function zoneForm(zone, onChange, onDelete) {
   });
   bind('zone-radius', (z, i) => { z.radius = Math.max(0.01, num(i)); });
   bind('zone-height', (z, i) => { z.height = Math.max(0.01, num(i)); });
+  bind('zone-polygon', (z, i) => {
+    const poly = parsePolygon(i.value);
+    if (poly) z.polygon = poly;
+    else i.value = (z.polygon || []).map((v) => v.join(' ')).join('; ');  // not 3+ vertices of two numbers: kept
+  });
   bind('zone-zmin', (z, i) => { z.z_min = num(i); });
   bind('zone-zmax', (z, i) => { z.z_max = num(i); });
   bind('zone-offset', (z, i) => { z.offset = num(i); });
