@@ -1,13 +1,17 @@
 #include "cellmap/engine/node_cache.hpp"
 
 #include <fmt/format.h>
+#include <fcntl.h>
 #include <spdlog/spdlog.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cstring>
 #include <fstream>
-#include <sstream>
+#include <functional>
+#include <memory>
 
 #include "node_key.hpp"
 #include "value_codec.hpp"
@@ -102,6 +106,12 @@ void hash_path(const fs::path& p, Hasher& h) {
   }
 }
 
+fs::path absolute_path(const fs::path& p) {
+  std::error_code ec;
+  auto a = fs::weakly_canonical(fs::absolute(p, ec), ec);
+  return ec ? p : a;
+}
+
 constexpr std::string_view kMagic = "cellmap node cache 1\n";
 
 void put_u64(std::string& s, std::uint64_t v) { s.append(reinterpret_cast<const char*>(&v), sizeof v); }
@@ -188,18 +198,22 @@ void NodeCache::save(const Entry& e) const {
 
 std::optional<NodeCache::Entry> NodeCache::load(const std::string& key) const {
   const fs::path path = dir_ / (key + ".entry");
-  std::ifstream f(path, std::ios::binary);
-  if (!f) return std::nullopt;
-  std::ostringstream ss;
-  ss << f.rdbuf();
-  const std::string all = ss.str();
+  // Mapped, not read: the values are copied once, from the page cache into their own vectors.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return std::nullopt;
+  struct stat st {};
+  const std::size_t size = ::fstat(fd, &st) == 0 ? static_cast<std::size_t>(st.st_size) : 0;
+  void* map = size ? ::mmap(nullptr, size, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0) : MAP_FAILED;
+  ::close(fd);
+  std::unique_ptr<void, std::function<void(void*)>> unmap(map == MAP_FAILED ? nullptr : map, [size](void* p) { ::munmap(p, size); });
+  const std::string_view all = unmap ? std::string_view(static_cast<const char*>(map), size) : std::string_view();
   try {
     if (all.compare(0, kMagic.size(), kMagic) != 0) throw std::runtime_error("not a cache entry");
-    Cursor head{std::string_view(all).substr(kMagic.size())};
+    Cursor head{all.substr(kMagic.size())};
     const auto n = head.u64();
     if (n > all.size() - kMagic.size() - 8 || all.size() - kMagic.size() - 8 - n != 8)
       throw std::runtime_error("truncated");
-    const std::string_view body = std::string_view(all).substr(kMagic.size() + 8, n);
+    const std::string_view body = all.substr(kMagic.size() + 8, n);
     std::uint64_t sum;
     std::memcpy(&sum, all.data() + all.size() - 8, 8);
     if (sum != checksum(body)) throw std::runtime_error("checksum mismatch");
@@ -234,9 +248,10 @@ std::vector<std::string> node_keys(const Plan& plan) {
     h.text(pn.graph->canonical());
     // The library's size and mtime too: a rebuilt plugin may compute something else under the same fingerprint.
     if (pn.reg->plugin) h.text(pn.reg->plugin->fingerprint + NodeCache::stamp(pn.reg->plugin->library));
-    for (const auto& [name, raw] : pn.graph->params) h.text(name + "@" + raw.base_dir.string());
-    for (const auto& f : pn.input_files) hash_path(f.path, h);
-    for (const auto& f : pn.output_files) h.text(f.path.string());
+    // Paths as absolute ones: the same graph named from another folder is the same key.
+    for (const auto& [name, raw] : pn.graph->params) h.text(name + "@" + absolute_path(raw.base_dir).string());
+    for (const auto& f : pn.input_files) hash_path(absolute_path(f.path), h);
+    for (const auto& f : pn.output_files) h.text(absolute_path(f.path).string());
     for (const auto& [port, sources] : pn.inputs)
       for (const auto& s : sources) h.text(port + "<" + keys[s.node] + "." + s.port);
     keys[i] = fmt::format("{:016x}", h.h);
