@@ -18,7 +18,7 @@ const r6 = (v) => Math.round(v * 1e6) / 1e6;
 class App {
   constructor() {
     this.view = new View($('viewport'));
-    this.layers = new Layers(this.view.cell);
+    this.layers = new Layers(this.view.cell, (obj) => this.view.setStill(obj));
     this.zones = new ZoneLayer(this.view.cell);
     this.overlay = new Overlay(this.view.cell);
     this.history = new History();
@@ -171,6 +171,11 @@ class App {
         if (z.shape === 'box') z.size = z.size.map((v, i) => r6(Math.max(0.01, v * s.getComponent(i))));
         if (z.shape === 'sphere') z.radius = r6(z.radius * Math.max(s.x, s.y, s.z));
         if (z.shape === 'cylinder') { z.radius = r6(z.radius * Math.max(s.x, s.y)); z.height = r6(z.height * s.z); }
+        if (z.shape === 'prism') {  // the polygon about the zone's origin, the height range along its z
+          z.polygon = z.polygon.map(([x, y]) => [r6(x * s.x), r6(y * s.y)]);
+          z.z_min = r6(z.z_min * s.z);
+          z.z_max = r6(z.z_max * s.z);
+        }
         obj.scale.set(1, 1, 1);
       }
     }
@@ -269,7 +274,7 @@ try {
     if (app.dirty()) panel.banner('The cell was saved from another page; saving here will be refused. Reload to see it.', true);
     else app.load(s);
   });
-  setupAR(app);
+  setupAR(app).finally(() => { window.cellmap.arChecked = true; });
   window.cellmap.ready = true;
 } catch (e) {
   panel.banner('Cannot load the cell: ' + e.message, true);
