@@ -45,6 +45,8 @@ std::vector<octomap::OcTreeKey> voxels_in_robot(const octomap::OcTree& tree, con
       [](const octomap::OcTreeKey& a, const octomap::OcTreeKey& b) {
         return std::lexicographical_compare(&a.k[0], &a.k[3], &b.k[0], &b.k[3]);
       });
+  const double half_diagonal = res * std::sqrt(3.0) / 2;
+  std::vector<const InflatedShape*> near;
   const octomap::point3d lo(box.min().x(), box.min().y(), box.min().z()), hi(box.max().x(), box.max().y(), box.max().z());
   for (auto it = tree.begin_leafs_bbx(lo, hi), end = tree.end_leafs_bbx(); it != end; ++it) {
     if (!tree.isNodeOccupied(*it)) continue;
@@ -58,14 +60,18 @@ std::vector<octomap::OcTreeKey> voxels_in_robot(const octomap::OcTree& tree, con
           const Eigen::Vector3d vc(c.x() - size / 2 + (i + 0.5) * res, c.y() - size / 2 + (j + 0.5) * res,
                                    c.z() - size / 2 + (k + 0.5) * res);
           if (!box.contains(vc)) continue;
+          // Most voxels near the robot's bounds are far from every shape: a ball test spares their samples.
+          near.clear();
+          for (const auto& s : shapes)
+            if (s.may_meet(vc, half_diagonal)) near.push_back(&s);
           bool hit = false;
-          for (int a = 0; a < n && !hit; ++a)
+          for (int a = 0; a < n && !hit && !near.empty(); ++a)
             for (int b = 0; b < n && !hit; ++b)
               for (int d = 0; d < n && !hit; ++d) {
                 const Eigen::Vector3d p = vc + Eigen::Vector3d(a * spacing - res / 2, b * spacing - res / 2,
                                                                d * spacing - res / 2);
-                for (const auto& s : shapes)
-                  if (s.contains(p)) { hit = true; break; }
+                for (const auto* s : near)
+                  if (s->contains(p)) { hit = true; break; }
               }
           if (hit) found.insert(tree.coordToKey(octomap::point3d(vc.x(), vc.y(), vc.z())));
         }

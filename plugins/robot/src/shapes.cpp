@@ -49,6 +49,19 @@ InflatedShape::InflatedShape(const LinkShape& shape, const Eigen::Isometry3d& sh
       break;
     }
   }
+  Eigen::Vector3d local = Eigen::Vector3d::Zero();
+  switch (kind_) {
+    case LinkShape::Kind::Box: radius_ = half_.norm(); break;
+    case LinkShape::Kind::Cylinder: radius_ = std::hypot(half_[0], half_[1]); break;
+    case LinkShape::Kind::Sphere: radius_ = half_[0]; break;
+    case LinkShape::Kind::Mesh:
+      if (!box_.isEmpty()) {
+        local = box_.center();
+        radius_ = box_.diagonal().norm() / 2;
+      }
+      break;
+  }
+  centre_ = shape_in_base * local;
 }
 
 bool InflatedShape::contains(const Eigen::Vector3d& p_base) const {

@@ -14,6 +14,10 @@ class InflatedShape {
  public:
   InflatedShape(const LinkShape& shape, const Eigen::Isometry3d& shape_in_base, double padding, double scale);
   bool contains(const Eigen::Vector3d& p_base) const;
+  // Whether a ball (base frame) can meet the shape: a cheap rejection before contains() on many points.
+  bool may_meet(const Eigen::Vector3d& centre_base, double radius) const {
+    return (centre_base - centre_).squaredNorm() <= (radius + radius_) * (radius + radius_);
+  }
 
  private:
   bool mesh_contains(const Eigen::Vector3d& p) const;
@@ -24,6 +28,8 @@ class InflatedShape {
   std::vector<Eigen::Vector3d> vertices_;          // mesh, scaled, shape frame
   const std::vector<std::array<std::uint32_t, 3>>* triangles_ = nullptr;
   Eigen::AlignedBox3d box_;                         // mesh bounds, padded
+  Eigen::Vector3d centre_ = Eigen::Vector3d::Zero();  // a ball holding the grown shape, base frame
+  double radius_ = 0;
 };
 
 // Every shape of every link, inflated.
