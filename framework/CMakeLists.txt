@@ -39,6 +39,8 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/cellmapConfigVersio
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/cellmapConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/cellmapConfigVersion.cmake
   cmake/cellmap_plugin.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/cellmap)
 
+add_subdirectory(kit)
+
 if(CELLMAP_BUILD_TESTS)
   add_subdirectory(test)
 endif()

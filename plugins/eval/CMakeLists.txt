@@ -1,8 +1,8 @@
 cellmap_add_plugin(eval
-  SOURCES src/plugin.cpp src/kdtree.cpp src/cloud_distance.cpp src/cloud_distance_node.cpp src/objects.cpp
+  SOURCES src/plugin.cpp src/cloud_distance.cpp src/cloud_distance_node.cpp src/objects.cpp
           src/voxel_eval.cpp src/voxels_node.cpp src/referencing.cpp src/referencing_node.cpp
           src/report.cpp src/report_node.cpp
-  LIBRARIES yaml-cpp octomap octomath OpenMP::OpenMP_CXX spdlog::spdlog nlohmann_json::nlohmann_json)
+  LIBRARIES cellmap::kit yaml-cpp octomap octomath OpenMP::OpenMP_CXX spdlog::spdlog nlohmann_json::nlohmann_json)
 target_include_directories(cellmap_eval PUBLIC ${OCTOMAP_INCLUDE_DIRS})
 # "Voxels inside the robot" uses the robot plugin's shape test (one implementation, shared with robot.clear_self).
 target_link_libraries(cellmap_eval PRIVATE cellmap_robot)
@@ -10,7 +10,7 @@ set_property(TARGET cellmap_eval APPEND PROPERTY INSTALL_RPATH "$ORIGIN")
 
 cellmap_add_plugin_test(eval
   SOURCES test/test_eval.cpp
-  LIBRARIES cellmap_eval octomap octomath)
+  LIBRARIES cellmap_eval cellmap::kit octomap octomath)
 
 cellmap_add_fixtures(eval.graphs ${CMAKE_CURRENT_SOURCE_DIR}/test/graphs)
 

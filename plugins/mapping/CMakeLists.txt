@@ -26,6 +26,8 @@ cellmap_add_plugin(mapping
     src/depth_fusion.cpp
     src/depth_fuser_node.cpp
   LIBRARIES PNG::PNG OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json fmt::fmt)
+# Its headers hold the kit's types (the hl2ss calibration).
+target_link_libraries(cellmap_mapping PUBLIC cellmap::kit)
 # Nothing here reads errno or traps on floating-point exceptions; with both assumed, the compiler vectorises the
 # sampler's area pass (square roots and selects). Neither changes a computed value.
 target_compile_options(cellmap_mapping PRIVATE -fno-math-errno -fno-trapping-math)

@@ -6,13 +6,11 @@ find_package(Ceres REQUIRED)
 cellmap_add_plugin(robot
   SOURCES
     src/plugin.cpp
-    src/kdtree.cpp
     src/mesh_io.cpp
     src/uri.cpp
     src/urdf_load.cpp
     src/kinematics.cpp
     src/sampling.cpp
-    src/pose_io.cpp
     src/icp.cpp
     src/grid_search.cpp
     src/support.cpp
@@ -33,6 +31,8 @@ cellmap_add_plugin(robot
     OpenMP::OpenMP_CXX fmt::fmt)
 # The self-volume test reads OctoMap trees, and eval.voxels links this library for it.
 target_link_libraries(cellmap_robot PUBLIC octomap octomath)
+# Its headers (icp.hpp) hold the kit's k-d tree.
+target_link_libraries(cellmap_robot PUBLIC cellmap::kit)
 target_include_directories(cellmap_robot PUBLIC ${OCTOMAP_INCLUDE_DIRS})
 
 cellmap_add_plugin_test(robot

@@ -24,6 +24,15 @@ YAML::Node YamlReader::load() const {
   }
 }
 
+YAML::Node YamlReader::parse(const std::string& text) const {
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw Error(file + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
+                ": YAML syntax error: " + e.msg);
+  }
+}
+
 double YamlReader::real(const YAML::Node& n, const std::string& field) const {
   if (!n.IsScalar()) fail(n, field + " must be a number");
   double v;
@@ -58,6 +67,39 @@ YAML::Node YamlReader::required(const YAML::Node& map, const std::string& key, c
   YAML::Node v = map[key];
   if (!v) fail(map, what + ": missing '" + key + "'");
   return v;
+}
+
+double YamlReader::real_in(const YAML::Node& n, const std::string& field, double lo, double hi) const {
+  const double v = real(n, field);
+  if (v < lo || v > hi) fail(n, fmt::format("{}: {} is outside [{}, {}]", field, n.Scalar(), lo, hi));
+  return v;
+}
+
+double YamlReader::real_at(const YAML::Node& map, const std::string& key, const std::string& what, double lo,
+                           double hi, std::optional<double> def) const {
+  const YAML::Node n = map[key];
+  if (!n && def) return *def;
+  return real_in(required(map, key, what), what + "." + key, lo, hi);
+}
+
+Eigen::VectorXd YamlReader::reals_at(const YAML::Node& map, const std::string& key, const std::string& what,
+                                     int len, double lo, double hi, std::optional<Eigen::VectorXd> def) const {
+  const YAML::Node n = map[key];
+  if (!n && def) return *def;
+  required(map, key, what);
+  const std::string field = what + "." + key;
+  if (!n.IsSequence()) fail(n, fmt::format("{}: expected a list of {} numbers", field, len));
+  if (static_cast<int>(n.size()) != len) fail(n, fmt::format("{}: expected {} numbers, got {}", field, len, n.size()));
+  Eigen::VectorXd v(len);
+  for (int i = 0; i < len; ++i) v[i] = real_in(n[i], fmt::format("{}[{}]", field, i), lo, hi);
+  return v;
+}
+
+std::string YamlReader::str_at(const YAML::Node& map, const std::string& key, const std::string& what,
+                               std::optional<std::string> def) const {
+  const YAML::Node n = map[key];
+  if (!n && def) return *def;
+  return str(required(map, key, what), what + "." + key);
 }
 
 std::string yaml_quoted(const std::string& s) {

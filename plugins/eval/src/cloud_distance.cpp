@@ -7,14 +7,15 @@
 #include <limits>
 
 #include "cellmap/error.hpp"
-#include "kdtree.hpp"
+#include "cellmap/kit/kdtree.hpp"
 
 namespace cellmap::eval {
 
 std::vector<float> nearest_distances(const std::vector<Eigen::Vector3f>& compared,
                                      const std::vector<Eigen::Vector3f>& reference, int threads,
                                      double max_distance) {
-  const KdTree tree(reference);
+  if (reference.empty()) throw Error("k-d tree: the reference cloud is empty");
+  const kit::KdTree tree(reference);
   // Points outside the overlap are dropped anyway: bounding the search makes them cheap instead of the dearest.
   const float bound = max_distance > 0 ? static_cast<float>(max_distance * max_distance * 1.0001)
                                        : std::numeric_limits<float>::max();
@@ -22,7 +23,7 @@ std::vector<float> nearest_distances(const std::vector<Eigen::Vector3f>& compare
   // Queries in a spatially coherent order (the tree's own) would be faster still, but compared clouds from a
   // scanner or a voxel grid are already mostly coherent.
 #pragma omp parallel for schedule(dynamic, 4096) num_threads(std::max(1, threads))
-  for (long i = 0; i < static_cast<long>(compared.size()); ++i) d[i] = std::sqrt(tree.nearest(compared[i], bound).second);
+  for (long i = 0; i < static_cast<long>(compared.size()); ++i) d[i] = std::sqrt(tree.nearest(compared[i], bound).dist2);
   return d;
 }
 

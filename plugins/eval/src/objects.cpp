@@ -1,11 +1,10 @@
 #include "objects.hpp"
 
-#include <yaml-cpp/yaml.h>
-
 #include <cmath>
 #include <map>
 
 #include "cellmap/error.hpp"
+#include "cellmap/yaml_reader.hpp"
 
 namespace cellmap::eval {
 
@@ -26,74 +25,38 @@ void bounds(const GtSolid& s, Eigen::Vector3d& lo, Eigen::Vector3d& hi) {
   }
 }
 
-namespace {
-struct Where {
-  std::string file;
-  [[noreturn]] void fail(const YAML::Node& n, const std::string& msg) const {
-    const auto m = n.Mark();
-    throw Error(file + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1) + ": " + msg);
-  }
-  Eigen::VectorXd vec(const YAML::Node& map, const std::string& key, int len, const std::string& what) const {
-    const YAML::Node n = map[key];
-    if (!n) fail(map, what + ": missing '" + key + "'");
-    if (!n.IsSequence() || static_cast<int>(n.size()) != len)
-      fail(n, what + "." + key + ": expected " + std::to_string(len) + " numbers");
-    Eigen::VectorXd v(len);
-    for (int i = 0; i < len; ++i) v[i] = num(n[i], what + "." + key);
-    return v;
-  }
-  double num(const YAML::Node& n, const std::string& what) const {
-    try {
-      const double v = n.as<double>();
-      if (!std::isfinite(v)) fail(n, what + ": not a finite number");
-      return v;
-    } catch (const YAML::Exception&) {
-      fail(n, what + ": expected a number");
-    }
-  }
-};
-}  // namespace
-
 std::vector<GtObject> read_objects_yaml(const std::filesystem::path& file, std::string* frame) {
-  const Where w{file.string()};
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(file.string());
-  } catch (const YAML::BadFile&) {
-    throw Error(file.string() + ": cannot open the objects file");
-  } catch (const YAML::ParserException& e) {
-    throw Error(file.string() + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) + ": " + e.msg);
-  }
+  const YamlReader r{file.string()};
+  const YAML::Node root = r.load();
   if (!root.IsMap() || !root["objects"] || !root["objects"].IsSequence())
-    throw Error(file.string() + ": expected a mapping with an 'objects' list");
-  if (frame && root["frame"]) *frame = root["frame"].as<std::string>();
+    r.fail(root, "expected a mapping with an 'objects' list");
+  if (frame && root["frame"]) *frame = r.str(root["frame"], "frame");
+  constexpr double kBig = 1e6;
   std::vector<GtObject> out;
   for (std::size_t i = 0; i < root["objects"].size(); ++i) {
     const YAML::Node o = root["objects"][i];
     const std::string what = "objects[" + std::to_string(i) + "]";
-    if (!o["name"]) w.fail(o, what + ": missing 'name'");
-    GtObject obj{o["name"].as<std::string>(), o["category"] ? o["category"].as<std::string>() : "", {}};
-    if (!o["parts"] || !o["parts"].IsSequence()) w.fail(o, what + ": missing 'parts' list");
-    for (std::size_t k = 0; k < o["parts"].size(); ++k) {
-      const YAML::Node p = o["parts"][k];
+    GtObject obj{r.str_at(o, "name", what), r.str_at(o, "category", what, std::string()), {}};
+    const YAML::Node parts = r.required(o, "parts", what);
+    if (!parts.IsSequence()) r.fail(parts, what + ".parts: expected a list");
+    for (std::size_t k = 0; k < parts.size(); ++k) {
+      const YAML::Node p = parts[k];
       const std::string pw = what + ".parts[" + std::to_string(k) + "]";
-      if (!p["shape"]) w.fail(p, pw + ": missing 'shape'");
-      const std::string shape = p["shape"].as<std::string>();
+      const std::string shape = r.str_at(p, "shape", pw);
       GtSolid s;
-      s.pose.translation() = w.vec(p, "center", 3, pw);
-      const Eigen::VectorXd q = w.vec(p, "quaternion_xyzw", 4, pw);
-      if (std::abs(q.norm() - 1.0) > 1e-3) w.fail(p["quaternion_xyzw"], pw + ".quaternion_xyzw: not a unit quaternion");
+      s.pose.translation() = r.reals_at(p, "center", pw, 3, -kBig, kBig);
+      const Eigen::VectorXd q = r.reals_at(p, "quaternion_xyzw", pw, 4, -1.01, 1.01);
+      if (std::abs(q.norm() - 1.0) > 1e-3) r.fail(p["quaternion_xyzw"], pw + ".quaternion_xyzw: not a unit quaternion");
       s.pose.linear() = Eigen::Quaterniond(q[3], q[0], q[1], q[2]).normalized().toRotationMatrix();
       if (shape == "box") {
-        s.size = w.vec(p, "size", 3, pw);
+        s.size = r.reals_at(p, "size", pw, 3, -kBig, kBig);
       } else if (shape == "cylinder") {
         s.cylinder = true;
-        if (!p["radius"] || !p["height"]) w.fail(p, pw + ": a cylinder needs 'radius' and 'height'");
-        s.size = {w.num(p["radius"], pw + ".radius"), w.num(p["height"], pw + ".height"), 0};
+        s.size = {r.real_at(p, "radius", pw, -kBig, kBig), r.real_at(p, "height", pw, -kBig, kBig), 0};
       } else {
-        w.fail(p["shape"], pw + ".shape: unknown shape '" + shape + "' (expected box or cylinder)");
+        r.fail(p["shape"], pw + ".shape: unknown shape '" + shape + "' (expected box or cylinder)");
       }
-      if ((s.size.head(s.cylinder ? 2 : 3).array() <= 0).any()) w.fail(p, pw + ": sizes must be positive");
+      if ((s.size.head(s.cylinder ? 2 : 3).array() <= 0).any()) r.fail(p, pw + ": sizes must be positive");
       obj.solids.push_back(s);
     }
     out.push_back(std::move(obj));

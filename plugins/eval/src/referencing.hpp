@@ -14,7 +14,4 @@ struct TransformError {
 // truth^-1 * estimate's rotation.
 TransformError transform_error(const Eigen::Isometry3d& estimate, const Eigen::Isometry3d& truth);
 
-// The `matrix` (4 rows of 4) of a pose YAML such as sim.cell's robot_pose.yaml; "file:line:col" errors.
-Eigen::Isometry3d read_pose_yaml(const std::filesystem::path& file);
-
 }  // namespace cellmap::eval

@@ -1,5 +1,6 @@
 #include "referencing_node.hpp"
 
+#include "cellmap/kit/pose_yaml.hpp"
 #include "referencing.hpp"
 
 namespace cellmap::eval {
@@ -28,7 +29,7 @@ void ReferencingNode::run(Context& ctx) {
   const auto truth = ctx.input<RigidTransform>("truth");
   if (truth && truth_file_) throw Error("eval.referencing: give the truth either as the `truth` input or as truth_file, not both");
   if (!truth && !truth_file_) throw Error("eval.referencing: no truth: wire `truth` or set truth_file");
-  Eigen::Isometry3d T = truth ? truth->transform : read_pose_yaml(*truth_file_);
+  Eigen::Isometry3d T = truth ? truth->transform : kit::read_pose_file(*truth_file_);
   if (y_up_) {
     // (x, y, z) -> (x, -z, y), as filter.transform's y_up_to_z_up.
     Eigen::Isometry3d P = Eigen::Isometry3d::Identity();

@@ -10,8 +10,8 @@
 #include <sstream>
 
 #include "cellmap/error.hpp"
+#include "cellmap/kit/pose_yaml.hpp"
 #include "cloud_distance.hpp"
-#include "kdtree.hpp"
 #include "objects.hpp"
 #include "referencing.hpp"
 #include "voxel_eval.hpp"
@@ -48,23 +48,6 @@ void write_ply(const fs::path& f, const std::vector<Eigen::Vector3f>& pts) {
 }
 
 }  // namespace
-
-TEST(KdTree, NearestMatchesBruteForce) {
-  std::mt19937 rng(3);
-  std::uniform_real_distribution<float> u(-1, 1);
-  std::vector<Eigen::Vector3f> ref(3000), q(500);
-  for (auto& p : ref) p = {u(rng), u(rng), u(rng) * 0.1f};
-  for (auto& p : q) p = {u(rng) * 1.5f, u(rng) * 1.5f, u(rng)};
-  const KdTree tree(ref);
-  for (const auto& x : q) {
-    float best = 1e30f;
-    for (const auto& r : ref) best = std::min(best, (r - x).squaredNorm());
-    const auto [i, d2] = tree.nearest(x);
-    ASSERT_FLOAT_EQ(d2, best);
-    ASSERT_FLOAT_EQ((ref[i] - x).squaredNorm(), best);
-  }
-  EXPECT_THROW(KdTree(std::vector<Eigen::Vector3f>{}), Error);
-}
 
 TEST(CloudDistance, PlaneShiftedByOneCentimetre) {
   const auto ref = plane(100, 0.01f, 0.0f);
@@ -273,8 +256,17 @@ TEST(Referencing, MillimetresAndDegrees) {
 
   const fs::path dir = temp_dir("pose");
   std::ofstream(dir / "pose.yaml") << "matrix:\n  - [1, 0, 0, 0.5]\n  - [0, 1, 0, 0]\n  - [0, 0, 1, 0]\n  - [0, 0, 0, 1]\n";
-  EXPECT_NEAR(read_pose_yaml(dir / "pose.yaml").translation().x(), 0.5, 1e-12);
+  EXPECT_NEAR(kit::read_pose_file(dir / "pose.yaml").translation().x(), 0.5, 1e-12);
+  // The same forms robot.seed reads: 16 values are the same matrix as 4 rows.
+  std::ofstream(dir / "flat.yaml") << "matrix: [1, 0, 0, 0.5, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]\n";
+  EXPECT_TRUE(kit::read_pose_file(dir / "flat.yaml").isApprox(kit::read_pose_file(dir / "pose.yaml"), 0));
   std::ofstream(dir / "bad.yaml") << "matrix:\n  - [1, 0, 0]\n";
-  EXPECT_THROW(read_pose_yaml(dir / "bad.yaml"), Error);
+  const std::string bad = (dir / "bad.yaml").string();
+  try {
+    kit::read_pose_file(dir / "bad.yaml");
+    ADD_FAILURE() << "a 1-row matrix was read";
+  } catch (const Error& e) {
+    EXPECT_STREQ(e.what(), (bad + ":2:3: matrix: expected 4 rows or 16 values, got 1").c_str());
+  }
   fs::remove_all(dir);
 }

@@ -22,7 +22,7 @@ struct IcpResult {
 };
 
 // Point-to-plane ICP of camera-frame points against the map, starting from `initial` (the device pose).
-// Sums are formed in fixed blocks and added in order, so the result does not depend on the thread count.
+// The sums are kit::accumulate's, so the result does not depend on the thread count.
 IcpResult point_to_plane_icp(const std::vector<Eigen::Vector3f>& source, const Eigen::Isometry3d& initial,
                              const VoxelMap& map, const IcpOptions& options, int threads);
 

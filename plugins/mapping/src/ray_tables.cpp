@@ -7,7 +7,6 @@
 #include <fstream>
 
 #include "cellmap/error.hpp"
-#include "cellmap/types/transform.hpp"
 #include "image_io.hpp"
 
 namespace cellmap::mapping {
@@ -59,29 +58,6 @@ void write_lut(const std::filesystem::path& file, const std::vector<Eigen::Vecto
   std::ofstream out(file, std::ios::binary);
   for (const auto& r : rays) out.write(reinterpret_cast<const char*>(r.data()), 3 * sizeof(float));
   if (!out) throw Error(file.string() + ": write failed");
-}
-
-Hl2ssCalibration read_hl2ss_calibration(const std::filesystem::path& folder, int width, int height) {
-  Hl2ssCalibration c;
-  c.width = width;
-  c.height = height;
-  const std::size_t n = static_cast<std::size_t>(width) * height;
-  const auto xy = read_floats(folder / "uv2xy.bin", (folder / "uv2xy.bin").string(), 2 * n,
-                              fmt::format("{}x{}x2 float32", height, width));
-  c.rays.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const Eigen::Vector3f r(xy[2 * i], xy[2 * i + 1], 1.0f);
-    c.rays[i] = r.allFinite() ? Eigen::Vector3f(r.normalized()) : Eigen::Vector3f::Zero();
-  }
-  const auto scale = read_floats(folder / "scale.bin", (folder / "scale.bin").string(), 1, "one float32");
-  if (!(scale[0] > 0) || !std::isfinite(scale[0]))
-    throw Error(fmt::format("{}: depth scale {} is not positive", (folder / "scale.bin").string(), scale[0]));
-  c.depth_scale = 1.0 / scale[0];
-  const auto e = read_floats(folder / "extrinsics.bin", (folder / "extrinsics.bin").string(), 16, "4x4 float32");
-  Eigen::Matrix4d stored;
-  for (int k = 0; k < 16; ++k) stored(k / 4, k % 4) = e[k];
-  c.rig_to_camera = checked_rigid(stored.transpose(), (folder / "extrinsics.bin").string());
-  return c;
 }
 
 }  // namespace cellmap::mapping

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "cellmap/kit/hl2ss_calibration.hpp"
+
 namespace cellmap::mapping {
 
 // A z-depth pinhole camera in pixels; the defaults are the Kinect v1's (TUM, Redwood).
@@ -22,16 +24,8 @@ std::vector<Eigen::Vector3f> read_lut(const std::filesystem::path& file, const s
                                       int height);
 void write_lut(const std::filesystem::path& file, const std::vector<Eigen::Vector3f>& rays);
 
-// hl2ss calibration folder of one Research Mode depth camera.
-struct Hl2ssCalibration {
-  int width = 0;
-  int height = 0;
-  std::vector<Eigen::Vector3f> rays;  // normalize([x, y, 1]) from uv2xy.bin
-  double depth_scale = 0.001;         // metres per unit: 1 / scale.bin
-  Eigen::Isometry3d rig_to_camera = Eigen::Isometry3d::Identity();  // extrinsics.bin, transposed to column form
-};
-// uv2xy.bin is height x width x 2 float32; scale.bin one float32; extrinsics.bin 4x4 float32 stored in the
-// row-vector convention (p_cam^T = p_rig^T * E), so the column-form rig-to-camera matrix is E^T.
-Hl2ssCalibration read_hl2ss_calibration(const std::filesystem::path& folder, int width, int height);
+// hl2ss calibration folders are read by the kit's reader.
+using kit::Hl2ssCalibration;
+using kit::read_hl2ss_calibration;
 
 }  // namespace cellmap::mapping

@@ -2,9 +2,11 @@
 #include <Eigen/Geometry>
 #include <vector>
 
-#include "kdtree.hpp"
+#include "cellmap/kit/kdtree.hpp"
 
 namespace cellmap::robot {
+
+using kit::KdTree;
 
 // The robot cloud (base frame) with its normals and a k-d tree over it: the fixed side of every fit.
 struct ModelIndex {
@@ -31,7 +33,8 @@ struct CoarseResult {
 };
 
 // Robust point-to-plane ICP of `source` (map points) onto the model, from `init` (base_from_map), with a
-// shrinking correspondence bound and Cauchy weights scaled to it.
+// shrinking correspondence bound and Cauchy weights scaled to it. The sums are kit::accumulate's, so the result
+// is the same to the bit for any `threads`.
 CoarseResult coarse_icp(const std::vector<Eigen::Vector3f>& source, const ModelIndex& model,
                         const Eigen::Isometry3d& init, const CoarseOptions& opt);
 

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "pose_io.hpp"
+#include "cellmap/kit/pose_yaml.hpp"
 
 namespace cellmap::robot {
 
@@ -36,20 +36,20 @@ SeedNode::SeedNode(const Params& p)
   if (p.has("rpy") && p.has("quaternion")) throw ParamError("quaternion", "set either 'rpy' or 'quaternion'");
   if (p.has("quaternion")) {
     try {
-      pose_ = pose_from_quaternion(xyz, p.get<std::vector<double>>("quaternion"), "quaternion");
+      pose_ = kit::pose_from_quaternion(xyz, p.get<std::vector<double>>("quaternion"), "quaternion");
     } catch (const ParamError&) {
       throw;
     } catch (const Error& e) {
       throw ParamError("quaternion", e.what());
     }
   } else {
-    pose_ = pose_from_rpy(xyz, p.get<std::vector<double>>("rpy"));
+    pose_ = kit::pose_from_rpy(xyz, p.get<std::vector<double>>("rpy"));
   }
 }
 
 void SeedNode::run(Context& ctx) {
   auto out = std::make_shared<RigidTransform>();
-  out->transform = file_.empty() ? pose_ : read_pose_file(file_);
+  out->transform = file_.empty() ? pose_ : kit::read_pose_file(file_);
   out->source_frame = base_frame_;
   out->target_frame = map_frame_;
   const Eigen::Vector3d t = out->transform.translation();

@@ -1,6 +1,6 @@
 #include "self_filter.hpp"
 
-#include "kdtree.hpp"
+#include "icp.hpp"
 #include "shapes.hpp"
 
 namespace cellmap::robot {

@@ -5,7 +5,7 @@
 
 #include "cellmap/types/occupancy.hpp"
 #include "clear_self_node.hpp"
-#include "pose_io.hpp"
+#include "cellmap/kit/pose_yaml.hpp"
 #include "pose_writer.hpp"
 #include "self_volume.hpp"
 #include "synthetic_cell.hpp"
@@ -13,6 +13,9 @@
 
 namespace cellmap::robot::test {
 namespace {
+using kit::pose_from_quaternion;
+using kit::pose_from_rpy;
+using kit::read_pose_file;
 namespace fs = std::filesystem;
 
 Eigen::Isometry3d some_pose() {

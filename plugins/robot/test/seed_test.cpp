@@ -2,12 +2,15 @@
 
 #include <fstream>
 
-#include "pose_io.hpp"
+#include "cellmap/kit/pose_yaml.hpp"
 #include "seed_node.hpp"
 #include "test_context.hpp"
 
 namespace cellmap::robot::test {
 namespace {
+using kit::pose_from_quaternion;
+using kit::pose_from_rpy;
+using kit::read_pose_file;
 namespace fs = std::filesystem;
 
 fs::path write(const std::string& name, const std::string& text) {
@@ -63,17 +66,17 @@ TEST(Seed, ReadsMatrixYamlAndQuaternionJson) {
 TEST(Seed, NonRigidOrBrokenFilesAreErrors) {
   const auto scaled = write("scaled.yaml", "matrix: [[2, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]\n");
   auto msg = error_of([&] { read_pose_file(scaled); });
-  EXPECT_NE(msg.find(scaled.string() + ": matrix: not a rigid transform"), std::string::npos) << msg;
+  EXPECT_NE(msg.find(scaled.string() + ":1:9: matrix: not a rigid transform"), std::string::npos) << msg;
   const auto quat = write("q.yaml", "position: [0, 0, 0]\norientation: [0, 0, 0.5, 0.5]\n");
   msg = error_of([&] { read_pose_file(quat); });
-  EXPECT_NE(msg.find(quat.string() + ": line 2: orientation"), std::string::npos) << msg;
+  EXPECT_NE(msg.find(quat.string() + ":2:14: orientation"), std::string::npos) << msg;
   EXPECT_NE(msg.find("not unit"), std::string::npos) << msg;
   const auto rows = write("rows.yaml", "matrix:\n  - [1, 0, 0, 0]\n  - [0, 1, 0]\n  - [0, 0, 1, 0]\n  - [0, 0, 0, 1]\n");
   msg = error_of([&] { read_pose_file(rows); });
-  EXPECT_NE(msg.find(rows.string() + ": line 3: matrix row 2: expected 4 values, got 3"), std::string::npos) << msg;
+  EXPECT_NE(msg.find(rows.string() + ":3:5: matrix row 2: expected 4 values, got 3"), std::string::npos) << msg;
   const auto text = write("nan.json", "{\"position\": [0, \"x\", 0], \"orientation\": [0, 0, 0, 1]}");
   msg = error_of([&] { read_pose_file(text); });
-  EXPECT_NE(msg.find("position: 'x' is not a finite number"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("position must be a finite number, got 'x'"), std::string::npos) << msg;
   const auto skew = write("skew.yaml", "matrix: [[1, 0.1, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]\n");
   msg = error_of([&] { read_pose_file(skew); });
   EXPECT_NE(msg.find("not a rigid transform"), std::string::npos) << msg;

@@ -10,108 +10,24 @@
 #include <sstream>
 
 #include "cellmap/error.hpp"
+#include "cellmap/yaml_reader.hpp"
 
 namespace cellmap::sim {
 namespace {
 
 constexpr double kDeg = M_PI / 180.0;
 
-class Reader {
- public:
-  explicit Reader(std::string file) : file_(std::move(file)) {}
-
-  [[noreturn]] void fail(const YAML::Node& n, const std::string& msg) const {
-    const auto m = n.Mark();
-    std::ostringstream s;
-    s << file_;
-    if (m.line >= 0) s << ':' << m.line + 1 << ':' << m.column + 1;
-    s << ": " << msg;
-    throw Error(s.str());
-  }
-  std::string where(const YAML::Node& n) const {
-    const auto m = n.Mark();
-    return file_ + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1);
-  }
-
-  void keys(const YAML::Node& map, const std::string& what, const std::set<std::string>& allowed) const {
-    if (!map.IsMap()) fail(map, what + ": expected a mapping");
-    for (auto it = map.begin(); it != map.end(); ++it) {
-      const auto k = it->first.as<std::string>();
-      if (!allowed.count(k)) {
-        std::string list;
-        for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-        fail(it->first, what + ": unknown key '" + k + "' (expected one of: " + list + ")");
-      }
-    }
-  }
-
-  double real(const YAML::Node& map, const std::string& key, const std::string& what, double lo, double hi,
-              std::optional<double> def = std::nullopt) const {
-    const YAML::Node n = map[key];
-    if (!n) {
-      if (def) return *def;
-      fail(map, what + ": missing '" + key + "'");
-    }
-    return check_real(n, what + "." + key, lo, hi);
-  }
-
-  double check_real(const YAML::Node& n, const std::string& what, double lo, double hi) const {
-    double v = 0;
-    if (!n.IsScalar()) fail(n, what + ": expected a number");
-    try {
-      v = n.as<double>();
-    } catch (const YAML::Exception&) {
-      fail(n, what + ": expected a number, got '" + n.Scalar() + "'");
-    }
-    if (!std::isfinite(v) || v < lo || v > hi) {
-      std::ostringstream s;
-      s << what << ": " << n.Scalar() << " is outside [" << lo << ", " << hi << "]";
-      fail(n, s.str());
-    }
-    return v;
-  }
-
-  Eigen::VectorXd vec(const YAML::Node& map, const std::string& key, const std::string& what, int len,
-                      double lo, double hi, std::optional<Eigen::VectorXd> def = std::nullopt) const {
-    const YAML::Node n = map[key];
-    if (!n) {
-      if (def) return *def;
-      fail(map, what + ": missing '" + key + "'");
-    }
-    if (!n.IsSequence()) fail(n, what + "." + key + ": expected a list of " + std::to_string(len) + " numbers");
-    if (static_cast<int>(n.size()) != len)
-      fail(n, what + "." + key + ": expected " + std::to_string(len) + " numbers, got " + std::to_string(n.size()));
-    Eigen::VectorXd v(len);
-    for (int i = 0; i < len; ++i) v[i] = check_real(n[i], what + "." + key + "[" + std::to_string(i) + "]", lo, hi);
-    return v;
-  }
-
-  std::string str(const YAML::Node& map, const std::string& key, const std::string& what,
-                  std::optional<std::string> def = std::nullopt) const {
-    const YAML::Node n = map[key];
-    if (!n) {
-      if (def) return *def;
-      fail(map, what + ": missing '" + key + "'");
-    }
-    if (!n.IsScalar()) fail(n, what + "." + key + ": expected a string");
-    return n.Scalar();
-  }
-
-  // rpy (degrees, three values) or yaw (degrees); rpy wins when both are given is refused.
-  Eigen::Matrix3d rotation(const YAML::Node& map, const std::string& what) const {
-    if (map["rpy"] && map["yaw"]) fail(map["yaw"], what + ": give either 'rpy' or 'yaw', not both");
-    Eigen::Vector3d rpy = Eigen::Vector3d::Zero();
-    if (map["rpy"]) rpy = vec(map, "rpy", what, 3, -360, 360);
-    if (map["yaw"]) rpy.z() = real(map, "yaw", what, -360, 360);
-    rpy *= kDeg;
-    return (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
-            Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
-        .toRotationMatrix();
-  }
-
- private:
-  std::string file_;
-};
+// rpy (degrees, three values) or yaw (degrees); both at once is refused.
+Eigen::Matrix3d rotation(const YamlReader& r, const YAML::Node& map, const std::string& what) {
+  if (map["rpy"] && map["yaw"]) r.fail(map["yaw"], what + ": give either 'rpy' or 'yaw', not both");
+  Eigen::Vector3d rpy = Eigen::Vector3d::Zero();
+  if (map["rpy"]) rpy = r.reals_at(map, "rpy", what, 3, -360, 360);
+  if (map["yaw"]) rpy.z() = r.real_at(map, "yaw", what, -360, 360);
+  rpy *= kDeg;
+  return (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
+          Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
+      .toRotationMatrix();
+}
 
 Solid box(const Eigen::Vector3d& centre, const Eigen::Matrix3d& R, const Eigen::Vector3d& size) {
   Solid s;
@@ -127,19 +43,13 @@ constexpr double kBig = 100.0;
 }  // namespace
 
 CellDescription parse_cell(const std::string& text, const std::string& file) {
-  Reader r(file);
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    throw Error(file + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
-                ": YAML syntax error: " + e.msg);
-  }
+  const YamlReader r{file};
+  const YAML::Node root = r.parse(text);
   if (!root || root.IsNull()) throw Error(file + ": the cell description is empty");
-  r.keys(root, "cell", {"name", "floor", "walls", "tables", "objects", "robot"});
+  r.only_keys(root, {"name", "floor", "walls", "tables", "objects", "robot"}, "cell");
   CellDescription cell;
   cell.file = file;
-  cell.name = r.str(root, "name", "cell", std::string("cell"));
+  cell.name = r.str_at(root, "name", "cell", std::string("cell"));
   std::set<std::string> names;
   auto add = [&](SceneObject o, const YAML::Node& at) {
     if (!names.insert(o.name).second) r.fail(at, "object name '" + o.name + "' is used twice");
@@ -148,19 +58,19 @@ CellDescription parse_cell(const std::string& text, const std::string& file) {
 
   if (!root["floor"]) r.fail(root, "cell: missing 'floor'");
   const YAML::Node fl = root["floor"];
-  r.keys(fl, "floor", {"size", "thickness", "center"});
-  const Eigen::Vector2d fsize = r.vec(fl, "size", "floor", 2, 0.5, kBig);
-  const double fth = r.real(fl, "thickness", "floor", 0.001, 1.0, 0.05);
-  const Eigen::Vector2d fc = r.vec(fl, "center", "floor", 2, -kBig, kBig, Eigen::VectorXd(Eigen::Vector2d::Zero()));
+  r.only_keys(fl, {"size", "thickness", "center"}, "floor");
+  const Eigen::Vector2d fsize = r.reals_at(fl, "size", "floor", 2, 0.5, kBig);
+  const double fth = r.real_at(fl, "thickness", "floor", 0.001, 1.0, 0.05);
+  const Eigen::Vector2d fc = r.reals_at(fl, "center", "floor", 2, -kBig, kBig, Eigen::VectorXd(Eigen::Vector2d::Zero()));
   SceneObject floor{"floor", "floor", {box({fc.x(), fc.y(), -fth / 2}, Eigen::Matrix3d::Identity(), {fsize.x(), fsize.y(), fth})}};
   cell.floor.extend(Eigen::Vector3d(fc.x() - fsize.x() / 2, fc.y() - fsize.y() / 2, 0));
   cell.floor.extend(Eigen::Vector3d(fc.x() + fsize.x() / 2, fc.y() + fsize.y() / 2, 0));
   add(floor, fl);
 
   if (const YAML::Node w = root["walls"]) {
-    r.keys(w, "walls", {"height", "thickness", "sides"});
-    const double h = r.real(w, "height", "walls", 0.1, 20, 2.5);
-    const double t = r.real(w, "thickness", "walls", 0.01, 2, 0.1);
+    r.only_keys(w, {"height", "thickness", "sides"}, "walls");
+    const double h = r.real_at(w, "height", "walls", 0.1, 20, 2.5);
+    const double t = r.real_at(w, "thickness", "walls", 0.01, 2, 0.1);
     const YAML::Node sides = w["sides"];
     if (!sides || !sides.IsSequence()) r.fail(sides ? sides : w, "walls.sides: expected a list of x_min, x_max, y_min, y_max");
     const auto& lo = cell.floor.min;
@@ -188,13 +98,13 @@ CellDescription parse_cell(const std::string& text, const std::string& file) {
     for (std::size_t i = 0; i < ts.size(); ++i) {
       const YAML::Node t = ts[i];
       const std::string what = "tables[" + std::to_string(i) + "]";
-      r.keys(t, what, {"name", "position", "size", "top_thickness", "leg_width", "yaw", "rpy"});
-      const std::string name = r.str(t, "name", what, "table" + (i ? std::to_string(i) : std::string()));
-      const Eigen::Vector3d p = r.vec(t, "position", what, 3, -kBig, kBig);
-      const Eigen::Vector3d sz = r.vec(t, "size", what, 3, 0.05, 10);
-      const double top = r.real(t, "top_thickness", what, 0.005, sz.z(), std::min(0.04, sz.z()));
-      const double leg = r.real(t, "leg_width", what, 0.005, std::min(sz.x(), sz.y()) / 2, std::min(0.05, std::min(sz.x(), sz.y()) / 2));
-      const Eigen::Matrix3d R = r.rotation(t, what);
+      r.only_keys(t, {"name", "position", "size", "top_thickness", "leg_width", "yaw", "rpy"}, what);
+      const std::string name = r.str_at(t, "name", what, "table" + (i ? std::to_string(i) : std::string()));
+      const Eigen::Vector3d p = r.reals_at(t, "position", what, 3, -kBig, kBig);
+      const Eigen::Vector3d sz = r.reals_at(t, "size", what, 3, 0.05, 10);
+      const double top = r.real_at(t, "top_thickness", what, 0.005, sz.z(), std::min(0.04, sz.z()));
+      const double leg = r.real_at(t, "leg_width", what, 0.005, std::min(sz.x(), sz.y()) / 2, std::min(0.05, std::min(sz.x(), sz.y()) / 2));
+      const Eigen::Matrix3d R = rotation(r, t, what);
       Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
       T.linear() = R;
       T.translation() = p;
@@ -217,28 +127,28 @@ CellDescription parse_cell(const std::string& text, const std::string& file) {
       const YAML::Node o = os[i];
       const std::string what = "objects[" + std::to_string(i) + "]";
       if (!o.IsMap()) r.fail(o, what + ": expected a mapping");
-      const std::string type = r.str(o, "type", what);
-      const std::string name = r.str(o, "name", what, type + std::to_string(i));
+      const std::string type = r.str_at(o, "type", what);
+      const std::string name = r.str_at(o, "name", what, type + std::to_string(i));
       double base_z = 0;
       if (o["on"]) {
-        const std::string on = r.str(o, "on", what);
+        const std::string on = r.str_at(o, "on", what);
         auto it = tops.find(on);
         if (it == tops.end()) r.fail(o["on"], what + ".on: no table named '" + on + "' (tables come before objects)");
         base_z = it->second;
       }
       SceneObject obj{name, type, {}};
       if (type == "box" || type == "cylinder") {
-        r.keys(o, what, type == "box" ? std::set<std::string>{"type", "name", "on", "position", "size", "yaw", "rpy"}
-                                      : std::set<std::string>{"type", "name", "on", "position", "radius", "height", "yaw", "rpy"});
-        Eigen::Vector3d p = r.vec(o, "position", what, 3, -kBig, kBig);
+        r.only_keys(o, type == "box" ? std::set<std::string>{"type", "name", "on", "position", "size", "yaw", "rpy"}
+                                      : std::set<std::string>{"type", "name", "on", "position", "radius", "height", "yaw", "rpy"}, what);
+        Eigen::Vector3d p = r.reals_at(o, "position", what, 3, -kBig, kBig);
         p.z() += base_z;
-        const Eigen::Matrix3d R = r.rotation(o, what);
+        const Eigen::Matrix3d R = rotation(r, o, what);
         // position is the centre of the bottom face, so objects rest on what they stand on whatever their rotation
         if (type == "box") {
-          const Eigen::Vector3d sz = r.vec(o, "size", what, 3, 0.001, 20);
+          const Eigen::Vector3d sz = r.reals_at(o, "size", what, 3, 0.001, 20);
           obj.parts.push_back(box(p + R * Eigen::Vector3d(0, 0, sz.z() / 2), R, sz));
         } else {
-          const double rad = r.real(o, "radius", what, 0.001, 10), h = r.real(o, "height", what, 0.001, 20);
+          const double rad = r.real_at(o, "radius", what, 0.001, 10), h = r.real_at(o, "height", what, 0.001, 20);
           Solid s;
           s.kind = Solid::Kind::Cylinder;
           s.pose.linear() = R;
@@ -247,11 +157,11 @@ CellDescription parse_cell(const std::string& text, const std::string& file) {
           obj.parts.push_back(s);
         }
       } else if (type == "bar") {
-        r.keys(o, what, {"type", "name", "on", "from", "to", "width"});
-        Eigen::Vector3d a = r.vec(o, "from", what, 3, -kBig, kBig), b = r.vec(o, "to", what, 3, -kBig, kBig);
+        r.only_keys(o, {"type", "name", "on", "from", "to", "width"}, what);
+        Eigen::Vector3d a = r.reals_at(o, "from", what, 3, -kBig, kBig), b = r.reals_at(o, "to", what, 3, -kBig, kBig);
         a.z() += base_z;
         b.z() += base_z;
-        const double w = r.real(o, "width", what, 0.001, 1, 0.03);
+        const double w = r.real_at(o, "width", what, 0.001, 1, 0.03);
         const Eigen::Vector3d axis = b - a;
         if (axis.norm() < 1e-3) r.fail(o["to"], what + ": 'from' and 'to' are the same point");
         // The bar's x axis runs from -> to; its y axis stays horizontal so the square section does not roll.
@@ -270,11 +180,11 @@ CellDescription parse_cell(const std::string& text, const std::string& file) {
   }
 
   if (const YAML::Node rb = root["robot"]) {
-    r.keys(rb, "robot", {"position", "yaw", "rpy"});
+    r.only_keys(rb, {"position", "yaw", "rpy"}, "robot");
     cell.has_robot = true;
     cell.robot_where = r.where(rb);
-    cell.cell_from_base.linear() = r.rotation(rb, "robot");
-    cell.cell_from_base.translation() = r.vec(rb, "position", "robot", 3, -kBig, kBig);
+    cell.cell_from_base.linear() = rotation(r, rb, "robot");
+    cell.cell_from_base.translation() = r.reals_at(rb, "position", "robot", 3, -kBig, kBig);
   }
   return cell;
 }

@@ -15,8 +15,7 @@ struct RayTable {
   double max_angle = 0;  // widest ray's angle from the optical axis, radians
 };
 
-// Reads hl2ss's calibration folder: uv2xy.bin (288x320x2 float32 unit-plane x,y) and, when present,
-// extrinsics.bin (4x4 float32, row-vector convention, rig to camera).
+// Reads hl2ss's calibration folder (kit::read_hl2ss_calibration): uv2xy.bin and, when present, extrinsics.bin.
 RayTable load_ray_table(const std::filesystem::path& folder);
 // A distortion-free stand-in with the real device's intrinsics (fx 174.3, fy 181.2, cx 163.8, cy 171.1).
 RayTable pinhole_ray_table();

@@ -1,0 +1,61 @@
+#include "cellmap/kit/hl2ss_calibration.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <fstream>
+
+#include "cellmap/error.hpp"
+#include "cellmap/types/transform.hpp"
+
+namespace cellmap::kit {
+namespace {
+
+std::vector<float> read_floats(const std::filesystem::path& file, std::size_t expect, const std::string& layout) {
+  const std::string what = file.string();
+  std::ifstream in(file, std::ios::binary | std::ios::ate);
+  if (!in) throw Error(what + ": cannot open");
+  const auto bytes = static_cast<std::size_t>(in.tellg());
+  if (bytes != expect * sizeof(float))
+    throw Error(fmt::format("{}: {} bytes, expected {} ({})", what, bytes, expect * sizeof(float), layout));
+  std::vector<float> v(expect);
+  in.seekg(0);
+  if (!in.read(reinterpret_cast<char*>(v.data()), static_cast<std::streamsize>(bytes)))
+    throw Error(what + ": read failed");
+  return v;
+}
+
+}  // namespace
+
+Hl2ssCalibration read_hl2ss_calibration(const std::filesystem::path& folder, int width, int height,
+                                        bool optional_extras) {
+  Hl2ssCalibration c;
+  c.width = width;
+  c.height = height;
+  const std::size_t n = static_cast<std::size_t>(width) * height;
+  const auto xy = read_floats(folder / "uv2xy.bin", 2 * n, fmt::format("{}x{}x2 float32", height, width));
+  c.rays.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector3f r(xy[2 * i], xy[2 * i + 1], 1.0f);
+    c.rays[i] = r.allFinite() ? Eigen::Vector3f(r.normalized()) : Eigen::Vector3f::Zero();
+  }
+  const auto scale_file = folder / "scale.bin";
+  if (!optional_extras || std::filesystem::exists(scale_file)) {
+    const auto scale = read_floats(scale_file, 1, "one float32");
+    if (!(scale[0] > 0) || !std::isfinite(scale[0]))
+      throw Error(fmt::format("{}: depth scale {} is not positive", scale_file.string(), scale[0]));
+    c.has_scale = true;
+    c.depth_scale = 1.0 / scale[0];
+  }
+  const auto extrinsics_file = folder / "extrinsics.bin";
+  if (!optional_extras || std::filesystem::exists(extrinsics_file)) {
+    const auto e = read_floats(extrinsics_file, 16, "4x4 float32");
+    Eigen::Matrix4d stored;
+    for (int k = 0; k < 16; ++k) stored(k / 4, k % 4) = e[k];
+    c.has_extrinsics = true;
+    c.rig_to_camera = checked_rigid(stored.transpose(), extrinsics_file.string());
+  }
+  return c;
+}
+
+}  // namespace cellmap::kit
