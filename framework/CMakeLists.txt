@@ -29,7 +29,7 @@ set_target_properties(cellmap_engine PROPERTIES VERSION ${PROJECT_VERSION} SOVER
 
 install(TARGETS cellmap_sdk cellmap_engine EXPORT cellmapTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(DIRECTORY sdk/include/cellmap DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY sdk/include/cellmap engine/include/cellmap DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT cellmapTargets NAMESPACE cellmap:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/cellmap)
 include(CMakePackageConfigHelpers)
 configure_package_config_file(cmake/cellmapConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/cellmapConfig.cmake
@@ -40,6 +40,7 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/cellmapConfig.cmake ${CMAKE_CURRENT_BI
   cmake/cellmap_plugin.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/cellmap)
 
 add_subdirectory(kit)
+add_subdirectory(testing)
 
 if(CELLMAP_BUILD_TESTS)
   add_subdirectory(test)

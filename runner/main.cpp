@@ -16,16 +16,10 @@
 namespace fs = std::filesystem;
 using cellmap::engine::Engine;
 
-namespace cellmap::engine {
-// Defined in the executor: seen by running nodes through Context.
-extern std::atomic<bool> g_cancel;
-std::vector<fs::path> plugin_search_path(const std::vector<fs::path>& explicit_dirs);
-}  // namespace cellmap::engine
-
 namespace {
 
 void on_signal(int) {
-  if (cellmap::engine::g_cancel.exchange(true)) _exit(cellmap::engine::kExitInterrupted);
+  if (cellmap::engine::request_cancel()) _exit(cellmap::engine::kExitInterrupted);
   const char msg[] = "\ninterrupt: stopping after the running nodes; press again to abort\n";
   (void)!write(STDERR_FILENO, msg, sizeof msg - 1);
 }
@@ -128,8 +122,14 @@ int main(int argc, char** argv) {
   spdlog::set_level(verbose ? spdlog::level::debug : quiet ? spdlog::level::warn : spdlog::level::info);
 
   std::vector<fs::path> explicit_dirs(plugin_paths.begin(), plugin_paths.end());
+  // Fixtures run in child runners: the parent loads no plugin.
+  if (check->parsed()) {
+    std::error_code ec;
+    const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+    return Engine::check(check_dir, ec ? fs::path(argv[0]) : self, explicit_dirs, jobs, std::cout);
+  }
   Engine engine(cellmap::engine::plugin_search_path(explicit_dirs));
-  if (!check->parsed() && !plugins->parsed())
+  if (!plugins->parsed())
     for (const auto& w : engine.load_warnings()) spdlog::warn("{}", w);
 
   std::signal(SIGINT, on_signal);
@@ -160,11 +160,6 @@ int main(int argc, char** argv) {
     if (plugins->parsed()) return engine.list_plugins(std::cout, std::cerr);
     if (describe->parsed()) return engine.describe(type, std::cout, std::cerr);
     if (schema->parsed()) return engine.schema(std::cout);
-    if (check->parsed()) {
-      std::error_code ec;
-      const fs::path self = fs::read_symlink("/proc/self/exe", ec);
-      return engine.check(check_dir, ec ? fs::path(argv[0]) : self, explicit_dirs, jobs, std::cout);
-    }
   } catch (const CLI::ValidationError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return cellmap::engine::kExitInvalid;

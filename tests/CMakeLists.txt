@@ -5,6 +5,11 @@ cellmap_add_fixtures(framework.graphs ${CMAKE_CURRENT_SOURCE_DIR}/graphs)
 add_test(NAME sdk.out_of_tree_plugin
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sdk/out_of_tree_plugin.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(sdk.out_of_tree_plugin PROPERTIES TIMEOUT 300)
+# A node missing spec(), its constructor or run() is one readable compile error from Registry::add<T>.
+get_target_property(cellmap_eigen_include Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
+add_test(NAME sdk.registry_asserts
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sdk/registry_asserts.sh ${CMAKE_CXX_COMPILER}
+    ${PROJECT_SOURCE_DIR}/framework/sdk/include -I${cellmap_eigen_include} -DSPDLOG_FMT_EXTERNAL)
 
 # The demo's graphs end to end, and their files opened by OctoMap's and PCL's own tools.
 add_test(NAME demo.outputs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/demo/demo_outputs.sh $<TARGET_FILE:cellmap> ${PROJECT_SOURCE_DIR})

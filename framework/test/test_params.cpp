@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "cellmap/engine/suggest.hpp"
+#include "suggest.hpp"
 #include "cellmap/params.hpp"
 
 using namespace cellmap;

@@ -4,7 +4,7 @@
 #include <ostream>
 
 #include "cellmap/engine/engine.hpp"
-#include "cellmap/engine/suggest.hpp"
+#include "suggest.hpp"
 #include "registry.hpp"
 
 namespace cellmap::engine {

@@ -18,6 +18,8 @@ namespace cellmap::engine {
 
 std::atomic<bool> g_cancel{false};
 
+bool request_cancel() noexcept { return g_cancel.exchange(true); }
+
 namespace {
 
 using Clock = std::chrono::steady_clock;

@@ -194,7 +194,7 @@ Outcome run_fixture(const fs::path& fixture, const fs::path& runner, const std::
 }  // namespace
 
 int Engine::check(const fs::path& dir, const fs::path& runner, const std::vector<fs::path>& plugin_dirs, int jobs,
-                  std::ostream& out) const {
+                  std::ostream& out) {
   std::vector<fs::path> fixtures;
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) {

@@ -7,7 +7,7 @@
 #include <set>
 #include <sstream>
 
-#include "cellmap/engine/suggest.hpp"
+#include "suggest.hpp"
 #include "graph.hpp"
 #include "yaml_util.hpp"
 

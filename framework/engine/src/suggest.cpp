@@ -1,4 +1,4 @@
-#include "cellmap/engine/suggest.hpp"
+#include "suggest.hpp"
 
 #include <algorithm>
 

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <map>
 
-#include "cellmap/engine/suggest.hpp"
+#include "suggest.hpp"
 #include "cellmap/real_text.hpp"
 #include "plan.hpp"
 #include "yaml_util.hpp"
@@ -176,7 +176,74 @@ class ParamConverter {
   const GraphNode& node_;
 };
 
+// The parameter part of validation for one node: unknown names, conversion and ranges, required values, output
+// defaults. Shared by make_plan and convert_params, so a test's node gets what a graph's does.
+std::map<std::string, ParamValue> convert_node_params(const GraphNode& n, const std::vector<ParamSpec>& specs,
+                                                      const PlanOptions& opt, Diagnostics& diag,
+                                                      std::vector<FileParam>* inputs, std::vector<FileParam>* outputs) {
+  std::map<std::string, ParamValue> values;
+  std::vector<std::string> names;
+  for (const auto& s : specs) names.push_back(s.name);
+  ParamConverter conv(diag, n);
+  for (const auto& [name, raw] : n.params) {
+    // A structured binding cannot be captured before C++20 (clang refuses it): compare through a reference.
+    const std::string& key = name;
+    auto it = std::find_if(specs.begin(), specs.end(), [&](const ParamSpec& s) { return s.name == key; });
+    if (it == specs.end()) {
+      diag.error(n.param_key_where.at(name), fmt::format("unknown parameter '{}' for {}{}", name, n.type,
+                                                         did_you_mean(name, names)));
+      continue;
+    }
+    if (auto v = conv.convert(*it, raw, opt)) {
+      values[name] = *v;
+      if (it->type == ParamType::InputPath) inputs->push_back({name, std::get<std::string>(*v)});
+      if (it->type == ParamType::OutputPath) outputs->push_back({name, std::get<std::string>(*v)});
+    }
+  }
+  for (const auto& s : specs) {
+    if (s.required && !n.params.count(s.name))
+      diag.error(n.where, fmt::format("required parameter '{}' of {} is not set", s.name, node_label(n)));
+    if (s.type == ParamType::OutputPath && !n.params.count(s.name) && s.default_value) {
+      auto p = (opt.out_dir / std::get<std::string>(*s.default_value)).lexically_normal();
+      values[s.name] = ParamValue(p.string());
+      outputs->push_back({s.name, p});
+    }
+  }
+  return values;
+}
+
 }  // namespace
+
+std::map<std::string, ParamValue> convert_params(const NodeSpec& spec, const std::string& yaml,
+                                                 const fs::path& base_dir, const fs::path& out_dir) {
+  const std::string file = "<params of " + spec.type + ">";
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml);
+  } catch (const YAML::Exception& e) {
+    throw Error(fmt::format("{}:{}:{}: {}", file, e.mark.line + 1, e.mark.column + 1, e.msg));
+  }
+  auto at = [&](const YAML::Node& x) { return Location{file, x.Mark().line + 1, x.Mark().column + 1}; };
+  GraphNode n;
+  n.id = "test";
+  n.type = spec.type;
+  n.where = Location{file, 1, 1};
+  if (root && !root.IsNull()) {
+    if (!root.IsMap()) throw Error(file + ": parameters must be a map of name: value");
+    for (const auto& kv : root) {
+      const std::string name = kv.first.Scalar();
+      n.params[name] = RawParam{kv.second, at(kv.second), base_dir};
+      n.param_key_where[name] = at(kv.first);
+    }
+  }
+  Diagnostics diag;
+  std::vector<FileParam> inputs, outputs;
+  PlanOptions opt;
+  opt.out_dir = out_dir;
+  auto values = convert_node_params(n, spec.params, opt, diag, &inputs, &outputs);
+  if (!diag.empty()) throw Error(diag.lines().front());
+  return values;
+}
 
 std::unique_ptr<Plan> make_plan(Graph graph, const EngineRegistry& registry, const PlanOptions& opt,
                                 Diagnostics& diag) {
@@ -215,33 +282,7 @@ std::unique_ptr<Plan> make_plan(Graph graph, const EngineRegistry& registry, con
     if (!pn.reg) continue;
     const auto& n = nodes[i];
     pn.specs = pn.reg->spec.params;
-    std::vector<std::string> names;
-    for (const auto& s : pn.specs) names.push_back(s.name);
-    ParamConverter conv(diag, n);
-    for (const auto& [name, raw] : n.params) {
-      // A structured binding cannot be captured before C++20 (clang refuses it): compare through a reference.
-      const std::string& key = name;
-      auto it = std::find_if(pn.specs.begin(), pn.specs.end(), [&](const ParamSpec& s) { return s.name == key; });
-      if (it == pn.specs.end()) {
-        diag.error(n.param_key_where.at(name), fmt::format("unknown parameter '{}' for {}{}", name, n.type,
-                                                           did_you_mean(name, names)));
-        continue;
-      }
-      if (auto v = conv.convert(*it, raw, opt)) {
-        values[i][name] = *v;
-        if (it->type == ParamType::InputPath) pn.input_files.push_back({name, std::get<std::string>(*v)});
-        if (it->type == ParamType::OutputPath) pn.output_files.push_back({name, std::get<std::string>(*v)});
-      }
-    }
-    for (const auto& s : pn.specs) {
-      if (s.required && !n.params.count(s.name))
-        diag.error(n.where, fmt::format("required parameter '{}' of {} is not set", s.name, node_label(n)));
-      if (s.type == ParamType::OutputPath && !n.params.count(s.name) && s.default_value) {
-        auto p = (opt.out_dir / std::get<std::string>(*s.default_value)).lexically_normal();
-        values[i][s.name] = ParamValue(p.string());
-        pn.output_files.push_back({s.name, p});
-      }
-    }
+    values[i] = convert_node_params(n, pn.specs, opt, diag, &pn.input_files, &pn.output_files);
   }
 
   // Wires.

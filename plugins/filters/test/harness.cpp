@@ -4,17 +4,8 @@
 
 #include <pcl/filters/filter.h>
 #include <pcl/io/pcd_io.h>
-#include <spdlog/sinks/null_sink.h>
-#include <spdlog/spdlog.h>
 
 namespace cellmap::filters::test {
-
-Harness::Harness(int threads) : threads_(threads) {}
-
-spdlog::logger& Harness::log() {
-  static auto logger = std::make_shared<spdlog::logger>("test", std::make_shared<spdlog::sinks::null_sink_mt>());
-  return *logger;
-}
 
 std::string data_dir() {
   const char* src = std::getenv("CELLMAP_SOURCE_DIR");

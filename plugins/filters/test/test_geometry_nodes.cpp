@@ -21,9 +21,9 @@ std::shared_ptr<PointCloud> grid_cloud() {
 }
 
 std::size_t crop_count(const std::map<std::string, ParamValue>& params) {
-  test::Harness h;
+  cellmap::testing::TestContext h;
   h.set("cloud", grid_cloud());
-  test::make_node<CropNode>(params)->run(h);
+  cellmap::testing::make_node<CropNode>(params)->run(h);
   return h.out<PointCloud>("cloud")->size();
 }
 
@@ -46,10 +46,10 @@ TEST(Transform, HoloLensYUpBecomesZUpForCloudAndMesh) {
   auto mesh = std::make_shared<TriangleMesh>();
   mesh->vertices = {{0, 1, 0}, {0, 0, -1}, {1, 0, 0}};
   mesh->triangles = {{0, 1, 2}};
-  test::Harness h;
+  cellmap::testing::TestContext h;
   h.set("cloud", cloud);
   h.set("mesh", mesh);
-  test::make_node<TransformNode>({{"preset", std::string("y_up_to_z_up")}})->run(h);
+  cellmap::testing::make_node<TransformNode>({{"preset", std::string("y_up_to_z_up")}})->run(h);
   const auto c = h.out<PointCloud>("cloud");
   const auto m = h.out<TriangleMesh>("mesh");
   EXPECT_TRUE(c->points[0].isApprox(Eigen::Vector3f(0, 0, 1)));  // up stays up
@@ -59,9 +59,9 @@ TEST(Transform, HoloLensYUpBecomesZUpForCloudAndMesh) {
   EXPECT_TRUE(m->vertices[0].isApprox(Eigen::Vector3f(0, 0, 1)));
   EXPECT_TRUE(m->vertices[1].isApprox(Eigen::Vector3f(0, 1, 0)));
   // z_up_to_y_up undoes it.
-  test::Harness back;
+  cellmap::testing::TestContext back;
   back.set("cloud", c);
-  test::make_node<TransformNode>({{"preset", std::string("z_up_to_y_up")}})->run(back);
+  cellmap::testing::make_node<TransformNode>({{"preset", std::string("z_up_to_y_up")}})->run(back);
   for (std::size_t i = 0; i < 3; ++i) EXPECT_TRUE(back.out<PointCloud>("cloud")->points[i].isApprox(cloud->points[i]));
   EXPECT_TRUE(back.out<TriangleMesh>("mesh")->vertices.empty()) << "no mesh wired: empty mesh out";
 }
@@ -69,20 +69,20 @@ TEST(Transform, HoloLensYUpBecomesZUpForCloudAndMesh) {
 TEST(Transform, RpyQuaternionAndMatrixAgree) {
   const double yaw = 0.7;
   using V = std::vector<double>;
-  const auto a = test::make_node<TransformNode>({{"translation", V{1, 2, 3}}, {"rpy", V{0, 0, yaw}}})->transform();
-  const auto b = test::make_node<TransformNode>(
+  const auto a = cellmap::testing::make_node<TransformNode>({{"translation", V{1, 2, 3}}, {"rpy", V{0, 0, yaw}}})->transform();
+  const auto b = cellmap::testing::make_node<TransformNode>(
                      {{"translation", V{1, 2, 3}}, {"quaternion", V{0, 0, std::sin(yaw / 2), std::cos(yaw / 2)}}})
                      ->transform();
   V m(16);
   for (int r = 0; r < 4; ++r)
     for (int c = 0; c < 4; ++c) m[4 * r + c] = a.matrix()(r, c);
-  const auto d = test::make_node<TransformNode>({{"matrix", m}})->transform();
+  const auto d = cellmap::testing::make_node<TransformNode>({{"matrix", m}})->transform();
   EXPECT_TRUE(a.matrix().isApprox(b.matrix(), 1e-12));
   EXPECT_TRUE(a.matrix().isApprox(d.matrix(), 1e-12));
   EXPECT_NEAR((a * Eigen::Vector3d(1, 0, 0) - Eigen::Vector3d(1 + std::cos(yaw), 2 + std::sin(yaw), 3)).norm(), 0, 1e-12);
-  EXPECT_THROW(test::make_node<TransformNode>({{"matrix", V(16, 1.0)}}), ParamError) << "not rigid";
-  EXPECT_THROW(test::make_node<TransformNode>({{"matrix", m}, {"rpy", V{0, 0, 1}}}), ParamError);
-  EXPECT_THROW(test::make_node<TransformNode>({{"rpy", V{0, 0, 1}}, {"quaternion", V{0, 0, 0, 1}}}), ParamError);
+  EXPECT_THROW(cellmap::testing::make_node<TransformNode>({{"matrix", V(16, 1.0)}}), ParamError) << "not rigid";
+  EXPECT_THROW(cellmap::testing::make_node<TransformNode>({{"matrix", m}, {"rpy", V{0, 0, 1}}}), ParamError);
+  EXPECT_THROW(cellmap::testing::make_node<TransformNode>({{"rpy", V{0, 0, 1}}, {"quaternion", V{0, 0, 0, 1}}}), ParamError);
 }
 
 // The fuser's cloud and scans are one set of points: transformed once, shared by both outputs; scans of their
@@ -93,10 +93,10 @@ TEST(Transform, ScansMoveWithTheirCloudAndShareIt) {
   auto scans = std::make_shared<ScanSet>();
   scans->cloud = cloud;
   scans->scans = {{Eigen::Vector3d(0, 1, 0), 0, 1}, {Eigen::Vector3d(0, 0, -1), 1, 4}};
-  test::Harness h;
+  cellmap::testing::TestContext h;
   h.set("cloud", cloud);
   h.set("scans", scans);
-  test::make_node<TransformNode>({{"preset", std::string("y_up_to_z_up")}, {"frame", std::string("map")}})->run(h);
+  cellmap::testing::make_node<TransformNode>({{"preset", std::string("y_up_to_z_up")}, {"frame", std::string("map")}})->run(h);
   const auto c = h.out<PointCloud>("cloud");
   const auto s = h.out<ScanSet>("scans");
   EXPECT_EQ(s->cloud.get(), c.get()) << "one copy of the points";
@@ -105,9 +105,9 @@ TEST(Transform, ScansMoveWithTheirCloudAndShareIt) {
   EXPECT_TRUE(s->scans[1].origin.isApprox(Eigen::Vector3d(0, 1, 0)));
   EXPECT_TRUE(s->points_of(1)[0].isApprox(Eigen::Vector3f(0, 1, 0)));
   // Scans alone: their own cloud is moved.
-  test::Harness alone;
+  cellmap::testing::TestContext alone;
   alone.set("scans", scans);
-  test::make_node<TransformNode>({{"translation", std::vector<double>{1, 0, 0}}})->run(alone);
+  cellmap::testing::make_node<TransformNode>({{"translation", std::vector<double>{1, 0, 0}}})->run(alone);
   const auto moved = alone.out<ScanSet>("scans");
   EXPECT_TRUE(moved->points_of(1)[2].isApprox(Eigen::Vector3f(3, 0, 0)));
   EXPECT_TRUE(alone.out<PointCloud>("cloud")->empty());
@@ -120,27 +120,27 @@ TEST(Transform, ScansMoveWithTheirCloudAndShareIt) {
 }
 
 TEST(Transform, NeedsAnInput) {
-  test::Harness h;
-  EXPECT_THROW(test::make_node<TransformNode>({})->run(h), Error);
+  cellmap::testing::TestContext h;
+  EXPECT_THROW(cellmap::testing::make_node<TransformNode>()->run(h), Error);
 }
 
 TEST(Merge, ConcatenatesAndRefusesMixedFrames) {
   auto a = grid_cloud();
   auto b = grid_cloud();
   b->colors.assign(b->size(), 0xff0000u);
-  test::Harness h;
+  cellmap::testing::TestContext h;
   h.set("clouds", a);
   h.set("clouds", b);
-  test::make_node<MergeNode>({})->run(h);
+  cellmap::testing::make_node<MergeNode>()->run(h);
   EXPECT_EQ(h.out<PointCloud>("cloud")->size(), 2 * 1331u);
   EXPECT_FALSE(h.out<PointCloud>("cloud")->has_colors()) << "only one part had colours";
   auto c = grid_cloud();
   c->frame = "hololens";
-  test::Harness bad;
+  cellmap::testing::TestContext bad;
   bad.set("clouds", a);
   bad.set("clouds", c);
   try {
-    test::make_node<MergeNode>({})->run(bad);
+    cellmap::testing::make_node<MergeNode>()->run(bad);
     FAIL();
   } catch (const Error& e) {
     EXPECT_STREQ(e.what(), "input 'clouds': cloud 1 is in frame 'hololens', cloud 0 in 'map'");
@@ -150,11 +150,11 @@ TEST(Merge, ConcatenatesAndRefusesMixedFrames) {
 TEST(Merge, NanPolicyPerInput) {
   auto a = grid_cloud();
   a->points[3] = {0, NAN, 0};
-  test::Harness h;
+  cellmap::testing::TestContext h;
   h.set("clouds", grid_cloud());
   h.set("clouds", a);
   try {
-    test::make_node<MergeNode>({})->run(h);
+    cellmap::testing::make_node<MergeNode>()->run(h);
     FAIL();
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("input 'clouds[1]': point 3 is not finite"), std::string::npos) << e.what();

@@ -92,9 +92,9 @@ TEST(Mls, OrderOneProjectsOnThePlaneLikePcl) {
 
 TEST(Mls, NodeOutputsNormals) {
   auto in = std::make_shared<PointCloud>(test::load_test_cloud("milk.pcd").ours);
-  test::Harness h;
+  cellmap::testing::TestContext h;
   h.set("cloud", in);
-  test::make_node<MlsNode>({{"radius", 0.01}, {"normals", true}})->run(h);
+  cellmap::testing::make_node<MlsNode>({{"radius", 0.01}, {"normals", true}})->run(h);
   const auto out = h.out<PointCloud>("cloud");
   ASSERT_TRUE(out->has_normals());
   for (const auto& n : out->normals) ASSERT_NEAR(n.norm(), 1.0f, 1e-4f);

@@ -67,9 +67,9 @@ TEST(RadiusOutlier, NodeRemovesAnIsolatedPoint) {
   auto cloud = std::make_shared<PointCloud>();
   for (int i = 0; i < 20; ++i) cloud->points.emplace_back(0.001f * i, 0, 0);
   cloud->points.emplace_back(5, 5, 5);
-  test::Harness h;
+  cellmap::testing::TestContext h;
   h.set("cloud", cloud);
-  test::make_node<RadiusOutlierNode>({{"radius", 0.05}, {"min_neighbors", std::int64_t(9)}})->run(h);
+  cellmap::testing::make_node<RadiusOutlierNode>({{"radius", 0.05}, {"min_neighbors", std::int64_t(9)}})->run(h);
   EXPECT_EQ(h.out<PointCloud>("cloud")->size(), 20u);
   EXPECT_EQ(std::get<std::int64_t>(h.metrics.at("removed")), 1);
 }

@@ -51,9 +51,9 @@ TEST(Planes, FindsThreeKnownPlanesLargestFirstAndProjects) {
   for (int i = 0; i < 6000; ++i) cloud->points.emplace_back(2 * u(rng) - 0.0f, 3 * u(rng), noise(rng));
   for (int i = 0; i < 3000; ++i) cloud->points.emplace_back(2 + noise(rng), 3 * u(rng), 0.1f + 2 * u(rng));
   for (int i = 0; i < 1500; ++i) cloud->points.emplace_back(0.5f + 0.8f * u(rng), 0.5f + 0.6f * u(rng), 0.75f + noise(rng));
-  test::Harness h;
+  cellmap::testing::TestContext h;
   h.set("cloud", cloud);
-  test::make_node<PlanesNode>({{"max_planes", std::int64_t(5)}, {"min_inliers", std::int64_t(500)}})->run(h);
+  cellmap::testing::make_node<PlanesNode>({{"max_planes", std::int64_t(5)}, {"min_inliers", std::int64_t(500)}})->run(h);
   EXPECT_EQ(std::get<std::int64_t>(h.metrics.at("planes")), 3);
   const auto n0 = std::get<std::vector<double>>(h.metrics.at("plane_0_normal"));
   const auto n1 = std::get<std::vector<double>>(h.metrics.at("plane_1_normal"));

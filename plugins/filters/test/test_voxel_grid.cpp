@@ -125,9 +125,9 @@ TEST(VoxelGrid, NodeRejectsNanUnlessToldToDrop) {
   auto cloud = std::make_shared<PointCloud>();
   cloud->points = {{0, 0, 0}, {0.001f, 0, 0}, {NAN, 0, 0}, {1, 1, 1}};
   {
-    test::Harness h;
+    cellmap::testing::TestContext h;
     h.set("cloud", cloud);
-    auto node = test::make_node<VoxelGridNode>({{"leaf", 0.1}});
+    auto node = cellmap::testing::make_node<VoxelGridNode>({{"leaf", 0.1}});
     try {
       node->run(h);
       FAIL();
@@ -135,12 +135,12 @@ TEST(VoxelGrid, NodeRejectsNanUnlessToldToDrop) {
       EXPECT_STREQ(e.what(), "input 'cloud': point 2 is not finite (nan 0 0); set nan: drop to remove such points");
     }
   }
-  test::Harness h;
+  cellmap::testing::TestContext h;
   h.set("cloud", cloud);
-  test::make_node<VoxelGridNode>({{"leaf", 0.1}, {"nan", std::string("drop")}})->run(h);
+  cellmap::testing::make_node<VoxelGridNode>({{"leaf", 0.1}, {"nan", std::string("drop")}})->run(h);
   EXPECT_EQ(h.out<PointCloud>("cloud")->size(), 2u);
   EXPECT_EQ(std::get<std::int64_t>(h.metrics.at("nan_dropped")), 1);
-  test::Harness e;
+  cellmap::testing::TestContext e;
   e.set("cloud", std::make_shared<PointCloud>());
-  EXPECT_THROW(test::make_node<VoxelGridNode>({})->run(e), Error);
+  EXPECT_THROW(cellmap::testing::make_node<VoxelGridNode>()->run(e), Error);
 }

@@ -1,6 +1,7 @@
 #pragma once
 #include <cstdint>
 #include <memory>
+#include <type_traits>
 
 #include "cellmap/node.hpp"
 #include "cellmap/data.hpp"
@@ -25,16 +26,34 @@ typedef const struct cellmap_plugin_descriptor* (*cellmap_plugin_entry_fn)(void)
 
 namespace cellmap {
 
+namespace detail {
+template <class T, class = void>
+struct has_spec : std::false_type {};
+template <class T>
+struct has_spec<T, std::enable_if_t<std::is_convertible_v<decltype(T::spec()), NodeSpec>>> : std::true_type {};
+}  // namespace detail
+
 class Registry {
  public:
   virtual ~Registry() = default;
   virtual void add_node(NodeSpec spec, NodeFactory factory) = 0;
   virtual void add_type(TypeSpec spec) = 0;
 
-  // T has `static NodeSpec spec()` and a constructor taking `const Params&`.
+  // T has `static NodeSpec spec()`, a constructor taking `const Params&` and `void run(Context&)`. Each missing
+  // piece is one readable compile error (as BehaviorTree.CPP's registerNodeType does), not a page of template
+  // noise from make_unique.
   template <class T>
   void add() {
-    add_node(T::spec(), [](const Params& p) -> std::unique_ptr<Node> { return std::make_unique<T>(p); });
+    constexpr bool node = std::is_base_of_v<Node, T>;
+    constexpr bool spec = detail::has_spec<T>::value;
+    constexpr bool run = !std::is_abstract_v<T>;
+    constexpr bool ctor = !run || std::is_constructible_v<T, const Params&>;  // an abstract T: run() says it
+    static_assert(node, "Registry::add<T>: T must derive from cellmap::Node");
+    static_assert(spec, "Registry::add<T>: T needs `static cellmap::NodeSpec spec()` (its ports and parameters)");
+    static_assert(ctor, "Registry::add<T>: T needs a constructor `explicit T(const cellmap::Params& p)`");
+    static_assert(run, "Registry::add<T>: T must override `void run(cellmap::Context& ctx) override`");
+    if constexpr (node && spec && ctor && run)
+      add_node(T::spec(), [](const Params& p) -> std::unique_ptr<Node> { return std::make_unique<T>(p); });
   }
   template <class T>
   void add_type(std::string doc) {

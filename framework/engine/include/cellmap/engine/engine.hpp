@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "cellmap/data.hpp"
+#include "cellmap/node.hpp"
 #include "cellmap/types/metrics.hpp"
 
 namespace cellmap::engine {
@@ -53,6 +54,21 @@ constexpr int kExitFailed = 1;    // a node failed while running
 constexpr int kExitInvalid = 2;   // the graph did not validate, nothing was run or written
 constexpr int kExitInterrupted = 130;
 
+// The folders searched for plugins, in order: each of `explicit_dirs` (--plugin-path), each entry of
+// CELLMAP_PLUGIN_PATH, then the folder installed next to the runner (<exe>/../lib/cellmap/plugins).
+std::vector<std::filesystem::path> plugin_search_path(const std::vector<std::filesystem::path>& explicit_dirs);
+
+// A node's parameters from YAML text ("name: value" lines), converted and range-checked exactly as a graph's
+// are (relative input paths against base_dir, output paths under out_dir): unknown names, wrong types, values out
+// of range and missing required ones throw Error with the validator's line. cellmap/testing.hpp uses it.
+std::map<std::string, ParamValue> convert_params(const NodeSpec& spec, const std::string& yaml,
+                                                 const std::filesystem::path& base_dir,
+                                                 const std::filesystem::path& out_dir);
+
+// Asks the running nodes to stop (Context::cancelled turns true). Async-signal-safe, for a SIGINT handler;
+// returns whether a cancel had already been asked for.
+bool request_cancel() noexcept;
+
 // The runner's whole behaviour behind its command line: one Engine per process.
 class Engine {
  public:
@@ -66,9 +82,10 @@ class Engine {
   int describe(const std::string& type, std::ostream& out, std::ostream& err) const;
   int schema(std::ostream& out) const;
   int dot(const RunRequest& req, std::ostream& out, std::ostream& err);
-  // Runs every *.fixture.yaml below dir through `runner` (this executable) and prints PASS/FAIL lines.
-  int check(const std::filesystem::path& dir, const std::filesystem::path& runner,
-            const std::vector<std::filesystem::path>& plugin_dirs, int jobs, std::ostream& out) const;
+  // Runs every *.fixture.yaml below dir through `runner` (this executable) and prints PASS/FAIL lines. Static:
+  // each fixture runs in a child runner, so the caller needs no loaded plugins.
+  static int check(const std::filesystem::path& dir, const std::filesystem::path& runner,
+                   const std::vector<std::filesystem::path>& plugin_dirs, int jobs, std::ostream& out);
 
   // Plugins that were refused, one line each, for the runner to warn about.
   std::vector<std::string> load_warnings() const;
