@@ -38,13 +38,12 @@ target_include_directories(cellmap_robot PUBLIC ${OCTOMAP_INCLUDE_DIRS})
 cellmap_add_plugin_test(robot
   SOURCES
     test/synthetic_cell.cpp
-    test/test_context.cpp
     test/model_test.cpp
     test/seed_test.cpp
     test/register_test.cpp
     test/self_filter_test.cpp
     test/pose_volume_test.cpp
-  LIBRARIES cellmap_robot)
+  LIBRARIES cellmap_robot cellmap::testing)
 if(TARGET test_robot)
   target_include_directories(test_robot PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/test)
 endif()

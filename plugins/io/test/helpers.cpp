@@ -1,7 +1,6 @@
 #include "helpers.hpp"
 
 #include <gtest/gtest.h>
-#include <spdlog/spdlog.h>
 
 #include <array>
 #include <cstdio>
@@ -67,26 +66,6 @@ int run(const std::string& cmd, std::string* output) {
   const int rc = ::pclose(f);
   if (output) *output = s;
   return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-}
-
-spdlog::logger& TestContext::log() { return *spdlog::default_logger_raw(); }
-
-fs::path TestContext::stage_file(const fs::path& final_path) {
-  fs::path tmp = final_path;
-  tmp += ".part";
-  staged.emplace_back(tmp, final_path);
-  return tmp;
-}
-
-void TestContext::commit() {
-  for (auto& [tmp, fin] : staged) fs::rename(tmp, fin);
-  staged.clear();
-}
-
-std::vector<cellmap::DataPtr> TestContext::inputs_raw(const std::string& port) const {
-  auto it = in.find(port);
-  if (it == in.end()) return {};
-  return {it->second};
 }
 
 }  // namespace iotest

@@ -3,31 +3,31 @@
 #include <octomap/OcTree.h>
 
 #include "formats.hpp"
+#include "cellmap/testing.hpp"
 #include "helpers.hpp"
 #include "nodes.hpp"
 
 using namespace cellmap;
 using namespace iotest;
+using cellmap::testing::make_node;
+using cellmap::testing::TestContext;
 
 TEST(Nodes, ReadStatsWriteOnARealCloud) {
   const fs::path dir = temp_dir("nodes");
-  NodeParams rp(io::ReadCloud::spec(), {{"path", pcl_test("table_scene_mug_stereo_textured.pcd").string()}});
-  io::ReadCloud read(rp.params);
-  EXPECT_TRUE(rp.params.unread().empty());
+  const auto read = make_node<io::ReadCloud>(std::map<std::string, ParamValue>{{"path", pcl_test("table_scene_mug_stereo_textured.pcd").string()}});
   TestContext c1;
-  read.run(c1);
-  const auto cloud = c1.output_as<PointCloud>("cloud");
+  read->run(c1);
+  const auto cloud = c1.out<PointCloud>("cloud");
   ASSERT_TRUE(cloud);
   EXPECT_EQ(c1.int_metric("points"), static_cast<std::int64_t>(cloud->size()));
   EXPECT_EQ(c1.int_metric("points") + c1.int_metric("nan_dropped"), 307200);
   EXPECT_EQ(std::get<std::string>(c1.metrics.at("format")), "binary_compressed");
 
-  NodeParams sp(io::CloudStatsNode::spec(), {});
-  io::CloudStatsNode stats(sp.params);
+  const auto stats = make_node<io::CloudStatsNode>();
   TestContext c2;
-  c2.in["cloud"] = cloud;
-  stats.run(c2);
-  EXPECT_EQ(c2.out.at("cloud").get(), cloud.get());  // passed through, not copied
+  c2.set("cloud", cloud);
+  stats->run(c2);
+  EXPECT_EQ(c2.outs.at("cloud").get(), cloud.get());  // passed through, not copied
   const auto mn = std::get<std::vector<double>>(c2.metrics.at("bbox_min"));
   const auto mx = std::get<std::vector<double>>(c2.metrics.at("bbox_max"));
   const auto ce = std::get<std::vector<double>>(c2.metrics.at("centroid"));
@@ -44,12 +44,10 @@ TEST(Nodes, ReadStatsWriteOnARealCloud) {
   }
   EXPECT_EQ(c2.int_metric("has_normals"), 0);
 
-  NodeParams wp(io::WriteCloud::spec(), {{"path", (dir / "out.ply").string()}, {"encoding", std::string("ascii")}});
-  io::WriteCloud write(wp.params);
-  EXPECT_TRUE(wp.params.unread().empty());
+  const auto write = make_node<io::WriteCloud>(std::map<std::string, ParamValue>{{"path", (dir / "out.ply").string()}, {"encoding", std::string("ascii")}});
   TestContext c3;
-  c3.in["cloud"] = cloud;
-  write.run(c3);
+  c3.set("cloud", cloud);
+  write->run(c3);
   EXPECT_FALSE(fs::exists(dir / "out.ply"));  // staged until the run commits
   c3.commit();
   const auto back = io::read_ply_cloud(dir / "out.ply");
@@ -58,31 +56,29 @@ TEST(Nodes, ReadStatsWriteOnARealCloud) {
 }
 
 TEST(Nodes, EncodingIsNotReadForXyzAndRefusedForPly) {
-  NodeParams xp(io::WriteCloud::spec(), {{"path", std::string("/tmp/a.xyz")}, {"encoding", std::string("ascii")}});
-  io::WriteCloud w(xp.params);
-  EXPECT_EQ(xp.params.unread(), std::vector<std::string>{"encoding"});
-  NodeParams pp(io::WriteCloud::spec(),
-                {{"path", std::string("/tmp/a.ply")}, {"encoding", std::string("binary_compressed")}});
-  EXPECT_THROW(io::WriteCloud{pp.params}, ParamError);
-  NodeParams bad(io::WriteCloud::spec(), {{"path", std::string("/tmp/a.las")}});
-  EXPECT_THROW(io::WriteCloud{bad.params}, ParamError);
+  try {
+    make_node<io::WriteCloud>("path: /tmp/a.xyz\nencoding: ascii");
+    ADD_FAILURE() << "an encoding for .xyz was accepted";
+  } catch (const Error& e) {
+    EXPECT_STREQ(e.what(), "io.write_cloud: parameter 'encoding' is set but never read");
+  }
+  EXPECT_THROW(make_node<io::WriteCloud>("path: /tmp/a.ply\nencoding: binary_compressed"), ParamError);
+  EXPECT_THROW(make_node<io::WriteCloud>("path: /tmp/a.las"), ParamError);
 }
 
 TEST(Nodes, MeshAndOctomapNodes) {
   const fs::path dir = temp_dir("nodes2");
   write_bytes(dir / "m.obj", "o a\nv 0 0 0\nv 2 0 0\nv 0 2 0\nf 1 2 3\no b\nv 0 0 1\nf 1 2 4\n");
-  NodeParams rp(io::ReadMesh::spec(), {{"path", (dir / "m.obj").string()}});
-  io::ReadMesh rm(rp.params);
+  const auto rm = make_node<io::ReadMesh>(std::map<std::string, ParamValue>{{"path", (dir / "m.obj").string()}});
   TestContext c;
-  rm.run(c);
+  rm->run(c);
   EXPECT_EQ(c.int_metric("triangles"), 2);
   EXPECT_EQ(c.int_metric("groups"), 2);
   EXPECT_NEAR(std::get<double>(c.metrics.at("area_m2")), 2.0 + 1.0, 1e-9);
-  NodeParams wp(io::WriteMesh::spec(), {{"path", (dir / "o.stl").string()}, {"encoding", std::string("ascii")}});
-  io::WriteMesh wm(wp.params);
+  const auto wm = make_node<io::WriteMesh>(std::map<std::string, ParamValue>{{"path", (dir / "o.stl").string()}, {"encoding", std::string("ascii")}});
   TestContext c2;
-  c2.in["mesh"] = c.out.at("mesh");
-  wm.run(c2);
+  c2.set("mesh", c.outs.at("mesh"));
+  wm->run(c2);
   c2.commit();
   EXPECT_EQ(io::read_stl(dir / "o.stl").mesh->triangles.size(), 2u);
 
@@ -90,17 +86,15 @@ TEST(Nodes, MeshAndOctomapNodes) {
   auto tree = std::make_shared<octomap::OcTree>(0.1);
   tree->updateNode(octomap::point3d(0.3f, 0.2f, 0.1f), true);
   map->tree = tree;
-  NodeParams op(io::WriteOctomap::spec(), {{"path", (dir / "m.bt").string()}});
-  io::WriteOctomap wo(op.params);
+  const auto wo = make_node<io::WriteOctomap>(std::map<std::string, ParamValue>{{"path", (dir / "m.bt").string()}});
   TestContext c3;
-  c3.in["map"] = map;
-  wo.run(c3);
+  c3.set("map", map);
+  wo->run(c3);
   c3.commit();
-  NodeParams ip(io::ReadOctomap::spec(), {{"path", (dir / "m.bt").string()}, {"frame", std::string("world")}});
-  io::ReadOctomap ro(ip.params);
+  const auto ro = make_node<io::ReadOctomap>(std::map<std::string, ParamValue>{{"path", (dir / "m.bt").string()}, {"frame", std::string("world")}});
   TestContext c4;
-  ro.run(c4);
-  const auto back = c4.output_as<OccupancyMap>("map");
+  ro->run(c4);
+  const auto back = c4.out<OccupancyMap>("map");
   EXPECT_EQ(back->frame, "world");
   EXPECT_EQ(back->tree->size(), tree->size());
 }

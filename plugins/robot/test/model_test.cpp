@@ -6,11 +6,13 @@
 #include "model_node.hpp"
 #include "sampling.hpp"
 #include "synthetic_cell.hpp"
-#include "test_context.hpp"
+#include "cellmap/testing.hpp"
 #include "uri.hpp"
 
 namespace cellmap::robot::test {
 namespace {
+using cellmap::testing::make_node;
+using cellmap::testing::TestContext;
 namespace fs = std::filesystem;
 
 const RobotLink& link(const RobotModel& m, const std::string& name) {
@@ -216,16 +218,13 @@ TEST(Model, RosPackagePathResolvesPackages) {
 }
 
 TEST(Model, NodeOutputsRobotAndCloud) {
-  ParamsFor pf(ModelNode::spec(),
-               {{"urdf", ur5_urdf().string()},
+  const auto node = make_node<ModelNode>(std::map<std::string, ParamValue>{{"urdf", ur5_urdf().string()},
                 {"packages", std::map<std::string, std::string>{{"example-robot-data", fs::absolute(robots_dir()).string()}}},
                 {"joints", std::map<std::string, double>{{"shoulder_lift_joint", -1.2}, {"elbow_joint", 1.0}}},
                 {"base_frame", std::string("base_link")},
                 {"density", 5000.0}});
-  ModelNode node(pf.params);
-  EXPECT_TRUE(pf.params.unread().empty());
   TestContext ctx;
-  node.run(ctx);
+  node->run(ctx);
   auto robot = ctx.out<RobotModel>("robot");
   auto cloud = ctx.out<PointCloud>("cloud");
   ASSERT_TRUE(robot && cloud);

@@ -9,10 +9,12 @@
 #include "pose_writer.hpp"
 #include "self_volume.hpp"
 #include "synthetic_cell.hpp"
-#include "test_context.hpp"
+#include "cellmap/testing.hpp"
 
 namespace cellmap::robot::test {
 namespace {
+using cellmap::testing::make_node;
+using cellmap::testing::TestContext;
 using kit::pose_from_quaternion;
 using kit::pose_from_rpy;
 using kit::read_pose_file;
@@ -79,11 +81,10 @@ TEST(ClearSelf, FreesEveryVoxelMeetingTheGrownRobotAndNoFarOne) {
   TestContext ctx;
   auto map = std::make_shared<OccupancyMap>();
   map->tree = tree;
-  ctx.set_input("occupancy", map);
-  ctx.set_input("robot", robot);
-  ParamsFor pf(ClearSelfNode::spec(), {{"self_padding", 0.03}});
-  ClearSelfNode node(pf.params);
-  node.run(ctx);
+  ctx.set("occupancy", map);
+  ctx.set("robot", robot);
+  const auto node = make_node<ClearSelfNode>(std::map<std::string, ParamValue>{{"self_padding", 0.03}});
+  node->run(ctx);
   const auto out = ctx.out<OccupancyMap>("occupancy");
   ASSERT_TRUE(out && out->tree);
   EXPECT_EQ(voxels_in_robot(*out->tree, *robot, 0.03, 8, false).size(), 0u);

@@ -6,12 +6,14 @@
 
 #include "register_node.hpp"
 #include "registration.hpp"
-#include "test_context.hpp"
+#include "cellmap/testing.hpp"
 #include "sampling.hpp"
 #include "trials.hpp"
 
 namespace cellmap::robot::test {
 namespace {
+using cellmap::testing::make_node;
+using cellmap::testing::TestContext;
 
 struct Fixture {
   std::shared_ptr<RobotModel> robot;
@@ -140,13 +142,12 @@ TEST(Register, NodePublishesMapToBaseAndFailsOnPoorFit) {
   seed->source_frame = "panda_link0";
   seed->target_frame = "map";
   {
-    ParamsFor pf(RegisterNode::spec(), {});
-    RegisterNode node(pf.params);
+    const auto node = make_node<RegisterNode>();
     TestContext ctx;
-    ctx.set_input("map", map);
-    ctx.set_input("robot", f.model_cloud);
-    ctx.set_input("seed", seed);
-    node.run(ctx);
+    ctx.set("map", map);
+    ctx.set("robot", f.model_cloud);
+    ctx.set("seed", seed);
+    node->run(ctx);
     auto t = ctx.out<RigidTransform>("transform");
     ASSERT_TRUE(t);
     EXPECT_EQ(t->source_frame, "map");
@@ -162,14 +163,13 @@ TEST(Register, NodePublishesMapToBaseAndFailsOnPoorFit) {
   }
   {
     // An RMSE bound tighter than the 2 mm noise allows cannot be met: a clear error, no output.
-    ParamsFor pf(RegisterNode::spec(), {{"max_rmse", 0.0005}});
-    RegisterNode node(pf.params);
+    const auto node = make_node<RegisterNode>(std::map<std::string, ParamValue>{{"max_rmse", 0.0005}});
     TestContext ctx;
-    ctx.set_input("map", map);
-    ctx.set_input("robot", f.model_cloud);
-    ctx.set_input("seed", seed);
+    ctx.set("map", map);
+    ctx.set("robot", f.model_cloud);
+    ctx.set("seed", seed);
     try {
-      node.run(ctx);
+      node->run(ctx);
       ADD_FAILURE() << "no error";
     } catch (const Error& e) {
       EXPECT_NE(std::string(e.what()).find("robot.register: poor fit: rmse"), std::string::npos) << e.what();

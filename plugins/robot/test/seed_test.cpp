@@ -4,10 +4,12 @@
 
 #include "cellmap/kit/pose_yaml.hpp"
 #include "seed_node.hpp"
-#include "test_context.hpp"
+#include "cellmap/testing.hpp"
 
 namespace cellmap::robot::test {
 namespace {
+using cellmap::testing::make_node;
+using cellmap::testing::TestContext;
 using kit::pose_from_quaternion;
 using kit::pose_from_rpy;
 using kit::read_pose_file;
@@ -85,12 +87,10 @@ TEST(Seed, NonRigidOrBrokenFilesAreErrors) {
 
 TEST(Seed, NodeFromParamsAndFromFile) {
   {
-    ParamsFor pf(SeedNode::spec(), {{"xyz", std::vector<double>{1.5, -0.25, 0.75}},
+    const auto node = make_node<SeedNode>(std::map<std::string, ParamValue>{{"xyz", std::vector<double>{1.5, -0.25, 0.75}},
                                     {"rpy", std::vector<double>{0, 0, 0.5}}});
-    SeedNode node(pf.params);
-    EXPECT_TRUE(pf.params.unread().empty());
     TestContext ctx;
-    node.run(ctx);
+    node->run(ctx);
     auto t = ctx.out<RigidTransform>("transform");
     ASSERT_TRUE(t);
     EXPECT_TRUE(t->transform.isApprox(kTruth, 1e-12));
@@ -101,18 +101,17 @@ TEST(Seed, NodeFromParamsAndFromFile) {
   {
     const auto file = write("node.yaml", "position: [1.5, -0.25, 0.75]\nrotation: {x: 0, y: 0, z: " +
                                              std::to_string(std::sin(0.25)) + ", w: " + std::to_string(std::cos(0.25)) + "}\n");
-    ParamsFor pf(SeedNode::spec(), {{"file", file.string()}});
-    SeedNode node(pf.params);
+    const auto node = make_node<SeedNode>(std::map<std::string, ParamValue>{{"file", file.string()}});
     TestContext ctx;
-    node.run(ctx);
+    node->run(ctx);
     EXPECT_TRUE(ctx.out<RigidTransform>("transform")->transform.isApprox(kTruth, 1e-5));
     fs::remove(file);
   }
   {
-    ParamsFor pf(SeedNode::spec(), {{"file", std::string("x.yaml")}, {"rpy", std::vector<double>{0, 0, 1}}});
-    EXPECT_THROW(SeedNode node(pf.params), ParamError);
-    ParamsFor bad(SeedNode::spec(), {{"quaternion", std::vector<double>{0, 0, 0, 2}}});
-    EXPECT_THROW(SeedNode node(bad.params), ParamError);
+    const auto file = write("both.yaml", "matrix: [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]\n");
+    EXPECT_THROW(make_node<SeedNode>("file: " + file.string() + "\nrpy: [0, 0, 1]"), ParamError);
+    EXPECT_THROW(make_node<SeedNode>("quaternion: [0, 0, 0, 2]"), ParamError);
+    fs::remove(file);
   }
 }
 

@@ -5,11 +5,13 @@
 #include "self_filter.hpp"
 #include "self_filter_node.hpp"
 #include "shapes.hpp"
-#include "test_context.hpp"
+#include "cellmap/testing.hpp"
 #include "trials.hpp"
 
 namespace cellmap::robot::test {
 namespace {
+using cellmap::testing::make_node;
+using cellmap::testing::TestContext;
 
 TEST(SelfFilter, InflatedPrimitivesFollowRobotBodyFilter) {
   LinkShape box;
@@ -95,22 +97,20 @@ TEST(SelfFilter, RegisteredRobotLeavesNoPointBehind) {
     ASSERT_TRUE(reg.ok) << reg.failure;
     std::size_t robot_pts = std::count(cell.is_robot.begin(), cell.is_robot.end(), 1);
     for (const bool shapes : {false, true}) {
-      ParamsFor pf(SelfFilterNode::spec(), shapes ? std::map<std::string, ParamValue>{{"method", std::string("shapes")},
+      const auto node = make_node<SelfFilterNode>(shapes ? std::map<std::string, ParamValue>{{"method", std::string("shapes")},
                                                                                       {"padding", 0.02}}
                                                   : std::map<std::string, ParamValue>{{"distance", 0.02}});
-      SelfFilterNode node(pf.params);
-      EXPECT_TRUE(pf.params.unread().empty());
       TestContext ctx;
       auto map = std::make_shared<PointCloud>(cell.map);
       auto t = std::make_shared<RigidTransform>();
       t->transform = reg.base_from_map;
       t->source_frame = "map";
       t->target_frame = robot->base_frame;
-      ctx.set_input("cloud", map);
-      ctx.set_input("transform", t);
-      ctx.set_input("robot", robot);
-      ctx.set_input("robot_cloud", model);
-      node.run(ctx);
+      ctx.set("cloud", map);
+      ctx.set("transform", t);
+      ctx.set("robot", robot);
+      ctx.set("robot_cloud", model);
+      node->run(ctx);
       const auto keep = shapes ? keep_outside_shapes(cell.map, *robot, reg.base_from_map, 0.02, 1.0, 2)
                                : keep_far_from_cloud(cell.map, *model, reg.base_from_map, 0.02, 2);
       std::size_t robot_left = 0, other_removed = 0;
