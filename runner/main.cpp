@@ -96,6 +96,8 @@ int main(int argc, char** argv) {
   std::string type;
   auto* describe = app.add_subcommand("describe", "Print a node type's ports and parameters (type, default, range, unit)");
   describe->add_option("type", type, "Node type, e.g. filter.voxel_grid")->required();
+  bool markdown = false;
+  describe->add_flag("--markdown", markdown, "Only the parameter table, in Markdown (what a plugin README shows)");
   auto* schema = app.add_subcommand("schema", "Print a JSON Schema of graphs for the loaded plugins (for editors)");
   std::string check_dir;
   auto* check = app.add_subcommand("check", "Run every *.fixture.yaml below a folder and report pass or fail");
@@ -158,7 +160,7 @@ int main(int argc, char** argv) {
     }
     if (dot->parsed()) return engine.dot(req, std::cout, std::cerr);
     if (plugins->parsed()) return engine.list_plugins(std::cout, std::cerr);
-    if (describe->parsed()) return engine.describe(type, std::cout, std::cerr);
+    if (describe->parsed()) return engine.describe(type, std::cout, std::cerr, markdown);
     if (schema->parsed()) return engine.schema(std::cout);
   } catch (const CLI::ValidationError& e) {
     std::cerr << "error: " << e.what() << "\n";

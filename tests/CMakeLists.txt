@@ -15,6 +15,10 @@ add_test(NAME sdk.registry_asserts
 add_test(NAME demo.outputs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/demo/demo_outputs.sh $<TARGET_FILE:cellmap> ${PROJECT_SOURCE_DIR})
 set_tests_properties(demo.outputs PROPERTIES TIMEOUT 600)
 
+# README parameter tables are `cellmap describe --markdown TYPE` output, checked against the code.
+add_test(NAME docs.parameter_tables
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/parameter_tables.sh $<TARGET_FILE:cellmap> ${PROJECT_SOURCE_DIR})
+
 # Nothing in the tree names a folder outside the repository: a plain clone must pass alone.
 add_test(NAME repo.stands_alone COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/no_outside_paths.sh ${PROJECT_SOURCE_DIR})
 

@@ -64,13 +64,33 @@ nlohmann::json param_schema(const ParamSpec& p) {
 
 }  // namespace
 
-int Engine::describe(const std::string& type, std::ostream& out, std::ostream& err) const {
+// The parameter table a plugin README shows: generated, so the README cannot drift from the spec
+// (ctest docs.parameter_tables compares them).
+static void markdown_table(const NodeSpec& s, std::ostream& out) {
+  out << "| parameter | type | default | range | unit | meaning |\n|---|---|---|---|---|---|\n";
+  for (const auto& p : s.params) {
+    std::string type(to_string(p.type));
+    if (p.length >= 0) type += fmt::format(" of {}", p.length);
+    const std::string def = p.required ? "required" : p.default_value ? value_text(*p.default_value) : "optional";
+    std::string doc = p.doc;
+    for (std::size_t i = 0; (i = doc.find('|', i)) != std::string::npos; i += 2) doc.replace(i, 1, "\\|");
+    std::string range = range_text(p);
+    for (std::size_t i = 0; (i = range.find('|', i)) != std::string::npos; i += 2) range.replace(i, 1, "\\|");
+    out << fmt::format("| {} | {} | {} | {} | {} | {} |\n", p.name, type, def, range, p.unit, doc);
+  }
+}
+
+int Engine::describe(const std::string& type, std::ostream& out, std::ostream& err, bool markdown) const {
   const auto* rn = registry_->find(type);
   if (!rn) {
     err << fmt::format("error: unknown node type '{}'{}\n", type, did_you_mean(type, registry_->node_types()));
     return kExitInvalid;
   }
   const auto& s = rn->spec;
+  if (markdown) {
+    markdown_table(s, out);
+    return kExitOk;
+  }
   out << fmt::format("{} — {}\n", s.type, s.summary);
   if (rn->plugin) out << fmt::format("plugin: {} {} ({})\n", rn->plugin->name, rn->plugin->version, rn->plugin->library);
   if (!s.doc.empty()) out << "\n" << s.doc << "\n";

@@ -79,7 +79,8 @@ class Engine {
   // The files the graph reads, after --set and path resolution; throws Error with the diagnostics if invalid.
   std::vector<InputFile> input_files(const RunRequest& req);
   int list_plugins(std::ostream& out, std::ostream& err) const;
-  int describe(const std::string& type, std::ostream& out, std::ostream& err) const;
+  // markdown: only the parameter table, as a plugin README shows it.
+  int describe(const std::string& type, std::ostream& out, std::ostream& err, bool markdown = false) const;
   int schema(std::ostream& out) const;
   int dot(const RunRequest& req, std::ostream& out, std::ostream& err);
   // Runs every *.fixture.yaml below dir through `runner` (this executable) and prints PASS/FAIL lines. Static:
