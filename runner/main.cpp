@@ -17,16 +17,10 @@
 namespace fs = std::filesystem;
 using cellmap::engine::Engine;
 
-namespace cellmap::engine {
-// Defined in the executor: seen by running nodes through Context.
-extern std::atomic<bool> g_cancel;
-std::vector<fs::path> plugin_search_path(const std::vector<fs::path>& explicit_dirs);
-}  // namespace cellmap::engine
-
 namespace {
 
 void on_signal(int) {
-  if (cellmap::engine::g_cancel.exchange(true)) _exit(cellmap::engine::kExitInterrupted);
+  if (cellmap::engine::request_cancel()) _exit(cellmap::engine::kExitInterrupted);
   const char msg[] = "\ninterrupt: stopping after the running nodes; press again to abort\n";
   (void)!write(STDERR_FILENO, msg, sizeof msg - 1);
 }
@@ -106,6 +100,8 @@ int main(int argc, char** argv) {
   std::string type;
   auto* describe = app.add_subcommand("describe", "Print a node type's ports and parameters (type, default, range, unit)");
   describe->add_option("type", type, "Node type, e.g. filter.voxel_grid")->required();
+  bool markdown = false;
+  describe->add_flag("--markdown", markdown, "Only the parameter table, in Markdown (what a plugin README shows)");
   auto* schema = app.add_subcommand("schema", "Print a JSON Schema of graphs for the loaded plugins (for editors)");
   std::string check_dir;
   auto* check = app.add_subcommand("check", "Run every *.fixture.yaml below a folder and report pass or fail");
@@ -136,8 +132,15 @@ int main(int argc, char** argv) {
   spdlog::set_level(verbose ? spdlog::level::debug : quiet ? spdlog::level::warn : spdlog::level::info);
 
   std::vector<fs::path> explicit_dirs(plugin_paths.begin(), plugin_paths.end());
+  // Fixtures run in child runners, and recovery touches only files: neither loads a plugin.
+  if (check->parsed()) {
+    std::error_code ec;
+    const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+    return Engine::check(check_dir, ec ? fs::path(argv[0]) : self, explicit_dirs, jobs, std::cout);
+  }
+  if (recover->parsed()) return Engine::recover(recover_dir, std::cout, std::cerr);
   Engine engine(cellmap::engine::plugin_search_path(explicit_dirs));
-  if (!check->parsed() && !plugins->parsed())
+  if (!plugins->parsed())
     for (const auto& w : engine.load_warnings()) spdlog::warn("{}", w);
 
   std::signal(SIGINT, on_signal);
@@ -170,16 +173,10 @@ int main(int argc, char** argv) {
       req.validate_only = true;
       return engine.run(req, std::cout, std::cerr);
     }
-    if (recover->parsed()) return engine.recover(recover_dir, std::cout, std::cerr);
     if (dot->parsed()) return engine.dot(req, std::cout, std::cerr);
     if (plugins->parsed()) return engine.list_plugins(std::cout, std::cerr);
-    if (describe->parsed()) return engine.describe(type, std::cout, std::cerr);
+    if (describe->parsed()) return engine.describe(type, std::cout, std::cerr, markdown);
     if (schema->parsed()) return engine.schema(std::cout);
-    if (check->parsed()) {
-      std::error_code ec;
-      const fs::path self = fs::read_symlink("/proc/self/exe", ec);
-      return engine.check(check_dir, ec ? fs::path(argv[0]) : self, explicit_dirs, jobs, std::cout);
-    }
   } catch (const CLI::ValidationError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return cellmap::engine::kExitInvalid;

@@ -2,12 +2,17 @@
 
 #include <fstream>
 
-#include "pose_io.hpp"
+#include "cellmap/kit/pose_yaml.hpp"
 #include "seed_node.hpp"
-#include "test_context.hpp"
+#include "cellmap/testing.hpp"
 
 namespace cellmap::robot::test {
 namespace {
+using cellmap::testing::make_node;
+using cellmap::testing::TestContext;
+using kit::pose_from_quaternion;
+using kit::pose_from_rpy;
+using kit::read_pose_file;
 namespace fs = std::filesystem;
 
 fs::path write(const std::string& name, const std::string& text) {
@@ -63,17 +68,17 @@ TEST(Seed, ReadsMatrixYamlAndQuaternionJson) {
 TEST(Seed, NonRigidOrBrokenFilesAreErrors) {
   const auto scaled = write("scaled.yaml", "matrix: [[2, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]\n");
   auto msg = error_of([&] { read_pose_file(scaled); });
-  EXPECT_NE(msg.find(scaled.string() + ": matrix: not a rigid transform"), std::string::npos) << msg;
+  EXPECT_NE(msg.find(scaled.string() + ":1:9: matrix: not a rigid transform"), std::string::npos) << msg;
   const auto quat = write("q.yaml", "position: [0, 0, 0]\norientation: [0, 0, 0.5, 0.5]\n");
   msg = error_of([&] { read_pose_file(quat); });
-  EXPECT_NE(msg.find(quat.string() + ": line 2: orientation"), std::string::npos) << msg;
+  EXPECT_NE(msg.find(quat.string() + ":2:14: orientation"), std::string::npos) << msg;
   EXPECT_NE(msg.find("not unit"), std::string::npos) << msg;
   const auto rows = write("rows.yaml", "matrix:\n  - [1, 0, 0, 0]\n  - [0, 1, 0]\n  - [0, 0, 1, 0]\n  - [0, 0, 0, 1]\n");
   msg = error_of([&] { read_pose_file(rows); });
-  EXPECT_NE(msg.find(rows.string() + ": line 3: matrix row 2: expected 4 values, got 3"), std::string::npos) << msg;
+  EXPECT_NE(msg.find(rows.string() + ":3:5: matrix row 2: expected 4 values, got 3"), std::string::npos) << msg;
   const auto text = write("nan.json", "{\"position\": [0, \"x\", 0], \"orientation\": [0, 0, 0, 1]}");
   msg = error_of([&] { read_pose_file(text); });
-  EXPECT_NE(msg.find("position: 'x' is not a finite number"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("position must be a finite number, got 'x'"), std::string::npos) << msg;
   const auto skew = write("skew.yaml", "matrix: [[1, 0.1, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]\n");
   msg = error_of([&] { read_pose_file(skew); });
   EXPECT_NE(msg.find("not a rigid transform"), std::string::npos) << msg;
@@ -82,12 +87,10 @@ TEST(Seed, NonRigidOrBrokenFilesAreErrors) {
 
 TEST(Seed, NodeFromParamsAndFromFile) {
   {
-    ParamsFor pf(SeedNode::spec(), {{"xyz", std::vector<double>{1.5, -0.25, 0.75}},
+    const auto node = make_node<SeedNode>(std::map<std::string, ParamValue>{{"xyz", std::vector<double>{1.5, -0.25, 0.75}},
                                     {"rpy", std::vector<double>{0, 0, 0.5}}});
-    SeedNode node(pf.params);
-    EXPECT_TRUE(pf.params.unread().empty());
     TestContext ctx;
-    node.run(ctx);
+    node->run(ctx);
     auto t = ctx.out<RigidTransform>("transform");
     ASSERT_TRUE(t);
     EXPECT_TRUE(t->transform.isApprox(kTruth, 1e-12));
@@ -98,18 +101,17 @@ TEST(Seed, NodeFromParamsAndFromFile) {
   {
     const auto file = write("node.yaml", "position: [1.5, -0.25, 0.75]\nrotation: {x: 0, y: 0, z: " +
                                              std::to_string(std::sin(0.25)) + ", w: " + std::to_string(std::cos(0.25)) + "}\n");
-    ParamsFor pf(SeedNode::spec(), {{"file", file.string()}});
-    SeedNode node(pf.params);
+    const auto node = make_node<SeedNode>(std::map<std::string, ParamValue>{{"file", file.string()}});
     TestContext ctx;
-    node.run(ctx);
+    node->run(ctx);
     EXPECT_TRUE(ctx.out<RigidTransform>("transform")->transform.isApprox(kTruth, 1e-5));
     fs::remove(file);
   }
   {
-    ParamsFor pf(SeedNode::spec(), {{"file", std::string("x.yaml")}, {"rpy", std::vector<double>{0, 0, 1}}});
-    EXPECT_THROW(SeedNode node(pf.params), ParamError);
-    ParamsFor bad(SeedNode::spec(), {{"quaternion", std::vector<double>{0, 0, 0, 2}}});
-    EXPECT_THROW(SeedNode node(bad.params), ParamError);
+    const auto file = write("both.yaml", "matrix: [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]\n");
+    EXPECT_THROW(make_node<SeedNode>("file: " + file.string() + "\nrpy: [0, 0, 1]"), ParamError);
+    EXPECT_THROW(make_node<SeedNode>("quaternion: [0, 0, 0, 2]"), ParamError);
+    fs::remove(file);
   }
 }
 
