@@ -94,6 +94,8 @@ int main(int argc, char** argv) {
   };
   auto* run = app.add_subcommand("run", "Validate a graph, then run it and write its outputs and run-report.json");
   add_graph_opts(run, true);
+  bool profile = false;
+  run->add_flag("--profile", profile, "After the run, print the nodes by time with their share, CPU/wall and the phases of the slow ones");
   auto* validate = app.add_subcommand("validate", "Check a graph without running it (exit 2 and one line per error)");
   add_graph_opts(validate, false);
   auto* dot = app.add_subcommand("dot", "Print a graph as Graphviz dot");
@@ -141,6 +143,7 @@ int main(int argc, char** argv) {
     req.sets = parse_sets(sets);
     req.out_dir = out_dir;
     req.jobs = jobs;
+    req.profile = profile;
     if (run->parsed()) return engine.run(req, std::cout, std::cerr);
     if (new_cell->parsed()) {
       req.graph = cellmap::runner::write_new_cell(cell, std::cout);

@@ -115,6 +115,7 @@ int Engine::run(const RunRequest& req, std::ostream& out, std::ostream& err, con
   // Only now are a writer's files in place, so only now can its entry vouch for them.
   if (hooks.cache) remember(*plan, rr, *hooks.cache);
   print_table(rr, out);
+  if (req.profile) print_profile(rr, out);
   spdlog::info("wrote {} files into {}", written.size(), out_dir.string());
   return kExitOk;
 }

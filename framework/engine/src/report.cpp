@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <ostream>
 #include <thread>
 
@@ -77,6 +78,30 @@ void print_table(const RunResult& rr, std::ostream& out) {
     out << fmt::format("{:<{}} {:>9.3f} {:>9.3f} {:>10.1f} {:>4}{}\n", r.id + " (" + r.type + ")", w, r.wall_s,
                        r.cpu_s, r.peak_rss / 1048576.0, r.threads, !r.ran ? "  (not run)" : r.cached ? "  (cached)" : "");
   out << fmt::format("{:<{}} {:>9.3f} {:>9.3f} {:>10.1f}\n", "total", w, rr.wall_s, rr.cpu_s, rr.peak_rss / 1048576.0);
+}
+
+void print_profile(const RunResult& rr, std::ostream& out) {
+  std::vector<const NodeResult*> order;
+  for (const auto& r : rr.nodes)
+    if (r.ran) order.push_back(&r);
+  std::stable_sort(order.begin(), order.end(), [](const NodeResult* a, const NodeResult* b) { return a->wall_s > b->wall_s; });
+  std::size_t w = 5;
+  for (const auto* r : order) w = std::max(w, r->id.size() + r->type.size() + 3);
+  const auto share = [](double part, double whole) { return whole > 0 ? 100.0 * part / whole : 0.0; };
+  out << fmt::format("profile: {:.3f} s wall, {:.3f} s cpu, peak {:.1f} MiB; nodes by wall time, phases below a node "
+                     "as a share of its time\n",
+                     rr.wall_s, rr.cpu_s, rr.peak_rss / 1048576.0);
+  out << fmt::format("{:<{}} {:>9} {:>6} {:>9} {:>4}\n", "node", w, "wall s", "share", "cpu/wall", "thr");
+  for (const auto* r : order) {
+    out << fmt::format("{:<{}} {:>9.3f} {:>5.0f}% {:>9.2f} {:>4}{}\n", r->id + " (" + r->type + ")", w, r->wall_s,
+                       share(r->wall_s, rr.wall_s), r->wall_s > 0 ? r->cpu_s / r->wall_s : 0.0, r->threads,
+                       r->overlapped ? "  (overlapped)" : "");
+    for (const auto& [k, v] : r->metrics) {
+      const auto* s = std::get_if<double>(&v);
+      if (!s || k.rfind("phase.", 0) != 0 || k.size() < 9 || k.compare(k.size() - 2, 2, "_s") != 0) continue;
+      out << fmt::format("  {:<{}} {:>9.3f} {:>5.0f}%\n", k.substr(6, k.size() - 8), w - 2, *s, share(*s, r->wall_s));
+    }
+  }
 }
 
 }  // namespace cellmap::engine

@@ -14,23 +14,70 @@ namespace cellmap::filters {
 namespace {
 
 constexpr int kMaxOrder = 5;
-using Coeffs = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 21, 1>;
-using Normal = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 21, 21>;
 
 struct Fit {
   Eigen::Vector3d point, normal;
   bool polynomial;
 };
 
-// PCL's MLSResult::computeMLSSurface + projectQueryPoint(SIMPLE) for one point and its neighbours.
-Fit fit_point(const Eigen::Vector3f& query, const std::vector<Eigen::Vector3f>& nb, double r2, int order) {
+// The weighted polynomial fit about `mean` on the plane (u, v, n), for a compile-time order: the normal
+// equations are fixed-size, so Eigen's LLT and the moment loops unroll (a dynamic 21x21 maximum cost more in
+// setup than in arithmetic for the few tens of neighbours a point has).
+template <int Order>
+Fit fit_polynomial(const std::vector<Eigen::Vector3d>& d0, const Eigen::Vector3d& q0, const Eigen::Vector3d& mean,
+                   const Eigen::Vector3d& n, double r2) {
+  constexpr int nc = (Order + 1) * (Order + 2) / 2;
+  constexpr int o2 = 2 * Order;
+  const Eigen::Vector3d v_axis = n.unitOrthogonal();
+  const Eigen::Vector3d u_axis = n.cross(v_axis);
+  const Eigen::Vector3d off = mean - q0;
+  // mom[a][b] = sum w u^a v^b (a+b <= 2 order), rhs[a][b] = sum w f u^a v^b (a+b <= order).
+  double mom[o2 + 1][o2 + 1] = {};
+  double rhs[Order + 1][Order + 1] = {};
+  for (const auto& dq : d0) {
+    const Eigen::Vector3d d = dq - off;
+    const double w = std::exp(-d.squaredNorm() / r2);
+    const double u = d.dot(u_axis), v = d.dot(v_axis), f = d.dot(n);
+    double up = w;
+    for (int a = 0; a <= o2; ++a) {
+      double t = up;
+      for (int b = 0; a + b <= o2; ++b) {
+        mom[a][b] += t;
+        if (a + b <= Order) rhs[a][b] += t * f;
+        t *= v;
+      }
+      up *= u;
+    }
+  }
+  // Terms in PCL's order: u^i v^j for i = 0..order, j = 0..order-i.
+  int ta[nc], tb[nc], j = 0;
+  for (int a = 0; a <= Order; ++a)
+    for (int b = 0; b <= Order - a; ++b) { ta[j] = a; tb[j] = b; ++j; }
+  Eigen::Matrix<double, nc, nc> A;
+  Eigen::Matrix<double, nc, 1> rv;
+  for (int x = 0; x < nc; ++x) {
+    rv[x] = rhs[ta[x]][tb[x]];
+    for (int y = 0; y < nc; ++y) A(x, y) = mom[ta[x] + ta[y]][tb[x] + tb[y]];
+  }
+  const Eigen::Matrix<double, nc, 1> cf = A.llt().solve(rv);
+  if (!std::isfinite(cf[0])) return {mean, n, false};
+  Eigen::Vector3d normal = n - cf[Order + 1] * u_axis - cf[1] * v_axis;
+  return {mean + cf[0] * n, normal.normalized(), true};
+}
+
+// PCL's MLSResult::computeMLSSurface + projectQueryPoint(SIMPLE) for one point and its neighbours. `d0` is
+// scratch space.
+Fit fit_point(const Eigen::Vector3f& query, const std::vector<Eigen::Vector3f>& nb, double r2, int order,
+              std::vector<Eigen::Vector3d>& d0) {
   const Eigen::Vector3d q0 = query.cast<double>();
   const double m = static_cast<double>(nb.size());
   // Sums about the query point: neighbours are within radius of it, so no cancellation.
+  d0.resize(nb.size());
   Eigen::Vector3d s = Eigen::Vector3d::Zero();
   Eigen::Matrix3d ss = Eigen::Matrix3d::Zero();
-  for (const auto& p : nb) {
-    const Eigen::Vector3d d = p.cast<double>() - q0;
+  for (std::size_t i = 0; i < nb.size(); ++i) {
+    const Eigen::Vector3d d = nb[i].cast<double>() - q0;
+    d0[i] = d;
     s += d;
     ss.noalias() += d * d.transpose();
   }
@@ -48,47 +95,17 @@ Fit fit_point(const Eigen::Vector3f& query, const std::vector<Eigen::Vector3f>& 
   const Eigen::Vector3d mean = q0 - (q0 - centroid).dot(n) * n;
   const int nc = (order + 1) * (order + 2) / 2;
   if (order < 2 || static_cast<int>(nb.size()) < nc) return {mean, n, false};
-
-  const Eigen::Vector3d v_axis = n.unitOrthogonal();
-  const Eigen::Vector3d u_axis = n.cross(v_axis);
-  // mom[a][b] = sum w u^a v^b (a+b <= 2 order), rhs[a][b] = sum w f u^a v^b (a+b <= order).
-  double mom[2 * kMaxOrder + 1][2 * kMaxOrder + 1] = {};
-  double rhs[kMaxOrder + 1][kMaxOrder + 1] = {};
-  const int o2 = 2 * order;
-  for (const auto& p : nb) {
-    const Eigen::Vector3d d = p.cast<double>() - mean;
-    const double w = std::exp(-d.squaredNorm() / r2);
-    const double u = d.dot(u_axis), v = d.dot(v_axis), f = d.dot(n);
-    double up = w;
-    for (int a = 0; a <= o2; ++a) {
-      double t = up;
-      for (int b = 0; a + b <= o2; ++b) {
-        mom[a][b] += t;
-        if (a + b <= order) rhs[a][b] += t * f;
-        t *= v;
-      }
-      up *= u;
-    }
+  switch (order) {
+    case 2: return fit_polynomial<2>(d0, q0, mean, n, r2);
+    case 3: return fit_polynomial<3>(d0, q0, mean, n, r2);
+    case 4: return fit_polynomial<4>(d0, q0, mean, n, r2);
+    default: return fit_polynomial<5>(d0, q0, mean, n, r2);
   }
-  // Terms in PCL's order: u^i v^j for i = 0..order, j = 0..order-i.
-  int ta[21], tb[21], j = 0;
-  for (int a = 0; a <= order; ++a)
-    for (int b = 0; b <= order - a; ++b) { ta[j] = a; tb[j] = b; ++j; }
-  Normal A(nc, nc);
-  Coeffs rv(nc);
-  for (int x = 0; x < nc; ++x) {
-    rv[x] = rhs[ta[x]][tb[x]];
-    for (int y = 0; y < nc; ++y) A(x, y) = mom[ta[x] + ta[y]][tb[x] + tb[y]];
-  }
-  const Coeffs cf = A.llt().solve(rv);
-  if (!std::isfinite(cf[0])) return {mean, n, false};
-  Eigen::Vector3d normal = n - cf[order + 1] * u_axis - cf[1] * v_axis;
-  return {mean + cf[0] * n, normal.normalized(), true};
 }
 
 }  // namespace
 
-MlsOutput mls_smooth(const PointCloud& in, const MlsOptions& o) {
+MlsOutput mls_smooth(const PointCloud& in, const MlsOptions& o, Phases* phases) {
   require_points(in, "MLS input");
   if (!(o.radius > 0)) throw Error(fmt::format("MLS radius {} is not positive", o.radius));
   if (o.order < 0 || o.order > kMaxOrder) throw Error(fmt::format("MLS order {} is outside 0..{}", o.order, kMaxOrder));
@@ -97,32 +114,50 @@ MlsOutput mls_smooth(const PointCloud& in, const MlsOptions& o) {
   const float r2f = static_cast<float>(o.radius * o.radius);
   const double r2 = o.radius * o.radius;
   // A hair over radius: every neighbour is in the 27 cells around, float rounding included.
+  begin_phase(phases, "grid");
   CellGrid grid(in.points, o.radius * (1.0 + 1e-5), threads);
   const auto& s = grid.sorted();
   const auto& order = grid.order();
 
   std::vector<Eigen::Vector3f> pos(n), nrm(o.normals ? n : 0);
   std::vector<std::uint8_t> state(n, 0);  // 0 dropped, 1 plane only, 2 polynomial
+  // A cell whose box is farther than radius from a point holds none of its neighbours; the slack covers the
+  // float rounding of the neighbour test.
+  const double prune = r2 * (1.0 + 1e-4);
+  const double cell = grid.cell();
+  begin_phase(phases, "fit");
 #pragma omp parallel num_threads(threads)
   {
-    std::vector<Eigen::Vector3f> cand, nb;
+    struct Range {
+      std::uint32_t begin, end;
+      Eigen::Vector3d lo;
+    };
+    std::vector<Range> around;
+    std::vector<Eigen::Vector3f> nb;
+    std::vector<Eigen::Vector3d> d0;
 #pragma omp for schedule(dynamic, 16)
     for (std::size_t c = 0; c < grid.cells(); ++c) {
       const auto k = grid.coords_of_cell(c);
-      cand.clear();
+      around.clear();
       for (int dz = -1; dz <= 1; ++dz)
         for (int dy = -1; dy <= 1; ++dy)
           for (int dx = -1; dx <= 1; ++dx) {
-            const auto id = grid.find({k[0] + dx, k[1] + dy, k[2] + dz});
-            if (id >= 0) cand.insert(cand.end(), s.begin() + grid.begin(id), s.begin() + grid.end(id));
+            const CellGrid::Coords q{k[0] + dx, k[1] + dy, k[2] + dz};
+            const auto id = grid.find(q);
+            if (id >= 0)
+              around.push_back({grid.begin(id), grid.end(id),
+                                Eigen::Vector3d(grid.corner(0, q[0]), grid.corner(1, q[1]), grid.corner(2, q[2]))});
           }
       for (std::uint32_t j = grid.begin(c); j < grid.end(c); ++j) {
         const Eigen::Vector3f& p = s[j];
         nb.clear();
-        for (const auto& q : cand)
-          if (flann_sq_dist(p, q) < r2f) nb.push_back(q);
+        for (const Range& r : around) {
+          if (box_sq_dist(p, r.lo, cell) > prune) continue;
+          for (std::uint32_t q = r.begin; q < r.end; ++q)
+            if (flann_sq_dist(p, s[q]) < r2f) nb.push_back(s[q]);
+        }
         if (nb.size() < 3) continue;
-        const Fit f = fit_point(p, nb, r2, o.order);
+        const Fit f = fit_point(p, nb, r2, o.order, d0);
         const auto i = order[j];
         pos[i] = f.point.cast<float>();
         if (o.normals) nrm[i] = f.normal.cast<float>();
@@ -130,6 +165,7 @@ MlsOutput mls_smooth(const PointCloud& in, const MlsOptions& o) {
       }
     }
   }
+  begin_phase(phases, "gather");
   MlsOutput out;
   out.cloud.frame = in.frame;
   for (std::size_t i = 0; i < n; ++i) {
@@ -173,7 +209,8 @@ void MlsNode::run(Context& ctx) {
   auto in = usable_cloud(ctx.input<PointCloud>("cloud"), "cloud", nan_, &dropped);
   auto o = options_;
   o.threads = ctx.threads();
-  auto r = mls_smooth(*in, o);
+  Phases phases;
+  auto r = mls_smooth(*in, o, &phases);
   ctx.progress(0.95);
   double sq = 0;
   for (std::size_t i = 0; i < r.source.size(); ++i)
@@ -184,6 +221,7 @@ void MlsNode::run(Context& ctx) {
   ctx.metric("plane_only", static_cast<std::int64_t>(r.plane_only));
   ctx.metric("rms_displacement", r.source.empty() ? 0.0 : std::sqrt(sq / static_cast<double>(r.source.size())));
   ctx.metric("nan_dropped", static_cast<std::int64_t>(dropped));
+  phases.report(ctx);
   ctx.output("cloud", std::make_shared<PointCloud>(std::move(r.cloud)));
 }
 

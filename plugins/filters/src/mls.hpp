@@ -2,6 +2,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "cellmap/phases.hpp"
 #include "cellmap/sdk.hpp"
 #include "cloud_checks.hpp"
 
@@ -27,7 +28,8 @@ struct MlsOutput {
 // distance < float(radius^2)), points with fewer than 3 neighbours dropped as PCL drops them. Neighbours come from
 // a hashed grid of radius-wide cells, and the weighted normal equations are built from the 15 moments a
 // quadratic needs instead of a dense design matrix.
-MlsOutput mls_smooth(const PointCloud& in, const MlsOptions& o);
+// With `phases`, the time of each phase (grid, fit, gather) is recorded there.
+MlsOutput mls_smooth(const PointCloud& in, const MlsOptions& o, Phases* phases = nullptr);
 
 class MlsNode final : public Node {
  public:

@@ -22,6 +22,7 @@ struct RunRequest {
   std::filesystem::path out_dir;                          // empty: ./cellmap-out/<graph stem>
   int jobs = 0;                                           // 0: every core
   bool validate_only = false;
+  bool profile = false;  // print where the time went (print_profile) after the run
 };
 
 // One node of a run as a caller of Engine::run sees it (cellmap serve shows these values).
