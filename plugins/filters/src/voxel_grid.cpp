@@ -21,7 +21,8 @@ struct Groups {
 };
 
 template <class Key, class KeyOf>
-Groups group_radix(std::size_t n, const KeyOf& key_of, int bits, int threads) {
+Groups group_radix(std::size_t n, const KeyOf& key_of, int bits, int threads, Phases* phases) {
+  begin_phase(phases, "keys");
   Groups g;
   std::vector<Key> keys(n);
   g.order.resize(n);
@@ -30,7 +31,9 @@ Groups group_radix(std::size_t n, const KeyOf& key_of, int bits, int threads) {
     keys[i] = static_cast<Key>(key_of(i));
     g.order[i] = static_cast<std::uint32_t>(i);
   }
+  begin_phase(phases, "sort");
   radix_sort(keys, g.order, bits, threads);
+  begin_phase(phases, "groups");
   for (std::size_t i = 0; i < n; ++i)
     if (i == 0 || keys[i] != keys[i - 1]) g.start.push_back(static_cast<std::uint32_t>(i));
   g.start.push_back(static_cast<std::uint32_t>(n));
@@ -75,16 +78,20 @@ std::uint32_t average_color(const PointCloud& in, const std::uint32_t* idx, std:
 
 }  // namespace
 
-PointCloud voxel_grid(const PointCloud& in, const VoxelGridOptions& o, VoxelGridStats* stats) {
+PointCloud voxel_grid(const PointCloud& in, const VoxelGridOptions& o, VoxelGridStats* stats, Phases* phases) {
   require_points(in, "voxel grid input");
   if (!(o.leaf > 0) || !std::isfinite(o.leaf)) throw Error(fmt::format("voxel leaf {} is not positive", o.leaf));
   const std::size_t n = in.size();
   const int threads = std::max(1, o.threads);
-  Eigen::Vector3f lo = in.points[0], hi = in.points[0];
-  for (const auto& p : in.points) {
-    lo = lo.cwiseMin(p);
-    hi = hi.cwiseMax(p);
+  begin_phase(phases, "bounds");
+  float lx = in.points[0].x(), ly = in.points[0].y(), lz = in.points[0].z(), hx = lx, hy = ly, hz = lz;
+#pragma omp parallel for num_threads(threads) schedule(static) reduction(min : lx, ly, lz) reduction(max : hx, hy, hz)
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto& p = in.points[i];
+    lx = std::min(lx, p.x()); ly = std::min(ly, p.y()); lz = std::min(lz, p.z());
+    hx = std::max(hx, p.x()); hy = std::max(hy, p.y()); hz = std::max(hz, p.z());
   }
+  const Eigen::Vector3f lo(lx, ly, lz), hi(hx, hy, hz);
   // PCL's definition, in its float arithmetic while that is exact enough to name a voxel (|index| < 2^22);
   // double beyond, where float would merge neighbouring voxels.
   const float inv_f = 1.0f / static_cast<float>(o.leaf);
@@ -117,8 +124,8 @@ PointCloud voxel_grid(const PointCloud& in, const VoxelGridOptions& o, VoxelGrid
            dim[0] * (static_cast<std::uint64_t>(k[1]) + dim[1] * static_cast<std::uint64_t>(k[2]));
   };
   const int bits = bits_for(total);
-  Groups g = bits <= 32   ? group_radix<std::uint32_t>(n, linear, bits, threads)
-             : bits <= 64 ? group_radix<std::uint64_t>(n, linear, bits, threads)
+  Groups g = bits <= 32   ? group_radix<std::uint32_t>(n, linear, bits, threads, phases)
+             : bits <= 64 ? group_radix<std::uint64_t>(n, linear, bits, threads, phases)
                           : group_triples(n, coords_of);
   const std::size_t voxels = g.start.size() - 1;
   if (stats) *stats = {voxels, use_float};
@@ -128,6 +135,7 @@ PointCloud voxel_grid(const PointCloud& in, const VoxelGridOptions& o, VoxelGrid
   for (std::size_t v = 0; v < voxels; ++v)
     if (g.start[v + 1] - g.start[v] >= o.min_points) kept.push_back(static_cast<std::uint32_t>(v));
 
+  begin_phase(phases, "reduce");
   PointCloud out;
   out.frame = in.frame;
   out.points.resize(kept.size());
@@ -194,7 +202,9 @@ void VoxelGridNode::run(Context& ctx) {
   auto o = options_;
   o.threads = ctx.threads();
   VoxelGridStats stats;
-  auto out = std::make_shared<PointCloud>(voxel_grid(*in, o, &stats));
+  Phases phases;
+  auto out = std::make_shared<PointCloud>(voxel_grid(*in, o, &stats, &phases));
+  phases.report(ctx);
   ctx.metric("points_in", static_cast<std::int64_t>(in->size()));
   ctx.metric("points_out", static_cast<std::int64_t>(out->size()));
   ctx.metric("voxels", static_cast<std::int64_t>(stats.voxels));

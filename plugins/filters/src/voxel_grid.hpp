@@ -1,6 +1,7 @@
 #pragma once
 #include <cstdint>
 
+#include "cellmap/phases.hpp"
 #include "cellmap/sdk.hpp"
 #include "cloud_checks.hpp"
 
@@ -23,7 +24,9 @@ struct VoxelGridStats {
 // voxels, compared as triples), so a huge extent with a tiny leaf downsamples correctly where PCL passes the
 // cloud through. Throws Error when a voxel coordinate itself would exceed 2^52. Normals are averaged and
 // renormalised, colours averaged per channel. `in` must be finite and not empty.
-PointCloud voxel_grid(const PointCloud& in, const VoxelGridOptions& options, VoxelGridStats* stats = nullptr);
+// With `phases`, the time of each phase (bounds, keys, sort, groups, reduce) is recorded there.
+PointCloud voxel_grid(const PointCloud& in, const VoxelGridOptions& options, VoxelGridStats* stats = nullptr,
+                      Phases* phases = nullptr);
 
 class VoxelGridNode final : public Node {
  public:

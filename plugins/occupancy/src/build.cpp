@@ -29,6 +29,7 @@ struct KeyMaker {
 bool finite(const Eigen::Vector3f& p) { return std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]); }
 
 constexpr std::size_t kNoError = std::numeric_limits<std::size_t>::max();
+constexpr std::size_t kMarkPointsForTwoThreads = 8000000;
 
 std::string describe_point(const std::string& what, std::size_t i, const Eigen::Vector3f& p, double res) {
   if (!finite(p)) return what + ": point " + std::to_string(i) + " is not finite";
@@ -51,10 +52,13 @@ std::unique_ptr<octomap::OcTree> mark_points(const std::vector<Eigen::Vector3f>&
   if (points.empty()) throw Error(what + ": no points to mark");
   auto tree = make_tree(resolution, model);
   const KeyMaker keyer{1.0 / resolution};
-  threads = std::max(1, threads);
+  const std::size_t n = points.size();
+  // Merging a second thread's table costs about what that thread saved: bench_occupancy's mark/ours on 1M
+  // points took 63 ms on one thread and 98 ms on two (2 cores, loaded machine; 67 against 140 with each
+  // thread keeping its own shard of the key space instead). So one thread, up to sizes beyond those measured.
+  threads = n < kMarkPointsForTwoThreads ? 1 : std::max(1, threads);
   std::vector<KeyTable> tables(threads, KeyTable(1024));
   std::vector<std::size_t> bad(threads, kNoError);
-  const std::size_t n = points.size();
 #pragma omp parallel num_threads(threads)
   {
     const int t = omp_get_thread_num();
