@@ -38,16 +38,23 @@ Fit fit_polynomial(const std::vector<Eigen::Vector3d>& d0, const Eigen::Vector3d
     const Eigen::Vector3d d = dq - off;
     const double w = std::exp(-d.squaredNorm() / r2);
     const double u = d.dot(u_axis), v = d.dot(v_axis), f = d.dot(n);
-    double up = w;
-    for (int a = 0; a <= o2; ++a) {
-      double t = up;
+    // Powers first, then independent products: the loops unroll fully and no product waits on the one before.
+    double pu[o2 + 1], pv[o2 + 1];
+    pu[0] = w;
+    pv[0] = 1.0;
+#pragma GCC unroll 16
+    for (int k = 1; k <= o2; ++k) {
+      pu[k] = pu[k - 1] * u;
+      pv[k] = pv[k - 1] * v;
+    }
+#pragma GCC unroll 16
+    for (int a = 0; a <= o2; ++a)
+#pragma GCC unroll 16
       for (int b = 0; a + b <= o2; ++b) {
+        const double t = pu[a] * pv[b];
         mom[a][b] += t;
         if (a + b <= Order) rhs[a][b] += t * f;
-        t *= v;
       }
-      up *= u;
-    }
   }
   // Terms in PCL's order: u^i v^j for i = 0..order, j = 0..order-i.
   int ta[nc], tb[nc], j = 0;
