@@ -101,6 +101,14 @@ PointCloud voxel_grid(const PointCloud& in, const VoxelGridOptions& o, VoxelGrid
   const auto cell = [&](float x) -> double {
     return use_float ? static_cast<double>(std::floor(x * inv_f)) : std::floor(static_cast<double>(x) * inv_d);
   };
+  // floor() without SSE4.1 is a library call per coordinate; truncation corrected by one below zero is the same
+  // integer for every float under 2^22 in magnitude (use_float guarantees that).
+  const auto index = [&](float x) -> std::int64_t {
+    if (!use_float) return static_cast<std::int64_t>(std::floor(static_cast<double>(x) * inv_d));
+    const float v = x * inv_f;
+    const auto t = static_cast<std::int32_t>(v);
+    return t - (v < static_cast<float>(t));
+  };
   Coords base;
   std::array<std::uint64_t, 3> dim;
   unsigned __int128 total = 1;
@@ -115,8 +123,7 @@ PointCloud voxel_grid(const PointCloud& in, const VoxelGridOptions& o, VoxelGrid
   }
   const auto coords_of = [&](std::size_t i) {
     const auto& p = in.points[i];
-    return Coords{static_cast<std::int64_t>(cell(p.x())) - base[0], static_cast<std::int64_t>(cell(p.y())) - base[1],
-                  static_cast<std::int64_t>(cell(p.z())) - base[2]};
+    return Coords{index(p.x()) - base[0], index(p.y()) - base[1], index(p.z()) - base[2]};
   };
   const auto linear = [&](std::size_t i) {
     const Coords k = coords_of(i);
