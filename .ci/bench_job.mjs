@@ -2,7 +2,9 @@
 // shipped mesh graph on its spatial mesh, each run end to end by the runner (a new process: plugin loading,
 // reading, every node, writing every output) five times. Prints the medians of the process's wall time, of
 // the run report's peak RSS, and each node's wall time, and the raw-depth run's peak RSS against the size of
-// its fused cloud. Usage: node bench_job.mjs CELLMAP ROOT WORKDIR [RUNS] [FRAMES]
+// its fused cloud. Usage: node bench_job.mjs CELLMAP ROOT WORKDIR [RUNS] [FRAMES]. With CELLMAP_BENCH_BASELINE set
+// to another build's runner (an earlier commit's, say), its runs alternate with ours and the ratio is printed:
+// the same-run before/after figure on a loaded machine.
 import { spawnSync } from "node:child_process";
 import { existsSync, readFileSync, rmSync } from "node:fs";
 import { join } from "node:path";
@@ -10,10 +12,11 @@ import { join } from "node:path";
 const [cellmap, root, work, runsArg, framesArg] = process.argv.slice(2);
 const runs = Number(runsArg || 5), frames = Number(framesArg || 144);
 const median = (v) => [...v].sort((a, b) => a - b)[Math.floor(v.length / 2)];
-const run = (args) => {
+const baseline = process.env.CELLMAP_BENCH_BASELINE;
+const run = (args, exe = cellmap) => {
   const t0 = process.hrtime.bigint();
-  const r = spawnSync(cellmap, args, { stdio: ["ignore", "ignore", "inherit"] });
-  if (r.status !== 0) throw new Error(`${cellmap} ${args.join(" ")}: exit ${r.status}`);
+  const r = spawnSync(exe, args, { stdio: ["ignore", "ignore", "inherit"] });
+  if (r.status !== 0) throw new Error(`${exe} ${args.join(" ")}: exit ${r.status}`);
   return Number(process.hrtime.bigint() - t0) / 1e9;
 };
 
@@ -30,9 +33,14 @@ const jobs = [
 const MiB = 1048576;
 for (const job of jobs) {
   const out = join(work, job.name);
-  const wall = [], rss = [], nodes = new Map();
+  const wall = [], rss = [], nodes = new Map(), base = [], baseRss = [];
   let report;
   for (let i = 0; i < runs; ++i) {
+    if (baseline) {
+      rmSync(out, { recursive: true, force: true });
+      base.push(run(["-q", "run", join(root, job.graph), "--set", job.set, "--out", out], baseline));
+      baseRss.push(JSON.parse(readFileSync(join(out, "run-report.json"), "utf8")).total.peak_rss_bytes);
+    }
     rmSync(out, { recursive: true, force: true });
     wall.push(run(["-q", "run", join(root, job.graph), "--set", job.set, "--out", out]));
     report = JSON.parse(readFileSync(join(out, "run-report.json"), "utf8"));
@@ -48,6 +56,9 @@ for (const job of jobs) {
   console.log(`\n== ${job.name} (${job.graph}, ${what}, ${report.total.jobs} jobs): medians of ${runs} runs`);
   console.log(`whole process ${median(wall).toFixed(3)} s (runs: ${wall.map((w) => w.toFixed(2)).join(" ")}), ` +
               `peak RSS ${(median(rss) / MiB).toFixed(1)} MiB`);
+  if (baseline)
+    console.log(`baseline ${baseline}: ${median(base).toFixed(3)} s (runs: ${base.map((w) => w.toFixed(2)).join(" ")}), ` +
+                `peak RSS ${(median(baseRss) / MiB).toFixed(1)} MiB; baseline / ours = ${(median(base) / median(wall)).toFixed(2)}x`);
   const rows = [...nodes].map(([id, n]) => ({ id, type: n.type, wall: median(n.wall), cpu: median(n.cpu) }));
   const total = median(wall);
   rows.sort((a, b) => b.wall - a.wall);
