@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
@@ -15,35 +14,6 @@ namespace cellmap::filters {
 namespace {
 
 constexpr int kMaxOrder = 5;
-
-// exp(x) for the Gaussian weight (x <= 0): Cody-Waite reduction to |r| <= ln2/2 and a degree-13 Taylor
-// polynomial, within 2e-16 relative of std::exp; inline, it costs a third of the library call, which was the
-// largest per-neighbour cost of the fit.
-inline double exp_weight(double x) {
-  if (!(x > -700.0)) return 0.0;
-  const double kd = x * 1.4426950408889634;
-  const auto k = static_cast<std::int64_t>(kd - 0.5);  // round to nearest for kd <= 0
-  const double kf = static_cast<double>(k);
-  const double r = (x - kf * 6.93147180369123816490e-01) - kf * 1.90821492927058770002e-10;
-  double p = 1.0 / 6227020800.0;
-  p = p * r + 1.0 / 479001600.0;
-  p = p * r + 1.0 / 39916800.0;
-  p = p * r + 1.0 / 3628800.0;
-  p = p * r + 1.0 / 362880.0;
-  p = p * r + 1.0 / 40320.0;
-  p = p * r + 1.0 / 5040.0;
-  p = p * r + 1.0 / 720.0;
-  p = p * r + 1.0 / 120.0;
-  p = p * r + 1.0 / 24.0;
-  p = p * r + 1.0 / 6.0;
-  p = p * r + 0.5;
-  p = p * r + 1.0;
-  p = p * r + 1.0;
-  const std::uint64_t bits = static_cast<std::uint64_t>(k + 1023) << 52;
-  double scale;
-  std::memcpy(&scale, &bits, sizeof scale);
-  return p * scale;
-}
 
 struct Fit {
   Eigen::Vector3d point, normal;
@@ -66,7 +36,7 @@ Fit fit_polynomial(const std::vector<Eigen::Vector3d>& d0, const Eigen::Vector3d
   double rhs[Order + 1][Order + 1] = {};
   for (const auto& dq : d0) {
     const Eigen::Vector3d d = dq - off;
-    const double w = exp_weight(-d.squaredNorm() / r2);
+    const double w = std::exp(-d.squaredNorm() / r2);
     const double u = d.dot(u_axis), v = d.dot(v_axis), f = d.dot(n);
     // Powers first, then independent products: the loops unroll fully and no product waits on the one before.
     double pu[o2 + 1], pv[o2 + 1];
