@@ -92,6 +92,8 @@ int main(int argc, char** argv) {
   std::string cache_dir;
   run->add_option("--cache", cache_dir, "Keep nodes' values in this folder and reuse them while a node's type, "
                   "parameters and inputs are unchanged");
+  bool profile = false;
+  run->add_flag("--profile", profile, "After the run, print the nodes by time with their share, CPU/wall and the phases of the slow ones");
   auto* validate = app.add_subcommand("validate", "Check a graph without running it (exit 2 and one line per error)");
   add_graph_opts(validate, false);
   auto* dot = app.add_subcommand("dot", "Print a graph as Graphviz dot");
@@ -152,6 +154,7 @@ int main(int argc, char** argv) {
     req.sets = parse_sets(sets);
     req.out_dir = out_dir;
     req.jobs = jobs;
+    req.profile = profile;
     if (run->parsed() && !cache_dir.empty()) {
       cellmap::engine::NodeCache cache{fs::path(cache_dir)};
       cellmap::engine::RunHooks hooks;
