@@ -33,11 +33,11 @@ NodeSpec CellNode::spec() {
   s.param(P::real("look_height", 0.5).range(-1, 3).with_unit("m").describe("height of the point the walker looks at"));
   s.param(P::real("arc", 300).range(0, 720).with_unit("deg").describe("angle walked around the centre"));
   s.param(P::real("start_angle", 180).range(-360, 360).with_unit("deg").describe("start of the walk, about the centre from +x"));
-  s.param(P::real("head_sweep", 25).range(0, 90).with_unit("deg").describe("amplitude of the head's left/right scan"));
+  s.param(P::real("head_sweep", 25).range(0, 90).with_unit("deg").describe("left/right head scan amplitude (3 cycles; pitch ±12°, 2 cycles)"));
   s.param(P::boolean("noise", true).describe("depth noise, bias, flying pixels and dropout; off: exact ranges (mm rounding stays)"));
   s.param(P::real("range_std", 0.0025).range(0, 0.1).with_unit("m").describe("range noise standard deviation (Table I)"));
-  s.param(P::real("bias_center", 0.005).range(-0.1, 0.1).with_unit("m").describe("range bias on the optical axis (Table II)"));
-  s.param(P::real("bias_edge", 0.03).range(-0.2, 0.2).with_unit("m").describe("extra range bias at the widest ray, quadratic in the ray angle"));
+  s.param(P::real("bias_center", 0.005).range(-0.1, 0.1).with_unit("m").describe("range bias on the optical axis (Table II: 6 mm mean error)"));
+  s.param(P::real("bias_edge", 0.03).range(-0.2, 0.2).with_unit("m").describe("extra bias at the widest ray, ∝ (ray angle / max angle)² (Table I: cm-level towards the edges)"));
   s.param(P::real("flying_start", 3.3).range(0, 10).with_unit("m").describe("range beyond which flying pixels appear (Fig. 2)"));
   s.param(P::real("flying_rate", 0.5).range(0, 10).with_unit("1/m").describe("fraction of pixels that fly per metre beyond flying_start"));
   s.param(P::real("flying_std", 0.15).range(0, 2).with_unit("m").describe("range error of a flying pixel"));
@@ -49,7 +49,7 @@ NodeSpec CellNode::spec() {
   s.param(P::real("pose_jitter", 0.002).range(0, 1).with_unit("m").describe("per-frame position error, std per axis"));
   s.param(P::real("pose_jitter_rotation", 0.1).range(0, 10).with_unit("deg").describe("per-frame orientation error, std per axis"));
   s.param(P::real("pose_drift", 0.0005).range(0, 0.1).with_unit("m").describe("random-walk position drift per frame, std per axis"));
-  s.param(P::real("mesh_error", 0.05).range(0, 1).with_unit("m").describe("RMS vertex displacement of the spatial mesh"));
+  s.param(P::real("mesh_error", 0.05).range(0, 1).with_unit("m").describe("RMS vertex displacement of the spatial mesh (smooth field, 8 plane waves, 0.8–2.5 m wavelengths)"));
   s.param(P::real("mesh_edge", 0.12).range(0.01, 2).with_unit("m").describe("longest edge of the spatial mesh's triangles"));
   s.param(P::real("gt_spacing", 0.01).range(0.001, 0.5).with_unit("m").describe("point spacing of the ground-truth cloud"));
   s.param(P::choice("layout", "folder", {"folder", "tar", "both"})
