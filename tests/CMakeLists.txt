@@ -1,10 +1,18 @@
 # Framework-level graph fixtures, run through the real runner.
 cellmap_add_fixtures(framework.graphs ${CMAKE_CURRENT_SOURCE_DIR}/graphs)
 
-# A third-party plugin built against the installed SDK, run by the installed runner.
+# A third-party plugin built against the installed SDK, run by the installed runner; with PCL (which the tests
+# need anyway) also the example plugin that wraps a PCL filter through the optional cellmap/pcl.hpp.
+find_package(PCL 1.13 QUIET COMPONENTS common filters)
+set(cellmap_sdk_test_pcl "")
+if(PCL_FOUND)
+  set(cellmap_sdk_test_pcl pcl)
+else()
+  message(STATUS "PCL not found: sdk.out_of_tree_plugin leaves out the PCL example plugin")
+endif()
 add_test(NAME sdk.out_of_tree_plugin
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sdk/out_of_tree_plugin.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
-set_tests_properties(sdk.out_of_tree_plugin PROPERTIES TIMEOUT 300)
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sdk/out_of_tree_plugin.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${cellmap_sdk_test_pcl})
+set_tests_properties(sdk.out_of_tree_plugin PROPERTIES TIMEOUT 600)
 # A node missing spec(), its constructor or run() is one readable compile error from Registry::add<T>.
 get_target_property(cellmap_eigen_include Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
 add_test(NAME sdk.registry_asserts

@@ -28,6 +28,7 @@ if(PCL_FOUND)
       test/test_mls.cpp
       test/test_planes.cpp
       test/test_geometry_nodes.cpp
+      test/test_pcl_bridge.cpp
     LIBRARIES cellmap_filters cellmap::testing ${filters_pcl} pcl_io OpenMP::OpenMP_CXX fmt::fmt spdlog::spdlog)
   if(TARGET test_filters)
     target_compile_definitions(test_filters PRIVATE ${PCL_DEFINITIONS})

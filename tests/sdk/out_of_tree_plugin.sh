@@ -1,9 +1,12 @@
 #!/usr/bin/env bash
 # Installs the SDK from the build tree into a temporary prefix, builds docs/example-plugin against it as a third
-# party would, and runs a graph that mixes the example node with the project's own io plugin.
+# party would, and runs a graph that mixes the example node with the project's own io plugin. With `pcl` as the
+# third argument it does the same for docs/example-pcl-plugin, which wraps pcl::ConditionalRemoval through the
+# SDK's optional cellmap/pcl.hpp, as a third party who already uses PCL would.
 set -euo pipefail
 build_dir=$1
 src_dir=$2
+with_pcl=${3:-}
 work=$(mktemp -d /tmp/cellmap-sdk-test-XXXXXX)
 trap 'rm -rf "$work"' EXIT
 cmake --install "$build_dir" --prefix "$work/prefix" >/dev/null
@@ -26,4 +29,12 @@ mkdir -p "$work/broken" && head -c 4096 /dev/zero | tr "\0" x > "$work/broken/li
 msg=$(CELLMAP_PLUGIN_PATH="$work/broken" "$runner" plugins 2>&1 >/dev/null)
 echo "$msg" | grep -q "libcellmap_broken.so not loaded: dlopen failed: .*libcellmap_broken.so: invalid ELF header" ||
   { echo "FAIL: dlerror not shown: $msg"; exit 1; }
+if [ "$with_pcl" = pcl ]; then
+  cmake -S "$src_dir/docs/example-pcl-plugin" -B "$work/pcl" -G Ninja -DCMAKE_PREFIX_PATH="$work/prefix" >"$work/pcl.log" 2>&1 &&
+    cmake --build "$work/pcl" >>"$work/pcl.log" 2>&1 || { cat "$work/pcl.log"; echo "FAIL: the PCL example plugin did not build"; exit 1; }
+  listing=$(CELLMAP_PLUGIN_PATH="$work/pcl/plugins" "$runner" plugins)
+  grep -q '^example_pcl.keep_between ' <<<"$listing" || { echo "FAIL: the installed runner does not list example_pcl.keep_between"; exit 1; }
+  CELLMAP_PLUGIN_PATH="$work/pcl/plugins" "$runner" check "$src_dir/docs/example-pcl-plugin/test"
+  echo "PCL example plugin: built against the installed SDK with cellmap/pcl.hpp, loaded, its fixtures pass"
+fi
 echo "out-of-tree plugin: built, loaded, ran; mismatched and broken libraries refused with their reasons"

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <pcl/filters/voxel_grid.h>
 
+#include "cellmap/pcl.hpp"
 #include "harness.hpp"
 #include "voxel_grid.hpp"
 
@@ -32,12 +33,6 @@ PointCloud to_cloud(const std::vector<Eigen::Vector3f>& pts) {
   PointCloud c;
   c.points = pts;
   return c;
-}
-
-pcl::PointCloud<pcl::PointXYZ>::Ptr to_pcl(const PointCloud& c) {
-  pcl::PointCloud<pcl::PointXYZ>::Ptr p(new pcl::PointCloud<pcl::PointXYZ>);
-  for (const auto& q : c.points) p->push_back({q.x(), q.y(), q.z()});
-  return p;
 }
 
 // Voxels of known centres with three points each well inside, and two far points: every voxel is known.
@@ -73,7 +68,7 @@ TEST(VoxelGrid, HugeExtentTinyLeafDownsamplesWherePclPassesThrough) {
     pcl::PointCloud<pcl::PointXYZ> ref;
     if (far < 2000) {
       pcl::VoxelGrid<pcl::PointXYZ> vg;
-      vg.setInputCloud(to_pcl(cloud));
+      vg.setInputCloud(to_pcl_xyz(cloud));
       vg.setLeafSize(leaf, leaf, leaf);
       vg.filter(ref);
     }

@@ -1,0 +1,7 @@
+# min at or above max would keep nothing: refused before anything runs, naming the node.
+graph: keep_between.yaml
+set:
+  min: 0.5
+expect:
+  exit: 2
+  error: "keep_between.yaml:11:9: error: node 'keep' (example_pcl.keep_between): min must be below max: nothing would be kept"
