@@ -14,8 +14,10 @@ NodeSpec ReadCloud::spec() {
       .param(ParamSpec::input_path("path").describe("cloud file"))
       .param(ParamSpec::choice("format", "auto", {"auto", "pcd", "ply", "xyz", "obj", "stl", "e57"})
                  .describe("file format; auto: by extension (.txt/.pts/.asc read as xyz)"))
-      .param(ParamSpec::boolean("drop_nan", true)
-                 .describe("drop points with a NaN/inf coordinate (metric nan_dropped); false: such a point is an error"))
+      .param(ParamSpec::choice("nan", "drop", {"drop", "reject"})
+                 .describe("what a point with a NaN or infinite coordinate does: drop (removed and counted in the "
+                           "nan_dropped metric; an organised cloud's holes are such points) or reject (the run fails "
+                           "naming the file and the point), as the filters' nan parameter"))
       .param(ParamSpec::boolean("allow_empty", false)
                  .describe("true: a file with no points, or whose every point is dropped, gives an empty cloud and "
                            "a warning; false: it is an error (a mapping pipeline has nothing to map)"))
@@ -26,7 +28,7 @@ ReadCloud::ReadCloud(const Params& p)
     : path_(p.get<std::filesystem::path>("path")),
       format_(p.get<std::string>("format")),
       frame_(p.get<std::string>("frame")),
-      drop_nan_(p.get<bool>("drop_nan")),
+      drop_nan_(p.get<std::string>("nan") == "drop"),
       allow_empty_(p.get<bool>("allow_empty")) {}
 
 void ReadCloud::run(Context& ctx) {

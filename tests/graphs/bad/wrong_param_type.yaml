@@ -2,4 +2,4 @@ cellmap: 1
 nodes:
   - id: read
     type: io.read_cloud
-    params: {path: ../../data/cube.xyz, drop_nan: sometimes}
+    params: {path: ../../data/cube.xyz, allow_empty: sometimes}
