@@ -1,7 +1,10 @@
 cellmap_add_plugin(zones
   SOURCES
     src/plugin.cpp
-    src/nodes.cpp
+    src/read_node.cpp
+    src/write_node.cpp
+    src/export_moveit_node.cpp
+    src/stage_text.cpp
     src/zone_read.cpp
     src/zone_write.cpp
     src/moveit_scene.cpp

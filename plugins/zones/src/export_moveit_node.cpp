@@ -1,43 +1,9 @@
-#include <fstream>
+#include "export_moveit_node.hpp"
 
-#include "nodes.hpp"
+#include "stage_text.hpp"
 #include "zone_file.hpp"
 
 namespace cellmap::zones {
-
-void write_staged(Context& ctx, const std::string& path, const std::string& text) {
-  const auto tmp = ctx.stage_file(path);
-  std::ofstream f(tmp);
-  if (!f) throw Error(path + ": cannot open for writing");
-  f << text;
-  if (!f.flush()) throw Error(path + ": write failed");
-}
-
-NodeSpec ReadNode::spec() {
-  return NodeSpec("zones.read", "Reads a zone file (YAML): named safety zones, validated with located errors")
-      .output<ZoneSet>("zones", "the zones, in file order")
-      .param(ParamSpec::input_path("path").make_required().describe("the zone file"))
-      .describe("Shapes box, cylinder, sphere, convex prism, half_space; kinds keep_out, reduced_speed, "
-                "allowed_contact, monitoring. See plugins/zones/README.md for the schema.");
-}
-ReadNode::ReadNode(const Params& p) { path_ = p.get<std::filesystem::path>("path").string(); }
-void ReadNode::run(Context& ctx) {
-  auto set = std::make_shared<ZoneSet>(read_zones(path_));
-  ctx.metric("zones", std::int64_t(set->zones.size()));
-  ctx.output("zones", std::move(set));
-}
-
-NodeSpec WriteNode::spec() {
-  return NodeSpec("zones.write", "Writes zones as a zone file that zones.read reads back to the same zones")
-      .input<ZoneSet>("zones", "the zones")
-      .param(ParamSpec::output_path("path", "zones.yaml").describe("the zone file to write"));
-}
-WriteNode::WriteNode(const Params& p) { path_ = p.get<std::filesystem::path>("path").string(); }
-void WriteNode::run(Context& ctx) {
-  auto set = ctx.input<ZoneSet>("zones");
-  write_staged(ctx, path_, zones_to_yaml(*set));
-  ctx.metric("zones", std::int64_t(set->zones.size()));
-}
 
 NodeSpec ExportMoveitNode::spec() {
   return NodeSpec("zones.export_moveit", "Keep-out zones as MoveIt collision objects (.scene) and all zones as controller YAML")

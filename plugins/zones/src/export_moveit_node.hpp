@@ -1,0 +1,20 @@
+#pragma once
+#include <string>
+
+#include "cellmap/sdk.hpp"
+#include "moveit_scene.hpp"
+
+namespace cellmap::zones {
+
+class ExportMoveitNode final : public Node {
+ public:
+  static NodeSpec spec();
+  explicit ExportMoveitNode(const Params& p);
+  void run(Context& ctx) override;
+
+ private:
+  std::string scene_path_, controller_path_, scene_name_, frame_;
+  ExportOptions opt_;
+};
+
+}  // namespace cellmap::zones

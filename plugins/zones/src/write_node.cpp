@@ -1,0 +1,20 @@
+#include "write_node.hpp"
+
+#include "stage_text.hpp"
+#include "zone_file.hpp"
+
+namespace cellmap::zones {
+
+NodeSpec WriteNode::spec() {
+  return NodeSpec("zones.write", "Writes zones as a zone file that zones.read reads back to the same zones")
+      .input<ZoneSet>("zones", "the zones")
+      .param(ParamSpec::output_path("path", "zones.yaml").describe("the zone file to write"));
+}
+WriteNode::WriteNode(const Params& p) { path_ = p.get<std::filesystem::path>("path").string(); }
+void WriteNode::run(Context& ctx) {
+  auto set = ctx.input<ZoneSet>("zones");
+  write_staged(ctx, path_, zones_to_yaml(*set));
+  ctx.metric("zones", std::int64_t(set->zones.size()));
+}
+
+}  // namespace cellmap::zones

@@ -1,0 +1,18 @@
+#pragma once
+#include <string>
+
+#include "cellmap/sdk.hpp"
+
+namespace cellmap::zones {
+
+class WriteNode final : public Node {
+ public:
+  static NodeSpec spec();
+  explicit WriteNode(const Params& p);
+  void run(Context& ctx) override;
+
+ private:
+  std::string path_;
+};
+
+}  // namespace cellmap::zones
