@@ -155,3 +155,24 @@ TEST_F(Executor, CommitWithoutAKillLeavesNoJournalOrBackup) {
   EXPECT_EQ(left, std::vector<std::string>{"a.txt"});
   EXPECT_EQ(slurp(out / "a.txt"), "new");
 }
+
+TEST_F(Executor, AJournalCutShortWhileBeingWrittenTouchesNothing) {
+  const fs::path out = dir / "out";
+  fs::create_directories(out);
+  std::ofstream(out / "a.txt") << "old";
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) _exit(0);
+  waitpid(child, nullptr, 0);  // a pid that is gone, as a killed run's is
+  const std::string pid = std::to_string(child);
+  std::ofstream(out / (".cellmap-commit-" + pid + ".journal.tmp")) << "cellmap-commit 1\n" << (out / "a.txt").string();
+  fs::create_hard_link(out / "a.txt", out / (".a.txt.cellmap-bak-" + pid));
+  std::ofstream(out / (".a.txt.cellmap-" + pid + "-0.tmp")) << "new, half";
+  const auto r = cellmap::engine::recover(out);
+  EXPECT_TRUE(r.problems.empty());
+  EXPECT_EQ(r.journals, 0) << "a journal still being written records no commit to roll back";
+  EXPECT_EQ(slurp(out / "a.txt"), "old");
+  std::vector<std::string> left;
+  for (auto& e : fs::directory_iterator(out)) left.push_back(e.path().filename().string());
+  EXPECT_EQ(left, std::vector<std::string>{"a.txt"});
+}

@@ -58,7 +58,8 @@ for ((k = 1; k <= kills; ++k)); do
   why=""
   journal=$(cd "$out" && find . -maxdepth 1 -name ".cellmap-commit-$pid.journal" | wc -l)
   # Before any recovery: every output is whole, the earlier file or the replacing run's, and anything beside the
-  # outputs is named for the sweep: .<name>.cellmap-<pid>-<n>.tmp, .<name>.cellmap-bak-<pid>, the commit journal.
+  # outputs is named for the sweep: .<name>.cellmap-<pid>-<n>.tmp, .<name>.cellmap-bak-<pid>, the commit journal
+  # (or the journal still being written, under .tmp: then no output has been touched).
   now=$(sums 2>/dev/null) || now=""
   while read -r sum name; do
     [ -z "$name" ] && continue
@@ -70,7 +71,7 @@ for ((k = 1; k <= kills; ++k)); do
   while read -r f; do
     case "$f" in
       ./cloud_ascii.pcd|./cloud_binary.pcd|./cloud.ply|./nested/cloud.xyz|./voxel.pcd|./run-report.json) ;;
-      */.*.cellmap-"$pid"-*.tmp|*/.*.cellmap-bak-"$pid"|./.cellmap-commit-"$pid".journal) ;;
+      */.*.cellmap-"$pid"-*.tmp|*/.*.cellmap-bak-"$pid"|./.cellmap-commit-"$pid".journal|./.cellmap-commit-"$pid".journal.tmp) ;;
       *) why="$why unexpected file $f" ;;
     esac
   done < <(cd "$out" && find . -type f | sort)
