@@ -196,7 +196,10 @@ test('9: a prism zone\'s polygon and height edited in the panel reach the zone f
   const { page } = ed;
   await page.bringToFront();
   const setPrism = async (poly, zmax) => {
-    await page.click('.zone-item[data-zone=cell_area]');
+    // The list is rebuilt when a save's re-run comes back: find and click the item in one step in the page, so
+    // puppeteer never holds an element the rebuild has detached.
+    await page.waitForSelector('.zone-item[data-zone=cell_area]');
+    await page.$eval('.zone-item[data-zone=cell_area]', (el) => el.click());
     await page.$eval('#zone-polygon', (el, v) => { el.value = v; el.dispatchEvent(new Event('change')); }, poly);
     if (zmax !== undefined) await page.$eval('#zone-zmax', (el, v) => { el.value = v; el.dispatchEvent(new Event('change')); }, zmax);
   };
