@@ -57,6 +57,18 @@ fs::path sibling(const fs::path& fin, const std::string& what) {
   return fin.parent_path() / fmt::format(".{}.cellmap-{}-{}", fin.filename().string(), what, getpid());
 }
 
+// One file a dead process staged: an old folder output it had moved aside goes back when nothing replaced it,
+// anything else goes. Returns 1 for a file put back, 0 otherwise.
+int clear_dead(const fs::path& staged, Kind kind, const fs::path& final_path) {
+  std::error_code rc;
+  if (kind == Kind::old_folder && !fs::exists(final_path, rc)) {
+    fs::rename(staged, final_path, rc);
+    return rc ? 0 : 1;
+  }
+  fs::remove_all(staged, rc);
+  return 0;
+}
+
 // A run killed (SIGKILL, power) leaves its staged files beside the outputs; the next run that writes the same
 // output removes them, and puts back an old folder output the dead run had moved aside but not yet replaced.
 void sweep_dead(const fs::path& final_path) {
@@ -67,9 +79,7 @@ void sweep_dead(const fs::path& final_path) {
     long pid = 0;
     const Kind kind = entry.compare(0, name.size(), name) == 0 ? staged_kind(entry, pid) : Kind::none;
     if (kind == Kind::none || kind == Kind::journal || !process_gone(pid)) continue;
-    std::error_code rc;
-    if (kind == Kind::old_folder && !fs::exists(final_path, rc)) fs::rename(e.path(), final_path, rc);
-    else fs::remove_all(e.path(), rc);
+    clear_dead(e.path(), kind, final_path);
   }
 }
 
@@ -237,7 +247,7 @@ Recovery recover(const fs::path& dir) {
     if (r.problems.empty()) fs::remove(j, ec);
   }
   if (!r.problems.empty()) return r;  // keep the journal: what is left to undo must stay findable
-  std::vector<fs::path> dead;
+  std::vector<std::pair<fs::path, Kind>> dead;  // collected first: removing while walking would break the walk
   for (auto it = fs::recursive_directory_iterator(dir, fs::directory_options::skip_permission_denied, ec);
        !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
     // Outputs sit a few folders below --out at most; an --out pointed at a large tree must not be walked whole.
@@ -246,18 +256,14 @@ Recovery recover(const fs::path& dir) {
     const Kind kind = staged_kind(it->path().filename().string(), pid);
     if (kind == Kind::none || !process_gone(pid)) continue;
     if (it->is_directory(ec)) it.disable_recursion_pending();
-    dead.push_back(it->path());
+    dead.emplace_back(it->path(), kind);
   }
-  for (const auto& p : dead) {
-    long pid = 0;
-    std::error_code rc;
-    const fs::path fin = p.parent_path() / p.filename().string().substr(1, p.filename().string().rfind(".cellmap-") - 1);
-    if (staged_kind(p.filename().string(), pid) == Kind::old_folder && !fs::exists(fin, rc)) {
-      fs::rename(p, fin, rc);
-      ++r.restored;
-    } else if (fs::remove_all(p, rc) > 0) {
-      ++r.removed;
-    }
+  for (const auto& [p, kind] : dead) {
+    const std::string name = p.filename().string();
+    const fs::path fin = p.parent_path() / name.substr(1, name.rfind(".cellmap-") - 1);
+    const int back = clear_dead(p, kind, fin);
+    r.restored += back;
+    r.removed += 1 - back;
   }
   return r;
 }
