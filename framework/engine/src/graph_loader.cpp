@@ -95,7 +95,10 @@ class Loader {
         for (const auto& kv : params) {
           const std::string name = kv.first.Scalar();
           if (auto o = overrides.find(name); o != overrides.end()) scope[name] = o->second;
-          else scope[name] = ParamDef{substitute(kv.second, scope, dir).first, location(fname, kv.second), dir};
+          else {
+            auto [v, base] = substitute(kv.second, scope, dir);
+            scope[name] = ParamDef{v, location(fname, kv.second), base};
+          }
         }
     }
     for (const auto& [name, def] : overrides)
@@ -325,6 +328,9 @@ class Loader {
         return {it->second.value, it->second.base_dir};
       }
       if (s.find("${") == std::string::npos) return {n, dir};
+      // A relative path is anchored where its first component was written: "${data}/x.pcd" resolves against the
+      // folder of whoever set data (the current directory for a --set), not the folder of the text pasting it.
+      fs::path anchor = dir;
       std::string outs;
       auto begin = s.cbegin();
       for (std::sregex_iterator it(s.begin(), s.end(), kAny), end; it != end; ++it) {
@@ -338,12 +344,13 @@ class Loader {
           diag_.error(location(file_, n), fmt::format("'${{{}}}' is {} and cannot be part of a string", name,
                                                       describe(def->second.value)));
         } else {
+          if (it->position() == 0) anchor = def->second.base_dir;
           outs += def->second.value.Scalar();
         }
         begin = s.cbegin() + it->position() + it->length();
       }
       outs.append(begin, s.cend());
-      return {YAML::Node(outs), dir};
+      return {YAML::Node(outs), anchor};
     }
     if (n.IsSequence()) {
       YAML::Node seq(YAML::NodeType::Sequence);
