@@ -4,7 +4,8 @@ add_library(cellmap_kit SHARED
   src/kdtree.cpp
   src/icp.cpp
   src/pose_yaml.cpp
-  src/hl2ss_calibration.cpp)
+  src/hl2ss_calibration.cpp
+  src/robot_shapes.cpp)
 add_library(cellmap::kit ALIAS cellmap_kit)
 target_include_directories(cellmap_kit PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

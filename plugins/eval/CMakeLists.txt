@@ -4,9 +4,6 @@ cellmap_add_plugin(eval
           src/report.cpp src/report_node.cpp
   LIBRARIES cellmap::kit yaml-cpp octomap octomath OpenMP::OpenMP_CXX spdlog::spdlog nlohmann_json::nlohmann_json)
 target_include_directories(cellmap_eval PUBLIC ${OCTOMAP_INCLUDE_DIRS})
-# "Voxels inside the robot" uses the robot plugin's shape test (one implementation, shared with robot.clear_self).
-target_link_libraries(cellmap_eval PRIVATE cellmap_robot)
-set_property(TARGET cellmap_eval APPEND PROPERTY INSTALL_RPATH "$ORIGIN")
 
 cellmap_add_plugin_test(eval
   SOURCES test/test_eval.cpp

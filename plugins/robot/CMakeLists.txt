@@ -16,7 +16,6 @@ cellmap_add_plugin(robot
     src/support.cpp
     src/refine.cpp
     src/registration.cpp
-    src/shapes.cpp
     src/self_filter.cpp
     src/model_node.cpp
     src/seed_node.cpp
@@ -24,12 +23,11 @@ cellmap_add_plugin(robot
     src/self_filter_node.cpp
     src/pose_writer.cpp
     src/write_pose_node.cpp
-    src/self_volume.cpp
     src/clear_self_node.cpp
   LIBRARIES
     urdfdom::urdfdom_model assimp::assimp Ceres::ceres yaml-cpp
     OpenMP::OpenMP_CXX fmt::fmt)
-# The self-volume test reads OctoMap trees, and eval.voxels links this library for it.
+# The self-volume test (cellmap/kit/robot_volume.hpp) reads OctoMap trees.
 target_link_libraries(cellmap_robot PUBLIC octomap octomath)
 # Its headers (icp.hpp) hold the kit's k-d tree.
 target_link_libraries(cellmap_robot PUBLIC cellmap::kit)

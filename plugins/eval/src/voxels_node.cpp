@@ -6,7 +6,7 @@
 
 #include <fstream>
 
-#include "self_volume.hpp"
+#include "cellmap/kit/robot_volume.hpp"
 
 namespace cellmap::eval {
 
@@ -77,7 +77,7 @@ void VoxelsNode::run(Context& ctx) {
   if (const auto robot = ctx.input<RobotModel>("robot"))
     // Voxels inside the robot: what puts a planner's start state in collision.
     put("robot_inside", static_cast<std::int64_t>(
-                            robot::voxels_in_robot(*map->tree, *robot, robot_padding_, params_.samples, false).size()));
+                            kit::voxels_in_robot(*map->tree, *robot, robot_padding_, params_.samples, false).size()));
   if (!csv_.empty()) {
     std::ofstream out(ctx.stage_file(csv_));
     out << "object,truth,fp,fn,fn_reachable,fn_hidden,fn_unknown\n";

@@ -1,7 +1,7 @@
 #include "clear_self_node.hpp"
 
 #include "cellmap/types/occupancy.hpp"
-#include "self_volume.hpp"
+#include "cellmap/kit/robot_volume.hpp"
 
 namespace cellmap::robot {
 
@@ -33,8 +33,8 @@ void ClearSelfNode::run(Context& ctx) {
     throw Error("robot.clear_self: the map is in frame '" + in->frame + "', the robot in '" + robot->base_frame +
                 "': transform the map into the robot's base frame first");
   ctx.metric("voxels_inside",
-             static_cast<std::int64_t>(voxels_in_robot(*in->tree, *robot, padding_, samples_, false).size()));
-  const auto keys = voxels_in_robot(*in->tree, *robot, padding_, samples_, true);
+             static_cast<std::int64_t>(kit::voxels_in_robot(*in->tree, *robot, padding_, samples_, false).size()));
+  const auto keys = kit::voxels_in_robot(*in->tree, *robot, padding_, samples_, true);
   auto tree = std::make_shared<octomap::OcTree>(*in->tree);
   const float free_value = tree->getClampingThresMinLog();
   for (const auto& k : keys) tree->setNodeValue(k, free_value);

@@ -1,7 +1,7 @@
 #include "self_filter.hpp"
 
 #include "icp.hpp"
-#include "shapes.hpp"
+#include "cellmap/kit/robot_shapes.hpp"
 
 namespace cellmap::robot {
 
@@ -20,7 +20,7 @@ std::vector<char> keep_far_from_cloud(const PointCloud& map, const PointCloud& r
 std::vector<char> keep_outside_shapes(const PointCloud& map, const RobotModel& robot,
                                       const Eigen::Isometry3d& base_from_map, double padding, double scale,
                                       int threads) {
-  const auto shapes = inflate_robot(robot, padding, scale);
+  const auto shapes = kit::inflate_robot(robot, padding, scale);
   std::vector<char> keep(map.size(), 1);
 #pragma omp parallel for num_threads(threads) schedule(dynamic, 1024)
   for (long i = 0; i < static_cast<long>(map.size()); ++i) {

@@ -7,7 +7,7 @@
 #include "clear_self_node.hpp"
 #include "cellmap/kit/pose_yaml.hpp"
 #include "pose_writer.hpp"
-#include "self_volume.hpp"
+#include "cellmap/kit/robot_volume.hpp"
 #include "synthetic_cell.hpp"
 #include "cellmap/testing.hpp"
 
@@ -18,6 +18,7 @@ using cellmap::testing::TestContext;
 using kit::pose_from_quaternion;
 using kit::pose_from_rpy;
 using kit::read_pose_file;
+using kit::voxels_in_robot;
 namespace fs = std::filesystem;
 
 Eigen::Isometry3d some_pose() {

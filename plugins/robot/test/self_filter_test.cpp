@@ -4,12 +4,14 @@
 #include "sampling.hpp"
 #include "self_filter.hpp"
 #include "self_filter_node.hpp"
-#include "shapes.hpp"
+#include "cellmap/kit/robot_shapes.hpp"
 #include "cellmap/testing.hpp"
 #include "trials.hpp"
 
 namespace cellmap::robot::test {
 namespace {
+using kit::InflatedShape;
+using kit::point_triangle_distance;
 using cellmap::testing::make_node;
 using cellmap::testing::TestContext;
 

@@ -1,10 +1,12 @@
 #pragma once
+// Link shapes grown for inside tests: robot.self_filter, robot.clear_self and eval.voxels test points and voxels
+// against the same shapes, so the test lives here once.
 #include <Eigen/Geometry>
 #include <vector>
 
 #include "cellmap/types/robot.hpp"
 
-namespace cellmap::robot {
+namespace cellmap::kit {
 
 // A link shape grown as robot_body_filter (geometric_shapes bodies) grows it: every dimension times `scale`,
 // then `padding` metres added (box half-extents, cylinder radius and half-length, sphere radius). A mesh is
@@ -35,8 +37,12 @@ class InflatedShape {
 // Every shape of every link, inflated.
 std::vector<InflatedShape> inflate_robot(const RobotModel& robot, double padding, double scale);
 
+// The base-frame bounds of the robot's shapes (ungrown), from their corners, vertices or radii; empty when the
+// robot has no shape.
+Eigen::AlignedBox3d robot_bounds(const RobotModel& robot);
+
 // Distance from p to triangle abc (Ericson's closest-point regions).
 double point_triangle_distance(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                                const Eigen::Vector3d& c);
 
-}  // namespace cellmap::robot
+}  // namespace cellmap::kit

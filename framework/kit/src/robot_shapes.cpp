@@ -1,8 +1,8 @@
-#include "shapes.hpp"
+#include "cellmap/kit/robot_shapes.hpp"
 
 #include <cmath>
 
-namespace cellmap::robot {
+namespace cellmap::kit {
 
 double point_triangle_distance(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                                const Eigen::Vector3d& c) {
@@ -98,4 +98,22 @@ std::vector<InflatedShape> inflate_robot(const RobotModel& robot, double padding
   return out;
 }
 
-}  // namespace cellmap::robot
+Eigen::AlignedBox3d robot_bounds(const RobotModel& robot) {
+  Eigen::AlignedBox3d box;
+  for (const auto& l : robot.links)
+    for (const auto& s : l.shapes) {
+      const Eigen::Isometry3d T = l.pose * s.origin;
+      if (s.kind == LinkShape::Kind::Mesh) {
+        for (const auto& v : s.mesh->vertices) box.extend(T * v.cast<double>());
+        continue;
+      }
+      const double r = s.kind == LinkShape::Kind::Box      ? s.size.norm() / 2
+                       : s.kind == LinkShape::Kind::Cylinder ? std::hypot(s.size[0], s.size[1] / 2)
+                                                             : s.size[0];
+      box.extend(T.translation() + Eigen::Vector3d::Constant(r));
+      box.extend(T.translation() - Eigen::Vector3d::Constant(r));
+    }
+  return box;
+}
+
+}  // namespace cellmap::kit

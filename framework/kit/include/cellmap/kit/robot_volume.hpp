@@ -1,36 +1,24 @@
-#include "self_volume.hpp"
+#pragma once
+// Header-only, so the kit itself does not link OctoMap: include it where OctoMap is linked (robot.clear_self,
+// eval.voxels).
+#include <octomap/OcTree.h>
 
 #include <algorithm>
 #include <cmath>
 #include <set>
+#include <vector>
 
-#include "shapes.hpp"
+#include "cellmap/kit/robot_shapes.hpp"
+#include "cellmap/types/robot.hpp"
 
-namespace cellmap::robot {
+namespace cellmap::kit {
 
-namespace {
-// The base-frame bounds of the robot's shapes, from their corners, vertices or radii.
-Eigen::AlignedBox3d robot_bounds(const RobotModel& robot) {
-  Eigen::AlignedBox3d box;
-  for (const auto& l : robot.links)
-    for (const auto& s : l.shapes) {
-      const Eigen::Isometry3d T = l.pose * s.origin;
-      if (s.kind == LinkShape::Kind::Mesh) {
-        for (const auto& v : s.mesh->vertices) box.extend(T * v.cast<double>());
-        continue;
-      }
-      const double r = s.kind == LinkShape::Kind::Box      ? s.size.norm() / 2
-                       : s.kind == LinkShape::Kind::Cylinder ? std::hypot(s.size[0], s.size[1] / 2)
-                                                             : s.size[0];
-      box.extend(T.translation() + Eigen::Vector3d::Constant(r));
-      box.extend(T.translation() - Eigen::Vector3d::Constant(r));
-    }
-  return box;
-}
-}  // namespace
-
-std::vector<octomap::OcTreeKey> voxels_in_robot(const octomap::OcTree& tree, const RobotModel& robot, double padding,
-                                                int samples, bool conservative) {
+// Occupied voxels (at the tree's finest resolution, pruned leaves split) that meet the robot's shapes grown by
+// `padding`. Each voxel is tested at samples³ points spread over it, corners and faces included. `conservative`
+// grows the shapes by a further half diagonal of the sample spacing, so every voxel that meets the grown shapes
+// anywhere is found (and a few that come within that distance); without it the count is what the samples see.
+inline std::vector<octomap::OcTreeKey> voxels_in_robot(const octomap::OcTree& tree, const RobotModel& robot,
+                                                       double padding, int samples, bool conservative) {
   const double res = tree.getResolution();
   const int n = std::max(2, samples);
   const double spacing = res / (n - 1);
@@ -79,4 +67,4 @@ std::vector<octomap::OcTreeKey> voxels_in_robot(const octomap::OcTree& tree, con
   return {found.begin(), found.end()};
 }
 
-}  // namespace cellmap::robot
+}  // namespace cellmap::kit
