@@ -13,6 +13,7 @@ params:
   zones: cells/demo_zones.yaml        # safety zones (zones.read), robot base frame
   edits: cells/demo_edits.yaml        # the user's voxel edits (occupancy.read_edits), robot base frame
   clean: common/clean.yaml    # common/clean_basic.yaml: without MLS and planes
+  workspace: common/workspace.yaml   # common/workspace_raycast.yaml: free space ray-cast (cell_raw_depth_raycast.yaml)
 outputs:
   map: clean.cloud
   transform: workspace.transform
@@ -29,7 +30,7 @@ nodes:
     params: {min_range: 1.0, max_range: 3.3, stride: "${stride}", icp: "${icp}"}
   - id: zup
     type: filter.transform
-    inputs: {cloud: fuse.cloud}
+    inputs: {cloud: fuse.cloud, scans: fuse.scans}
     params: {preset: y_up_to_z_up, frame: map}
   - id: clean
     include: "${clean}"
@@ -41,9 +42,9 @@ nodes:
     type: robot.seed
     params: {file: "${seed_file}"}
   - id: workspace
-    include: common/workspace.yaml
+    include: "${workspace}"
     params: {zones: "${zones}", edits: "${edits}"}
-    inputs: {cloud: clean.cloud, robot_cloud: robot.cloud, robot: robot.robot, seed: seed.transform}
+    inputs: {cloud: clean.cloud, robot_cloud: robot.cloud, robot: robot.robot, seed: seed.transform, scans: zup.scans}
   - id: write_map
     type: io.write_cloud
     inputs: {cloud: clean.cloud}

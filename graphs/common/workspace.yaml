@@ -2,8 +2,9 @@ cellmap: 1
 description: >
   From a cleaned map to what the planner and the controller load: the robot found from its seed, the map in the
   robot's base frame cropped to its reach, the robot's own points removed, an OctoMap at the planner's leaf size
-  with the user's edits, padded, allowed-contact zones cleared, the robot's own volume cleared; the registered
-  pose (robot_pose.yaml / .json), .bt/.ot, zones and a MoveIt scene written.
+  marking every voxel that holds a point (all else unknown), then finish.yaml: the user's edits, padded,
+  allowed-contact zones cleared, the robot's own volume cleared; the registered pose (robot_pose.yaml / .json),
+  .bt/.ot, zones and a MoveIt scene written. workspace_raycast.yaml is the same with free space ray-cast.
 params:
   reach: 1.3            # D_reach: radius of the robot's reach about its base [m]
   leaf: 0.05            # D_leaf: the planner's voxel size [m]
@@ -20,12 +21,13 @@ inputs:
   robot_cloud: the robot's sampled surface in its base frame (robot.model)
   robot: the posed robot (robot.model), for its own volume
   seed: the seed hologram's pose (robot.seed)
+  scans: the fuser's scans, z up, map frame (read only by workspace_raycast.yaml, which takes the same inputs)
 outputs:
   transform: register.transform
   cloud: voxel.cloud
-  occupancy: self_free.occupancy
-  unpadded: edit.occupancy
-  zones: zones.zones
+  occupancy: finish.occupancy
+  unpadded: finish.unpadded
+  zones: finish.zones
 nodes:
   - id: register
     type: robot.register
@@ -55,45 +57,11 @@ nodes:
     type: occupancy.build
     inputs: {cloud: voxel.cloud}
     params: {mode: mark, leaf: "${leaf}"}
-  - id: edits
-    type: occupancy.read_edits
-    params: {path: "${edits}"}
-  - id: edit
-    type: occupancy.edit
-    inputs: {occupancy: build.occupancy, voxel_edits: edits.voxel_edits}
-  - id: pad
-    type: occupancy.pad
-    inputs: {occupancy: edit.occupancy}
-    params: {levels: "${pad_levels}"}
-  - id: zones
-    type: zones.read
-    params: {path: "${zones}"}
-  - id: contact
-    type: occupancy.apply_zones
-    inputs: {occupancy: pad.occupancy, zones: zones.zones}
-  # Last, after padding, edits and zones: the robot's own volume is free, so the planner does not start in
-  # collision (the table's padding grows up into the base).
-  - id: self_free
-    type: robot.clear_self
-    inputs: {occupancy: contact.occupancy, robot: graph.robot}
-    params: {self_padding: "${self_padding}"}
-  - id: write_bt
-    type: io.write_octomap
-    inputs: {map: self_free.occupancy}
-    params: {path: workspace.bt}
-  - id: write_ot
-    type: io.write_octomap
-    inputs: {map: self_free.occupancy}
-    params: {path: workspace.ot}
+  - id: finish
+    include: finish.yaml
+    params: {pad_levels: "${pad_levels}", self_padding: "${self_padding}", zones: "${zones}", edits: "${edits}"}
+    inputs: {occupancy: build.occupancy, robot: graph.robot}
   - id: write_cloud
     type: io.write_cloud
     inputs: {cloud: voxel.cloud}
     params: {path: workspace_cloud.pcd}
-  - id: write_zones
-    type: zones.write
-    inputs: {zones: zones.zones}
-    params: {path: zones.yaml}
-  - id: moveit
-    type: zones.export_moveit
-    inputs: {zones: zones.zones}
-    params: {scene: zones.scene, controller: zones_controller.yaml}

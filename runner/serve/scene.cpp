@@ -5,6 +5,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <atomic>
+#include <climits>
 #include <cmath>
 #include <cstring>
 
@@ -115,6 +116,73 @@ std::shared_ptr<Buffer> voxel_buffer(const octomap::OcTree& tree) {
   return b;
 }
 
+// Free and unknown space on the grid of the map before padding (cells of `leaf`): a cell is free when every
+// leaf in it is free, occupied when any part is occupied, unknown when no leaf covers it. Unknown cells are
+// counted inside the map's bounds: the box of its known cells and the ball about the base frame's origin that
+// holds them all (a ray-cast map kept to the robot's reach is that ball). Rows are x y z of cell centres,
+// decimated by a stride to at most `max_points` each. A bounding box over `kMaxCells` cells gives no unknown.
+struct Space {
+  std::shared_ptr<Buffer> free, unknown;
+};
+
+Space space_buffers(const octomap::OcTree& tree, double leaf, std::size_t max_points) {
+  constexpr std::size_t kMaxCells = 16'000'000;
+  Space out{std::make_shared<Buffer>(), std::make_shared<Buffer>()};
+  const auto cell = [leaf](double v) { return static_cast<long>(std::floor(v / leaf)); };
+  long lo[3] = {LONG_MAX, LONG_MAX, LONG_MAX}, hi[3] = {LONG_MIN, LONG_MIN, LONG_MIN};
+  for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it) {
+    const double h = it.getSize() / 2;
+    const octomap::point3d c = it.getCoordinate();
+    for (int k = 0; k < 3; ++k) {  // a leaf's half-size inwards of its faces keeps rounding off the cell's edge
+      lo[k] = std::min(lo[k], cell(c(k) - h + leaf / 4));
+      hi[k] = std::max(hi[k], cell(c(k) + h - leaf / 4));
+    }
+  }
+  if (lo[0] > hi[0]) return out;
+  const std::size_t n[3] = {std::size_t(hi[0] - lo[0] + 1), std::size_t(hi[1] - lo[1] + 1), std::size_t(hi[2] - lo[2] + 1)};
+  if (n[0] * n[1] * n[2] > kMaxCells) return out;
+  enum : std::uint8_t { kUnknown, kFree, kOccupied };
+  std::vector<std::uint8_t> state(n[0] * n[1] * n[2], kUnknown);
+  const auto at = [&](long x, long y, long z) { return (std::size_t(z - lo[2]) * n[1] + std::size_t(y - lo[1])) * n[0] + std::size_t(x - lo[0]); };
+  double reach2 = 0;
+  for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it) {
+    const double h = it.getSize() / 2;
+    const octomap::point3d c = it.getCoordinate();
+    const std::uint8_t s = tree.isNodeOccupied(*it) ? kOccupied : kFree;
+    long a[3], b[3];
+    for (int k = 0; k < 3; ++k) a[k] = cell(c(k) - h + leaf / 4), b[k] = cell(c(k) + h - leaf / 4);
+    for (long z = a[2]; z <= b[2]; ++z)
+      for (long y = a[1]; y <= b[1]; ++y)
+        for (long x = a[0]; x <= b[0]; ++x) {
+          auto& v = state[at(x, y, z)];
+          v = std::max(v, s);  // a cell partly occupied is occupied; partly free, partly unknown is free
+        }
+    reach2 = std::max(reach2, double(c.x()) * c.x() + double(c.y()) * c.y() + double(c.z()) * c.z());
+  }
+  std::vector<float> free, unknown;
+  for (std::size_t z = 0; z < n[2]; ++z)
+    for (std::size_t y = 0; y < n[1]; ++y)
+      for (std::size_t x = 0; x < n[0]; ++x) {
+        const std::uint8_t v = state[(z * n[1] + y) * n[0] + x];
+        if (v == kOccupied) continue;
+        const float p[3] = {float((long(x) + lo[0] + 0.5) * leaf), float((long(y) + lo[1] + 0.5) * leaf),
+                            float((long(z) + lo[2] + 0.5) * leaf)};
+        if (v == kUnknown && double(p[0]) * p[0] + double(p[1]) * p[1] + double(p[2]) * p[2] > reach2) continue;
+        auto& dst = v == kFree ? free : unknown;
+        dst.insert(dst.end(), p, p + 3);
+      }
+  for (auto [rows, b] : {std::pair{&free, out.free.get()}, std::pair{&unknown, out.unknown.get()}}) {
+    const std::size_t count = rows->size() / 3;
+    const std::size_t step = std::max<std::size_t>(1, (count + max_points - 1) / std::max<std::size_t>(1, max_points));
+    b->total = count;
+    for (std::size_t i = 0; i < count; i += step) {
+      b->bytes.append(reinterpret_cast<const char*>(rows->data() + i * 3), 12);
+      ++b->count;
+    }
+  }
+  return out;
+}
+
 json matrix_json(const Eigen::Isometry3d& t) {
   json m = json::array();
   for (int c = 0; c < 4; ++c)  // column-major, as three.js Matrix4.fromArray reads it
@@ -193,6 +261,18 @@ std::shared_ptr<Scene> make_scene(const Capture& cap, const SceneOptions& opt, c
     m["resolution"] = occ->tree->getResolution();
   }
   m["leaf"] = unpadded && unpadded->tree ? unpadded->tree->getResolution() : m.value("resolution", 0.05);
+  // Free and unknown space only for a map that knows free space: one that was ray-cast.
+  bool raycast = false;
+  for (const auto& [id, n] : cap.nodes)
+    if (n.type == "occupancy.build" && n.metrics.value("free", 0) > 0) raycast = true;
+  const bool kept = raycast && reuse("free", {occ}) & reuse("unknown", {occ});
+  if (occ && occ->tree && raycast && !kept) {
+    Space sp = space_buffers(*occ->tree, m["leaf"].get<double>(), opt.max_space_points);
+    sp.free->version = g_version++;
+    sp.unknown->version = g_version++;
+    scene->buffers["free"] = sp.free;
+    scene->buffers["unknown"] = sp.unknown;
+  }
 
   json bufs = json::object();
   for (const auto& [name, b] : scene->buffers)

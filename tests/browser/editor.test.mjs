@@ -6,7 +6,7 @@ import fs from 'node:fs';
 import path from 'node:path';
 import { browser, coverage, occupiedAt, occupiedLeaves, open, pixels, serve, workspace } from './harness.mjs';
 
-const until = async (page, fn, ms = 60000) => page.waitForFunction(fn, { timeout: ms });
+const until = async (page, fn, ms = 60000, ...args) => page.waitForFunction(fn, { timeout: ms }, ...args);
 const warm = (d) => { for (let i = 0; i < d.length; i += 4) if (d[i] > 140 && d[i] - d[i + 2] > 70) return true; return false; };
 
 let ws, srv, b, ed, initial;
@@ -215,4 +215,46 @@ test('9: a prism zone\'s polygon and height edited in the panel reach the zone f
   assert.equal(bad.status, 422);
   assert.match(bad.error, /cell_area|convex/);
   assert.equal(fs.readFileSync(ws.zones, 'utf8'), saved);
+});
+
+test('10: on a ray-cast cell, free and unknown space are layers, off by default, that show where the map says', async () => {
+  // The marked demo cell knows no free space: no such layers.
+  assert.deepEqual(await ed.page.$$eval('#toggles label.space', (ls) => ls.map((l) => l.hidden)), [true, true]);
+  const ws3 = workspace();
+  const s3 = await serve(ws3, '127.0.0.1', [], 'cell_raw_depth_raycast.yaml');
+  try {
+    const { page, errors } = await open(b, s3.url + '?zones=0');
+    assert.deepEqual(await page.$$eval('#toggles label.space', (ls) => ls.map((l) => l.hidden)), [false, false]);
+    assert.deepEqual(await page.$$eval('#toggles label.space input', (ls) => ls.map((l) => l.checked)), [false, false]);
+    const occupied = await occupiedLeaves(path.join(ws3.out, 'workspace.bt'));
+    for (const name of ['free', 'unknown']) {
+      // Cells of the layer's buffer that are in view; none of them may be occupied in the written workspace.bt.
+      const cells = await page.evaluate(async (name) => {
+        const b = window.cellmap.app.state.buffers[name];
+        const a = new Float32Array(await (await fetch(b.url)).arrayBuffer());
+        const r = document.querySelector('#viewport canvas').getBoundingClientRect(), out = [];
+        for (let i = 0; i < a.length && out.length < 60; i += 3 * 97) {
+          const p = window.cellmap.project(a[i], a[i + 1], a[i + 2]);
+          if (p.x > r.left + 8 && p.x < r.right - 8 && p.y > r.top + 8 && p.y < r.bottom - 8) out.push({ at: [a[i], a[i + 1], a[i + 2]], ...p });
+        }
+        return { total: b.total, cells: out };
+      }, name);
+      assert.ok(cells.total > 1000, `${name}: only ${cells.total} cells`);
+      assert.ok(cells.cells.length >= 20, `${name}: only ${cells.cells.length} sampled cells in view`);
+      assert.ok(!cells.cells.some((c) => occupiedAt(occupied, c.at)), `${name}: a cell is occupied in workspace.bt`);
+      const look = async () => { await page.evaluate(() => window.cellmap.app.view.render()); return Promise.all(cells.cells.map((c) => pixels(page, c.x, c.y, 1))); };
+      const off = await look();
+      await page.click('#show-' + name);
+      await until(page, (name) => window.cellmap.app.layers.space[name]?.visible, 60000, name);
+      const on = await look();
+      const changed = on.filter((px, i) => px.some((v, k) => Math.abs(v - off[i][k]) > 12)).length;
+      assert.ok(changed >= cells.cells.length / 4, `${name}: pixels changed at ${changed} of ${cells.cells.length} cells`);
+      await page.click('#show-' + name);
+      assert.deepEqual(await look(), off, `${name}: hiding the layer does not restore the picture`);
+    }
+    assert.deepEqual(errors, []);
+    await page.close();
+  } finally {
+    s3.stop();
+  }
 });

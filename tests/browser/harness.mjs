@@ -18,9 +18,10 @@ export function workspace() {
     edits: path.join(dir, 'graphs/cells/demo_edits.yaml'), zones: path.join(dir, 'graphs/cells/demo_zones.yaml') };
 }
 
-// Runs the demo's raw-depth pipeline under `cellmap serve`; resolves once it prints its address.
-export function serve(ws, host = '127.0.0.1', extra = []) {
-  const args = ['-q', 'serve', path.join(ws.graphs, 'cell_raw_depth.yaml'), '--set', `recording=${path.join(cell, 'recording')}`,
+// Runs the demo's raw-depth pipeline (or another graph of graphs/ that takes a `recording`) under `cellmap
+// serve`; resolves once it prints its address.
+export function serve(ws, host = '127.0.0.1', extra = [], graph = 'cell_raw_depth.yaml') {
+  const args = ['-q', 'serve', path.join(ws.graphs, graph), '--set', `recording=${path.join(cell, 'recording')}`,
     '--out', ws.out, '--host', host, '--port', '0', '--max-map-points', '300000', ...extra];
   const proc = spawn(cellmap, args, { stdio: ['ignore', 'pipe', 'pipe'] });
   let text = '', err = '';

@@ -61,7 +61,7 @@ echo "damaged entries: two warnings, ran $(ran "$work/a" | wc -l) nodes, outputs
 printf 'frame: base_link\nedits:\n  - {op: add, at: [0.325, -0.475, 0.925]}\n' >"$work/graphs/cells/demo_edits.yaml"
 run "$work/a"
 edited=$(ran "$work/a" | tr '\n' ' ')
-grep -q "workspace/edit " <<<"$edited " || fail "the edit did not re-run workspace/edit: $edited"
+grep -q "workspace/finish/edit " <<<"$edited " || fail "the edit did not re-run workspace/finish/edit: $edited"
 grep -q "sample\|clean/" <<<"$edited" && fail "the edit re-ran the mapping: $edited"
 echo "after an edit: ran $edited"
 echo "PASS"

@@ -14,6 +14,7 @@ const QUADS = FACES.map((n) => {
 const BITS = Array.from({ length: 64 }, (_, m) => [0, 1, 2, 3, 4, 5].filter((k) => m & (1 << k)).length);
 
 export const LEVEL_COLORS = [0xe8743b, 0xf2a65a, 0xf7cd8c, 0xfbe3bd, 0xfdf0dc];
+export const SPACE_COLORS = { free: 0x4fd1a0, unknown: 0xb07ae0 };
 
 // Padding level of a leaf: 0 for the map's own voxels (pruned ones may be larger), k for leaf / 2^k.
 export function levelOf(size, leaf) {
@@ -40,6 +41,7 @@ export class Layers {
     this.voxels = null;
     this.voxelData = null;
     this.robot = null;
+    this.space = {};  // "free", "unknown": only for a ray-cast map
     this.hologram = new THREE.Group();
     this.hologram.matrixAutoUpdate = false;
     root.add(this.hologram);
@@ -135,6 +137,22 @@ export class Layers {
 
   // The voxel a ray hit on the voxel mesh: its row's size.
   voxelSize(hit) { return this.voxelData[this.faceVoxel[Math.floor(hit.faceIndex / 2)] * VOXEL_STRIDE + 3]; }
+
+  // Free or unknown cells of a ray-cast map (x y z of cell centres at the map's leaf) as translucent points
+  // about a cell wide: one vertex per cell, drawn without depth writes so what is behind still shows.
+  setSpace(name, xyz, leaf) {
+    const old = this.space[name];
+    if (old) { this.root.remove(old); old.geometry.dispose(); }
+    const g = new THREE.BufferGeometry();
+    g.setAttribute('position', new THREE.BufferAttribute(xyz, 3));
+    g.boundingSphere = sphereOf(xyz, 3, leaf);
+    const mat = new THREE.PointsMaterial({ size: leaf * 0.6, color: SPACE_COLORS[name], transparent: true, opacity: 0.3, depthWrite: false });
+    const pts = new THREE.Points(g, mat);
+    pts.name = name;
+    pts.visible = old ? old.visible : false;
+    this.space[name] = pts;
+    this.root.add(pts);
+  }
 
   // The robot's sampled surface at the registered pose, and a copy as the seed hologram.
   setRobot(xyz, seedInBase) {

@@ -14,6 +14,7 @@ import { setupAR } from './ar.js';
 const $ = (id) => document.getElementById(id);
 const same = (a, b) => JSON.stringify(a) === JSON.stringify(b);
 const r6 = (v) => Math.round(v * 1e6) / 1e6;
+const SPACE = ['free', 'unknown'];  // layers of a ray-cast map, off by default
 
 class App {
   constructor() {
@@ -44,13 +45,8 @@ class App {
     const t0 = performance.now();
     this.state = state;
     const bufs = state.buffers || {};
-    await Promise.all(Object.entries(bufs).filter(([name, b]) => this.versions[name] !== b.version).map(async ([name, b]) => {
-      const data = await api.getBuffer(b);
-      if (name === 'map') this.layers.setMap(data);
-      if (name === 'voxels') this.layers.setVoxels(data, this.leaf());
-      if (name === 'robot') this.layers.setRobot(data, state.seed_in_base);
-      this.versions[name] = b.version;
-    }));
+    for (const name of SPACE) $('show-' + name).parentElement.hidden = !bufs[name];
+    await this.fetchBuffers();
     if (state.seed_in_base) this.layers.setHologram(new THREE.Matrix4().fromArray(state.seed_in_base));
     const f = state.files || {};
     this.baseline = {
@@ -68,6 +64,22 @@ class App {
     panel.banner(state.run && !state.run.ok ? 'The last run failed: ' + state.run.error : doubt, state.run && !state.run.ok);
     this.refresh();
     this.timings.push({ revision: state.revision, ms: performance.now() - t0 });
+  }
+
+  // The buffers whose version is new; free and unknown space only while shown (a save changes them each time,
+  // and most saves are made with them hidden).
+  async fetchBuffers() {
+    const state = this.state, bufs = state.buffers || {};
+    await Promise.all(Object.entries(bufs).filter(([name, b]) => this.versions[name] !== b.version &&
+      (!SPACE.includes(name) || $('show-' + name).checked)).map(async ([name, b]) => {
+      const data = await api.getBuffer(b);
+      if (state !== this.state) return;  // a newer state came in meanwhile; its own fetch applies it
+      if (name === 'map') this.layers.setMap(data);
+      if (name === 'voxels') this.layers.setVoxels(data, this.leaf());
+      if (name === 'robot') this.layers.setRobot(data, state.seed_in_base);
+      if (SPACE.includes(name)) this.layers.setSpace(name, data, this.leaf());
+      this.versions[name] = b.version;
+    }));
   }
 
   zoneList() { return this.model?.zones?.zones ?? []; }
@@ -92,6 +104,7 @@ class App {
     for (const [id, layer] of [['show-map', this.layers.map], ['show-voxels', this.layers.voxels], ['show-robot', this.layers.robot], ['show-zones', this.zones.group]])
       if (layer) layer.visible = $(id).checked;
     this.layers.hologram.visible = $('show-robot').checked;
+    for (const name of SPACE) if (this.layers.space[name]) this.layers.space[name].visible = $('show-' + name).checked;
     this.layers.showPadding($('show-padding').checked);
     this.view.requestRender();
   }
@@ -244,7 +257,9 @@ function wire(app) {
   // View settings may come in the URL (?padding=0&zones=0), e.g. for a lighter page on a slow machine.
   const q = new URLSearchParams(location.search);
   for (const k of ['map', 'voxels', 'padding', 'zones', 'robot']) if (q.get(k) === '0') $('show-' + k).checked = false;
+  for (const k of SPACE) if (q.get(k) === '1') $('show-' + k).checked = true;
   for (const id of ['show-map', 'show-voxels', 'show-padding', 'show-zones', 'show-robot']) $(id).onchange = () => app.refresh();
+  for (const k of SPACE) $('show-' + k).onchange = async () => { await app.fetchBuffers(); app.refresh(); };
   const keys = { o: 'orbit', a: 'add', r: 'remove', f: 'fill', c: 'clear', m: 'measure', h: 'seed' };
   window.addEventListener('keydown', (e) => {
     if (e.target.matches('input, select, textarea')) return;

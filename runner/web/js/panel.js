@@ -1,6 +1,6 @@
 // The side panel: run status, referencing figures, the zone list and the selected zone's fields, the edit list.
 import { KIND_COLORS, KINDS } from './zones.js';
-import { LEVEL_COLORS } from './layers.js';
+import { LEVEL_COLORS, SPACE_COLORS } from './layers.js';
 
 const $ = (id) => document.getElementById(id);
 const hex = (c) => '#' + c.toString(16).padStart(6, '0');
@@ -115,6 +115,7 @@ export function legend() {
     KINDS.map((k) => `<div class="row"><span class="swatch" style="background:${hex(KIND_COLORS[k])}"></span>${k}</div>`).join('') +
     '<div class="row"><span class="swatch" style="background:#b98cff"></span>robot, registered</div>' +
     '<div class="row"><span class="swatch" style="background:#39d0e0"></span>seed hologram</div>' +
+    Object.entries(SPACE_COLORS).map(([k, c]) => `<div class="row"><span class="swatch" style="background:${hex(c)}"></span>${k} space (ray-cast map)</div>`).join('') +
     '<small>Keys: O select · A add · R remove · F fill · C clear · M measure · H seed · Ctrl-Z / Ctrl-Shift-Z · Ctrl-S save</small>';
 }
 

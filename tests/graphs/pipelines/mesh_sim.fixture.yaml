@@ -9,6 +9,6 @@ expect:
     distance.p75: {max: 0.035}
     voxels.cuboid.truth: {min: 100, max: 200}
     sample.points: {min: 1000000}
-    workspace/self_free.voxels_cleared: {min: 1}
+    workspace/finish/self_free.voxels_cleared: {min: 1}
     voxels_final.robot_inside: {equals: 0}
   files: [robot_pose.yaml, robot_pose.json, workspace.bt, workspace.ot, zones.scene, zones.yaml]

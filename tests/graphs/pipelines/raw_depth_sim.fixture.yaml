@@ -8,14 +8,14 @@ expect:
     distance.p75: {max: 0.025}
     voxels.cuboid.truth: {min: 100, max: 200}
     voxels.fn_reachable: {max: 40}
-    workspace/edit.add_voxels: {equals: 1}
-    workspace/edit.fill_box_voxels: {min: 1}
+    workspace/finish/edit.add_voxels: {equals: 1}
+    workspace/finish/edit.fill_box_voxels: {min: 1}
     # The table top lies on a 2.5 cm voxel boundary, so whether the place spot holds occupied voxels turns on a
     # millimetre of registration height (24 voxels at dz -9.5 mm, none at -8.9 mm): the zone is applied, not counted.
-    workspace/contact.zones: {equals: 1}
+    workspace/finish/contact.zones: {equals: 1}
     # The robot's own volume is free in the final map; the registration is written.
-    workspace/self_free.voxels_cleared: {min: 1}
+    workspace/finish/self_free.voxels_cleared: {min: 1}
     voxels_final.robot_inside: {equals: 0}
     workspace/register.doubtful: {equals: 0}
-    workspace/pad.added_1: {min: 1000}
+    workspace/finish/pad.added_1: {min: 1000}
   files: [robot_pose.yaml, robot_pose.json, workspace.bt, workspace.ot, zones.scene, zones.yaml, zones_controller.yaml, workspace_cloud.pcd]
