@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <csignal>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 
@@ -141,6 +142,10 @@ int main(int argc, char** argv) {
     return Engine::check(check_dir, ec ? fs::path(argv[0]) : self, explicit_dirs, jobs, std::cout);
   }
   if (recover->parsed()) return Engine::recover(recover_dir, std::cout, std::cerr);
+  // The editor re-runs a few short nodes per save. OpenMP's default lets each idle worker spin for a while
+  // after a parallel region: on 2 shared cores that spinning took a third of a save's CPU samples from the
+  // nodes still to run. libgomp reads this when the first plugin that uses it is loaded, below.
+  if (serve->parsed()) setenv("OMP_WAIT_POLICY", "passive", 0);
   Engine engine(cellmap::engine::plugin_search_path(explicit_dirs));
   if (!plugins->parsed())
     for (const auto& w : engine.load_warnings()) spdlog::warn("{}", w);

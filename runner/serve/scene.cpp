@@ -78,30 +78,123 @@ bool solid(const octomap::OcTree& t, const octomap::OcTreeNode* n) {
   return true;
 }
 
+// The tree's leaves on a dense grid of cells of `res` over their bounding box: each cell unknown, free (every
+// leaf in it free) or occupied (any part occupied). A cell lookup is one array read where a tree search walks
+// 16 levels: the face masks of the demo cell's 34 000 leaves took 37 ms by search.
+class Grid {
+ public:
+  enum : std::uint8_t { kUnknown, kFree, kOccupied };
+  double res = 0;
+  long lo[3] = {0, 0, 0};
+  long n[3] = {0, 0, 0};
+
+  // False (and no grid) when the tree is empty or the box holds more than max_cells cells.
+  bool make(const octomap::OcTree& tree, double cell_size, std::size_t max_cells) {
+    res = cell_size;
+    long hi[3] = {LONG_MIN, LONG_MIN, LONG_MIN};
+    lo[0] = lo[1] = lo[2] = LONG_MAX;
+    for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it) {
+      long a[3], b[3];
+      range(it, a, b);
+      for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], a[k]), hi[k] = std::max(hi[k], b[k]);
+    }
+    if (lo[0] > hi[0]) return false;
+    for (int k = 0; k < 3; ++k) n[k] = hi[k] - lo[k] + 1;
+    if (double(n[0]) * double(n[1]) * double(n[2]) > double(max_cells)) return false;
+    state_.assign(std::size_t(n[0] * n[1] * n[2]), kUnknown);
+    for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it) {
+      long a[3], b[3];
+      range(it, a, b);
+      const std::uint8_t s = tree.isNodeOccupied(*it) ? kOccupied : kFree;
+      for (long z = a[2]; z <= b[2]; ++z)
+        for (long y = a[1]; y <= b[1]; ++y)
+          for (long x = a[0]; x <= b[0]; ++x) {
+            auto& v = state_[index(x, y, z)];
+            v = std::max(v, s);
+          }
+    }
+    return true;
+  }
+
+  // The cells a leaf covers, [a, b] on each axis (a leaf smaller than a cell: the cell holding it).
+  void range(const octomap::OcTree::leaf_iterator& it, long a[3], long b[3]) const {
+    const double h = it.getSize() / 2;
+    const octomap::point3d c = it.getCoordinate();
+    for (int k = 0; k < 3; ++k) {  // a quarter cell inwards of the leaf's faces keeps rounding off the edges
+      a[k] = static_cast<long>(std::floor((c(k) - h) / res + 0.25));
+      b[k] = static_cast<long>(std::floor((c(k) + h) / res - 0.25));
+    }
+  }
+  std::uint8_t at(long x, long y, long z) const {
+    if (x < lo[0] || y < lo[1] || z < lo[2] || x >= lo[0] + n[0] || y >= lo[1] + n[1] || z >= lo[2] + n[2])
+      return kUnknown;
+    return state_[index(x, y, z)];
+  }
+  float centre(long c) const { return static_cast<float>((double(c) + 0.5) * res); }
+
+ private:
+  std::size_t index(long x, long y, long z) const {
+    return (std::size_t(z - lo[2]) * std::size_t(n[1]) + std::size_t(y - lo[1])) * std::size_t(n[0]) + std::size_t(x - lo[0]);
+  }
+  std::vector<std::uint8_t> state_;
+};
+
+static const int kFaces[6][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+
+// The faces of a leaf covering cells [a, b] (on the grid at the tree's resolution, where every leaf covers
+// whole cells) whose neighbour of the same size is not all occupied. The same size, not just the cells
+// against the face: with the padding hidden, a voxel's face against its padding must still show.
+int visible_faces(const Grid& g, const long a[3], const long b[3]) {
+  int mask = 0;
+  const long m = b[0] - a[0] + 1;
+  for (int k = 0; k < 6; ++k) {
+    long from[3] = {a[0], a[1], a[2]}, to[3] = {b[0], b[1], b[2]};
+    const int axis = k / 2;
+    const long shift = kFaces[k][axis] * m;
+    from[axis] += shift;
+    to[axis] += shift;
+    bool all = true;
+    for (long z = from[2]; z <= to[2] && all; ++z)
+      for (long y = from[1]; y <= to[1] && all; ++y)
+        for (long x = from[0]; x <= to[0] && all; ++x) all = g.at(x, y, z) == Grid::kOccupied;
+    if (!all) mask |= 1 << k;
+  }
+  return mask;
+}
+
 // Occupied leaves as x y z size and a mask of the faces that can be seen (bit k: kFaces[k]), the larger leaves
 // first (the page shows the map's own voxels, then each padding level, so hiding the padding is a shorter
 // count). A face against an all-occupied region is hidden; a leaf with none to show is left out. The page
-// draws only the faces: a software renderer's (CI's SwiftShader) time goes by the vertex.
+// draws only the faces: a software renderer's (CI's SwiftShader) time goes by the vertex. A map whose box is
+// too large for a grid at its resolution is searched in the tree instead.
 std::shared_ptr<Buffer> voxel_buffer(const octomap::OcTree& tree) {
+  constexpr std::size_t kMaxGridCells = 64'000'000;
   struct Row {
     float x, y, z, size, faces;
   };
   std::vector<Row> rows;
   std::size_t total = 0;
-  static const int kFaces[6][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+  Grid grid;
+  const bool dense = grid.make(tree, tree.getResolution(), kMaxGridCells);
   for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it) {
     if (!tree.isNodeOccupied(*it)) continue;
     ++total;
     const double size = it.getSize();
     const octomap::point3d c = it.getCoordinate();
     int mask = 0;
-    for (int k = 0; k < 6; ++k) {
-      const auto& f = kFaces[k];
-      octomap::OcTreeKey key;
-      const octomap::point3d n = c + octomap::point3d(f[0], f[1], f[2]) * static_cast<float>(size);
-      // search() gives the node at this depth or the leaf above it, null when that space is unknown.
-      const auto* node = tree.coordToKeyChecked(n, it.getDepth(), key) ? tree.search(key, it.getDepth()) : nullptr;
-      if (!node || !solid(tree, node)) mask |= 1 << k;
+    if (dense) {
+      long a[3], b[3];
+      grid.range(it, a, b);
+      mask = visible_faces(grid, a, b);
+    } else {
+      for (int k = 0; k < 6; ++k) {
+        const auto& f = kFaces[k];
+        octomap::OcTreeKey key;
+        const octomap::point3d n = c + octomap::point3d(f[0], f[1], f[2]) * static_cast<float>(size);
+        // search() gives the node at this depth or the leaf above it, null when that space is unknown.
+        const auto* node = tree.coordToKeyChecked(n, it.getDepth(), key) ? tree.search(key, it.getDepth()) : nullptr;
+        if (!node || !solid(tree, node)) mask |= 1 << k;
+      }
     }
     if (mask) rows.push_back({c.x(), c.y(), c.z(), static_cast<float>(size), static_cast<float>(mask)});
   }
@@ -120,55 +213,29 @@ std::shared_ptr<Buffer> voxel_buffer(const octomap::OcTree& tree) {
 // leaf in it is free, occupied when any part is occupied, unknown when no leaf covers it. Unknown cells are
 // counted inside the map's bounds: the box of its known cells and the ball about the base frame's origin that
 // holds them all (a ray-cast map kept to the robot's reach is that ball). Rows are x y z of cell centres,
-// decimated by a stride to at most `max_points` each. A bounding box over `kMaxCells` cells gives no unknown.
+// decimated by a stride to at most `max_points` each. A box of more than 16M cells gives neither.
 struct Space {
   std::shared_ptr<Buffer> free, unknown;
 };
 
 Space space_buffers(const octomap::OcTree& tree, double leaf, std::size_t max_points) {
-  constexpr std::size_t kMaxCells = 16'000'000;
   Space out{std::make_shared<Buffer>(), std::make_shared<Buffer>()};
-  const auto cell = [leaf](double v) { return static_cast<long>(std::floor(v / leaf)); };
-  long lo[3] = {LONG_MAX, LONG_MAX, LONG_MAX}, hi[3] = {LONG_MIN, LONG_MIN, LONG_MIN};
-  for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it) {
-    const double h = it.getSize() / 2;
-    const octomap::point3d c = it.getCoordinate();
-    for (int k = 0; k < 3; ++k) {  // a leaf's half-size inwards of its faces keeps rounding off the cell's edge
-      lo[k] = std::min(lo[k], cell(c(k) - h + leaf / 4));
-      hi[k] = std::max(hi[k], cell(c(k) + h - leaf / 4));
-    }
-  }
-  if (lo[0] > hi[0]) return out;
-  const std::size_t n[3] = {std::size_t(hi[0] - lo[0] + 1), std::size_t(hi[1] - lo[1] + 1), std::size_t(hi[2] - lo[2] + 1)};
-  if (n[0] * n[1] * n[2] > kMaxCells) return out;
-  enum : std::uint8_t { kUnknown, kFree, kOccupied };
-  std::vector<std::uint8_t> state(n[0] * n[1] * n[2], kUnknown);
-  const auto at = [&](long x, long y, long z) { return (std::size_t(z - lo[2]) * n[1] + std::size_t(y - lo[1])) * n[0] + std::size_t(x - lo[0]); };
+  Grid g;
+  if (!g.make(tree, leaf, 16'000'000)) return out;
   double reach2 = 0;
   for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it) {
-    const double h = it.getSize() / 2;
     const octomap::point3d c = it.getCoordinate();
-    const std::uint8_t s = tree.isNodeOccupied(*it) ? kOccupied : kFree;
-    long a[3], b[3];
-    for (int k = 0; k < 3; ++k) a[k] = cell(c(k) - h + leaf / 4), b[k] = cell(c(k) + h - leaf / 4);
-    for (long z = a[2]; z <= b[2]; ++z)
-      for (long y = a[1]; y <= b[1]; ++y)
-        for (long x = a[0]; x <= b[0]; ++x) {
-          auto& v = state[at(x, y, z)];
-          v = std::max(v, s);  // a cell partly occupied is occupied; partly free, partly unknown is free
-        }
     reach2 = std::max(reach2, double(c.x()) * c.x() + double(c.y()) * c.y() + double(c.z()) * c.z());
   }
   std::vector<float> free, unknown;
-  for (std::size_t z = 0; z < n[2]; ++z)
-    for (std::size_t y = 0; y < n[1]; ++y)
-      for (std::size_t x = 0; x < n[0]; ++x) {
-        const std::uint8_t v = state[(z * n[1] + y) * n[0] + x];
-        if (v == kOccupied) continue;
-        const float p[3] = {float((long(x) + lo[0] + 0.5) * leaf), float((long(y) + lo[1] + 0.5) * leaf),
-                            float((long(z) + lo[2] + 0.5) * leaf)};
-        if (v == kUnknown && double(p[0]) * p[0] + double(p[1]) * p[1] + double(p[2]) * p[2] > reach2) continue;
-        auto& dst = v == kFree ? free : unknown;
+  for (long z = g.lo[2]; z < g.lo[2] + g.n[2]; ++z)
+    for (long y = g.lo[1]; y < g.lo[1] + g.n[1]; ++y)
+      for (long x = g.lo[0]; x < g.lo[0] + g.n[0]; ++x) {
+        const std::uint8_t v = g.at(x, y, z);
+        if (v == Grid::kOccupied) continue;
+        const float p[3] = {g.centre(x), g.centre(y), g.centre(z)};
+        if (v == Grid::kUnknown && double(p[0]) * p[0] + double(p[1]) * p[1] + double(p[2]) * p[2] > reach2) continue;
+        auto& dst = v == Grid::kFree ? free : unknown;
         dst.insert(dst.end(), p, p + 3);
       }
   for (auto [rows, b] : {std::pair{&free, out.free.get()}, std::pair{&unknown, out.unknown.get()}}) {

@@ -1,10 +1,12 @@
 // Benchmark, not a test: (1) load time of the editor with a 2M-point map and 50k voxels (synthetic buffers
 // handed to the real page by request interception), (2) edit-to-screen latency of a voxel edit on the demo cell
-// through the real server. Prints medians. Usage: CELLMAP_TEST_CELL=DIR node bench.mjs [RUNS]
+// through the real server. Prints medians. Usage: CELLMAP_TEST_CELL=DIR node bench.mjs [RUNS] [edit] (edit: the
+// edit latency only)
 import http from 'node:http';
 import { browser, serve, workspace } from './harness.mjs';
 
 const runs = Number(process.argv[2] || 3);
+const editOnly = process.argv[3] === 'edit';
 const median = (a) => [...a].sort((x, y) => x - y)[Math.floor(a.length / 2)];
 const frame = (page) => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
 
@@ -45,6 +47,14 @@ const ws = workspace();
 const srv = await serve(ws);
 const b = await browser();
 try {
+  if (!editOnly) await loadTime();
+  await editLatency();
+} finally {
+  await b.close();
+  srv.stop();
+}
+
+async function loadTime() {
   const data = synthetic(2_000_000, 50_000);
   const real = await (await fetch(srv.origin + '/api/state')).json();
   const state = { ...real, map_points: 2_000_000, buffers: {
@@ -64,7 +74,9 @@ try {
   }
   fr.server.close();
   console.log(`load, 2M points (${data.shown} shown) + 50k voxels: median ${median(loads)} ms of ${runs} (${loads.join(', ')})`);
+}
 
+async function editLatency() {
   const page = await b.newPage();
   await page.setViewport({ width: 1200, height: 760 });
   await page.goto(srv.url, { timeout: 300000 });
@@ -98,7 +110,4 @@ try {
   console.log(`voxel edit to screen on the demo cell: median ${median(lat).toFixed(0)} ms (graph re-run ${median(server).toFixed(0)} ms, ` +
     `save request to reply ${median(reply).toFixed(0)} ms, page update ${median(load).toFixed(0)} ms; ` +
     `one frame ${median(draw).toFixed(0)} ms) of ${runs}`);
-} finally {
-  await b.close();
-  srv.stop();
 }

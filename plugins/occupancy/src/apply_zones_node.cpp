@@ -31,11 +31,14 @@ void ApplyZonesNode::run(Context& ctx) {
   auto in = ctx.input<OccupancyMap>("occupancy");
   auto zones = ctx.input<ZoneSet>("zones");
   if (!in->tree) throw Error("occupancy.apply_zones: the input map has no tree");
-  auto tree = std::make_shared<octomap::OcTree>(*in->tree);
   ClearStats st;
-  clear_zones(*tree, *zones, in->frame, kinds_, &st);
+  const auto cells = zone_cells(*in->tree, *zones, in->frame, kinds_, &st);
   ctx.metric("zones", std::int64_t(st.zones));
   ctx.metric("cleared", std::int64_t(st.cleared));
+  // A map no zone touches goes on as it is: copying its tree was most of this node's time on the demo cell.
+  if (cells.empty()) return publish_map(ctx, in->tree, in->frame);
+  auto tree = std::make_shared<octomap::OcTree>(*in->tree);
+  clear_cells(*tree, cells);
   publish_map(ctx, std::move(tree), in->frame);
 }
 

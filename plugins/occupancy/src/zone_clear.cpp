@@ -38,8 +38,8 @@ bool zone_contains(const Zone& z, const Eigen::Vector3d& p_frame) {
   return false;
 }
 
-void clear_zones(octomap::OcTree& tree, const ZoneSet& zones, const std::string& frame,
-                 const std::set<Zone::Kind>& kinds, ClearStats* stats) {
+std::vector<octomap::OcTreeKey> zone_cells(const octomap::OcTree& tree, const ZoneSet& zones, const std::string& frame,
+                                           const std::set<Zone::Kind>& kinds, ClearStats* stats) {
   ClearStats local;
   ClearStats& s = stats ? *stats : local;
   std::vector<const Zone*> active;
@@ -51,7 +51,7 @@ void clear_zones(octomap::OcTree& tree, const ZoneSet& zones, const std::string&
     active.push_back(&z);
   }
   s.zones = active.size();
-  if (active.empty()) return;
+  if (active.empty()) return {};
   const unsigned D = tree.getTreeDepth();
   std::vector<octomap::OcTreeKey> to_clear;
   for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it) {
@@ -69,11 +69,21 @@ void clear_zones(octomap::OcTree& tree, const ZoneSet& zones, const std::string&
             if (zone_contains(*z, p)) { to_clear.push_back(c); break; }
         }
   }
+  s.cleared = to_clear.size();
+  return to_clear;
+}
+
+void clear_cells(octomap::OcTree& tree, const std::vector<octomap::OcTreeKey>& cells) {
+  if (cells.empty()) return;
   const float free = tree.getClampingThresMinLog();
-  for (const auto& c : to_clear) tree.setNodeValue(c, free, true);
+  for (const auto& c : cells) tree.setNodeValue(c, free, true);
   tree.updateInnerOccupancy();
   tree.prune();
-  s.cleared = to_clear.size();
+}
+
+void clear_zones(octomap::OcTree& tree, const ZoneSet& zones, const std::string& frame,
+                 const std::set<Zone::Kind>& kinds, ClearStats* stats) {
+  clear_cells(tree, zone_cells(tree, zones, frame, kinds, stats));
 }
 
 }  // namespace cellmap::occupancy

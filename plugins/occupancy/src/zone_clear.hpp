@@ -2,6 +2,7 @@
 // Clearing the voxels of allowed-contact zones, so the planner lets the robot touch those surfaces.
 #include <set>
 #include <string>
+#include <vector>
 
 #include <octomap/OcTree.h>
 
@@ -18,8 +19,13 @@ struct ClearStats {
   std::size_t cleared = 0; // finest-resolution cells set free
 };
 
-// Every occupied cell whose centre lies in a zone of one of `kinds` becomes free (clamping minimum).
-// Throws Error when a zone's frame is not `frame`.
+// The occupied finest cells whose centres lie in a zone of one of `kinds`. Throws Error when a zone's frame is
+// not `frame`.
+std::vector<octomap::OcTreeKey> zone_cells(const octomap::OcTree& tree, const ZoneSet& zones, const std::string& frame,
+                                           const std::set<Zone::Kind>& kinds, ClearStats* stats = nullptr);
+// Sets those cells free (clamping minimum) and prunes.
+void clear_cells(octomap::OcTree& tree, const std::vector<octomap::OcTreeKey>& cells);
+// Both: every occupied cell whose centre lies in such a zone becomes free.
 void clear_zones(octomap::OcTree& tree, const ZoneSet& zones, const std::string& frame,
                  const std::set<Zone::Kind>& kinds, ClearStats* stats = nullptr);
 
