@@ -69,7 +69,9 @@ Session::RunOutcome Session::run_graph() {
       std::lock_guard<std::mutex> lock(mu_);
       prev = scene_;
     }
+    const auto t1 = Clock::now();
     r.scene = make_scene(cap, opt_, prev.get());
+    r.stats["scene_ms"] = std::chrono::duration<double, std::milli>(Clock::now() - t1).count();
   }
   spdlog::info("serve: graph run {} in {:.0f} ms ({} of {} nodes from the cache){}", r.ok ? "done" : "failed", ms,
                cached, cap.nodes.size(), r.ok ? "" : ": " + r.error);
@@ -140,6 +142,7 @@ Session::Reply Session::save(const json& body) {
                                    std::to_string(revision_) + "); reload and redo the change"},
                     {"revision", revision_}}};
   }
+  const auto t0 = Clock::now();
   FileSwap swap(journal_);
   try {
     auto stage = [&](const char* key, const std::filesystem::path& file, std::string (*text)(const json&)) {
@@ -164,7 +167,9 @@ Session::Reply Session::save(const json& body) {
     }
     return {500, {{"error", e.what()}}};
   }
+  const double files_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
   auto r = run_graph();
+  r.stats["files_ms"] = files_ms;  // the journal and the files written, before the run
   if (!r.ok) {
     swap.undo();
     return {422, {{"error", r.error}, {"run", r.stats}}};
@@ -179,7 +184,9 @@ Session::Reply Session::save(const json& body) {
     ++revision_;
     changed_.notify_all();
   }
-  return {200, state()};
+  json st = state();
+  st["run"]["save_ms"] = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();  // all of it
+  return {200, st};
 }
 
 bool Session::wait_change(std::uint64_t seen, std::chrono::milliseconds timeout) {
