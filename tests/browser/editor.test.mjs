@@ -66,6 +66,27 @@ test('2: a voxel added by clicking a free cell is in the saved edits file and oc
   assert.equal(r.status, 200, r.error);
   assert.match(fs.readFileSync(ws.edits, 'utf8'), /\{op: add, at: \[0\.325, -0\.475, 0\.925\]\}/);
   assert.ok(occupiedAt(await occupiedLeaves(path.join(ws.out, 'workspace.bt')), cellCentre), 'not occupied after the re-run');
+  // The frame after the save redrew only the screen around the voxels it changed, and it is what a whole frame
+  // of the new state shows.
+  const frame = await page.evaluate(async () => {
+    const v = window.cellmap.app.view;
+    await new Promise((ok) => requestAnimationFrame(() => requestAnimationFrame(ok)));
+    const grab = () => {
+      const gl = v.renderer.domElement, c = document.createElement('canvas');
+      c.width = gl.width; c.height = gl.height;
+      const ctx = c.getContext('2d');
+      ctx.drawImage(gl, 0, 0);
+      return ctx.getImageData(0, 0, c.width, c.height).data;
+    };
+    const rect = v.lastRect, partial = grab();
+    v.render();
+    const whole = grab();
+    let differ = 0;
+    for (let i = 0; i < whole.length; i += 4) if ([0, 1, 2].some((k) => Math.abs(whole[i + k] - partial[i + k]) > 2)) ++differ;
+    return { rect, differ, pixels: whole.length / 4 };
+  });
+  assert.ok(frame.rect && frame.rect[2] * frame.rect[3] < frame.pixels / 10, `the save redrew ${JSON.stringify(frame.rect)}`);
+  assert.equal(frame.differ, 0, 'the partly redrawn frame differs from a whole one');
   await page.click('[data-tool=orbit]');
 });
 

@@ -32,6 +32,27 @@ function sphereOf(a, stride, pad = 0) {
   return new THREE.Sphere(box.getCenter(new THREE.Vector3()), box.getSize(new THREE.Vector3()).length() / 2 + pad);
 }
 
+// A number for a row's centre (exact: centres are multiples of a quarter of the finest leaf, well under 2^12
+// of them a metre) and one for its size and faces.
+const rowKey = (a, o) => (Math.round(a[o] * 4096) * 65536 + Math.round(a[o + 1] * 4096)) * 65536 + Math.round(a[o + 2] * 4096);
+
+// The box (world, base frame) around every row that is in one buffer and not the same in the other: what a
+// save changed, so the view redraws only that part of the screen. null when nothing changed.
+function changedBox(before, after) {
+  const old = new Map();  // centre -> offset in `before`
+  for (let o = 0; o < before.length; o += VOXEL_STRIDE) old.set(rowKey(before, o), o);
+  const box = new THREE.Box3(), v = new THREE.Vector3();
+  const add = (a, o) => { const h = a[o + 3] / 2; box.expandByPoint(v.set(a[o] - h, a[o + 1] - h, a[o + 2] - h)); box.expandByPoint(v.set(a[o] + h, a[o + 1] + h, a[o + 2] + h)); };
+  for (let o = 0; o < after.length; o += VOXEL_STRIDE) {
+    const k = rowKey(after, o), was = old.get(k);
+    if (was === undefined) { add(after, o); continue; }
+    if (before[was + 3] !== after[o + 3] || before[was + 4] !== after[o + 4]) { add(after, o); add(before, was); }
+    old.delete(k);
+  }
+  for (const o of old.values()) add(before, o);  // rows that are gone
+  return box.isEmpty() ? null : box;
+}
+
 export class Layers {
   // still(obj): marks what a save leaves alone, for the view to draw once per camera pose (View.setStill).
   constructor(root, still = () => {}) {
@@ -76,6 +97,7 @@ export class Layers {
   // rewritten in place (remade only when the voxels outgrow them): a software renderer's time goes by the
   // vertex, and the thin padding shells show one face in six.
   setVoxels(rows, leaf) {
+    this.changed = this.voxelData ? changedBox(this.voxelData, rows) : null;
     const n = rows.length / VOXEL_STRIDE;
     let faces = 0;
     for (let i = 0; i < n; ++i) faces += BITS[rows[i * VOXEL_STRIDE + 4] & 63];

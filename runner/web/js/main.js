@@ -43,10 +43,12 @@ class App {
   // keepHistory: after this page's own save, undo still goes back across it.
   async load(state, keepHistory = false) {
     const t0 = performance.now();
+    const prev = this.state, drawn = this.model, versions = { ...this.versions };
     this.state = state;
     const bufs = state.buffers || {};
     for (const name of SPACE) $('show-' + name).parentElement.hidden = !bufs[name];
     await this.fetchBuffers();
+    const fetched = Object.keys(this.versions).filter((n) => this.versions[n] !== versions[n]);
     if (state.seed_in_base) this.layers.setHologram(new THREE.Matrix4().fromArray(state.seed_in_base));
     const f = state.files || {};
     this.baseline = {
@@ -60,6 +62,11 @@ class App {
     if (this.model.zones && !this.model.zones.zones) this.model.zones.zones = [];
     if (keepHistory) this.history.push(this.model);
     else this.history.reset(this.model);
+    // When only voxels changed (a voxel edit saved: the zones, edits and seed on screen are what the files now
+    // hold), the next frame redraws only the screen around the changed voxels.
+    this.region = prev && drawn && fetched.length === 1 && fetched[0] === 'voxels' && this.layers.changed &&
+      same(drawn.edits, this.model.edits) && same(drawn.zones, this.model.zones) && same(prev.seed_in_base, state.seed_in_base) &&
+      same(prev.register?.map_to_base, state.register?.map_to_base) ? this.layers.changed : null;
     const doubt = panel.showFigures(state.register);
     panel.banner(state.run && !state.run.ok ? 'The last run failed: ' + state.run.error : doubt, state.run && !state.run.ok);
     this.refresh();
@@ -106,7 +113,8 @@ class App {
     this.layers.hologram.visible = $('show-robot').checked;
     for (const name of SPACE) if (this.layers.space[name]) this.layers.space[name].visible = $('show-' + name).checked;
     this.layers.showPadding($('show-padding').checked);
-    this.view.requestRender();
+    this.view.requestRender(this.region);
+    this.region = null;
   }
 
   commit() { this.history.push(this.model); this.refresh(); }

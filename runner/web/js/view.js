@@ -71,10 +71,35 @@ export class View {
     this.requestRender();
   }
 
-  requestRender() {
+  // region: a box (base frame) outside of which nothing changed since the last frame, so that only its part of
+  // the screen is drawn again (a save's changed voxels); without one, the next frame is drawn whole.
+  requestRender(region = null) {
+    if (!region) this.region = 'whole';  // a whole frame asked for wins over any region
+    else if (this.region !== 'whole') this.region = this.region ? this.region.clone().union(region) : region.clone();
     if (this.pending || this.renderer.xr.isPresenting) return;
     this.pending = true;
-    requestAnimationFrame(() => { this.pending = false; this.render(); });
+    requestAnimationFrame(() => {
+      const box = this.region === 'whole' ? null : this.region;
+      this.pending = false;
+      this.region = null;
+      this.render(box);
+    });
+  }
+
+  // The canvas rectangle (three's scissor units: CSS px from the lower left) that holds `box` on screen, a few
+  // pixels wider; null when the box is partly behind the camera.
+  screenRect(box) {
+    const r = this.renderer.domElement.getBoundingClientRect(), v = new THREE.Vector3();
+    let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
+    for (let i = 0; i < 8; ++i) {
+      v.set(i & 1 ? box.max.x : box.min.x, i & 2 ? box.max.y : box.min.y, i & 4 ? box.max.z : box.min.z).applyMatrix4(this.cell.matrixWorld);
+      if (v.clone().applyMatrix4(this.camera.matrixWorldInverse).z > -this.camera.near) return null;
+      v.project(this.camera);
+      x0 = Math.min(x0, v.x); x1 = Math.max(x1, v.x); y0 = Math.min(y0, v.y); y1 = Math.max(y1, v.y);
+    }
+    const px = (t, n) => Math.min(n, Math.max(0, (t + 1) / 2 * n));
+    const a = [Math.floor(px(x0, r.width)) - 3, Math.floor(px(y0, r.height)) - 3], b = [Math.ceil(px(x1, r.width)) + 3, Math.ceil(px(y1, r.height)) + 3];
+    return [Math.max(0, a[0]), Math.max(0, a[1]), Math.min(r.width, b[0]) - Math.max(0, a[0]), Math.min(r.height, b[1]) - Math.max(0, a[1])];
   }
 
   // What a save does not change (the map, the robot and its hologram, grid and axes) is "still": on a software
@@ -88,7 +113,7 @@ export class View {
   }
   stillChanged() { ++this.stillVersion; this.requestRender(); }
 
-  render() {
+  render(region = null) {
     const r = this.renderer, cam = this.camera;
     cam.layers.enableAll();
     if (!this.software || r.xr.isPresenting) return r.render(this.scene, cam);
@@ -103,6 +128,9 @@ export class View {
       this.copy ??= copyPass();
       this.stillKey = null;
     }
+    // Only the changed part of the screen, when the still layers are as last drawn: the canvas keeps the rest
+    // (preserveDrawingBuffer), and a software renderer's full-screen copy and translucent zones cost by the pixel.
+    const rect = region && key === this.stillKey ? this.screenRect(region) : null;
     if (key !== this.stillKey) {
       cam.layers.set(1);
       r.setRenderTarget(this.stillTarget);
@@ -112,13 +140,19 @@ export class View {
     }
     this.copy.material.uniforms.tColor.value = this.stillTarget.texture;
     this.copy.material.uniforms.tDepth.value = this.stillTarget.depthTexture;
+    if (rect) {
+      r.setScissor(...rect);
+      r.setScissorTest(true);
+    }
     r.render(this.copy.scene, this.copy.camera);
     cam.layers.set(0);
     const auto = r.autoClear;
     r.autoClear = false;
     r.render(this.scene, cam);
     r.autoClear = auto;
+    r.setScissorTest(false);
     cam.layers.enableAll();
+    this.lastRect = rect;
   }
 
   // Top, front (looking along +x, as from in front of the robot's working side) and side (along +y).
