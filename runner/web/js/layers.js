@@ -32,24 +32,28 @@ function sphereOf(a, stride, pad = 0) {
   return new THREE.Sphere(box.getCenter(new THREE.Vector3()), box.getSize(new THREE.Vector3()).length() / 2 + pad);
 }
 
-// A number for a row's centre (exact: centres are multiples of a quarter of the finest leaf, well under 2^12
-// of them a metre) and one for its size and faces.
-const rowKey = (a, o) => (Math.round(a[o] * 4096) * 65536 + Math.round(a[o + 1] * 4096)) * 65536 + Math.round(a[o + 2] * 4096);
-
-// The box (world, base frame) around every row that is in one buffer and not the same in the other: what a
-// save changed, so the view redraws only that part of the screen. null when nothing changed.
+// The box (world, base frame) around the rows that differ between two buffers: what a save changed, so the
+// view redraws only that part of the screen; null when nothing changed. Rows come larger leaves first and, within
+// a size, in the tree's order, so an edit changes a run of each size's rows: rows equal from either end of a
+// size's rows are the same, what lies between is taken as changed (a superset, which is safe), in one pass.
 function changedBox(before, after) {
-  const old = new Map();  // centre -> offset in `before`
-  for (let o = 0; o < before.length; o += VOXEL_STRIDE) old.set(rowKey(before, o), o);
-  const box = new THREE.Box3(), v = new THREE.Vector3();
+  const S = VOXEL_STRIDE, box = new THREE.Box3(), v = new THREE.Vector3();
   const add = (a, o) => { const h = a[o + 3] / 2; box.expandByPoint(v.set(a[o] - h, a[o + 1] - h, a[o + 2] - h)); box.expandByPoint(v.set(a[o] + h, a[o + 1] + h, a[o + 2] + h)); };
-  for (let o = 0; o < after.length; o += VOXEL_STRIDE) {
-    const k = rowKey(after, o), was = old.get(k);
-    if (was === undefined) { add(after, o); continue; }
-    if (before[was + 3] !== after[o + 3] || before[was + 4] !== after[o + 4]) { add(after, o); add(before, was); }
-    old.delete(k);
+  const same = (o, q) => before[o] === after[q] && before[o + 1] === after[q + 1] && before[o + 2] === after[q + 2] && before[o + 3] === after[q + 3] && before[o + 4] === after[q + 4];
+  let i = 0, j = 0;
+  while (i < before.length || j < after.length) {
+    const size = Math.max(i < before.length ? before[i + 3] : -1, j < after.length ? after[j + 3] : -1);
+    let ie = i, je = j;
+    while (ie < before.length && before[ie + 3] === size) ie += S;
+    while (je < after.length && after[je + 3] === size) je += S;
+    let p = 0, q = 0;
+    while (i + p < ie && j + p < je && same(i + p, j + p)) p += S;
+    while (ie - q - S >= i + p && je - q - S >= j + p && same(ie - q - S, je - q - S)) q += S;
+    for (let o = i + p; o < ie - q; o += S) add(before, o);
+    for (let o = j + p; o < je - q; o += S) add(after, o);
+    i = ie;
+    j = je;
   }
-  for (const o of old.values()) add(before, o);  // rows that are gone
   return box.isEmpty() ? null : box;
 }
 
