@@ -14,6 +14,7 @@ const QUADS = FACES.map((n) => {
 const BITS = Array.from({ length: 64 }, (_, m) => [0, 1, 2, 3, 4, 5].filter((k) => m & (1 << k)).length);
 
 export const LEVEL_COLORS = [0xe8743b, 0xf2a65a, 0xf7cd8c, 0xfbe3bd, 0xfdf0dc];
+export const SPACE_COLORS = { free: 0x4fd1a0, unknown: 0xb07ae0 };
 
 // Padding level of a leaf: 0 for the map's own voxels (pruned ones may be larger), k for leaf / 2^k.
 export function levelOf(size, leaf) {
@@ -31,6 +32,31 @@ function sphereOf(a, stride, pad = 0) {
   return new THREE.Sphere(box.getCenter(new THREE.Vector3()), box.getSize(new THREE.Vector3()).length() / 2 + pad);
 }
 
+// The box (world, base frame) around the rows that differ between two buffers: what a save changed, so the
+// view redraws only that part of the screen; null when nothing changed. Rows come larger leaves first and, within
+// a size, in the tree's order, so an edit changes a run of each size's rows: rows equal from either end of a
+// size's rows are the same, what lies between is taken as changed (a superset, which is safe), in one pass.
+function changedBox(before, after) {
+  const S = VOXEL_STRIDE, box = new THREE.Box3(), v = new THREE.Vector3();
+  const add = (a, o) => { const h = a[o + 3] / 2; box.expandByPoint(v.set(a[o] - h, a[o + 1] - h, a[o + 2] - h)); box.expandByPoint(v.set(a[o] + h, a[o + 1] + h, a[o + 2] + h)); };
+  const same = (o, q) => before[o] === after[q] && before[o + 1] === after[q + 1] && before[o + 2] === after[q + 2] && before[o + 3] === after[q + 3] && before[o + 4] === after[q + 4];
+  let i = 0, j = 0;
+  while (i < before.length || j < after.length) {
+    const size = Math.max(i < before.length ? before[i + 3] : -1, j < after.length ? after[j + 3] : -1);
+    let ie = i, je = j;
+    while (ie < before.length && before[ie + 3] === size) ie += S;
+    while (je < after.length && after[je + 3] === size) je += S;
+    let p = 0, q = 0;
+    while (i + p < ie && j + p < je && same(i + p, j + p)) p += S;
+    while (ie - q - S >= i + p && je - q - S >= j + p && same(ie - q - S, je - q - S)) q += S;
+    for (let o = i + p; o < ie - q; o += S) add(before, o);
+    for (let o = j + p; o < je - q; o += S) add(after, o);
+    i = ie;
+    j = je;
+  }
+  return box.isEmpty() ? null : box;
+}
+
 export class Layers {
   // still(obj): marks what a save leaves alone, for the view to draw once per camera pose (View.setStill).
   constructor(root, still = () => {}) {
@@ -40,6 +66,7 @@ export class Layers {
     this.voxels = null;
     this.voxelData = null;
     this.robot = null;
+    this.space = {};  // "free", "unknown": only for a ray-cast map
     this.hologram = new THREE.Group();
     this.hologram.matrixAutoUpdate = false;
     root.add(this.hologram);
@@ -74,6 +101,7 @@ export class Layers {
   // rewritten in place (remade only when the voxels outgrow them): a software renderer's time goes by the
   // vertex, and the thin padding shells show one face in six.
   setVoxels(rows, leaf) {
+    this.changed = this.voxelData ? changedBox(this.voxelData, rows) : null;
     const n = rows.length / VOXEL_STRIDE;
     let faces = 0;
     for (let i = 0; i < n; ++i) faces += BITS[rows[i * VOXEL_STRIDE + 4] & 63];
@@ -135,6 +163,22 @@ export class Layers {
 
   // The voxel a ray hit on the voxel mesh: its row's size.
   voxelSize(hit) { return this.voxelData[this.faceVoxel[Math.floor(hit.faceIndex / 2)] * VOXEL_STRIDE + 3]; }
+
+  // Free or unknown cells of a ray-cast map (x y z of cell centres at the map's leaf) as translucent points
+  // about a cell wide: one vertex per cell, drawn without depth writes so what is behind still shows.
+  setSpace(name, xyz, leaf) {
+    const old = this.space[name];
+    if (old) { this.root.remove(old); old.geometry.dispose(); }
+    const g = new THREE.BufferGeometry();
+    g.setAttribute('position', new THREE.BufferAttribute(xyz, 3));
+    g.boundingSphere = sphereOf(xyz, 3, leaf);
+    const mat = new THREE.PointsMaterial({ size: leaf * 0.6, color: SPACE_COLORS[name], transparent: true, opacity: 0.3, depthWrite: false });
+    const pts = new THREE.Points(g, mat);
+    pts.name = name;
+    pts.visible = old ? old.visible : false;
+    this.space[name] = pts;
+    this.root.add(pts);
+  }
 
   // The robot's sampled surface at the registered pose, and a copy as the seed hologram.
   setRobot(xyz, seedInBase) {
