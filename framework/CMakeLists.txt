@@ -4,7 +4,8 @@ add_library(cellmap_sdk SHARED
   sdk/src/params.cpp
   sdk/src/types_geometry.cpp
   sdk/src/types_cell.cpp
-  sdk/src/yaml_reader.cpp)
+  sdk/src/yaml_reader.cpp
+  sdk/src/bind.cpp)
 add_library(cellmap::sdk ALIAS cellmap_sdk)
 target_include_directories(cellmap_sdk PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/sdk/include>

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Registry::add<T> names what a node lacks in one static_assert line: compiles a node missing spec(), the
-# constructor or run() against the SDK headers and expects exactly that message.
+# Registry::add<T> names what a node lacks in one static_assert line: compiles a node missing spec(), a way
+# to construct it (params() with a default constructor, or a Params constructor) or run() against the SDK
+# headers and expects exactly that message.
 set -euo pipefail
 cxx=$1
 include=$2
@@ -24,10 +25,12 @@ CPP
 }
 check no_spec 'struct N : Node { explicit N(const Params&) {} void run(Context&) override {} };' \
   'T needs `static cellmap::NodeSpec spec()`' "$@"
-check no_ctor 'struct N : Node { static NodeSpec spec() { return NodeSpec("t.n", "n"); } void run(Context&) override {} };' \
-  'T needs a constructor `explicit T(const cellmap::Params& p)`' "$@"
+check no_ctor 'struct N : Node { static NodeSpec spec() { return NodeSpec("t.n", "n"); } explicit N(int) {} void run(Context&) override {} };' \
+  'T needs `void params(cellmap::ParamBinder& b)` and a default constructor, or a constructor `explicit T(const cellmap::Params& p)`' "$@"
+check no_default_ctor 'struct N : Node { static NodeSpec spec() { return NodeSpec("t.n", "n"); } explicit N(int) {} void params(ParamBinder&) {} void run(Context&) override {} };' \
+  'a T with `void params(cellmap::ParamBinder&)` needs a default constructor' "$@"
 check no_run 'struct N : Node { static NodeSpec spec() { return NodeSpec("t.n", "n"); } explicit N(const Params&) {} };' \
   'T must override `void run(cellmap::Context& ctx) override`' "$@"
 check not_a_node 'struct N { static NodeSpec spec() { return NodeSpec("t.n", "n"); } explicit N(const Params&) {} void run(Context&) {} };' \
   'T must derive from cellmap::Node' "$@"
-echo "Registry::add: 4 incomplete nodes refused, each with its one message"
+echo "Registry::add: 5 incomplete nodes refused, each with its one message"

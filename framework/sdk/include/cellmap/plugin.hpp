@@ -3,6 +3,7 @@
 #include <memory>
 #include <type_traits>
 
+#include "cellmap/bind.hpp"
 #include "cellmap/node.hpp"
 #include "cellmap/data.hpp"
 #include "cellmap/version.hpp"
@@ -39,21 +40,27 @@ class Registry {
   virtual void add_node(NodeSpec spec, NodeFactory factory) = 0;
   virtual void add_type(TypeSpec spec) = 0;
 
-  // T has `static NodeSpec spec()`, a constructor taking `const Params&` and `void run(Context&)`. Each missing
-  // piece is one readable compile error (as BehaviorTree.CPP's registerNodeType does), not a page of template
-  // noise from make_unique.
+  // T has `static NodeSpec spec()`, `void run(Context&)` and either `void params(ParamBinder&)` with a default
+  // constructor (cellmap/bind.hpp: each parameter declared once) or a constructor taking `const Params&`. Each
+  // missing piece is one readable compile error (as BehaviorTree.CPP's registerNodeType does), not a page of
+  // template noise from make_unique.
   template <class T>
   void add() {
     constexpr bool node = std::is_base_of_v<Node, T>;
     constexpr bool spec = detail::has_spec<T>::value;
     constexpr bool run = !std::is_abstract_v<T>;
-    constexpr bool ctor = !run || std::is_constructible_v<T, const Params&>;  // an abstract T: run() says it
+    constexpr bool bound = detail::has_params<T>::value;
+    // An abstract T: run() says it.
+    constexpr bool ctor = !run || (bound ? std::is_default_constructible_v<T>
+                                         : std::is_constructible_v<T, const Params&> || std::is_default_constructible_v<T>);
     static_assert(node, "Registry::add<T>: T must derive from cellmap::Node");
-    static_assert(spec, "Registry::add<T>: T needs `static cellmap::NodeSpec spec()` (its ports and parameters)");
-    static_assert(ctor, "Registry::add<T>: T needs a constructor `explicit T(const cellmap::Params& p)`");
+    static_assert(spec, "Registry::add<T>: T needs `static cellmap::NodeSpec spec()` (its ports and docs)");
+    static_assert(ctor || !bound, "Registry::add<T>: a T with `void params(cellmap::ParamBinder&)` needs a default constructor");
+    static_assert(ctor || bound, "Registry::add<T>: T needs `void params(cellmap::ParamBinder& b)` and a default "
+                                 "constructor, or a constructor `explicit T(const cellmap::Params& p)`");
     static_assert(run, "Registry::add<T>: T must override `void run(cellmap::Context& ctx) override`");
     if constexpr (node && spec && ctor && run)
-      add_node(T::spec(), [](const Params& p) -> std::unique_ptr<Node> { return std::make_unique<T>(p); });
+      add_node(node_spec<T>(), [](const Params& p) -> std::unique_ptr<Node> { return make_instance<T>(p); });
   }
   template <class T>
   void add_type(std::string doc) {

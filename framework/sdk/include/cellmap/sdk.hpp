@@ -1,5 +1,6 @@
 #pragma once
 // Everything a plugin needs. A plugin includes this (or the parts) and nothing from the engine.
+#include "cellmap/bind.hpp"
 #include "cellmap/context.hpp"
 #include "cellmap/data.hpp"
 #include "cellmap/error.hpp"

@@ -66,10 +66,10 @@ std::string to_yaml(const std::map<std::string, ParamValue>& values);
 // a set value the constructor never read.
 template <class T>
 std::unique_ptr<T> make_node(const std::string& yaml) {
-  static const NodeSpec spec = T::spec();
+  static const NodeSpec spec = node_spec<T>();
   const Params p(&spec.params, engine::convert_params(spec, yaml, std::filesystem::current_path(),
                                                       std::filesystem::temp_directory_path()));
-  auto node = std::make_unique<T>(p);
+  auto node = make_instance<T>(p);
   if (!p.unread().empty()) throw Error(spec.type + ": parameter '" + p.unread().front() + "' is set but never read");
   return node;
 }
