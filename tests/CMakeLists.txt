@@ -23,6 +23,9 @@ add_test(NAME sdk.registry_asserts
 add_test(NAME demo.outputs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/demo/demo_outputs.sh $<TARGET_FILE:cellmap> ${PROJECT_SOURCE_DIR})
 set_tests_properties(demo.outputs PROPERTIES TIMEOUT 600)
 
+# Parameters declared once: no plugin source names a parameter outside its declaration.
+add_test(NAME repo.param_names_once COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/param_names_once.sh ${PROJECT_SOURCE_DIR})
+
 # README parameter tables are `cellmap describe --markdown TYPE` output, checked against the code.
 add_test(NAME docs.parameter_tables
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/parameter_tables.sh $<TARGET_FILE:cellmap> ${PROJECT_SOURCE_DIR})

@@ -42,7 +42,7 @@ class Bound final : public Node {
   bool raycast_ = false;
   double miss_ = -1, hit_ = 0;
   std::optional<std::vector<double>> matrix_;
-  std::vector<double> offset_;
+  Eigen::Vector2f offset_{-1, -1};
   bool offset_set_ = false;
   std::string name_;
   bool initialized_ = false;
@@ -96,7 +96,7 @@ TEST(Bind, DefaultsFillEveryMember) {
   EXPECT_EQ(n->miss_, -1);  // raycast is off: not read
   EXPECT_EQ(n->hit_, 0.7);
   EXPECT_FALSE(n->matrix_);
-  EXPECT_EQ(n->offset_, (std::vector<double>{0, 0}));
+  EXPECT_EQ(n->offset_, Eigen::Vector2f(0, 0));
   EXPECT_FALSE(n->offset_set_);
   EXPECT_EQ(n->name_, "<n>");
   EXPECT_TRUE(n->initialized_);
@@ -111,7 +111,9 @@ TEST(Bind, SetValuesGoThroughTheValidatorsConversion) {
   EXPECT_EQ(n->miss_, 0.1);
   EXPECT_EQ(*n->matrix_, (std::vector<double>{1, 2}));
   EXPECT_EQ(n->name_, "<x>");
-  EXPECT_TRUE(make("offset: [1, 1]")->offset_set_);
+  const auto o = make("offset: [1, 2.5]");
+  EXPECT_TRUE(o->offset_set_);
+  EXPECT_EQ(o->offset_, Eigen::Vector2f(1, 2.5f));
 }
 
 TEST(Bind, WhatTheSpecChecksFailsBeforeTheNode) {

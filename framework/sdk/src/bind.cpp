@@ -10,6 +10,9 @@ namespace detail {
 void throw_does_not_fit(const std::string& name, std::int64_t value) {
   throw ParamError(name, fmt::format("parameter '{}' = {} does not fit the node's integer", name, value));
 }
+void throw_wrong_length(const std::string& name, std::size_t want, std::size_t got) {
+  throw ParamError(name, fmt::format("parameter '{}' needs {} values, got {}", name, want, got));
+}
 }  // namespace detail
 
 std::vector<ParamSpec> ParamBinder::specs() const {

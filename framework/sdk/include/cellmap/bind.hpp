@@ -13,10 +13,10 @@
 //     void run(cellmap::Context& ctx) override;
 //   };
 //
-// The target of a declaration is a member (converted to its type: any integer, float, std::optional<X>, a path
-// or a string) or a setter called with the value, for a value the node keeps in another form. A setter's
-// cellmap::Error becomes a ParamError that points at the parameter's line. Params::get stays the way to read
-// a value outside a node (the validator's conversion and range checks happen before either).
+// The target of a declaration is a member (converted to its type: any integer, float, std::optional<X>, a path,
+// a string, a fixed-size Eigen vector) or a setter called with the value, for a value the node keeps in another
+// form. A setter's cellmap::Error becomes a ParamError that points at the parameter's line. The validator's
+// conversion and range checks run before any of this; Params::get stays for reading a value outside a node.
 #include <cstdint>
 #include <deque>
 #include <functional>
@@ -26,6 +26,8 @@
 #include <type_traits>
 #include <utility>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "cellmap/node.hpp"
 #include "cellmap/params.hpp"
@@ -94,11 +96,17 @@ template <class T>
 struct is_optional : std::false_type {};
 template <class T>
 struct is_optional<std::optional<T>> : std::true_type {};
+template <class T, class = void>
+struct is_eigen_vector : std::false_type {};
+template <class T>
+struct is_eigen_vector<T, std::enable_if_t<std::is_base_of_v<Eigen::MatrixBase<T>, T>>>
+    : std::bool_constant<T::ColsAtCompileTime == 1 && T::RowsAtCompileTime != Eigen::Dynamic> {};
 template <class T>
 struct identity {
   using type = T;
 };
 [[noreturn]] void throw_does_not_fit(const std::string& name, std::int64_t value);
+[[noreturn]] void throw_wrong_length(const std::string& name, std::size_t want, std::size_t got);
 
 // A declared value into the member's type; integers are range-checked, as Params::get does.
 template <class M, class V>
@@ -115,6 +123,9 @@ void assign_value(M& m, V&& v, const std::string& name) {
     m = static_cast<M>(i);
   } else if constexpr (std::is_floating_point_v<M> && std::is_same_v<std::decay_t<V>, double>) {
     m = static_cast<M>(v);
+  } else if constexpr (is_eigen_vector<M>::value && std::is_same_v<std::decay_t<V>, std::vector<double>>) {
+    if (v.size() != static_cast<std::size_t>(M::RowsAtCompileTime)) throw_wrong_length(name, M::RowsAtCompileTime, v.size());
+    for (int i = 0; i < M::RowsAtCompileTime; ++i) m[i] = static_cast<typename M::Scalar>(v[i]);
   } else {
     static_assert(std::is_constructible_v<M, V>,
                   "ParamBinder: the member's type cannot hold this parameter's value; bind a setter instead");
@@ -147,7 +158,8 @@ class ParamBinder {
   }
   // A string from a fixed list, into a string member or a setter.
   template <class T, std::enable_if_t<std::is_same_v<std::decay_t<T>, std::string> ||
-                                          std::is_invocable_v<T, const std::string&>, int> = 0>
+                                          (!std::is_lvalue_reference_v<T> && std::is_invocable_v<T, const std::string&>),
+                                      int> = 0>
   ParamBinding& choice(std::string name, T&& target, std::string def, std::vector<std::string> choices) {
     return add<std::string>(ParamSpec::choice(std::move(name), std::move(def), std::move(choices)),
                             std::forward<T>(target));
@@ -200,13 +212,14 @@ class ParamBinder {
   template <class V, class T>
   ParamBinding& add(ParamSpec spec, T&& target) {
     ParamBinding& b = bindings_.emplace_back(std::move(spec));
-    if constexpr (std::is_invocable_v<T, const V&>) {
+    // A non-const lvalue is a member, even one that can be called (an Eigen vector takes index lists).
+    constexpr bool member = std::is_lvalue_reference_v<T> && !std::is_const_v<std::remove_reference_t<T>>;
+    if constexpr (!member && std::is_invocable_v<T, const V&>) {
       b.assign_ = [f = std::forward<T>(target)](const Params& p, const std::string& n) mutable {
         if (auto v = p.get_optional<V>(n)) f(*v);
       };
     } else {
-      static_assert(std::is_lvalue_reference_v<T>,
-                    "ParamBinder: the target is a member (an lvalue) or a setter callable with the value");
+      static_assert(member, "ParamBinder: the target is a member (an lvalue) or a setter callable with the value");
       auto* m = &target;
       b.assign_ = [m](const Params& p, const std::string& n) {
         if (auto v = p.get_optional<V>(n)) detail::assign_value(*m, std::move(*v), n);
