@@ -6,13 +6,21 @@ cellmap_add_plugin(filters
     src/cloud_checks.cpp
     src/cell_grid.cpp
     src/voxel_grid.cpp
+    src/voxel_grid_node.cpp
     src/radius_outlier.cpp
+    src/radius_outlier_node.cpp
     src/statistical_outlier.cpp
+    src/statistical_outlier_node.cpp
     src/mls.cpp
+    src/mls_node.cpp
     src/planes.cpp
+    src/planes_node.cpp
     src/crop.cpp
+    src/crop_node.cpp
     src/transform.cpp
+    src/transform_node.cpp
     src/merge.cpp
+    src/merge_node.cpp
   LIBRARIES OpenMP::OpenMP_CXX fmt::fmt)
 
 find_package(PCL 1.13 QUIET COMPONENTS common io filters kdtree search surface sample_consensus segmentation)

@@ -6,13 +6,11 @@
 
 namespace cellmap::filters {
 
-ParamSpec nan_param() {
-  return ParamSpec::choice("nan", "reject", {"reject", "drop"})
+ParamBinding& nan_param(ParamBinder& b, NanPolicy& policy) {
+  return b.choice("nan", policy, "reject", {{"reject", NanPolicy::Reject}, {"drop", NanPolicy::Drop}})
       .describe("What a point with a NaN or infinite coordinate does: reject (the run fails naming the point) "
                 "or drop (the point is removed and counted in the nan_dropped metric).");
 }
-
-NanPolicy read_nan(const Params& p) { return p.get<std::string>("nan") == "drop" ? NanPolicy::Drop : NanPolicy::Reject; }
 
 static bool finite(const Eigen::Vector3f& v) { return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z()); }
 

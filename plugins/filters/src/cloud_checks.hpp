@@ -10,9 +10,8 @@ namespace cellmap::filters {
 
 enum class NanPolicy { Reject, Drop };
 
-// The `nan` parameter every node declares, and its reading.
-ParamSpec nan_param();
-NanPolicy read_nan(const Params& p);
+// The `nan` parameter every node declares, into `policy`.
+ParamBinding& nan_param(ParamBinder& b, NanPolicy& policy);
 
 // The cloud a node works on: `in` itself when every point is finite, else (policy Drop) a copy without the
 // non-finite points. Throws a one-line Error naming the port and the first bad point (policy Reject), or when

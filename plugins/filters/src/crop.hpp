@@ -22,15 +22,4 @@ struct CropRegion {
 bool inside(const CropRegion& r, const Eigen::Vector3f& p);
 std::vector<std::uint8_t> crop_keep(const std::vector<Eigen::Vector3f>& points, const CropRegion& r, int threads = 1);
 
-class CropNode final : public Node {
- public:
-  static NodeSpec spec();
-  explicit CropNode(const Params& p);
-  void run(Context& ctx) override;
-
- private:
-  CropRegion region_;
-  NanPolicy nan_;
-};
-
 }  // namespace cellmap::filters

@@ -26,33 +26,4 @@ PointCloud merge_clouds(const std::vector<std::shared_ptr<const PointCloud>>& pa
   return out;
 }
 
-NodeSpec MergeNode::spec() {
-  return NodeSpec("filter.merge", "Concatenates clouds of the same frame")
-      .describe("Points in wiring order. Normals and colours survive only when every input has them (the "
-                "normals_kept / colors_kept metrics say). Clouds in different frames are refused: transform them first.")
-      .multi_input<PointCloud>("clouds", "clouds to concatenate, in order")
-      .output<PointCloud>("cloud", "all points")
-      .param(nan_param());
-}
-
-MergeNode::MergeNode(const Params& p) { nan_ = read_nan(p); }
-
-void MergeNode::run(Context& ctx) {
-  auto raw = ctx.inputs<PointCloud>("clouds");
-  std::vector<std::shared_ptr<const PointCloud>> parts;
-  std::size_t dropped = 0;
-  for (std::size_t i = 0; i < raw.size(); ++i) {
-    std::size_t d = 0;
-    parts.push_back(usable_cloud(raw[i], fmt::format("clouds[{}]", i), nan_, &d));
-    dropped += d;
-  }
-  auto out = std::make_shared<PointCloud>(merge_clouds(parts));
-  ctx.metric("inputs", static_cast<std::int64_t>(parts.size()));
-  ctx.metric("points_out", static_cast<std::int64_t>(out->size()));
-  ctx.metric("normals_kept", static_cast<std::int64_t>(out->has_normals()));
-  ctx.metric("colors_kept", static_cast<std::int64_t>(out->has_colors()));
-  ctx.metric("nan_dropped", static_cast<std::int64_t>(dropped));
-  ctx.output("cloud", std::move(out));
-}
-
 }  // namespace cellmap::filters

@@ -11,14 +11,4 @@ namespace cellmap::filters {
 // frame: merging clouds of different frames is a wiring mistake, so it throws naming the first mismatch.
 PointCloud merge_clouds(const std::vector<std::shared_ptr<const PointCloud>>& parts);
 
-class MergeNode final : public Node {
- public:
-  static NodeSpec spec();
-  explicit MergeNode(const Params& p);
-  void run(Context& ctx) override;
-
- private:
-  NanPolicy nan_;
-};
-
 }  // namespace cellmap::filters

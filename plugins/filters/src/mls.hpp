@@ -8,6 +8,9 @@
 
 namespace cellmap::filters {
 
+// The highest polynomial order the fit supports.
+constexpr int kMaxOrder = 5;
+
 struct MlsOptions {
   double radius = 0.03;  // m
   int order = 2;         // polynomial order; 0 or 1: projection onto the local plane only
@@ -30,16 +33,5 @@ struct MlsOutput {
 // quadratic needs instead of a dense design matrix.
 // With `phases`, the time of each phase (grid, fit, gather) is recorded there.
 MlsOutput mls_smooth(const PointCloud& in, const MlsOptions& o, Phases* phases = nullptr);
-
-class MlsNode final : public Node {
- public:
-  static NodeSpec spec();
-  explicit MlsNode(const Params& p);
-  void run(Context& ctx) override;
-
- private:
-  MlsOptions options_;
-  NanPolicy nan_;
-};
 
 }  // namespace cellmap::filters

@@ -34,15 +34,4 @@ std::vector<Plane> detect_planes(const std::vector<Eigen::Vector3f>& points, con
 // Moves each point within project_distance of a plane onto the nearest such plane; returns how many moved.
 std::size_t project_onto_planes(PointCloud& cloud, const std::vector<Plane>& planes, double project_distance);
 
-class PlanesNode final : public Node {
- public:
-  static NodeSpec spec();
-  explicit PlanesNode(const Params& p);
-  void run(Context& ctx) override;
-
- private:
-  PlanesOptions options_;
-  NanPolicy nan_;
-};
-
 }  // namespace cellmap::filters

@@ -1,12 +1,12 @@
 #include "cellmap/sdk.hpp"
-#include "crop.hpp"
-#include "merge.hpp"
-#include "mls.hpp"
-#include "planes.hpp"
-#include "radius_outlier.hpp"
-#include "statistical_outlier.hpp"
-#include "transform.hpp"
-#include "voxel_grid.hpp"
+#include "crop_node.hpp"
+#include "merge_node.hpp"
+#include "mls_node.hpp"
+#include "planes_node.hpp"
+#include "radius_outlier_node.hpp"
+#include "statistical_outlier_node.hpp"
+#include "transform_node.hpp"
+#include "voxel_grid_node.hpp"
 
 using namespace cellmap::filters;
 

@@ -73,39 +73,4 @@ std::vector<std::uint8_t> radius_outlier_keep(const std::vector<Eigen::Vector3f>
   return keep;
 }
 
-NodeSpec RadiusOutlierNode::spec() {
-  return NodeSpec("filter.radius_outlier", "Removes points with too few neighbours within a radius")
-      .describe("Keeps exactly the points pcl::RadiusOutlierRemoval keeps: those with at least min_neighbors other "
-                "points within radius.")
-      .input<PointCloud>("cloud", "points to clean")
-      .output<PointCloud>("cloud", "the points that have enough neighbours, in input order")
-      .param(ParamSpec::real("radius", 0.05).range(1e-6, 100).with_unit("m").describe("neighbourhood radius"))
-      .param(ParamSpec::integer("min_neighbors", 9).range(0, 100000).describe(
-          "other points needed within radius for a point to stay"))
-      .param(nan_param());
-}
-
-RadiusOutlierNode::RadiusOutlierNode(const Params& p) {
-  options_.radius = p.get<double>("radius");
-  if (!(options_.radius > 0)) throw ParamError("radius", "radius must be positive");
-  options_.min_neighbors = p.get<int>("min_neighbors");
-  if (options_.min_neighbors < 0) throw ParamError("min_neighbors", "min_neighbors must not be negative");
-  nan_ = read_nan(p);
-}
-
-void RadiusOutlierNode::run(Context& ctx) {
-  std::size_t dropped = 0;
-  auto in = usable_cloud(ctx.input<PointCloud>("cloud"), "cloud", nan_, &dropped);
-  auto o = options_;
-  o.threads = ctx.threads();
-  const auto keep = radius_outlier_keep(in->points, o);
-  ctx.progress(0.9);
-  auto out = std::make_shared<PointCloud>(select_mask(*in, keep));
-  ctx.metric("points_in", static_cast<std::int64_t>(in->size()));
-  ctx.metric("points_out", static_cast<std::int64_t>(out->size()));
-  ctx.metric("removed", static_cast<std::int64_t>(in->size() - out->size()));
-  ctx.metric("nan_dropped", static_cast<std::int64_t>(dropped));
-  ctx.output("cloud", std::move(out));
-}
-
 }  // namespace cellmap::filters

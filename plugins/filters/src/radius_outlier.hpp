@@ -20,15 +20,4 @@ struct RadiusOutlierOptions {
 // the (min_neighbors+1)-th point.
 std::vector<std::uint8_t> radius_outlier_keep(const std::vector<Eigen::Vector3f>& points, const RadiusOutlierOptions& o);
 
-class RadiusOutlierNode final : public Node {
- public:
-  static NodeSpec spec();
-  explicit RadiusOutlierNode(const Params& p);
-  void run(Context& ctx) override;
-
- private:
-  RadiusOutlierOptions options_;
-  NanPolicy nan_;
-};
-
 }  // namespace cellmap::filters

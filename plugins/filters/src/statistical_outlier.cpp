@@ -104,38 +104,4 @@ StatisticalOutlierResult statistical_outlier(const std::vector<Eigen::Vector3f>&
   return r;
 }
 
-NodeSpec StatisticalOutlierNode::spec() {
-  return NodeSpec("filter.statistical_outlier", "Removes points whose mean k-NN distance is unusually large")
-      .describe("Keeps the points pcl::StatisticalOutlierRemoval keeps: a point goes when its mean distance to its "
-                "mean_k nearest neighbours exceeds mean + std_mul * stddev over the cloud.")
-      .input<PointCloud>("cloud", "points to clean")
-      .output<PointCloud>("cloud", "kept points, in input order")
-      .param(ParamSpec::integer("mean_k", 50).range(1, 10000).describe("nearest neighbours averaged per point"))
-      .param(ParamSpec::real("std_mul", 1.0).range(0, 100).describe("standard deviations above the mean allowed"))
-      .param(nan_param());
-}
-
-StatisticalOutlierNode::StatisticalOutlierNode(const Params& p) {
-  options_.mean_k = p.get<int>("mean_k");
-  if (options_.mean_k < 1) throw ParamError("mean_k", "mean_k must be at least 1");
-  options_.std_mul = p.get<double>("std_mul");
-  nan_ = read_nan(p);
-}
-
-void StatisticalOutlierNode::run(Context& ctx) {
-  std::size_t dropped = 0;
-  auto in = usable_cloud(ctx.input<PointCloud>("cloud"), "cloud", nan_, &dropped);
-  auto o = options_;
-  o.threads = ctx.threads();
-  const auto r = statistical_outlier(in->points, o);
-  ctx.progress(0.9);
-  auto out = std::make_shared<PointCloud>(select_mask(*in, r.keep));
-  ctx.metric("points_in", static_cast<std::int64_t>(in->size()));
-  ctx.metric("points_out", static_cast<std::int64_t>(out->size()));
-  ctx.metric("removed", static_cast<std::int64_t>(in->size() - out->size()));
-  ctx.metric("threshold", r.threshold);
-  ctx.metric("nan_dropped", static_cast<std::int64_t>(dropped));
-  ctx.output("cloud", std::move(out));
-}
-
 }  // namespace cellmap::filters

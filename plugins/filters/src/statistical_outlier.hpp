@@ -25,15 +25,4 @@ struct StatisticalOutlierResult {
 StatisticalOutlierResult statistical_outlier(const std::vector<Eigen::Vector3f>& points,
                                              const StatisticalOutlierOptions& o);
 
-class StatisticalOutlierNode final : public Node {
- public:
-  static NodeSpec spec();
-  explicit StatisticalOutlierNode(const Params& p);
-  void run(Context& ctx) override;
-
- private:
-  StatisticalOutlierOptions options_;
-  NanPolicy nan_;
-};
-
 }  // namespace cellmap::filters

@@ -1,6 +1,7 @@
 #pragma once
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "cellmap/sdk.hpp"
 #include "cloud_checks.hpp"
@@ -12,25 +13,14 @@ namespace cellmap::filters {
 // (x, y, z) -> (x, -z, y), so HoloLens up becomes +z and HoloLens forward (-z) becomes +y. z_up_to_y_up undoes it.
 Eigen::Isometry3d preset_transform(const std::string& preset);
 
+// The rigid transform a row-major 4x4 (16 values) gives; throws Error naming `what` when it is not rigid.
+Eigen::Isometry3d rigid_from_rows(const std::vector<double>& v, const std::string& what);
+
 // Rotation from roll, pitch, yaw in radians: R = Rz(yaw) Ry(pitch) Rx(roll) (ROS's fixed-axis convention).
 Eigen::Matrix3d rotation_rpy(double roll, double pitch, double yaw);
 
 // p' = t p; normals rotated. Every other field is kept.
 PointCloud transform_cloud(const PointCloud& in, const Eigen::Isometry3d& t);
 TriangleMesh transform_mesh(const TriangleMesh& in, const Eigen::Isometry3d& t);
-
-class TransformNode final : public Node {
- public:
-  static NodeSpec spec();
-  explicit TransformNode(const Params& p);
-  void run(Context& ctx) override;
-  // The transform from the parameters alone: given * preset.
-  const Eigen::Isometry3d& transform() const { return transform_; }
-
- private:
-  Eigen::Isometry3d transform_ = Eigen::Isometry3d::Identity();
-  std::optional<std::string> frame_;
-  NanPolicy nan_;
-};
 
 }  // namespace cellmap::filters

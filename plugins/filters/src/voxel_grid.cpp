@@ -179,45 +179,4 @@ PointCloud voxel_grid(const PointCloud& in, const VoxelGridOptions& o, VoxelGrid
   return out;
 }
 
-NodeSpec VoxelGridNode::spec() {
-  return NodeSpec("filter.voxel_grid", "Voxel-grid downsampling: one point per occupied cubic voxel")
-      .describe("Voxels are PCL VoxelGrid's (floor(p/leaf) per axis from the cloud's minimum) and so is the output "
-                "order. The index is 64-bit, so a huge extent with a tiny leaf is downsampled correctly instead of "
-                "being passed through as PCL does.")
-      .input<PointCloud>("cloud", "points to downsample")
-      .output<PointCloud>("cloud", "one point per voxel")
-      .param(ParamSpec::real("leaf", 0.01).range(1e-6, 100).with_unit("m").describe("edge of a cubic voxel"))
-      .param(ParamSpec::choice("representative", "centroid", {"centroid", "nearest"})
-                 .describe("centroid: the mean of the voxel's points; nearest: the input point nearest that mean"))
-      .param(ParamSpec::integer("min_points", 1).range(1, 1e9).describe("voxels with fewer points give no output"))
-      .param(nan_param());
-}
-
-VoxelGridNode::VoxelGridNode(const Params& p) {
-  options_.leaf = p.get<double>("leaf");
-  if (!(options_.leaf > 0)) throw ParamError("leaf", "leaf must be positive");
-  options_.nearest = p.get<std::string>("representative") == "nearest";
-  const auto mp = p.get<std::int64_t>("min_points");
-  if (mp < 1) throw ParamError("min_points", "min_points must be at least 1");
-  options_.min_points = static_cast<std::size_t>(mp);
-  nan_ = read_nan(p);
-}
-
-void VoxelGridNode::run(Context& ctx) {
-  std::size_t dropped = 0;
-  auto in = usable_cloud(ctx.input<PointCloud>("cloud"), "cloud", nan_, &dropped);
-  auto o = options_;
-  o.threads = ctx.threads();
-  VoxelGridStats stats;
-  Phases phases;
-  auto out = std::make_shared<PointCloud>(voxel_grid(*in, o, &stats, &phases));
-  phases.report(ctx);
-  ctx.metric("points_in", static_cast<std::int64_t>(in->size()));
-  ctx.metric("points_out", static_cast<std::int64_t>(out->size()));
-  ctx.metric("voxels", static_cast<std::int64_t>(stats.voxels));
-  ctx.metric("nan_dropped", static_cast<std::int64_t>(dropped));
-  ctx.metric("leaf", options_.leaf);
-  ctx.output("cloud", std::move(out));
-}
-
 }  // namespace cellmap::filters

@@ -28,15 +28,4 @@ struct VoxelGridStats {
 PointCloud voxel_grid(const PointCloud& in, const VoxelGridOptions& options, VoxelGridStats* stats = nullptr,
                       Phases* phases = nullptr);
 
-class VoxelGridNode final : public Node {
- public:
-  static NodeSpec spec();
-  explicit VoxelGridNode(const Params& p);
-  void run(Context& ctx) override;
-
- private:
-  VoxelGridOptions options_;
-  NanPolicy nan_;
-};
-
 }  // namespace cellmap::filters

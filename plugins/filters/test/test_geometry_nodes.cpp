@@ -2,10 +2,10 @@
 
 #include <gtest/gtest.h>
 
-#include "crop.hpp"
+#include "crop_node.hpp"
 #include "harness.hpp"
-#include "merge.hpp"
-#include "transform.hpp"
+#include "merge_node.hpp"
+#include "transform_node.hpp"
 
 using namespace cellmap;
 using namespace cellmap::filters;

@@ -4,9 +4,9 @@
 #include <gtest/gtest.h>
 
 #include "harness.hpp"
-#include "mls.hpp"
+#include "mls_node.hpp"
 #include "pcl_reference.hpp"
-#include "planes.hpp"
+#include "planes_node.hpp"
 
 using namespace cellmap;
 using namespace cellmap::filters;

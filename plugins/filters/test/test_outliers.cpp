@@ -3,7 +3,7 @@
 #include <pcl/filters/statistical_outlier_removal.h>
 
 #include "harness.hpp"
-#include "radius_outlier.hpp"
+#include "radius_outlier_node.hpp"
 #include "statistical_outlier.hpp"
 
 using namespace cellmap;

@@ -5,7 +5,7 @@
 
 #include "harness.hpp"
 #include "pcl_reference.hpp"
-#include "planes.hpp"
+#include "planes_node.hpp"
 
 using namespace cellmap;
 using namespace cellmap::filters;

@@ -6,7 +6,7 @@
 
 #include "cellmap/pcl.hpp"
 #include "harness.hpp"
-#include "voxel_grid.hpp"
+#include "voxel_grid_node.hpp"
 
 using namespace cellmap;
 using namespace cellmap::filters;

@@ -1,0 +1,18 @@
+#pragma once
+#include "cellmap/sdk.hpp"
+#include "cloud_checks.hpp"
+#include "merge.hpp"
+
+namespace cellmap::filters {
+
+class MergeNode final : public Node {
+ public:
+  static NodeSpec spec();
+  void params(ParamBinder& b);
+  void run(Context& ctx) override;
+
+ private:
+  NanPolicy nan_;
+};
+
+}  // namespace cellmap::filters

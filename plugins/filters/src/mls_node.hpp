@@ -1,0 +1,19 @@
+#pragma once
+#include "cellmap/sdk.hpp"
+#include "cloud_checks.hpp"
+#include "mls.hpp"
+
+namespace cellmap::filters {
+
+class MlsNode final : public Node {
+ public:
+  static NodeSpec spec();
+  void params(ParamBinder& b);
+  void run(Context& ctx) override;
+
+ private:
+  MlsOptions options_;
+  NanPolicy nan_;
+};
+
+}  // namespace cellmap::filters

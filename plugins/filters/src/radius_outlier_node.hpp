@@ -1,0 +1,19 @@
+#pragma once
+#include "cellmap/sdk.hpp"
+#include "cloud_checks.hpp"
+#include "radius_outlier.hpp"
+
+namespace cellmap::filters {
+
+class RadiusOutlierNode final : public Node {
+ public:
+  static NodeSpec spec();
+  void params(ParamBinder& b);
+  void run(Context& ctx) override;
+
+ private:
+  RadiusOutlierOptions options_;
+  NanPolicy nan_;
+};
+
+}  // namespace cellmap::filters

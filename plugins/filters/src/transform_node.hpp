@@ -1,0 +1,29 @@
+#pragma once
+#include "cellmap/sdk.hpp"
+#include "cloud_checks.hpp"
+#include "transform.hpp"
+
+namespace cellmap::filters {
+
+class TransformNode final : public Node {
+ public:
+  static NodeSpec spec();
+  void params(ParamBinder& b);
+  void initialize();
+  void run(Context& ctx) override;
+  // The transform from the parameters alone: given * preset.
+  const Eigen::Isometry3d& transform() const { return transform_; }
+
+ private:
+  Eigen::Isometry3d preset_ = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d translation_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d rpy_ = Eigen::Vector3d::Zero();
+  std::optional<Eigen::Quaterniond> quaternion_;
+  bool quaternion_set_ = false;
+  std::optional<Eigen::Isometry3d> matrix_;
+  Eigen::Isometry3d transform_ = Eigen::Isometry3d::Identity();
+  std::optional<std::string> frame_;
+  NanPolicy nan_;
+};
+
+}  // namespace cellmap::filters
