@@ -24,12 +24,13 @@ cellmap_add_plugin(io
     src/mesh_files.cpp
     src/octomap_files.cpp
     src/cloud_stats.cpp
-    src/node_read_cloud.cpp
-    src/node_write_cloud.cpp
-    src/node_read_mesh.cpp
-    src/node_write_mesh.cpp
-    src/node_octomap.cpp
-    src/node_cloud_stats.cpp
+    src/read_cloud_node.cpp
+    src/write_cloud_node.cpp
+    src/read_mesh_node.cpp
+    src/write_mesh_node.cpp
+    src/read_octomap_node.cpp
+    src/write_octomap_node.cpp
+    src/cloud_stats_node.cpp
   LIBRARIES octomap octomath EXPAT::EXPAT OpenMP::OpenMP_CXX fmt::fmt)
 
 # PCL is linked by the tests only, as the reference the readers are checked against.

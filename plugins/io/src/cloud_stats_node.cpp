@@ -1,5 +1,5 @@
 #include "cloud_stats.hpp"
-#include "nodes.hpp"
+#include "cloud_stats_node.hpp"
 
 namespace cellmap::io {
 
@@ -9,8 +9,6 @@ NodeSpec CloudStatsNode::spec() {
       .input<PointCloud>("cloud", "any cloud, empty allowed")
       .output<PointCloud>("cloud", "the input, unchanged");
 }
-
-CloudStatsNode::CloudStatsNode(const Params&) {}
 
 void CloudStatsNode::run(Context& ctx) {
   auto cloud = ctx.input<PointCloud>("cloud");

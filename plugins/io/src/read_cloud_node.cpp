@@ -1,37 +1,33 @@
 #include <spdlog/spdlog.h>
 
 #include "formats.hpp"
-#include "nodes.hpp"
+#include "read_cloud_node.hpp"
 
 namespace cellmap::io {
 
-NodeSpec ReadCloud::spec() {
+NodeSpec ReadCloudNode::spec() {
   return NodeSpec("io.read_cloud", "Reads a point cloud from PCD, PLY, XYZ, OBJ or STL")
       .describe("PCD v0.7/v.5 (ascii, binary, binary_compressed), PLY (ascii, binary little/big endian), XYZ "
                 "text, and the vertices of OBJ/STL meshes. Normals and colours are kept when the file has them. "
                 "Organized clouds' NaN points are dropped and counted, or refused.")
-      .output<PointCloud>("cloud", "the points, in file order")
-      .param(ParamSpec::input_path("path").describe("cloud file"))
-      .param(ParamSpec::choice("format", "auto", {"auto", "pcd", "ply", "xyz", "obj", "stl", "e57"})
-                 .describe("file format; auto: by extension (.txt/.pts/.asc read as xyz)"))
-      .param(ParamSpec::choice("nan", "drop", {"drop", "reject"})
-                 .describe("what a point with a NaN or infinite coordinate does: drop (removed and counted in the "
-                           "nan_dropped metric; an organised cloud's holes are such points) or reject (the run fails "
-                           "naming the file and the point), as the filters' nan parameter"))
-      .param(ParamSpec::boolean("allow_empty", false)
-                 .describe("true: a file with no points, or whose every point is dropped, gives an empty cloud and "
-                           "a warning; false: it is an error (a mapping pipeline has nothing to map)"))
-      .param(ParamSpec::string("frame", "map").describe("frame the points are in"));
+      .output<PointCloud>("cloud", "the points, in file order");
 }
 
-ReadCloud::ReadCloud(const Params& p)
-    : path_(p.get<std::filesystem::path>("path")),
-      format_(p.get<std::string>("format")),
-      frame_(p.get<std::string>("frame")),
-      drop_nan_(p.get<std::string>("nan") == "drop"),
-      allow_empty_(p.get<bool>("allow_empty")) {}
+void ReadCloudNode::params(ParamBinder& b) {
+  b.input_path("path", path_).describe("cloud file");
+  b.choice("format", format_, "auto", {"auto", "pcd", "ply", "xyz", "obj", "stl", "e57"})
+      .describe("file format; auto: by extension (.txt/.pts/.asc read as xyz)");
+  b.choice("nan", drop_nan_, "drop", {{"drop", true}, {"reject", false}})
+      .describe("what a point with a NaN or infinite coordinate does: drop (removed and counted in the "
+                "nan_dropped metric; an organised cloud's holes are such points) or reject (the run fails "
+                "naming the file and the point), as the filters' nan parameter");
+  b.boolean("allow_empty", allow_empty_, false)
+      .describe("true: a file with no points, or whose every point is dropped, gives an empty cloud and "
+                "a warning; false: it is an error (a mapping pipeline has nothing to map)");
+  b.string("frame", frame_, "map").describe("frame the points are in");
+}
 
-void ReadCloud::run(Context& ctx) {
+void ReadCloudNode::run(Context& ctx) {
   CloudReadOptions opt;
   opt.drop_nan = drop_nan_;
   opt.allow_empty = allow_empty_;

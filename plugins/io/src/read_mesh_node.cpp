@@ -1,26 +1,24 @@
 #include "formats.hpp"
-#include "nodes.hpp"
+#include "read_mesh_node.hpp"
 
 namespace cellmap::io {
 
-NodeSpec ReadMesh::spec() {
+NodeSpec ReadMeshNode::spec() {
   return NodeSpec("io.read_mesh", "Reads a triangle mesh from OBJ, PLY or STL")
       .describe("OBJ as the HoloLens Device Portal exports spatial mapping: many `o` objects (kept as groups), "
                 "v/vn/f with v, v/vt, v//vn, v/vt/vn and negative indices; polygons are fan-triangulated. PLY "
                 "face lists. STL binary or ascii (told apart by size, not by the 'solid' keyword); identical "
                 "STL corners are welded into one vertex.")
-      .output<TriangleMesh>("mesh", "the mesh, in file units (metres for HoloLens exports)")
-      .param(ParamSpec::input_path("path").describe("mesh file"))
-      .param(ParamSpec::choice("format", "auto", {"auto", "obj", "ply", "stl"}).describe("auto: by extension"))
-      .param(ParamSpec::string("frame", "map").describe("frame the vertices are in"));
+      .output<TriangleMesh>("mesh", "the mesh, in file units (metres for HoloLens exports)");
 }
 
-ReadMesh::ReadMesh(const Params& p)
-    : path_(p.get<std::filesystem::path>("path")),
-      format_(p.get<std::string>("format")),
-      frame_(p.get<std::string>("frame")) {}
+void ReadMeshNode::params(ParamBinder& b) {
+  b.input_path("path", path_).describe("mesh file");
+  b.choice("format", format_, "auto", {"auto", "obj", "ply", "stl"}).describe("auto: by extension");
+  b.string("frame", frame_, "map").describe("frame the vertices are in");
+}
 
-void ReadMesh::run(Context& ctx) {
+void ReadMeshNode::run(Context& ctx) {
   MeshReadResult r = read_mesh_file(path_, format_);
   r.mesh->frame = frame_;
   r.mesh->check_consistent(path_.string());

@@ -3,38 +3,40 @@
 #include <filesystem>
 
 #include "formats.hpp"
-#include "nodes.hpp"
+#include "write_cloud_node.hpp"
 
 namespace cellmap::io {
 
-NodeSpec WriteCloud::spec() {
+NodeSpec WriteCloudNode::spec() {
   return NodeSpec("io.write_cloud", "Writes a point cloud as PCD, PLY or XYZ")
       .describe("Normals and colours are written when the cloud has them (PCD fields normal_x.. and a "
                 "float-packed rgb as PCL writes it; PLY nx.. and uchar red/green/blue). XYZ holds positions only. "
                 "The file appears only when the whole run succeeds.")
-      .input<PointCloud>("cloud", "the points to write")
-      .param(ParamSpec::output_path("path").describe("output file"))
-      .param(ParamSpec::choice("format", "auto", {"auto", "pcd", "ply", "xyz"}).describe("auto: by extension"))
-      .param(ParamSpec::choice("encoding", "binary", {"binary", "ascii", "binary_compressed"})
-                 .describe("PCD: all three; PLY: binary (little endian) or ascii; not read for XYZ"));
+      .input<PointCloud>("cloud", "the points to write");
 }
 
-WriteCloud::WriteCloud(const Params& p)
-    : path_(p.get<std::filesystem::path>("path")), format_(p.get<std::string>("format")) {
-  std::string f = format_ == "auto" ? extension_of(path_) : format_;
-  if (f != "pcd" && f != "ply" && f != "xyz")
-    throw ParamError("path", "cannot tell the cloud format from '" + path_.filename().string() +
-                                 "' (.pcd, .ply, .xyz); set `format`");
+void WriteCloudNode::params(ParamBinder& b) {
+  b.output_path("path", path_).describe("output file")
+      .check([this] { return !resolved_format().empty(); }, [this] {
+        return "cannot tell the cloud format from '" + path_.filename().string() + "' (.pcd, .ply, .xyz); set `format`";
+      });
+  b.choice("format", format_, "auto", {"auto", "pcd", "ply", "xyz"}).describe("auto: by extension");
   // XYZ has no encodings: a set `encoding` stays unread and the engine reports it.
-  if (f != "xyz") {
-    encoding_ = p.get<std::string>("encoding");
-    if (f == "ply" && encoding_ == "binary_compressed")
-      throw ParamError("encoding", "PLY has no binary_compressed encoding; use binary or ascii");
-  }
-  format_ = f;
+  b.choice("encoding", encoding_, "binary", {"binary", "ascii", "binary_compressed"})
+      .describe("PCD: all three; PLY: binary (little endian) or ascii; not read for XYZ")
+      .when([this] { return resolved_format() != "xyz"; })
+      .check([this] { return !(resolved_format() == "ply" && encoding_ == "binary_compressed"); },
+             "PLY has no binary_compressed encoding; use binary or ascii");
 }
 
-void WriteCloud::run(Context& ctx) {
+std::string WriteCloudNode::resolved_format() const {
+  const std::string f = format_ == "auto" ? extension_of(path_) : format_;
+  return f == "pcd" || f == "ply" || f == "xyz" ? f : "";
+}
+
+void WriteCloudNode::initialize() { format_ = resolved_format(); }
+
+void WriteCloudNode::run(Context& ctx) {
   const auto cloud = ctx.input<PointCloud>("cloud");
   // An empty cloud is legitimate here (a crop that keeps nothing), but rarely what the author meant.
   if (cloud->empty()) ctx.log().warn("{}: writing an empty cloud", path_.string());

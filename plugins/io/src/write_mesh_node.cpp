@@ -1,29 +1,33 @@
 #include "formats.hpp"
-#include "nodes.hpp"
+#include "write_mesh_node.hpp"
 
 namespace cellmap::io {
 
-NodeSpec WriteMesh::spec() {
+NodeSpec WriteMeshNode::spec() {
   return NodeSpec("io.write_mesh", "Writes a triangle mesh as OBJ, PLY or STL")
       .describe("OBJ keeps the groups as `o` objects and the vertex normals; PLY keeps vertex normals; STL "
                 "stores one facet normal per triangle. The file appears only when the whole run succeeds.")
-      .input<TriangleMesh>("mesh", "the mesh to write")
-      .param(ParamSpec::output_path("path").describe("output file"))
-      .param(ParamSpec::choice("format", "auto", {"auto", "obj", "ply", "stl"}).describe("auto: by extension"))
-      .param(ParamSpec::choice("encoding", "binary", {"binary", "ascii"}).describe("PLY and STL; not read for OBJ"));
+      .input<TriangleMesh>("mesh", "the mesh to write");
 }
 
-WriteMesh::WriteMesh(const Params& p)
-    : path_(p.get<std::filesystem::path>("path")), format_(p.get<std::string>("format")) {
+void WriteMeshNode::params(ParamBinder& b) {
+  b.output_path("path", path_).describe("output file")
+      .check([this] { return !resolved_format().empty(); }, [this] {
+        return "cannot tell the mesh format from '" + path_.filename().string() + "' (.obj, .ply, .stl); set `format`";
+      });
+  b.choice("format", format_, "auto", {"auto", "obj", "ply", "stl"}).describe("auto: by extension");
+  b.choice("encoding", encoding_, "binary", {"binary", "ascii"}).describe("PLY and STL; not read for OBJ")
+      .when([this] { return resolved_format() != "obj"; });
+}
+
+std::string WriteMeshNode::resolved_format() const {
   const std::string f = format_ == "auto" ? extension_of(path_) : format_;
-  if (f != "obj" && f != "ply" && f != "stl")
-    throw ParamError("path", "cannot tell the mesh format from '" + path_.filename().string() +
-                                 "' (.obj, .ply, .stl); set `format`");
-  if (f != "obj") encoding_ = p.get<std::string>("encoding");
-  format_ = f;
+  return f == "obj" || f == "ply" || f == "stl" ? f : "";
 }
 
-void WriteMesh::run(Context& ctx) {
+void WriteMeshNode::initialize() { format_ = resolved_format(); }
+
+void WriteMeshNode::run(Context& ctx) {
   const auto mesh = ctx.input<TriangleMesh>("mesh");
   write_mesh_file(*mesh, ctx.stage_file(path_), format_, encoding_, path_);
   ctx.metric("vertices", static_cast<std::int64_t>(mesh->vertices.size()));

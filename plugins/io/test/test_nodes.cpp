@@ -5,7 +5,13 @@
 #include "formats.hpp"
 #include "cellmap/testing.hpp"
 #include "helpers.hpp"
-#include "nodes.hpp"
+#include "cloud_stats_node.hpp"
+#include "read_cloud_node.hpp"
+#include "read_mesh_node.hpp"
+#include "read_octomap_node.hpp"
+#include "write_cloud_node.hpp"
+#include "write_mesh_node.hpp"
+#include "write_octomap_node.hpp"
 
 using namespace cellmap;
 using namespace iotest;
@@ -14,7 +20,7 @@ using cellmap::testing::TestContext;
 
 TEST(Nodes, ReadStatsWriteOnARealCloud) {
   const fs::path dir = temp_dir("nodes");
-  const auto read = make_node<io::ReadCloud>(std::map<std::string, ParamValue>{{"path", pcl_test("table_scene_mug_stereo_textured.pcd").string()}});
+  const auto read = make_node<io::ReadCloudNode>(std::map<std::string, ParamValue>{{"path", pcl_test("table_scene_mug_stereo_textured.pcd").string()}});
   TestContext c1;
   read->run(c1);
   const auto cloud = c1.out<PointCloud>("cloud");
@@ -44,7 +50,7 @@ TEST(Nodes, ReadStatsWriteOnARealCloud) {
   }
   EXPECT_EQ(c2.int_metric("has_normals"), 0);
 
-  const auto write = make_node<io::WriteCloud>(std::map<std::string, ParamValue>{{"path", (dir / "out.ply").string()}, {"encoding", std::string("ascii")}});
+  const auto write = make_node<io::WriteCloudNode>(std::map<std::string, ParamValue>{{"path", (dir / "out.ply").string()}, {"encoding", std::string("ascii")}});
   TestContext c3;
   c3.set("cloud", cloud);
   write->run(c3);
@@ -57,25 +63,25 @@ TEST(Nodes, ReadStatsWriteOnARealCloud) {
 
 TEST(Nodes, EncodingIsNotReadForXyzAndRefusedForPly) {
   try {
-    make_node<io::WriteCloud>("path: /tmp/a.xyz\nencoding: ascii");
+    make_node<io::WriteCloudNode>("path: /tmp/a.xyz\nencoding: ascii");
     ADD_FAILURE() << "an encoding for .xyz was accepted";
   } catch (const Error& e) {
     EXPECT_STREQ(e.what(), "io.write_cloud: parameter 'encoding' is set but never read");
   }
-  EXPECT_THROW(make_node<io::WriteCloud>("path: /tmp/a.ply\nencoding: binary_compressed"), ParamError);
-  EXPECT_THROW(make_node<io::WriteCloud>("path: /tmp/a.las"), ParamError);
+  EXPECT_THROW(make_node<io::WriteCloudNode>("path: /tmp/a.ply\nencoding: binary_compressed"), ParamError);
+  EXPECT_THROW(make_node<io::WriteCloudNode>("path: /tmp/a.las"), ParamError);
 }
 
 TEST(Nodes, MeshAndOctomapNodes) {
   const fs::path dir = temp_dir("nodes2");
   write_bytes(dir / "m.obj", "o a\nv 0 0 0\nv 2 0 0\nv 0 2 0\nf 1 2 3\no b\nv 0 0 1\nf 1 2 4\n");
-  const auto rm = make_node<io::ReadMesh>(std::map<std::string, ParamValue>{{"path", (dir / "m.obj").string()}});
+  const auto rm = make_node<io::ReadMeshNode>(std::map<std::string, ParamValue>{{"path", (dir / "m.obj").string()}});
   TestContext c;
   rm->run(c);
   EXPECT_EQ(c.int_metric("triangles"), 2);
   EXPECT_EQ(c.int_metric("groups"), 2);
   EXPECT_NEAR(std::get<double>(c.metrics.at("area_m2")), 2.0 + 1.0, 1e-9);
-  const auto wm = make_node<io::WriteMesh>(std::map<std::string, ParamValue>{{"path", (dir / "o.stl").string()}, {"encoding", std::string("ascii")}});
+  const auto wm = make_node<io::WriteMeshNode>(std::map<std::string, ParamValue>{{"path", (dir / "o.stl").string()}, {"encoding", std::string("ascii")}});
   TestContext c2;
   c2.set("mesh", c.outs.at("mesh"));
   wm->run(c2);
@@ -86,12 +92,12 @@ TEST(Nodes, MeshAndOctomapNodes) {
   auto tree = std::make_shared<octomap::OcTree>(0.1);
   tree->updateNode(octomap::point3d(0.3f, 0.2f, 0.1f), true);
   map->tree = tree;
-  const auto wo = make_node<io::WriteOctomap>(std::map<std::string, ParamValue>{{"path", (dir / "m.bt").string()}});
+  const auto wo = make_node<io::WriteOctomapNode>(std::map<std::string, ParamValue>{{"path", (dir / "m.bt").string()}});
   TestContext c3;
   c3.set("map", map);
   wo->run(c3);
   c3.commit();
-  const auto ro = make_node<io::ReadOctomap>(std::map<std::string, ParamValue>{{"path", (dir / "m.bt").string()}, {"frame", std::string("world")}});
+  const auto ro = make_node<io::ReadOctomapNode>(std::map<std::string, ParamValue>{{"path", (dir / "m.bt").string()}, {"frame", std::string("world")}});
   TestContext c4;
   ro->run(c4);
   const auto back = c4.out<OccupancyMap>("map");

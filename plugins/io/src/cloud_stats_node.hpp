@@ -1,0 +1,12 @@
+#pragma once
+#include "cellmap/sdk.hpp"
+
+namespace cellmap::io {
+
+class CloudStatsNode final : public Node {
+ public:
+  static NodeSpec spec();
+  void run(Context& ctx) override;
+};
+
+}  // namespace cellmap::io

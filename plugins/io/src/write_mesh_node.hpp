@@ -1,0 +1,23 @@
+#pragma once
+#include <filesystem>
+#include <string>
+
+#include "cellmap/sdk.hpp"
+
+namespace cellmap::io {
+
+class WriteMeshNode final : public Node {
+ public:
+  static NodeSpec spec();
+  void params(ParamBinder& b);
+  void initialize();
+  void run(Context& ctx) override;
+
+ private:
+  std::string resolved_format() const;  // format, or the path's extension for auto; empty when neither tells
+
+  std::filesystem::path path_;
+  std::string format_, encoding_;
+};
+
+}  // namespace cellmap::io
