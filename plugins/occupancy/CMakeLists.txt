@@ -10,7 +10,10 @@ cellmap_add_plugin(occupancy
     src/zone_clear.cpp
     src/build_node.cpp
     src/pad_node.cpp
-    src/edit_nodes.cpp
+    src/read_edits_node.cpp
+    src/write_edits_node.cpp
+    src/edit_node.cpp
+    src/publish_map.cpp
     src/apply_zones_node.cpp
   LIBRARIES octomap octomath yaml-cpp fmt::fmt OpenMP::OpenMP_CXX)
 # The tests include OctoMap's headers and link it to compare with the real library.

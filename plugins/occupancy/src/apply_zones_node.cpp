@@ -1,6 +1,7 @@
 #include <octomap/OcTree.h>
 
-#include "nodes.hpp"
+#include "apply_zones_node.hpp"
+#include "publish_map.hpp"
 #include "zone_clear.hpp"
 
 namespace cellmap::occupancy {
@@ -10,21 +11,23 @@ NodeSpec ApplyZonesNode::spec() {
       .input<OccupancyMap>("occupancy", "the map")
       .input<ZoneSet>("zones", "zones in the map's frame (zones.read)")
       .output<OccupancyMap>("occupancy", "the map with those voxels free")
-      .param(ParamSpec::string_list("kinds", {"allowed_contact"})
-                 .describe("zone kinds whose voxels are cleared: keep_out, reduced_speed, allowed_contact, "
-                           "monitoring"))
       .describe("A voxel is cleared when its centre lies in the zone. Reports zones (applied) and cleared "
                 "(finest voxels).");
 }
 
-ApplyZonesNode::ApplyZonesNode(const Params& p) {
-  for (const auto& k : p.get<std::vector<std::string>>("kinds")) {
-    if (k == "keep_out") kinds_.insert(Zone::Kind::KeepOut);
-    else if (k == "reduced_speed") kinds_.insert(Zone::Kind::ReducedSpeed);
-    else if (k == "allowed_contact") kinds_.insert(Zone::Kind::AllowedContact);
-    else if (k == "monitoring") kinds_.insert(Zone::Kind::Monitoring);
-    else throw ParamError("kinds", "unknown zone kind '" + k + "'");
-  }
+void ApplyZonesNode::params(ParamBinder& b) {
+  b.string_list("kinds", [this](const std::vector<std::string>& names) {
+     for (const auto& n : names) {
+       bool known = false;
+       for (auto k : {Zone::Kind::KeepOut, Zone::Kind::ReducedSpeed, Zone::Kind::AllowedContact, Zone::Kind::Monitoring})
+         if (to_string(k) == n) {
+           kinds_.insert(k);
+           known = true;
+         }
+       if (!known) throw Error("unknown zone kind '" + n + "'");
+     }
+   }, {"allowed_contact"})
+      .describe("zone kinds whose voxels are cleared: keep_out, reduced_speed, allowed_contact, monitoring");
 }
 
 void ApplyZonesNode::run(Context& ctx) {

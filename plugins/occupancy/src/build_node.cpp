@@ -1,7 +1,8 @@
 #include <octomap/OcTree.h>
 
 #include "build.hpp"
-#include "nodes.hpp"
+#include "build_node.hpp"
+#include "publish_map.hpp"
 
 namespace cellmap::occupancy {
 
@@ -10,39 +11,30 @@ NodeSpec BuildNode::spec() {
       .optional_input<PointCloud>("cloud", "mode mark: points in the robot base frame, downsampled at `leaf`")
       .optional_input<ScanSet>("scans", "mode raycast: scans with their sensor origins, in the base frame")
       .output<OccupancyMap>("occupancy", "the map; finest voxel size `leaf`")
-      .param(ParamSpec::choice("mode", "mark", {"mark", "raycast"})
-                 .describe("mark: every voxel holding a point is occupied, all else unknown. raycast: free "
-                           "space carved from each sensor origin, as OctoMap's insertPointCloud(discretize) does"))
-      .param(ParamSpec::real("leaf", 0.05).range(0.001, 10).with_unit("m").describe("voxel size D_leaf"))
-      .param(ParamSpec::real("prob_hit", 0.7).range(0.5, 1.0).describe("occupancy probability of a hit"))
-      .param(ParamSpec::real("prob_miss", 0.4).range(0.0, 0.5).describe("raycast: probability of a miss"))
-      .param(ParamSpec::real("clamp_min", 0.1192).range(0.0, 0.5).describe("lower clamping probability"))
-      .param(ParamSpec::real("clamp_max", 0.971).range(0.5, 1.0).describe("upper clamping probability"))
-      .param(ParamSpec::real("max_range", -1.0).at_least(-1.0).with_unit("m")
-                 .describe("raycast: rays longer than this are cut and carve free space only; -1: unlimited"))
-      .param(ParamSpec::real("keep_radius", 0).at_least(0).with_unit("m")
-                 .describe("drop every voxel whose centre is farther than this from the frame's origin, after "
-                           "building: the robot's reach for a ray-cast map, whose rays start far away; 0: keep all"))
-      .param(ParamSpec::string("frame", "base_link").describe("the frame the input must be in (the robot base)"))
       .describe("The map MoveIt gets: build it in the robot's base frame, after filter.transform, filter.crop, "
                 "filter.voxel_grid and robot.self_filter. Reports occupied and free cells (finest voxels), "
                 "leaves and, for raycast, unique endpoints.");
 }
 
-BuildNode::BuildNode(const Params& p) {
-  raycast_ = p.get<std::string>("mode") == "raycast";
-  leaf_ = p.get<double>("leaf");
-  model_.prob_hit = p.get<double>("prob_hit");
-  model_.clamp_min = p.get<double>("clamp_min");
-  model_.clamp_max = p.get<double>("clamp_max");
-  if (raycast_) {
-    model_.prob_miss = p.get<double>("prob_miss");
-    max_range_ = p.get<double>("max_range");
-    if (max_range_ < 0 && max_range_ != -1.0) throw ParamError("max_range", "max_range must be -1 or >= 0");
-  }
-  keep_radius_ = p.get<double>("keep_radius");
-  if (model_.clamp_min >= model_.clamp_max) throw ParamError("clamp_min", "clamp_min must be below clamp_max");
-  frame_ = p.get<std::string>("frame");
+void BuildNode::params(ParamBinder& b) {
+  const auto raycast = [this] { return raycast_; };
+  b.choice("mode", raycast_, "mark", {{"mark", false}, {"raycast", true}})
+      .describe("mark: every voxel holding a point is occupied, all else unknown. raycast: free "
+                "space carved from each sensor origin, as OctoMap's insertPointCloud(discretize) does");
+  b.real("leaf", leaf_, 0.05).range(0.001, 10).with_unit("m").describe("voxel size D_leaf");
+  b.real("prob_hit", model_.prob_hit, 0.7).range(0.5, 1.0).describe("occupancy probability of a hit");
+  b.real("prob_miss", model_.prob_miss, 0.4).range(0.0, 0.5).describe("raycast: probability of a miss").when(raycast);
+  b.real("clamp_min", model_.clamp_min, 0.1192).range(0.0, 0.5).describe("lower clamping probability")
+      .check([this] { return model_.clamp_min < model_.clamp_max; }, "clamp_min must be below clamp_max");
+  b.real("clamp_max", model_.clamp_max, 0.971).range(0.5, 1.0).describe("upper clamping probability");
+  b.real("max_range", max_range_, -1.0).at_least(-1.0).with_unit("m")
+      .describe("raycast: rays longer than this are cut and carve free space only; -1: unlimited")
+      .when(raycast)
+      .check([this] { return max_range_ >= 0 || max_range_ == -1.0; }, "max_range must be -1 or >= 0");
+  b.real("keep_radius", keep_radius_, 0).at_least(0).with_unit("m")
+      .describe("drop every voxel whose centre is farther than this from the frame's origin, after "
+                "building: the robot's reach for a ray-cast map, whose rays start far away; 0: keep all");
+  b.string("frame", frame_, "base_link").describe("the frame the input must be in (the robot base)");
 }
 
 void BuildNode::run(Context& ctx) {
@@ -75,18 +67,6 @@ void BuildNode::run(Context& ctx) {
   ctx.metric("leaf", leaf_);
   if (keep_radius_ > 0) ctx.metric("cropped_cells", static_cast<std::int64_t>(crop_to_sphere(*tree, keep_radius_)));
   publish_map(ctx, std::move(tree), frame_);
-}
-
-void publish_map(Context& ctx, std::shared_ptr<const octomap::OcTree> tree, const std::string& frame) {
-  const CellCounts c = count_cells(*tree);
-  ctx.metric("occupied", std::int64_t(c.occupied));
-  ctx.metric("free", std::int64_t(c.free));
-  ctx.metric("leaves", std::int64_t(c.leaves));
-  ctx.metric("resolution", tree->getResolution());
-  auto map = std::make_shared<OccupancyMap>();
-  map->tree = std::move(tree);
-  map->frame = frame;
-  ctx.output("occupancy", std::move(map));
 }
 
 }  // namespace cellmap::occupancy

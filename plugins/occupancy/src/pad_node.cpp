@@ -1,5 +1,7 @@
-#include "nodes.hpp"
+#include "pad_node.hpp"
+
 #include "pad.hpp"
+#include "publish_map.hpp"
 
 namespace cellmap::occupancy {
 
@@ -7,15 +9,16 @@ NodeSpec PadNode::spec() {
   return NodeSpec("occupancy.pad", "Pads the occupied surface with ever smaller voxels (the paper's Fig. 6)")
       .input<OccupancyMap>("occupancy", "the map to pad")
       .output<OccupancyMap>("occupancy", "one OcTree at resolution leaf / 2^levels, coarse voxels pruned")
-      .param(ParamSpec::integer("levels", 1).range(0, 4)
-                 .describe("each level adds a layer of voxels half the size of the previous level's (5 cm: "
-                           "2.5 cm, then 1.25 cm) around the occupied voxels"))
       .describe("Closes the gaps a planner can slip through between voxels that touch only at an edge or a "
                 "corner, where a thin object stands diagonally. Free cells are kept (refined); padding "
                 "overrides free and unknown cells. Reports the voxels added per level (added_1, ...).");
 }
 
-PadNode::PadNode(const Params& p) { levels_ = p.get<int>("levels"); }
+void PadNode::params(ParamBinder& b) {
+  b.integer("levels", levels_, 1).range(0, 4)
+      .describe("each level adds a layer of voxels half the size of the previous level's (5 cm: "
+                "2.5 cm, then 1.25 cm) around the occupied voxels");
+}
 
 void PadNode::run(Context& ctx) {
   auto in = ctx.input<OccupancyMap>("occupancy");

@@ -1,0 +1,16 @@
+#pragma once
+#include "cellmap/sdk.hpp"
+
+namespace cellmap::occupancy {
+
+class PadNode final : public Node {
+ public:
+  static NodeSpec spec();
+  void params(ParamBinder& b);
+  void run(Context& ctx) override;
+
+ private:
+  int levels_ = 1;
+};
+
+}  // namespace cellmap::occupancy

@@ -1,0 +1,24 @@
+#include "read_edits_node.hpp"
+
+#include "edits.hpp"
+
+namespace cellmap::occupancy {
+
+NodeSpec ReadEditsNode::spec() {
+  return NodeSpec("occupancy.read_edits", "Reads a voxel edit file (YAML or JSON) the headset sends back")
+      .output<VoxelEditSet>("voxel_edits", "the edits, in file order")
+      .describe("Ops: add/remove (at), move (from, to), fill_box/clear_box (min, max); positions in metres in "
+                "the file's frame. Errors name file:line:col and the edit.");
+}
+
+void ReadEditsNode::params(ParamBinder& b) {
+  b.input_path("path", path_).make_required().describe("the edit file (.yaml, .yml or .json)");
+}
+
+void ReadEditsNode::run(Context& ctx) {
+  auto set = std::make_shared<VoxelEditSet>(read_edits(path_));
+  ctx.metric("edits", std::int64_t(set->edits.size()));
+  ctx.output("voxel_edits", std::move(set));
+}
+
+}  // namespace cellmap::occupancy
