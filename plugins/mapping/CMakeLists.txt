@@ -18,7 +18,7 @@ cellmap_add_plugin(mapping
     src/read_hl2ss_node.cpp
     src/tum_reader.cpp
     src/read_tum_node.cpp
-    src/pinhole_params.cpp
+    src/depth_readers.cpp
     src/depth_folder_reader.cpp
     src/read_depth_folder_node.cpp
     src/voxel_map.cpp

@@ -5,8 +5,19 @@
 
 #include "../../framework/engine/src/graph.hpp"
 #include "../../framework/engine/src/plan.hpp"
-#include "../../plugins/io/src/nodes.hpp"
-#include "../../plugins/mapping/src/nodes.hpp"
+#include "../../plugins/io/src/cloud_stats_node.hpp"
+#include "../../plugins/io/src/read_cloud_node.hpp"
+#include "../../plugins/io/src/read_mesh_node.hpp"
+#include "../../plugins/io/src/read_octomap_node.hpp"
+#include "../../plugins/io/src/write_cloud_node.hpp"
+#include "../../plugins/io/src/write_mesh_node.hpp"
+#include "../../plugins/io/src/write_octomap_node.hpp"
+#include "../../plugins/mapping/src/depth_fuser_node.hpp"
+#include "../../plugins/mapping/src/mesh_sampler_node.hpp"
+#include "../../plugins/mapping/src/read_depth_folder_node.hpp"
+#include "../../plugins/mapping/src/read_hl2ss_node.hpp"
+#include "../../plugins/mapping/src/read_stream_recorder_node.hpp"
+#include "../../plugins/mapping/src/read_tum_node.hpp"
 #include "fuzz_input.hpp"
 
 namespace {
@@ -15,12 +26,12 @@ const cellmap::engine::EngineRegistry& registry() {
     auto* rp = new cellmap::engine::EngineRegistry;
     auto& r = *rp;
     using namespace cellmap;
-    r.add<io::ReadCloud>();
-    r.add<io::WriteCloud>();
-    r.add<io::ReadMesh>();
-    r.add<io::WriteMesh>();
-    r.add<io::ReadOctomap>();
-    r.add<io::WriteOctomap>();
+    r.add<io::ReadCloudNode>();
+    r.add<io::WriteCloudNode>();
+    r.add<io::ReadMeshNode>();
+    r.add<io::WriteMeshNode>();
+    r.add<io::ReadOctomapNode>();
+    r.add<io::WriteOctomapNode>();
     r.add<io::CloudStatsNode>();
     r.add<mapping::MeshSamplerNode>();
     r.add<mapping::ReadStreamRecorderNode>();

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <chrono>
 
-#include "nodes.hpp"
+#include "depth_fuser_node.hpp"
 
 namespace cellmap::mapping {
 
@@ -18,41 +18,31 @@ NodeSpec DepthFuserNode::spec() {
           "per-frame corrections are reported.")
       .input<DepthSequence>("depth", "posed depth frames from a reader")
       .output<PointCloud>("cloud", "all frames' points in the world frame")
-      .output<ScanSet>("scans", "one scan per frame with its sensor origin, for free-space ray casting")
-      .param(ParamSpec::real("min_range", 1.0).range(0, 100).with_unit("m").describe("nearer points are dropped"))
-      .param(ParamSpec::real("max_range", 3.3).range(0, 100).with_unit("m").describe("farther points are dropped"))
-      .param(ParamSpec::integer("stride", 1).range(1, 64).with_unit("px").describe("use every n-th row and column"))
-      .param(ParamSpec::real("min_brightness", 0).make_optional().range(0, 65535)
-                 .describe("drop pixels with lower active brightness; frames must have brightness images"))
-      .param(ParamSpec::boolean("icp", false).describe("refine each frame's pose against the map so far"))
-      .param(ParamSpec::real("icp_voxel", 0.05).range(0.005, 1).with_unit("m")
-                 .describe("voxel of the ICP map (surface elements are fitted over 3x3x3 voxels)"))
-      .param(ParamSpec::real("icp_max_distance", 0.05).range(0.001, 1).with_unit("m")
-                 .describe("correspondence gate; at most icp_voxel"))
-      .param(ParamSpec::integer("icp_iterations", 20).range(1, 200).describe("Gauss-Newton steps per frame"))
-      .param(ParamSpec::integer("icp_points", 3000).range(50, 1000000).with_unit("points")
-                 .describe("points of each frame used to register it"));
+      .output<ScanSet>("scans", "one scan per frame with its sensor origin, for free-space ray casting");
 }
 
-DepthFuserNode::DepthFuserNode(const Params& p) {
-  options_.min_range = p.get<double>("min_range");
-  options_.max_range = p.get<double>("max_range");
-  if (options_.min_range >= options_.max_range)
-    throw ParamError("max_range", fmt::format("max_range {} must exceed min_range {}", options_.max_range,
-                                              options_.min_range));
-  options_.stride = p.get<int>("stride");
-  options_.min_brightness = p.get_optional<double>("min_brightness");
-  options_.icp = p.get<bool>("icp");
-  if (options_.icp) {
-    options_.icp_voxel = p.get<double>("icp_voxel");
-    options_.icp_max_distance = p.get<double>("icp_max_distance");
-    if (options_.icp_max_distance > options_.icp_voxel)
-      throw ParamError("icp_max_distance", fmt::format("icp_max_distance {} exceeds icp_voxel {}: the search covers "
-                                                       "one voxel around a point", options_.icp_max_distance,
-                                                       options_.icp_voxel));
-    options_.icp_iterations = p.get<int>("icp_iterations");
-    options_.icp_points = p.get<std::size_t>("icp_points");
-  }
+void DepthFuserNode::params(ParamBinder& b) {
+  auto& o = options_;
+  const auto icp = [&o] { return o.icp; };
+  b.real("min_range", o.min_range, 1.0).range(0, 100).with_unit("m").describe("nearer points are dropped");
+  b.real("max_range", o.max_range, 3.3).range(0, 100).with_unit("m").describe("farther points are dropped")
+      .check([&o] { return o.min_range < o.max_range; },
+             [&o] { return fmt::format("max_range {} must exceed min_range {}", o.max_range, o.min_range); });
+  b.integer("stride", o.stride, 1).range(1, 64).with_unit("px").describe("use every n-th row and column");
+  b.real("min_brightness", o.min_brightness, 0).make_optional().range(0, 65535)
+      .describe("drop pixels with lower active brightness; frames must have brightness images");
+  b.boolean("icp", o.icp, false).describe("refine each frame's pose against the map so far");
+  b.real("icp_voxel", o.icp_voxel, 0.05).range(0.005, 1).with_unit("m")
+      .describe("voxel of the ICP map (surface elements are fitted over 3x3x3 voxels)").when(icp);
+  b.real("icp_max_distance", o.icp_max_distance, 0.05).range(0.001, 1).with_unit("m")
+      .describe("correspondence gate; at most icp_voxel").when(icp)
+      .check([&o] { return o.icp_max_distance <= o.icp_voxel; }, [&o] {
+        return fmt::format("icp_max_distance {} exceeds icp_voxel {}: the search covers one voxel around a point",
+                           o.icp_max_distance, o.icp_voxel);
+      });
+  b.integer("icp_iterations", o.icp_iterations, 20).range(1, 200).describe("Gauss-Newton steps per frame").when(icp);
+  b.integer("icp_points", o.icp_points, 3000).range(50, 1000000).with_unit("points")
+      .describe("points of each frame used to register it").when(icp);
 }
 
 void DepthFuserNode::run(Context& ctx) {

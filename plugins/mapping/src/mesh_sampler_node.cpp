@@ -1,6 +1,6 @@
 #include <fmt/format.h>
 
-#include "nodes.hpp"
+#include "mesh_sampler_node.hpp"
 
 namespace cellmap::mapping {
 
@@ -12,24 +12,21 @@ NodeSpec MeshSamplerNode::spec() {
           "block of 4096 triangles (a multinomial over the blocks, then guide tables inside each), so points come "
           "grouped by block; the same seed gives the same cloud whatever the thread count.")
       .input<TriangleMesh>("mesh", "surface to sample, e.g. the HoloLens spatial-mapping mesh")
-      .output<PointCloud>("cloud", "sampled points (with normals when asked)")
-      .param(ParamSpec::choice("mode", "count", {"count", "density"})
-                 .describe("count: exactly `count` points; density: area x `density` points"))
-      .param(ParamSpec::integer("count", 1000000).range(1, 2e9).with_unit("points")
-                 .describe("number of points (mode count)"))
-      .param(ParamSpec::real("density", 10000).range(1e-6, 1e9).with_unit("points/m^2")
-                 .describe("points per square metre of surface (mode density)"))
-      .param(ParamSpec::integer("seed", 0).at_least(0).describe("random seed; same seed, same points"))
-      .param(ParamSpec::choice("normals", "none", {"none", "face", "vertex"})
-                 .describe("face: the triangle's normal (winding order); vertex: interpolated vertex normals"));
+      .output<PointCloud>("cloud", "sampled points (with normals when asked)");
 }
 
-MeshSamplerNode::MeshSamplerNode(const Params& p) {
-  if (p.get<std::string>("mode") == "count") count_ = p.get<std::int64_t>("count");
-  else density_ = p.get<double>("density");
-  options_.seed = static_cast<std::uint64_t>(p.get<std::int64_t>("seed"));
-  const auto n = p.get<std::string>("normals");
-  options_.normals = n == "face" ? SampleNormals::Face : n == "vertex" ? SampleNormals::Vertex : SampleNormals::None;
+void MeshSamplerNode::params(ParamBinder& b) {
+  b.choice("mode", count_mode_, "count", {{"count", true}, {"density", false}})
+      .describe("count: exactly `count` points; density: area x `density` points");
+  b.integer("count", count_, 1000000).range(1, 2e9).with_unit("points").describe("number of points (mode count)")
+      .when([this] { return count_mode_; });
+  b.real("density", density_, 10000).range(1e-6, 1e9).with_unit("points/m^2")
+      .describe("points per square metre of surface (mode density)")
+      .when([this] { return !count_mode_; });
+  b.integer("seed", options_.seed, 0).at_least(0).describe("random seed; same seed, same points");
+  b.choice("normals", options_.normals, "none",
+           {{"none", SampleNormals::None}, {"face", SampleNormals::Face}, {"vertex", SampleNormals::Vertex}})
+      .describe("face: the triangle's normal (winding order); vertex: interpolated vertex normals");
 }
 
 void MeshSamplerNode::run(Context& ctx) {

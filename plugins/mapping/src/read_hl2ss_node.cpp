@@ -1,4 +1,5 @@
-#include "nodes.hpp"
+#include "read_hl2ss_node.hpp"
+#include "depth_readers.hpp"
 
 namespace cellmap::mapping {
 
@@ -10,23 +11,17 @@ NodeSpec ReadHl2ssNode::spec() {
           "`<timestamp>.pgm` 16-bit depth images in `frames` (optional `<timestamp>_ab.*` brightness). Poses: "
           "one line per pose, `timestamp m00 m01 ... m33` (commas or spaces), the 4x4 rig-to-world matrix row by "
           "row in column-vector convention, the layout of StreamRecorder's rig2world.txt.")
-      .output<DepthSequence>("depth", "frames with rays and camera-to-world poses")
-      .param(ParamSpec::input_path("calibration").describe("folder with uv2xy.bin, scale.bin, extrinsics.bin"))
-      .param(ParamSpec::input_path("frames").describe("folder of <timestamp>.png|pgm depth images"))
-      .param(ParamSpec::input_path("poses").describe("rig-to-world poses file (see above)"))
-      .param(ParamSpec::integer("width", 320).range(1, 4096).with_unit("px").describe("image width"))
-      .param(ParamSpec::integer("height", 288).range(1, 4096).with_unit("px").describe("image height"))
-      .param(ParamSpec::integer("pose_tolerance", 0).at_least(0).with_unit("ticks")
-                 .describe("0: exact timestamp match; else the nearest pose within this"));
+      .output<DepthSequence>("depth", "frames with rays and camera-to-world poses");
 }
 
-ReadHl2ssNode::ReadHl2ssNode(const Params& p) {
-  options_.calibration = p.get<std::filesystem::path>("calibration");
-  options_.frames = p.get<std::filesystem::path>("frames");
-  options_.poses = p.get<std::filesystem::path>("poses");
-  options_.width = p.get<int>("width");
-  options_.height = p.get<int>("height");
-  options_.pose_tolerance = p.get<std::int64_t>("pose_tolerance");
+void ReadHl2ssNode::params(ParamBinder& b) {
+  b.input_path("calibration", options_.calibration).describe("folder with uv2xy.bin, scale.bin, extrinsics.bin");
+  b.input_path("frames", options_.frames).describe("folder of <timestamp>.png|pgm depth images");
+  b.input_path("poses", options_.poses).describe("rig-to-world poses file (see above)");
+  b.integer("width", options_.width, 320).range(1, 4096).with_unit("px").describe("image width");
+  b.integer("height", options_.height, 288).range(1, 4096).with_unit("px").describe("image height");
+  b.integer("pose_tolerance", options_.pose_tolerance, 0).at_least(0).with_unit("ticks")
+      .describe("0: exact timestamp match; else the nearest pose within this");
 }
 
 void ReadHl2ssNode::run(Context& ctx) {

@@ -1,0 +1,17 @@
+#pragma once
+#include "cellmap/sdk.hpp"
+#include "depth_folder_reader.hpp"
+
+namespace cellmap::mapping {
+
+class ReadDepthFolderNode final : public Node {
+ public:
+  static NodeSpec spec();
+  void params(ParamBinder& b);
+  void run(Context& ctx) override;
+
+ private:
+  DepthFolderOptions options_;
+};
+
+}  // namespace cellmap::mapping

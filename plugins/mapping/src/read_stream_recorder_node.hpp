@@ -1,0 +1,17 @@
+#pragma once
+#include "cellmap/sdk.hpp"
+#include "stream_recorder.hpp"
+
+namespace cellmap::mapping {
+
+class ReadStreamRecorderNode final : public Node {
+ public:
+  static NodeSpec spec();
+  void params(ParamBinder& b);
+  void run(Context& ctx) override;
+
+ private:
+  StreamRecorderOptions options_;
+};
+
+}  // namespace cellmap::mapping

@@ -1,0 +1,17 @@
+#pragma once
+#include "cellmap/sdk.hpp"
+#include "tum_reader.hpp"
+
+namespace cellmap::mapping {
+
+class ReadTumNode final : public Node {
+ public:
+  static NodeSpec spec();
+  void params(ParamBinder& b);
+  void run(Context& ctx) override;
+
+ private:
+  TumOptions options_;
+};
+
+}  // namespace cellmap::mapping
