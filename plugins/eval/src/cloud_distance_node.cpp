@@ -10,7 +10,6 @@
 namespace cellmap::eval {
 
 NodeSpec CloudDistanceNode::spec() {
-  using P = ParamSpec;
   NodeSpec s("eval.cloud_distance", "Cloud-to-cloud distances to a reference: mean, RMS, Hausdorff, percentiles, histogram");
   s.describe(
        "For every point of `cloud` the distance to its nearest neighbour in `reference` (as CloudCompare's C2C "
@@ -19,20 +18,16 @@ NodeSpec CloudDistanceNode::spec() {
       .input<PointCloud>("cloud", "the compared cloud (e.g. the HoloLens map)")
       .input<PointCloud>("reference", "the reference cloud (e.g. the ground truth scan)")
       .output<MetricReport>("metrics", "the figures, for a report node");
-  s.param(P::real("max_distance", 0.0).at_least(0).with_unit("m").describe("overlap: distances above it are left out; 0 keeps all"));
-  s.param(P::integer("bins", 50).range(1, 10000).describe("histogram bins"));
-  s.param(P::real("histogram_max", 0.0).at_least(0).with_unit("m").describe("histogram upper end; 0: max_distance, else the largest distance"));
-  s.param(P::boolean("both_directions", true).describe("also reference -> cloud (Hausdorff both ways); off halves the time"));
-  s.param(P::output_path("csv").make_optional().describe("histogram CSV; unset: not written"));
   return s;
 }
 
-CloudDistanceNode::CloudDistanceNode(const Params& p)
-    : max_distance_(p.get<double>("max_distance")),
-      histogram_max_(p.get<double>("histogram_max")),
-      bins_(p.get<int>("bins")),
-      both_(p.get<bool>("both_directions")),
-      csv_(p.get_optional<std::string>("csv").value_or("")) {}
+void CloudDistanceNode::params(ParamBinder& b) {
+  b.real("max_distance", max_distance_, 0.0).at_least(0).with_unit("m").describe("overlap: distances above it are left out; 0 keeps all");
+  b.integer("bins", bins_, 50).range(1, 10000).describe("histogram bins");
+  b.real("histogram_max", histogram_max_, 0.0).at_least(0).with_unit("m").describe("histogram upper end; 0: max_distance, else the largest distance");
+  b.boolean("both_directions", both_, true).describe("also reference -> cloud (Hausdorff both ways); off halves the time");
+  b.output_path("csv", csv_).make_optional().describe("histogram CSV; unset: not written");
+}
 
 namespace {
 void check(const PointCloud& c, const std::string& port) {

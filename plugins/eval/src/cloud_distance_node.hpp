@@ -9,7 +9,7 @@ namespace cellmap::eval {
 class CloudDistanceNode final : public Node {
  public:
   static NodeSpec spec();
-  explicit CloudDistanceNode(const Params& p);
+  void params(ParamBinder& b);
   void run(Context& ctx) override;
 
  private:

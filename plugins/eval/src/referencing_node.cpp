@@ -6,22 +6,19 @@
 namespace cellmap::eval {
 
 NodeSpec ReferencingNode::spec() {
-  using P = ParamSpec;
   NodeSpec s("eval.referencing", "Error of a referencing transform against the true one, in mm and degrees");
   s.input<RigidTransform>("transform", "the estimate (e.g. robot.register's base_link -> map)")
       .optional_input<RigidTransform>("truth", "the true transform (sim.cell `transform`)")
       .output<MetricReport>("metrics", "the errors, for a report node");
-  s.param(P::input_path("truth_file").make_optional().describe("pose YAML with a 4x4 `matrix` (sim.cell's gt_pose); instead of the `truth` input"));
-  s.param(P::boolean("invert", false).describe("the estimate maps the other way (target -> source): invert it first"));
-  s.param(P::choice("truth_preset", "none", {"none", "y_up_to_z_up"})
-              .describe("frame change applied to the truth's target frame first: y_up_to_z_up compares a HoloLens "
-                        "world (y up) truth with a map made z-up by filter.transform's preset of the same name"));
   return s;
 }
 
-ReferencingNode::ReferencingNode(const Params& p)
-    : invert_(p.get<bool>("invert")), y_up_(p.get<std::string>("truth_preset") == "y_up_to_z_up") {
-  if (p.has("truth_file")) truth_file_ = p.get<std::filesystem::path>("truth_file");
+void ReferencingNode::params(ParamBinder& b) {
+  b.input_path("truth_file", truth_file_).make_optional().describe("pose YAML with a 4x4 `matrix` (sim.cell's gt_pose); instead of the `truth` input");
+  b.boolean("invert", invert_, false).describe("the estimate maps the other way (target -> source): invert it first");
+  b.choice("truth_preset", y_up_, "none", {{"none", false}, {"y_up_to_z_up", true}})
+      .describe("frame change applied to the truth's target frame first: y_up_to_z_up compares a HoloLens "
+                "world (y up) truth with a map made z-up by filter.transform's preset of the same name");
 }
 
 void ReferencingNode::run(Context& ctx) {

@@ -10,7 +10,7 @@ namespace cellmap::eval {
 class ReferencingNode final : public Node {
  public:
   static NodeSpec spec();
-  explicit ReferencingNode(const Params& p);
+  void params(ParamBinder& b);
   void run(Context& ctx) override;
 
  private:

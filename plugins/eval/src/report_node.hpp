@@ -8,7 +8,7 @@ namespace cellmap::eval {
 class ReportNode final : public Node {
  public:
   static NodeSpec spec();
-  explicit ReportNode(const Params& p);
+  void params(ParamBinder& b);
   void run(Context& ctx) override;
 
  private:

@@ -11,7 +11,6 @@
 namespace cellmap::eval {
 
 NodeSpec VoxelsNode::spec() {
-  using P = ParamSpec;
   NodeSpec s("eval.voxels", "False-positive / false-negative voxels of an occupancy map against ground-truth objects");
   s.describe(
        "Counts, per object and in total, the map's occupied voxels that no object fills (false positives, given to "
@@ -24,24 +23,17 @@ NodeSpec VoxelsNode::spec() {
       .optional_input<RobotModel>("robot", "the posed robot (robot.model), base frame: counts the occupied "
                                            "voxels inside it (robot_inside)")
       .output<MetricReport>("metrics", "the counts, for a report node");
-  s.param(P::input_path("objects_file").make_optional().describe("ground-truth objects YAML (sim.cell's gt_objects); instead of the `objects` input"));
-  s.param(P::string_list("evaluate", {}).describe("names of the objects to count; empty: all but floor and walls"));
-  s.param(P::real("margin", 0.1).range(0, 10).with_unit("m").describe("how far from an object's box a false positive still belongs to it"));
-  s.param(P::integer("samples", 4).range(1, 16).describe("samples per voxel axis to decide whether an object fills a voxel"));
-  s.param(P::real("min_overlap", 0.0).range(0, 0.999).describe("fraction of a voxel an object must fill (strictly more) to count as truly occupied"));
-  s.param(P::real("robot_padding", 0).range(0, 0.5).with_unit("m").describe("robot: its shapes are grown by this before voxels inside it are counted"));
-  s.param(P::output_path("csv").make_optional().describe("per-object table CSV; unset: not written"));
   return s;
 }
 
-VoxelsNode::VoxelsNode(const Params& p) {
-  if (p.has("objects_file")) objects_file_ = p.get<std::filesystem::path>("objects_file");
-  params_.evaluate = p.get<std::vector<std::string>>("evaluate");
-  params_.margin = p.get<double>("margin");
-  params_.samples = p.get<int>("samples");
-  params_.min_overlap = p.get<double>("min_overlap");
-  csv_ = p.get_optional<std::string>("csv").value_or("");
-  robot_padding_ = p.get<double>("robot_padding");
+void VoxelsNode::params(ParamBinder& b) {
+  b.input_path("objects_file", objects_file_).make_optional().describe("ground-truth objects YAML (sim.cell's gt_objects); instead of the `objects` input");
+  b.string_list("evaluate", params_.evaluate, {}).describe("names of the objects to count; empty: all but floor and walls");
+  b.real("margin", params_.margin, 0.1).range(0, 10).with_unit("m").describe("how far from an object's box a false positive still belongs to it");
+  b.integer("samples", params_.samples, 4).range(1, 16).describe("samples per voxel axis to decide whether an object fills a voxel");
+  b.real("min_overlap", params_.min_overlap, 0.0).range(0, 0.999).describe("fraction of a voxel an object must fill (strictly more) to count as truly occupied");
+  b.real("robot_padding", robot_padding_, 0).range(0, 0.5).with_unit("m").describe("robot: its shapes are grown by this before voxels inside it are counted");
+  b.output_path("csv", csv_).make_optional().describe("per-object table CSV; unset: not written");
 }
 
 void VoxelsNode::run(Context& ctx) {

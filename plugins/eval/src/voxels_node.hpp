@@ -12,7 +12,7 @@ namespace cellmap::eval {
 class VoxelsNode final : public Node {
  public:
   static NodeSpec spec();
-  explicit VoxelsNode(const Params& p);
+  void params(ParamBinder& b);
   void run(Context& ctx) override;
 
  private:

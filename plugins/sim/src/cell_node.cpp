@@ -7,7 +7,6 @@
 namespace cellmap::sim {
 
 NodeSpec CellNode::spec() {
-  using P = ParamSpec;
   NodeSpec s("sim.cell", "Synthetic work cell: HoloLens 2 long-throw recording, spatial mesh and ground truth");
   s.describe(
        "Builds the cell a YAML description gives (floor, walls, tables, boxes, cylinders, bars; an optional robot "
@@ -21,107 +20,83 @@ NodeSpec CellNode::spec() {
       .output<TriangleMesh>("spatial_mesh", "the HoloLens-like spatial-mapping mesh (world frame)")
       .output<RigidTransform>("transform", "true robot base: base_link -> world")
       .output<ZoneSet>("objects", "ground-truth occupancy: every object part as a named zone (base_link frame)");
-  s.param(P::input_path("description").make_required().describe("cell description YAML"));
-  s.param(P::input_path("calibration").make_optional().describe(
-      "hl2ss long-throw calibration folder (uv2xy.bin, extrinsics.bin); unset: a pinhole with the device's intrinsics"));
-  s.param(P::integer("seed", 1).range(0, 1e9).describe("random seed of noise, localisation error and mesh error"));
-  s.param(P::integer("frames", 90).range(1, 10000).describe("depth frames along the walk"));
-  s.param(P::real("fps", 5.0).range(0.1, 60).with_unit("Hz").describe("frame rate (timestamps)"));
-  s.param(P::real("walk_radius", 1.8).range(0.3, 20).with_unit("m").describe("distance of the walk from its centre"));
-  s.param(P::vector("walk_center", {}, 2).make_optional().with_unit("m").describe("x y of the walk's centre in the cell frame; unset: centre of the objects and robot"));
-  s.param(P::real("head_height", 1.6).range(0.3, 3).with_unit("m").describe("head height above the floor"));
-  s.param(P::real("look_height", 0.5).range(-1, 3).with_unit("m").describe("height of the point the walker looks at"));
-  s.param(P::real("arc", 300).range(0, 720).with_unit("deg").describe("angle walked around the centre"));
-  s.param(P::real("start_angle", 180).range(-360, 360).with_unit("deg").describe("start of the walk, about the centre from +x"));
-  s.param(P::real("head_sweep", 25).range(0, 90).with_unit("deg").describe("left/right head scan amplitude (3 cycles; pitch ±12°, 2 cycles)"));
-  s.param(P::boolean("noise", true).describe("depth noise, bias, flying pixels and dropout; off: exact ranges (mm rounding stays)"));
-  s.param(P::real("range_std", 0.0025).range(0, 0.1).with_unit("m").describe("range noise standard deviation (Table I)"));
-  s.param(P::real("bias_center", 0.005).range(-0.1, 0.1).with_unit("m").describe("range bias on the optical axis (Table II: 6 mm mean error)"));
-  s.param(P::real("bias_edge", 0.03).range(-0.2, 0.2).with_unit("m").describe("extra bias at the widest ray, ∝ (ray angle / max angle)² (Table I: cm-level towards the edges)"));
-  s.param(P::real("flying_start", 3.3).range(0, 10).with_unit("m").describe("range beyond which flying pixels appear (Fig. 2)"));
-  s.param(P::real("flying_rate", 0.5).range(0, 10).with_unit("1/m").describe("fraction of pixels that fly per metre beyond flying_start"));
-  s.param(P::real("flying_std", 0.15).range(0, 2).with_unit("m").describe("range error of a flying pixel"));
-  s.param(P::real("edge_flying", 0.15).range(0, 1).describe("probability a pixel at a depth jump mixes both surfaces"));
-  s.param(P::real("dropout", 0.002).range(0, 1).describe("fraction of pixels lost at random"));
-  s.param(P::real("min_range", 0.2).range(0, 10).with_unit("m").describe("nearest valid range"));
-  s.param(P::real("max_range", 4.0).range(0.1, 20).with_unit("m").describe("farthest valid range"));
-  s.param(P::boolean("pose_noise", true).describe("localisation error on the reported poses"));
-  s.param(P::real("pose_jitter", 0.002).range(0, 1).with_unit("m").describe("per-frame position error, std per axis"));
-  s.param(P::real("pose_jitter_rotation", 0.1).range(0, 10).with_unit("deg").describe("per-frame orientation error, std per axis"));
-  s.param(P::real("pose_drift", 0.0005).range(0, 0.1).with_unit("m").describe("random-walk position drift per frame, std per axis"));
-  s.param(P::real("mesh_error", 0.05).range(0, 1).with_unit("m").describe("RMS vertex displacement of the spatial mesh (smooth field, 8 plane waves, 0.8–2.5 m wavelengths)"));
-  s.param(P::real("mesh_edge", 0.12).range(0.01, 2).with_unit("m").describe("longest edge of the spatial mesh's triangles"));
-  s.param(P::real("gt_spacing", 0.01).range(0.001, 0.5).with_unit("m").describe("point spacing of the ground-truth cloud"));
-  s.param(P::choice("layout", "folder", {"folder", "tar", "both"})
-              .describe("recording as the converter leaves it (folder `Depth Long Throw/`), as the device writes it (`Depth Long Throw.tar`), or both"));
-  s.param(P::boolean("write_files", true).describe("write the recording, mesh and ground-truth files; off: in-memory outputs only"));
-  s.param(P::output_path("recording", "recording").describe("recording folder"));
-  s.param(P::output_path("spatial_mesh_file", "spatial_mesh.obj").describe("spatial mesh OBJ"));
-  s.param(P::output_path("gt_mesh", "ground_truth/scene.obj").describe("ground-truth scene mesh OBJ (world frame)"));
-  s.param(P::output_path("gt_cloud", "ground_truth/scene.pcd").describe("ground-truth cloud, .pcd or .ply (world frame)"));
-  s.param(P::output_path("gt_pose", "ground_truth/robot_pose.yaml").describe("true robot base pose YAML"));
-  s.param(P::output_path("gt_objects", "ground_truth/objects.yaml").describe("ground-truth object occupancy YAML (base_link)"));
   return s;
 }
 
-CellNode::CellNode(const Params& p) {
-  description_ = p.get<std::filesystem::path>("description");
-  if (p.has("calibration")) sim_.calibration = p.get<std::filesystem::path>("calibration");
-  sim_.seed = static_cast<std::uint64_t>(p.get<std::int64_t>("seed"));
+void CellNode::params(ParamBinder& b) {
   auto& w = sim_.walk;
-  w.frames = p.get<int>("frames");
-  sim_.fps = p.get<double>("fps");
-  w.radius = p.get<double>("walk_radius");
-  if (p.has("walk_center")) {
-    const auto c = p.get<std::vector<double>>("walk_center");
-    w.auto_center = false;
-    w.center = {c[0], c[1]};
-  }
-  w.head_height = p.get<double>("head_height");
-  w.look_height = p.get<double>("look_height");
-  w.arc_deg = p.get<double>("arc");
-  w.start_deg = p.get<double>("start_angle");
-  w.sweep_deg = p.get<double>("head_sweep");
   auto& n = sim_.noise;
-  n.enabled = p.get<bool>("noise");
-  if (n.enabled) {
-    n.range_std = p.get<double>("range_std");
-    n.bias_center = p.get<double>("bias_center");
-    n.bias_edge = p.get<double>("bias_edge");
-    n.flying_start = p.get<double>("flying_start");
-    n.flying_rate = p.get<double>("flying_rate");
-    n.flying_std = p.get<double>("flying_std");
-    n.edge_flying = p.get<double>("edge_flying");
-    n.dropout = p.get<double>("dropout");
-  }
-  n.min_range = p.get<double>("min_range");
-  n.max_range = p.get<double>("max_range");
-  if (n.min_range >= n.max_range) throw ParamError("min_range", "min_range must be below max_range");
-  sim_.mesh.max_range = n.max_range;
-  sim_.pose_noise = p.get<bool>("pose_noise");
-  if (sim_.pose_noise) {
-    sim_.pose_error.jitter_translation = p.get<double>("pose_jitter");
-    sim_.pose_error.jitter_rotation_deg = p.get<double>("pose_jitter_rotation");
-    sim_.pose_error.drift_translation = p.get<double>("pose_drift");
-  }
-  sim_.mesh.error = p.get<double>("mesh_error");
-  sim_.mesh.edge = p.get<double>("mesh_edge");
-  sim_.gt_spacing = p.get<double>("gt_spacing");
-  const auto layout = p.get<std::string>("layout");
-  layout_ = layout == "tar" ? RecordingLayout::Tar : layout == "both" ? RecordingLayout::Both : RecordingLayout::Folder;
-  if (p.get<bool>("write_files")) {
-    recording_ = p.get<std::string>("recording");
-    spatial_mesh_ = p.get<std::string>("spatial_mesh_file");
-    gt_mesh_ = p.get<std::string>("gt_mesh");
-    gt_cloud_ = p.get<std::string>("gt_cloud");
-    gt_pose_ = p.get<std::string>("gt_pose");
-    gt_objects_ = p.get<std::string>("gt_objects");
-  }
-  if (!gt_cloud_.empty()) {
-    const auto ext = std::filesystem::path(gt_cloud_).extension();
-    if (ext != ".pcd" && ext != ".ply") throw ParamError("gt_cloud", "gt_cloud must end in .pcd or .ply");
-  }
+  const auto noise = [&n] { return n.enabled; };
+  const auto pose_noise = [this] { return sim_.pose_noise; };
+  const auto files = [this] { return write_files_; };
+  b.input_path("description", description_).make_required().describe("cell description YAML");
+  b.input_path("calibration", sim_.calibration).make_optional().describe(
+      "hl2ss long-throw calibration folder (uv2xy.bin, extrinsics.bin); unset: a pinhole with the device's intrinsics");
+  b.integer("seed", sim_.seed, 1).range(0, 1e9).describe("random seed of noise, localisation error and mesh error");
+  b.integer("frames", w.frames, 90).range(1, 10000).describe("depth frames along the walk");
+  b.real("fps", sim_.fps, 5.0).range(0.1, 60).with_unit("Hz").describe("frame rate (timestamps)");
+  b.real("walk_radius", w.radius, 1.8).range(0.3, 20).with_unit("m").describe("distance of the walk from its centre");
+  b.vector("walk_center", [&w](const std::vector<double>& c) {
+     w.auto_center = false;
+     w.center = {c[0], c[1]};
+   }, {}, 2).make_optional().with_unit("m").describe("x y of the walk's centre in the cell frame; unset: centre of the objects and robot");
+  b.real("head_height", w.head_height, 1.6).range(0.3, 3).with_unit("m").describe("head height above the floor");
+  b.real("look_height", w.look_height, 0.5).range(-1, 3).with_unit("m").describe("height of the point the walker looks at");
+  b.real("arc", w.arc_deg, 300).range(0, 720).with_unit("deg").describe("angle walked around the centre");
+  b.real("start_angle", w.start_deg, 180).range(-360, 360).with_unit("deg").describe("start of the walk, about the centre from +x");
+  b.real("head_sweep", w.sweep_deg, 25).range(0, 90).with_unit("deg").describe("left/right head scan amplitude (3 cycles; pitch ±12°, 2 cycles)");
+  b.boolean("noise", n.enabled, true).describe("depth noise, bias, flying pixels and dropout; off: exact ranges (mm rounding stays)");
+  b.real("range_std", n.range_std, 0.0025).range(0, 0.1).with_unit("m").describe("range noise standard deviation (Table I)")
+      .when(noise);
+  b.real("bias_center", n.bias_center, 0.005).range(-0.1, 0.1).with_unit("m").describe("range bias on the optical axis (Table II: 6 mm mean error)")
+      .when(noise);
+  b.real("bias_edge", n.bias_edge, 0.03).range(-0.2, 0.2).with_unit("m").describe("extra bias at the widest ray, ∝ (ray angle / max angle)² (Table I: cm-level towards the edges)")
+      .when(noise);
+  b.real("flying_start", n.flying_start, 3.3).range(0, 10).with_unit("m").describe("range beyond which flying pixels appear (Fig. 2)")
+      .when(noise);
+  b.real("flying_rate", n.flying_rate, 0.5).range(0, 10).with_unit("1/m").describe("fraction of pixels that fly per metre beyond flying_start")
+      .when(noise);
+  b.real("flying_std", n.flying_std, 0.15).range(0, 2).with_unit("m").describe("range error of a flying pixel")
+      .when(noise);
+  b.real("edge_flying", n.edge_flying, 0.15).range(0, 1).describe("probability a pixel at a depth jump mixes both surfaces")
+      .when(noise);
+  b.real("dropout", n.dropout, 0.002).range(0, 1).describe("fraction of pixels lost at random")
+      .when(noise);
+  b.real("min_range", n.min_range, 0.2).range(0, 10).with_unit("m").describe("nearest valid range")
+      .check([&n] { return n.min_range < n.max_range; }, "min_range must be below max_range");
+  b.real("max_range", n.max_range, 4.0).range(0.1, 20).with_unit("m").describe("farthest valid range");
+  b.boolean("pose_noise", sim_.pose_noise, true).describe("localisation error on the reported poses");
+  b.real("pose_jitter", sim_.pose_error.jitter_translation, 0.002).range(0, 1).with_unit("m").describe("per-frame position error, std per axis")
+      .when(pose_noise);
+  b.real("pose_jitter_rotation", sim_.pose_error.jitter_rotation_deg, 0.1).range(0, 10).with_unit("deg").describe("per-frame orientation error, std per axis")
+      .when(pose_noise);
+  b.real("pose_drift", sim_.pose_error.drift_translation, 0.0005).range(0, 0.1).with_unit("m").describe("random-walk position drift per frame, std per axis")
+      .when(pose_noise);
+  b.real("mesh_error", sim_.mesh.error, 0.05).range(0, 1).with_unit("m").describe("RMS vertex displacement of the spatial mesh (smooth field, 8 plane waves, 0.8–2.5 m wavelengths)");
+  b.real("mesh_edge", sim_.mesh.edge, 0.12).range(0.01, 2).with_unit("m").describe("longest edge of the spatial mesh's triangles");
+  b.real("gt_spacing", sim_.gt_spacing, 0.01).range(0.001, 0.5).with_unit("m").describe("point spacing of the ground-truth cloud");
+  b.choice("layout", layout_, "folder", {{"folder", RecordingLayout::Folder}, {"tar", RecordingLayout::Tar}, {"both", RecordingLayout::Both}})
+      .describe("recording as the converter leaves it (folder `Depth Long Throw/`), as the device writes it (`Depth Long Throw.tar`), or both");
+  b.boolean("write_files", write_files_, true).describe("write the recording, mesh and ground-truth files; off: in-memory outputs only");
+  b.output_path("recording", recording_, "recording").describe("recording folder")
+      .when(files);
+  b.output_path("spatial_mesh_file", spatial_mesh_, "spatial_mesh.obj").describe("spatial mesh OBJ")
+      .when(files);
+  b.output_path("gt_mesh", gt_mesh_, "ground_truth/scene.obj").describe("ground-truth scene mesh OBJ (world frame)")
+      .when(files);
+  b.output_path("gt_cloud", gt_cloud_, "ground_truth/scene.pcd").describe("ground-truth cloud, .pcd or .ply (world frame)")
+      .when(files)
+      .check([this] {
+        const auto ext = std::filesystem::path(gt_cloud_).extension();
+        return ext == ".pcd" || ext == ".ply";
+      }, "gt_cloud must end in .pcd or .ply");
+  b.output_path("gt_pose", gt_pose_, "ground_truth/robot_pose.yaml").describe("true robot base pose YAML")
+      .when(files);
+  b.output_path("gt_objects", gt_objects_, "ground_truth/objects.yaml").describe("ground-truth object occupancy YAML (base_link)")
+      .when(files);
 }
+
+void CellNode::initialize() { sim_.mesh.max_range = sim_.noise.max_range; }
 
 void CellNode::run(Context& ctx) {
   const CellDescription cell = load_cell(description_);

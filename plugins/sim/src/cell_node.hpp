@@ -11,13 +11,15 @@ namespace cellmap::sim {
 class CellNode final : public Node {
  public:
   static NodeSpec spec();
-  explicit CellNode(const Params& p);
+  void params(ParamBinder& b);
+  void initialize();
   void run(Context& ctx) override;
 
  private:
   std::filesystem::path description_;
   SimParams sim_;
   RecordingLayout layout_ = RecordingLayout::Folder;
+  bool write_files_ = true;
   std::string recording_, spatial_mesh_, gt_mesh_, gt_cloud_, gt_pose_, gt_objects_;
 };
 

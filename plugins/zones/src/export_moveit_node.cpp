@@ -8,27 +8,21 @@ namespace cellmap::zones {
 NodeSpec ExportMoveitNode::spec() {
   return NodeSpec("zones.export_moveit", "Keep-out zones as MoveIt collision objects (.scene) and all zones as controller YAML")
       .input<ZoneSet>("zones", "zones in the robot base frame")
-      .param(ParamSpec::output_path("scene", "zones.scene").describe("MoveIt planning-scene text file"))
-      .param(ParamSpec::output_path("controller", "zones_controller.yaml")
-                 .describe("every zone with kind, shape, pose, parameters and bounding box, for a controller"))
-      .param(ParamSpec::string("scene_name", "cellmap_zones").describe("the scene's name line"))
-      .param(ParamSpec::string("frame", "base_link").describe("the planning frame the zones must be in"))
-      .param(ParamSpec::real("half_space_size", 10.0).range(0.1, 1000).with_unit("m")
-                 .describe("side of the box that stands for a half-space"))
-      .param(ParamSpec::real("half_space_thickness", 0.1).range(0.001, 100).with_unit("m")
-                 .describe("depth of that box into the half-space"))
       .describe("Prisms become closed meshes. Load the scene in RViz's MoveIt panel (Scene Objects > Import) "
                 "or with PlanningScene::loadGeometryFromStream. Reports objects and zones.");
 }
-ExportMoveitNode::ExportMoveitNode(const Params& p) {
-  scene_path_ = p.get<std::filesystem::path>("scene").string();
-  controller_path_ = p.get<std::filesystem::path>("controller").string();
-  scene_name_ = p.get<std::string>("scene_name");
-  frame_ = p.get<std::string>("frame");
-  opt_.half_space_size = p.get<double>("half_space_size");
-  opt_.half_space_thickness = p.get<double>("half_space_thickness");
-  if (scene_name_.empty() || scene_name_.find('\n') != std::string::npos)
-    throw ParamError("scene_name", "scene_name must be one non-empty line");
+void ExportMoveitNode::params(ParamBinder& b) {
+  b.output_path("scene", scene_path_, "zones.scene").describe("MoveIt planning-scene text file");
+  b.output_path("controller", controller_path_, "zones_controller.yaml")
+      .describe("every zone with kind, shape, pose, parameters and bounding box, for a controller");
+  b.string("scene_name", scene_name_, "cellmap_zones").describe("the scene's name line")
+      .check([this] { return !scene_name_.empty() && scene_name_.find('\n') == std::string::npos; },
+             "scene_name must be one non-empty line");
+  b.string("frame", frame_, "base_link").describe("the planning frame the zones must be in");
+  b.real("half_space_size", opt_.half_space_size, 10.0).range(0.1, 1000).with_unit("m")
+      .describe("side of the box that stands for a half-space");
+  b.real("half_space_thickness", opt_.half_space_thickness, 0.1).range(0.001, 100).with_unit("m")
+      .describe("depth of that box into the half-space");
 }
 void ExportMoveitNode::run(Context& ctx) {
   auto set = ctx.input<ZoneSet>("zones");

@@ -9,7 +9,7 @@ namespace cellmap::zones {
 class ExportMoveitNode final : public Node {
  public:
   static NodeSpec spec();
-  explicit ExportMoveitNode(const Params& p);
+  void params(ParamBinder& b);
   void run(Context& ctx) override;
 
  private:

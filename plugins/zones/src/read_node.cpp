@@ -7,11 +7,12 @@ namespace cellmap::zones {
 NodeSpec ReadNode::spec() {
   return NodeSpec("zones.read", "Reads a zone file (YAML): named safety zones, validated with located errors")
       .output<ZoneSet>("zones", "the zones, in file order")
-      .param(ParamSpec::input_path("path").make_required().describe("the zone file"))
       .describe("Shapes box, cylinder, sphere, convex prism, half_space; kinds keep_out, reduced_speed, "
                 "allowed_contact, monitoring. See plugins/zones/README.md for the schema.");
 }
-ReadNode::ReadNode(const Params& p) { path_ = p.get<std::filesystem::path>("path").string(); }
+void ReadNode::params(ParamBinder& b) {
+  b.input_path("path", path_).make_required().describe("the zone file");
+}
 void ReadNode::run(Context& ctx) {
   auto set = std::make_shared<ZoneSet>(read_zones(path_));
   ctx.metric("zones", std::int64_t(set->zones.size()));

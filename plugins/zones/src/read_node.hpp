@@ -8,7 +8,7 @@ namespace cellmap::zones {
 class ReadNode final : public Node {
  public:
   static NodeSpec spec();
-  explicit ReadNode(const Params& p);
+  void params(ParamBinder& b);
   void run(Context& ctx) override;
 
  private:

@@ -7,10 +7,11 @@ namespace cellmap::zones {
 
 NodeSpec WriteNode::spec() {
   return NodeSpec("zones.write", "Writes zones as a zone file that zones.read reads back to the same zones")
-      .input<ZoneSet>("zones", "the zones")
-      .param(ParamSpec::output_path("path", "zones.yaml").describe("the zone file to write"));
+      .input<ZoneSet>("zones", "the zones");
 }
-WriteNode::WriteNode(const Params& p) { path_ = p.get<std::filesystem::path>("path").string(); }
+void WriteNode::params(ParamBinder& b) {
+  b.output_path("path", path_, "zones.yaml").describe("the zone file to write");
+}
 void WriteNode::run(Context& ctx) {
   auto set = ctx.input<ZoneSet>("zones");
   write_staged(ctx, path_, zones_to_yaml(*set));

@@ -8,7 +8,7 @@ namespace cellmap::zones {
 class WriteNode final : public Node {
  public:
   static NodeSpec spec();
-  explicit WriteNode(const Params& p);
+  void params(ParamBinder& b);
   void run(Context& ctx) override;
 
  private:
