@@ -6,18 +6,16 @@
 namespace example_pcl {
 
 cellmap::NodeSpec ConditionNode::spec() {
-  using cellmap::ParamSpec;
   return cellmap::NodeSpec("example_pcl.keep_between", "Keep the points whose x, y or z lies between two values (pcl::ConditionalRemoval)")
       .input<cellmap::PointCloud>("cloud", "points to filter")
-      .output<cellmap::PointCloud>("cloud", "the points kept, in the input's frame; normals and colours are not kept")
-      .param(ParamSpec::choice("field", "z", {"x", "y", "z"}).describe("the coordinate compared"))
-      .param(ParamSpec::real("min", 0).range(-1e6, 1e6).with_unit("m").describe("keep above this (strictly)"))
-      .param(ParamSpec::real("max", 1).range(-1e6, 1e6).with_unit("m").describe("keep below this (strictly)"));
+      .output<cellmap::PointCloud>("cloud", "the points kept, in the input's frame; normals and colours are not kept");
 }
 
-ConditionNode::ConditionNode(const cellmap::Params& p)
-    : field_(p.get<std::string>("field")), min_(p.get<double>("min")), max_(p.get<double>("max")) {
-  if (!(min_ < max_)) throw cellmap::Error("min must be below max: nothing would be kept");
+void ConditionNode::params(cellmap::ParamBinder& b) {
+  b.choice("field", field_, "z", {"x", "y", "z"}).describe("the coordinate compared");
+  b.real("min", min_, 0).range(-1e6, 1e6).with_unit("m").describe("keep above this (strictly)");
+  b.real("max", max_, 1).range(-1e6, 1e6).with_unit("m").describe("keep below this (strictly)")
+      .check([this] { return min_ < max_; }, "min must be below max: nothing would be kept");
 }
 
 void ConditionNode::run(cellmap::Context& ctx) {

@@ -7,12 +7,12 @@ namespace example_pcl {
 class ConditionNode final : public cellmap::Node {
  public:
   static cellmap::NodeSpec spec();
-  explicit ConditionNode(const cellmap::Params& p);
+  void params(cellmap::ParamBinder& b);
   void run(cellmap::Context& ctx) override;
 
  private:
   std::string field_;
-  double min_, max_;
+  double min_ = 0, max_ = 1;
 };
 
 }  // namespace example_pcl

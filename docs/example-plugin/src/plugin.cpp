@@ -1,3 +1,3 @@
-#include "translate.hpp"
+#include "translate_node.hpp"
 
-CELLMAP_PLUGIN("example", "1.0.0", "An out-of-tree example plugin") { registry.add<example::Translate>(); }
+CELLMAP_PLUGIN("example", "1.0.0", "An out-of-tree example plugin") { registry.add<example::TranslateNode>(); }

@@ -4,14 +4,14 @@
 namespace example {
 
 // Moves every point by a fixed offset: the smallest useful node, to show the shape of one.
-class Translate final : public cellmap::Node {
+class TranslateNode final : public cellmap::Node {
  public:
   static cellmap::NodeSpec spec();
-  explicit Translate(const cellmap::Params& p);
+  void params(cellmap::ParamBinder& b);
   void run(cellmap::Context& ctx) override;
 
  private:
-  Eigen::Vector3f offset_;
+  Eigen::Vector3f offset_ = Eigen::Vector3f::Zero();
 };
 
 }  // namespace example
