@@ -6,12 +6,8 @@
 set -euo pipefail
 root=$1
 fail=0
-# Plugins whose nodes still declare parameters the old way; each is to leave this list.
-legacy=" robot "
 cd "$root"
 for f in plugins/*/src/*.cpp plugins/*/src/*.hpp docs/example-plugin/src/*.cpp docs/example-pcl-plugin/src/*.cpp; do
-  plugin=$(cut -d/ -f2 <<<"$f")
-  [[ "$f" == plugins/* && "$legacy" == *" $plugin "* ]] && continue
   if grep -nE '\bp\.get(_optional)?<|\bp\.has\(|ParamSpec::|\(const (cellmap::)?Params& p\)|ParamError\("' "$f"; then
     echo "FAIL: $f names a parameter outside its declaration"
     fail=1

@@ -17,13 +17,14 @@ NodeSpec ClearSelfNode::spec() {
       .input<OccupancyMap>("occupancy", "the map, in the robot's base frame")
       .input<RobotModel>("robot", "the posed robot (robot.model), base frame")
       .output<OccupancyMap>("occupancy", "the map with the robot's volume free")
-      .param(ParamSpec::real("self_padding", 0.02).range(0, 0.5).with_unit("m")
-                 .describe("the shapes are grown by this before the test"))
-      .param(ParamSpec::integer("samples", 5).range(2, 16).describe("test points per voxel axis"));
+;
 }
 
-ClearSelfNode::ClearSelfNode(const Params& p)
-    : padding_(p.get<double>("self_padding")), samples_(p.get<int>("samples")) {}
+void ClearSelfNode::params(ParamBinder& b) {
+  b.real("self_padding", padding_, 0.02).range(0, 0.5).with_unit("m")
+      .describe("the shapes are grown by this before the test");
+  b.integer("samples", samples_, 5).range(2, 16).describe("test points per voxel axis");
+}
 
 void ClearSelfNode::run(Context& ctx) {
   const auto in = ctx.input<OccupancyMap>("occupancy");

@@ -8,7 +8,7 @@ namespace cellmap::robot {
 class ClearSelfNode final : public Node {
  public:
   static NodeSpec spec();
-  explicit ClearSelfNode(const Params& p);
+  void params(ParamBinder& b);
   void run(Context& ctx) override;
 
  private:

@@ -14,33 +14,28 @@ NodeSpec ModelNode::spec() {
           "points per m2 (area-weighted, repeatable by `seed`) with outward normals, in the base frame.")
       .output<RobotModel>("robot", "the posed robot: every link's pose and shapes in the base frame")
       .output<PointCloud>("cloud", "the robot's surface, sampled, with normals, in the base frame")
-      .param(ParamSpec::input_path("urdf").describe("the URDF file (already expanded, no xacro)"))
-      .param(ParamSpec::string_map("packages")
-                 .describe("ROS package name -> folder for package:// URIs; relative folders are relative to "
-                           "the graph file's folder"))
-      .param(ParamSpec::boolean("use_ros_package_path", true)
-                 .describe("look up packages missing from `packages` on ROS_PACKAGE_PATH"))
-      .param(ParamSpec::choice("geometry", "collision", {"collision", "visual"})
-                 .describe("which link geometry to load"))
-      .param(ParamSpec::real_map("joints")
-                 .with_unit("rad or m")
-                 .describe("joint name -> position; unlisted joints sit at 0 clamped into their limits; "
-                           "values are checked against the URDF limits"))
-      .param(ParamSpec::string("base_frame", "")
-                 .describe("link whose frame the outputs are in; empty: the URDF's root link"))
-      .param(ParamSpec::real("density", 20000).range(1, 1e7).with_unit("points/m2")
-                 .describe("surface sampling density of the cloud"))
-      .param(ParamSpec::integer("seed", 1).at_least(0).describe("random seed of the sampling"));
+;
 }
 
-ModelNode::ModelNode(const Params& p)
-    : urdf_(p.get<std::filesystem::path>("urdf")),
-      lookup_{p.get<std::map<std::string, std::string>>("packages"), p.get<bool>("use_ros_package_path")},
-      geometry_(p.get<std::string>("geometry") == "visual" ? Geometry::Visual : Geometry::Collision),
-      joints_(p.get<std::map<std::string, double>>("joints")),
-      base_frame_(p.get<std::string>("base_frame")),
-      density_(p.get<double>("density")),
-      seed_(static_cast<std::uint64_t>(p.get<std::int64_t>("seed"))) {}
+void ModelNode::params(ParamBinder& b) {
+  b.input_path("urdf", urdf_).describe("the URDF file (already expanded, no xacro)");
+  b.string_map("packages", lookup_.packages)
+      .describe("ROS package name -> folder for package:// URIs; relative folders are relative to "
+                "the graph file's folder");
+  b.boolean("use_ros_package_path", lookup_.use_ros_package_path, true)
+      .describe("look up packages missing from `packages` on ROS_PACKAGE_PATH");
+  b.choice("geometry", geometry_, "collision", {{"collision", Geometry::Collision}, {"visual", Geometry::Visual}})
+      .describe("which link geometry to load");
+  b.real_map("joints", joints_)
+                 .with_unit("rad or m")
+      .describe("joint name -> position; unlisted joints sit at 0 clamped into their limits; "
+                "values are checked against the URDF limits");
+  b.string("base_frame", base_frame_, "")
+      .describe("link whose frame the outputs are in; empty: the URDF's root link");
+  b.real("density", density_, 20000).range(1, 1e7).with_unit("points/m2")
+      .describe("surface sampling density of the cloud");
+  b.integer("seed", seed_, 1).at_least(0).describe("random seed of the sampling");
+}
 
 void ModelNode::run(Context& ctx) {
   const RobotDescription desc = load_urdf(urdf_, geometry_, lookup_);

@@ -8,7 +8,7 @@ namespace cellmap::robot {
 class ModelNode final : public Node {
  public:
   static NodeSpec spec();
-  explicit ModelNode(const Params& p);
+  void params(ParamBinder& b);
   void run(Context& ctx) override;
 
  private:

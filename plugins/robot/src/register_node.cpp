@@ -29,114 +29,98 @@ NodeSpec RegisterNode::spec() {
       .output<RigidTransform>("transform", "map -> robot base: p_base = transform * p_map")
       .output<MetricReport>("quality", "fitness, rmse, covariance (36, row-major), score, rival_score, margin, "
                                        "doubtful: for robot.write_pose")
-      .param(ParamSpec::choice("map", "depth", {"depth", "mesh"})
-                 .describe("what the map was made from. mesh (a spatial mapping mesh: coarse triangles, a smooth "
-                           "error field) changes these defaults: inlier_distance 0.02, max_rmse 0.012, "
-                           "refine_distance 0.03, loss_scale 0.01, correlation_cell 0.12, support_clearance 0.025, "
-                           "map_error 0.02; a parameter set explicitly still wins"))
-      .param(ParamSpec::real("crop_radius", 0).range(0, 100).with_unit("m")
-                 .describe("map points farther than this from the seed are ignored; 0: the robot cloud's reach "
-                           "from its base plus crop_margin"))
-      .param(ParamSpec::real("crop_margin", 0.4).range(0, 10).with_unit("m").describe("see crop_radius"))
-      .param(ParamSpec::vector("yaw_restarts", {}).range(-180, 180).with_unit("deg")
-                 .describe("extra start yaws about the seed's z axis (the seed itself is always tried); the "
-                           "best inlier ratio wins"))
-      .param(ParamSpec::boolean("search", true)
-                 .describe("before ICP, score every pose on an x/y/yaw grid around the seed (and each yaw "
-                           "restart) against a voxel occupancy of the map and start ICP from the best few"))
-      .param(ParamSpec::real("search_radius", 0.35).range(0, 5).with_unit("m")
-                 .describe("search: horizontal offsets tried around the seed"))
-      .param(ParamSpec::real("search_step", 0.05).range(0.005, 1).with_unit("m").describe("search: grid step"))
-      .param(ParamSpec::real("search_yaw", 35).range(0, 180).with_unit("deg")
-                 .describe("search: yaw offsets tried around the seed, both ways"))
-      .param(ParamSpec::real("search_yaw_step", 5).range(0.1, 90).with_unit("deg").describe("search: yaw step"))
-      .param(ParamSpec::integer("search_candidates", 3).range(1, 50)
-                 .describe("search: distinct best poses refined by ICP; the best inlier ratio wins"))
-      .param(ParamSpec::boolean("upright", true)
-                 .describe("coarse ICP estimates x y z yaw only (gravity-aligned map and upright robot); the "
-                           "Ceres refinement is always 6-DoF"))
-      .param(ParamSpec::integer("coarse_points", 3000).range(100, 1000000)
-                 .describe("map points the coarse ICP uses"))
-      .param(ParamSpec::real("coarse_max_distance", 0.10).range(0.001, 5).with_unit("m")
-                 .describe("coarse correspondence bound at the first iteration"))
-      .param(ParamSpec::real("coarse_min_distance", 0.02).range(0.001, 5).with_unit("m")
-                 .describe("coarse correspondence bound after annealing"))
-      .param(ParamSpec::integer("coarse_iterations", 40).range(1, 1000).describe("coarse ICP iteration cap"))
-      .param(ParamSpec::real("refine_distance", 0.02).range(0.001, 1).with_unit("m")
-                 .describe("Ceres correspondence bound"))
-      .param(ParamSpec::real("loss_scale", 0.005).range(1e-5, 1).with_unit("m").describe("Huber loss threshold"))
-      .param(ParamSpec::integer("refine_rounds", 4).range(1, 100)
-                 .describe("Ceres solves, re-associating correspondences between them"))
-      .param(ParamSpec::real("inlier_distance", 0.01).range(1e-4, 1).with_unit("m")
-                 .describe("pairs closer than this are inliers for fitness and RMSE"))
-      .param(ParamSpec::real("min_fitness", 0.2).range(0, 1)
-                 .describe("fail when fewer robot-cloud points than this share have a map point within "
-                           "inlier_distance (hidden robot parts lower it)"))
-      .param(ParamSpec::real("max_rmse", 0.006).range(0, 1).with_unit("m")
-                 .describe("fail when the point-to-plane RMSE of the inliers is above this"))
-      .param(ParamSpec::boolean("support", true)
-                 .describe("find the surface the robot stands on under the seed; it fixes z, roll and pitch, and "
-                           "it and everything below it leave the fit"))
-      .param(ParamSpec::real("support_clearance", 0.015).range(0, 0.2).with_unit("m")
-                 .describe("support: map points this close above the surface, and robot points this close to the "
-                           "base's underside, take no part in the fit"))
-      .param(ParamSpec::real("map_error", 0.005).range(0, 1).with_unit("m")
-                 .describe("RMS error of the map itself at the robot (the long-throw sensor's range bias, ~5 mm; a "
-                           "spatial mesh's smooth error field): no residual shows it, so it is added to the "
-                           "covariance"))
-      .param(ParamSpec::real("correlation_cell", 0.05).range(0.001, 1).with_unit("m")
-                 .describe("residuals within a cell of this side count as one observation in the covariance "
-                           "(a mesh: its triangle edge)"))
-      .param(ParamSpec::real("min_margin", 0.02).range(0, 1)
-                 .describe("doubtful when the best pose's score (share of robot points with a map point within "
-                           "2 inlier_distance) beats the best distinct rival's by less than this"))
-      .param(ParamSpec::real("doubt_distance", 0.03).range(0.001, 1).with_unit("m")
-                 .describe("a rival is at least this far from the best pose ..."))
-      .param(ParamSpec::real("doubt_angle", 3).range(0.01, 90).with_unit("deg").describe("... or turned this much"))
-      .param(ParamSpec::choice("on_doubt", "fail", {"fail", "warn"})
-                 .describe("a doubtful fit fails the node (one line naming both poses, their scores and what to "
-                           "do), or, warn, proceeds with `doubtful` = 1 in the run report"));
+;
 }
 
-RegisterNode::RegisterNode(const Params& p) {
-  opt_.crop_radius = p.get<double>("crop_radius");
-  opt_.crop_margin = p.get<double>("crop_margin");
-  for (double d : p.get<std::vector<double>>("yaw_restarts")) opt_.yaw_restarts.push_back(d * M_PI / 180.0);
-  opt_.search = p.get<bool>("search");
-  if (opt_.search) {
-    opt_.grid.radius = p.get<double>("search_radius");
-    opt_.grid.step = p.get<double>("search_step");
-    opt_.grid.yaw = p.get<double>("search_yaw") * M_PI / 180.0;
-    opt_.grid.yaw_step = p.get<double>("search_yaw_step") * M_PI / 180.0;
-    opt_.grid.candidates = p.get<int>("search_candidates");
-  }
-  opt_.coarse.upright = p.get<bool>("upright");
-  opt_.coarse_points = p.get<int>("coarse_points");
-  opt_.coarse.max_distance_start = p.get<double>("coarse_max_distance");
-  opt_.coarse.max_distance_end = p.get<double>("coarse_min_distance");
-  if (opt_.coarse.max_distance_end > opt_.coarse.max_distance_start)
-    throw ParamError("coarse_min_distance", "coarse_min_distance is larger than coarse_max_distance");
-  opt_.coarse.max_iterations = p.get<int>("coarse_iterations");
-  opt_.coarse.anneal_iterations = std::max(1, opt_.coarse.max_iterations / 2);
-  const bool mesh = p.get<std::string>("map") == "mesh";
-  if (mesh) apply_mesh_preset(opt_, 0.02);
+void RegisterNode::params(ParamBinder& b) {
+  const auto search = [this] { return opt_.search; };
   // With map: mesh, the preset's values stand unless the graph sets the parameter.
-  auto real = [&](const char* k, double& field) { if (!mesh || p.has(k)) field = p.get<double>(k); };
-  real("refine_distance", opt_.refine.max_distance);
-  real("loss_scale", opt_.refine.loss_scale);
-  opt_.refine.outer_iterations = p.get<int>("refine_rounds");
-  real("inlier_distance", opt_.inlier_distance);
-  opt_.min_fitness = p.get<double>("min_fitness");
-  real("max_rmse", opt_.max_rmse);
-  opt_.support = p.get<bool>("support");
-  real("support_clearance", opt_.support_clearance);
-  real("map_error", opt_.map_error);
-  real("correlation_cell", opt_.refine.correlation_cell);
-  opt_.min_margin = p.get<double>("min_margin");
-  opt_.doubt_distance = p.get<double>("doubt_distance");
-  opt_.doubt_angle = p.get<double>("doubt_angle") * M_PI / 180.0;
-  fail_on_doubt_ = p.get<std::string>("on_doubt") == "fail";
+  const auto unless_preset = [this](ParamBinding& p) {
+    bool& set = preset_overridden_.emplace_back(false);
+    p.mark_set(set).when([this, &set] { return !mesh_ || set; });
+  };
+  b.choice("map", [this](const std::string& m) {
+     mesh_ = m == "mesh";
+     if (mesh_) apply_mesh_preset(opt_, 0.02);
+   }, "depth", {"depth", "mesh"})
+      .describe("what the map was made from. mesh (a spatial mapping mesh: coarse triangles, a smooth "
+                "error field) changes these defaults: inlier_distance 0.02, max_rmse 0.012, "
+                "refine_distance 0.03, loss_scale 0.01, correlation_cell 0.12, support_clearance 0.025, "
+                "map_error 0.02; a parameter set explicitly still wins");
+  b.real("crop_radius", opt_.crop_radius, 0).range(0, 100).with_unit("m")
+      .describe("map points farther than this from the seed are ignored; 0: the robot cloud's reach "
+                "from its base plus crop_margin");
+  b.real("crop_margin", opt_.crop_margin, 0.4).range(0, 10).with_unit("m").describe("see crop_radius");
+  b.vector("yaw_restarts", [this](const std::vector<double>& v) {
+     for (double d : v) opt_.yaw_restarts.push_back(d * M_PI / 180.0);
+   }, {}).range(-180, 180).with_unit("deg")
+      .describe("extra start yaws about the seed's z axis (the seed itself is always tried); the "
+                "best inlier ratio wins");
+  b.boolean("search", opt_.search, true)
+      .describe("before ICP, score every pose on an x/y/yaw grid around the seed (and each yaw "
+                "restart) against a voxel occupancy of the map and start ICP from the best few");
+  b.real("search_radius", opt_.grid.radius, 0.35).range(0, 5).with_unit("m")
+      .describe("search: horizontal offsets tried around the seed")
+      .when(search);
+  b.real("search_step", opt_.grid.step, 0.05).range(0.005, 1).with_unit("m").describe("search: grid step")
+      .when(search);
+  b.real("search_yaw", [this](double d) { opt_.grid.yaw = d * M_PI / 180.0; }, 35).range(0, 180).with_unit("deg")
+      .describe("search: yaw offsets tried around the seed, both ways")
+      .when(search);
+  b.real("search_yaw_step", [this](double d) { opt_.grid.yaw_step = d * M_PI / 180.0; }, 5).range(0.1, 90).with_unit("deg").describe("search: yaw step")
+      .when(search);
+  b.integer("search_candidates", opt_.grid.candidates, 3).range(1, 50)
+      .describe("search: distinct best poses refined by ICP; the best inlier ratio wins")
+      .when(search);
+  b.boolean("upright", opt_.coarse.upright, true)
+      .describe("coarse ICP estimates x y z yaw only (gravity-aligned map and upright robot); the "
+                "Ceres refinement is always 6-DoF");
+  b.integer("coarse_points", opt_.coarse_points, 3000).range(100, 1000000)
+      .describe("map points the coarse ICP uses");
+  b.real("coarse_max_distance", opt_.coarse.max_distance_start, 0.10).range(0.001, 5).with_unit("m")
+      .describe("coarse correspondence bound at the first iteration");
+  b.real("coarse_min_distance", opt_.coarse.max_distance_end, 0.02).range(0.001, 5).with_unit("m")
+      .describe("coarse correspondence bound after annealing")
+      .check([this] { return opt_.coarse.max_distance_end <= opt_.coarse.max_distance_start; },
+             "coarse_min_distance is larger than coarse_max_distance");
+  b.integer("coarse_iterations", opt_.coarse.max_iterations, 40).range(1, 1000).describe("coarse ICP iteration cap");
+  unless_preset(b.real("refine_distance", opt_.refine.max_distance, 0.02).range(0.001, 1).with_unit("m")
+      .describe("Ceres correspondence bound"));
+  unless_preset(b.real("loss_scale", opt_.refine.loss_scale, 0.005).range(1e-5, 1).with_unit("m").describe("Huber loss threshold"));
+  b.integer("refine_rounds", opt_.refine.outer_iterations, 4).range(1, 100)
+      .describe("Ceres solves, re-associating correspondences between them");
+  unless_preset(b.real("inlier_distance", opt_.inlier_distance, 0.01).range(1e-4, 1).with_unit("m")
+      .describe("pairs closer than this are inliers for fitness and RMSE"));
+  b.real("min_fitness", opt_.min_fitness, 0.2).range(0, 1)
+      .describe("fail when fewer robot-cloud points than this share have a map point within "
+                "inlier_distance (hidden robot parts lower it)");
+  unless_preset(b.real("max_rmse", opt_.max_rmse, 0.006).range(0, 1).with_unit("m")
+      .describe("fail when the point-to-plane RMSE of the inliers is above this"));
+  b.boolean("support", opt_.support, true)
+      .describe("find the surface the robot stands on under the seed; it fixes z, roll and pitch, and "
+                "it and everything below it leave the fit");
+  unless_preset(b.real("support_clearance", opt_.support_clearance, 0.015).range(0, 0.2).with_unit("m")
+      .describe("support: map points this close above the surface, and robot points this close to the "
+                "base's underside, take no part in the fit"));
+  unless_preset(b.real("map_error", opt_.map_error, 0.005).range(0, 1).with_unit("m")
+      .describe("RMS error of the map itself at the robot (the long-throw sensor's range bias, ~5 mm; a "
+                "spatial mesh's smooth error field): no residual shows it, so it is added to the "
+                "covariance"));
+  unless_preset(b.real("correlation_cell", opt_.refine.correlation_cell, 0.05).range(0.001, 1).with_unit("m")
+      .describe("residuals within a cell of this side count as one observation in the covariance "
+                "(a mesh: its triangle edge)"));
+  b.real("min_margin", opt_.min_margin, 0.02).range(0, 1)
+      .describe("doubtful when the best pose's score (share of robot points with a map point within "
+                "2 inlier_distance) beats the best distinct rival's by less than this");
+  b.real("doubt_distance", opt_.doubt_distance, 0.03).range(0.001, 1).with_unit("m")
+      .describe("a rival is at least this far from the best pose ...");
+  b.real("doubt_angle", [this](double d) { opt_.doubt_angle = d * M_PI / 180.0; }, 3).range(0.01, 90).with_unit("deg").describe("... or turned this much");
+  b.choice("on_doubt", fail_on_doubt_, "fail", {{"fail", true}, {"warn", false}})
+      .describe("a doubtful fit fails the node (one line naming both poses, their scores and what to "
+                "do), or, warn, proceeds with `doubtful` = 1 in the run report");
 }
+
+void RegisterNode::initialize() { opt_.coarse.anneal_iterations = std::max(1, opt_.coarse.max_iterations / 2); }
 
 void RegisterNode::run(Context& ctx) {
   auto map = ctx.input<PointCloud>("map");

@@ -1,4 +1,6 @@
 #pragma once
+#include <deque>
+
 #include "cellmap/sdk.hpp"
 #include "registration.hpp"
 
@@ -8,12 +10,15 @@ namespace cellmap::robot {
 class RegisterNode final : public Node {
  public:
   static NodeSpec spec();
-  explicit RegisterNode(const Params& p);
+  void params(ParamBinder& b);
+  void initialize();
   void run(Context& ctx) override;
 
  private:
   RegistrationOptions opt_;
   bool fail_on_doubt_ = true;
+  bool mesh_ = false;
+  std::deque<bool> preset_overridden_;  // per preset parameter: set by the graph (a deque: references stay valid)
 };
 
 }  // namespace cellmap::robot

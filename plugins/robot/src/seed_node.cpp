@@ -13,38 +13,27 @@ NodeSpec SeedNode::spec() {
           "quaternion x y z w), or `xyz` with `rpy` or `quaternion`. The output maps base-frame points into the "
           "map: p_map = transform * p_base (source_frame = base_frame, target_frame = map_frame).")
       .output<RigidTransform>("transform", "base -> map: the seed pose of the robot's base in the map")
-      .param(ParamSpec::input_path("file").make_optional()
-                 .describe("pose file; when set, xyz/rpy/quaternion must not be"))
-      .param(ParamSpec::vector("xyz", {0, 0, 0}, 3).with_unit("m").describe("position of the base in the map"))
-      .param(ParamSpec::vector("rpy", {0, 0, 0}, 3).with_unit("rad")
-                 .describe("roll pitch yaw (fixed axes X, Y, Z, as URDF)"))
-      .param(ParamSpec::vector("quaternion", {0, 0, 0, 1}, 4)
-                 .describe("orientation as qx qy qz qw; exclusive with rpy; must be unit"))
-      .param(ParamSpec::string("base_frame", "base_link").describe("name of the robot base frame"))
-      .param(ParamSpec::string("map_frame", "map").describe("name of the map frame"));
+;
 }
 
-SeedNode::SeedNode(const Params& p)
-    : base_frame_(p.get<std::string>("base_frame")), map_frame_(p.get<std::string>("map_frame")) {
-  if (p.has("file")) {
-    for (const char* k : {"xyz", "rpy", "quaternion"})
-      if (p.has(k)) throw ParamError(k, std::string("set either 'file' or '") + k + "', not both");
-    file_ = p.get<std::filesystem::path>("file");
-    return;
-  }
-  const auto xyz = p.get<std::vector<double>>("xyz");
-  if (p.has("rpy") && p.has("quaternion")) throw ParamError("quaternion", "set either 'rpy' or 'quaternion'");
-  if (p.has("quaternion")) {
-    try {
-      pose_ = kit::pose_from_quaternion(xyz, p.get<std::vector<double>>("quaternion"), "quaternion");
-    } catch (const ParamError&) {
-      throw;
-    } catch (const Error& e) {
-      throw ParamError("quaternion", e.what());
-    }
-  } else {
-    pose_ = kit::pose_from_rpy(xyz, p.get<std::vector<double>>("rpy"));
-  }
+void SeedNode::params(ParamBinder& b) {
+  const auto no_file = [this] { return file_.empty(); };
+  const char* with_file = "cannot be set together with file";
+  b.input_path("file", file_).make_optional()
+      .describe("pose file; when set, xyz/rpy/quaternion must not be");
+  b.vector("xyz", xyz_, {0, 0, 0}, 3).with_unit("m").describe("position of the base in the map")
+      .when(no_file, with_file);
+  b.vector("rpy", [this](const std::vector<double>& r) { pose_ = kit::pose_from_rpy(xyz_, r); }, {0, 0, 0}, 3).with_unit("rad")
+      .describe("roll pitch yaw (fixed axes X, Y, Z, as URDF)")
+      .when(no_file, with_file)
+      .when([this] { return !quaternion_set_; }, "cannot be set together with quaternion");
+  b.vector("quaternion", [this](const std::vector<double>& q) { pose_ = kit::pose_from_quaternion(xyz_, q, "quaternion"); }, {0, 0, 0, 1}, 4)
+      .describe("orientation as qx qy qz qw; exclusive with rpy; must be unit")
+      .mark_set(quaternion_set_)
+      .when(no_file, with_file)
+      .when([this] { return quaternion_set_; });
+  b.string("base_frame", base_frame_, "base_link").describe("name of the robot base frame");
+  b.string("map_frame", map_frame_, "map").describe("name of the map frame");
 }
 
 void SeedNode::run(Context& ctx) {

@@ -9,11 +9,13 @@ namespace cellmap::robot {
 class SeedNode final : public Node {
  public:
   static NodeSpec spec();
-  explicit SeedNode(const Params& p);
+  void params(ParamBinder& b);
   void run(Context& ctx) override;
 
  private:
   std::filesystem::path file_;
+  std::vector<double> xyz_;
+  bool quaternion_set_ = false;
   Eigen::Isometry3d pose_ = Eigen::Isometry3d::Identity();
   std::string base_frame_, map_frame_;
 };

@@ -21,21 +21,19 @@ NodeSpec SelfFilterNode::spec() {
       .output<PointCloud>("cloud", "the map without the robot")
       .output<PointCloud>("removed", "the points taken out")
       .output<ScanSet>("scans", "the scans without the robot's points (empty when no scans are wired)")
-      .param(ParamSpec::choice("method", "distance", {"distance", "shapes"}).describe("see the node doc"))
-      .param(ParamSpec::real("distance", 0.02).range(0, 1).with_unit("m")
-                 .describe("method=distance: removal radius around each robot-cloud point"))
-      .param(ParamSpec::real("padding", 0.02).range(0, 1).with_unit("m")
-                 .describe("method=shapes: added to every link shape after scaling"))
-      .param(ParamSpec::real("scale", 1.0).range(0.1, 10).describe("method=shapes: shape size multiplier"));
+;
 }
 
-SelfFilterNode::SelfFilterNode(const Params& p) : shapes_(p.get<std::string>("method") == "shapes") {
-  if (shapes_) {
-    padding_ = p.get<double>("padding");
-    scale_ = p.get<double>("scale");
-  } else {
-    distance_ = p.get<double>("distance");
-  }
+void SelfFilterNode::params(ParamBinder& b) {
+  b.choice("method", shapes_, "distance", {{"distance", false}, {"shapes", true}}).describe("see the node doc");
+  b.real("distance", distance_, 0.02).range(0, 1).with_unit("m")
+      .describe("method=distance: removal radius around each robot-cloud point")
+      .when([this] { return !shapes_; });
+  b.real("padding", padding_, 0.02).range(0, 1).with_unit("m")
+      .describe("method=shapes: added to every link shape after scaling")
+      .when([this] { return shapes_; });
+  b.real("scale", scale_, 1.0).range(0.1, 10).describe("method=shapes: shape size multiplier")
+      .when([this] { return shapes_; });
 }
 
 void SelfFilterNode::run(Context& ctx) {

@@ -7,7 +7,7 @@ namespace cellmap::robot {
 class SelfFilterNode final : public Node {
  public:
   static NodeSpec spec();
-  explicit SelfFilterNode(const Params& p);
+  void params(ParamBinder& b);
   void run(Context& ctx) override;
 
  private:

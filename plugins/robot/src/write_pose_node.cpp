@@ -16,13 +16,13 @@ NodeSpec WritePoseNode::spec() {
           "score, rival score, margin, doubtful). Both files appear only when the whole run succeeds.")
       .input<RigidTransform>("transform", "map -> base as robot.register outputs it (source_frame = the map)")
       .optional_input<MetricReport>("quality", "robot.register's `quality`")
-      .param(ParamSpec::output_path("path", "robot_pose.yaml").describe("YAML file"))
-      .param(ParamSpec::output_path("json", "robot_pose.json").describe("JSON file"));
+;
 }
 
-WritePoseNode::WritePoseNode(const Params& p)
-    : yaml_(p.get<std::filesystem::path>("path")), json_(p.get<std::filesystem::path>("json")) {
-  if (yaml_ == json_) throw ParamError("json", "the JSON and the YAML file are the same path");
+void WritePoseNode::params(ParamBinder& b) {
+  b.output_path("path", yaml_, "robot_pose.yaml").describe("YAML file");
+  b.output_path("json", json_, "robot_pose.json").describe("JSON file")
+      .check([this] { return yaml_ != json_; }, "the JSON and the YAML file are the same path");
 }
 
 void WritePoseNode::run(Context& ctx) {

@@ -9,7 +9,7 @@ namespace cellmap::robot {
 class WritePoseNode final : public Node {
  public:
   static NodeSpec spec();
-  explicit WritePoseNode(const Params& p);
+  void params(ParamBinder& b);
   void run(Context& ctx) override;
 
  private:
