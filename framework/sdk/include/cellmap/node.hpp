@@ -55,8 +55,8 @@ struct NodeSpec {
   NodeSpec& describe(std::string d) { doc = std::move(d); return *this; }
 };
 
-// A node instance. Its constructor reads every parameter it uses (Params::get) and throws ParamError for a bad
-// combination; run() reads inputs, publishes every output and may be called from any thread.
+// A node instance. Its params(ParamBinder&) declares and fills every parameter (cellmap/bind.hpp), refusing a bad
+// combination with a ParamError; run() reads inputs, publishes every output and may be called from any thread.
 class Node {
  public:
   virtual ~Node() = default;

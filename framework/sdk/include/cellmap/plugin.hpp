@@ -72,7 +72,7 @@ class Registry {
 
 #define CELLMAP_EXPORT __attribute__((visibility("default")))
 
-// Usage, once per plugin:  CELLMAP_PLUGIN("io", "0.1.0", "File readers and writers") { registry.add<ReadCloud>(); }
+// Usage, once per plugin:  CELLMAP_PLUGIN("io", "0.1.0", "File readers and writers") { registry.add<ReadCloudNode>(); }
 #define CELLMAP_PLUGIN(NAME, VERSION, SUMMARY)                                                         \
   static void cellmap_register_nodes_(::cellmap::Registry& registry);                                 \
   static void cellmap_register_c_(void* r) { cellmap_register_nodes_(*static_cast<::cellmap::Registry*>(r)); } \
