@@ -1,17 +1,10 @@
 #pragma once
-#include "cellmap/sdk.hpp"
+// The algorithm, apart from the node: it knows the cloud type and nothing of the engine, so a test can call it alone.
+#include "cellmap/types.hpp"
 
 namespace example {
 
-// Moves every point by a fixed offset: the smallest useful node, to show the shape of one.
-class Translate final : public cellmap::Node {
- public:
-  static cellmap::NodeSpec spec();
-  explicit Translate(const cellmap::Params& p);
-  void run(cellmap::Context& ctx) override;
-
- private:
-  Eigen::Vector3f offset_;
-};
+// The cloud with every point moved by `offset`; normals unchanged.
+cellmap::PointCloud translate(const cellmap::PointCloud& in, const Eigen::Vector3f& offset);
 
 }  // namespace example

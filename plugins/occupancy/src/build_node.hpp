@@ -1,0 +1,24 @@
+#pragma once
+#include <string>
+
+#include "cellmap/sdk.hpp"
+#include "tree_ops.hpp"
+
+namespace cellmap::occupancy {
+
+class BuildNode final : public Node {
+ public:
+  static NodeSpec spec();
+  void params(ParamBinder& b);
+  void run(Context& ctx) override;
+
+ private:
+  bool raycast_ = false;
+  double leaf_ = 0.05;
+  SensorModel model_;
+  double max_range_ = -1.0;
+  double keep_radius_ = 0;
+  std::string frame_;
+};
+
+}  // namespace cellmap::occupancy
