@@ -5,6 +5,8 @@
 //
 //   bench_robot_trials [--robots ur5,panda,cellbot,slender] [--maps raw,mesh1,mesh2,mesh5] [--levels 10,20,30]
 //                      [--seeds 10] [--pcl 2] [--frames 60] [--fields 5] [--threads 1] [--verbose]
+//                      [--variants base,links]   (links: large links weighted above slender ones, each trial
+//                      run once per variant)
 //                      [--no-support] [--no-prior] [--tilted]   [--no-range-bias]   (ablations: no support
 //                      plane, plane only in the search, tilt prior along the plane instead of gravity; the raw-depth
 //                      map without the sensor's range bias)
@@ -12,7 +14,10 @@
 #include <pcl/point_types.h>
 #include <pcl/registration/icp.h>
 
+#include <Eigen/Eigenvalues>
+
 #include <algorithm>
+#include <map>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -58,13 +63,14 @@ std::vector<RobotCase> robot_cases() {
 
 struct MapCase {
   std::string name;
-  double mesh_error;  // m; 0: raw depth
+  double mesh_error;  // m
+  bool mesh;          // else raw depth
 };
 
 // What "right" means per map (the bounds); the 5 cm meshes carry the robot itself several cm off, so
 // their bound only classifies, it is no goal.
 void bounds(const MapCase& m, double& metres, double& degrees) {
-  if (m.mesh_error == 0) { metres = 0.005; degrees = 0.3; }
+  if (!m.mesh) { metres = 0.005; degrees = 0.3; }
   else if (m.mesh_error <= 0.021) { metres = 0.015; degrees = 1.5; }
   else { metres = 0.05; degrees = 5; }
 }
@@ -72,12 +78,37 @@ void bounds(const MapCase& m, double& metres, double& degrees) {
 cellmap::robot::RegistrationOptions options_for(const MapCase& m, int threads) {
   cellmap::robot::RegistrationOptions o;
   o.threads = threads;
-  if (m.mesh_error > 0) cellmap::robot::apply_mesh_preset(o, m.mesh_error);
+  if (m.mesh) cellmap::robot::apply_mesh_preset(o, m.mesh_error);
   return o;
+}
+
+// The stand's top in the cell (sim_maps.cpp's cell): the support plane's true height.
+constexpr double kStandTop = 0.7;
+
+// Large links above slender ones: each link's points weigh its middle standard deviation (the thickness of a
+// bar, the width of a plate) over 5 cm, clamped to [0.1, 1].
+std::vector<float> link_weights(const PointCloud& cloud, const std::vector<std::uint32_t>& links) {
+  std::map<std::uint32_t, std::vector<Eigen::Vector3d>> by_link;
+  for (std::size_t i = 0; i < cloud.size(); ++i) by_link[links[i]].push_back(cloud.points[i].cast<double>());
+  std::map<std::uint32_t, float> w;
+  for (const auto& [l, pts] : by_link) {
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    for (const auto& p : pts) mean += p;
+    mean /= pts.size();
+    Eigen::Matrix3d c = Eigen::Matrix3d::Zero();
+    for (const auto& p : pts) c += (p - mean) * (p - mean).transpose();
+    const Eigen::Vector3d ev = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(c / pts.size()).eigenvalues();
+    w[l] = static_cast<float>(std::clamp(std::sqrt(std::max(0.0, ev[1])) / 0.05, 0.1, 1.0));
+  }
+  std::vector<float> out(cloud.size());
+  for (std::size_t i = 0; i < cloud.size(); ++i) out[i] = w[links[i]];
+  return out;
 }
 
 struct Tally {
   int right = 0, wrong = 0, refused = 0, covered = 0, pcl_right = 0, pcl_runs = 0;
+  int map_right = 0;            // accepted and within the bounds of the pose the map itself shows
+  double worst_map_t = 0, worst_map_r = 0;
   std::vector<double> seconds, pcl_seconds;
   double worst_t = 0, worst_r = 0;  // worst accepted error
 };
@@ -120,6 +151,7 @@ Eigen::Isometry3d pcl_icp(const std::vector<Eigen::Vector3f>& crop, const PointC
 int main(int argc, char** argv) {
   std::vector<std::string> robots = {"ur5", "panda", "cellbot", "slender"}, maps = {"raw", "mesh1", "mesh2", "mesh5"};
   std::vector<int> levels = {10, 20, 30};
+  std::vector<std::string> variants = {"base"};
   int seeds = 10, pcl_seeds = 2, frames = 60, threads = 1, fields = 5;
   bool verbose = false, no_support = false, no_prior = false, tilted = false, no_bias = false;
   for (int i = 1; i < argc; ++i) {
@@ -131,6 +163,7 @@ int main(int argc, char** argv) {
     if (a == "--robots") robots = split(next());
     else if (a == "--maps") maps = split(next());
     else if (a == "--levels") { levels.clear(); for (auto& s : split(next())) levels.push_back(std::stoi(s)); }
+    else if (a == "--variants") variants = split(next());
     else if (a == "--seeds") seeds = std::stoi(next());
     else if (a == "--pcl") pcl_seeds = std::stoi(next());
     else if (a == "--frames") frames = std::stoi(next());
@@ -146,20 +179,41 @@ int main(int argc, char** argv) {
   std::vector<MapCase> map_cases;
   std::vector<double> errors;
   for (const auto& m : maps) {
-    if (m == "raw") map_cases.push_back({m, 0});
+    if (m == "raw") map_cases.push_back({m, 0, false});
     else if (m.rfind("mesh", 0) == 0) {
-      map_cases.push_back({m, std::stod(m.substr(4)) / 100.0});
+      map_cases.push_back({m, std::stod(m.substr(4)) / 100.0, true});
       errors.push_back(map_cases.back().mesh_error);
     } else { std::fprintf(stderr, "unknown map %s\n", m.c_str()); return 2; }
   }
-  std::printf("robot    map    seed   right wrong refused  cover  median_ms  worst_mm worst_deg | pcl_right  pcl_ms\n");
+  std::printf("robot    map    var   seed   right wrong refused  cover  median_ms  worst_mm worst_deg | vs map: right "
+              "worst_mm worst_deg | pcl_right  pcl_ms\n");
   Tally total;
   for (const auto& rc : robot_cases()) {
     if (std::find(robots.begin(), robots.end(), rc.name) == robots.end()) continue;
     const auto robot = cellmap::robot::pose_robot(
         cellmap::robot::load_urdf(rc.urdf, cellmap::robot::Geometry::Collision, rt::example_packages()), rc.joints);
-    const auto model = cellmap::robot::sample_robot(*robot, 20000, 1);
+    std::vector<std::uint32_t> links;
+    const auto model = cellmap::robot::sample_robot(*robot, 20000, 1, nullptr, &links);
+    const std::vector<float> weights = link_weights(*model, links);
     const rb::SimMaps sm = rb::simulate_maps(*robot, errors, fields, frames, 1, 2, !no_bias);
+    {
+      double et, er;
+      double ut, ur;
+      rt::pose_error(sm.raw_shown.upright.inverse(), sm.base_in_map, ut, ur);
+      rt::pose_error(sm.raw_shown.full.inverse(), sm.base_in_map, et, er);
+      std::printf("# %s: raw depth shows the base %.1f mm %.2f deg off the truth (upright %.1f mm %.2f deg)\n",
+                  rc.name.c_str(), et * 1000, er, ut * 1000, ur);
+      for (const auto& [e, qs] : sm.quality)
+        for (std::size_t f = 0; f < qs.size(); ++f) {
+          rt::pose_error(sm.mesh_shown.at(e)[f].full.inverse(), sm.base_in_map, et, er);
+          rt::pose_error(sm.mesh_shown.at(e)[f].upright.inverse(), sm.base_in_map, ut, ur);
+          std::printf("# %s: mesh %.0f cm field %zu: field RMS %.1f mm (normal %.1f), map to truth median %.1f mm "
+                      "(RMS %.1f, within 1 m of the base %.1f); shows the base %.1f mm %.2f deg off (upright %.1f mm %.2f deg)\n",
+                      rc.name.c_str(), e * 100, f, qs[f].vector_rms * 1000, qs[f].normal_rms * 1000,
+                      qs[f].c2c_median * 1000, qs[f].c2c_rms * 1000, qs[f].c2c_median_robot * 1000, et * 1000, er, ut * 1000,
+                      ur);
+        }
+    }
     double reach = 0;
     for (const auto& p : model->points) reach = std::max(reach, static_cast<double>(p.norm()));
     for (const auto& mc : map_cases) {
@@ -169,22 +223,33 @@ int main(int argc, char** argv) {
       opt.support = !no_support;
       opt.support_prior = !no_prior;
       opt.level = !tilted;
-      for (int level : levels) {
+      for (int level : levels)
+      for (const auto& variant : variants) {
+        auto vopt = opt;
+        if (variant == "links") vopt.robot_weights = weights;
+        else if (variant != "base") { std::fprintf(stderr, "unknown variant %s\n", variant.c_str()); return 2; }
         Tally t;
         std::mt19937_64 rng(1000 + level);
         for (int k = 0; k < seeds; ++k) {
           // Trial k on mesh maps uses error field k mod fields.
-          const PointCloud& map = mc.mesh_error == 0 ? sm.raw_depth : sm.meshes.at(mc.mesh_error)[k % fields];
+          const PointCloud& map = !mc.mesh ? sm.raw_depth : sm.meshes.at(mc.mesh_error)[k % fields];
+          const rb::Shown& shown = !mc.mesh ? sm.raw_shown : sm.mesh_shown.at(mc.mesh_error)[k % fields];
           const Eigen::Isometry3d seed = rt::offset_seed(sm.base_in_map, rng, level / 100.0, level * M_PI / 180);
           const auto t0 = std::chrono::steady_clock::now();
-          const auto r = cellmap::robot::register_robot(map, *model, seed, opt);
+          const auto r = cellmap::robot::register_robot(map, *model, seed, vopt);
           t.seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
           double et, er;
           rt::pose_error(r.base_from_map, sm.base_in_map, et, er);
           const double st = std::sqrt(r.covariance.bottomRightCorner<3, 3>().trace());
           const double sr = std::sqrt(r.covariance.topLeftCorner<3, 3>().trace()) * 180 / M_PI;
+          double mt, mr, ft, fr;
+          rt::pose_error(r.base_from_map, shown.upright, mt, mr);
+          rt::pose_error(r.base_from_map, shown.full, ft, fr);
           if (!r.ok || r.doubtful) ++t.refused;  // on_doubt: fail, the default
           else {
+            t.map_right += mt <= bt && mr <= br;
+            t.worst_map_t = std::max(t.worst_map_t, mt);
+            t.worst_map_r = std::max(t.worst_map_r, mr);
             (et <= bt && er <= br ? t.right : t.wrong)++;
             t.covered += et <= 3 * st && er <= 3 * sr;
             t.worst_t = std::max(t.worst_t, et);
@@ -200,9 +265,11 @@ int main(int argc, char** argv) {
                         1000 * r.seconds_prepare, 1000 * r.seconds_search, 1000 * r.seconds_icp,
                         1000 * r.seconds_refine);
           if (verbose)
-            std::printf("  %s %s %d #%d: %s err %.1f mm %.2f deg sigma %.1f mm %.2f deg fit %.3f rmse %.4f margin %.3f "
+            std::printf("  %s %s %s %d #%d: %s err %.1f mm %.2f deg (vs map upright %.1f mm %.2f deg, full %.1f mm %.2f deg, plane dz %.1f mm) sigma %.1f mm %.2f deg fit %.3f rmse %.4f margin %.3f "
                         "(rival %.3f at %.0f mm %.1f deg) %s\n",
-                        rc.name.c_str(), mc.name.c_str(), level, k, !r.ok ? "REF" : r.doubtful ? "DBT" : "ok ", et * 1000, er, st * 1000,
+                        rc.name.c_str(), mc.name.c_str(), variant.c_str(), level, k,
+                        !r.ok ? "REF" : r.doubtful ? "DBT" : "ok ", et * 1000, er, mt * 1000, mr, ft * 1000, fr,
+                        (r.support_offset - kStandTop) * 1000, st * 1000,
                         sr, r.fitness, r.rmse, r.margin, r.rival_score, r.rival_distance * 1000,
                         r.rival_angle * 180 / M_PI, r.failure.c_str());
           if (k < pcl_seeds) {
@@ -219,10 +286,11 @@ int main(int argc, char** argv) {
           }
         }
         const int acc = t.right + t.wrong;
-        std::printf("%-8s %-6s %2d/%2d  %5d %5d %7d  %5s  %9.0f  %8.1f %9.2f | %4d/%-4d %7.0f\n", rc.name.c_str(),
-                    mc.name.c_str(), level, level, t.right, t.wrong, t.refused,
+        std::printf("%-8s %-6s %-5s %2d/%2d  %5d %5d %7d  %5s  %9.0f  %8.1f %9.2f |        %5d %8.1f %9.2f | %4d/%-4d %7.0f\n",
+                    rc.name.c_str(), mc.name.c_str(), variant.c_str(), level, level, t.right, t.wrong, t.refused,
                     acc ? std::to_string(100 * t.covered / acc).append("%").c_str() : "-",
-                    1000 * median(t.seconds), 1000 * t.worst_t, t.worst_r, t.pcl_right, t.pcl_runs,
+                    1000 * median(t.seconds), 1000 * t.worst_t, t.worst_r, t.map_right, 1000 * t.worst_map_t,
+                    t.worst_map_r, t.pcl_right, t.pcl_runs,
                     1000 * median(t.pcl_seconds));
         std::fflush(stdout);
       }

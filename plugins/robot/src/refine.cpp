@@ -5,6 +5,7 @@
 #include <ceres/manifold.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "support.hpp"
 
@@ -12,16 +13,18 @@ namespace cellmap::robot {
 
 namespace {
 struct PointToPlane {
-  PointToPlane(const Eigen::Vector3d& p, const Eigen::Vector3d& q, const Eigen::Vector3d& n) : p_(p), q_(q), n_(n) {}
+  PointToPlane(const Eigen::Vector3d& p, const Eigen::Vector3d& q, const Eigen::Vector3d& n, double w)
+      : p_(p), q_(q), n_(n), w_(w) {}
   template <class T>
   bool operator()(const T* quat, const T* trans, T* residual) const {
     Eigen::Map<const Eigen::Quaternion<T>> qr(quat);
     Eigen::Map<const Eigen::Matrix<T, 3, 1>> t(trans);
     const Eigen::Matrix<T, 3, 1> x = qr * p_.cast<T>() + t;
-    residual[0] = n_.cast<T>().dot(x - q_.cast<T>());
+    residual[0] = T(w_) * n_.cast<T>().dot(x - q_.cast<T>());
     return true;
   }
   Eigen::Vector3d p_, q_, n_;
+  double w_;  // sqrt of the model point's weight
 };
 
 // The support plane's pull on the pose: the base's z axis, seen in the map (R^T e_z), along the plane normal, and
@@ -51,6 +54,7 @@ struct SupportPrior {
 
 struct Pair {
   Eigen::Vector3d p, q, n;
+  double w = 1;
 };
 
 std::vector<Pair> associate(const std::vector<Eigen::Vector3f>& src, const ModelIndex& model,
@@ -65,7 +69,8 @@ std::vector<Pair> associate(const std::vector<Eigen::Vector3f>& src, const Model
   for (std::size_t i = 0; i < src.size(); ++i)
     if (match[i] >= 0)
       pairs.push_back({src[i].cast<double>(), (*model.points)[match[i]].cast<double>(),
-                       (*model.normals)[match[i]].cast<double>()});
+                       (*model.normals)[match[i]].cast<double>(),
+                       model.weights ? std::sqrt(static_cast<double>((*model.weights)[match[i]])) : 1.0});
   return pairs;
 }
 }  // namespace
@@ -92,7 +97,7 @@ RefineResult refine_ceres(const std::vector<Eigen::Vector3f>& source_all, const 
     ceres::HuberLoss loss(opt.loss_scale);
     for (const auto& pr : pairs)
       problem.AddResidualBlock(
-          new ceres::AutoDiffCostFunction<PointToPlane, 1, 4, 3>(new PointToPlane(pr.p, pr.q, pr.n)), &loss,
+          new ceres::AutoDiffCostFunction<PointToPlane, 1, 4, 3>(new PointToPlane(pr.p, pr.q, pr.n, pr.w)), &loss,
           q.coeffs().data(), t.data());
     // Residual sigma and correlation: what one pair is worth, so that the prior is weighed against the pairs
     // as their information, and the covariance below is in real units.

@@ -148,8 +148,11 @@ RegistrationResult register_robot(const PointCloud& map, const PointCloud& robot
   SupportPlane sp;
   if (opt.support) sp = find_support(crop, seed * Eigen::Vector3d(0, 0, min_z), opt.support_search);
   Eigen::Isometry3d plane_in_map = Eigen::Isometry3d::Identity();
+  if (!opt.robot_weights.empty() && opt.robot_weights.size() != robot.size())
+    throw Error(fmt::format("robot_weights: {} weights for {} robot points", opt.robot_weights.size(), robot.size()));
   std::vector<Eigen::Vector3f> fit_map;    // map frame
   PointCloud fit_robot;
+  std::vector<float> fit_weights;
   if (sp.found) {
     res.support = true;
     res.support_normal = sp.normal;
@@ -167,6 +170,7 @@ RegistrationResult register_robot(const PointCloud& map, const PointCloud& robot
       if (robot.points[i].z() > min_z + opt.support_clearance) {
         fit_robot.points.push_back(robot.points[i]);
         fit_robot.normals.push_back(robot.normals[i]);
+        if (!opt.robot_weights.empty()) fit_weights.push_back(opt.robot_weights[i]);
       }
     if (fit_map.size() < 100 || fit_robot.size() < 100) {
       res.failure = fmt::format("only {} map points above the surface the robot stands on (at {:.3f} m): is the "
@@ -177,6 +181,7 @@ RegistrationResult register_robot(const PointCloud& map, const PointCloud& robot
     fit_map = crop;
     fit_robot.points = robot.points;
     fit_robot.normals = robot.normals;
+    fit_weights = opt.robot_weights;
   }
   const Eigen::Isometry3d map_in_plane = plane_in_map.inverse();
   std::vector<Eigen::Vector3f> fit_plane;  // the fit's frame
@@ -184,7 +189,8 @@ RegistrationResult register_robot(const PointCloud& map, const PointCloud& robot
   const Eigen::Isometry3f mip = map_in_plane.cast<float>();
   for (const auto& p : fit_map) fit_plane.push_back(mip * p);
   KdTree plane_tree(fit_plane);
-  ModelIndex model{&fit_robot.points, &fit_robot.normals, KdTree(fit_robot.points)};
+  ModelIndex model{&fit_robot.points, &fit_robot.normals, KdTree(fit_robot.points),
+                   fit_weights.empty() ? nullptr : &fit_weights};
   const std::vector<Eigen::Vector3f> coarse_src = subset(fit_plane, opt.coarse_points);
 
   // Starts, as base poses in the fit's frame; with a support, upright on it.

@@ -36,6 +36,8 @@ struct RegistrationOptions {
   double min_margin = 0.02;       // doubtful when the best score beats the rival's by less than this
   double probe_distance = 0.06;   // m: ICP is restarted this far from the best pose (x, y) to look for rivals
   double probe_angle = 0.14;      // rad (8°): ... and turned this much both ways
+  // Per robot-cloud point, its weight in the refinement (empty: all 1); the trial bench's link-weight ablation.
+  std::vector<float> robot_weights;
   SearchOptions grid;
   CoarseOptions coarse;
   RefineOptions refine;

@@ -16,15 +16,27 @@ void compute_vertex_normals(TriangleMesh& m) {
   for (auto& n : m.vertex_normals) n = n.norm() > 0 ? Eigen::Vector3f(n.normalized()) : Eigen::Vector3f::UnitZ();
 }
 
-namespace {
+MeshErrorField::MeshErrorField(double rms, std::uint64_t seed) {
+  std::mt19937_64 rng(seed * 0x2545F4914F6CDD1Dull + 99);
+  std::uniform_real_distribution<double> uni(0.0, 1.0);
+  std::normal_distribution<double> g(0.0, 1.0);
+  // Each wave adds A^2/2 per axis: K waves give rms^2/3 per axis, rms^2 for the vector.
+  amplitude_ = rms * std::sqrt(2.0 / (3.0 * kWaves));
+  for (auto& w : waves_) {
+    Eigen::Vector3d dir(g(rng), g(rng), g(rng));
+    dir.normalize();
+    const double wavelength = 0.8 + 1.7 * uni(rng);
+    w = {dir * (2 * M_PI / wavelength), 2 * M_PI * uni(rng)};
+  }
+}
 
-struct Wave {
-  Eigen::Vector3d k;
-  double phase;
-  Eigen::Vector3d amp;
-};
-
-}  // namespace
+Eigen::Vector3d MeshErrorField::operator()(const Eigen::Vector3d& x) const {
+  Eigen::Vector3d d = Eigen::Vector3d::Zero();
+  for (const auto& w : waves_)
+    // Each axis gets its own phase so the three components are uncorrelated.
+    for (int a = 0; a < 3; ++a) d[a] += amplitude_ * std::sin(w.k.dot(x) + w.phase + 2.1 * a);
+  return d;
+}
 
 TriangleMesh spatial_mesh(const Scene& scene, const Bvh& bvh, const std::vector<Eigen::Isometry3d>& cams,
                           const RayTable& rays, const SpatialMeshParams& p, std::uint64_t seed) {
@@ -66,26 +78,7 @@ TriangleMesh spatial_mesh(const Scene& scene, const Bvh& bvh, const std::vector<
     }
   }
 
-  std::mt19937_64 rng(seed * 0x2545F4914F6CDD1Dull + 99);
-  std::uniform_real_distribution<double> uni(0.0, 1.0);
-  std::normal_distribution<double> g(0.0, 1.0);
-  const int K = 8;
-  std::vector<Wave> waves;
-  const double A = p.error * std::sqrt(2.0 / (3.0 * K));
-  for (int k = 0; k < K; ++k) {
-    Eigen::Vector3d dir(g(rng), g(rng), g(rng));
-    dir.normalize();
-    const double wavelength = 0.8 + 1.7 * uni(rng);
-    waves.push_back({dir * (2 * M_PI / wavelength), 2 * M_PI * uni(rng), Eigen::Vector3d(A, A, A)});
-  }
-  auto displacement = [&](const Eigen::Vector3d& x) {
-    Eigen::Vector3d d = Eigen::Vector3d::Zero();
-    for (int k = 0; k < K; ++k) {
-      // Each axis gets its own phase so the three components are uncorrelated.
-      for (int a = 0; a < 3; ++a) d[a] += waves[k].amp[a] * std::sin(waves[k].k.dot(x) + waves[k].phase + 2.1 * a);
-    }
-    return d;
-  };
+  const MeshErrorField displacement(p.error, seed);
 
   TriangleMesh out;
   std::map<std::tuple<int, int, int>, std::uint32_t> chunk_group;
