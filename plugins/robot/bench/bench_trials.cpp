@@ -5,8 +5,8 @@
 //
 //   bench_robot_trials [--robots ur5,panda,cellbot,slender] [--maps raw,mesh1,mesh2,mesh5] [--levels 10,20,30]
 //                      [--seeds 10] [--pcl 2] [--frames 60] [--fields 5] [--threads 1] [--verbose]
-//                      [--variants base,links]   (links: large links weighted above slender ones, each trial
-//                      run once per variant)
+//                      [--variants base,no-inset]   (each trial once per variant; no-inset: the refinement
+//                      without the surface inset)
 //                      [--no-support] [--no-prior] [--tilted]   [--no-range-bias]   (ablations: no support
 //                      plane, plane only in the search, tilt prior along the plane instead of gravity; the raw-depth
 //                      map without the sensor's range bias)
@@ -14,10 +14,7 @@
 #include <pcl/point_types.h>
 #include <pcl/registration/icp.h>
 
-#include <Eigen/Eigenvalues>
-
 #include <algorithm>
-#include <map>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -84,26 +81,6 @@ cellmap::robot::RegistrationOptions options_for(const MapCase& m, int threads) {
 
 // The stand's top in the cell (sim_maps.cpp's cell): the support plane's true height.
 constexpr double kStandTop = 0.7;
-
-// Large links above slender ones: each link's points weigh its middle standard deviation (the thickness of a
-// bar, the width of a plate) over 5 cm, clamped to [0.1, 1].
-std::vector<float> link_weights(const PointCloud& cloud, const std::vector<std::uint32_t>& links) {
-  std::map<std::uint32_t, std::vector<Eigen::Vector3d>> by_link;
-  for (std::size_t i = 0; i < cloud.size(); ++i) by_link[links[i]].push_back(cloud.points[i].cast<double>());
-  std::map<std::uint32_t, float> w;
-  for (const auto& [l, pts] : by_link) {
-    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-    for (const auto& p : pts) mean += p;
-    mean /= pts.size();
-    Eigen::Matrix3d c = Eigen::Matrix3d::Zero();
-    for (const auto& p : pts) c += (p - mean) * (p - mean).transpose();
-    const Eigen::Vector3d ev = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(c / pts.size()).eigenvalues();
-    w[l] = static_cast<float>(std::clamp(std::sqrt(std::max(0.0, ev[1])) / 0.05, 0.1, 1.0));
-  }
-  std::vector<float> out(cloud.size());
-  for (std::size_t i = 0; i < cloud.size(); ++i) out[i] = w[links[i]];
-  return out;
-}
 
 struct Tally {
   int right = 0, wrong = 0, refused = 0, covered = 0, pcl_right = 0, pcl_runs = 0;
@@ -192,9 +169,7 @@ int main(int argc, char** argv) {
     if (std::find(robots.begin(), robots.end(), rc.name) == robots.end()) continue;
     const auto robot = cellmap::robot::pose_robot(
         cellmap::robot::load_urdf(rc.urdf, cellmap::robot::Geometry::Collision, rt::example_packages()), rc.joints);
-    std::vector<std::uint32_t> links;
-    const auto model = cellmap::robot::sample_robot(*robot, 20000, 1, nullptr, &links);
-    const std::vector<float> weights = link_weights(*model, links);
+    const auto model = cellmap::robot::sample_robot(*robot, 20000, 1);
     const rb::SimMaps sm = rb::simulate_maps(*robot, errors, fields, frames, 1, 2, !no_bias);
     {
       double et, er;
@@ -226,7 +201,7 @@ int main(int argc, char** argv) {
       for (int level : levels)
       for (const auto& variant : variants) {
         auto vopt = opt;
-        if (variant == "links") vopt.robot_weights = weights;
+        if (variant == "no-inset") vopt.surface_inset = false;
         else if (variant != "base") { std::fprintf(stderr, "unknown variant %s\n", variant.c_str()); return 2; }
         Tally t;
         std::mt19937_64 rng(1000 + level);
@@ -265,11 +240,11 @@ int main(int argc, char** argv) {
                         1000 * r.seconds_prepare, 1000 * r.seconds_search, 1000 * r.seconds_icp,
                         1000 * r.seconds_refine);
           if (verbose)
-            std::printf("  %s %s %s %d #%d: %s err %.1f mm %.2f deg (vs map upright %.1f mm %.2f deg, full %.1f mm %.2f deg, plane dz %.1f mm) sigma %.1f mm %.2f deg fit %.3f rmse %.4f margin %.3f "
+            std::printf("  %s %s %s %d #%d: %s err %.1f mm %.2f deg (vs map upright %.1f mm %.2f deg, full %.1f mm %.2f deg, plane dz %.1f mm, inset %.1f mm) sigma %.1f mm %.2f deg fit %.3f rmse %.4f margin %.3f "
                         "(rival %.3f at %.0f mm %.1f deg) %s\n",
                         rc.name.c_str(), mc.name.c_str(), variant.c_str(), level, k,
                         !r.ok ? "REF" : r.doubtful ? "DBT" : "ok ", et * 1000, er, mt * 1000, mr, ft * 1000, fr,
-                        (r.support_offset - kStandTop) * 1000, st * 1000,
+                        (r.support_offset - kStandTop) * 1000, r.inset * 1000, st * 1000,
                         sr, r.fitness, r.rmse, r.margin, r.rival_score, r.rival_distance * 1000,
                         r.rival_angle * 180 / M_PI, r.failure.c_str());
           if (k < pcl_seeds) {

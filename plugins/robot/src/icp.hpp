@@ -13,7 +13,6 @@ struct ModelIndex {
   const std::vector<Eigen::Vector3f>* points = nullptr;
   const std::vector<Eigen::Vector3f>* normals = nullptr;
   KdTree tree;
-  const std::vector<float>* weights = nullptr;  // per model point, its pairs' weight in the refinement (null: 1)
 };
 
 struct CoarseOptions {

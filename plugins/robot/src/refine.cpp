@@ -5,7 +5,6 @@
 #include <ceres/manifold.h>
 
 #include <algorithm>
-#include <cmath>
 
 #include "support.hpp"
 
@@ -13,18 +12,17 @@ namespace cellmap::robot {
 
 namespace {
 struct PointToPlane {
-  PointToPlane(const Eigen::Vector3d& p, const Eigen::Vector3d& q, const Eigen::Vector3d& n, double w)
-      : p_(p), q_(q), n_(n), w_(w) {}
+  PointToPlane(const Eigen::Vector3d& p, const Eigen::Vector3d& q, const Eigen::Vector3d& n) : p_(p), q_(q), n_(n) {}
   template <class T>
-  bool operator()(const T* quat, const T* trans, T* residual) const {
+  bool operator()(const T* quat, const T* trans, const T* inset, T* residual) const {
     Eigen::Map<const Eigen::Quaternion<T>> qr(quat);
     Eigen::Map<const Eigen::Matrix<T, 3, 1>> t(trans);
     const Eigen::Matrix<T, 3, 1> x = qr * p_.cast<T>() + t;
-    residual[0] = T(w_) * n_.cast<T>().dot(x - q_.cast<T>());
+    // A map point `inset` inside the true surface is where it should be.
+    residual[0] = n_.cast<T>().dot(x - q_.cast<T>()) + inset[0];
     return true;
   }
   Eigen::Vector3d p_, q_, n_;
-  double w_;  // sqrt of the model point's weight
 };
 
 // The support plane's pull on the pose: the base's z axis, seen in the map (R^T e_z), along the plane normal, and
@@ -37,13 +35,14 @@ struct SupportPrior {
     e2_ = up.cross(e1_);
   }
   template <class T>
-  bool operator()(const T* quat, const T* trans, T* residual) const {
+  bool operator()(const T* quat, const T* trans, const T* inset, T* residual) const {
     Eigen::Map<const Eigen::Quaternion<T>> qr(quat);
     Eigen::Map<const Eigen::Matrix<T, 3, 1>> t(trans);
     const Eigen::Quaternion<T> inv = qr.conjugate();
     const Eigen::Matrix<T, 3, 1> z = inv * Eigen::Matrix<T, 3, 1>(T(0), T(0), T(1));
     const Eigen::Matrix<T, 3, 1> o = -(inv * t);
-    residual[0] = T(w_h_) * (n_.cast<T>().dot(o) - T(offset_) - T(height_));
+    // The plane's surface lies `inset` below the true one, as the robot's do.
+    residual[0] = T(w_h_) * (n_.cast<T>().dot(o) - T(offset_) - inset[0] - T(height_));
     residual[1] = T(w_t_) * e1_.cast<T>().dot(z);
     residual[2] = T(w_t_) * e2_.cast<T>().dot(z);
     return true;
@@ -54,7 +53,6 @@ struct SupportPrior {
 
 struct Pair {
   Eigen::Vector3d p, q, n;
-  double w = 1;
 };
 
 std::vector<Pair> associate(const std::vector<Eigen::Vector3f>& src, const ModelIndex& model,
@@ -69,8 +67,7 @@ std::vector<Pair> associate(const std::vector<Eigen::Vector3f>& src, const Model
   for (std::size_t i = 0; i < src.size(); ++i)
     if (match[i] >= 0)
       pairs.push_back({src[i].cast<double>(), (*model.points)[match[i]].cast<double>(),
-                       (*model.normals)[match[i]].cast<double>(),
-                       model.weights ? std::sqrt(static_cast<double>((*model.weights)[match[i]])) : 1.0});
+                       (*model.normals)[match[i]].cast<double>()});
   return pairs;
 }
 }  // namespace
@@ -86,6 +83,7 @@ RefineResult refine_ceres(const std::vector<Eigen::Vector3f>& source_all, const 
   Eigen::Quaterniond q(init.linear());
   Eigen::Vector3d t = init.translation();
   std::vector<Pair> pairs;
+  double inset = 0;
   for (int outer = 0; outer < opt.outer_iterations; ++outer) {
     const Eigen::Isometry3d before = res.base_from_map;
     pairs = associate(source, model, res.base_from_map, opt.max_distance, opt.threads);
@@ -97,8 +95,9 @@ RefineResult refine_ceres(const std::vector<Eigen::Vector3f>& source_all, const 
     ceres::HuberLoss loss(opt.loss_scale);
     for (const auto& pr : pairs)
       problem.AddResidualBlock(
-          new ceres::AutoDiffCostFunction<PointToPlane, 1, 4, 3>(new PointToPlane(pr.p, pr.q, pr.n, pr.w)), &loss,
-          q.coeffs().data(), t.data());
+          new ceres::AutoDiffCostFunction<PointToPlane, 1, 4, 3, 1>(new PointToPlane(pr.p, pr.q, pr.n)), &loss,
+          q.coeffs().data(), t.data(), &inset);
+    if (!opt.surface_inset) problem.SetParameterBlockConstant(&inset);
     // Residual sigma and correlation: what one pair is worth, so that the prior is weighed against the pairs
     // as their information, and the covariance below is in real units.
     {
@@ -117,9 +116,9 @@ RefineResult refine_ceres(const std::vector<Eigen::Vector3f>& source_all, const 
     const double inflate = std::sqrt(static_cast<double>(pairs.size()) / static_cast<double>(res.cells));
     const double unit = std::max(res.sigma_residual, 1e-4) * inflate;  // residual sigma of one independent pair
     if (opt.prior)
-      problem.AddResidualBlock(new ceres::AutoDiffCostFunction<SupportPrior, 3, 4, 3>(new SupportPrior(
+      problem.AddResidualBlock(new ceres::AutoDiffCostFunction<SupportPrior, 3, 4, 3, 1>(new SupportPrior(
                                    opt.normal, opt.up, opt.offset, opt.height, unit / opt.sigma_height, unit / opt.sigma_tilt)),
-                               nullptr, q.coeffs().data(), t.data());
+                               nullptr, q.coeffs().data(), t.data(), &inset);
     problem.SetManifold(q.coeffs().data(), new ceres::EigenQuaternionManifold);
     ceres::Solver::Options so;
     so.linear_solver_type = ceres::DENSE_QR;
@@ -132,6 +131,7 @@ RefineResult refine_ceres(const std::vector<Eigen::Vector3f>& source_all, const 
     res.iterations += static_cast<int>(summary.iterations.size());
     res.base_from_map.linear() = q.normalized().toRotationMatrix();
     res.base_from_map.translation() = t;
+    res.inset = inset;
 
     const bool last = outer + 1 == opt.outer_iterations;
     const Eigen::Isometry3d d = before.inverse() * res.base_from_map;

@@ -20,6 +20,9 @@ struct RefineOptions {
   Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
   Eigen::Vector3d up = Eigen::Vector3d::UnitZ();  // the base's z axis the tilt prior pulls towards
   double offset = 0, height = 0, sigma_height = 0.002, sigma_tilt = 0.003;
+  // One more unknown: how far the map's surfaces lie inside the true ones along their normals (a depth sensor's
+  // range bias pushes every surface away from the sensor), shared by the robot's surfaces and the support plane.
+  bool surface_inset = false;
 };
 
 struct RefineResult {
@@ -32,6 +35,7 @@ struct RefineResult {
   std::size_t correspondences = 0;  // in the last problem
   std::size_t cells = 0;            // distinct correlation cells of those correspondences
   double sigma_residual = 0;        // m, of the point-to-plane residuals
+  double inset = 0;                 // m, the surface inset estimated (0 unless surface_inset)
 };
 
 // Point-to-plane refinement with Ceres: rotation as a quaternion on EigenQuaternionManifold, Huber loss,

@@ -33,7 +33,7 @@ NodeSpec RegisterNode::spec() {
                  .describe("what the map was made from. mesh (a spatial mapping mesh: coarse triangles, a smooth "
                            "error field) changes these defaults: inlier_distance 0.02, max_rmse 0.012, "
                            "refine_distance 0.03, loss_scale 0.01, correlation_cell 0.12, support_clearance 0.025, "
-                           "map_error 0.02; a parameter set explicitly still wins"))
+                           "map_error 0.02, surface_inset false; a parameter set explicitly still wins"))
       .param(ParamSpec::real("crop_radius", 0).range(0, 100).with_unit("m")
                  .describe("map points farther than this from the seed are ignored; 0: the robot cloud's reach "
                            "from its base plus crop_margin"))
@@ -80,6 +80,10 @@ NodeSpec RegisterNode::spec() {
       .param(ParamSpec::real("support_clearance", 0.015).range(0, 0.2).with_unit("m")
                  .describe("support: map points this close above the surface, and robot points this close to the "
                            "base's underside, take no part in the fit"))
+      .param(ParamSpec::boolean("surface_inset", true)
+                 .describe("with a support: the refinement also estimates how far the map's surfaces lie inside "
+                           "the true ones (the long-throw range bias pushes the robot's faces and the plane it "
+                           "stands on away from the sensor alike), so the base sits on the true surface"))
       .param(ParamSpec::real("map_error", 0.005).range(0, 1).with_unit("m")
                  .describe("RMS error of the map itself at the robot (the long-throw sensor's range bias, ~5 mm; a "
                            "spatial mesh's smooth error field): no residual shows it, so it is added to the "
@@ -131,6 +135,7 @@ RegisterNode::RegisterNode(const Params& p) {
   opt_.support = p.get<bool>("support");
   real("support_clearance", opt_.support_clearance);
   real("map_error", opt_.map_error);
+  if (!mesh || p.has("surface_inset")) opt_.surface_inset = p.get<bool>("surface_inset");
   real("correlation_cell", opt_.refine.correlation_cell);
   opt_.min_margin = p.get<double>("min_margin");
   opt_.doubt_distance = p.get<double>("doubt_distance");
@@ -157,6 +162,7 @@ void RegisterNode::run(Context& ctx) {
       {"iterations", static_cast<std::int64_t>(r.iterations)},
       {"support", static_cast<std::int64_t>(r.support)},
       {"support_points", static_cast<std::int64_t>(r.support_points)},
+      {"surface_inset", r.inset},
       {"score", r.score},
       {"rival_score", r.rival_score},
       {"margin", r.margin},

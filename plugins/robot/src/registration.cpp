@@ -91,6 +91,8 @@ void apply_mesh_preset(RegistrationOptions& opt, double mesh_error) {
   opt.refine.loss_scale = 0.01;
   opt.refine.correlation_cell = 0.12;  // the mesh's triangle edge
   opt.support_clearance = 0.025;
+  // A mesh's field is no inset (measured: it moved nothing against the truth on 2 cm meshes).
+  opt.surface_inset = false;
 }
 
 double kernel_score(const KdTree& map_tree, const ModelIndex& model, const Eigen::Isometry3d& base_from_map,
@@ -148,11 +150,8 @@ RegistrationResult register_robot(const PointCloud& map, const PointCloud& robot
   SupportPlane sp;
   if (opt.support) sp = find_support(crop, seed * Eigen::Vector3d(0, 0, min_z), opt.support_search);
   Eigen::Isometry3d plane_in_map = Eigen::Isometry3d::Identity();
-  if (!opt.robot_weights.empty() && opt.robot_weights.size() != robot.size())
-    throw Error(fmt::format("robot_weights: {} weights for {} robot points", opt.robot_weights.size(), robot.size()));
   std::vector<Eigen::Vector3f> fit_map;    // map frame
   PointCloud fit_robot;
-  std::vector<float> fit_weights;
   if (sp.found) {
     res.support = true;
     res.support_normal = sp.normal;
@@ -170,7 +169,6 @@ RegistrationResult register_robot(const PointCloud& map, const PointCloud& robot
       if (robot.points[i].z() > min_z + opt.support_clearance) {
         fit_robot.points.push_back(robot.points[i]);
         fit_robot.normals.push_back(robot.normals[i]);
-        if (!opt.robot_weights.empty()) fit_weights.push_back(opt.robot_weights[i]);
       }
     if (fit_map.size() < 100 || fit_robot.size() < 100) {
       res.failure = fmt::format("only {} map points above the surface the robot stands on (at {:.3f} m): is the "
@@ -181,7 +179,6 @@ RegistrationResult register_robot(const PointCloud& map, const PointCloud& robot
     fit_map = crop;
     fit_robot.points = robot.points;
     fit_robot.normals = robot.normals;
-    fit_weights = opt.robot_weights;
   }
   const Eigen::Isometry3d map_in_plane = plane_in_map.inverse();
   std::vector<Eigen::Vector3f> fit_plane;  // the fit's frame
@@ -189,8 +186,7 @@ RegistrationResult register_robot(const PointCloud& map, const PointCloud& robot
   const Eigen::Isometry3f mip = map_in_plane.cast<float>();
   for (const auto& p : fit_map) fit_plane.push_back(mip * p);
   KdTree plane_tree(fit_plane);
-  ModelIndex model{&fit_robot.points, &fit_robot.normals, KdTree(fit_robot.points),
-                   fit_weights.empty() ? nullptr : &fit_weights};
+  ModelIndex model{&fit_robot.points, &fit_robot.normals, KdTree(fit_robot.points)};
   const std::vector<Eigen::Vector3f> coarse_src = subset(fit_plane, opt.coarse_points);
 
   // Starts, as base poses in the fit's frame; with a support, upright on it.
@@ -297,11 +293,13 @@ RegistrationResult register_robot(const PointCloud& map, const PointCloud& robot
     const double spread = std::max(0.1, opt.support_search.radius / std::sqrt(2.0));
     ropt.sigma_height = std::max(opt.support_sigma_height, sp.rms / std::sqrt(cells));
     ropt.sigma_tilt = std::max(opt.support_sigma_tilt, sp.rms / (spread * std::sqrt(cells)));
+    ropt.surface_inset = opt.surface_inset;
   }
   const RefineResult fine = refine_ceres(fit_map, model, best.icp.base_from_map * map_in_plane, ropt);
   progress(0.95);
   res.base_from_map = fine.base_from_map;
   res.covariance = fine.covariance;
+  res.inset = fine.inset;
   if (opt.map_error > 0) {
     // The map's own error moves robot and surroundings together; no residual shows it. Per axis, an RMS of
     // map_error over three axes; the rotation it brings, that error across the robot's reach.

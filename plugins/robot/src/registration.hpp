@@ -36,8 +36,7 @@ struct RegistrationOptions {
   double min_margin = 0.02;       // doubtful when the best score beats the rival's by less than this
   double probe_distance = 0.06;   // m: ICP is restarted this far from the best pose (x, y) to look for rivals
   double probe_angle = 0.14;      // rad (8°): ... and turned this much both ways
-  // Per robot-cloud point, its weight in the refinement (empty: all 1); the trial bench's link-weight ablation.
-  std::vector<float> robot_weights;
+  bool surface_inset = true;      // refine.surface_inset (the long-throw range bias), with the support prior only
   SearchOptions grid;
   CoarseOptions coarse;
   RefineOptions refine;
@@ -67,6 +66,7 @@ struct RegistrationResult {
   double margin = 0;              // score - rival_score
   Eigen::Isometry3d rival_base_from_map = Eigen::Isometry3d::Identity();
   double rival_distance = 0, rival_angle = 0;  // m, rad from the winner
+  double inset = 0;               // m, the surface inset the refinement estimated (surface_inset)
   bool doubtful = false;          // margin below min_margin (ok stays true; the caller decides)
   std::string doubt;              // the one-line explanation when doubtful
   double seconds_prepare = 0, seconds_search = 0, seconds_icp = 0, seconds_refine = 0;  // wall time per stage

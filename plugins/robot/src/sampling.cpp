@@ -85,14 +85,12 @@ struct Sampler {
 }  // namespace
 
 std::shared_ptr<PointCloud> sample_robot(const RobotModel& robot, double density, std::uint64_t seed,
-                                         SampleStats* stats_out, std::vector<std::uint32_t>* links) {
+                                         SampleStats* stats_out) {
   auto cloud = std::make_shared<PointCloud>();
   cloud->frame = robot.base_frame;
   SampleStats stats;
   Sampler s{std::mt19937_64(seed), {}, density, *cloud, stats};
-  if (links) links->clear();
-  for (std::size_t li = 0; li < robot.links.size(); ++li) {
-    const auto& link = robot.links[li];
+  for (const auto& link : robot.links)
     for (const auto& shape : link.shapes) {
       ++stats.shapes;
       const Eigen::Isometry3d t = link.pose * shape.origin;
@@ -110,8 +108,6 @@ std::shared_ptr<PointCloud> sample_robot(const RobotModel& robot, double density
         }
       }
     }
-    if (links) links->resize(cloud->size(), static_cast<std::uint32_t>(li));
-  }
   if (stats_out) *stats_out = stats;
   return cloud;
 }

@@ -1,7 +1,6 @@
 #pragma once
 #include <cstdint>
 #include <memory>
-#include <vector>
 
 #include "cellmap/types/cloud.hpp"
 #include "cellmap/types/robot.hpp"
@@ -16,9 +15,8 @@ struct SampleStats {
 
 // Points on every shape of every link, in the robot's base frame, with outward normals. Each triangle (or
 // primitive face) gets floor(area * density + u) points, u uniform in [0,1): area-weighted and stratified, so
-// no large face is left bare; `seed` makes it repeatable. `links`, when given, gets each point's index into
-// robot.links.
+// no large face is left bare; `seed` makes it repeatable.
 std::shared_ptr<PointCloud> sample_robot(const RobotModel& robot, double density, std::uint64_t seed,
-                                         SampleStats* stats = nullptr, std::vector<std::uint32_t>* links = nullptr);
+                                         SampleStats* stats = nullptr);
 
 }  // namespace cellmap::robot
