@@ -122,6 +122,41 @@ TEST(Register, CovarianceIsSmallAndPositive) {
   EXPECT_LT(r.rmse, 0.004);
 }
 
+// A depth sensor's range bias pushes every surface away from it: the table top down, the robot's faces in. The
+// support plane alone then sets the base as low as the table came out; the surface inset, seen on the robot's
+// faces, lifts it back.
+TEST(Register, SurfaceInsetUndoesARangeBias) {
+  // Walked around: three headset positions, each one's points 6 mm too far along its rays (one view alone is a
+  // shift, which the translation takes).
+  Fixture f = make_fixture(scenarios()[0]);
+  f.cell.map.points.clear();
+  const Eigen::Vector3d c = f.cell.base_in_map.translation();
+  for (double a : {-0.6, 1.5, 3.6}) {
+    CellOptions co;
+    co.base_in_map = f.cell.base_in_map;
+    co.occluder = false;
+    co.eye = c + Eigen::Vector3d(2.0 * std::cos(a), 2.0 * std::sin(a), 1.3);
+    co.seed = static_cast<std::uint64_t>(10 + a * 10);
+    const Cell view = make_cell(*f.robot, co);
+    for (const auto& p : view.map.points)
+      f.cell.map.points.push_back(p + 0.006f * (p - co.eye.cast<float>()).normalized());
+  }
+  auto height_error = [&](bool inset, double& metres) {
+    RegistrationOptions o = test_options();
+    o.surface_inset = inset;
+    const auto r = register_robot(f.cell.map, *f.model_cloud, f.cell.base_in_map, o);
+    ASSERT_TRUE(r.ok) << r.failure;
+    metres = std::abs(((r.base_from_map * f.cell.base_in_map).translation()).z());
+    if (inset) EXPECT_GT(r.inset, 0.001);
+  };
+  double with = 0, without = 0;
+  height_error(false, without);
+  height_error(true, with);
+  // Measured: 2.5 mm low without, 1.7 mm with (inset 1.5 mm); the plane came out ~3 mm low.
+  EXPECT_GT(without, 0.002);
+  EXPECT_LT(with, without - 0.0006);
+}
+
 TEST(Register, MapWithoutTheRobotFailsClearly) {
   Fixture f = make_fixture(scenarios()[0]);
   PointCloud empty_cell;
