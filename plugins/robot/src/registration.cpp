@@ -91,6 +91,8 @@ void apply_mesh_preset(RegistrationOptions& opt, double mesh_error) {
   opt.refine.loss_scale = 0.01;
   opt.refine.correlation_cell = 0.12;  // the mesh's triangle edge
   opt.support_clearance = 0.025;
+  // A mesh's field is no inset (measured: it moved nothing against the truth on 2 cm meshes).
+  opt.surface_inset = false;
 }
 
 double kernel_score(const KdTree& map_tree, const ModelIndex& model, const Eigen::Isometry3d& base_from_map,
@@ -291,11 +293,13 @@ RegistrationResult register_robot(const PointCloud& map, const PointCloud& robot
     const double spread = std::max(0.1, opt.support_search.radius / std::sqrt(2.0));
     ropt.sigma_height = std::max(opt.support_sigma_height, sp.rms / std::sqrt(cells));
     ropt.sigma_tilt = std::max(opt.support_sigma_tilt, sp.rms / (spread * std::sqrt(cells)));
+    ropt.surface_inset = opt.surface_inset;
   }
   const RefineResult fine = refine_ceres(fit_map, model, best.icp.base_from_map * map_in_plane, ropt);
   progress(0.95);
   res.base_from_map = fine.base_from_map;
   res.covariance = fine.covariance;
+  res.inset = fine.inset;
   if (opt.map_error > 0) {
     // The map's own error moves robot and surroundings together; no residual shows it. Per axis, an RMS of
     // map_error over three axes; the rotation it brings, that error across the robot's reach.
