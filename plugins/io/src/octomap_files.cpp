@@ -6,6 +6,7 @@
 
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 #include "file_buffer.hpp"
 #include "formats.hpp"
@@ -18,6 +19,7 @@ struct TreeHeader {
   std::string id;
   std::uint64_t size = 0;
   double res = 0;
+  std::size_t data_offset = 0;  // the first byte after the 'data' line
 };
 
 // Both formats start with text lines up to "data"; reading them here gives line-numbered errors that
@@ -40,6 +42,7 @@ TreeHeader parse_header(const FileBuffer& f, bool binary) {
       if (h.id.empty() && !binary) fail_line(file, n, "no 'id' line before 'data'");
       if (!have_size) fail_line(file, n, "no 'size' line before 'data'");
       if (!have_res) fail_line(file, n, "no 'res' line before 'data'");
+      h.data_offset = static_cast<std::size_t>(lines.position() - f.data());
       return h;
     }
     if (!t.next(val)) fail_line(file, n, fmt::format("'{}' has no value", key));
@@ -64,6 +67,35 @@ std::string pick(const std::filesystem::path& path, const std::string& format) {
   fail(path.string(), fmt::format("cannot tell the OctoMap format from the extension '.{}' (.bt or .ot); set `format`", e));
 }
 
+// The node stream of an .ot OcTree, as liboctomap's writeNodesRecurs lays it out: each node its 4-byte value,
+// then a byte whose bits name its children, which follow in order. liboctomap's reader recurses on those bits
+// with no depth bound and no check of the stream, so a cut or forged file can recurse until the stack ends
+// (ASan found it on a file cut in half). Walked here first, with an explicit stack bounded by the 16 levels.
+void check_ot_nodes(const FileBuffer& f, std::size_t offset, std::uint64_t declared) {
+  const char* p = f.data() + offset;
+  const char* end = f.data() + f.size();
+  if (declared == 0) return;
+  std::uint64_t nodes = 0;
+  std::vector<int> pending{1};  // children still to read, per level from the root
+  while (!pending.empty()) {
+    if (pending.back() == 0) {
+      pending.pop_back();
+      continue;
+    }
+    --pending.back();
+    if (end - p < 5)
+      fail(f.name(), fmt::format("truncated: header says {} nodes, the data ends after {}", declared, nodes));
+    p += 4;
+    const auto children = static_cast<unsigned char>(*p++);
+    if (++nodes > declared)
+      fail(f.name(), fmt::format("header says {} nodes, the data holds more", declared));
+    if (children == 0) continue;
+    if (pending.size() > 16)
+      fail(f.name(), fmt::format("node {} has children below an OcTree's 16 levels", nodes));
+    pending.push_back(__builtin_popcount(children));
+  }
+}
+
 }  // namespace
 
 std::shared_ptr<octomap::OcTree> read_octomap(const std::filesystem::path& path, const std::string& format) {
@@ -74,6 +106,7 @@ std::shared_ptr<octomap::OcTree> read_octomap(const std::filesystem::path& path,
   {
     FileBuffer f(path);
     h = parse_header(f, binary);
+    if (!binary && (h.id.empty() || h.id == "OcTree")) check_ot_nodes(f, h.data_offset, h.size);
   }
   if (!h.id.empty() && h.id != "OcTree")
     fail(path.string(), fmt::format("holds an octomap::{}, not an OcTree", h.id));

@@ -111,4 +111,12 @@ TEST(Octomap, DamagedFilesAreErrors) {
   EXPECT_EQ(error_of(dir / "c.ot"), (dir / "c.ot").string() + ": holds an octomap::ColorOcTree, not an OcTree");
   write_bytes(dir / "p.bt", "PCD\n");
   EXPECT_NE(error_of(dir / "p.bt").find(": line 1: not an OctoMap .bt file"), std::string::npos);
+  // A chain of nodes each naming one child, 40 deep: liboctomap's reader would recurse on it without a bound.
+  std::string chain = "# Octomap OcTree file\nid OcTree\nsize 40\nres 0.1\ndata\n";
+  for (int i = 0; i < 40; ++i) chain += std::string("\0\0\0\0\x01", 5);
+  write_bytes(dir / "deep.ot", chain);
+  EXPECT_EQ(error_of(dir / "deep.ot"), (dir / "deep.ot").string() + ": node 17 has children below an OcTree's 16 levels");
+  write_bytes(dir / "more.ot", "# Octomap OcTree file\nid OcTree\nsize 1\nres 0.1\ndata\n" +
+                                   std::string("\0\0\0\0\x01\0\0\0\0\0", 10));
+  EXPECT_EQ(error_of(dir / "more.ot"), (dir / "more.ot").string() + ": header says 1 nodes, the data holds more");
 }

@@ -36,7 +36,8 @@ octomap::OcTreeKey min_corner(const octomap::OcTreeKey& k, unsigned depth, unsig
 octomap::OcTreeKey to_out_key(const Cell& c, int shift) {
   octomap::OcTreeKey k;
   for (int i = 0; i < 3; ++i) {
-    long v = (long(c[i]) << shift) + 32768;
+    // A product, not a shift: shifting a negative cell index left is undefined before C++20 (UBSan).
+    long v = long(c[i]) * (1L << shift) + 32768;
     if (v < 0 || v > 65535)
       throw Error("occupancy.pad: the padded map leaves OctoMap's key range; use fewer levels or a smaller map");
     k[i] = octomap::key_type(v);
