@@ -4,6 +4,7 @@
 #include <fstream>
 #include <optional>
 #include <regex>
+#include <system_error>
 #include <set>
 #include <sstream>
 
@@ -166,12 +167,18 @@ class Loader {
         const auto [incv, incdir] = substitute(inc, scope, dir);
         fs::path sub = incv.IsScalar() ? fs::path(incv.Scalar()) : fs::path();
         if (sub.is_relative()) sub = incdir / sub;
-        if (!fs::exists(sub)) {
-          diag_.error(location(fname, inc), "included graph '" + sub.lexically_normal().string() + "' does not exist");
+        // The error_code overload: a name the file system refuses (too long, say) must be this error, not an
+        // uncaught filesystem_error (fuzz_graph found one).
+        std::error_code ec;
+        const fs::file_status st = fs::status(sub, ec);
+        if (!fs::exists(st)) {
+          const bool missing = !ec || ec == std::errc::no_such_file_or_directory || ec == std::errc::not_a_directory;
+          diag_.error(location(fname, inc), "included graph '" + sub.lexically_normal().string() + "' " +
+                                                (missing ? std::string("does not exist") : "cannot be opened: " + ec.message()));
           continue;
         }
         // A folder opens as a stream and fails only when read, past the YAML parser's own errors (fuzz_graph).
-        if (!fs::is_regular_file(sub)) {
+        if (!fs::is_regular_file(st)) {
           diag_.error(location(fname, inc), "included graph '" + sub.lexically_normal().string() + "' is not a file");
           continue;
         }
