@@ -16,6 +16,14 @@ std::string extension_of(const std::filesystem::path& path) {
   return e;
 }
 
+std::string resolve_format(const std::filesystem::path& path, const std::string& format,
+                           std::initializer_list<const char*> known) {
+  const std::string f = format == "auto" ? extension_of(path) : format;
+  for (const char* k : known)
+    if (f == k) return f;
+  return "";
+}
+
 namespace {
 
 std::string resolve(const std::filesystem::path& path, const std::string& format,

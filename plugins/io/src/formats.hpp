@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <initializer_list>
 #include <memory>
 #include <string>
 
@@ -69,5 +70,9 @@ void write_stl(const TriangleMesh& mesh, const std::filesystem::path& path, cons
 
 // Lower-case extension without the dot ("pcd"); "" when there is none.
 std::string extension_of(const std::filesystem::path& path);
+
+// A writer's `format` parameter: the format, or for "auto" the path's extension; "" unless it is one of `known`.
+std::string resolve_format(const std::filesystem::path& path, const std::string& format,
+                           std::initializer_list<const char*> known);
 
 }  // namespace cellmap::io

@@ -30,8 +30,7 @@ void WriteCloudNode::params(ParamBinder& b) {
 }
 
 std::string WriteCloudNode::resolved_format() const {
-  const std::string f = format_ == "auto" ? extension_of(path_) : format_;
-  return f == "pcd" || f == "ply" || f == "xyz" ? f : "";
+  return resolve_format(path_, format_, {"pcd", "ply", "xyz"});
 }
 
 void WriteCloudNode::initialize() { format_ = resolved_format(); }

@@ -21,8 +21,7 @@ void WriteMeshNode::params(ParamBinder& b) {
 }
 
 std::string WriteMeshNode::resolved_format() const {
-  const std::string f = format_ == "auto" ? extension_of(path_) : format_;
-  return f == "obj" || f == "ply" || f == "stl" ? f : "";
+  return resolve_format(path_, format_, {"obj", "ply", "stl"});
 }
 
 void WriteMeshNode::initialize() { format_ = resolved_format(); }

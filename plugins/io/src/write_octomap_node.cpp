@@ -22,8 +22,7 @@ void WriteOctomapNode::params(ParamBinder& b) {
 }
 
 std::string WriteOctomapNode::resolved_format() const {
-  const std::string f = format_ == "auto" ? extension_of(path_) : format_;
-  return f == "bt" || f == "ot" ? f : "";
+  return resolve_format(path_, format_, {"bt", "ot"});
 }
 
 void WriteOctomapNode::initialize() { format_ = resolved_format(); }
