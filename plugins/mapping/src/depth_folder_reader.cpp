@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <cstdint>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -22,10 +23,18 @@ PinholeIntrinsics read_open3d_intrinsics(const std::filesystem::path& file) {
   } catch (const nlohmann::json::exception& e) {
     throw Error(fmt::format("{}: not JSON: {}", what, e.what()));
   }
+  // get<int>() casts a JSON float such as 1e30 to int, which is undefined (fuzz_pinhole_json): a size must be a
+  // whole number that fits before it is converted.
+  const auto size = [&](const char* key) {
+    const auto& v = j.at(key);
+    if (!v.is_number_integer() || v.get<std::int64_t>() > (1 << 20))
+      throw Error(fmt::format("{}: {} must be a whole number of pixels, got {}", what, key, v.dump()));
+    return static_cast<int>(v.get<std::int64_t>());
+  };
   PinholeIntrinsics k;
   try {
-    k.width = j.at("width").get<int>();
-    k.height = j.at("height").get<int>();
+    k.width = size("width");
+    k.height = size("height");
     const auto m = j.at("intrinsic_matrix").get<std::vector<double>>();
     if (m.size() != 9) throw Error(fmt::format("{}: intrinsic_matrix has {} values, expected 9", what, m.size()));
     k.camera = {m[0], m[4], m[6], m[7]};

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 
+#include "cellmap/error.hpp"
 #include "depth_folder_reader.hpp"
 #include "depth_fusion.hpp"
 #include "image_io.hpp"
@@ -86,6 +87,19 @@ TEST(DepthFolderReader, RedwoodIntrinsicsJsonAndTrajectory) {
   // Pixel (319.5, 239.5) is the principal point of camera_primesense.json: its ray is the optical axis.
   EXPECT_NEAR(seq->rays[240 * 640 + 320].x(), 0.5 / 525.0, 1e-7);
   EXPECT_NEAR(seq->frames[2].camera_to_world.translation().z(), 2.1247894438735306, 1e-12);
+}
+
+TEST(DepthFolderReader, IntrinsicsSizeThatIsNotAWholeNumberIsAnError) {
+  // fuzz_pinhole_json: a width of 1e30 was cast to int (undefined behaviour) before the plausibility check.
+  const fs::path dir = test::fresh_dir("intrinsics_float");
+  const fs::path f = dir / "camera.json";
+  test::write_text(f, R"({"width": 1e30, "height": 480, "intrinsic_matrix": [525,0,0,0,525,0,319.5,239.5,1]})");
+  try {
+    read_open3d_intrinsics(f);
+    FAIL() << "accepted a width of 1e30";
+  } catch (const cellmap::Error& e) {
+    EXPECT_EQ(std::string(e.what()), f.string() + ": width must be a whole number of pixels, got 1e+30");
+  }
 }
 
 TEST(DepthFolderReader, SevenScenesLayoutGivesTheSameFrames) {
