@@ -5,6 +5,9 @@
 #include <unistd.h>
 
 #include <csignal>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -145,7 +148,17 @@ int main(int argc, char** argv) {
   // The editor re-runs a few short nodes per save. OpenMP's default lets each idle worker spin for a while
   // after a parallel region: on 2 shared cores that spinning took a third of a save's CPU samples from the
   // nodes still to run. libgomp reads this when the first plugin that uses it is loaded, below.
-  if (serve->parsed()) setenv("OMP_WAIT_POLICY", "passive", 0);
+  if (serve->parsed()) {
+    setenv("OMP_WAIT_POLICY", "passive", 0);
+#ifdef __GLIBC__
+    // Each save re-runs the same nodes on trees and clouds of the same sizes. With glibc's defaults their blocks
+    // go back to the kernel after every run (large ones are mmap'd, the heap's top is trimmed) and are faulted in
+    // again by the next: page faults and fresh mallocs were a fifth of a save's CPU (60 ms instead of 80 ms per
+    // save on the demo cell). The process holds its graph's cache anyway; keeping its peak heap is the cost.
+    mallopt(M_MMAP_THRESHOLD, 1 << 30);
+    mallopt(M_TRIM_THRESHOLD, 1 << 30);
+#endif
+  }
   Engine engine(cellmap::engine::plugin_search_path(explicit_dirs));
   if (!plugins->parsed())
     for (const auto& w : engine.load_warnings()) spdlog::warn("{}", w);

@@ -12,10 +12,6 @@
 
 namespace fs = std::filesystem;
 
-namespace cellmap::engine {
-extern std::atomic<bool> g_cancel;
-}
-
 namespace cellmap::serve {
 
 void add_serve_options(CLI::App& cmd, ServeOptions& opt) {
@@ -67,10 +63,10 @@ int serve(engine::Engine& engine, const engine::RunRequest& req, const ServeOpti
   for (const auto* f : {&session.files().edits, &session.files().zones, &session.files().seed})
     if (!f->empty()) std::cout << f->string() << " ";
   std::cout << "\n" << std::flush;
-  // SIGINT sets g_cancel (the runner's handler); stop serving then.
+  // SIGINT asks the engine to cancel (the runner's handler); stop serving then.
   std::atomic<bool> done{false};
   std::thread watcher([&] {
-    while (!engine::g_cancel.load() && !done.load()) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    while (!engine::cancel_requested() && !done.load()) std::this_thread::sleep_for(std::chrono::milliseconds(100));
     session.stop();
     http.stop();
   });

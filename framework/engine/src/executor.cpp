@@ -19,6 +19,7 @@ namespace cellmap::engine {
 std::atomic<bool> g_cancel{false};
 
 bool request_cancel() noexcept { return g_cancel.exchange(true); }
+bool cancel_requested() noexcept { return g_cancel.load(); }
 
 namespace {
 

@@ -69,6 +69,8 @@ std::map<std::string, ParamValue> convert_params(const NodeSpec& spec, const std
 // Asks the running nodes to stop (Context::cancelled turns true). Async-signal-safe, for a SIGINT handler;
 // returns whether a cancel had already been asked for.
 bool request_cancel() noexcept;
+// Whether a cancel has been asked for (by request_cancel): for a long-lived command that outlives one run.
+bool cancel_requested() noexcept;
 
 // The runner's whole behaviour behind its command line: one Engine per process.
 class Engine {
