@@ -49,6 +49,10 @@ test('1: the page loads without a console error and shows the voxels where the c
   const above = await page.evaluate(() => window.cellmap.project(0.5, 0.25, 1.5));
   assert.ok(!warm(await pixels(page, above.x, above.y, 2)), 'voxel colour in the free space above the cuboid');
   await page.click('#show-zones');
+  // Every tool is on screen without scrolling the toolbar (at this 1200 px window the layer switches once
+  // pushed it wider than the window; they are in the side panel now).
+  const bar = await page.$eval('#toolbar', (t) => ({ scroll: t.scrollWidth, width: t.clientWidth }));
+  assert.ok(bar.scroll <= bar.width, `the toolbar is ${bar.scroll} px wide in ${bar.width} px`);
 });
 
 const cellCentre = [0.325, -0.475, 0.925];  // a free 5 cm cell beside the table, at table height

@@ -72,7 +72,7 @@ struct Reader {
   std::vector<T> vec() {
     const std::size_t n = count(sizeof(T));
     std::vector<T> v(n);
-    std::memcpy(v.data(), b.data() + p, n * sizeof(T));
+    if (n) std::memcpy(v.data(), b.data() + p, n * sizeof(T));  // an empty vector's data() may be null
     p += n * sizeof(T);
     return v;
   }

@@ -122,7 +122,9 @@ std::uint64_t copy_within(octomap::OcTree& out, const octomap::point3d& c, doubl
   }
   if (near2 > r2) return std::uint64_t(1) << (3 * (D - depth));
   if (far2 <= r2 || depth == D) {
-    set_node(out, out.coordToKey(c, depth), depth, log_odds);
+    // Not coordToKey(c, depth): it shifts the signed cell index left, undefined for negative coordinates before
+    // C++20 (UBSan, the ray-cast pipeline fixture); the unsigned key adjusted to the depth is the same key.
+    set_node(out, out.adjustKeyAtDepth(out.coordToKey(c), depth), depth, log_odds);
     return 0;
   }
   std::uint64_t dropped = 0;
