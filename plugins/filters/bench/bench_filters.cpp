@@ -157,8 +157,11 @@ double median(std::vector<double> v) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const auto reg = [](const char* name, void (*fn)(benchmark::State&)) {
-    benchmark::RegisterBenchmark(name, fn)->Iterations(1)->Repetitions(3)->Unit(benchmark::kMillisecond)->UseRealTime();
+  // CELLMAP_BENCH_REPS: more repetitions for steadier medians on a loaded machine.
+  const char* reps_env = std::getenv("CELLMAP_BENCH_REPS");
+  const int reps = reps_env ? std::max(1, std::atoi(reps_env)) : 3;
+  const auto reg = [reps](const char* name, void (*fn)(benchmark::State&)) {
+    benchmark::RegisterBenchmark(name, fn)->Iterations(1)->Repetitions(reps)->Unit(benchmark::kMillisecond)->UseRealTime();
   };
   reg("voxel/ours", voxel_ours);
   reg("voxel/pcl", voxel_pcl);
@@ -177,8 +180,8 @@ int main(int argc, char** argv) {
   data();
   Collector rep;
   benchmark::RunSpecifiedBenchmarks(&rep);
-  std::printf("\n%zu points, %d threads for every library that has them; medians of 3 single runs\n",
-              data().ours.size(), kThreads);
+  std::printf("\n%zu points, %d threads for every library that has them; medians of %d single runs\n",
+              data().ours.size(), kThreads, reps);
   std::printf("%-8s %10s %10s %10s %18s\n", "filter", "ours s", "pcl s", "open3d s", "peer / ours");
   for (const char* f : {"voxel", "radius", "mls", "plane"}) {
     const auto get = [&](const char* who) {

@@ -2,11 +2,13 @@
 
 #include <cmath>
 #include <limits>
+#include <type_traits>
 
 #include <fmt/format.h>
 
 #include "cellmap/error.hpp"
 #include "radix_sort.hpp"
+#include "scratch.hpp"
 
 namespace cellmap::filters {
 namespace {
@@ -14,21 +16,20 @@ namespace {
 constexpr std::uint64_t kEmpty = std::numeric_limits<std::uint64_t>::max();
 
 // Narrow keys halve the sort's memory traffic: most clouds need fewer than 2^32 cells.
-template <class Key, class KeyOf>
+template <class Traits, class KeyOf>
 void sort_into(std::size_t n, const KeyOf& key_of, int bits, int threads, std::vector<std::uint32_t>& order,
                std::vector<std::uint32_t>& start, std::vector<std::uint64_t>& cell_key) {
-  std::vector<Key> keys(n);
-  order.resize(n);
+  using Item = std::conditional_t<std::is_same_v<Traits, PackedItem>, std::uint64_t, WideItem>;
+  Scratch<Item> a, b;
+  const auto make = [&](std::size_t i) { return Traits::make(key_of(i), static_cast<std::uint32_t>(i)); };
+  const Item* it = radix_sort_made<Traits>(n, bits, threads, make, a, b);
+  resize_huge(order, n);
 #pragma omp parallel for num_threads(threads) schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    keys[i] = static_cast<Key>(key_of(i));
-    order[i] = static_cast<std::uint32_t>(i);
-  }
-  radix_sort(keys, order, bits, threads);
+  for (std::size_t i = 0; i < n; ++i) order[i] = Traits::index(it[i]);
   for (std::size_t i = 0; i < n; ++i)
-    if (i == 0 || keys[i] != keys[i - 1]) {
+    if (i == 0 || Traits::key(it[i]) != Traits::key(it[i - 1])) {
       start.push_back(static_cast<std::uint32_t>(i));
-      cell_key.push_back(keys[i]);
+      cell_key.push_back(Traits::key(it[i]));
     }
   start.push_back(static_cast<std::uint32_t>(n));
 }
@@ -63,13 +64,18 @@ CellGrid::CellGrid(const std::vector<Eigen::Vector3f>& points, double cell, int 
   const int bits = bits_for(total);
   const auto key_of = [&](std::size_t i) { return linear(coords_of(points[i])); };
   if (bits <= 32)
-    sort_into<std::uint32_t>(n, key_of, bits, threads, order_, start_, cell_key_);
+    sort_into<PackedItem>(n, key_of, bits, threads, order_, start_, cell_key_);
   else
-    sort_into<std::uint64_t>(n, key_of, bits, threads, order_, start_, cell_key_);
+    sort_into<WideItem>(n, key_of, bits, threads, order_, start_, cell_key_);
 
-  sorted_.resize(n);
+  // The input order is random with respect to cells: prefetching a little ahead keeps several misses in flight.
+  constexpr std::size_t kPrefetch = 24;
+  resize_huge(sorted_, n);
 #pragma omp parallel for num_threads(threads) schedule(static)
-  for (std::size_t i = 0; i < n; ++i) sorted_[i] = points[order_[i]];
+  for (std::size_t i = 0; i < n; ++i) {
+    if (i + kPrefetch < n) __builtin_prefetch(&points[order_[i + kPrefetch]]);
+    sorted_[i] = points[order_[i]];
+  }
 
   std::size_t slots = 16;
   slot_shift_ = 60;

@@ -5,49 +5,98 @@
 
 #include <omp.h>
 
+#include "scratch.hpp"
+
 namespace cellmap::filters {
 
-// Stable LSD radix sort of keys (with a payload moved alongside) over their low `bits` bits, 11 bits a pass.
-// Chosen over std::sort because a voxel or cell key uses few bits: two or three linear passes beat n log n,
-// and the passes split evenly over threads.
-template <class Key, class Val>
-void radix_sort(std::vector<Key>& keys, std::vector<Val>& vals, int bits, int threads) {
-  constexpr int kDigit = 11;
-  constexpr std::size_t kBuckets = std::size_t(1) << kDigit;
-  const std::size_t n = keys.size();
-  if (n < 2 || bits <= 0) return;
+// Item types for radix_sort_made: a key of at most 32 bits and a 32-bit point index packed in one word (the key
+// above, so a pass moves 8 B per point with one write instead of two), or a wider key beside its index.
+struct PackedItem {
+  static std::uint64_t make(std::uint64_t key, std::uint32_t index) { return key << 32 | index; }
+  static std::uint64_t key(std::uint64_t item) { return item >> 32; }
+  static std::uint32_t index(std::uint64_t item) { return static_cast<std::uint32_t>(item); }
+};
+struct WideItem {
+  std::uint64_t k;
+  std::uint32_t i;
+  static WideItem make(std::uint64_t key, std::uint32_t index) { return {key, index}; }
+  static std::uint64_t key(const WideItem& item) { return item.k; }
+  static std::uint32_t index(const WideItem& item) { return item.i; }
+};
+
+// Stable LSD radix sort of the n items make(i), i = 0..n-1, by the low `bits` bits of Traits::key(item): equal keys
+// keep index order. Chosen over std::sort because a voxel or cell key uses few bits: the digit width is chosen
+// from them (26 bits, a 1 cm grid over a 5 x 4 x 2.6 m room, are two passes of 13 bits, not three of 11), and the
+// passes split evenly over threads. Each thread counts the next pass's digits while it scatters, per chunk the
+// item lands in, so a pass is one read and one write of the items and one barrier (on a loaded machine every
+// barrier can wait for a descheduled thread). Returns the sorted items, in `a` or `b` (both are sized n here).
+template <class Traits, class Item, class Make>
+const Item* radix_sort_made(std::size_t n, int bits, int threads, const Make& make, Scratch<Item>& a,
+                            Scratch<Item>& b) {
+  constexpr int kMaxDigit = 13;
+  a = Scratch<Item>(n);
   threads = std::max(1, std::min<int>(threads, static_cast<int>(n / 65536) + 1));
-  std::vector<Key> k2(n);
-  std::vector<Val> v2(n);
-  std::vector<std::size_t> hist(kBuckets * threads);
-  for (int shift = 0; shift < bits; shift += kDigit) {
-    std::fill(hist.begin(), hist.end(), 0);
+  const int passes = bits <= 0 || n < 2 ? 0 : (bits + kMaxDigit - 1) / kMaxDigit;
+  if (passes == 0) {
+#pragma omp parallel for num_threads(threads) schedule(static)
+    for (std::size_t i = 0; i < n; ++i) a[i] = make(i);
+    return a.data();
+  }
+  b = Scratch<Item>(n);
+  const int digit = (bits + passes - 1) / passes;
+  const std::size_t buckets = std::size_t(1) << digit, mask = buckets - 1;
+  const auto T = static_cast<std::size_t>(threads);
+  // count[parity][s][u][k]: items thread s put into chunk u whose digit of the coming pass is k.
+  std::vector<std::uint32_t> count(2 * T * T * buckets, 0);
+  const auto cnt = [&](int parity, std::size_t s, std::size_t u) { return &count[((parity * T + s) * T + u) * buckets]; };
+  std::vector<std::size_t> bound(T + 1);
+  for (std::size_t u = 0; u <= T; ++u) bound[u] = n * u / T;
+  const Item* result = nullptr;
 #pragma omp parallel num_threads(threads)
+  {
+    const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
+    const std::size_t lo = bound[t], hi = bound[t + 1];
+    Item* src = a.data();
+    Item* dst = b.data();
     {
-      const int t = omp_get_thread_num();
-      const std::size_t lo = n * t / threads, hi = n * (t + 1) / threads;
-      std::size_t* h = &hist[kBuckets * t];
-      for (std::size_t i = lo; i < hi; ++i) ++h[(keys[i] >> shift) & (kBuckets - 1)];
-#pragma omp barrier
-#pragma omp single
-      {
-        std::size_t sum = 0;
-        for (std::size_t b = 0; b < kBuckets; ++b)
-          for (int u = 0; u < threads; ++u) {
-            const std::size_t c = hist[kBuckets * u + b];
-            hist[kBuckets * u + b] = sum;
-            sum += c;
-          }
-      }
+      std::uint32_t* h = cnt(0, t, t);
       for (std::size_t i = lo; i < hi; ++i) {
-        const std::size_t pos = h[(keys[i] >> shift) & (kBuckets - 1)]++;
-        k2[pos] = keys[i];
-        v2[pos] = vals[i];
+        const Item it = make(i);
+        src[i] = it;
+        ++h[Traits::key(it) & mask];
       }
     }
-    keys.swap(k2);
-    vals.swap(v2);
+    std::vector<std::uint32_t> off(buckets);
+    for (int p = 0; p < passes; ++p) {
+      const int shift = p * digit, par = p & 1;
+      const bool more = p + 1 < passes;
+#pragma omp barrier
+      // This thread's first position per digit: all items of smaller digits, then those of its own digit in the
+      // chunks before its own.
+      std::uint32_t sum = 0;
+      for (std::size_t k = 0; k < buckets; ++k)
+        for (std::size_t u = 0; u < T; ++u) {
+          if (u == t) off[k] = sum;
+          for (std::size_t s2 = 0; s2 < T; ++s2) sum += cnt(par, s2, u)[k];
+        }
+      if (more) std::fill(cnt(par ^ 1, t, 0), cnt(par ^ 1, t, 0) + T * buckets, 0);
+      std::uint32_t* next = cnt(par ^ 1, t, 0);
+      for (std::size_t i = lo; i < hi; ++i) {
+        const Item it = src[i];
+        const std::size_t pos = off[(Traits::key(it) >> shift) & mask]++;
+        dst[pos] = it;
+        if (more) {
+          std::size_t u = 0;
+          while (u + 1 < T && pos >= bound[u + 1]) ++u;
+          ++next[u * buckets + ((Traits::key(it) >> (shift + digit)) & mask)];
+        }
+      }
+      std::swap(src, dst);
+    }
+#pragma omp barrier
+    if (t == 0) result = src;
   }
+  return result;
 }
 
 inline int bits_for(unsigned __int128 count) {
