@@ -57,6 +57,9 @@ const Data& data() {
 void voxel_ours(benchmark::State& s) {
   for (auto _ : s) s.counters["out"] = voxel_grid(data().ours, {0.01, false, 1, kThreads}).size();
 }
+void voxel_ours1(benchmark::State& s) {
+  for (auto _ : s) s.counters["out"] = voxel_grid(data().ours, {0.01, false, 1, 1}).size();
+}
 void voxel_pcl(benchmark::State& s) {
   for (auto _ : s) {
     pcl::VoxelGrid<pcl::PointXYZ> vg;
@@ -86,6 +89,9 @@ void radius_pcl(benchmark::State& s) {
 }
 void mls_ours(benchmark::State& s) {
   for (auto _ : s) s.counters["out"] = mls_smooth(data().ours, {0.03, 2, false, kThreads}).cloud.size();
+}
+void mls_ours1(benchmark::State& s) {
+  for (auto _ : s) s.counters["out"] = mls_smooth(data().ours, {0.03, 2, false, 1}).cloud.size();
 }
 void mls_pcl(benchmark::State& s) {
   for (auto _ : s) {
@@ -164,10 +170,12 @@ int main(int argc, char** argv) {
     benchmark::RegisterBenchmark(name, fn)->Iterations(1)->Repetitions(reps)->Unit(benchmark::kMillisecond)->UseRealTime();
   };
   reg("voxel/ours", voxel_ours);
+  reg("voxel/ours1", voxel_ours1);
   reg("voxel/pcl", voxel_pcl);
   reg("radius/ours", radius_ours);
   reg("radius/pcl", radius_pcl);
   reg("mls/ours", mls_ours);
+  reg("mls/ours1", mls_ours1);
   reg("mls/pcl", mls_pcl);
   reg("plane/ours", plane_ours);
   reg("plane/pcl", plane_pcl);
@@ -182,15 +190,18 @@ int main(int argc, char** argv) {
   benchmark::RunSpecifiedBenchmarks(&rep);
   std::printf("\n%zu points, %d threads for every library that has them; medians of %d single runs\n",
               data().ours.size(), kThreads, reps);
-  std::printf("%-8s %10s %10s %10s %18s\n", "filter", "ours s", "pcl s", "open3d s", "peer / ours");
+  // "ours 1t": our filter on one thread (voxel grid and MLS), against the same peers.
+  std::printf("%-8s %10s %10s %10s %18s %10s %14s\n", "filter", "ours s", "pcl s", "open3d s", "peer / ours", "ours 1t s",
+              "peer / ours 1t");
   for (const char* f : {"voxel", "radius", "mls", "plane"}) {
     const auto get = [&](const char* who) {
       auto it = rep.seconds.find(std::string(f) + "/" + who);
       return it == rep.seconds.end() ? NAN : median(it->second);
     };
-    const double ours = get("ours"), pcl = get("pcl"), o3d = get("open3d");
+    const double ours = get("ours"), ours1 = get("ours1"), pcl = get("pcl"), o3d = get("open3d");
     const double peer = std::isnan(o3d) ? pcl : std::isnan(pcl) ? o3d : std::min(pcl, o3d);
-    std::printf("%-8s %10.3f %10.3f %10.3f %17.1fx\n", f, ours, pcl, o3d, peer / ours);
+    std::printf("%-8s %10.3f %10.3f %10.3f %17.1fx %10.3f %13.1fx\n", f, ours, pcl, o3d, peer / ours, ours1,
+                peer / ours1);
   }
   return 0;
 }

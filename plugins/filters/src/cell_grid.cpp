@@ -1,5 +1,6 @@
 #include "cell_grid.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <type_traits>
@@ -80,8 +81,9 @@ CellGrid::CellGrid(const std::vector<Eigen::Vector3f>& points, double cell, int 
   std::size_t slots = 16;
   slot_shift_ = 60;
   while (slots < 2 * cell_key_.size()) { slots *= 2; --slot_shift_; }
-  slot_key_.assign(slots, kEmpty);
-  slot_cell_.assign(slots, 0);
+  resize_huge(slot_key_, slots);
+  std::fill(slot_key_.begin(), slot_key_.end(), kEmpty);
+  resize_huge(slot_cell_, slots);
   for (std::size_t c = 0; c < cell_key_.size(); ++c) {
     std::size_t s = (cell_key_[c] * 0x9E3779B97F4A7C15ull) >> slot_shift_;
     while (slot_key_[s] != kEmpty) s = (s + 1) & (slots - 1);
@@ -107,6 +109,10 @@ CellGrid::Coords CellGrid::coords_of_cell(std::size_t c) const {
   k[1] = static_cast<std::int64_t>(key % dim_[1]);
   k[2] = static_cast<std::int64_t>(key / dim_[1]);
   return k;
+}
+
+std::size_t CellGrid::lower_bound(std::uint64_t key) const {
+  return static_cast<std::size_t>(std::lower_bound(cell_key_.begin(), cell_key_.end(), key) - cell_key_.begin());
 }
 
 std::int64_t CellGrid::find(const Coords& k) const {

@@ -28,6 +28,13 @@ class CellGrid {
   Coords coords_of(const Eigen::Vector3f& p) const;
   // The cell at these coordinates, or -1 when it holds no point.
   std::int64_t find(const Coords& k) const;
+  // Cells are numbered in the order of their linear key x + dim_x (y + dim_y z): the cells of one row (y, z) at
+  // x-1, x, x+1 are consecutive, so a sweep in cell order can find them with pointers that only move forward.
+  std::uint64_t key(std::size_t c) const { return cell_key_[c]; }
+  std::uint64_t key_of(const Coords& k) const { return linear(k); }
+  const std::array<std::uint64_t, 3>& dims() const { return dim_; }
+  // The first cell whose key is at least `key` (cells() when none is).
+  std::size_t lower_bound(std::uint64_t key) const;
   // World coordinate of the low corner of cell coordinate k along `axis`.
   double corner(int axis, std::int64_t k) const { return (static_cast<double>(lo_[axis] + k)) * cell_; }
 

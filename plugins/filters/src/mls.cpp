@@ -9,6 +9,7 @@
 
 #include "cell_grid.hpp"
 #include "pcl_distance.hpp"
+#include "scratch.hpp"
 
 namespace cellmap::filters {
 namespace {
@@ -17,6 +18,43 @@ struct Fit {
   Eigen::Vector3d point, normal;
   bool polynomial;
 };
+
+// A x = b for symmetric positive definite A by Cholesky (A = L L^T), written out for a compile-time size: Eigen's
+// LLT on a fixed 6x6 spent more in its blocked loop structure than in the 91 flops of the factorisation. A
+// pivot that is not positive (neighbours on a line: the moments are singular) gives NaN, and the point goes
+// onto the plane.
+template <int N>
+Eigen::Matrix<double, N, 1> solve_spd(const Eigen::Matrix<double, N, N>& A, const Eigen::Matrix<double, N, 1>& b) {
+  double L[N][N];
+  double inv_diag[N];
+#pragma GCC unroll 21
+  for (int k = 0; k < N; ++k) {
+    double d = A(k, k);
+    for (int j = 0; j < k; ++j) d -= L[k][j] * L[k][j];
+    if (!(d > 0)) return Eigen::Matrix<double, N, 1>::Constant(NAN);
+    const double lkk = std::sqrt(d);
+    inv_diag[k] = 1.0 / lkk;
+    L[k][k] = lkk;
+    for (int i = k + 1; i < N; ++i) {
+      double x = A(i, k);
+      for (int j = 0; j < k; ++j) x -= L[i][j] * L[k][j];
+      L[i][k] = x * inv_diag[k];
+    }
+  }
+  double y[N];
+  for (int i = 0; i < N; ++i) {
+    double x = b[i];
+    for (int j = 0; j < i; ++j) x -= L[i][j] * y[j];
+    y[i] = x * inv_diag[i];
+  }
+  Eigen::Matrix<double, N, 1> r;
+  for (int i = N - 1; i >= 0; --i) {
+    double x = y[i];
+    for (int j = i + 1; j < N; ++j) x -= L[j][i] * r[j];
+    r[i] = x * inv_diag[i];
+  }
+  return r;
+}
 
 // The weighted polynomial fit about `mean` on the plane (u, v, n), for a compile-time order: the normal
 // equations are fixed-size, so Eigen's LLT and the moment loops unroll (a dynamic 21x21 maximum cost more in
@@ -64,7 +102,7 @@ Fit fit_polynomial(const std::vector<Eigen::Vector3d>& d0, const Eigen::Vector3d
     rv[x] = rhs[ta[x]][tb[x]];
     for (int y = 0; y < nc; ++y) A(x, y) = mom[ta[x] + ta[y]][tb[x] + tb[y]];
   }
-  const Eigen::Matrix<double, nc, 1> cf = A.llt().solve(rv);
+  const Eigen::Matrix<double, nc, 1> cf = solve_spd<nc>(A, rv);
   if (!std::isfinite(cf[0])) return {mean, n, false};
   Eigen::Vector3d normal = n - cf[Order + 1] * u_axis - cf[1] * v_axis;
   return {mean + cf[0] * n, normal.normalized(), true};
@@ -72,15 +110,15 @@ Fit fit_polynomial(const std::vector<Eigen::Vector3d>& d0, const Eigen::Vector3d
 
 // PCL's MLSResult::computeMLSSurface + projectQueryPoint(SIMPLE) for one point and its neighbours. `d0` is
 // scratch space.
-Fit fit_point(const Eigen::Vector3f& query, const std::vector<Eigen::Vector3f>& nb, double r2, int order,
+Fit fit_point(const Eigen::Vector3f& query, const Eigen::Vector3f* nb, std::size_t count, double r2, int order,
               std::vector<Eigen::Vector3d>& d0) {
   const Eigen::Vector3d q0 = query.cast<double>();
-  const double m = static_cast<double>(nb.size());
+  const double m = static_cast<double>(count);
   // Sums about the query point: neighbours are within radius of it, so no cancellation.
-  d0.resize(nb.size());
+  d0.resize(count);
   Eigen::Vector3d s = Eigen::Vector3d::Zero();
   Eigen::Matrix3d ss = Eigen::Matrix3d::Zero();
-  for (std::size_t i = 0; i < nb.size(); ++i) {
+  for (std::size_t i = 0; i < count; ++i) {
     const Eigen::Vector3d d = nb[i].cast<double>() - q0;
     d0[i] = d;
     s += d;
@@ -99,7 +137,7 @@ Fit fit_point(const Eigen::Vector3f& query, const std::vector<Eigen::Vector3f>& 
   const Eigen::Vector3d centroid = q0 + c;
   const Eigen::Vector3d mean = q0 - (q0 - centroid).dot(n) * n;
   const int nc = (order + 1) * (order + 2) / 2;
-  if (order < 2 || static_cast<int>(nb.size()) < nc) return {mean, n, false};
+  if (order < 2 || static_cast<int>(count) < nc) return {mean, n, false};
   switch (order) {
     case 2: return fit_polynomial<2>(d0, q0, mean, n, r2);
     case 3: return fit_polynomial<3>(d0, q0, mean, n, r2);
@@ -124,13 +162,20 @@ MlsOutput mls_smooth(const PointCloud& in, const MlsOptions& o, Phases* phases) 
   const auto& s = grid.sorted();
   const auto& order = grid.order();
 
-  std::vector<Eigen::Vector3f> pos(n), nrm(o.normals ? n : 0);
-  std::vector<std::uint8_t> state(n, 0);  // 0 dropped, 1 plane only, 2 polynomial
+  Scratch<Eigen::Vector3f> pos(n), nrm(o.normals ? n : 0);
+  Scratch<std::uint8_t> state(n);  // 0 dropped, 1 plane only, 2 polynomial
+  std::fill(state.data(), state.data() + n, 0);
   // A cell whose box is farther than radius from a point holds none of its neighbours; the slack covers the
   // float rounding of the neighbour test.
   const double prune = r2 * (1.0 + 1e-4);
   const double cell = grid.cell();
   begin_phase(phases, "fit");
+  const auto& dim = grid.dims();
+  const std::size_t cells = grid.cells();
+  // Cells in blocks swept in order: the 9 rows (dy, dz) around a cell are found by forward-moving pointers into
+  // the cell order (see CellGrid::key), not by 27 hash lookups, most of which miss.
+  constexpr std::size_t kBlock = 256;
+  const std::size_t blocks = (cells + kBlock - 1) / kBlock;
 #pragma omp parallel num_threads(threads)
   {
     struct Range {
@@ -140,47 +185,78 @@ MlsOutput mls_smooth(const PointCloud& in, const MlsOptions& o, Phases* phases) 
     std::vector<Range> around;
     std::vector<Eigen::Vector3f> nb;
     std::vector<Eigen::Vector3d> d0;
-#pragma omp for schedule(dynamic, 16)
-    for (std::size_t c = 0; c < grid.cells(); ++c) {
-      const auto k = grid.coords_of_cell(c);
-      around.clear();
-      for (int dz = -1; dz <= 1; ++dz)
-        for (int dy = -1; dy <= 1; ++dy)
-          for (int dx = -1; dx <= 1; ++dx) {
-            const CellGrid::Coords q{k[0] + dx, k[1] + dy, k[2] + dz};
-            const auto id = grid.find(q);
-            if (id >= 0)
-              around.push_back({grid.begin(id), grid.end(id),
-                                Eigen::Vector3d(grid.corner(0, q[0]), grid.corner(1, q[1]), grid.corner(2, q[2]))});
+#pragma omp for schedule(dynamic, 1)
+    for (std::size_t blk = 0; blk < blocks; ++blk) {
+      std::size_t row_at[9];
+      bool row_set[9] = {};
+      for (std::size_t c = blk * kBlock; c < std::min(cells, (blk + 1) * kBlock); ++c) {
+        const auto k = grid.coords_of_cell(c);
+        const std::uint64_t key = grid.key(c);
+        around.clear();
+        for (int r = 0; r < 9; ++r) {
+          const std::int64_t y = k[1] + r % 3 - 1, z = k[2] + r / 3 - 1;
+          if (y < 0 || z < 0 || static_cast<std::uint64_t>(y) >= dim[1] || static_cast<std::uint64_t>(z) >= dim[2])
+            continue;
+          const std::uint64_t row = grid.key_of({0, y, z});
+          const std::uint64_t lo = row + static_cast<std::uint64_t>(k[0] > 0 ? k[0] - 1 : 0);
+          const std::uint64_t hi = row + static_cast<std::uint64_t>(k[0]) + (static_cast<std::uint64_t>(k[0]) + 1 < dim[0]);
+          std::size_t& q = row_at[r];
+          if (!row_set[r]) {
+            q = grid.lower_bound(lo);
+            row_set[r] = true;
           }
-      for (std::uint32_t j = grid.begin(c); j < grid.end(c); ++j) {
-        const Eigen::Vector3f& p = s[j];
-        nb.clear();
-        for (const Range& r : around) {
-          if (box_sq_dist(p, r.lo, cell) > prune) continue;
-          for (std::uint32_t q = r.begin; q < r.end; ++q)
-            if (flann_sq_dist(p, s[q]) < r2f) nb.push_back(s[q]);
+          while (q < cells && grid.key(q) < lo) ++q;
+          for (std::size_t e = q; e < cells && grid.key(e) <= hi; ++e) {
+            const auto x = static_cast<std::int64_t>(grid.key(e) - row);
+            around.push_back({grid.begin(e), grid.end(e), Eigen::Vector3d(grid.corner(0, x), grid.corner(1, y), grid.corner(2, z))});
+          }
         }
-        if (nb.size() < 3) continue;
-        const Fit f = fit_point(p, nb, r2, o.order, d0);
-        const auto i = order[j];
-        pos[i] = f.point.cast<float>();
-        if (o.normals) nrm[i] = f.normal.cast<float>();
-        state[i] = f.polynomial ? 2 : 1;
+        for (std::uint32_t j = grid.begin(c); j < grid.end(c); ++j) {
+          const Eigen::Vector3f& p = s[j];
+          // Every candidate is written and the count advances only for a neighbour: about a third of the
+          // candidates are, so a branch would mispredict on most of them.
+          std::size_t found = 0;
+          for (const Range& rg : around) {
+            if (box_sq_dist(p, rg.lo, cell) > prune) continue;
+            if (nb.size() < found + (rg.end - rg.begin)) nb.resize(2 * (found + (rg.end - rg.begin)));
+            Eigen::Vector3f* out = nb.data();
+            for (std::uint32_t q = rg.begin; q < rg.end; ++q) {
+              out[found] = s[q];
+              found += flann_sq_dist(p, s[q]) < r2f;
+            }
+          }
+          if (found < 3) continue;
+          const Fit f = fit_point(p, nb.data(), found, r2, o.order, d0);
+          const auto i = order[j];
+          pos[i] = f.point.cast<float>();
+          if (o.normals) nrm[i] = f.normal.cast<float>();
+          state[i] = f.polynomial ? 2 : 1;
+        }
       }
     }
   }
   begin_phase(phases, "gather");
   MlsOutput out;
   out.cloud.frame = in.frame;
+  std::size_t kept = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    if (!state[i]) { ++out.too_few; continue; }
-    if (state[i] == 1 && o.order >= 2) ++out.plane_only;
-    out.source.push_back(static_cast<std::uint32_t>(i));
-    out.cloud.points.push_back(pos[i]);
-    if (o.normals) out.cloud.normals.push_back(nrm[i]);
-    else if (in.has_normals()) out.cloud.normals.push_back(in.normals[i]);
-    if (in.has_colors()) out.cloud.colors.push_back(in.colors[i]);
+    kept += state[i] != 0;
+    out.plane_only += state[i] == 1;
+  }
+  out.too_few = n - kept;
+  if (o.order < 2) out.plane_only = 0;
+  resize_huge(out.source, kept);
+  resize_huge(out.cloud.points, kept);
+  const bool normals = o.normals || in.has_normals();
+  if (normals) resize_huge(out.cloud.normals, kept);
+  if (in.has_colors()) resize_huge(out.cloud.colors, kept);
+  for (std::size_t i = 0, k = 0; i < n; ++i) {
+    if (!state[i]) continue;
+    out.source[k] = static_cast<std::uint32_t>(i);
+    out.cloud.points[k] = pos[i];
+    if (normals) out.cloud.normals[k] = o.normals ? nrm[i] : in.normals[i];
+    if (in.has_colors()) out.cloud.colors[k] = in.colors[i];
+    ++k;
   }
   return out;
 }

@@ -34,11 +34,12 @@ void resize_huge(V& v, std::size_t n) {
   v.resize(n);
 }
 
-// An uninitialised array of trivially copyable T, for scratch space every element of which is written before it
-// is read (std::vector would zero it first, one more pass over fresh memory).
+// An uninitialised array of T (plain data: integers, or fixed-size Eigen vectors, whose default constructor does
+// nothing), for scratch space every element of which is written before it is read (std::vector would zero it
+// first, one more pass over fresh memory).
 template <class T>
 class Scratch {
-  static_assert(std::is_trivially_copyable_v<T> && std::is_trivially_destructible_v<T>);
+  static_assert(std::is_trivially_destructible_v<T>);
 
  public:
   Scratch() = default;
