@@ -18,13 +18,13 @@ constexpr std::uint64_t kEmpty = std::numeric_limits<std::uint64_t>::max();
 
 // Narrow keys halve the sort's memory traffic: most clouds need fewer than 2^32 cells.
 template <class Traits, class KeyOf>
-void sort_into(std::size_t n, const KeyOf& key_of, int bits, int threads, std::vector<std::uint32_t>& order,
+void sort_into(std::size_t n, const KeyOf& key_of, int bits, int threads, Scratch<std::uint32_t>& order,
                std::vector<std::uint32_t>& start, std::vector<std::uint64_t>& cell_key) {
   using Item = std::conditional_t<std::is_same_v<Traits, PackedItem>, std::uint64_t, WideItem>;
   Scratch<Item> a, b;
   const auto make = [&](std::size_t i) { return Traits::make(key_of(i), static_cast<std::uint32_t>(i)); };
   const Item* it = radix_sort_made<Traits>(n, bits, threads, make, a, b);
-  resize_huge(order, n);
+  order = Scratch<std::uint32_t>(n);
 #pragma omp parallel for num_threads(threads) schedule(static)
   for (std::size_t i = 0; i < n; ++i) order[i] = Traits::index(it[i]);
   for (std::size_t i = 0; i < n; ++i)
@@ -42,12 +42,14 @@ CellGrid::CellGrid(const std::vector<Eigen::Vector3f>& points, double cell, int 
   const std::size_t n = points.size();
   if (n > std::numeric_limits<std::uint32_t>::max() - 1) throw Error("cloud has more than 4 billion points");
   if (!(cell > 0) || !std::isfinite(inv_)) throw Error(fmt::format("grid cell size {} is not positive", cell));
-  double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
-  for (const auto& p : points)
-    for (int a = 0; a < 3; ++a) {
-      lo[a] = std::min(lo[a], static_cast<double>(p[a]));
-      hi[a] = std::max(hi[a], static_cast<double>(p[a]));
-    }
+  float lx = INFINITY, ly = INFINITY, lz = INFINITY, hx = -INFINITY, hy = -INFINITY, hz = -INFINITY;
+#pragma omp parallel for num_threads(threads) schedule(static) reduction(min : lx, ly, lz) reduction(max : hx, hy, hz)
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto& p = points[i];
+    lx = std::min(lx, p.x()); ly = std::min(ly, p.y()); lz = std::min(lz, p.z());
+    hx = std::max(hx, p.x()); hy = std::max(hy, p.y()); hz = std::max(hz, p.z());
+  }
+  const double lo[3] = {lx, ly, lz}, hi[3] = {hx, hy, hz};
   unsigned __int128 total = 1;
   for (int a = 0; a < 3; ++a) {
     const double l = std::floor(lo[a] * inv_), h = std::floor(hi[a] * inv_);
@@ -71,7 +73,7 @@ CellGrid::CellGrid(const std::vector<Eigen::Vector3f>& points, double cell, int 
 
   // The input order is random with respect to cells: prefetching a little ahead keeps several misses in flight.
   constexpr std::size_t kPrefetch = 24;
-  resize_huge(sorted_, n);
+  sorted_ = Scratch<Eigen::Vector3f>(n);
 #pragma omp parallel for num_threads(threads) schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (i + kPrefetch < n) __builtin_prefetch(&points[order_[i + kPrefetch]]);
@@ -95,7 +97,16 @@ CellGrid::CellGrid(const std::vector<Eigen::Vector3f>& points, double cell, int 
 CellGrid::Coords CellGrid::coords_of(const Eigen::Vector3f& p) const {
   Coords k;
   for (int a = 0; a < 3; ++a) {
-    const auto c = static_cast<std::int64_t>(std::floor(static_cast<double>(p[a]) * inv_)) - lo_[a];
+    // floor() is a library call without SSE4.1; below 2^52 truncation corrected by one under zero is the same.
+    const double v = static_cast<double>(p[a]) * inv_;
+    std::int64_t f;
+    if (std::abs(v) < 4.5e15) {
+      f = static_cast<std::int64_t>(v);
+      f -= v < static_cast<double>(f);
+    } else {
+      f = static_cast<std::int64_t>(std::floor(v));
+    }
+    const auto c = f - lo_[a];
     k[a] = c;
   }
   return k;

@@ -5,6 +5,8 @@
 
 #include <Eigen/Core>
 
+#include "scratch.hpp"
+
 namespace cellmap::filters {
 
 // A hashed grid of cubic cells: points sorted by cell (so a cell's points are contiguous and cache-friendly),
@@ -20,8 +22,8 @@ class CellGrid {
   std::uint32_t end(std::size_t c) const { return start_[c + 1]; }
   std::uint32_t count(std::size_t c) const { return start_[c + 1] - start_[c]; }
   // Points in cell order, and the input index of each.
-  const std::vector<Eigen::Vector3f>& sorted() const { return sorted_; }
-  const std::vector<std::uint32_t>& order() const { return order_; }
+  const Scratch<Eigen::Vector3f>& sorted() const { return sorted_; }
+  const Scratch<std::uint32_t>& order() const { return order_; }
 
   using Coords = std::array<std::int64_t, 3>;
   Coords coords_of_cell(std::size_t c) const;
@@ -45,8 +47,8 @@ class CellGrid {
   double cell_, inv_;
   Coords lo_{};
   std::array<std::uint64_t, 3> dim_{};
-  std::vector<Eigen::Vector3f> sorted_;
-  std::vector<std::uint32_t> order_;
+  Scratch<Eigen::Vector3f> sorted_;
+  Scratch<std::uint32_t> order_;
   std::vector<std::uint32_t> start_;
   std::vector<std::uint64_t> cell_key_;
   std::vector<std::uint64_t> slot_key_;

@@ -20,7 +20,7 @@ constexpr std::size_t kHugePage = std::size_t(2) << 20;
 // Asks the kernel to back the 2 MB-aligned pages inside [p, p + bytes) with huge pages (a hint: without THP
 // nothing changes).
 inline void advise_huge(void* p, std::size_t bytes) {
-  if (bytes < 2 * kHugePage) return;
+  if (bytes < kHugePage) return;
   const auto a = reinterpret_cast<std::uintptr_t>(p);
   const std::uintptr_t lo = (a + kHugePage - 1) & ~(kHugePage - 1), hi = (a + bytes) & ~(kHugePage - 1);
   if (hi > lo) madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_HUGEPAGE);
@@ -46,7 +46,9 @@ class Scratch {
   explicit Scratch(std::size_t n) : n_(n) {
     const std::size_t bytes = std::max<std::size_t>(n * sizeof(T), 1);
     void* p = nullptr;
-    if (bytes >= 2 * kHugePage) {
+    // From 1 MB the rounding up to whole huge pages costs at most as much again in address space, and a page
+    // never touched is never backed.
+    if (bytes >= kHugePage / 2) {
       p = std::aligned_alloc(kHugePage, (bytes + kHugePage - 1) & ~(kHugePage - 1));
       if (p) advise_huge(p, (bytes + kHugePage - 1) & ~(kHugePage - 1));
     } else {
@@ -60,6 +62,8 @@ class Scratch {
   T& operator[](std::size_t i) { return p_[i]; }
   const T& operator[](std::size_t i) const { return p_[i]; }
   std::size_t size() const { return n_; }
+  const T* begin() const { return p_.get(); }
+  const T* end() const { return p_.get() + n_; }
   void swap(Scratch& o) noexcept {
     p_.swap(o.p_);
     std::swap(n_, o.n_);
