@@ -22,6 +22,10 @@ cellmap_add_plugin(filters
     src/merge.cpp
     src/merge_node.cpp
   LIBRARIES OpenMP::OpenMP_CXX fmt::fmt)
+# MLS weighs neighbours with glibc's vector exp (libmvec, part of libc6) on x86-64.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  target_link_libraries(cellmap_filters PRIVATE mvec)
+endif()
 
 find_package(PCL 1.13 QUIET COMPONENTS common io filters kdtree search surface sample_consensus segmentation)
 if(PCL_FOUND)

@@ -3,6 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#if defined(__x86_64__)
+#include <emmintrin.h>
+#endif
+
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <fmt/format.h>
@@ -18,6 +22,21 @@ struct Fit {
   Eigen::Vector3d point, normal;
   bool polynomial;
 };
+
+// t[i] = exp(t[i]) for i < m; t has room for m + 1 values (an odd tail is computed in a pair). At 2M room points
+// exp was 27% of the MLS profile: each point weighs about a hundred neighbours, and the scalar call's latency
+// chain was the cost. On x86-64, glibc's vector exp (libmvec: the SSE2 entry of the x86-64 vector ABI, which an
+// ifunc points at SSE4 or AVX2 code where the CPU has it; within 4 ulp of exp) takes two at a time.
+#if defined(__x86_64__)
+extern "C" __m128d _ZGVbN2v_exp(__m128d);
+void gaussian_weights(double* t, std::size_t m) {
+  for (std::size_t i = 0; i < m; i += 2) _mm_storeu_pd(t + i, _ZGVbN2v_exp(_mm_loadu_pd(t + i)));
+}
+#else
+void gaussian_weights(double* t, std::size_t m) {
+  for (std::size_t i = 0; i < m; ++i) t[i] = std::exp(t[i]);
+}
+#endif
 
 // A x = b for symmetric positive definite A by Cholesky (A = L L^T), written out for a compile-time size: Eigen's
 // LLT on a fixed 6x6 spent more in its blocked loop structure than in the 91 flops of the factorisation. A
@@ -61,7 +80,7 @@ Eigen::Matrix<double, N, 1> solve_spd(const Eigen::Matrix<double, N, N>& A, cons
 // setup than in arithmetic for the few tens of neighbours a point has).
 template <int Order>
 Fit fit_polynomial(const std::vector<Eigen::Vector3d>& d0, const Eigen::Vector3d& q0, const Eigen::Vector3d& mean,
-                   const Eigen::Vector3d& n, double r2) {
+                   const Eigen::Vector3d& n, double r2, std::vector<double>& w) {
   constexpr int nc = (Order + 1) * (Order + 2) / 2;
   constexpr int o2 = 2 * Order;
   const Eigen::Vector3d v_axis = n.unitOrthogonal();
@@ -70,13 +89,17 @@ Fit fit_polynomial(const std::vector<Eigen::Vector3d>& d0, const Eigen::Vector3d
   // mom[a][b] = sum w u^a v^b (a+b <= 2 order), rhs[a][b] = sum w f u^a v^b (a+b <= order).
   double mom[o2 + 1][o2 + 1] = {};
   double rhs[Order + 1][Order + 1] = {};
-  for (const auto& dq : d0) {
-    const Eigen::Vector3d d = dq - off;
-    const double w = std::exp(-d.squaredNorm() / r2);
+  const std::size_t m = d0.size();
+  w.resize(m + 1);
+  for (std::size_t i = 0; i < m; ++i) w[i] = -(d0[i] - off).squaredNorm() / r2;
+  w[m] = 0;
+  gaussian_weights(w.data(), m);
+  for (std::size_t i = 0; i < m; ++i) {
+    const Eigen::Vector3d d = d0[i] - off;
     const double u = d.dot(u_axis), v = d.dot(v_axis), f = d.dot(n);
     // Powers first, then independent products: the loops unroll fully and no product waits on the one before.
     double pu[o2 + 1], pv[o2 + 1];
-    pu[0] = w;
+    pu[0] = w[i];
     pv[0] = 1.0;
 #pragma GCC unroll 16
     for (int k = 1; k <= o2; ++k) {
@@ -111,7 +134,7 @@ Fit fit_polynomial(const std::vector<Eigen::Vector3d>& d0, const Eigen::Vector3d
 // PCL's MLSResult::computeMLSSurface + projectQueryPoint(SIMPLE) for one point and its neighbours. `d0` is
 // scratch space.
 Fit fit_point(const Eigen::Vector3f& query, const Eigen::Vector3f* nb, std::size_t count, double r2, int order,
-              std::vector<Eigen::Vector3d>& d0) {
+              std::vector<Eigen::Vector3d>& d0, std::vector<double>& w) {
   const Eigen::Vector3d q0 = query.cast<double>();
   const double m = static_cast<double>(count);
   // Sums about the query point: neighbours are within radius of it, so no cancellation.
@@ -139,10 +162,10 @@ Fit fit_point(const Eigen::Vector3f& query, const Eigen::Vector3f* nb, std::size
   const int nc = (order + 1) * (order + 2) / 2;
   if (order < 2 || static_cast<int>(count) < nc) return {mean, n, false};
   switch (order) {
-    case 2: return fit_polynomial<2>(d0, q0, mean, n, r2);
-    case 3: return fit_polynomial<3>(d0, q0, mean, n, r2);
-    case 4: return fit_polynomial<4>(d0, q0, mean, n, r2);
-    default: return fit_polynomial<5>(d0, q0, mean, n, r2);
+    case 2: return fit_polynomial<2>(d0, q0, mean, n, r2, w);
+    case 3: return fit_polynomial<3>(d0, q0, mean, n, r2, w);
+    case 4: return fit_polynomial<4>(d0, q0, mean, n, r2, w);
+    default: return fit_polynomial<5>(d0, q0, mean, n, r2, w);
   }
 }
 
@@ -185,6 +208,7 @@ MlsOutput mls_smooth(const PointCloud& in, const MlsOptions& o, Phases* phases) 
     std::vector<Range> around;
     std::vector<Eigen::Vector3f> nb;
     std::vector<Eigen::Vector3d> d0;
+    std::vector<double> w;
 #pragma omp for schedule(dynamic, 1)
     for (std::size_t blk = 0; blk < blocks; ++blk) {
       std::size_t row_at[9];
@@ -226,7 +250,7 @@ MlsOutput mls_smooth(const PointCloud& in, const MlsOptions& o, Phases* phases) 
             }
           }
           if (found < 3) continue;
-          const Fit f = fit_point(p, nb.data(), found, r2, o.order, d0);
+          const Fit f = fit_point(p, nb.data(), found, r2, o.order, d0, w);
           const auto i = order[j];
           pos[i] = f.point.cast<float>();
           if (o.normals) nrm[i] = f.normal.cast<float>();
