@@ -86,21 +86,28 @@ Fit fit_polynomial(const std::vector<Eigen::Vector3d>& d0, const Eigen::Vector3d
   const Eigen::Vector3d v_axis = n.unitOrthogonal();
   const Eigen::Vector3d u_axis = n.cross(v_axis);
   const Eigen::Vector3d off = mean - q0;
-  // mom[a][b] = sum w u^a v^b (a+b <= 2 order), rhs[a][b] = sum w f u^a v^b (a+b <= order).
-  double mom[o2 + 1][o2 + 1] = {};
-  double rhs[Order + 1][Order + 1] = {};
+  // mom[a][b] = sum w u^a v^b (a+b <= 2 order), rhs[a][b] = sum w f u^a v^b (a+b <= order), summed two
+  // neighbours at a time (GCC vector extension, one SSE2 register per sum; the two halves are added at the end).
+  typedef double V2 __attribute__((vector_size(16)));
+  V2 mom2[o2 + 1][o2 + 1] = {};
+  V2 rhs2[Order + 1][Order + 1] = {};
   const std::size_t m = d0.size();
   w.resize(m + 1);
   for (std::size_t i = 0; i < m; ++i) w[i] = -(d0[i] - off).squaredNorm() / r2;
   w[m] = 0;
   gaussian_weights(w.data(), m);
-  for (std::size_t i = 0; i < m; ++i) {
-    const Eigen::Vector3d d = d0[i] - off;
-    const double u = d.dot(u_axis), v = d.dot(v_axis), f = d.dot(n);
+  w[m] = 0;  // an odd count's last pair: its second neighbour (a copy of the last) weighs nothing
+  const V2 ux = {u_axis.x(), u_axis.x()}, uy = {u_axis.y(), u_axis.y()}, uz = {u_axis.z(), u_axis.z()};
+  const V2 vx = {v_axis.x(), v_axis.x()}, vy = {v_axis.y(), v_axis.y()}, vz = {v_axis.z(), v_axis.z()};
+  const V2 nx = {n.x(), n.x()}, ny = {n.y(), n.y()}, nz = {n.z(), n.z()};
+  for (std::size_t i = 0; i < m; i += 2) {
+    const Eigen::Vector3d a0 = d0[i] - off, a1 = d0[std::min(i + 1, m - 1)] - off;
+    const V2 dx = {a0.x(), a1.x()}, dy = {a0.y(), a1.y()}, dz = {a0.z(), a1.z()};
+    const V2 u = dx * ux + dy * uy + dz * uz, v = dx * vx + dy * vy + dz * vz, f = dx * nx + dy * ny + dz * nz;
     // Powers first, then independent products: the loops unroll fully and no product waits on the one before.
-    double pu[o2 + 1], pv[o2 + 1];
-    pu[0] = w[i];
-    pv[0] = 1.0;
+    V2 pu[o2 + 1], pv[o2 + 1];
+    pu[0] = V2{w[i], w[i + 1]};
+    pv[0] = V2{1.0, 1.0};
 #pragma GCC unroll 16
     for (int k = 1; k <= o2; ++k) {
       pu[k] = pu[k - 1] * u;
@@ -110,11 +117,18 @@ Fit fit_polynomial(const std::vector<Eigen::Vector3d>& d0, const Eigen::Vector3d
     for (int a = 0; a <= o2; ++a)
 #pragma GCC unroll 16
       for (int b = 0; a + b <= o2; ++b) {
-        const double t = pu[a] * pv[b];
-        mom[a][b] += t;
-        if (a + b <= Order) rhs[a][b] += t * f;
+        const V2 t = pu[a] * pv[b];
+        mom2[a][b] += t;
+        if (a + b <= Order) rhs2[a][b] += t * f;
       }
   }
+  double mom[o2 + 1][o2 + 1] = {};
+  double rhs[Order + 1][Order + 1] = {};
+  for (int a = 0; a <= o2; ++a)
+    for (int b = 0; a + b <= o2; ++b) {
+      mom[a][b] = mom2[a][b][0] + mom2[a][b][1];
+      if (a + b <= Order) rhs[a][b] = rhs2[a][b][0] + rhs2[a][b][1];
+    }
   // Terms in PCL's order: u^i v^j for i = 0..order, j = 0..order-i.
   int ta[nc], tb[nc], j = 0;
   for (int a = 0; a <= Order; ++a)
