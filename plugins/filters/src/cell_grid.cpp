@@ -1,12 +1,15 @@
 #include "cell_grid.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <type_traits>
 
 #include <fmt/format.h>
 
 #include "cellmap/error.hpp"
 #include "radix_sort.hpp"
+#include "scratch.hpp"
 
 namespace cellmap::filters {
 namespace {
@@ -14,21 +17,20 @@ namespace {
 constexpr std::uint64_t kEmpty = std::numeric_limits<std::uint64_t>::max();
 
 // Narrow keys halve the sort's memory traffic: most clouds need fewer than 2^32 cells.
-template <class Key, class KeyOf>
-void sort_into(std::size_t n, const KeyOf& key_of, int bits, int threads, std::vector<std::uint32_t>& order,
+template <class Traits, class KeyOf>
+void sort_into(std::size_t n, const KeyOf& key_of, int bits, int threads, Scratch<std::uint32_t>& order,
                std::vector<std::uint32_t>& start, std::vector<std::uint64_t>& cell_key) {
-  std::vector<Key> keys(n);
-  order.resize(n);
+  using Item = std::conditional_t<std::is_same_v<Traits, PackedItem>, std::uint64_t, WideItem>;
+  Scratch<Item> a, b;
+  const auto make = [&](std::size_t i) { return Traits::make(key_of(i), static_cast<std::uint32_t>(i)); };
+  const Item* it = radix_sort_made<Traits>(n, bits, threads, make, a, b);
+  order = Scratch<std::uint32_t>(n);
 #pragma omp parallel for num_threads(threads) schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    keys[i] = static_cast<Key>(key_of(i));
-    order[i] = static_cast<std::uint32_t>(i);
-  }
-  radix_sort(keys, order, bits, threads);
+  for (std::size_t i = 0; i < n; ++i) order[i] = Traits::index(it[i]);
   for (std::size_t i = 0; i < n; ++i)
-    if (i == 0 || keys[i] != keys[i - 1]) {
+    if (i == 0 || Traits::key(it[i]) != Traits::key(it[i - 1])) {
       start.push_back(static_cast<std::uint32_t>(i));
-      cell_key.push_back(keys[i]);
+      cell_key.push_back(Traits::key(it[i]));
     }
   start.push_back(static_cast<std::uint32_t>(n));
 }
@@ -40,12 +42,14 @@ CellGrid::CellGrid(const std::vector<Eigen::Vector3f>& points, double cell, int 
   const std::size_t n = points.size();
   if (n > std::numeric_limits<std::uint32_t>::max() - 1) throw Error("cloud has more than 4 billion points");
   if (!(cell > 0) || !std::isfinite(inv_)) throw Error(fmt::format("grid cell size {} is not positive", cell));
-  double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
-  for (const auto& p : points)
-    for (int a = 0; a < 3; ++a) {
-      lo[a] = std::min(lo[a], static_cast<double>(p[a]));
-      hi[a] = std::max(hi[a], static_cast<double>(p[a]));
-    }
+  float lx = INFINITY, ly = INFINITY, lz = INFINITY, hx = -INFINITY, hy = -INFINITY, hz = -INFINITY;
+#pragma omp parallel for num_threads(threads) schedule(static) reduction(min : lx, ly, lz) reduction(max : hx, hy, hz)
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto& p = points[i];
+    lx = std::min(lx, p.x()); ly = std::min(ly, p.y()); lz = std::min(lz, p.z());
+    hx = std::max(hx, p.x()); hy = std::max(hy, p.y()); hz = std::max(hz, p.z());
+  }
+  const double lo[3] = {lx, ly, lz}, hi[3] = {hx, hy, hz};
   unsigned __int128 total = 1;
   for (int a = 0; a < 3; ++a) {
     const double l = std::floor(lo[a] * inv_), h = std::floor(hi[a] * inv_);
@@ -63,19 +67,25 @@ CellGrid::CellGrid(const std::vector<Eigen::Vector3f>& points, double cell, int 
   const int bits = bits_for(total);
   const auto key_of = [&](std::size_t i) { return linear(coords_of(points[i])); };
   if (bits <= 32)
-    sort_into<std::uint32_t>(n, key_of, bits, threads, order_, start_, cell_key_);
+    sort_into<PackedItem>(n, key_of, bits, threads, order_, start_, cell_key_);
   else
-    sort_into<std::uint64_t>(n, key_of, bits, threads, order_, start_, cell_key_);
+    sort_into<WideItem>(n, key_of, bits, threads, order_, start_, cell_key_);
 
-  sorted_.resize(n);
+  // The input order is random with respect to cells: prefetching a little ahead keeps several misses in flight.
+  constexpr std::size_t kPrefetch = 24;
+  sorted_ = Scratch<Eigen::Vector3f>(n);
 #pragma omp parallel for num_threads(threads) schedule(static)
-  for (std::size_t i = 0; i < n; ++i) sorted_[i] = points[order_[i]];
+  for (std::size_t i = 0; i < n; ++i) {
+    if (i + kPrefetch < n) __builtin_prefetch(&points[order_[i + kPrefetch]]);
+    sorted_[i] = points[order_[i]];
+  }
 
   std::size_t slots = 16;
   slot_shift_ = 60;
   while (slots < 2 * cell_key_.size()) { slots *= 2; --slot_shift_; }
-  slot_key_.assign(slots, kEmpty);
-  slot_cell_.assign(slots, 0);
+  resize_huge(slot_key_, slots);
+  std::fill(slot_key_.begin(), slot_key_.end(), kEmpty);
+  resize_huge(slot_cell_, slots);
   for (std::size_t c = 0; c < cell_key_.size(); ++c) {
     std::size_t s = (cell_key_[c] * 0x9E3779B97F4A7C15ull) >> slot_shift_;
     while (slot_key_[s] != kEmpty) s = (s + 1) & (slots - 1);
@@ -87,7 +97,16 @@ CellGrid::CellGrid(const std::vector<Eigen::Vector3f>& points, double cell, int 
 CellGrid::Coords CellGrid::coords_of(const Eigen::Vector3f& p) const {
   Coords k;
   for (int a = 0; a < 3; ++a) {
-    const auto c = static_cast<std::int64_t>(std::floor(static_cast<double>(p[a]) * inv_)) - lo_[a];
+    // floor() is a library call without SSE4.1; below 2^52 truncation corrected by one under zero is the same.
+    const double v = static_cast<double>(p[a]) * inv_;
+    std::int64_t f;
+    if (std::abs(v) < 4.5e15) {
+      f = static_cast<std::int64_t>(v);
+      f -= v < static_cast<double>(f);
+    } else {
+      f = static_cast<std::int64_t>(std::floor(v));
+    }
+    const auto c = f - lo_[a];
     k[a] = c;
   }
   return k;
@@ -101,6 +120,10 @@ CellGrid::Coords CellGrid::coords_of_cell(std::size_t c) const {
   k[1] = static_cast<std::int64_t>(key % dim_[1]);
   k[2] = static_cast<std::int64_t>(key / dim_[1]);
   return k;
+}
+
+std::size_t CellGrid::lower_bound(std::uint64_t key) const {
+  return static_cast<std::size_t>(std::lower_bound(cell_key_.begin(), cell_key_.end(), key) - cell_key_.begin());
 }
 
 std::int64_t CellGrid::find(const Coords& k) const {

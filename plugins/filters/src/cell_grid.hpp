@@ -5,6 +5,8 @@
 
 #include <Eigen/Core>
 
+#include "scratch.hpp"
+
 namespace cellmap::filters {
 
 // A hashed grid of cubic cells: points sorted by cell (so a cell's points are contiguous and cache-friendly),
@@ -20,14 +22,21 @@ class CellGrid {
   std::uint32_t end(std::size_t c) const { return start_[c + 1]; }
   std::uint32_t count(std::size_t c) const { return start_[c + 1] - start_[c]; }
   // Points in cell order, and the input index of each.
-  const std::vector<Eigen::Vector3f>& sorted() const { return sorted_; }
-  const std::vector<std::uint32_t>& order() const { return order_; }
+  const Scratch<Eigen::Vector3f>& sorted() const { return sorted_; }
+  const Scratch<std::uint32_t>& order() const { return order_; }
 
   using Coords = std::array<std::int64_t, 3>;
   Coords coords_of_cell(std::size_t c) const;
   Coords coords_of(const Eigen::Vector3f& p) const;
   // The cell at these coordinates, or -1 when it holds no point.
   std::int64_t find(const Coords& k) const;
+  // Cells are numbered in the order of their linear key x + dim_x (y + dim_y z): the cells of one row (y, z) at
+  // x-1, x, x+1 are consecutive, so a sweep in cell order can find them with pointers that only move forward.
+  std::uint64_t key(std::size_t c) const { return cell_key_[c]; }
+  std::uint64_t key_of(const Coords& k) const { return linear(k); }
+  const std::array<std::uint64_t, 3>& dims() const { return dim_; }
+  // The first cell whose key is at least `key` (cells() when none is).
+  std::size_t lower_bound(std::uint64_t key) const;
   // World coordinate of the low corner of cell coordinate k along `axis`.
   double corner(int axis, std::int64_t k) const { return (static_cast<double>(lo_[axis] + k)) * cell_; }
 
@@ -38,8 +47,8 @@ class CellGrid {
   double cell_, inv_;
   Coords lo_{};
   std::array<std::uint64_t, 3> dim_{};
-  std::vector<Eigen::Vector3f> sorted_;
-  std::vector<std::uint32_t> order_;
+  Scratch<Eigen::Vector3f> sorted_;
+  Scratch<std::uint32_t> order_;
   std::vector<std::uint32_t> start_;
   std::vector<std::uint64_t> cell_key_;
   std::vector<std::uint64_t> slot_key_;
