@@ -21,7 +21,7 @@ cellmap_add_plugin(filters
     src/transform_node.cpp
     src/merge.cpp
     src/merge_node.cpp
-  LIBRARIES OpenMP::OpenMP_CXX fmt::fmt)
+  LIBRARIES cellmap::kit OpenMP::OpenMP_CXX fmt::fmt)
 # MLS weighs neighbours with glibc's vector exp (libmvec, part of libc6) on x86-64.
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   target_link_libraries(cellmap_filters PRIVATE mvec)

@@ -9,7 +9,7 @@
 
 #include "cellmap/error.hpp"
 #include "radix_sort.hpp"
-#include "scratch.hpp"
+#include "cellmap/kit/huge_pages.hpp"
 
 namespace cellmap::filters {
 namespace {
@@ -18,13 +18,13 @@ constexpr std::uint64_t kEmpty = std::numeric_limits<std::uint64_t>::max();
 
 // Narrow keys halve the sort's memory traffic: most clouds need fewer than 2^32 cells.
 template <class Traits, class KeyOf>
-void sort_into(std::size_t n, const KeyOf& key_of, int bits, int threads, Scratch<std::uint32_t>& order,
+void sort_into(std::size_t n, const KeyOf& key_of, int bits, int threads, kit::Scratch<std::uint32_t>& order,
                std::vector<std::uint32_t>& start, std::vector<std::uint64_t>& cell_key) {
   using Item = std::conditional_t<std::is_same_v<Traits, PackedItem>, std::uint64_t, WideItem>;
-  Scratch<Item> a, b;
+  kit::Scratch<Item> a, b;
   const auto make = [&](std::size_t i) { return Traits::make(key_of(i), static_cast<std::uint32_t>(i)); };
   const Item* it = radix_sort_made<Traits>(n, bits, threads, make, a, b);
-  order = Scratch<std::uint32_t>(n);
+  order = kit::Scratch<std::uint32_t>(n);
 #pragma omp parallel for num_threads(threads) schedule(static)
   for (std::size_t i = 0; i < n; ++i) order[i] = Traits::index(it[i]);
   for (std::size_t i = 0; i < n; ++i)
@@ -73,7 +73,7 @@ CellGrid::CellGrid(const std::vector<Eigen::Vector3f>& points, double cell, int 
 
   // The input order is random with respect to cells: prefetching a little ahead keeps several misses in flight.
   constexpr std::size_t kPrefetch = 24;
-  sorted_ = Scratch<Eigen::Vector3f>(n);
+  sorted_ = kit::Scratch<Eigen::Vector3f>(n);
 #pragma omp parallel for num_threads(threads) schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (i + kPrefetch < n) __builtin_prefetch(&points[order_[i + kPrefetch]]);
@@ -83,9 +83,9 @@ CellGrid::CellGrid(const std::vector<Eigen::Vector3f>& points, double cell, int 
   std::size_t slots = 16;
   slot_shift_ = 60;
   while (slots < 2 * cell_key_.size()) { slots *= 2; --slot_shift_; }
-  resize_huge(slot_key_, slots);
+  kit::resize_huge(slot_key_, slots);
   std::fill(slot_key_.begin(), slot_key_.end(), kEmpty);
-  resize_huge(slot_cell_, slots);
+  kit::resize_huge(slot_cell_, slots);
   for (std::size_t c = 0; c < cell_key_.size(); ++c) {
     std::size_t s = (cell_key_[c] * 0x9E3779B97F4A7C15ull) >> slot_shift_;
     while (slot_key_[s] != kEmpty) s = (s + 1) & (slots - 1);

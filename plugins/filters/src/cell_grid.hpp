@@ -5,7 +5,7 @@
 
 #include <Eigen/Core>
 
-#include "scratch.hpp"
+#include "cellmap/kit/huge_pages.hpp"
 
 namespace cellmap::filters {
 
@@ -22,8 +22,8 @@ class CellGrid {
   std::uint32_t end(std::size_t c) const { return start_[c + 1]; }
   std::uint32_t count(std::size_t c) const { return start_[c + 1] - start_[c]; }
   // Points in cell order, and the input index of each.
-  const Scratch<Eigen::Vector3f>& sorted() const { return sorted_; }
-  const Scratch<std::uint32_t>& order() const { return order_; }
+  const kit::Scratch<Eigen::Vector3f>& sorted() const { return sorted_; }
+  const kit::Scratch<std::uint32_t>& order() const { return order_; }
 
   using Coords = std::array<std::int64_t, 3>;
   Coords coords_of_cell(std::size_t c) const;
@@ -47,8 +47,8 @@ class CellGrid {
   double cell_, inv_;
   Coords lo_{};
   std::array<std::uint64_t, 3> dim_{};
-  Scratch<Eigen::Vector3f> sorted_;
-  Scratch<std::uint32_t> order_;
+  kit::Scratch<Eigen::Vector3f> sorted_;
+  kit::Scratch<std::uint32_t> order_;
   std::vector<std::uint32_t> start_;
   std::vector<std::uint64_t> cell_key_;
   std::vector<std::uint64_t> slot_key_;

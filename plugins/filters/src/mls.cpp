@@ -13,7 +13,7 @@
 
 #include "cell_grid.hpp"
 #include "pcl_distance.hpp"
-#include "scratch.hpp"
+#include "cellmap/kit/huge_pages.hpp"
 
 namespace cellmap::filters {
 namespace {
@@ -199,8 +199,8 @@ MlsOutput mls_smooth(const PointCloud& in, const MlsOptions& o, Phases* phases) 
   const auto& s = grid.sorted();
   const auto& order = grid.order();
 
-  Scratch<Eigen::Vector3f> pos(n), nrm(o.normals ? n : 0);
-  Scratch<std::uint8_t> state(n);  // 0 dropped, 1 plane only, 2 polynomial
+  kit::Scratch<Eigen::Vector3f> pos(n), nrm(o.normals ? n : 0);
+  kit::Scratch<std::uint8_t> state(n);  // 0 dropped, 1 plane only, 2 polynomial
   std::fill(state.data(), state.data() + n, 0);
   // A cell whose box is farther than radius from a point holds none of its neighbours; the slack covers the
   // float rounding of the neighbour test.
@@ -283,11 +283,11 @@ MlsOutput mls_smooth(const PointCloud& in, const MlsOptions& o, Phases* phases) 
   }
   out.too_few = n - kept;
   if (o.order < 2) out.plane_only = 0;
-  resize_huge(out.source, kept);
-  resize_huge(out.cloud.points, kept);
+  kit::resize_huge(out.source, kept);
+  kit::resize_huge(out.cloud.points, kept);
   const bool normals = o.normals || in.has_normals();
-  if (normals) resize_huge(out.cloud.normals, kept);
-  if (in.has_colors()) resize_huge(out.cloud.colors, kept);
+  if (normals) kit::resize_huge(out.cloud.normals, kept);
+  if (in.has_colors()) kit::resize_huge(out.cloud.colors, kept);
   for (std::size_t i = 0, k = 0; i < n; ++i) {
     if (!state[i]) continue;
     out.source[k] = static_cast<std::uint32_t>(i);

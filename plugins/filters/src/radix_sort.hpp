@@ -5,7 +5,7 @@
 
 #include <omp.h>
 
-#include "scratch.hpp"
+#include "cellmap/kit/huge_pages.hpp"
 
 namespace cellmap::filters {
 
@@ -31,10 +31,10 @@ struct WideItem {
 // item lands in, so a pass is one read and one write of the items and one barrier (on a loaded machine every
 // barrier can wait for a descheduled thread). Returns the sorted items, in `a` or `b` (both are sized n here).
 template <class Traits, class Item, class Make>
-const Item* radix_sort_made(std::size_t n, int bits, int threads, const Make& make, Scratch<Item>& a,
-                            Scratch<Item>& b) {
+const Item* radix_sort_made(std::size_t n, int bits, int threads, const Make& make, kit::Scratch<Item>& a,
+                            kit::Scratch<Item>& b) {
   constexpr int kMaxDigit = 13;
-  a = Scratch<Item>(n);
+  a = kit::Scratch<Item>(n);
   threads = std::max(1, std::min<int>(threads, static_cast<int>(n / 65536) + 1));
   const int passes = bits <= 0 || n < 2 ? 0 : (bits + kMaxDigit - 1) / kMaxDigit;
   if (passes == 0) {
@@ -42,7 +42,7 @@ const Item* radix_sort_made(std::size_t n, int bits, int threads, const Make& ma
     for (std::size_t i = 0; i < n; ++i) a[i] = make(i);
     return a.data();
   }
-  b = Scratch<Item>(n);
+  b = kit::Scratch<Item>(n);
   const int digit = (bits + passes - 1) / passes;
   const std::size_t buckets = std::size_t(1) << digit, mask = buckets - 1;
   const auto T = static_cast<std::size_t>(threads);

@@ -9,7 +9,7 @@
 
 #include "cloud_checks.hpp"
 #include "radix_sort.hpp"
-#include "scratch.hpp"
+#include "cellmap/kit/huge_pages.hpp"
 
 namespace cellmap::filters {
 namespace {
@@ -95,9 +95,9 @@ PointCloud reduce_runs(const PointCloud& in, const VoxelGridOptions& o, int thre
   const std::size_t outs = kept[threads];
   PointCloud out;
   out.frame = in.frame;
-  resize_huge(out.points, outs);
-  if (in.has_normals()) resize_huge(out.normals, outs);
-  if (in.has_colors()) resize_huge(out.colors, outs);
+  kit::resize_huge(out.points, outs);
+  if (in.has_normals()) kit::resize_huge(out.normals, outs);
+  if (in.has_colors()) kit::resize_huge(out.colors, outs);
   // The representative of the voxel of sorted items first .. first+m-1.
   const auto emit = [&](std::size_t k, std::size_t first, std::size_t m) {
     const auto idx = [&](std::size_t j) -> std::uint32_t { return index_at(first + j); };
@@ -226,7 +226,7 @@ PointCloud voxel_grid(const PointCloud& in, const VoxelGridOptions& o, VoxelGrid
       using Traits = decltype(traits);
       using Item = std::conditional_t<std::is_same_v<Traits, PackedItem>, std::uint64_t, WideItem>;
       begin_phase(phases, "sort");
-      Scratch<Item> a, b;
+      kit::Scratch<Item> a, b;
       const auto make = [&](std::size_t i) { return Traits::make(linear(i), static_cast<std::uint32_t>(i)); };
       const Item* it = radix_sort_made<Traits>(n, bits, threads, make, a, b);
       return reduce_runs(

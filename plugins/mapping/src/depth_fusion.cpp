@@ -7,7 +7,7 @@
 #include <exception>
 
 #include "cellmap/error.hpp"
-#include "huge_pages.hpp"
+#include "cellmap/kit/huge_pages.hpp"
 #include "icp.hpp"
 #include "voxel_map.hpp"
 
@@ -137,7 +137,7 @@ FusionResult fuse_depth(const DepthSequence& seq, const FusionOptions& o, int th
       for (std::size_t i = 0; i < end; ++i) seen += pending[i].size();
       const std::size_t estimate = seen / end * frames + seen / end * frames / 4 + seen;
       points.reserve(std::min(estimate, per_frame * frames));
-      advise_huge_pages(points.data(), points.capacity() * sizeof(Eigen::Vector3f));
+      kit::advise_huge(points.data(), points.capacity() * sizeof(Eigen::Vector3f));
     }
     for (std::size_t i = begin; i < end; ++i) {
       auto& pts = pending[i - begin];

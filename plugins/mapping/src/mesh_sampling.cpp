@@ -10,7 +10,7 @@
 
 #include "cellmap/error.hpp"
 #include "binomial.hpp"
-#include "huge_pages.hpp"
+#include "cellmap/kit/huge_pages.hpp"
 #include "rng.hpp"
 
 namespace cellmap::mapping {
@@ -315,11 +315,11 @@ PointCloud sample_mesh(const TriangleMesh& mesh, const MeshAreas& m, const Sampl
   cloud.frame = mesh.frame;
   // Eigen vectors are left unset by resize(), so the sampling threads are the first to touch these pages.
   cloud.points.reserve(n);
-  advise_huge_pages(cloud.points.data(), n * sizeof(Eigen::Vector3f));
+  kit::advise_huge(cloud.points.data(), n * sizeof(Eigen::Vector3f));
   cloud.points.resize(n);
   if (o.normals != SampleNormals::None) {
     cloud.normals.reserve(n);
-    advise_huge_pages(cloud.normals.data(), n * sizeof(Eigen::Vector3f));
+    kit::advise_huge(cloud.normals.data(), n * sizeof(Eigen::Vector3f));
     cloud.normals.resize(n);
   }
   if (triangle_of_point) triangle_of_point->resize(n);
