@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <type_traits>
 
 #include <fmt/format.h>
 
@@ -20,7 +19,7 @@ constexpr std::uint64_t kEmpty = std::numeric_limits<std::uint64_t>::max();
 template <class Traits, class KeyOf>
 void sort_into(std::size_t n, const KeyOf& key_of, int bits, int threads, kit::Scratch<std::uint32_t>& order,
                std::vector<std::uint32_t>& start, std::vector<std::uint64_t>& cell_key) {
-  using Item = std::conditional_t<std::is_same_v<Traits, PackedItem>, std::uint64_t, WideItem>;
+  using Item = typename Traits::Item;
   kit::Scratch<Item> a, b;
   const auto make = [&](std::size_t i) { return Traits::make(key_of(i), static_cast<std::uint32_t>(i)); };
   const Item* it = radix_sort_made<Traits>(n, bits, threads, make, a, b);

@@ -12,11 +12,13 @@ namespace cellmap::filters {
 // Item types for radix_sort_made: a key of at most 32 bits and a 32-bit point index packed in one word (the key
 // above, so a pass moves 8 B per point with one write instead of two), or a wider key beside its index.
 struct PackedItem {
+  using Item = std::uint64_t;
   static std::uint64_t make(std::uint64_t key, std::uint32_t index) { return key << 32 | index; }
   static std::uint64_t key(std::uint64_t item) { return item >> 32; }
   static std::uint32_t index(std::uint64_t item) { return static_cast<std::uint32_t>(item); }
 };
 struct WideItem {
+  using Item = WideItem;
   std::uint64_t k;
   std::uint32_t i;
   static WideItem make(std::uint64_t key, std::uint32_t index) { return {key, index}; }

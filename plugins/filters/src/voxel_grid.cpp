@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <type_traits>
 
 #include <fmt/format.h>
 
@@ -224,7 +223,7 @@ PointCloud voxel_grid(const PointCloud& in, const VoxelGridOptions& o, VoxelGrid
     // Sorting indices, not points: the items stay 8 B (16 B beyond 2^32 voxels) whatever a point carries.
     const auto sorted = [&](auto traits) {
       using Traits = decltype(traits);
-      using Item = std::conditional_t<std::is_same_v<Traits, PackedItem>, std::uint64_t, WideItem>;
+      using Item = typename Traits::Item;
       begin_phase(phases, "sort");
       kit::Scratch<Item> a, b;
       const auto make = [&](std::size_t i) { return Traits::make(linear(i), static_cast<std::uint32_t>(i)); };
