@@ -1,8 +1,11 @@
 #include "transform.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
+
+#include "cellmap/kit/huge_pages.hpp"
 
 namespace cellmap::filters {
 
@@ -35,11 +38,31 @@ Eigen::Matrix3d rotation_rpy(double roll, double pitch, double yaw) {
       .toRotationMatrix();
 }
 
-PointCloud transform_cloud(const PointCloud& in, const Eigen::Isometry3d& t) {
-  PointCloud out = in;
+namespace {
+// Below this many points a second thread costs more than it saves (measured with bench_filters' transform case).
+constexpr std::size_t kParallelPoints = std::size_t(1) << 16;
+
+template <class Apply>
+void map_into(const std::vector<Eigen::Vector3f>& in, std::vector<Eigen::Vector3f>& out, int threads, Apply apply) {
+  // Written once into fresh huge pages: copying the input and overwriting it in place doubled the memory traffic
+  // and faulted in 4 KB pages (0.28 s for 7.1M points, most of it page faults).
+  kit::resize_huge(out, in.size());
+  const auto n = static_cast<std::ptrdiff_t>(in.size());
+  const int t = in.size() >= kParallelPoints ? std::max(1, threads) : 1;
+#pragma omp parallel for num_threads(t) schedule(static)
+  for (std::ptrdiff_t i = 0; i < n; ++i) out[i] = apply(in[i]);
+}
+}  // namespace
+
+PointCloud transform_cloud(const PointCloud& in, const Eigen::Isometry3d& t, int threads) {
+  PointCloud out;
+  out.frame = in.frame;
   const Eigen::Matrix3d r = t.linear();
-  for (auto& p : out.points) p = (t * p.cast<double>()).cast<float>();
-  for (auto& n : out.normals) n = (r * n.cast<double>()).cast<float>();
+  map_into(in.points, out.points, threads,
+           [&t](const Eigen::Vector3f& p) -> Eigen::Vector3f { return (t * p.cast<double>()).cast<float>(); });
+  map_into(in.normals, out.normals, threads,
+           [&r](const Eigen::Vector3f& n) -> Eigen::Vector3f { return (r * n.cast<double>()).cast<float>(); });
+  out.colors = in.colors;
   return out;
 }
 

@@ -19,8 +19,8 @@ Eigen::Isometry3d rigid_from_rows(const std::vector<double>& v, const std::strin
 // Rotation from roll, pitch, yaw in radians: R = Rz(yaw) Ry(pitch) Rx(roll) (ROS's fixed-axis convention).
 Eigen::Matrix3d rotation_rpy(double roll, double pitch, double yaw);
 
-// p' = t p; normals rotated. Every other field is kept.
-PointCloud transform_cloud(const PointCloud& in, const Eigen::Isometry3d& t);
+// p' = t p; normals rotated. Every other field is kept. Large clouds use up to `threads` threads.
+PointCloud transform_cloud(const PointCloud& in, const Eigen::Isometry3d& t, int threads = 1);
 TriangleMesh transform_mesh(const TriangleMesh& in, const Eigen::Isometry3d& t);
 
 }  // namespace cellmap::filters

@@ -74,7 +74,7 @@ void TransformNode::run(Context& ctx) {
     std::size_t dropped = 0;
     auto in = usable_cloud(cloud_in, "cloud", nan_, &dropped);
     cloud_is_scans = scans_in && scans_in->cloud.get() == cloud_in.get() && dropped == 0;
-    *cloud = transform_cloud(*in, t);
+    *cloud = transform_cloud(*in, t, ctx.threads());
     ctx.metric("points", static_cast<std::int64_t>(cloud->size()));
     ctx.metric("nan_dropped", static_cast<std::int64_t>(dropped));
   }
@@ -99,7 +99,7 @@ void TransformNode::run(Context& ctx) {
     if (cloud_is_scans) {
       scans->cloud = cloud;
     } else {
-      auto moved = std::make_shared<PointCloud>(transform_cloud(*scans_in->cloud, t));
+      auto moved = std::make_shared<PointCloud>(transform_cloud(*scans_in->cloud, t, ctx.threads()));
       if (frame_) moved->frame = *frame_;
       scans->cloud = std::move(moved);
     }
