@@ -20,15 +20,23 @@ const run = (args, exe = cellmap) => {
   return Number(process.hrtime.bigint() - t0) / 1e9;
 };
 
-const cell = join(work, `cell-${frames}`);
-if (!existsSync(join(cell, "run-report.json"))) {
-  console.log(`bench_job: simulating a cell with ${frames} long-throw frames into ${cell}`);
-  run(["-q", "run", join(root, "graphs/simulate_cell.yaml"), "--set", `frames=${frames}`, "--out", cell]);
-}
+// The demo cell's spatial mesh has 8.7k triangles (12 cm edges); a 2 cm edge gives the 144-frame walk a
+// 215k-triangle mesh, twice the 100k triangles issue 16's 1 s goal names.
+const simulate = (name, extra) => {
+  const dir = join(work, name);
+  if (!existsSync(join(dir, "run-report.json"))) {
+    console.log(`bench_job: simulating a cell with ${frames} long-throw frames into ${dir}`);
+    run(["-q", "run", join(root, "graphs/simulate_cell.yaml"), "--set", `frames=${frames}`, ...extra, "--out", dir]);
+  }
+  return dir;
+};
+const cell = simulate(`cell-${frames}`, []);
+const fine = simulate(`cell-${frames}-mesh2cm`, ["--set", "mesh_edge=0.02"]);
 
 const jobs = [
   { name: "raw_depth", graph: "graphs/cell_raw_depth.yaml", set: `recording=${cell}/recording` },
   { name: "mesh", graph: "graphs/cell_mesh.yaml", set: `mesh=${cell}/spatial_mesh.obj` },
+  { name: "mesh_fine", graph: "graphs/cell_mesh.yaml", set: `mesh=${fine}/spatial_mesh.obj` },
 ];
 const MiB = 1048576;
 for (const job of jobs) {

@@ -6,6 +6,7 @@ params:
   cell: cells/demo_cell.yaml
   frames: 90
   seed: 1
+  mesh_edge: 0.12   # the spatial mesh's longest triangle edge (0.02: 215k triangles on a 144-frame walk)
   # One real HoloLens 2's long-throw ray table (hl2ss layout): the depth frames are rendered through it.
   calibration: ../tests/data/hololens2/longthrow-calibration/calibration/rm_depth_longthrow
 nodes:
@@ -14,4 +15,4 @@ nodes:
   - id: sim
     type: sim.cell
     inputs: {robot: robot.robot}
-    params: {description: "${cell}", frames: "${frames}", seed: "${seed}", calibration: "${calibration}"}
+    params: {description: "${cell}", frames: "${frames}", seed: "${seed}", calibration: "${calibration}", mesh_edge: "${mesh_edge}"}

@@ -39,8 +39,9 @@ Eigen::Matrix3d rotation_rpy(double roll, double pitch, double yaw) {
 }
 
 namespace {
-// Below this many points a second thread costs more than it saves (measured with bench_filters' transform case).
-constexpr std::size_t kParallelPoints = std::size_t(1) << 16;
+// Where a second thread starts to pay (this loop alone, warm, medians of 201 on the 2-core VM): 1k points 2.9 us
+// on one thread, 4.2 on two; 4k 8.3 / 7.1; 16k 28.7 / 19.2; 262k 474 / 290.
+constexpr std::size_t kParallelPoints = 16384;
 
 template <class Apply>
 void map_into(const std::vector<Eigen::Vector3f>& in, std::vector<Eigen::Vector3f>& out, int threads, Apply apply) {
