@@ -128,10 +128,27 @@ std::string report_markdown(const std::vector<RunSummary>& runs, const ReportNam
   md << "\nOur Hausdorff distance is bounded by the overlap distance (`max_distance`) the comparison uses; the "
         "paper's includes left-over discrepancies of a changing real room.\n\n";
 
-  md << "## Referencing the robot\n\n| run | translation error [mm] | rotation error [deg] |\n|---|---|---|\n";
-  for (const auto& r : runs)
+  // The error beside the uncertainty the registration reported: an error inside 3 sigma is the map's, stated in
+  // advance; one outside it would be the silent kind.
+  md << "## Referencing the robot\n\n| run | translation error [mm] | rotation error [deg] | reported 3σ [mm] | "
+        "reported 3σ [deg] | error within 3σ |\n|---|---|---|---|---|---|\n";
+  for (const auto& r : runs) {
+    const auto* et = metric(r, n.referencing + ".translation_mm");
+    const auto* er = metric(r, n.referencing + ".rotation_deg");
+    const auto* st = metric(r, n.registration + ".sigma_translation");
+    const auto* sr = metric(r, n.registration + ".sigma_rotation_deg");
+    const bool all = et && er && st && sr && et->is_number() && er->is_number() && st->is_number() && sr->is_number();
+    const std::string within = !all ? "–"
+                               : et->get<double>() <= 3e3 * st->get<double>() && er->get<double>() <= 3 * sr->get<double>()
+                                   ? "yes" : "**no**";
     md << "| " << r.label << " | " << num(r, n.referencing + ".translation_mm", "{:.1f}") << " | "
-       << num(r, n.referencing + ".rotation_deg", "{:.2f}") << " |\n";
+       << num(r, n.referencing + ".rotation_deg", "{:.2f}") << " | "
+       << (st && st->is_number() ? fmt::format("{:.0f}", 3e3 * st->get<double>()) : "–") << " | "
+       << (sr && sr->is_number() ? fmt::format("{:.2f}", 3 * sr->get<double>()) : "–") << " | " << within << " |\n";
+  }
+  md << "\nσ is robot.register's own (`sigma_translation`, `sigma_rotation_deg`), which includes the map's stated "
+        "error at the robot (`map_error`): a spatial mesh carries the robot with its error field, and no fit against "
+        "it can see that.\n";
 
   md << "\n## Workspace voxels against the cuboid (Table V)\n\n"
      << "| | false positives | false negatives | of which hidden | reachable |\n|---|---|---|---|---|\n"

@@ -18,6 +18,7 @@ struct RunSummary {
 struct ReportNames {
   std::string distance = "eval/distance";
   std::string referencing = "eval/referencing";
+  std::string registration = "pipeline/workspace/register";
   std::string voxels = "eval/voxels";
   std::string voxels_padded = "eval/voxels_padded";
   std::string group;  // runs whose label starts with it are also summarised as mean and sd (Table V's 12 maps)

@@ -16,6 +16,7 @@ void ReportNode::params(ParamBinder& b) {
   b.output_path("path", out_, "report.md").describe("the Markdown file; its pictures are written beside it");
   b.string("distance_node", names_.distance, "eval/distance").describe("node id of the eval.cloud_distance in those runs");
   b.string("referencing_node", names_.referencing, "eval/referencing").describe("node id of the eval.referencing");
+  b.string("register_node", names_.registration, "pipeline/workspace/register").describe("node id of the robot.register (its reported sigmas)");
   b.string("voxels_node", names_.voxels, "eval/voxels").describe("node id of the eval.voxels on the unpadded map");
   b.string("voxels_padded_node", names_.voxels_padded, "eval/voxels_padded").describe("node id of the eval.voxels on the padded map");
   b.string("group", names_.group, "").describe("label prefix of runs also summarised as mean and sd in Table V (e.g. 'seed'); empty: none");

@@ -167,6 +167,12 @@ void RegisterNode::run(Context& ctx) {
   ctx.metric("sigma_rotation_deg", sigma_r);
   const Eigen::Isometry3d pose = r.base_from_map.inverse();
   const Eigen::Isometry3d correction = seed.inverse() * pose;
+  // The one line a user reads to judge the fit: where, how sure (map_error included), and against what rival.
+  ctx.log().info("robot.register: base at ({:.3f}, {:.3f}, {:.3f}) m yaw {:.1f} deg, 1 sigma {:.1f} mm / {:.2f} deg, "
+                 "fitness {:.2f}, score {:.3f} against the best rival's {:.3f}",
+                 pose.translation().x(), pose.translation().y(), pose.translation().z(),
+                 std::atan2(pose.linear()(1, 0), pose.linear()(0, 0)) * 180.0 / M_PI, 1e3 * sigma_t, sigma_r,
+                 r.fitness, r.score, r.rival_score);
   ctx.metric("seed_offset", correction.translation().norm());
   ctx.metric("seed_offset_deg", Eigen::AngleAxisd(correction.linear()).angle() * 180.0 / M_PI);
 
