@@ -43,7 +43,7 @@ nodes:
   - id: workspace
     include: common/workspace.yaml
     params: {zones: "${zones}", edits: "${edits}", map: mesh, map_error: "${map_error}"}
-    inputs: {cloud: clean.cloud, robot_cloud: robot.cloud, robot: robot.robot, seed: seed.transform}
+    inputs: {cloud: clean.cloud, register_map: clean.cloud, robot_cloud: robot.cloud, robot: robot.robot, seed: seed.transform}
   - id: write_map
     type: io.write_cloud
     inputs: {cloud: clean.cloud}

@@ -44,7 +44,7 @@ nodes:
   - id: workspace
     include: "${workspace}"
     params: {zones: "${zones}", edits: "${edits}"}
-    inputs: {cloud: clean.cloud, robot_cloud: robot.cloud, robot: robot.robot, seed: seed.transform, scans: zup.scans}
+    inputs: {cloud: clean.cloud, register_map: clean.cloud, robot_cloud: robot.cloud, robot: robot.robot, seed: seed.transform, scans: zup.scans}
   - id: write_map
     type: io.write_cloud
     inputs: {cloud: clean.cloud}

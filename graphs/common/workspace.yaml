@@ -18,6 +18,7 @@ params:
   edits: ../cells/demo_edits.yaml
 inputs:
   cloud: cleaned map, z up, map frame
+  register_map: the cloud the robot is found in (the cleaned map, or a few depth frames in cell_mesh_frames.yaml)
   robot_cloud: the robot's sampled surface in its base frame (robot.model)
   robot: the posed robot (robot.model), for its own volume
   seed: the seed hologram's pose (robot.seed)
@@ -31,7 +32,7 @@ outputs:
 nodes:
   - id: register
     type: robot.register
-    inputs: {map: graph.cloud, robot: graph.robot_cloud, seed: graph.seed}
+    inputs: {map: graph.register_map, robot: graph.robot_cloud, seed: graph.seed}
     params: {map: "${map}", map_error: "${map_error}", on_doubt: "${on_doubt}"}
   - id: write_pose
     type: robot.write_pose

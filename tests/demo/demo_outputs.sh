@@ -7,7 +7,7 @@ src=$2
 out=$(mktemp -d /tmp/cellmap-demo-XXXXXX)
 trap 'rm -rf "$out"' EXIT
 bash "$src/graphs/run_demo.sh" "$cellmap" "$out" 30 >/dev/null
-for run in raw_depth mesh; do
+for run in raw_depth mesh mesh_frames; do
   d="$out/$run"
   convert_octree "$d/workspace.bt" "$out/$run.ot" >/dev/null && [ -s "$out/$run.ot" ] || { echo "FAIL: convert_octree on $run/workspace.bt"; exit 1; }
   edit_octree -o "$out/$run-edit.bt" "$d/workspace.bt" >/dev/null || { echo "FAIL: edit_octree on $run/workspace.bt"; exit 1; }
@@ -19,6 +19,11 @@ for run in raw_depth mesh; do
 done
 grep -q "Table V" "$out/report.md" && ls "$out"/histogram_*.svg "$out"/timings_*.svg >/dev/null ||
   { echo "FAIL: report.md or its pictures missing"; exit 1; }
+# The mesh referenced with depth frames finds the robot as the raw-depth map does (30-frame demo: 2.7 mm, 0.17
+# deg; the mesh alone 5-6 cm), and every run's error lies inside the 3 sigma robot.register reported.
+row=$(grep "^| spatial mesh, referenced with depth frames |" "$out/report.md" | head -1)
+[ -n "$row" ] && awk -F'|' '{ exit !($3 + 0 < 15 && $4 + 0 < 0.5) }' <<<"$row" || { echo "FAIL: mesh + depth frames referencing: $row"; exit 1; }
+if grep -q "| \*\*no\*\* |" "$out/report.md"; then echo "FAIL: a referencing error outside its reported 3 sigma"; exit 1; fi
 # An integrator's first day: a cell folder from the demo's recording and robot, run as written.
 nc=$out/newcell
 joints=(--joint shoulder_lift_joint=-1.2 --joint elbow_joint=1.0 --joint wrist_1_joint=-0.9 --joint wrist_2_joint=0.4)

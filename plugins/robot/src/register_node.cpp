@@ -44,7 +44,7 @@ void RegisterNode::params(ParamBinder& b) {
      if (mesh_) apply_mesh_preset(opt_, 0.02);
    }, "depth", {"depth", "mesh"})
       .describe("what the map was made from. mesh (a spatial mapping mesh: coarse triangles, a smooth "
-                "error field) changes these defaults: inlier_distance 0.02, max_rmse 0.012, "
+                "error field) changes these defaults: inlier_distance 0.02, max_rmse 0.014, "
                 "refine_distance 0.03, loss_scale 0.01, correlation_cell 0.12, support_clearance 0.025, "
                 "map_error 0.02, surface_inset false; a parameter set explicitly still wins");
   b.real("crop_radius", opt_.crop_radius, 0).range(0, 100).with_unit("m")
@@ -94,8 +94,10 @@ void RegisterNode::params(ParamBinder& b) {
   b.real("min_fitness", opt_.min_fitness, 0.2).range(0, 1)
       .describe("fail when fewer robot-cloud points than this share have a map point within "
                 "inlier_distance (hidden robot parts lower it)");
-  unless_preset(b.real("max_rmse", opt_.max_rmse, 0.006).range(0, 1).with_unit("m")
-      .describe("fail when the point-to-plane RMSE of the inliers is above this"));
+  unless_preset(b.real("max_rmse", opt_.max_rmse, 0.007).range(0, 1).with_unit("m")
+      .describe("fail when the point-to-plane RMSE of the inliers is above this; the inliers' RMSE cannot "
+                "pass inlier_distance and is 0.58 of it when the map's noise spreads the residuals evenly "
+                "over the bound, so keep it near 0.7 inlier_distance"));
   b.boolean("support", opt_.support, true)
       .describe("find the surface the robot stands on under the seed; it fixes z, roll and pitch, and "
                 "it and everything below it leave the fit");

@@ -86,7 +86,7 @@ std::vector<Eigen::Vector3f> subset(const std::vector<Eigen::Vector3f>& pts, int
 void apply_mesh_preset(RegistrationOptions& opt, double mesh_error) {
   opt.map_error = mesh_error;
   opt.inlier_distance = 0.02;
-  opt.max_rmse = 0.012;
+  opt.max_rmse = 0.014;  // 0.7 inlier_distance, as the depth default
   opt.refine.max_distance = 0.03;
   opt.refine.loss_scale = 0.01;
   opt.refine.correlation_cell = 0.12;  // the mesh's triangle edge

@@ -19,7 +19,9 @@ struct RegistrationOptions {
   std::vector<double> yaw_restarts;  // rad, offsets about the seed's z axis tried besides 0
   double inlier_distance = 0.01;  // m: fitness and RMSE count pairs closer than this
   double min_fitness = 0.2;       // fail below this inlier ratio
-  double max_rmse = 0.006;        // m: fail above this RMSE
+  // m: fail above this RMSE. The inliers' RMSE is bounded by inlier_distance and sits at 0.58 of it when the
+  // noise is wider than the bound (the demo's raw-depth maps: 5.7-6.0 mm at 1 cm, which 6 mm refused by chance).
+  double max_rmse = 0.007;
   bool search = true;             // grid search over x, y, yaw before ICP (else ICP from the starts directly)
   bool support = true;            // find the surface under the base: it fixes z, roll and pitch
   double support_clearance = 0.015;  // m: map points this close above the support (or below it) and robot points

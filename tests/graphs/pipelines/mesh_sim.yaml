@@ -33,7 +33,7 @@ nodes:
     params: {file: "${graphs}/cells/demo_seed.yaml"}
   - id: workspace
     include: ../../../graphs/common/workspace.yaml
-    inputs: {cloud: clean.cloud, robot_cloud: robot.cloud, robot: robot.robot, seed: seed.transform}
+    inputs: {cloud: clean.cloud, register_map: clean.cloud, robot_cloud: robot.cloud, robot: robot.robot, seed: seed.transform}
     params: {map: mesh, map_error: 0.05}
   - id: truth_zup
     type: filter.transform

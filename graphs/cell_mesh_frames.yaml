@@ -1,0 +1,70 @@
+cellmap: 1
+description: >
+  The spatial-mesh workspace referenced with a few long-throw depth frames: the mesh (sampled by area, as
+  cell_mesh.yaml) makes the workspace, and every `stride`-th frame of the recording, fused and cleaned as in
+  cell_raw_depth.yaml, is what robot.register fits the robot to. A spatial mesh carries the robot with its smooth
+  error field (centimetres on a HoloLens mesh), and no fit against the mesh can see that; the depth frames carry
+  only the sensor's few-millimetre range bias. Use it when the device records Research Mode depth but the mesh
+  is the map you want.
+params:
+  mesh: ../cellmap-out/demo/cell/spatial_mesh.obj
+  recording: ../cellmap-out/demo/cell/recording
+  stride: 6             # every 6th long-throw frame (15 of the demo's 90) for referencing
+  density: 40000        # points per square metre of mesh
+  sample_seed: 1
+  seed_file: cells/demo_seed.yaml
+  robot: cells/demo_robot.yaml
+  urdf: robots/cellbot/cellbot.urdf
+  zones: cells/demo_zones.yaml
+  edits: cells/demo_edits.yaml
+  clean: common/clean.yaml
+outputs:
+  map: clean.cloud
+  reference: ref_clean.cloud
+  transform: workspace.transform
+  occupancy: workspace.occupancy
+  unpadded: workspace.unpadded
+  robot: robot.robot
+nodes:
+  - id: mesh
+    type: io.read_mesh
+    params: {path: "${mesh}"}
+  - id: zup
+    type: filter.transform
+    inputs: {mesh: mesh.mesh}
+    params: {preset: y_up_to_z_up, frame: map}
+  - id: sample
+    type: mapping.mesh_sampler
+    inputs: {mesh: zup.mesh}
+    params: {mode: density, density: "${density}", seed: "${sample_seed}"}
+  - id: clean
+    include: "${clean}"
+    inputs: {cloud: sample.cloud}
+  - id: recording
+    type: mapping.read_stream_recorder
+    params: {folder: "${recording}"}
+  - id: fuse
+    type: mapping.depth_fuser
+    inputs: {depth: recording.depth}
+    params: {min_range: 1.0, max_range: 3.3, stride: "${stride}"}
+  - id: ref_zup
+    type: filter.transform
+    inputs: {cloud: fuse.cloud}
+    params: {preset: y_up_to_z_up, frame: map}
+  - id: ref_clean
+    include: "${clean}"
+    inputs: {cloud: ref_zup.cloud}
+  - id: robot
+    include: "${robot}"
+    params: {urdf: "${urdf}"}
+  - id: seed
+    type: robot.seed
+    params: {file: "${seed_file}"}
+  - id: workspace
+    include: common/workspace.yaml
+    params: {zones: "${zones}", edits: "${edits}", map: depth, map_error: 0.005}
+    inputs: {cloud: clean.cloud, register_map: ref_clean.cloud, robot_cloud: robot.cloud, robot: robot.robot, seed: seed.transform}
+  - id: write_map
+    type: io.write_cloud
+    inputs: {cloud: clean.cloud}
+    params: {path: map.pcd}
