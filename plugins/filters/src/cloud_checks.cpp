@@ -4,6 +4,8 @@
 
 #include <fmt/format.h>
 
+#include "cellmap/kit/huge_pages.hpp"
+
 namespace cellmap::filters {
 
 ParamBinding& nan_param(ParamBinder& b, NanPolicy& policy) {
@@ -43,18 +45,17 @@ std::shared_ptr<const PointCloud> usable_cloud(const std::shared_ptr<const Point
 }
 
 PointCloud select_points(const PointCloud& in, const std::vector<std::uint32_t>& idx) {
+  // Written into huge pages: a kept cloud is fresh memory, and on 4 KB pages its page faults cost more than the
+  // copy (crop of the demo's 731k-point map: 17 ms).
   PointCloud out;
   out.frame = in.frame;
-  out.points.reserve(idx.size());
-  for (auto i : idx) out.points.push_back(in.points[i]);
-  if (in.has_normals()) {
-    out.normals.reserve(idx.size());
-    for (auto i : idx) out.normals.push_back(in.normals[i]);
-  }
-  if (in.has_colors()) {
-    out.colors.reserve(idx.size());
-    for (auto i : idx) out.colors.push_back(in.colors[i]);
-  }
+  const auto gather = [&idx](const auto& from, auto& to) {
+    kit::resize_huge(to, idx.size());
+    for (std::size_t k = 0; k < idx.size(); ++k) to[k] = from[idx[k]];
+  };
+  gather(in.points, out.points);
+  if (in.has_normals()) gather(in.normals, out.normals);
+  if (in.has_colors()) gather(in.colors, out.colors);
   return out;
 }
 

@@ -101,7 +101,9 @@ FusionResult fuse_depth(const DepthSequence& seq, const FusionOptions& o, int th
   threads = std::max(1, threads);
   const std::vector<float> norms = ray_norms(seq);
   const std::size_t frames = seq.frames.size();
-  const std::size_t chunk = o.chunk_frames ? o.chunk_frames : static_cast<std::size_t>(4 * threads);
+  // The first chunk also sizes the output: 4 frames (one thread) misjudged the 144-frame demo walk, whose output
+  // then grew once, and the grown block's page clearing doubled the node's time.
+  const std::size_t chunk = o.chunk_frames ? o.chunk_frames : static_cast<std::size_t>(std::max(8, 4 * threads));
   FusionResult r;
   auto cloud = std::make_shared<PointCloud>();
   r.scans = std::make_shared<ScanSet>();
@@ -136,8 +138,7 @@ FusionResult fuse_depth(const DepthSequence& seq, const FusionOptions& o, int th
       std::size_t seen = 0;
       for (std::size_t i = 0; i < end; ++i) seen += pending[i].size();
       const std::size_t estimate = seen / end * frames + seen / end * frames / 4 + seen;
-      points.reserve(std::min(estimate, per_frame * frames));
-      kit::advise_huge(points.data(), points.capacity() * sizeof(Eigen::Vector3f));
+      kit::reserve_huge(points, std::min(estimate, per_frame * frames));
     }
     for (std::size_t i = begin; i < end; ++i) {
       auto& pts = pending[i - begin];
@@ -169,7 +170,9 @@ FusionResult fuse_depth(const DepthSequence& seq, const FusionOptions& o, int th
       r.scans->scans[i] = {r.poses[i].translation(), at, at + n};
       at += n;
     }
-    if (at > points.capacity()) points.reserve(std::max(at, points.capacity() + points.capacity() / 2));
+    // A walk whose first frames saw less than the rest outgrows the estimate: the grown block goes on huge pages
+    // too, as the first one did.
+    if (at > points.capacity()) kit::reserve_huge(points, std::max(at, points.capacity() + points.capacity() / 2));
     points.resize(at);  // Eigen vectors are left unset, so this touches nothing
     parallel_frames(begin, end, threads, [&](std::size_t i) {
       const auto& pts = pending[i - begin];

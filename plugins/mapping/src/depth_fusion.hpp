@@ -21,7 +21,7 @@ struct FusionOptions {
   double icp_max_distance = 0.05;  // correspondence gate, metres (<= icp_voxel)
   int icp_iterations = 20;
   std::size_t icp_points = 3000;   // source points per frame used by ICP
-  std::size_t chunk_frames = 0;    // frames loaded at once; 0: 4 per thread
+  std::size_t chunk_frames = 0;    // frames loaded at once; 0: 4 per thread, at least 8
 };
 
 struct FrameCorrection {

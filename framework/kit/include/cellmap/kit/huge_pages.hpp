@@ -42,6 +42,18 @@ void resize_huge(V& v, std::size_t n) {
   v.resize(n);
 }
 
+// std::vector::reserve for a vector that is growing: the new block is advised before its elements are copied
+// in, since reserve() would copy first and fault the block in on 4 KB pages.
+template <class V>
+void reserve_huge(V& v, std::size_t n) {
+  if (n <= v.capacity()) return;
+  V grown;
+  grown.reserve(n);
+  advise_huge(grown.data(), n * sizeof(typename V::value_type));
+  grown.assign(v.begin(), v.end());
+  v.swap(grown);
+}
+
 // A std::vector allocator: from 2 MB, blocks are 2 MB-aligned and advised for huge pages; resize() leaves new
 // elements default-initialised (unwritten), so the threads that fill an array are the ones that fault its pages
 // in, instead of one thread zeroing it first.
