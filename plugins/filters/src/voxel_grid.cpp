@@ -168,7 +168,7 @@ PointCloud voxel_grid(const PointCloud& in, const VoxelGridOptions& o, VoxelGrid
   require_points(in, "voxel grid input");
   if (!(o.leaf > 0) || !std::isfinite(o.leaf)) throw Error(fmt::format("voxel leaf {} is not positive", o.leaf));
   const std::size_t n = in.size();
-  const int threads = std::max(1, o.threads);
+  const int threads = n < o.two_thread_points ? 1 : std::max(1, o.threads);
   begin_phase(phases, "bounds");
   float lx = in.points[0].x(), ly = in.points[0].y(), lz = in.points[0].z(), hx = lx, hy = ly, hz = lz;
 #pragma omp parallel for num_threads(threads) schedule(static) reduction(min : lx, ly, lz) reduction(max : hx, hy, hz)

@@ -12,6 +12,10 @@ struct VoxelGridOptions {
   bool nearest = false;        // false: the centroid; true: the input point nearest the centroid
   std::size_t min_points = 1;  // voxels with fewer points give no output
   int threads = 1;
+  // Below this many points one thread is used whatever `threads` says: bench_filters on the idle 2-core VM,
+  // medians of 7, one thread against two: 500k points 14 / 17 ms, 1M 20 / 24, 2M 75 / 56, 4M 97 / 101;
+  // bench_threads, the raw-depth pipeline's 7.1M points: 178 / 143.
+  std::size_t two_thread_points = 1500000;
 };
 
 struct VoxelGridStats {

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <random>
 #include <set>
 
@@ -21,8 +22,17 @@ void expect_same_as_pcl(const std::string& file, double leaf) {
   pcl::PointCloud<pcl::PointXYZ> ref;
   vg.filter(ref);
   ASSERT_LT(ref.size(), t.pcl->size()) << "PCL must downsample here for the comparison to mean anything";
-  const auto ours = voxel_grid(t.ours, {leaf, false, 1, 2});
+  VoxelGridOptions two;  // both threads even on these small clouds, so the parallel path is what is compared
+  two.leaf = leaf;
+  two.threads = 2;
+  two.two_thread_points = 0;
+  const auto ours = voxel_grid(t.ours, two);
   ASSERT_EQ(ours.size(), ref.size()) << file;
+  VoxelGridOptions one = two;
+  one.threads = 1;
+  const auto single = voxel_grid(t.ours, one);
+  ASSERT_EQ(single.points.size(), ours.points.size()) << file;
+  EXPECT_TRUE(std::equal(single.points.begin(), single.points.end(), ours.points.begin())) << file << ": 1 and 2 threads differ";
   double worst = 0;
   for (std::size_t i = 0; i < ref.size(); ++i)
     worst = std::max(worst, (ours.points[i] - ref[i].getVector3fMap()).cast<double>().cwiseAbs().maxCoeff());
