@@ -126,8 +126,13 @@ RunResult execute(Plan& plan, const ExecOptions& opt, Staging& staging) {
   std::deque<std::size_t> ready;
   for (auto i : plan.order)
     if (slots[i].remaining_deps == 0) ready.push_back(i);
-  std::size_t finished = 0, running = 0;
+  std::size_t finished = 0, running = 0, running_inner = 0;
   bool failed = false;
+  // A sink (nothing consumes its outputs: a writer, an evaluation) ends a branch; the nodes the rest of the run
+  // waits for should not give it half the threads. It runs on what is left, at worst one thread too many for a
+  // moment. In the raw-depth pipeline robot.register and robot.self_filter ran on one thread beside the map's
+  // writer: 191 + 137 ms, against 169 + ~70 ms on two (bench_threads).
+  const auto sink = [&](std::size_t k) { return slots[k].dependents.empty(); };
   std::mutex metrics_mu;
   std::mutex print_mu;
   bool bar_drawn = false;
@@ -193,7 +198,10 @@ RunResult execute(Plan& plan, const ExecOptions& opt, Staging& staging) {
       const std::size_t i = ready.front();
       ready.pop_front();
       ++running;
-      const int threads = std::max<int>(1, opt.jobs / static_cast<int>(running + ready.size()));
+      if (!sink(i)) ++running_inner;
+      std::size_t sharing = running_inner + (sink(i) ? 1 : 0);
+      for (auto k : ready) sharing += sink(k) ? 0 : 1;
+      const int threads = std::max<int>(1, opt.jobs / static_cast<int>(std::max<std::size_t>(1, sharing)));
       const bool overlapped = running > 1;
       for (std::size_t k = 0; k < n; ++k)
         if (k != i && slots[k].running.load()) rr.nodes[k].overlapped = true;
@@ -255,6 +263,7 @@ RunResult execute(Plan& plan, const ExecOptions& opt, Staging& staging) {
 
       lock.lock();
       --running;
+      if (!sink(i)) --running_inner;
       ++finished;
       if (!err.empty()) {
         if (!failed) {
