@@ -39,7 +39,7 @@ const graph = (name, body) => {
 // The raw-depth pipeline's stages, written once as the inputs of the single-node graphs below (the same node
 // parameters as graphs/cell_raw_depth.yaml and graphs/common/clean.yaml).
 const stages = join(dir, "stages");
-if (!existsSync(join(stages, "run-report.json"))) {
+if (!existsSync(join(stages, "mls.pcd"))) {
   console.log("bench_threads: writing the raw-depth pipeline's intermediate clouds");
   run(["-q", "run", graph("stages", `
   - {id: recording, type: mapping.read_stream_recorder, params: {folder: "${cell}/recording"}}
@@ -53,6 +53,7 @@ if (!existsSync(join(stages, "run-report.json"))) {
   - {id: w_zup, type: io.write_cloud, inputs: {cloud: zup.cloud}, params: {path: zup.pcd}}
   - {id: w_voxel, type: io.write_cloud, inputs: {cloud: voxel.cloud}, params: {path: voxel.pcd}}
   - {id: w_outliers, type: io.write_cloud, inputs: {cloud: outliers.cloud}, params: {path: outliers.pcd}}
+  - {id: w_mls, type: io.write_cloud, inputs: {cloud: mls.cloud}, params: {path: mls.pcd}}
   - {id: w_planes, type: io.write_cloud, inputs: {cloud: planes.cloud}, params: {path: planes.pcd}}
 `), "--out", stages]);
 }
@@ -72,7 +73,7 @@ const cases = [
     `  - {id: outliers, type: filter.radius_outlier, inputs: {cloud: in.cloud}, params: {radius: 0.05, min_neighbors: 9}}\n` },
   { node: "mls", what: "MLS 3 cm, outlier-free", g: read("outliers.pcd") +
     `  - {id: mls, type: filter.mls, inputs: {cloud: in.cloud}, params: {radius: 0.03, order: 2}}\n` },
-  { node: "planes", what: "RANSAC planes, smoothed", g: read("outliers.pcd") +
+  { node: "planes", what: "RANSAC planes, smoothed", g: read("mls.pcd") +
     `  - {id: planes, type: filter.planes, inputs: {cloud: in.cloud}, params: {max_planes: 3, distance: 0.01, project_distance: 0.01, min_inliers: 2000}}\n` },
   { node: "crop", what: "crop sphere 1.3 m, clean map", g: read("planes.pcd") +
     `  - {id: crop, type: filter.crop, inputs: {cloud: in.cloud}, params: {shape: sphere, center: [0.6, 1.6, -1.6], radius: 1.3}}\n` },
@@ -101,6 +102,7 @@ for (const [i, c] of cases.entries()) {
       rmSync(out, { recursive: true, force: true });
       run(["-q", "run", path, "--jobs", String(j), "--out", out]);
       const n = JSON.parse(readFileSync(join(out, "run-report.json"), "utf8")).nodes.find((x) => x.id === c.node);
+      if (!n) throw new Error(`${path}: no node '${c.node}' in its run report`);
       t[j].push(n.wall_s);
       threads[j] = n.threads;
     }
@@ -108,6 +110,6 @@ for (const [i, c] of cases.entries()) {
   if (ratio < 0.95) ++slower;
   console.log(`${c.what.padEnd(44)} ${(a * 1e3).toFixed(1).padStart(8)}ms ${(b * 1e3).toFixed(1).padStart(8)}ms ` +
               `${ratio.toFixed(2).padStart(6)}${ratio < 0.95 ? "  <- slower on two" : ""}` +
-              `${threads[2] === 1 ? "  (uses one thread)" : ""}`);
+              `${threads[2] === 1 ? "  (given one thread)" : ""}`);
 }
 console.log(slower ? `${slower} node(s) slower on two threads` : "no node is slower on two threads");

@@ -1,15 +1,17 @@
 cellmap: 1
 description: >
   The spatial-mesh workspace referenced with a few long-throw depth frames: the mesh (sampled by area, as
-  cell_mesh.yaml) makes the workspace, and every `stride`-th frame of the recording, fused and cleaned as in
+  cell_mesh.yaml) makes the workspace, and every `frame_step`-th frame of the recording, fused and cleaned as in
   cell_raw_depth.yaml, is what robot.register fits the robot to. A spatial mesh carries the robot with its smooth
   error field (centimetres on a HoloLens mesh), and no fit against the mesh can see that; the depth frames carry
   only the sensor's few-millimetre range bias. Use it when the device records Research Mode depth but the mesh
-  is the map you want.
+  is the map you want. The mesh and the recording's poses must be in one world frame: true of one HoloLens
+  session (spatial mapping and the StreamRecorder's poses share the device's world), not of a mesh from another
+  session.
 params:
   mesh: ../cellmap-out/demo/cell/spatial_mesh.obj
   recording: ../cellmap-out/demo/cell/recording
-  stride: 6             # every 6th long-throw frame (15 of the demo's 90) for referencing
+  frame_step: 3         # every 3rd long-throw frame (30 of the demo's 90) for referencing
   density: 40000        # points per square metre of mesh
   sample_seed: 1
   seed_file: cells/demo_seed.yaml
@@ -46,7 +48,7 @@ nodes:
   - id: fuse
     type: mapping.depth_fuser
     inputs: {depth: recording.depth}
-    params: {min_range: 1.0, max_range: 3.3, stride: "${stride}"}
+    params: {min_range: 1.0, max_range: 3.3, frame_step: "${frame_step}"}
   - id: ref_zup
     type: filter.transform
     inputs: {cloud: fuse.cloud}

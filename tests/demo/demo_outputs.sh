@@ -19,11 +19,15 @@ for run in raw_depth mesh mesh_frames; do
 done
 grep -q "Table V" "$out/report.md" && ls "$out"/histogram_*.svg "$out"/timings_*.svg >/dev/null ||
   { echo "FAIL: report.md or its pictures missing"; exit 1; }
-# The mesh referenced with depth frames finds the robot as the raw-depth map does (30-frame demo: 2.7 mm, 0.17
-# deg; the mesh alone 5-6 cm), and every run's error lies inside the 3 sigma robot.register reported.
+# The mesh referenced with depth frames finds the robot as the raw-depth map does (30-frame demo: 2.8 mm, 0.11
+# deg; the mesh alone 5-6 cm), and every run's error is a number inside the 3 sigma robot.register reported.
 row=$(grep "^| spatial mesh, referenced with depth frames |" "$out/report.md" | head -1)
-[ -n "$row" ] && awk -F'|' '{ exit !($3 + 0 < 15 && $4 + 0 < 0.5) }' <<<"$row" || { echo "FAIL: mesh + depth frames referencing: $row"; exit 1; }
-if grep -q "| \*\*no\*\* |" "$out/report.md"; then echo "FAIL: a referencing error outside its reported 3 sigma"; exit 1; fi
+[ -n "$row" ] && awk -F'|' '{ exit !($3 ~ /[0-9]/ && $4 ~ /[0-9]/ && $3 + 0 < 15 && $4 + 0 < 0.5) }' <<<"$row" ||
+  { echo "FAIL: mesh + depth frames referencing: $row"; exit 1; }
+for label in "raw depth" "spatial mesh" "spatial mesh, referenced with depth frames"; do
+  grep "^| $label | [0-9]" "$out/report.md" | head -1 | awk -F'|' '{ ok = $7 ~ /yes/ } END { exit !ok }' ||
+    { echo "FAIL: $label: no referencing error, or one outside its reported 3 sigma"; exit 1; }
+done
 # An integrator's first day: a cell folder from the demo's recording and robot, run as written.
 nc=$out/newcell
 joints=(--joint shoulder_lift_joint=-1.2 --joint elbow_joint=1.0 --joint wrist_1_joint=-0.9 --joint wrist_2_joint=0.4)

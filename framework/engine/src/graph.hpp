@@ -1,4 +1,5 @@
 #pragma once
+#include <optional>
 #include <yaml-cpp/yaml.h>
 
 #include <filesystem>
@@ -31,6 +32,13 @@ struct InputBinding {
   std::string port;
   Location where;
   std::vector<Wire> wires;
+  // Set when the wire was `graph.X` and the include gave no X, so that an unconnected required input is reported
+  // where the includer forgot it, not inside the sub-graph.
+  struct Unwired {
+    Location include;   // the include's id
+    std::string id, file, input;  // the include, its sub-graph file, and X
+  };
+  std::optional<Unwired> unwired_by;
 };
 
 struct GraphNode {

@@ -132,6 +132,8 @@ class Loader {
       std::size_t first, count;  // range in out.nodes
       std::vector<InputBinding> bindings;
       std::string id;
+      Location where;  // the include's id
+      std::string file;  // the sub-graph, as the include names it
     };
     std::vector<Pending> pending_includes;
 
@@ -202,7 +204,7 @@ class Loader {
           failed_includes_.insert(id.Scalar());
           continue;
         }
-        Pending p{out.nodes.size(), sg.nodes.size(), {}, id.Scalar()};
+        Pending p{out.nodes.size(), sg.nodes.size(), {}, id.Scalar(), location(fname, id), sub.lexically_normal().string()};
         if (auto ins = item["inputs"]) p.bindings = parse_inputs(ins, prefix);
         for (const auto& b : p.bindings)
           if (!sg.inputs.count(b.port)) {
@@ -284,7 +286,8 @@ class Loader {
             auto it = std::find_if(p.bindings.begin(), p.bindings.end(),
                                    [&](const InputBinding& ib) { return ib.port == w.port; });
             if (it == p.bindings.end()) {
-              // Left unwired: the validator reports the required input as not connected.
+              // Left unwired: the validator reports a required input as not connected, at the include.
+              if (b.wires.size() == 1) b.unwired_by = InputBinding::Unwired{p.where, p.id, p.file, w.port};
               continue;
             }
             for (auto wi : it->wires) replaced.push_back(wi);

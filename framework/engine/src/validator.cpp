@@ -335,7 +335,12 @@ std::unique_ptr<Plan> make_plan(Graph graph, const EngineRegistry& registry, con
     for (const auto& p : spec.inputs) {
       if (!p.required) continue;
       auto b = std::find_if(n.inputs.begin(), n.inputs.end(), [&](const InputBinding& x) { return x.port == p.name; });
-      if (b == n.inputs.end() || b->wires.empty())
+      if (b != n.inputs.end() && b->wires.empty() && b->unwired_by)
+        diag.error(b->unwired_by->include,
+                   fmt::format("sub-graph '{}' ({}) needs its input '{}' wired: its {} takes it as required input "
+                               "'{}' ({})", b->unwired_by->id, b->unwired_by->file, b->unwired_by->input,
+                               node_label(n), p.name, p.type));
+      else if (b == n.inputs.end() || b->wires.empty())
         diag.error(n.where, fmt::format("required input '{}' ({}) of {} is not connected", p.name, p.type, node_label(n)));
     }
   }

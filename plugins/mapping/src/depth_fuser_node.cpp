@@ -11,7 +11,8 @@ NodeSpec DepthFuserNode::spec() {
   return NodeSpec("mapping.depth_fuser", "Fuses posed depth frames into one cloud and per-frame scans")
       .describe(
           "Unprojects every frame (point = pose * depth * scale * ray), keeping pixels whose range from the sensor "
-          "is inside [min_range, max_range] (the paper's 1 m and 3.3 m), every `stride`-th pixel, and optionally "
+          "is inside [min_range, max_range] (the paper's 1 m and 3.3 m), every `stride`-th pixel of every "
+          "`frame_step`-th frame, and optionally "
           "only pixels with active brightness >= min_brightness. Frames run in parallel, a chunk at a time, so "
           "memory holds the output and one chunk of pixels. With `icp`, each frame is first registered "
           "(point-to-plane, seeded by the device pose) against the map fused so far, frame after frame; the "
@@ -29,6 +30,8 @@ void DepthFuserNode::params(ParamBinder& b) {
       .check([&o] { return o.min_range < o.max_range; },
              [&o] { return fmt::format("max_range {} must exceed min_range {}", o.max_range, o.min_range); });
   b.integer("stride", o.stride, 1).range(1, 64).with_unit("px").describe("use every n-th row and column");
+  b.integer("frame_step", frame_step_, 1).range(1, 100000)
+      .describe("fuse the first frame and every n-th after it (a few frames are enough to find the robot in)");
   b.real("min_brightness", o.min_brightness, 0).make_optional().range(0, 65535)
       .describe("drop pixels with lower active brightness; frames must have brightness images");
   b.boolean("icp", o.icp, false).describe("refine each frame's pose against the map so far");
@@ -46,11 +49,23 @@ void DepthFuserNode::params(ParamBinder& b) {
 }
 
 void DepthFuserNode::run(Context& ctx) {
-  const auto seq = ctx.input<DepthSequence>("depth");
+  auto seq = ctx.input<DepthSequence>("depth");
+  const std::size_t frames_in = seq->frames.size();
+  if (frame_step_ > 1) {
+    // A view of every n-th frame: frames still load lazily from the reader's own source.
+    auto every = std::make_shared<DepthSequence>(*seq);
+    every->frames.clear();
+    for (std::size_t i = 0; i < frames_in; i += static_cast<std::size_t>(frame_step_))
+      every->frames.push_back(seq->frames[i]);
+    const std::size_t step = static_cast<std::size_t>(frame_step_);
+    every->load = [seq, step](std::size_t i, DepthImage& out) { seq->load(i * step, out); };
+    seq = std::move(every);
+  }
   const auto t0 = std::chrono::steady_clock::now();
   FusionResult r = fuse_depth(*seq, options_, ctx.threads(), [&](double f) { ctx.progress(f); });
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   ctx.metric("frames", static_cast<std::int64_t>(seq->frames.size()));
+  ctx.metric("frames_in", static_cast<std::int64_t>(frames_in));
   ctx.metric("pixels", static_cast<std::int64_t>(r.pixels));
   ctx.metric("points", static_cast<std::int64_t>(r.cloud->size()));
   ctx.metric("seconds", seconds);

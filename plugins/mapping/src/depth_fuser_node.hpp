@@ -12,6 +12,7 @@ class DepthFuserNode final : public Node {
 
  private:
   FusionOptions options_;
+  int frame_step_ = 1;
 };
 
 }  // namespace cellmap::mapping

@@ -3,6 +3,7 @@ description: The 5 Redwood (Augmented ICL-NUIM) frames with their trajectory.log
 params:
   data: ../../../../tests/data
   icp: false
+  frame_step: 1
 nodes:
   - id: read
     type: mapping.read_depth_folder
@@ -13,4 +14,4 @@ nodes:
   - id: fuse
     type: mapping.depth_fuser
     inputs: {depth: read.depth}
-    params: {min_range: 0.3, max_range: 5.0, icp: "${icp}"}
+    params: {min_range: 0.3, max_range: 5.0, icp: "${icp}", frame_step: "${frame_step}"}
