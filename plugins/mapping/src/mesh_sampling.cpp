@@ -314,14 +314,8 @@ PointCloud sample_mesh(const TriangleMesh& mesh, const MeshAreas& m, const Sampl
   PointCloud cloud;
   cloud.frame = mesh.frame;
   // Eigen vectors are left unset by resize(), so the sampling threads are the first to touch these pages.
-  cloud.points.reserve(n);
-  kit::advise_huge(cloud.points.data(), n * sizeof(Eigen::Vector3f));
-  cloud.points.resize(n);
-  if (o.normals != SampleNormals::None) {
-    cloud.normals.reserve(n);
-    kit::advise_huge(cloud.normals.data(), n * sizeof(Eigen::Vector3f));
-    cloud.normals.resize(n);
-  }
+  kit::resize_huge(cloud.points, n);
+  if (o.normals != SampleNormals::None) kit::resize_huge(cloud.normals, n);
   if (triangle_of_point) triangle_of_point->resize(n);
 
   const auto blocks = static_cast<std::int64_t>(count.size());

@@ -27,7 +27,7 @@ struct SampleOptions {
 // Every triangle's area and the sums the sampler draws from. Areas are kept as float: half the memory traffic of
 // double, and a relative error of 6e-8 in a triangle's share no sample count could show.
 struct MeshAreas {
-  kit::HugeVector<float> area;           // 0 for a degenerate triangle
+  kit::HugeVector<float> area;      // 0 for a degenerate triangle
   std::vector<double> block_total;  // block b covers triangles [b * kTriangleBlock, (b + 1) * kTriangleBlock)
   double total = 0;
   std::size_t degenerate = 0;  // triangles of area 0
