@@ -5,33 +5,16 @@
 // its fused cloud. Usage: node bench_job.mjs CELLMAP ROOT WORKDIR [RUNS] [FRAMES]. With CELLMAP_BENCH_BASELINE set
 // to another build's runner (an earlier commit's, say), its runs alternate with ours and the ratio is printed:
 // the same-run before/after figure on a loaded machine.
-import { spawnSync } from "node:child_process";
-import { existsSync, readFileSync, rmSync } from "node:fs";
+import { readFileSync, rmSync } from "node:fs";
 import { join } from "node:path";
+
+import { cells, median, run as runExe } from "./bench_cells.mjs";
 
 const [cellmap, root, work, runsArg, framesArg] = process.argv.slice(2);
 const runs = Number(runsArg || 5), frames = Number(framesArg || 144);
-const median = (v) => [...v].sort((a, b) => a - b)[Math.floor(v.length / 2)];
 const baseline = process.env.CELLMAP_BENCH_BASELINE;
-const run = (args, exe = cellmap) => {
-  const t0 = process.hrtime.bigint();
-  const r = spawnSync(exe, args, { stdio: ["ignore", "ignore", "inherit"] });
-  if (r.status !== 0) throw new Error(`${exe} ${args.join(" ")}: exit ${r.status}`);
-  return Number(process.hrtime.bigint() - t0) / 1e9;
-};
-
-// The demo cell's spatial mesh has 8.7k triangles (12 cm edges); a 2 cm edge gives the 144-frame walk a
-// 215k-triangle mesh, twice the 100k triangles issue 16's 1 s goal names.
-const simulate = (name, extra) => {
-  const dir = join(work, name);
-  if (!existsSync(join(dir, "run-report.json"))) {
-    console.log(`bench_job: simulating a cell with ${frames} long-throw frames into ${dir}`);
-    run(["-q", "run", join(root, "graphs/simulate_cell.yaml"), "--set", `frames=${frames}`, ...extra, "--out", dir]);
-  }
-  return dir;
-};
-const cell = simulate(`cell-${frames}`, []);
-const fine = simulate(`cell-${frames}-mesh2cm`, ["--set", "mesh_edge=0.02"]);
+const run = (args, exe = cellmap) => runExe(exe, args);
+const [cell, fine] = cells(cellmap, root, work, frames);
 
 const jobs = [
   { name: "raw_depth", graph: "graphs/cell_raw_depth.yaml", set: `recording=${cell}/recording` },

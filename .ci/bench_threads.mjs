@@ -5,29 +5,17 @@
 // ratio below 0.95 is flagged. Usage: node bench_threads.mjs CELLMAP ROOT WORKDIR [RUNS [ONLY]]. WORKDIR holds the cells
 // bench_job.mjs simulates (cell-144, cell-144-mesh2cm); they are simulated here when missing. ONLY, if given,
 // keeps the cases whose description contains it.
-import { spawnSync } from "node:child_process";
 import { existsSync, mkdirSync, readFileSync, rmSync, writeFileSync } from "node:fs";
 import { join, resolve } from "node:path";
+
+import { cells, median, run as runExe } from "./bench_cells.mjs";
 
 const [cellmapArg, rootArg, workArg, runsArg, only] = process.argv.slice(2);
 // Graph paths resolve against the graph file, so every path written into one is absolute.
 const [cellmap, root, work] = [cellmapArg, rootArg, workArg].map((p) => resolve(p));
 const runs = Number(runsArg || 5);
-const median = (v) => [...v].sort((a, b) => a - b)[Math.floor(v.length / 2)];
-const run = (args) => {
-  const r = spawnSync(cellmap, args, { stdio: ["ignore", "ignore", "inherit"] });
-  if (r.status !== 0) throw new Error(`${cellmap} ${args.join(" ")}: exit ${r.status}`);
-};
-const simulate = (name, extra) => {
-  const dir = join(work, name);
-  if (!existsSync(join(dir, "run-report.json"))) {
-    console.log(`bench_threads: simulating ${dir}`);
-    run(["-q", "run", join(root, "graphs/simulate_cell.yaml"), "--set", "frames=144", ...extra, "--out", dir]);
-  }
-  return dir;
-};
-const cell = simulate("cell-144", []);
-const fine = simulate("cell-144-mesh2cm", ["--set", "mesh_edge=0.02"]);
+const run = (args) => runExe(cellmap, args);
+const [cell, fine] = cells(cellmap, root, work, 144);
 const dir = join(work, "threads");
 mkdirSync(dir, { recursive: true });
 const graph = (name, body) => {
