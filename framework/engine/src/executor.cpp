@@ -129,9 +129,10 @@ RunResult execute(Plan& plan, const ExecOptions& opt, Staging& staging) {
   std::size_t finished = 0, running = 0, running_inner = 0;
   bool failed = false;
   // A sink (nothing consumes its outputs: a writer, an evaluation) ends a branch; the nodes the rest of the run
-  // waits for should not give it half the threads. A running sink is not counted against the nodes that start
-  // beside it, so for as long as both run the process may use up to twice --jobs threads. In the raw-depth pipeline robot.register and robot.self_filter ran on one thread beside the map's
-  // writer: 191 + 137 ms, against 169 + ~70 ms on two (bench_threads).
+  // waits for should not give it half the threads. In the raw-depth pipeline robot.register and
+  // robot.self_filter ran on one thread beside the map's writer: 191 + 137 ms, against 169 + ~70 ms on two
+  // (bench_threads). A running sink is not counted against the nodes that start beside it, so for as long as
+  // both run the process may use up to twice --jobs threads.
   const auto sink = [&](std::size_t k) { return slots[k].dependents.empty(); };
   std::mutex metrics_mu;
   std::mutex print_mu;

@@ -1,9 +1,9 @@
 #pragma once
-#include <optional>
 #include <yaml-cpp/yaml.h>
 
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>

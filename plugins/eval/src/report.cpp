@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 #include "cellmap/error.hpp"
@@ -133,18 +134,20 @@ std::string report_markdown(const std::vector<RunSummary>& runs, const ReportNam
   md << "## Referencing the robot\n\n| run | translation error [mm] | rotation error [deg] | reported 3σ [mm] | "
         "reported 3σ [deg] | error within 3σ |\n|---|---|---|---|---|---|\n";
   for (const auto& r : runs) {
-    const auto* et = metric(r, n.referencing + ".translation_mm");
-    const auto* er = metric(r, n.referencing + ".rotation_deg");
-    const auto* st = metric(r, n.registration + ".sigma_translation");
-    const auto* sr = metric(r, n.registration + ".sigma_rotation_deg");
-    const bool all = et && er && st && sr && et->is_number() && er->is_number() && st->is_number() && sr->is_number();
-    const std::string within = !all ? "–"
-                               : et->get<double>() <= 3e3 * st->get<double>() && er->get<double>() <= 3 * sr->get<double>()
-                                   ? "yes" : "**no**";
-    md << "| " << r.label << " | " << num(r, n.referencing + ".translation_mm", "{:.1f}") << " | "
-       << num(r, n.referencing + ".rotation_deg", "{:.2f}") << " | "
-       << (st && st->is_number() ? fmt::format("{:.0f}", 3e3 * st->get<double>()) : "–") << " | "
-       << (sr && sr->is_number() ? fmt::format("{:.2f}", 3 * sr->get<double>()) : "–") << " | " << within << " |\n";
+    const auto value = [&r](const std::string& key) -> std::optional<double> {
+      const auto* v = metric(r, key);
+      return v && v->is_number() ? std::optional<double>(v->get<double>()) : std::nullopt;
+    };
+    const auto et = value(n.referencing + ".translation_mm"), er = value(n.referencing + ".rotation_deg");
+    const auto st = value(n.registration + ".sigma_translation"), sr = value(n.registration + ".sigma_rotation_deg");
+    const auto fixed = [](const std::optional<double>& v, double scale, const char* f) {
+      return v ? fmt::format(fmt::runtime(f), scale * *v) : std::string("–");
+    };
+    const std::string within = !(et && er && st && sr)              ? "–"
+                               : *et <= 3e3 * *st && *er <= 3 * *sr ? "yes"
+                                                                    : "**no**";
+    md << "| " << r.label << " | " << fixed(et, 1, "{:.1f}") << " | " << fixed(er, 1, "{:.2f}") << " | "
+       << fixed(st, 3e3, "{:.0f}") << " | " << fixed(sr, 3, "{:.2f}") << " | " << within << " |\n";
   }
   md << "\nσ is robot.register's own (`sigma_translation`, `sigma_rotation_deg`), which includes the map's stated "
         "error at the robot (`map_error`): a spatial mesh carries the robot with its error field, and no fit against "
