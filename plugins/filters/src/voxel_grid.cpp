@@ -8,6 +8,7 @@
 
 #include "cloud_checks.hpp"
 #include "radix_sort.hpp"
+#include "voxel_buckets.hpp"
 #include "cellmap/kit/huge_pages.hpp"
 
 namespace cellmap::filters {
@@ -168,7 +169,9 @@ PointCloud voxel_grid(const PointCloud& in, const VoxelGridOptions& o, VoxelGrid
   require_points(in, "voxel grid input");
   if (!(o.leaf > 0) || !std::isfinite(o.leaf)) throw Error(fmt::format("voxel leaf {} is not positive", o.leaf));
   const std::size_t n = in.size();
-  const int threads = n < o.two_thread_points ? 1 : std::max(1, o.threads);
+  const bool plain = !o.nearest && !in.has_normals() && !in.has_colors() && o.min_points <= 1;
+  const bool many = plain ? n >= o.bucket_points : n >= o.two_thread_points;
+  int threads = many ? std::max(1, o.threads) : 1;
   begin_phase(phases, "bounds");
   float lx = in.points[0].x(), ly = in.points[0].y(), lz = in.points[0].z(), hx = lx, hy = ly, hz = lz;
 #pragma omp parallel for num_threads(threads) schedule(static) reduction(min : lx, ly, lz) reduction(max : hx, hy, hz)
@@ -219,7 +222,12 @@ PointCloud voxel_grid(const PointCloud& in, const VoxelGridOptions& o, VoxelGrid
   const int bits = bits_for(total);
   std::size_t voxels = 0;
   PointCloud out;
-  if (bits <= 64) {
+  const bool bucketed = plain && many && voxel_buckets_apply(bits);
+  // A plain cloud too wide for the buckets takes the full sort, with that path's thread threshold.
+  if (!bucketed && n < o.two_thread_points) threads = 1;
+  if (bucketed) {
+    out = voxel_centroids_by_buckets(in, threads, bits, linear, voxels, phases);
+  } else if (bits <= 64) {
     // Sorting indices, not points: the items stay 8 B (16 B beyond 2^32 voxels) whatever a point carries.
     const auto sorted = [&](auto traits) {
       using Traits = decltype(traits);
@@ -240,7 +248,7 @@ PointCloud voxel_grid(const PointCloud& in, const VoxelGridOptions& o, VoxelGrid
         in, o, threads, n, [&](std::size_t i) { return items[i].k != items[i - 1].k; },
         [&](std::size_t i) { return items[i].i; }, voxels, phases);
   }
-  if (stats) *stats = {voxels, use_float};
+  if (stats) *stats = {voxels, use_float, bucketed};
   return out;
 }
 

@@ -12,15 +12,20 @@ struct VoxelGridOptions {
   bool nearest = false;        // false: the centroid; true: the input point nearest the centroid
   std::size_t min_points = 1;  // voxels with fewer points give no output
   int threads = 1;
-  // Below this many points one thread is used whatever `threads` says: bench_filters on the idle 2-core VM,
-  // medians of 7, one thread against two: 500k points 14 / 17 ms, 1M 20 / 24, 2M 75 / 56, 4M 97 / 101;
-  // bench_threads, the raw-depth pipeline's 7.1M points: 178 / 143.
+  // Centroids of points alone (no normals, colours, nearest or min_points) from this many points go through
+  // buckets on `threads` threads (voxel_buckets.hpp); below it, and for the rest, the full sort. Measured with
+  // bench_filters on the idle 2-core VM (the room cloud at 1 cm, medians of 3 processes of 7 runs, ms), buckets
+  // on two threads / the sort on one: 30k 2.7 / 0.4, 100k 1.4 / 1.3, 250k 4.4 / 4.3, 600k 8.5 / 14-28.
+  std::size_t bucket_points = 250000;
+  // The full sort uses one thread below this many points whatever `threads` says: medians of 7, one thread
+  // against two: 500k points 14 / 17 ms, 1M 20 / 24, 2M 75 / 56, 4M 97 / 101.
   std::size_t two_thread_points = 1500000;
 };
 
 struct VoxelGridStats {
   std::size_t voxels = 0;       // occupied voxels, before min_points
   bool float_indexing = false;  // true: PCL's float arithmetic floor(x * (1/leaf)); false: double (huge extents)
+  bool buckets = false;         // true: the centroids came from the buckets, not the full sort
 };
 
 // One point per occupied voxel. Voxels are those of PCL's VoxelGrid: floor(p * (1/leaf)) per axis, counted from
@@ -28,7 +33,8 @@ struct VoxelGridStats {
 // voxels, compared as triples), so a huge extent with a tiny leaf downsamples correctly where PCL passes the
 // cloud through. Throws Error when a voxel coordinate itself would exceed 2^52. Normals are averaged and
 // renormalised, colours averaged per channel. `in` must be finite and not empty.
-// With `phases`, the time of each phase (bounds, keys, sort, groups, reduce) is recorded there.
+// With `phases`, the time of each phase (bounds, then keys, scatter, groups,
+// reduce for centroids of points alone, or sort, groups, reduce) is recorded there.
 PointCloud voxel_grid(const PointCloud& in, const VoxelGridOptions& options, VoxelGridStats* stats = nullptr,
                       Phases* phases = nullptr);
 

@@ -22,17 +22,26 @@ void expect_same_as_pcl(const std::string& file, double leaf) {
   pcl::PointCloud<pcl::PointXYZ> ref;
   vg.filter(ref);
   ASSERT_LT(ref.size(), t.pcl->size()) << "PCL must downsample here for the comparison to mean anything";
-  VoxelGridOptions two;  // both threads even on these small clouds, so the parallel path is what is compared
+  VoxelGridOptions two;  // both threads and the buckets even on these small clouds, so those paths are compared
   two.leaf = leaf;
   two.threads = 2;
   two.two_thread_points = 0;
-  const auto ours = voxel_grid(t.ours, two);
+  two.bucket_points = 0;
+  VoxelGridStats stats;
+  const auto ours = voxel_grid(t.ours, two, &stats);
   ASSERT_EQ(ours.size(), ref.size()) << file;
-  VoxelGridOptions one = two;
-  one.threads = 1;
-  const auto single = voxel_grid(t.ours, one);
-  ASSERT_EQ(single.points.size(), ours.points.size()) << file;
-  EXPECT_TRUE(std::equal(single.points.begin(), single.points.end(), ours.points.begin())) << file << ": 1 and 2 threads differ";
+  ASSERT_TRUE(stats.buckets) << file;
+  // The full sort on one and two threads, and the buckets on one: all give the same bits.
+  for (const auto& [threads, bucket_points] : {std::pair{1, std::size_t(0)}, {1, SIZE_MAX}, {2, SIZE_MAX}}) {
+    VoxelGridOptions other = two;
+    other.threads = threads;
+    other.bucket_points = bucket_points;
+    const auto again = voxel_grid(t.ours, other, &stats);
+    ASSERT_EQ(again.points.size(), ours.points.size()) << file;
+    ASSERT_EQ(stats.buckets, bucket_points == 0) << file;
+    EXPECT_TRUE(std::equal(again.points.begin(), again.points.end(), ours.points.begin()))
+        << file << ": " << threads << " threads, " << (bucket_points ? "sorted" : "buckets") << " differ";
+  }
   double worst = 0;
   for (std::size_t i = 0; i < ref.size(); ++i)
     worst = std::max(worst, (ours.points[i] - ref[i].getVector3fMap()).cast<double>().cwiseAbs().maxCoeff());
