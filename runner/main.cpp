@@ -145,11 +145,13 @@ int main(int argc, char** argv) {
     return Engine::check(check_dir, ec ? fs::path(argv[0]) : self, explicit_dirs, jobs, std::cout);
   }
   if (recover->parsed()) return Engine::recover(recover_dir, std::cout, std::cerr);
-  // The editor re-runs a few short nodes per save. OpenMP's default lets each idle worker spin for a while
-  // after a parallel region: on 2 shared cores that spinning took a third of a save's CPU samples from the
-  // nodes still to run. libgomp reads this when the first plugin that uses it is loaded, below.
+  // OpenMP's default lets each idle worker spin for a while after a parallel region. The engine runs
+  // independent nodes side by side, each with its own team, so spinning workers take the cores from the nodes
+  // still running: the editor's saves lost a third of their CPU samples to it, and the raw-depth job on the
+  // 144-frame cell took 1.43 s (median of 5) against 1.27 s with passive waiting, alternated in one run. A user's
+  // own OMP_WAIT_POLICY wins. libgomp reads it when the first plugin that uses it is loaded, below.
+  setenv("OMP_WAIT_POLICY", "passive", 0);
   if (serve->parsed()) {
-    setenv("OMP_WAIT_POLICY", "passive", 0);
 #ifdef __GLIBC__
     // Each save re-runs the same nodes on trees and clouds of the same sizes. With glibc's defaults their blocks
     // go back to the kernel after every run (large ones are mmap'd, the heap's top is trimmed) and are faulted in
