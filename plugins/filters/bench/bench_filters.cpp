@@ -166,8 +166,11 @@ int main(int argc, char** argv) {
   // CELLMAP_BENCH_REPS: more repetitions for steadier medians on a loaded machine.
   const char* reps_env = std::getenv("CELLMAP_BENCH_REPS");
   const int reps = reps_env ? std::max(1, std::atoi(reps_env)) : 3;
+  // The voxel rows take a fraction of a second each, and their times (ours and the peers') move most with the
+  // state of the heap between runs: they get at least 9 repetitions.
   const auto reg = [reps](const char* name, void (*fn)(benchmark::State&)) {
-    benchmark::RegisterBenchmark(name, fn)->Iterations(1)->Repetitions(reps)->Unit(benchmark::kMillisecond)->UseRealTime();
+    const int n = std::string(name).rfind("voxel/", 0) == 0 ? std::max(reps, 9) : reps;
+    benchmark::RegisterBenchmark(name, fn)->Iterations(1)->Repetitions(n)->Unit(benchmark::kMillisecond)->UseRealTime();
   };
   reg("voxel/ours", voxel_ours);
   reg("voxel/ours1", voxel_ours1);
@@ -188,8 +191,8 @@ int main(int argc, char** argv) {
   data();
   Collector rep;
   benchmark::RunSpecifiedBenchmarks(&rep);
-  std::printf("\n%zu points, %d threads for every library that has them; medians of %d single runs\n",
-              data().ours.size(), kThreads, reps);
+  std::printf("\n%zu points, %d threads for every library that has them; medians of %d single runs (voxel: %d)\n",
+              data().ours.size(), kThreads, reps, std::max(reps, 9));
   // "ours 1t": our filter on one thread (voxel grid and MLS), against the same peers.
   std::printf("%-8s %10s %10s %10s %18s %10s %14s\n", "filter", "ours s", "pcl s", "open3d s", "peer / ours", "ours 1t s",
               "peer / ours 1t");
