@@ -88,11 +88,10 @@ PointCloud voxel_centroids_by_buckets(const PointCloud& in, int threads, int bit
   }
   for (std::size_t t = 0; t < T; ++t) kept[t + 1] += kept[t];
   voxels = kept[T];
-  begin_phase(phases, "reduce");
+  begin_phase(phases, "sums");
   PointCloud out;
   out.frame = in.frame;
   kit::resize_huge(out.points, voxels);
-  begin_phase(phases, "sums");
   // How far ahead the sums prefetch their points: the items' input order is random, so without it every point
   // is a cache (and TLB) miss waited for in turn.
   constexpr std::size_t kPrefetch = 24;
