@@ -18,6 +18,9 @@ static bool finite(const Eigen::Vector3f& v) { return std::isfinite(v.x()) && st
 
 void require_points(const PointCloud& c, const std::string& what) {
   if (c.empty()) throw Error(what + " is empty");
+  // The sorts and grids pack a point's index in 32 bits; past that they would silently mix points up.
+  if (c.size() > 0xffffffffull)
+    throw Error(what + " holds " + std::to_string(c.size()) + " points: the filters index at most 4294967295");
 }
 
 std::shared_ptr<const PointCloud> usable_cloud(const std::shared_ptr<const PointCloud>& in, const std::string& port,

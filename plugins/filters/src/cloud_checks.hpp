@@ -24,7 +24,7 @@ PointCloud select_points(const PointCloud& in, const std::vector<std::uint32_t>&
 // The points whose mask entry is non-zero, in input order.
 PointCloud select_mask(const PointCloud& in, const std::vector<std::uint8_t>& keep);
 
-// Throws Error("<what> is empty") for a cloud without points.
+// Throws Error("<what> is empty") for a cloud without points, and Error for one beyond the 32-bit point index.
 void require_points(const PointCloud& c, const std::string& what);
 
 }  // namespace cellmap::filters
