@@ -54,50 +54,58 @@ const Item* radix_sort_made(std::size_t n, int bits, int threads, const Make& ma
   std::vector<std::size_t> bound(T + 1);
   for (std::size_t u = 0; u <= T; ++u) bound[u] = n * u / T;
   const Item* result = nullptr;
+  // The passes split the items by thread number and meet at barriers, so they need the whole team they asked
+  // for; OpenMP may give fewer threads (OMP_THREAD_LIMIT, OMP_DYNAMIC, nesting), and then one thread sorts.
+  bool whole_team = true;
 #pragma omp parallel num_threads(threads)
   {
-    const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
-    const std::size_t lo = bound[t], hi = bound[t + 1];
-    Item* src = a.data();
-    Item* dst = b.data();
-    {
-      std::uint32_t* h = cnt(0, t, t);
-      for (std::size_t i = lo; i < hi; ++i) {
-        const Item it = make(i);
-        src[i] = it;
-        ++h[Traits::key(it) & mask];
-      }
-    }
-    std::vector<std::uint32_t> off(buckets);
-    for (int p = 0; p < passes; ++p) {
-      const int shift = p * digit, par = p & 1;
-      const bool more = p + 1 < passes;
-#pragma omp barrier
-      // This thread's first position per digit: all items of smaller digits, then those of its own digit in the
-      // chunks before its own.
-      std::uint32_t sum = 0;
-      for (std::size_t k = 0; k < buckets; ++k)
-        for (std::size_t u = 0; u < T; ++u) {
-          if (u == t) off[k] = sum;
-          for (std::size_t s2 = 0; s2 < T; ++s2) sum += cnt(par, s2, u)[k];
-        }
-      if (more) std::fill(cnt(par ^ 1, t, 0), cnt(par ^ 1, t, 0) + T * buckets, 0);
-      std::uint32_t* next = cnt(par ^ 1, t, 0);
-      for (std::size_t i = lo; i < hi; ++i) {
-        const Item it = src[i];
-        const std::size_t pos = off[(Traits::key(it) >> shift) & mask]++;
-        dst[pos] = it;
-        if (more) {
-          std::size_t u = 0;
-          while (u + 1 < T && pos >= bound[u + 1]) ++u;
-          ++next[u * buckets + ((Traits::key(it) >> (shift + digit)) & mask)];
+#pragma omp single
+    whole_team = omp_get_num_threads() == threads;
+    if (whole_team) {
+      const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
+      const std::size_t lo = bound[t], hi = bound[t + 1];
+      Item* src = a.data();
+      Item* dst = b.data();
+      {
+        std::uint32_t* h = cnt(0, t, t);
+        for (std::size_t i = lo; i < hi; ++i) {
+          const Item it = make(i);
+          src[i] = it;
+          ++h[Traits::key(it) & mask];
         }
       }
-      std::swap(src, dst);
-    }
+      std::vector<std::uint32_t> off(buckets);
+      for (int p = 0; p < passes; ++p) {
+        const int shift = p * digit, par = p & 1;
+        const bool more = p + 1 < passes;
 #pragma omp barrier
-    if (t == 0) result = src;
+        // This thread's first position per digit: all items of smaller digits, then those of its own digit in the
+        // chunks before its own.
+        std::uint32_t sum = 0;
+        for (std::size_t k = 0; k < buckets; ++k)
+          for (std::size_t u = 0; u < T; ++u) {
+            if (u == t) off[k] = sum;
+            for (std::size_t s2 = 0; s2 < T; ++s2) sum += cnt(par, s2, u)[k];
+          }
+        if (more) std::fill(cnt(par ^ 1, t, 0), cnt(par ^ 1, t, 0) + T * buckets, 0);
+        std::uint32_t* next = cnt(par ^ 1, t, 0);
+        for (std::size_t i = lo; i < hi; ++i) {
+          const Item it = src[i];
+          const std::size_t pos = off[(Traits::key(it) >> shift) & mask]++;
+          dst[pos] = it;
+          if (more) {
+            std::size_t u = 0;
+            while (u + 1 < T && pos >= bound[u + 1]) ++u;
+            ++next[u * buckets + ((Traits::key(it) >> (shift + digit)) & mask)];
+          }
+        }
+        std::swap(src, dst);
+      }
+#pragma omp barrier
+      if (t == 0) result = src;
+    }
   }
+  if (!whole_team) return radix_sort_made<Traits>(n, bits, 1, make, a, b);
   return result;
 }
 

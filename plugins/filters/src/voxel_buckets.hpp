@@ -3,8 +3,6 @@
 #include <cstdint>
 #include <vector>
 
-#include <omp.h>
-
 #include "cellmap/kit/huge_pages.hpp"
 #include "cellmap/phases.hpp"
 #include "cellmap/sdk.hpp"
@@ -34,45 +32,47 @@ PointCloud voxel_centroids_by_buckets(const PointCloud& in, int threads, int bit
   const auto T = static_cast<std::size_t>(threads);
   std::vector<std::size_t> slice(T + 1);
   for (std::size_t t = 0; t <= T; ++t) slice[t] = n * t / T;
-  // count[t * buckets + h]: the points of thread t's slice in bucket h; then where the first of them goes.
+  // count[t * buckets + h]: the points of slice t in bucket h; then where the first of them goes.
   std::vector<std::uint32_t> count(T * buckets, 0);
   kit::Scratch<std::uint64_t> items(n);
   std::vector<std::size_t> first(buckets + 1, 0), cut(T + 1, 0), kept(T + 1, 0);
+  // Each step is a loop over the T slices, not a region that assumes a team of T threads: OpenMP may give fewer
+  // (OMP_THREAD_LIMIT, OMP_DYNAMIC, nesting), and then a slice would be left out while the later steps read it.
+  const auto slices = static_cast<long>(T);
   begin_phase(phases, "keys");
-#pragma omp parallel num_threads(threads)
-  {
-    const auto t = static_cast<std::size_t>(omp_get_thread_num());
+#pragma omp parallel for num_threads(threads) schedule(static, 1)
+  for (long t = 0; t < slices; ++t) {
     std::uint32_t* c = &count[t * buckets];
     for (std::size_t i = slice[t]; i < slice[t + 1]; ++i) ++c[key(i) >> low];
-#pragma omp barrier
-#pragma omp single
-    {
-      std::size_t at = 0;
-      for (std::size_t h = 0; h < buckets; ++h) {
-        first[h] = at;
-        for (std::size_t s = 0; s < T; ++s) {
-          const std::size_t m = count[s * buckets + h];
-          count[s * buckets + h] = static_cast<std::uint32_t>(at);
-          at += m;
-        }
-      }
-      first[buckets] = at;
-      // Each thread reduces whole buckets, about n / T items of them.
-      std::size_t h = 0;
-      for (std::size_t s = 1; s < T; ++s) {
-        while (h < buckets && first[h] < n * s / T) ++h;
-        cut[s] = h;
-      }
-      cut[T] = buckets;
-      begin_phase(phases, "scatter");
+  }
+  std::size_t at = 0;
+  for (std::size_t h = 0; h < buckets; ++h) {
+    first[h] = at;
+    for (std::size_t s = 0; s < T; ++s) {
+      const std::size_t m = count[s * buckets + h];
+      count[s * buckets + h] = static_cast<std::uint32_t>(at);
+      at += m;
     }
+  }
+  first[buckets] = at;
+  // Each slice reduces whole buckets, about n / T items of them.
+  for (std::size_t s = 1, h = 0; s < T; ++s) {
+    while (h < buckets && first[h] < n * s / T) ++h;
+    cut[s] = h;
+  }
+  cut[T] = buckets;
+  begin_phase(phases, "scatter");
+#pragma omp parallel for num_threads(threads) schedule(static, 1)
+  for (long t = 0; t < slices; ++t) {
+    std::uint32_t* c = &count[t * buckets];
     for (std::size_t i = slice[t]; i < slice[t + 1]; ++i) {
       const std::uint64_t k = key(i);
       items[c[k >> low]++] = (k & low_mask) << 32 | i;
     }
-#pragma omp barrier
-#pragma omp single
-    begin_phase(phases, "groups");
+  }
+  begin_phase(phases, "groups");
+#pragma omp parallel for num_threads(threads) schedule(static, 1)
+  for (long t = 0; t < slices; ++t) {
     std::vector<std::uint64_t> used(entries / 64 + 1, 0);
     std::size_t distinct = 0;
     for (std::size_t h = cut[t]; h < cut[t + 1]; ++h) {
@@ -95,13 +95,12 @@ PointCloud voxel_centroids_by_buckets(const PointCloud& in, int threads, int bit
   // How far ahead the sums prefetch their points: the items' input order is random, so without it every point
   // is a cache (and TLB) miss waited for in turn.
   constexpr std::size_t kPrefetch = 24;
-#pragma omp parallel num_threads(threads)
-  {
-    const auto t = static_cast<std::size_t>(omp_get_thread_num());
-    struct Sum {
-      double x, y, z;
-      std::uint64_t m;
-    };
+  struct Sum {
+    double x, y, z;
+    std::uint64_t m;
+  };
+#pragma omp parallel for num_threads(threads) schedule(static, 1)
+  for (long t = 0; t < slices; ++t) {
     // Zeroed once; an entry is zeroed again as its centroid is emitted, so the sums need no branch on whether
     // an entry is new (with 1.6 points per voxel that branch mispredicts for most points).
     std::vector<Sum> sum(entries, Sum{0.0, 0.0, 0.0, 0});

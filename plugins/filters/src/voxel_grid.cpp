@@ -170,8 +170,8 @@ PointCloud voxel_grid(const PointCloud& in, const VoxelGridOptions& o, VoxelGrid
   if (!(o.leaf > 0) || !std::isfinite(o.leaf)) throw Error(fmt::format("voxel leaf {} is not positive", o.leaf));
   const std::size_t n = in.size();
   const bool plain = !o.nearest && !in.has_normals() && !in.has_colors() && o.min_points <= 1;
-  const bool many = plain ? n >= o.bucket_points : n >= o.two_thread_points;
-  int threads = many ? std::max(1, o.threads) : 1;
+  const bool try_buckets = plain && n >= o.bucket_points;
+  int threads = try_buckets || n >= o.two_thread_points ? std::max(1, o.threads) : 1;
   begin_phase(phases, "bounds");
   float lx = in.points[0].x(), ly = in.points[0].y(), lz = in.points[0].z(), hx = lx, hy = ly, hz = lz;
 #pragma omp parallel for num_threads(threads) schedule(static) reduction(min : lx, ly, lz) reduction(max : hx, hy, hz)
@@ -222,9 +222,9 @@ PointCloud voxel_grid(const PointCloud& in, const VoxelGridOptions& o, VoxelGrid
   const int bits = bits_for(total);
   std::size_t voxels = 0;
   PointCloud out;
-  const bool bucketed = plain && many && voxel_buckets_apply(bits);
-  // A plain cloud too wide for the buckets takes the full sort, with that path's thread threshold.
-  if (!bucketed && n < o.two_thread_points) threads = 1;
+  const bool bucketed = try_buckets && voxel_buckets_apply(bits);
+  // Everything else, a plain cloud too wide for the buckets included, takes the full sort with its own threshold.
+  if (!bucketed) threads = n >= o.two_thread_points ? std::max(1, o.threads) : 1;
   if (bucketed) {
     out = voxel_centroids_by_buckets(in, threads, bits, linear, voxels, phases);
   } else if (bits <= 64) {

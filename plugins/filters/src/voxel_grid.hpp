@@ -33,8 +33,8 @@ struct VoxelGridStats {
 // voxels, compared as triples), so a huge extent with a tiny leaf downsamples correctly where PCL passes the
 // cloud through. Throws Error when a voxel coordinate itself would exceed 2^52. Normals are averaged and
 // renormalised, colours averaged per channel. `in` must be finite and not empty.
-// With `phases`, the time of each phase (bounds, then keys, scatter, groups,
-// reduce for centroids of points alone, or sort, groups, reduce) is recorded there.
+// With `phases`, the time of each phase is recorded there: bounds, then keys, scatter, groups, sums for centroids
+// of points alone through the buckets, or sort, groups, reduce through the full sort.
 PointCloud voxel_grid(const PointCloud& in, const VoxelGridOptions& options, VoxelGridStats* stats = nullptr,
                       Phases* phases = nullptr);
 

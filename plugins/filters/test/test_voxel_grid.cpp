@@ -3,6 +3,7 @@
 #include <set>
 
 #include <gtest/gtest.h>
+#include <omp.h>
 #include <pcl/filters/voxel_grid.h>
 
 #include "cellmap/pcl.hpp"
@@ -94,9 +95,12 @@ TEST(VoxelGrid, HugeExtentTinyLeafDownsamplesWherePclPassesThrough) {
     // Beyond this PCL's own guard overflows int64, so only the first case says what PCL does.
     if (far < 2000) EXPECT_EQ(ref.size(), cloud.size()) << "PCL's overflow guard passes the cloud through";
     VoxelGridStats stats;
-    const auto ours = voxel_grid(cloud, {leaf, false, 1, 2}, &stats);
+    VoxelGridOptions opt{leaf, false, 1, 2};
+    opt.bucket_points = 0;  // asked for, but a key this wide (over 29 bits) must take the full sort
+    const auto ours = voxel_grid(cloud, opt, &stats);
     ASSERT_EQ(ours.size(), truth.size() + 2) << "far " << far;
     EXPECT_EQ(stats.float_indexing, far < 2000) << "far " << far;
+    EXPECT_FALSE(stats.buckets) << "far " << far;
     // Each near voxel's output is the mean of its three points.
     std::size_t checked = 0;
     for (const auto& p : ours.points) {
@@ -157,4 +161,44 @@ TEST(VoxelGrid, NodeRejectsNanUnlessToldToDrop) {
   cellmap::testing::TestContext e;
   e.set("cloud", std::make_shared<PointCloud>());
   EXPECT_THROW(cellmap::testing::make_node<VoxelGridNode>()->run(e), Error);
+}
+
+// Few voxels: a key under 13 bits (one bucket), and more threads than buckets; then a team smaller than asked for
+// (a nested region under max_active_levels 1 gets one thread). Every path gives the bits of the full sort on one.
+TEST(VoxelGrid, BucketsAndSortAgreeOnOneBucketMoreThreadsAndAShortTeam) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<float> u(0.0f, 0.05f);
+  std::vector<Eigen::Vector3f> pts(150000);  // over 2 x 65536: the radix sort asks for two threads
+  for (auto& p : pts) p = {u(rng), u(rng), u(rng)};
+  const PointCloud cloud = to_cloud(pts);
+  VoxelGridOptions sorted;
+  sorted.leaf = 0.01;  // 5 x 5 x 5 voxels: 7 bits
+  sorted.bucket_points = SIZE_MAX;
+  const auto ref = voxel_grid(cloud, sorted);
+  ASSERT_EQ(ref.size(), 125u);
+  VoxelGridStats stats;
+  for (int threads : {1, 2, 3}) {
+    for (std::size_t bucket_points : {std::size_t(0), SIZE_MAX}) {
+      VoxelGridOptions o = sorted;
+      o.threads = threads;
+      o.bucket_points = bucket_points;
+      o.two_thread_points = 0;
+      const auto got = voxel_grid(cloud, o, &stats);
+      ASSERT_EQ(stats.buckets, bucket_points == 0);
+      ASSERT_EQ(got.size(), ref.size()) << threads << " threads";
+      EXPECT_TRUE(std::equal(got.points.begin(), got.points.end(), ref.points.begin())) << threads << " threads";
+      PointCloud nested;
+      const int levels = omp_get_max_active_levels();
+      omp_set_max_active_levels(1);
+#pragma omp parallel num_threads(2)
+      {
+#pragma omp single
+        nested = voxel_grid(cloud, o);
+      }
+      omp_set_max_active_levels(levels);
+      ASSERT_EQ(nested.size(), ref.size()) << threads << " threads, nested";
+      EXPECT_TRUE(std::equal(nested.points.begin(), nested.points.end(), ref.points.begin()))
+          << threads << " threads, nested";
+    }
+  }
 }

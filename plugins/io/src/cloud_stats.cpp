@@ -1,9 +1,6 @@
 #include "cloud_stats.hpp"
 
 #include <algorithm>
-#ifdef _OPENMP
-#include <omp.h>
-#endif
 #include <limits>
 #include <vector>
 
@@ -24,13 +21,9 @@ CloudStats compute_stats(const PointCloud& cloud, int threads) {
     double sum[3];
   };
   std::vector<Part> parts(t);
-#pragma omp parallel num_threads(t)
-  {
-#ifdef _OPENMP
-    const int id = omp_get_thread_num();
-#else
-    const int id = 0;
-#endif
+  // A loop over the t parts, not a region that assumes a team of t: OpenMP may give fewer threads.
+#pragma omp parallel for num_threads(t) schedule(static, 1)
+  for (int id = 0; id < t; ++id) {
     const std::size_t b = n * id / t, e = n * (id + 1) / t;
     float lo0 = std::numeric_limits<float>::infinity(), lo1 = lo0, lo2 = lo0;
     float hi0 = -lo0, hi1 = -lo0, hi2 = -lo0;
