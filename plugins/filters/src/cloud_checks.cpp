@@ -4,7 +4,7 @@
 
 #include <fmt/format.h>
 
-#include "cellmap/kit/huge_pages.hpp"
+#include "cellmap/kit/keep_points.hpp"
 
 namespace cellmap::filters {
 
@@ -41,33 +41,11 @@ std::shared_ptr<const PointCloud> usable_cloud(const std::shared_ptr<const Point
   }
   std::vector<std::uint8_t> keep(in->size());
   for (std::size_t i = 0; i < in->size(); ++i) keep[i] = finite(in->points[i]);
-  auto out = std::make_shared<PointCloud>(select_mask(*in, keep));
+  auto out = std::make_shared<PointCloud>(kit::keep_points(*in, keep));
   if (dropped) *dropped = in->size() - out->size();
   if (out->empty()) throw Error(fmt::format("{}: none of its {} points is finite", what, in->size()));
   return out;
 }
 
-PointCloud select_points(const PointCloud& in, const std::vector<std::uint32_t>& idx) {
-  // Written into huge pages: a kept cloud is fresh memory, and on 4 KB pages its page faults cost more than the
-  // copy (crop of the demo's 731k-point map: 17 ms).
-  PointCloud out;
-  out.frame = in.frame;
-  const auto gather = [&idx](const auto& from, auto& to) {
-    kit::resize_huge(to, idx.size());
-    for (std::size_t k = 0; k < idx.size(); ++k) to[k] = from[idx[k]];
-  };
-  gather(in.points, out.points);
-  if (in.has_normals()) gather(in.normals, out.normals);
-  if (in.has_colors()) gather(in.colors, out.colors);
-  return out;
-}
-
-PointCloud select_mask(const PointCloud& in, const std::vector<std::uint8_t>& keep) {
-  std::vector<std::uint32_t> idx;
-  idx.reserve(in.size());
-  for (std::size_t i = 0; i < keep.size(); ++i)
-    if (keep[i]) idx.push_back(static_cast<std::uint32_t>(i));
-  return select_points(in, idx);
-}
 
 }  // namespace cellmap::filters

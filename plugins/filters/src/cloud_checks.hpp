@@ -19,11 +19,6 @@ ParamBinding& nan_param(ParamBinder& b, NanPolicy& policy);
 std::shared_ptr<const PointCloud> usable_cloud(const std::shared_ptr<const PointCloud>& in, const std::string& port,
                                                NanPolicy policy, std::size_t* dropped = nullptr);
 
-// The points at `idx` (in that order) with their normals and colours; frame copied.
-PointCloud select_points(const PointCloud& in, const std::vector<std::uint32_t>& idx);
-// The points whose mask entry is non-zero, in input order.
-PointCloud select_mask(const PointCloud& in, const std::vector<std::uint8_t>& keep);
-
 // Throws Error("<what> is empty") for a cloud without points, and Error for one beyond the 32-bit point index.
 void require_points(const PointCloud& c, const std::string& what);
 

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include "cellmap/kit/keep_points.hpp"
+
 namespace cellmap::filters {
 
 NodeSpec CropNode::spec() {
@@ -33,7 +35,7 @@ void CropNode::params(ParamBinder& b) {
 void CropNode::run(Context& ctx) {
   std::size_t dropped = 0;
   auto in = usable_cloud(ctx.input<PointCloud>("cloud"), "cloud", nan_, &dropped);
-  auto out = std::make_shared<PointCloud>(select_mask(*in, crop_keep(in->points, region_, ctx.threads())));
+  auto out = std::make_shared<PointCloud>(kit::keep_points(*in, crop_keep(in->points, region_, ctx.threads())));
   ctx.metric("points_in", static_cast<std::int64_t>(in->size()));
   ctx.metric("points_out", static_cast<std::int64_t>(out->size()));
   ctx.metric("nan_dropped", static_cast<std::int64_t>(dropped));

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include "cellmap/kit/keep_points.hpp"
+
 namespace cellmap::filters {
 
 NodeSpec RadiusOutlierNode::spec() {
@@ -26,7 +28,7 @@ void RadiusOutlierNode::run(Context& ctx) {
   o.threads = ctx.threads();
   const auto keep = radius_outlier_keep(in->points, o);
   ctx.progress(0.9);
-  auto out = std::make_shared<PointCloud>(select_mask(*in, keep));
+  auto out = std::make_shared<PointCloud>(kit::keep_points(*in, keep));
   ctx.metric("points_in", static_cast<std::int64_t>(in->size()));
   ctx.metric("points_out", static_cast<std::int64_t>(out->size()));
   ctx.metric("removed", static_cast<std::int64_t>(in->size() - out->size()));

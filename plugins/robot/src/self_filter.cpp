@@ -1,9 +1,6 @@
 #include "self_filter.hpp"
 
-#include <algorithm>
-
 #include "icp.hpp"
-#include "cellmap/kit/huge_pages.hpp"
 #include "cellmap/kit/robot_shapes.hpp"
 
 namespace cellmap::robot {
@@ -44,22 +41,5 @@ std::vector<char> keep_outside_shapes(const PointCloud& map, const RobotModel& r
   return keep;
 }
 
-PointCloud apply_keep(const PointCloud& map, const std::vector<char>& keep) {
-  PointCloud out;
-  out.frame = map.frame;
-  // Sized once: growing by push_back copied the kept points several times over.
-  const auto kept = static_cast<std::size_t>(std::count_if(keep.begin(), keep.end(), [](char k) { return k != 0; }));
-  kit::resize_huge(out.points, kept);
-  if (map.has_normals()) kit::resize_huge(out.normals, kept);
-  if (map.has_colors()) kit::resize_huge(out.colors, kept);
-  for (std::size_t i = 0, k = 0; i < map.size(); ++i) {
-    if (!keep[i]) continue;
-    out.points[k] = map.points[i];
-    if (map.has_normals()) out.normals[k] = map.normals[i];
-    if (map.has_colors()) out.colors[k] = map.colors[i];
-    ++k;
-  }
-  return out;
-}
 
 }  // namespace cellmap::robot

@@ -17,7 +17,4 @@ std::vector<char> keep_outside_shapes(const PointCloud& map, const RobotModel& r
                                       const Eigen::Isometry3d& base_from_map, double padding, double scale,
                                       int threads);
 
-// The map without the removed points (normals and colours kept alongside).
-PointCloud apply_keep(const PointCloud& map, const std::vector<char>& keep);
-
 }  // namespace cellmap::robot

@@ -2,6 +2,7 @@
 
 #include "frames.hpp"
 #include "self_filter.hpp"
+#include "cellmap/kit/keep_points.hpp"
 
 namespace cellmap::robot {
 
@@ -63,8 +64,8 @@ void SelfFilterNode::run(Context& ctx) {
   }
   std::vector<char> drop(keep.size());
   for (std::size_t i = 0; i < keep.size(); ++i) drop[i] = !keep[i];
-  auto out = std::make_shared<PointCloud>(apply_keep(*map, keep));
-  auto removed = std::make_shared<PointCloud>(apply_keep(*map, drop));
+  auto out = std::make_shared<PointCloud>(kit::keep_points(*map, keep));
+  auto removed = std::make_shared<PointCloud>(kit::keep_points(*map, drop));
   ctx.metric("points_in", static_cast<std::int64_t>(map->size()));
   ctx.metric("points_removed", static_cast<std::int64_t>(removed->size()));
   ctx.metric("points_out", static_cast<std::int64_t>(out->size()));
