@@ -12,6 +12,7 @@ params:
   mesh: ../cellmap-out/demo/cell/spatial_mesh.obj
   recording: ../cellmap-out/demo/cell/recording
   frame_step: 3         # every 3rd long-throw frame (30 of the demo's 90) for referencing
+  calibrate_range: floor   # the long-throw range bias, estimated on the floor (off: as recorded)
   density: 40000        # points per square metre of mesh
   sample_seed: 1
   seed_file: cells/demo_seed.yaml
@@ -48,7 +49,7 @@ nodes:
   - id: fuse
     type: mapping.depth_fuser
     inputs: {depth: recording.depth}
-    params: {min_range: 1.0, max_range: 3.3, frame_step: "${frame_step}"}
+    params: {min_range: 1.0, max_range: 3.3, frame_step: "${frame_step}", calibrate_range: "${calibrate_range}"}
   - id: ref_zup
     type: filter.transform
     inputs: {cloud: fuse.cloud}

@@ -7,6 +7,7 @@ params:
   recording: ../cellmap-out/demo/cell/recording
   stride: 1
   icp: false
+  calibrate_range: floor   # the long-throw range bias, estimated on the floor (off: as recorded)
   seed_file: cells/demo_seed.yaml      # the seed hologram's pose: where registration starts
   robot: cells/demo_robot.yaml        # sub-graph: robot.model with the URDF and the joint values
   urdf: robots/cellbot/cellbot.urdf
@@ -27,7 +28,7 @@ nodes:
   - id: fuse
     type: mapping.depth_fuser
     inputs: {depth: recording.depth}
-    params: {min_range: 1.0, max_range: 3.3, stride: "${stride}", icp: "${icp}"}
+    params: {min_range: 1.0, max_range: 3.3, stride: "${stride}", icp: "${icp}", calibrate_range: "${calibrate_range}"}
   - id: zup
     type: filter.transform
     inputs: {cloud: fuse.cloud, scans: fuse.scans}

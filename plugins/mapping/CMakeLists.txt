@@ -23,6 +23,7 @@ cellmap_add_plugin(mapping
     src/read_depth_folder_node.cpp
     src/voxel_map.cpp
     src/icp.cpp
+    src/range_bias.cpp
     src/depth_fusion.cpp
     src/depth_fuser_node.cpp
   LIBRARIES PNG::PNG OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json fmt::fmt)
@@ -42,6 +43,7 @@ cellmap_add_plugin_test(mapping
     test/test_ray_tables.cpp
     test/test_rgbd_readers.cpp
     test/test_depth_fusion.cpp
+    test/test_range_bias.cpp
     test/test_bad_input.cpp
   LIBRARIES cellmap_mapping OpenMP::OpenMP_CXX pcl_common pcl_kdtree fmt::fmt)
 if(TARGET test_mapping)

@@ -1,4 +1,5 @@
 #include <fmt/format.h>
+#include <spdlog/spdlog.h>
 
 #include <algorithm>
 #include <chrono>
@@ -16,7 +17,9 @@ NodeSpec DepthFuserNode::spec() {
           "only pixels with active brightness >= min_brightness. Frames run in parallel, a chunk at a time, so "
           "memory holds the output and one chunk of pixels. With `icp`, each frame is first registered "
           "(point-to-plane, seeded by the device pose) against the map fused so far, frame after frame; the "
-          "per-frame corrections are reported.")
+          "per-frame corrections are reported. The sensor's range bias (an offset plus a term growing with the squared "
+          "ray angle, the paper's Tables I-II) is taken off every range: given once per device (`range_offset`, "
+          "`range_edge`), or estimated from the recording's own floor (`calibrate_range: floor`).")
       .input<DepthSequence>("depth", "posed depth frames from a reader")
       .output<PointCloud>("cloud", "all frames' points in the world frame")
       .output<ScanSet>("scans", "one scan per frame with its sensor origin, for free-space ray casting");
@@ -46,6 +49,24 @@ void DepthFuserNode::params(ParamBinder& b) {
   b.integer("icp_iterations", o.icp_iterations, 20).range(1, 200).describe("Gauss-Newton steps per frame").when(icp);
   b.integer("icp_points", o.icp_points, 3000).range(50, 1000000).with_unit("points")
       .describe("points of each frame used to register it").when(icp);
+  const auto floor = [this] { return calibrate_; };
+  const auto not_both = [this](const char* name) {
+    return [this, name] { return fmt::format("{} is set and calibrate_range is floor: give the bias or estimate it, not both", name); };
+  };
+  b.real("range_offset", o.range_bias.offset, 0).range(-0.1, 0.1).with_unit("m").mark_set(offset_set_)
+      .describe("the sensor's range bias on the optical axis (measured ranges too long by this), taken off every range")
+      .check([this] { return !(calibrate_ && offset_set_); }, not_both("range_offset"));
+  b.real("range_edge", o.range_bias.edge, 0).range(-0.2, 0.2).with_unit("m").mark_set(edge_set_)
+      .describe("extra range bias at the widest ray, growing with (ray angle / widest angle)^2; the angle is taken "
+                "from the optical axis, the ray table's z")
+      .check([this] { return !(calibrate_ && edge_set_); }, not_both("range_edge"));
+  b.choice("calibrate_range", calibrate_, "off", {{"off", false}, {"floor", true}})
+      .describe("floor: estimate range_offset and range_edge from this recording's floor (flat, level, seen near and "
+                "far); the run fails with what is missing when the floor cannot tell them");
+  b.boolean("level_poses", level_poses_, true).when(floor)
+      .describe("take each frame's height error, seen as its floor's height against the median, off its pose");
+  b.vector("up", up_, {0, 1, 0}, 3).describe("world up, for the floor (HoloLens world coordinates are y-up)").when(floor)
+      .check([this] { return up_.norm() > 0.5; }, [this] { return fmt::format("up [{}, {}, {}] is not a direction", up_.x(), up_.y(), up_.z()); });
 }
 
 void DepthFuserNode::run(Context& ctx) {
@@ -62,7 +83,43 @@ void DepthFuserNode::run(Context& ctx) {
     seq = std::move(every);
   }
   const auto t0 = std::chrono::steady_clock::now();
-  FusionResult r = fuse_depth(*seq, options_, ctx.threads(), [&](double f) { ctx.progress(f); });
+  FusionOptions options = options_;
+  if (calibrate_) {
+    FloorCalibrationOptions fo;
+    fo.up = up_;
+    fo.min_range = options.min_range;
+    fo.max_range = options.max_range;
+    const FloorCalibration c = calibrate_on_floor(*seq, fo, ctx.threads());
+    options.range_bias = c.bias;
+    if (level_poses_) {
+      // The floor does not move: what its height does from frame to frame is the reported poses' height error.
+      auto levelled = std::make_shared<DepthSequence>(*seq);
+      double sum = 0, worst = 0;
+      for (std::size_t i = 0; i < levelled->frames.size(); ++i) {
+        const double e = c.frame_height_error[i];
+        levelled->frames[i].camera_to_world.translation() -= e * up_.normalized();
+        sum += e * e;
+        worst = std::max(worst, std::abs(e));
+      }
+      ctx.metric("pose_height_rms", std::sqrt(sum / std::max<std::size_t>(1, levelled->frames.size())));
+      ctx.metric("pose_height_max", worst);
+      seq = std::move(levelled);
+    }
+    ctx.metric("range_offset_sigma", c.sigma_offset);
+    ctx.metric("range_edge_sigma", c.sigma_edge);
+    ctx.metric("floor_pixels", static_cast<std::int64_t>(c.pixels));
+    ctx.metric("floor_frames", static_cast<std::int64_t>(c.frames));
+    ctx.metric("floor_rms", c.rms);
+    ctx.metric("floor_tilt_deg", c.tilt_deg);
+    ctx.log().info("mapping.depth_fuser: range bias from the floor: offset {:.2f} ± {:.2f} mm, edge {:.2f} ± {:.2f} mm "
+                   "({} pixels in {} frames, residual {:.1f} mm, tilt {:.2f} deg); give range_offset and range_edge "
+                   "to use it for this device's other recordings",
+                   c.bias.offset * 1000, c.sigma_offset * 1000, c.bias.edge * 1000, c.sigma_edge * 1000, c.pixels, c.frames, c.rms * 1000,
+                   c.tilt_deg);
+  }
+  ctx.metric("range_offset", options.range_bias.offset);
+  ctx.metric("range_edge", options.range_bias.edge);
+  FusionResult r = fuse_depth(*seq, options, ctx.threads(), [&](double f) { ctx.progress(f); });
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   ctx.metric("frames", static_cast<std::int64_t>(seq->frames.size()));
   ctx.metric("frames_in", static_cast<std::int64_t>(frames_in));

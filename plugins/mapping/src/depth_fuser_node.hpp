@@ -13,6 +13,8 @@ class DepthFuserNode final : public Node {
  private:
   FusionOptions options_;
   int frame_step_ = 1;
+  bool calibrate_ = false, level_poses_ = true, offset_set_ = false, edge_set_ = false;
+  Eigen::Vector3d up_{0, 1, 0};
 };
 
 }  // namespace cellmap::mapping

@@ -30,8 +30,8 @@ void check_sequence(const DepthSequence& seq) {
 }
 
 void unproject_frame(const DepthSequence& seq, std::size_t index, const DepthImage& im, const FusionOptions& o,
-                     const std::vector<float>& norms, const Eigen::Isometry3d& pose,
-                     std::vector<Eigen::Vector3f>& out) {
+                     const std::vector<float>& norms, const std::vector<float>& bias,
+                     const Eigen::Isometry3d& pose, std::vector<Eigen::Vector3f>& out) {
   const std::size_t px = static_cast<std::size_t>(seq.width) * seq.height;
   const std::string& src = seq.frames[index].source;
   if (im.depth.size() != px)
@@ -45,6 +45,7 @@ void unproject_frame(const DepthSequence& seq, std::size_t index, const DepthIma
   const float lo = static_cast<float>(o.min_range), hi = static_cast<float>(o.max_range);
   const float ab_min = bright ? static_cast<float>(*o.min_brightness) : 0.0f;
   const int s = std::max(1, o.stride);
+  const bool biased = !bias.empty();
   // Filled through a vector on this thread's stack: the callers keep one vector per frame side by side, and
   // pushing through their headers made two threads share those cache lines on every point.
   std::vector<Eigen::Vector3f> points;
@@ -62,7 +63,7 @@ void unproject_frame(const DepthSequence& seq, std::size_t index, const DepthIma
       // A zero ray has zero range and falls below any positive minimum; with min_range 0 it is caught here.
       if (range < lo || range > hi || norms[i] == 0.0f) continue;
       if (bright && im.brightness[i] < ab_min) continue;
-      points.push_back(R * (metres * seq.rays[i]) + t);
+      points.push_back(R * ((biased ? metres - bias[i] : metres) * seq.rays[i]) + t);
     }
   }
   out.swap(points);
@@ -100,6 +101,7 @@ FusionResult fuse_depth(const DepthSequence& seq, const FusionOptions& o, int th
   check_sequence(seq);
   threads = std::max(1, threads);
   const std::vector<float> norms = ray_norms(seq);
+  const std::vector<float> bias = o.range_bias.zero() ? std::vector<float>{} : bias_table(seq, o.range_bias);
   const std::size_t frames = seq.frames.size();
   // The first chunk also sizes the output: 4 frames (one thread) misjudged the 144-frame demo walk, whose output
   // then grew once, and the grown block's page clearing doubled the node's time.
@@ -130,7 +132,7 @@ FusionResult fuse_depth(const DepthSequence& seq, const FusionOptions& o, int th
     parallel_frames(begin, end, threads, [&](std::size_t i) {
       thread_local DepthImage image;
       seq.load(i, image);
-      unproject_frame(seq, i, image, o, norms, o.icp ? Eigen::Isometry3d::Identity() : seq.frames[i].camera_to_world,
+      unproject_frame(seq, i, image, o, norms, bias, o.icp ? Eigen::Isometry3d::Identity() : seq.frames[i].camera_to_world,
                       pending[i - begin]);
     });
     if (begin == 0) {

@@ -8,6 +8,7 @@
 #include "cellmap/types/cloud.hpp"
 #include "cellmap/types/depth.hpp"
 #include "cellmap/types/scans.hpp"
+#include "range_bias.hpp"
 
 namespace cellmap::mapping {
 
@@ -22,6 +23,7 @@ struct FusionOptions {
   int icp_iterations = 20;
   std::size_t icp_points = 3000;   // source points per frame used by ICP
   std::size_t chunk_frames = 0;    // frames loaded at once; 0: 4 per thread, at least 8
+  RangeBias range_bias;            // taken off every measured range (the cut-offs apply to the measured one)
 };
 
 struct FrameCorrection {
@@ -39,10 +41,11 @@ struct FusionResult {
 };
 
 // Unprojects one frame: keeps pixels with a ray, a depth, a range inside [min, max] and enough brightness, and
-// writes pose * point. Throws Error naming the frame when it asks for brightness the frame lacks.
+// writes pose * point, the range less the bias (`bias`: bias_table(), empty when there is none). Throws Error
+// naming the frame when it asks for brightness the frame lacks.
 void unproject_frame(const DepthSequence& seq, std::size_t index, const DepthImage& image, const FusionOptions& o,
-                     const std::vector<float>& ray_norms, const Eigen::Isometry3d& pose,
-                     std::vector<Eigen::Vector3f>& out);
+                     const std::vector<float>& ray_norms, const std::vector<float>& bias,
+                     const Eigen::Isometry3d& pose, std::vector<Eigen::Vector3f>& out);
 
 // Length of every ray: range = depth * scale * |ray| for both range and z-depth sensors.
 std::vector<float> ray_norms(const DepthSequence& seq);

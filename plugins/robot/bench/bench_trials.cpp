@@ -9,7 +9,8 @@
 //                      without the surface inset)
 //                      [--no-support] [--no-prior] [--tilted]   [--no-range-bias]   (ablations: no support
 //                      plane, plane only in the search, tilt prior along the plane instead of gravity; the raw-depth
-//                      map without the sensor's range bias)
+//                      map without the sensor's range bias)   [--no-calibration]   (the raw-depth map without
+//                      the floor's range calibration, as before it existed)
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 #include <pcl/registration/icp.h>
@@ -130,7 +131,8 @@ int main(int argc, char** argv) {
   std::vector<int> levels = {10, 20, 30};
   std::vector<std::string> variants = {"base"};
   int seeds = 10, pcl_seeds = 2, frames = 60, threads = 1, fields = 5;
-  bool verbose = false, no_support = false, no_prior = false, tilted = false, no_bias = false;
+  bool verbose = false, no_support = false, no_prior = false, tilted = false, no_bias = false,
+       no_calibration = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto next = [&]() -> std::string {
@@ -151,6 +153,7 @@ int main(int argc, char** argv) {
     else if (a == "--no-prior") no_prior = true;
     else if (a == "--tilted") tilted = true;
     else if (a == "--no-range-bias") no_bias = true;
+    else if (a == "--no-calibration") no_calibration = true;
     else { std::fprintf(stderr, "unknown option %s (see the header of bench_trials.cpp)\n", a.c_str()); return 2; }
   }
   std::vector<MapCase> map_cases;
@@ -170,8 +173,12 @@ int main(int argc, char** argv) {
     const auto robot = cellmap::robot::pose_robot(
         cellmap::robot::load_urdf(rc.urdf, cellmap::robot::Geometry::Collision, rt::example_packages()), rc.joints);
     const auto model = cellmap::robot::sample_robot(*robot, 20000, 1);
-    const rb::SimMaps sm = rb::simulate_maps(*robot, errors, fields, frames, 1, 2, !no_bias);
+    const rb::SimMaps sm = rb::simulate_maps(*robot, errors, fields, frames, 1, 2, !no_bias, !no_calibration);
     {
+      const auto& c = sm.raw_calibration;
+      std::printf("# %s: range bias from the floor: offset %.2f +- %.2f mm, edge %.2f +- %.2f mm (%zu pixels, %zu "
+                  "frames, residual %.1f mm)\n", rc.name.c_str(), c.bias.offset * 1000, c.sigma_offset * 1000,
+                  c.bias.edge * 1000, c.sigma_edge * 1000, c.pixels, c.frames, c.rms * 1000);
       double et, er;
       double ut, ur;
       rt::pose_error(sm.raw_shown.upright.inverse(), sm.base_in_map, ut, ur);

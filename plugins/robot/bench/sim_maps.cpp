@@ -93,7 +93,7 @@ PointCloud voxel_centroids(const std::vector<Eigen::Vector3f>& pts, double leaf)
 }
 
 SimMaps simulate_maps(const RobotModel& robot, const std::vector<double>& mesh_errors, int fields, int frames,
-                      std::uint64_t seed, int threads, bool range_bias) {
+                      std::uint64_t seed, int threads, bool range_bias, bool calibrate) {
   const sim::CellDescription cell = sim::parse_cell(kCell, "trial_cell.yaml");
   sim::SimParams p;
   p.seed = seed;
@@ -105,14 +105,29 @@ SimMaps simulate_maps(const RobotModel& robot, const std::vector<double>& mesh_e
   const Eigen::Isometry3d cell_from_world = r.world_from_cell.inverse();
   out.base_in_map = cell_from_world * r.world_from_base;
 
+  // The recording as the fuser sees it (world frame, y up), for the floor calibration.
+  DepthSequence seq;
+  seq.width = r.rays.width;
+  seq.height = r.rays.height;
+  seq.rays = r.rays.rays;
+  for (std::size_t i = 0; i < r.frames.size(); ++i)
+    seq.frames.push_back({r.ticks[i], r.cameras_reported[i], "trial frame " + std::to_string(i)});
+  seq.load = [&r](std::size_t i, DepthImage& im) { im.depth = r.frames[i].depth; };
+  if (calibrate) out.raw_calibration = mapping::calibrate_on_floor(seq, {}, threads);
+  const std::vector<float> correction = mapping::bias_table(seq, out.raw_calibration.bias);
+  // The fuser's level_poses: each frame's height error, seen on the floor, off its pose.
+  std::vector<Eigen::Isometry3d> reported = r.cameras_reported;
+  if (calibrate)
+    for (std::size_t f = 0; f < reported.size(); ++f)
+      reported[f].translation().y() -= out.raw_calibration.frame_height_error[f];
   std::vector<Eigen::Vector3f> pts;
   for (std::size_t f = 0; f < r.frames.size(); ++f) {
-    const Eigen::Isometry3f T = (cell_from_world * r.cameras_reported[f]).cast<float>();
+    const Eigen::Isometry3f T = (cell_from_world * reported[f]).cast<float>();
     const auto& depth = r.frames[f].depth;
     for (std::size_t i = 0; i < depth.size(); ++i) {
       const float range = depth[i] * 0.001f;
       if (depth[i] == 0 || range < 1.0f || range > 3.3f || r.rays.rays[i].isZero()) continue;
-      pts.push_back(T * (r.rays.rays[i] * range));
+      pts.push_back(T * (r.rays.rays[i] * (range - correction[i])));
     }
   }
   out.raw_depth = voxel_centroids(pts, 0.01);
@@ -126,7 +141,7 @@ SimMaps simulate_maps(const RobotModel& robot, const std::vector<double>& mesh_e
     std::vector<Eigen::Vector3d> from, to;
     const double cos_grazing = std::cos(p.noise.grazing_deg * M_PI / 180), max_angle = std::max(r.rays.max_angle, 1e-6);
     for (std::size_t f = 0; f < r.frames.size(); f += 2) {
-      const Eigen::Isometry3d cam = cell_from_world * r.cameras_true[f], rep = cell_from_world * r.cameras_reported[f];
+      const Eigen::Isometry3d cam = cell_from_world * r.cameras_true[f], rep = cell_from_world * reported[f];
       for (std::size_t i = 0; i < r.rays.rays.size(); i += 2) {
         if (r.rays.rays[i].isZero()) continue;
         const Eigen::Vector3d ray = r.rays.rays[i].cast<double>(), d = cam.linear() * ray;
@@ -134,7 +149,7 @@ SimMaps simulate_maps(const RobotModel& robot, const std::vector<double>& mesh_e
         if (!h.hit || r.scene.mesh.triangle_group[h.triangle] != robot_group) continue;
         if (std::abs(bvh.normal(h.triangle).cast<double>().dot(d)) < cos_grazing) continue;
         const double a = std::acos(std::clamp(ray.z(), -1.0, 1.0)) / max_angle;
-        const double range = h.t + (range_bias ? p.noise.bias_center + p.noise.bias_edge * a * a : 0.0);
+        const double range = h.t + (range_bias ? p.noise.bias_center + p.noise.bias_edge * a * a : 0.0) - correction[i];
         if (range < 1.0 || range > 3.3) continue;
         from.push_back(cam.translation() + h.t * d);
         to.push_back(rep * (ray * range));

@@ -10,6 +10,7 @@
 
 #include "cellmap/types/cloud.hpp"
 #include "cellmap/types/robot.hpp"
+#include "range_bias.hpp"
 
 namespace cellmap::robot::bench {
 
@@ -40,14 +41,17 @@ struct SimMaps {
   // No fit against that map can tell it from the truth.
   std::map<double, std::vector<Shown>> mesh_shown;
   Shown raw_shown;
+  // The range bias the raw map was corrected by: estimated from the recording's floor (mapping.depth_fuser's
+  // calibrate_range: floor), as the raw-depth pipeline does; zero when not calibrated.
+  mapping::FloorCalibration raw_calibration;
 };
 
 // The robot stands on a 0.7 m stand at the cell's origin, a work table with the paper's cuboid, a can and a
 // thin bar in front of it; the headset walks around it as sim.cell's default walk does.
 // range_bias false: the long-throw range bias off (sim.cell's bias_center / bias_edge), to tell the map's own
-// error from the fit's.
+// error from the fit's. calibrate: take the bias estimated on the floor off every range first.
 SimMaps simulate_maps(const RobotModel& robot, const std::vector<double>& mesh_errors, int fields, int frames,
-                      std::uint64_t seed, int threads, bool range_bias = true);
+                      std::uint64_t seed, int threads, bool range_bias = true, bool calibrate = true);
 
 // 1 cm (or `leaf`) voxel-grid centroids, as the pipelines' clean step makes the density uniform.
 PointCloud voxel_centroids(const std::vector<Eigen::Vector3f>& pts, double leaf);

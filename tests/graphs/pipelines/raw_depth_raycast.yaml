@@ -23,7 +23,7 @@ nodes:
   - id: fuse
     type: mapping.depth_fuser
     inputs: {depth: sim.depth}
-    params: {min_range: 1.0, max_range: 3.3}
+    params: {min_range: 1.0, max_range: 3.3, calibrate_range: floor}
   - id: zup
     type: filter.transform
     inputs: {cloud: fuse.cloud, scans: fuse.scans}

@@ -4,8 +4,12 @@ expect:
     sim.frames: {equals: 30}
     referencing.translation_mm: {max: 25}
     referencing.rotation_deg: {max: 2.5}
-    distance.mean: {max: 0.02}
-    distance.p75: {max: 0.025}
+    # The floor's range calibration (sim's bias: 5 mm on axis, 30 mm more at the edge) took the mean from 11.7 to
+    # 5.1 mm and p75 from 13.0 to 6.7 mm.
+    distance.mean: {max: 0.008}
+    distance.p75: {max: 0.009}
+    fuse.range_offset: {min: 0.004, max: 0.006}
+    fuse.range_edge: {min: 0.028, max: 0.032}
     voxels.cuboid.truth: {min: 100, max: 200}
     voxels.fn_reachable: {max: 40}
     workspace/finish/edit.add_voxels: {equals: 1}

@@ -7,6 +7,7 @@ params:
   data: ../../../tests/data
   frames: 30
   icp: false
+  calibrate_range: floor
   clean: ../../../graphs/common/clean.yaml
 nodes:
   - id: robot
@@ -22,7 +23,7 @@ nodes:
   - id: fuse
     type: mapping.depth_fuser
     inputs: {depth: sim.depth}
-    params: {min_range: 1.0, max_range: 3.3, icp: "${icp}"}
+    params: {min_range: 1.0, max_range: 3.3, icp: "${icp}", calibrate_range: "${calibrate_range}"}
   - id: zup
     type: filter.transform
     inputs: {cloud: fuse.cloud}
