@@ -7,7 +7,12 @@ import path from 'node:path';
 import { browser, coverage, occupiedAt, occupiedLeaves, open, pixels, serve, workspace } from './harness.mjs';
 
 const until = async (page, fn, ms = 60000, ...args) => page.waitForFunction(fn, { timeout: ms }, ...args);
-const warm = (d) => { for (let i = 0; i < d.length; i += 4) if (d[i] > 140 && d[i] - d[i + 2] > 70) return true; return false; };
+// The voxels' orange, lit or on a face turned from the light (130,89,47 on the demo cuboid's shaded side): red well
+// above blue, green between. The map's points are grey-blue, the grid and the background grey.
+const warm = (d) => {
+  for (let i = 0; i < d.length; i += 4) if (d[i] > 100 && d[i] - d[i + 2] > 60 && d[i + 1] < d[i] && d[i + 1] > d[i + 2]) return true;
+  return false;
+};
 
 let ws, srv, b, ed, initial;
 
