@@ -63,10 +63,12 @@ void DepthFuserNode::params(ParamBinder& b) {
   b.choice("calibrate_range", calibrate_, "off", {{"off", false}, {"floor", true}})
       .describe("floor: estimate range_offset and range_edge from this recording's floor (flat, level, seen near and "
                 "far); the run fails with what is missing when the floor cannot tell them");
-  b.boolean("level_poses", level_poses_, true).when(floor)
+  b.boolean("level_poses", level_poses_, true).when(floor, "is read only with calibrate_range: floor")
       .describe("take each frame's height error, seen as its floor's height against the median, off its pose");
-  b.vector("up", up_, {0, 1, 0}, 3).describe("world up, for the floor (HoloLens world coordinates are y-up)").when(floor)
-      .check([this] { return up_.norm() > 0.5; }, [this] { return fmt::format("up [{}, {}, {}] is not a direction", up_.x(), up_.y(), up_.z()); });
+  b.vector("up", up_, {0, 1, 0}, 3)
+      .describe("world up, for the floor (HoloLens world coordinates are y-up)")
+      .when(floor, "is read only with calibrate_range: floor")
+      .check([this] { return up_.norm() > 0.5; }, [this] { return fmt::format("up [{}, {}, {}] is not a direction: give the world's up, e.g. [0, 1, 0]", up_.x(), up_.y(), up_.z()); });
 }
 
 void DepthFuserNode::run(Context& ctx) {

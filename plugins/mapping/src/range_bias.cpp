@@ -8,6 +8,7 @@
 #include <exception>
 
 #include "cellmap/error.hpp"
+#include "depth_fusion.hpp"
 
 namespace cellmap::mapping {
 
@@ -62,17 +63,20 @@ double median(std::vector<double> v) {
 }  // namespace
 
 FloorCalibration calibrate_on_floor(const DepthSequence& seq, const FloorCalibrationOptions& o, int threads) {
+  check_sequence(seq);
   const std::size_t frames = seq.frames.size();
   const std::size_t px = static_cast<std::size_t>(seq.width) * seq.height;
-  if (frames == 0 || px == 0) throw Error("calibrate_range floor: the recording has no frames");
   const Eigen::Vector3d up = o.up.normalized();
   const Eigen::Vector3d e1 = up.unitOrthogonal(), e2 = up.cross(e1);
   const std::vector<float> edge = edge_factors(seq);
   std::vector<float> norms(px);
   for (std::size_t i = 0; i < px; ++i) norms[i] = seq.rays[i].norm();
-  // About three candidates per sample the fit may use: most pixels are not floor.
-  const double want = 3.0 * static_cast<double>(o.max_samples);
-  const int s = std::max(1, static_cast<int>(std::ceil(std::sqrt(static_cast<double>(px) * frames / want))));
+  // About three candidates per sample the fit may use (most pixels are not floor), but never so few per frame
+  // that a frame cannot carry its own floor plane: a long walk keeps at least kPerFrame samples in every frame.
+  constexpr std::size_t kPerFrame = 300;
+  const double want = 3.0 * static_cast<double>(std::max(o.max_samples, kPerFrame * frames));
+  const int coarsest = std::max(1, static_cast<int>(std::sqrt(static_cast<double>(px) / (8.0 * kPerFrame))));
+  const int s = std::clamp(static_cast<int>(std::ceil(std::sqrt(static_cast<double>(px) * frames / want))), 1, coarsest);
 
   std::vector<double> heads(frames);
   for (std::size_t f = 0; f < frames; ++f) heads[f] = up.dot(seq.frames[f].camera_to_world.translation());
@@ -134,8 +138,9 @@ FloorCalibration calibrate_on_floor(const DepthSequence& seq, const FloorCalibra
   const std::size_t needed = 2000;
   if (best_count < needed)
     throw Error(fmt::format("calibrate_range floor: no floor seen: {} pixels lie in the densest 3 cm band more than "
-                            "1 m below the headset (median height {:.2f} m along up [{}, {}, {}]), {} needed; set "
-                            "range_offset and range_edge from a calibration instead",
+                            "1 m below the headset (median height {:.2f} m along up [{}, {}, {}]), {} needed; check `up` and "
+                            "that the walk looks at the floor within max_range, or set calibrate_range: off and give "
+                            "range_offset and range_edge",
                             best_count, head, up.x(), up.y(), up.z(), needed));
   const double floor0 = lowest + (best + 1.5) * bin;
 
@@ -145,12 +150,13 @@ FloorCalibration calibrate_on_floor(const DepthSequence& seq, const FloorCalibra
     for (const auto& p : v)
       if (std::abs(p.height() - floor0) < o.gate) floor.push_back(p);
   per_frame.clear();
-  if (floor.size() > o.max_samples) {
+  const std::size_t budget = std::max(o.max_samples, kPerFrame * frames);
+  if (floor.size() > budget) {
     // Every k-th, so each frame keeps its share.
-    const double step = static_cast<double>(floor.size()) / o.max_samples;
+    const double step = static_cast<double>(floor.size()) / budget;
     std::vector<Sample> thin;
-    thin.reserve(o.max_samples);
-    for (std::size_t k = 0; k < o.max_samples; ++k) thin.push_back(floor[static_cast<std::size_t>(k * step)]);
+    thin.reserve(budget);
+    for (std::size_t k = 0; k < budget; ++k) thin.push_back(floor[static_cast<std::size_t>(k * step)]);
     floor.swap(thin);
   }
   // Corrected height = origin_up + (range - offset - edge * f) * ray_up = level_k + tx_k x + ty_k y: a floor
@@ -188,8 +194,10 @@ FloorCalibration calibrate_on_floor(const DepthSequence& seq, const FloorCalibra
   std::size_t used = 0, frames_seen = 0;
   Mat2 AtA = Mat2::Zero();
   Vec2 Atb = Vec2::Zero();
-  // Frames dealt round-robin into groups, for the delete-a-group jackknife below.
+  // The recording cut into 16 stretches of consecutive frames, for the delete-a-group jackknife below: the pose
+  // drift is correlated in time, so a group must be a stretch of the walk, not every 16th frame of all of it.
   constexpr std::size_t kGroups = 16;
+  const auto group_of = [&](std::size_t j) { return std::size_t(floor[starts[j]].frame) * kGroups / frames; };
   std::vector<Mat2> group_AtA(kGroups);
   std::vector<Vec2> group_Atb(kGroups);
   std::vector<char> keep(floor.size(), 0), fits(runs, 0);
@@ -243,8 +251,8 @@ FloorCalibration calibrate_on_floor(const DepthSequence& seq, const FloorCalibra
     used = frames_seen = 0;
     for (std::size_t j = 0; j < runs; ++j) {
       if (!fits[j]) continue;
-      group_AtA[frames_seen % kGroups] += frame_AtA[j];
-      group_Atb[frames_seen % kGroups] += frame_Atb[j];
+      group_AtA[group_of(j)] += frame_AtA[j];
+      group_Atb[group_of(j)] += frame_Atb[j];
       used += kept[j];
       ++frames_seen;
     }
@@ -278,7 +286,9 @@ FloorCalibration calibrate_on_floor(const DepthSequence& seq, const FloorCalibra
   }
   if (used < needed || frames_seen < 3)
     throw Error(fmt::format("calibrate_range floor: the floor band at {:.3f} m kept {} pixels in {} frames; at least "
-                            "{} pixels in 3 frames are needed", floor0, used, frames_seen, needed));
+                            "{} pixels in 3 frames (each with 50 floor pixels) are needed; walk so the floor is in "
+                            "view, or set calibrate_range: off and give range_offset and range_edge",
+                            floor0, used, frames_seen, needed));
   std::vector<double> levels, tilts;
   for (std::size_t j = 0; j < runs; ++j)
     if (fits[j]) {
@@ -291,49 +301,80 @@ FloorCalibration calibrate_on_floor(const DepthSequence& seq, const FloorCalibra
   c.bias = {theta[0], theta[1]};
   c.floor_height = median(levels);
   c.tilt_deg = median(tilts);
-  c.frame_height_error.assign(frames, 0.0);
-  for (std::size_t j = 0; j < runs; ++j)
-    if (fits[j]) {
-      // The plane's height where the ray points straight down (slopes 0): a turn about the camera moves that point
-      // sideways only, so what is left is the pose's height error.
-      const double below = plane[j][0] - plane[j][1] * centre[j].x() - plane[j][2] * centre[j].y();
-      c.frame_height_error[floor[starts[j]].frame] = below;
-    }
-  {
-    std::vector<double> below;
-    for (double v : c.frame_height_error)
-      if (v != 0) below.push_back(v);
-    const double m = median(below);
-    for (double& v : c.frame_height_error)
-      if (v != 0) v -= m;
-  }
   c.pixels = used;
   c.frames = frames_seen;
   c.rms = sigma;
+
+  // Each frame's height error: its floor where the ray points straight down (slopes 0; a turn about the camera
+  // moves that point sideways only), against a plane through all frames' such points (a floor may slope; that is
+  // not the poses' error). Frames beyond 5 robust sigmas of the rest (a step, a ramp, a misread floor) keep
+  // their pose.
+  c.frame_height_error.assign(frames, 0.0);
+  {
+    std::vector<std::size_t> fitted;
+    std::vector<double> below;
+    Mat3 N = Mat3::Zero();
+    Vec3 r = Vec3::Zero();
+    for (std::size_t j = 0; j < runs; ++j) {
+      if (!fits[j]) continue;
+      const std::size_t f = floor[starts[j]].frame;
+      const Eigen::Vector3d t = seq.frames[f].camera_to_world.translation();
+      const Vec3 q(1.0, e1.dot(t), e2.dot(t));
+      below.push_back(plane[j][0] - plane[j][1] * centre[j].x() - plane[j][2] * centre[j].y());
+      fitted.push_back(j);
+      N += q * q.transpose();
+      r += q * below.back();
+    }
+    const auto ldlt = N.ldlt();
+    const Vec3 g = ldlt.info() == Eigen::Success && N.determinant() > 1e-9 ? Vec3(ldlt.solve(r)) : Vec3(median(below), 0, 0);
+    std::vector<double> err(below.size()), spread;
+    for (std::size_t k = 0; k < fitted.size(); ++k) {
+      const Eigen::Vector3d t = seq.frames[floor[starts[fitted[k]]].frame].camera_to_world.translation();
+      err[k] = below[k] - g.dot(Vec3(1.0, e1.dot(t), e2.dot(t)));
+      spread.push_back(std::abs(err[k]));
+    }
+    const double limit = std::max(0.005, 5 * 1.4826 * median(spread));
+    for (std::size_t k = 0; k < fitted.size(); ++k)
+      if (std::abs(err[k]) <= limit) c.frame_height_error[floor[starts[fitted[k]]].frame] = err[k];
+  }
+
   // One frame's pixels share its pose error, so the pixels' own scatter would claim far too much: the spread
-  // comes from leaving out one group of frames at a time (delete-a-group jackknife).
-  const std::size_t groups = std::min(kGroups, frames_seen);
+  // comes from leaving out one stretch of frames at a time (delete-a-group jackknife).
   Vec2 jack_mean = Vec2::Zero();
   std::vector<Vec2> jack;
-  for (std::size_t g = 0; g < groups; ++g) {
+  for (std::size_t g = 0; g < kGroups; ++g) {
+    if (group_AtA[g].isZero()) continue;
     jack.push_back((AtA - group_AtA[g]).ldlt().solve(Atb - group_Atb[g]));
     jack_mean += jack.back();
   }
-  jack_mean /= double(groups);
+  const double groups = double(jack.size());
+  jack_mean /= groups;
   Vec2 var = Vec2::Zero();
   for (const auto& t : jack) var += (t - jack_mean).cwiseAbs2();
-  var *= double(groups - 1) / double(groups);
+  var *= (groups - 1) / groups;
   c.sigma_offset = std::sqrt(var[0]);
   c.sigma_edge = std::sqrt(var[1]);
-  if (c.tilt_deg > 3.0)
-    throw Error(fmt::format("calibrate_range floor: the floor band at {:.3f} m is tilted {:.1f} deg (median over frames) against up [{}, {}, "
-                            "{}]; a floor within 3 deg is needed (is `up` the world's up?)",
+  // Written so that a NaN fails each test.
+  if (!(c.tilt_deg <= 1.0))
+    throw Error(fmt::format("calibrate_range floor: the floor band at {:.3f} m is tilted {:.2f} deg (median over "
+                            "frames) against up [{}, {}, {}]; the fit needs a floor within 1 deg of level (is `up` "
+                            "the world's up?), or set calibrate_range: off and give range_offset and range_edge",
                             floor0, c.tilt_deg, up.x(), up.y(), up.z()));
-  if (c.sigma_offset > 0.002 || c.sigma_edge > 0.005)
+  // Both terms must be told apart: the smaller eigenvalue of their normal matrix against the larger.
+  const Eigen::SelfAdjointEigenSolver<Mat2> eig(AtA);
+  const bool separable = jack.size() >= 3 && eig.eigenvalues()[0] > 1e-9 * eig.eigenvalues()[1];
+  if (!separable || !(c.sigma_offset <= 0.002) || !(c.sigma_edge <= 0.005))
     throw Error(fmt::format("calibrate_range floor: the floor is seen from too few angles to tell the two terms apart "
-                            "(offset {:.4f} ± {:.4f} m, edge {:.4f} ± {:.4f} m from {} pixels in {} frames); walk so "
-                            "the floor is seen near and far, or set range_offset and range_edge",
-                            c.bias.offset, c.sigma_offset, c.bias.edge, c.sigma_edge, used, frames_seen));
+                            "(offset {:.2f} ± {:.2f} mm, edge {:.2f} ± {:.2f} mm from {} pixels in {} frames; at most "
+                            "2 and 5 mm); walk so the floor is seen near and far and across the image, or set "
+                            "calibrate_range: off and give range_offset and range_edge",
+                            c.bias.offset * 1000, c.sigma_offset * 1000, c.bias.edge * 1000, c.sigma_edge * 1000, used,
+                            frames_seen));
+  if (!(std::abs(c.bias.offset) <= 0.1) || !(std::abs(c.bias.edge) <= 0.2))
+    throw Error(fmt::format("calibrate_range floor: the fit gives an offset of {:.1f} mm and an edge term of {:.1f} mm, "
+                            "beyond what a long-throw sensor shows (100 and 200 mm); the band at {:.3f} m is likely "
+                            "not a floor: check `up` and the recording",
+                            c.bias.offset * 1000, c.bias.edge * 1000, floor0));
   return c;
 }
 

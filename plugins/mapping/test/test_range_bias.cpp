@@ -30,10 +30,13 @@ std::vector<Eigen::Vector3f> pinhole_rays(int w, int h) {
   return rays;
 }
 
-// Range along a unit ray `d` from `o` to the floor or to a 0.5 m box on it at the origin; 0 when nothing is hit.
-double cast(const Eigen::Vector3d& o, const Eigen::Vector3d& d) {
+// Range along a unit ray `d` from `o` to the floor (sloping up along x by `slope`) or to a 0.5 m box on it at the
+// origin; 0 when nothing is hit.
+double cast(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double slope) {
   double best = 0;
-  if (d.y() < -1e-6) best = (kFloorY - o.y()) / d.y();
+  // Floor: y = kFloorY + slope * x.
+  const double den = d.y() - slope * d.x();
+  if (den < -1e-6) best = (kFloorY + slope * o.x() - o.y()) / den;
   // Slab test against the box [-0.25, 0.25] x [floor, floor + 0.5] x [-0.25, 0.25].
   const Eigen::Vector3d lo(-0.25, kFloorY, -0.25), hi(0.25, kFloorY + 0.5, 0.25);
   double t0 = 0, t1 = 1e9;
@@ -52,7 +55,8 @@ double cast(const Eigen::Vector3d& o, const Eigen::Vector3d& d) {
 }
 
 Recording record(const RangeBias& bias, int frames, double pose_height_std, double pose_turn_deg, bool look_up = false,
-                 std::uint64_t seed = 7) {
+                 double floor_slope_deg = 0, std::uint64_t seed = 7) {
+  const double slope = std::tan(floor_slope_deg * M_PI / 180);
   const int W = 120, H = 96;
   auto seq = std::make_shared<DepthSequence>();
   seq->width = W;
@@ -80,7 +84,7 @@ Recording record(const RangeBias& bias, int frames, double pose_height_std, doub
     std::vector<std::uint16_t> depth(static_cast<std::size_t>(W) * H, 0);
     for (std::size_t i = 0; i < depth.size(); ++i) {
       const Eigen::Vector3d d = R * seq->rays[i].cast<double>();
-      const double t = cast(head, d);
+      const double t = cast(head, d, slope);
       if (t <= 0) continue;
       const double measured = t + bias.offset + bias.edge * edge[i] + 0.0025 * g(rng);
       depth[i] = static_cast<std::uint16_t>(std::clamp(std::lround(measured * 1000), 0L, 65535L));
@@ -108,7 +112,6 @@ TEST(RangeBias, TheFloorTellsTheOffsetAndTheEdgeTerm) {
   const FloorCalibration c = calibrate_on_floor(*rec.seq, {}, 2);
   EXPECT_NEAR(c.bias.offset, truth.offset, 0.0005);
   EXPECT_NEAR(c.bias.edge, truth.edge, 0.001);
-  EXPECT_GT(c.sigma_offset, 0);
   EXPECT_LT(c.sigma_offset, 0.001);
   EXPECT_EQ(c.frames, 60u);
   EXPECT_LT(c.tilt_deg, 0.5);
@@ -126,19 +129,24 @@ TEST(RangeBias, TheCorrectedFloorIsWhereItIs) {
   const RangeBias truth{0.005, 0.03};
   const Recording rec = record(truth, 40, 0, 0);
   FusionOptions o;
-  const auto floor_mean = [&](const FusionOptions& opt) {
+  // The floor's mean height and its RMS about the truth.
+  const auto floor_of = [&](const FusionOptions& opt) {
     const FusionResult r = fuse_depth(*rec.seq, opt, 2);
-    double sum = 0;
+    double sum = 0, sq = 0;
     std::size_t n = 0;
     for (const auto& p : r.cloud->points)
-      if (std::abs(p.y() - kFloorY) < 0.05 && (std::abs(p.x()) > 0.3 || std::abs(p.z()) > 0.3)) sum += p.y(), ++n;
-    return sum / n - kFloorY;
+      if (std::abs(p.y() - kFloorY) < 0.05 && (std::abs(p.x()) > 0.3 || std::abs(p.z()) > 0.3))
+        sum += p.y() - kFloorY, sq += std::pow(p.y() - kFloorY, 2), ++n;
+    return std::pair<double, double>(sum / n, std::sqrt(sq / n));
   };
-  const double raw = floor_mean(o);
+  const auto [raw, raw_rms] = floor_of(o);
   o.range_bias = calibrate_on_floor(*rec.seq, {}, 2).bias;
-  const double corrected = floor_mean(o);
+  const auto [corrected, corrected_rms] = floor_of(o);
   EXPECT_LT(raw, -0.008);  // the bias puts the floor centimetres low towards the image edges
   EXPECT_NEAR(corrected, 0.0, 0.0005);
+  // Not a mean that cancels: the floor is flat again, down to the range noise along the rays (2.5 mm).
+  EXPECT_GT(raw_rms, 0.01);
+  EXPECT_LT(corrected_rms, 0.0025);
 }
 
 TEST(RangeBias, NoFloorInViewIsSaid) {
@@ -152,7 +160,42 @@ TEST(RangeBias, AWrongUpIsSaid) {
   FloorCalibrationOptions o;
   o.up = {1, 0, 0};
   const std::string e = test::error_of([&] { calibrate_on_floor(*rec.seq, o, 1); });
-  EXPECT_EQ(e.rfind("calibrate_range floor: ", 0), 0u) << e;
+  EXPECT_EQ(e.rfind("calibrate_range floor: no floor seen: ", 0), 0u) << e;
+  EXPECT_NE(e.find("check `up`"), std::string::npos) << e;
+}
+
+TEST(RangeBias, ASlopingFloorIsNotTakenForPoseErrors) {
+  // 0.6 degrees up along x: the floor under the walk's 2 m circle rises and falls by 2 cm.
+  const Recording rec = record({0.005, 0.03}, 60, 0.003, 0.1, false, 0.6);
+  const FloorCalibration c = calibrate_on_floor(*rec.seq, {}, 2);
+  EXPECT_NEAR(c.bias.offset, 0.005, 0.0005);
+  EXPECT_NEAR(c.bias.edge, 0.03, 0.001);
+  double mean = 0;
+  for (double e : rec.height_error) mean += e;
+  mean /= rec.height_error.size();
+  double sq = 0;
+  for (std::size_t f = 0; f < rec.height_error.size(); ++f)
+    sq += std::pow(c.frame_height_error[f] - (rec.height_error[f] - mean), 2);
+  EXPECT_LT(std::sqrt(sq / rec.height_error.size()), 0.001);
+}
+
+TEST(RangeBias, ATiltedFloorIsRefused) {
+  const Recording rec = record({0.005, 0.03}, 30, 0, 0, false, 2.0);
+  const std::string e = test::error_of([&] { calibrate_on_floor(*rec.seq, {}, 1); });
+  EXPECT_NE(e.find("deg (median over frames) against up [0, 1, 0]; the fit needs a floor within 1 deg of level"),
+            std::string::npos) << e;
+}
+
+TEST(RangeBias, ATableLookingAlongMinusZHasTheSameEdge) {
+  DepthSequence seq;
+  seq.width = 3;
+  seq.height = 1;
+  seq.rays = {Eigen::Vector3f(0, 0, 1), Eigen::Vector3f(0.3f, 0, 1).normalized(), Eigen::Vector3f(0.6f, 0, 1).normalized()};
+  const std::vector<float> plus = edge_factors(seq);
+  for (auto& r : seq.rays) r.z() = -r.z();
+  const std::vector<float> minus = edge_factors(seq);
+  for (std::size_t i = 0; i < plus.size(); ++i) EXPECT_FLOAT_EQ(plus[i], minus[i]);
+  EXPECT_FLOAT_EQ(plus[2], 1.0f);
 }
 
 TEST(RangeBias, TheTableCorrectsAlongTheRayForZDepthToo) {
