@@ -51,7 +51,9 @@ void DepthFuserNode::params(ParamBinder& b) {
       .describe("points of each frame used to register it").when(icp);
   const auto floor = [this] { return calibrate_; };
   const auto not_both = [this](const char* name) {
-    return [this, name] { return fmt::format("{} is set and calibrate_range is floor: give the bias or estimate it, not both", name); };
+    return [this, name] {
+      return fmt::format("{} is set and calibrate_range is floor: give the bias or estimate it, not both", name);
+    };
   };
   b.real("range_offset", o.range_bias.offset, 0).range(-0.1, 0.1).with_unit("m").mark_set(offset_set_)
       .describe("the sensor's range bias on the optical axis (measured ranges too long by this), taken off every range")
@@ -68,7 +70,10 @@ void DepthFuserNode::params(ParamBinder& b) {
   b.vector("up", up_, {0, 1, 0}, 3)
       .describe("world up, for the floor (HoloLens world coordinates are y-up)")
       .when(floor, "is read only with calibrate_range: floor")
-      .check([this] { return up_.norm() > 0.5; }, [this] { return fmt::format("up [{}, {}, {}] is not a direction: give the world's up, e.g. [0, 1, 0]", up_.x(), up_.y(), up_.z()); });
+      .check([this] { return up_.norm() > 0.5; }, [this] {
+        return fmt::format("up [{}, {}, {}] is not a direction: give the world's up, e.g. [0, 1, 0]", up_.x(), up_.y(),
+                           up_.z());
+      });
 }
 
 void DepthFuserNode::run(Context& ctx) {
@@ -116,8 +121,8 @@ void DepthFuserNode::run(Context& ctx) {
     ctx.log().info("mapping.depth_fuser: range bias from the floor: offset {:.2f} ± {:.2f} mm, edge {:.2f} ± {:.2f} mm "
                    "({} pixels in {} frames, residual {:.1f} mm, tilt {:.2f} deg); give range_offset and range_edge "
                    "to use it for this device's other recordings",
-                   c.bias.offset * 1000, c.sigma_offset * 1000, c.bias.edge * 1000, c.sigma_edge * 1000, c.pixels, c.frames, c.rms * 1000,
-                   c.tilt_deg);
+                   c.bias.offset * 1000, c.sigma_offset * 1000, c.bias.edge * 1000, c.sigma_edge * 1000, c.pixels,
+                   c.frames, c.rms * 1000, c.tilt_deg);
   }
   ctx.metric("range_offset", options.range_bias.offset);
   ctx.metric("range_edge", options.range_bias.edge);

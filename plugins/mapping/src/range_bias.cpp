@@ -159,15 +159,17 @@ FloorCalibration calibrate_on_floor(const DepthSequence& seq, const FloorCalibra
     for (std::size_t k = 0; k < budget; ++k) thin.push_back(floor[static_cast<std::size_t>(k * step)]);
     floor.swap(thin);
   }
-  // Corrected height = origin_up + (range - offset - edge * f) * ray_up = level_k + tx_k x + ty_k y: a floor
-  // plane per frame, x and y the ray's slopes (the point across `up` is origin + (height - origin_up) * slope, so a
-  // tilted floor is linear in them; taking the noisy point's own coordinates instead put the range noise on both
-  // sides of the fit and biased the offset by 1.1 mm), because the headset's reported pose jitters and drifts (height by millimetres, tilt by a
-  // tenth of a degree, several millimetres two metres out) as much as the bias moves the floor, and one plane for
-  // all frames let that drift into the estimate. The offset and edge terms then come from how each frame's floor
-  // bends away from a plane across its rays, which no pose error can mimic. Each frame's plane is eliminated
-  // (Schur complement), leaving a 2x2 system. Reweighted: pixels beyond 3 robust sigmas (objects on the floor,
-  // flying pixels) leave the next solve.
+  // Corrected height = origin_up + (range - offset - edge * f) * ray_up = level_k + tx_k x + ty_k y, with x, y the
+  // ray's slopes across `up`.
+  // - One floor plane per frame: the reported poses jitter and drift (millimetres in height, a tenth of a degree in
+  //   tilt, several millimetres two metres out) as much as the bias moves the floor, and one plane for all frames
+  //   let that drift into the estimate. The two terms then come from how each frame's floor bends away from a
+  //   plane across its rays, which no pose error can mimic.
+  // - The slopes, not the points: a point across `up` is origin + (height - origin_up) * slope, so a tilted floor is
+  //   linear in them, and they carry no range noise. The noisy points' own coordinates put the noise on both sides
+  //   of the fit and biased the offset by 1.1 mm.
+  // - Each frame's plane is eliminated (Schur complement), leaving a 2x2 system. Pixels beyond 3 robust sigmas
+  //   (objects on the floor, flying pixels) leave the next solve.
   using Vec2 = Eigen::Vector2d;
   using Mat2 = Eigen::Matrix2d;
   using Vec3 = Eigen::Vector3d;
