@@ -13,6 +13,8 @@ params:
   recording: ../cellmap-out/demo/cell/recording
   frame_step: 3         # every 3rd long-throw frame (30 of the demo's 90) for referencing
   calibrate_range: floor   # the long-throw range bias, estimated on the floor (off: as recorded)
+  range_offset: 0          # with calibrate_range off: the headset's bias, as a floor calibration logged it (m)
+  range_edge: 0
   density: 40000        # points per square metre of mesh
   sample_seed: 1
   seed_file: cells/demo_seed.yaml
@@ -49,7 +51,8 @@ nodes:
   - id: fuse
     type: mapping.depth_fuser
     inputs: {depth: recording.depth}
-    params: {min_range: 1.0, max_range: 3.3, frame_step: "${frame_step}", calibrate_range: "${calibrate_range}"}
+    params: {min_range: 1.0, max_range: 3.3, frame_step: "${frame_step}", calibrate_range: "${calibrate_range}",
+             range_offset: "${range_offset}", range_edge: "${range_edge}"}
   - id: ref_zup
     type: filter.transform
     inputs: {cloud: fuse.cloud}

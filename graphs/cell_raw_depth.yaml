@@ -8,6 +8,8 @@ params:
   stride: 1
   icp: false
   calibrate_range: floor   # the long-throw range bias, estimated on the floor (off: as recorded)
+  range_offset: 0          # with calibrate_range off: the headset's bias, as a floor calibration logged it (m)
+  range_edge: 0
   seed_file: cells/demo_seed.yaml      # the seed hologram's pose: where registration starts
   robot: cells/demo_robot.yaml        # sub-graph: robot.model with the URDF and the joint values
   urdf: robots/cellbot/cellbot.urdf
@@ -28,7 +30,8 @@ nodes:
   - id: fuse
     type: mapping.depth_fuser
     inputs: {depth: recording.depth}
-    params: {min_range: 1.0, max_range: 3.3, stride: "${stride}", icp: "${icp}", calibrate_range: "${calibrate_range}"}
+    params: {min_range: 1.0, max_range: 3.3, stride: "${stride}", icp: "${icp}", calibrate_range: "${calibrate_range}",
+             range_offset: "${range_offset}", range_edge: "${range_edge}"}
   - id: zup
     type: filter.transform
     inputs: {cloud: fuse.cloud, scans: fuse.scans}

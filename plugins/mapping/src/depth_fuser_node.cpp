@@ -50,6 +50,7 @@ void DepthFuserNode::params(ParamBinder& b) {
   b.integer("icp_points", o.icp_points, 3000).range(50, 1000000).with_unit("points")
       .describe("points of each frame used to register it").when(icp);
   const auto floor = [this] { return calibrate_; };
+  // A 0 given with the calibration says "no bias" and is let through, so that a graph can pass both on.
   const auto not_both = [this](const char* name) {
     return [this, name] {
       return fmt::format("{} is set and calibrate_range is floor: give the bias or estimate it, not both", name);
@@ -57,11 +58,11 @@ void DepthFuserNode::params(ParamBinder& b) {
   };
   b.real("range_offset", o.range_bias.offset, 0).range(-0.1, 0.1).with_unit("m").mark_set(offset_set_)
       .describe("the sensor's range bias on the optical axis (measured ranges too long by this), taken off every range")
-      .check([this] { return !(calibrate_ && offset_set_); }, not_both("range_offset"));
+      .check([this] { return !(calibrate_ && offset_set_ && options_.range_bias.offset != 0); }, not_both("range_offset"));
   b.real("range_edge", o.range_bias.edge, 0).range(-0.2, 0.2).with_unit("m").mark_set(edge_set_)
       .describe("extra range bias at the widest ray, growing with (ray angle / widest angle)^2; the angle is taken "
                 "from the optical axis, the ray table's z")
-      .check([this] { return !(calibrate_ && edge_set_); }, not_both("range_edge"));
+      .check([this] { return !(calibrate_ && edge_set_ && options_.range_bias.edge != 0); }, not_both("range_edge"));
   b.choice("calibrate_range", calibrate_, "off", {{"off", false}, {"floor", true}})
       .describe("floor: estimate range_offset and range_edge from this recording's floor (flat, level, seen near and "
                 "far); the run fails with what is missing when the floor cannot tell them");
