@@ -106,6 +106,18 @@ Recording record(const RangeBias& bias, int frames, double pose_height_std, doub
   return r;
 }
 
+// RMS of the estimated per-frame height errors against the ones put on the poses (both about their mean: the
+// estimate is relative to the median floor).
+double levelling_residual(const Recording& rec, const FloorCalibration& c) {
+  double mean = 0;
+  for (double e : rec.height_error) mean += e;
+  mean /= rec.height_error.size();
+  double sq = 0;
+  for (std::size_t f = 0; f < rec.height_error.size(); ++f)
+    sq += std::pow(c.frame_height_error[f] - (rec.height_error[f] - mean), 2);
+  return std::sqrt(sq / rec.height_error.size());
+}
+
 TEST(RangeBias, TheFloorTellsTheOffsetAndTheEdgeTerm) {
   const RangeBias truth{0.005, 0.03};
   const Recording rec = record(truth, 60, 0.003, 0.1);
@@ -116,13 +128,7 @@ TEST(RangeBias, TheFloorTellsTheOffsetAndTheEdgeTerm) {
   EXPECT_EQ(c.frames, 60u);
   EXPECT_LT(c.tilt_deg, 0.5);
   // Each frame's height error is read off its floor: what is left is under a millimetre.
-  double mean = 0;
-  for (double e : rec.height_error) mean += e;
-  mean /= rec.height_error.size();
-  double sq = 0;
-  for (std::size_t f = 0; f < rec.height_error.size(); ++f)
-    sq += std::pow(c.frame_height_error[f] - (rec.height_error[f] - mean), 2);
-  EXPECT_LT(std::sqrt(sq / rec.height_error.size()), 0.001);
+  EXPECT_LT(levelling_residual(rec, c), 0.001);
 }
 
 TEST(RangeBias, TheCorrectedFloorIsWhereItIs) {
@@ -170,13 +176,7 @@ TEST(RangeBias, ASlopingFloorIsNotTakenForPoseErrors) {
   const FloorCalibration c = calibrate_on_floor(*rec.seq, {}, 2);
   EXPECT_NEAR(c.bias.offset, 0.005, 0.0005);
   EXPECT_NEAR(c.bias.edge, 0.03, 0.001);
-  double mean = 0;
-  for (double e : rec.height_error) mean += e;
-  mean /= rec.height_error.size();
-  double sq = 0;
-  for (std::size_t f = 0; f < rec.height_error.size(); ++f)
-    sq += std::pow(c.frame_height_error[f] - (rec.height_error[f] - mean), 2);
-  EXPECT_LT(std::sqrt(sq / rec.height_error.size()), 0.001);
+  EXPECT_LT(levelling_residual(rec, c), 0.001);
 }
 
 TEST(RangeBias, ATiltedFloorIsRefused) {
