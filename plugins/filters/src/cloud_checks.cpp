@@ -47,5 +47,4 @@ std::shared_ptr<const PointCloud> usable_cloud(const std::shared_ptr<const Point
   return out;
 }
 
-
 }  // namespace cellmap::filters

@@ -34,7 +34,6 @@ struct FloorCalibrationOptions {
 struct FloorCalibration {
   RangeBias bias;
   double sigma_offset = 0, sigma_edge = 0;  // m, 1 sigma, counting one frame's pixels as one observation
-  double floor_height = 0;                  // m along `up`, after the correction
   double tilt_deg = 0;                      // floor's tilt against `up`
   double rms = 0;                           // m, floor residual after the fit
   std::size_t pixels = 0;                   // floor pixels in the final fit

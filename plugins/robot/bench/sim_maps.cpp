@@ -100,21 +100,16 @@ SimMaps simulate_maps(const RobotModel& robot, const std::vector<double>& mesh_e
   p.walk.frames = frames;
   if (!range_bias) p.noise.bias_center = p.noise.bias_edge = 0;
   p.mesh.error = mesh_errors.empty() ? 0.0 : mesh_errors.front();
-  const sim::SimResult r = sim::simulate(cell, &robot, p, threads);
+  const auto kept = std::make_shared<const sim::SimResult>(sim::simulate(cell, &robot, p, threads));
+  const sim::SimResult& r = *kept;
   SimMaps out;
   const Eigen::Isometry3d cell_from_world = r.world_from_cell.inverse();
   out.base_in_map = cell_from_world * r.world_from_base;
 
-  // The recording as the fuser sees it (world frame, y up), for the floor calibration.
-  DepthSequence seq;
-  seq.width = r.rays.width;
-  seq.height = r.rays.height;
-  seq.rays = r.rays.rays;
-  for (std::size_t i = 0; i < r.frames.size(); ++i)
-    seq.frames.push_back({r.ticks[i], r.cameras_reported[i], "trial frame " + std::to_string(i)});
-  seq.load = [&r](std::size_t i, DepthImage& im) { im.depth = r.frames[i].depth; };
-  if (calibrate) out.raw_calibration = mapping::calibrate_on_floor(seq, {}, threads);
-  const std::vector<float> correction = mapping::bias_table(seq, out.raw_calibration.bias);
+  // The recording as sim.cell hands it to the fuser (world frame, y up), for the floor calibration.
+  const auto seq = sim::depth_sequence(kept);
+  if (calibrate) out.raw_calibration = mapping::calibrate_on_floor(*seq, {}, threads);
+  const std::vector<float> correction = mapping::bias_table(*seq, out.raw_calibration.bias);
   // The fuser's level_poses: each frame's height error, seen on the floor, off its pose.
   std::vector<Eigen::Isometry3d> reported = r.cameras_reported;
   if (calibrate)

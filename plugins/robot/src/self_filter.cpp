@@ -41,5 +41,4 @@ std::vector<char> keep_outside_shapes(const PointCloud& map, const RobotModel& r
   return keep;
 }
 
-
 }  // namespace cellmap::robot

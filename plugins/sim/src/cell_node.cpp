@@ -113,19 +113,7 @@ void CellNode::run(Context& ctx) {
   if (!gt_objects_.empty()) write_objects_yaml(r->scene, ctx.stage_file(gt_objects_));
   ctx.progress(1.0);
 
-  auto depth = std::make_shared<DepthSequence>();
-  depth->width = r->rays.width;
-  depth->height = r->rays.height;
-  depth->rays = r->rays.rays;
-  depth->frame = "world";
-  for (std::size_t i = 0; i < r->frames.size(); ++i)
-    depth->frames.push_back({r->ticks[i], r->cameras_reported[i], "sim.cell frame " + std::to_string(i)});
-  std::shared_ptr<const SimResult> keep = r;
-  depth->load = [keep](std::size_t i, DepthImage& out) {
-    if (i >= keep->frames.size()) throw Error("sim.cell recording: frame " + std::to_string(i) + " does not exist");
-    out.depth = keep->frames[i].depth;
-    out.brightness = keep->frames[i].ab;
-  };
+  auto depth = depth_sequence(r);
 
   auto tf = std::make_shared<RigidTransform>();
   tf->transform = r->world_from_base;

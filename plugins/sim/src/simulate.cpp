@@ -2,6 +2,7 @@
 
 #include <chrono>
 
+#include "cellmap/error.hpp"
 #include "ground_truth.hpp"
 
 namespace cellmap::sim {
@@ -65,6 +66,22 @@ std::vector<RecordingFrame> recording_frames(const SimResult& r) {
   for (std::size_t i = 0; i < r.frames.size(); ++i)
     out.push_back({r.ticks[i], r.cameras_reported[i] * r.rays.rig_to_camera, &r.frames[i]});
   return out;
+}
+
+std::shared_ptr<DepthSequence> depth_sequence(std::shared_ptr<const SimResult> r) {
+  auto depth = std::make_shared<DepthSequence>();
+  depth->width = r->rays.width;
+  depth->height = r->rays.height;
+  depth->rays = r->rays.rays;
+  depth->frame = "world";
+  for (std::size_t i = 0; i < r->frames.size(); ++i)
+    depth->frames.push_back({r->ticks[i], r->cameras_reported[i], "sim.cell frame " + std::to_string(i)});
+  depth->load = [r](std::size_t i, DepthImage& out) {
+    if (i >= r->frames.size()) throw Error("sim.cell recording: frame " + std::to_string(i) + " does not exist");
+    out.depth = r->frames[i].depth;
+    out.brightness = r->frames[i].ab;
+  };
+  return depth;
 }
 
 }  // namespace cellmap::sim

@@ -3,10 +3,12 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <vector>
 
 #include "cellmap/types/cloud.hpp"
+#include "cellmap/types/depth.hpp"
 #include "cellmap/types/zones.hpp"
 #include "render.hpp"
 #include "scene.hpp"
@@ -51,5 +53,9 @@ SimResult simulate(const CellDescription& cell, const RobotModel* robot, const S
                    const std::function<void(double)>& progress = {});
 
 std::vector<RecordingFrame> recording_frames(const SimResult& r);
+
+// The rendered frames as a reader gives them: world frame, the reported (noisy) poses, depth and brightness
+// loaded from `r`, which the sequence keeps alive.
+std::shared_ptr<DepthSequence> depth_sequence(std::shared_ptr<const SimResult> r);
 
 }  // namespace cellmap::sim
