@@ -65,7 +65,7 @@ const cases = [
     `  - {id: planes, type: filter.planes, inputs: {cloud: in.cloud}, params: {max_planes: 3, distance: 0.01, project_distance: 0.01, min_inliers: 2000}}\n` },
   { node: "crop", what: "crop sphere 1.3 m, clean map", g: read("planes.pcd") +
     `  - {id: crop, type: filter.crop, inputs: {cloud: in.cloud}, params: {shape: sphere, center: [0.6, 1.6, -1.6], radius: 1.3}}\n` },
-  { node: "build", what: "occupancy mark 5 cm, clean map", g: read("planes.pcd").replace("}}\n", ", frame: base_link}}\n") +
+  { node: "build", what: "occupancy mark 5 cm, clean map", g: read("planes.pcd") +
     `  - {id: build, type: occupancy.build, inputs: {cloud: in.cloud}, params: {mode: mark, leaf: 0.05}}\n` },
   { node: "sample", what: "mesh sampler, demo mesh (8.7k triangles)", g: mesh(`${cell}/spatial_mesh.obj`) +
     `  - {id: sample, type: mapping.mesh_sampler, inputs: {mesh: zup.mesh}, params: {mode: density, density: 40000, seed: 1}}\n` },
@@ -73,7 +73,7 @@ const cases = [
     `  - {id: sample, type: mapping.mesh_sampler, inputs: {mesh: zup.mesh}, params: {mode: density, density: 40000, seed: 1}}\n` },
   { node: "register", what: "robot.register, clean map", g: read("planes.pcd") + `
   - {id: robot, include: "${join(root, "graphs/cells/demo_robot.yaml")}"}
-  - {id: seed, type: robot.seed, params: {file: "${join(root, "graphs/cells/demo_seed.yaml")}"}}
+  - {id: seed, type: robot.seed, inputs: {robot: robot.robot}, params: {file: "${join(root, "graphs/cells/demo_seed.yaml")}"}}
   - {id: register, type: robot.register, inputs: {map: in.cloud, robot: robot.cloud, seed: seed.transform}}\n` },
 ];
 

@@ -65,6 +65,7 @@ nodes:
     params: {urdf: "${urdf}"}
   - id: seed
     type: robot.seed
+    inputs: {robot: robot.robot}
     params: {file: "${seed_file}"}
   - id: workspace
     include: common/workspace.yaml

@@ -42,17 +42,20 @@ std::vector<std::pair<std::string, std::string>> parse_sets(const std::vector<st
 // Here, not in new_cell.cpp: CLI11 is header-only and costs 8 s of compile in every file that includes it.
 CLI::App* add_new_cell_command(CLI::App& app, cellmap::runner::NewCellOptions& o) {
   auto* c = app.add_subcommand("new-cell",
-                               "Write a folder with a graph for your cell (the shipped raw-depth or mesh pipeline), "
+                               "Write a folder with a graph for your cell (the shipped raw-depth, mesh or mesh-with-frames pipeline), "
                                "its robot, a seed to fill in and empty zone and edit files; then validate it");
   c->add_option("--urdf", o.urdf, "The robot's URDF")
       ->required()
       ->check(CLI::ExistingFile);
-  auto* rec = c->add_option("--recording", o.recording, "A StreamRecorder recording folder (raw-depth mapping)")
-                  ->check(CLI::ExistingDirectory);
-  auto* mesh = c->add_option("--mesh", o.mesh, "A Device Portal spatial-mapping mesh, OBJ (mesh-sampled mapping)")
-                   ->check(CLI::ExistingFile);
-  rec->excludes(mesh);
-  mesh->excludes(rec);
+  c->add_option("--recording", o.recording, "A StreamRecorder recording folder (raw-depth mapping)")
+      ->check(CLI::ExistingDirectory);
+  c->add_option("--mesh", o.mesh,
+                "A Device Portal spatial-mapping mesh, OBJ (mesh-sampled mapping; with --recording of the same "
+                "session: the mesh as the workspace, the robot referenced in the recording's depth frames)")
+      ->check(CLI::ExistingFile);
+  c->add_option("--base", o.base,
+                "The link the robot stands on, whose frame the workspace, zones and edits are in (default: the "
+                "URDF's root, or its one fixed child when the root is a bare world link)");
   c->add_option("--joint", o.joints, "A joint value as the robot stood during the recording: NAME=RADIANS (repeatable)");
   c->add_option("--package", o.packages,
                 "Where a ROS package of the URDF's package:// mesh URIs is: NAME=FOLDER (repeatable; "

@@ -78,21 +78,25 @@ fs::path shipped_graphs_dir() {
   return CELLMAP_SOURCE_GRAPHS;
 }
 
-fs::path write_new_cell(const NewCellOptions& o, std::ostream& out) {
-  if (o.recording.empty() == o.mesh.empty()) throw Error("new-cell: give one of --recording DIR or --mesh FILE");
-  for (double v : o.seed)
-    if (!std::isfinite(v)) throw Error("new-cell: --seed values must be finite numbers");
-  const fs::path graphs = shipped_graphs_dir();
-  const bool raw = !o.recording.empty();
-  const fs::path pipeline = graphs / (raw ? "cell_raw_depth.yaml" : "cell_mesh.yaml");
-  if (!fs::exists(pipeline))
-    throw Error(fmt::format("new-cell: the shipped pipeline {} is missing (set CELLMAP_GRAPHS to the graphs folder)",
-                            pipeline.string()));
-  const fs::path dir = o.out;
-  const fs::path abs_urdf = fs::absolute(o.urdf).lexically_normal();
-  const fs::path abs_input = fs::absolute(raw ? o.recording : o.mesh).lexically_normal();
+namespace {
 
-  const std::string robot = fmt::format(
+// The shipped pipeline for what the integrator has: a mesh and a recording of one session make the mesh the
+// workspace and reference the robot in the recording's depth frames (the mesh carries the robot with its error
+// field, the depth frames only the sensor's few-millimetre bias).
+struct Pipeline {
+  const char* file;
+  const char* what;
+};
+Pipeline pick_pipeline(bool recording, bool mesh) {
+  if (recording && mesh) return {"cell_mesh_frames.yaml", "the spatial mesh, the robot referenced in the depth frames"};
+  if (recording) return {"cell_raw_depth.yaml", "the raw depth frames"};
+  return {"cell_mesh.yaml", "the spatial mesh"};
+}
+
+std::string robot_yaml(const NewCellOptions& o, const fs::path& abs_urdf) {
+  const std::string base =
+      o.base.empty() ? "" : fmt::format("      base_frame: {}   # the link the robot stands on (--base)\n", yaml_quoted(o.base));
+  return fmt::format(
       "cellmap: 1\n"
       "description: The cell's robot as it stood during the recording, posed and sampled for registration.\n"
       "params:\n"
@@ -107,37 +111,61 @@ fs::path write_new_cell(const NewCellOptions& o, std::ostream& out) {
       "      urdf: \"${{urdf}}\"\n"
       "      joints: {}   # radians; a joint left out stands at 0 (or its nearer limit)\n"
       "      packages: {}   # ROS package -> folder, for package:// mesh URIs\n"
+      "{}"
       "      density: 20000\n",
-      yaml_quoted(abs_urdf.string()), joints_yaml(o.joints), packages_yaml(o.packages));
-  const std::string graph = fmt::format(
+      yaml_quoted(abs_urdf.string()), joints_yaml(o.joints), packages_yaml(o.packages), base);
+}
+
+std::string cell_yaml(const NewCellOptions& o, const Pipeline& pipe, const fs::path& pipeline, const fs::path& abs_urdf) {
+  std::string inputs, forwarded;
+  for (const auto& [name, value] : {std::pair{"recording", o.recording}, std::pair{"mesh", o.mesh}}) {
+    if (value.empty()) continue;
+    inputs += fmt::format("  {}: {}\n", name, yaml_quoted(fs::absolute(value).lexically_normal().string()));
+    forwarded += fmt::format("      {}: \"${{{}}}\"\n", name, name);
+  }
+  return fmt::format(
       "cellmap: 1\n"
       "description: >\n"
-      "  This cell, mapped by the shipped {} pipeline. Fill in seed.yaml, then:\n"
+      "  This cell, mapped from {} by the shipped pipeline. Fill in seed.yaml, then:\n"
       "  cellmap run cell.yaml --out out/   (zones.yaml and edits.yaml start empty; add yours)\n"
       "params:\n"
-      "  {}: {}\n"
+      "{}"
       "  urdf: {}\n"
       "nodes:\n"
       "  - id: cell\n"
       "    include: {}\n"
       "    params:\n"
-      "      {}: \"${{{}}}\"\n"
+      "{}"
       "      urdf: \"${{urdf}}\"\n"
       "      robot: robot.yaml\n"
       "      seed_file: seed.yaml\n"
       "      zones: zones.yaml\n"
       "      edits: edits.yaml\n",
-      raw ? "raw-depth" : "mesh-sampled", raw ? "recording" : "mesh", yaml_quoted(abs_input.string()),
-      yaml_quoted(abs_urdf.string()), yaml_quoted(pipeline.string()), raw ? "recording" : "mesh",
-      raw ? "recording" : "mesh");
+      pipe.what, inputs, yaml_quoted(abs_urdf.string()), yaml_quoted(pipeline.string()), forwarded);
+}
+
+}  // namespace
+
+fs::path write_new_cell(const NewCellOptions& o, std::ostream& out) {
+  if (o.recording.empty() && o.mesh.empty()) throw Error("new-cell: give --recording DIR, --mesh FILE or both");
+  for (double v : o.seed)
+    if (!std::isfinite(v)) throw Error("new-cell: --seed values must be finite numbers");
+  const Pipeline pipe = pick_pipeline(!o.recording.empty(), !o.mesh.empty());
+  const fs::path pipeline = shipped_graphs_dir() / pipe.file;
+  if (!fs::exists(pipeline))
+    throw Error(fmt::format("new-cell: the shipped pipeline {} is missing (set CELLMAP_GRAPHS to the graphs folder)",
+                            pipeline.string()));
+  const fs::path dir = o.out;
+  const fs::path abs_urdf = fs::absolute(o.urdf).lexically_normal();
+  // The zone and edit files name no frame: they are in the robot's base frame, whatever robot.model makes it.
   const std::vector<std::pair<std::string, std::string>> files = {
-      {"cell.yaml", graph},
-      {"robot.yaml", robot},
+      {"cell.yaml", cell_yaml(o, pipe, pipeline, abs_urdf)},
+      {"robot.yaml", robot_yaml(o, abs_urdf)},
       {"seed.yaml", seed_yaml(o.seed)},
-      {"zones.yaml", "# Safety zones in the robot base frame (see `cellmap describe zones.read`). None yet.\n"
-                     "frame: base_link\nzones: []\n"},
-      {"edits.yaml", "# Voxel edits in the robot base frame (see `cellmap describe occupancy.read_edits`). None yet.\n"
-                     "frame: base_link\nedits: []\n"},
+      {"zones.yaml", "# Safety zones in the robot's base frame (see `cellmap describe zones.read`). None yet.\n"
+                     "zones: []\n"},
+      {"edits.yaml", "# Voxel edits in the robot's base frame (see `cellmap describe occupancy.read_edits`). None yet.\n"
+                     "edits: []\n"},
   };
   if (fs::exists(dir) && !fs::is_directory(dir)) throw Error(fmt::format("new-cell: {} is not a folder", dir.string()));
   if (!o.force)
@@ -148,8 +176,8 @@ fs::path write_new_cell(const NewCellOptions& o, std::ostream& out) {
   fs::create_directories(dir);
   // Every file was checked above, so a refusal leaves the folder as it was.
   for (const auto& [name, text] : files) serve::write_atomically(dir / name, text);
-  out << fmt::format("new-cell: wrote {}/{{cell,robot,seed,zones,edits}}.yaml ({} mapping)\n", dir.string(),
-                     raw ? "raw-depth" : "mesh-sampled");
+  out << fmt::format("new-cell: wrote {}/{{cell,robot,seed,zones,edits}}.yaml (mapped from {}: {})\n", dir.string(),
+                     pipe.what, pipe.file);
   return dir / "cell.yaml";
 }
 

@@ -10,7 +10,9 @@ namespace cellmap::runner {
 struct NewCellOptions {
   std::string urdf;
   std::string recording;                  // a StreamRecorder folder: raw-depth mapping
-  std::string mesh;                       // a Device Portal spatial-mapping mesh: mesh-sampled mapping
+  std::string mesh;                       // a Device Portal spatial-mapping mesh: mesh-sampled mapping; with a
+                                          // recording of the same session, the mesh referenced with its depth frames
+  std::string base;                       // the link the robot stands on; empty: robot.model's choice
   std::vector<std::string> joints;        // name=radians
   std::vector<std::string> packages;      // name=folder, for package:// mesh URIs
   std::vector<double> seed;               // x y z yaw_degrees, in the map (z up)
@@ -21,7 +23,7 @@ struct NewCellOptions {
 // Where the shipped graphs are: $CELLMAP_GRAPHS, the install's share/cellmap/graphs, or the source tree's.
 std::filesystem::path shipped_graphs_dir();
 
-// Writes the cell folder (graph, robot sub-graph, seed, empty zones and edits), each file atomically; refuses to
+// Writes the cell folder (graph, robot sub-graph, seed, empty zones and edits; the pipeline for what it is given), each file atomically; refuses to
 // replace an existing file without `force`. Returns the graph's path; throws cellmap::Error on bad input.
 std::filesystem::path write_new_cell(const NewCellOptions& o, std::ostream& out);
 

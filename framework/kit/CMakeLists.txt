@@ -4,6 +4,7 @@ add_library(cellmap_kit SHARED
   src/kdtree.cpp
   src/icp.cpp
   src/pose_yaml.cpp
+  src/base_frame.cpp
   src/hl2ss_calibration.cpp
   src/robot_shapes.cpp)
 add_library(cellmap::kit ALIAS cellmap_kit)

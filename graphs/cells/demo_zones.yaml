@@ -1,5 +1,5 @@
-# Safety zones of the demo cell, in the robot base frame, as the integrator placed them with the headset.
-frame: base_link
+# Safety zones of the demo cell, in the robot base frame, as the integrator placed them with the headset (no
+# `frame:`: the robot's base frame, whatever the URDF calls it).
 zones:
   - name: walkway
     kind: keep_out

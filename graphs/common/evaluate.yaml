@@ -9,8 +9,8 @@ params:
   objects: [cuboid]                         # the paper counted voxels of its 20x20x30 cm cuboid
 inputs:
   map: the pipeline's map cloud, z-up map frame
-  transform: the pipeline's referencing result (map -> base_link)
-  occupancy: the pipeline's workspace map (base_link), padded
+  transform: the pipeline's referencing result (map -> robot base)
+  occupancy: the pipeline's workspace map (robot base frame), padded
   unpadded: the same before padding
   robot: the posed robot (robot.model), base frame
 nodes:

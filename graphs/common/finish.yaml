@@ -10,7 +10,7 @@ params:
   edits: ../cells/demo_edits.yaml
 inputs:
   occupancy: the built OctoMap, robot base frame, at the planner's leaf size
-  robot: the posed robot (robot.model), for its own volume
+  robot: the posed robot (robot.model), for its own volume and its base frame (the zone and edit files' frame)
 outputs:
   occupancy: self_free.occupancy
   unpadded: edit.occupancy
@@ -18,6 +18,7 @@ outputs:
 nodes:
   - id: edits
     type: occupancy.read_edits
+    inputs: {robot: graph.robot}
     params: {path: "${edits}"}
   - id: edit
     type: occupancy.edit
@@ -28,6 +29,7 @@ nodes:
     params: {levels: "${pad_levels}"}
   - id: zones
     type: zones.read
+    inputs: {robot: graph.robot}
     params: {path: "${zones}"}
   - id: contact
     type: occupancy.apply_zones

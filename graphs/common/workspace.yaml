@@ -32,7 +32,7 @@ outputs:
 nodes:
   - id: register
     type: robot.register
-    inputs: {map: graph.register_map, robot: graph.robot_cloud, seed: graph.seed}
+    inputs: {map: graph.register_map, robot: graph.robot_cloud, model: graph.robot, seed: graph.seed}
     params: {map: "${map}", map_error: "${map_error}", on_doubt: "${on_doubt}"}
   - id: write_pose
     type: robot.write_pose
@@ -44,8 +44,7 @@ nodes:
     params: {distance: "${self_distance}"}
   - id: to_base
     type: filter.transform
-    inputs: {cloud: self.cloud, transform: register.transform}
-    params: {frame: base_link}
+    inputs: {cloud: self.cloud, transform: register.transform}   # into the registration's target: the robot base
   - id: reach
     type: filter.crop
     inputs: {cloud: to_base.cloud}

@@ -32,7 +32,7 @@ outputs:
 nodes:
   - id: register
     type: robot.register
-    inputs: {map: graph.register_map, robot: graph.robot_cloud, seed: graph.seed}
+    inputs: {map: graph.register_map, robot: graph.robot_cloud, model: graph.robot, seed: graph.seed}
     params: {map: "${map}", map_error: "${map_error}", on_doubt: "${on_doubt}"}
   - id: write_pose
     type: robot.write_pose
@@ -44,8 +44,7 @@ nodes:
     params: {distance: "${self_distance}"}
   - id: to_base
     type: filter.transform
-    inputs: {cloud: self.cloud, scans: self.scans, transform: register.transform}
-    params: {frame: base_link}
+    inputs: {cloud: self.cloud, scans: self.scans, transform: register.transform}   # into the robot base
   - id: build
     type: occupancy.build
     inputs: {scans: to_base.scans}

@@ -31,7 +31,7 @@ cellmap_add_plugin(io
     src/read_octomap_node.cpp
     src/write_octomap_node.cpp
     src/cloud_stats_node.cpp
-  LIBRARIES octomap octomath EXPAT::EXPAT OpenMP::OpenMP_CXX fmt::fmt)
+  LIBRARIES octomap octomath EXPAT::EXPAT OpenMP::OpenMP_CXX fmt::fmt cellmap::kit)
 
 # PCL is linked by the tests only, as the reference the readers are checked against.
 cellmap_add_plugin_test(io

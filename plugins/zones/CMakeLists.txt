@@ -8,7 +8,7 @@ cellmap_add_plugin(zones
     src/zone_read.cpp
     src/zone_write.cpp
     src/moveit_scene.cpp
-  LIBRARIES yaml-cpp fmt::fmt)
+  LIBRARIES yaml-cpp fmt::fmt cellmap::kit)
 
 cellmap_add_plugin_test(zones
   SOURCES test/test_zones.cpp test/test_scene.cpp

@@ -7,7 +7,7 @@ namespace cellmap::eval {
 
 NodeSpec ReferencingNode::spec() {
   NodeSpec s("eval.referencing", "Error of a referencing transform against the true one, in mm and degrees");
-  s.input<RigidTransform>("transform", "the estimate (e.g. robot.register's base_link -> map)")
+  s.input<RigidTransform>("transform", "the estimate (e.g. robot.register's map -> robot base)")
       .optional_input<RigidTransform>("truth", "the true transform (sim.cell `transform`)")
       .output<MetricReport>("metrics", "the errors, for a report node");
   return s;

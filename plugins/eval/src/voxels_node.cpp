@@ -18,7 +18,7 @@ NodeSpec VoxelsNode::spec() {
        "occupied (false negatives), as the paper's Table V. A false negative no path through space free in the "
        "map and in truth can reach (behind occupied voxels, inside the object, under a table top) is counted as "
        "hidden, apart from a reachable one. Ground truth comes from `objects` (sim.cell's output) or objects_file.")
-      .input<OccupancyMap>("map", "the occupancy map, in the objects' frame (base_link)")
+      .input<OccupancyMap>("map", "the occupancy map, in the objects' frame (the robot's base frame)")
       .optional_input<ZoneSet>("objects", "ground-truth objects as zones (sim.cell `objects`)")
       .optional_input<RobotModel>("robot", "the posed robot (robot.model), base frame: counts the occupied "
                                            "voxels inside it (robot_inside)")

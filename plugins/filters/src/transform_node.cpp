@@ -46,7 +46,9 @@ void TransformNode::params(ParamBinder& b) {
   b.vector("matrix", [this](const std::vector<double>& v) { matrix_ = rigid_from_rows(v, "the matrix"); }, {}, 16)
       .make_optional()
       .describe("the given transform as a row-major 4x4 (translation in m); not with translation, rpy or quaternion");
-  b.string("frame", [this](const std::string& f) { if (!f.empty()) frame_ = f; }, "").describe("frame name of the outputs; empty keeps the input's");
+  b.string("frame", [this](const std::string& f) { if (!f.empty()) frame_ = f; }, "")
+      .describe("frame name of the outputs; empty: the wired transform's target frame (a registration's: the robot "
+                "base), without one the input's");
   nan_param(b, nan_);
 }
 
@@ -67,7 +69,11 @@ void TransformNode::run(Context& ctx) {
   auto scans_in = ctx.input<ScanSet>("scans");
   if (!cloud_in && !mesh_in && !scans_in) throw Error("filter.transform: wire a 'cloud', a 'mesh' or a 'scans' input");
   Eigen::Isometry3d t = transform_;
-  if (auto tin = ctx.input<RigidTransform>("transform")) t = tin->transform * t;
+  std::optional<std::string> frame = frame_;
+  if (auto tin = ctx.input<RigidTransform>("transform")) {
+    t = tin->transform * t;
+    if (!frame) frame = tin->target_frame;
+  }
   auto cloud = std::make_shared<PointCloud>();
   bool cloud_is_scans = false;  // the transformed cloud is also the scans' points
   if (cloud_in) {
@@ -88,9 +94,9 @@ void TransformNode::run(Context& ctx) {
     *mesh = transform_mesh(*mesh_in, t);
     ctx.metric("vertices", static_cast<std::int64_t>(mesh->vertices.size()));
   }
-  if (frame_) {
-    cloud->frame = *frame_;
-    mesh->frame = *frame_;
+  if (frame) {
+    cloud->frame = *frame;
+    mesh->frame = *frame;
   }
   auto scans = std::make_shared<ScanSet>();
   if (scans_in) {
@@ -100,12 +106,12 @@ void TransformNode::run(Context& ctx) {
       scans->cloud = cloud;
     } else {
       auto moved = std::make_shared<PointCloud>(transform_cloud(*scans_in->cloud, t, ctx.threads()));
-      if (frame_) moved->frame = *frame_;
+      if (frame) moved->frame = *frame;
       scans->cloud = std::move(moved);
     }
     scans->scans = scans_in->scans;
     for (auto& sc : scans->scans) sc.origin = t * sc.origin;
-    scans->frame = frame_ ? *frame_ : scans_in->frame;
+    scans->frame = frame ? *frame : scans_in->frame;
     ctx.metric("scans", static_cast<std::int64_t>(scans->scans.size()));
   }
   std::vector<double> m(16);

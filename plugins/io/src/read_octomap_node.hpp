@@ -1,5 +1,6 @@
 #pragma once
 #include <filesystem>
+#include <optional>
 #include <string>
 
 #include "cellmap/sdk.hpp"
@@ -13,8 +14,9 @@ class ReadOctomapNode final : public Node {
   void run(Context& ctx) override;
 
  private:
-  std::filesystem::path path_;
-  std::string format_, frame_;
+  std::filesystem::path path_, pose_;
+  std::string format_;
+  std::optional<std::string> frame_;
 };
 
 }  // namespace cellmap::io

@@ -11,7 +11,8 @@ NodeSpec BuildNode::spec() {
       .optional_input<PointCloud>("cloud", "mode mark: points in the robot base frame, downsampled at `leaf`")
       .optional_input<ScanSet>("scans", "mode raycast: scans with their sensor origins, in the base frame")
       .output<OccupancyMap>("occupancy", "the map; finest voxel size `leaf`")
-      .describe("The map MoveIt gets: build it in the robot's base frame, after filter.transform, filter.crop, "
+      .describe("The map MoveIt gets: build it in the robot's base frame (the map takes the input's frame), after "
+                "filter.transform, filter.crop, "
                 "filter.voxel_grid and robot.self_filter. Reports occupied and free cells (finest voxels), "
                 "leaves and, for raycast, unique endpoints.");
 }
@@ -34,7 +35,8 @@ void BuildNode::params(ParamBinder& b) {
   b.real("keep_radius", keep_radius_, 0).at_least(0).with_unit("m")
       .describe("drop every voxel whose centre is farther than this from the frame's origin, after "
                 "building: the robot's reach for a ray-cast map, whose rays start far away; 0: keep all");
-  b.string("frame", frame_, "base_link").describe("the frame the input must be in (the robot base)");
+  b.string("frame", frame_, "").make_optional()
+      .describe("the frame the input must be in (the robot base); unset: the map is in the input's frame");
 }
 
 void BuildNode::run(Context& ctx) {
@@ -44,8 +46,8 @@ void BuildNode::run(Context& ctx) {
   if (!raycast_) {
     if (!cloud) throw Error("occupancy.build: mode 'mark' needs the 'cloud' input");
     if (scans) throw Error("occupancy.build: mode 'mark' takes 'cloud' only; wire 'scans' with mode 'raycast'");
-    if (cloud->frame != frame_)
-      throw Error("occupancy.build: cloud is in frame '" + cloud->frame + "', expected '" + frame_ +
+    if (frame_ && cloud->frame != *frame_)
+      throw Error("occupancy.build: cloud is in frame '" + cloud->frame + "', expected '" + *frame_ +
                   "' (transform it first)");
     MarkStats st;
     tree = mark_points(cloud->points, leaf_, model_, ctx.threads(), "cloud", &st);
@@ -53,8 +55,8 @@ void BuildNode::run(Context& ctx) {
   } else {
     if (!scans) throw Error("occupancy.build: mode 'raycast' needs the 'scans' input");
     if (cloud) throw Error("occupancy.build: mode 'raycast' takes 'scans' only; wire 'cloud' with mode 'mark'");
-    if (scans->frame != frame_)
-      throw Error("occupancy.build: scans are in frame '" + scans->frame + "', expected '" + frame_ + "'");
+    if (frame_ && scans->frame != *frame_)
+      throw Error("occupancy.build: scans are in frame '" + scans->frame + "', expected '" + *frame_ + "'");
     std::vector<RayScan> rs;
     for (std::size_t i = 0; i < scans->scans.size(); ++i)
       rs.push_back({scans->scans[i].origin.cast<float>(), scans->points_of(i)});
@@ -66,7 +68,7 @@ void BuildNode::run(Context& ctx) {
   }
   ctx.metric("leaf", leaf_);
   if (keep_radius_ > 0) ctx.metric("cropped_cells", static_cast<std::int64_t>(crop_to_sphere(*tree, keep_radius_)));
-  publish_map(ctx, std::move(tree), frame_);
+  publish_map(ctx, std::move(tree), cloud ? cloud->frame : scans->frame);
 }
 
 }  // namespace cellmap::occupancy

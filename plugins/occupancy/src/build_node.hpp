@@ -1,4 +1,5 @@
 #pragma once
+#include <optional>
 #include <string>
 
 #include "cellmap/sdk.hpp"
@@ -18,7 +19,7 @@ class BuildNode final : public Node {
   SensorModel model_;
   double max_range_ = -1.0;
   double keep_radius_ = 0;
-  std::string frame_;
+  std::optional<std::string> frame_;
 };
 
 }  // namespace cellmap::occupancy

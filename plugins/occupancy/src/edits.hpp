@@ -1,6 +1,7 @@
 #pragma once
 // Voxel edit files (what the headset sends back) and applying them to a map.
 #include <map>
+#include <optional>
 #include <string>
 
 #include <octomap/OcTree.h>
@@ -10,15 +11,16 @@
 namespace cellmap::occupancy {
 
 // YAML or JSON (by content; yaml-cpp reads both):
-//   frame: base_link
+//   frame: panda_link0     # the robot's base frame; optional, then it is the robot's base
 //   edits:
 //     - {op: add, at: [x, y, z]}
 //     - {op: remove, at: [x, y, z]}
 //     - {op: move, from: [x, y, z], to: [x, y, z]}
 //     - {op: fill_box, min: [x, y, z], max: [x, y, z]}
 //     - {op: clear_box, min: [x, y, z], max: [x, y, z]}
-// Errors are `file:line:col: edit N: ...`.
-VoxelEditSet read_edits(const std::string& path);
+// Errors are `file:line:col: edit N: ...`. robot_base: the robot's base frame, when known: a file naming another
+// frame is refused, one naming none is in it (without robot_base, a file must name its frame).
+VoxelEditSet read_edits(const std::string& path, const std::optional<std::string>& robot_base = std::nullopt);
 // .json writes JSON, anything else YAML; numbers are written so they read back bit-identical.
 void write_edits(const VoxelEditSet& edits, const std::string& path);
 std::string edits_to_text(const VoxelEditSet& edits, bool json);

@@ -4,16 +4,17 @@
 #include <sstream>
 
 #include "edits.hpp"
+#include "cellmap/kit/base_frame.hpp"
 #include "cellmap/yaml_reader.hpp"
 
 namespace cellmap::occupancy {
 
-VoxelEditSet read_edits(const std::string& path) {
+VoxelEditSet read_edits(const std::string& path, const std::optional<std::string>& robot_base) {
   YamlReader r{path};
   const YAML::Node root = r.load();
   r.only_keys(root, {"frame", "edits"}, "edit file");
   VoxelEditSet set;
-  if (root["frame"]) set.frame = r.str(root["frame"], "frame");
+  set.frame = kit::file_frame(r, root, robot_base, "edit file");
   const YAML::Node list = r.required(root, "edits", "edit file");
   if (!list.IsSequence()) r.fail(list, "edits must be a list");
   for (std::size_t i = 0; i < list.size(); ++i) {

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <optional>
 
 #include "cellmap/error.hpp"
 #include "edits.hpp"
@@ -27,9 +28,10 @@ std::string write(const std::string& name, const std::string& text) {
   return p;
 }
 
-std::string error_of(const std::string& path) {
+// As occupancy.read_edits reads a file with the robot wired (a file may then omit its frame).
+std::string error_of(const std::string& path, const std::optional<std::string>& robot_base = std::string("panda_link0")) {
   try {
-    read_edits(path);
+    read_edits(path, robot_base);
   } catch (const Error& e) {
     return e.what();
   }
@@ -114,6 +116,18 @@ TEST(Edits, LocatedErrors) {
   const auto p6 = write("bad6.yaml", "edits: [ {op: add\n");
   EXPECT_NE(error_of(p6).find(p6 + ":"), std::string::npos);
   EXPECT_EQ(error_of((tmpdir() / "missing.yaml").string()), (tmpdir() / "missing.yaml").string() + ": no such file");
+}
+
+// The file's frame is the robot's base frame: a file without one is in it, one naming another is refused with
+// its line and both names; with no robot known, the file must name its frame.
+TEST(Edits, FrameIsTheRobotsBase) {
+  const auto bare = write("bare.yaml", "edits:\n  - {op: add, at: [1, 2, 3]}\n");
+  EXPECT_EQ(read_edits(bare, std::string("panda_link0")).frame, "panda_link0");
+  EXPECT_EQ(error_of(bare, std::nullopt), bare + ":1:1: edit file names no frame: add `frame: LINK`, or wire the "
+                                                 "robot (robot.model), whose base frame a file without one is in");
+  const auto other = write("other.yaml", "frame: base_link\nedits: []\n");
+  EXPECT_EQ(error_of(other), other + ":1:8: frame 'base_link' is not the robot's base frame 'panda_link0'");
+  EXPECT_EQ(read_edits(other).frame, "base_link");
 }
 
 TEST(Edits, ApplySnapsToTheGrid) {

@@ -39,9 +39,14 @@ enum class Geometry { Collision, Visual };
 // and resolved path for a missing or broken mesh).
 RobotDescription load_urdf(const std::filesystem::path& urdf, Geometry geometry, const PackageLookup& lookup);
 
+// The link the robot stands on, whose frame the outputs are in, when the graph names none: the URDF root, or,
+// when the root carries no geometry and is joined by exactly one fixed joint to one child (a `world` link, a
+// mount, as DART and Gazebo models publish), that child. `why` says which and why, for the log.
+std::string default_base(const RobotDescription& desc, std::string* why = nullptr);
+
 // Forward kinematics at `joints` (radians / metres). Unlisted movable joints sit at 0 clamped into their limits;
 // mimic joints follow their leader and may not be set. Throws Error naming an unknown joint, a fixed or mimic
-// joint that was set, or a value outside a joint's limits. base_frame empty: the URDF root.
+// joint that was set, or a value outside a joint's limits. base_frame empty: default_base(desc).
 std::shared_ptr<RobotModel> pose_robot(const RobotDescription& desc, const std::map<std::string, double>& joints,
                                        const std::string& base_frame = {});
 

@@ -22,6 +22,22 @@ void check_limits(const RobotDescription& d, const JointDesc& j, double v, const
 }
 }  // namespace
 
+std::string default_base(const RobotDescription& d, std::string* why) {
+  const auto root = std::find_if(d.links.begin(), d.links.end(), [&](const RobotLink& l) { return l.name == d.root; });
+  std::vector<const JointDesc*> from_root;
+  for (const auto& j : d.joints)
+    if (j.parent == d.root) from_root.push_back(&j);
+  const bool bare = root == d.links.end() || root->shapes.empty();
+  if (bare && from_root.size() == 1 && from_root[0]->type == JointDesc::Type::Fixed) {
+    if (why)
+      *why = fmt::format("the root '{}' has no geometry and holds only '{}' by the fixed joint '{}': the robot "
+                         "stands on '{}'", d.root, from_root[0]->child, from_root[0]->name, from_root[0]->child);
+    return from_root[0]->child;
+  }
+  if (why) *why = fmt::format("the URDF's root '{}'", d.root);
+  return d.root;
+}
+
 std::shared_ptr<RobotModel> pose_robot(const RobotDescription& d, const std::map<std::string, double>& joints,
                                        const std::string& base_frame) {
   std::map<std::string, const JointDesc*> by_name;
@@ -75,7 +91,7 @@ std::shared_ptr<RobotModel> pose_robot(const RobotDescription& d, const std::map
     pose[j.child] = pose.at(j.parent) * j.origin * motion;
   }
 
-  const std::string base = base_frame.empty() ? d.root : base_frame;
+  const std::string base = base_frame.empty() ? default_base(d) : base_frame;
   auto bit = pose.find(base);
   if (bit == pose.end()) throw Error(fmt::format("{}: base frame '{}' is not a link of the URDF", d.urdf_path, base));
   const Eigen::Isometry3d base_inv = bit->second.inverse();

@@ -1,5 +1,7 @@
 #include "model_node.hpp"
 
+#include <spdlog/spdlog.h>
+
 #include "sampling.hpp"
 
 namespace cellmap::robot {
@@ -31,7 +33,9 @@ void ModelNode::params(ParamBinder& b) {
       .describe("joint name -> position; unlisted joints sit at 0 clamped into their limits; "
                 "values are checked against the URDF limits");
   b.string("base_frame", base_frame_, "")
-      .describe("link whose frame the outputs are in; empty: the URDF's root link");
+      .describe("link whose frame the outputs are in (the robot's base); empty: the URDF's root link, or, when "
+                "the root has no geometry and holds one child by one fixed joint (a world link, a mount), "
+                "that child");
   b.real("density", density_, 20000).range(1, 1e7).with_unit("points/m2")
       .describe("surface sampling density of the cloud");
   b.integer("seed", seed_, 1).at_least(0).describe("random seed of the sampling");
@@ -40,7 +44,11 @@ void ModelNode::params(ParamBinder& b) {
 void ModelNode::run(Context& ctx) {
   const RobotDescription desc = load_urdf(urdf_, geometry_, lookup_);
   ctx.progress(0.6);
-  auto model = pose_robot(desc, joints_, base_frame_);
+  std::string why;
+  const std::string base = base_frame_.empty() ? default_base(desc, &why) : base_frame_;
+  if (!base_frame_.empty()) why = "set by base_frame";
+  ctx.log().info("robot.model: base frame '{}' ({})", base, why);
+  auto model = pose_robot(desc, joints_, base);
   SampleStats stats;
   auto cloud = sample_robot(*model, density_, seed_, &stats);
   ctx.metric("links", static_cast<std::int64_t>(model->links.size()));

@@ -13,7 +13,7 @@ namespace cellmap::robot {
 // registration's quality figures (covariance, fitness, rmse, scores, margin) when given.
 struct PoseRecord {
   Eigen::Isometry3d base_in_map = Eigen::Isometry3d::Identity();  // p_map = base_in_map * p_base
-  std::string map_frame = "map", base_frame = "base_link";
+  std::string map_frame, base_frame;  // as the registration names them (the map cloud's, the robot's base)
   std::vector<std::pair<std::string, MetricValue>> quality;
 };
 

@@ -26,6 +26,8 @@ NodeSpec RegisterNode::spec() {
       .input<PointCloud>("map", "the map cloud (e.g. the headset's), in the map frame")
       .input<PointCloud>("robot", "the robot's sampled cloud with normals, in its base frame (robot.model)")
       .input<RigidTransform>("seed", "the seed pose (robot.seed): base -> map, or its inverse")
+      .optional_input<RobotModel>("model", "the posed robot (robot.model): the support is looked for under its "
+                                           "base link's geometry (without it, under the robot cloud's lowest point)")
       .output<RigidTransform>("transform", "map -> robot base: p_base = transform * p_map")
       .output<MetricReport>("quality", "fitness, rmse, covariance (36, row-major), score, rival_score, margin, "
                                        "doubtful: for robot.write_pose")
@@ -126,6 +128,38 @@ void RegisterNode::params(ParamBinder& b) {
                 "do), or, warn, proceeds with `doubtful` = 1 in the run report");
 }
 
+std::optional<double> RegisterNode::foot_height(const RobotModel& model, const std::string& cloud_frame) {
+  if (model.base_frame != cloud_frame)
+    throw Error("robot.register: input 'model' is in frame '" + model.base_frame + "', the robot cloud in '" +
+                cloud_frame + "': wire the same robot.model into both");
+  std::optional<double> lowest;
+  const auto low = [&](double z) { lowest = lowest ? std::min(*lowest, z) : z; };
+  for (const auto& l : model.links) {
+    if (l.name != model.base_frame) continue;
+    for (const auto& s : l.shapes) {
+      const Eigen::Isometry3d T = l.pose * s.origin;
+      const Eigen::Vector3d c = T.translation();
+      switch (s.kind) {
+        case LinkShape::Kind::Mesh:
+          for (const auto& v : s.mesh->vertices) low((T * v.cast<double>()).z());
+          break;
+        case LinkShape::Kind::Box:
+          for (int k = 0; k < 8; ++k)
+            low((T * Eigen::Vector3d((k & 1 ? 0.5 : -0.5) * s.size.x(), (k & 2 ? 0.5 : -0.5) * s.size.y(),
+                                     (k & 4 ? 0.5 : -0.5) * s.size.z())).z());
+          break;
+        case LinkShape::Kind::Cylinder: {  // its axis tilted by a: the rim's lowest point
+          const double az = std::abs(T.linear().col(2).z());
+          low(c.z() - s.size[1] / 2 * az - s.size[0] * std::sqrt(std::max(0.0, 1 - az * az)));
+          break;
+        }
+        case LinkShape::Kind::Sphere: low(c.z() - s.size[0]); break;
+      }
+    }
+  }
+  return lowest;
+}
+
 void RegisterNode::initialize() { opt_.coarse.anneal_iterations = std::max(1, opt_.coarse.max_iterations / 2); }
 
 void RegisterNode::run(Context& ctx) {
@@ -133,14 +167,25 @@ void RegisterNode::run(Context& ctx) {
   auto robot = ctx.input<PointCloud>("robot");
   auto seed_in = ctx.input<RigidTransform>("seed");
   const Eigen::Isometry3d seed = base_from_map(*seed_in, map->frame, "seed").inverse();
+  const std::string& seed_base = seed_in->source_frame == map->frame ? seed_in->target_frame : seed_in->source_frame;
+  if (seed_base != robot->frame)
+    throw Error("robot.register: the seed is the pose of '" + seed_base + "', the robot cloud is in '" + robot->frame +
+                "': wire the same robot (robot.model) into robot.seed");
   RegistrationOptions opt = opt_;
+  if (auto model = ctx.input<RobotModel>("model")) {
+    opt.foot_height = foot_height(*model, robot->frame);
+    if (!opt.foot_height)
+      ctx.log().warn("robot.register: the base link '{}' has no geometry: the support is looked for under the "
+                     "robot's lowest point (robot.model's base_frame names the link the robot stands on)",
+                     model->base_frame);
+  }
   opt.threads = ctx.threads();
   opt.progress = [&ctx](double f) { ctx.progress(f); };
   const RegistrationResult r = register_robot(*map, *robot, seed, opt);
 
   const double sigma_t = std::sqrt(r.covariance.bottomRightCorner<3, 3>().trace());
   const double sigma_r = std::sqrt(r.covariance.topLeftCorner<3, 3>().trace()) * 180.0 / M_PI;
-  const std::vector<std::pair<std::string, MetricValue>> figures = {
+  std::vector<std::pair<std::string, MetricValue>> figures = {
       {"crop_points", static_cast<std::int64_t>(r.crop_points)},
       {"fitness", r.fitness},
       {"rmse", r.rmse},
@@ -155,6 +200,7 @@ void RegisterNode::run(Context& ctx) {
       {"rival_angle_deg", r.rival_angle * 180.0 / M_PI},
       {"doubtful", static_cast<std::int64_t>(r.doubtful)},
   };
+  if (r.doubtful) figures.emplace_back("doubt", r.doubt);  // the reason, in the run report and the pose file
   for (const auto& [k, v] : figures) ctx.metric(k, v);
   if (!r.ok) throw Error("robot.register: " + r.failure);
   if (r.doubtful && fail_on_doubt_) throw Error("robot.register: " + r.doubt);

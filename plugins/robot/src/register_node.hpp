@@ -1,5 +1,7 @@
 #pragma once
 #include <deque>
+#include <optional>
+#include <string>
 
 #include "cellmap/sdk.hpp"
 #include "registration.hpp"
@@ -13,6 +15,9 @@ class RegisterNode final : public Node {
   void params(ParamBinder& b);
   void initialize();
   void run(Context& ctx) override;
+  // The height of the base's underside in the base frame: the lowest point of the base link's shapes; none when
+  // the base link has no geometry.
+  static std::optional<double> foot_height(const RobotModel& model, const std::string& cloud_frame);
 
  private:
   RegistrationOptions opt_;

@@ -1,6 +1,7 @@
 #include "registration.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <chrono>
@@ -91,6 +92,8 @@ void apply_mesh_preset(RegistrationOptions& opt, double mesh_error) {
   opt.refine.loss_scale = 0.01;
   opt.refine.correlation_cell = 0.12;  // the mesh's triangle edge
   opt.support_clearance = 0.025;
+  // Without the plane nothing holds the mesh's field off z, roll and pitch, and no residual shows it.
+  opt.doubt_without_support = true;
   // A mesh's field is no inset (measured: it moved nothing against the truth on 2 cm meshes).
   opt.surface_inset = false;
 }
@@ -129,6 +132,8 @@ RegistrationResult register_robot(const PointCloud& map, const PointCloud& robot
     reach = std::max(reach, static_cast<double>(p.norm()));
     min_z = std::min(min_z, static_cast<double>(p.z()));
   }
+  // The base's underside: what stands on the support (an arm reaching below a pedestal's top must not move it).
+  if (opt.foot_height) min_z = *opt.foot_height;
   const double radius = opt.crop_radius > 0 ? opt.crop_radius : reach + opt.crop_margin;
 
   RegistrationResult res;
@@ -361,14 +366,22 @@ RegistrationResult register_robot(const PointCloud& map, const PointCloud& robot
   else if (!fine.covariance_ok)
     res.failure = "the fit is degenerate: Ceres could not estimate the pose covariance";
   res.ok = res.failure.empty();
-  if (res.margin < opt.min_margin) {
-    res.doubtful = true;
-    res.doubt = fmt::format(
-        "doubtful fit: the best pose {} scores {:.3f}, a rival {:.1f} cm / {:.1f} deg away at {} scores {:.3f} "
-        "(margin {:.3f} < min_margin {:.3f}); move the seed closer to the robot's base, add yaw_restarts or give "
-        "scans",
+  std::vector<std::string> doubts;
+  if (res.margin < opt.min_margin)
+    doubts.push_back(fmt::format(
+        "the best pose {} scores {:.3f}, a rival {:.1f} cm / {:.1f} deg away at {} scores {:.3f} (margin {:.3f} < "
+        "min_margin {:.3f}); move the seed closer to the robot's base, add yaw_restarts or give scans",
         describe_pose(res.base_from_map), res.score, res.rival_distance * 100, res.rival_angle * 180 / M_PI,
-        describe_pose(res.rival_base_from_map), res.rival_score, res.margin, opt.min_margin);
+        describe_pose(res.rival_base_from_map), res.rival_score, res.margin, opt.min_margin));
+  if (opt.doubt_without_support && opt.support && !sp.found)
+    doubts.push_back(fmt::format(
+        "no surface the robot stands on was found under its base ({:.3f} m in the map, within {:.2f} m around it "
+        "and {:.2f} m up or down), so nothing holds the map's error off the base's height and tilt; check the "
+        "seed's height, or reference the robot in depth frames (cell_mesh_frames.yaml)",
+        (seed * Eigen::Vector3d(0, 0, min_z)).z(), opt.support_search.radius, opt.support_search.search_height));
+  if (!doubts.empty()) {
+    res.doubtful = true;
+    res.doubt = "doubtful fit: " + fmt::format("{}", fmt::join(doubts, "; and "));
   }
   return res;
 }

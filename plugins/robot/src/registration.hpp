@@ -1,6 +1,7 @@
 #pragma once
 #include <Eigen/Geometry>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,10 @@ struct RegistrationOptions {
   double max_rmse = 0.007;
   bool search = true;             // grid search over x, y, yaw before ICP (else ICP from the starts directly)
   bool support = true;            // find the surface under the base: it fixes z, roll and pitch
+  // m, base frame: the height of the base's underside, the lowest point of the link the robot stands on (its
+  // base link's geometry, robot.register's `model`); unset: the robot cloud's lowest point.
+  std::optional<double> foot_height;
+  bool doubt_without_support = false;  // no support found is a doubt (a mesh map: its field is then unchecked)
   double support_clearance = 0.015;  // m: map points this close above the support (or below it) and robot points
                                      // this close to the base's underside take no part in the fit
   bool support_prior = true;      // the plane holds z, roll and pitch in the refinement too (else: only the search)

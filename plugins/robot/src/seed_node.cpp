@@ -11,7 +11,9 @@ NodeSpec SeedNode::spec() {
       .describe(
           "Either a file the headset exported (YAML or JSON: `matrix` 4x4, or `position` + `orientation` "
           "quaternion x y z w), or `xyz` with `rpy` or `quaternion`. The output maps base-frame points into the "
-          "map: p_map = transform * p_base (source_frame = base_frame, target_frame = map_frame).")
+          "map: p_map = transform * p_base (source_frame = the robot's base frame, target_frame = map_frame). "
+          "The base frame's name is the wired robot's (robot.model), or `base_frame` without one.")
+      .optional_input<RobotModel>("robot", "the robot (robot.model): the seed is the pose of its base frame")
       .output<RigidTransform>("transform", "base -> map: the seed pose of the robot's base in the map")
 ;
 }
@@ -32,14 +34,25 @@ void SeedNode::params(ParamBinder& b) {
       .mark_set(quaternion_set_)
       .when(no_file, with_file)
       .when([this] { return quaternion_set_; });
-  b.string("base_frame", base_frame_, "base_link").describe("name of the robot base frame");
+  b.string("base_frame", base_frame_, "").make_optional()
+      .describe("name of the robot base frame, when no robot is wired (with one, it must be the robot's)");
   b.string("map_frame", map_frame_, "map").describe("name of the map frame");
+}
+
+std::string SeedNode::base_frame(const RobotModel* robot) const {
+  if (robot && base_frame_ && *base_frame_ != robot->base_frame)
+    throw Error("robot.seed: base_frame '" + *base_frame_ + "' is not the wired robot's base frame '" +
+                robot->base_frame + "'");
+  if (robot) return robot->base_frame;
+  if (base_frame_) return *base_frame_;
+  throw Error("robot.seed: wire 'robot' (robot.model) or set base_frame: the seed is the pose of the robot's base "
+              "frame, which it names");
 }
 
 void SeedNode::run(Context& ctx) {
   auto out = std::make_shared<RigidTransform>();
   out->transform = file_.empty() ? pose_ : kit::read_pose_file(file_);
-  out->source_frame = base_frame_;
+  out->source_frame = base_frame(ctx.input<RobotModel>("robot").get());
   out->target_frame = map_frame_;
   const Eigen::Vector3d t = out->transform.translation();
   ctx.metric("x", t.x());

@@ -1,5 +1,6 @@
 #pragma once
 #include <Eigen/Geometry>
+#include <optional>
 
 #include "cellmap/sdk.hpp"
 
@@ -17,7 +18,10 @@ class SeedNode final : public Node {
   std::vector<double> xyz_;
   bool quaternion_set_ = false;
   Eigen::Isometry3d pose_ = Eigen::Isometry3d::Identity();
-  std::string base_frame_, map_frame_;
+  std::string base_frame(const RobotModel* robot) const;
+
+  std::optional<std::string> base_frame_;
+  std::string map_frame_;
 };
 
 }  // namespace cellmap::robot

@@ -5,6 +5,7 @@
 
 #include "cellmap/types/occupancy.hpp"
 #include "clear_self_node.hpp"
+#include "cellmap/kit/base_frame.hpp"
 #include "cellmap/kit/pose_yaml.hpp"
 #include "pose_writer.hpp"
 #include "cellmap/kit/robot_volume.hpp"
@@ -33,12 +34,15 @@ Eigen::Isometry3d some_pose() {
 TEST(WritePose, YamlAndJsonReadBackAsTheSameSeedPose) {
   PoseRecord rec;
   rec.base_in_map = some_pose();
+  rec.map_frame = "map";
+  rec.base_frame = "panda_link0";
   rec.quality = {{"fitness", 0.5}, {"doubtful", std::int64_t(0)}, {"covariance", std::vector<double>(36, 1e-6)}};
   for (const auto& [name, text] : {std::pair{"p.yaml", pose_yaml(rec)}, std::pair{"p.json", pose_json(rec)}}) {
     const fs::path p = fs::temp_directory_path() / ("cellmap_write_pose_" + std::to_string(::getpid()) + name);
     std::ofstream(p) << text;
     const Eigen::Isometry3d back = read_pose_file(p);  // robot.seed's reader: `pose:` then its matrix
     EXPECT_LT((back.matrix() - rec.base_in_map.matrix()).cwiseAbs().maxCoeff(), 1e-8) << name;
+    EXPECT_EQ(kit::pose_file_base_frame(p), "panda_link0") << name;  // what io.read_octomap's `pose` reads
     fs::remove(p);
   }
   // URDF rpy: R = Rz(yaw) Ry(pitch) Rx(roll).
@@ -82,6 +86,7 @@ TEST(ClearSelf, FreesEveryVoxelMeetingTheGrownRobotAndNoFarOne) {
   TestContext ctx;
   auto map = std::make_shared<OccupancyMap>();
   map->tree = tree;
+  map->frame = robot->base_frame;
   ctx.set("occupancy", map);
   ctx.set("robot", robot);
   const auto node = make_node<ClearSelfNode>(std::map<std::string, ParamValue>{{"self_padding", 0.03}});

@@ -214,5 +214,85 @@ TEST(Register, NodePublishesMapToBaseAndFailsOnPoorFit) {
   }
 }
 
+// On a mesh map, a cell whose surface under the base is missing (the table top cut away around the robot) leaves
+// nothing to hold the field off the height and tilt: the fit is doubtful and says why, where a depth map, whose
+// fit needs no plane to be right, still only falls back to the whole crop. The node fails with the reason
+// (on_doubt: fail) or reports it (warn).
+TEST(Register, NoSupportOnAMeshMapIsADoubt) {
+  const auto s = scenarios()[0];
+  Fixture f = make_fixture(s);
+  PointCloud cut;
+  const Eigen::Vector3d foot = s.base_in_map.translation();
+  for (std::size_t i = 0; i < f.cell.map.size(); ++i) {
+    const Eigen::Vector3d p = f.cell.map.points[i].cast<double>();
+    if (!f.cell.is_robot[i] && (p - foot).head<2>().norm() < 0.7 && std::abs(p.z() - foot.z()) < 0.08) continue;
+    cut.points.push_back(f.cell.map.points[i]);
+  }
+  RegistrationOptions depth = test_options();
+  const auto d = register_robot(cut, *f.model_cloud, s.base_in_map, depth);
+  EXPECT_FALSE(d.support);
+  EXPECT_FALSE(d.doubtful) << d.doubt;
+  RegistrationOptions mesh = test_options();
+  apply_mesh_preset(mesh, 0.02);
+  const auto m = register_robot(cut, *f.model_cloud, s.base_in_map, mesh);
+  EXPECT_FALSE(m.support);
+  EXPECT_TRUE(m.doubtful);
+  EXPECT_NE(m.doubt.find("doubtful fit: no surface the robot stands on was found under its base"), std::string::npos)
+      << m.doubt;
+  // With the plane there, the same mesh preset is not in doubt.
+  const auto whole = register_robot(f.cell.map, *f.model_cloud, s.base_in_map, mesh);
+  EXPECT_TRUE(whole.support);
+  EXPECT_FALSE(whole.doubtful) << whole.doubt;
+
+  auto seed = std::make_shared<RigidTransform>();
+  seed->transform = s.base_in_map;
+  seed->source_frame = f.model_cloud->frame;
+  for (const char* on_doubt : {"fail", "warn"}) {
+    const auto node = make_node<RegisterNode>("map: mesh\non_doubt: " + std::string(on_doubt));
+    TestContext ctx;
+    ctx.set("map", std::make_shared<PointCloud>(cut));
+    ctx.set("robot", f.model_cloud);
+    ctx.set("model", f.robot);
+    ctx.set("seed", seed);
+    if (std::string(on_doubt) == "fail") {
+      try {
+        node->run(ctx);
+        ADD_FAILURE() << "no error";
+      } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("robot.register: doubtful fit: no surface the robot stands on"),
+                  std::string::npos) << e.what();
+      }
+      EXPECT_FALSE(ctx.out<RigidTransform>("transform"));
+    } else {
+      node->run(ctx);
+      EXPECT_TRUE(ctx.out<RigidTransform>("transform"));
+      EXPECT_EQ(ctx.int_metric("doubtful"), 1);
+      EXPECT_NE(std::get<std::string>(ctx.metrics.at("doubt")).find("no surface the robot stands on"),
+                std::string::npos);
+    }
+  }
+}
+
+// The seed names the robot's base frame: a seed of another robot's base is refused, not fitted.
+TEST(Register, SeedOfAnotherBaseIsRefused) {
+  const auto s = scenarios()[1];
+  Fixture f = make_fixture(s);
+  auto seed = std::make_shared<RigidTransform>();
+  seed->transform = s.base_in_map;
+  seed->source_frame = "base_link";
+  const auto node = make_node<RegisterNode>();
+  TestContext ctx;
+  ctx.set("map", std::make_shared<PointCloud>(f.cell.map));
+  ctx.set("robot", f.model_cloud);
+  ctx.set("seed", seed);
+  try {
+    node->run(ctx);
+    ADD_FAILURE() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()), "robot.register: the seed is the pose of 'base_link', the robot cloud is in '" +
+                                         f.model_cloud->frame + "': wire the same robot (robot.model) into robot.seed");
+  }
+}
+
 }  // namespace
 }  // namespace cellmap::robot::test

@@ -90,21 +90,38 @@ TEST(Seed, NodeFromParamsAndFromFile) {
     const auto node = make_node<SeedNode>(std::map<std::string, ParamValue>{{"xyz", std::vector<double>{1.5, -0.25, 0.75}},
                                     {"rpy", std::vector<double>{0, 0, 0.5}}});
     TestContext ctx;
+    auto robot = std::make_shared<RobotModel>();
+    robot->base_frame = "panda_link0";
+    ctx.set("robot", robot);
     node->run(ctx);
     auto t = ctx.out<RigidTransform>("transform");
     ASSERT_TRUE(t);
     EXPECT_TRUE(t->transform.isApprox(kTruth, 1e-12));
-    EXPECT_EQ(t->source_frame, "base_link");
+    EXPECT_EQ(t->source_frame, "panda_link0");  // the wired robot's base, not a default
     EXPECT_EQ(t->target_frame, "map");
     EXPECT_NEAR(ctx.real_metric("yaw_deg"), 0.5 * 180 / M_PI, 1e-9);
   }
   {
     const auto file = write("node.yaml", "position: [1.5, -0.25, 0.75]\nrotation: {x: 0, y: 0, z: " +
                                              std::to_string(std::sin(0.25)) + ", w: " + std::to_string(std::cos(0.25)) + "}\n");
-    const auto node = make_node<SeedNode>(std::map<std::string, ParamValue>{{"file", file.string()}});
+    const auto node = make_node<SeedNode>(std::map<std::string, ParamValue>{{"file", file.string()},
+                                                                             {"base_frame", std::string("mount")}});
     TestContext ctx;
     node->run(ctx);
     EXPECT_TRUE(ctx.out<RigidTransform>("transform")->transform.isApprox(kTruth, 1e-5));
+    EXPECT_EQ(ctx.out<RigidTransform>("transform")->source_frame, "mount");
+    // A base_frame that is not the wired robot's, and neither of them: one line each, no output.
+    auto robot = std::make_shared<RobotModel>();
+    robot->base_frame = "panda_link0";
+    TestContext wired;
+    wired.set("robot", robot);
+    std::string msg = error_of([&] { node->run(wired); });
+    EXPECT_EQ(msg, "robot.seed: base_frame 'mount' is not the wired robot's base frame 'panda_link0'");
+    TestContext bare;
+    msg = error_of([&] { make_node<SeedNode>("file: " + file.string())->run(bare); });
+    EXPECT_EQ(msg, "robot.seed: wire 'robot' (robot.model) or set base_frame: the seed is the pose of the robot's "
+                   "base frame, which it names");
+    EXPECT_FALSE(bare.out<RigidTransform>("transform"));
     fs::remove(file);
   }
   {

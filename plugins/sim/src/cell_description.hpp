@@ -14,7 +14,7 @@ struct CellDescription {
   std::string name = "cell";
   std::vector<SceneObject> objects;
   bool has_robot = false;
-  Eigen::Isometry3d cell_from_base = Eigen::Isometry3d::Identity();  // robot base_link in the cell frame
+  Eigen::Isometry3d cell_from_base = Eigen::Isometry3d::Identity();  // the robot's base frame in the cell frame
   std::string robot_where;  // "file:line:col" of the robot section, for messages about it
   Aabb floor;               // the floor's top face extent, where a walker may go
 };

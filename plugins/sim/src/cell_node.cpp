@@ -18,8 +18,8 @@ NodeSpec CellNode::spec() {
       .output<PointCloud>("cloud", "ground truth: dense laser-like cloud of the scene (world frame)")
       .output<TriangleMesh>("mesh", "ground truth: scene mesh (world frame)")
       .output<TriangleMesh>("spatial_mesh", "the HoloLens-like spatial-mapping mesh (world frame)")
-      .output<RigidTransform>("transform", "true robot base: base_link -> world")
-      .output<ZoneSet>("objects", "ground-truth occupancy: every object part as a named zone (base_link frame)");
+      .output<RigidTransform>("transform", "true robot base: the robot's base frame -> world")
+      .output<ZoneSet>("objects", "ground-truth occupancy: every object part as a named zone (the robot's base frame)");
   return s;
 }
 
@@ -92,7 +92,7 @@ void CellNode::params(ParamBinder& b) {
       }, "gt_cloud must end in .pcd or .ply");
   b.output_path("gt_pose", gt_pose_, "ground_truth/robot_pose.yaml").describe("true robot base pose YAML")
       .when(files);
-  b.output_path("gt_objects", gt_objects_, "ground_truth/objects.yaml").describe("ground-truth object occupancy YAML (base_link)")
+  b.output_path("gt_objects", gt_objects_, "ground_truth/objects.yaml").describe("ground-truth object occupancy YAML (the robot's base frame)")
       .when(files);
 }
 
@@ -109,7 +109,7 @@ void CellNode::run(Context& ctx) {
     write_obj(r->spatial, ctx.stage_file(spatial_mesh_), "spatial mapping mesh of cell '" + cell.name + "' (sim.cell), y up, metres");
   if (!gt_mesh_.empty()) write_obj(r->scene_mesh, ctx.stage_file(gt_mesh_), "ground-truth scene of cell '" + cell.name + "' (sim.cell), world frame, y up");
   if (!gt_cloud_.empty()) write_cloud(r->ground_truth, ctx.stage_file(gt_cloud_), std::filesystem::path(gt_cloud_).extension().string());
-  if (!gt_pose_.empty()) write_pose_yaml(r->world_from_base, r->world_from_cell, ctx.stage_file(gt_pose_));
+  if (!gt_pose_.empty()) write_pose_yaml(r->world_from_base, r->world_from_cell, r->scene.base_frame, ctx.stage_file(gt_pose_));
   if (!gt_objects_.empty()) write_objects_yaml(r->scene, ctx.stage_file(gt_objects_));
   ctx.progress(1.0);
 
@@ -117,7 +117,7 @@ void CellNode::run(Context& ctx) {
 
   auto tf = std::make_shared<RigidTransform>();
   tf->transform = r->world_from_base;
-  tf->source_frame = "base_link";
+  tf->source_frame = r->scene.base_frame;
   tf->target_frame = "world";
 
   ctx.metric("frames", static_cast<std::int64_t>(r->frames.size()));

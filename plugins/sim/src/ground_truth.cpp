@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "cellmap/error.hpp"
+#include "cellmap/yaml_reader.hpp"
 
 namespace cellmap::sim {
 namespace fs = std::filesystem;
@@ -58,7 +59,7 @@ PointCloud ground_truth_cloud(const Scene& sc, double spacing, std::uint64_t see
 
 ZoneSet object_zones(const Scene& sc) {
   ZoneSet z;
-  z.frame = "base_link";
+  z.frame = sc.base_frame;
   const Eigen::Isometry3d base_from_cell = sc.cell.cell_from_base.inverse();
   for (std::size_t s = 0; s < sc.solids.size(); ++s) {
     const auto& obj = sc.cell.objects[sc.solid_object[s]];
@@ -179,10 +180,11 @@ void write_cloud(const PointCloud& c, const fs::path& file, std::string format) 
   if (!out) throw Error(file.string() + ": write failed");
 }
 
-void write_pose_yaml(const Eigen::Isometry3d& wb, const Eigen::Isometry3d& wc, const fs::path& file) {
+void write_pose_yaml(const Eigen::Isometry3d& wb, const Eigen::Isometry3d& wc, const std::string& base_frame,
+                     const fs::path& file) {
   auto out = open_out(file);
-  out << "# The robot base (base_link) in the HoloLens world frame (y up), as sim.cell placed it: p_world = T p_base\n"
-      << "frame: world\nchild_frame: base_link\n"
+  out << "# The robot base (" << base_frame << ") in the HoloLens world frame (y up), as sim.cell placed it: "
+      << "p_world = T p_base\nframe: world\nchild_frame: " << yaml_quoted(base_frame) << "\n"
       << "translation: " << vec(wb.translation()) << "\n"
       << "quaternion_xyzw: " << quat(wb.linear()) << "\n"
       << "matrix:" << mat(wb.matrix(), "  ") << "\n"
@@ -195,7 +197,7 @@ void write_objects_yaml(const Scene& sc, const fs::path& file) {
   const Eigen::Isometry3d base_from_cell = sc.cell.cell_from_base.inverse();
   out << "# Ground-truth occupancy of every object of cell '" << sc.cell.name << "' (sim.cell), in the robot base frame.\n"
       << "# Parts are solids centred at `center`; boxes have full extents `size`, cylinders run along their local z.\n"
-      << "frame: base_link\nobjects:\n";
+      << "frame: " << yaml_quoted(sc.base_frame) << "\nobjects:\n";
   for (std::size_t o = 0; o < sc.cell.objects.size(); ++o) {
     const auto& obj = sc.cell.objects[o];
     Aabb box;

@@ -22,6 +22,7 @@ void write_obj(const TriangleMesh& mesh, const std::filesystem::path& file, cons
 // Binary PCD (.pcd) or binary little-endian PLY (.ply), by extension; x y z and, when present, normals.
 void write_cloud(const PointCloud& cloud, const std::filesystem::path& file, std::string format = {});
 void write_pose_yaml(const Eigen::Isometry3d& world_from_base, const Eigen::Isometry3d& world_from_cell,
+                     const std::string& base_frame,
                      const std::filesystem::path& file);
 void write_objects_yaml(const Scene& scene, const std::filesystem::path& file);
 

@@ -63,6 +63,7 @@ TriangleMesh robot_triangles(const RobotModel& robot) {
 Scene build_scene(const CellDescription& cell, const RobotModel* robot, double max_edge) {
   Scene sc;
   sc.cell = cell;
+  if (robot) sc.base_frame = robot->base_frame;
   for (std::size_t o = 0; o < cell.objects.size(); ++o) {
     sc.mesh.group_names.push_back(cell.objects[o].name);
     for (const auto& part : cell.objects[o].parts) {

@@ -1,5 +1,6 @@
 #pragma once
 #include <Eigen/Geometry>
+#include <string>
 #include <vector>
 
 #include "cell_description.hpp"
@@ -15,6 +16,7 @@ struct Scene {
   std::vector<int> triangle_solid;    // index into solids, -1 for robot triangles
   std::vector<Solid> solids;          // every part of every object, in object order
   std::vector<int> solid_object;      // object index of each solid
+  std::string base_frame = "robot_base";  // the robot's base frame (its model's); without a robot, this name
 };
 
 // `max_edge` bounds the triangle size of cylinders (boxes are flat and need no subdivision).

@@ -44,7 +44,7 @@ struct SimResult {
   TriangleMesh scene_mesh;    // world frame
   TriangleMesh spatial;       // world frame
   PointCloud ground_truth;    // world frame
-  ZoneSet objects;            // base_link frame
+  ZoneSet objects;            // the robot's base frame
   std::size_t flying = 0, valid = 0;
   double render_seconds = 0;
 };

@@ -1,4 +1,5 @@
 #pragma once
+#include <optional>
 #include <string>
 
 #include "cellmap/sdk.hpp"
@@ -13,7 +14,8 @@ class ExportMoveitNode final : public Node {
   void run(Context& ctx) override;
 
  private:
-  std::string scene_path_, controller_path_, scene_name_, frame_;
+  std::string scene_path_, controller_path_, scene_name_;
+  std::optional<std::string> frame_;
   ExportOptions opt_;
 };
 

@@ -1,5 +1,6 @@
 #pragma once
 // The zone file: named safety zones in YAML, validated against a fixed schema with located errors.
+#include <optional>
 #include <string>
 
 #include "cellmap/types/zones.hpp"
@@ -7,12 +8,12 @@
 namespace cellmap::zones {
 
 // Schema (per zone: name, kind, shape and the shape's fields are required; the rest optional):
-//   frame: base_link
+//   frame: panda_link0               # the robot's base frame; optional, then it is the robot's base
 //   zones:
 //     - name: fence                    # [A-Za-z0-9_.-]+, unique
 //       kind: keep_out                 # keep_out | reduced_speed | allowed_contact | monitoring
 //       shape: box                     # box | cylinder | sphere | prism | half_space
-//       frame: base_link               # optional, must be the file's frame when given
+//       frame: panda_link0             # optional, must be the file's frame when given
 //       position: [x, y, z]            # optional, m
 //       orientation: [qx, qy, qz, qw]  # optional unit quaternion; or rpy: [roll, pitch, yaw] in rad
 //       size: [x, y, z]                # box, m, > 0
@@ -26,9 +27,11 @@ namespace cellmap::zones {
 //       speed_limit: v                 # reduced_speed only, required there, m/s > 0
 //       attributes: {key: value}       # passed through to controllers
 //       aabb: {min: [..], max: [..]}   # written in controller files; ignored on read
-// Errors: `file:line:col: zone 'name': message`.
-ZoneSet read_zones(const std::string& path);
-ZoneSet parse_zones(const std::string& text, const std::string& file_name);
+// Errors: `file:line:col: zone 'name': message`. robot_base: the robot's base frame, when known: a file naming
+// another frame is refused, one naming none is in it (without robot_base, a file must name its frame).
+ZoneSet read_zones(const std::string& path, const std::optional<std::string>& robot_base = std::nullopt);
+ZoneSet parse_zones(const std::string& text, const std::string& file_name,
+                    const std::optional<std::string>& robot_base = std::nullopt);
 
 // Numbers in shortest round-trip form, so reading the text back gives the same zones.
 // with_aabb: add each bounded zone's axis-aligned box in the set's frame (for controller integrations).

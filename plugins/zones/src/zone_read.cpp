@@ -5,6 +5,7 @@
 #include <set>
 #include <sstream>
 
+#include "cellmap/kit/base_frame.hpp"
 #include "cellmap/yaml_reader.hpp"
 #include "zone_file.hpp"
 
@@ -168,10 +169,10 @@ Zone parse_zone(const YamlReader& r, const YAML::Node& zn, std::size_t index, co
   return z;
 }
 
-ZoneSet parse_root(const YamlReader& r, const YAML::Node& root) {
+ZoneSet parse_root(const YamlReader& r, const YAML::Node& root, const std::optional<std::string>& robot_base) {
   r.only_keys(root, {"frame", "zones"}, "zone file");
   ZoneSet set;
-  if (root["frame"]) set.frame = r.str(root["frame"], "frame");
+  set.frame = kit::file_frame(r, root, robot_base, "zone file");
   const YAML::Node list = r.required(root, "zones", "zone file");
   if (!list.IsSequence()) r.fail(list, "zones must be a list");
   std::set<std::string> names;
@@ -185,12 +186,13 @@ ZoneSet parse_root(const YamlReader& r, const YAML::Node& root) {
 
 }  // namespace
 
-ZoneSet read_zones(const std::string& path) {
+ZoneSet read_zones(const std::string& path, const std::optional<std::string>& robot_base) {
   YamlReader r{path};
-  return parse_root(r, r.load());
+  return parse_root(r, r.load(), robot_base);
 }
 
-ZoneSet parse_zones(const std::string& text, const std::string& file_name) {
+ZoneSet parse_zones(const std::string& text, const std::string& file_name,
+                    const std::optional<std::string>& robot_base) {
   YamlReader r{file_name};
   YAML::Node root;
   try {
@@ -198,7 +200,7 @@ ZoneSet parse_zones(const std::string& text, const std::string& file_name) {
   } catch (const YAML::Exception& e) {
     throw Error(file_name + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) + ": " + e.msg);
   }
-  return parse_root(r, root);
+  return parse_root(r, root, robot_base);
 }
 
 }  // namespace cellmap::zones

@@ -152,3 +152,29 @@ TEST(ZoneFile, LocatedErrors) {
             "z.yaml:6:14: zone 'x': polygon is not convex (it crosses itself)");
   EXPECT_EQ(error_of("zones: [ {name: a\n"), "z.yaml:2:1: end of map flow not found");
 }
+
+// The file's frame is the robot's base frame (data, whatever the URDF calls it): a file without one is in it,
+// a file naming another is refused with its line and both names, and with no robot known a file must name one.
+TEST(ZoneFile, FrameIsTheRobotsBase) {
+  const std::string body = "zones:\n  - {name: a, kind: keep_out, shape: sphere, radius: 1}\n";
+  EXPECT_EQ(parse_zones(body, "z.yaml", std::string("panda_link0")).frame, "panda_link0");
+  EXPECT_EQ(parse_zones("frame: panda_link0\n" + body, "z.yaml", std::string("panda_link0")).frame, "panda_link0");
+  EXPECT_EQ(parse_zones("frame: mount\n" + body, "z.yaml").frame, "mount");
+  auto error = [](const std::string& text, const std::optional<std::string>& base) {
+    try {
+      parse_zones(text, "z.yaml", base);
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("(no error)");
+  };
+  EXPECT_EQ(error("# cell zones\nframe: base_link\n" + body, std::string("panda_link0")),
+            "z.yaml:2:8: frame 'base_link' is not the robot's base frame 'panda_link0'");
+  EXPECT_EQ(error(body, std::nullopt),
+            "z.yaml:1:1: zone file names no frame: add `frame: LINK`, or wire the robot (robot.model), whose base "
+            "frame a file without one is in");
+  // A zone's own frame must still be the file's, now the robot's.
+  EXPECT_EQ(error("zones:\n  - {name: a, kind: keep_out, shape: sphere, radius: 1, frame: world}\n",
+                  std::string("panda_link0")),
+            "z.yaml:2:64: zone 'a': frame 'world' differs from the file's frame 'panda_link0'");
+}

@@ -33,6 +33,7 @@ nodes:
     inputs: {cloud: zup.cloud}
   - id: seed
     type: robot.seed
+    inputs: {robot: robot.robot}
     params: {file: "${graphs}/cells/demo_seed.yaml"}
   - id: register
     type: robot.register
@@ -44,7 +45,6 @@ nodes:
   - id: to_base
     type: filter.transform
     inputs: {scans: self.scans, transform: register.transform}
-    params: {frame: base_link}
   - id: build
     type: occupancy.build
     inputs: {scans: to_base.scans}

@@ -33,6 +33,7 @@ nodes:
     inputs: {cloud: zup.cloud}
   - id: seed
     type: robot.seed
+    inputs: {robot: robot.robot}
     params: {file: "${graphs}/cells/demo_seed.yaml"}
   - id: workspace
     include: ../../../graphs/common/workspace.yaml

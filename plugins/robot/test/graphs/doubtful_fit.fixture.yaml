@@ -3,5 +3,5 @@
 graph: doubtful_fit.yaml
 expect:
   exit: 1
-  error: "error: node 'register' (robot.register, doubtful_fit.yaml:21:9): robot.register: doubtful fit: the best pose (1.000, 0.500, 0.750) m yaw -12.0 deg scores 0.960, a rival 0.0 cm / 7.8 deg away at (1.000, 0.500, 0.750) m yaw -3.9 deg scores 0.960 (margin 0.000 < min_margin 0.020); move the seed closer to the robot's base, add yaw_restarts or give scans"
+  error: "error: node 'register' (robot.register, doubtful_fit.yaml:22:9): robot.register: doubtful fit: the best pose (1.000, 0.500, 0.750) m yaw -12.0 deg scores 0.960, a rival 0.0 cm / 7.8 deg away at (1.000, 0.500, 0.750) m yaw -3.9 deg scores 0.960 (margin 0.000 < min_margin 0.020); move the seed closer to the robot's base, add yaw_restarts or give scans"
   nothing_written: true

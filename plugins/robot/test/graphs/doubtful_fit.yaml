@@ -17,6 +17,7 @@ nodes:
     params: {urdf: data/post.urdf, density: 20000}
   - id: seed
     type: robot.seed
+    inputs: {robot: post.robot}
     params: {xyz: [1.05, 0.47, 0.755], rpy: [0, 0, 0.2]}
   - id: register
     type: robot.register

@@ -21,7 +21,7 @@ struct VoxelEditSet final : Data {
   CELLMAP_DATA_TYPE("voxel_edits")
 
   std::vector<VoxelEdit> edits;
-  std::string frame = "base_link";
+  std::string frame;  // the robot's base frame, as the data that made it names it
 
   std::size_t bytes() const override { return edits.size() * sizeof(VoxelEdit); }
   std::string summary() const override;

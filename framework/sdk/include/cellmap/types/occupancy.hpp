@@ -15,7 +15,7 @@ struct OccupancyMap final : Data {
   CELLMAP_DATA_TYPE("occupancy")
 
   std::shared_ptr<const octomap::OcTree> tree;
-  std::string frame = "base_link";
+  std::string frame;  // the robot's base frame, as the data that made it names it
 
   std::size_t bytes() const override;
   std::string summary() const override;

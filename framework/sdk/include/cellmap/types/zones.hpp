@@ -32,7 +32,7 @@ struct ZoneSet final : Data {
   CELLMAP_DATA_TYPE("zones")
 
   std::vector<Zone> zones;
-  std::string frame = "base_link";
+  std::string frame;  // the robot's base frame, as the data that made it names it
 
   std::size_t bytes() const override;
   std::string summary() const override;
