@@ -23,6 +23,10 @@ add_test(NAME sdk.registry_asserts
 add_test(NAME demo.outputs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/demo/demo_outputs.sh $<TARGET_FILE:cellmap> ${PROJECT_SOURCE_DIR})
 set_tests_properties(demo.outputs PROPERTIES TIMEOUT 600)
 
+# A shipped pipeline end to end on the Panda of tests/data, through new-cell's cell and cellmap run.
+add_test(NAME robots.cells COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/robots/robot_cells.sh $<TARGET_FILE:cellmap> ${PROJECT_SOURCE_DIR})
+set_tests_properties(robots.cells PROPERTIES TIMEOUT 600)
+
 # Parameters declared once: no plugin source names a parameter outside its declaration.
 add_test(NAME repo.param_names_once COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/param_names_once.sh ${PROJECT_SOURCE_DIR})
 

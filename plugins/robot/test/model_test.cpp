@@ -236,5 +236,37 @@ TEST(Model, NodeOutputsRobotAndCloud) {
   EXPECT_NEAR(robot->joints.at("elbow_joint"), 1.0, 1e-12);
 }
 
+// The Panda on a y-up `world` root (a bare link, one fixed joint turned and offset, as DART and Gazebo publish
+// robots) stands on panda_link0: the model is the plain Panda's, link for link, and the log says why. A named
+// base_frame still wins, and a root with geometry stays the base.
+TEST(Model, WorldRootStandsOnItsOneFixedChild) {
+  const fs::path wrapped = robots_dir().parent_path() / "panda_world/panda_world.urdf";
+  const auto plain = pose_robot(load_urdf(panda_urdf(), Geometry::Collision, example_packages()), {});
+  const auto d = load_urdf(wrapped, Geometry::Collision, example_packages());
+  EXPECT_EQ(d.root, "world");
+  std::string why;
+  EXPECT_EQ(default_base(d, &why), "panda_link0");
+  EXPECT_EQ(why, "the root 'world' has no geometry and holds only 'panda_link0' by the fixed joint 'world_joint': "
+                 "the robot stands on 'panda_link0'");
+  const auto m = pose_robot(d, {});
+  EXPECT_EQ(m->base_frame, "panda_link0");
+  EXPECT_EQ(plain->base_frame, "panda_link0");
+  for (const auto& l : plain->links)
+    EXPECT_TRUE(link(*m, l.name).pose.isApprox(l.pose, 1e-12)) << l.name;
+  // The world link sits where the mount puts it: the base's z is the world's y (up), 0.5 m off.
+  const Eigen::Isometry3d world = link(*m, "world").pose.inverse();
+  EXPECT_TRUE((world.linear() * Eigen::Vector3d::UnitZ()).isApprox(Eigen::Vector3d::UnitY(), 1e-12));
+  EXPECT_TRUE(world.translation().isApprox(Eigen::Vector3d(0.5, 0.1, -0.3), 1e-12));
+  EXPECT_EQ(pose_robot(d, {}, "world")->base_frame, "world");
+  // example-robot-data's UR5 is published the same way (root 'world', fixed to base_link at the identity).
+  std::string ur;
+  EXPECT_EQ(default_base(load_urdf(ur5_urdf(), Geometry::Collision, example_packages()), &ur), "base_link");
+  EXPECT_EQ(ur, "the root 'world' has no geometry and holds only 'base_link' by the fixed joint 'world_joint': the "
+                "robot stands on 'base_link'");
+  std::string root;
+  EXPECT_EQ(default_base(load_urdf(panda_urdf(), Geometry::Collision, example_packages()), &root), "panda_link0");
+  EXPECT_EQ(root, "the URDF's root 'panda_link0'");
+}
+
 }  // namespace
 }  // namespace cellmap::robot::test
