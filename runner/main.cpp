@@ -110,9 +110,11 @@ int main(int argc, char** argv) {
   describe->add_flag("--markdown", markdown, "Only the parameter table, in Markdown (what a plugin README shows)");
   auto* schema = app.add_subcommand("schema", "Print a JSON Schema of graphs for the loaded plugins (for editors)");
   std::string check_dir;
-  auto* check = app.add_subcommand("check", "Run every *.fixture.yaml below a folder and report pass or fail");
-  check->add_option("dir", check_dir, "Folder of fixtures")->required()->check(CLI::ExistingDirectory);
+  bool measure = false;
+  auto* check = app.add_subcommand("check", "Run every *.fixture.yaml below a folder (or one fixture) and report pass or fail");
+  check->add_option("dir", check_dir, "Folder of fixtures, or one *.fixture.yaml")->required()->check(CLI::ExistingPath);
   check->add_option("-j,--jobs", jobs, "Threads for each run")->check(CLI::Range(1, 1024));
+  check->add_flag("--measure", measure, "Also print every bounded figure now beside its 'measured' value (docs/fixtures.md)");
   std::string recover_dir;
   auto* recover = app.add_subcommand("recover", "Put back the earlier outputs a killed run was replacing, and remove its temp files");
   recover->add_option("dir", recover_dir, "Output folder (cellmap run does this itself for its --out)")
@@ -142,7 +144,7 @@ int main(int argc, char** argv) {
   if (check->parsed()) {
     std::error_code ec;
     const fs::path self = fs::read_symlink("/proc/self/exe", ec);
-    return Engine::check(check_dir, ec ? fs::path(argv[0]) : self, explicit_dirs, jobs, std::cout);
+    return Engine::check(check_dir, ec ? fs::path(argv[0]) : self, explicit_dirs, jobs, measure, std::cout);
   }
   if (recover->parsed()) return Engine::recover(recover_dir, std::cout, std::cerr);
   // OpenMP's default lets each idle worker spin for a while after a parallel region. The engine runs

@@ -1,6 +1,10 @@
 # Framework-level graph fixtures, run through the real runner.
 cellmap_add_fixtures(framework.graphs ${CMAKE_CURRENT_SOURCE_DIR}/graphs)
 
+# The fixture checker refuses unknown keys, loose or unmeasured bounds, drifted figures (docs/fixtures.md).
+add_test(NAME framework.fixture_checker
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fixture_checker/check_refusals.sh $<TARGET_FILE:cellmap>)
+
 # A third-party plugin built against the installed SDK, run by the installed runner; with PCL (which the tests
 # need anyway) also the example plugin that wraps a PCL filter through the optional cellmap/pcl.hpp.
 find_package(PCL 1.13 QUIET COMPONENTS common filters)

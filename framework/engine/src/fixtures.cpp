@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "cellmap/engine/engine.hpp"
+#include "fixture_expect.hpp"
 #include "yaml_util.hpp"
 
 extern char** environ;
@@ -58,41 +59,35 @@ std::string yaml_text(const YAML::Node& n) {
   return e.c_str();
 }
 
-// Checks one expectation on a metric; returns "" when it holds.
-std::string check_metric(const std::string& name, const YAML::Node& want, const nlohmann::json& metrics) {
-  if (!metrics.contains(name)) {
-    std::string have;
-    for (auto it = metrics.begin(); it != metrics.end(); ++it) have += (have.empty() ? "" : ", ") + it.key();
-    return fmt::format("metric '{}' was not reported (report has: {})", name, have);
-  }
-  const auto& v = metrics[name];
-  if (!want.IsMap()) return fmt::format("expectation for '{}' must be a map (min/max, near/tol, equals)", name);
-  if (auto eq = want["equals"]) {
-    if (v.is_string()) return v.get<std::string>() == eq.Scalar() ? "" : fmt::format("{} = '{}', expected '{}'", name, v.get<std::string>(), eq.Scalar());
-    if (v.is_number()) return v.get<double>() == eq.as<double>() ? "" : fmt::format("{} = {}, expected {}", name, v.dump(), eq.Scalar());
-    return fmt::format("{} = {}, expected {}", name, v.dump(), eq.Scalar());
-  }
-  if (!v.is_number()) return fmt::format("{} = {} is not a number", name, v.dump());
-  const double x = v.get<double>();
-  if (auto near = want["near"]) {
-    const double tol = want["tol"] ? want["tol"].as<double>() : 0.0;
-    if (std::abs(x - near.as<double>()) > tol) return fmt::format("{} = {}, expected {} ± {}", name, x, near.as<double>(), tol);
-  }
-  if (auto lo = want["min"]; lo && x < lo.as<double>()) return fmt::format("{} = {} is below {}", name, x, lo.as<double>());
-  if (auto hi = want["max"]; hi && x > hi.as<double>()) return fmt::format("{} = {} is above {}", name, x, hi.as<double>());
-  return "";
-}
-
 struct Outcome {
   bool pass = true;
   std::string why;
   double seconds = 0;
+  std::vector<std::string> figures;  // "file:line:col: name = now (measured m)", for check --measure
 };
 
-Outcome run_fixture(const fs::path& fixture, const fs::path& runner, const std::vector<fs::path>& plugin_dirs, int jobs) {
+Outcome run_fixture(const fs::path& fixture, const fs::path& runner, const std::vector<fs::path>& plugin_dirs, int jobs,
+                    bool measure) {
   Outcome o;
   auto fail = [&](std::string why) {
     if (o.pass) { o.pass = false; o.why = std::move(why); }
+  };
+  // A figure that moved further from what was measured than the bound's margin fails even inside a one-sided
+  // bound: the fixture no longer says what the code does, and its bound is set against a value that is gone.
+  auto measured = [&](const fixture::Bound& b, const std::string& name, const nlohmann::json& now) {
+    if (!now.is_number()) return;
+    if (!b.measured) {
+      if (b.min || b.max) o.figures.push_back(fmt::format("{}: {} = {} (no measured value)", b.where, name, now.get<double>()));
+      return;
+    }
+    const double v = now.get<double>(), m = *b.measured;
+    const double margin = std::max(0.25 * std::abs(m), 2.0 * b.spread.value_or(0.0));
+    const bool drifted = std::abs(v - m) > margin * (1 + 1e-9);
+    o.figures.push_back(fmt::format("{}: {} = {} (measured {}){}", b.where, name, v, m, drifted ? " DRIFTED" : ""));
+    if (drifted)
+      fail(fmt::format("{}: {} = {} drifted from the measured {} by more than its margin {}: measure again "
+                       "(cellmap check --measure) and set its bounds near the new value",
+                       b.where, name, v, m, margin));
   };
   YAML::Node f;
   try {
@@ -101,11 +96,12 @@ Outcome run_fixture(const fs::path& fixture, const fs::path& runner, const std::
     fail(location(fixture.string(), e.mark).str() + ": YAML syntax error: " + e.msg);
     return o;
   }
-  if (!f["graph"]) {
-    fail("fixture has no 'graph'");
-    return o;
+  if (const auto problems = fixture::validate(fixture.string(), f); !problems.empty()) {
+    fail(problems.front() + (problems.size() > 1 ? fmt::format(" (and {} more)", problems.size() - 1) : ""));
+    // --measure runs it anyway, to give the figures that unmeasured or loose bounds need.
+    if (!measure || !f["graph"]) return o;
   }
-  const fs::path dir = fixture.parent_path();
+  const fs::path dir = fixture.has_parent_path() ? fixture.parent_path() : fs::path(".");
   const std::string command = f["command"] ? f["command"].Scalar() : "run";
   const YAML::Node expect = f["expect"] ? f["expect"] : YAML::Node(YAML::NodeType::Map);
   const int want_exit = expect["exit"] ? expect["exit"].as<int>() : 0;
@@ -163,11 +159,33 @@ Outcome run_fixture(const fs::path& fixture, const fs::path& runner, const std::
     fail("the failed run left files behind:" + names);
   }
   if (auto files = expect["files"])
-    for (const auto& fname : files) {
-      const fs::path p = out_dir / fname.Scalar();
+    for (const auto& entry : files) {
+      const std::string name = entry.IsScalar() ? entry.Scalar() : entry["path"].Scalar();
+      const fs::path p = out_dir / name;
       std::error_code ec;
-      if (!fs::exists(p, ec) || (fs::is_regular_file(p, ec) && fs::file_size(p, ec) == 0))
-        fail(fmt::format("output file {} is missing or empty", fname.Scalar()));
+      if (!fs::exists(p, ec) || (fs::is_regular_file(p, ec) && fs::file_size(p, ec) == 0)) {
+        fail(fmt::format("output file {} is missing or empty", name));
+        continue;
+      }
+      if (entry.IsScalar()) continue;
+      const auto figure = [&](const std::string& what, const YAML::Node& want, const std::string& label) {
+        std::string why;
+        const auto value = fixture::file_figure(p.string(), what, why);
+        if (value.is_null()) return fail(fmt::format("output file {} {}", name, why));
+        std::vector<std::string> unused;
+        const auto b = fixture::read_bound(fixture.string(), want, label, unused);
+        measured(b, label, value);
+        if (auto why_not = fixture::check(label, b, value); !why_not.empty()) fail(b.where + ": " + why_not);
+      };
+      for (const char* fig : {"points", "leaves", "voxels"})
+        if (auto want = entry[fig]) figure(fig, want, fmt::format("{} of {}", fig, name));
+      if (auto keys = entry["keys"])
+        for (const auto& kv : keys) figure(kv.first.Scalar(), kv.second, fmt::format("'{}' of {}", kv.first.Scalar(), name));
+      if (auto list = entry["contains"]) {
+        const std::string text = slurp(p);
+        for (const auto& s : list)
+          if (text.find(s.Scalar()) == std::string::npos) fail(fmt::format("output file {} lacks \"{}\"", name, s.Scalar()));
+      }
     }
   if (auto metrics = expect["metrics"]) {
     nlohmann::json report;
@@ -176,10 +194,21 @@ Outcome run_fixture(const fs::path& fixture, const fs::path& runner, const std::
     } catch (const std::exception& e) {
       fail(std::string("cannot read run-report.json: ") + e.what());
     }
-    if (o.pass)
+    if (o.pass || measure)
       for (const auto& kv : metrics) {
-        auto why = check_metric(kv.first.Scalar(), kv.second, report["metrics"]);
-        if (!why.empty()) fail(why);
+        const std::string name = kv.first.Scalar();
+        const auto& have = report["metrics"];
+        if (!have.contains(name)) {
+          std::string list;
+          for (auto it = have.begin(); it != have.end(); ++it) list += (list.empty() ? "" : ", ") + it.key();
+          fail(fmt::format("{}: metric '{}' was not reported (report has: {})", location(fixture.string(), kv.first).str(),
+                           name, list));
+          continue;
+        }
+        std::vector<std::string> unused;
+        const auto b = fixture::read_bound(fixture.string(), kv.second, "metric '" + name + "'", unused);
+        measured(b, name, have[name]);
+        if (auto why = fixture::check(name, b, have[name]); !why.empty()) fail(b.where + ": " + why);
       }
   }
   if (o.pass || std::getenv("CELLMAP_KEEP_CHECK") == nullptr) {
@@ -194,23 +223,27 @@ Outcome run_fixture(const fs::path& fixture, const fs::path& runner, const std::
 }  // namespace
 
 int Engine::check(const fs::path& dir, const fs::path& runner, const std::vector<fs::path>& plugin_dirs, int jobs,
-                  std::ostream& out) {
+                  bool measure, std::ostream& out) {
   std::vector<fs::path> fixtures;
   std::error_code ec;
-  if (!fs::is_directory(dir, ec)) {
-    out << fmt::format("error: {} is not a folder\n", dir.string());
+  const auto is_fixture = [](const fs::path& p) {
+    const auto name = p.filename().string();
+    return name.size() > 13 && name.rfind(".fixture.yaml") == name.size() - 13;
+  };
+  const bool one = fs::is_regular_file(dir, ec) && is_fixture(dir);
+  if (!one && !fs::is_directory(dir, ec)) {
+    out << fmt::format("error: {} is neither a folder nor a *.fixture.yaml file\n", dir.string());
     return kExitInvalid;
   }
-  for (const auto& e : fs::recursive_directory_iterator(dir, ec)) {
-    const auto name = e.path().filename().string();
-    if (e.is_regular_file() && name.size() > 13 && name.rfind(".fixture.yaml") == name.size() - 13)
-      fixtures.push_back(e.path());
-  }
+  if (one) fixtures.push_back(dir);
+  else
+    for (const auto& e : fs::recursive_directory_iterator(dir, ec))
+      if (e.is_regular_file() && is_fixture(e.path())) fixtures.push_back(e.path());
   std::sort(fixtures.begin(), fixtures.end());
   int passed = 0, failed = 0;
   for (const auto& f : fixtures) {
-    const auto o = run_fixture(f, runner, plugin_dirs, jobs);
-    const auto rel = f.lexically_relative(dir).string();
+    const auto o = run_fixture(f, runner, plugin_dirs, jobs, measure);
+    const auto rel = one ? f.filename().string() : f.lexically_relative(dir).string();
     if (o.pass) {
       ++passed;
       out << fmt::format("PASS {} ({:.2f} s)\n", rel, o.seconds);
@@ -218,6 +251,8 @@ int Engine::check(const fs::path& dir, const fs::path& runner, const std::vector
       ++failed;
       out << fmt::format("FAIL {} ({:.2f} s): {}\n", rel, o.seconds, o.why);
     }
+    if (measure)
+      for (const auto& line : o.figures) out << "  " << line << "\n";
     out.flush();
   }
   out << fmt::format("{} passed, {} failed\n", passed, failed);

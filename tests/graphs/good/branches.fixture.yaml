@@ -3,5 +3,5 @@ expect:
   metrics:
     bunny.points: {equals: 397}
     bunny_stats.points: {equals: 397}
-    milk.points: {min: 1000}
+    milk.points: {equals: 13704}
   files: [bunny.ply]

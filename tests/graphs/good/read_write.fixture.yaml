@@ -1,7 +1,7 @@
 graph: read_write.yaml
 expect:
   metrics:
-    read.points: {min: 1, max: 307200}
-    summary/stats.points: {min: 1, max: 307200}
-    again.points: {min: 1, max: 307200}
+    read.points: {equals: 209280}
+    summary/stats.points: {equals: 209280}
+    again.points: {equals: 209280}
   files: [table.pcd, run-report.json]

@@ -1,14 +1,17 @@
 graph: mesh_sim.yaml
 # The spatial mesh carries a ~5 cm smooth error (Khoshelham et al.), so the robot is found less exactly than
-# from raw depth; the bounds say what this pipeline achieves today.
+# from raw depth. Every figure is deterministic (the same with --jobs 1 and 2); bounds are 25% about it.
 expect:
   metrics:
-    referencing.translation_mm: {max: 120}
-    referencing.rotation_deg: {max: 5}
-    distance.mean: {max: 0.03}
-    distance.p75: {max: 0.035}
-    voxels.cuboid.truth: {min: 100, max: 200}
-    sample.points: {min: 1000000}
-    workspace/finish/self_free.voxels_cleared: {min: 1}
+    referencing.translation_mm: {min: 43, max: 71, measured: 57.0}
+    referencing.rotation_deg: {min: 3.52, max: 5.5, measured: 4.40}
+    distance.mean: {min: 0.0157, max: 0.0245, measured: 0.01962}
+    distance.p75: {min: 0.02082, max: 0.0325, measured: 0.02603}
+    voxels.cuboid.truth: {equals: 144}
+    sample.points: {min: 1000000, max: 1600000, measured: 1297296}
+    workspace/finish/self_free.voxels_cleared: {min: 510, max: 845, measured: 676}
     voxels_final.robot_inside: {equals: 0}
+    voxels.fp: {min: 112, max: 186, measured: 149}
+    voxels.fn_reachable: {min: 29, max: 47, measured: 38}
+    voxels_final.fn_reachable: {min: 25, max: 41, measured: 33}
   files: [robot_pose.yaml, robot_pose.json, workspace.bt, workspace.ot, zones.scene, zones.yaml]

@@ -5,7 +5,7 @@ set:
   clean: ../../../graphs/common/clean_basic.yaml
 expect:
   metrics:
-    referencing.translation_mm: {max: 25}
-    distance.mean: {max: 0.02}
-    distance.p75: {max: 0.025}
+    referencing.translation_mm: {min: 8.248, max: 12.37, measured: 10.31}
+    distance.mean: {min: 0.006008, max: 0.009012, measured: 0.00751}
+    distance.p75: {min: 0.007832, max: 0.0122, measured: 0.00979}
   files: [workspace.bt, zones.scene]

@@ -1,5 +1,5 @@
 cellmap: 1
-description: Two ground-truth samplings of one cell (seeds 1 and 2) against each other, and the true base against itself.
+description: Two ground-truth samplings of one cell (seeds 1 and 2) against each other, and the true base against a hand-made pose 5 mm and 1 degree off it.
 params:
   cell: ../../../sim/test/graphs/demo_cell.yaml
 nodes:
@@ -15,4 +15,5 @@ nodes:
     params: {max_distance: 0.05, bins: 20, csv: histogram.csv}
   - id: ref
     type: eval.referencing
-    inputs: {transform: b.transform, truth: a.transform}
+    inputs: {transform: b.transform}
+    params: {truth_file: truth_offset.yaml}

@@ -7,4 +7,4 @@ expect:
     fuse.frames: {equals: 5}
     fuse.pixels: {equals: 1536000}
     # 1,340,711 measured: 87% of the 5 x 640 x 480 pixels lie in 0.3-5 m
-    fuse.points: {min: 1330000, max: 1350000}
+    fuse.points: {min: 1330000, max: 1350000, measured: 1340711}

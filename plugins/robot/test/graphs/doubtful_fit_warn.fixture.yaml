@@ -8,7 +8,7 @@ expect:
   metrics:
     register.doubtful: {equals: 1}
     register.support: {equals: 1}
-    register.margin: {min: 0, max: 0.02}
+    register.margin: {min: 0.00016, max: 0.00025, measured: 0.0002}
     pose.x: {near: 1.0, tol: 0.002}
     pose.y: {near: 0.5, tol: 0.002}
     pose.z: {near: 0.75, tol: 0.002}

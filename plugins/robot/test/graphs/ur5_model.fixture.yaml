@@ -6,5 +6,5 @@ expect:
     model.links: {equals: 11}
     model.movable_joints: {equals: 6}
     model.shapes: {equals: 8}
-    model.area: {min: 0.70, max: 0.77}
-    model.points: {min: 7000, max: 7700}
+    model.area: {min: 0.70, max: 0.77, measured: 0.7331}
+    model.points: {min: 7000, max: 7700, measured: 7348}

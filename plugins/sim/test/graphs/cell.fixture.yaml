@@ -3,9 +3,9 @@ expect:
   metrics:
     sim.frames: {equals: 12}
     sim.objects: {equals: 8}
-    sim.valid_fraction: {min: 0.3, max: 1.0}
-    sim.gt_points: {min: 100000}
-    sim.spatial_objects: {min: 4}
+    sim.valid_fraction: {min: 0.5122, max: 0.80, measured: 0.6402}
+    sim.gt_points: {min: 8.664e+05, max: 1353000, measured: 1082965}
+    sim.spatial_objects: {equals: 34}
   files:
     - recording/Depth Long Throw_lut.bin
     - recording/Depth Long Throw_extrinsics.txt

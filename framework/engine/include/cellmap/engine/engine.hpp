@@ -89,10 +89,11 @@ class Engine {
   // Rolls back what runs killed while writing into `dir` left (a half-done commit, temp files); `run` does
   // this first for its own output folder. Exit 0, or 1 with one line per file that could not be put back.
   static int recover(const std::filesystem::path& dir, std::ostream& out, std::ostream& err);
-  // Runs every *.fixture.yaml below dir through `runner` (this executable) and prints PASS/FAIL lines. Static:
-  // each fixture runs in a child runner, so the caller needs no loaded plugins.
+  // Runs every *.fixture.yaml below dir (or the one fixture file dir names) through `runner` (this executable)
+  // and prints PASS/FAIL lines; with `measure`, also each bounded figure's value now beside the one measured.
+  // Static: each fixture runs in a child runner, so the caller needs no loaded plugins.
   static int check(const std::filesystem::path& dir, const std::filesystem::path& runner,
-                   const std::vector<std::filesystem::path>& plugin_dirs, int jobs, std::ostream& out);
+                   const std::vector<std::filesystem::path>& plugin_dirs, int jobs, bool measure, std::ostream& out);
 
   // Plugins that were refused, one line each, for the runner to warn about.
   std::vector<std::string> load_warnings() const;
