@@ -54,6 +54,11 @@ if(TARGET test_io)
 endif()
 
 cellmap_add_fixtures(io.graphs ${CMAKE_CURRENT_SOURCE_DIR}/test/graphs)
+if(CELLMAP_BUILD_TESTS)
+  # E57 files of other writers, checked against what their writers declared and where they put the points.
+  add_test(NAME io.e57_outside_writers
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test/e57_outside_writers.sh $<TARGET_FILE:cellmap> ${PROJECT_SOURCE_DIR})
+endif()
 
 if(CELLMAP_BUILD_BENCHMARKS)
   add_executable(bench_io bench/bench_io.cpp)

@@ -1,21 +1,31 @@
 #!/usr/bin/env bash
 # Runs the demo's graphs (fewer frames) and opens what they write in the tools each file is meant for:
-# OctoMap's own tools for the .bt/.ot, PCL's for the clouds; checks the MoveIt scene's structure and the report.
+# OctoMap's own tools for the .bt/.ot, PCL's for the clouds, MoveIt's parser's rules for the scene; the report.
 set -euo pipefail
 cellmap=$1
 src=$2
 out=$(mktemp -d /tmp/cellmap-demo-XXXXXX)
 trap 'rm -rf "$out"' EXIT
 bash "$src/graphs/run_demo.sh" "$cellmap" "$out" 30 >/dev/null
+# Each file is opened by a tool written apart from cellmap, and what the tool reads back is checked, not only that
+# it ran: liboctomap rewrites our .bt and .ot byte for byte (so we write exactly what OctoMap writes for that tree),
+# and its conversion of our .ot to .bt is our .bt (both files hold the same map); PCL reads every point of the
+# map; the MoveIt scene follows moveit_core's parser's rules (moveit_scene_rules.py) and holds the keep-out zones.
 for run in raw_depth mesh mesh_frames; do
   d="$out/$run"
-  convert_octree "$d/workspace.bt" "$out/$run.ot" >/dev/null && [ -s "$out/$run.ot" ] || { echo "FAIL: convert_octree on $run/workspace.bt"; exit 1; }
-  edit_octree -o "$out/$run-edit.bt" "$d/workspace.bt" >/dev/null || { echo "FAIL: edit_octree on $run/workspace.bt"; exit 1; }
-  cmp_out=$(compare_octrees "$d/workspace.ot" "$d/workspace.ot")
-  grep -q "KLD: 0" <<<"$cmp_out" || { echo "FAIL: compare_octrees on $run/workspace.ot"; exit 1; }
-  pcl_pcd2ply "$d/map.pcd" "$out/$run.ply" >/dev/null || { echo "FAIL: pcl_pcd2ply on $run/map.pcd"; exit 1; }
-  head -1 "$d/zones.scene" | grep -q "cellmap_zones" && grep -q "^\* walkway" "$d/zones.scene" && tail -1 "$d/zones.scene" | grep -qx "\." ||
-    { echo "FAIL: $run/zones.scene is not a MoveIt scene with the keep-out zones"; exit 1; }
+  edit_octree -o "$out/$run-copy.bt" "$d/workspace.bt" >/dev/null && cmp -s "$out/$run-copy.bt" "$d/workspace.bt" ||
+    { echo "FAIL: $run/workspace.bt is not what liboctomap (edit_octree) writes for the tree it reads from it"; exit 1; }
+  convert_octree "$d/workspace.ot" "$out/$run-copy.ot" >/dev/null && cmp -s "$out/$run-copy.ot" "$d/workspace.ot" ||
+    { echo "FAIL: $run/workspace.ot is not what liboctomap (convert_octree) writes for the tree it reads from it"; exit 1; }
+  convert_octree "$d/workspace.ot" "$out/$run-from-ot.bt" >/dev/null && cmp -s "$out/$run-from-ot.bt" "$d/workspace.bt" ||
+    { echo "FAIL: $run/workspace.ot and workspace.bt hold different maps (convert_octree .ot -> .bt differs)"; exit 1; }
+  pcl_pcd2ply "$d/map.pcd" "$out/$run.ply" >/dev/null || { echo "FAIL: pcl_pcd2ply cannot read $run/map.pcd"; exit 1; }
+  pcd_points=$(awk '$1 == "POINTS" { print $2; exit }' "$d/map.pcd")
+  ply_points=$(awk '$1 == "element" && $2 == "vertex" { print $3; exit }' "$out/$run.ply")
+  [ -n "$pcd_points" ] && [ "$pcd_points" -gt 0 ] && [ "$pcd_points" = "$ply_points" ] ||
+    { echo "FAIL: $run/map.pcd declares $pcd_points points, PCL read $ply_points"; exit 1; }
+  python3 "$src/tests/demo/moveit_scene_rules.py" "$d/zones.scene" walkway below_floor >/dev/null ||
+    { echo "FAIL: $(python3 "$src/tests/demo/moveit_scene_rules.py" "$d/zones.scene" walkway below_floor)"; exit 1; }
 done
 grep -q "Table V" "$out/report.md" && ls "$out"/histogram_*.svg "$out"/timings_*.svg >/dev/null ||
   { echo "FAIL: report.md or its pictures missing"; exit 1; }
@@ -42,4 +52,4 @@ grep -qx "error: new-cell: $nc/cell.yaml exists; pass --force to replace the cel
   [ "$before" = "$(md5sum "$nc"/*.yaml)" ] || { echo "FAIL: new-cell over an existing cell said: $msg"; exit 1; }
 "$cellmap" -q new-cell --urdf "$src/graphs/robots/cellbot/cellbot.urdf" --mesh "$out/cell/spatial_mesh.obj" \
   --out "$out/meshcell" >/dev/null || { echo "FAIL: new-cell --mesh does not validate"; exit 1; }
-echo "demo outputs: .bt/.ot open in convert_octree, edit_octree, compare_octrees; clouds in pcl_pcd2ply; scene and report present; new-cell writes cells that validate and run"
+echo "demo outputs: liboctomap rewrites .bt/.ot byte for byte and converts .ot to the same .bt; PCL reads every map point; the scenes follow MoveIt's parser; new-cell writes cells that validate and run"

@@ -104,9 +104,13 @@ struct Field {
   double low = 0, high = 0;  // the declared range in the field's units (scaled, for a ScaledInteger)
 };
 
+// An Integer, Float or ScaledInteger element with no text holds 0 (ASTM E2807 8.4: the default value);
+// libE57Format writes every zero colour minimum so, as `<colorRedMinimum type="Integer"/>`.
 double number(const XmlNode& n, const std::string& file, const std::string& what) {
   double v = 0;
-  if (parse_double(trim(n.text), v)) return v;
+  const auto text = trim(n.text);
+  if (text.empty()) return 0;
+  if (parse_double(text, v)) return v;
   fail(file, fmt::format("XML line {}: {} '{}' is not a number", n.line, what, n.text));
 }
 
