@@ -49,6 +49,17 @@ endif()
 if(TARGET cellmap OR CELLMAP_RUNNER)
   cellmap_add_fixtures(robot.graphs ${CMAKE_CURRENT_SOURCE_DIR}/test/graphs)
 endif()
+# The robot corpus end to end: each fixture simulates its robot's cell, writes it with `cellmap new-cell` and runs
+# the shipped pipeline (test/corpus/README.md).
+if(CELLMAP_BUILD_TESTS AND TARGET cellmap)
+  file(GLOB corpus_fixtures CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/corpus/fixtures/*.fixture.yaml)
+  foreach(fixture ${corpus_fixtures})
+    get_filename_component(name ${fixture} NAME)
+    string(REPLACE ".fixture.yaml" "" name ${name})
+    add_test(NAME robot.corpus.${name}
+      COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test/corpus/run_fixture.sh $<TARGET_FILE:cellmap> ${fixture})
+  endforeach()
+endif()
 
 if(CELLMAP_BUILD_BENCHMARKS)
   # PCL's registration headers are heavy (15 s, 900 MB per unit): only the benchmark includes them.

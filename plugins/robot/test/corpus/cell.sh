@@ -1,0 +1,48 @@
+#!/usr/bin/env bash
+# Makes one corpus cell as a user would: simulate it, `cellmap new-cell` on the recording (or the spatial mesh),
+# and a graph check.yaml beside that includes the new cell and measures it against the simulation's truth.
+# cell.sh CELLMAP ROBOT PLACEMENT OUT [FRAMES [SEED [DX DY DYAW [MESH_ERROR [INPUT]]]]]
+# The seed hologram stands DX, DY (m) and DYAW (deg) off the true base (default 0.05 -0.04 6); INPUT is
+# recording (the raw-depth pipeline, default) or mesh (the spatial mesh). Run OUT/check.yaml to map and measure.
+set -euo pipefail
+cellmap=$1 robot=$2 placement=$3 out=$(realpath -m "$4") frames=${5:-12} seed=${6:-1}
+dx=${7:-0.05} dy=${8:--0.04} dyaw=${9:-6} mesh_error=${10:-0.02} input=${11:-recording}
+here=$(cd "$(dirname "$0")" && pwd)
+repo=$(cd "$here/../../../.." && pwd)
+data=$repo/tests/data/robots
+line=$(bash "$here/simulate.sh" "$cellmap" "$robot" "$placement" "$out" "$frames" "$seed" "$mesh_error")
+IFS='|' read -r _ urdf package base size joints <<<"$line"
+
+# The true base in the z-up map (sim's truth is in the HoloLens world, y up: z-up (x, y, z) = world (x, -z, y)),
+# moved by the seed's offset.
+seed_args=$(awk -v dx="$dx" -v dy="$dy" -v dyaw="$dyaw" '
+  /^matrix:/ { m = 1; next }
+  m && r < 3 { s = $0; gsub(/^ *- *\[|\]/, "", s); split(s, a, ","); for (i = 1; i <= 4; i++) M[r, i - 1] = a[i] + 0; r++ }
+  END { printf "%.4f %.4f %.4f %.3f", M[0,3] + dx, -M[2,3] + dy, M[1,3], atan2(-M[2,0], M[0,0]) * 45 / atan2(1, 1) + dyaw }' \
+  "$out/sim/ground_truth/robot_pose.yaml")
+args=(--urdf "$data/$urdf" --out "$out/cell" --seed $seed_args)
+if [ "$input" = mesh ]; then args+=(--mesh "$out/sim/spatial_mesh.obj"); else args+=(--recording "$out/sim/recording"); fi
+for j in $joints; do args+=(--joint "$j"); done
+[ -n "$package" ] && args+=(--package "${package%%=*}=$data/${package#*=}")
+"$cellmap" -q new-cell "${args[@]}" >/dev/null
+
+cat > "$out/check.yaml" <<YAML
+cellmap: 1
+description: The corpus cell $robot / $placement as new-cell wrote it (cell/), measured against the simulation's truth (sim/).
+nodes:
+  - id: cell
+    include: cell/cell.yaml
+  - id: referencing
+    type: eval.referencing
+    inputs: {transform: cell.transform}
+    params: {truth_file: sim/ground_truth/robot_pose.yaml, invert: true, truth_preset: y_up_to_z_up}
+  - id: voxels
+    type: eval.voxels
+    inputs: {map: cell.unpadded, robot: cell.robot}
+    params: {objects_file: sim/ground_truth/objects.yaml, evaluate: [cuboid]}
+  - id: voxels_padded
+    type: eval.voxels
+    inputs: {map: cell.occupancy, robot: cell.robot}
+    params: {objects_file: sim/ground_truth/objects.yaml, evaluate: [cuboid]}
+YAML
+echo "$line"

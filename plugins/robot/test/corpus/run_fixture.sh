@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# CI: one corpus cell end to end through the shipped pipeline as a user runs it, then its fixture.
+# run_fixture.sh CELLMAP fixtures/ROBOT-PLACEMENT[-mesh].fixture.yaml
+# Simulates ROBOT in PLACEMENT (cell.sh: 12 frames, the seed 6.4 cm / 6 deg off), writes the cell with
+# `cellmap new-cell` (the recording, or with -mesh the spatial mesh) and `cellmap check`s the fixture on
+# check.yaml, which runs the new cell's cell.yaml and measures it against the truth.
+set -euo pipefail
+cellmap=$(realpath "$1") fixture=$(realpath "$2")
+here=$(cd "$(dirname "$0")" && pwd)
+name=$(basename "$fixture" .fixture.yaml)
+IFS=- read -r robot placement input <<<"$name"
+work=$(mktemp -d "${TMPDIR:-/tmp}/cellmap-corpus-$name.XXXXXX")
+trap 'rm -rf "$work"' EXIT
+bash "$here/cell.sh" "$cellmap" "$robot" "$placement" "$work" 12 1 0.05 -0.04 6 0.02 "${input:-recording}" >/dev/null
+cp "$fixture" "$work/"
+"$cellmap" check "$work"

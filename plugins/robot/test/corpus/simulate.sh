@@ -1,0 +1,47 @@
+#!/usr/bin/env bash
+# Simulates one corpus robot in one placement: simulate.sh CELLMAP ROBOT PLACEMENT OUT [FRAMES [SEED [MESH_ERROR]]]
+# ROBOT is an id of robots.txt, PLACEMENT one of floor, table, pedestal, wall. Writes OUT/robot.yaml (the robot
+# as rendered: visual geometry, posed, in the base link the pipeline's map is in) and OUT/sim/ (sim.cell's
+# recording, spatial_mesh.obj and ground_truth/), and prints the robot's line of robots.txt.
+set -euo pipefail
+cellmap=$1 robot=$2 placement=$3 out=$(realpath -m "$4") frames=${5:-12} seed=${6:-1} mesh_error=${7:-0.02}
+here=$(cd "$(dirname "$0")" && pwd)
+data=$(cd "$here/../../../../tests/data/robots" && pwd)
+line=$(grep "^$robot|" "$here/robots.txt") || { echo "simulate.sh: no robot '$robot' in $here/robots.txt" >&2; exit 2; }
+IFS='|' read -r _ urdf package base size joints <<<"$line"
+case $placement in floor|table|pedestal|wall) ;; *) echo "simulate.sh: unknown placement '$placement'" >&2; exit 2;; esac
+cells=$here/cells; [ "$size" = large ] && cells=$here/cells/large
+
+# The walk: around the robot, its radius by the robot's size, looking at the height the robot's arm is at; in
+# front of the wall only (the wall is the floor's x_min edge behind the robot).
+radius=1.8 center="[0, 0]" arc=300 start=180
+declare -A look=([floor]=0.4 [table]=1.0 [pedestal]=0.8 [wall]=0.4)
+if [ "$size" = large ]; then radius=2.4; look=([floor]=0.6 [table]=1.3 [pedestal]=1.1 [wall]=0.6); fi
+if [ "$placement" = wall ]; then
+  arc=150 start=-75 center="[0.3, 0]"
+  [ "$size" = large ] && arc=170 start=-85 center="[0.5, 0]"
+fi
+
+packages=""; [ -n "$package" ] && packages="${package%%=*}: \"$data/${package#*=}\""
+mkdir -p "$out"
+cat > "$out/robot.yaml" <<YAML
+cellmap: 1
+description: The corpus robot $robot as simulate.sh rendered it (visual geometry, base frame '${base:-the URDF root}').
+outputs:
+  robot: model.robot
+nodes:
+  - id: model
+    type: robot.model
+    params:
+      urdf: "$data/$urdf"
+      packages: {$packages}
+      use_ros_package_path: false
+      geometry: visual
+      base_frame: "$base"
+      joints: {$(sed 's/=/: /g; s/ /, /g; s/:,/:/g' <<<"$joints")}
+YAML
+"$cellmap" -q run "$here/simulate.yaml" --set robot="$out/robot.yaml" --set cell="$cells/$placement.yaml" \
+  --set frames="$frames" --set seed="$seed" --set mesh_error="$mesh_error" --set walk_radius=$radius \
+  --set "walk_center=$center" --set arc=$arc --set start_angle=$start --set look_height=${look[$placement]} \
+  --out "$out/sim" >/dev/null
+echo "$line"

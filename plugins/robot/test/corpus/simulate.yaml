@@ -1,0 +1,26 @@
+cellmap: 1
+description: >
+  A HoloLens 2 session of one corpus robot in one placement (cells/): a long-throw recording through the real ray
+  table, a spatial mesh with a smooth error field, and the ground truth. simulate.sh sets every parameter.
+params:
+  robot: robot.yaml          # sub-graph with output `robot`: the corpus robot, posed (simulate.sh writes it)
+  cell: cells/floor.yaml
+  frames: 12
+  seed: 1
+  mesh_error: 0.02           # RMS vertex displacement of the spatial mesh's error field (m)
+  walk_radius: 1.8
+  walk_center: [0, 0]
+  arc: 300
+  start_angle: 180
+  look_height: 0.5
+  gt_spacing: 0.03           # the ground-truth cloud: nothing here reads it densely
+  calibration: ../../../../tests/data/hololens2/longthrow-calibration/calibration/rm_depth_longthrow
+nodes:
+  - id: robot
+    include: "${robot}"
+  - id: sim
+    type: sim.cell
+    inputs: {robot: robot.robot}
+    params: {description: "${cell}", frames: "${frames}", seed: "${seed}", calibration: "${calibration}",
+             mesh_error: "${mesh_error}", walk_radius: "${walk_radius}", walk_center: "${walk_center}", arc: "${arc}",
+             start_angle: "${start_angle}", look_height: "${look_height}", gt_spacing: "${gt_spacing}"}
