@@ -10,7 +10,12 @@ dx=${7:-0.05} dy=${8:--0.04} dyaw=${9:-6} mesh_error=${10:-0.02} input=${11:-rec
 here=$(cd "$(dirname "$0")" && pwd)
 repo=$(cd "$here/../../../.." && pwd)
 data=$repo/tests/data/robots
-line=$(bash "$here/simulate.sh" "$cellmap" "$robot" "$placement" "$out" "$frames" "$seed" "$mesh_error")
+# A session already in OUT/sim (corpus_bench.sh links one there for every trial) is used as it is.
+if [ -d "$out/sim" ]; then
+  line=$(grep "^$robot|" "$here/robots.txt")
+else
+  line=$(bash "$here/simulate.sh" "$cellmap" "$robot" "$placement" "$out" "$frames" "$seed" "$mesh_error")
+fi
 IFS='|' read -r _ urdf package base size joints <<<"$line"
 
 # The true base in the z-up map (sim's truth is in the HoloLens world, y up: z-up (x, y, z) = world (x, -z, y)),
