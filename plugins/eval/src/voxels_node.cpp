@@ -6,7 +6,7 @@
 
 #include <fstream>
 
-#include "cellmap/kit/robot_volume.hpp"
+#include "robot_inside.hpp"
 
 namespace cellmap::eval {
 
@@ -21,7 +21,8 @@ NodeSpec VoxelsNode::spec() {
       .input<OccupancyMap>("map", "the occupancy map, in the objects' frame (base_link)")
       .optional_input<ZoneSet>("objects", "ground-truth objects as zones (sim.cell `objects`)")
       .optional_input<RobotModel>("robot", "the posed robot (robot.model), base frame: counts the occupied "
-                                           "voxels inside it (robot_inside)")
+                                           "voxels with a point inside its true shapes (robot_inside), by "
+                                           "ray parity, a test apart from robot.clear_self's")
       .output<MetricReport>("metrics", "the counts, for a report node");
   return s;
 }
@@ -32,7 +33,6 @@ void VoxelsNode::params(ParamBinder& b) {
   b.real("margin", params_.margin, 0.1).range(0, 10).with_unit("m").describe("how far from an object's box a false positive still belongs to it");
   b.integer("samples", params_.samples, 4).range(1, 16).describe("samples per voxel axis to decide whether an object fills a voxel");
   b.real("min_overlap", params_.min_overlap, 0.0).range(0, 0.999).describe("fraction of a voxel an object must fill (strictly more) to count as truly occupied");
-  b.real("robot_padding", robot_padding_, 0).range(0, 0.5).with_unit("m").describe("robot: its shapes are grown by this before voxels inside it are counted");
   b.output_path("csv", csv_).make_optional().describe("per-object table CSV; unset: not written");
 }
 
@@ -68,8 +68,7 @@ void VoxelsNode::run(Context& ctx) {
   ctx.metric("resolution", r.resolution);
   if (const auto robot = ctx.input<RobotModel>("robot"))
     // Voxels inside the robot: what puts a planner's start state in collision.
-    put("robot_inside", static_cast<std::int64_t>(
-                            kit::voxels_in_robot(*map->tree, *robot, robot_padding_, params_.samples, false).size()));
+    put("robot_inside", static_cast<std::int64_t>(voxels_inside_robot(*map->tree, RobotInsideOracle(*robot), params_.samples)));
   if (!csv_.empty()) {
     std::ofstream out(ctx.stage_file(csv_));
     out << "object,truth,fp,fn,fn_reachable,fn_hidden,fn_unknown\n";

@@ -19,7 +19,6 @@ class VoxelsNode final : public Node {
   std::optional<std::filesystem::path> objects_file_;
   VoxelParams params_;
   std::string csv_;
-  double robot_padding_ = 0;
 };
 
 }  // namespace cellmap::eval

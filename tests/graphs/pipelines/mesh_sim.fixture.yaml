@@ -10,5 +10,8 @@ expect:
     voxels.cuboid.truth: {min: 100, max: 200}
     sample.points: {min: 1000000}
     workspace/finish/self_free.voxels_cleared: {min: 1}
+    # robot_inside: occupied voxels with a point inside the robot's true shapes, by eval.voxels' ray parity (not the
+    # kit's test robot.clear_self frees voxels with). The unpadded map, before clear_self: measured 15.
+    voxels.robot_inside: {min: 11, max: 19}
     voxels_final.robot_inside: {equals: 0}
   files: [robot_pose.yaml, robot_pose.json, workspace.bt, workspace.ot, zones.scene, zones.yaml]

@@ -19,6 +19,9 @@ expect:
     workspace/finish/contact.zones: {equals: 1}
     # The robot's own volume is free in the final map; the registration is written.
     workspace/finish/self_free.voxels_cleared: {min: 1}
+    # robot_inside: occupied voxels with a point inside the robot's true shapes, by eval.voxels' ray parity (not the
+    # kit's test robot.clear_self frees voxels with). The unpadded map, before clear_self: measured 5.
+    voxels.robot_inside: {min: 4, max: 6}
     voxels_final.robot_inside: {equals: 0}
     workspace/register.doubtful: {equals: 0}
     workspace/finish/pad.added_1: {min: 1000}
