@@ -10,6 +10,9 @@ expect:
     voxels.cuboid.truth: {equals: 144}
     sample.points: {min: 1000000, max: 1600000, measured: 1297296}
     workspace/finish/self_free.voxels_cleared: {min: 510, max: 845, measured: 676}
+    # robot_inside: occupied voxels with a point inside the robot's true shapes, by eval.voxels' ray parity (not the
+    # kit's test robot.clear_self frees voxels with). The unpadded map, before clear_self: measured 15.
+    voxels.robot_inside: {min: 12, max: 18, measured: 15}
     voxels_final.robot_inside: {equals: 0}
     voxels.fp: {min: 112, max: 186, measured: 149}
     voxels.fn_reachable: {min: 29, max: 47, measured: 38}
