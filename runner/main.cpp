@@ -64,6 +64,28 @@ CLI::App* add_new_cell_command(CLI::App& app, cellmap::runner::NewCellOptions& o
   return c;
 }
 
+// The first word that is not an option must name a command: CLI11 alone would take an unknown one for a stray
+// argument and answer "A subcommand is required" (and with --help print the main help, exit 0).
+bool unknown_command(const CLI::App& app, int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--plugin-path") {
+      ++i;
+      continue;
+    }
+    if (!a.empty() && a[0] == '-') continue;
+    const auto commands = app.get_subcommands([](const CLI::App*) { return true; });
+    std::string names;
+    for (const auto* c : commands) {
+      if (c->check_name(a)) return false;
+      names += (names.empty() ? "" : ", ") + c->get_name();
+    }
+    std::cerr << "error: unknown command '" << a << "' (the commands: " << names << "; see cellmap --help)\n";
+    return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -125,6 +147,7 @@ int main(int argc, char** argv) {
   add_graph_opts(serve, true);
   cellmap::serve::add_serve_options(*serve, serve_opt);
 
+  if (unknown_command(app, argc, argv)) return cellmap::engine::kExitInvalid;
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -19,6 +19,9 @@ add_test(NAME sdk.registry_asserts
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sdk/registry_asserts.sh ${CMAKE_CXX_COMPILER}
     ${PROJECT_SOURCE_DIR}/framework/sdk/include -I${cellmap_eigen_include} -DSPDLOG_FMT_EXTERNAL)
 
+# The command line: an unknown command is named, with or without --help after it.
+add_test(NAME cli.unknown_command COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/unknown_command.sh $<TARGET_FILE:cellmap>)
+
 # The demo's graphs end to end, and their files opened by OctoMap's and PCL's own tools.
 add_test(NAME demo.outputs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/demo/demo_outputs.sh $<TARGET_FILE:cellmap> ${PROJECT_SOURCE_DIR})
 set_tests_properties(demo.outputs PROPERTIES TIMEOUT 600)

@@ -9,6 +9,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "yaml_patch.hpp"
+
 namespace cellmap::serve {
 
 using json = nlohmann::ordered_json;
@@ -29,22 +31,26 @@ json scalar_to_json(const YAML::Node& n) {
   return s;
 }
 
-json to_json(const YAML::Node& n) {
+}  // namespace
+
+json yaml_to_json(const YAML::Node& n) {
   switch (n.Type()) {
     case YAML::NodeType::Sequence: {
       json a = json::array();
-      for (const auto& e : n) a.push_back(to_json(e));
+      for (const auto& e : n) a.push_back(yaml_to_json(e));
       return a;
     }
     case YAML::NodeType::Map: {
       json o = json::object();
-      for (const auto& kv : n) o[kv.first.Scalar()] = to_json(kv.second);
+      for (const auto& kv : n) o[kv.first.Scalar()] = yaml_to_json(kv.second);
       return o;
     }
     case YAML::NodeType::Scalar: return scalar_to_json(n);
     default: return nullptr;
   }
 }
+
+namespace {
 
 // A plain scalar where YAML reads it back as this string (names, kinds, frames), double-quoted otherwise.
 std::string text(const std::string& s) {
@@ -88,10 +94,19 @@ void only_keys(const json& o, const std::set<std::string>& keys, const std::stri
     if (!keys.count(k)) throw std::invalid_argument(what + ": unknown key '" + k + "'");
 }
 
-// A file of `frame:` plus one list, each item on its own line as the hand-written cell files are.
-std::string frame_and_list(const json& doc, const std::string& list, const std::string& header) {
+std::string flow_value(const json& v) { return flow(v); }
+
+// A file of `frame:` plus one list, each item on its own line as the hand-written cell files are; the old file
+// patched where it has one.
+std::string frame_and_list(const json& doc, const std::string& list, const std::string& header,
+                           const std::optional<std::string>& old) {
   only_keys(doc, {"frame", list}, list + " file");
   if (!doc.contains(list) || !doc[list].is_array()) throw std::invalid_argument(list + ": expected a list");
+  for (std::size_t i = 0; i < doc[list].size(); ++i)
+    if (!doc[list][i].is_object()) throw std::invalid_argument(list + " " + std::to_string(i + 1) + ": expected an object");
+  for (const auto& [k, v] : doc.items()) flow(v);  // a value that cannot be written is refused before any patch
+  if (old)
+    if (auto patched = patch_yaml(*old, doc, list, flow_value)) return *patched;
   std::ostringstream os;
   os << header;
   if (doc.contains("frame")) os << "frame: " << flow(doc["frame"]) << "\n";
@@ -100,28 +115,28 @@ std::string frame_and_list(const json& doc, const std::string& list, const std::
     return os.str();
   }
   os << list << ":\n";
-  for (std::size_t i = 0; i < doc[list].size(); ++i) {
-    if (!doc[list][i].is_object()) throw std::invalid_argument(list + " " + std::to_string(i + 1) + ": expected an object");
-    os << "  - " << flow(doc[list][i]) << "\n";
-  }
+  for (const auto& item : doc[list]) os << "  - " << flow(item) << "\n";
   return os.str();
 }
 
 }  // namespace
 
-json yaml_file_to_json(const std::filesystem::path& file) { return to_json(YAML::LoadFile(file.string())); }
+json yaml_file_to_json(const std::filesystem::path& file) { return yaml_to_json(YAML::LoadFile(file.string())); }
 
-std::string edits_yaml(const json& edits) {
-  return frame_and_list(edits, "edits", "# Voxel edits, written by cellmap serve (positions snap to the map's grid).\n");
+std::string edits_yaml(const json& edits, const std::optional<std::string>& old) {
+  return frame_and_list(edits, "edits", "# Voxel edits, written by cellmap serve (positions snap to the map's grid).\n", old);
 }
 
-std::string zones_yaml(const json& zones) {
-  return frame_and_list(zones, "zones", "# Safety zones, written by cellmap serve.\n");
+std::string zones_yaml(const json& zones, const std::optional<std::string>& old) {
+  return frame_and_list(zones, "zones", "# Safety zones, written by cellmap serve.\n", old);
 }
 
-std::string seed_yaml(const json& seed) {
+std::string seed_yaml(const json& seed, const std::optional<std::string>& old) {
   only_keys(seed, {"position", "orientation"}, "seed");
   if (!seed.contains("position") || !seed.contains("orientation")) throw std::invalid_argument("seed: needs position and orientation");
+  for (const auto& [k, v] : seed.items()) flow(v);
+  if (old)
+    if (auto patched = patch_yaml(*old, seed, "", flow_value)) return *patched;
   return "# The seed hologram's pose in the map (qx qy qz qw), written by cellmap serve.\nposition: " +
          flow(seed["position"]) + "\norientation: " + flow(seed["orientation"]) + "\n";
 }

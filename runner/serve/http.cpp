@@ -3,6 +3,8 @@
 #include <httplib.h>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
+
 #include "access.hpp"
 #include "session.hpp"
 
@@ -38,9 +40,26 @@ Http::Http(Session& session, const Access& access, const fs::path& web, std::siz
   s.set_payload_max_length(max_body);
   s.set_file_extension_and_mimetype_mapping("js", "text/javascript");
   s.set_pre_routing_handler([&access](const httplib::Request& req, httplib::Response& res) {
-    if (access.host_ok(req.get_header_value("Host"))) return httplib::Server::HandlerResponse::Unhandled;
-    reply_json(res, 403, {{"error", "this server answers only to its own address"}});
-    return httplib::Server::HandlerResponse::Handled;
+    if (!access.host_ok(req.get_header_value("Host"))) {
+      reply_json(res, 403, {{"error", "this server answers only to its own address"}});
+      return httplib::Server::HandlerResponse::Handled;
+    }
+    // The decoded path: a control character (%00 would cut a file name short, so that /index.html%00.js is
+    // index.html labelled as script) names no file of the page.
+    if (std::any_of(req.path.begin(), req.path.end(), [](char c) { return static_cast<unsigned char>(c) < 0x20; })) {
+      reply_json(res, 400, {{"error", "a control character in the path"}});
+      return httplib::Server::HandlerResponse::Handled;
+    }
+    return httplib::Server::HandlerResponse::Unhandled;
+  });
+  // What the server itself refuses (a body over the limit: 413; no such file: 404) says why, as the API does.
+  s.set_error_handler([max_body](const httplib::Request&, httplib::Response& res) {
+    if (!res.body.empty()) return;
+    const std::string why = res.status == 413 ? "the body is over " + std::to_string(max_body >> 20) + " MiB"
+                            : res.status == 404 ? "no such file"
+                                                : "HTTP " + std::to_string(res.status);
+    res.set_header("Cache-Control", "no-store");
+    res.set_content(json{{"error", why}}.dump(), "application/json");
   });
   s.set_mount_point("/vendor/three", three_dir(web).string());
   s.set_mount_point("/", web.string());

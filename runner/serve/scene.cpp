@@ -54,9 +54,14 @@ std::shared_ptr<const T> as(const DataPtr& d) {
 
 void put(std::string& out, float f) { out.append(reinterpret_cast<const char*>(&f), sizeof f); }
 
+// The stride that keeps at most max_points of n rows.
+std::size_t stride_for(std::size_t n, std::size_t max_points) {
+  return std::max<std::size_t>(1, (n + max_points - 1) / std::max<std::size_t>(1, max_points));
+}
+
 std::shared_ptr<Buffer> cloud_buffer(const PointCloud& c, const Eigen::Isometry3d& to_base, std::size_t max_points) {
   auto b = std::make_shared<Buffer>();
-  const std::size_t step = std::max<std::size_t>(1, (c.size() + max_points - 1) / std::max<std::size_t>(1, max_points));
+  const std::size_t step = stride_for(c.size(), max_points);
   b->bytes.reserve(c.size() / step * 12 + 12);
   const Eigen::Isometry3f t = to_base.cast<float>();
   for (std::size_t i = 0; i < c.size(); i += step) {
@@ -64,6 +69,20 @@ std::shared_ptr<Buffer> cloud_buffer(const PointCloud& c, const Eigen::Isometry3
     put(b->bytes, p.x());
     put(b->bytes, p.y());
     put(b->bytes, p.z());
+    ++b->count;
+  }
+  b->total = c.size();
+  return b;
+}
+
+// The colours of the points cloud_buffer keeps (the same stride), one float a point holding 0xRRGGBB (exact: 24
+// bits), for the page's "source" colour mode.
+std::shared_ptr<Buffer> colour_buffer(const PointCloud& c, std::size_t max_points) {
+  auto b = std::make_shared<Buffer>();
+  b->stride = 1;
+  const std::size_t step = stride_for(c.size(), max_points);
+  for (std::size_t i = 0; i < c.size(); i += step) {
+    put(b->bytes, static_cast<float>(c.colors[i] & 0xffffffu));
     ++b->count;
   }
   b->total = c.size();
@@ -240,7 +259,7 @@ Space space_buffers(const octomap::OcTree& tree, double leaf, std::size_t max_po
       }
   for (auto [rows, b] : {std::pair{&free, out.free.get()}, std::pair{&unknown, out.unknown.get()}}) {
     const std::size_t count = rows->size() / 3;
-    const std::size_t step = std::max<std::size_t>(1, (count + max_points - 1) / std::max<std::size_t>(1, max_points));
+    const std::size_t step = stride_for(count, max_points);
     b->total = count;
     for (std::size_t i = 0; i < count; i += step) {
       b->bytes.append(reinterpret_cast<const char*>(rows->data() + i * 3), 12);
@@ -297,6 +316,11 @@ std::shared_ptr<Scene> make_scene(const Capture& cap, const SceneOptions& opt, c
       auto b = cloud_buffer(*map, map_to_base, opt.max_map_points);
       b->version = g_version++;
       scene->buffers["map"] = b;
+    }
+    if (map && map->has_colors() && !reuse("map_colors", {map})) {
+      auto b = colour_buffer(*map, opt.max_map_points);
+      b->version = g_version++;
+      scene->buffers["map_colors"] = b;
     }
     if (map) m["map_points"] = map->size();
     auto robot = as<PointCloud>(cap.input(reg, "robot"));

@@ -127,6 +127,9 @@ Session::Reply Session::save(const json& body) {
   std::lock_guard<std::mutex> save_lock(save_mu_);
   if (!body.is_object() || !body.contains("revision") || !body["revision"].is_number_unsigned())
     return {400, {{"error", "the body needs a revision"}}};
+  for (const auto& [key, _] : body.items())
+    if (key != "revision" && key != "edits" && key != "zones" && key != "seed")
+      return {400, {{"error", "unknown key '" + key + "' (a save holds revision, edits, zones, seed)"}}};
   {
     std::lock_guard<std::mutex> lock(mu_);
     // A file changed by someone else since this session last saw it is a new revision too.
@@ -145,11 +148,13 @@ Session::Reply Session::save(const json& body) {
   const auto t0 = Clock::now();
   FileSwap swap(journal_);
   try {
-    auto stage = [&](const char* key, const std::filesystem::path& file, std::string (*text)(const json&)) {
+    using Writer = std::string (*)(const json&, const std::optional<std::string>&);
+    auto stage = [&](const char* key, const std::filesystem::path& file, Writer text) {
       if (!body.contains(key) || body[key].is_null()) return;
       if (file.empty()) throw std::invalid_argument(std::string("the graph reads no ") + key + " file");
-      std::string t = text(body[key]);
-      if (read_text(file) != t) swap.add(file, std::move(t));
+      const auto old = read_text(file);
+      std::string t = text(body[key], old);  // the file's comments and layout kept, only what changed rewritten
+      if (old != t) swap.add(file, std::move(t));
     };
     stage("edits", files_.edits, edits_yaml);
     stage("zones", files_.zones, zones_yaml);
