@@ -1,7 +1,9 @@
 # The kit: geometry and readers plugins share (a plugin cannot link another plugin). Plugins link cellmap::kit;
 # it is installed with the SDK, so out-of-tree plugins get it from find_package(cellmap) too.
+find_package(PNG REQUIRED)
 add_library(cellmap_kit SHARED
   src/kdtree.cpp
+  src/image_io.cpp
   src/icp.cpp
   src/pose_yaml.cpp
   src/hl2ss_calibration.cpp
@@ -10,7 +12,7 @@ add_library(cellmap::kit ALIAS cellmap_kit)
 target_include_directories(cellmap_kit PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(cellmap_kit PUBLIC cellmap_sdk PRIVATE fmt::fmt yaml-cpp)
+target_link_libraries(cellmap_kit PUBLIC cellmap_sdk PRIVATE fmt::fmt yaml-cpp PNG::PNG)
 set_target_properties(cellmap_kit PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0 EXPORT_NAME kit)
 install(TARGETS cellmap_kit EXPORT cellmapTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/cellmap DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -1,12 +1,9 @@
-find_package(PNG REQUIRED)
-
 cellmap_add_plugin(mapping
   SOURCES
     src/plugin.cpp
     src/binomial.cpp
     src/mesh_sampling.cpp
     src/mesh_sampler_node.cpp
-    src/image_io.cpp
     src/tar_index.cpp
     src/text_lines.cpp
     src/pose_files.cpp
@@ -26,7 +23,7 @@ cellmap_add_plugin(mapping
     src/range_bias.cpp
     src/depth_fusion.cpp
     src/depth_fuser_node.cpp
-  LIBRARIES PNG::PNG OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json fmt::fmt)
+  LIBRARIES OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json fmt::fmt)
 # Its headers hold the kit's types (the hl2ss calibration).
 target_link_libraries(cellmap_mapping PUBLIC cellmap::kit)
 # Nothing here reads errno or traps on floating-point exceptions; with both assumed, the compiler vectorises the

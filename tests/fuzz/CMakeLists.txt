@@ -28,7 +28,7 @@ endfunction()
 
 # The kit (k-d tree, ICP core, pose and calibration readers), instrumented like the plugins that link it.
 get_target_property(kit_src cellmap_kit SOURCES)
-cellmap_fuzz_objects(kit DIR ${PROJECT_SOURCE_DIR}/framework/kit SOURCES ${kit_src} LIBRARIES yaml-cpp fmt::fmt)
+cellmap_fuzz_objects(kit DIR ${PROJECT_SOURCE_DIR}/framework/kit SOURCES ${kit_src} LIBRARIES yaml-cpp fmt::fmt PNG::PNG)
 target_include_directories(fuzz_objects_kit PUBLIC ${PROJECT_SOURCE_DIR}/framework/kit/include)
 
 foreach(p io mapping occupancy zones)

@@ -1,43 +1,19 @@
 #pragma once
-#include <cstddef>
-#include <cstdint>
-#include <filesystem>
-#include <string>
-#include <vector>
+// The depth-image readers and writers are the kit's (the hl2ss plugin decodes and encodes PNG frames too).
+#include "cellmap/kit/image_io.hpp"
 
 namespace cellmap::mapping {
 
-struct ImageSize {
-  int width = 0;
-  int height = 0;
-  int maxval = 0;  // largest sample the file can hold: PGM's maxval, PNG's 2^bit_depth - 1; 0 when not decoded
-};
-
-// The whole file; throws Error naming `what` when it cannot be read.
-std::vector<unsigned char> read_file_bytes(const std::filesystem::path& file, const std::string& what);
-
-// Binary PGM (P5). maxval above 255 means two bytes per sample, big-endian (the Netpbm rule, and what
-// StreamRecorder writes); maxval up to 255 is widened. Throws Error "`what`: ..." for a bad header or short data.
-ImageSize decode_pgm(const unsigned char* data, std::size_t size, const std::string& what,
-                     std::vector<std::uint16_t>& out);
-
-// 16-bit greyscale PNG through libpng (8-bit greyscale is widened). Throws Error "`what`: ..." when corrupt.
-ImageSize decode_png(const unsigned char* data, std::size_t size, const std::string& what,
-                     std::vector<std::uint16_t>& out);
-// Only the header: size of the image, for readers that must know it before loading any frame.
-ImageSize png_size(const std::filesystem::path& file, const std::string& what);
-ImageSize pgm_size(const std::filesystem::path& file, const std::string& what);
-
-// Decodes by extension (.png or .pgm) into `out`; checks the size against `expect` when it is non-zero, and
-// (`sixteen_bit`) refuses an 8-bit image: a greyscale picture, not a depth frame.
-void load_depth_image(const std::filesystem::path& file, const std::string& what, ImageSize expect,
-                      std::vector<std::uint16_t>& out, bool sixteen_bit = false);
-// Error "`what`: ..." when the decoded image is not `expect` in size or (`sixteen_bit`) holds 8-bit samples.
-void check_depth_image(const ImageSize& got, const std::string& what, ImageSize expect, bool sixteen_bit);
-
-// Writers, for tests, benchmarks and synthetic recordings.
-std::vector<unsigned char> encode_pgm16(int width, int height, const std::vector<std::uint16_t>& pixels);
-void write_pgm16(const std::filesystem::path& file, int width, int height, const std::vector<std::uint16_t>& pixels);
-void write_png16(const std::filesystem::path& file, int width, int height, const std::vector<std::uint16_t>& pixels);
+using kit::check_depth_image;
+using kit::decode_pgm;
+using kit::decode_png;
+using kit::encode_pgm16;
+using kit::ImageSize;
+using kit::load_depth_image;
+using kit::pgm_size;
+using kit::png_size;
+using kit::read_file_bytes;
+using kit::write_pgm16;
+using kit::write_png16;
 
 }  // namespace cellmap::mapping

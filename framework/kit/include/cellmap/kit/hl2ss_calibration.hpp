@@ -2,7 +2,10 @@
 // The one reader of hl2ss's calibration folder for a Research Mode depth camera (mapping.read_hl2ss and the
 // simulator's sim.cell `calibration` both read it).
 #include <Eigen/Geometry>
+#include <array>
 #include <filesystem>
+#include <optional>
+#include <string>
 #include <vector>
 
 namespace cellmap::kit {
@@ -23,5 +26,13 @@ struct Hl2ssCalibration {
 // file: one that cannot be opened, a wrong size (with the layout expected), a scale that is not positive.
 Hl2ssCalibration read_hl2ss_calibration(const std::filesystem::path& folder, int width, int height,
                                         bool optional_extras = false);
+
+// The same table and checks for values that arrive in memory (hl2ss's calibration reply on the stream's port):
+// `uv2xy` is height x width x 2 floats (x/z, y/z per pixel), `scale` units per metre, `extrinsics` 16 floats in
+// the row-vector convention. Errors name `scale_what` or `extrinsics_what`.
+Hl2ssCalibration hl2ss_calibration_from(int width, int height, const std::vector<float>& uv2xy,
+                                        std::optional<float> scale, const std::string& scale_what,
+                                        const std::optional<std::array<float, 16>>& extrinsics,
+                                        const std::string& extrinsics_what);
 
 }  // namespace cellmap::kit

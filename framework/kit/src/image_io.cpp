@@ -1,4 +1,4 @@
-#include "image_io.hpp"
+#include "cellmap/kit/image_io.hpp"
 
 #include <fmt/format.h>
 #include <png.h>
@@ -11,7 +11,7 @@
 
 #include "cellmap/error.hpp"
 
-namespace cellmap::mapping {
+namespace cellmap::kit {
 
 std::vector<unsigned char> read_file_bytes(const std::filesystem::path& file, const std::string& what) {
   std::ifstream in(file, std::ios::binary | std::ios::ate);
@@ -120,10 +120,20 @@ void png_read_fn(png_structp png, png_bytep out, png_size_t len) {
   src->pos += len;
 }
 
+bool png_pixels_supported(PngPixels want, int colour, int depth) {
+  if (want == PngPixels::bgra8_words) return colour == PNG_COLOR_TYPE_RGB_ALPHA && depth == 8;
+  return colour == PNG_COLOR_TYPE_GRAY && (depth == 16 || depth == 8);
+}
+
+bool little_endian() {
+  const std::uint16_t one = 1;
+  return *reinterpret_cast<const unsigned char*>(&one) == 1;
+}
+
 // libpng reports errors by longjmp: nothing in this frame may need a destructor, so the caller owns all memory.
 // Returns 0 on success, 1 on a libpng error, 2 on an unsupported format (message in src->error).
-int png_decode_raw(PngSource* src, bool header_only, int* w, int* h, int* depth, int* colour, std::uint16_t* pixels,
-                   std::size_t capacity) {
+int png_decode_raw(PngSource* src, bool header_only, PngPixels want, int* w, int* h, int* depth, int* colour,
+                   std::uint16_t* pixels, std::size_t capacity) {
   png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, src, png_error_fn, png_warning_fn);
   if (!png) return 1;
   png_infop info = png_create_info_struct(png);
@@ -145,21 +155,25 @@ int png_decode_raw(PngSource* src, bool header_only, int* w, int* h, int* depth,
     png_destroy_read_struct(&png, &info, nullptr);
     return 0;
   }
-  if (*colour != PNG_COLOR_TYPE_GRAY || (*depth != 16 && *depth != 8) ||
-      static_cast<std::size_t>(*w) * static_cast<std::size_t>(*h) > capacity) {
+  const std::size_t words_per_pixel = want == PngPixels::bgra8_words ? 2 : 1;
+  if (!png_pixels_supported(want, *colour, *depth) ||
+      static_cast<std::size_t>(*w) * static_cast<std::size_t>(*h) * words_per_pixel > capacity) {
     png_destroy_read_struct(&png, &info, nullptr);
     return 2;
   }
-  if (*depth == 16) {
-    const std::uint16_t one = 1;
-    if (*reinterpret_cast<const unsigned char*>(&one) == 1) png_set_swap(png);
+  if (want == PngPixels::bgra8_words) {
+    png_set_bgr(png);
+  } else if (*depth == 16) {
+    if (little_endian()) png_set_swap(png);
   } else {
     png_set_expand_16(png);  // widens 8-bit grey to 16 bits, v -> v * 257
   }
   const int passes = png_set_interlace_handling(png);
   png_read_update_info(png, info);
   for (int pass = passes; pass > 0; --pass)
-    for (int y = 0; y < *h; ++y) png_read_row(png, reinterpret_cast<png_bytep>(pixels + static_cast<std::size_t>(y) * *w), nullptr);
+    for (int y = 0; y < *h; ++y)
+      png_read_row(png, reinterpret_cast<png_bytep>(pixels + static_cast<std::size_t>(y) * *w * words_per_pixel),
+                   nullptr);
   png_read_end(png, nullptr);
   png_destroy_read_struct(&png, &info, nullptr);
   return 0;
@@ -168,20 +182,75 @@ int png_decode_raw(PngSource* src, bool header_only, int* w, int* h, int* depth,
 }  // namespace
 
 ImageSize decode_png(const unsigned char* data, std::size_t size, const std::string& what,
-                     std::vector<std::uint16_t>& out) {
+                     std::vector<std::uint16_t>& out, PngPixels pixels) {
   if (size < 8 || png_sig_cmp(data, 0, 8) != 0) throw Error(what + ": not a PNG (bad signature)");
   PngSource src{data, size, 0, {0}};
   int w = 0, h = 0, depth = 0, colour = 0;
-  if (png_decode_raw(&src, true, &w, &h, &depth, &colour, nullptr, 0) != 0)
+  if (png_decode_raw(&src, true, pixels, &w, &h, &depth, &colour, nullptr, 0) != 0)
     throw Error(fmt::format("{}: corrupt PNG: {}", what, src.error));
-  if (colour != PNG_COLOR_TYPE_GRAY || (depth != 16 && depth != 8))
-    throw Error(fmt::format("{}: expected a greyscale 16-bit depth PNG, got colour type {} with {} bits", what,
+  if (!png_pixels_supported(pixels, colour, depth))
+    throw Error(fmt::format("{}: expected {}, got colour type {} with {} bits", what,
+                            pixels == PngPixels::bgra8_words ? "an 8-bit BGRA PNG" : "a greyscale 16-bit depth PNG",
                             colour, depth));
-  out.assign(static_cast<std::size_t>(w) * h, 0);
+  out.assign(static_cast<std::size_t>(w) * h * (pixels == PngPixels::bgra8_words ? 2 : 1), 0);
   src = PngSource{data, size, 0, {0}};
-  if (png_decode_raw(&src, false, &w, &h, &depth, &colour, out.data(), out.size()) != 0)
+  if (png_decode_raw(&src, false, pixels, &w, &h, &depth, &colour, out.data(), out.size()) != 0)
     throw Error(fmt::format("{}: corrupt PNG: {}", what, src.error));
+  if (pixels == PngPixels::bgra8_words && !little_endian())
+    for (auto& v : out) v = static_cast<std::uint16_t>((v >> 8) | (v << 8));
   return {w, h, (1 << depth) - 1};
+}
+
+namespace {
+
+void png_write_fn(png_structp png, png_bytep data, png_size_t len) {
+  auto* out = static_cast<std::vector<unsigned char>*>(png_get_io_ptr(png));
+  out->insert(out->end(), data, data + len);
+}
+void png_flush_fn(png_structp) {}
+
+// As png_decode_raw: no destructor may live in this frame (longjmp); the caller owns `out` and the rows.
+bool png_encode_raw(std::vector<unsigned char>* out, int w, int h, int filter, const unsigned char* bytes,
+                    char* error) {
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  if (!png) return false;
+  png_infop info = png_create_info_struct(png);
+  if (!info) {
+    png_destroy_write_struct(&png, nullptr);
+    return false;
+  }
+  if (setjmp(png_jmpbuf(png))) {
+    std::snprintf(error, 64, "libpng could not write the image");
+    png_destroy_write_struct(&png, &info);
+    return false;
+  }
+  png_set_write_fn(png, out, png_write_fn, png_flush_fn);
+  png_set_IHDR(png, info, static_cast<png_uint_32>(w), static_cast<png_uint_32>(h), 8, PNG_COLOR_TYPE_RGB_ALPHA,
+               PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_set_filter(png, PNG_FILTER_TYPE_BASE, filter);
+  png_write_info(png, info);
+  png_set_bgr(png);
+  for (int y = 0; y < h; ++y)
+    png_write_row(png, const_cast<png_bytep>(bytes + static_cast<std::size_t>(y) * w * 4));
+  png_write_end(png, nullptr);
+  png_destroy_write_struct(&png, &info);
+  return true;
+}
+
+}  // namespace
+
+std::vector<unsigned char> encode_png_bgra8_words(int width, int height, const std::uint16_t* words, int filter) {
+  const std::size_t n = static_cast<std::size_t>(width) * height * 2;
+  std::vector<unsigned char> bytes(n * 2);
+  for (std::size_t i = 0; i < n; ++i) {
+    bytes[2 * i] = static_cast<unsigned char>(words[i] & 0xff);
+    bytes[2 * i + 1] = static_cast<unsigned char>(words[i] >> 8);
+  }
+  std::vector<unsigned char> out;
+  out.reserve(n);
+  char error[64] = "libpng could not start";
+  if (!png_encode_raw(&out, width, height, filter, bytes.data(), error)) throw Error(std::string("PNG: ") + error);
+  return out;
 }
 
 ImageSize png_size(const std::filesystem::path& file, const std::string& what) {
@@ -193,7 +262,7 @@ ImageSize png_size(const std::filesystem::path& file, const std::string& what) {
   if (head.size() < 8 || png_sig_cmp(head.data(), 0, 8) != 0) throw Error(what + ": not a PNG (bad signature)");
   PngSource src{head.data(), head.size(), 0, {0}};
   int w = 0, h = 0, depth = 0, colour = 0;
-  if (png_decode_raw(&src, true, &w, &h, &depth, &colour, nullptr, 0) != 0)
+  if (png_decode_raw(&src, true, PngPixels::grey, &w, &h, &depth, &colour, nullptr, 0) != 0)
     throw Error(fmt::format("{}: corrupt PNG: {}", what, src.error));
   return {w, h};
 }
@@ -246,4 +315,4 @@ void write_png16(const std::filesystem::path& file, int width, int height, const
     throw Error(file.string() + ": PNG write failed: " + img.message);
 }
 
-}  // namespace cellmap::mapping
+}  // namespace cellmap::kit
