@@ -1,0 +1,26 @@
+find_package(PNG REQUIRED)
+
+cellmap_add_plugin(hl2ss
+  SOURCES
+    src/plugin.cpp
+    src/socket.cpp
+    src/longthrow.cpp
+    src/spatial.cpp
+    src/client.cpp
+    src/replay_server.cpp
+    src/replay_node.cpp
+    src/recording_writer.cpp
+    src/capture.cpp
+    src/capture_node.cpp
+  LIBRARIES PNG::PNG Threads::Threads fmt::fmt)
+# Its headers hold the kit's types (the calibration).
+target_link_libraries(cellmap_hl2ss PUBLIC cellmap::kit)
+
+cellmap_add_plugin_test(hl2ss
+  SOURCES test/test_protocol.cpp test/test_loopback.cpp
+  LIBRARIES cellmap_hl2ss fmt::fmt)
+
+if(TARGET cellmap)
+  cellmap_add_fixtures(hl2ss.graphs ${CMAKE_CURRENT_SOURCE_DIR}/test/graphs)
+endif()
+
