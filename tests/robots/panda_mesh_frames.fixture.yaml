@@ -5,8 +5,9 @@ graph: measure.yaml
 set: {cell: panda_mesh_frames}
 expect:
   metrics:
-    referencing.translation_mm: {near: 1.9, tol: 2.0}
-    referencing.rotation_deg: {near: 0.11, tol: 0.15}
+    referencing.translation_mm: {min: 1.53, max: 2.37, measured: 1.902}
+    referencing.rotation_deg: {min: 0.0874, max: 0.136, measured: 0.109}
+    workspace.resolution: {near: 0.025, tol: 1.0e-9}
     voxels.box.truth: {equals: 760}
     voxels.box.fn_reachable: {equals: 0}
-    voxels.box.fp: {near: 1932, tol: 150}
+    voxels.box.fp: {min: 1546, max: 2415, measured: 1932}

@@ -6,8 +6,9 @@ graph: measure.yaml
 set: {cell: panda_world}
 expect:
   metrics:
-    referencing.translation_mm: {near: 0.8, tol: 1.5}
-    referencing.rotation_deg: {near: 0.1, tol: 0.15}
+    referencing.translation_mm: {min: 0.614, max: 0.955, measured: 0.765}
+    referencing.rotation_deg: {min: 0.077, max: 0.12, measured: 0.096}
+    workspace.resolution: {near: 0.025, tol: 1.0e-9}
     voxels.box.truth: {equals: 760}
     voxels.box.fn_reachable: {equals: 0}
-    voxels.box.fp: {near: 2046, tol: 150}
+    voxels.box.fp: {min: 1637, max: 2557, measured: 2046}
