@@ -1,7 +1,7 @@
 cellmap: 1
 description: Two ground-truth samplings of one cell (seeds 1 and 2) against each other, and the true base against a hand-made pose 5 mm and 1 degree off it.
 params:
-  cell: ../../../sim/test/graphs/demo_cell.yaml
+  cell: ../../../../graphs/cells/demo_cell.yaml
 nodes:
   - id: a
     type: sim.cell

@@ -7,7 +7,7 @@ nodes:
   - id: sim
     type: sim.cell
     params:
-      description: demo_cell.yaml
+      description: ../../../../graphs/cells/demo_cell.yaml
       calibration: "${data}/hololens2/longthrow-calibration/calibration/rm_depth_longthrow"
       frames: ${frames}
       layout: both
