@@ -103,208 +103,243 @@ std::string bar(double f, int width) {
   return s;
 }
 
-}  // namespace
-
-RunResult execute(Plan& plan, const ExecOptions& opt, Staging& staging) {
-  RunResult rr;
-  const std::size_t n = plan.nodes.size();
-  std::vector<Slot> slots(n);
-  rr.nodes.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    rr.nodes[i].id = plan.nodes[i].graph->id;
-    rr.nodes[i].type = plan.nodes[i].graph->type;
-    for (const auto& [port, sources] : plan.nodes[i].inputs)
-      for (const auto& s : sources) {
-        slots[i].remaining_deps++;
-        slots[s.node].dependents.push_back(i);
-        slots[s.node].remaining_consumers++;
-      }
+// One run of a plan: every node's slot, the queue of nodes whose inputs are ready, and the workers that drain it.
+class Run {
+ public:
+  Run(Plan& plan, const ExecOptions& opt, Staging& staging)
+      : plan_(plan), opt_(opt), staging_(staging), n_(plan.nodes.size()), slots_(n_), last_rss_(current_rss_bytes()) {
+    rr_.nodes.resize(n_);
+    wire();
   }
 
-  std::mutex mu;
-  std::condition_variable cv;
-  std::deque<std::size_t> ready;
-  for (auto i : plan.order)
-    if (slots[i].remaining_deps == 0) ready.push_back(i);
-  std::size_t finished = 0, running = 0, running_inner = 0;
-  bool failed = false;
+  RunResult go() {
+    const auto t0 = Clock::now();
+    const double cpu0 = process_cpu_seconds();
+    {
+      Monitor monitor([this](std::int64_t rss) { sample(rss); }, [this] { print_progress(); });
+      const int workers = std::max(1, std::min<int>(opt_.jobs, static_cast<int>(n_)));
+      std::vector<std::thread> pool;
+      for (int w = 0; w < workers; ++w) pool.emplace_back([this] { work(); });
+      for (auto& t : pool) t.join();
+    }
+    rr_.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
+    rr_.cpu_s = process_cpu_seconds() - cpu0;
+    rr_.peak_rss = peak_rss_bytes();
+    if (g_cancel.load() && !failed_) {
+      failed_ = true;
+      rr_.cancelled = true;
+      rr_.error = "interrupted";
+    }
+    rr_.ok = !failed_ && finished_ == n_;
+    if (!rr_.ok && rr_.error.empty()) rr_.error = "the run stopped before every node ran";
+    return std::move(rr_);
+  }
+
+ private:
+  // Who waits for whom: each node's count of inputs still to come, and of consumers still to read its outputs.
+  void wire() {
+    for (std::size_t i = 0; i < n_; ++i) {
+      rr_.nodes[i].id = plan_.nodes[i].graph->id;
+      rr_.nodes[i].type = plan_.nodes[i].graph->type;
+      for (const auto& [port, sources] : plan_.nodes[i].inputs)
+        for (const auto& s : sources) {
+          slots_[i].remaining_deps++;
+          slots_[s.node].dependents.push_back(i);
+          slots_[s.node].remaining_consumers++;
+        }
+    }
+    for (auto i : plan_.order)
+      if (slots_[i].remaining_deps == 0) ready_.push_back(i);
+  }
+
   // A sink (nothing consumes its outputs: a writer, an evaluation) ends a branch; the nodes the rest of the run
   // waits for should not give it half the threads. In the raw-depth pipeline robot.register and
   // robot.self_filter ran on one thread beside the map's writer: 191 + 137 ms, against 169 + ~70 ms on two
   // (bench_threads). A running sink is not counted against the nodes that start beside it, so for as long as
   // both run the process may use up to twice --jobs threads.
-  const auto sink = [&](std::size_t k) { return slots[k].dependents.empty(); };
-  std::mutex metrics_mu;
-  std::mutex print_mu;
-  bool bar_drawn = false;
-
-  auto clear_bar = [&] {
-    if (bar_drawn) {
-      std::fputs("\r\033[K", stderr);
-      bar_drawn = false;
-    }
-  };
+  bool sink(std::size_t k) const { return slots_[k].dependents.empty(); }
 
   // The monitor's latest sample: nodes read it at start and end instead of opening /proc themselves, which
   // would cost more than a pass-through node.
-  std::atomic<std::int64_t> last_rss{current_rss_bytes()};
-  Monitor monitor(
-      [&](std::int64_t rss) {
-        last_rss.store(rss, std::memory_order_relaxed);
-        for (auto& s : slots)
-          if (s.running.load(std::memory_order_relaxed)) {
-            auto p = s.peak.load(std::memory_order_relaxed);
-            if (rss > p) s.peak.store(rss, std::memory_order_relaxed);
-          }
-      },
-      [&] {
-        std::lock_guard<std::mutex> lock(print_mu);
-        const auto now = Clock::now();
-        std::string line;
-        for (std::size_t i = 0; i < n; ++i) {
-          auto& s = slots[i];
-          if (!s.running.load()) continue;
-          const double secs = std::chrono::duration<double>(now - s.start).count();
-          if (secs < 1.0) continue;
-          const double f = s.progress.load();
-          if (opt.tty) {
-            line += fmt::format("{} [{}] {:3.0f}% {:.0f}s  ", rr.nodes[i].id, bar(f, 20), f * 100, secs);
-          } else {
-            const int decile = static_cast<int>(f * 10);
-            if (decile > s.last_printed_decile || now - s.last_print > std::chrono::seconds(10)) {
-              s.last_printed_decile = decile;
-              s.last_print = now;
-              spdlog::info("{}: {:.0f}% after {:.1f} s", rr.nodes[i].id, f * 100, secs);
-            }
-          }
-        }
-        if (opt.tty && !line.empty()) {
-          std::fprintf(stderr, "\r\033[K%s", line.c_str());
-          std::fflush(stderr);
-          bar_drawn = true;
-        }
-      });
+  void sample(std::int64_t rss) {
+    last_rss_.store(rss, std::memory_order_relaxed);
+    for (auto& s : slots_)
+      if (s.running.load(std::memory_order_relaxed)) {
+        auto p = s.peak.load(std::memory_order_relaxed);
+        if (rss > p) s.peak.store(rss, std::memory_order_relaxed);
+      }
+  }
 
-  const auto t0 = Clock::now();
-  const double cpu0 = process_cpu_seconds();
+  void print_progress() {
+    std::lock_guard<std::mutex> lock(print_mu_);
+    const auto now = Clock::now();
+    std::string line;
+    for (std::size_t i = 0; i < n_; ++i) {
+      auto& s = slots_[i];
+      if (!s.running.load()) continue;
+      const double secs = std::chrono::duration<double>(now - s.start).count();
+      if (secs < 1.0) continue;
+      const double f = s.progress.load();
+      if (opt_.tty) {
+        line += fmt::format("{} [{}] {:3.0f}% {:.0f}s  ", rr_.nodes[i].id, bar(f, 20), f * 100, secs);
+      } else {
+        const int decile = static_cast<int>(f * 10);
+        if (decile > s.last_printed_decile || now - s.last_print > std::chrono::seconds(10)) {
+          s.last_printed_decile = decile;
+          s.last_print = now;
+          spdlog::info("{}: {:.0f}% after {:.1f} s", rr_.nodes[i].id, f * 100, secs);
+        }
+      }
+    }
+    if (opt_.tty && !line.empty()) {
+      std::fprintf(stderr, "\r\033[K%s", line.c_str());
+      std::fflush(stderr);
+      bar_drawn_ = true;
+    }
+  }
 
-  auto worker = [&] {
-    std::unique_lock<std::mutex> lock(mu);
+  void clear_bar() {
+    std::lock_guard<std::mutex> lock(print_mu_);
+    if (bar_drawn_) {
+      std::fputs("\r\033[K", stderr);
+      bar_drawn_ = false;
+    }
+  }
+
+  void work() {
+    std::unique_lock<std::mutex> lock(mu_);
     for (;;) {
-      cv.wait(lock, [&] { return failed || finished + running == n || !ready.empty() || g_cancel.load(); });
-      if (failed || g_cancel.load() || ready.empty()) {
-        if (failed || g_cancel.load() || finished + running == n) return;
+      cv_.wait(lock, [&] { return failed_ || finished_ + running_ == n_ || !ready_.empty() || g_cancel.load(); });
+      if (failed_ || g_cancel.load() || ready_.empty()) {
+        if (failed_ || g_cancel.load() || finished_ + running_ == n_) return;
         continue;
       }
-      const std::size_t i = ready.front();
-      ready.pop_front();
-      ++running;
-      if (!sink(i)) ++running_inner;
-      std::size_t sharing = running_inner + (sink(i) ? 1 : 0);
-      for (auto k : ready) sharing += sink(k) ? 0 : 1;
-      const int threads = std::max<int>(1, opt.jobs / static_cast<int>(std::max<std::size_t>(1, sharing)));
-      const bool overlapped = running > 1;
-      for (std::size_t k = 0; k < n; ++k)
-        if (k != i && slots[k].running.load()) rr.nodes[k].overlapped = true;
-      auto& pn = plan.nodes[i];
-      auto& res = rr.nodes[i];
-      auto& slot = slots[i];
-      res.threads = threads;
-      res.overlapped = overlapped;
-      slot.start = Clock::now();
-      slot.last_print = slot.start;
-      slot.running.store(true);
+      const std::size_t i = ready_.front();
+      ready_.pop_front();
+      start(i);
       lock.unlock();
-
-      spdlog::info("{} ({}) started", res.id, res.type);
-      slot.peak.store(last_rss.load(std::memory_order_relaxed));
-      const double c0 = process_cpu_seconds();
-      std::string err;
-      bool cancelled = false;
-      std::optional<NodeCache::Entry> hit;
-      if (opt.cache && opt.keys) hit = opt.cache->find(res.id, (*opt.keys)[i]);
-      if (hit) {
-        slot.outputs = hit->outputs;
-        res.metrics = hit->metrics;
-        res.cached = true;
-      } else try {
-        NodeContext ctx(pn, slots, slot, staging, threads, res, metrics_mu);
-        pn.instance->run(ctx);
-        for (const auto& p : pn.reg->spec.outputs)
-          if (!slot.outputs.count(p.name)) throw Error(fmt::format("the node did not publish its output '{}'", p.name));
-      } catch (const Cancelled&) {
-        cancelled = true;
-        err = "interrupted";
-      } catch (const Error& e) {
-        err = e.where().known() ? e.where().str() + ": " + e.what() : e.what();
-      } catch (const std::bad_alloc&) {
-        err = "out of memory";
-      } catch (const std::exception& e) {
-        err = e.what();
-      }
-      slot.running.store(false);
-      res.wall_s = std::chrono::duration<double>(Clock::now() - slot.start).count();
-      res.cpu_s = process_cpu_seconds() - c0;
-      res.peak_rss = std::max(slot.peak.load(), last_rss.load(std::memory_order_relaxed));
-      res.ran = err.empty();
-      {
-        std::lock_guard<std::mutex> plock(print_mu);
-        clear_bar();
-      }
-      if (err.empty()) {
-        std::string summary;
-        for (const auto& [port, v] : slot.outputs) {
-          res.outputs.emplace_back(port, v->summary());
-          summary += fmt::format("{}{}: {}", summary.empty() ? "" : "; ", port, v->summary());
-        }
-        spdlog::info("{} {} in {:.3f} s{}{}", res.id, hit ? "from the cache" : "done", res.wall_s,
-                     summary.empty() ? "" : ": ", summary);
-        if (opt.on_outputs) opt.on_outputs(i, slot.outputs, res);
-      }
-
+      bool cancelled = false, hit = false;
+      const std::string err = run_node(i, cancelled, hit);
       lock.lock();
-      --running;
-      if (!sink(i)) --running_inner;
-      ++finished;
-      if (!err.empty()) {
-        if (!failed) {
-          failed = true;
-          rr.cancelled = cancelled;
-          const auto& g = *pn.graph;
-          rr.error = cancelled ? "interrupted" :
-                     fmt::format("node '{}' ({}, {}): {}", g.id, g.type, g.where.str(), err);
-        }
-      } else {
-        if (opt.cache && opt.keys && !hit)
-          rr.fresh.push_back({i, NodeCache::Entry{(*opt.keys)[i], slot.outputs, res.metrics, {}}});
-        // Release inputs no one else needs, so a long chain holds at most what is still to be consumed.
-        for (const auto& [port, sources] : pn.inputs)
-          for (const auto& s : sources)
-            if (--slots[s.node].remaining_consumers == 0) slots[s.node].outputs.clear();
-        for (auto d : slot.dependents)
-          if (--slots[d].remaining_deps == 0) ready.push_back(d);
-        if (slot.remaining_consumers == 0) slot.outputs.clear();
-      }
-      cv.notify_all();
+      finish(i, err, cancelled, hit);
+      cv_.notify_all();
     }
-  };
-
-  const int workers = std::max(1, std::min<int>(opt.jobs, static_cast<int>(n)));
-  std::vector<std::thread> pool;
-  for (int w = 0; w < workers; ++w) pool.emplace_back(worker);
-  for (auto& t : pool) t.join();
-
-  rr.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
-  rr.cpu_s = process_cpu_seconds() - cpu0;
-  rr.peak_rss = peak_rss_bytes();
-  if (g_cancel.load() && !failed) {
-    failed = true;
-    rr.cancelled = true;
-    rr.error = "interrupted";
   }
-  rr.ok = !failed && finished == n;
-  if (!rr.ok && rr.error.empty()) rr.error = "the run stopped before every node ran";
-  return rr;
-}
+
+  // Under the lock: node i takes its share of the threads and its slot starts the clock.
+  void start(std::size_t i) {
+    ++running_;
+    if (!sink(i)) ++running_inner_;
+    std::size_t sharing = running_inner_ + (sink(i) ? 1 : 0);
+    for (auto k : ready_) sharing += sink(k) ? 0 : 1;
+    auto& res = rr_.nodes[i];
+    res.threads = std::max<int>(1, opt_.jobs / static_cast<int>(std::max<std::size_t>(1, sharing)));
+    res.overlapped = running_ > 1;
+    for (std::size_t k = 0; k < n_; ++k)
+      if (k != i && slots_[k].running.load()) rr_.nodes[k].overlapped = true;
+    auto& slot = slots_[i];
+    slot.start = Clock::now();
+    slot.last_print = slot.start;
+    slot.running.store(true);
+  }
+
+  // Outside the lock: the node's outputs from the cache or from running it; "" or why it failed.
+  std::string run_node(std::size_t i, bool& cancelled, bool& from_cache) {
+    auto& pn = plan_.nodes[i];
+    auto& res = rr_.nodes[i];
+    auto& slot = slots_[i];
+    spdlog::info("{} ({}) started", res.id, res.type);
+    slot.peak.store(last_rss_.load(std::memory_order_relaxed));
+    const double c0 = process_cpu_seconds();
+    std::string err;
+    std::optional<NodeCache::Entry> hit;
+    if (opt_.cache && opt_.keys) hit = opt_.cache->find(res.id, (*opt_.keys)[i]);
+    if (hit) {
+      slot.outputs = hit->outputs;
+      res.metrics = hit->metrics;
+      res.cached = true;
+    } else try {
+      NodeContext ctx(pn, slots_, slot, staging_, res.threads, res, metrics_mu_);
+      pn.instance->run(ctx);
+      for (const auto& p : pn.reg->spec.outputs)
+        if (!slot.outputs.count(p.name)) throw Error(fmt::format("the node did not publish its output '{}'", p.name));
+    } catch (const Cancelled&) {
+      cancelled = true;
+      err = "interrupted";
+    } catch (const Error& e) {
+      err = e.where().known() ? e.where().str() + ": " + e.what() : e.what();
+    } catch (const std::bad_alloc&) {
+      err = "out of memory";
+    } catch (const std::exception& e) {
+      err = e.what();
+    }
+    from_cache = hit.has_value();
+    slot.running.store(false);
+    res.wall_s = std::chrono::duration<double>(Clock::now() - slot.start).count();
+    res.cpu_s = process_cpu_seconds() - c0;
+    res.peak_rss = std::max(slot.peak.load(), last_rss_.load(std::memory_order_relaxed));
+    res.ran = err.empty();
+    clear_bar();
+    if (err.empty()) {
+      std::string summary;
+      for (const auto& [port, v] : slot.outputs) {
+        res.outputs.emplace_back(port, v->summary());
+        summary += fmt::format("{}{}: {}", summary.empty() ? "" : "; ", port, v->summary());
+      }
+      spdlog::info("{} {} in {:.3f} s{}{}", res.id, from_cache ? "from the cache" : "done", res.wall_s,
+                   summary.empty() ? "" : ": ", summary);
+      if (opt_.on_outputs) opt_.on_outputs(i, slot.outputs, res);
+    }
+    return err;
+  }
+
+  // Under the lock: the first failure becomes the run's error; a success frees what no one still needs and
+  // readies the nodes it was the last input of.
+  void finish(std::size_t i, const std::string& err, bool cancelled, bool from_cache) {
+    auto& pn = plan_.nodes[i];
+    auto& slot = slots_[i];
+    --running_;
+    if (!sink(i)) --running_inner_;
+    ++finished_;
+    if (!err.empty()) {
+      if (!failed_) {
+        failed_ = true;
+        rr_.cancelled = cancelled;
+        const auto& g = *pn.graph;
+        rr_.error = cancelled ? "interrupted" : fmt::format("node '{}' ({}, {}): {}", g.id, g.type, g.where.str(), err);
+      }
+      return;
+    }
+    if (opt_.cache && opt_.keys && !from_cache)
+      rr_.fresh.push_back({i, NodeCache::Entry{(*opt_.keys)[i], slot.outputs, rr_.nodes[i].metrics, {}}});
+    // Release inputs no one else needs, so a long chain holds at most what is still to be consumed.
+    for (const auto& [port, sources] : pn.inputs)
+      for (const auto& s : sources)
+        if (--slots_[s.node].remaining_consumers == 0) slots_[s.node].outputs.clear();
+    for (auto d : slot.dependents)
+      if (--slots_[d].remaining_deps == 0) ready_.push_back(d);
+    if (slot.remaining_consumers == 0) slot.outputs.clear();
+  }
+
+  Plan& plan_;
+  const ExecOptions& opt_;
+  Staging& staging_;
+  const std::size_t n_;
+  std::vector<Slot> slots_;
+  RunResult rr_;
+  std::mutex mu_;  // the queue, the counts below and the run's error
+  std::condition_variable cv_;
+  std::deque<std::size_t> ready_;
+  std::size_t finished_ = 0, running_ = 0, running_inner_ = 0;
+  bool failed_ = false;
+  std::mutex metrics_mu_;
+  std::mutex print_mu_;
+  bool bar_drawn_ = false;
+  std::atomic<std::int64_t> last_rss_;
+};
+
+}  // namespace
+
+RunResult execute(Plan& plan, const ExecOptions& opt, Staging& staging) { return Run(plan, opt, staging).go(); }
 
 }  // namespace cellmap::engine
