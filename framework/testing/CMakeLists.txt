@@ -7,4 +7,4 @@ target_include_directories(cellmap_testing PUBLIC
 target_link_libraries(cellmap_testing PUBLIC cellmap_sdk cellmap_engine PRIVATE fmt::fmt spdlog::spdlog)
 set_target_properties(cellmap_testing PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0 EXPORT_NAME testing)
 install(TARGETS cellmap_testing EXPORT cellmapTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(FILES include/cellmap/testing.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/cellmap)
+install(FILES include/cellmap/testing.hpp include/cellmap/memory_limit.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/cellmap)

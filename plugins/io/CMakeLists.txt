@@ -47,6 +47,7 @@ cellmap_add_plugin_test(io
     test/test_tools.cpp
     test/test_corrupt.cpp
     test/test_nodes.cpp
+    test/test_header_claims.cpp
   LIBRARIES cellmap_io cellmap::testing pcl_common pcl_io octomap octomath spdlog::spdlog fmt::fmt)
 if(TARGET test_io)
   target_include_directories(test_io PRIVATE ${PCL_INCLUDE_DIRS})

@@ -45,7 +45,8 @@ cellmap_add_plugin_test(mapping
     test/test_depth_fusion.cpp
     test/test_range_bias.cpp
     test/test_bad_input.cpp
-  LIBRARIES cellmap_mapping OpenMP::OpenMP_CXX pcl_common pcl_kdtree fmt::fmt)
+    test/test_header_claims.cpp
+  LIBRARIES cellmap_mapping cellmap::testing ZLIB::ZLIB OpenMP::OpenMP_CXX pcl_common pcl_kdtree fmt::fmt)
 if(TARGET test_mapping)
   target_include_directories(test_mapping PRIVATE ${PCL_INCLUDE_DIRS})
 endif()

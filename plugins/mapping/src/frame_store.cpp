@@ -26,7 +26,7 @@ void load_one(const FrameStore& s, std::size_t index, const std::filesystem::pat
   }
   if (member < 0 || static_cast<std::size_t>(member) >= s.members.size()) throw Error(what + ": not in the archive");
   const auto bytes = read_tar_member(s.archive, s.members[member]);
-  check_depth_image(decode_pgm(bytes.data(), bytes.size(), what, out), what, s.size, s.sixteen_bit);
+  check_depth_image(decode_pgm(bytes.data(), bytes.size(), what, out, s.size), what, s.size, s.sixteen_bit);
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <png.h>
 
+#include <algorithm>
 #include <cctype>
 #include <csetjmp>
 #include <cstdio>
@@ -69,8 +70,10 @@ PgmHeader parse_pgm_header(const unsigned char* d, std::size_t n, const std::str
 
 }  // namespace
 
-ImageSize decode_pgm(const unsigned char* d, std::size_t n, const std::string& what, std::vector<std::uint16_t>& out) {
+ImageSize decode_pgm(const unsigned char* d, std::size_t n, const std::string& what, std::vector<std::uint16_t>& out,
+                     ImageSize expect) {
   const PgmHeader h = parse_pgm_header(d, n, what);
+  check_depth_image(h.size, what, expect, false);
   const std::size_t pixels = static_cast<std::size_t>(h.size.width) * h.size.height;
   const std::size_t bytes_per = h.maxval > 255 ? 2 : 1;
   const std::size_t have = n - h.data_offset;
@@ -165,10 +168,23 @@ int png_decode_raw(PngSource* src, bool header_only, int* w, int* h, int* depth,
   return 0;
 }
 
+// Deflate encodes a run of at most 258 bytes in at least 2 bits: no zlib stream expands more than 1032-fold.
+constexpr double kDeflateMaxRatio = 1032;
+
+// A header whose pixels the file cannot hold even at deflate's largest ratio is refused before any allocation
+// (a 100000 x 100000 header over a few hundred bytes asked for 20 GB).
+void check_png_fits(int w, int h, int depth, std::uintmax_t file_bytes, const std::string& what) {
+  const double bytes = static_cast<double>(w) * h * std::max(depth, 8) / 8;
+  if (bytes > kDeflateMaxRatio * static_cast<double>(file_bytes))
+    throw Error(fmt::format("{}: PNG header says {}x{} ({:.0f} bytes of pixels), more than its {} bytes can hold "
+                            "(deflate expands at most 1032:1): a damaged or forged header",
+                            what, w, h, bytes, file_bytes));
+}
+
 }  // namespace
 
 ImageSize decode_png(const unsigned char* data, std::size_t size, const std::string& what,
-                     std::vector<std::uint16_t>& out) {
+                     std::vector<std::uint16_t>& out, ImageSize expect) {
   if (size < 8 || png_sig_cmp(data, 0, 8) != 0) throw Error(what + ": not a PNG (bad signature)");
   PngSource src{data, size, 0, {0}};
   int w = 0, h = 0, depth = 0, colour = 0;
@@ -177,6 +193,8 @@ ImageSize decode_png(const unsigned char* data, std::size_t size, const std::str
   if (colour != PNG_COLOR_TYPE_GRAY || (depth != 16 && depth != 8))
     throw Error(fmt::format("{}: expected a greyscale 16-bit depth PNG, got colour type {} with {} bits", what,
                             colour, depth));
+  check_depth_image({w, h}, what, expect, false);
+  check_png_fits(w, h, depth, size, what);
   out.assign(static_cast<std::size_t>(w) * h, 0);
   src = PngSource{data, size, 0, {0}};
   if (png_decode_raw(&src, false, &w, &h, &depth, &colour, out.data(), out.size()) != 0)
@@ -195,6 +213,9 @@ ImageSize png_size(const std::filesystem::path& file, const std::string& what) {
   int w = 0, h = 0, depth = 0, colour = 0;
   if (png_decode_raw(&src, true, &w, &h, &depth, &colour, nullptr, 0) != 0)
     throw Error(fmt::format("{}: corrupt PNG: {}", what, src.error));
+  std::error_code ec;
+  const std::uintmax_t bytes = std::filesystem::file_size(file, ec);
+  check_png_fits(w, h, depth, ec ? head.size() : bytes, what);
   return {w, h};
 }
 
@@ -212,8 +233,8 @@ void load_depth_image(const std::filesystem::path& file, const std::string& what
   const auto bytes = read_file_bytes(file, what);
   const std::string ext = file.extension().string();
   ImageSize got;
-  if (ext == ".png" || ext == ".PNG") got = decode_png(bytes.data(), bytes.size(), what, out);
-  else got = decode_pgm(bytes.data(), bytes.size(), what, out);
+  if (ext == ".png" || ext == ".PNG") got = decode_png(bytes.data(), bytes.size(), what, out, expect);
+  else got = decode_pgm(bytes.data(), bytes.size(), what, out, expect);
   check_depth_image(got, what, expect, sixteen_bit);
 }
 

@@ -16,15 +16,21 @@ struct ImageSize {
 // The whole file; throws Error naming `what` when it cannot be read.
 std::vector<unsigned char> read_file_bytes(const std::filesystem::path& file, const std::string& what);
 
+// Both decoders check the header before they allocate a pixel: its size against `expect` (when non-zero: the ray
+// table's or the intrinsics' size, "image is WxH, expected WxH") and against the bytes `data` holds, so a header
+// claiming 10^10 pixels over a few bytes is one line, not an out-of-memory death.
+
 // Binary PGM (P5). maxval above 255 means two bytes per sample, big-endian (the Netpbm rule, and what
 // StreamRecorder writes); maxval up to 255 is widened. Throws Error "`what`: ..." for a bad header or short data.
 ImageSize decode_pgm(const unsigned char* data, std::size_t size, const std::string& what,
-                     std::vector<std::uint16_t>& out);
+                     std::vector<std::uint16_t>& out, ImageSize expect = {});
 
-// 16-bit greyscale PNG through libpng (8-bit greyscale is widened). Throws Error "`what`: ..." when corrupt.
+// 16-bit greyscale PNG through libpng (8-bit greyscale is widened). Throws Error "`what`: ..." when corrupt, and
+// when the header's size is more than the file's bytes can hold at deflate's largest ratio (1032:1).
 ImageSize decode_png(const unsigned char* data, std::size_t size, const std::string& what,
-                     std::vector<std::uint16_t>& out);
-// Only the header: size of the image, for readers that must know it before loading any frame.
+                     std::vector<std::uint16_t>& out, ImageSize expect = {});
+// Only the header: size of the image, for readers that must know it before loading any frame; checked against
+// the file's size as decode_png does.
 ImageSize png_size(const std::filesystem::path& file, const std::string& what);
 ImageSize pgm_size(const std::filesystem::path& file, const std::string& what);
 
