@@ -35,10 +35,17 @@ Hl2ssCalibration read_hl2ss_calibration(const std::filesystem::path& folder, int
   const std::size_t n = static_cast<std::size_t>(width) * height;
   const auto xy = read_floats(folder / "uv2xy.bin", 2 * n, fmt::format("{}x{}x2 float32", height, width));
   c.rays.resize(n);
+  std::size_t valid = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const Eigen::Vector3f r(xy[2 * i], xy[2 * i + 1], 1.0f);
     c.rays[i] = r.allFinite() ? Eigen::Vector3f(r.normalized()) : Eigen::Vector3f::Zero();
+    valid += r.allFinite();
   }
+  // NaN marks a pixel outside the lens's field; a table without one valid ray would map nothing, silently.
+  if (valid == 0)
+    throw Error(fmt::format("{}: no pixel has a ray (all {} entries of the {}x{} table are NaN or infinite): not a "
+                            "calibration of this camera",
+                            (folder / "uv2xy.bin").string(), n, width, height));
   const auto scale_file = folder / "scale.bin";
   if (!optional_extras || std::filesystem::exists(scale_file)) {
     const auto scale = read_floats(scale_file, 1, "one float32");

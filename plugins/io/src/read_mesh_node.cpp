@@ -1,3 +1,6 @@
+#include <fmt/format.h>
+
+#include "file_buffer.hpp"
 #include "formats.hpp"
 #include "read_mesh_node.hpp"
 
@@ -22,10 +25,15 @@ void ReadMeshNode::run(Context& ctx) {
   MeshReadResult r = read_mesh_file(path_, format_);
   r.mesh->frame = frame_;
   r.mesh->check_consistent(path_.string());
+  // Nothing downstream can map a surface of no area, and only this node still knows the file.
+  const double area = r.mesh->area();
+  if (!(area > 0))
+    fail(path_.string(), fmt::format("every one of its {} triangles has zero area (all corners on a line): no surface "
+                                     "to map", r.mesh->triangles.size()));
   ctx.metric("vertices", static_cast<std::int64_t>(r.mesh->vertices.size()));
   ctx.metric("triangles", static_cast<std::int64_t>(r.mesh->triangles.size()));
   ctx.metric("groups", static_cast<std::int64_t>(r.mesh->group_names.size()));
-  ctx.metric("area_m2", r.mesh->area());
+  ctx.metric("area_m2", area);
   ctx.metric("format", r.file_type + " " + r.encoding);
   ctx.output("mesh", std::move(r.mesh));
 }

@@ -110,6 +110,7 @@ std::shared_ptr<DepthSequence> read_depth_folder(const DepthFolderOptions& o) {
   seq->height = store->size.height;
   seq->rays = pinhole_rays(seq->width, seq->height, camera);
   seq->depth_scale = o.depth_scale;
+  seq->scale_check = "is depth_scale right (metres per depth unit)?";
   seq->range_along_ray = false;
   for (std::size_t i = 0; i < store->items.size(); ++i) {
     DepthSequence::Frame f;

@@ -128,6 +128,7 @@ void DepthFuserNode::run(Context& ctx) {
   ctx.metric("range_offset", options.range_bias.offset);
   ctx.metric("range_edge", options.range_bias.edge);
   FusionResult r = fuse_depth(*seq, options, ctx.threads(), [&](double f) { ctx.progress(f); });
+  check_fused(*seq, options, r);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   ctx.metric("frames", static_cast<std::int64_t>(seq->frames.size()));
   ctx.metric("frames_in", static_cast<std::int64_t>(frames_in));

@@ -188,4 +188,28 @@ FusionResult fuse_depth(const DepthSequence& seq, const FusionOptions& o, int th
   return r;
 }
 
+void check_fused(const DepthSequence& seq, const FusionOptions& o, const FusionResult& r) {
+  if (r.cloud && !r.cloud->empty()) return;
+  // The first frames that measured anything say why: their ranges all lie past the cut-offs (a depth scale off by
+  // 1000), or no pixel has both a ray and a depth.
+  const std::vector<float> norms = ray_norms(seq);
+  std::vector<float> ranges;
+  DepthImage im;
+  for (std::size_t f = 0; f < std::min<std::size_t>(seq.frames.size(), 8) && ranges.empty(); ++f) {
+    seq.load(f, im);
+    for (std::size_t i = 0; i < im.depth.size() && i < norms.size(); ++i)
+      if (im.depth[i] && norms[i] > 0) ranges.push_back(static_cast<float>(im.depth[i] * seq.depth_scale * norms[i]));
+  }
+  std::string seen = "no pixel of the first frames has both a ray and a depth";
+  if (!ranges.empty()) {
+    std::nth_element(ranges.begin(), ranges.begin() + ranges.size() / 2, ranges.end());
+    seen = fmt::format("the measured ranges' median is {:.4g} m at {:.4g} m per depth unit", ranges[ranges.size() / 2],
+                       seq.depth_scale);
+  }
+  const std::string& check = seq.scale_check.empty() ? std::string("is the depth scale right?") : seq.scale_check;
+  throw Error(fmt::format("{}: 0 of {} pixels within {:.4g}-{:.4g} m{} ({}): nothing to map; {}",
+                          seq.frames.empty() ? std::string("depth sequence") : seq.frames.front().source, r.pixels,
+                          o.min_range, o.max_range, o.min_brightness ? " and bright enough" : "", seen, check));
+}
+
 }  // namespace cellmap::mapping

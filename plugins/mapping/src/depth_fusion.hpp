@@ -56,6 +56,10 @@ std::vector<float> ray_norms(const DepthSequence& seq);
 FusionResult fuse_depth(const DepthSequence& seq, const FusionOptions& options, int threads,
                         const std::function<void(double)>& progress = {});
 
+// Nothing to map is an error: when `r` holds no point, throws one line naming the first frame, the pixels looked
+// at, the cut-offs, the ranges the frames did measure (their median) and the sequence's scale_check.
+void check_fused(const DepthSequence& seq, const FusionOptions& o, const FusionResult& r);
+
 // Checks that a sequence is usable (rays match the size, a load function, frames present); Error otherwise.
 void check_sequence(const DepthSequence& seq);
 

@@ -22,6 +22,8 @@ std::shared_ptr<DepthSequence> read_hl2ss(const Hl2ssOptions& o) {
   seq->height = cal.height;
   seq->rays = cal.rays;
   seq->depth_scale = cal.depth_scale;
+  seq->scale_check =
+      fmt::format("is {} in millimetres (1000 depth units per metre)?", (o.calibration / "scale.bin").string());
   seq->range_along_ray = true;
   auto store = std::make_shared<FrameStore>();
   store->size = {cal.width, cal.height};

@@ -71,6 +71,7 @@ std::shared_ptr<DepthSequence> read_tum(const TumOptions& o) {
   seq->height = store->size.height;
   seq->rays = pinhole_rays(seq->width, seq->height, o.camera);
   seq->depth_scale = o.depth_scale;
+  seq->scale_check = "is depth_scale right (metres per depth unit)?";
   seq->range_along_ray = false;
   for (const auto& f : listed) {
     FrameStore::Item item;

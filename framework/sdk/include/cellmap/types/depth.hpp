@@ -33,6 +33,9 @@ struct DepthSequence final : Data {
   int height = 0;
   std::vector<Eigen::Vector3f> rays;
   double depth_scale = 0.001;    // metres per depth unit
+  // What to check when no range fits a fuser's cut-offs, naming where depth_scale came from ("is
+  // .../scale.bin in millimetres?"); empty: a generic question.
+  std::string scale_check;
   bool range_along_ray = true;   // false: depth is z in the camera frame
   std::vector<Frame> frames;
   std::string frame = "world";
