@@ -5,6 +5,7 @@ add_library(cellmap_sdk SHARED
   sdk/src/types_geometry.cpp
   sdk/src/types_cell.cpp
   sdk/src/yaml_reader.cpp
+  sdk/src/yaml_budget.cpp
   sdk/src/bind.cpp)
 add_library(cellmap::sdk ALIAS cellmap_sdk)
 target_include_directories(cellmap_sdk PUBLIC

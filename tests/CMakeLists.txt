@@ -43,6 +43,8 @@ set_tests_properties(robustness.sigkill PROPERTIES TIMEOUT 900)
 add_test(NAME robustness.serve_sigkill
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/robustness/serve_sigkill.sh $<TARGET_FILE:cellmap> ${PROJECT_SOURCE_DIR})
 set_tests_properties(robustness.serve_sigkill PROPERTIES TIMEOUT 900)
+add_test(NAME robustness.include_chain
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/robustness/include_chain.sh $<TARGET_FILE:cellmap> ${PROJECT_SOURCE_DIR})
 add_test(NAME robustness.big_graph
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/robustness/big_graph.sh $<TARGET_FILE:cellmap> ${PROJECT_SOURCE_DIR} 10000)
 

@@ -1,3 +1,4 @@
+#include "cellmap/yaml_budget.hpp"
 #include "harness.hpp"
 
 using cellmap::testing::Harness;
@@ -81,4 +82,34 @@ TEST_F(GraphLoader, HashIsStableAndChangesWithParams) {
   EXPECT_EQ(plan->graph.hash(), h1);
   ASSERT_TRUE(errors("g.yaml", {{"n", "6"}}).empty());
   EXPECT_NE(plan->graph.hash(), h1);
+}
+
+// The alias budget (cellmap/yaml_budget.hpp) counts what a text expands to, not what it spells: here the map, three
+// keys, the anchored list of four nodes and two aliases of four each, 16 in all.
+TEST(YamlBudget, CountsAnAliasAsItsAnchorsSubtree) {
+  const std::string text = "a: &x [1, 2, 3]\nb: *x\nc: *x\n";
+  EXPECT_FALSE(cellmap::yaml_excess(text, 16));
+  const auto x = cellmap::yaml_excess(text, 15);
+  ASSERT_TRUE(x);
+  EXPECT_EQ(x->line, 3);
+  EXPECT_EQ(x->column, 4);
+  EXPECT_EQ(x->message.rfind("alias '*x' (4 nodes) expands the document beyond 15 YAML nodes", 0), 0u) << x->message;
+  EXPECT_FALSE(cellmap::yaml_excess("a: [unclosed\n", 15)) << "a syntax error is the loader's to report";
+}
+
+// Through the graph loader: refused at the alias, with the file's name, before the graph is walked.
+TEST_F(GraphLoader, NestedAliasesBeyondTheBudgetAreRefusedAtTheAlias) {
+  std::string laughs = "params:\n  l0: &l0 [x, x, x, x, x, x, x, x, x, x]\n";
+  for (int k = 1; k < 8; ++k)
+    laughs += "  l" + std::to_string(k) + ": &l" + std::to_string(k) + " [" +
+              [&] {
+                std::string a;
+                for (int i = 0; i < 10; ++i) a += (i ? ", *l" : "*l") + std::to_string(k - 1);
+                return a;
+              }() +
+              "]\n";
+  write("g.yaml", laughs + "nodes:\n  - id: a\n    type: test.line\n");
+  EXPECT_THAT(errors("g.yaml"),
+              ElementsAre(testing::StartsWith("g.yaml:7:47: error: alias '*l4' (111111 nodes) expands the document "
+                                              "beyond 1000000 YAML nodes (the alias budget)")));
 }

@@ -9,6 +9,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "cellmap/yaml_reader.hpp"
+
 namespace cellmap::serve {
 
 using json = nlohmann::ordered_json;
@@ -109,7 +111,8 @@ std::string frame_and_list(const json& doc, const std::string& list, const std::
 
 }  // namespace
 
-json yaml_file_to_json(const std::filesystem::path& file) { return to_json(YAML::LoadFile(file.string())); }
+// Through YamlReader: the alias budget holds here too (to_json writes every alias's subtree out).
+json yaml_file_to_json(const std::filesystem::path& file) { return to_json(cellmap::YamlReader{file.string()}.load()); }
 
 std::string edits_yaml(const json& edits) {
   return frame_and_list(edits, "edits", "# Voxel edits, written by cellmap serve (positions snap to the map's grid).\n");

@@ -10,6 +10,7 @@
 
 #include "suggest.hpp"
 #include "graph.hpp"
+#include "cellmap/yaml_budget.hpp"
 #include "yaml_util.hpp"
 
 namespace fs = std::filesystem;
@@ -34,6 +35,9 @@ struct SubGraph {
 const std::regex kWhole(R"(^\$\{([A-Za-z_][A-Za-z0-9_]*)\}$)");
 const std::regex kAny(R"(\$\{([^}]*)\})");
 const std::regex kId(R"(^[A-Za-z_][A-Za-z0-9_\-]*$)");
+// Far deeper than any pipeline nests (the shipped graphs nest 3 levels), shallow enough that a runaway chain is
+// refused before it costs time or memory.
+constexpr std::size_t kMaxIncludeDepth = 64;
 
 std::vector<std::string> keys_of(const Scope& s) {
   std::vector<std::string> k;
@@ -49,19 +53,30 @@ class Loader {
   bool load(const fs::path& file, const Scope& overrides, const std::string& prefix, SubGraph& out,
             Scope* effective = nullptr) {
     const std::string fname = file.lexically_normal().string();
-    for (const auto& s : stack_)
-      if (fs::weakly_canonical(s) == fs::weakly_canonical(file)) {
-        diag_.error(Location{fname, 0, 0}, "graph includes itself (include cycle through " + s.string() + ")");
+    // Each file's canonical path once: canonicalising the whole chain again at every level made 2000 nested
+    // includes take 54 s (a few path lookups per level and ancestor).
+    std::error_code canon_ec;
+    fs::path canon = fs::weakly_canonical(file, canon_ec);
+    if (canon_ec) canon = file.lexically_normal();
+    for (std::size_t k = 0; k < stack_.size(); ++k)
+      if (canonical_[k] == canon) {
+        diag_.error(Location{fname, 0, 0}, "graph includes itself (include cycle through " + stack_[k].string() + ")");
         return false;
       }
     YAML::Node root;
     try {
-      std::ifstream in(file);
+      std::ifstream in(file, std::ios::binary);
       if (!in) {
         diag_.error(Location{fname, 0, 0}, "cannot read graph file: " + std::string(std::strerror(errno)));
         return false;
       }
-      root = YAML::Load(in);
+      std::ostringstream text;
+      text << in.rdbuf();
+      if (const auto x = yaml_excess(text.str())) {
+        diag_.error(Location{fname, x->line, x->column}, x->message);
+        return false;
+      }
+      root = YAML::Load(text.str());
     } catch (const YAML::ParserException& e) {
       diag_.error(location(fname, e.mark), "YAML syntax error: " + e.msg);
       return false;
@@ -75,6 +90,7 @@ class Loader {
       return false;
     }
     stack_.push_back(file);
+    canonical_.push_back(canon);
     file_ = fname;
     const fs::path dir = file.parent_path();
 
@@ -118,11 +134,13 @@ class Loader {
     if (!nodes) {
       diag_.error(location(fname, root), "graph has no 'nodes' list");
       stack_.pop_back();
+      canonical_.pop_back();
       return false;
     }
     if (!nodes.IsSequence()) {
       diag_.error(location(fname, nodes), "'nodes' must be a list (each item: id, type, params, inputs)");
       stack_.pop_back();
+      canonical_.pop_back();
       return false;
     }
 
@@ -193,10 +211,17 @@ class Loader {
               sub_over[kv.first.Scalar()] = ParamDef{v, location(fname, kv.first), base};
             }
         }
+        if (stack_.size() >= kMaxIncludeDepth) {
+          diag_.error(location(fname, inc),
+                      fmt::format("includes nest deeper than {} levels (the include depth limit): a runaway or "
+                                  "generated chain of includes", kMaxIncludeDepth));
+          continue;
+        }
         SubGraph sg;
         const std::string saved = file_;
         Loader child(diag_, graph_);
         child.stack_ = stack_;
+        child.canonical_ = canonical_;
         const bool loaded = child.load(sub, sub_over, qid + "/", sg);
         file_ = saved;
         if (!loaded) {
@@ -318,10 +343,12 @@ class Loader {
         }
     }
     stack_.pop_back();
+    canonical_.pop_back();
     return true;
   }
 
-  std::vector<fs::path> stack_;
+  std::vector<fs::path> stack_;      // the files being loaded, outermost first, as they were named
+  std::vector<fs::path> canonical_;  // the same, canonical, for the cycle check
 
  private:
   std::pair<YAML::Node, fs::path> substitute(const YAML::Node& n, const Scope& scope, const fs::path& dir) {
@@ -443,6 +470,10 @@ Graph load_graph(const fs::path& file, const std::vector<Override>& sets, Diagno
   Scope over;
   for (const auto& s : sets) {
     YAML::Node v;
+    if (const auto x = yaml_excess(s.text)) {
+      diag.error({}, fmt::format("--set {}: {}", s.name, x->message));
+      continue;
+    }
     try {
       v = YAML::Load(s.text);
     } catch (const YAML::Exception& e) {

@@ -4,6 +4,10 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "cellmap/yaml_budget.hpp"
 
 namespace cellmap {
 
@@ -17,20 +21,30 @@ void YamlReader::fail(const YAML::Node& n, const std::string& msg) const { throw
 
 YAML::Node YamlReader::load() const {
   if (!std::filesystem::is_regular_file(file)) throw Error(file + ": no such file");
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (!in) throw Error(file + ": cannot read");
+  check_budget(text.str());
   try {
-    return YAML::LoadFile(file);
+    return YAML::Load(text.str());
   } catch (const YAML::Exception& e) {
     throw Error(file + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) + ": " + e.msg);
   }
 }
 
 YAML::Node YamlReader::parse(const std::string& text) const {
+  check_budget(text);
   try {
     return YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw Error(file + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
                 ": YAML syntax error: " + e.msg);
   }
+}
+
+void YamlReader::check_budget(const std::string& text) const {
+  if (const auto x = yaml_excess(text)) throw Error(fmt::format("{}:{}:{}: {}", file, x->line, x->column, x->message));
 }
 
 double YamlReader::real(const YAML::Node& n, const std::string& field) const {

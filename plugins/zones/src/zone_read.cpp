@@ -193,6 +193,7 @@ ZoneSet read_zones(const std::string& path) {
 ZoneSet parse_zones(const std::string& text, const std::string& file_name) {
   YamlReader r{file_name};
   YAML::Node root;
+  r.check_budget(text);
   try {
     root = YAML::Load(text);
   } catch (const YAML::Exception& e) {

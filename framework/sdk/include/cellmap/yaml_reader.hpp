@@ -21,6 +21,8 @@ struct YamlReader {
   [[noreturn]] void fail(const YAML::Node& n, const std::string& msg) const;
   YAML::Node load() const;  // throws a located Error on a syntax error or a missing file
   YAML::Node parse(const std::string& text) const;  // the same for text already read
+  // Both refuse a text that expands beyond the alias budget (cellmap/yaml_budget.hpp) at the alias's place.
+  void check_budget(const std::string& text) const;
   double real(const YAML::Node& n, const std::string& field) const;
   Eigen::Vector3d vec3(const YAML::Node& n, const std::string& field) const;
   std::string str(const YAML::Node& n, const std::string& field) const;
