@@ -5,6 +5,9 @@
 #include <assimp/scene.h>
 
 #include <assimp/Importer.hpp>
+#include <utility>
+
+#include <fmt/format.h>
 
 #include "cellmap/error.hpp"
 
@@ -48,6 +51,12 @@ std::shared_ptr<TriangleMesh> load_mesh(const std::filesystem::path& path, const
     v = v.cwiseProduct(s);
     if (!v.allFinite()) throw Error(path.string() + ": mesh has a non-finite vertex");
   }
+  // A mirroring scale turns every triangle inside out: the winding is turned back, so normals still face out.
+  if (s.x() * s.y() * s.z() < 0)
+    for (auto& t : mesh->triangles) std::swap(t[1], t[2]);
+  if (!(mesh->area() > 0))
+    throw Error(fmt::format("{}: every one of its {} triangles has zero area: no surface", path.string(),
+                            mesh->triangles.size()));
   return mesh;
 }
 

@@ -110,8 +110,56 @@ struct MeshCache {
   std::map<std::pair<std::string, std::array<double, 3>>, std::shared_ptr<const TriangleMesh>> meshes;
 };
 
+// "URDF: line N: link 'NAME': what", the line of the link's element.
+[[noreturn]] void link_error(const fs::path& urdf, const std::string& xml, const std::string& link,
+                             const std::string& what) {
+  throw Error(fmt::format("{}: link '{}': {}", located(urdf, xml_line(xml, "link", link)), link, what));
+}
+
+// A zero or non-finite scale flattens the mesh to nothing, and the robot would be sampled without that link
+// (a negative one mirrors it, as URDFs do to build a left arm from the right one's meshes).
+void check_mesh_scale(const Eigen::Vector3d& scale, const std::string& file, const fs::path& urdf,
+                      const std::string& xml, const std::string& link) {
+  if (scale.allFinite() && (scale.array() != 0).all()) return;
+  link_error(urdf, xml, link,
+             fmt::format("mesh '{}' has scale ({} {} {}): every axis must be finite and non-zero", file, scale.x(),
+                         scale.y(), scale.z()));
+}
+
+// A primitive with no surface would drop the link from the sampled robot without a word.
+void check_primitive(const LinkShape& s, const fs::path& urdf, const std::string& xml, const std::string& link) {
+  const Eigen::Vector3d& d = s.size;
+  const bool box = s.kind == LinkShape::Kind::Box;
+  const double surface = box ? d.x() * d.y() + d.y() * d.z() + d.z() * d.x() : d.x();  // else a radius
+  if (d.allFinite() && surface > 0) return;
+  const char* kind = box ? "box" : s.kind == LinkShape::Kind::Cylinder ? "cylinder" : "sphere";
+  link_error(urdf, xml, link, fmt::format("{} of size ({} {} {}) has no surface", kind, d.x(), d.y(), d.z()));
+}
+
+// Only the kind of geometry asked for is loaded: a URDF whose links declare only the other kind would give a
+// robot of no surface, and the referencing and self-filter would run against nothing.
+void refuse_lost_geometry(const urdf::ModelInterface& model, const RobotDescription& d, Geometry geometry,
+                          const fs::path& urdf, const std::string& xml) {
+  for (const auto& l : d.links)
+    if (!l.shapes.empty()) return;
+  std::size_t other = 0;
+  std::string first;
+  for (const auto& [name, link] : model.links_) {
+    if (!link || (geometry == Geometry::Collision ? link->visual_array.empty() : link->collision_array.empty()))
+      continue;
+    if (first.empty()) first = name;
+    ++other;
+  }
+  if (other == 0) return;  // no geometry at all: a kinematic description, nothing was lost
+  const bool collision = geometry == Geometry::Collision;
+  link_error(urdf, xml, first,
+             fmt::format("no link has {} geometry, but {} declare {} geometry: set robot.model's geometry: {}",
+                         collision ? "collision" : "visual", other, collision ? "visual" : "collision",
+                         collision ? "visual" : "collision"));
+}
+
 LinkShape make_shape(const urdf::Geometry& g, const urdf::Pose& origin, const std::string& link,
-                     const fs::path& urdf, const PackageLookup& lookup, MeshCache& cache) {
+                     const fs::path& urdf, const std::string& xml, const PackageLookup& lookup, MeshCache& cache) {
   LinkShape s;
   s.origin = to_iso(origin);
   switch (g.type) {
@@ -136,6 +184,7 @@ LinkShape make_shape(const urdf::Geometry& g, const urdf::Pose& origin, const st
       const auto& m = static_cast<const urdf::Mesh&>(g);
       s.kind = LinkShape::Kind::Mesh;
       const Eigen::Vector3d scale(m.scale.x, m.scale.y, m.scale.z);
+      check_mesh_scale(scale, m.filename, urdf, xml, link);
       fs::path path;
       try {
         path = resolve_uri(m.filename, urdf.parent_path(), lookup);
@@ -147,12 +196,11 @@ LinkShape make_shape(const urdf::Geometry& g, const urdf::Pose& origin, const st
       auto& slot = cache.meshes[key];
       if (!slot) {
         if (!fs::is_regular_file(path))
-          throw Error(fmt::format("{}: link '{}': mesh '{}' not found (resolved to {})", urdf.string(), link,
-                                  m.filename, path.string()));
+          link_error(urdf, xml, link, fmt::format("mesh '{}' not found (resolved to {})", m.filename, path.string()));
         try {
           slot = load_mesh(path, scale);
         } catch (const Error& e) {
-          throw Error(fmt::format("{}: link '{}': {}", urdf.string(), link, e.what()));
+          link_error(urdf, xml, link, e.what());
         }
       }
       s.mesh = slot;
@@ -160,6 +208,7 @@ LinkShape make_shape(const urdf::Geometry& g, const urdf::Pose& origin, const st
       break;
     }
   }
+  if (s.kind != LinkShape::Kind::Mesh) check_primitive(s, urdf, xml, link);
   return s;
 }
 }  // namespace
@@ -194,10 +243,12 @@ RobotDescription load_urdf(const fs::path& urdf, Geometry geometry, const Packag
     rl.name = link->name;
     if (geometry == Geometry::Collision) {
       for (const auto& c : link->collision_array)
-        if (c && c->geometry) rl.shapes.push_back(make_shape(*c->geometry, c->origin, link->name, urdf, lookup, cache));
+        if (c && c->geometry)
+          rl.shapes.push_back(make_shape(*c->geometry, c->origin, link->name, urdf, xml, lookup, cache));
     } else {
       for (const auto& v : link->visual_array)
-        if (v && v->geometry) rl.shapes.push_back(make_shape(*v->geometry, v->origin, link->name, urdf, lookup, cache));
+        if (v && v->geometry)
+          rl.shapes.push_back(make_shape(*v->geometry, v->origin, link->name, urdf, xml, lookup, cache));
     }
     d.links.push_back(std::move(rl));
     for (const auto& child : link->child_links) {
@@ -230,6 +281,7 @@ RobotDescription load_urdf(const fs::path& urdf, Geometry geometry, const Packag
     }
   };
   visit(model->getRoot());
+  refuse_lost_geometry(*model, d, geometry, urdf, xml);
   for (const auto& j : d.joints)
     if (!j.mimic.empty() && std::none_of(d.joints.begin(), d.joints.end(), [&](auto& o) { return o.name == j.mimic; }))
       throw Error(fmt::format("{}: joint '{}' mimics unknown joint '{}'", urdf.string(), j.name, j.mimic));
