@@ -30,6 +30,8 @@ target_link_libraries(cellmap_mapping PUBLIC cellmap::kit)
 # sampler's area pass (square roots and selects). Neither changes a computed value.
 target_compile_options(cellmap_mapping PRIVATE -fno-math-errno -fno-trapping-math)
 
+# zlib: the header tests forge a PNG header and make its CRC right.
+find_package(ZLIB REQUIRED)
 # PCL's k-d tree is the independent judge of "frames agree" in the fusion tests; the plugin itself never uses PCL.
 find_package(PCL 1.13 QUIET COMPONENTS common kdtree)
 cellmap_add_plugin_test(mapping

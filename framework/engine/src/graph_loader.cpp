@@ -35,7 +35,7 @@ struct SubGraph {
 const std::regex kWhole(R"(^\$\{([A-Za-z_][A-Za-z0-9_]*)\}$)");
 const std::regex kAny(R"(\$\{([^}]*)\})");
 const std::regex kId(R"(^[A-Za-z_][A-Za-z0-9_\-]*$)");
-// Far deeper than any pipeline nests (the shipped graphs nest 3 levels), shallow enough that a runaway chain is
+// Far deeper than any pipeline nests (the shipped graphs nest 4 files deep), shallow enough that a runaway chain is
 // refused before it costs time or memory.
 constexpr std::size_t kMaxIncludeDepth = 64;
 

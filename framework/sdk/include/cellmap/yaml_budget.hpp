@@ -11,7 +11,7 @@
 namespace cellmap {
 
 // Far above any graph, zone or edit file written by hand or by the editor (the 10,000-node test graph expands to
-// about 100,000 YAML nodes), far below what takes a walk over it more than a second.
+// 160,000 YAML nodes, the shipped pipelines to 150-215), far below what takes a walk over it more than a second.
 constexpr std::size_t kYamlNodeBudget = 1000000;
 
 struct YamlExcess {
