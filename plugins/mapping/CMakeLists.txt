@@ -30,6 +30,8 @@ target_link_libraries(cellmap_mapping PUBLIC cellmap::kit)
 # sampler's area pass (square roots and selects). Neither changes a computed value.
 target_compile_options(cellmap_mapping PRIVATE -fno-math-errno -fno-trapping-math)
 
+# zlib: the header tests forge a PNG header and make its CRC right.
+find_package(ZLIB REQUIRED)
 # PCL's k-d tree is the independent judge of "frames agree" in the fusion tests; the plugin itself never uses PCL.
 find_package(PCL 1.13 QUIET COMPONENTS common kdtree)
 cellmap_add_plugin_test(mapping
@@ -42,7 +44,8 @@ cellmap_add_plugin_test(mapping
     test/test_depth_fusion.cpp
     test/test_range_bias.cpp
     test/test_bad_input.cpp
-  LIBRARIES cellmap_mapping OpenMP::OpenMP_CXX pcl_common pcl_kdtree fmt::fmt)
+    test/test_header_claims.cpp
+  LIBRARIES cellmap_mapping cellmap::testing ZLIB::ZLIB OpenMP::OpenMP_CXX pcl_common pcl_kdtree fmt::fmt)
 if(TARGET test_mapping)
   target_include_directories(test_mapping PRIVATE ${PCL_INCLUDE_DIRS})
 endif()

@@ -9,6 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "cellmap/yaml_reader.hpp"
 #include "yaml_patch.hpp"
 
 namespace cellmap::serve {
@@ -121,7 +122,10 @@ std::string frame_and_list(const json& doc, const std::string& list, const std::
 
 }  // namespace
 
-json yaml_file_to_json(const std::filesystem::path& file) { return yaml_to_json(YAML::LoadFile(file.string())); }
+// Through YamlReader: the alias budget holds here too (yaml_to_json writes every alias's subtree out).
+json yaml_file_to_json(const std::filesystem::path& file) {
+  return yaml_to_json(cellmap::YamlReader{file.string()}.load());
+}
 
 std::string edits_yaml(const json& edits, const std::optional<std::string>& old) {
   return frame_and_list(edits, "edits", "# Voxel edits, written by cellmap serve (positions snap to the map's grid).\n", old);

@@ -26,6 +26,15 @@ std::vector<float> read_floats(const std::filesystem::path& file, std::size_t ex
   return v;
 }
 
+// NaN marks a pixel outside the lens's field; a table without one valid ray would map nothing, silently.
+void require_a_ray(const std::vector<float>& xy, int width, int height, const std::string& what) {
+  for (std::size_t i = 0; i + 1 < xy.size(); i += 2)
+    if (std::isfinite(xy[i]) && std::isfinite(xy[i + 1])) return;
+  throw Error(fmt::format("{}: no pixel has a ray (all {} entries of the {}x{} table are NaN or infinite): not a "
+                          "calibration of this camera",
+                          what, xy.size() / 2, width, height));
+}
+
 }  // namespace
 
 Hl2ssCalibration hl2ss_calibration_from(int width, int height, const std::vector<float>& xy,
@@ -37,6 +46,7 @@ Hl2ssCalibration hl2ss_calibration_from(int width, int height, const std::vector
   c.height = height;
   const std::size_t n = static_cast<std::size_t>(width) * height;
   if (xy.size() != 2 * n) throw Error(fmt::format("uv2xy: {} floats, expected {}", xy.size(), 2 * n));
+  require_a_ray(xy, width, height, "uv2xy");
   c.rays.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     const Eigen::Vector3f r(xy[2 * i], xy[2 * i + 1], 1.0f);
@@ -61,6 +71,7 @@ Hl2ssCalibration read_hl2ss_calibration(const std::filesystem::path& folder, int
                                         bool optional_extras) {
   const std::size_t n = static_cast<std::size_t>(width) * height;
   const auto xy = read_floats(folder / "uv2xy.bin", 2 * n, fmt::format("{}x{}x2 float32", height, width));
+  require_a_ray(xy, width, height, (folder / "uv2xy.bin").string());
   const auto scale_file = folder / "scale.bin";
   std::optional<float> scale;
   if (!optional_extras || std::filesystem::exists(scale_file)) scale = read_floats(scale_file, 1, "one float32")[0];

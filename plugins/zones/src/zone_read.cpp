@@ -195,6 +195,7 @@ ZoneSet parse_zones(const std::string& text, const std::string& file_name,
                     const std::optional<std::string>& robot_base) {
   YamlReader r{file_name};
   YAML::Node root;
+  r.check_budget(text);
   try {
     root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
