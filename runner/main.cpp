@@ -16,6 +16,7 @@
 #include "cellmap/engine/node_cache.hpp"
 #include "cellmap/version.hpp"
 #include "new_cell.hpp"
+#include "replay.hpp"
 #include "serve/serve_command.hpp"
 
 namespace fs = std::filesystem;
@@ -61,6 +62,22 @@ CLI::App* add_new_cell_command(CLI::App& app, cellmap::runner::NewCellOptions& o
       ->expected(4);
   c->add_option("--out", o.out, "The cell folder to write")->required();
   c->add_flag("--force", o.force, "Replace files of an earlier new-cell in that folder");
+  return c;
+}
+
+CLI::App* add_replay_command(CLI::App& app, cellmap::runner::ReplayArgs& o) {
+  auto* c = app.add_subcommand("replay", "Serve a recording over hl2ss's protocol on 127.0.0.1, as a HoloLens 2 "
+                                         "running hl2ss would (docs/live.md)");
+  c->add_option("recording", o.recording, "A StreamRecorder recording folder, or a sim.cell output")
+      ->required()->check(CLI::ExistingDirectory);
+  c->add_option("--mesh", o.mesh, "A spatial-mapping mesh (OBJ) to serve as one surface")->check(CLI::ExistingFile);
+  c->add_option("--port", o.port, "Long-throw port (0: any free port)")->check(CLI::Range(0, 65535))->capture_default_str();
+  c->add_option("--mesh-port", o.mesh_port, "Spatial-mapping port (0: any free port)")->check(CLI::Range(0, 65535))
+      ->capture_default_str();
+  c->add_option("--rate", o.rate, "Frames per second (0: the recording's own rate)")->check(CLI::Range(0.0, 1000.0));
+  c->add_option("--loops", o.loops, "Times through the recording")->check(CLI::Range(1, 100000));
+  c->add_option("--linger", o.linger, "Seconds to keep serving after the last frame")->check(CLI::Range(0.0, 3600.0));
+  c->add_option("--fault", o.faults, "drop@N, stall@N, corrupt_png@N, invalid_pose@N or calibration_size (repeatable)");
   return c;
 }
 
@@ -119,6 +136,8 @@ int main(int argc, char** argv) {
       ->required()->check(CLI::ExistingDirectory);
   cellmap::runner::NewCellOptions cell;
   auto* new_cell = add_new_cell_command(app, cell);
+  cellmap::runner::ReplayArgs replay_args;
+  auto* replay = add_replay_command(app, replay_args);
 
   cellmap::serve::ServeOptions serve_opt;
   auto* serve = app.add_subcommand("serve", "Run a graph, then serve a page that shows and edits the cell, re-running on save");
@@ -192,6 +211,7 @@ int main(int argc, char** argv) {
       return rc;
     }
     if (serve->parsed()) return cellmap::serve::serve(engine, req, serve_opt);
+    if (replay->parsed()) return engine.run(cellmap::runner::replay_request(replay_args), std::cout, std::cerr);
     if (validate->parsed()) {
       req.validate_only = true;
       return engine.run(req, std::cout, std::cerr);

@@ -24,3 +24,9 @@ if(TARGET cellmap)
   cellmap_add_fixtures(hl2ss.graphs ${CMAKE_CURRENT_SOURCE_DIR}/test/graphs)
 endif()
 
+# The whole path through the runner: replay a simulated cell, capture it, map both (same map expected).
+if(TARGET cellmap AND CELLMAP_BUILD_TESTS)
+  add_test(NAME hl2ss.replay_capture COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test/replay_capture.sh $<TARGET_FILE:cellmap>
+    ${PROJECT_SOURCE_DIR})
+  set_tests_properties(hl2ss.replay_capture PROPERTIES TIMEOUT 600)
+endif()

@@ -1,0 +1,31 @@
+#include "replay.hpp"
+
+#include <fmt/format.h>
+
+#include <filesystem>
+
+#include "new_cell.hpp"
+
+namespace fs = std::filesystem;
+
+namespace cellmap::runner {
+
+engine::RunRequest replay_request(const ReplayArgs& a) {
+  fs::path recording = a.recording;
+  // A sim.cell output folder holds its recording one level down.
+  if (!fs::exists(recording / "Depth Long Throw_lut.bin") && fs::exists(recording / "recording" / "Depth Long Throw_lut.bin"))
+    recording /= "recording";
+  engine::RunRequest req;
+  req.graph = shipped_graphs_dir() / "hl2ss" / (a.mesh.empty() ? "replay.yaml" : "replay_mesh.yaml");
+  req.sets = {{"recording", fs::absolute(recording).string()},
+              {"port", std::to_string(a.port)},
+              {"mesh_port", std::to_string(a.mesh_port)},
+              {"rate", fmt::format("{}", a.rate)},
+              {"loops", std::to_string(a.loops)},
+              {"linger", fmt::format("{}", a.linger)},
+              {"faults", a.faults.empty() ? "none" : fmt::format("{}", fmt::join(a.faults, ","))}};
+  if (!a.mesh.empty()) req.sets.emplace_back("mesh", fs::absolute(a.mesh).string());
+  return req;
+}
+
+}  // namespace cellmap::runner
