@@ -12,6 +12,7 @@ cellmap_add_plugin(hl2ss
     src/recording_writer.cpp
     src/capture.cpp
     src/capture_node.cpp
+    src/surfaces_node.cpp
   LIBRARIES PNG::PNG Threads::Threads fmt::fmt)
 # Its headers hold the kit's types (the calibration).
 target_link_libraries(cellmap_hl2ss PUBLIC cellmap::kit)
