@@ -1,6 +1,10 @@
 # Framework-level graph fixtures, run through the real runner.
 cellmap_add_fixtures(framework.graphs ${CMAKE_CURRENT_SOURCE_DIR}/graphs)
 
+# The fixture checker refuses unknown keys, loose or unmeasured bounds, drifted figures (docs/fixtures.md).
+add_test(NAME framework.fixture_checker
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fixture_checker/check_refusals.sh $<TARGET_FILE:cellmap>)
+
 # A third-party plugin built against the installed SDK, run by the installed runner; with PCL (which the tests
 # need anyway) also the example plugin that wraps a PCL filter through the optional cellmap/pcl.hpp.
 find_package(PCL 1.13 QUIET COMPONENTS common filters)
@@ -18,6 +22,9 @@ get_target_property(cellmap_eigen_include Eigen3::Eigen INTERFACE_INCLUDE_DIRECT
 add_test(NAME sdk.registry_asserts
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sdk/registry_asserts.sh ${CMAKE_CXX_COMPILER}
     ${PROJECT_SOURCE_DIR}/framework/sdk/include -I${cellmap_eigen_include} -DSPDLOG_FMT_EXTERNAL)
+
+# The command line: an unknown command is named, with or without --help after it.
+add_test(NAME cli.unknown_command COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/unknown_command.sh $<TARGET_FILE:cellmap>)
 
 # The demo's graphs end to end, and their files opened by OctoMap's and PCL's own tools.
 add_test(NAME demo.outputs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/demo/demo_outputs.sh $<TARGET_FILE:cellmap> ${PROJECT_SOURCE_DIR})
