@@ -115,6 +115,13 @@ CaptureStats capture(const CaptureOptions& o) {
     }
     delay = std::min(delay * 2, kBackoffMax);
   }
+  if (st.frames == 0) {
+    // A folder of a calibration and no frame is not a recording: it was empty or absent before, so it goes.
+    std::filesystem::remove_all(o.folder);
+    if (st.cancelled) throw Cancelled();
+    throw Error(fmt::format("{}: no frame recorded ({} corrupt, {} with an invalid pose; {}): nothing written",
+                            o.at.name(), st.corrupt, st.invalid_pose, st.ended));
+  }
   return st;
 }
 

@@ -29,7 +29,8 @@ struct CaptureStats {
 
 // Fetches and checks the calibration first: one that does not fit (size, scale, extrinsics) throws Error before
 // any frame is read or any file written. Then records until `frames`, the stream ends (no frame for
-// `reconnect_for`) or `cancelled`; every frame recorded stays on disk whatever ends it.
+// `reconnect_for`) or `cancelled`; every frame recorded stays on disk whatever ends it. A capture that records no
+// frame removes the folder it made and throws Error (or Cancelled).
 CaptureStats capture(const CaptureOptions& o);
 
 }  // namespace cellmap::hl2ss

@@ -2,6 +2,8 @@
 // lingers 0.3 s, reads time out after at most 2 s, and a test's server is stopped when the test ends.
 #include <gtest/gtest.h>
 
+#include <fmt/format.h>
+
 #include <fstream>
 #include <thread>
 
@@ -181,6 +183,18 @@ TEST(Loopback, NothingRecordedIsLostWhenTheCaptureStops) {
   std::size_t files = 0;
   for (const auto& e : fs::directory_iterator(folder / "Depth Long Throw")) files += e.path().extension() == ".pgm";
   EXPECT_EQ(files, 2 * st.frames);
+}
+
+TEST(Loopback, ACaptureWithoutAFrameLeavesNothing) {
+  std::string every;
+  for (std::size_t i = 0; i < kFrames; ++i) every += (i ? "," : "") + fmt::format("invalid_pose@{}", i);
+  Running server(every);
+  const auto at = server.frames();
+  const auto folder = fresh_dir("no-frame");
+  EXPECT_EQ(error_of([&] { capture(capture_options(at, folder)); }),
+            at.name() + ": no frame recorded (0 corrupt, 10 with an invalid pose; no frame for 0.8 s: the stream "
+                        "ended): nothing written");
+  EXPECT_FALSE(fs::exists(folder));
 }
 
 TEST(Loopback, NoServerEndsTheCaptureWithOneLine) {
