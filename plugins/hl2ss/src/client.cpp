@@ -84,11 +84,15 @@ std::shared_ptr<TriangleMesh> fetch_surfaces(const Endpoint& at, const Volume& v
     unsigned char head[kMeshHeaderBytes];
     s.recv_exact(head, sizeof head, at.timeout);
     Reader r(head, sizeof head, what);
-    SurfaceMesh m = read_mesh_header(r);
+    std::array<std::uint32_t, 3> blobs{};
+    SurfaceMesh m = read_mesh_header(r, blobs);
     m.vertex_format = kSnorm16x4, m.index_format = kUint32, m.normal_format = kSnorm8x4;
-    if (m.vertices.size() > kMaxBlob || m.indices.size() > kMaxBlob || m.normals.size() > kMaxBlob)
-      throw Error(fmt::format("{}: surface {} has blobs of {}, {}, {} bytes", what, m.index, m.vertices.size(),
-                              m.indices.size(), m.normals.size()));
+    if (blobs[0] > kMaxBlob || blobs[1] > kMaxBlob || blobs[2] > kMaxBlob)
+      throw Error(fmt::format("{}: surface {} has blobs of {}, {}, {} bytes", what, m.index, blobs[0], blobs[1],
+                              blobs[2]));
+    m.vertices.resize(blobs[0]);
+    m.indices.resize(blobs[1]);
+    m.normals.resize(blobs[2]);
     s.recv_exact(m.vertices.data(), m.vertices.size(), at.timeout);
     s.recv_exact(m.indices.data(), m.indices.size(), at.timeout);
     s.recv_exact(m.normals.data(), m.normals.size(), at.timeout);

@@ -128,13 +128,11 @@ void write_mesh_header(Writer& w, const SurfaceMesh& s) {
   for (float b : s.bounds) w.f32(b);
 }
 
-SurfaceMesh read_mesh_header(Reader& r) {
+SurfaceMesh read_mesh_header(Reader& r, std::array<std::uint32_t, 3>& blob_bytes) {
   SurfaceMesh s;
   s.index = r.u32();
   s.status = r.u32();
-  s.vertices.resize(r.u32());
-  s.indices.resize(r.u32());
-  s.normals.resize(r.u32());
+  for (auto& b : blob_bytes) b = r.u32();
   for (int k = 0; k < 3; ++k) s.scale[k] = r.f32();
   for (int k = 0; k < 16; ++k) s.pose_stored(k / 4, k % 4) = r.f32();
   for (float& b : s.bounds) b = r.f32();

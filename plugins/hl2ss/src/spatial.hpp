@@ -46,6 +46,8 @@ SurfaceMesh encode_surface(const TriangleMesh& world, std::uint32_t vertex_forma
 void decode_surface(const SurfaceMesh& s, const std::string& what, std::uint32_t group, TriangleMesh& out);
 
 void write_mesh_header(Writer& w, const SurfaceMesh& s);
-SurfaceMesh read_mesh_header(Reader& r);
+// The header alone: the blobs stay empty, their sizes (vertex, index, normal bytes) go to `blob_bytes`, for the
+// caller to check before it allocates anything.
+SurfaceMesh read_mesh_header(Reader& r, std::array<std::uint32_t, 3>& blob_bytes);
 
 }  // namespace cellmap::hl2ss

@@ -127,7 +127,10 @@ TEST(Spatial, SurfaceBlobsRoundTrip) {
     write_mesh_header(w, s);
     ASSERT_EQ(w.data().size(), kMeshHeaderBytes);
     Reader r(w.data().data(), w.data().size(), "header");
-    SurfaceMesh back = read_mesh_header(r);
+    std::array<std::uint32_t, 3> blobs{};
+    SurfaceMesh back = read_mesh_header(r, blobs);
+    EXPECT_EQ(blobs[0], s.vertices.size());
+    EXPECT_EQ(blobs[1], s.indices.size());
     back.vertex_format = vf, back.index_format = inf;
     back.vertices = s.vertices, back.indices = s.indices;
     TriangleMesh out;
