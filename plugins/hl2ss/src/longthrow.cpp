@@ -18,6 +18,15 @@ Bytes frames_request(std::uint8_t mode, std::uint8_t divisor, std::uint32_t png_
 
 void decode_payload(const unsigned char* p, std::size_t n, const std::string& what, Frame& out) {
   if (n < 8) throw Error(fmt::format("{}: payload of {} bytes has no sensor ticks", what, n));
+  // The size from IHDR (bytes 16-23, big-endian, after the signature and the chunk's length and type) before the
+  // decoder allocates for it: a garbled header must cost one skipped frame, not gigabytes.
+  if (n - 8 >= 24 && png_sig_cmp(p, 0, 8) == 0) {
+    const auto be32 = [p](std::size_t at) {
+      return (std::uint32_t{p[at]} << 24) | (std::uint32_t{p[at + 1]} << 16) | (std::uint32_t{p[at + 2]} << 8) | p[at + 3];
+    };
+    if (be32(16) != kWidth || be32(20) != kHeight)
+      throw Error(fmt::format("{}: image is {}x{}, expected {}x{}", what, be32(16), be32(20), kWidth, kHeight));
+  }
   std::vector<std::uint16_t> words;
   const auto size = kit::decode_png(p, n - 8, what, words, kit::PngPixels::bgra8_words);
   if (size.width != kWidth || size.height != kHeight)
