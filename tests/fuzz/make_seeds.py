@@ -96,3 +96,27 @@ put("pose_files", "groundtruth.txt", "# timestamp tx ty tz qx qy qz qw\n1.0 0 0 
 put("tum_list", "depth.txt", "# timestamp filename\n1.5 depth/1.5.png\n")
 put("seed", "matrix.yaml", "pose:\n  matrix: [[1, 0, 0, 0.5], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]\n")
 put("seed", "quaternion.json", '{"position": {"x": 1, "y": 2, "z": 0}, "orientation": {"x": 0, "y": 0, "z": 0, "w": 1}}\n')
+
+
+# hl2ss_stream: the first byte picks the message. A long-throw payload: a 320x288 8-bit RGBA PNG (its bytes the
+# depth and brightness words) and 8 bytes of sensor ticks; a calibration reply cut short (the whole one is 1.4 MB,
+# past the fuzzer's max_len); a mesh header of one triangle: SNORM16 positions, 32-bit indices, SNORM8 normals.
+def chunk(kind, data):
+    return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data) & 0xffffffff)
+
+
+def rgba_png(w, h, rows):
+    return (b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", w, h, 8, 6, 0, 0, 0)) +
+            chunk(b"IDAT", zlib.compress(b"".join(b"\0" + r for r in rows))) + chunk(b"IEND", b""))
+
+
+words = [struct.pack("<H", 1000 + (r % 7)) * 2 for r in range(288)]
+put("hl2ss_stream", "payload.bin", b"\0" + rgba_png(320, 288, [w * 320 for w in words]) + struct.pack("<Q", 77))
+put("hl2ss_stream", "calibration.bin", b"\1" + struct.pack("<64f", *([0.1] * 64)))
+vertices = b"".join(struct.pack("<4h", x, y, z, 32767) for x, y, z in [(0, 0, 0), (32767, 0, 0), (0, 32767, 0)])
+indices = struct.pack("<3I", 0, 1, 2)
+normals = struct.pack("<12b", *([0, 0, 127, 0] * 3))
+identity = [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]
+header = (struct.pack("<5I", 0, 0, len(vertices), len(indices), len(normals)) + struct.pack("<3f", 2, 2, 2) +
+          struct.pack("<16f", *identity) + struct.pack("<10f", 0, 0, 0, 1, 1, 1, 0, 0, 0, 1))
+put("hl2ss_stream", "mesh.bin", b"\2" + header + vertices + indices + normals)
