@@ -4,7 +4,7 @@
 # 2 cores for the whole matrix; pick a subset with the variables below.
 #   corpus_bench.sh CELLMAP OUT
 #   ROBOTS="kr5 iiwa ..." (robots.txt ids; default all)  PLACES="floor table pedestal wall"
-#   PIPES="raw mesh frames"  TRIALS=10  FRAMES=30  MESH_ERRORS="0.01 0.02 0.03" (cycled over the cells)
+#   PIPES="raw mesh frames"  TRIALS=10  FRAMES=30  MESH_ERRORS="0.01 0.02 0.03" (cycled over the matrix's cells)
 # Per trial k the seed stands 20 cm off the true base in the direction 36k deg and 20 deg off in yaw, alternately
 # + and -. raw: cell_raw_depth.yaml (new-cell --recording); mesh: cell_mesh.yaml (new-cell --mesh); frames: the
 # mesh referenced with the recording's frames (cell_mesh_frames.yaml, frame_step 2: new-cell --mesh's cell.yaml
@@ -25,10 +25,13 @@ tsv=$out/trials.tsv
 
 metric() { node -e 'const m=require(process.argv[1]).metrics; const v=m[process.argv[2]]; console.log(v===undefined?"nan":v)' "$1" "$2"; }
 
-n=0
+all_places=(floor table pedestal wall)
 for robot in $robots; do
+  ri=$(grep -v '^#' "$corpus/robots.txt" | cut -d'|' -f1 | grep -nx "$robot" | cut -d: -f1)
   for place in $places; do
-    mesh_error=${mesh_errors[$((n % ${#mesh_errors[@]}))]}; n=$((n + 1))
+    # The cell's mesh error by its place in the whole matrix, so a subset or a resumed run gives it the same.
+    pi=0; for i in "${!all_places[@]}"; do [ "${all_places[$i]}" = "$place" ] && pi=$i; done
+    mesh_error=${mesh_errors[$(((ri * 4 + pi) % ${#mesh_errors[@]}))]}
     for k in $(seq 0 $((trials - 1))); do
       dx=$(awk -v k=$k 'BEGIN { printf "%.4f", 0.2 * cos(k * 36 * atan2(1, 1) / 45) }')
       dy=$(awk -v k=$k 'BEGIN { printf "%.4f", 0.2 * sin(k * 36 * atan2(1, 1) / 45) }')
