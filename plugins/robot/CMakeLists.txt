@@ -64,4 +64,8 @@ if(CELLMAP_BUILD_BENCHMARKS)
   target_compile_definitions(bench_robot_trials PRIVATE ${PCL_DEFINITIONS})
   target_link_libraries(bench_robot_trials PRIVATE cellmap_robot cellmap_sim cellmap_mapping pcl_common pcl_kdtree
     pcl_search pcl_registration)
+  # robot.clear_self's volume test on the UR5's and Panda's meshes, against the loop it replaced.
+  add_executable(bench_robot_volume bench/bench_volume.cpp test/synthetic_cell.cpp)
+  target_include_directories(bench_robot_volume PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/test)
+  target_link_libraries(bench_robot_volume PRIVATE cellmap_robot OpenMP::OpenMP_CXX)
 endif()

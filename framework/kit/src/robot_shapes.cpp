@@ -28,40 +28,60 @@ double point_triangle_distance(const Eigen::Vector3d& p, const Eigen::Vector3d& 
 
 InflatedShape::InflatedShape(const LinkShape& shape, const Eigen::Isometry3d& shape_in_base, double padding,
                              double scale)
-    : kind_(shape.kind), base_to_shape_(shape_in_base.inverse()), padding_(padding) {
+    : kind_(shape.kind), base_to_shape_(shape_in_base.inverse()) {
   switch (kind_) {
-    case LinkShape::Kind::Box: half_ = shape.size * scale / 2 + Eigen::Vector3d::Constant(padding); break;
-    case LinkShape::Kind::Cylinder:
-      half_ = Eigen::Vector3d(shape.size[0] * scale + padding, shape.size[1] * scale / 2 + padding, 0);
-      break;
-    case LinkShape::Kind::Sphere: half_ = Eigen::Vector3d(shape.size[0] * scale + padding, 0, 0); break;
+    case LinkShape::Kind::Box: unpadded_ = shape.size * scale / 2; break;
+    case LinkShape::Kind::Cylinder: unpadded_ = Eigen::Vector3d(shape.size[0] * scale, shape.size[1] * scale / 2, 0); break;
+    case LinkShape::Kind::Sphere: unpadded_ = Eigen::Vector3d(shape.size[0] * scale, 0, 0); break;
     case LinkShape::Kind::Mesh: {
       Eigen::Vector3d centre = Eigen::Vector3d::Zero();
       for (const auto& v : shape.mesh->vertices) centre += v.cast<double>();
       centre /= static_cast<double>(std::max<std::size_t>(1, shape.mesh->vertices.size()));
+      std::vector<Eigen::Vector3d> vertices;
+      vertices.reserve(shape.mesh->vertices.size());
       for (const auto& v : shape.mesh->vertices) {
-        vertices_.push_back(centre + (v.cast<double>() - centre) * scale);
-        box_.extend(vertices_.back());
+        vertices.push_back(centre + (v.cast<double>() - centre) * scale);
+        bounds_.extend(vertices.back());
       }
-      box_.min().array() -= padding;
-      box_.max().array() += padding;
-      triangles_ = &shape.mesh->triangles;
+      mesh_ = std::make_shared<TriangleBvh>(vertices, shape.mesh->triangles);
       break;
     }
   }
-  Eigen::Vector3d local = Eigen::Vector3d::Zero();
+  grow(padding);
+  // The bounding ball's centre does not move with the padding: the shape grows evenly about it.
+  const bool mesh_centre = kind_ == LinkShape::Kind::Mesh && !bounds_.isEmpty();
+  centre_ = shape_in_base * (mesh_centre ? Eigen::Vector3d(bounds_.center()) : Eigen::Vector3d::Zero());
+}
+
+void InflatedShape::grow(double padding) {
+  padding_ = padding;
   switch (kind_) {
-    case LinkShape::Kind::Box: radius_ = half_.norm(); break;
-    case LinkShape::Kind::Cylinder: radius_ = std::hypot(half_[0], half_[1]); break;
-    case LinkShape::Kind::Sphere: radius_ = half_[0]; break;
+    case LinkShape::Kind::Box:
+      half_ = unpadded_ + Eigen::Vector3d::Constant(padding);
+      radius_ = half_.norm();
+      break;
+    case LinkShape::Kind::Cylinder:
+      half_ = Eigen::Vector3d(unpadded_[0] + padding, unpadded_[1] + padding, 0);
+      radius_ = std::hypot(half_[0], half_[1]);
+      break;
+    case LinkShape::Kind::Sphere:
+      half_ = Eigen::Vector3d(unpadded_[0] + padding, 0, 0);
+      radius_ = half_[0];
+      break;
     case LinkShape::Kind::Mesh:
-      if (!box_.isEmpty()) {
-        local = box_.center();
-        radius_ = box_.diagonal().norm() / 2;
-      }
+      box_ = bounds_;
+      if (box_.isEmpty()) break;
+      box_.min().array() -= padding;
+      box_.max().array() += padding;
+      radius_ = box_.diagonal().norm() / 2;
       break;
   }
-  centre_ = shape_in_base * local;
+}
+
+InflatedShape InflatedShape::regrown(double padding) const {
+  InflatedShape out = *this;
+  out.grow(padding);
+  return out;
 }
 
 bool InflatedShape::contains(const Eigen::Vector3d& p_base) const {
@@ -77,18 +97,32 @@ bool InflatedShape::contains(const Eigen::Vector3d& p_base) const {
 
 bool InflatedShape::mesh_contains(const Eigen::Vector3d& p) const {
   // Generalised winding number: robust to the small holes and flipped faces real collision meshes have.
-  double solid = 0;
-  double nearest = std::numeric_limits<double>::infinity();
-  for (const auto& t : *triangles_) {
-    const Eigen::Vector3d a = vertices_[t[0]] - p, b = vertices_[t[1]] - p, c = vertices_[t[2]] - p;
-    const double la = a.norm(), lb = b.norm(), lc = c.norm();
-    const double num = a.dot(b.cross(c));
-    const double den = la * lb * lc + a.dot(b) * lc + b.dot(c) * la + c.dot(a) * lb;
-    solid += 2 * std::atan2(num, den);
-    if (padding_ > 0 && nearest > padding_)
-      nearest = std::min(nearest, point_triangle_distance(p, vertices_[t[0]], vertices_[t[1]], vertices_[t[2]]));
+  return (padding_ > 0 && mesh_->within(p, padding_)) || mesh_->winding_inside(p);
+}
+
+InflatedShape::Ball InflatedShape::ball(const Eigen::Vector3d& centre_base, double radius, BallMemo& memo) const {
+  if (kind_ != LinkShape::Kind::Mesh) return Ball::Unsure;
+  const Eigen::Vector3d c = base_to_shape_ * centre_base;
+  if (box_.isEmpty() || box_.exteriorDistance(c) > radius) return Ball::Outside;
+  for (int i = 0; i < memo.size; ++i) {
+    const auto& e = memo.seen[i];
+    const double g = (c - e.q).norm();
+    if (e.exact && e.d + g + radius <= padding_) return Ball::Inside;
+    // The path q -> c and the ball stay more than padding from the mesh: no triangle crossed, the same side.
+    if (e.d - g - radius > padding_ && e.side != 0) return e.side > 0 ? Ball::Inside : Ball::Outside;
   }
-  return std::abs(solid) / (4 * M_PI) > 0.5 || nearest <= padding_;
+  // Beyond this the distance only serves later balls' memos: a bounded search prunes most of the tree.
+  const double bound = padding_ + 3 * radius;
+  const double d = mesh_->distance(c, bound);  // `bound` when none is that near: then a lower bound
+  auto& slot = memo.seen[memo.next];
+  slot = {c, d, 0, d < bound};
+  memo.next = (memo.next + 1) % static_cast<int>(memo.seen.size());
+  memo.size = std::max(memo.size, memo.next == 0 ? static_cast<int>(memo.seen.size()) : memo.next);
+  if (d + radius <= padding_) return Ball::Inside;
+  // An open mesh's winding number moves off the surface too (near its holes): its samples decide.
+  if (d - radius <= padding_ || !mesh_->closed()) return Ball::Unsure;
+  slot.side = mesh_->winding_inside(c) ? 1 : -1;
+  return slot.side > 0 ? Ball::Inside : Ball::Outside;
 }
 
 std::vector<InflatedShape> inflate_robot(const RobotModel& robot, double padding, double scale) {

@@ -33,9 +33,9 @@ void ClearSelfNode::run(Context& ctx) {
   if (!robot->base_frame.empty() && in->frame != robot->base_frame)
     throw Error("robot.clear_self: the map is in frame '" + in->frame + "', the robot in '" + robot->base_frame +
                 "': transform the map into the robot's base frame first");
-  ctx.metric("voxels_inside",
-             static_cast<std::int64_t>(kit::voxels_in_robot(*in->tree, *robot, padding_, samples_, false).size()));
-  const auto keys = kit::voxels_in_robot(*in->tree, *robot, padding_, samples_, true);
+  const auto found = kit::robot_voxels(*in->tree, *robot, padding_, samples_);
+  const auto& keys = found.conservative;
+  ctx.metric("voxels_inside", static_cast<std::int64_t>(found.meeting.size()));
   auto tree = std::make_shared<octomap::OcTree>(*in->tree);
   const float free_value = tree->getClampingThresMinLog();
   for (const auto& k : keys) tree->setNodeValue(k, free_value);

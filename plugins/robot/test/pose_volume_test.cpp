@@ -18,7 +18,7 @@ using cellmap::testing::TestContext;
 using kit::pose_from_quaternion;
 using kit::pose_from_rpy;
 using kit::read_pose_file;
-using kit::voxels_in_robot;
+using kit::robot_voxels;
 namespace fs = std::filesystem;
 
 Eigen::Isometry3d some_pose() {
@@ -76,7 +76,7 @@ TEST(ClearSelf, FreesEveryVoxelMeetingTheGrownRobotAndNoFarOne) {
   const auto robot = cube_robot();
   // Unpadded, a voxel meets the closed cube when it touches it: the 6 x 6 table voxels under its 10 cm
   // footprint (their top faces are its underside) and the wall voxels at x 0.01, 0.03, 0.05 (its face at 0.05).
-  const auto inside0 = voxels_in_robot(*tree, *robot, 0.0, 5, false);
+  const auto inside0 = robot_voxels(*tree, *robot, 0.0, 5).meeting;
   EXPECT_EQ(inside0.size(), 39u);
 
   TestContext ctx;
@@ -88,7 +88,7 @@ TEST(ClearSelf, FreesEveryVoxelMeetingTheGrownRobotAndNoFarOne) {
   node->run(ctx);
   const auto out = ctx.out<OccupancyMap>("occupancy");
   ASSERT_TRUE(out && out->tree);
-  EXPECT_EQ(voxels_in_robot(*out->tree, *robot, 0.03, 8, false).size(), 0u);
+  EXPECT_EQ(robot_voxels(*out->tree, *robot, 0.03, 8).meeting.size(), 0u);
   EXPECT_GT(std::get<std::int64_t>(ctx.metrics.at("voxels_cleared")), 0);
   // Far voxels stay: a table voxel 0.2 m from the cube and the wall's end.
   auto occupied = [&](double x, double y, double z) {
