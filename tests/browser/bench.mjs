@@ -1,12 +1,13 @@
 // Benchmark, not a test: (1) load time of the editor with a 2M-point map and 50k voxels (synthetic buffers
 // handed to the real page by request interception), (2) edit-to-screen latency of a voxel edit on the demo cell
-// through the real server. Prints medians. Usage: CELLMAP_TEST_CELL=DIR node bench.mjs [RUNS] [edit] (edit: the
-// edit latency only)
+// through the real server, (3) the demo cell's first load and frames per second while the camera orbits, at
+// 1280x800. Prints medians. Usage: CELLMAP_TEST_CELL=DIR node bench.mjs [RUNS] [edit|orbit] (edit: the edit
+// latency only; orbit: the first load and the orbit only)
 import http from 'node:http';
 import { browser, serve, workspace } from './harness.mjs';
 
 const runs = Number(process.argv[2] || 3);
-const editOnly = process.argv[3] === 'edit';
+const only = process.argv[3] || '';
 const median = (a) => [...a].sort((x, y) => x - y)[Math.floor(a.length / 2)];
 const frame = (page) => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
 
@@ -43,12 +44,24 @@ function front(origin, state, data) {
   return new Promise((ok) => server.listen(0, '127.0.0.1', () => ok({ server, url: `http://127.0.0.1:${server.address().port}/` })));
 }
 
+// A new page on `url`, from the request to its first frame on screen.
+async function loaded(browser, url, [width, height] = [1200, 760]) {
+  const page = await browser.newPage();
+  await page.setViewport({ width, height });
+  const t0 = Date.now();
+  await page.goto(url, { timeout: 300000 });
+  await page.waitForFunction('window.cellmap && window.cellmap.ready', { timeout: 300000 });
+  await frame(page);
+  return { page, ms: Date.now() - t0 };
+}
+
 const ws = workspace();
 const srv = await serve(ws);
 const b = await browser();
 try {
-  if (!editOnly) await loadTime();
-  await editLatency();
+  if (!only) await loadTime();
+  if (!only || only === 'edit') await editLatency();
+  if (!only || only === 'orbit') await orbit();
 } finally {
   await b.close();
   srv.stop();
@@ -63,13 +76,8 @@ async function loadTime() {
   const fr = await front(srv.origin, state, data);
   const loads = [];
   for (let r = 0; r < runs; ++r) {
-    const page = await b.newPage();
-    await page.setViewport({ width: 1200, height: 760 });
-    const t0 = Date.now();
-    await page.goto(fr.url, { timeout: 300000 });
-    await page.waitForFunction('window.cellmap && window.cellmap.ready', { timeout: 300000 });
-    await frame(page);
-    loads.push(Date.now() - t0);
+    const { page, ms } = await loaded(b, fr.url);
+    loads.push(ms);
     await page.close();
   }
   fr.server.close();
@@ -77,10 +85,7 @@ async function loadTime() {
 }
 
 async function editLatency() {
-  const page = await b.newPage();
-  await page.setViewport({ width: 1200, height: 760 });
-  await page.goto(srv.url, { timeout: 300000 });
-  await page.waitForFunction('window.cellmap && window.cellmap.ready', { timeout: 300000 });
+  const { page } = await loaded(b, srv.url);
   const lat = [], server = [], reply = [], load = [];
   for (let r = 0; r < runs; ++r) {
     const t = await page.evaluate(async (r) => {
@@ -110,4 +115,50 @@ async function editLatency() {
   console.log(`voxel edit to screen on the demo cell: median ${median(lat).toFixed(0)} ms (graph re-run ${median(server).toFixed(0)} ms, ` +
     `save request to reply ${median(reply).toFixed(0)} ms, page update ${median(load).toFixed(0)} ms; ` +
     `one frame ${median(draw).toFixed(0)} ms) of ${runs}`);
+}
+
+// The demo cell's page at 1280x800 from the request to its first frame; then the camera dragged round (left
+// button, a move every 16 ms for 4 s, as a hand does) while the page draws what it can: frames drawn per second
+// of the drag. And one frame of each kind timed to the end of its drawing (readPixels waits for it): still (the
+// whole picture) and moving (what is drawn while the camera moves).
+async function orbit() {
+  const big = await browser([1280, 800]);
+  try {
+    const loads = [], fps = [], still = [], moving = [];
+    for (let r = 0; r < runs; ++r) {
+      const { page, ms } = await loaded(big, srv.url, [1280, 800]);
+      loads.push(ms);
+      const c = await page.$eval('#viewport canvas', (el) => { const r = el.getBoundingClientRect(); return { x: r.left + r.width / 2, y: r.top + r.height / 2 }; });
+      await page.mouse.move(c.x, c.y);
+      await page.mouse.down();
+      const f0 = await page.evaluate(() => window.cellmap.app.view.frames), s0 = Date.now();
+      for (let i = 1; Date.now() - s0 < 4000; ++i) {
+        await page.mouse.move(c.x + 250 * Math.sin(i / 40), c.y + 60 * Math.sin(i / 25));
+        await new Promise((ok) => setTimeout(ok, 16));
+      }
+      const f1 = await page.evaluate(() => { const gl = window.cellmap.app.view.renderer.getContext(); gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array(4)); return window.cellmap.app.view.frames; });
+      fps.push((f1 - f0) / ((Date.now() - s0) / 1000));
+      await page.mouse.up();
+      for (const [list, on] of [[moving, true], [still, false]])
+        list.push(await page.evaluate((on) => {
+          const v = window.cellmap.app.view, gl = v.renderer.getContext();
+          v.applyMoving(on);
+          const t = [];
+          for (let k = 0; k < 5; ++k) {
+            v.camera.position.applyAxisAngle(v.camera.up, 0.01);  // a new pose each time: nothing drawn before
+            v.controls.update();
+            const t0 = performance.now();
+            v.render();
+            gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array(4));
+            t.push(performance.now() - t0);
+          }
+          return t.sort((a, b) => a - b)[2];
+        }, on));
+      await page.close();
+    }
+    console.log(`demo cell at 1280x800: first load median ${median(loads)} ms (${loads.join(', ')}); orbiting ${median(fps).toFixed(1)} frames/s ` +
+      `(${fps.map((f) => f.toFixed(1)).join(', ')}); one frame moving ${median(moving).toFixed(0)} ms, still ${median(still).toFixed(0)} ms; of ${runs}`);
+  } finally {
+    await big.close();
+  }
 }

@@ -3,6 +3,7 @@
 import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
+import os from 'node:os';
 import path from 'node:path';
 import { browser, coverage, occupiedAt, occupiedLeaves, open, pixels, serve, workspace } from './harness.mjs';
 
@@ -14,6 +15,20 @@ const warm = (d) => {
   return false;
 };
 
+// The registered robot's magenta, solid or faint over whatever is behind it; not the seed's cyan, the voxels'
+// orange, the map's blue-grey or the zones.
+const robotish = (d) => {
+  for (let i = 0; i < d.length; i += 4) if (d[i] > 100 && d[i + 2] > d[i + 1] + 30 && d[i] > d[i + 1] + 40) return true;
+  return false;
+};
+
+// Whether the cuboid on the table (x 0.5, y 0.25, z 0.75-1.05) shows voxel-coloured in a fresh frame.
+async function cuboidInView(page, r = 3) {
+  await page.evaluate(() => window.cellmap.app.view.render());
+  const at = await page.evaluate(() => window.cellmap.project(0.5, 0.25, 0.9));
+  return warm(await pixels(page, at.x, at.y, r));
+}
+
 let ws, srv, b, ed, initial;
 
 before(async () => {
@@ -22,6 +37,8 @@ before(async () => {
   b = await browser();
   ed = await open(b, srv.url);
   initial = {
+    edits: fs.readFileSync(ws.edits, 'utf8'),
+    zonesText: fs.readFileSync(ws.zones, 'utf8'),
     scene: fs.readFileSync(path.join(ws.out, 'zones.scene'), 'utf8'),
     zones: await ed.page.evaluate(() => window.cellmap.app.state.files.zones.doc),
   };
@@ -32,14 +49,24 @@ after(async () => {
   srv?.stop();
 });
 
-// A page in a background tab gets no animation frames, which puppeteer's clicks and waits need.
-async function save(page) {
+// A page in a background tab gets no animation frames, which puppeteer's clicks and waits need. Every text the
+// banner shows meanwhile is kept: a save of this page's own never says another page saved.
+async function save(page, ms = 60000) {
   await page.bringToFront();
-  await page.evaluate(() => { window.cellmap.app.lastSave = null; });
+  await page.evaluate(() => {
+    window.cellmap.app.lastSave = null;
+    window.banners = [];
+    const el = document.getElementById('banner');
+    window.bannerWatch?.disconnect();
+    window.bannerWatch = new MutationObserver(() => window.banners.push(el.textContent));
+    window.bannerWatch.observe(el, { childList: true, characterData: true, subtree: true });
+  });
   await page.click('#save');
-  await until(page, () => window.cellmap.app.lastSave);
-  return page.evaluate(() => window.cellmap.app.lastSave);
+  await until(page, () => window.cellmap.app.lastSave, ms);
+  await page.evaluate(() => new Promise((ok) => setTimeout(ok, 300)));  // a pushed state arrives around the reply
+  return page.evaluate(() => ({ ...window.cellmap.app.lastSave, banners: window.banners }));
 }
+const ownSave = (r) => assert.ok(!r.banners.some((t) => /another page/.test(t)), `the page's own save said: ${r.banners.join(' | ')}`);
 
 test('1: the page loads without a console error and shows the voxels where the cuboid is', async () => {
   const { page, errors } = ed;
@@ -60,6 +87,33 @@ test('1: the page loads without a console error and shows the voxels where the c
   assert.ok(bar.scroll <= bar.width, `the toolbar is ${bar.scroll} px wide in ${bar.width} px`);
 });
 
+test('22: the picture in docs/editor.md: the robot over the voxels', async () => {
+  // CELLMAP_EDITOR_PNG=docs/editor.png writes the repository's picture.
+  const out = process.env.CELLMAP_EDITOR_PNG || path.join(os.tmpdir(), 'cellmap-editor.png');
+  const { page } = ed;
+  await page.bringToFront();
+  await page.setViewport({ width: 1400, height: 820 });
+  await page.click('.zone-item[data-zone=operator_station]');
+  const camera = await page.evaluate(() => {
+    const v = window.cellmap.app.view, was = { position: v.camera.position.toArray(), target: v.controls.target.toArray() };
+    v.camera.position.set(2.6, -2.3, 2.1);
+    v.controls.target.set(0.45, 0.05, 0.55);
+    v.controls.update();
+    v.render();
+    return was;
+  });
+  await page.screenshot({ path: out });
+  assert.ok(fs.statSync(out).size > 50000);
+  await page.evaluate(({ position, target }) => {
+    const app = window.cellmap.app;
+    app.selectZone(null);
+    app.view.camera.position.set(...position);
+    app.view.controls.target.set(...target);
+    app.view.controls.update();
+  }, camera);
+  await page.setViewport({ width: 1200, height: 760 });
+});
+
 const cellCentre = [0.325, -0.475, 0.925];  // a free 5 cm cell beside the table, at table height
 
 test('2: a voxel added by clicking a free cell is in the saved edits file and occupied in the new workspace.bt', async () => {
@@ -73,7 +127,9 @@ test('2: a voxel added by clicking a free cell is in the saved edits file and oc
   assert.deepEqual(edits[edits.length - 1], { op: 'add', at: cellCentre });
   const r = await save(page);
   assert.equal(r.status, 200, r.error);
-  assert.match(fs.readFileSync(ws.edits, 'utf8'), /\{op: add, at: \[0\.325, -0\.475, 0\.925\]\}/);
+  ownSave(r);
+  // The file keeps the user's comments and lines: the new edit is one line after the last one.
+  assert.equal(fs.readFileSync(ws.edits, 'utf8'), initial.edits + '  - {op: add, at: [0.325, -0.475, 0.925]}\n');
   assert.ok(occupiedAt(await occupiedLeaves(path.join(ws.out, 'workspace.bt')), cellCentre), 'not occupied after the re-run');
   // The frame after the save redrew only the screen around the voxels it changed, and it is what a whole frame
   // of the new state shows.
@@ -105,6 +161,12 @@ test('3: a zone moved in the panel is saved to the zone file, and the re-run wri
   await page.$eval('#zone-px', (el) => { el.value = '-1.1'; el.dispatchEvent(new Event('change')); });
   const r = await save(page);
   assert.equal(r.status, 200, r.error);
+  ownSave(r);
+  // Only the walkway's entry is rewritten (one line in place of its five); the rest of the file, comments too,
+  // is as it was.
+  const walkway = initial.zonesText.match(/  - name: walkway\n(    .*\n)*/)[0];
+  assert.equal(fs.readFileSync(ws.zones, 'utf8'), initial.zonesText.replace(walkway,
+    '  - {name: walkway, kind: keep_out, shape: box, position: [-1.1, -1.3, 1], size: [1.2, 0.6, 2]}\n'));
   assert.match(fs.readFileSync(ws.zones, 'utf8'), /name: walkway, kind: keep_out, shape: box, position: \[-1\.1, -1\.3, 1(\.0)?\]/);
   assert.match(fs.readFileSync(path.join(ws.out, 'zones.yaml'), 'utf8'), /"walkway"[\s\S]*?position: \[-1\.1, -1\.3, 1\]/);
   assert.match(fs.readFileSync(path.join(ws.out, 'zones.scene'), 'utf8'), /\* walkway\n-1\.1 -1\.3 1\n/);
@@ -123,6 +185,159 @@ test('4: undo, then a second save, restores the zone file and zones.scene', asyn
   assert.equal(fs.readFileSync(path.join(ws.out, 'zones.scene'), 'utf8'), initial.scene);
   // The voxel added in test 2 is still in the edits file: undo went back one step only.
   assert.match(fs.readFileSync(ws.edits, 'utf8'), /0\.325, -0\.475, 0\.925/);
+});
+
+test('11: a save the server does not answer ends with a message, Save usable again and the change kept', async () => {
+  const { page } = ed;
+  await page.bringToFront();
+  await page.setRequestInterception(true);
+  const gone = (req) => (req.url().endsWith('/api/save') ? req.abort('connectionrefused') : req.continue());
+  page.on('request', gone);
+  try {
+    await page.evaluate(() => window.cellmap.app.addEdit({ op: 'add', at: [0.475, -0.575, 0.925] }));
+    const r = await save(page, 15000);
+    assert.equal(r.status, 0);
+    const after = await page.evaluate(() => ({ banner: document.getElementById('banner').textContent, disabled: document.getElementById('save').disabled,
+      dirty: window.cellmap.app.dirty() }));
+    assert.match(after.banner, /did not answer/);
+    assert.deepEqual([after.disabled, after.dirty], [false, true]);
+  } finally {
+    page.off('request', gone);
+    await page.setRequestInterception(false);
+    await page.evaluate(() => { window.cellmap.app.undo(); document.getElementById('banner').hidden = true; });
+  }
+});
+
+test('12: a zone renamed in the panel stays selected', async () => {
+  const { page } = ed;
+  await page.$eval('.zone-item[data-zone=walkway]', (el) => el.click());
+  await page.$eval('#zone-name', (el) => { el.value = 'walkway_2'; el.dispatchEvent(new Event('change')); });
+  try {
+    assert.equal(await page.evaluate(() => window.cellmap.app.selected), 'walkway_2');
+    assert.equal(await page.$eval('#zone-name', (el) => el.value), 'walkway_2');
+  } finally {
+    await page.evaluate(() => { window.cellmap.app.undo(); window.cellmap.app.selectZone(null); });
+  }
+});
+
+test('23: a zone size of 0 or below is refused, not clamped', async () => {
+  const { page } = ed;
+  const size = await page.evaluate(() => window.cellmap.app.zone('walkway').size);
+  await page.$eval('.zone-item[data-zone=walkway]', (el) => el.click());
+  for (const bad of ['-0.3', '0']) {
+    await page.$eval('#zone-sx', (el, v) => { el.value = v; el.dispatchEvent(new Event('change')); }, bad);
+    assert.deepEqual(await page.evaluate(() => window.cellmap.app.zone('walkway').size), size);
+    assert.equal(await page.$eval('#zone-sx', (el) => Number(el.value)), size[0]);
+    assert.match(await page.$eval('#readout', (el) => el.textContent), /size x must be a number above 0/);
+  }
+  assert.equal(await page.evaluate(() => window.cellmap.app.dirty()), false);
+  await page.evaluate(() => window.cellmap.app.selectZone(null));
+});
+
+test('13: keys still choose tools after a click on a layer checkbox', async () => {
+  const { page } = ed;
+  await page.click('#show-padding');
+  await page.click('#show-padding');
+  await page.keyboard.press('m');
+  assert.equal(await page.evaluate(() => window.cellmap.app.tools.tool), 'measure');
+  await page.keyboard.press('o');
+  assert.equal(await page.evaluate(() => window.cellmap.app.tools.tool), 'orbit');
+});
+
+test('14: a number field shows the whole of a value like 0.009 or -0.125', async () => {
+  const { page } = ed;
+  const was = await page.$eval('#plane-z', (el) => el.value);
+  for (const v of ['0.009', '-0.125', '1.275']) {
+    const fits = await page.$eval('#plane-z', (el, v) => { el.value = v; return el.scrollWidth <= el.clientWidth; }, v);
+    assert.ok(fits, `the z field cuts ${v} short`);
+  }
+  await page.$eval('#plane-z', (el, v) => { el.value = v; }, was);
+});
+
+test('15: "− Voxel" with the padding shown removes the voxel under it, through its padding', async () => {
+  const { page } = ed;
+  // A voxel of the map whose padding is what a click on it meets first.
+  const hit = await page.evaluate(() => {
+    const app = window.cellmap.app, rows = app.layers.voxelData, leaf = app.leaf();
+    const r = document.querySelector('#viewport canvas').getBoundingClientRect();
+    for (let i = 0; i < rows.length; i += 5) {
+      if (rows[i + 3] < leaf * 0.99) continue;
+      const p = window.cellmap.project(rows[i], rows[i + 1], rows[i + 2]);
+      if (p.x < r.left + 5 || p.x > r.right - 5 || p.y < r.top + 5 || p.y > r.bottom - 5) continue;
+      const hits = app.view.ray({ clientX: p.x, clientY: p.y }).intersectObject(app.layers.voxels, false);
+      if (hits.length && app.layers.voxelSize(hits[0]) < leaf * 0.99 && hits.some((h) => app.layers.voxelSize(h) >= leaf * 0.99)) return { px: p };
+    }
+    return null;
+  });
+  assert.ok(hit, 'no padded voxel on screen');
+  await page.click('[data-tool=remove]');
+  const before = await page.evaluate(() => window.cellmap.app.model.edits.edits.length);
+  await page.mouse.click(hit.px.x, hit.px.y);
+  const edits = await page.evaluate(() => window.cellmap.app.model.edits.edits);
+  assert.equal(edits.length, before + 1, 'no edit: ' + await page.$eval('#readout', (el) => el.textContent).catch(() => ''));
+  assert.equal(edits[edits.length - 1].op, 'remove');
+  await page.evaluate(() => window.cellmap.app.undo());
+  await page.click('[data-tool=orbit]');
+});
+
+test('16: the legend lists what this map has, and the robot has a colour of its own', async () => {
+  const { page } = ed;
+  const legend = await page.$eval('#legend', (el) => el.textContent);
+  assert.doesNotMatch(legend, /free space|unknown space/);
+  assert.match(legend, /robot, registered/);
+  const colours = await page.$$eval('#legend .swatch', (els) => els.map((e) => getComputedStyle(e).backgroundColor));
+  assert.equal(new Set(colours).size, colours.length, `two legend rows share a colour: ${colours}`);
+  const { robot, unknown } = await page.evaluate(async () => {
+    const m = await import('/js/layers.js');
+    return { robot: m.ROBOT_COLOR ?? 0xb98cff, unknown: m.SPACE_COLORS.unknown };
+  });
+  const rgb = (c) => [c >> 16, (c >> 8) & 255, c & 255];
+  const dist = Math.hypot(...rgb(robot).map((v, k) => v - rgb(unknown)[k]));
+  assert.ok(dist > 120, `the robot's colour is ${dist.toFixed(0)} from unknown space's`);
+});
+
+test('17: the registered robot shows over the voxels, told apart from the seed, with its doubt beside it', async () => {
+  const { page } = ed;
+  await page.bringToFront();
+  const seen = await page.evaluate(async () => {
+    const app = window.cellmap.app;
+    app.view.render();
+    const a = new Float32Array(await (await fetch(app.state.buffers.robot.url)).arrayBuffer());
+    const r = document.querySelector('#viewport canvas').getBoundingClientRect(), pts = [];
+    for (let i = 0; i < a.length; i += 3 * Math.max(1, Math.floor(a.length / 3 / 200))) {
+      const p = window.cellmap.project(a[i], a[i + 1], a[i + 2]);
+      if (p.x > r.left + 2 && p.x < r.right - 2 && p.y > r.top + 2 && p.y < r.bottom - 2) pts.push(p);
+    }
+    return pts;
+  });
+  assert.ok(seen.length > 100, `only ${seen.length} robot points in view`);
+  let shown = 0;
+  for (const p of seen) if (robotish(await pixels(page, p.x, p.y, 1))) ++shown;
+  assert.ok(shown >= seen.length * 0.8, `the robot shows at ${shown} of ${seen.length} of its points`);
+  const labels = await page.$$eval('#viewport .label', (ls) => ls.filter((l) => !l.hidden).map((l) => ({ text: l.textContent, ...l.getBoundingClientRect().toJSON() })));
+  const robot = labels.find((l) => /robot, registered/.test(l.text)), seed = labels.find((l) => /^seed/.test(l.text));
+  assert.ok(robot && seed, `labels: ${JSON.stringify(labels)}`);
+  assert.match(robot.text, /σ \d+\.\d mm, \d+\.\d\d°/);
+  assert.ok(Math.hypot(robot.x - seed.x, robot.y - seed.y) > 10, 'the robot and seed labels are in one place');
+});
+
+test('18: measuring gives distance, angle and heights above the floor; another tool clears it', async () => {
+  const { page } = ed;
+  await page.click('[data-tool=measure]');
+  await page.click('#show-voxels');  // the map's floor and the work plane, not the voxels
+  const was = await page.$eval('#plane-z', (el) => { const v = el.value; el.value = '0'; return v; });
+  for (const p of [[0.1, -0.9, 0], [0.6, -0.9, 0]]) {
+    const at = await page.evaluate((p) => window.cellmap.project(...p), p);
+    await page.mouse.click(at.x, at.y);
+  }
+  await page.click('#show-voxels');
+  await page.$eval('#plane-z', (el, v) => { el.value = v; }, was);
+  const text = await page.$eval('#readout', (el) => el.textContent);
+  assert.match(text, /distance 0\.\d{3} m/);
+  assert.match(text, /angle \d+\.\d° above the horizontal/);
+  assert.match(text, /heights above the floor -?0\.0\d\d and -?0\.0\d\d m/);
+  await page.click('[data-tool=orbit]');
+  assert.equal(await page.$eval('#readout', (el) => (el.hidden ? '' : el.textContent)), '');
 });
 
 test('6: a save from a stale page is refused (409), loses no edit, and the stale page reloads', async () => {
@@ -177,6 +392,7 @@ test('5: on a non-loopback host a write without the token is refused (403) and w
     assert.equal(fs.readFileSync(ws2.edits, 'utf8'), before);
     const big = await fetch(s2.origin + '/api/save', { method: 'POST', headers: { ...headers, 'X-Cellmap-Token': s2.token }, body: 'x'.repeat(5 << 20) });
     assert.equal(big.status, 413);
+    assert.match((await big.json()).error, /over 4 MiB/);  // the page can say why
     const ok = await fetch(s2.origin + '/api/save', { method: 'POST', headers: { ...headers, 'X-Cellmap-Token': s2.token }, body });
     assert.equal(ok.status, 200);
     const written = fs.readFileSync(ws2.edits, 'utf8');
@@ -185,6 +401,17 @@ test('5: on a non-loopback host a write without the token is refused (403) and w
   } finally {
     s2.stop();
   }
+});
+
+test('19: a save with a key the server does not know is 400 naming it, and changes nothing', async () => {
+  const state = await (await fetch(srv.origin + '/api/state')).json();
+  const before = fs.readFileSync(ws.edits, 'utf8');
+  const r = await fetch(srv.origin + '/api/save', { method: 'POST', headers: { 'Content-Type': 'application/json' },
+    body: JSON.stringify({ revision: state.revision, edit: { frame: 'base_link', edits: [] } }) });
+  assert.equal(r.status, 400);
+  assert.match((await r.json()).error, /unknown key 'edit'/);
+  assert.equal(fs.readFileSync(ws.edits, 'utf8'), before);
+  assert.equal((await (await fetch(srv.origin + '/api/state')).json()).revision, state.revision);
 });
 
 test('7: on loopback, a request naming another host (DNS rebinding) is 403, and a write that is not JSON is 415', async () => {
@@ -201,6 +428,10 @@ test('7: on loopback, a request naming another host (DNS rebinding) is 403, and 
   assert.equal(await send('POST', '/api/save', { Host: u.host, 'Content-Type': 'text/plain' }, '{"revision": 1}'), 415);
   assert.equal(await send('GET', '/api/state', { Host: u.host }), 200);
   assert.equal(fs.readFileSync(ws.edits, 'utf8'), before);
+  // A null byte cuts a file name short: /index.html%00.js would be index.html labelled as script.
+  assert.equal(await send('GET', '/index.html%00.js', { Host: u.host }), 400);
+  assert.equal(await send('GET', '/js/main.js%00', { Host: u.host }), 400);
+  assert.equal(await send('GET', '/index.html', { Host: u.host }), 200);
 });
 
 test('8: "Enter AR" appears only where navigator.xr offers immersive-ar', async () => {
@@ -256,6 +487,7 @@ test('10: on a ray-cast cell, free and unknown space are layers, off by default,
     const { page, errors } = await open(b, s3.url + '?zones=0');
     assert.deepEqual(await page.$$eval('#toggles label.space', (ls) => ls.map((l) => l.hidden)), [false, false]);
     assert.deepEqual(await page.$$eval('#toggles label.space input', (ls) => ls.map((l) => l.checked)), [false, false]);
+    assert.match(await page.$eval('#legend', (el) => el.textContent), /free space.*unknown space/);
     const occupied = await occupiedLeaves(path.join(ws3.out, 'workspace.bt'));
     for (const name of ['free', 'unknown']) {
       // Cells of the layer's buffer that are in view; none of them may be occupied in the written workspace.bt.
@@ -288,3 +520,137 @@ test('10: on a ray-cast cell, free and unknown space are layers, off by default,
     s3.stop();
   }
 });
+
+// The zones tint what is behind them (a selected one most): tests 20 and 21 look at the voxels and the map without.
+async function withoutZones(page, fn) {
+  await page.evaluate(() => { window.cellmap.app.selectZone(null); document.getElementById('show-zones').click(); });
+  try {
+    await fn();
+  } finally {
+    await page.click('#show-zones');
+  }
+}
+
+test('21: a clip box limits the view to what is inside, and becomes a clear_box edit on request', async () => {
+  const { page } = ed;
+  await page.bringToFront();
+  await withoutZones(page, () => clipBox(page));
+});
+
+async function clipBox(page) {
+  // Voxels of the table away from the cuboid, warm on screen before the clip.
+  const outside = await page.evaluate(() => {
+    const app = window.cellmap.app, rows = app.layers.voxelData, out = [];
+    for (let i = 0; i < rows.length && out.length < 200; i += 5 * 7) {
+      const [x, y, z, size] = rows.slice(i, i + 4);
+      if (size >= app.leaf() * 0.99 && (x < 0.2 || x > 0.8 || y < -0.05 || y > 0.55)) out.push({ at: [x, y, z], ...window.cellmap.project(x, y, z) });
+    }
+    return out;
+  });
+  const warmAt = async (pts) => {
+    await page.evaluate(() => window.cellmap.app.view.render());
+    const w = [];
+    for (const p of pts) w.push(warm(await pixels(page, p.x, p.y, 0)));
+    return w;
+  };
+  const before = await warmAt(outside);
+  const shown = outside.filter((_, i) => before[i]);
+  assert.ok(shown.length >= 20, `only ${shown.length} table voxels on screen`);
+  await page.click('[data-tool=clip]');
+  try {
+    await page.$eval('#plane-z', (el) => { el.value = '0.7'; });
+    await page.$eval('#box-height', (el) => { el.value = '0.5'; });
+    // Corners a little inside the grid lines they snap to.
+    const a = await page.evaluate(() => window.cellmap.project(0.36, 0.11, 0.7)), c = await page.evaluate(() => window.cellmap.project(0.64, 0.39, 0.7));
+    await page.mouse.move(a.x, a.y);
+    await page.mouse.down();
+    await page.mouse.move((a.x + c.x) / 2, (a.y + c.y) / 2);
+    await page.mouse.move(c.x, c.y);
+    await page.mouse.up();
+    const clip = await page.evaluate(() => window.cellmap.app.clip);
+    assert.deepEqual(clip, { min: [0.35, 0.1, 0.7], max: [0.65, 0.4, 1.2] });
+    const after = await warmAt(shown);
+    assert.ok(after.filter(Boolean).length <= shown.length / 10, `${after.filter(Boolean).length} of ${shown.length} voxels outside the clip box still show`);
+    assert.equal(await cuboidInView(page, 12), true, 'the cuboid inside the clip box is gone');  // clipped open: holes
+    await page.click('#clip-clear');
+    const edits = await page.evaluate(() => window.cellmap.app.model.edits.edits);
+    assert.deepEqual(edits[edits.length - 1], { op: 'clear_box', min: [0.35, 0.1, 0.7], max: [0.65, 0.4, 1.2] });
+    await page.evaluate(() => window.cellmap.app.undo());
+  } finally {
+    await page.evaluate(() => window.cellmap.app.setClip(null));
+    await page.$eval('#plane-z', (el) => { el.value = '0.0'; });
+    await page.$eval('#box-height', (el) => { el.value = '0.2'; });
+    await page.click('[data-tool=orbit]');
+  }
+  assert.deepEqual(await warmAt(shown), shown.map(() => true), 'the voxels do not come back without the clip box');
+}
+
+test('20: point size, colour by distance to the robot, home, orthographic view and a PNG of the view', async () => {
+  const { page } = ed;
+  await page.bringToFront();
+  await withoutZones(page, () => viewTools(page));
+});
+
+async function viewTools(page) {
+  await page.$eval('#point-size', (el) => { el.value = '2'; el.dispatchEvent(new Event('input')); });
+  assert.equal(await page.evaluate(() => window.cellmap.app.layers.map.material.size), 0.014);
+  await page.$eval('#point-size', (el) => { el.value = '1'; el.dispatchEvent(new Event('input')); });
+  // Map points within 5 cm of the robot turn red to orange, seen with the voxels and the robot hidden.
+  await page.click('#show-voxels');
+  await page.click('#show-robot');
+  const near = await page.evaluate(async () => {
+    const m = await import('/js/layers.js'), app = window.cellmap.app;
+    const pos = app.layers.map.geometry.attributes.position.array, d = m.robotDistances(pos, app.layers.robotXyz), out = [];
+    const r = document.querySelector('#viewport canvas').getBoundingClientRect();
+    for (let i = 0; i < d.length && out.length < 80; i += 7) {
+      if (d[i] > 0.05) continue;
+      const p = window.cellmap.project(pos[i * 3], pos[i * 3 + 1], pos[i * 3 + 2]);
+      if (p.x > r.left + 2 && p.x < r.right - 2 && p.y > r.top + 2 && p.y < r.bottom - 2) out.push(p);
+    }
+    return out;
+  });
+  assert.ok(near.length >= 20, `only ${near.length} map points near the robot in view`);
+  const reddish = async () => {
+    await page.evaluate(() => window.cellmap.app.view.render());
+    let n = 0;
+    for (const p of near) { const d = await pixels(page, p.x, p.y, 0); if (d[0] > 180 && d[0] > d[2] + 80) ++n; }
+    return n;
+  };
+  const byHeight = await reddish();
+  await page.select('#color-mode', 'distance');
+  const byDistance = await reddish();
+  assert.ok(byDistance >= near.length / 3 && byDistance > 3 * byHeight, `red near the robot: ${byHeight} by height, ${byDistance} by distance of ${near.length}`);
+  await page.select('#color-mode', 'height');
+  await page.click('#show-voxels');
+  await page.click('#show-robot');
+  // Home brings the cell back into view from far away.
+  const cuboidWarm = () => cuboidInView(page);
+  await page.evaluate(() => { const v = window.cellmap.app.view; v.camera.position.set(30, 30, 30); v.controls.target.set(20, 20, 0); v.controls.update(); });
+  assert.equal(await cuboidWarm(), false);
+  await page.click('#view-home');
+  assert.equal(await cuboidWarm(), true, 'Home did not bring the cuboid into view');
+  await page.click('#view-ortho');
+  assert.equal(await page.evaluate(() => window.cellmap.app.view.camera.isOrthographicCamera), true);
+  assert.equal(await cuboidWarm(), true, 'no cuboid in the orthographic view');
+  await page.click('#view-ortho');
+  assert.equal(await page.evaluate(() => window.cellmap.app.view.camera.isPerspectiveCamera), true);
+  // The PNG button writes the canvas as a PNG file of its size.
+  const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'cellmap-png-'));
+  const cdp = await page.target().createCDPSession();
+  await cdp.send('Browser.setDownloadBehavior', { behavior: 'allow', downloadPath: dir });
+  await page.click('#screenshot');
+  const file = await (async () => {
+    for (let i = 0; i < 100; ++i) {
+      const f = fs.readdirSync(dir).find((n) => n.endsWith('.png'));
+      if (f) return path.join(dir, f);
+      await new Promise((ok) => setTimeout(ok, 100));
+    }
+    return null;
+  })();
+  assert.ok(file, 'no PNG downloaded');
+  const png = fs.readFileSync(file);
+  const canvas = await page.$eval('#viewport canvas', (c) => [c.width, c.height]);
+  assert.equal(png.subarray(1, 4).toString(), 'PNG');
+  assert.deepEqual([png.readUInt32BE(16), png.readUInt32BE(20)], canvas);
+  fs.rmSync(dir, { recursive: true });
+}

@@ -9,6 +9,8 @@ import puppeteer from 'puppeteer-core';
 export const root = path.resolve(path.dirname(new URL(import.meta.url).pathname), '../..');
 export const cellmap = process.env.CELLMAP || path.join(root, 'build/bin/cellmap');
 export const cell = process.env.CELLMAP_TEST_CELL;  // a simulated demo cell (run.sh makes one)
+// Another page than the runner's own (CELLMAP_WEB=DIR: e.g. an older one, to see a test fail on it).
+const web = process.env.CELLMAP_WEB ? ['--web', process.env.CELLMAP_WEB] : [];
 
 // A fresh copy of graphs/ and an output folder; returns their paths.
 export function workspace() {
@@ -22,7 +24,7 @@ export function workspace() {
 // serve`; resolves once it prints its address.
 export function serve(ws, host = '127.0.0.1', extra = [], graph = 'cell_raw_depth.yaml') {
   const args = ['-q', 'serve', path.join(ws.graphs, graph), '--set', `recording=${path.join(cell, 'recording')}`,
-    '--out', ws.out, '--host', host, '--port', '0', '--max-map-points', '300000', ...extra];
+    '--out', ws.out, '--host', host, '--port', '0', '--max-map-points', '300000', ...web, ...extra];
   const proc = spawn(cellmap, args, { stdio: ['ignore', 'pipe', 'pipe'] });
   let text = '', err = '';
   proc.stderr.on('data', (d) => { err += d; });
@@ -42,17 +44,17 @@ export function serve(ws, host = '127.0.0.1', extra = [], graph = 'cell_raw_dept
   });
 }
 
-export async function browser() {
+export async function browser(size = [1200, 760]) {
   return puppeteer.launch({ executablePath: process.env.CHROMIUM || '/usr/bin/chromium', headless: true,
-    args: ['--no-sandbox', '--disable-gpu', '--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--window-size=1200,760'] });
+    args: ['--no-sandbox', '--disable-gpu', '--use-angle=swiftshader', '--enable-unsafe-swiftshader', `--window-size=${size[0]},${size[1]}`] });
 }
 
 // A page on the editor, ready; `errors` collects console errors and uncaught exceptions. `before(page)` runs
 // before the page loads (e.g. to give it browser APIs through evaluateOnNewDocument).
-export async function open(b, url, before = null) {
+export async function open(b, url, before = null, size = [1200, 760]) {
   const page = await b.newPage();
   if (before) await before(page);
-  await page.setViewport({ width: 1200, height: 760 });
+  await page.setViewport({ width: size[0], height: size[1] });
   const errors = [];
   page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
   page.on('pageerror', (e) => errors.push(e.message));

@@ -14,7 +14,90 @@ const QUADS = FACES.map((n) => {
 const BITS = Array.from({ length: 64 }, (_, m) => [0, 1, 2, 3, 4, 5].filter((k) => m & (1 << k)).length);
 
 export const LEVEL_COLORS = [0xe8743b, 0xf2a65a, 0xf7cd8c, 0xfbe3bd, 0xfdf0dc];
-export const SPACE_COLORS = { free: 0x4fd1a0, unknown: 0xb07ae0 };
+// Unknown space grey, as OctoMap's viewers show it: the robot's magenta and the seed's cyan are no other layer's.
+export const SPACE_COLORS = { free: 0x4fd1a0, unknown: 0xb4b9c2 };
+export const ROBOT_COLOR = 0xff3dd8, SEED_COLOR = 0x39d0e0;
+export const COLOR_MODES = ['height', 'source', 'distance'];  // of the map's points
+export const MOVING_POINTS = 40_000;  // map points drawn while the camera moves (a software renderer's frame rate)
+const NEAR = 0.6;  // [m] distance to the robot beyond which the map's points are all one colour
+
+// A fixed-seed shuffle of the map's rows, so that any prefix is an even sample of the cloud (drawn while moving).
+function shuffled(n) {
+  const order = new Uint32Array(n);
+  for (let i = 0; i < n; ++i) order[i] = i;
+  let r = 0x9e3779b9;
+  for (let i = n - 1; i > 0; --i) {
+    r ^= r << 13; r ^= r >>> 17; r ^= r << 5;
+    const j = (r >>> 0) % (i + 1), t = order[i];
+    order[i] = order[j];
+    order[j] = t;
+  }
+  return order;
+}
+
+// The floor's height: the most populated 1 cm band of the map's heights (its largest level surface); null when
+// no band holds 1% of the points.
+function floorOf(xyz) {
+  const n = xyz.length / 3;
+  if (!n) return null;
+  const bins = new Map();
+  for (let i = 2; i < xyz.length; i += 3) { const k = Math.floor(xyz[i] * 100); bins.set(k, (bins.get(k) || 0) + 1); }
+  let best = null, count = 0;
+  for (const [k, c] of bins) if (c > count) { best = k; count = c; }
+  return count >= n / 100 ? (best + 0.5) / 100 : null;
+}
+
+// For each map point, its distance to the nearest robot point, clamped at `far`: the robot's points on a grid of
+// `cell`, each grid cell's nearest robot point propagated in two sweeps (forward and backward over the 13
+// neighbours before and after it), then the exact distance to that point. About a cell off at worst.
+export function robotDistances(map, robot, far = NEAR, cell = 0.025) {
+  const out = new Float32Array(map.length / 3).fill(far);
+  if (!robot || robot.length < 3) return out;
+  const lo = [Infinity, Infinity, Infinity], hi = [-Infinity, -Infinity, -Infinity];
+  for (let i = 0; i < robot.length; i += 3) for (let k = 0; k < 3; ++k) { lo[k] = Math.min(lo[k], robot[i + k] - far); hi[k] = Math.max(hi[k], robot[i + k] + far); }
+  const n = [0, 1, 2].map((k) => Math.ceil((hi[k] - lo[k]) / cell) + 1);
+  const site = new Int32Array(n[0] * n[1] * n[2]).fill(-1);
+  const at = (x, y, z) => (z * n[1] + y) * n[0] + x;
+  const d2 = (s, x, y, z) => {
+    const px = lo[0] + (x + 0.5) * cell - robot[s * 3], py = lo[1] + (y + 0.5) * cell - robot[s * 3 + 1], pz = lo[2] + (z + 0.5) * cell - robot[s * 3 + 2];
+    return px * px + py * py + pz * pz;
+  };
+  for (let i = 0; i < robot.length / 3; ++i) {
+    const c = at(...[0, 1, 2].map((k) => Math.floor((robot[i * 3 + k] - lo[k]) / cell)));
+    site[c] = i;
+  }
+  const before = [];
+  for (let dz = -1; dz <= 1; ++dz) for (let dy = -1; dy <= 1; ++dy) for (let dx = -1; dx <= 1; ++dx)
+    if (dz * 9 + dy * 3 + dx < 0) before.push([dx, dy, dz]);
+  const sweep = (sign) => {
+    const [z0, z1] = sign > 0 ? [0, n[2]] : [n[2] - 1, -1];
+    const [y0, y1] = sign > 0 ? [0, n[1]] : [n[1] - 1, -1];
+    const [x0, x1] = sign > 0 ? [0, n[0]] : [n[0] - 1, -1];
+    for (let z = z0; z !== z1; z += sign) for (let y = y0; y !== y1; y += sign) for (let x = x0; x !== x1; x += sign) {
+      const c = at(x, y, z);
+      let best = site[c], bd = best >= 0 ? d2(best, x, y, z) : Infinity;
+      for (const [dx, dy, dz] of before) {
+        const X = x + sign * dx, Y = y + sign * dy, Z = z + sign * dz;
+        if (X < 0 || Y < 0 || Z < 0 || X >= n[0] || Y >= n[1] || Z >= n[2]) continue;
+        const s = site[at(X, Y, Z)];
+        if (s < 0 || s === best) continue;
+        const d = d2(s, x, y, z);
+        if (d < bd) { bd = d; best = s; }
+      }
+      site[c] = best;
+    }
+  };
+  sweep(1);
+  sweep(-1);
+  for (let i = 0; i < out.length; ++i) {
+    const x = Math.floor((map[i * 3] - lo[0]) / cell), y = Math.floor((map[i * 3 + 1] - lo[1]) / cell), z = Math.floor((map[i * 3 + 2] - lo[2]) / cell);
+    if (x < 0 || y < 0 || z < 0 || x >= n[0] || y >= n[1] || z >= n[2]) continue;
+    const s = site[at(x, y, z)];
+    if (s < 0) continue;
+    out[i] = Math.min(far, Math.hypot(map[i * 3] - robot[s * 3], map[i * 3 + 1] - robot[s * 3 + 1], map[i * 3 + 2] - robot[s * 3 + 2]));
+  }
+  return out;
+}
 
 // Padding level of a leaf: 0 for the map's own voxels (pruned ones may be larger), k for leaf / 2^k.
 export function levelOf(size, leaf) {
@@ -73,26 +156,95 @@ export class Layers {
     still(this.hologram);
   }
 
-  // Coloured by height in the vertex shader: no per-point work in JavaScript, whatever the cloud's size.
-  setMap(xyz) {
+  // Coloured by height in the vertex shader: no per-point work in JavaScript, whatever the cloud's size. The rows
+  // are shuffled once, so that the first MOVING_POINTS of them, drawn while the camera moves, are an even sample.
+  // `colors` (0xRRGGBB per point, as floats) is the cloud's own colour where it has one: the "source" mode.
+  setMap(xyz, colors = null) {
     if (this.map) { this.root.remove(this.map); this.map.geometry.dispose(); }
+    const n = xyz.length / 3, order = shuffled(n), pos = new Float32Array(xyz.length);
     let zmin = Infinity, zmax = -Infinity;
-    for (let i = 2; i < xyz.length; i += 3) { const z = xyz[i]; if (z < zmin) zmin = z; if (z > zmax) zmax = z; }
+    for (let i = 0; i < n; ++i) {
+      const o = order[i] * 3;
+      pos[i * 3] = xyz[o]; pos[i * 3 + 1] = xyz[o + 1]; pos[i * 3 + 2] = xyz[o + 2];
+      if (xyz[o + 2] < zmin) zmin = xyz[o + 2];
+      if (xyz[o + 2] > zmax) zmax = xyz[o + 2];
+    }
+    this.mapOrder = order;
+    this.mapColors = colors;
+    this.floorZ = floorOf(xyz);
     const g = new THREE.BufferGeometry();
-    g.setAttribute('position', new THREE.BufferAttribute(xyz, 3));
-    g.boundingSphere = sphereOf(xyz, 3);
-    const mat = new THREE.PointsMaterial({ size: 0.007 });
+    g.setAttribute('position', new THREE.BufferAttribute(pos, 3));
+    g.setAttribute('tint', new THREE.BufferAttribute(new Uint8Array(n * 3), 3, true));
+    g.boundingSphere = sphereOf(pos, 3);
+    const mat = new THREE.PointsMaterial({ size: 0.007 * (this.pointScale ?? 1) });
+    const uniforms = { zRange: { value: new THREE.Vector2(zmin, 1 / Math.max(1e-6, zmax - zmin)) }, tinted: { value: 0 } };
+    mat.userData.uniforms = uniforms;
     mat.onBeforeCompile = (sh) => {  // blue-grey by height: apart from the voxels' warm shades
-      sh.uniforms.zRange = { value: new THREE.Vector2(zmin, 1 / Math.max(1e-6, zmax - zmin)) };
-      sh.vertexShader = 'uniform vec2 zRange;\nvarying vec3 vHeight;\n' + sh.vertexShader.replace('#include <begin_vertex>',
-        '#include <begin_vertex>\nfloat t = clamp((position.z - zRange.x) * zRange.y, 0.0, 1.0);\nvHeight = vec3(0.35, 0.45, 0.62) + t * vec3(0.3, 0.35, 0.35);');
+      Object.assign(sh.uniforms, uniforms);
+      sh.vertexShader = 'uniform vec2 zRange;\nuniform float tinted;\nattribute vec3 tint;\nvarying vec3 vHeight;\n' + sh.vertexShader.replace('#include <begin_vertex>',
+        '#include <begin_vertex>\nfloat t = clamp((position.z - zRange.x) * zRange.y, 0.0, 1.0);\n' +
+        'vHeight = mix(vec3(0.35, 0.45, 0.62) + t * vec3(0.3, 0.35, 0.35), tint, tinted);');
       sh.fragmentShader = 'varying vec3 vHeight;\n' + sh.fragmentShader.replace('vec4 diffuseColor = vec4( diffuse, opacity );',
         'vec4 diffuseColor = vec4( vHeight, opacity );');
     };
+    mat.clippingPlanes = this.clipPlanes ?? null;
     this.map = new THREE.Points(g, mat);
     this.map.name = 'map';
+    this.map.visible = this.mapVisible ?? true;
     this.root.add(this.map);
+    this.setColorMode(this.colorMode ?? 'height');
     this.still(this.map);
+  }
+
+  // height: in the shader; source: the cloud's own colours; distance: to the nearest robot point, red at the robot
+  // through yellow to the height colours' blue-grey at NEAR and beyond. Returns false for a mode this map lacks.
+  setColorMode(mode) {
+    this.colorMode = mode;
+    if (!this.map) return true;
+    const g = this.map.geometry, tint = g.attributes.tint, u = this.map.material.userData.uniforms;
+    const n = tint.count, c = tint.array;
+    if (mode === 'source' && this.mapColors) {
+      for (let i = 0; i < n; ++i) {
+        const v = this.mapColors[this.mapOrder[i]];
+        c[i * 3] = (v >> 16) & 255; c[i * 3 + 1] = (v >> 8) & 255; c[i * 3 + 2] = v & 255;
+      }
+    } else if (mode === 'distance' && this.robotXyz) {
+      const d = robotDistances(g.attributes.position.array, this.robotXyz);
+      const ramp = [[230, 40, 40], [250, 210, 60], [110, 135, 170]];  // at the robot, half way, NEAR
+      for (let i = 0; i < n; ++i) {
+        const t = (d[i] / NEAR) * 2, k = Math.min(1, Math.floor(t)), f = Math.min(1, t - k);
+        for (let j = 0; j < 3; ++j) c[i * 3 + j] = ramp[k][j] + (ramp[k + 1][j] - ramp[k][j]) * f;
+      }
+    } else {
+      u.tinted.value = 0;
+      this.still(this.map);
+      return mode === 'height';
+    }
+    tint.needsUpdate = true;
+    u.tinted.value = 1;
+    this.still(this.map);
+    return true;
+  }
+
+  setPointScale(scale) {
+    this.pointScale = scale;
+    if (this.map) { this.map.material.size = 0.007 * scale; this.still(this.map); }
+  }
+
+  // While the camera moves only a sample of the map is drawn, its points larger to cover the same surface.
+  setMoving(on) {
+    if (!this.map) return;
+    const n = this.map.geometry.attributes.position.count, m = Math.min(n, MOVING_POINTS);
+    this.map.geometry.setDrawRange(0, on ? m : Infinity);
+    this.map.material.size = 0.007 * (this.pointScale ?? 1) * (on ? Math.min(2, Math.sqrt(n / m)) : 1);
+  }
+
+  // The clip box's planes (null: none) on what it limits: the map, the voxels and free and unknown space.
+  setClip(planes) {
+    this.clipPlanes = planes;
+    for (const o of [this.map, this.voxels, ...Object.values(this.space)]) if (o) { o.material.clippingPlanes = planes; o.material.needsUpdate = true; }
+    if (this.boxMaterial) { this.boxMaterial.clippingPlanes = planes; this.boxMaterial.needsUpdate = true; }
+    if (this.map) this.still(this.map);
   }
 
   // Rows of x y z size faces (a mask of the faces that can be seen, bit k: FACES[k]), the larger leaves first
@@ -114,7 +266,7 @@ export class Layers {
       const idx = new Uint32Array(cap * 6);
       for (let f = 0; f < cap; ++f) idx.set([f * 4, f * 4 + 1, f * 4 + 2, f * 4, f * 4 + 2, f * 4 + 3], f * 6);
       g.setIndex(new THREE.BufferAttribute(idx, 1));
-      mesh = new THREE.Mesh(g, this.boxMaterial ??= new THREE.MeshLambertMaterial({ vertexColors: true }));
+      mesh = new THREE.Mesh(g, this.boxMaterial ??= new THREE.MeshLambertMaterial({ vertexColors: true, clippingPlanes: this.clipPlanes ?? null }));
       mesh.name = 'voxels';
       mesh.userData.capacity = cap;
       mesh.visible = this.voxels ? this.voxels.visible : true;
@@ -125,10 +277,12 @@ export class Layers {
     const rgb = LEVEL_COLORS.map((h) => new THREE.Color().setHex(h).toArray());
     this.faceVoxel = new Uint32Array(faces);
     let f = 0, own = 0;
+    this.levels = new Set();
     for (let i = 0; i < n; ++i) {
       const o = i * VOXEL_STRIDE, x = rows[o], y = rows[o + 1], z = rows[o + 2], size = rows[o + 3], mask = rows[o + 4];
       const h = size * 0.47;  // a small gap shows each voxel's extent
       const col = rgb[levelOf(size, leaf)];
+      this.levels.add(levelOf(size, leaf));
       for (let k = 0; k < 6; ++k) {
         if (!(mask & (1 << k))) continue;
         const q = QUADS[k], nrm = FACES[k];
@@ -172,7 +326,8 @@ export class Layers {
     const g = new THREE.BufferGeometry();
     g.setAttribute('position', new THREE.BufferAttribute(xyz, 3));
     g.boundingSphere = sphereOf(xyz, 3, leaf);
-    const mat = new THREE.PointsMaterial({ size: leaf * 0.6, color: SPACE_COLORS[name], transparent: true, opacity: 0.3, depthWrite: false });
+    const mat = new THREE.PointsMaterial({ size: leaf * 0.6, color: SPACE_COLORS[name], transparent: true, opacity: 0.3, depthWrite: false,
+      clippingPlanes: this.clipPlanes ?? null });
     const pts = new THREE.Points(g, mat);
     pts.name = name;
     pts.visible = old ? old.visible : false;
@@ -180,20 +335,37 @@ export class Layers {
     this.root.add(pts);
   }
 
-  // The robot's sampled surface at the registered pose, and a copy as the seed hologram.
+  // The robot's sampled surface at the registered pose, drawn twice: where nothing is in front of it, solid
+  // magenta; and over everything, faint (the voxels it stands in or behind hide it otherwise: the paper's AR view
+  // is the robot over the voxels). The seed hologram is the same points in cyan, smaller and translucent, where the
+  // seed file put the robot. Points a fixed number of pixels wide, so that the robot reads at any distance.
   setRobot(xyz, seedInBase) {
-    if (this.robot) { this.root.remove(this.robot); this.robot.geometry.dispose(); }
+    for (const o of [this.robot, this.robotGhost]) if (o) this.root.remove(o);
+    this.robot?.geometry.dispose();
     this.hologram.clear();
+    this.robot = this.robotGhost = null;
+    this.robotXyz = xyz;
     if (!xyz) return;
     const g = new THREE.BufferGeometry();
     g.setAttribute('position', new THREE.BufferAttribute(xyz, 3));
-    this.robot = new THREE.Points(g, new THREE.PointsMaterial({ size: 0.012, color: 0xb98cff }));
+    g.computeBoundingBox();
+    this.robotBox = g.boundingBox.clone();
+    this.robot = new THREE.Points(g, new THREE.PointsMaterial({ size: 3, sizeAttenuation: false, color: ROBOT_COLOR }));
     this.robot.name = 'robot';
-    this.root.add(this.robot);
+    this.robotGhost = new THREE.Points(g, new THREE.PointsMaterial({ size: 2, sizeAttenuation: false, color: ROBOT_COLOR,
+      transparent: true, opacity: 0.45, depthTest: false, depthWrite: false }));
+    this.robotGhost.name = 'robot (through the voxels)';
+    this.robotGhost.renderOrder = 10;  // after the voxels and zones
+    this.root.add(this.robot, this.robotGhost);
     this.still(this.robot);
-    this.hologram.add(new THREE.Points(g, new THREE.PointsMaterial({ size: 0.008, color: 0x39d0e0, transparent: true, opacity: 0.55 })));
+    this.hologram.add(new THREE.Points(g, new THREE.PointsMaterial({ size: 2, sizeAttenuation: false, color: SEED_COLOR, transparent: true, opacity: 0.6 })));
     this.still(this.hologram);
     if (seedInBase) this.setHologram(new THREE.Matrix4().fromArray(seedInBase));
+    if (this.colorMode === 'distance') this.setColorMode('distance');
+  }
+
+  showRobot(on) {
+    for (const o of [this.robot, this.robotGhost, this.hologram]) if (o) o.visible = on;
   }
 
   setHologram(matrix) {

@@ -33,6 +33,27 @@ class App {
     this.seedProxy.userData.isSeed = true;
     this.view.cell.add(this.seedProxy);
     this.timings = [];
+    this.clip = null;
+    this.view.onMoving = (on) => this.layers.setMoving(on);
+    this.view.onCamera = (cam) => { this.tools.gizmo.camera = cam; };
+    this.labelRobot();
+  }
+
+  // Labels at the robot's top: the registered pose with the referencing's doubt (σ of position and rotation,
+  // amber when a banner says it is uncertain), and the seed.
+  labelRobot() {
+    // The robot's above its top, the seed's below its base: apart even when the seed is close.
+    const at = (m, up) => {
+      const b = this.layers.robotBox;
+      if (!b || !$('show-robot').checked) return null;
+      const p = new THREE.Vector3((b.min.x + b.max.x) / 2, (b.min.y + b.max.y) / 2, up ? b.max.z : b.min.z);
+      return m ? p.applyMatrix4(m) : p;
+    };
+    this.robotLabel = document.createElement('div');
+    this.seedLabel = document.createElement('div');
+    this.view.addLabel(this.robotLabel, () => at(null, true));
+    this.view.addLabel(this.seedLabel, () => (this.state?.seed_in_base ? at(this.layers.hologram.matrix, false) : null));
+    this.seedLabel.textContent = 'seed';
   }
 
   leaf() { return this.state?.leaf ?? 0.05; }
@@ -69,6 +90,14 @@ class App {
       same(prev.register?.map_to_base, state.register?.map_to_base) ? this.layers.changed : null;
     const doubt = panel.showFigures(state.register);
     panel.banner(state.run && !state.run.ok ? 'The last run failed: ' + state.run.error : doubt, state.run && !state.run.ok);
+    const m = state.register?.metrics;
+    this.robotLabel.textContent = 'robot, registered' + (m && m.sigma_translation !== undefined
+      ? ` · σ ${(m.sigma_translation * 1000).toFixed(1)} mm, ${Number(m.sigma_rotation_deg).toFixed(2)}°` : '');
+    this.robotLabel.classList.add(doubt ? 'doubt' : 'robot');
+    this.robotLabel.classList.remove(doubt ? 'robot' : 'doubt');
+    this.seedLabel.classList.add('seed');
+    $('color-mode').querySelector('[value=source]').disabled = !bufs.map_colors;
+    panel.legend(state, this.layers);
     this.refresh();
     this.timings.push({ revision: state.revision, ms: performance.now() - t0 });
   }
@@ -77,11 +106,11 @@ class App {
   // and most saves are made with them hidden).
   async fetchBuffers() {
     const state = this.state, bufs = state.buffers || {};
-    await Promise.all(Object.entries(bufs).filter(([name, b]) => this.versions[name] !== b.version &&
+    await Promise.all(Object.entries(bufs).filter(([name, b]) => this.versions[name] !== b.version && name !== 'map_colors' &&
       (!SPACE.includes(name) || $('show-' + name).checked)).map(async ([name, b]) => {
-      const data = await api.getBuffer(b);
+      const [data, colors] = await Promise.all([api.getBuffer(b), name === 'map' && bufs.map_colors ? api.getBuffer(bufs.map_colors) : null]);
       if (state !== this.state) return;  // a newer state came in meanwhile; its own fetch applies it
-      if (name === 'map') this.layers.setMap(data);
+      if (name === 'map') this.layers.setMap(data, colors);
       if (name === 'voxels') this.layers.setVoxels(data, this.leaf());
       if (name === 'robot') this.layers.setRobot(data, state.seed_in_base);
       if (SPACE.includes(name)) this.layers.setSpace(name, data, this.leaf());
@@ -98,8 +127,12 @@ class App {
     this.overlay.showEdits(this.model.edits?.edits ?? [], this.leaf());
     panel.showStatus(this.state, this.dirty());
     panel.zoneList(this.zoneList(), this.selected, (n) => this.selectZone(n));
-    panel.zoneForm(this.zone(this.selected), (mutate) => { mutate(this.zone(this.selected)); this.selected = this.zone(this.selected)?.name ?? this.selected; this.commit(); },
-      () => this.deleteZone());
+    panel.zoneForm(this.zone(this.selected), (mutate) => {
+      const z = this.zone(this.selected);
+      mutate(z);
+      this.selected = z.name;  // a rename keeps the zone selected
+      this.commit();
+    }, () => this.deleteZone(), (text) => this.hint(text));
     panel.editList(this.model.edits?.edits ?? [], (i) => { this.model.edits.edits.splice(i, 1); this.commit(); });
     const obj = this.selected && this.zones.objects.get(this.selected);
     if (this.tools.tool !== 'seed') {
@@ -108,9 +141,9 @@ class App {
     }
     $('undo').disabled = !this.history.canUndo();
     $('redo').disabled = !this.history.canRedo();
-    for (const [id, layer] of [['show-map', this.layers.map], ['show-voxels', this.layers.voxels], ['show-robot', this.layers.robot], ['show-zones', this.zones.group]])
+    for (const [id, layer] of [['show-map', this.layers.map], ['show-voxels', this.layers.voxels], ['show-zones', this.zones.group]])
       if (layer) layer.visible = $(id).checked;
-    this.layers.hologram.visible = $('show-robot').checked;
+    this.layers.showRobot($('show-robot').checked);
     for (const name of SPACE) if (this.layers.space[name]) this.layers.space[name].visible = $('show-' + name).checked;
     this.layers.showPadding($('show-padding').checked);
     this.view.requestRender(this.region);
@@ -217,15 +250,24 @@ class App {
   }
 
   async save() {
+    if (this.saving) return this.lastSave;
     const body = { revision: this.state.revision };
     if (this.model.edits && !same(this.model.edits, this.baseline.edits)) body.edits = this.model.edits;
     if (this.model.zones && !same(this.model.zones, this.baseline.zones)) body.zones = this.model.zones;
     if (this.model.seed && !same(this.model.seed, this.baseline.seed)) body.seed = this.model.seed;
     const t0 = performance.now();
+    this.saving = true;
     $('save').disabled = true;
     panel.banner('Saving and running the graph…');
-    const r = await api.save(body);
-    $('save').disabled = false;
+    let r;
+    try {
+      r = await api.save(body);
+    } catch (e) {  // no answer at all: the server is gone or the network is
+      r = { status: 0, body: { error: `the server did not answer (${e.message}). Is cellmap serve still running? Your changes are still here.` } };
+    } finally {
+      this.saving = false;
+      $('save').disabled = false;
+    }
     this.lastSave = { status: r.status, error: r.body.error, revision: r.body.revision };
     if (r.status === 200) {
       await this.load(r.body, true);
@@ -237,16 +279,64 @@ class App {
       panel.banner('The cell was saved from elsewhere since this page loaded it: reloading. ' + (r.body.error || ''), true);
       setTimeout(() => location.reload(), 1500);
     } else {
-      panel.banner(`Not saved (${r.status}): ${r.body.error}`, true);
+      panel.banner(r.status ? `Not saved (${r.status}): ${r.body.error}` : `Not saved: ${r.body.error}`, true);
     }
+    // A state pushed while the save ran is this save's own (its reply brought it) unless it is newer.
+    const pushed = this.pushedDuringSave;
+    this.pushedDuringSave = null;
+    if (pushed) this.pushed(pushed);
     return this.lastSave;
+  }
+
+  // A state another save (this page's or another's) pushed over /api/events.
+  pushed(s) {
+    if (this.saving) { this.pushedDuringSave = s; return; }
+    if (s.revision <= this.state.revision) return;
+    if (this.dirty()) panel.banner('The cell was saved from another page; saving here will be refused. Reload to see it.', true);
+    else this.load(s);
+  }
+
+  // The clip box ({min, max} in the base frame, or null): the map, the voxels and free and unknown space are drawn
+  // only inside it; the panel offers it as a fill_box or clear_box edit.
+  setClip(box) {
+    this.clip = box;
+    const planes = box && [0, 1, 2].flatMap((k) => {
+      const n = new THREE.Vector3().setComponent(k, 1);
+      return [new THREE.Plane(n.clone(), -box.min[k]), new THREE.Plane(n.clone().negate(), box.max[k])];
+    });
+    this.view.renderer.localClippingEnabled = !!box;
+    this.layers.setClip(planes || null);
+    this.overlay.showClip(box);
+    $('clip').hidden = !box;
+    if (box) $('clip-box').textContent = `${box.min.join(' ')} → ${box.max.join(' ')}`;
+    this.view.stillChanged();
+  }
+  clipEdit(op) { if (this.clip) this.addEdit({ op, min: [...this.clip.min], max: [...this.clip.max] }); }
+
+  // Map, voxels and robot (the cell), fitted in view.
+  home() {
+    const box = new THREE.Box3();
+    for (const o of [this.layers.voxels, this.layers.robot]) if (o?.geometry.boundingSphere) box.union(new THREE.Box3().setFromCenterAndSize(
+      o.geometry.boundingSphere.center, new THREE.Vector3().setScalar(o.geometry.boundingSphere.radius * 2)));
+    if (box.isEmpty() && this.layers.map) box.setFromObject(this.layers.map);
+    if (!box.isEmpty()) this.view.fit(box.getBoundingSphere(new THREE.Sphere()));
+  }
+
+  // The view as a PNG file, drawn whole first.
+  screenshot() {
+    this.view.render();
+    const a = document.createElement('a');
+    a.download = `cellmap-revision-${this.state?.revision ?? 0}.png`;
+    a.href = this.view.renderer.domElement.toDataURL('image/png');
+    a.click();
   }
 
   hint(text) { this.readout(text); }
   readout(text) {
     let el = $('readout');
     if (!el) { el = document.createElement('div'); el.id = 'readout'; document.body.appendChild(el); }
-    el.textContent = text;
+    el.textContent = text || '';
+    el.hidden = !text;
   }
 }
 
@@ -258,6 +348,15 @@ function wire(app) {
   for (const b of document.querySelectorAll('#tools button')) b.onclick = () => setTool(b.dataset.tool);
   setTool('orbit');
   for (const v of ['top', 'front', 'side']) $('view-' + v).onclick = () => app.view.setView(v);
+  $('view-home').onclick = () => app.home();
+  const ortho = (on) => { app.view.setOrtho(on); $('view-ortho').classList.toggle('active', on); };
+  $('view-ortho').onclick = () => ortho(!app.view.camera.isOrthographicCamera);
+  $('screenshot').onclick = () => app.screenshot();
+  $('point-size').oninput = () => app.layers.setPointScale(Number($('point-size').value));
+  $('color-mode').onchange = () => app.layers.setColorMode($('color-mode').value);
+  $('clip-fill').onclick = () => app.clipEdit('fill_box');
+  $('clip-clear').onclick = () => app.clipEdit('clear_box');
+  $('clip-off').onclick = () => { app.setClip(null); app.refresh(); };
   $('undo').onclick = () => app.undo();
   $('redo').onclick = () => app.redo();
   $('save').onclick = () => app.save();
@@ -268,9 +367,10 @@ function wire(app) {
   for (const k of SPACE) if (q.get(k) === '1') $('show-' + k).checked = true;
   for (const id of ['show-map', 'show-voxels', 'show-padding', 'show-zones', 'show-robot']) $(id).onchange = () => app.refresh();
   for (const k of SPACE) $('show-' + k).onchange = async () => { await app.fetchBuffers(); app.refresh(); };
-  const keys = { o: 'orbit', a: 'add', r: 'remove', f: 'fill', c: 'clear', m: 'measure', h: 'seed' };
+  const keys = { o: 'orbit', a: 'add', r: 'remove', f: 'fill', c: 'clear', m: 'measure', b: 'clip', h: 'seed' };
   window.addEventListener('keydown', (e) => {
-    if (e.target.matches('input, select, textarea')) return;
+    // Typing in a field is not a shortcut; a layer checkbox or a button keeps the focus but takes no letters.
+    if (e.target.matches('input:not([type=checkbox]):not([type=range]), select, textarea')) return;
     const k = e.key.toLowerCase();
     if ((e.ctrlKey || e.metaKey) && k === 'z') { e.preventDefault(); e.shiftKey ? app.redo() : app.undo(); return; }
     if ((e.ctrlKey || e.metaKey) && k === 'y') { e.preventDefault(); app.redo(); return; }
@@ -280,6 +380,8 @@ function wire(app) {
       app.tools.gizmo.setMode({ w: 'translate', e: 'rotate', s: 'scale' }[k]);
       return;
     }
+    if (k === ' ') { e.preventDefault(); app.home(); return; }
+    if (k === 'p') { ortho(!app.view.camera.isOrthographicCamera); return; }
     if (keys[k]) setTool(keys[k]);
   });
 }
@@ -287,16 +389,11 @@ function wire(app) {
 const app = new App();
 window.cellmap = { app, ready: false, project: (x, y, z) => app.view.project(x, y, z) };
 wire(app);
-panel.legend();
 try {
   await app.load(await api.getState());
   app.tools.gizmo.setTranslationSnap(app.leaf());
   app.tools.gizmo.setRotationSnap(THREE.MathUtils.degToRad(5));
-  api.onState((s) => {
-    if (s.revision <= app.state.revision) return;
-    if (app.dirty()) panel.banner('The cell was saved from another page; saving here will be refused. Reload to see it.', true);
-    else app.load(s);
-  });
+  api.onState((s) => app.pushed(s));
   setupAR(app).finally(() => { window.cellmap.arChecked = true; });
   window.cellmap.ready = true;
 } catch (e) {

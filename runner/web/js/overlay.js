@@ -2,7 +2,7 @@
 // dragged, and the measuring line.
 import * as THREE from 'three';
 
-const ADD = 0x5be37d, REMOVE = 0xff5a5a;
+const ADD = 0x5be37d, REMOVE = 0xff5a5a, CLIP = 0xe0e6ee;
 
 function wireBox(min, max, color, fill) {
   const size = new THREE.Vector3(...max).sub(new THREE.Vector3(...min));
@@ -20,7 +20,8 @@ export class Overlay {
     this.edits.name = 'edits';
     this.preview = new THREE.Group();
     this.measure = new THREE.Group();
-    root.add(this.edits, this.preview, this.measure);
+    this.clip = new THREE.Group();
+    root.add(this.edits, this.preview, this.measure, this.clip);
   }
 
   showEdits(edits, leaf) {
@@ -41,6 +42,11 @@ export class Overlay {
   showBox(min, max, fill) {
     this.preview.clear();
     if (min) this.preview.add(wireBox(min, max, fill ? ADD : REMOVE, true));
+  }
+
+  showClip(box) {
+    this.clip.clear();
+    if (box) this.clip.add(wireBox(box.min, box.max, CLIP, false));
   }
 
   showMeasure(points) {

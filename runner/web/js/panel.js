@@ -1,6 +1,6 @@
 // The side panel: run status, referencing figures, the zone list and the selected zone's fields, the edit list.
 import { KIND_COLORS, KINDS } from './zones.js';
-import { LEVEL_COLORS, SPACE_COLORS } from './layers.js';
+import { LEVEL_COLORS, ROBOT_COLOR, SEED_COLOR, SPACE_COLORS } from './layers.js';
 
 const $ = (id) => document.getElementById(id);
 const hex = (c) => '#' + c.toString(16).padStart(6, '0');
@@ -54,8 +54,9 @@ export function parsePolygon(text) {
   return poly.length >= 3 && poly.every((v) => v.length === 2 && v.every(Number.isFinite)) ? poly : null;
 }
 
-// The selected zone's fields; onChange(mutate) applies one change to the zone and records it for undo.
-export function zoneForm(zone, onChange, onDelete) {
+// The selected zone's fields; onChange(mutate) applies one change to the zone and records it for undo; refuse(text)
+// says why a value was not taken.
+export function zoneForm(zone, onChange, onDelete, refuse = () => {}) {
   const el = $('zone-form');
   if (!zone) { el.innerHTML = '<small>Select a zone (click it or its name). Gizmo: W move · E rotate · S resize.</small>'; return; }
   const p = zone.position || [0, 0, 0];
@@ -76,15 +77,27 @@ export function zoneForm(zone, onChange, onDelete) {
   el.innerHTML = html;
   const bind = (id, apply) => { const i = $(id); if (i) i.onchange = () => onChange((z) => apply(z, i)); };
   const num = (i) => Number(i.value);
+  // A size, radius, height or speed must be a number above 0: anything else is refused and the field shows the
+  // zone's value again (zones.read would refuse it at save; clamping it would save another zone than typed).
+  const positive = (id, apply) => {
+    const i = $(id);
+    if (!i) return;
+    i.onchange = () => {
+      const v = num(i);
+      if (i.value.trim() !== '' && Number.isFinite(v) && v > 0) return onChange((z) => apply(z, v));
+      refuse(`${i.closest('.row').querySelector('label').textContent} must be a number above 0 (not ${i.value || 'empty'}): kept ${i.defaultValue}`);
+      i.value = i.defaultValue;
+    };
+  };
   bind('zone-name', (z, i) => { z.name = i.value.trim() || z.name; });
   bind('zone-kind', (z, i) => { z.kind = i.value; if (z.kind !== 'reduced_speed') delete z.speed_limit; else z.speed_limit ??= 0.25; });
-  bind('zone-speed', (z, i) => { z.speed_limit = num(i); });
+  positive('zone-speed', (z, v) => { z.speed_limit = v; });
   ['x', 'y', 'z'].forEach((a, k) => {
     bind('zone-p' + a, (z, i) => { z.position = [...(z.position || [0, 0, 0])]; z.position[k] = num(i); });
-    bind('zone-s' + a, (z, i) => { z.size[k] = Math.max(0.01, num(i)); });
+    positive('zone-s' + a, (z, v) => { z.size[k] = v; });
   });
-  bind('zone-radius', (z, i) => { z.radius = Math.max(0.01, num(i)); });
-  bind('zone-height', (z, i) => { z.height = Math.max(0.01, num(i)); });
+  positive('zone-radius', (z, v) => { z.radius = v; });
+  positive('zone-height', (z, v) => { z.height = v; });
   bind('zone-polygon', (z, i) => {
     const poly = parsePolygon(i.value);
     if (poly) z.polygon = poly;
@@ -109,14 +122,18 @@ export function editList(edits, onDelete) {
   });
 }
 
-export function legend() {
+// What the map on screen holds: the voxel levels it has, the layers of a ray-cast map only when it is one.
+export function legend(state, layers) {
+  const row = (c, text) => `<div class="row"><span class="swatch" style="background:${hex(c)}"></span>${text}</div>`;
+  const levels = [...(layers.levels ?? [0])].sort();
   $('legend').innerHTML = '<h3>Legend</h3>' +
-    LEVEL_COLORS.slice(0, 3).map((c, i) => `<div class="row"><span class="swatch" style="background:${hex(c)}"></span>${i ? 'padding level ' + i : 'occupied voxel'}</div>`).join('') +
-    KINDS.map((k) => `<div class="row"><span class="swatch" style="background:${hex(KIND_COLORS[k])}"></span>${k}</div>`).join('') +
-    '<div class="row"><span class="swatch" style="background:#b98cff"></span>robot, registered</div>' +
-    '<div class="row"><span class="swatch" style="background:#39d0e0"></span>seed hologram</div>' +
-    Object.entries(SPACE_COLORS).map(([k, c]) => `<div class="row"><span class="swatch" style="background:${hex(c)}"></span>${k} space (ray-cast map)</div>`).join('') +
-    '<small>Keys: O select · A add · R remove · F fill · C clear · M measure · H seed · Ctrl-Z / Ctrl-Shift-Z · Ctrl-S save</small>';
+    levels.map((i) => row(LEVEL_COLORS[i], i ? 'padding level ' + i : 'occupied voxel')).join('') +
+    KINDS.map((k) => row(KIND_COLORS[k], k)).join('') +
+    (state.buffers?.robot ? row(ROBOT_COLOR, 'robot, registered (faint where hidden)') : '') +
+    (state.seed_in_base ? row(SEED_COLOR, 'seed hologram') : '') +
+    Object.entries(SPACE_COLORS).filter(([k]) => state.buffers?.[k]).map(([k, c]) => row(c, `${k} space (ray-cast map)`)).join('') +
+    '<small>Keys: O select · A add · R remove · F fill · C clear · M measure · B clip · H seed · Space home · P ortho · ' +
+    'Ctrl-Z / Ctrl-Shift-Z · Ctrl-S save</small>';
 }
 
 export function banner(text, error) {

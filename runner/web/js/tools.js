@@ -9,6 +9,18 @@ export const snapCentre = (v, leaf) => round6((Math.floor(v / leaf) + 0.5) * lea
 const snapDown = (v, leaf) => round6(Math.floor(v / leaf + 1e-6) * leaf);
 const snapUp = (v, leaf) => round6(Math.ceil(v / leaf - 1e-6) * leaf);
 
+const aboveFloor = (p, floor) => (floor === null ? 'no floor found' : `${(p.z - floor).toFixed(3)} m above the floor`);
+
+// Distance, its components, the angle of the line above the horizontal, and each end's height above the floor
+// (the map's most populated 1 cm height: its floor).
+export function measureText(a, b, floor) {
+  const d = a.distanceTo(b), flat = Math.hypot(b.x - a.x, b.y - a.y);
+  const angle = d > 0 ? (Math.atan2(Math.abs(b.z - a.z), flat) * 180) / Math.PI : 0;
+  const h = floor === null ? 'no floor found' : `heights above the floor ${(a.z - floor).toFixed(3)} and ${(b.z - floor).toFixed(3)} m`;
+  return `distance ${d.toFixed(3)} m  (dx ${(b.x - a.x).toFixed(3)}, dy ${(b.y - a.y).toFixed(3)}, dz ${(b.z - a.z).toFixed(3)}) · ` +
+    `angle ${angle.toFixed(1)}° above the horizontal · ${h}`;
+}
+
 export class Tools {
   constructor(app) {
     this.app = app;
@@ -37,6 +49,7 @@ export class Tools {
     this.measurePoints = [];
     this.app.overlay.showMeasure([]);
     this.app.overlay.showBox(null);
+    this.app.readout(null);  // a measure's or a hint's text belongs to the tool it came from
     if (name === 'seed') this.app.attachSeed();
     else if (this.gizmo.object && this.gizmo.object.userData.isSeed) this.gizmo.detach();
     this.app.view.requestRender();
@@ -48,11 +61,13 @@ export class Tools {
     return rc.ray.intersectPlane(new THREE.Plane(new THREE.Vector3(0, 0, 1), -z), p) ? p : null;
   }
 
-  voxelHit(rc) {
-    const v = this.app.layers.voxels;
+  // The first voxel face under the ray; own: the first of the map's own voxels (through the padding around it).
+  voxelHit(rc, own = false) {
+    const v = this.app.layers.voxels, leaf = this.app.leaf();
     if (!v || !v.visible) return null;
-    const h = rc.intersectObject(v, false)[0];
-    if (!h) return null;
+    const hits = rc.intersectObject(v, false);
+    const h = own ? hits.find((x) => levelOf(this.app.layers.voxelSize(x), leaf) === 0) : hits[0];
+    if (!h) return hits.length ? { padding: true } : null;
     // The work plane in front of the voxel wins: the click was meant for the plane.
     const p = this.planeHit(rc);
     if (p && this.tool === 'add' && p.distanceTo(rc.ray.origin) < h.distance) return null;
@@ -64,7 +79,7 @@ export class Tools {
     document.activeElement?.blur?.();  // keys go back to the view after typing in the panel
     if (e.button !== 0 || this.gizmo.dragging) return;
     this.pressed = { x: e.clientX, y: e.clientY };
-    if (this.tool === 'fill' || this.tool === 'clear') {
+    if (this.tool === 'fill' || this.tool === 'clear' || this.tool === 'clip') {
       const p = this.planeHit(this.app.view.ray(e));
       if (!p) return;
       this.app.view.controls.enabled = false;
@@ -96,8 +111,9 @@ export class Tools {
       this.drag = null;
       this.app.view.controls.enabled = true;
       this.app.overlay.showBox(null);
-      if (box.max[0] - box.min[0] > 1e-6 && box.max[1] - box.min[1] > 1e-6)
-        this.app.addEdit({ op: this.tool === 'fill' ? 'fill_box' : 'clear_box', min: box.min, max: box.max });
+      if (!(box.max[0] - box.min[0] > 1e-6 && box.max[1] - box.min[1] > 1e-6)) return;
+      if (this.tool === 'clip') this.app.setClip(box);
+      else this.app.addEdit({ op: this.tool === 'fill' ? 'fill_box' : 'clear_box', min: box.min, max: box.max });
       return;
     }
     if (!this.pressed || e.button !== 0) return;
@@ -120,14 +136,14 @@ export class Tools {
       if (!p) return;
       this.app.addEdit({ op: 'add', at: [snapCentre(p.x, leaf), snapCentre(p.y, leaf), snapCentre(p.z, leaf)] });
     } else if (this.tool === 'remove') {
-      const v = this.voxelHit(rc);
+      const v = this.voxelHit(rc, true);
       if (!v) return;
-      if (levelOf(v.size, leaf) > 0) return this.app.hint('That is padding: it follows the voxels it pads. Remove those.');
+      if (v.padding) return this.app.hint('Only padding there: it follows the voxels it pads. Remove those.');
       const p = v.point.clone().addScaledVector(v.normal, -leaf * 0.25);
       this.app.addEdit({ op: 'remove', at: [snapCentre(p.x, leaf), snapCentre(p.y, leaf), snapCentre(p.z, leaf)] });
     } else if (this.tool === 'measure') {
       const v = this.voxelHit(rc);
-      let p = v ? v.point : null;
+      let p = v && !v.padding ? v.point : null;
       const map = this.app.layers.map;
       if (!p && map && map.visible) { const h = rc.intersectObject(map, false)[0]; if (h) p = h.point; }
       if (!p) p = this.planeHit(rc);
@@ -136,9 +152,8 @@ export class Tools {
       this.measurePoints.push(p.clone());
       this.app.overlay.showMeasure(this.measurePoints);
       if (this.measurePoints.length === 2) {
-        const [a, b] = this.measurePoints;
-        this.app.readout(`distance ${a.distanceTo(b).toFixed(3)} m  (dx ${(b.x - a.x).toFixed(3)}, dy ${(b.y - a.y).toFixed(3)}, dz ${(b.z - a.z).toFixed(3)})`);
-      } else this.app.readout(`from ${p.x.toFixed(3)} ${p.y.toFixed(3)} ${p.z.toFixed(3)}: pick the second point`);
+        this.app.readout(measureText(...this.measurePoints, this.app.layers.floorZ));
+      } else this.app.readout(`from ${p.x.toFixed(3)} ${p.y.toFixed(3)} ${p.z.toFixed(3)}, ${aboveFloor(p, this.app.layers.floorZ)}: pick the second point`);
       this.app.view.requestRender();
     } else if (this.tool === 'orbit') {
       const name = this.app.zones.pick(rc);

@@ -28,6 +28,8 @@ function copyPass() {
   return { scene, camera: new THREE.OrthographicCamera(-1, 1, 1, -1, 0, 1), material };
 }
 
+export const MOVING_RESOLUTION = 0.5;
+
 export class View {
   constructor(container) {
     this.container = container;
@@ -45,6 +47,13 @@ export class View {
     this.controls = new OrbitControls(this.camera, this.renderer.domElement);
     this.controls.target.set(0.5, 0.1, 0.55);
     this.controls.addEventListener('change', () => this.requestRender());
+    // While the camera moves, frames are drawn lighter (View.moving): a software renderer keeps up.
+    this.controls.addEventListener('start', () => this.setMoving(true));
+    this.controls.addEventListener('end', () => this.setMoving(false));
+    this.moving = false;
+    this.onMoving = () => {};
+    this.labels = [];
+    this.frames = 0;
     this.scene.add(new THREE.HemisphereLight(0xffffff, 0x404650, 2.2));
     const sun = new THREE.DirectionalLight(0xffffff, 1.4);
     sun.position.set(2, -3, 5);
@@ -66,9 +75,95 @@ export class View {
   resize() {
     const w = this.container.clientWidth || 800, h = this.container.clientHeight || 600;
     this.renderer.setSize(w, h);
-    this.camera.aspect = w / h;
-    this.camera.updateProjectionMatrix();
+    this.aspect = w / h;
+    this.frame(this.camera);
     this.requestRender();
+  }
+
+  // The camera's frustum for the canvas's aspect (an orthographic one keeps its half height).
+  frame(cam) {
+    if (cam.isPerspectiveCamera) cam.aspect = this.aspect;
+    else Object.assign(cam, { left: -this.half * this.aspect, right: this.half * this.aspect, top: this.half, bottom: -this.half });
+    cam.updateProjectionMatrix();
+  }
+
+  // Moving starts at once; it ends a moment after the last input (a wheel gives start and end per notch), with a
+  // whole frame.
+  setMoving(on) {
+    clearTimeout(this.stopTimer);
+    if (!on) { this.stopTimer = setTimeout(() => this.applyMoving(false), 150); return; }
+    this.applyMoving(true);
+  }
+  // On a software renderer a moving frame is also drawn at half the resolution (a quarter of the pixels: the
+  // translucent zones and the voxels' faces cost by the pixel), the browser scaling it up.
+  applyMoving(on) {
+    if (this.moving === on) return;
+    this.moving = on;
+    this.onMoving(on);
+    if (this.software) this.renderer.setPixelRatio(window.devicePixelRatio * (on ? MOVING_RESOLUTION : 1));
+    if (!on) this.stillChanged();
+  }
+
+  // Perspective or orthographic, the same view either way: the orthographic half height is what the perspective
+  // camera sees at the orbit's target.
+  setOrtho(on) {
+    const old = this.camera;
+    if (!!old.isOrthographicCamera === on) return;
+    const t = this.controls.target, d = old.position.distanceTo(t);
+    let cam;
+    if (on) {
+      this.half = d * Math.tan(THREE.MathUtils.degToRad(old.fov / 2));
+      cam = new THREE.OrthographicCamera(-1, 1, 1, -1, 0.01, 200);
+    } else {
+      cam = new THREE.PerspectiveCamera(50, this.aspect, 0.01, 200);
+      // The same scale at the target: the orthographic zoom moves the camera in or out.
+      const dir = old.position.clone().sub(t).normalize();
+      old.position.copy(t).addScaledVector(dir, d / old.zoom);
+    }
+    cam.position.copy(old.position);
+    cam.quaternion.copy(old.quaternion);
+    cam.up.copy(old.up);
+    cam.layers.enableAll();
+    this.frame(cam);
+    this.camera = cam;
+    this.controls.object = cam;
+    this.controls.update();
+    this.onCamera?.(cam);
+    this.stillChanged();
+  }
+
+  // The camera looking at `sphere` (base frame) from the start's direction, the sphere filling the view.
+  fit(sphere) {
+    const dir = new THREE.Vector3(2.4, -2.5, 1.75).normalize();
+    const cam = this.camera, fov = THREE.MathUtils.degToRad(50) / 2;
+    const r = Math.max(sphere.radius, 0.05), fit = Math.min(fov, Math.atan(Math.tan(fov) * this.aspect));
+    this.controls.target.copy(sphere.center);
+    cam.position.copy(sphere.center).addScaledVector(dir, r / Math.sin(fit));
+    if (cam.isOrthographicCamera) { this.half = r / Math.min(1, this.aspect); cam.zoom = 1; this.frame(cam); }
+    this.controls.update();
+    this.requestRender();
+  }
+
+  // A page element kept over a base-frame point (where(): a Vector3, or null to hide it) after every frame.
+  addLabel(el, where) {
+    el.className = 'label';
+    this.container.appendChild(el);
+    this.labels.push({ el, where });
+  }
+  placeLabels() {
+    const v = new THREE.Vector3();
+    for (const { el, where } of this.labels) {
+      const p = where();
+      let show = !!p;
+      if (p) {
+        v.copy(p).applyMatrix4(this.cell.matrixWorld).applyMatrix4(this.camera.matrixWorldInverse);
+        show = v.z < 0;
+        v.applyMatrix4(this.camera.projectionMatrix);
+        el.style.left = `${((v.x + 1) / 2) * this.container.clientWidth}px`;
+        el.style.top = `${((1 - v.y) / 2) * this.container.clientHeight}px`;
+      }
+      el.hidden = !show;
+    }
   }
 
   // region: a box (base frame) outside of which nothing changed since the last frame, so that only its part of
@@ -115,8 +210,12 @@ export class View {
 
   render(region = null) {
     const r = this.renderer, cam = this.camera;
+    ++this.frames;
     cam.layers.enableAll();
-    if (!this.software || r.xr.isPresenting) return r.render(this.scene, cam);
+    this.placeLabels();
+    // While moving every frame has a new pose: drawing the still layers into their target first would only add
+    // the copy back.
+    if (!this.software || r.xr.isPresenting || this.moving) return r.render(this.scene, cam);
     this.scene.updateMatrixWorld();
     const size = r.getDrawingBufferSize(new THREE.Vector2());
     const key = [...cam.matrixWorld.elements, ...cam.projectionMatrix.elements, size.x, size.y, this.stillVersion,
