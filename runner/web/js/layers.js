@@ -18,7 +18,8 @@ export const LEVEL_COLORS = [0xe8743b, 0xf2a65a, 0xf7cd8c, 0xfbe3bd, 0xfdf0dc];
 export const SPACE_COLORS = { free: 0x4fd1a0, unknown: 0xb4b9c2 };
 export const ROBOT_COLOR = 0xff3dd8, SEED_COLOR = 0x39d0e0;
 export const COLOR_MODES = ['height', 'source', 'distance'];  // of the map's points
-export const MOVING_POINTS = 40_000;  // map points drawn while the camera moves (a software renderer's frame rate)
+export const MOVING_POINTS = 30_000;  // map points drawn while the camera moves (a software renderer's frame rate)
+const MOVING_ROBOT = 1 / 3;  // the share of the robot's points drawn while moving
 const NEAR = 0.6;  // [m] distance to the robot beyond which the map's points are all one colour
 
 // A fixed-seed shuffle of the map's rows, so that any prefix is an even sample of the cloud (drawn while moving).
@@ -231,12 +232,21 @@ export class Layers {
     if (this.map) { this.map.material.size = 0.007 * scale; this.still(this.map); }
   }
 
-  // While the camera moves only a sample of the map is drawn, its points larger to cover the same surface.
+  // While the camera moves only a sample of the map is drawn, its points larger to cover the same surface, a third
+  // of the robot's points (both shuffled: a first part is an even sample), and the voxels without their padding
+  // (most of their faces).
   setMoving(on) {
-    if (!this.map) return;
-    const n = this.map.geometry.attributes.position.count, m = Math.min(n, MOVING_POINTS);
-    this.map.geometry.setDrawRange(0, on ? m : Infinity);
-    this.map.material.size = 0.007 * (this.pointScale ?? 1) * (on ? Math.min(2, Math.sqrt(n / m)) : 1);
+    this.moving = on;
+    if (this.map) {
+      const n = this.map.geometry.attributes.position.count, m = Math.min(n, MOVING_POINTS);
+      this.map.geometry.setDrawRange(0, on ? m : Infinity);
+      this.map.material.size = 0.007 * (this.pointScale ?? 1) * (on ? Math.min(2, Math.sqrt(n / m)) : 1);
+    }
+    if (this.robot) {
+      const n = this.robot.geometry.attributes.position.count;
+      this.robot.geometry.setDrawRange(0, on ? Math.ceil(n * MOVING_ROBOT) : Infinity);
+    }
+    this.showPadding(this.padding ?? true);
   }
 
   // The clip box's planes (null: none) on what it limits: the map, the voxels and free and unknown space.
@@ -312,7 +322,7 @@ export class Layers {
 
   showPadding(on) {
     this.padding = on;
-    if (this.voxels) this.voxels.geometry.setDrawRange(0, (on ? this.faces : this.ownFaces) * 6);
+    if (this.voxels) this.voxels.geometry.setDrawRange(0, (on && !this.moving ? this.faces : this.ownFaces) * 6);
   }
 
   // The voxel a ray hit on the voxel mesh: its row's size.
@@ -346,8 +356,10 @@ export class Layers {
     this.robot = this.robotGhost = null;
     this.robotXyz = xyz;
     if (!xyz) return;
+    const order = shuffled(xyz.length / 3), pos = new Float32Array(xyz.length);
+    for (let i = 0; i < order.length; ++i) pos.set(xyz.subarray(order[i] * 3, order[i] * 3 + 3), i * 3);
     const g = new THREE.BufferGeometry();
-    g.setAttribute('position', new THREE.BufferAttribute(xyz, 3));
+    g.setAttribute('position', new THREE.BufferAttribute(pos, 3));
     g.computeBoundingBox();
     this.robotBox = g.boundingBox.clone();
     this.robot = new THREE.Points(g, new THREE.PointsMaterial({ size: 3, sizeAttenuation: false, color: ROBOT_COLOR }));
