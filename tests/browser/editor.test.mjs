@@ -5,7 +5,7 @@ import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
-import { browser, coverage, occupiedAt, occupiedLeaves, open, pixels, serve, workspace } from './harness.mjs';
+import { browser, coverage, occupiedAt, occupiedLeaves, open, pixels, pixelsAt, serve, workspace } from './harness.mjs';
 
 const until = async (page, fn, ms = 60000, ...args) => page.waitForFunction(fn, { timeout: ms }, ...args);
 // The voxels' orange, lit or on a face turned from the light (130,89,47 on the demo cuboid's shaded side): red well
@@ -311,8 +311,7 @@ test('17: the registered robot shows over the voxels, told apart from the seed, 
     return pts;
   });
   assert.ok(seen.length > 100, `only ${seen.length} robot points in view`);
-  let shown = 0;
-  for (const p of seen) if (robotish(await pixels(page, p.x, p.y, 1))) ++shown;
+  const shown = (await pixelsAt(page, seen, 1)).filter(robotish).length;
   assert.ok(shown >= seen.length * 0.8, `the robot shows at ${shown} of ${seen.length} of its points`);
   const labels = await page.$$eval('#viewport .label', (ls) => ls.filter((l) => !l.hidden).map((l) => ({ text: l.textContent, ...l.getBoundingClientRect().toJSON() })));
   const robot = labels.find((l) => /robot, registered/.test(l.text)), seed = labels.find((l) => /^seed/.test(l.text));
@@ -504,7 +503,7 @@ test('10: on a ray-cast cell, free and unknown space are layers, off by default,
       assert.ok(cells.total > 1000, `${name}: only ${cells.total} cells`);
       assert.ok(cells.cells.length >= 20, `${name}: only ${cells.cells.length} sampled cells in view`);
       assert.ok(!cells.cells.some((c) => occupiedAt(occupied, c.at)), `${name}: a cell is occupied in workspace.bt`);
-      const look = async () => { await page.evaluate(() => window.cellmap.app.view.render()); return Promise.all(cells.cells.map((c) => pixels(page, c.x, c.y, 1))); };
+      const look = async () => { await page.evaluate(() => window.cellmap.app.view.render()); return pixelsAt(page, cells.cells, 1); };
       const off = await look();
       await page.click('#show-' + name);
       await until(page, (name) => window.cellmap.app.layers.space[name]?.visible, 60000, name);
@@ -549,9 +548,7 @@ async function clipBox(page) {
   });
   const warmAt = async (pts) => {
     await page.evaluate(() => window.cellmap.app.view.render());
-    const w = [];
-    for (const p of pts) w.push(warm(await pixels(page, p.x, p.y, 0)));
-    return w;
+    return (await pixelsAt(page, pts)).map(warm);
   };
   const before = await warmAt(outside);
   const shown = outside.filter((_, i) => before[i]);
@@ -612,9 +609,7 @@ async function viewTools(page) {
   assert.ok(near.length >= 20, `only ${near.length} map points near the robot in view`);
   const reddish = async () => {
     await page.evaluate(() => window.cellmap.app.view.render());
-    let n = 0;
-    for (const p of near) { const d = await pixels(page, p.x, p.y, 0); if (d[0] > 180 && d[0] > d[2] + 80) ++n; }
-    return n;
+    return (await pixelsAt(page, near)).filter((d) => d[0] > 180 && d[0] > d[2] + 80).length;
   };
   const byHeight = await reddish();
   await page.select('#color-mode', 'distance');

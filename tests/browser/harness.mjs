@@ -65,17 +65,29 @@ export async function open(b, url, before = null, size = [1200, 760]) {
 
 // RGBA pixels of the WebGL canvas around a page point (the renderer keeps its drawing buffer).
 export async function pixels(page, x, y, r = 4) {
-  return page.evaluate((x, y, r) => {
+  return (await pixelsAt(page, [{ x, y }], r))[0];
+}
+
+// The pixels around many page points from one read of the canvas: [[RGBA...], ...] as pixels() gives each.
+export async function pixelsAt(page, points, r = 0) {
+  return page.evaluate((points, r) => {
     const gl = document.querySelector('#viewport canvas');
     const rect = gl.getBoundingClientRect();
     const c = document.createElement('canvas');
     c.width = gl.width; c.height = gl.height;
     const ctx = c.getContext('2d');
     ctx.drawImage(gl, 0, 0);
-    const sx = gl.width / rect.width;
-    const px = Math.round((x - rect.left) * sx), py = Math.round((y - rect.top) * sx);
-    return Array.from(ctx.getImageData(px - r, py - r, 2 * r + 1, 2 * r + 1).data);
-  }, x, y, r);
+    const d = ctx.getImageData(0, 0, c.width, c.height).data, sx = gl.width / rect.width;
+    return points.map(({ x, y }) => {
+      const px = Math.round((x - rect.left) * sx), py = Math.round((y - rect.top) * sx), out = [];
+      for (let v = py - r; v <= py + r; ++v)
+        for (let u = px - r; u <= px + r; ++u) {
+          const i = (Math.min(c.height - 1, Math.max(0, v)) * c.width + Math.min(c.width - 1, Math.max(0, u))) * 4;
+          out.push(d[i], d[i + 1], d[i + 2], d[i + 3]);
+        }
+      return out;
+    });
+  }, points, r);
 }
 
 // Every pixel of the canvas, subsampled: the share that is not the background.
