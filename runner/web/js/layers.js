@@ -20,6 +20,7 @@ export const ROBOT_COLOR = 0xff3dd8, SEED_COLOR = 0x39d0e0;
 export const COLOR_MODES = ['height', 'source', 'distance'];  // of the map's points
 export const MOVING_POINTS = 30_000;  // map points drawn while the camera moves (a software renderer's frame rate)
 const MOVING_ROBOT = 1 / 3;  // the share of the robot's points drawn while moving
+const GHOST_SHARE = 1 / 3;  // the share of them drawn faint over what hides the robot
 const NEAR = 0.6;  // [m] distance to the robot beyond which the map's points are all one colour
 
 // A fixed-seed shuffle of the map's rows, so that any prefix is an even sample of the cloud (drawn while moving).
@@ -350,8 +351,7 @@ export class Layers {
   // is the robot over the voxels). The seed hologram is the same points in cyan, smaller and translucent, where the
   // seed file put the robot. Points a fixed number of pixels wide, so that the robot reads at any distance.
   setRobot(xyz, seedInBase) {
-    for (const o of [this.robot, this.robotGhost]) if (o) this.root.remove(o);
-    this.robot?.geometry.dispose();
+    for (const o of [this.robot, this.robotGhost]) if (o) { this.root.remove(o); o.geometry.dispose(); }
     this.hologram.clear();
     this.robot = this.robotGhost = null;
     this.robotXyz = xyz;
@@ -364,7 +364,14 @@ export class Layers {
     this.robotBox = g.boundingBox.clone();
     this.robot = new THREE.Points(g, new THREE.PointsMaterial({ size: 3, sizeAttenuation: false, color: ROBOT_COLOR }));
     this.robot.name = 'robot';
-    this.robotGhost = new THREE.Points(g, new THREE.PointsMaterial({ size: 2, sizeAttenuation: false, color: ROBOT_COLOR,
+    // The faint copy is drawn in every frame (after the voxels, not with the still layers): a third of the points
+    // (shuffled, an even sample) keeps its cost off a voxel edit's frame.
+    const ghost = new THREE.BufferGeometry();
+    ghost.setAttribute('position', g.attributes.position);
+    ghost.setDrawRange(0, Math.ceil((xyz.length / 3) * GHOST_SHARE));
+    g.computeBoundingSphere();
+    ghost.boundingSphere = g.boundingSphere;
+    this.robotGhost = new THREE.Points(ghost, new THREE.PointsMaterial({ size: 2, sizeAttenuation: false, color: ROBOT_COLOR,
       transparent: true, opacity: 0.45, depthTest: false, depthWrite: false }));
     this.robotGhost.name = 'robot (through the voxels)';
     this.robotGhost.renderOrder = 10;  // after the voxels and zones
