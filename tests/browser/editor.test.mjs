@@ -649,3 +649,27 @@ async function viewTools(page) {
   assert.deepEqual([png.readUInt32BE(16), png.readUInt32BE(20)], canvas);
   fs.rmSync(dir, { recursive: true });
 }
+
+test('24: a save that removes, changes and adds entries rewrites only those lines of each file', async () => {
+  const state = await (await fetch(srv.origin + '/api/state')).json();
+  const files = { edits: ws.edits, zones: ws.zones, seed: path.join(ws.graphs, 'cells/demo_seed.yaml') };
+  const text = Object.fromEntries(Object.entries(files).map(([k, f]) => [k, fs.readFileSync(f, 'utf8')]));
+  const { edits, zones, seed } = structuredClone(Object.fromEntries(Object.entries(state.files).map(([k, f]) => [k, f.doc])));
+  edits.edits = edits.edits.filter((e) => e.op !== 'fill_box');  // the feeder's line, in the middle
+  edits.edits.unshift({ op: 'add', at: [0.025, 0.025, 0.025] });
+  zones.zones = zones.zones.filter((z) => z.name !== 'operator_station');  // a block item of six lines
+  zones.zones.find((z) => z.name === 'place_spot').kind = 'monitoring';  // a block item changed
+  zones.zones.push({ name: 'spare', kind: 'keep_out', shape: 'sphere', position: [0, 0, 1], radius: 0.2 });
+  seed.position = [0.7, 1.54, -1.6];
+  const r = await fetch(srv.origin + '/api/save', { method: 'POST', headers: { 'Content-Type': 'application/json' },
+    body: JSON.stringify({ revision: state.revision, edits, zones, seed }) });
+  assert.equal(r.status, 200, (await r.json()).error);
+  const block = (t, name) => t.match(new RegExp(`  - name: ${name}\\n(    .*\\n)*`))[0];
+  const firstItem = text.edits.indexOf('  - ');
+  assert.equal(fs.readFileSync(files.edits, 'utf8'), (text.edits.slice(0, firstItem) + '  - {op: add, at: [0.025, 0.025, 0.025]}\n' +
+    text.edits.slice(firstItem)).replace(/  - \{op: fill_box, .*\n/, ''));
+  assert.equal(fs.readFileSync(files.zones, 'utf8'), text.zones.replace(block(text.zones, 'operator_station'), '')
+    .replace(block(text.zones, 'place_spot'), '  - {name: place_spot, kind: monitoring, shape: box, position: [0.7, -0.15, 0.77], size: [0.2, 0.2, 0.06]}\n') +
+    '  - {name: spare, kind: keep_out, shape: sphere, position: [0, 0, 1], radius: 0.2}\n');
+  assert.equal(fs.readFileSync(files.seed, 'utf8'), text.seed.replace('position: [0.69, 1.54, -1.6]', 'position: [0.7, 1.54, -1.6]'));
+});
