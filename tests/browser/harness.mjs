@@ -9,6 +9,8 @@ import puppeteer from 'puppeteer-core';
 export const root = path.resolve(path.dirname(new URL(import.meta.url).pathname), '../..');
 export const cellmap = process.env.CELLMAP || path.join(root, 'build/bin/cellmap');
 export const cell = process.env.CELLMAP_TEST_CELL;  // a simulated demo cell (run.sh makes one)
+// Another page than the runner's own (CELLMAP_WEB=DIR: e.g. an older one, to see a test fail on it).
+const web = process.env.CELLMAP_WEB ? ['--web', process.env.CELLMAP_WEB] : [];
 
 // A fresh copy of graphs/ and an output folder; returns their paths.
 export function workspace() {
@@ -22,7 +24,7 @@ export function workspace() {
 // serve`; resolves once it prints its address.
 export function serve(ws, host = '127.0.0.1', extra = [], graph = 'cell_raw_depth.yaml') {
   const args = ['-q', 'serve', path.join(ws.graphs, graph), '--set', `recording=${path.join(cell, 'recording')}`,
-    '--out', ws.out, '--host', host, '--port', '0', '--max-map-points', '300000', ...extra];
+    '--out', ws.out, '--host', host, '--port', '0', '--max-map-points', '300000', ...web, ...extra];
   const proc = spawn(cellmap, args, { stdio: ['ignore', 'pipe', 'pipe'] });
   let text = '', err = '';
   proc.stderr.on('data', (d) => { err += d; });
@@ -42,17 +44,17 @@ export function serve(ws, host = '127.0.0.1', extra = [], graph = 'cell_raw_dept
   });
 }
 
-export async function browser() {
+export async function browser(size = [1200, 760]) {
   return puppeteer.launch({ executablePath: process.env.CHROMIUM || '/usr/bin/chromium', headless: true,
-    args: ['--no-sandbox', '--disable-gpu', '--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--window-size=1200,760'] });
+    args: ['--no-sandbox', '--disable-gpu', '--use-angle=swiftshader', '--enable-unsafe-swiftshader', `--window-size=${size[0]},${size[1]}`] });
 }
 
 // A page on the editor, ready; `errors` collects console errors and uncaught exceptions. `before(page)` runs
 // before the page loads (e.g. to give it browser APIs through evaluateOnNewDocument).
-export async function open(b, url, before = null) {
+export async function open(b, url, before = null, size = [1200, 760]) {
   const page = await b.newPage();
   if (before) await before(page);
-  await page.setViewport({ width: 1200, height: 760 });
+  await page.setViewport({ width: size[0], height: size[1] });
   const errors = [];
   page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
   page.on('pageerror', (e) => errors.push(e.message));
@@ -63,17 +65,29 @@ export async function open(b, url, before = null) {
 
 // RGBA pixels of the WebGL canvas around a page point (the renderer keeps its drawing buffer).
 export async function pixels(page, x, y, r = 4) {
-  return page.evaluate((x, y, r) => {
+  return (await pixelsAt(page, [{ x, y }], r))[0];
+}
+
+// The pixels around many page points from one read of the canvas: [[RGBA...], ...] as pixels() gives each.
+export async function pixelsAt(page, points, r = 0) {
+  return page.evaluate((points, r) => {
     const gl = document.querySelector('#viewport canvas');
     const rect = gl.getBoundingClientRect();
     const c = document.createElement('canvas');
     c.width = gl.width; c.height = gl.height;
     const ctx = c.getContext('2d');
     ctx.drawImage(gl, 0, 0);
-    const sx = gl.width / rect.width;
-    const px = Math.round((x - rect.left) * sx), py = Math.round((y - rect.top) * sx);
-    return Array.from(ctx.getImageData(px - r, py - r, 2 * r + 1, 2 * r + 1).data);
-  }, x, y, r);
+    const d = ctx.getImageData(0, 0, c.width, c.height).data, sx = gl.width / rect.width;
+    return points.map(({ x, y }) => {
+      const px = Math.round((x - rect.left) * sx), py = Math.round((y - rect.top) * sx), out = [];
+      for (let v = py - r; v <= py + r; ++v)
+        for (let u = px - r; u <= px + r; ++u) {
+          const i = (Math.min(c.height - 1, Math.max(0, v)) * c.width + Math.min(c.width - 1, Math.max(0, u))) * 4;
+          out.push(d[i], d[i + 1], d[i + 2], d[i + 3]);
+        }
+      return out;
+    });
+  }, points, r);
 }
 
 // Every pixel of the canvas, subsampled: the share that is not the background.
