@@ -7,7 +7,7 @@ params:
   recording: ../cellmap-out/demo/cell/recording
   stride: 1
   icp: false
-  calibrate_range: floor   # the long-throw range bias, estimated on the floor (off: as recorded)
+  calibrate_range: auto    # the range bias, fitted on the floor where it fits (floor: fail if not; off: as recorded)
   range_offset: 0          # with calibrate_range off: the headset's bias, as a floor calibration logged it (m)
   range_edge: 0
   seed_file: cells/demo_seed.yaml      # the seed hologram's pose: where registration starts

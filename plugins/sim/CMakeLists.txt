@@ -1,7 +1,7 @@
 cellmap_add_plugin(sim
   SOURCES src/plugin.cpp src/cell_node.cpp src/cell_description.cpp src/geometry.cpp src/bvh.cpp src/ray_table.cpp
           src/scene.cpp src/trajectory.cpp src/render.cpp src/stream_recorder.cpp src/spatial_mesh.cpp
-          src/ground_truth.cpp src/simulate.cpp
+          src/ground_truth.cpp src/simulate.cpp src/sensor_bias.cpp
   LIBRARIES cellmap::kit yaml-cpp OpenMP::OpenMP_CXX)
 
 cellmap_add_plugin_test(sim

@@ -17,9 +17,10 @@ NodeSpec DepthFuserNode::spec() {
           "only pixels with active brightness >= min_brightness. Frames run in parallel, a chunk at a time, so "
           "memory holds the output and one chunk of pixels. With `icp`, each frame is first registered "
           "(point-to-plane, seeded by the device pose) against the map fused so far, frame after frame; the "
-          "per-frame corrections are reported. The sensor's range bias (an offset plus a term growing with the squared "
-          "ray angle, the paper's Tables I-II) is taken off every range: given once per device (`range_offset`, "
-          "`range_edge`), or estimated from the recording's own floor (`calibrate_range: floor`).")
+          "per-frame corrections are reported. The sensor's range bias is taken off every range: given once per device "
+          "(`range_offset`, `range_edge`: an offset plus a term growing with the squared ray angle, the paper's "
+          "Tables I-II), or estimated from the recording's own floor as a cubic field over the image "
+          "(`calibrate_range`: `floor` refuses a floor that cannot tell it, `auto` then goes on uncalibrated).")
       .input<DepthSequence>("depth", "posed depth frames from a reader")
       .output<PointCloud>("cloud", "all frames' points in the world frame")
       .output<ScanSet>("scans", "one scan per frame with its sensor origin, for free-space ray casting");
@@ -49,32 +50,109 @@ void DepthFuserNode::params(ParamBinder& b) {
   b.integer("icp_iterations", o.icp_iterations, 20).range(1, 200).describe("Gauss-Newton steps per frame").when(icp);
   b.integer("icp_points", o.icp_points, 3000).range(50, 1000000).with_unit("points")
       .describe("points of each frame used to register it").when(icp);
-  const auto floor = [this] { return calibrate_; };
+  const auto calibrating = [this] { return calibrate_ != Calibrate::Off; };
   // A 0 given with the calibration says "no bias" and is let through, so that a graph can pass both on.
   const auto not_both = [this](const char* name) {
     return [this, name] {
-      return fmt::format("{} is set and calibrate_range is floor: give the bias or estimate it, not both", name);
+      return fmt::format("{} is set and calibrate_range is {}: give the bias or estimate it, not both", name,
+                         calibrate_ == Calibrate::Floor ? "floor" : "auto");
     };
   };
-  b.real("range_offset", o.range_bias.offset, 0).range(-0.1, 0.1).with_unit("m").mark_set(offset_set_)
+  b.real("range_offset", given_.offset, 0).range(-0.1, 0.1).with_unit("m").mark_set(offset_set_)
       .describe("the sensor's range bias on the optical axis (measured ranges too long by this), taken off every range")
-      .check([this] { return !(calibrate_ && offset_set_ && options_.range_bias.offset != 0); }, not_both("range_offset"));
-  b.real("range_edge", o.range_bias.edge, 0).range(-0.2, 0.2).with_unit("m").mark_set(edge_set_)
+      .check([this] { return !(calibrate_ != Calibrate::Off && offset_set_ && given_.offset != 0); },
+             not_both("range_offset"));
+  b.real("range_edge", given_.edge, 0).range(-0.2, 0.2).with_unit("m").mark_set(edge_set_)
       .describe("extra range bias at the widest ray, growing with (ray angle / widest angle)^2; the angle is taken "
                 "from the optical axis, the ray table's z")
-      .check([this] { return !(calibrate_ && edge_set_ && options_.range_bias.edge != 0); }, not_both("range_edge"));
-  b.choice("calibrate_range", calibrate_, "off", {{"off", false}, {"floor", true}})
-      .describe("floor: estimate range_offset and range_edge from this recording's floor (flat, level, seen near and "
-                "far); the run fails with what is missing when the floor cannot tell them");
-  b.boolean("level_poses", level_poses_, true).when(floor, "is read only with calibrate_range: floor")
+      .check([this] { return !(calibrate_ != Calibrate::Off && edge_set_ && given_.edge != 0); }, not_both("range_edge"));
+  b.choice("calibrate_range", calibrate_, "off",
+           {{"off", Calibrate::Off}, {"floor", Calibrate::Floor}, {"auto", Calibrate::Auto}})
+      .describe("estimate the range bias from this recording's floor (flat, level, seen near and far) as a cubic field "
+                "over the image; floor: the run fails with what is missing when the floor cannot tell it or does not "
+                "fit it; auto: then the fuser goes on uncalibrated, with a warning");
+  b.boolean("level_poses", level_poses_, true).when(calibrating, "is read only with calibrate_range: floor or auto")
       .describe("take each frame's height error, seen as its floor's height against the median, off its pose");
   b.vector("up", up_, {0, 1, 0}, 3)
       .describe("world up, for the floor (HoloLens world coordinates are y-up)")
-      .when(floor, "is read only with calibrate_range: floor")
+      .when(calibrating, "is read only with calibrate_range: floor or auto")
       .check([this] { return up_.norm() > 0.5; }, [this] {
         return fmt::format("up [{}, {}, {}] is not a direction: give the world's up, e.g. [0, 1, 0]", up_.x(), up_.y(),
                            up_.z());
       });
+}
+
+namespace {
+
+// Where the field is reported: the image centre and halfway from it to each edge (v grows downwards).
+struct ReportPoint {
+  const char* name;
+  double col, row;  // fractions of the width and height
+};
+constexpr ReportPoint kReportPoints[] = {
+    {"centre", 0.5, 0.5}, {"top", 0.5, 0.25}, {"bottom", 0.5, 0.75}, {"left", 0.25, 0.5}, {"right", 0.75, 0.5}};
+
+}  // namespace
+
+void DepthFuserNode::report_field(Context& ctx, const DepthSequence& seq, const BiasField& field) {
+  const std::vector<Eigen::Vector2f> uv = ray_angles(seq);
+  for (const auto& p : kReportPoints) {
+    const std::size_t i = static_cast<std::size_t>(p.row * seq.height) * seq.width + static_cast<std::size_t>(p.col * seq.width);
+    ctx.metric(fmt::format("range_bias_{}", p.name), field.at(uv[i].x(), uv[i].y()));
+    ctx.metric(fmt::format("range_bias_{}_sigma", p.name), field.sigma_at(uv[i].x(), uv[i].y()));
+  }
+}
+
+std::vector<float> DepthFuserNode::calibrate(Context& ctx, std::shared_ptr<const DepthSequence>& seq) {
+  FloorCalibrationOptions fo;
+  fo.up = up_;
+  fo.min_range = options_.min_range;
+  fo.max_range = options_.max_range;
+  const FloorCalibration c = calibrate_on_floor(*seq, fo, ctx.threads());
+  if (c.pixels > 0) {
+    ctx.metric("floor_pixels", static_cast<std::int64_t>(c.pixels));
+    ctx.metric("floor_frames", static_cast<std::int64_t>(c.frames));
+    ctx.metric("floor_rms", c.rms);
+    ctx.metric("floor_tilt_deg", c.tilt_deg);
+    ctx.metric("floor_misfit", c.misfit);
+    ctx.metric("range_change", c.change);
+    ctx.metric("range_change_sigma", c.change_sigma);
+  }
+  if (!c.refusal.empty()) {
+    if (calibrate_ == Calibrate::Floor) throw Error(fmt::format("calibrate_range floor: {}; {}", c.refusal, c.advice));
+    ctx.log().warn("mapping.depth_fuser: calibrate_range auto: going on uncalibrated: {}", c.refusal);
+    ctx.metric("range_calibration", fmt::format("skipped ({})", c.refusal));
+    report_field(ctx, *seq, BiasField{});
+    return {};
+  }
+  ctx.metric("range_calibration", std::string("applied"));
+  ctx.metric("range_degree", static_cast<std::int64_t>(c.field.degree));
+  ctx.metric("range_weakest", c.field.weakest);
+  ctx.metric("range_not_determined", c.field.not_determined);
+  report_field(ctx, *seq, c.field);
+  if (level_poses_) {
+    // The floor does not move: what its height does from frame to frame is the reported poses' height error.
+    auto levelled = std::make_shared<DepthSequence>(*seq);
+    double sum = 0, worst = 0;
+    for (std::size_t i = 0; i < levelled->frames.size(); ++i) {
+      const double e = c.frame_height_error[i];
+      levelled->frames[i].camera_to_world.translation() -= e * up_.normalized();
+      sum += e * e;
+      worst = std::max(worst, std::abs(e));
+    }
+    ctx.metric("pose_height_rms", std::sqrt(sum / std::max<std::size_t>(1, levelled->frames.size())));
+    ctx.metric("pose_height_max", worst);
+    seq = std::move(levelled);
+  }
+  std::string terms;
+  for (std::size_t k = 0; k < kFieldTerms; ++k)
+    if (c.field.terms[k] != 0)
+      terms += fmt::format("{}{} {:.2f} ± {:.2f}", terms.empty() ? "" : ", ", field_term_name(k),
+                           c.field.terms[k] * 1000, std::sqrt(c.field.covariance(k, k)) * 1000);
+  ctx.log().info("mapping.depth_fuser: range bias from the floor, degree {} (mm at the widest ray): {}; its least "
+                 "determined component {}; not determined by this walk: {} ({} pixels in {} frames, residual {:.1f} mm, misfit {:.1f} mm, tilt {:.2f} deg)",
+                 c.field.degree, terms, c.field.weakest, c.field.not_determined, c.pixels, c.frames, c.rms * 1000, c.misfit * 1000, c.tilt_deg);
+  return c.field.per_pixel(*seq);
 }
 
 void DepthFuserNode::run(Context& ctx) {
@@ -92,41 +170,16 @@ void DepthFuserNode::run(Context& ctx) {
   }
   const auto t0 = std::chrono::steady_clock::now();
   FusionOptions options = options_;
-  if (calibrate_) {
-    FloorCalibrationOptions fo;
-    fo.up = up_;
-    fo.min_range = options.min_range;
-    fo.max_range = options.max_range;
-    const FloorCalibration c = calibrate_on_floor(*seq, fo, ctx.threads());
-    options.range_bias = c.bias;
-    if (level_poses_) {
-      // The floor does not move: what its height does from frame to frame is the reported poses' height error.
-      auto levelled = std::make_shared<DepthSequence>(*seq);
-      double sum = 0, worst = 0;
-      for (std::size_t i = 0; i < levelled->frames.size(); ++i) {
-        const double e = c.frame_height_error[i];
-        levelled->frames[i].camera_to_world.translation() -= e * up_.normalized();
-        sum += e * e;
-        worst = std::max(worst, std::abs(e));
-      }
-      ctx.metric("pose_height_rms", std::sqrt(sum / std::max<std::size_t>(1, levelled->frames.size())));
-      ctx.metric("pose_height_max", worst);
-      seq = std::move(levelled);
-    }
-    ctx.metric("range_offset_sigma", c.sigma_offset);
-    ctx.metric("range_edge_sigma", c.sigma_edge);
-    ctx.metric("floor_pixels", static_cast<std::int64_t>(c.pixels));
-    ctx.metric("floor_frames", static_cast<std::int64_t>(c.frames));
-    ctx.metric("floor_rms", c.rms);
-    ctx.metric("floor_tilt_deg", c.tilt_deg);
-    ctx.log().info("mapping.depth_fuser: range bias from the floor: offset {:.2f} ± {:.2f} mm, edge {:.2f} ± {:.2f} mm "
-                   "({} pixels in {} frames, residual {:.1f} mm, tilt {:.2f} deg); give range_offset and range_edge "
-                   "to use it for this device's other recordings",
-                   c.bias.offset * 1000, c.sigma_offset * 1000, c.bias.edge * 1000, c.sigma_edge * 1000, c.pixels,
-                   c.frames, c.rms * 1000, c.tilt_deg);
+  if (calibrate_ != Calibrate::Off) {
+    options.range_bias = calibrate(ctx, seq);
+  } else {
+    ctx.metric("range_calibration", std::string("off"));
+    const BiasField given = radial_field(given_);
+    report_field(ctx, *seq, given);
+    if (!given_.zero()) options.range_bias = given.per_pixel(*seq);
   }
-  ctx.metric("range_offset", options.range_bias.offset);
-  ctx.metric("range_edge", options.range_bias.edge);
+  ctx.metric("range_offset", given_.offset);
+  ctx.metric("range_edge", given_.edge);
   FusionResult r = fuse_depth(*seq, options, ctx.threads(), [&](double f) { ctx.progress(f); });
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   ctx.metric("frames", static_cast<std::int64_t>(seq->frames.size()));

@@ -11,9 +11,16 @@ class DepthFuserNode final : public Node {
   void run(Context& ctx) override;
 
  private:
+  enum class Calibrate { Off, Floor, Auto };
+  // The calibration's field, or none with why, as `auto` goes on without it; the bias to take off per pixel.
+  std::vector<float> calibrate(Context& ctx, std::shared_ptr<const DepthSequence>& seq);
+  void report_field(Context& ctx, const DepthSequence& seq, const BiasField& field);
+
   FusionOptions options_;
+  RangeBias given_;
   int frame_step_ = 1;
-  bool calibrate_ = false, level_poses_ = true, offset_set_ = false, edge_set_ = false;
+  Calibrate calibrate_ = Calibrate::Off;
+  bool level_poses_ = true, offset_set_ = false, edge_set_ = false;
   Eigen::Vector3d up_{0, 1, 0};
 };
 

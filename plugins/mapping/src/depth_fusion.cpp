@@ -101,7 +101,7 @@ FusionResult fuse_depth(const DepthSequence& seq, const FusionOptions& o, int th
   check_sequence(seq);
   threads = std::max(1, threads);
   const std::vector<float> norms = ray_norms(seq);
-  const std::vector<float> bias = o.range_bias.zero() ? std::vector<float>{} : bias_table(seq, o.range_bias);
+  const std::vector<float> bias = o.range_bias.empty() ? std::vector<float>{} : bias_table(seq, o.range_bias);
   const std::size_t frames = seq.frames.size();
   // The first chunk also sizes the output: 4 frames (one thread) misjudged the 144-frame demo walk, whose output
   // then grew once, and the grown block's page clearing doubled the node's time.

@@ -23,7 +23,9 @@ struct FusionOptions {
   int icp_iterations = 20;
   std::size_t icp_points = 3000;   // source points per frame used by ICP
   std::size_t chunk_frames = 0;    // frames loaded at once; 0: 4 per thread, at least 8
-  RangeBias range_bias;            // taken off every measured range (the cut-offs apply to the measured one)
+  // Per pixel, m along the ray (radial_bias, BiasField::per_pixel), taken off every measured range (the cut-offs
+  // apply to the measured one); empty: none.
+  std::vector<float> range_bias;
 };
 
 struct FrameCorrection {

@@ -6,56 +6,111 @@
 #include <algorithm>
 #include <cmath>
 #include <exception>
+#include <limits>
+#include <string>
+#include <tuple>
 
 #include "cellmap/error.hpp"
 #include "depth_fusion.hpp"
 
 namespace cellmap::mapping {
 
-std::vector<float> edge_factors(const DepthSequence& seq) {
+std::vector<Eigen::Vector2f> ray_angles(const DepthSequence& seq) {
   // The optical axis is the camera frame's z (a ray table's frame); the field of view need not be centred on it
   // (HoloLens 2's long-throw rays average 4.6 deg off it). Some tables look along -z.
   double zsum = 0;
   for (const auto& r : seq.rays) zsum += r.z();
   const double sign = zsum < 0 ? -1.0 : 1.0;
-  std::vector<float> f(seq.rays.size(), 0.0f);
+  std::vector<Eigen::Vector2f> uv(seq.rays.size(), Eigen::Vector2f::Zero());
   double widest = 0;
-  for (std::size_t i = 0; i < f.size(); ++i) {
-    const double n = seq.rays[i].cast<double>().norm();
+  for (std::size_t i = 0; i < uv.size(); ++i) {
+    const Eigen::Vector3d d = seq.rays[i].cast<double>();
+    const double n = d.norm(), across = std::hypot(d.x(), d.y());
     if (n == 0) continue;
-    const double a = std::acos(std::clamp(sign * seq.rays[i].z() / n, -1.0, 1.0));
-    f[i] = static_cast<float>(a);
+    const double a = std::acos(std::clamp(sign * d.z() / n, -1.0, 1.0));
+    if (across > 0) uv[i] = Eigen::Vector2f(static_cast<float>(a * d.x() / across), static_cast<float>(a * d.y() / across));
     widest = std::max(widest, a);
   }
-  for (auto& v : f) v = widest > 0 ? static_cast<float>((v / widest) * (v / widest)) : 0.0f;
-  return f;
+  if (widest > 0)
+    for (auto& p : uv) p /= static_cast<float>(widest);
+  return uv;
 }
 
-std::vector<float> bias_table(const DepthSequence& seq, const RangeBias& bias) {
-  const std::vector<float> f = edge_factors(seq);
-  std::vector<float> t(f.size(), 0.0f);
-  for (std::size_t i = 0; i < t.size(); ++i) {
+std::vector<float> bias_table(const DepthSequence& seq, const std::vector<float>& bias) {
+  std::vector<float> t(seq.rays.size(), 0.0f);
+  for (std::size_t i = 0; i < t.size() && i < bias.size(); ++i) {
     const float n = seq.rays[i].norm();
-    if (n > 0) t[i] = static_cast<float>((bias.offset + bias.edge * f[i]) / n);
+    if (n > 0) t[i] = bias[i] / n;
   }
   return t;
 }
 
+const char* field_term_name(std::size_t k) {
+  static const char* const names[kFieldTerms] = {"1", "u", "v", "u2", "uv", "v2", "u3", "u2v", "uv2", "v3"};
+  return k < kFieldTerms ? names[k] : "?";
+}
+
+std::array<double, kFieldTerms> field_basis(double u, double v) {
+  return {1.0, u, v, u * u, u * v, v * v, u * u * u, u * u * v, u * v * v, v * v * v};
+}
+
+namespace {
+
+}  // namespace
+
+double BiasField::at(double u, double v) const {
+  const auto f = field_basis(u, v);
+  double b = 0;
+  for (std::size_t k = 0; k < kFieldTerms; ++k) b += terms[k] * f[k];
+  return b;
+}
+
+double BiasField::sigma_at(double u, double v) const {
+  const auto f = field_basis(u, v);
+  const Eigen::Map<const Eigen::Matrix<double, kFieldTerms, 1>> x(f.data());
+  return std::sqrt(std::max(0.0, x.dot(covariance * x)));
+}
+
+std::vector<float> BiasField::per_pixel(const DepthSequence& seq) const {
+  const std::vector<Eigen::Vector2f> uv = ray_angles(seq);
+  std::vector<float> b(uv.size(), 0.0f);
+  for (std::size_t i = 0; i < b.size(); ++i)
+    if (seq.rays[i].squaredNorm() > 0) b[i] = static_cast<float>(at(uv[i].x(), uv[i].y()));
+  return b;
+}
+
+BiasField radial_field(const RangeBias& bias) {
+  BiasField f;
+  f.terms[0] = bias.offset;
+  f.terms[3] = f.terms[5] = bias.edge;
+  return f;
+}
+
+
 namespace {
 
 using Vec2 = Eigen::Vector2d;
-using Mat2 = Eigen::Matrix2d;
 using Vec3 = Eigen::Vector3d;
 using Mat3 = Eigen::Matrix3d;
+constexpr std::size_t K = kFieldTerms;
+using VecK = Eigen::Matrix<double, K, 1>;
+using MatK = Eigen::Matrix<double, K, K>;
+
+// What a step found that stops the calibration: why (one clause) and what to do.
+struct Refused {
+  std::string reason, advice;
+};
+const char* const kOff = "set calibrate_range: off and give range_offset and range_edge";
 
 // One floor-candidate pixel, reduced to what the height model needs.
 struct Sample {
   float origin_up;     // up . sensor origin
   float ray_up;        // up . unit ray direction (world)
   float range;         // measured range, m
-  float edge;          // (angle / widest)^2
+  float u, v;          // the ray's angles (ray_angles)
   float x, y;          // the ray's slopes across `up` (e1.d / up.d, e2.d / up.d): where it meets a level floor
   std::uint32_t frame;
+  std::uint8_t cell;   // image cell, of 8 x 8: row * 8 + column
   float height() const { return origin_up + range * ray_up; }
 };
 
@@ -71,6 +126,10 @@ constexpr std::size_t kPerFrame = 300;
 constexpr std::size_t kNeeded = 2000;
 // The recording is cut into this many stretches of consecutive frames for the jackknife.
 constexpr std::size_t kGroups = 16;
+// The misfit test's image cells per side and range bands.
+constexpr int kCells = 8;
+constexpr double kBandEdges[] = {1.75, 2.5};
+constexpr std::size_t kBands = 3;
 
 struct Axes {
   Vec3 up, e1, e2;  // e1, e2: across `up`
@@ -81,7 +140,8 @@ std::vector<std::vector<Sample>> candidates(const DepthSequence& seq, const Floo
                                             double top, int threads) {
   const std::size_t frames = seq.frames.size();
   const std::size_t px = static_cast<std::size_t>(seq.width) * seq.height;
-  const std::vector<float> edge = edge_factors(seq), norms = ray_norms(seq);
+  const std::vector<Eigen::Vector2f> uv = ray_angles(seq);
+  const std::vector<float> norms = ray_norms(seq);
   // About three candidates per sample the fit may use (most pixels are not floor), but never fewer than
   // kPerFrame per frame.
   const double want = 3.0 * static_cast<double>(std::max(o.max_samples, kPerFrame * frames));
@@ -113,9 +173,10 @@ std::vector<std::vector<Sample>> candidates(const DepthSequence& seq, const Floo
           const double du = ax.up.dot(d);
           if (du > -0.05) continue;  // a floor below is seen looking down
           if (ou + range * du >= top) continue;
-          out.push_back({ou, static_cast<float>(du), static_cast<float>(range), edge[i],
+          const auto cell = static_cast<std::uint8_t>((v * kCells / seq.height) * kCells + u * kCells / seq.width);
+          out.push_back({ou, static_cast<float>(du), static_cast<float>(range), uv[i].x(), uv[i].y(),
                          static_cast<float>(ax.e1.dot(d) / du), static_cast<float>(ax.e2.dot(d) / du),
-                         static_cast<std::uint32_t>(f)});
+                         static_cast<std::uint32_t>(f), cell});
         }
     } catch (...) {
       errors[f] = std::current_exception();
@@ -149,11 +210,10 @@ Band floor_band(const std::vector<std::vector<Sample>>& per_frame, const FloorCa
     if (c > best_count) best_count = c, best = b;
   }
   if (best_count < kNeeded)
-    throw Error(fmt::format("calibrate_range floor: no floor seen: {} pixels lie in the densest 3 cm band more than "
-                            "1 m below the headset (median height {:.2f} m along up [{}, {}, {}]), {} needed; check `up` and "
-                            "that the walk looks at the floor within max_range, or set calibrate_range: off and give "
-                            "range_offset and range_edge",
-                            best_count, head, ax.up.x(), ax.up.y(), ax.up.z(), kNeeded));
+    throw Refused{fmt::format("no floor seen: {} pixels lie in the densest 3 cm band more than 1 m below the headset "
+                              "(median height {:.2f} m along up [{}, {}, {}]), {} needed",
+                              best_count, head, ax.up.x(), ax.up.y(), ax.up.z(), kNeeded),
+                  fmt::format("check `up` and that the walk looks at the floor within max_range, or {}", kOff)};
   Band band;
   band.height = lowest + (best + 1.5) * bin;
   auto& floor = band.samples;
@@ -173,36 +233,189 @@ Band floor_band(const std::vector<std::vector<Sample>>& per_frame, const FloorCa
   return band;
 }
 
-// The fit's result: the two terms, every frame's floor plane, and the normal equations per stretch of frames.
+// The field's normal equations with every frame's plane eliminated, summed per stretch of frames.
+struct Normal {
+  std::vector<MatK> group_AtA;
+  std::vector<VecK> group_Atb;
+  MatK AtA = MatK::Zero();
+  VecK Atb = VecK::Zero();
+};
+
+// A term's degree in (u, v).
+constexpr int kDegree[K] = {0, 1, 1, 2, 2, 2, 3, 3, 3, 3};
+
+// The least-squares terms of degree up to `degree` from (N, b), the others 0; directions of N below 1e-12 of its
+// largest (a term no floor pixel carries) left out.
+VecK solve(const MatK& N, const VecK& b, int degree) {
+  std::vector<Eigen::Index> idx;
+  for (std::size_t k = 0; k < K; ++k)
+    if (kDegree[k] <= degree) idx.push_back(static_cast<Eigen::Index>(k));
+  const Eigen::Index m = static_cast<Eigen::Index>(idx.size());
+  Eigen::MatrixXd S(m, m);
+  Eigen::VectorXd r(m);
+  for (Eigen::Index i = 0; i < m; ++i) {
+    r[i] = b[idx[i]];
+    for (Eigen::Index j = 0; j < m; ++j) S(i, j) = N(idx[i], idx[j]);
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(S);
+  const Eigen::VectorXd& l = eig.eigenvalues();
+  Eigen::VectorXd y = Eigen::VectorXd::Zero(m);
+  for (Eigen::Index i = 0; i < m; ++i)
+    if (l[i] > 1e-12 * l.maxCoeff()) y += eig.eigenvectors().col(i) * (eig.eigenvectors().col(i).dot(r) / l[i]);
+  VecK x = VecK::Zero();
+  for (Eigen::Index i = 0; i < m; ++i) x[idx[i]] = y[i];
+  return x;
+}
+
+// One degree's field: the terms, each stretch of frames' leave-one-out terms, and how well the walk tells it.
+struct Solution {
+  int degree = 0;
+  VecK theta = VecK::Zero();
+  std::vector<VecK> jack;          // delete-a-group jackknife: the terms without stretch g
+  MatK covariance = MatK::Zero();  // jackknife, of theta
+  std::pair<VecK, double> weakest{VecK::Zero(), 0.0};  // the field's least determined component, its RMS sigma
+};
+
+// The jackknife covariance of a set of leave-one-out estimates.
+MatK jack_covariance(const std::vector<VecK>& jack) {
+  VecK mean = VecK::Zero();
+  for (const auto& t : jack) mean += t;
+  const double groups = double(jack.size());
+  mean /= groups;
+  MatK cov = MatK::Zero();
+  for (const auto& t : jack) cov += (t - mean) * (t - mean).transpose();
+  return cov * (groups - 1) / groups;
+}
+
+// The field of terms up to `degree`. Its sigma is a delete-a-group jackknife over the stretches of frames: one
+// frame's pixels share its pose error, so the pixels' own scatter would claim far too much. How well the walk
+// tells the field is judged on the field, not on its coefficients (which cancel each other over the image): the
+// principal components of its error over the image's rays (`gram`: the mean of basis * basis^T over them), each
+// with its RMS over the image; `weakest` is the largest.
+Solution solve_degree(const Normal& n, const MatK& gram, int degree) {
+  Solution s;
+  s.degree = degree;
+  s.theta = solve(n.AtA, n.Atb, degree);
+  for (std::size_t g = 0; g < kGroups; ++g)
+    if (!n.group_AtA[g].isZero()) s.jack.push_back(solve(n.AtA - n.group_AtA[g], n.Atb - n.group_Atb[g], degree));
+  if (s.jack.size() < 3) return s;
+  s.covariance = jack_covariance(s.jack);
+  // In the field's own measure: y = L^T theta with gram = L L^T, so |y| is the field's RMS over the image.
+  const MatK L = Eigen::LLT<MatK>(gram).matrixL();
+  const Eigen::SelfAdjointEigenSolver<MatK> eig(L.transpose() * s.covariance * L);
+  const Eigen::Index last = eig.eigenvalues().size() - 1;
+  // A unit y back in the terms: a field of RMS 1 over the image.
+  s.weakest = {L.transpose().triangularView<Eigen::Upper>().solve(VecK(eig.eigenvectors().col(last))),
+               std::sqrt(std::max(0.0, eig.eigenvalues()[last]))};
+  return s;
+}
+
+// The RMS over the image of the field `d` and of its jackknife sigma.
+std::pair<double, double> field_rms(const VecK& d, const MatK& cov, const MatK& gram) {
+  return {std::sqrt(std::max(0.0, d.dot(gram * d))), std::sqrt(std::max(0.0, (gram * cov).trace()))};
+}
+
+// The fields of every degree, the one used and how far the next degree would move it.
+struct Solutions {
+  std::vector<Solution> by_degree;  // degrees 1, 2, 3
+  std::size_t chosen = 0;           // index of the degree used: the highest whose weakest component is within the limit
+  double change = 0, change_sigma = 0;  // m RMS over the image: the next degree's field less the chosen, its sigma
+  std::size_t stretches = 0;
+  const Solution& used() const { return by_degree[chosen]; }
+};
+
+// The field as far as the walk tells it. A cubic's weakest component is chiefly a bias growing with the range on
+// the floor, which each frame's floor height absorbs unless the head's pitch varies; on sim's walk (pitch ±12 deg,
+// 40 frames) its sigma was 2.3-4.0 mm RMS against 0.9-1.2 mm for the quadratic. The highest degree whose weakest
+// component is within `limit` is used. The next degree, where there is one, checks it: a field of the model's form
+// moves by about its sigma (sim's radial and row fields: 0.8-1.8 sigmas over seeds 1-3), while the remainder of a
+// field of another form leaks into the weak component, and the next degree's more (sim's smooth field: 11.4, 2.5
+// and 4.9 sigmas; at 2.5 the quadratic alone was 17 mm off at the image centre and took the map from 8.1 to
+// 10.4 mm, with 1.1 mm left on the floor).
+Solutions solve_fields(const Normal& n, const MatK& gram, double limit) {
+  Solutions s;
+  for (int d = 1; d <= 3; ++d) s.by_degree.push_back(solve_degree(n, gram, d));
+  s.stretches = s.by_degree.front().jack.size();
+  for (std::size_t i = 0; i < s.by_degree.size(); ++i)
+    if (s.by_degree[i].weakest.second <= limit) s.chosen = i;  // a NaN fails
+  if (s.chosen + 1 < s.by_degree.size() && s.stretches >= 3) {
+    const Solution& a = s.by_degree[s.chosen];
+    const Solution& b = s.by_degree[s.chosen + 1];
+    std::vector<VecK> diff;
+    for (std::size_t g = 0; g < a.jack.size(); ++g) diff.push_back(b.jack[g] - a.jack[g]);
+    std::tie(s.change, s.change_sigma) = field_rms(b.theta - a.theta, jack_covariance(diff), gram);
+  }
+  return s;
+}
+
+// The mean of basis * basis^T over the rays of the image.
+MatK gram_of(const std::vector<Eigen::Vector2f>& uv, const DepthSequence& seq) {
+  MatK g = MatK::Zero();
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < uv.size(); ++i) {
+    if (seq.rays[i].squaredNorm() == 0) continue;
+    const auto f = field_basis(uv[i].x(), uv[i].y());
+    g.selfadjointView<Eigen::Lower>().rankUpdate(Eigen::Map<const VecK>(f.data()));
+    ++n;
+  }
+  g.triangularView<Eigen::StrictlyUpper>() = g.transpose();
+  return g / double(std::max<std::size_t>(1, n));
+}
+
+// A component of the field as its chief terms (those at least a quarter of the largest; coefficients of a field
+// of RMS 1 over the image): "+0.71 1 -0.62 v +0.30 v2 (± 9.1 mm RMS)".
+std::string describe(const VecK& v, double sigma) {
+  std::vector<std::size_t> order(K);
+  for (std::size_t k = 0; k < K; ++k) order[k] = k;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return std::abs(v[a]) > std::abs(v[b]); });
+  const double sign = v[static_cast<Eigen::Index>(order[0])] < 0 ? -1 : 1;
+  std::string out;
+  const double top = std::abs(v[static_cast<Eigen::Index>(order[0])]);
+  for (std::size_t k : order) {
+    const double c = sign * v[static_cast<Eigen::Index>(k)];
+    if (std::abs(c) < 0.25 * top) break;
+    out += fmt::format("{}{:+.2f} {}", out.empty() ? "" : " ", c, field_term_name(k));
+  }
+  return fmt::format("{} (± {:.1f} mm RMS)", out, sigma * 1000);
+}
+
+// The fit's result: the field's terms, every frame's floor plane, and the normal equations per stretch of frames.
 struct Fit {
-  Vec2 theta = Vec2::Zero();                  // offset, edge
+  VecK theta = VecK::Zero();
+  Solutions solution;
   std::vector<std::size_t> starts;            // samples of run j (one frame): [starts[j], starts[j + 1])
   std::vector<Eigen::Vector2d> centre;        // run j's mean slopes, the origin of its plane
   std::vector<Vec3> plane;                    // run j's floor: level at the centre, slope per x and y
   std::vector<char> fits;                     // run j carried a plane
-  std::vector<Mat2> group_AtA;                // per stretch of frames, reduced normal equations
-  std::vector<Vec2> group_Atb;
-  Mat2 AtA = Mat2::Zero();
-  Vec2 Atb = Vec2::Zero();
+  std::vector<Mat3> M;                        // run j's plane's normal equations, coupling to the terms, rhs
+  std::vector<Eigen::Matrix<double, 3, K>> C;
+  std::vector<Vec3> wb;
+  Normal normal;
   std::size_t used = 0, frames_seen = 0;
   double sigma = 0;                           // 1.4826 x the median absolute residual
   std::uint32_t frame_of(std::size_t j, const std::vector<Sample>& s) const { return s[starts[j]].frame; }
 };
 
-// Corrected height = origin_up + (range - offset - edge * f) * ray_up = level_k + tx_k x + ty_k y, with x, y the
+double rhs(const Sample& p) { return p.origin_up + double(p.range) * p.ray_up; }
+VecK terms(const Sample& p) {
+  const auto f = field_basis(p.u, p.v);
+  return Eigen::Map<const VecK>(f.data()) * double(p.ray_up);
+}
+Vec3 across(const Sample& p, const Eigen::Vector2d& centre) { return Vec3(1.0, p.x - centre.x(), p.y - centre.y()); }
+
+// Corrected height = origin_up + (range - field(u, v)) * ray_up = level_k + tx_k x + ty_k y, with x, y the
 // ray's slopes across `up`.
 // - One floor plane per frame: the reported poses jitter and drift (millimetres in height, a tenth of a degree in
 //   tilt, several millimetres two metres out) as much as the bias moves the floor, and one plane for all frames
-//   let that drift into the estimate. The two terms then come from how each frame's floor bends away from a
+//   let that drift into the estimate. The field then comes from how each frame's floor bends away from a
 //   plane across its rays, which no pose error can mimic.
 // - The slopes, not the points: a point across `up` is origin + (height - origin_up) * slope, so a tilted floor is
 //   linear in them, and they carry no range noise. The noisy points' own coordinates put the noise on both sides
 //   of the fit and biased the offset by 1.1 mm.
-// - Each frame's plane is eliminated (Schur complement), leaving a 2x2 system. Pixels beyond 3 robust sigmas
+// - Each frame's plane is eliminated (Schur complement), leaving a 10x10 system. Pixels beyond 3 robust sigmas
 //   (objects on the floor, flying pixels) leave the next of at most 8 solves.
-Fit fit_floor(const std::vector<Sample>& floor, double level0, std::size_t frames, double gate, int threads) {
-  const auto rhs = [](const Sample& p) { return p.origin_up + double(p.range) * p.ray_up; };
-  const auto terms = [](const Sample& p) { return Vec2(p.ray_up, p.ray_up * p.edge); };
+Fit fit_floor(const std::vector<Sample>& floor, double level0, std::size_t frames, const MatK& gram, double gate,
+              double term_sigma, int threads) {
   Fit fit;
   // Samples are in frame order: each frame is one run.
   auto& starts = fit.starts;
@@ -217,26 +430,25 @@ Fit fit_floor(const std::vector<Sample>& floor, double level0, std::size_t frame
     for (std::size_t k = starts[j]; k < starts[j + 1]; ++k) centre[j] += Eigen::Vector2d(floor[k].x, floor[k].y);
     centre[j] /= double(starts[j + 1] - starts[j]);
   }
-  const auto across = [&centre](const Sample& p, std::size_t j) {
-    return Vec3(1.0, p.x - centre[j].x(), p.y - centre[j].y());
-  };
   auto& plane = fit.plane;
   auto& fits = fit.fits;
   auto& theta = fit.theta;
+  auto& n = fit.normal;
   plane.assign(runs, Vec3(level0, 0, 0));
   fits.assign(runs, 0);
   // Stretches of consecutive frames, for the delete-a-group jackknife: the pose drift is correlated in time, so a
   // group must be a stretch of the walk, not every 16th frame of all of it.
   const auto group_of = [&](std::size_t j) { return std::size_t(floor[starts[j]].frame) * kGroups / frames; };
-  fit.group_AtA.assign(kGroups, Mat2::Zero());
-  fit.group_Atb.assign(kGroups, Vec2::Zero());
   std::vector<char> keep(floor.size(), 0);
-  std::vector<Mat3> M(runs);
-  std::vector<Eigen::Matrix<double, 3, 2>> C(runs);
-  std::vector<Vec3> wb(runs);
+  auto& M = fit.M;
+  auto& C = fit.C;
+  auto& wb = fit.wb;
+  M.resize(runs);
+  C.resize(runs);
+  wb.resize(runs);
   // Per frame, its reduced normal equations (its plane eliminated) and how many pixels it kept.
-  std::vector<Mat2> frame_AtA(runs);
-  std::vector<Vec2> frame_Atb(runs);
+  std::vector<MatK> frame_AtA(runs);
+  std::vector<VecK> frame_Atb(runs);
   std::vector<std::size_t> kept(runs, 0);
   std::vector<float> resid(floor.size());
   const std::int64_t nruns = static_cast<std::int64_t>(runs);
@@ -248,60 +460,64 @@ Fit fit_floor(const std::vector<Sample>& floor, double level0, std::size_t frame
       M[j].setZero();
       C[j].setZero();
       wb[j].setZero();
-      Mat2 A = Mat2::Zero();
-      Vec2 ab = Vec2::Zero();
-      std::size_t n = 0;
+      MatK A = MatK::Zero();
+      VecK ab = VecK::Zero();
+      std::size_t count = 0;
       for (std::size_t k = starts[j]; k < starts[j + 1]; ++k) {
         const Sample& p = floor[k];
-        const Vec3 w = across(p, j);
-        const Vec2 a = terms(p);
+        const Vec3 w = across(p, centre[j]);
+        const VecK a = terms(p);
         const double b = rhs(p);
         keep[k] = std::abs(b - a.dot(theta) - w.dot(plane[j])) <= gate;
         if (!keep[k]) continue;
-        M[j] += w * w.transpose();
-        C[j] += w * a.transpose();
+        M[j].noalias() += w * w.transpose();
+        C[j].noalias() += w * a.transpose();
         wb[j] += w * b;
-        A += a * a.transpose();
+        A.selfadjointView<Eigen::Lower>().rankUpdate(a);
         ab += a * b;
-        ++n;
+        ++count;
       }
       // A frame needs enough floor, spread enough to carry its own plane.
-      fits[j] = n >= 50 && M[j].determinant() > 1e-12 * std::pow(double(n), 3);
-      kept[j] = fits[j] ? n : 0;
+      fits[j] = count >= 50 && M[j].determinant() > 1e-12 * std::pow(double(count), 3);
+      kept[j] = fits[j] ? count : 0;
       if (!fits[j]) {
         for (std::size_t k = starts[j]; k < starts[j + 1]; ++k) keep[k] = 0;
         continue;
       }
-      const Eigen::Matrix<double, 3, 2> MiC = M[j].ldlt().solve(C[j]);
+      A.triangularView<Eigen::StrictlyUpper>() = A.transpose();
+      const Eigen::Matrix<double, 3, K> MiC = M[j].ldlt().solve(C[j]);
       frame_AtA[j] = A - C[j].transpose() * MiC;
       frame_Atb[j] = ab - MiC.transpose() * wb[j];
     }
-    std::fill(fit.group_AtA.begin(), fit.group_AtA.end(), Mat2::Zero());
-    std::fill(fit.group_Atb.begin(), fit.group_Atb.end(), Vec2::Zero());
+    n.group_AtA.assign(kGroups, MatK::Zero());
+    n.group_Atb.assign(kGroups, VecK::Zero());
     fit.used = fit.frames_seen = 0;
     for (std::size_t j = 0; j < runs; ++j) {
       if (!fits[j]) continue;
-      fit.group_AtA[group_of(j)] += frame_AtA[j];
-      fit.group_Atb[group_of(j)] += frame_Atb[j];
+      n.group_AtA[group_of(j)] += frame_AtA[j];
+      n.group_Atb[group_of(j)] += frame_Atb[j];
       fit.used += kept[j];
       ++fit.frames_seen;
     }
     if (fit.used < kNeeded || fit.frames_seen < 3) break;
-    fit.AtA.setZero();
-    fit.Atb.setZero();
+    n.AtA.setZero();
+    n.Atb.setZero();
     for (std::size_t g = 0; g < kGroups; ++g) {
-      fit.AtA += fit.group_AtA[g];
-      fit.Atb += fit.group_Atb[g];
+      n.AtA += n.group_AtA[g];
+      n.Atb += n.group_Atb[g];
     }
-    const Vec2 previous = theta;
-    theta = fit.AtA.ldlt().solve(fit.Atb);
+    const VecK previous = theta;
+    const std::size_t last_chosen = fit.solution.chosen;
+    fit.solution = solve_fields(n, gram, term_sigma);
+    theta = fit.solution.used().theta;
+    if (!theta.allFinite()) break;
 #pragma omp parallel for num_threads(team) schedule(dynamic, 4)
     for (std::int64_t jj = 0; jj < nruns; ++jj) {
       const std::size_t j = static_cast<std::size_t>(jj);
       if (fits[j]) plane[j] = M[j].ldlt().solve(wb[j] - C[j] * theta);
       for (std::size_t k = starts[j]; k < starts[j + 1]; ++k)
         resid[k] = keep[k] ? static_cast<float>(std::abs(rhs(floor[k]) - terms(floor[k]).dot(theta) -
-                                                         across(floor[k], j).dot(plane[j])))
+                                                         across(floor[k], centre[j]).dot(plane[j])))
                            : -1.0f;
     }
     std::vector<double> res;
@@ -311,10 +527,49 @@ Fit fit_floor(const std::vector<Sample>& floor, double level0, std::size_t frame
     const double last_gate = gate;
     fit.sigma = 1.4826 * median(res);
     gate = std::max(3.0 * fit.sigma, 0.003);
-    // Settled: the gate moved by under 2% and the terms by under 0.05 mm.
-    if (std::abs(gate - last_gate) < 0.02 * last_gate && (theta - previous).cwiseAbs().maxCoeff() < 5e-5) break;
+    // Settled: the same degree, the gate moved by under 2% and the terms by under 0.05 mm.
+    if (it > 0 && fit.solution.chosen == last_chosen && std::abs(gate - last_gate) < 0.02 * last_gate &&
+        (theta - previous).cwiseAbs().maxCoeff() < 5e-5)
+      break;
   }
   return fit;
+}
+
+// The model's misfit: what the fitted floor leaves, along the ray, per image cell and range band, as the median
+// over every frame's floor pixels within `gate` of its plane (objects on the floor and flying pixels are few in a
+// cell). A bias of the model's form leaves noise there; one of another form (varying with range, or faster across
+// the image than a cubic) leaves its remainder. Cells with under 100 pixels or 3 frames are not judged.
+std::pair<double, std::string> misfit(const Fit& fit, const std::vector<Sample>& floor, double gate) {
+  std::vector<std::vector<float>> off(kCells * kCells * kBands);
+  std::vector<std::vector<std::uint32_t>> seen(off.size());
+  for (std::size_t j = 0; j + 1 < fit.starts.size(); ++j) {
+    if (!fit.fits[j]) continue;
+    for (std::size_t k = fit.starts[j]; k < fit.starts[j + 1]; ++k) {
+      const Sample& p = floor[k];
+      const double e = rhs(p) - terms(p).dot(fit.theta) - across(p, fit.centre[j]).dot(fit.plane[j]);
+      if (!(std::abs(e) <= gate)) continue;
+      const std::size_t band = std::upper_bound(std::begin(kBandEdges), std::end(kBandEdges), p.range) -
+                               std::begin(kBandEdges);
+      const std::size_t b = p.cell * kBands + band;
+      off[b].push_back(static_cast<float>(e / p.ray_up));  // a range too long by d puts the floor d * ray_up lower
+      if (seen[b].empty() || seen[b].back() != p.frame) seen[b].push_back(p.frame);
+    }
+  }
+  double worst = 0;
+  std::string where = "none";
+  for (std::size_t b = 0; b < off.size(); ++b) {
+    if (off[b].size() < 100 || seen[b].size() < 3) continue;
+    auto& v = off[b];
+    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+    const double m = v[v.size() / 2];
+    if (std::abs(m) <= std::abs(worst)) continue;
+    worst = m;
+    const std::size_t cell = b / kBands, band = b % kBands;
+    const double lo = band == 0 ? 1.0 : kBandEdges[band - 1];
+    where = fmt::format("image cell row {} column {} (of {}), ranges {:.2f}{} m", cell / kCells + 1, cell % kCells + 1,
+                        kCells, lo, band + 1 < kBands ? fmt::format("-{:.2f}", kBandEdges[band]) : std::string("+"));
+  }
+  return {worst, where};
 }
 
 // Each frame's height error: its floor where the ray points straight down (slopes 0; a turn about the camera
@@ -352,83 +607,102 @@ std::vector<double> height_errors(const DepthSequence& seq, const Fit& fit, cons
   return out;
 }
 
-// The spread of the two terms from leaving out one stretch of frames at a time (delete-a-group jackknife): one
-// frame's pixels share its pose error, so the pixels' own scatter would claim far too much. Returns the sigmas
-// and how many stretches took part.
-std::pair<Vec2, std::size_t> jackknife(const Fit& fit) {
-  Vec2 mean = Vec2::Zero();
-  std::vector<Vec2> jack;
-  for (std::size_t g = 0; g < kGroups; ++g) {
-    if (fit.group_AtA[g].isZero()) continue;
-    jack.push_back((fit.AtA - fit.group_AtA[g]).ldlt().solve(fit.Atb - fit.group_Atb[g]));
-    mean += jack.back();
-  }
-  const double groups = double(jack.size());
-  mean /= groups;
-  Vec2 var = Vec2::Zero();
-  for (const auto& t : jack) var += (t - mean).cwiseAbs2();
-  var *= (groups - 1) / groups;
-  return {var.cwiseSqrt(), jack.size()};
+// The largest |field| over the image's rays.
+double largest(const BiasField& f, const std::vector<Eigen::Vector2f>& uv, const DepthSequence& seq) {
+  double m = 0;
+  for (std::size_t i = 0; i < uv.size(); ++i)
+    if (seq.rays[i].squaredNorm() > 0) m = std::max(m, std::abs(f.at(uv[i].x(), uv[i].y())));
+  return m;
+}
+
+// The gates on a finished fit, in order; each written so that a NaN fails it. A bias of another form also tilts
+// the frames' planes (sim's Table I by 2 deg), so the tilt's message says whether the floor fits the field.
+void judge(const FloorCalibration& c, const Fit& fit, double band_height,
+           const FloorCalibrationOptions& o, const Axes& ax, double extent) {
+  if (!(c.tilt_deg <= 1.0))
+    throw Refused{fmt::format("the floor band at {:.3f} m is tilted {:.2f} deg (median over frames) against up "
+                              "[{}, {}, {}]; the fit needs a floor within 1 deg of level{}",
+                              band_height, c.tilt_deg, ax.up.x(), ax.up.y(), ax.up.z(),
+                              std::abs(c.misfit) <= o.misfit
+                                  ? std::string()
+                                  : fmt::format(" (and it leaves {:.1f} mm after the fit in {}: a bias of another form "
+                                                "than the field's tilts it too)",
+                                                c.misfit * 1000, c.misfit_where)),
+                  fmt::format("is `up` the world's up? or {}", kOff)};
+  if (fit.solution.stretches < 3 || !fit.theta.allFinite() || !(fit.solution.used().weakest.second <= o.term_sigma))
+    throw Refused{fmt::format("the floor is seen from too few angles to tell the field: even the linear one's {} from "
+                              "{} pixels in {} frames (at most ± {:.0f} mm RMS over the image)",
+                              c.field.weakest, c.pixels, c.frames, o.term_sigma * 1000),
+                  fmt::format("walk so the floor is seen near and far and across the image, or {}", kOff)};
+  if (!(extent <= 0.15))
+    throw Refused{fmt::format("the fitted field reaches {:.1f} mm, beyond what a long-throw sensor shows (150 mm); "
+                              "the band at {:.3f} m is likely not a floor", extent * 1000, band_height),
+                  "check `up` and the recording"};
+  if (!(std::abs(c.misfit) <= o.misfit))
+    throw Refused{fmt::format("the floor does not fit the field's form: {:.1f} mm off after the fit in {} (at most "
+                              "{:.0f} mm); the bias varies with range or faster across the image than a cubic",
+                              c.misfit * 1000, c.misfit_where, o.misfit * 1000),
+                  "give the device's bias with calibrate_range: off, or calibrate_range: auto to go on uncalibrated"};
+  if (!(c.change <= o.change * c.change_sigma + 0.0005))
+    throw Refused{fmt::format("the bias is not of the field's form: degree {} moves the degree-{} field by {:.1f} mm RMS "
+                              "over the image, {:.1f} sigmas (at most {:.0f} sigmas + 0.5 mm)",
+                              c.field.degree + 1, c.field.degree, c.change * 1000, c.change / c.change_sigma,
+                              o.change),
+                  "give the device's bias with calibrate_range: off, or calibrate_range: auto to go on uncalibrated"};
 }
 
 }  // namespace
 
 FloorCalibration calibrate_on_floor(const DepthSequence& seq, const FloorCalibrationOptions& o, int threads) {
   check_sequence(seq);
-  const std::size_t frames = seq.frames.size();
-  Axes ax;
-  ax.up = o.up.normalized();
-  ax.e1 = ax.up.unitOrthogonal();
-  ax.e2 = ax.up.cross(ax.e1);
-  std::vector<double> heads(frames);
-  for (std::size_t f = 0; f < frames; ++f) heads[f] = ax.up.dot(seq.frames[f].camera_to_world.translation());
-  const double head = median(heads), top = head - 1.0;
-  const Band band = floor_band(candidates(seq, o, ax, top, threads), o, ax, head, top);
-  const Fit fit = fit_floor(band.samples, band.height, frames, o.gate, threads);
-  if (fit.used < kNeeded || fit.frames_seen < 3)
-    throw Error(fmt::format("calibrate_range floor: the floor band at {:.3f} m kept {} pixels in {} frames; at least "
-                            "{} pixels in 3 frames (each with 50 floor pixels) are needed; walk so the floor is in "
-                            "view, or set calibrate_range: off and give range_offset and range_edge",
-                            band.height, fit.used, fit.frames_seen, kNeeded));
-  std::vector<double> tilts;
-  for (std::size_t j = 0; j < fit.plane.size(); ++j)
-    if (fit.fits[j]) {
-      const Vec3& p = fit.plane[j];
-      const double drop = std::max(0.1, double(band.samples[fit.starts[j]].origin_up) - p[0]);
-      tilts.push_back(std::atan(std::hypot(p[1], p[2]) / drop) * 180.0 / M_PI);
-    }
-
   FloorCalibration c;
-  c.bias = {fit.theta[0], fit.theta[1]};
-  c.tilt_deg = median(tilts);
-  c.pixels = fit.used;
-  c.frames = fit.frames_seen;
-  c.rms = fit.sigma;
-  c.frame_height_error = height_errors(seq, fit, band.samples, ax);
-  const auto [sigma, stretches] = jackknife(fit);
-  c.sigma_offset = sigma[0];
-  c.sigma_edge = sigma[1];
-  // Written so that a NaN fails each test.
-  if (!(c.tilt_deg <= 1.0))
-    throw Error(fmt::format("calibrate_range floor: the floor band at {:.3f} m is tilted {:.2f} deg (median over "
-                            "frames) against up [{}, {}, {}]; the fit needs a floor within 1 deg of level (is `up` "
-                            "the world's up?), or set calibrate_range: off and give range_offset and range_edge",
-                            band.height, c.tilt_deg, ax.up.x(), ax.up.y(), ax.up.z()));
-  // Both terms must be told apart: the smaller eigenvalue of their normal matrix against the larger.
-  const Eigen::SelfAdjointEigenSolver<Mat2> eig(fit.AtA);
-  const bool separable = stretches >= 3 && eig.eigenvalues()[0] > 1e-9 * eig.eigenvalues()[1];
-  if (!separable || !(c.sigma_offset <= 0.002) || !(c.sigma_edge <= 0.005))
-    throw Error(fmt::format("calibrate_range floor: the floor is seen from too few angles to tell the two terms apart "
-                            "(offset {:.2f} ± {:.2f} mm, edge {:.2f} ± {:.2f} mm from {} pixels in {} frames; at most "
-                            "2 and 5 mm); walk so the floor is seen near and far and across the image, or set "
-                            "calibrate_range: off and give range_offset and range_edge",
-                            c.bias.offset * 1000, c.sigma_offset * 1000, c.bias.edge * 1000, c.sigma_edge * 1000,
-                            c.pixels, c.frames));
-  if (!(std::abs(c.bias.offset) <= 0.1) || !(std::abs(c.bias.edge) <= 0.2))
-    throw Error(fmt::format("calibrate_range floor: the fit gives an offset of {:.1f} mm and an edge term of {:.1f} mm, "
-                            "beyond what a long-throw sensor shows (100 and 200 mm); the band at {:.3f} m is likely "
-                            "not a floor: check `up` and the recording",
-                            c.bias.offset * 1000, c.bias.edge * 1000, band.height));
+  try {
+    const std::size_t frames = seq.frames.size();
+    Axes ax;
+    ax.up = o.up.normalized();
+    ax.e1 = ax.up.unitOrthogonal();
+    ax.e2 = ax.up.cross(ax.e1);
+    std::vector<double> heads(frames);
+    for (std::size_t f = 0; f < frames; ++f) heads[f] = ax.up.dot(seq.frames[f].camera_to_world.translation());
+    const double head = median(heads), top = head - 1.0;
+    const Band band = floor_band(candidates(seq, o, ax, top, threads), o, ax, head, top);
+    const std::vector<Eigen::Vector2f> uv = ray_angles(seq);
+    const MatK gram = gram_of(uv, seq);
+    const Fit fit = fit_floor(band.samples, band.height, frames, gram, o.gate, o.term_sigma, threads);
+    if (fit.used < kNeeded || fit.frames_seen < 3)
+      throw Refused{fmt::format("the floor band at {:.3f} m kept {} pixels in {} frames; at least {} pixels in 3 "
+                                "frames (each with 50 floor pixels) are needed",
+                                band.height, fit.used, fit.frames_seen, kNeeded),
+                    fmt::format("walk so the floor is in view, or {}", kOff)};
+    std::vector<double> tilts;
+    for (std::size_t j = 0; j < fit.plane.size(); ++j)
+      if (fit.fits[j]) {
+        const Vec3& p = fit.plane[j];
+        const double drop = std::max(0.1, double(band.samples[fit.starts[j]].origin_up) - p[0]);
+        tilts.push_back(std::atan(std::hypot(p[1], p[2]) / drop) * 180.0 / M_PI);
+      }
+    for (std::size_t k = 0; k < K; ++k) c.field.terms[k] = fit.theta[k];
+    const Solution& used = fit.solution.used();
+    c.field.covariance = used.covariance;
+    c.field.degree = used.degree;
+    c.field.weakest = describe(used.weakest.first, used.weakest.second);
+    if (fit.solution.chosen + 1 < fit.solution.by_degree.size()) {
+      const auto& next = fit.solution.by_degree[fit.solution.chosen + 1].weakest;
+      c.field.not_determined = describe(next.first, next.second);
+    }
+    c.change = fit.solution.change;
+    c.change_sigma = fit.solution.change_sigma;
+    c.tilt_deg = median(tilts);
+    c.pixels = fit.used;
+    c.frames = fit.frames_seen;
+    c.rms = fit.sigma;
+    std::tie(c.misfit, c.misfit_where) = misfit(fit, band.samples, o.gate);
+    c.frame_height_error = height_errors(seq, fit, band.samples, ax);
+    judge(c, fit, band.height, o, ax, largest(c.field, uv, seq));
+  } catch (const Refused& r) {
+    c.refusal = r.reason;
+    c.advice = r.advice;
+  }
   return c;
 }
 

@@ -1,9 +1,11 @@
 // The floor calibration of the long-throw range bias, on a floor ray-cast here: a headset walks around a box
-// standing on a level floor (world y up, as HoloLens), its ranges too long by a known offset and edge term, with
-// range noise, millimetre rounding and per-frame pose errors like a head tracker's.
+// standing on a level floor (world y up, as HoloLens), its ranges too long by a known field (computed here, from
+// the ray and the pixel, not by the fit's own functions), with range noise, millimetre rounding and per-frame pose
+// errors like a head tracker's.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <random>
 
 #include "depth_fusion.hpp"
@@ -14,6 +16,22 @@ namespace cellmap::mapping {
 namespace {
 
 constexpr double kFloorY = -1.6;  // the floor, 1.6 m below the world origin (the first head position)
+constexpr int kW = 120, kH = 96;
+
+// How much a pixel's range reads too long: from its unit ray in the camera frame, its column and row, and the true
+// range.
+using Truth = std::function<double(const Eigen::Vector3d& ray, int col, int row, double range)>;
+
+// The paper's form: offset + edge * (angle / widest)^2, the widest of this test's pinhole being its corner ray.
+Truth radial(double offset, double edge) {
+  // The corner pixel's centre, half a pixel in from the corner.
+  const double widest = std::atan(std::hypot(std::tan(35.0 * M_PI / 180) * (1 - 1.0 / kW),
+                                             std::tan(28.0 * M_PI / 180) * (1 - 1.0 / kH)));
+  return [=](const Eigen::Vector3d& d, int, int, double) {
+    const double a = std::acos(d.z()) / widest;
+    return offset + edge * a * a;
+  };
+}
 
 struct Recording {
   std::shared_ptr<DepthSequence> seq;
@@ -54,15 +72,14 @@ double cast(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double slope) {
   return best;
 }
 
-Recording record(const RangeBias& bias, int frames, double pose_height_std, double pose_turn_deg, bool look_up = false,
+Recording record(const Truth& bias, int frames, double pose_height_std, double pose_turn_deg, bool look_up = false,
                  double floor_slope_deg = 0, std::uint64_t seed = 7) {
   const double slope = std::tan(floor_slope_deg * M_PI / 180);
-  const int W = 120, H = 96;
+  const int W = kW, H = kH;
   auto seq = std::make_shared<DepthSequence>();
   seq->width = W;
   seq->height = H;
   seq->rays = pinhole_rays(W, H);
-  const std::vector<float> edge = edge_factors(*seq);
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> g(0, 1);
   Recording r;
@@ -86,7 +103,8 @@ Recording record(const RangeBias& bias, int frames, double pose_height_std, doub
       const Eigen::Vector3d d = R * seq->rays[i].cast<double>();
       const double t = cast(head, d, slope);
       if (t <= 0) continue;
-      const double measured = t + bias.offset + bias.edge * edge[i] + 0.0025 * g(rng);
+      const int col = static_cast<int>(i % W), row = static_cast<int>(i / W);
+      const double measured = t + bias(seq->rays[i].cast<double>(), col, row, t) + 0.0025 * g(rng);
       depth[i] = static_cast<std::uint16_t>(std::clamp(std::lround(measured * 1000), 0L, 65535L));
     }
     images->push_back(std::move(depth));
@@ -118,22 +136,76 @@ double levelling_residual(const Recording& rec, const FloorCalibration& c) {
   return std::sqrt(sq / rec.height_error.size());
 }
 
-TEST(RangeBias, TheFloorTellsTheOffsetAndTheEdgeTerm) {
-  const RangeBias truth{0.005, 0.03};
+// The recovered field against the truth over the pixels in the lower half of the image (the floor fills it; the
+// upper half sees it only at the steepest pitch): RMS and worst, m, and how many lie beyond 3 sigma + 0.5 mm.
+struct Recovery {
+  double rms = 0, worst = 0;
+  std::size_t beyond = 0, pixels = 0;
+};
+Recovery recovery(const Recording& rec, const FloorCalibration& c, const Truth& truth) {
+  const std::vector<float> est = c.field.per_pixel(*rec.seq);
+  const std::vector<Eigen::Vector2f> uv = ray_angles(*rec.seq);
+  Recovery r;
+  double sq = 0;
+  for (int row = kH / 2; row < kH; ++row)
+    for (int col = 0; col < kW; ++col) {
+      const std::size_t i = static_cast<std::size_t>(row) * kW + col;
+      const double e = est[i] - truth(rec.seq->rays[i].cast<double>(), col, row, 2.0);
+      sq += e * e;
+      r.worst = std::max(r.worst, std::abs(e));
+      r.beyond += std::abs(e) > 3 * c.field.sigma_at(uv[i].x(), uv[i].y()) + 0.0005;
+      ++r.pixels;
+    }
+  r.rms = std::sqrt(sq / r.pixels);
+  return r;
+}
+
+TEST(RangeBias, TheFloorTellsTheRadialField) {
+  const Truth truth = radial(0.005, 0.03);
   const Recording rec = record(truth, 60, 0.003, 0.1);
   const FloorCalibration c = calibrate_on_floor(*rec.seq, {}, 2);
-  EXPECT_NEAR(c.bias.offset, truth.offset, 0.0005);
-  EXPECT_NEAR(c.bias.edge, truth.edge, 0.001);
-  EXPECT_LT(c.sigma_offset, 0.001);
+  ASSERT_EQ(c.refusal, "");
+  const Recovery r = recovery(rec, c, truth);
+  EXPECT_LT(r.rms, 0.0005);
+  EXPECT_LT(r.worst, 0.002);
+  EXPECT_EQ(r.beyond, 0u);
   EXPECT_EQ(c.frames, 60u);
   EXPECT_LT(c.tilt_deg, 0.5);
+  EXPECT_LT(std::abs(c.misfit), 0.001);
   // Each frame's height error is read off its floor: what is left is under a millimetre.
   EXPECT_LT(levelling_residual(rec, c), 0.001);
 }
 
+TEST(RangeBias, TheFloorTellsARowGradient) {
+  // 0 at the top row, 14 mm at the bottom: not radial, not symmetric.
+  const Truth truth = [](const Eigen::Vector3d&, int, int row, double) { return 0.014 * (row + 0.5) / kH; };
+  const Recording rec = record(truth, 60, 0.003, 0.1);
+  const FloorCalibration c = calibrate_on_floor(*rec.seq, {}, 2);
+  ASSERT_EQ(c.refusal, "");
+  // The walk determines the cubic (its weakest component 1.7 mm RMS); the row gradient, linear in the pinhole's
+  // tangent, not in the angle, is recovered to 1.16 mm RMS, within its sigma everywhere.
+  EXPECT_EQ(c.field.degree, 3);
+  const Recovery r = recovery(rec, c, truth);
+  EXPECT_LT(r.rms, 0.0015);
+  EXPECT_EQ(r.beyond, 0u);
+}
+
+TEST(RangeBias, ABiasVaryingWithRangeIsRefused) {
+  // Table I's bottom point: 112 mm short at 1 m, 46 mm long at 2 m; linear between, in the lower half only.
+  const Truth truth = [](const Eigen::Vector3d&, int, int row, double range) {
+    const double w = std::clamp(range - 1.0, 0.0, 1.0);
+    return row > kH / 2 ? (1 - w) * -0.112 + w * 0.046 : 0.0;
+  };
+  const Recording rec = record(truth, 60, 0.003, 0.1);
+  const FloorCalibration c = calibrate_on_floor(*rec.seq, {}, 2);
+  // It tilts the frames' floors by 2.4 deg and leaves 41 mm after the fit.
+  EXPECT_EQ(c.refusal.rfind("the floor band at ", 0), 0u) << c.refusal;
+  EXPECT_NE(c.refusal.find("mm after the fit in image cell row"), std::string::npos) << c.refusal;
+  EXPECT_GT(std::abs(c.misfit), 0.02);
+}
+
 TEST(RangeBias, TheCorrectedFloorIsWhereItIs) {
-  const RangeBias truth{0.005, 0.03};
-  const Recording rec = record(truth, 40, 0, 0);
+  const Recording rec = record(radial(0.005, 0.03), 40, 0, 0);
   FusionOptions o;
   // The floor's mean height and its RMS about the truth.
   const auto floor_of = [&](const FusionOptions& opt) {
@@ -146,7 +218,7 @@ TEST(RangeBias, TheCorrectedFloorIsWhereItIs) {
     return std::pair<double, double>(sum / n, std::sqrt(sq / n));
   };
   const auto [raw, raw_rms] = floor_of(o);
-  o.range_bias = calibrate_on_floor(*rec.seq, {}, 2).bias;
+  o.range_bias = calibrate_on_floor(*rec.seq, {}, 2).field.per_pixel(*rec.seq);
   const auto [corrected, corrected_rms] = floor_of(o);
   EXPECT_LT(raw, -0.008);  // the bias puts the floor centimetres low towards the image edges
   EXPECT_NEAR(corrected, 0.0, 0.0005);
@@ -156,46 +228,49 @@ TEST(RangeBias, TheCorrectedFloorIsWhereItIs) {
 }
 
 TEST(RangeBias, NoFloorInViewIsSaid) {
-  const Recording rec = record({0.005, 0.03}, 20, 0, 0, /*look_up=*/true);
-  EXPECT_EQ(test::error_of([&] { calibrate_on_floor(*rec.seq, {}, 1); }).rfind("calibrate_range floor: no floor seen: ", 0),
-            0u);
+  const Recording rec = record(radial(0.005, 0.03), 20, 0, 0, /*look_up=*/true);
+  const FloorCalibration c = calibrate_on_floor(*rec.seq, {}, 1);
+  EXPECT_EQ(c.refusal.rfind("no floor seen: ", 0), 0u) << c.refusal;
 }
 
 TEST(RangeBias, AWrongUpIsSaid) {
-  const Recording rec = record({0.005, 0.03}, 20, 0, 0);
+  const Recording rec = record(radial(0.005, 0.03), 20, 0, 0);
   FloorCalibrationOptions o;
   o.up = {1, 0, 0};
-  const std::string e = test::error_of([&] { calibrate_on_floor(*rec.seq, o, 1); });
-  EXPECT_EQ(e.rfind("calibrate_range floor: no floor seen: ", 0), 0u) << e;
-  EXPECT_NE(e.find("check `up`"), std::string::npos) << e;
+  const FloorCalibration c = calibrate_on_floor(*rec.seq, o, 1);
+  EXPECT_EQ(c.refusal.rfind("no floor seen: ", 0), 0u) << c.refusal;
+  EXPECT_NE(c.advice.find("check `up`"), std::string::npos) << c.advice;
 }
 
 TEST(RangeBias, ASlopingFloorIsNotTakenForPoseErrors) {
   // 0.6 degrees up along x: the floor under the walk's 2 m circle rises and falls by 2 cm.
-  const Recording rec = record({0.005, 0.03}, 60, 0.003, 0.1, false, 0.6);
+  const Truth truth = radial(0.005, 0.03);
+  const Recording rec = record(truth, 60, 0.003, 0.1, false, 0.6);
   const FloorCalibration c = calibrate_on_floor(*rec.seq, {}, 2);
-  EXPECT_NEAR(c.bias.offset, 0.005, 0.0005);
-  EXPECT_NEAR(c.bias.edge, 0.03, 0.001);
+  ASSERT_EQ(c.refusal, "");
+  EXPECT_LT(recovery(rec, c, truth).rms, 0.0005);
   EXPECT_LT(levelling_residual(rec, c), 0.001);
 }
 
 TEST(RangeBias, ATiltedFloorIsRefused) {
-  const Recording rec = record({0.005, 0.03}, 30, 0, 0, false, 2.0);
-  const std::string e = test::error_of([&] { calibrate_on_floor(*rec.seq, {}, 1); });
-  EXPECT_NE(e.find("deg (median over frames) against up [0, 1, 0]; the fit needs a floor within 1 deg of level"),
-            std::string::npos) << e;
+  const Recording rec = record(radial(0.005, 0.03), 30, 0, 0, false, 2.0);
+  const FloorCalibration c = calibrate_on_floor(*rec.seq, {}, 1);
+  EXPECT_NE(c.refusal.find("deg (median over frames) against up [0, 1, 0]; the fit needs a floor within 1 deg of level"),
+            std::string::npos) << c.refusal;
 }
 
-TEST(RangeBias, ATableLookingAlongMinusZHasTheSameEdge) {
+TEST(RangeBias, ATableLookingAlongMinusZHasTheSameAngles) {
   DepthSequence seq;
   seq.width = 3;
   seq.height = 1;
   seq.rays = {Eigen::Vector3f(0, 0, 1), Eigen::Vector3f(0.3f, 0, 1).normalized(), Eigen::Vector3f(0.6f, 0, 1).normalized()};
-  const std::vector<float> plus = edge_factors(seq);
+  const std::vector<Eigen::Vector2f> plus = ray_angles(seq);
   for (auto& r : seq.rays) r.z() = -r.z();
-  const std::vector<float> minus = edge_factors(seq);
-  for (std::size_t i = 0; i < plus.size(); ++i) EXPECT_FLOAT_EQ(plus[i], minus[i]);
-  EXPECT_FLOAT_EQ(plus[2], 1.0f);
+  const std::vector<Eigen::Vector2f> minus = ray_angles(seq);
+  for (std::size_t i = 0; i < plus.size(); ++i) EXPECT_FLOAT_EQ(plus[i].x(), minus[i].x());
+  EXPECT_FLOAT_EQ(plus[2].x(), 1.0f);
+  // atan(0.3) / atan(0.6): the angle itself, not its tangent.
+  EXPECT_NEAR(plus[1].x(), std::atan(0.3) / std::atan(0.6), 1e-6);
 }
 
 TEST(RangeBias, TheTableCorrectsAlongTheRayForZDepthToo) {
@@ -204,10 +279,7 @@ TEST(RangeBias, TheTableCorrectsAlongTheRayForZDepthToo) {
   seq.height = 1;
   // An axis ray and one 30 degrees off it, stored unnormalised as a z-depth table would (z = 1).
   seq.rays = {Eigen::Vector3f(0, 0, 1), Eigen::Vector3f(std::tan(M_PI / 6), 0, 1)};
-  const std::vector<float> f = edge_factors(seq);
-  EXPECT_FLOAT_EQ(f[0], 0.0f);
-  EXPECT_FLOAT_EQ(f[1], 1.0f);
-  const std::vector<float> t = bias_table(seq, {0.005, 0.03});
+  const std::vector<float> t = bias_table(seq, radial_field({0.005, 0.03}).per_pixel(seq));
   // metres * |ray| is the range: taking t off the depth takes 5 mm and 35 mm off the ranges.
   EXPECT_NEAR(t[0] * seq.rays[0].norm(), 0.005, 1e-7);
   EXPECT_NEAR(t[1] * seq.rays[1].norm(), 0.035, 1e-7);

@@ -176,9 +176,9 @@ int main(int argc, char** argv) {
     const rb::SimMaps sm = rb::simulate_maps(*robot, errors, fields, frames, 1, 2, !no_bias, !no_calibration);
     {
       const auto& c = sm.raw_calibration;
-      std::printf("# %s: range bias from the floor: offset %.2f +- %.2f mm, edge %.2f +- %.2f mm (%zu pixels, %zu "
-                  "frames, residual %.1f mm)\n", rc.name.c_str(), c.bias.offset * 1000, c.sigma_offset * 1000,
-                  c.bias.edge * 1000, c.sigma_edge * 1000, c.pixels, c.frames, c.rms * 1000);
+      std::printf("# %s: range bias from the floor: %.2f +- %.2f mm at the image centre, weakest %s (%zu pixels, %zu "
+                  "frames, residual %.1f mm)\n", rc.name.c_str(), c.field.at(0, 0) * 1000,
+                  c.field.sigma_at(0, 0) * 1000, c.field.weakest.c_str(), c.pixels, c.frames, c.rms * 1000);
       double et, er;
       double ut, ur;
       rt::pose_error(sm.raw_shown.upright.inverse(), sm.base_in_map, ut, ur);

@@ -11,6 +11,7 @@
 #include "cellmap/kit/kdtree.hpp"
 #include "sampling.hpp"
 #include "simulate.hpp"
+#include "cellmap/error.hpp"
 #include "spatial_mesh.hpp"
 
 namespace cellmap::robot::bench {
@@ -98,7 +99,7 @@ SimMaps simulate_maps(const RobotModel& robot, const std::vector<double>& mesh_e
   sim::SimParams p;
   p.seed = seed;
   p.walk.frames = frames;
-  if (!range_bias) p.noise.bias_center = p.noise.bias_edge = 0;
+  if (!range_bias) p.noise.bias.form = sim::BiasForm::None;
   p.mesh.error = mesh_errors.empty() ? 0.0 : mesh_errors.front();
   const auto kept = std::make_shared<const sim::SimResult>(sim::simulate(cell, &robot, p, threads));
   const sim::SimResult& r = *kept;
@@ -108,8 +109,11 @@ SimMaps simulate_maps(const RobotModel& robot, const std::vector<double>& mesh_e
 
   // The recording as sim.cell hands it to the fuser (world frame, y up), for the floor calibration.
   const auto seq = sim::depth_sequence(kept);
-  if (calibrate) out.raw_calibration = mapping::calibrate_on_floor(*seq, {}, threads);
-  const std::vector<float> correction = mapping::bias_table(*seq, out.raw_calibration.bias);
+  if (calibrate) {
+    out.raw_calibration = mapping::calibrate_on_floor(*seq, {}, threads);
+    if (!out.raw_calibration.refusal.empty()) throw Error("calibrate_range floor: " + out.raw_calibration.refusal);
+  }
+  const std::vector<float> correction = mapping::bias_table(*seq, out.raw_calibration.field.per_pixel(*seq));
   // The fuser's level_poses: each frame's height error, seen on the floor, off its pose.
   std::vector<Eigen::Isometry3d> reported = r.cameras_reported;
   if (calibrate)
@@ -134,7 +138,8 @@ SimMaps simulate_maps(const RobotModel& robot, const std::vector<double>& mesh_e
   const auto robot_group = static_cast<std::uint32_t>(std::find(groups.begin(), groups.end(), "robot") - groups.begin());
   {
     std::vector<Eigen::Vector3d> from, to;
-    const double cos_grazing = std::cos(p.noise.grazing_deg * M_PI / 180), max_angle = std::max(r.rays.max_angle, 1e-6);
+    const double cos_grazing = std::cos(p.noise.grazing_deg * M_PI / 180);
+    const sim::SensorBias bias(r.rays, p.noise.bias, p.seed);
     for (std::size_t f = 0; f < r.frames.size(); f += 2) {
       const Eigen::Isometry3d cam = cell_from_world * r.cameras_true[f], rep = cell_from_world * reported[f];
       for (std::size_t i = 0; i < r.rays.rays.size(); i += 2) {
@@ -143,8 +148,7 @@ SimMaps simulate_maps(const RobotModel& robot, const std::vector<double>& mesh_e
         const sim::Hit h = bvh.intersect(cam.translation().cast<float>(), d.cast<float>(), 5.0f);
         if (!h.hit || r.scene.mesh.triangle_group[h.triangle] != robot_group) continue;
         if (std::abs(bvh.normal(h.triangle).cast<double>().dot(d)) < cos_grazing) continue;
-        const double a = std::acos(std::clamp(ray.z(), -1.0, 1.0)) / max_angle;
-        const double range = h.t + (range_bias ? p.noise.bias_center + p.noise.bias_edge * a * a : 0.0) - correction[i];
+        const double range = h.t + bias.at(i, h.t) - correction[i];
         if (range < 1.0 || range > 3.3) continue;
         from.push_back(cam.translation() + h.t * d);
         to.push_back(rep * (ray * range));

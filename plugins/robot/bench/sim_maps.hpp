@@ -48,7 +48,7 @@ struct SimMaps {
 
 // The robot stands on a 0.7 m stand at the cell's origin, a work table with the paper's cuboid, a can and a
 // thin bar in front of it; the headset walks around it as sim.cell's default walk does.
-// range_bias false: the long-throw range bias off (sim.cell's bias_center / bias_edge), to tell the map's own
+// range_bias false: the long-throw range bias off (sim.cell's bias_form none), to tell the map's own
 // error from the fit's. calibrate: take the bias estimated on the floor off every range first.
 SimMaps simulate_maps(const RobotModel& robot, const std::vector<double>& mesh_errors, int fields, int frames,
                       std::uint64_t seed, int threads, bool range_bias = true, bool calibrate = true);

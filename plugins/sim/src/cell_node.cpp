@@ -1,6 +1,11 @@
 #include "cell_node.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <initializer_list>
 #include <memory>
+#include <vector>
 
 #include "ground_truth.hpp"
 
@@ -48,10 +53,25 @@ void CellNode::params(ParamBinder& b) {
   b.boolean("noise", n.enabled, true).describe("depth noise, bias, flying pixels and dropout; off: exact ranges (mm rounding stays)");
   b.real("range_std", n.range_std, 0.0025).range(0, 0.1).with_unit("m").describe("range noise standard deviation (Table I)")
       .when(noise);
-  b.real("bias_center", n.bias_center, 0.005).range(-0.1, 0.1).with_unit("m").describe("range bias on the optical axis (Table II: 6 mm mean error)")
+  const auto form = [&n](std::initializer_list<BiasForm> forms) {
+    return [&n, forms = std::vector<BiasForm>(forms)] {
+      return n.enabled && std::find(forms.begin(), forms.end(), n.bias.form) != forms.end();
+    };
+  };
+  b.choice("bias_form", n.bias.form, "radial",
+           {{"radial", BiasForm::Radial}, {"table1", BiasForm::TableOne}, {"smooth", BiasForm::Smooth},
+            {"rows", BiasForm::Rows}, {"none", BiasForm::None}})
+      .describe("the range bias's form: radial (bias_center + bias_edge ∝ squared ray angle), table1 (the paper's "
+                "Table I, asymmetric and varying with range), smooth (a random low-frequency field over the image, at "
+                "most bias_amplitude), rows (0 at the top row to bias_amplitude at the bottom), none")
       .when(noise);
-  b.real("bias_edge", n.bias_edge, 0.03).range(-0.2, 0.2).with_unit("m").describe("extra bias at the widest ray, ∝ (ray angle / max angle)² (Table I: cm-level towards the edges)")
-      .when(noise);
+  b.real("bias_center", n.bias.center, 0.005).range(-0.1, 0.1).with_unit("m").describe("range bias on the optical axis (Table II: 6 mm mean error)")
+      .when(form({BiasForm::Radial}), "is read only with noise on and bias_form radial");
+  b.real("bias_edge", n.bias.edge, 0.03).range(-0.2, 0.2).with_unit("m").describe("extra bias at the widest ray, ∝ (ray angle / max angle)² (Table I: cm-level towards the edges)")
+      .when(form({BiasForm::Radial}), "is read only with noise on and bias_form radial");
+  b.real("bias_amplitude", n.bias.amplitude, 0.014).range(-0.2, 0.2).with_unit("m")
+      .describe("the largest bias of the smooth and rows forms")
+      .when(form({BiasForm::Smooth, BiasForm::Rows}), "is read only with noise on and bias_form smooth or rows");
   b.real("flying_start", n.flying_start, 3.3).range(0, 10).with_unit("m").describe("range beyond which flying pixels appear (Fig. 2)")
       .when(noise);
   b.real("flying_rate", n.flying_rate, 0.5).range(0, 10).with_unit("1/m").describe("fraction of pixels that fly per metre beyond flying_start")
@@ -96,6 +116,30 @@ void CellNode::params(ParamBinder& b) {
       .when(files);
 }
 
+namespace {
+
+// The true range bias where mapping.depth_fuser reports its estimate: the image centre and halfway from it to each
+// edge, at 1 m and 2 m; and the largest over the image.
+void report_bias(Context& ctx, const RayTable& rays, const SensorBias& bias) {
+  struct Point {
+    const char* name;
+    double col, row;
+  };
+  const Point points[] = {{"centre", 0.5, 0.5}, {"top", 0.5, 0.25}, {"bottom", 0.5, 0.75}, {"left", 0.25, 0.5},
+                          {"right", 0.75, 0.5}};
+  for (const auto& p : points) {
+    const std::size_t i = static_cast<std::size_t>(p.row * rays.height) * rays.width + static_cast<std::size_t>(p.col * rays.width);
+    ctx.metric(std::string("bias_") + p.name, bias.at(i, 1.0));
+    ctx.metric(std::string("bias_") + p.name + "_2m", bias.at(i, 2.0));
+  }
+  double largest = 0;
+  for (std::size_t i = 0; i < rays.rays.size(); ++i)
+    if (rays.rays[i].squaredNorm() > 0) largest = std::max({largest, std::abs(bias.at(i, 1.0)), std::abs(bias.at(i, 2.0))});
+  ctx.metric("bias_max", largest);
+}
+
+}  // namespace
+
 void CellNode::initialize() { sim_.mesh.max_range = sim_.noise.max_range; }
 
 void CellNode::run(Context& ctx) {
@@ -129,6 +173,7 @@ void CellNode::run(Context& ctx) {
   ctx.metric("spatial_triangles", static_cast<std::int64_t>(r->spatial.triangles.size()));
   ctx.metric("spatial_objects", static_cast<std::int64_t>(r->spatial.group_names.size()));
   ctx.metric("objects", static_cast<std::int64_t>(cell.objects.size()));
+  if (sim_.noise.enabled) report_bias(ctx, r->rays, SensorBias(r->rays, sim_.noise.bias, sim_.seed));
 
   ctx.output("depth", depth);
   ctx.output("cloud", std::make_shared<PointCloud>(r->ground_truth));

@@ -13,6 +13,11 @@ double true_range(const Bvh& bvh, const Eigen::Vector3f& o, const Eigen::Vector3
 
 FrameImages render_frame(const Bvh& bvh, const RayTable& rays, const Eigen::Isometry3d& cam, const NoiseParams& np,
                          std::uint64_t seed, std::uint64_t frame) {
+  return render_frame(bvh, rays, cam, np, SensorBias(rays, np.bias, seed), seed, frame);
+}
+
+FrameImages render_frame(const Bvh& bvh, const RayTable& rays, const Eigen::Isometry3d& cam, const NoiseParams& np,
+                         const SensorBias& bias, std::uint64_t seed, std::uint64_t frame) {
   const int W = rays.width, H = rays.height;
   const std::size_t N = std::size_t(W) * H;
   std::vector<float> range(N, 0.0f), cosine(N, 0.0f);
@@ -36,7 +41,6 @@ FrameImages render_frame(const Bvh& bvh, const RayTable& rays, const Eigen::Isom
   std::mt19937_64 rng(seed * 0x9E3779B97F4A7C15ull ^ (frame + 1) * 0xD1B54A32D192ED03ull);
   std::normal_distribution<double> gauss(0.0, 1.0);
   std::uniform_real_distribution<double> uni(0.0, 1.0);
-  const double max_angle = std::max(rays.max_angle, 1e-6);
   for (int v = 0; v < H; ++v)
     for (int u = 0; u < W; ++u) {
       const std::size_t i = std::size_t(v) * W + u;
@@ -44,8 +48,7 @@ FrameImages render_frame(const Bvh& bvh, const RayTable& rays, const Eigen::Isom
       if (r <= 0) continue;
       if (np.enabled) {
         if (uni(rng) < np.dropout) continue;
-        const double a = std::acos(std::clamp(double(rays.rays[i].z()), -1.0, 1.0)) / max_angle;
-        r += np.bias_center + np.bias_edge * a * a + np.range_std * gauss(rng);
+        r += bias.at(i, range[i]) + np.range_std * gauss(rng);
         // Mixed pixels: a pixel straddling a depth jump reports something between both surfaces.
         double jump = 0;
         if (u + 1 < W && range[i + 1] > 0 && std::abs(range[i + 1] - range[i]) > 0.1) jump = range[i + 1];

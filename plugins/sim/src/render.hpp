@@ -6,6 +6,7 @@
 
 #include "bvh.hpp"
 #include "ray_table.hpp"
+#include "sensor_bias.hpp"
 
 namespace cellmap::sim {
 
@@ -13,8 +14,7 @@ namespace cellmap::sim {
 struct NoiseParams {
   bool enabled = true;
   double range_std = 0.0025;     // m: frame-to-frame fluctuation (Table I: 1-3 mm)
-  double bias_center = 0.005;    // m: range bias on the optical axis (Table II: 6 mm mean error)
-  double bias_edge = 0.03;       // m: extra bias at the widest ray, growing with the squared angle (Table I)
+  BiasParams bias;               // the systematic range error's form (radial: Tables I-II's 5 mm + 30 mm at the edge)
   double flying_start = 3.3;     // m: range beyond which flying pixels appear (Fig. 2)
   double flying_rate = 0.5;      // fraction of pixels per metre beyond flying_start that fly
   double flying_std = 0.15;      // m: how far a flying pixel's range strays
@@ -30,7 +30,10 @@ struct FrameImages {
   std::size_t flying = 0;            // pixels displaced by the flying-pixel model
 };
 
-// Renders one frame seen from `camera_to_cell`; deterministic in (seed, frame).
+// Renders one frame seen from `camera_to_cell`; deterministic in (seed, frame). `bias`: built from `noise.bias`
+// once per session (the second form builds it per call).
+FrameImages render_frame(const Bvh& bvh, const RayTable& rays, const Eigen::Isometry3d& camera_to_cell,
+                         const NoiseParams& noise, const SensorBias& bias, std::uint64_t seed, std::uint64_t frame);
 FrameImages render_frame(const Bvh& bvh, const RayTable& rays, const Eigen::Isometry3d& camera_to_cell,
                          const NoiseParams& noise, std::uint64_t seed, std::uint64_t frame);
 

@@ -25,11 +25,12 @@ SimResult simulate(const CellDescription& cell, const RobotModel* robot, const S
   }
 
   const auto t0 = std::chrono::steady_clock::now();
+  const SensorBias bias(r.rays, p.noise.bias, p.seed);
   r.frames.resize(cams.size());
   std::size_t done = 0;
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
   for (long i = 0; i < static_cast<long>(cams.size()); ++i) {
-    r.frames[i] = render_frame(bvh, r.rays, cams[i], p.noise, p.seed, static_cast<std::uint64_t>(i));
+    r.frames[i] = render_frame(bvh, r.rays, cams[i], p.noise, bias, p.seed, static_cast<std::uint64_t>(i));
 #pragma omp critical
     {
       ++done;

@@ -190,12 +190,12 @@ TEST(Render, NoiseStatisticsMatchTheParameters) {
   for (double e : centre_err) var += (e - m) * (e - m);
   const double sd = std::sqrt(var / (centre_err.size() - 1));
   // Centre: bias 5 mm plus a tiny quadratic part; std 2.5 mm widened a hair by mm rounding.
-  EXPECT_NEAR(m, np.bias_center, 0.0004);
+  EXPECT_NEAR(m, np.bias.center, 0.0004);
   EXPECT_NEAR(sd, std::sqrt(np.range_std * np.range_std + 1e-6 / 12), 0.0002);
   // The corner rays are the widest: bias_center + bias_edge * (angle / max_angle)^2, about 3.3 cm there.
   ASSERT_GT(corner_err.size(), 500u);
-  EXPECT_GT(mean(corner_err), np.bias_center + 0.8 * np.bias_edge);
-  EXPECT_LT(mean(corner_err), np.bias_center + np.bias_edge + 0.001);
+  EXPECT_GT(mean(corner_err), np.bias.center + 0.8 * np.bias.edge);
+  EXPECT_LT(mean(corner_err), np.bias.center + np.bias.edge + 0.001);
 }
 
 TEST(Render, FlyingPixelsGrowBeyondTheCutOff) {
@@ -205,7 +205,7 @@ TEST(Render, FlyingPixelsGrowBeyondTheCutOff) {
   const auto rays = load_ray_table(kCalibration);
   NoiseParams np;
   np.edge_flying = 0;
-  np.bias_edge = 0;
+  np.bias.edge = 0;
   np.max_range = 6;
   auto fly_fraction = [&](double distance) {
     Eigen::Isometry3d cam = Eigen::Isometry3d::Identity();
@@ -223,7 +223,7 @@ TEST(Render, FlyingPixelsGrowBeyondTheCutOff) {
         const auto i = std::size_t(v) * rays.width + u;
         if (!f.depth[i] || !clean.depth[i]) continue;
         ++n;
-        far += std::abs((f.depth[i] - clean.depth[i]) / 1000.0 - np.bias_center) > 0.02;
+        far += std::abs((f.depth[i] - clean.depth[i]) / 1000.0 - np.bias.center) > 0.02;
       }
     return double(far) / n;
   };
@@ -397,4 +397,50 @@ TEST(Simulate, SpatialMeshIsCoarseAndAboutFiveCentimetresOff) {
   EXPECT_EQ(objects, r.spatial.group_names.size());
   EXPECT_EQ(faces, r.spatial.triangles.size());
   fs::remove_all(dir);
+}
+
+// The bias forms other than the radial one, on the pinhole table: each as its description says.
+TEST(SensorBias, TableOneHoldsThePapersFivePointsAtOneAndTwoMetres) {
+  const RayTable rays = pinhole_ray_table();
+  BiasParams p;
+  p.form = BiasForm::TableOne;
+  const SensorBias b(rays, p, 1);
+  // The points halfway from the centre to each edge (pixel centres half a pixel off them: within 1 mm of the steep
+  // vertical gradient); Table I's mean reading less the distance.
+  const auto at = [&](int col, int row, double range) { return b.at(std::size_t(row) * rays.width + col, range); };
+  const int W = rays.width, H = rays.height;
+  EXPECT_NEAR(at(W / 2, H / 2, 1.0), 0.05233, 0.001);
+  EXPECT_NEAR(at(W / 2, H / 4, 1.0), 0.01907, 0.001);
+  EXPECT_NEAR(at(W / 2, 3 * H / 4, 1.0), -0.11187, 0.001);
+  EXPECT_NEAR(at(W / 4, H / 2, 1.0), 0.018, 0.001);
+  EXPECT_NEAR(at(3 * W / 4, H / 2, 1.0), 0.0138, 0.001);
+  EXPECT_NEAR(at(W / 2, 3 * H / 4, 2.0), 0.0458, 0.001);
+  EXPECT_NEAR(at(W / 2, H / 2, 2.0), 0.00907, 0.001);
+  // Linear in the range between them, the table's value beyond.
+  EXPECT_NEAR(at(W / 2, 3 * H / 4, 1.5), (-0.11187 + 0.0458) / 2, 0.001);
+  EXPECT_DOUBLE_EQ(at(W / 2, 3 * H / 4, 3.0), at(W / 2, 3 * H / 4, 2.0));
+  // Beyond the points the value at the point holds: the bottom row reads as the bottom point.
+  EXPECT_NEAR(at(W / 2, H - 1, 1.0), -0.11187, 0.001);
+}
+
+TEST(SensorBias, RowsGrowDownTheImageAndTheSmoothFieldReachesItsAmplitude) {
+  const RayTable rays = pinhole_ray_table();
+  BiasParams p;
+  p.form = BiasForm::Rows;
+  p.amplitude = 0.014;
+  const SensorBias rows(rays, p, 1);
+  EXPECT_NEAR(rows.at(0, 1.0), 0.0, 0.0001);
+  EXPECT_NEAR(rows.at(rays.rays.size() - 1, 3.0), 0.014, 0.0001);
+  EXPECT_NEAR(rows.at(std::size_t(rays.height / 2) * rays.width, 2.0), 0.007, 0.0001);
+  p.form = BiasForm::Smooth;
+  const SensorBias a(rays, p, 1), b(rays, p, 2);
+  double largest = 0, differ = 0, step = 0;
+  for (std::size_t i = 0; i < rays.rays.size(); ++i) {
+    largest = std::max(largest, std::abs(a.at(i, 1.0)));
+    differ = std::max(differ, std::abs(a.at(i, 1.0) - b.at(i, 1.0)));
+    if (i % rays.width) step = std::max(step, std::abs(a.at(i, 1.0) - a.at(i - 1, 1.0)));
+  }
+  EXPECT_NEAR(largest, 0.014, 1e-6);
+  EXPECT_GT(differ, 0.003);  // another seed, another field
+  EXPECT_LT(step, 0.001);   // smooth: under half a millimetre from one pixel to the next
 }

@@ -7,7 +7,7 @@ params:
   data: ../../../tests/data
   frames: 30
   icp: false
-  calibrate_range: floor
+  calibrate_range: auto
   clean: ../../../graphs/common/clean.yaml
 nodes:
   - id: robot
