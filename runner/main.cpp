@@ -64,6 +64,28 @@ CLI::App* add_new_cell_command(CLI::App& app, cellmap::runner::NewCellOptions& o
   return c;
 }
 
+// The first word that is not an option must name a command: CLI11 alone would take an unknown one for a stray
+// argument and answer "A subcommand is required" (and with --help print the main help, exit 0).
+bool unknown_command(const CLI::App& app, int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--plugin-path") {
+      ++i;
+      continue;
+    }
+    if (!a.empty() && a[0] == '-') continue;
+    const auto commands = app.get_subcommands([](const CLI::App*) { return true; });
+    std::string names;
+    for (const auto* c : commands) {
+      if (c->check_name(a)) return false;
+      names += (names.empty() ? "" : ", ") + c->get_name();
+    }
+    std::cerr << "error: unknown command '" << a << "' (the commands: " << names << "; see cellmap --help)\n";
+    return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -110,9 +132,11 @@ int main(int argc, char** argv) {
   describe->add_flag("--markdown", markdown, "Only the parameter table, in Markdown (what a plugin README shows)");
   auto* schema = app.add_subcommand("schema", "Print a JSON Schema of graphs for the loaded plugins (for editors)");
   std::string check_dir;
-  auto* check = app.add_subcommand("check", "Run every *.fixture.yaml below a folder and report pass or fail");
-  check->add_option("dir", check_dir, "Folder of fixtures")->required()->check(CLI::ExistingDirectory);
+  bool measure = false;
+  auto* check = app.add_subcommand("check", "Run every *.fixture.yaml below a folder (or one fixture) and report pass or fail");
+  check->add_option("dir", check_dir, "Folder of fixtures, or one *.fixture.yaml")->required()->check(CLI::ExistingPath);
   check->add_option("-j,--jobs", jobs, "Threads for each run")->check(CLI::Range(1, 1024));
+  check->add_flag("--measure", measure, "Also print every bounded figure now beside its 'measured' value (docs/fixtures.md)");
   std::string recover_dir;
   auto* recover = app.add_subcommand("recover", "Put back the earlier outputs a killed run was replacing, and remove its temp files");
   recover->add_option("dir", recover_dir, "Output folder (cellmap run does this itself for its --out)")
@@ -125,6 +149,7 @@ int main(int argc, char** argv) {
   add_graph_opts(serve, true);
   cellmap::serve::add_serve_options(*serve, serve_opt);
 
+  if (unknown_command(app, argc, argv)) return cellmap::engine::kExitInvalid;
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -142,7 +167,7 @@ int main(int argc, char** argv) {
   if (check->parsed()) {
     std::error_code ec;
     const fs::path self = fs::read_symlink("/proc/self/exe", ec);
-    return Engine::check(check_dir, ec ? fs::path(argv[0]) : self, explicit_dirs, jobs, std::cout);
+    return Engine::check(check_dir, ec ? fs::path(argv[0]) : self, explicit_dirs, jobs, measure, std::cout);
   }
   if (recover->parsed()) return Engine::recover(recover_dir, std::cout, std::cerr);
   // OpenMP's default lets each idle worker spin for a while after a parallel region. The engine runs
