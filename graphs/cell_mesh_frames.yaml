@@ -13,7 +13,7 @@ params:
   recording: ../cellmap-out/demo/cell/recording
   frame_step: 3         # every 3rd long-throw frame (30 of the demo's 90) for referencing
   calibrate_range: auto    # the range bias, fitted on the floor where it fits (floor: fail if not; off: as recorded)
-  range_offset: 0          # with calibrate_range off: the headset's bias, as a floor calibration logged it (m)
+  range_offset: 0          # with calibrate_range off: the headset's bias on the axis, measured once (m)
   range_edge: 0
   density: 40000        # points per square metre of mesh
   sample_seed: 1

@@ -8,7 +8,7 @@ params:
   stride: 1
   icp: false
   calibrate_range: auto    # the range bias, fitted on the floor where it fits (floor: fail if not; off: as recorded)
-  range_offset: 0          # with calibrate_range off: the headset's bias, as a floor calibration logged it (m)
+  range_offset: 0          # with calibrate_range off: the headset's bias on the axis, measured once (m)
   range_edge: 0
   seed_file: cells/demo_seed.yaml      # the seed hologram's pose: where registration starts
   robot: cells/demo_robot.yaml        # sub-graph: robot.model with the URDF and the joint values
