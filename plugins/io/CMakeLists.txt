@@ -31,7 +31,7 @@ cellmap_add_plugin(io
     src/read_octomap_node.cpp
     src/write_octomap_node.cpp
     src/cloud_stats_node.cpp
-  LIBRARIES octomap octomath EXPAT::EXPAT OpenMP::OpenMP_CXX fmt::fmt)
+  LIBRARIES octomap octomath EXPAT::EXPAT OpenMP::OpenMP_CXX fmt::fmt cellmap::kit)
 
 # PCL is linked by the tests only, as the reference the readers are checked against.
 cellmap_add_plugin_test(io
@@ -47,6 +47,7 @@ cellmap_add_plugin_test(io
     test/test_tools.cpp
     test/test_corrupt.cpp
     test/test_nodes.cpp
+    test/test_header_claims.cpp
   LIBRARIES cellmap_io cellmap::testing pcl_common pcl_io octomap octomath spdlog::spdlog fmt::fmt)
 if(TARGET test_io)
   target_include_directories(test_io PRIVATE ${PCL_INCLUDE_DIRS})
