@@ -60,9 +60,12 @@ foreach(t pcd ply obj stl e57 octomap)
   cellmap_fuzzer(${t} OBJECTS io)
 endforeach()
 # An object library's objects do not pass on through another's link: the plugins' kit objects are named here.
-foreach(t pgm png lut hl2ss_calibration pose_files tum_list pinhole_json)
+foreach(t pgm lut hl2ss_calibration pose_files tum_list pinhole_json)
   cellmap_fuzzer(${t} OBJECTS mapping kit)
 endforeach()
+# zlib's crc32: the png target makes every chunk's CRC right.
+find_package(ZLIB REQUIRED)
+cellmap_fuzzer(png OBJECTS mapping kit LIBRARIES ZLIB::ZLIB)
 cellmap_fuzzer(edits OBJECTS occupancy)
 cellmap_fuzzer(zones OBJECTS zones)
 cellmap_fuzzer(seed OBJECTS kit)

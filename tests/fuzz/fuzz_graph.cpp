@@ -1,6 +1,10 @@
-// The graph loader and validator on a graph and one file it may include: the input is the graph, then (after a
-// line "#--- inc.yaml") the included file. The io and mapping nodes are registered so parameters are converted
-// and nodes constructed against real specs.
+// The graph loader and validator on a graph and the files it may include: the input is the graph, then each
+// included file after a line "#--- NAME.yaml" (NAME: up to 16 of a-z, 0-9, _), so includes nest (inc.yaml
+// including inc2.yaml, which may include inc.yaml again: a cycle); the seeds also hold anchors and aliases,
+// nested ("billion laughs") and plain. The io and mapping nodes are registered so parameters are converted and
+// nodes constructed against real specs.
+#include <algorithm>
+#include <string>
 #include <string_view>
 
 #include "../../framework/engine/src/graph.hpp"
@@ -45,16 +49,45 @@ const cellmap::engine::EngineRegistry& registry() {
 }
 }  // namespace
 
+namespace {
+
+// A "#--- NAME.yaml" line's name, or empty when the line is not one.
+std::string_view file_mark(std::string_view line) {
+  const std::string_view lead = "#--- ";
+  if (line.substr(0, lead.size()) != lead) return {};
+  const std::string_view name = line.substr(lead.size());
+  if (name.size() < 6 || name.size() > 21 || name.substr(name.size() - 5) != ".yaml") return {};
+  for (char c : name.substr(0, name.size() - 5))
+    if (!((c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_')) return {};
+  return name;
+}
+
+}  // namespace
+
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace cellmap;
   const std::string_view all(reinterpret_cast<const char*>(data), size);
-  const std::string_view mark = "\n#--- inc.yaml\n";
-  const std::size_t cut = all.find(mark);
-  const std::string_view graph = all.substr(0, cut);
-  const std::string_view inc = cut == std::string_view::npos ? std::string_view() : all.substr(cut + mark.size());
   const auto dir = fuzz::scratch() / "graph";
-  fuzz::write_file(dir / "inc.yaml", inc.data(), inc.size());
-  const auto file = fuzz::write_file(dir / "graph.yaml", graph.data(), graph.size());
+  std::error_code ec;
+  std::filesystem::remove_all(dir, ec);
+  std::string_view name = "graph.yaml";
+  std::size_t start = 0, at = 0;
+  const auto flush = [&](std::size_t end) {
+    const std::string_view text = all.substr(start, end - start);
+    fuzz::write_file(dir / std::string(name), text.data(), text.size());
+  };
+  while (at < all.size()) {
+    const std::size_t eol = std::min(all.find('\n', at), all.size());
+    if (const auto next = file_mark(all.substr(at, eol - at)); !next.empty()) {
+      flush(at);
+      name = next;
+      start = std::min(eol + 1, all.size());
+    }
+    at = eol + 1;
+  }
+  flush(all.size());
+  const auto file = dir / "graph.yaml";
+  if (!std::filesystem::exists(file)) return 0;
   fuzz::refused_or_read([&] {
     engine::Diagnostics diag;
     engine::Graph g = engine::load_graph(file, {}, diag);
