@@ -5,6 +5,7 @@
 
 #include "cellmap/types/occupancy.hpp"
 #include "clear_self_node.hpp"
+#include "cellmap/kit/base_frame.hpp"
 #include "cellmap/kit/pose_yaml.hpp"
 #include "pose_writer.hpp"
 #include "cellmap/kit/robot_volume.hpp"
@@ -18,7 +19,7 @@ using cellmap::testing::TestContext;
 using kit::pose_from_quaternion;
 using kit::pose_from_rpy;
 using kit::read_pose_file;
-using kit::voxels_in_robot;
+using kit::robot_voxels;
 namespace fs = std::filesystem;
 
 Eigen::Isometry3d some_pose() {
@@ -33,12 +34,15 @@ Eigen::Isometry3d some_pose() {
 TEST(WritePose, YamlAndJsonReadBackAsTheSameSeedPose) {
   PoseRecord rec;
   rec.base_in_map = some_pose();
+  rec.map_frame = "map";
+  rec.base_frame = "panda_link0";
   rec.quality = {{"fitness", 0.5}, {"doubtful", std::int64_t(0)}, {"covariance", std::vector<double>(36, 1e-6)}};
   for (const auto& [name, text] : {std::pair{"p.yaml", pose_yaml(rec)}, std::pair{"p.json", pose_json(rec)}}) {
     const fs::path p = fs::temp_directory_path() / ("cellmap_write_pose_" + std::to_string(::getpid()) + name);
     std::ofstream(p) << text;
     const Eigen::Isometry3d back = read_pose_file(p);  // robot.seed's reader: `pose:` then its matrix
     EXPECT_LT((back.matrix() - rec.base_in_map.matrix()).cwiseAbs().maxCoeff(), 1e-8) << name;
+    EXPECT_EQ(kit::pose_file_base_frame(p), "panda_link0") << name;  // what io.read_octomap's `pose` reads
     fs::remove(p);
   }
   // URDF rpy: R = Rz(yaw) Ry(pitch) Rx(roll).
@@ -76,19 +80,20 @@ TEST(ClearSelf, FreesEveryVoxelMeetingTheGrownRobotAndNoFarOne) {
   const auto robot = cube_robot();
   // Unpadded, a voxel meets the closed cube when it touches it: the 6 x 6 table voxels under its 10 cm
   // footprint (their top faces are its underside) and the wall voxels at x 0.01, 0.03, 0.05 (its face at 0.05).
-  const auto inside0 = voxels_in_robot(*tree, *robot, 0.0, 5, false);
+  const auto inside0 = robot_voxels(*tree, *robot, 0.0, 5).meeting;
   EXPECT_EQ(inside0.size(), 39u);
 
   TestContext ctx;
   auto map = std::make_shared<OccupancyMap>();
   map->tree = tree;
+  map->frame = robot->base_frame;
   ctx.set("occupancy", map);
   ctx.set("robot", robot);
   const auto node = make_node<ClearSelfNode>(std::map<std::string, ParamValue>{{"self_padding", 0.03}});
   node->run(ctx);
   const auto out = ctx.out<OccupancyMap>("occupancy");
   ASSERT_TRUE(out && out->tree);
-  EXPECT_EQ(voxels_in_robot(*out->tree, *robot, 0.03, 8, false).size(), 0u);
+  EXPECT_EQ(robot_voxels(*out->tree, *robot, 0.03, 8).meeting.size(), 0u);
   EXPECT_GT(std::get<std::int64_t>(ctx.metrics.at("voxels_cleared")), 0);
   // Far voxels stay: a table voxel 0.2 m from the cube and the wall's end.
   auto occupied = [&](double x, double y, double z) {
