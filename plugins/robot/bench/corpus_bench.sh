@@ -7,8 +7,7 @@
 #   PIPES="raw mesh frames"  TRIALS=10  FRAMES=30  MESH_ERRORS="0.01 0.02 0.03" (cycled over the matrix's cells)
 # Per trial k the seed stands 20 cm off the true base in the direction 36k deg and 20 deg off in yaw, alternately
 # + and -. raw: cell_raw_depth.yaml (new-cell --recording); mesh: cell_mesh.yaml (new-cell --mesh); frames: the
-# mesh referenced with the recording's frames (cell_mesh_frames.yaml, frame_step 2: new-cell --mesh's cell.yaml
-# with its include and inputs changed to that pipeline, as new-cell does not write it yet).
+# mesh referenced with the recording's frames (cell_mesh_frames.yaml: new-cell --mesh --recording).
 # Writes OUT/trials.tsv (one line a trial) and prints the table: accepted-right, accepted-wrong, refused per
 # robot x pipeline; right is <= 5 mm / 0.3 deg (raw, frames) or <= 15 mm / 1.5 deg (mesh) from the truth; 3 sigma
 # coverage is the share of accepted trials whose error lies within robot.register's 3 sigma (both parts).
@@ -40,16 +39,13 @@ for robot in $robots; do
         grep -q "^$robot	$place	$pipe	$k	" "$tsv" && continue
         cell=$out/$robot-$place-$pipe-$k
         rm -rf "$cell"
-        input=recording; [ "$pipe" = raw ] || input=mesh
+        input=recording; [ "$pipe" = mesh ] && input=mesh; [ "$pipe" = frames ] && input=frames
         # One session per robot and placement (the same seed for every trial and pipeline).
         sim=$out/sessions/$robot-$place
         if [ ! -d "$sim/sim" ]; then bash "$corpus/simulate.sh" "$cellmap" "$robot" "$place" "$sim" "$frames" 1 "$mesh_error" >/dev/null; fi
         mkdir -p "$cell"; ln -s "$sim/sim" "$cell/sim"
         bash "$corpus/cell.sh" "$cellmap" "$robot" "$place" "$cell" "$frames" 1 "$dx" "$dy" "$dyaw" \
           "$mesh_error" "$input" >/dev/null
-        if [ "$pipe" = frames ]; then
-          sed -i "s|cell_mesh.yaml\"|cell_mesh_frames.yaml\"|; s|^  mesh: \(.*\)$|  mesh: \1\n  recording: \"$sim/sim/recording\"|; s|^      mesh: \"\${mesh}\"|      mesh: \"\${mesh}\"\n      recording: \"\${recording}\"\n      frame_step: 2|" "$cell/cell/cell.yaml"
-        fi
         t0=$(date +%s.%N)
         set +e; (cd "$cell" && "$cellmap" -q run check.yaml --out out >run.log 2>&1); rc=$?; set -e
         secs=$(awk -v a="$t0" -v b="$(date +%s.%N)" 'BEGIN { printf "%.1f", b - a }')

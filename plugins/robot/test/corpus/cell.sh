@@ -3,7 +3,8 @@
 # and a graph check.yaml beside that includes the new cell and measures it against the simulation's truth.
 # cell.sh CELLMAP ROBOT PLACEMENT OUT [FRAMES [SEED [DX DY DYAW [MESH_ERROR [INPUT]]]]]
 # The seed hologram stands DX, DY (m) and DYAW (deg) off the true base (default 0.05 -0.04 6); INPUT is
-# recording (the raw-depth pipeline, default) or mesh (the spatial mesh). Run OUT/check.yaml to map and measure.
+# recording (new-cell --recording: the raw-depth pipeline, default), mesh (--mesh: the spatial mesh) or frames
+# (both: the mesh referenced with the depth frames). Run OUT/check.yaml to map and measure.
 set -euo pipefail
 cellmap=$1 robot=$2 placement=$3 out=$(realpath -m "$4") frames=${5:-12} seed=${6:-1}
 dx=${7:-0.05} dy=${8:--0.04} dyaw=${9:-6} mesh_error=${10:-0.02} input=${11:-recording}
@@ -26,7 +27,12 @@ seed_args=$(awk -v dx="$dx" -v dy="$dy" -v dyaw="$dyaw" '
   END { printf "%.4f %.4f %.4f %.3f", M[0,3] + dx, -M[2,3] + dy, M[1,3], atan2(-M[2,0], M[0,0]) * 45 / atan2(1, 1) + dyaw }' \
   "$out/sim/ground_truth/robot_pose.yaml")
 args=(--urdf "$data/$urdf" --out "$out/cell" --seed $seed_args)
-if [ "$input" = mesh ]; then args+=(--mesh "$out/sim/spatial_mesh.obj"); else args+=(--recording "$out/sim/recording"); fi
+case $input in
+  recording) args+=(--recording "$out/sim/recording") ;;
+  mesh) args+=(--mesh "$out/sim/spatial_mesh.obj") ;;
+  frames) args+=(--mesh "$out/sim/spatial_mesh.obj" --recording "$out/sim/recording") ;;
+  *) echo "cell.sh: INPUT is recording, mesh or frames, not '$input'" >&2; exit 2 ;;
+esac
 for j in $joints; do args+=(--joint "$j"); done
 [ -n "$package" ] && args+=(--package "${package%%=*}=$data/${package#*=}")
 "$cellmap" -q new-cell "${args[@]}" >/dev/null

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # CI: one corpus cell end to end through the shipped pipeline as a user runs it, then its fixture.
-# run_fixture.sh CELLMAP fixtures/ROBOT-PLACEMENT[-mesh].fixture.yaml
+# run_fixture.sh CELLMAP fixtures/ROBOT-PLACEMENT[-mesh|-frames].fixture.yaml
 # Simulates ROBOT in PLACEMENT (cell.sh: 12 frames, the seed 6.4 cm / 6 deg off), writes the cell with
-# `cellmap new-cell` (the recording, or with -mesh the spatial mesh) and `cellmap check`s the fixture on
+# `cellmap new-cell` (the recording; -mesh: the spatial mesh; -frames: both) and `cellmap check`s the fixture on
 # check.yaml, which runs the new cell's cell.yaml and measures it against the truth.
 set -euo pipefail
 cellmap=$(realpath "$1") fixture=$(realpath "$2")
