@@ -146,6 +146,15 @@ void TriangleBvh::boundary(std::uint32_t n, std::vector<std::vector<Edge>>& open
   node.use_cap = node.cap_count < node.count;
 }
 
+double TriangleBvh::leaf_solid_angle(const Node& node, const Eigen::Vector3d& p) const {
+  double sum = 0;
+  for (std::uint32_t i = node.first; i < node.first + node.count; ++i) {
+    const auto& t = triangles_[i];
+    sum += solid_angle(vertices_[t[0]] - p, vertices_[t[1]] - p, vertices_[t[2]] - p);
+  }
+  return sum;
+}
+
 double TriangleBvh::node_winding(std::uint32_t n, const Eigen::Vector3d& p) const {
   const Node& node = nodes_[n];
   if (node.use_cap && node.box.exteriorDistance(p) > kBoxMargin) {
@@ -156,14 +165,7 @@ double TriangleBvh::node_winding(std::uint32_t n, const Eigen::Vector3d& p) cons
       sum += solid_angle(f, vertices_[caps_[i][0]] - p, vertices_[caps_[i][1]] - p);
     return sum;
   }
-  if (node.count <= kLeaf) {
-    double sum = 0;
-    for (std::uint32_t i = node.first; i < node.first + node.count; ++i) {
-      const auto& t = triangles_[i];
-      sum += solid_angle(vertices_[t[0]] - p, vertices_[t[1]] - p, vertices_[t[2]] - p);
-    }
-    return sum;
-  }
+  if (node.count <= kLeaf) return leaf_solid_angle(node, p);
   return node_winding(node.left, p) + node_winding(node.right, p);
 }
 
@@ -172,14 +174,7 @@ double TriangleBvh::node_estimate(std::uint32_t n, const Eigen::Vector3d& p) con
   const Eigen::Vector3d r = node.centroid - p;
   const double d2 = r.squaredNorm();
   if (d2 > kFar * kFar * node.reach * node.reach) return node.area_normal.dot(r) / (d2 * std::sqrt(d2));
-  if (node.count <= kLeaf) {
-    double sum = 0;
-    for (std::uint32_t i = node.first; i < node.first + node.count; ++i) {
-      const auto& t = triangles_[i];
-      sum += solid_angle(vertices_[t[0]] - p, vertices_[t[1]] - p, vertices_[t[2]] - p);
-    }
-    return sum;
-  }
+  if (node.count <= kLeaf) return leaf_solid_angle(node, p);
   return node_estimate(node.left, p) + node_estimate(node.right, p);
 }
 

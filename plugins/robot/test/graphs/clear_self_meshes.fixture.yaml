@@ -8,7 +8,7 @@ expect:
     panda.triangles: {equals: 134924}
     ur5_block.occupied: {equals: 14008}
     panda_block.occupied: {equals: 11476}
-    ur5_before.robot_inside: {min: 190, max: 215}
-    panda_before.robot_inside: {min: 235, max: 265}
+    ur5_before.robot_inside: {min: 190, max: 215, measured: 202}
+    panda_before.robot_inside: {min: 235, max: 265, measured: 250}
     ur5_after.robot_inside: {equals: 0}
     panda_after.robot_inside: {equals: 0}

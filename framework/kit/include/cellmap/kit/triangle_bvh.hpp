@@ -48,6 +48,7 @@ class TriangleBvh {
   std::uint32_t build(std::uint32_t first, std::uint32_t count, const std::vector<Eigen::Vector3d>& centroids,
                       std::vector<std::uint32_t>& permutation);
   void boundary(std::uint32_t node, std::vector<std::vector<Edge>>& open);
+  double leaf_solid_angle(const Node& leaf, const Eigen::Vector3d& p) const;
   double node_winding(std::uint32_t node, const Eigen::Vector3d& p) const;
   double node_estimate(std::uint32_t node, const Eigen::Vector3d& p) const;
   bool node_within(std::uint32_t node, const Eigen::Vector3d& p, double r2) const;
