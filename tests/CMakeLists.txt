@@ -30,6 +30,10 @@ add_test(NAME cli.unknown_command COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/unknow
 add_test(NAME demo.outputs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/demo/demo_outputs.sh $<TARGET_FILE:cellmap> ${PROJECT_SOURCE_DIR})
 set_tests_properties(demo.outputs PROPERTIES TIMEOUT 600)
 
+# A shipped pipeline end to end on the Panda of tests/data, through new-cell's cell and cellmap run.
+add_test(NAME robots.cells COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/robots/robot_cells.sh $<TARGET_FILE:cellmap> ${PROJECT_SOURCE_DIR})
+set_tests_properties(robots.cells PROPERTIES TIMEOUT 600)
+
 # Parameters declared once: no plugin source names a parameter outside its declaration.
 add_test(NAME repo.param_names_once COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/param_names_once.sh ${PROJECT_SOURCE_DIR})
 
@@ -50,6 +54,8 @@ set_tests_properties(robustness.sigkill PROPERTIES TIMEOUT 900)
 add_test(NAME robustness.serve_sigkill
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/robustness/serve_sigkill.sh $<TARGET_FILE:cellmap> ${PROJECT_SOURCE_DIR})
 set_tests_properties(robustness.serve_sigkill PROPERTIES TIMEOUT 900)
+add_test(NAME robustness.include_chain
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/robustness/include_chain.sh $<TARGET_FILE:cellmap> ${PROJECT_SOURCE_DIR})
 add_test(NAME robustness.big_graph
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/robustness/big_graph.sh $<TARGET_FILE:cellmap> ${PROJECT_SOURCE_DIR} 10000)
 

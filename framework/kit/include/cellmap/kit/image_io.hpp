@@ -16,10 +16,14 @@ struct ImageSize {
 // The whole file; throws Error naming `what` when it cannot be read.
 std::vector<unsigned char> read_file_bytes(const std::filesystem::path& file, const std::string& what);
 
+// Both decoders check the header before they allocate a pixel: its size against `expect` (when non-zero: the ray
+// table's or the intrinsics' size, "image is WxH, expected WxH") and against the bytes `data` holds, so a header
+// claiming 10^10 pixels over a few bytes is one line, not an out-of-memory death.
+
 // Binary PGM (P5). maxval above 255 means two bytes per sample, big-endian (the Netpbm rule, and what
 // StreamRecorder writes); maxval up to 255 is widened. Throws Error "`what`: ..." for a bad header or short data.
 ImageSize decode_pgm(const unsigned char* data, std::size_t size, const std::string& what,
-                     std::vector<std::uint16_t>& out);
+                     std::vector<std::uint16_t>& out, ImageSize expect = {});
 
 // What a PNG's pixels are read as.
 enum class PngPixels {
@@ -27,14 +31,16 @@ enum class PngPixels {
   bgra8_words,  // 8-bit BGRA whose bytes are little-endian uint16 words, two per pixel (hl2ss's depth payload)
 };
 
-// A PNG through libpng. Throws Error "`what`: ..." when corrupt or not of the colour type `pixels` asks for.
+// A PNG through libpng. Throws Error "`what`: ..." when corrupt or not of the colour type `pixels` asks for, and
+// when the header's size is more than the file's bytes can hold at deflate's largest ratio (1032:1).
 // bgra8_words: `out` holds 2 * width * height words, the image's bytes in B, G, R, A order read two at a time.
 ImageSize decode_png(const unsigned char* data, std::size_t size, const std::string& what,
-                     std::vector<std::uint16_t>& out, PngPixels pixels = PngPixels::grey);
+                     std::vector<std::uint16_t>& out, PngPixels pixels = PngPixels::grey, ImageSize expect = {});
 // The inverse of decode_png's bgra8_words: a width x height BGRA8 PNG of 2 * width * height words. `filter` is
 // libpng's filter set (PNG_FILTER_PAETH, PNG_ALL_FILTERS, ...).
 std::vector<unsigned char> encode_png_bgra8_words(int width, int height, const std::uint16_t* words, int filter);
-// Only the header: size of the image, for readers that must know it before loading any frame.
+// Only the header: size of the image, for readers that must know it before loading any frame; checked against
+// the file's size as decode_png does.
 ImageSize png_size(const std::filesystem::path& file, const std::string& what);
 ImageSize pgm_size(const std::filesystem::path& file, const std::string& what);
 
