@@ -82,15 +82,17 @@ def metrics(path):
     return out
 a, b = metrics(sys.argv[1]), metrics(sys.argv[2])
 # Measured on the 20-frame cell: the fuser kept 971 964 points of the captured recording against 971 967 of the
-# original (the rays and poses travel as float32: a few pixels fall the other side of the range limits); the map,
-# the workspace voxels and the robot's pose (within 1 um) came out the same.
-checks = [("fuse.points", 1e-4), ("write_map.points", 0), ("clean/voxel.voxels", 0),
-          ("workspace/finish/contact.occupied", 0), ("workspace/write_pose.x", 1e-4), ("workspace/write_pose.y", 1e-4),
-          ("workspace/write_pose.z", 1e-4)]
+# original (the rays and poses travel as float32: a few pixels fall the other side of the range limits). Those
+# pixels move the range calibration's floor fit (calibrate_range auto) a hair: the map came out 349 652 points
+# against 349 651, the 1 cm voxels 352 151 against 352 150, the workspace 50 200 occupied voxels against 50 216
+# (0.03%), the robot's pose within 8 um. Counts are compared relative to the original, poses in metres.
+checks = [("fuse.points", 1e-4), ("write_map.points", 1e-4), ("clean/voxel.voxels", 1e-4),
+          ("workspace/finish/contact.occupied", 1e-3), ("workspace/write_pose.x", 1e-4),
+          ("workspace/write_pose.y", 1e-4), ("workspace/write_pose.z", 1e-4)]
 ok = True
 for key, tol in checks:
     x, y = a.get(key), b.get(key)
-    good = x is not None and y is not None and abs(x - y) <= tol * (abs(x) if key.endswith("points") else 1)
+    good = x is not None and y is not None and abs(x - y) <= tol * (1 if "write_pose" in key else abs(x))
     print(f"{'ok' if good else 'FAIL'} {key}: original {x}, captured {y}")
     ok &= good
 sys.exit(0 if ok else 1)
