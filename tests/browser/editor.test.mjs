@@ -395,7 +395,11 @@ test('5: on a non-loopback host a write without the token is refused (403) and w
     const ok = await fetch(s2.origin + '/api/save', { method: 'POST', headers: { ...headers, 'X-Cellmap-Token': s2.token }, body });
     assert.equal(ok.status, 200);
     const written = fs.readFileSync(ws2.edits, 'utf8');
-    assert.match(written, /^frame: base_link\nedits: \[\]$/m);
+    // The demo's edits file names no frame and keeps its comments: the save patches it, so the frame it names
+    // is added as its own line and the list is emptied where it stands.
+    assert.match(written, /^edits: \[\]$/m);
+    assert.match(written, /^frame: base_link$/m);
+    assert.match(written, /^# Voxel edits the user made/);
     assert.doesNotMatch(written, /op:/);
   } finally {
     s2.stop();
