@@ -91,12 +91,19 @@ ImageSize decode_pgm(const unsigned char* d, std::size_t n, const std::string& w
   return {h.size.width, h.size.height, h.maxval};
 }
 
-ImageSize pgm_size(const std::filesystem::path& file, const std::string& what) {
+// The first `bytes` of a file (fewer when it is shorter): enough for a header, so a size is checked before the
+// pixels are read.
+static std::vector<unsigned char> file_head(const std::filesystem::path& file, const std::string& what, std::size_t bytes) {
   std::ifstream in(file, std::ios::binary);
   if (!in) throw Error(what + ": cannot open");
-  std::vector<unsigned char> head(512);
+  std::vector<unsigned char> head(bytes);
   in.read(reinterpret_cast<char*>(head.data()), static_cast<std::streamsize>(head.size()));
   head.resize(static_cast<std::size_t>(in.gcount()));
+  return head;
+}
+
+ImageSize pgm_size(const std::filesystem::path& file, const std::string& what) {
+  const auto head = file_head(file, what, 512);
   return parse_pgm_header(head.data(), head.size(), what).size;
 }
 
@@ -274,11 +281,7 @@ std::vector<unsigned char> encode_png_bgra8_words(int width, int height, const s
 }
 
 ImageSize png_size(const std::filesystem::path& file, const std::string& what) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw Error(what + ": cannot open");
-  std::vector<unsigned char> head(4096);
-  in.read(reinterpret_cast<char*>(head.data()), static_cast<std::streamsize>(head.size()));
-  head.resize(static_cast<std::size_t>(in.gcount()));
+  auto head = file_head(file, what, 4096);
   if (head.size() < 8 || png_sig_cmp(head.data(), 0, 8) != 0) throw Error(what + ": not a PNG (bad signature)");
   PngSource src{head.data(), head.size(), 0, {0}};
   int w = 0, h = 0, depth = 0, colour = 0;
