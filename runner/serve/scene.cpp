@@ -1,5 +1,7 @@
 #include "scene.hpp"
 
+#include "robot_mesh.hpp"
+
 #include <octomap/OcTree.h>
 
 #include <Eigen/Geometry>
@@ -11,6 +13,7 @@
 
 #include "cellmap/types/cloud.hpp"
 #include "cellmap/types/occupancy.hpp"
+#include "cellmap/types/robot.hpp"
 #include "cellmap/types/transform.hpp"
 
 namespace cellmap::serve {
@@ -269,6 +272,20 @@ Space space_buffers(const octomap::OcTree& tree, double leaf, std::size_t max_po
   return out;
 }
 
+// The robot's surface, one triangle a row (x y z of its three corners, base frame).
+std::shared_ptr<Buffer> triangle_buffer(const RobotModel& robot, std::size_t max_triangles) {
+  auto b = std::make_shared<Buffer>();
+  b->stride = 9;
+  const auto tris = robot_triangles(robot, max_triangles);
+  b->bytes.reserve(tris.size() * 36);
+  for (const auto& t : tris)
+    for (const auto& v : t)
+      for (int k = 0; k < 3; ++k) put(b->bytes, v[k]);
+  b->count = tris.size();
+  b->total = tris.size();
+  return b;
+}
+
 json matrix_json(const Eigen::Isometry3d& t) {
   json m = json::array();
   for (int c = 0; c < 4; ++c)  // column-major, as three.js Matrix4.fromArray reads it
@@ -323,11 +340,18 @@ std::shared_ptr<Scene> make_scene(const Capture& cap, const SceneOptions& opt, c
       scene->buffers["map_colors"] = b;
     }
     if (map) m["map_points"] = map->size();
+    // The robot's sampled points (the page's distance colours; drawn when no model is wired) and its surface.
     auto robot = as<PointCloud>(cap.input(reg, "robot"));
+    auto model = as<RobotModel>(cap.input(reg, "model"));
     if (robot && !reuse("robot", {robot})) {
       auto b = cloud_buffer(*robot, Eigen::Isometry3d::Identity(), opt.max_robot_points);
       b->version = g_version++;
       scene->buffers["robot"] = b;
+    }
+    if (model && !reuse("robot_mesh", {model})) {
+      auto b = triangle_buffer(*model, opt.max_robot_triangles);
+      b->version = g_version++;
+      scene->buffers["robot_mesh"] = b;
     }
     auto seed = as<RigidTransform>(cap.input(reg, "seed"));
     if (seed) {

@@ -48,7 +48,7 @@ struct Buffer {
 // The page's view of the cell: metadata as JSON and the map, voxel and robot buffers.
 struct Scene {
   nlohmann::ordered_json meta;
-  std::map<std::string, std::shared_ptr<const Buffer>> buffers;  // "map", "voxels", "robot", and "free", "unknown" of a ray-cast map
+  std::map<std::string, std::shared_ptr<const Buffer>> buffers;  // "map", "voxels", "robot", "robot_mesh", and "free", "unknown" of a ray-cast map
   // The values each buffer was made from, held so that "the same object" cannot mean a reused address.
   std::map<std::string, std::vector<DataPtr>> sources;
 };
@@ -56,6 +56,7 @@ struct Scene {
 struct SceneOptions {
   std::size_t max_map_points = 500'000;   // the map cloud is decimated to at most this many points
   std::size_t max_robot_points = 60'000;
+  std::size_t max_robot_triangles = 50'000;  // the robot's surface; a finer one is decimated (vertex clustering)
   std::size_t max_space_points = 300'000;  // free and unknown cells shown, each
 };
 

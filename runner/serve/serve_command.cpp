@@ -21,6 +21,9 @@ void add_serve_options(CLI::App& cmd, ServeOptions& opt) {
   cmd.add_option("--web", opt.web_dir, "Folder of the editor page (default: the installed one)")->check(CLI::ExistingDirectory);
   cmd.add_option("--max-map-points", opt.max_map_points, "The map cloud is decimated to at most this many points for display")
       ->check(CLI::Range(std::size_t{1000}, std::size_t{50'000'000}))->capture_default_str();
+  cmd.add_option("--max-robot-triangles", opt.max_robot_triangles,
+                 "The robot's surface (its URDF's meshes and primitives) is decimated to at most this many triangles for display")
+      ->check(CLI::Range(std::size_t{100}, std::size_t{5'000'000}))->capture_default_str();
 }
 
 namespace {
@@ -41,7 +44,10 @@ fs::path find_web_dir(const ServeOptions& opt) {
 int serve(engine::Engine& engine, const engine::RunRequest& req, const ServeOptions& opt) {
   const fs::path web = find_web_dir(opt);
   Access access(opt.host, opt.port);  // Http keeps a reference: the port is set once bound
-  Session session(engine, req, SceneOptions{opt.max_map_points});
+  SceneOptions scene;
+  scene.max_map_points = opt.max_map_points;
+  scene.max_robot_triangles = opt.max_robot_triangles;
+  Session session(engine, req, scene);
   try {
     session.start();
   } catch (const std::exception& e) {

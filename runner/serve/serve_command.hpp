@@ -13,6 +13,7 @@ struct ServeOptions {
   int port = 8080;
   std::string web_dir;                  // empty: the installed page, else the source tree's
   std::size_t max_map_points = 500'000;
+  std::size_t max_robot_triangles = 50'000;
   std::size_t max_body = 4u << 20;      // bytes of one request body
 };
 

@@ -320,6 +320,74 @@ test('17: the registered robot shows over the voxels, told apart from the seed, 
   assert.ok(Math.hypot(robot.x - seed.x, robot.y - seed.y) > 10, 'the robot and seed labels are in one place');
 });
 
+test('25: the robot is drawn as its surface: the model\'s triangles, robot-coloured close up where its points leave gaps', async () => {
+  const { page } = ed;
+  await page.bringToFront();
+  const r = await page.evaluate(async () => {
+    const app = window.cellmap.app, bufs = app.state.buffers;
+    if (!bufs.robot_mesh) return { missing: Object.keys(bufs) };
+    const get = async (b) => new Float32Array(await (await fetch(b.url)).arrayBuffer());
+    const [tris, pts] = await Promise.all([get(bufs.robot_mesh), get(bufs.robot)]);
+    const box = (a) => { const lo = [1e9, 1e9, 1e9], hi = [-1e9, -1e9, -1e9]; for (let i = 0; i < a.length; ++i) { lo[i % 3] = Math.min(lo[i % 3], a[i]); hi[i % 3] = Math.max(hi[i % 3], a[i]); } return [lo, hi]; };
+    // Close up (1 m from the robot's middle, from the first view's side): the sampled points, 3 px wide, cover
+    // a small part of the surface there; the surface covers all of it.
+    const v = app.view, [lo, hi] = box(pts), mid = lo.map((x, k) => (x + hi[k]) / 2);
+    const was = { position: v.camera.position.toArray(), target: v.controls.target.toArray() };
+    v.controls.target.set(...mid);
+    v.camera.position.set(mid[0] + 0.62, mid[1] - 0.55, mid[2] + 0.55);
+    v.controls.update();
+    v.render();
+    const rect = document.querySelector('#viewport canvas').getBoundingClientRect(), centres = [];
+    const n = tris.length / 9, step = Math.max(1, Math.floor(n / 400));
+    for (let t = 0; t < n; t += step) {
+      const c = [0, 1, 2].map((k) => (tris[t * 9 + k] + tris[t * 9 + 3 + k] + tris[t * 9 + 6 + k]) / 3);
+      const p = window.cellmap.project(...c);
+      if (p.x > rect.left + 2 && p.x < rect.right - 2 && p.y > rect.top + 2 && p.y < rect.bottom - 2) centres.push(p);
+    }
+    return { stride: bufs.robot_mesh.stride, count: bufs.robot_mesh.count, floats: tris.length, finite: tris.every(Number.isFinite),
+      meshBox: box(tris), pointBox: [lo, hi], centres, was, kind: app.layers.robot.type };
+  });
+  try {
+    assert.ok(!r.missing, `no robot_mesh buffer, only ${r.missing}`);
+    await robotSurface(page, r);
+  } finally {
+    await page.evaluate(({ position, target }) => {
+      const v = window.cellmap.app.view;
+      v.camera.position.set(...position);
+      v.controls.target.set(...target);
+      v.controls.update();
+    }, r.was ?? { position: [2.9, -2.4, 2.3], target: [0.5, 0.1, 0.55] });
+  }
+});
+
+async function robotSurface(page, r) {
+  // The demo's cellbot is 9 cylinders and 2 boxes: 9 x 128 + 2 x 12 = 1 176 triangles.
+  assert.equal(r.stride, 9);
+  assert.equal(r.count, 1176);
+  assert.equal(r.floats, r.count * 9);
+  assert.ok(r.finite);
+  // The surface where the sampled points are (the same model posed the same way): boxes alike within 1 cm.
+  for (let e = 0; e < 2; ++e)
+    for (let k = 0; k < 3; ++k)
+      assert.ok(Math.abs(r.meshBox[e][k] - r.pointBox[e][k]) < 0.01, `mesh box ${JSON.stringify(r.meshBox)}, points' ${JSON.stringify(r.pointBox)}`);
+  assert.ok(r.centres.length > 100, `only ${r.centres.length} triangle centres in view`);
+  const surface = (await pixelsAt(page, r.centres, 0)).filter(robotish).length;
+  // Measured: 562 of 569 (the rest under a zone's translucent orange or at a silhouette's edge); main's page, which
+  // draws the points, 224 of 569.
+  assert.ok(surface >= r.centres.length * 0.9, `robot colour at ${surface} of ${r.centres.length} triangle centres`);
+  assert.equal(r.kind, 'Mesh');
+  // With no model (a graph that wires none) the page falls back to the points.
+  const points = await page.evaluate(() => {
+    const l = window.cellmap.app.layers, tris = l.robotTriangles;
+    l.setRobotMesh(null, window.cellmap.app.state.seed_in_base);
+    const kind = l.robot.type;
+    l.robotTriangles = tris;
+    l.buildRobot(window.cellmap.app.state.seed_in_base);
+    return kind;
+  });
+  assert.equal(points, 'Points');
+}
+
 test('18: measuring gives distance, angle and heights above the floor; another tool clears it', async () => {
   const { page } = ed;
   await page.click('[data-tool=measure]');

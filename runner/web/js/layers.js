@@ -243,7 +243,7 @@ export class Layers {
       this.map.geometry.setDrawRange(0, on ? m : Infinity);
       this.map.material.size = 0.007 * (this.pointScale ?? 1) * (on ? Math.min(2, Math.sqrt(n / m)) : 1);
     }
-    if (this.robot) {
+    if (this.robot?.isPoints) {
       const n = this.robot.geometry.attributes.position.count;
       this.robot.geometry.setDrawRange(0, on ? Math.ceil(n * MOVING_ROBOT) : Infinity);
     }
@@ -346,41 +346,75 @@ export class Layers {
     this.root.add(pts);
   }
 
-  // The robot's sampled surface at the registered pose, drawn twice: where nothing is in front of it, solid
-  // magenta; and over everything, faint (the voxels it stands in or behind hide it otherwise: the paper's AR view
-  // is the robot over the voxels). The seed hologram is the same points in cyan, smaller and translucent, where the
-  // seed file put the robot. Points a fixed number of pixels wide, so that the robot reads at any distance.
+  // The robot at the registered pose, drawn twice: where nothing is in front of it, solid; and over everything,
+  // faint (the voxels it stands in or behind hide it otherwise: the paper's AR view is the robot over the voxels).
+  // Its surface (setRobotMesh: the model's triangles) when the graph wires the model into the registration, else
+  // its sampled points (setRobot), a fixed number of pixels wide so that they read at any distance. The seed
+  // hologram is the same in cyan, translucent, where the seed file put the robot. The points are kept either way:
+  // the map's "distance to the robot" colours are measured to them.
   setRobot(xyz, seedInBase) {
-    for (const o of [this.robot, this.robotGhost]) if (o) { this.root.remove(o); o.geometry.dispose(); }
+    this.robotXyz = xyz;
+    this.robotPoints = null;
+    if (xyz) {
+      const order = shuffled(xyz.length / 3), pos = new Float32Array(xyz.length);
+      for (let i = 0; i < order.length; ++i) pos.set(xyz.subarray(order[i] * 3, order[i] * 3 + 3), i * 3);
+      const g = new THREE.BufferGeometry();
+      g.setAttribute('position', new THREE.BufferAttribute(pos, 3));
+      this.robotPoints = g;
+    }
+    this.buildRobot(seedInBase);
+    if (this.colorMode === 'distance') this.setColorMode('distance');
+  }
+
+  // Rows of 9 floats: a triangle's three corners in the base frame. null: no model, the points are drawn.
+  setRobotMesh(tris, seedInBase) {
+    this.robotTriangles = null;
+    if (tris && tris.length) {
+      const g = new THREE.BufferGeometry();
+      g.setAttribute('position', new THREE.BufferAttribute(tris, 3));
+      g.computeVertexNormals();  // unindexed: each triangle's own normal, the shapes' edges kept sharp
+      this.robotTriangles = g;
+    }
+    this.buildRobot(seedInBase);
+  }
+
+  buildRobot(seedInBase) {
+    for (const o of [this.robot, this.robotGhost]) if (o) this.root.remove(o);
     this.hologram.clear();
     this.robot = this.robotGhost = null;
-    this.robotXyz = xyz;
-    if (!xyz) return;
-    const order = shuffled(xyz.length / 3), pos = new Float32Array(xyz.length);
-    for (let i = 0; i < order.length; ++i) pos.set(xyz.subarray(order[i] * 3, order[i] * 3 + 3), i * 3);
-    const g = new THREE.BufferGeometry();
-    g.setAttribute('position', new THREE.BufferAttribute(pos, 3));
+    const g = this.robotTriangles ?? this.robotPoints;
+    if (!g) return;
     g.computeBoundingBox();
+    g.computeBoundingSphere();
     this.robotBox = g.boundingBox.clone();
-    this.robot = new THREE.Points(g, new THREE.PointsMaterial({ size: 3, sizeAttenuation: false, color: ROBOT_COLOR }));
-    this.robot.name = 'robot';
-    // The faint copy is drawn in every frame (after the voxels, not with the still layers): a third of the points
-    // (shuffled, an even sample) keeps its cost off a voxel edit's frame.
+    // The faint copy is drawn in every frame (after the voxels, not with the still layers).
     const ghost = new THREE.BufferGeometry();
     ghost.setAttribute('position', g.attributes.position);
-    ghost.setDrawRange(0, Math.ceil((xyz.length / 3) * GHOST_SHARE));
-    g.computeBoundingSphere();
+    if (g.attributes.normal) ghost.setAttribute('normal', g.attributes.normal);
     ghost.boundingSphere = g.boundingSphere;
-    this.robotGhost = new THREE.Points(ghost, new THREE.PointsMaterial({ size: 2, sizeAttenuation: false, color: ROBOT_COLOR,
-      transparent: true, opacity: 0.45, depthTest: false, depthWrite: false }));
+    const faint = { transparent: true, depthTest: false, depthWrite: false };
+    if (this.robotTriangles) {
+      // Lit, with a glow of its own colour so that no side of it turns dark; the seed's surface seen through.
+      const lit = (o) => new THREE.MeshLambertMaterial({ color: ROBOT_COLOR, emissive: ROBOT_COLOR, emissiveIntensity: 0.35, side: THREE.DoubleSide, ...o });
+      this.robot = new THREE.Mesh(g, lit({}));
+      this.robotGhost = new THREE.Mesh(ghost, lit({ ...faint, opacity: 0.55, side: THREE.FrontSide }));
+      this.hologram.add(new THREE.Mesh(g, new THREE.MeshLambertMaterial({ color: SEED_COLOR, emissive: SEED_COLOR, emissiveIntensity: 0.3,
+        transparent: true, opacity: 0.35, depthWrite: false })));
+    } else {
+      // A third of the points (shuffled, an even sample) keeps the faint copy's cost off a voxel edit's frame.
+      ghost.setDrawRange(0, Math.ceil(g.attributes.position.count * GHOST_SHARE));
+      this.robot = new THREE.Points(g, new THREE.PointsMaterial({ size: 3, sizeAttenuation: false, color: ROBOT_COLOR }));
+      this.robotGhost = new THREE.Points(ghost, new THREE.PointsMaterial({ size: 2, sizeAttenuation: false, color: ROBOT_COLOR, ...faint, opacity: 0.45 }));
+      this.hologram.add(new THREE.Points(g, new THREE.PointsMaterial({ size: 2, sizeAttenuation: false, color: SEED_COLOR, transparent: true, opacity: 0.6 })));
+    }
+    this.robot.name = 'robot';
     this.robotGhost.name = 'robot (through the voxels)';
     this.robotGhost.renderOrder = 10;  // after the voxels and zones
+    this.robot.visible = this.robotGhost.visible = this.hologram.visible;
     this.root.add(this.robot, this.robotGhost);
     this.still(this.robot);
-    this.hologram.add(new THREE.Points(g, new THREE.PointsMaterial({ size: 2, sizeAttenuation: false, color: SEED_COLOR, transparent: true, opacity: 0.6 })));
     this.still(this.hologram);
     if (seedInBase) this.setHologram(new THREE.Matrix4().fromArray(seedInBase));
-    if (this.colorMode === 'distance') this.setColorMode('distance');
   }
 
   showRobot(on) {

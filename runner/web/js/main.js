@@ -113,6 +113,7 @@ class App {
       if (name === 'map') this.layers.setMap(data, colors);
       if (name === 'voxels') this.layers.setVoxels(data, this.leaf());
       if (name === 'robot') this.layers.setRobot(data, state.seed_in_base);
+      if (name === 'robot_mesh') this.layers.setRobotMesh(data, state.seed_in_base);
       if (SPACE.includes(name)) this.layers.setSpace(name, data, this.leaf());
       this.versions[name] = b.version;
     }));

@@ -129,7 +129,7 @@ export function legend(state, layers) {
   $('legend').innerHTML = '<h3>Legend</h3>' +
     levels.map((i) => row(LEVEL_COLORS[i], i ? 'padding level ' + i : 'occupied voxel')).join('') +
     KINDS.map((k) => row(KIND_COLORS[k], k)).join('') +
-    (state.buffers?.robot ? row(ROBOT_COLOR, 'robot, registered (faint where hidden)') : '') +
+    (state.buffers?.robot || state.buffers?.robot_mesh ? row(ROBOT_COLOR, `robot, registered (${state.buffers.robot_mesh ? 'its surface' : 'its points'}; faint where hidden)`) : '') +
     (state.seed_in_base ? row(SEED_COLOR, 'seed hologram') : '') +
     Object.entries(SPACE_COLORS).filter(([k]) => state.buffers?.[k]).map(([k, c]) => row(c, `${k} space (ray-cast map)`)).join('') +
     '<small>Keys: O select · A add · R remove · F fill · C clear · M measure · B clip · H seed · Space home · P ortho · ' +
