@@ -244,6 +244,27 @@ test('13: keys still choose tools after a click on a layer checkbox', async () =
   assert.equal(await page.evaluate(() => window.cellmap.app.tools.tool), 'orbit');
 });
 
+test('26: the toolbar and the keys are made from the one table of tools', async () => {
+  const { page } = ed;
+  await page.bringToFront();
+  const { tools, buttons } = await page.evaluate(async () => {
+    const { TOOLS } = await import('/js/tools.js');
+    return { tools: TOOLS.map((t) => ({ name: t.name, label: t.label, key: t.key })),
+      buttons: [...document.querySelectorAll('#tools button')].map((b) => ({ name: b.dataset.tool, label: b.textContent })) };
+  });
+  assert.deepEqual(buttons, tools.map(({ name, label }) => ({ name, label })));
+  assert.equal(new Set(tools.map((t) => t.key)).size, tools.length, 'two tools share a key');
+  try {
+    for (const t of [...tools].reverse()) {
+      await page.keyboard.press(t.key);
+      assert.equal(await page.evaluate(() => window.cellmap.app.tools.tool), t.name, `key ${t.key}`);
+      assert.equal(await page.$eval('#tools button.active', (b) => b.dataset.tool), t.name);
+    }
+  } finally {
+    await page.click('[data-tool=orbit]');
+  }
+});
+
 test('14: a number field shows the whole of a value like 0.009 or -0.125', async () => {
   const { page } = ed;
   const was = await page.$eval('#plane-z', (el) => el.value);

@@ -6,7 +6,7 @@ import { View } from './view.js';
 import { Layers } from './layers.js';
 import { ZoneLayer } from './zones.js';
 import { Overlay } from './overlay.js';
-import { Tools } from './tools.js';
+import { Tools, TOOLS } from './tools.js';
 import { History } from './history.js';
 import * as panel from './panel.js';
 import { setupAR } from './ar.js';
@@ -136,7 +136,7 @@ class App {
     }, () => this.deleteZone(), (text) => this.hint(text));
     panel.editList(this.model.edits?.edits ?? [], (i) => { this.model.edits.edits.splice(i, 1); this.commit(); });
     const obj = this.selected && this.zones.objects.get(this.selected);
-    if (this.tools.tool !== 'seed') {
+    if (!this.tools.current.gizmo) {
       if (obj && this.zone(this.selected).shape !== 'half_space') this.tools.gizmo.attach(obj);
       else this.tools.gizmo.detach();
     }
@@ -161,7 +161,7 @@ class App {
 
   selectZone(name) {
     this.selected = name || null;
-    if (this.tools.tool === 'seed') this.tools.setTool('orbit');
+    if (this.tools.current.gizmo) this.tools.setTool('orbit');  // the zone takes the gizmo
     this.refresh();
   }
 
@@ -242,7 +242,7 @@ class App {
   afterHistory() {
     if (this.selected && !this.zone(this.selected)) this.selected = null;
     if (this.model.seed && this.state.register) this.layers.setHologram(this.seedMatrix(this.model.seed));
-    if (this.tools.tool === 'seed') this.attachSeed();
+    if (this.tools.current.gizmo) this.tools.current.activate(this.tools);  // the gizmo to the model's place
     this.refresh();
   }
   seedMatrix(seed) {
@@ -346,7 +346,16 @@ function wire(app) {
     app.tools.setTool(name);
     for (const b of document.querySelectorAll('#tools button')) b.classList.toggle('active', b.dataset.tool === name);
   };
-  for (const b of document.querySelectorAll('#tools button')) b.onclick = () => setTool(b.dataset.tool);
+  // The toolbar and the keys from the one table of tools.
+  for (const t of TOOLS) {
+    const b = document.createElement('button');
+    b.dataset.tool = t.name;
+    b.textContent = t.label;
+    b.title = `${t.title} (${t.key.toUpperCase()})`;
+    b.onclick = () => setTool(t.name);
+    $('tools').appendChild(b);
+  }
+  const keys = Object.fromEntries(TOOLS.map((t) => [t.key, t.name]));
   setTool('orbit');
   for (const v of ['top', 'front', 'side']) $('view-' + v).onclick = () => app.view.setView(v);
   $('view-home').onclick = () => app.home();
@@ -368,7 +377,6 @@ function wire(app) {
   for (const k of SPACE) if (q.get(k) === '1') $('show-' + k).checked = true;
   for (const id of ['show-map', 'show-voxels', 'show-padding', 'show-zones', 'show-robot']) $(id).onchange = () => app.refresh();
   for (const k of SPACE) $('show-' + k).onchange = async () => { await app.fetchBuffers(); app.refresh(); };
-  const keys = { o: 'orbit', a: 'add', r: 'remove', f: 'fill', c: 'clear', m: 'measure', b: 'clip', h: 'seed' };
   window.addEventListener('keydown', (e) => {
     // Typing in a field is not a shortcut; a layer checkbox or a button keeps the focus but takes no letters.
     if (e.target.matches('input:not([type=checkbox]):not([type=range]), select, textarea')) return;

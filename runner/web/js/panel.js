@@ -1,6 +1,7 @@
 // The side panel: run status, referencing figures, the zone list and the selected zone's fields, the edit list.
 import { KIND_COLORS, KINDS } from './zones.js';
 import { LEVEL_COLORS, ROBOT_COLOR, SEED_COLOR, SPACE_COLORS } from './layers.js';
+import { TOOLS } from './tools.js';
 
 const $ = (id) => document.getElementById(id);
 const hex = (c) => '#' + c.toString(16).padStart(6, '0');
@@ -132,7 +133,7 @@ export function legend(state, layers) {
     (state.buffers?.robot || state.buffers?.robot_mesh ? row(ROBOT_COLOR, `robot, registered (${state.buffers.robot_mesh ? 'its surface' : 'its points'}; faint where hidden)`) : '') +
     (state.seed_in_base ? row(SEED_COLOR, 'seed hologram') : '') +
     Object.entries(SPACE_COLORS).filter(([k]) => state.buffers?.[k]).map(([k, c]) => row(c, `${k} space (ray-cast map)`)).join('') +
-    '<small>Keys: O select · A add · R remove · F fill · C clear · M measure · B clip · H seed · Space home · P ortho · ' +
+    `<small>Keys: ${TOOLS.map((t) => `${t.key.toUpperCase()} ${t.legend}`).join(' · ')} · Space home · P ortho · ` +
     'Ctrl-Z / Ctrl-Shift-Z · Ctrl-S save</small>';
 }
 

@@ -1,4 +1,5 @@
-// The pointer tools: add/remove a voxel, fill/clear a box, measure, select and move zones, drag the seed.
+// The pointer tools: add/remove a voxel, fill/clear a box, measure, clip, select and move zones, drag the seed.
+// Each is one entry of TOOLS; the toolbar, the keys and the legend's key list are made from it.
 // Every position is snapped to the map's grid (voxel centres at (k + 1/2) * leaf, as OctoMap keys them).
 import * as THREE from 'three';
 import { TransformControls } from 'three/addons/controls/TransformControls.js';
@@ -21,10 +22,73 @@ export function measureText(a, b, floor) {
     `angle ${angle.toFixed(1)}° above the horizontal · ${h}`;
 }
 
+const boxDrag = (op) => (t, box) => t.app.addEdit({ op, min: box.min, max: box.max });
+
+// One entry per tool, in toolbar order: `name` (the button's data-tool, what Tools.tool holds), `label` and
+// `title` (its button), `key` (its shortcut), `legend` (its word in the legend's key list) and its handlers, each
+// given the Tools object (t.app is the page):
+//   activate(t)    when it is chosen (the readout and previews of the tool before are cleared already);
+//   deactivate(t)  when another is chosen;
+//   click(t, ray)  a click (a press and release that moved under 4 px) in the view;
+//   drag: {fill, done(t, box)}  a drag on the work plane instead of an orbit: the box is previewed (green when
+//                  `fill`, else red) and handed to done() snapped to the grid, from the plane up by `box height`;
+//   gizmo          true when the tool holds the move gizmo itself (a selected zone does not take it).
+export const TOOLS = [
+  { name: 'orbit', label: 'Select', key: 'o', legend: 'select', title: 'Look around; click a zone to select it',
+    click: (t, rc) => t.app.selectZone(t.app.zones.pick(rc)) },
+  { name: 'add', label: '+ Voxel', key: 'a', legend: 'add', title: 'Add a voxel: click a voxel face or the work plane',
+    click(t, rc) {
+      const leaf = t.app.leaf(), v = t.voxelHit(rc, false, true);
+      let p = null;
+      if (v) p = v.point.clone().addScaledVector(v.normal, leaf * 0.5);
+      else {
+        p = t.planeHit(rc);
+        if (p) p.z += leaf * 0.5;
+      }
+      if (p) t.app.addEdit({ op: 'add', at: [snapCentre(p.x, leaf), snapCentre(p.y, leaf), snapCentre(p.z, leaf)] });
+    } },
+  { name: 'remove', label: '− Voxel', key: 'r', legend: 'remove', title: 'Remove a voxel: click it',
+    click(t, rc) {
+      const leaf = t.app.leaf(), v = t.voxelHit(rc, true);
+      if (!v) return;
+      if (v.padding) return t.app.hint('Only padding there: it follows the voxels it pads. Remove those.');
+      const p = v.point.clone().addScaledVector(v.normal, -leaf * 0.25);
+      t.app.addEdit({ op: 'remove', at: [snapCentre(p.x, leaf), snapCentre(p.y, leaf), snapCentre(p.z, leaf)] });
+    } },
+  { name: 'fill', label: 'Fill box', key: 'f', legend: 'fill', title: 'Fill a box: drag on the work plane',
+    drag: { fill: true, done: boxDrag('fill_box') } },
+  { name: 'clear', label: 'Clear box', key: 'c', legend: 'clear', title: 'Clear a box: drag on the work plane',
+    drag: { fill: false, done: boxDrag('clear_box') } },
+  { name: 'measure', label: 'Measure', key: 'm', legend: 'measure', title: 'Measure: click two points: distance, angle, heights above the floor',
+    activate: (t) => { t.measurePoints = []; },
+    deactivate: (t) => { t.measurePoints = []; t.app.overlay.showMeasure([]); },
+    click(t, rc) {
+      const v = t.voxelHit(rc);
+      let p = v && !v.padding ? v.point : null;
+      const map = t.app.layers.map;
+      if (!p && map && map.visible) { const h = rc.intersectObject(map, false)[0]; if (h) p = h.point; }
+      if (!p) p = t.planeHit(rc);
+      if (!p) return;
+      if (t.measurePoints.length === 2) t.measurePoints = [];
+      t.measurePoints.push(p.clone());
+      t.app.overlay.showMeasure(t.measurePoints);
+      if (t.measurePoints.length === 2) t.app.readout(measureText(...t.measurePoints, t.app.layers.floorZ));
+      else t.app.readout(`from ${p.x.toFixed(3)} ${p.y.toFixed(3)} ${p.z.toFixed(3)}, ${aboveFloor(p, t.app.layers.floorZ)}: pick the second point`);
+      t.app.view.requestRender();
+    } },
+  { name: 'clip', label: 'Clip', key: 'b', legend: 'clip', title: 'Clip box: drag on the work plane; only what is inside is shown',
+    drag: { fill: false, done: (t, box) => t.app.setClip(box) } },
+  { name: 'seed', label: 'Seed', key: 'h', legend: 'seed', title: 'Drag the seed hologram, then save to re-run referencing', gizmo: true,
+    activate: (t) => t.app.attachSeed(),
+    deactivate: (t) => { if (t.gizmo.object?.userData.isSeed) t.gizmo.detach(); } },
+];
+export const toolNamed = (name) => TOOLS.find((x) => x.name === name);
+
 export class Tools {
   constructor(app) {
     this.app = app;
     this.tool = 'orbit';
+    this.current = toolNamed('orbit');
     this.measurePoints = [];
     this.drag = null;
     const view = app.view;
@@ -45,13 +109,12 @@ export class Tools {
   }
 
   setTool(name) {
+    this.current.deactivate?.(this);
     this.tool = name;
-    this.measurePoints = [];
-    this.app.overlay.showMeasure([]);
+    this.current = toolNamed(name);
     this.app.overlay.showBox(null);
     this.app.readout(null);  // a measure's or a hint's text belongs to the tool it came from
-    if (name === 'seed') this.app.attachSeed();
-    else if (this.gizmo.object && this.gizmo.object.userData.isSeed) this.gizmo.detach();
+    this.current.activate?.(this);
     this.app.view.requestRender();
   }
 
@@ -61,16 +124,16 @@ export class Tools {
     return rc.ray.intersectPlane(new THREE.Plane(new THREE.Vector3(0, 0, 1), -z), p) ? p : null;
   }
 
-  // The first voxel face under the ray; own: the first of the map's own voxels (through the padding around it).
-  voxelHit(rc, own = false) {
+  // The first voxel face under the ray; own: the first of the map's own voxels (through the padding around it);
+  // planeFirst: the work plane in front of the voxel wins (the click was meant for the plane).
+  voxelHit(rc, own = false, planeFirst = false) {
     const v = this.app.layers.voxels, leaf = this.app.leaf();
     if (!v || !v.visible) return null;
     const hits = rc.intersectObject(v, false);
     const h = own ? hits.find((x) => levelOf(this.app.layers.voxelSize(x), leaf) === 0) : hits[0];
     if (!h) return hits.length ? { padding: true } : null;
-    // The work plane in front of the voxel wins: the click was meant for the plane.
-    const p = this.planeHit(rc);
-    if (p && this.tool === 'add' && p.distanceTo(rc.ray.origin) < h.distance) return null;
+    const p = planeFirst && this.planeHit(rc);
+    if (p && p.distanceTo(rc.ray.origin) < h.distance) return null;
     const size = this.app.layers.voxelSize(h);
     return { point: h.point, normal: h.face.normal.clone(), size };
   }
@@ -79,7 +142,7 @@ export class Tools {
     document.activeElement?.blur?.();  // keys go back to the view after typing in the panel
     if (e.button !== 0 || this.gizmo.dragging) return;
     this.pressed = { x: e.clientX, y: e.clientY };
-    if (this.tool === 'fill' || this.tool === 'clear' || this.tool === 'clip') {
+    if (this.current.drag) {
       const p = this.planeHit(this.app.view.ray(e));
       if (!p) return;
       this.app.view.controls.enabled = false;
@@ -92,7 +155,7 @@ export class Tools {
     const p = this.planeHit(this.app.view.ray(e));
     if (p) this.drag.b = p;
     const box = this.dragBox();
-    this.app.overlay.showBox(box.min, box.max, this.tool === 'fill');
+    this.app.overlay.showBox(box.min, box.max, this.current.drag.fill);
     this.app.view.requestRender();
   }
 
@@ -111,53 +174,13 @@ export class Tools {
       this.drag = null;
       this.app.view.controls.enabled = true;
       this.app.overlay.showBox(null);
-      if (!(box.max[0] - box.min[0] > 1e-6 && box.max[1] - box.min[1] > 1e-6)) return;
-      if (this.tool === 'clip') this.app.setClip(box);
-      else this.app.addEdit({ op: this.tool === 'fill' ? 'fill_box' : 'clear_box', min: box.min, max: box.max });
+      if (box.max[0] - box.min[0] > 1e-6 && box.max[1] - box.min[1] > 1e-6) this.current.drag.done(this, box);
       return;
     }
     if (!this.pressed || e.button !== 0) return;
     const moved = Math.hypot(e.clientX - this.pressed.x, e.clientY - this.pressed.y);
     this.pressed = null;
     if (moved > 4 || this.gizmo.dragging) return;  // an orbit, not a click
-    this.click(this.app.view.ray(e));
-  }
-
-  click(rc) {
-    const leaf = this.app.leaf();
-    if (this.tool === 'add') {
-      const v = this.voxelHit(rc);
-      let p = null;
-      if (v) p = v.point.clone().addScaledVector(v.normal, leaf * 0.5);
-      else {
-        p = this.planeHit(rc);
-        if (p) p.z += leaf * 0.5;
-      }
-      if (!p) return;
-      this.app.addEdit({ op: 'add', at: [snapCentre(p.x, leaf), snapCentre(p.y, leaf), snapCentre(p.z, leaf)] });
-    } else if (this.tool === 'remove') {
-      const v = this.voxelHit(rc, true);
-      if (!v) return;
-      if (v.padding) return this.app.hint('Only padding there: it follows the voxels it pads. Remove those.');
-      const p = v.point.clone().addScaledVector(v.normal, -leaf * 0.25);
-      this.app.addEdit({ op: 'remove', at: [snapCentre(p.x, leaf), snapCentre(p.y, leaf), snapCentre(p.z, leaf)] });
-    } else if (this.tool === 'measure') {
-      const v = this.voxelHit(rc);
-      let p = v && !v.padding ? v.point : null;
-      const map = this.app.layers.map;
-      if (!p && map && map.visible) { const h = rc.intersectObject(map, false)[0]; if (h) p = h.point; }
-      if (!p) p = this.planeHit(rc);
-      if (!p) return;
-      if (this.measurePoints.length === 2) this.measurePoints = [];
-      this.measurePoints.push(p.clone());
-      this.app.overlay.showMeasure(this.measurePoints);
-      if (this.measurePoints.length === 2) {
-        this.app.readout(measureText(...this.measurePoints, this.app.layers.floorZ));
-      } else this.app.readout(`from ${p.x.toFixed(3)} ${p.y.toFixed(3)} ${p.z.toFixed(3)}, ${aboveFloor(p, this.app.layers.floorZ)}: pick the second point`);
-      this.app.view.requestRender();
-    } else if (this.tool === 'orbit') {
-      const name = this.app.zones.pick(rc);
-      this.app.selectZone(name);
-    }
+    this.current.click?.(this, this.app.view.ray(e));
   }
 }
