@@ -5,7 +5,8 @@ import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
-import { browser, coverage, occupiedAt, occupiedLeaves, open, pixels, pixelsAt, serve, workspace } from './harness.mjs';
+import { execFileSync } from 'node:child_process';
+import { browser, cellmap, coverage, occupiedAt, occupiedLeaves, open, pixels, pixelsAt, serve, workspace } from './harness.mjs';
 
 const until = async (page, fn, ms = 60000, ...args) => page.waitForFunction(fn, { timeout: ms }, ...args);
 // The voxels' orange, lit or on a face turned from the light (130,89,47 on the demo cuboid's shaded side): red well
@@ -463,14 +464,24 @@ test('6: a save from a stale page is refused (409), loses no edit, and the stale
   await stale.page.close();
 });
 
-test('5: on a non-loopback host a write without the token is refused (403) and writes nothing', async () => {
+test('5: on a non-loopback host a write without the token is refused (403) and writes nothing; a triangle budget decimates the robot', async () => {
   // 127.0.0.2 is not one of 127.0.0.1, ::1, localhost, so it needs the token; the traffic stays on loopback.
   const ws2 = workspace();
-  const s2 = await serve(ws2, '127.0.0.2');
+  const s2 = await serve(ws2, '127.0.0.2', ['--max-robot-triangles', '400']);
   try {
     assert.match(s2.token ?? '', /^[0-9a-f]{32}$/);
     const before = fs.readFileSync(ws2.edits, 'utf8');
     const state = await (await fetch(s2.origin + '/api/state')).json();
+    // This server's budget of 400 brings the demo robot's 1 176 triangles under it by vertex clustering, its
+    // outline kept: measured 322 triangles, their box the whole surface's within 0.6 cm.
+    const tri = state.buffers.robot_mesh;
+    assert.ok(tri.count <= 400 && tri.count >= 100, `${tri.count} triangles`);
+    const a = new Float32Array(await (await fetch(s2.origin + tri.url)).arrayBuffer());
+    assert.equal(a.length, tri.count * 9);
+    const lo = [1e9, 1e9, 1e9], hi = [-1e9, -1e9, -1e9];
+    a.forEach((v, i) => { lo[i % 3] = Math.min(lo[i % 3], v); hi[i % 3] = Math.max(hi[i % 3], v); });
+    const whole = [[-0.653, -0.08, 0], [0.15, 0.27, 0.778]];  // the 1 176 triangles' box (test 25)
+    for (let k = 0; k < 3; ++k) assert.ok(Math.abs(lo[k] - whole[0][k]) < 0.015 && Math.abs(hi[k] - whole[1][k]) < 0.015, `box ${lo} ${hi}`);
     const body = JSON.stringify({ revision: state.revision, edits: { frame: 'base_link', edits: [] } });
     const headers = { 'Content-Type': 'application/json' };
     for (const token of [undefined, 'f'.repeat(32)]) {
@@ -675,6 +686,65 @@ async function clipBox(page) {
   assert.deepEqual(await warmAt(shown), shown.map(() => true), 'the voxels do not come back without the clip box');
 }
 
+// A file the page downloads into `dir` (a CDP download folder), once it is whole.
+async function downloaded(dir, ext) {
+  for (let i = 0; i < 100; ++i) {
+    const f = fs.readdirSync(dir).find((n) => n.endsWith(ext));
+    if (f) return path.join(dir, f);
+    await new Promise((ok) => setTimeout(ok, 100));
+  }
+  return null;
+}
+
+test('27: the clip box is kept in the address across a reload, and what is inside it exports as a PLY that io.read_cloud reads', async () => {
+  const { page } = ed;
+  await page.bringToFront();
+  const box = { min: [0.35, 0.1, 0.7], max: [0.65, 0.4, 1.2] };  // around the cuboid
+  const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'cellmap-ply-'));
+  let again;
+  try {
+    await page.evaluate((b) => window.cellmap.app.setClip(b), box);
+    const url = page.url();
+    assert.match(url, /[?&]clip=0\.35%2C0\.1%2C0\.7%2C0\.65%2C0\.4%2C1\.2(&|$)/);
+    again = await open(b, url);
+    assert.deepEqual(await again.page.evaluate(() => window.cellmap.app.clip), box);
+    assert.equal(await again.page.$eval('#clip', (el) => el.hidden), false);
+    // The export, counted against the map buffer as the server sends it.
+    const expected = await again.page.evaluate(async (b) => {
+      const a = new Float32Array(await (await fetch(window.cellmap.app.state.buffers.map.url)).arrayBuffer());
+      let n = 0;
+      for (let i = 0; i < a.length; i += 3) if ([0, 1, 2].every((k) => a[i + k] >= b.min[k] && a[i + k] <= b.max[k])) ++n;
+      return n;
+    }, box);
+    assert.ok(expected > 1000, `only ${expected} map points in the clip box`);  // measured 4 578 of 286 477 shown
+    const cdp = await again.page.target().createCDPSession();
+    await cdp.send('Browser.setDownloadBehavior', { behavior: 'allow', downloadPath: dir });
+    await again.page.click('#clip-export');
+    const file = await downloaded(dir, '.ply');
+    assert.ok(file, 'no PLY downloaded');
+    const bytes = fs.readFileSync(file), head = bytes.subarray(0, bytes.indexOf('end_header\n') + 11).toString();
+    assert.match(head, /^ply\nformat binary_little_endian 1\.0\n/);
+    assert.match(head, new RegExp(`element vertex ${expected}\n`));
+    // Through cellmap's own reader: the points and their box.
+    const graph = path.join(dir, 'read.yaml');
+    fs.writeFileSync(graph, ['cellmap: 1', 'description: reads the editor\'s export', 'params: {path: x.ply}', 'nodes:',
+      '  - {id: read, type: io.read_cloud, params: {path: "${path}"}}', '  - {id: stats, type: io.cloud_stats, inputs: {cloud: read.cloud}}', ''].join('\n'));
+    execFileSync(cellmap, ['-q', 'run', graph, '--set', `path=${file}`, '--out', path.join(dir, 'out')]);
+    const m = JSON.parse(fs.readFileSync(path.join(dir, 'out/run-report.json'), 'utf8')).metrics;
+    assert.equal(m['read.points'], expected);
+    for (let k = 0; k < 3; ++k) {
+      assert.ok(m['stats.bbox_min'][k] >= box.min[k] - 1e-6 && m['stats.bbox_max'][k] <= box.max[k] + 1e-6, `box ${m['stats.bbox_min']} ${m['stats.bbox_max']}`);
+      assert.ok(m['stats.bbox_max'][k] - m['stats.bbox_min'][k] > 0.1, 'the exported points span under 10 cm');
+    }
+    await again.page.click('#clip-off');
+    assert.doesNotMatch(again.page.url(), /clip=/);
+  } finally {
+    await again?.page.close();
+    await page.evaluate(() => window.cellmap.app.setClip(null));
+    fs.rmSync(dir, { recursive: true, force: true });
+  }
+});
+
 test('20: point size, colour by distance to the robot, home, orthographic view and a PNG of the view', async () => {
   const { page } = ed;
   await page.bringToFront();
@@ -727,14 +797,7 @@ async function viewTools(page) {
   const cdp = await page.target().createCDPSession();
   await cdp.send('Browser.setDownloadBehavior', { behavior: 'allow', downloadPath: dir });
   await page.click('#screenshot');
-  const file = await (async () => {
-    for (let i = 0; i < 100; ++i) {
-      const f = fs.readdirSync(dir).find((n) => n.endsWith('.png'));
-      if (f) return path.join(dir, f);
-      await new Promise((ok) => setTimeout(ok, 100));
-    }
-    return null;
-  })();
+  const file = await downloaded(dir, '.png');
   assert.ok(file, 'no PNG downloaded');
   const png = fs.readFileSync(file);
   const canvas = await page.$eval('#viewport canvas', (c) => [c.width, c.height]);

@@ -10,6 +10,7 @@ import { Tools, TOOLS } from './tools.js';
 import { History } from './history.js';
 import * as panel from './panel.js';
 import { setupAR } from './ar.js';
+import { plyBytes, pointsInside } from './export.js';
 
 const $ = (id) => document.getElementById(id);
 const same = (a, b) => JSON.stringify(a) === JSON.stringify(b);
@@ -310,7 +311,36 @@ class App {
     this.overlay.showClip(box);
     $('clip').hidden = !box;
     if (box) $('clip-box').textContent = `${box.min.join(' ')} → ${box.max.join(' ')}`;
+    // Kept in the page's address (?clip=min x,y,z,max x,y,z), so that a reload or a bookmark keeps it.
+    const url = new URL(location.href);
+    if (box) url.searchParams.set('clip', [...box.min, ...box.max].join(','));
+    else url.searchParams.delete('clip');
+    history.replaceState(history.state, '', url);
     this.view.stillChanged();
+  }
+
+  // The clip box the address names, if it is six numbers with each min below its max.
+  clipFromAddress() {
+    const text = new URLSearchParams(location.search).get('clip');
+    if (!text) return;
+    const v = text.split(',').map(Number);
+    if (v.length !== 6 || !v.every(Number.isFinite) || ![0, 1, 2].every((k) => v[k] < v[k + 3]))
+      return this.hint(`The clip box in the address (clip=${text}) is not min x,y,z,max x,y,z: not applied.`);
+    this.setClip({ min: v.slice(0, 3), max: v.slice(3) });
+  }
+
+  // The map's points shown inside the clip box (the map as sent: at most --max-map-points of it), as a binary PLY.
+  exportClip() {
+    if (!this.clip || !this.layers.map) return;
+    const pts = pointsInside(this.layers.map.geometry.attributes.position.array, this.clip);
+    const n = pts.length / 3, rev = this.state?.revision ?? 0;
+    const bytes = plyBytes(pts, `cellmap editor, revision ${rev}: the map's points shown inside the clip box ` +
+      `${this.clip.min.join(' ')} to ${this.clip.max.join(' ')}, in the frame ${this.state?.frame ?? 'map'}`);
+    const url = URL.createObjectURL(new Blob([bytes], { type: 'application/octet-stream' }));
+    download(url, `cellmap-clip-revision-${rev}.ply`);
+    setTimeout(() => URL.revokeObjectURL(url), 10000);
+    this.hint(`${n} points inside the clip box exported` + (this.state?.map_points > this.layers.map.geometry.attributes.position.count
+      ? ' (of the map as shown: raise --max-map-points for all of it)' : ''));
   }
   clipEdit(op) { if (this.clip) this.addEdit({ op, min: [...this.clip.min], max: [...this.clip.max] }); }
 
@@ -326,10 +356,7 @@ class App {
   // The view as a PNG file, drawn whole first.
   screenshot() {
     this.view.render();
-    const a = document.createElement('a');
-    a.download = `cellmap-revision-${this.state?.revision ?? 0}.png`;
-    a.href = this.view.renderer.domElement.toDataURL('image/png');
-    a.click();
+    download(this.view.renderer.domElement.toDataURL('image/png'), `cellmap-revision-${this.state?.revision ?? 0}.png`);
   }
 
   hint(text) { this.readout(text); }
@@ -339,6 +366,13 @@ class App {
     el.textContent = text || '';
     el.hidden = !text;
   }
+}
+
+function download(href, name) {
+  const a = document.createElement('a');
+  a.download = name;
+  a.href = href;
+  a.click();
 }
 
 function wire(app) {
@@ -367,6 +401,7 @@ function wire(app) {
   $('clip-fill').onclick = () => app.clipEdit('fill_box');
   $('clip-clear').onclick = () => app.clipEdit('clear_box');
   $('clip-off').onclick = () => { app.setClip(null); app.refresh(); };
+  $('clip-export').onclick = () => app.exportClip();
   $('undo').onclick = () => app.undo();
   $('redo').onclick = () => app.redo();
   $('save').onclick = () => app.save();
@@ -400,6 +435,7 @@ window.cellmap = { app, ready: false, project: (x, y, z) => app.view.project(x, 
 wire(app);
 try {
   await app.load(await api.getState());
+  app.clipFromAddress();
   app.tools.gizmo.setTranslationSnap(app.leaf());
   app.tools.gizmo.setRotationSnap(THREE.MathUtils.degToRad(5));
   api.onState((s) => app.pushed(s));
