@@ -2,35 +2,10 @@
 find_package(PCL 1.13 QUIET COMPONENTS common io)
 find_package(EXPAT REQUIRED)  # the XML section of E57 files
 
+# Every source in src/ (a new cloud format is a file there and its entry in src/cloud_formats.cpp).
+file(GLOB io_sources CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} src/*.cpp)
 cellmap_add_plugin(io
-  SOURCES
-    src/plugin.cpp
-    src/file_buffer.cpp
-    src/lzf.cpp
-    src/numbers.cpp
-    src/pcd_header.cpp
-    src/pcd_reader.cpp
-    src/pcd_writer.cpp
-    src/ply_header.cpp
-    src/ply_reader.cpp
-    src/ply_writer.cpp
-    src/xyz.cpp
-    src/obj_reader.cpp
-    src/obj_writer.cpp
-    src/stl.cpp
-    src/xml_tree.cpp
-    src/e57_reader.cpp
-    src/cloud_files.cpp
-    src/mesh_files.cpp
-    src/octomap_files.cpp
-    src/cloud_stats.cpp
-    src/read_cloud_node.cpp
-    src/write_cloud_node.cpp
-    src/read_mesh_node.cpp
-    src/write_mesh_node.cpp
-    src/read_octomap_node.cpp
-    src/write_octomap_node.cpp
-    src/cloud_stats_node.cpp
+  SOURCES ${io_sources}
   LIBRARIES octomap octomath EXPAT::EXPAT OpenMP::OpenMP_CXX fmt::fmt cellmap::kit)
 
 # PCL is linked by the tests only, as the reference the readers are checked against.
@@ -47,6 +22,7 @@ cellmap_add_plugin_test(io
     test/test_tools.cpp
     test/test_corrupt.cpp
     test/test_nodes.cpp
+    test/test_cloud_formats.cpp
     test/test_header_claims.cpp
   LIBRARIES cellmap_io cellmap::testing pcl_common pcl_io octomap octomath spdlog::spdlog fmt::fmt)
 if(TARGET test_io)

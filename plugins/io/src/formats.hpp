@@ -22,12 +22,12 @@ struct CloudReadOptions {
 
 struct CloudReadResult {
   std::shared_ptr<PointCloud> cloud;
-  std::string file_type;     // pcd, ply, xyz, obj, stl, e57
+  std::string file_type;     // the format's name in the cloud format table (cloud_format.hpp): pcd, ply, ...
   std::string encoding;      // ascii, binary, binary_compressed, binary_little_endian, binary_big_endian
   std::size_t nan_dropped = 0;
 };
 
-// `format`: auto (by extension), pcd, ply, xyz, obj, stl, e57.
+// `format`: auto (by extension, else by the file's first bytes) or a name of the cloud format table.
 CloudReadResult read_cloud_file(const std::filesystem::path& path, const std::string& format,
                                 const CloudReadOptions& options = {});
 CloudReadResult read_pcd(const std::filesystem::path& path, const CloudReadOptions& options = {});
@@ -39,8 +39,8 @@ CloudReadResult read_e57(const std::filesystem::path& path, const CloudReadOptio
 // CRC-32C (Castagnoli), the checksum at the end of every E57 page (stored big-endian).
 std::uint32_t crc32c(const unsigned char* data, std::size_t n);
 
-// `format` as above (auto judged from `format_hint`, normally the final path, because `path` may be a
-// staging file with another extension). PCD encoding: ascii, binary, binary_compressed; PLY: ascii, binary.
+// `format` as above, of a format that writes (auto judged from `format_hint`, normally the final path, because
+// `path` may be a staging file with another extension). `encoding` one of the format's (its table entry's).
 void write_cloud_file(const PointCloud& cloud, const std::filesystem::path& path, const std::string& format,
                       const std::string& encoding, const std::filesystem::path& format_hint = {});
 void write_pcd(const PointCloud& cloud, const std::filesystem::path& path, const std::string& encoding);

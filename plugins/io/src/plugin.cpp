@@ -6,7 +6,7 @@
 #include "write_mesh_node.hpp"
 #include "write_octomap_node.hpp"
 
-CELLMAP_PLUGIN("io", "0.1.0", "File readers and writers: PCD, PLY, XYZ, OBJ, STL, OctoMap") {
+CELLMAP_PLUGIN("io", "0.1.0", "File readers and writers: PCD, PLY, XYZ, E57, OBJ, STL, OctoMap") {
   using namespace cellmap::io;
   registry.add<ReadCloudNode>();
   registry.add<WriteCloudNode>();

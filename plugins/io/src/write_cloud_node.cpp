@@ -2,38 +2,36 @@
 
 #include <filesystem>
 
-#include "formats.hpp"
+#include "cloud_format.hpp"
 #include "write_cloud_node.hpp"
 
 namespace cellmap::io {
 
 NodeSpec WriteCloudNode::spec() {
-  return NodeSpec("io.write_cloud", "Writes a point cloud as PCD, PLY or XYZ")
-      .describe("Normals and colours are written when the cloud has them (PCD fields normal_x.. and a "
-                "float-packed rgb as PCL writes it; PLY nx.. and uchar red/green/blue). XYZ holds positions only. "
-                "The file appears only when the whole run succeeds.")
+  return NodeSpec("io.write_cloud", "Writes a point cloud as " + cloud_format_names(true))
+      .describe(cloud_writer_description())
       .input<PointCloud>("cloud", "the points to write");
 }
 
 void WriteCloudNode::params(ParamBinder& b) {
   b.output_path("path", path_).describe("output file")
-      .check([this] { return !resolved_format().empty(); }, [this] {
-        return "cannot tell the cloud format from '" + path_.filename().string() + "' (.pcd, .ply, .xyz); set `format`";
+      .check([this] { return resolved_format() != nullptr; }, [this] {
+        return "cannot tell the cloud format from '" + path_.filename().string() + "' (" +
+               cloud_format_extensions(true) + "); set `format`";
       });
-  b.choice("format", format_, "auto", {"auto", "pcd", "ply", "xyz"}).describe("auto: by extension");
-  // XYZ has no encodings: a set `encoding` stays unread and the engine reports it.
-  b.choice("encoding", encoding_, "binary", {"binary", "ascii", "binary_compressed"})
-      .describe("PCD: all three; PLY: binary (little endian) or ascii; not read for XYZ")
-      .when([this] { return resolved_format() != "xyz"; })
-      .check([this] { return !(resolved_format() == "ply" && encoding_ == "binary_compressed"); },
-             "PLY has no binary_compressed encoding; use binary or ascii");
+  b.choice("format", format_, "auto", cloud_format_choices(true)).describe("auto: by extension");
+  // A format without encodings (XYZ): a set `encoding` stays unread and the engine reports it.
+  b.choice("encoding", encoding_, "binary", cloud_encodings())
+      .describe(cloud_encodings_doc())
+      .when([this] { return !resolved_format() || !resolved_format()->encodings.empty(); })
+      .check([this] { return !resolved_format() || cloud_encoding_refusal(*resolved_format(), encoding_).empty(); },
+             [this] { return cloud_encoding_refusal(*resolved_format(), encoding_); });
 }
 
-std::string WriteCloudNode::resolved_format() const {
-  return resolve_format(path_, format_, {"pcd", "ply", "xyz"});
-}
+// nullptr when neither `format` nor the path's extension names a format that writes (the path's check says so).
+const CloudFormat* WriteCloudNode::resolved_format() const { return resolve_cloud_format(path_, format_, true); }
 
-void WriteCloudNode::initialize() { format_ = resolved_format(); }
+void WriteCloudNode::initialize() { format_ = resolved_format()->name; }
 
 void WriteCloudNode::run(Context& ctx) {
   const auto cloud = ctx.input<PointCloud>("cloud");

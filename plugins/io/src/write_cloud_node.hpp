@@ -3,6 +3,7 @@
 #include <string>
 
 #include "cellmap/sdk.hpp"
+#include "cloud_format.hpp"
 
 namespace cellmap::io {
 
@@ -14,7 +15,7 @@ class WriteCloudNode final : public Node {
   void run(Context& ctx) override;
 
  private:
-  std::string resolved_format() const;  // format, or the path's extension for auto; empty when neither tells
+  const CloudFormat* resolved_format() const;
 
   std::filesystem::path path_;
   std::string format_, encoding_;

@@ -12,16 +12,6 @@ using namespace iotest;
 
 namespace {
 
-template <class F>
-std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
-
 void expect_one_line_naming(const std::string& msg, const fs::path& file, const std::string& part) {
   EXPECT_EQ(msg.rfind(file.string() + ": ", 0), 0u) << msg;
   EXPECT_NE(msg.find(part), std::string::npos) << msg;
@@ -38,8 +28,8 @@ std::string replace(std::string s, const std::string& from, const std::string& t
 
 TEST(Corrupt, MissingFileIsNamed) {
   const fs::path p = temp_dir("missing") / "nope.pcd";
-  EXPECT_EQ(error_of([&] { io::read_cloud_file(p, "auto"); }), p.string() + ": no such file");
-  EXPECT_EQ(error_of([&] { io::read_mesh_file(p.parent_path() / "nope.obj", "auto"); }),
+  EXPECT_EQ(thrown_error([&] { io::read_cloud_file(p, "auto"); }), p.string() + ": no such file");
+  EXPECT_EQ(thrown_error([&] { io::read_mesh_file(p.parent_path() / "nope.obj", "auto"); }),
             (p.parent_path() / "nope.obj").string() + ": no such file");
 }
 
@@ -54,7 +44,7 @@ TEST(Corrupt, TruncatedCompressedPcdAtSeveralOffsets) {
     SCOPED_TRACE(cut);
     const fs::path p = dir / ("cut" + std::to_string(cut) + ".pcd");
     write_bytes(p, whole.substr(0, cut));
-    const std::string m = error_of([&] { io::read_pcd(p); });
+    const std::string m = thrown_error([&] { io::read_pcd(p); });
     expect_one_line_naming(m, p, cut < header ? "" : "truncated");
   }
 }
@@ -67,13 +57,13 @@ TEST(Corrupt, TruncatedBinaryAndAsciiPcdSayHowManyPointsThereAre) {
   std::string b = read_text(dir / "b.pcd");
   b.resize(b.size() - 12 * 1800);
   write_bytes(dir / "b.pcd", b);
-  EXPECT_EQ(error_of([&] { io::read_pcd(dir / "b.pcd"); }),
+  EXPECT_EQ(thrown_error([&] { io::read_pcd(dir / "b.pcd"); }),
             (dir / "b.pcd").string() + ": truncated: header says 3000 points, data holds 1200");
   io::write_pcd(c, dir / "a.pcd", "ascii");
   std::string a = read_text(dir / "a.pcd");
   a.resize(a.find("\n1200 1200 1200\n") + 1);
   write_bytes(dir / "a.pcd", a);
-  EXPECT_EQ(error_of([&] { io::read_pcd(dir / "a.pcd"); }),
+  EXPECT_EQ(thrown_error([&] { io::read_pcd(dir / "a.pcd"); }),
             (dir / "a.pcd").string() + ": truncated: header says 3000 points, data holds 1200");
 }
 
@@ -97,14 +87,14 @@ TEST(Corrupt, GarbledPcdHeaders) {
     SCOPED_TRACE(c.expect);
     const fs::path p = dir / "bad.pcd";
     write_bytes(p, replace(good, c.from, c.to));
-    EXPECT_EQ(error_of([&] { io::read_pcd(p); }), p.string() + ": " + c.expect);
+    EXPECT_EQ(thrown_error([&] { io::read_pcd(p); }), p.string() + ": " + c.expect);
   }
   // Both points counts wrong together: the data decides.
   const fs::path p = dir / "count.pcd";
   write_bytes(p, replace(replace(good, "WIDTH 397", "WIDTH 500"), "POINTS 397", "POINTS 500"));
-  EXPECT_EQ(error_of([&] { io::read_pcd(p); }), p.string() + ": truncated: header says 500 points, data holds 397");
+  EXPECT_EQ(thrown_error([&] { io::read_pcd(p); }), p.string() + ": truncated: header says 500 points, data holds 397");
   write_bytes(p, replace(replace(good, "WIDTH 397", "WIDTH 300"), "POINTS 397", "POINTS 300"));
-  EXPECT_EQ(error_of([&] { io::read_pcd(p); }), p.string() + ": line 312: more data than the 300 points the header says");
+  EXPECT_EQ(thrown_error([&] { io::read_pcd(p); }), p.string() + ": line 312: more data than the 300 points the header says");
 }
 
 TEST(Corrupt, WrongLzfSizes) {
@@ -119,7 +109,7 @@ TEST(Corrupt, WrongLzfSizes) {
     std::memcpy(s.data() + at, &c, 4);
     std::memcpy(s.data() + at + 4, &u, 4);
     write_bytes(p, s);
-    return error_of([&] { io::read_pcd(p); });
+    return thrown_error([&] { io::read_pcd(p); });
   };
   expect_one_line_naming(with(csize, usize + 12), p, "compressed block expands to");
   expect_one_line_naming(with(csize + 100000, usize), p, "truncated: compressed block of");
@@ -128,40 +118,40 @@ TEST(Corrupt, WrongLzfSizes) {
   std::string s = whole;
   for (std::size_t k = at + 8; k < at + 8 + 64; ++k) s[k] = static_cast<char>(0xff);
   write_bytes(p, s);
-  expect_one_line_naming(error_of([&] { io::read_pcd(p); }), p, "LZF");
+  expect_one_line_naming(thrown_error([&] { io::read_pcd(p); }), p, "LZF");
 }
 
 TEST(Corrupt, BadObjIndices) {
   const fs::path dir = temp_dir("obj"), p = dir / "bad.obj";
   write_bytes(p, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n");
-  EXPECT_EQ(error_of([&] { io::read_obj(p); }),
+  EXPECT_EQ(thrown_error([&] { io::read_obj(p); }),
             p.string() + ": line 4: face refers to vertex 4, but 3 are defined so far");
   write_bytes(p, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 -4\n");
-  EXPECT_EQ(error_of([&] { io::read_obj(p); }),
+  EXPECT_EQ(thrown_error([&] { io::read_obj(p); }),
             p.string() + ": line 4: face refers to vertex -4, but 3 are defined so far");
   write_bytes(p, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n");
-  EXPECT_EQ(error_of([&] { io::read_obj(p); }),
+  EXPECT_EQ(thrown_error([&] { io::read_obj(p); }),
             p.string() + ": line 4: face refers to vertex 0, but 3 are defined so far");
   write_bytes(p, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1//1 2//1 3//1\n");
-  EXPECT_EQ(error_of([&] { io::read_obj(p); }),
+  EXPECT_EQ(thrown_error([&] { io::read_obj(p); }),
             p.string() + ": line 4: face refers to normal 1, but 0 are defined so far");
   write_bytes(p, "v 0 0 0\nv 1 0\n");
-  EXPECT_EQ(error_of([&] { io::read_obj(p); }), p.string() + ": line 2: vertex needs 3 coordinates, got 2");
+  EXPECT_EQ(thrown_error([&] { io::read_obj(p); }), p.string() + ": line 2: vertex needs 3 coordinates, got 2");
   write_bytes(p, "v 0 0 0\nv 1 0 0\nf 1 2\n");
-  EXPECT_EQ(error_of([&] { io::read_obj(p); }), p.string() + ": line 3: face has 2 vertices, needs at least 3");
+  EXPECT_EQ(thrown_error([&] { io::read_obj(p); }), p.string() + ": line 3: face has 2 vertices, needs at least 3");
 }
 
 TEST(Corrupt, TruncatedPlyAndStl) {
   const std::string cube = read_text(pcl_test("cube.ply"));
   const fs::path dir = temp_dir("plystl");
   write_bytes(dir / "cube.ply", cube.substr(0, cube.size() - 20));
-  EXPECT_EQ(error_of([&] { io::read_ply_mesh(dir / "cube.ply"); }),
+  EXPECT_EQ(thrown_error([&] { io::read_ply_mesh(dir / "cube.ply"); }),
             (dir / "cube.ply").string() + ": truncated: header says 12 face elements, data holds 10");
   write_bytes(dir / "cube.ply", cube.substr(0, cube.find("end_header")));
-  expect_one_line_naming(error_of([&] { io::read_ply_cloud(dir / "cube.ply"); }), dir / "cube.ply",
+  expect_one_line_naming(thrown_error([&] { io::read_ply_cloud(dir / "cube.ply"); }), dir / "cube.ply",
                          "no end_header");
   write_bytes(dir / "cube.ply", replace(cube, "element face 12", "element face 12 x"));
-  EXPECT_EQ(error_of([&] { io::read_ply_mesh(dir / "cube.ply"); }),
+  EXPECT_EQ(thrown_error([&] { io::read_ply_mesh(dir / "cube.ply"); }),
             (dir / "cube.ply").string() + ": line 8: element line needs a name and a count");
 
   TriangleMesh m;
@@ -170,23 +160,23 @@ TEST(Corrupt, TruncatedPlyAndStl) {
   io::write_stl(m, dir / "t.stl", "binary");
   const std::string stl = read_text(dir / "t.stl");
   write_bytes(dir / "t.stl", stl.substr(0, stl.size() - 120));
-  EXPECT_EQ(error_of([&] { io::read_stl(dir / "t.stl"); }),
+  EXPECT_EQ(thrown_error([&] { io::read_stl(dir / "t.stl"); }),
             (dir / "t.stl").string() + ": truncated: header says 10 triangles, data holds 7");
   io::write_stl(m, dir / "a.stl", "ascii");
   const std::string asc = read_text(dir / "a.stl");
   write_bytes(dir / "a.stl", asc.substr(0, asc.size() - 40));
-  expect_one_line_naming(error_of([&] { io::read_stl(dir / "a.stl"); }), dir / "a.stl", "truncated");
+  expect_one_line_naming(thrown_error([&] { io::read_stl(dir / "a.stl"); }), dir / "a.stl", "truncated");
 }
 
 TEST(Corrupt, NotThatFormatAtAll) {
   const fs::path dir = temp_dir("junk");
   write_bytes(dir / "x.pcd", "hello world\n");
-  EXPECT_EQ(error_of([&] { io::read_pcd(dir / "x.pcd"); }),
+  EXPECT_EQ(thrown_error([&] { io::read_pcd(dir / "x.pcd"); }),
             (dir / "x.pcd").string() + ": line 1: not a PCD file (starts with 'hello')");
   write_bytes(dir / "x.ply", "");
-  EXPECT_EQ(error_of([&] { io::read_ply_cloud(dir / "x.ply"); }),
+  EXPECT_EQ(thrown_error([&] { io::read_ply_cloud(dir / "x.ply"); }),
             (dir / "x.ply").string() + ": line 1: not a PLY file (no 'ply' magic)");
-  EXPECT_EQ(error_of([&] { io::read_cloud_file(dir / "x.las", "auto"); }),
+  EXPECT_EQ(thrown_error([&] { io::read_cloud_file(dir / "x.las", "auto"); }),
             (dir / "x.las").string() +
                 ": cannot tell the format from the extension '.las' (known: .pcd, .ply, .xyz, .obj, .stl, .e57); set `format`");
 }
@@ -196,11 +186,11 @@ TEST(Corrupt, EmptyAndAllInvalidInputsAreRefused) {
   const fs::path dir = temp_dir("empty_inputs");
   const std::string head = "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 2\nHEIGHT 1\nPOINTS 2\nDATA ";
   write_bytes(dir / "nan.pcd", head + "ascii\nnan 0 0\n1 inf 2\n");
-  EXPECT_EQ(error_of([&] { io::read_pcd(dir / "nan.pcd"); }),
+  EXPECT_EQ(thrown_error([&] { io::read_pcd(dir / "nan.pcd"); }),
             (dir / "nan.pcd").string() + ": every one of its 2 points has a non-finite coordinate: no point to map");
   const float nan = std::numeric_limits<float>::quiet_NaN(), bin[6] = {nan, 0, 0, 0, nan, 0};
   write_bytes(dir / "nanb.pcd", head + "binary\n" + std::string(reinterpret_cast<const char*>(bin), sizeof bin));
-  EXPECT_EQ(error_of([&] { io::read_pcd(dir / "nanb.pcd"); }),
+  EXPECT_EQ(thrown_error([&] { io::read_pcd(dir / "nanb.pcd"); }),
             (dir / "nanb.pcd").string() + ": every one of its 2 points has a non-finite coordinate: no point to map");
   io::CloudReadOptions allow;
   allow.allow_empty = true;
@@ -209,20 +199,20 @@ TEST(Corrupt, EmptyAndAllInvalidInputsAreRefused) {
   EXPECT_EQ(r.nan_dropped, 2u);
 
   write_bytes(dir / "empty.xyz", "# nothing\n");
-  EXPECT_EQ(error_of([&] { io::read_xyz(dir / "empty.xyz"); }), (dir / "empty.xyz").string() + ": holds no points: nothing to map");
+  EXPECT_EQ(thrown_error([&] { io::read_xyz(dir / "empty.xyz"); }), (dir / "empty.xyz").string() + ": holds no points: nothing to map");
   write_bytes(dir / "none.ply", "ply\nformat ascii 1.0\nelement vertex 0\nproperty float x\nproperty float y\nproperty float z\nend_header\n");
-  EXPECT_EQ(error_of([&] { io::read_ply_cloud(dir / "none.ply"); }), (dir / "none.ply").string() + ": holds no points: nothing to map");
-  EXPECT_EQ(error_of([&] { io::read_ply_mesh(dir / "none.ply"); }), (dir / "none.ply").string() + ": no vertices and no faces: not a mesh");
+  EXPECT_EQ(thrown_error([&] { io::read_ply_cloud(dir / "none.ply"); }), (dir / "none.ply").string() + ": holds no points: nothing to map");
+  EXPECT_EQ(thrown_error([&] { io::read_ply_mesh(dir / "none.ply"); }), (dir / "none.ply").string() + ": no vertices and no faces: not a mesh");
 
   write_bytes(dir / "empty.obj", "# exported nothing\no empty\n");
-  EXPECT_EQ(error_of([&] { io::read_obj(dir / "empty.obj"); }), (dir / "empty.obj").string() + ": no vertices and no faces: not a mesh");
-  EXPECT_EQ(error_of([&] { io::read_mesh_file(dir / "empty.obj", "auto"); }), (dir / "empty.obj").string() + ": no vertices and no faces: not a mesh");
+  EXPECT_EQ(thrown_error([&] { io::read_obj(dir / "empty.obj"); }), (dir / "empty.obj").string() + ": no vertices and no faces: not a mesh");
+  EXPECT_EQ(thrown_error([&] { io::read_mesh_file(dir / "empty.obj", "auto"); }), (dir / "empty.obj").string() + ": no vertices and no faces: not a mesh");
   write_bytes(dir / "points.obj", "v 0 0 0\nv 1 0 0\n");
-  EXPECT_EQ(error_of([&] { io::read_obj(dir / "points.obj"); }),
+  EXPECT_EQ(thrown_error([&] { io::read_obj(dir / "points.obj"); }),
             (dir / "points.obj").string() + ": 2 vertices but no faces: not a mesh (io.read_cloud reads vertices alone)");
   EXPECT_EQ(io::read_cloud_file(dir / "points.obj", "obj").cloud->size(), 2u);
   write_bytes(dir / "empty.stl", "solid e\nendsolid e\n");
-  EXPECT_EQ(error_of([&] { io::read_stl(dir / "empty.stl"); }), (dir / "empty.stl").string() + ": no vertices and no faces: not a mesh");
+  EXPECT_EQ(thrown_error([&] { io::read_stl(dir / "empty.stl"); }), (dir / "empty.stl").string() + ": no vertices and no faces: not a mesh");
 }
 
 // A compressed block claiming far more than LZF can expand to is refused before its buffer is allocated: a
@@ -235,7 +225,7 @@ TEST(Corrupt, CompressedPcdClaimingMoreThanLzfCanHold) {
   pcd.append(reinterpret_cast<const char*>(sizes), sizeof sizes);
   pcd.append(10, '\x01');
   write_bytes(dir / "claim.pcd", pcd);
-  EXPECT_EQ(error_of([&] { io::read_pcd(dir / "claim.pcd"); }),
+  EXPECT_EQ(thrown_error([&] { io::read_pcd(dir / "claim.pcd"); }),
             (dir / "claim.pcd").string() +
                 ": compressed block of 10 bytes cannot expand to the 1200000000 bytes the header's 100000000 points need");
 }
@@ -248,11 +238,11 @@ TEST(Corrupt, PlyListLengthThatIsNotACount) {
     write_bytes(dir / "f.ply", std::string("ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
                                            "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
                                            "end_header\n0 0 0\n1 0 0\n0 1 0\n") + len + " 0 1 2\n");
-    EXPECT_EQ(error_of([&] { io::read_ply_mesh(dir / "f.ply"); }),
+    EXPECT_EQ(thrown_error([&] { io::read_ply_mesh(dir / "f.ply"); }),
               (dir / "f.ply").string() + ": line 13: bad list length '" + (std::string(len) == "1e30" ? "1e+30" : len) +
                   "' for vertex_indices")
         << len;
   }
-  const std::string msg = error_of([&] { io::read_ply_cloud(crash); });
+  const std::string msg = thrown_error([&] { io::read_ply_cloud(crash); });
   EXPECT_NE(msg.find("bad list length 'nan'"), std::string::npos) << msg;
 }
