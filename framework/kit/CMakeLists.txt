@@ -9,7 +9,9 @@ add_library(cellmap_kit SHARED
   src/base_frame.cpp
   src/hl2ss_calibration.cpp
   src/robot_shapes.cpp
-  src/triangle_bvh.cpp)
+  src/triangle_bvh.cpp
+  src/stream_recorder.cpp
+  src/tar.cpp)
 add_library(cellmap::kit ALIAS cellmap_kit)
 target_include_directories(cellmap_kit PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
@@ -20,7 +22,8 @@ install(TARGETS cellmap_kit EXPORT cellmapTargets LIBRARY DESTINATION ${CMAKE_IN
 install(DIRECTORY include/cellmap DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 
 if(CELLMAP_BUILD_TESTS)
-  add_executable(test_kit test/test_kdtree.cpp test/test_icp.cpp test/test_triangle_bvh.cpp)
+  add_executable(test_kit test/test_kdtree.cpp test/test_icp.cpp test/test_triangle_bvh.cpp
+    test/test_stream_recorder.cpp)
   target_link_libraries(test_kit PRIVATE cellmap_kit OpenMP::OpenMP_CXX GTest::gtest_main)
   add_test(NAME kit COMMAND test_kit WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endif()

@@ -4,7 +4,6 @@ cellmap_add_plugin(mapping
     src/binomial.cpp
     src/mesh_sampling.cpp
     src/mesh_sampler_node.cpp
-    src/tar_index.cpp
     src/text_lines.cpp
     src/pose_files.cpp
     src/ray_tables.cpp

@@ -7,6 +7,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const int width = 1 + data[0] % 16;
   const int height = std::max<int>(1, static_cast<int>((size - 1) / (12u * width)));
   const auto p = cellmap::fuzz::write_input("Depth Long Throw_lut.bin", data + 1, size - 1);
-  cellmap::fuzz::refused_or_read([&] { cellmap::mapping::read_lut(p, "lut", width, height); });
+  cellmap::fuzz::refused_or_read([&] { cellmap::kit::read_stream_recorder_lut(p, "lut", width, height); });
   return 0;
 }

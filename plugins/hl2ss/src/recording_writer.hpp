@@ -1,12 +1,12 @@
 #pragma once
-// Writes a live capture in HoloLens2ForCV's StreamRecorder layout, the folder form (`Depth Long Throw/` of
-// `<ticks>.pgm` and `<ticks>_ab.pgm`, `Depth Long Throw_lut.bin`, `_extrinsics.txt`, `_rig2world.txt`), as
-// mapping.read_stream_recorder reads it. Each frame is on disk, whole, when add() returns: a capture that ends
+// Writes a live capture in HoloLens2ForCV's StreamRecorder layout (cellmap/kit/stream_recorder.hpp), the folder
+// form, as mapping.read_stream_recorder reads it. Each frame is on disk, whole, when add() returns: a capture that ends
 // at any point (the headset gone, Ctrl-C, a kill) leaves a recording that reads.
 #include <cstdio>
 #include <filesystem>
 
 #include "cellmap/kit/hl2ss_calibration.hpp"
+#include "cellmap/kit/stream_recorder.hpp"
 #include "longthrow.hpp"
 
 namespace cellmap::hl2ss {
@@ -25,7 +25,7 @@ class RecordingWriter {
   void add(const Frame& f);
 
  private:
-  std::filesystem::path folder_, frames_;
+  kit::StreamRecorderLayout layout_;
   std::FILE* poses_ = nullptr;
 };
 

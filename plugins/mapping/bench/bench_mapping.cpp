@@ -16,7 +16,7 @@
 #include "mesh_sampling.hpp"
 #include "ray_tables.hpp"
 #include "stream_recorder.hpp"
-#include "tar_index.hpp"
+#include "cellmap/kit/tar.hpp"
 
 #ifdef MAPPING_HAVE_OPEN3D
 #include <open3d/geometry/PointCloud.h>
@@ -169,17 +169,18 @@ void BM_FuseStreamRecorderTar(benchmark::State& st) {
   const fs::path dir = scratch() / "recording";
   fs::create_directories(dir);
   const auto seq = memory_sequence();
-  write_lut(dir / "Depth Long Throw_lut.bin", seq.rays);
-  std::ofstream(dir / "Depth Long Throw_extrinsics.txt") << "1,0,0,0,0,1,0,0,0,0,1,0,0,0,0,1\n";
-  std::ofstream poses(dir / "Depth Long Throw_rig2world.txt");
+  const kit::StreamRecorderLayout files{dir};
+  kit::write_stream_recorder_lut(files.lut(), seq.rays);
+  std::ofstream(files.extrinsics()) << kit::stream_recorder_matrix(Eigen::Matrix4d::Identity()) << "\n";
+  std::ofstream poses(files.rig2world());
   std::vector<std::pair<std::string, std::vector<unsigned char>>> members;
   const auto frames = depth_frames();
   for (int k = 0; k < kFrames; ++k) {
     poses << 1000 + k << ",1,0,0," << 0.01 * k << ",0,1,0,0,0,0,1,0,0,0,0,1\n";
-    members.push_back({std::to_string(1000 + k) + ".pgm", encode_pgm16(W, H, frames[k])});
+    members.push_back({kit::StreamRecorderLayout::depth_name(1000 + k), encode_pgm16(W, H, frames[k])});
   }
   poses.close();
-  write_tar(dir / "Depth Long Throw.tar", members);
+  kit::write_tar(files.tar(), members);
   StreamRecorderOptions o;
   o.folder = dir;
   std::size_t points = 0;

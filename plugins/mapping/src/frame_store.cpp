@@ -7,6 +7,7 @@
 #include <map>
 
 #include "cellmap/error.hpp"
+#include "cellmap/kit/stream_recorder.hpp"
 
 namespace cellmap::mapping {
 
@@ -25,7 +26,7 @@ void load_one(const FrameStore& s, std::size_t index, const std::filesystem::pat
     return;
   }
   if (member < 0 || static_cast<std::size_t>(member) >= s.members.size()) throw Error(what + ": not in the archive");
-  const auto bytes = read_tar_member(s.archive, s.members[member]);
+  const auto bytes = kit::read_tar_member(s.archive, s.members[member]);
   check_depth_image(decode_pgm(bytes.data(), bytes.size(), what, out, s.size), what, s.size, s.sixteen_bit);
 }
 
@@ -53,8 +54,10 @@ std::vector<NamedFrame> group_timestamped(const std::vector<std::string>& names,
     const auto dot = n.rfind('.');
     if (dot == std::string::npos || std::find(exts.begin(), exts.end(), n.substr(dot)) == exts.end()) continue;
     std::string stem = n.substr(0, dot);
-    const bool is_ab = stem.size() > 3 && stem.compare(stem.size() - 3, 3, "_ab") == 0;
-    if (is_ab) stem.resize(stem.size() - 3);
+    const std::string suffix = kit::StreamRecorderLayout::kBrightnessSuffix;
+    const bool is_ab =
+        stem.size() > suffix.size() && stem.compare(stem.size() - suffix.size(), suffix.size(), suffix) == 0;
+    if (is_ab) stem.resize(stem.size() - suffix.size());
     if (stem.empty() || stem.size() > 18 || !std::all_of(stem.begin(), stem.end(), ::isdigit)) continue;
     const std::int64_t t = std::stoll(stem);
     if (is_ab) ab[t] = n;

@@ -4,9 +4,9 @@
 #include <string>
 #include <vector>
 
+#include "cellmap/kit/tar.hpp"
 #include "cellmap/types/depth.hpp"
 #include "image_io.hpp"
-#include "tar_index.hpp"
 
 namespace cellmap::mapping {
 
@@ -21,7 +21,7 @@ struct FrameStore {
     long brightness_member = -1;
   };
   std::filesystem::path archive;  // empty: items name plain files
-  std::vector<TarMember> members;
+  std::vector<kit::TarMember> members;
   std::vector<Item> items;
   ImageSize size;
   // StreamRecorder's depth and brightness frames are 16-bit: an 8-bit one is some other picture.

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "cellmap/kit/hl2ss_calibration.hpp"
+#include "cellmap/kit/stream_recorder.hpp"
 
 namespace cellmap::mapping {
 
@@ -17,12 +18,8 @@ struct Pinhole {
 // Ray of pixel (u, v) is ((u - cx) / fx, (v - cy) / fy, 1), u the column, pixel centres at integers.
 std::vector<Eigen::Vector3f> pinhole_rays(int width, int height, const Pinhole& k);
 
-// StreamRecorder `*_lut.bin`: width*height float32 (x, y, z) unit rays, row-major. The zero ray, and a unit ray
-// with z = 0, are a pixel that never measures (the zero ray). Throws Error for a file of the wrong size and,
-// naming the pixel, for a ray that is not finite or not of unit length (within 1e-3).
-std::vector<Eigen::Vector3f> read_lut(const std::filesystem::path& file, const std::string& what, int width,
-                                      int height);
-void write_lut(const std::filesystem::path& file, const std::vector<Eigen::Vector3f>& rays);
+// StreamRecorder `*_lut.bin` is read and written by the kit: kit::read_stream_recorder_lut and
+// kit::write_stream_recorder_lut (cellmap/kit/stream_recorder.hpp, the layout the recording's writers share).
 
 // hl2ss calibration folders are read by the kit's reader.
 using kit::Hl2ssCalibration;

@@ -17,10 +17,11 @@ NodeSpec ReadStreamRecorderNode::spec() {
 }
 
 void ReadStreamRecorderNode::params(ParamBinder& b) {
+  using Layout = kit::StreamRecorderLayout;
   b.input_path("folder", options_.folder).describe("the recording folder holding the sensor's files");
-  b.string("sensor", options_.sensor, "Depth Long Throw").describe("file name prefix of the depth stream");
-  b.integer("width", options_.width, 320).range(1, 4096).with_unit("px").describe("image width");
-  b.integer("height", options_.height, 288).range(1, 4096).with_unit("px").describe("image height");
+  b.string("sensor", options_.sensor, Layout::kLongThrow).describe("file name prefix of the depth stream");
+  b.integer("width", options_.width, Layout::kWidth).range(1, 4096).with_unit("px").describe("image width");
+  b.integer("height", options_.height, Layout::kHeight).range(1, 4096).with_unit("px").describe("image height");
   b.integer("pose_tolerance", options_.pose_tolerance, 0).at_least(0).with_unit("100 ns ticks")
       .describe("0: every frame needs a pose at its exact timestamp; else the nearest within this");
 }

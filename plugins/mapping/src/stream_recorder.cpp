@@ -16,14 +16,15 @@ std::shared_ptr<DepthSequence> read_stream_recorder(const StreamRecorderOptions&
   auto store = std::make_shared<FrameStore>();
   store->size = {o.width, o.height, 0};
   store->sixteen_bit = true;
-  const fs::path tar = o.folder / (o.sensor + ".tar");
-  const fs::path dir = o.folder / o.sensor;
+  const kit::StreamRecorderLayout layout{o.folder, o.sensor};
+  const fs::path tar = layout.tar();
+  const fs::path dir = layout.frames_folder();
   std::vector<std::string> names;
   std::error_code ec;
   std::string source;
   if (fs::is_regular_file(tar, ec)) {
     store->archive = tar;
-    store->members = index_tar(tar);
+    store->members = kit::index_tar(tar);
     for (const auto& m : store->members) names.push_back(m.name);
     source = tar.string();
   } else if (fs::is_directory(dir, ec)) {
@@ -39,13 +40,12 @@ std::shared_ptr<DepthSequence> read_stream_recorder(const StreamRecorderOptions&
   auto seq = std::make_shared<DepthSequence>();
   seq->width = o.width;
   seq->height = o.height;
-  seq->depth_scale = 0.001;  // StreamRecorder stores millimetres
+  seq->depth_scale = kit::StreamRecorderLayout::kDepthScale;
   seq->range_along_ray = true;
-  seq->rays = read_lut(o.folder / (o.sensor + "_lut.bin"), (o.folder / (o.sensor + "_lut.bin")).string(), o.width,
-                       o.height);
-  const fs::path ext_file = o.folder / (o.sensor + "_extrinsics.txt");
+  seq->rays = kit::read_stream_recorder_lut(layout.lut(), layout.lut().string(), o.width, o.height);
+  const fs::path ext_file = layout.extrinsics();
   const Eigen::Isometry3d rig_to_cam = read_matrix_file(ext_file, ext_file.string());
-  const fs::path pose_file = o.folder / (o.sensor + "_rig2world.txt");
+  const fs::path pose_file = layout.rig2world();
   const auto poses = read_timed_matrices(pose_file, pose_file.string());
   std::vector<std::int64_t> keys;
   for (const auto& p : poses) keys.push_back(p.timestamp);

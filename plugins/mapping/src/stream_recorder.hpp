@@ -4,18 +4,17 @@
 #include <memory>
 #include <string>
 
+#include "cellmap/kit/stream_recorder.hpp"
 #include "cellmap/types/depth.hpp"
 
 namespace cellmap::mapping {
 
-// A HoloLens2ForCV StreamRecorder recording folder: `<sensor>.tar` (or its extracted folder `<sensor>/`) of
-// `<timestamp>.pgm` depth and `<timestamp>_ab.pgm` brightness, `<sensor>_lut.bin`, `<sensor>_extrinsics.txt`
-// (rig to camera) and `<sensor>_rig2world.txt`. camera_to_world = rig2world(t) * inverse(rig2cam).
+// A HoloLens2ForCV StreamRecorder recording folder, in the layout of cellmap/kit/stream_recorder.hpp.
 struct StreamRecorderOptions {
   std::filesystem::path folder;
-  std::string sensor = "Depth Long Throw";
-  int width = 320;
-  int height = 288;
+  std::string sensor = kit::StreamRecorderLayout::kLongThrow;
+  int width = kit::StreamRecorderLayout::kWidth;
+  int height = kit::StreamRecorderLayout::kHeight;
   std::int64_t pose_tolerance = 0;  // 100 ns ticks; 0: a frame needs a pose at its exact timestamp
 };
 

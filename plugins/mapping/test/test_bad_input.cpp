@@ -10,7 +10,7 @@
 #include "pose_files.hpp"
 #include "ray_tables.hpp"
 #include "stream_recorder.hpp"
-#include "tar_index.hpp"
+#include "cellmap/kit/tar.hpp"
 #include "test_util.hpp"
 #include "tum_reader.hpp"
 
@@ -33,7 +33,7 @@ void expect_one_line(const std::string& msg, const std::vector<std::string>& par
 fs::path recording(const std::string& name, const std::string& pose_lines = {}) {
   const fs::path dir = test::fresh_dir(name);
   std::vector<Eigen::Vector3f> lut(W * H, Eigen::Vector3f(0, 0, 1));
-  write_lut(dir / "Depth Long Throw_lut.bin", lut);
+  kit::write_stream_recorder_lut(dir / "Depth Long Throw_lut.bin", lut);
   test::write_text(dir / "Depth Long Throw_extrinsics.txt", test::matrix_text(Eigen::Matrix4d::Identity(), ","));
   fs::create_directories(dir / "Depth Long Throw");
   std::string poses;
@@ -81,7 +81,7 @@ TEST(BadInput, TruncatedTar) {
   std::vector<std::pair<std::string, std::vector<unsigned char>>> m;
   for (int f = 0; f < 3; ++f)
     m.push_back({std::to_string(1000 + f) + ".pgm", encode_pgm16(W, H, std::vector<std::uint16_t>(W * H, 9))});
-  write_tar(dir / "whole.tar", m);
+  kit::write_tar(dir / "whole.tar", m);
   test::truncate_copy(dir / "whole.tar", dir / "Depth Long Throw.tar", 2 * 512 + 2 * W * H * 2 + 100);
   expect_one_line(fuse_error(dir), {"Depth Long Throw.tar", "member 1", "1001.pgm", "truncated"});
   test::write_text(dir / "Depth Long Throw.tar", std::string(1024, 'x'));
@@ -90,7 +90,7 @@ TEST(BadInput, TruncatedTar) {
 
 TEST(BadInput, LutOfTheWrongSize) {
   const fs::path dir = recording("bad_lut");
-  write_lut(dir / "Depth Long Throw_lut.bin", std::vector<Eigen::Vector3f>(W * H - 1, Eigen::Vector3f(0, 0, 1)));
+  kit::write_stream_recorder_lut(dir / "Depth Long Throw_lut.bin", std::vector<Eigen::Vector3f>(W * H - 1, Eigen::Vector3f(0, 0, 1)));
   expect_one_line(fuse_error(dir), {"Depth Long Throw_lut.bin", "1105908 bytes, expected 1105920"});
   const auto msg = error_of([] {
     read_hl2ss_calibration(test::data_dir() / "hololens2/longthrow-calibration/calibration/rm_depth_longthrow", 320,
@@ -209,7 +209,7 @@ TEST(BadInput, EightBitPgmInALongThrowRecording) {
   m.push_back({"1001.pgm", std::vector<unsigned char>(eight.begin(), eight.end())});
   m.push_back({"1002.pgm", encode_pgm16(W, H, std::vector<std::uint16_t>(W * H, 9))});
   fs::remove_all(dir / "Depth Long Throw");
-  write_tar(dir / "Depth Long Throw.tar", m);
+  kit::write_tar(dir / "Depth Long Throw.tar", m);
   expect_one_line(fuse_error(dir), {"Depth Long Throw.tar:1001.pgm (frame 1, timestamp 1001)", "maxval 255"});
 }
 
@@ -218,13 +218,13 @@ TEST(BadInput, LutRayNotFiniteOrNotUnit) {
   const fs::path dir = recording("bad_lut_ray");
   std::vector<Eigen::Vector3f> lut(W * H, Eigen::Vector3f(0, 0, 1));
   lut[5 * W + 7] = Eigen::Vector3f(std::nanf(""), 0, 1);
-  write_lut(dir / "Depth Long Throw_lut.bin", lut);
+  kit::write_stream_recorder_lut(dir / "Depth Long Throw_lut.bin", lut);
   expect_one_line(fuse_error(dir), {"Depth Long Throw_lut.bin: pixel (7, 5): ray (nan, 0, 1) is not finite"});
   lut[5 * W + 7] = Eigen::Vector3f(0, 0.6f, 0.6f);
-  write_lut(dir / "Depth Long Throw_lut.bin", lut);
+  kit::write_stream_recorder_lut(dir / "Depth Long Throw_lut.bin", lut);
   expect_one_line(fuse_error(dir), {"pixel (7, 5): ray (0, 0.6, 0.6) is not a unit vector (length 0.848528)"});
   lut[5 * W + 7] = Eigen::Vector3f::Zero();
-  write_lut(dir / "Depth Long Throw_lut.bin", lut);
+  kit::write_stream_recorder_lut(dir / "Depth Long Throw_lut.bin", lut);
   StreamRecorderOptions o;
   o.folder = dir;
   const auto seq = read_stream_recorder(o);

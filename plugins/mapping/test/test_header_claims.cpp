@@ -15,7 +15,7 @@
 #include "pose_files.hpp"
 #include "ray_tables.hpp"
 #include "stream_recorder.hpp"
-#include "tar_index.hpp"
+#include "cellmap/kit/tar.hpp"
 #include "test_util.hpp"
 
 namespace cellmap::mapping {
@@ -152,13 +152,13 @@ TEST(HeaderClaims, StreamRecorderFrameClaimingTenToTheTwelvePixels) {
   SKIP_WITHOUT_LIMIT();
   for (const bool tar : {false, true}) {
     const fs::path dir = test::fresh_dir(tar ? "claims_sr_tar" : "claims_sr");
-    write_lut(dir / "Depth Long Throw_lut.bin", std::vector<Eigen::Vector3f>(320 * 288, Eigen::Vector3f(0, 0, 1)));
+    kit::write_stream_recorder_lut(dir / "Depth Long Throw_lut.bin", std::vector<Eigen::Vector3f>(320 * 288, Eigen::Vector3f(0, 0, 1)));
     const std::string id = test::matrix_text(Eigen::Matrix4d::Identity(), ",");
     test::write_text(dir / "Depth Long Throw_extrinsics.txt", id + "\n");
     test::write_text(dir / "Depth Long Throw_rig2world.txt", "1000," + id + "\n");
     const std::string head = "P5\n1000000 1000000\n65535\n0123456789abcdef";
     if (tar) {
-      write_tar(dir / "Depth Long Throw.tar", {{"1000.pgm", std::vector<unsigned char>(head.begin(), head.end())}});
+      kit::write_tar(dir / "Depth Long Throw.tar", {{"1000.pgm", std::vector<unsigned char>(head.begin(), head.end())}});
     } else {
       fs::create_directories(dir / "Depth Long Throw");
       test::write_text(dir / "Depth Long Throw/1000.pgm", head);

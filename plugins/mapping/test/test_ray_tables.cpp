@@ -11,7 +11,7 @@
 #include "image_io.hpp"
 #include "ray_tables.hpp"
 #include "stream_recorder.hpp"
-#include "tar_index.hpp"
+#include "cellmap/kit/tar.hpp"
 #include "test_util.hpp"
 
 namespace cellmap::mapping {
@@ -116,7 +116,7 @@ void write_stream_recorder(const fs::path& dir, bool as_tar) {
   std::vector<Eigen::Vector3f> lut(W * H);
   for (std::size_t i = 0; i < lut.size(); ++i)
     lut[i] = Eigen::Vector3d(truth.uv2xy[2 * i], truth.uv2xy[2 * i + 1], 1.0).normalized().cast<float>();
-  write_lut(dir / "Depth Long Throw_lut.bin", lut);
+  kit::write_stream_recorder_lut(dir / "Depth Long Throw_lut.bin", lut);
   test::write_text(dir / "Depth Long Throw_extrinsics.txt", test::matrix_text(truth.rig_to_cam, ",") + "\n");
   std::string poses;
   std::vector<std::pair<std::string, std::vector<unsigned char>>> members;
@@ -128,7 +128,7 @@ void write_stream_recorder(const fs::path& dir, bool as_tar) {
   }
   test::write_text(dir / "Depth Long Throw_rig2world.txt", poses);
   if (as_tar) {
-    write_tar(dir / "Depth Long Throw.tar", members);
+    kit::write_tar(dir / "Depth Long Throw.tar", members);
   } else {
     fs::create_directories(dir / "Depth Long Throw");
     for (const auto& [name, bytes] : members) {
@@ -175,13 +175,13 @@ TEST(RealRayTable, StreamRecorderTarWrittenByGnuTar) {
 
 TEST(RealRayTable, TarIndexSeesUstarMembers) {
   const fs::path dir = test::fresh_dir("tar_index");
-  write_tar(dir / "a.tar", {{"1.pgm", std::vector<unsigned char>(1000, 7)}, {"2.pgm", {1, 2, 3}}});
-  const auto m = index_tar(dir / "a.tar");
+  kit::write_tar(dir / "a.tar", {{"1.pgm", std::vector<unsigned char>(1000, 7)}, {"2.pgm", {1, 2, 3}}});
+  const auto m = kit::index_tar(dir / "a.tar");
   ASSERT_EQ(m.size(), 2u);
   EXPECT_EQ(m[0].name, "1.pgm");
   EXPECT_EQ(m[0].size, 1000u);
   EXPECT_EQ(m[1].offset, 512u + 1024u + 512u);
-  EXPECT_EQ(read_tar_member(dir / "a.tar", m[1]), (std::vector<unsigned char>{1, 2, 3}));
+  EXPECT_EQ(kit::read_tar_member(dir / "a.tar", m[1]), (std::vector<unsigned char>{1, 2, 3}));
 }
 
 }  // namespace

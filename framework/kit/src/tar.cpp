@@ -1,4 +1,4 @@
-#include "tar_index.hpp"
+#include "cellmap/kit/tar.hpp"
 
 #include <fmt/format.h>
 
@@ -8,7 +8,7 @@
 
 #include "cellmap/error.hpp"
 
-namespace cellmap::mapping {
+namespace cellmap::kit {
 
 namespace {
 
@@ -119,35 +119,53 @@ std::vector<unsigned char> read_tar_member(const std::filesystem::path& archive,
   return bytes;
 }
 
-void write_tar(const std::filesystem::path& archive,
-               const std::vector<std::pair<std::string, std::vector<unsigned char>>>& files) {
-  std::ofstream out(archive, std::ios::binary);
-  for (const auto& [name, bytes] : files) {
-    unsigned char h[kBlock] = {};
-    std::memcpy(h, name.data(), std::min<std::size_t>(name.size(), 99));
-    std::snprintf(reinterpret_cast<char*>(h + 100), 8, "%07o", 0644);
-    std::snprintf(reinterpret_cast<char*>(h + 108), 8, "%07o", 0);
-    std::snprintf(reinterpret_cast<char*>(h + 116), 8, "%07o", 0);
-    std::snprintf(reinterpret_cast<char*>(h + 124), 12, "%011llo", static_cast<unsigned long long>(bytes.size()));
-    std::snprintf(reinterpret_cast<char*>(h + 136), 12, "%011o", 0);
-    h[156] = '0';
-    std::memcpy(h + 257, "ustar", 6);
-    h[263] = '0';
-    h[264] = '0';
-    std::memset(h + 148, ' ', 8);
-    unsigned sum = 0;
-    for (auto c : h) sum += c;
-    std::snprintf(reinterpret_cast<char*>(h + 148), 8, "%06o", sum);
-    h[155] = ' ';
-    out.write(reinterpret_cast<const char*>(h), kBlock);
-    out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
-    const std::size_t pad = (kBlock - bytes.size() % kBlock) % kBlock;
-    const std::vector<char> zeros(pad, 0);
-    out.write(zeros.data(), static_cast<std::streamsize>(pad));
-  }
-  const std::vector<char> end(2 * kBlock, 0);
-  out.write(end.data(), static_cast<std::streamsize>(end.size()));
-  if (!out) throw Error(archive.string() + ": write failed");
+TarWriter::TarWriter(const std::filesystem::path& file) : path_(file) {
+  f_ = std::fopen(file.c_str(), "wb");
+  if (!f_) throw Error(file.string() + ": cannot write");
 }
 
-}  // namespace cellmap::mapping
+void TarWriter::add(const std::string& name, const void* data, std::size_t size) {
+  if (name.size() >= 100) throw Error(path_.string() + ": member name too long: " + name);
+  char h[kBlock] = {};
+  std::memcpy(h, name.data(), name.size());
+  std::snprintf(h + 100, 8, "%07o", 0644);
+  std::snprintf(h + 108, 8, "%07o", 0);
+  std::snprintf(h + 116, 8, "%07o", 0);
+  std::snprintf(h + 124, 12, "%011llo", static_cast<unsigned long long>(size));
+  std::snprintf(h + 136, 12, "%011o", 0);
+  h[156] = '0';
+  std::memcpy(h + 257, "ustar", 6);
+  std::memcpy(h + 263, "00", 2);
+  std::memset(h + 148, ' ', 8);
+  unsigned sum = 0;
+  for (unsigned char c : h) sum += c;
+  std::snprintf(h + 148, 8, "%06o", sum);
+  h[155] = ' ';
+  std::fwrite(h, 1, kBlock, f_);
+  std::fwrite(data, 1, size, f_);
+  static const char zeros[kBlock] = {};
+  if (size % kBlock) std::fwrite(zeros, 1, kBlock - size % kBlock, f_);
+}
+
+void TarWriter::close() {
+  if (!f_) return;
+  static const char zeros[2 * kBlock] = {};
+  std::fwrite(zeros, 1, sizeof zeros, f_);
+  const bool bad = std::ferror(f_) != 0;
+  std::fclose(f_);
+  f_ = nullptr;
+  if (bad) throw Error(path_.string() + ": write failed");
+}
+
+TarWriter::~TarWriter() {
+  if (f_) std::fclose(f_);
+}
+
+void write_tar(const std::filesystem::path& archive,
+               const std::vector<std::pair<std::string, std::vector<unsigned char>>>& files) {
+  TarWriter w(archive);
+  for (const auto& [name, bytes] : files) w.add(name, bytes.data(), bytes.size());
+  w.close();
+}
+
+}  // namespace cellmap::kit
