@@ -8,9 +8,16 @@ cellmap_add_plugin_test(sim
   SOURCES test/test_sim.cpp
   LIBRARIES cellmap_sim OpenMP::OpenMP_CXX)
 
+# The tests and the benchmark simulate the demo's own cell, read from its one file.
+set(sim_demo_cell CELLMAP_DEMO_CELL="${PROJECT_SOURCE_DIR}/graphs/cells/demo_cell.yaml")
+if(TARGET test_sim)
+  target_compile_definitions(test_sim PRIVATE ${sim_demo_cell})
+endif()
+
 cellmap_add_fixtures(sim.graphs ${CMAKE_CURRENT_SOURCE_DIR}/test/graphs)
 
 if(CELLMAP_BUILD_BENCHMARKS)
   add_executable(bench_sim bench/bench_sim.cpp)
   target_link_libraries(bench_sim PRIVATE cellmap_sim benchmark::benchmark)
+  target_compile_definitions(bench_sim PRIVATE ${sim_demo_cell})
 endif()

@@ -26,17 +26,8 @@ namespace {
 
 const fs::path kCalibration = "tests/data/hololens2/longthrow-calibration/calibration/rm_depth_longthrow";
 
-const char* kCell = R"(name: test_cell
-floor: {size: [5, 5], center: [0.5, 0]}
-walls: {height: 2.5, sides: [x_max, y_max]}
-tables:
-  - {name: table, position: [0.9, 0, 0], size: [1.2, 0.8, 0.75]}
-objects:
-  - {name: cuboid, type: box, size: [0.2, 0.2, 0.3], position: [0.6, 0.2, 0], on: table, yaw: 20}
-  - {name: can, type: cylinder, radius: 0.06, height: 0.25, position: [1.2, -0.2, 0], on: table}
-  - {name: bar, type: bar, from: [0.5, -0.3, 0.02], to: [1.3, 0.3, 0.3], width: 0.03, on: table}
-robot: {position: [0, 0, 0], yaw: 0}
-)";
+// The demo's cell, graphs/cells/demo_cell.yaml (CMakeLists passes its path): the one the pipelines map.
+const fs::path kCell = CELLMAP_DEMO_CELL;
 
 std::string read_all(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -78,8 +69,8 @@ SimParams quiet_params(int frames) {
 }  // namespace
 
 TEST(CellDescription, ParsesObjectsAndPlacesThemOnTheTable) {
-  const auto cell = parse_cell(kCell, "cell.yaml");
-  ASSERT_EQ(cell.objects.size(), 7u);  // floor, 2 walls, table, cuboid, can, bar
+  const auto cell = load_cell(kCell);
+  ASSERT_EQ(cell.objects.size(), 8u);  // floor, 2 walls, table, cuboid, can, bar, crate
   EXPECT_TRUE(cell.has_robot);
   const auto& cuboid = cell.objects[4];
   EXPECT_EQ(cuboid.name, "cuboid");
@@ -235,7 +226,7 @@ TEST(Render, FlyingPixelsGrowBeyondTheCutOff) {
 
 TEST(Simulate, RecordingHasTheStreamRecorderLayout) {
   auto p = quiet_params(4);
-  const auto cell = parse_cell(kCell, "cell.yaml");
+  const auto cell = load_cell(kCell);
   const auto r = simulate(cell, nullptr, p, 2);
   const fs::path dir = temp_dir("rec");
   write_recording(dir, r.rays, recording_frames(r), RecordingLayout::Both);
@@ -321,7 +312,7 @@ TEST(Simulate, RecordingHasTheStreamRecorderLayout) {
 TEST(Simulate, GroundTruthLiesOnTheSurfacesAndContactFacesAreHidden) {
   auto p = quiet_params(2);
   p.gt_spacing = 0.02;
-  const auto cell = parse_cell(kCell, "cell.yaml");
+  const auto cell = load_cell(kCell);
   const auto r = simulate(cell, nullptr, p, 2);
   ASSERT_GT(r.ground_truth.size(), 50000u);
   const Eigen::Isometry3d cw = r.world_from_cell.inverse();
@@ -344,7 +335,7 @@ TEST(Simulate, GroundTruthLiesOnTheSurfacesAndContactFacesAreHidden) {
 }
 
 TEST(Simulate, LocalisationErrorIsAsConfigured) {
-  const Scene sc = build_scene(parse_cell(kCell, "cell.yaml"), nullptr);
+  const Scene sc = build_scene(load_cell(kCell), nullptr);
   WalkParams w;
   w.frames = 400;
   const auto truth = walk(sc, w);
@@ -372,7 +363,7 @@ TEST(Simulate, LocalisationErrorIsAsConfigured) {
 
 TEST(Simulate, SpatialMeshIsCoarseAndAboutFiveCentimetresOff) {
   auto p = quiet_params(30);
-  const auto r = simulate(parse_cell(kCell, "cell.yaml"), nullptr, p, 2);
+  const auto r = simulate(load_cell(kCell), nullptr, p, 2);
   ASSERT_GT(r.spatial.group_names.size(), 3u);
   ASSERT_GT(r.spatial.triangles.size(), 500u);
   const Eigen::Isometry3d cw = r.world_from_cell.inverse();
