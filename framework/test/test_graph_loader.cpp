@@ -97,6 +97,21 @@ TEST(YamlBudget, CountsAnAliasAsItsAnchorsSubtree) {
   EXPECT_FALSE(cellmap::yaml_excess("a: [unclosed\n", 15)) << "a syntax error is the loader's to report";
 }
 
+// An alias inside the node it names makes yaml-cpp build a node that contains itself; the validator recursed on it
+// until the stack overflowed (the graph fuzz target's finding). Refused at the alias, however deep it sits.
+TEST(YamlBudget, AnAliasInsideTheNodeItNamesIsRefused) {
+  const auto x = cellmap::yaml_excess("a: &a [1, *a]\n");
+  ASSERT_TRUE(x);
+  EXPECT_EQ(x->line, 1);
+  EXPECT_EQ(x->column, 11);
+  EXPECT_EQ(x->message, "alias '*a' lies inside the node it names: the document would be infinite (a recursive "
+                        "alias); write the value out");
+  const auto deep = cellmap::yaml_excess("m: &m\n  k: [x, {y: [*m]}]\n");
+  ASSERT_TRUE(deep);
+  EXPECT_EQ(deep->line, 2);
+  EXPECT_FALSE(cellmap::yaml_excess("a: &a [1]\nb: [*a, *a]\n")) << "an alias after its node has ended is fine";
+}
+
 // Through the graph loader: refused at the alias, with the file's name, before the graph is walked.
 TEST_F(GraphLoader, NestedAliasesBeyondTheBudgetAreRefusedAtTheAlias) {
   std::string laughs = "params:\n  l0: &l0 [x, x, x, x, x, x, x, x, x, x]\n";

@@ -17,7 +17,9 @@ namespace {
 struct Stop {};  // thrown out of the parser once the budget is crossed
 
 // Counts the nodes the document expands to: one per scalar, null, list and map, and an alias as many as its
-// anchor's subtree (known once the anchored node has ended; an alias into a node still open counts one).
+// anchor's subtree (known once the anchored node has ended). An alias inside the node it names (`&a [1, *a]`)
+// is refused: yaml-cpp builds it as a node that contains itself, and every walk over it recursed until the
+// stack overflowed (found by the graph fuzz target).
 class Counter final : public YAML::EventHandler {
  public:
   explicit Counter(std::size_t budget) : budget_(budget) {}
@@ -28,6 +30,9 @@ class Counter final : public YAML::EventHandler {
   void OnNull(const YAML::Mark& m, YAML::anchor_t a) override { leaf(m, a); }
   void OnScalar(const YAML::Mark& m, const std::string&, YAML::anchor_t a, const std::string&) override { leaf(m, a); }
   void OnAlias(const YAML::Mark& m, YAML::anchor_t a) override {
+    for (const auto& [open, start] : open_)
+      if (open == a) refuse(m, fmt::format("alias '*{}' lies inside the node it names: the document would be "
+                                           "infinite (a recursive alias); write the value out", label(a)));
     const auto it = size_.find(a);
     add(it == size_.end() ? 1 : it->second, m, a);
   }
@@ -66,14 +71,17 @@ class Counter final : public YAML::EventHandler {
   void add(std::size_t n, const YAML::Mark& m, YAML::anchor_t alias) {
     total_ = n > budget_ - std::min(total_, budget_) ? budget_ + 1 : total_ + n;
     if (total_ <= budget_) return;
-    const auto it = names_.find(alias);
-    const std::string what =
-        alias ? fmt::format("alias '*{}' ({} nodes)", it == names_.end() ? std::string("?") : it->second, n)
-              : std::string("this node");
-    excess = YamlExcess{m.line + 1, m.column + 1,
-                        fmt::format("{} expands the document beyond {} YAML nodes (the alias budget): aliases "
-                                    "nested in aliases multiply; write the values out, or share less",
-                                    what, budget_)};
+    const std::string what = alias ? fmt::format("alias '*{}' ({} nodes)", label(alias), n) : std::string("this node");
+    refuse(m, fmt::format("{} expands the document beyond {} YAML nodes (the alias budget): aliases nested in "
+                          "aliases multiply; write the values out, or share less",
+                          what, budget_));
+  }
+  std::string label(YAML::anchor_t a) const {
+    const auto it = names_.find(a);
+    return it == names_.end() ? std::string("?") : it->second;
+  }
+  [[noreturn]] void refuse(const YAML::Mark& m, std::string why) {
+    excess = YamlExcess{m.line + 1, m.column + 1, std::move(why)};
     throw Stop{};
   }
 
