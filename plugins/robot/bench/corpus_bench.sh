@@ -5,6 +5,7 @@
 #   corpus_bench.sh CELLMAP OUT
 #   ROBOTS="kr5 iiwa ..." (robots.txt ids; default all)  PLACES="floor table pedestal wall"
 #   PIPES="raw mesh frames"  TRIALS=10  FRAMES=30  MESH_ERRORS="0.01 0.02 0.03" (cycled over the matrix's cells)
+#   TABLE_ONLY=1: print the table of what OUT/trials.tsv holds, run nothing
 # Per trial k the seed stands 20 cm off the true base in the direction 36k deg and 20 deg off in yaw, alternately
 # + and -. raw: cell_raw_depth.yaml (new-cell --recording); mesh: cell_mesh.yaml (new-cell --mesh); frames: the
 # mesh referenced with the recording's frames (cell_mesh_frames.yaml: new-cell --mesh --recording).
@@ -26,7 +27,7 @@ places=${PLACES:-floor table pedestal wall} pipes=${PIPES:-raw mesh frames}
 trials=${TRIALS:-10} frames=${FRAMES:-30} mesh_errors=(${MESH_ERRORS:-0.01 0.02 0.03})
 mkdir -p "$out"
 tsv=$out/trials.tsv
-[ -f "$tsv" ] || header='robot\tplacement\tpipeline\ttrial\tmesh_error\texit\terr_mm\terr_deg\tsigma_mm\tsigma_deg\tseconds\tvs_mm\tvs_deg\tinside\treason'
+header='robot\tplacement\tpipeline\ttrial\tmesh_error\texit\terr_mm\terr_deg\tsigma_mm\tsigma_deg\tseconds\tvs_mm\tvs_deg\tinside\treason'
 [ -f "$tsv" ] && [ "$(head -1 "$tsv")" != "$(printf "$header")" ] && {
   echo "corpus_bench.sh: $tsv has other columns (an older run's): use a new OUT" >&2; exit 2; }
 [ -f "$tsv" ] || printf "$header\n" > "$tsv"
@@ -34,6 +35,7 @@ tsv=$out/trials.tsv
 metric() { node -e 'const m=require(process.argv[1]).metrics; const v=m[process.argv[2]]; console.log(v===undefined?"nan":v)' "$1" "$2"; }
 
 all_places=(floor table pedestal wall)
+[ -n "${TABLE_ONLY:-}" ] && robots=""
 for robot in $robots; do
   ri=$(grep -v '^#' "$corpus/robots.txt" | cut -d'|' -f1 | grep -nx "$robot" | cut -d: -f1)
   for place in $places; do
