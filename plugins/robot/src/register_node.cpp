@@ -21,7 +21,9 @@ NodeSpec RegisterNode::spec() {
           "the map. With `support`, the surface under the seed's base is found first and fixes z, roll and pitch (a "
           "prior in the refinement); that surface and everything below it take no part in the fit. The winner is "
           "compared with the best distinct rival pose (> doubt_distance or doubt_angle away, from the other starts "
-          "and from ICP probes around the winner); a margin below min_margin is a doubtful fit. Fails when the "
+          "and from ICP probes around the winner; a rival within min_margin is first refined itself, and one the fine "
+          "fit brings back to the best pose is the same answer, counted in rivals_merged); a margin below "
+          "min_margin is a doubtful fit. Fails when the "
           "inlier ratio is below min_fitness, the RMSE above max_rmse, or (on_doubt: fail) the fit is doubtful.")
       .input<PointCloud>("map", "the map cloud (e.g. the headset's), in the map frame")
       .input<PointCloud>("robot", "the robot's sampled cloud with normals, in its base frame (robot.model)")
@@ -198,6 +200,7 @@ void RegisterNode::run(Context& ctx) {
       {"margin", r.margin},
       {"rival_distance", r.rival_distance},
       {"rival_angle_deg", r.rival_angle * 180.0 / M_PI},
+      {"rivals_merged", static_cast<std::int64_t>(r.rivals_merged)},
       {"doubtful", static_cast<std::int64_t>(r.doubtful)},
   };
   if (r.doubtful) figures.emplace_back("doubt", r.doubt);  // the reason, in the run report and the pose file

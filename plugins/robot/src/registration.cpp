@@ -54,6 +54,14 @@ void score_fit(const std::vector<Eigen::Vector3f>& crop, const KdTree& crop_tree
 }
 
 namespace {
+// A pose that settled away from the best one, as the doubt check weighs it.
+struct Rival {
+  Eigen::Isometry3d base_from_map;
+  double score, distance, angle;  // kernel score; m and rad from the best
+};
+// At most this many close rivals are refined to see whether they come back (each costs one fine fit).
+constexpr int kRivalChecks = 3;
+
 // How far apart two base poses are: the base origin's shift and the relative rotation's angle.
 void pose_distance(const Eigen::Isometry3d& a_base_from_x, const Eigen::Isometry3d& b_base_from_x, double& metres,
                    double& radians) {
@@ -318,18 +326,33 @@ RegistrationResult register_robot(const PointCloud& map, const PointCloud& robot
   const double far_m = std::max(opt.doubt_distance, 3 * std::sqrt(res.covariance.bottomRightCorner<3, 3>().trace()));
   const double far_a = std::max(opt.doubt_angle, 3 * std::sqrt(res.covariance.topLeftCorner<3, 3>().trace()));
   res.score = best.score;
-  res.rival_score = -1;
+  std::vector<Rival> rivals;
   for (const auto& r : runs) {
     double dm, da;
     pose_distance(r.icp.base_from_map, best.icp.base_from_map, dm, da);
-    if ((dm > far_m || da > far_a) && r.score > res.rival_score) {
-      res.rival_score = r.score;
-      res.rival_base_from_map = r.icp.base_from_map * map_in_plane;
-      res.rival_distance = dm;
-      res.rival_angle = da;
-    }
+    if (dm > far_m || da > far_a) rivals.push_back({r.icp.base_from_map * map_in_plane, r.score, dm, da});
   }
-  if (res.rival_score < 0) {
+  std::sort(rivals.begin(), rivals.end(), [](const Rival& a, const Rival& b) { return a.score > b.score; });
+  const Rival* rival = nullptr;
+  for (const auto& r : rivals) {
+    if (res.score - r.score >= opt.min_margin || res.rivals_merged >= kRivalChecks) { rival = &r; break; }
+    // A close call: the coarse score's kernel is two inlier distances wide, so two coarse fits a few degrees
+    // apart can score alike in one basin. The fine fit started at the rival tells: back at the best pose (within
+    // a third of the way that makes a rival) it is the same answer, not another one.
+    const RefineResult back = refine_ceres(fit_map, model, r.base_from_map, ropt);
+    double dm, da;
+    pose_distance(back.base_from_map, res.base_from_map, dm, da);
+    if (dm <= far_m / 3 && da <= far_a / 3) { ++res.rivals_merged; continue; }
+    rival = &r;
+    break;
+  }
+  res.rival_score = -1;
+  if (rival) {
+    res.rival_score = rival->score;
+    res.rival_base_from_map = rival->base_from_map;
+    res.rival_distance = rival->distance;
+    res.rival_angle = rival->angle;
+  } else {
     // Every run came back: the nearest distinct poses are the probes' starts; the best of them is the rival.
     for (const auto& r : runs) {
       double dm, da;

@@ -73,6 +73,7 @@ struct RegistrationResult {
   double margin = 0;              // score - rival_score
   Eigen::Isometry3d rival_base_from_map = Eigen::Isometry3d::Identity();
   double rival_distance = 0, rival_angle = 0;  // m, rad from the winner
+  int rivals_merged = 0;          // close rivals the fine fit, started there, brought back to the best pose
   double inset = 0;               // m, the surface inset the refinement estimated (surface_inset)
   bool doubtful = false;          // margin below min_margin (ok stays true; the caller decides)
   std::string doubt;              // the one-line explanation when doubtful
