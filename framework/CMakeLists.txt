@@ -6,7 +6,8 @@ add_library(cellmap_sdk SHARED
   sdk/src/types_cell.cpp
   sdk/src/yaml_reader.cpp
   sdk/src/yaml_budget.cpp
-  sdk/src/bind.cpp)
+  sdk/src/bind.cpp
+  sdk/src/roles.cpp)
 add_library(cellmap::sdk ALIAS cellmap_sdk)
 target_include_directories(cellmap_sdk PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/sdk/include>

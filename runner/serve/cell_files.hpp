@@ -8,18 +8,19 @@
 
 namespace cellmap::serve {
 
-// The three files of a cell that the editor writes, each as the graph names it (empty: the graph reads none).
+// The three files of a cell that the editor writes, found by their roles (empty: the graph reads none).
 struct CellFiles {
-  std::filesystem::path edits;  // occupancy.read_edits `path`
-  std::filesystem::path zones;  // zones.read `path`
-  std::filesystem::path seed;   // robot.seed `file`
+  std::filesystem::path edits;  // Role::EditsFile
+  std::filesystem::path zones;  // Role::ZonesFile
+  std::filesystem::path seed;   // Role::SeedFile
 };
 
 // A file's YAML as JSON, for the page (numbers stay numbers; a quoted scalar stays a string).
 nlohmann::ordered_json yaml_file_to_json(const std::filesystem::path& file);
 nlohmann::ordered_json yaml_to_json(const YAML::Node& node);
 
-// The text a save writes: YAML that occupancy.read_edits, zones.read and robot.seed read back to the same values.
+// The text a save writes: YAML that the readers of the edits, zones and seed files read back to the same values
+// (the formats docs/editor.md gives).
 // `old` is the file as it is: its comments and layout stay, and only the entries that changed are rewritten
 // (patch_yaml); without one, or one that is not a block mapping, the file is written whole, one item per line.
 // Throws std::invalid_argument naming the field when the page sent something of the wrong shape (the plugin's

@@ -28,12 +28,6 @@ void Capture::add(const engine::NodeView& v) {
   nodes[v.id] = std::move(n);
 }
 
-std::string Capture::find(const std::string& type) const {
-  for (const auto& [id, n] : nodes)
-    if (n.type == type) return id;
-  return {};
-}
-
 DataPtr Capture::input(const std::string& node, const std::string& port) const {
   auto n = nodes.find(node);
   if (n == nodes.end()) return nullptr;
@@ -284,19 +278,52 @@ json pose_json(const Eigen::Isometry3d& t) {
 
 }  // namespace
 
-std::shared_ptr<Scene> make_scene(const Capture& cap, const SceneOptions& opt, const Scene* previous) {
+const engine::RoleBinding* first(const std::vector<engine::RoleBinding>& roles, Role role) {
+  for (const auto& b : roles)
+    if (b.role == role) return &b;
+  return nullptr;
+}
+
+namespace {
+
+// The figures a person reads (Role::Figure and Role::Doubt), each in its unit, in the order the nodes declare them.
+json figures_json(const Capture& cap, const std::vector<engine::RoleBinding>& roles) {
+  json out = json::array();
+  for (const auto& b : roles) {
+    if (b.role != Role::Figure && b.role != Role::Doubt) continue;
+    auto n = cap.nodes.find(b.node);
+    if (n == cap.nodes.end()) continue;
+    const json v = n->second.metrics.value(b.name, json());
+    json f = {{"label", b.metric.label}, {"unit", b.metric.unit}, {"decimals", b.metric.decimals},
+              {"value", v.is_number() ? json(v.get<double>() * b.metric.scale) : json()}};
+    if (b.role == Role::Doubt) f["limit"] = b.metric.limit;
+    out.push_back(f);
+  }
+  return out;
+}
+
+}  // namespace
+
+std::shared_ptr<Scene> make_scene(const Capture& cap, const std::vector<engine::RoleBinding>& roles,
+                                  const SceneOptions& opt, const Scene* previous) {
   auto scene = std::make_shared<Scene>();
   json& m = scene->meta;
-  const std::string reg = cap.find("robot.register");
+  auto input = [&](Role r) {
+    const auto* b = first(roles, r);
+    return b ? cap.input(b->node, b->name) : nullptr;
+  };
+  const auto* result = first(roles, Role::MapToBase);
+  const std::string reg = result && cap.nodes.count(result->node) ? result->node : "";
   Eigen::Isometry3d map_to_base = Eigen::Isometry3d::Identity();
   std::shared_ptr<const RigidTransform> reg_t;
   if (!reg.empty()) {
-    auto v = cap.values.find(reg + ".transform");
+    auto v = cap.values.find(reg + "." + result->name);
     if (v != cap.values.end()) reg_t = as<RigidTransform>(v->second);
     if (reg_t) map_to_base = reg_t->transform;
     m["register"] = {{"node", reg}, {"metrics", cap.nodes.at(reg).metrics}};
     if (reg_t) m["register"]["map_to_base"] = matrix_json(map_to_base);
   }
+  m["figures"] = figures_json(cap, roles);
   m["frame"] = reg_t ? reg_t->target_frame : "map";
 
   // Each buffer is rebuilt only when the values it is made of are other objects than last time.
@@ -311,7 +338,7 @@ std::shared_ptr<Scene> make_scene(const Capture& cap, const SceneOptions& opt, c
   };
 
   if (!reg.empty()) {
-    auto map = as<PointCloud>(cap.input(reg, "map"));
+    auto map = as<PointCloud>(input(Role::Map));
     if (map && !reuse("map", {map, reg_t})) {
       auto b = cloud_buffer(*map, map_to_base, opt.max_map_points);
       b->version = g_version++;
@@ -323,26 +350,24 @@ std::shared_ptr<Scene> make_scene(const Capture& cap, const SceneOptions& opt, c
       scene->buffers["map_colors"] = b;
     }
     if (map) m["map_points"] = map->size();
-    auto robot = as<PointCloud>(cap.input(reg, "robot"));
+    auto robot = as<PointCloud>(input(Role::RobotSurface));
     if (robot && !reuse("robot", {robot})) {
       auto b = cloud_buffer(*robot, Eigen::Isometry3d::Identity(), opt.max_robot_points);
       b->version = g_version++;
       scene->buffers["robot"] = b;
     }
-    auto seed = as<RigidTransform>(cap.input(reg, "seed"));
+    auto seed = as<RigidTransform>(input(Role::Seed));
     if (seed) {
       m["seed"] = pose_json(seed->transform);  // base -> map, as the seed file holds it
       m["seed_in_base"] = matrix_json(map_to_base * seed->transform);
     }
   }
 
-  // The occupancy a writer saved last in the graph: the workspace with padding, edits and zones.
-  std::shared_ptr<const OccupancyMap> occ, unpadded;
-  for (const auto& [id, n] : cap.nodes)
-    if (n.type == "io.write_octomap")
-      if (auto o = as<OccupancyMap>(cap.input(id, "map"))) occ = o;
-  const std::string pad = cap.find("occupancy.pad");
-  if (!pad.empty()) unpadded = as<OccupancyMap>(cap.input(pad, "occupancy"));
+  // The workspace a node saves, with padding, edits and zones (its .bt and .ot writers save one map: the
+  // first by node id is shown), and the workspace before padding.
+  std::shared_ptr<const OccupancyMap> occ, unpadded = as<OccupancyMap>(input(Role::Unpadded));
+  for (const auto& b : roles)
+    if (b.role == Role::Workspace && !occ) occ = as<OccupancyMap>(cap.input(b.node, b.name));
   if (occ && occ->tree) {
     if (!reuse("voxels", {occ})) {
       auto b = voxel_buffer(*occ->tree);
@@ -354,8 +379,9 @@ std::shared_ptr<Scene> make_scene(const Capture& cap, const SceneOptions& opt, c
   m["leaf"] = unpadded && unpadded->tree ? unpadded->tree->getResolution() : m.value("resolution", 0.05);
   // Free and unknown space only for a map that knows free space: one that was ray-cast.
   bool raycast = false;
-  for (const auto& [id, n] : cap.nodes)
-    if (n.type == "occupancy.build" && n.metrics.value("free", 0) > 0) raycast = true;
+  for (const auto& b : roles)
+    if (b.role == Role::FreeSpace && cap.nodes.count(b.node) && cap.nodes.at(b.node).metrics.value(b.name, 0) > 0)
+      raycast = true;
   const bool kept = raycast && reuse("free", {occ}) & reuse("unknown", {occ});
   if (occ && occ->tree && raycast && !kept) {
     Space sp = space_buffers(*occ->tree, m["leaf"].get<double>(), opt.max_space_points);

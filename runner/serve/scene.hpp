@@ -27,8 +27,6 @@ class Capture {
   std::map<std::string, DataPtr> values;  // "node.port"
   std::map<std::string, Node> nodes;      // by id
 
-  // The first node of a type, or "" when none.
-  std::string find(const std::string& type) const;
   // The value wired into `node`'s input `port`, or null.
   DataPtr input(const std::string& node, const std::string& port) const;
 
@@ -59,7 +57,12 @@ struct SceneOptions {
   std::size_t max_space_points = 300'000;  // free and unknown cells shown, each
 };
 
-// Makes the scene from a run; buffers whose source values did not change are taken from `previous`.
-std::shared_ptr<Scene> make_scene(const Capture& cap, const SceneOptions& opt, const Scene* previous);
+// The first binding of a role, by node id (Engine::roles sorts them so), or null.
+const engine::RoleBinding* first(const std::vector<engine::RoleBinding>& roles, Role role);
+
+// Makes the scene from a run, each piece found by its role; buffers whose source values did not change are taken
+// from `previous`.
+std::shared_ptr<Scene> make_scene(const Capture& cap, const std::vector<engine::RoleBinding>& roles,
+                                  const SceneOptions& opt, const Scene* previous);
 
 }  // namespace cellmap::serve

@@ -1,5 +1,6 @@
 #include "session.hpp"
 
+#include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
 #include <sstream>
@@ -15,19 +16,38 @@ using Clock = std::chrono::steady_clock;
 Session::Session(engine::Engine& engine, engine::RunRequest req, SceneOptions opt)
     : engine_(engine), req_(std::move(req)), opt_(opt) {}
 
-void Session::start() {
-  std::vector<engine::InputFile> inputs;
+// The cell's files by role. Two nodes reading one file is one file; two different files of one role are refused,
+// since the editor would rewrite one and leave the other unseen. A single role of the scene declared by several
+// nodes is the first by node id, with a warning naming the others.
+void Session::find_roles() {
   try {
-    inputs = engine_.input_files(req_);
+    roles_ = engine_.roles(req_);
   } catch (const std::exception& e) {
     throw std::runtime_error(e.what());
   }
-  // The first reader of each kind is the one the editor writes; a graph that reads none gets no such tool.
-  for (const auto& f : inputs) {
-    if (f.type == "occupancy.read_edits" && f.param == "path" && files_.edits.empty()) files_.edits = f.path;
-    if (f.type == "zones.read" && f.param == "path" && files_.zones.empty()) files_.zones = f.path;
-    if (f.type == "robot.seed" && f.param == "file" && files_.seed.empty()) files_.seed = f.path;
+  const std::pair<Role, std::filesystem::path*> files[] = {
+      {Role::EditsFile, &files_.edits}, {Role::ZonesFile, &files_.zones}, {Role::SeedFile, &files_.seed}};
+  for (const auto& [role, file] : files)
+    for (const auto& b : roles_) {
+      if (b.role != role) continue;
+      if (file->empty()) *file = b.file;
+      else if (*file != b.file)
+        throw std::runtime_error(fmt::format("the graph reads two {} files, {} and {} (node '{}'); the editor rewrites "
+                                             "one of each role",
+                                             role_info(role).name, file->string(), b.file.string(), b.node));
+    }
+  for (const auto& info : role_table()) {
+    if (!info.single || info.target == RoleTarget::Parameter) continue;
+    const engine::RoleBinding* used = first(roles_, info.role);
+    for (const auto& b : roles_)
+      if (b.role == info.role && b.node != used->node)
+        spdlog::warn("serve: nodes '{}' and '{}' both have role {}; the editor shows '{}'", used->node, b.node,
+                     info.name, used->node);
   }
+}
+
+void Session::start() {
+  find_roles();
   // The journal of a save in progress lives beside the first of the files; one left behind is a save a crash
   // cut short, undone here before anything reads the files.
   for (const auto* f : {&files_.edits, &files_.zones, &files_.seed})
@@ -70,7 +90,7 @@ Session::RunOutcome Session::run_graph() {
       prev = scene_;
     }
     const auto t1 = Clock::now();
-    r.scene = make_scene(cap, opt_, prev.get());
+    r.scene = make_scene(cap, roles_, opt_, prev.get());
     r.stats["scene_ms"] = std::chrono::duration<double, std::milli>(Clock::now() - t1).count();
   }
   spdlog::info("serve: graph run {} in {:.0f} ms ({} of {} nodes from the cache){}", r.ok ? "done" : "failed", ms,

@@ -49,6 +49,7 @@ class Session {
     nlohmann::ordered_json stats;
     std::shared_ptr<Scene> scene;
   };
+  void find_roles();
   RunOutcome run_graph();
   nlohmann::ordered_json read_docs() const;
   std::string disk_texts() const;
@@ -56,6 +57,7 @@ class Session {
   engine::Engine& engine_;
   engine::RunRequest req_;
   SceneOptions opt_;
+  std::vector<engine::RoleBinding> roles_;  // what the graph's nodes are to the editor (cellmap/roles.hpp)
   CellFiles files_;
   std::filesystem::path journal_;  // of the save in progress (FileSwap)
   engine::NodeCache cache_;

@@ -80,6 +80,29 @@ static void markdown_table(const NodeSpec& s, std::ostream& out) {
   }
 }
 
+// What the node's parameters, ports and metrics are to the editor (cellmap/roles.hpp), when it declares any.
+static void print_roles(const NodeSpec& s, std::ostream& out) {
+  std::vector<std::pair<std::string, std::string>> rows;  // role, what has it
+  for (const auto& p : s.params)
+    if (p.role) rows.emplace_back(role_info(*p.role).name, "parameter " + p.name);
+  for (const auto& p : s.inputs)
+    if (p.role) rows.emplace_back(role_info(*p.role).name, "input " + p.name);
+  for (const auto& p : s.outputs)
+    if (p.role) rows.emplace_back(role_info(*p.role).name, "output " + p.name);
+  for (const auto& m : s.metric_roles) {
+    std::string what = "metric " + m.metric;
+    if (!m.label.empty())
+      what += fmt::format(": shown as \"{}\"{}{}", m.label,
+                          m.unit.empty() ? "" : fmt::format(" in {}", m.unit),
+                          m.scale == 1 ? "" : fmt::format(" (x {})", m.scale));
+    if (m.role == Role::Doubt) what += fmt::format(", uncertain above {} {}", m.limit, m.unit);
+    rows.emplace_back(role_info(m.role).name, what);
+  }
+  if (rows.empty()) return;
+  out << "editor roles (docs/plugins.md):\n";
+  for (const auto& [role, what] : rows) out << fmt::format("  {:<16} {}\n", role, what);
+}
+
 int Engine::describe(const std::string& type, std::ostream& out, std::ostream& err, bool markdown) const {
   const auto* rn = registry_->find(type);
   if (!rn) {
@@ -113,6 +136,7 @@ int Engine::describe(const std::string& type, std::ostream& out, std::ostream& e
     if (p.length >= 0) out << fmt::format("  {:<16} {} numbers\n", "", p.length);
     if (!p.doc.empty()) out << fmt::format("  {:<16} {}\n", "", p.doc);
   }
+  print_roles(s, out);
   return kExitOk;
 }
 

@@ -4,6 +4,7 @@
 #include <spdlog/spdlog.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <fstream>
 #include <ostream>
 #include <thread>
@@ -138,7 +139,7 @@ int Engine::recover(const fs::path& dir, std::ostream& out, std::ostream& err) {
   return kExitOk;
 }
 
-std::vector<InputFile> Engine::input_files(const RunRequest& req) {
+std::vector<RoleBinding> Engine::roles(const RunRequest& req) {
   Diagnostics diag;
   Graph g = load_graph(req.graph, overrides(req), diag);
   std::unique_ptr<Plan> plan;
@@ -148,9 +149,23 @@ std::vector<InputFile> Engine::input_files(const RunRequest& req) {
     for (const auto& l : diag.lines()) lines += (lines.empty() ? "" : "\n") + l;
     throw Error(lines);
   }
-  std::vector<InputFile> out;
-  for (const auto& pn : plan->nodes)
-    for (const auto& f : pn.input_files) out.push_back({pn.graph->id, pn.graph->type, f.param, f.path});
+  std::vector<RoleBinding> out;
+  for (const auto& pn : plan->nodes) {
+    const NodeSpec& spec = pn.reg->spec;
+    const std::string& id = pn.graph->id;
+    for (const auto& p : spec.params)
+      if (p.role)
+        for (const auto& f : pn.input_files)
+          if (f.param == p.name) out.push_back({*p.role, id, p.name, f.path, {}});
+    for (const auto& p : spec.inputs)
+      if (p.role)
+        for (const auto& [port, sources] : pn.inputs)
+          if (port == p.name && !sources.empty()) out.push_back({*p.role, id, p.name, {}, {}});
+    for (const auto& p : spec.outputs)
+      if (p.role) out.push_back({*p.role, id, p.name, {}, {}});
+    for (const auto& m : spec.metric_roles) out.push_back({m.role, id, m.metric, {}, m});
+  }
+  std::stable_sort(out.begin(), out.end(), [](const RoleBinding& a, const RoleBinding& b) { return a.node < b.node; });
   return out;
 }
 

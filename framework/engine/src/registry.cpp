@@ -57,6 +57,42 @@ void EngineRegistry::check_spec(const NodeSpec& spec) {
     if (p.type == ParamType::Choice && p.choices.empty()) bad(fmt::format("parameter '{}' has no choices", p.name));
     if (p.min && p.max && *p.min > *p.max) bad(fmt::format("parameter '{}' has min > max", p.name));
   }
+  check_roles(spec, bad);
+}
+
+// Each role on what it is for (cellmap/roles.hpp): a file role on an input_path parameter, a port role on a port
+// of its data type, a figure with a label; a single role at most once in a node.
+void EngineRegistry::check_roles(const NodeSpec& spec, const std::function<void(const std::string&)>& bad) {
+  std::set<Role> single;
+  auto claim = [&](Role r, RoleTarget target, const std::string& what, const std::string& type) {
+    const RoleInfo& info = role_info(r);
+    if (info.target != target) bad(fmt::format("role {} cannot be on {}", info.name, what));
+    else if (!info.data_type.empty() && type != info.data_type)
+      bad(fmt::format("role {} needs a {} port, not {} ({})", info.name, info.data_type, what, type));
+    else if (info.single && !single.insert(r).second) bad(fmt::format("role {} declared twice", info.name));
+  };
+  for (const auto& p : spec.params) {
+    if (!p.role) continue;
+    if (p.type != ParamType::InputPath)
+      bad(fmt::format("role {} needs an input_path parameter, not '{}' ({})", role_info(*p.role).name, p.name,
+                      to_string(p.type)));
+    else claim(*p.role, RoleTarget::Parameter, fmt::format("parameter '{}'", p.name), "");
+  }
+  for (const auto& p : spec.inputs)
+    if (p.role) claim(*p.role, RoleTarget::Input, fmt::format("input '{}'", p.name), p.type);
+  for (const auto& p : spec.outputs)
+    if (p.role) claim(*p.role, RoleTarget::Output, fmt::format("output '{}'", p.name), p.type);
+  std::set<std::pair<Role, std::string>> metrics;
+  for (const auto& m : spec.metric_roles) {
+    const RoleInfo& info = role_info(m.role);
+    if (info.target != RoleTarget::Metric) bad(fmt::format("role {} cannot be on metric '{}'", info.name, m.metric));
+    else if (m.metric.empty()) bad(fmt::format("role {} names no metric", info.name));
+    else if (!metrics.insert({m.role, m.metric}).second) bad(fmt::format("metric '{}' has role {} twice", m.metric, info.name));
+    else if ((m.role == Role::Figure || m.role == Role::Doubt) && m.label.empty())
+      bad(fmt::format("figure '{}' has no label", m.metric));
+    else if (m.decimals < 0 || m.decimals > 9) bad(fmt::format("figure '{}' has {} decimals (0 to 9)", m.metric, m.decimals));
+    else if (m.role == Role::Doubt && !(m.limit > 0)) bad(fmt::format("doubt '{}' needs a limit above 0", m.metric));
+  }
 }
 
 void EngineRegistry::add_node(NodeSpec spec, NodeFactory factory) {

@@ -1,4 +1,5 @@
 #pragma once
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>
@@ -56,6 +57,7 @@ class EngineRegistry final : public Registry {
 
  private:
   void check_spec(const NodeSpec& spec);
+  static void check_roles(const NodeSpec& spec, const std::function<void(const std::string&)>& bad);
   std::map<std::string, RegisteredNode> nodes_;
   std::map<std::string, RegisteredType> types_;
   std::vector<std::unique_ptr<PluginInfo>> plugins_;

@@ -10,7 +10,7 @@ NodeSpec WriteOctomapNode::spec() {
   return NodeSpec("io.write_octomap", "Writes an OctoMap occupancy tree (.bt or .ot)")
       .describe(".bt keeps occupied/free only (what octovis, convert_octree and edit_octree read); .ot keeps "
                 "the log-odds. The file appears only when the whole run succeeds.")
-      .input<OccupancyMap>("map", "the occupancy tree");
+      .input<OccupancyMap>("map", "the occupancy tree", Role::Workspace);
 }
 
 void WriteOctomapNode::params(ParamBinder& b) {

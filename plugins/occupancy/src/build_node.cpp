@@ -14,7 +14,8 @@ NodeSpec BuildNode::spec() {
       .describe("The map MoveIt gets: build it in the robot's base frame (the map takes the input's frame), after "
                 "filter.transform, filter.crop, "
                 "filter.voxel_grid and robot.self_filter. Reports occupied and free cells (finest voxels), "
-                "leaves and, for raycast, unique endpoints.");
+                "leaves and, for raycast, unique endpoints.")
+      .metric_role(Role::FreeSpace, "free");
 }
 
 void BuildNode::params(ParamBinder& b) {

@@ -7,7 +7,7 @@ namespace cellmap::occupancy {
 
 NodeSpec PadNode::spec() {
   return NodeSpec("occupancy.pad", "Pads the occupied surface with ever smaller voxels (the paper's Fig. 6)")
-      .input<OccupancyMap>("occupancy", "the map to pad")
+      .input<OccupancyMap>("occupancy", "the map to pad", Role::Unpadded)
       .output<OccupancyMap>("occupancy", "one OcTree at resolution leaf / 2^levels, coarse voxels pruned")
       .describe("Closes the gaps a planner can slip through between voxels that touch only at an edge or a "
                 "corner, where a thin object stands diagonally. Free cells are kept (refined); padding "

@@ -14,7 +14,7 @@ NodeSpec ReadEditsNode::spec() {
 }
 
 void ReadEditsNode::params(ParamBinder& b) {
-  b.input_path("path", path_).make_required().describe("the edit file (.yaml, .yml or .json)");
+  b.input_path("path", path_).make_required().role(Role::EditsFile).describe("the edit file (.yaml, .yml or .json)");
 }
 
 void ReadEditsNode::run(Context& ctx) {

@@ -23,15 +23,23 @@ NodeSpec RegisterNode::spec() {
           "compared with the best distinct rival pose (> doubt_distance or doubt_angle away, from the other starts "
           "and from ICP probes around the winner); a margin below min_margin is a doubtful fit. Fails when the "
           "inlier ratio is below min_fitness, the RMSE above max_rmse, or (on_doubt: fail) the fit is doubtful.")
-      .input<PointCloud>("map", "the map cloud (e.g. the headset's), in the map frame")
-      .input<PointCloud>("robot", "the robot's sampled cloud with normals, in its base frame (robot.model)")
-      .input<RigidTransform>("seed", "the seed pose (robot.seed): base -> map, or its inverse")
+      .input<PointCloud>("map", "the map cloud (e.g. the headset's), in the map frame", Role::Map)
+      .input<PointCloud>("robot", "the robot's sampled cloud with normals, in its base frame (robot.model)",
+                         Role::RobotSurface)
+      .input<RigidTransform>("seed", "the seed pose (robot.seed): base -> map, or its inverse", Role::Seed)
       .optional_input<RobotModel>("model", "the posed robot (robot.model): the support is looked for under its "
-                                           "base link's geometry (without it, under the robot cloud's lowest point)")
-      .output<RigidTransform>("transform", "map -> robot base: p_base = transform * p_map")
+                                           "base link's geometry (without it, under the robot cloud's lowest point)",
+                                  Role::Robot)
+      .output<RigidTransform>("transform", "map -> robot base: p_base = transform * p_map", Role::MapToBase)
       .output<MetricReport>("quality", "fitness, rmse, covariance (36, row-major), score, rival_score, margin, "
                                        "doubtful: for robot.write_pose")
-;
+      // What the editor's panel shows; a 1-sigma doubt above 10 mm or 1 degree asks for a look at the fit.
+      .figure("fitness", "fitness")
+      .figure("rmse", "rmse", "mm", 1e3, 1)
+      .doubt("sigma_translation", "σ position", "mm", 1e3, 1, 10)
+      .doubt("sigma_rotation_deg", "σ rotation", "°", 1, 2, 1)
+      .figure("seed_offset", "seed offset", "m")
+      .figure("seed_offset_deg", "seed offset", "°", 1, 1);
 }
 
 void RegisterNode::params(ParamBinder& b) {

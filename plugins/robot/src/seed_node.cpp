@@ -21,7 +21,7 @@ NodeSpec SeedNode::spec() {
 void SeedNode::params(ParamBinder& b) {
   const auto no_file = [this] { return file_.empty(); };
   const char* with_file = "cannot be set together with file";
-  b.input_path("file", file_).make_optional()
+  b.input_path("file", file_).make_optional().role(Role::SeedFile)
       .describe("pose file; when set, xyz/rpy/quaternion must not be");
   b.vector("xyz", xyz_, {0, 0, 0}, 3).with_unit("m").describe("position of the base in the map")
       .when(no_file, with_file);

@@ -13,7 +13,7 @@ NodeSpec ReadNode::spec() {
                 "allowed_contact, monitoring. See plugins/zones/README.md for the schema.");
 }
 void ReadNode::params(ParamBinder& b) {
-  b.input_path("path", path_).make_required().describe("the zone file");
+  b.input_path("path", path_).make_required().role(Role::ZonesFile).describe("the zone file");
 }
 void ReadNode::run(Context& ctx) {
   std::optional<std::string> base;

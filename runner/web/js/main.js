@@ -76,7 +76,7 @@ class App {
       edits: f.edits?.doc ?? null,
       zones: f.zones?.doc ?? null,
     };
-    // The seed as robot.seed read it (whatever form its file has); written back only once moved.
+    // The seed as the graph's seed reader read it (whatever form its file has); written back only once moved.
     this.baseline.seed = state.seed && f.seed ? { position: state.seed.position.map(r6), orientation: state.seed.orientation.map(r6) } : null;
     this.model = { edits: structuredClone(this.baseline.edits), zones: structuredClone(this.baseline.zones), seed: structuredClone(this.baseline.seed) };
     if (this.model.edits && !this.model.edits.edits) this.model.edits.edits = [];
@@ -88,11 +88,10 @@ class App {
     this.region = prev && drawn && fetched.length === 1 && fetched[0] === 'voxels' && this.layers.changed &&
       same(drawn.edits, this.model.edits) && same(drawn.zones, this.model.zones) && same(prev.seed_in_base, state.seed_in_base) &&
       same(prev.register?.map_to_base, state.register?.map_to_base) ? this.layers.changed : null;
-    const doubt = panel.showFigures(state.register);
+    const doubt = panel.showFigures(state.figures);
     panel.banner(state.run && !state.run.ok ? 'The last run failed: ' + state.run.error : doubt, state.run && !state.run.ok);
-    const m = state.register?.metrics;
-    this.robotLabel.textContent = 'robot, registered' + (m && m.sigma_translation !== undefined
-      ? ` · σ ${(m.sigma_translation * 1000).toFixed(1)} mm, ${Number(m.sigma_rotation_deg).toFixed(2)}°` : '');
+    const sigma = panel.doubtText(state.figures);
+    this.robotLabel.textContent = 'robot, registered' + (sigma ? ` · σ ${sigma}` : '');
     this.robotLabel.classList.add(doubt ? 'doubt' : 'robot');
     this.robotLabel.classList.remove(doubt ? 'robot' : 'doubt');
     this.seedLabel.classList.add('seed');
@@ -273,7 +272,7 @@ class App {
       await this.load(r.body, true);
       this.lastSave.ms = performance.now() - t0;
       panel.banner(null);
-      const doubt = panel.showFigures(r.body.register);
+      const doubt = panel.showFigures(r.body.figures);
       if (doubt) panel.banner(doubt);
     } else if (r.status === 409) {
       panel.banner('The cell was saved from elsewhere since this page loaded it: reloading. ' + (r.body.error || ''), true);

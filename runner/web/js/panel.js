@@ -15,19 +15,25 @@ export function showStatus(state, dirty) {
     <div>map ${state.map_points ?? 0} points (${state.buffers?.map?.count ?? 0} shown) · ${state.buffers?.voxels?.total ?? 0} voxels (${state.buffers?.voxels?.count ?? 0} not enclosed) · leaf ${state.leaf} m</div>`;
 }
 
-// robot.register's figures, and whether it had doubts worth a banner.
-export function showFigures(reg) {
-  const m = reg?.metrics || {};
-  $('figures').innerHTML = reg ? `
-    <div class="row"><label>fitness</label>${fmt(m.fitness)}</div>
-    <div class="row"><label>rmse</label>${fmt(m.rmse * 1000, 1)} mm</div>
-    <div class="row"><label>σ position</label>${fmt(m.sigma_translation * 1000, 1)} mm</div>
-    <div class="row"><label>σ rotation</label>${fmt(m.sigma_rotation_deg, 2)}°</div>
-    <div class="row"><label>seed offset</label>${fmt(m.seed_offset)} m, ${fmt(m.seed_offset_deg, 1)}°</div>` : 'no robot.register in this graph';
-  if (!reg) return null;
-  if (m.sigma_translation > 0.01 || m.sigma_rotation_deg > 1)
-    return `Referencing is uncertain (σ ${fmt(m.sigma_translation * 1000, 1)} mm, ${fmt(m.sigma_rotation_deg, 2)}°): check the robot against the map, move the seed and save.`;
-  return null;
+// A figure in its unit, as the node declared it: "4.3 mm", "0.34°" (a unit that is a sign follows without a space).
+const figureText = (f) =>
+  (typeof f.value === 'number' ? f.value.toFixed(f.decimals) : '–') + (f.unit ? (/^\w/.test(f.unit) ? ' ' : '') + f.unit : '');
+
+// The doubts (standard deviations of the referencing) as the robot's label shows them: "1.2 mm, 0.34°"; '' for none.
+export const doubtText = (figures = []) =>
+  figures.some((f) => f.limit !== undefined && typeof f.value === 'number')
+    ? figures.filter((f) => f.limit !== undefined).map(figureText).join(', ') : '';
+
+// The figures the graph's nodes declare for a person to read (figures of one label share a row), and, when a
+// doubt is above its limit, the banner that says so.
+export function showFigures(figures = []) {
+  const rows = new Map();
+  for (const f of figures) rows.set(f.label, [...(rows.get(f.label) || []), figureText(f)]);
+  $('figures').innerHTML = figures.length
+    ? [...rows].map(([label, texts]) => `<div class="row"><label>${esc(label)}</label>${texts.join(', ')}</div>`).join('')
+    : 'no referencing figures in this graph';
+  if (!figures.some((f) => f.limit !== undefined && f.value > f.limit)) return null;
+  return `Referencing is uncertain (σ ${doubtText(figures)}): check the robot against the map, move the seed and save.`;
 }
 
 export function zoneList(zones, selected, onSelect) {
@@ -48,7 +54,7 @@ function numberRow(label, id, value, step = 0.05) {
 }
 
 // "x y; x y; ..." as [[x, y], ...]; null unless every vertex is two numbers and there are at least three.
-// Convexity is zones.read's to check: a concave polygon is refused at save with its line.
+// Convexity is the zones reader's to check: a concave polygon is refused at save with its line.
 export function parsePolygon(text) {
   const poly = text.split(';').map((v) => v.trim()).filter(Boolean).map((v) => v.split(/[\s,]+/).map(Number));
   return poly.length >= 3 && poly.every((v) => v.length === 2 && v.every(Number.isFinite)) ? poly : null;
@@ -78,7 +84,7 @@ export function zoneForm(zone, onChange, onDelete, refuse = () => {}) {
   const bind = (id, apply) => { const i = $(id); if (i) i.onchange = () => onChange((z) => apply(z, i)); };
   const num = (i) => Number(i.value);
   // A size, radius, height or speed must be a number above 0: anything else is refused and the field shows the
-  // zone's value again (zones.read would refuse it at save; clamping it would save another zone than typed).
+  // zone's value again (the zones reader would refuse it at save; clamping it would save another zone than typed).
   const positive = (id, apply) => {
     const i = $(id);
     if (!i) return;

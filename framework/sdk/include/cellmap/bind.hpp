@@ -47,6 +47,8 @@ class ParamBinding {
   ParamBinding& at_most(double hi) { spec_.at_most(hi); return *this; }
   ParamBinding& with_unit(std::string u) { spec_.with_unit(std::move(u)); return *this; }
   ParamBinding& describe(std::string d) { spec_.describe(std::move(d)); return *this; }
+  // What the file (an input_path) is to the editor: cellmap/roles.hpp.
+  ParamBinding& role(Role r) { spec_.with_role(r); return *this; }
   ParamBinding& make_required() { spec_.make_required(); return *this; }
   // No default: the target keeps its initial value (an std::optional stays empty) unless the graph sets it.
   ParamBinding& make_optional() { spec_.make_optional(); return *this; }

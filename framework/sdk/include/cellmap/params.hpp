@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "cellmap/error.hpp"
+#include "cellmap/roles.hpp"
 
 namespace cellmap {
 
@@ -43,6 +44,7 @@ struct ParamSpec {
   std::vector<std::string> choices;
   std::string unit;
   std::string doc;
+  std::optional<Role> role;  // input_path only: what the file is to the editor (cellmap/roles.hpp)
 
   // Builders, so a spec reads as one statement next to the node.
   static ParamSpec boolean(std::string name, bool def);
@@ -62,6 +64,7 @@ struct ParamSpec {
   ParamSpec& at_most(double hi) { max = hi; return *this; }
   ParamSpec& with_unit(std::string u) { unit = std::move(u); return *this; }
   ParamSpec& describe(std::string d) { doc = std::move(d); return *this; }
+  ParamSpec& with_role(Role r) { role = r; return *this; }
   ParamSpec& make_required() { required = true; default_value.reset(); return *this; }
   ParamSpec& make_optional() { required = false; default_value.reset(); return *this; }
 };

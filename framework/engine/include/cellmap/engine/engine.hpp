@@ -41,12 +41,14 @@ struct RunHooks {
   std::function<void(const NodeView&)> on_node;  // after each node, on its thread, in any order
 };
 
-// A file an input-path parameter names.
-struct InputFile {
-  std::string node;   // fully qualified node id
-  std::string type;   // node type
-  std::string param;
-  std::filesystem::path path;  // resolved
+// A node of the graph that declares an editor role (cellmap/roles.hpp): how the editor and the other runner
+// commands find a cell's files and pieces, never by a plugin's node type, port or parameter name.
+struct RoleBinding {
+  Role role;
+  std::string node;            // fully qualified node id
+  std::string name;            // the parameter, port or metric that has the role
+  std::filesystem::path file;  // a file role: the file, resolved
+  MetricRole metric;           // a metric role: its label, unit and limit
 };
 
 // Exit statuses the runner returns.
@@ -79,8 +81,9 @@ class Engine {
   ~Engine();
 
   int run(const RunRequest& req, std::ostream& out, std::ostream& err, const RunHooks& hooks = {});
-  // The files the graph reads, after --set and path resolution; throws Error with the diagnostics if invalid.
-  std::vector<InputFile> input_files(const RunRequest& req);
+  // The roles the graph's nodes declare, by node id, after --set and path resolution (a file parameter the graph
+  // leaves unset and an input it leaves unwired have none); throws Error with the diagnostics if it is invalid.
+  std::vector<RoleBinding> roles(const RunRequest& req);
   int list_plugins(std::ostream& out, std::ostream& err) const;
   // markdown: only the parameter table, as a plugin README shows it.
   int describe(const std::string& type, std::ostream& out, std::ostream& err, bool markdown = false) const;
