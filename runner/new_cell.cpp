@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <fstream>
+#include <map>
 #include <ostream>
 
 #include "cellmap/error.hpp"
@@ -93,62 +95,30 @@ Pipeline pick_pipeline(bool recording, bool mesh) {
   return {"cell_mesh.yaml", "the spatial mesh"};
 }
 
-std::string robot_yaml(const NewCellOptions& o, const fs::path& abs_urdf) {
-  const std::string base =
-      o.base.empty() ? "" : fmt::format("      base_frame: {}   # the link the robot stands on (--base)\n", yaml_quoted(o.base));
-  return fmt::format(
-      "cellmap: 1\n"
-      "description: The cell's robot as it stood during the recording, posed and sampled for registration.\n"
-      "params:\n"
-      "  urdf: {}\n"
-      "outputs:\n"
-      "  robot: model.robot\n"
-      "  cloud: model.cloud\n"
-      "nodes:\n"
-      "  - id: model\n"
-      "    type: robot.model\n"
-      "    params:\n"
-      "      urdf: \"${{urdf}}\"\n"
-      "      joints: {}   # radians; a joint left out stands at 0 (or its nearer limit)\n"
-      "      packages: {}   # ROS package -> folder, for package:// mesh URIs\n"
-      "{}"
-      "      density: 20000\n",
-      yaml_quoted(abs_urdf.string()), joints_yaml(o.joints), packages_yaml(o.packages), base);
+// A file of graphs/new_cell with each {{name}} replaced by its value; a line whose placeholder has an empty value
+// is left out. A placeholder this code does not fill is an error naming the template's line.
+std::string fill_template(const fs::path& file, const std::map<std::string, std::string>& values) {
+  std::ifstream in(file);
+  if (!in)
+    throw Error(fmt::format("new-cell: cannot read {} (set CELLMAP_GRAPHS to the shipped graphs folder)", file.string()));
+  std::string out, line;
+  for (int n = 1; std::getline(in, line); ++n) {
+    bool keep = true;
+    for (std::size_t at = line.find("{{"); at != std::string::npos; at = line.find("{{", at)) {
+      const std::size_t end = line.find("}}", at);
+      const auto v = end == std::string::npos ? values.end() : values.find(line.substr(at + 2, end - at - 2));
+      if (v == values.end()) throw Error(fmt::format("{}:{}: a placeholder new-cell does not fill", file.string(), n));
+      keep = keep && !v->second.empty();
+      line.replace(at, end + 2 - at, v->second);
+      at += v->second.size();
+    }
+    if (keep) out += line + '\n';
+  }
+  return out;
 }
 
-std::string cell_yaml(const NewCellOptions& o, const Pipeline& pipe, const fs::path& pipeline, const fs::path& abs_urdf) {
-  std::string inputs, forwarded;
-  for (const auto& [name, value] : {std::pair{"recording", o.recording}, std::pair{"mesh", o.mesh}}) {
-    if (value.empty()) continue;
-    inputs += fmt::format("  {}: {}\n", name, yaml_quoted(fs::absolute(value).lexically_normal().string()));
-    forwarded += fmt::format("      {}: \"${{{}}}\"\n", name, name);
-  }
-  return fmt::format(
-      "cellmap: 1\n"
-      "description: >\n"
-      "  This cell, mapped from {} by the shipped pipeline. Fill in seed.yaml, then:\n"
-      "  cellmap run cell.yaml --out out/   (zones.yaml and edits.yaml start empty; add yours)\n"
-      "params:\n"
-      "{}"
-      "  urdf: {}\n"
-      "# What a graph that includes this cell can wire from (an evaluation, a bigger cell).\n"
-      "outputs:\n"
-      "  map: cell.map\n"
-      "  transform: cell.transform\n"
-      "  occupancy: cell.occupancy\n"
-      "  unpadded: cell.unpadded\n"
-      "  robot: cell.robot\n"
-      "nodes:\n"
-      "  - id: cell\n"
-      "    include: {}\n"
-      "    params:\n"
-      "{}"
-      "      urdf: \"${{urdf}}\"\n"
-      "      robot: robot.yaml\n"
-      "      seed_file: seed.yaml\n"
-      "      zones: zones.yaml\n"
-      "      edits: edits.yaml\n",
-      pipe.what, inputs, yaml_quoted(abs_urdf.string()), yaml_quoted(pipeline.string()), forwarded);
+std::string quoted_path(const std::string& path) {
+  return path.empty() ? "" : yaml_quoted(fs::absolute(path).lexically_normal().string());
 }
 
 }  // namespace
@@ -164,15 +134,21 @@ fs::path write_new_cell(const NewCellOptions& o, std::ostream& out) {
                             pipeline.string()));
   const fs::path dir = o.out;
   const fs::path abs_urdf = fs::absolute(o.urdf).lexically_normal();
-  // The zone and edit files name no frame: they are in the robot's base frame, whatever robot.model makes it.
+  // The zone and edit files name no frame: they are in the robot's base frame, whatever the robot's model makes it.
+  const fs::path templates = shipped_graphs_dir() / "new_cell";
+  const std::string urdf = yaml_quoted(abs_urdf.string());
   const std::vector<std::pair<std::string, std::string>> files = {
-      {"cell.yaml", cell_yaml(o, pipe, pipeline, abs_urdf)},
-      {"robot.yaml", robot_yaml(o, abs_urdf)},
+      {"cell.yaml", fill_template(templates / "cell.yaml.in",
+                                  {{"what", pipe.what}, {"pipeline", yaml_quoted(pipeline.string())}, {"urdf", urdf},
+                                   {"recording", quoted_path(o.recording)}, {"mesh", quoted_path(o.mesh)},
+                                   {"recording_param", o.recording.empty() ? "" : "\"${recording}\""},
+                                   {"mesh_param", o.mesh.empty() ? "" : "\"${mesh}\""}})},
+      {"robot.yaml", fill_template(templates / "robot.yaml.in",
+                                   {{"urdf", urdf}, {"joints", joints_yaml(o.joints)}, {"packages", packages_yaml(o.packages)},
+                                    {"base", o.base.empty() ? "" : yaml_quoted(o.base)}})},
       {"seed.yaml", seed_yaml(o.seed)},
-      {"zones.yaml", "# Safety zones in the robot's base frame (see `cellmap describe zones.read`). None yet.\n"
-                     "zones: []\n"},
-      {"edits.yaml", "# Voxel edits in the robot's base frame (see `cellmap describe occupancy.read_edits`). None yet.\n"
-                     "edits: []\n"},
+      {"zones.yaml", fill_template(templates / "zones.yaml", {})},
+      {"edits.yaml", fill_template(templates / "edits.yaml", {})},
   };
   if (fs::exists(dir) && !fs::is_directory(dir)) throw Error(fmt::format("new-cell: {} is not a folder", dir.string()));
   if (!o.force)

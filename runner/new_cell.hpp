@@ -12,7 +12,7 @@ struct NewCellOptions {
   std::string recording;                  // a StreamRecorder folder: raw-depth mapping
   std::string mesh;                       // a Device Portal spatial-mapping mesh: mesh-sampled mapping; with a
                                           // recording of the same session, the mesh referenced with its depth frames
-  std::string base;                       // the link the robot stands on; empty: robot.model's choice
+  std::string base;                       // the link the robot stands on; empty: the robot model's choice
   std::vector<std::string> joints;        // name=radians
   std::vector<std::string> packages;      // name=folder, for package:// mesh URIs
   std::vector<double> seed;               // x y z yaw_degrees, in the map (z up)
