@@ -71,7 +71,7 @@ CLI::App* add_new_cell_command(CLI::App& app, cellmap::runner::NewCellOptions& o
 CLI::App* add_replay_command(CLI::App& app, cellmap::runner::ReplayArgs& o) {
   auto* c = app.add_subcommand("replay", "Serve a recording over hl2ss's protocol on 127.0.0.1, as a HoloLens 2 "
                                          "running hl2ss would (docs/live.md)");
-  c->add_option("recording", o.recording, "A StreamRecorder recording folder, or a sim.cell output")
+  c->add_option("recording", o.recording, "A StreamRecorder recording folder, or a simulated cell's output folder")
       ->required()->check(CLI::ExistingDirectory);
   c->add_option("--mesh", o.mesh, "A spatial-mapping mesh (OBJ) to serve as one surface")->check(CLI::ExistingFile);
   c->add_option("--port", o.port, "Long-throw port (0: any free port)")->check(CLI::Range(0, 65535))->capture_default_str();
@@ -147,7 +147,7 @@ int main(int argc, char** argv) {
   auto* plugins = app.add_subcommand("plugins", "List every node type with its summary and the plugin it came from");
   std::string type;
   auto* describe = app.add_subcommand("describe", "Print a node type's ports and parameters (type, default, range, unit)");
-  describe->add_option("type", type, "Node type, e.g. filter.voxel_grid")->required();
+  describe->add_option("type", type, "Node type, as `cellmap plugins` lists them")->required();
   bool markdown = false;
   describe->add_flag("--markdown", markdown, "Only the parameter table, in Markdown (what a plugin README shows)");
   auto* schema = app.add_subcommand("schema", "Print a JSON Schema of graphs for the loaded plugins (for editors)");

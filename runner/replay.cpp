@@ -12,7 +12,7 @@ namespace cellmap::runner {
 
 engine::RunRequest replay_request(const ReplayArgs& a) {
   fs::path recording = a.recording;
-  // A sim.cell output folder holds its recording one level down.
+  // A simulated cell's output folder (graphs/simulate_cell.yaml) holds its recording one level down.
   if (!fs::exists(recording / "Depth Long Throw_lut.bin") && fs::exists(recording / "recording" / "Depth Long Throw_lut.bin"))
     recording /= "recording";
   engine::RunRequest req;

@@ -8,7 +8,7 @@
 namespace cellmap::runner {
 
 struct ReplayArgs {
-  std::string recording;  // a StreamRecorder folder, or a sim.cell output holding one in recording/
+  std::string recording;  // a StreamRecorder folder, or a simulated cell's output holding one in recording/
   std::string mesh;       // optional: served on the spatial-mapping port
   int port = 3805;
   int mesh_port = 3813;

@@ -37,6 +37,10 @@ set_tests_properties(robots.cells PROPERTIES TIMEOUT 600)
 # Parameters declared once: no plugin source names a parameter outside its declaration.
 add_test(NAME repo.param_names_once COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/param_names_once.sh ${PROJECT_SOURCE_DIR})
 
+# The runner names no plugin's node type: it finds the editor's files and the scene's pieces by role.
+add_test(NAME repo.runner_names_no_plugin
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runner_names_no_plugin.sh $<TARGET_FILE:cellmap> ${PROJECT_SOURCE_DIR})
+
 # README parameter tables are `cellmap describe --markdown TYPE` output, checked against the code.
 add_test(NAME docs.parameter_tables
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/parameter_tables.sh $<TARGET_FILE:cellmap> ${PROJECT_SOURCE_DIR})

@@ -1,4 +1,4 @@
-// Zones as translucent shapes coloured by kind, built from the zone file's own fields (zones.read's format).
+// Zones as translucent shapes coloured by kind, built from the zone file's own fields (the zones format of docs/editor.md).
 import * as THREE from 'three';
 
 export const KIND_COLORS = { keep_out: 0xe53935, reduced_speed: 0xfb8c00, allowed_contact: 0x43a047, monitoring: 0x1e88e5 };
