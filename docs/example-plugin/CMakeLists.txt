@@ -5,4 +5,5 @@ cmake_minimum_required(VERSION 3.16)
 project(cellmap_example_plugin LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 17)
 find_package(cellmap 0.1.0 REQUIRED)
-cellmap_add_plugin(example SOURCES src/translate.cpp src/translate_node.cpp src/plugin.cpp)
+cellmap_add_plugin(example SOURCES src/translate.cpp src/translate_node.cpp src/zone_boxes.cpp src/zone_boxes_node.cpp
+  src/plugin.cpp)

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Installs the SDK from the build tree into a temporary prefix, builds docs/example-plugin against it as a third
-# party would, and runs a graph that mixes the example node with the project's own io plugin. With `pcl` as the
-# third argument it does the same for docs/example-pcl-plugin, which wraps pcl::ConditionalRemoval through the
-# SDK's optional cellmap/pcl.hpp, as a third party who already uses PCL would.
+# party would, runs a graph that mixes the example node with the project's own io plugin, and serves a graph of
+# its zones-file reader (serve_roles.sh). With `pcl` as the third argument it does the same for
+# docs/example-pcl-plugin, which wraps pcl::ConditionalRemoval through the SDK's optional cellmap/pcl.hpp, as a
+# third party who already uses PCL would.
 set -euo pipefail
 build_dir=$1
 src_dir=$2
@@ -17,6 +18,8 @@ export CELLMAP_PLUGIN_PATH="$work/build/plugins"
 listing=$("$runner" plugins)
 grep -q '^example.translate ' <<<"$listing" || { echo "FAIL: installed runner does not list example.translate"; exit 1; }
 "$runner" check "$src_dir/docs/example-plugin/test"
+# Its zones-file reader is edited by `cellmap serve` as the project's own is: found by its editor role.
+"$src_dir/tests/sdk/serve_roles.sh" "$runner" "$src_dir" "$work"
 
 # A plugin built another way (debug) is refused before anything in it runs, naming both fingerprints.
 cmake -S "$src_dir/docs/example-plugin" -B "$work/debug" -G Ninja -DCMAKE_PREFIX_PATH="$work/prefix" -DCMAKE_BUILD_TYPE=Debug >/dev/null
