@@ -1,5 +1,5 @@
 // The map's points inside the clip box as a PLY file the page makes itself (no server round trip): binary
-// little-endian float32 x y z in the robot base frame, as PCL's pcl_ply2pcd and cellmap's io.read_cloud read it.
+// little-endian float32 x y z in the robot base frame, as PCL's pcl_ply2pcd and cellmap's own cloud reader read it.
 
 // The points of xyz (x y z rows) inside box ({min, max}, faces included).
 export function pointsInside(xyz, box) {
