@@ -163,17 +163,7 @@ T Params::get(const std::string& name) const {
 }
 
 #define CELLMAP_PARAMS_GET_(T) template T Params::get<T>(const std::string&) const;
-CELLMAP_PARAMS_GET_(bool)
-CELLMAP_PARAMS_GET_(int)
-CELLMAP_PARAMS_GET_(std::int64_t)
-CELLMAP_PARAMS_GET_(std::size_t)
-CELLMAP_PARAMS_GET_(double)
-CELLMAP_PARAMS_GET_(float)
-CELLMAP_PARAMS_GET_(std::string)
-CELLMAP_PARAMS_GET_(std::filesystem::path)
-CELLMAP_PARAMS_GET_(std::vector<double>)
-CELLMAP_PARAMS_GET_(std::vector<std::string>)
-CELLMAP_PARAMS_GET_(RealMap_)
-CELLMAP_PARAMS_GET_(StringMap_)
+CELLMAP_PARAM_TYPES(CELLMAP_PARAMS_GET_)
+#undef CELLMAP_PARAMS_GET_
 
 }  // namespace cellmap

@@ -106,22 +106,17 @@ class Params {
   mutable std::set<std::string> read_;
 };
 
-// Explicit instantiations live in the SDK library.
-#define CELLMAP_PARAMS_GET_(T) extern template T Params::get<T>(const std::string&) const;
-CELLMAP_PARAMS_GET_(bool)
-CELLMAP_PARAMS_GET_(int)
-CELLMAP_PARAMS_GET_(std::int64_t)
-CELLMAP_PARAMS_GET_(std::size_t)
-CELLMAP_PARAMS_GET_(double)
-CELLMAP_PARAMS_GET_(float)
-CELLMAP_PARAMS_GET_(std::string)
-CELLMAP_PARAMS_GET_(std::filesystem::path)
-CELLMAP_PARAMS_GET_(std::vector<double>)
-CELLMAP_PARAMS_GET_(std::vector<std::string>)
+// The types Params::get reads, listed once: the header declares their instantiations extern and params.cpp
+// defines them, so a type added here is both or neither.
 using RealMap_ = std::map<std::string, double>;
 using StringMap_ = std::map<std::string, std::string>;
-CELLMAP_PARAMS_GET_(RealMap_)
-CELLMAP_PARAMS_GET_(StringMap_)
+#define CELLMAP_PARAM_TYPES(X)                                                                                     \
+  X(bool) X(int) X(std::int64_t) X(std::size_t) X(double) X(float) X(std::string) X(std::filesystem::path)          \
+  X(std::vector<double>) X(std::vector<std::string>) X(RealMap_) X(StringMap_)
+
+// Explicit instantiations live in the SDK library.
+#define CELLMAP_PARAMS_GET_(T) extern template T Params::get<T>(const std::string&) const;
+CELLMAP_PARAM_TYPES(CELLMAP_PARAMS_GET_)
 #undef CELLMAP_PARAMS_GET_
 
 }  // namespace cellmap
