@@ -16,6 +16,8 @@ cellmap_add_plugin(robot
     src/support.cpp
     src/refine.cpp
     src/registration.cpp
+    src/rival.cpp
+    src/verdict.cpp
     src/self_filter.cpp
     src/model_node.cpp
     src/seed_node.cpp

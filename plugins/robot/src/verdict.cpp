@@ -1,0 +1,63 @@
+#include "verdict.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace cellmap::robot {
+
+namespace {
+std::string describe_pose(const Eigen::Isometry3d& base_from_map) {
+  const Eigen::Isometry3d p = base_from_map.inverse();
+  const Eigen::Vector3d x = p.linear().col(0);
+  return fmt::format("({:.3f}, {:.3f}, {:.3f}) m yaw {:.1f} deg", p.translation().x(), p.translation().y(),
+                     p.translation().z(), std::atan2(x.y(), x.x()) * 180 / M_PI);
+}
+
+// The first quality gate the fit misses, or empty.
+std::string failure_of(const RegistrationResult& res, const RegistrationOptions& opt) {
+  if (res.fitness < opt.min_fitness)
+    return fmt::format("poor fit: inlier ratio {:.3f} is below min_fitness {:.3f} (rmse {:.4f} m); "
+                       "move the seed closer to the robot's base or add yaw_restarts",
+                       res.fitness, opt.min_fitness, res.rmse);
+  if (!(res.rmse <= opt.max_rmse))
+    return fmt::format("poor fit: rmse {:.4f} m is above max_rmse {:.4f} m (inlier ratio {:.3f})", res.rmse,
+                       opt.max_rmse, res.fitness);
+  if (!res.covariance_ok) return "the fit is degenerate: Ceres could not estimate the pose covariance";
+  return {};
+}
+
+// Why the fit is in doubt, each a clause; none when it is not.
+std::vector<std::string> doubts_of(const RegistrationResult& res, const RegistrationOptions& opt,
+                                   const Eigen::Vector3d& foot) {
+  std::vector<std::string> doubts;
+  if (res.margin < opt.min_margin)
+    doubts.push_back(fmt::format(
+        "the best pose {} scores {:.3f}, a rival {:.1f} cm / {:.1f} deg away at {} scores {:.3f} (margin {:.3f} < "
+        "min_margin {:.3f}); move the seed closer to the robot's base, add yaw_restarts or give scans",
+        describe_pose(res.base_from_map), res.score, res.rival_distance * 100, res.rival_angle * 180 / M_PI,
+        describe_pose(res.rival_base_from_map), res.rival_score, res.margin, opt.min_margin));
+  if (opt.doubt_without_support && opt.support && !res.support)
+    doubts.push_back(fmt::format(
+        "no surface the robot stands on was found under its base ({:.3f} m in the map, within {:.2f} m around it "
+        "and {:.2f} m up or down), so nothing holds the map's error off the base's height and tilt; check the "
+        "seed's height, or reference the robot in depth frames (cell_mesh_frames.yaml)",
+        foot.z(), opt.support_search.radius, opt.support_search.search_height));
+  return doubts;
+}
+}  // namespace
+
+void judge_fit(RegistrationResult& res, const RegistrationOptions& opt, const Eigen::Vector3d& foot) {
+  res.failure = failure_of(res, opt);
+  res.ok = res.failure.empty();
+  const std::vector<std::string> doubts = doubts_of(res, opt, foot);
+  if (!doubts.empty()) {
+    res.doubtful = true;
+    res.doubt = "doubtful fit: " + fmt::format("{}", fmt::join(doubts, "; and "));
+  }
+}
+
+}  // namespace cellmap::robot
