@@ -403,6 +403,181 @@ VecK terms(const Sample& p) {
 }
 Vec3 across(const Sample& p, const Eigen::Vector2d& centre) { return Vec3(1.0, p.x - centre.x(), p.y - centre.y()); }
 
+// fit_floor's state between its steps: the samples as runs of one frame each, every frame's plane and normal
+// equations (in the Fit), and the last pass's kept pixels, their count per frame and their residuals.
+class FloorFitter {
+ public:
+  FloorFitter(const std::vector<Sample>& floor, double level0, std::size_t frames, int threads)
+      : floor_(floor), frames_(frames), team_(std::max(1, threads)) {
+    split_runs();
+    centre_runs();
+    fit_.plane.assign(runs_, Vec3(level0, 0, 0));
+    fit_.fits.assign(runs_, 0);
+    keep_.assign(floor.size(), 0);
+    fit_.M.resize(runs_);
+    fit_.C.resize(runs_);
+    fit_.wb.resize(runs_);
+    frame_AtA_.resize(runs_);
+    frame_Atb_.resize(runs_);
+    kept_.assign(runs_, 0);
+    resid_.resize(floor.size());
+  }
+
+  // At most 8 passes, each with the gate the last one's residuals set.
+  Fit run(const MatK& gram, double gate, double term_sigma) {
+    for (int it = 0; it < 8; ++it) {
+      reduce_frames(gate);
+      if (!sum_stretches()) break;
+      const VecK previous = fit_.theta;
+      const std::size_t last_chosen = fit_.solution.chosen;
+      fit_.solution = solve_fields(fit_.normal, gram, term_sigma);
+      fit_.theta = fit_.solution.used().theta;
+      if (!fit_.theta.allFinite()) break;
+      residuals();
+      const double last_gate = gate;
+      fit_.sigma = 1.4826 * median(kept_residuals());
+      gate = std::max(3.0 * fit_.sigma, 0.003);
+      // Settled: the same degree, the gate moved by under 2% and the terms by under 0.05 mm.
+      if (it > 0 && fit_.solution.chosen == last_chosen && std::abs(gate - last_gate) < 0.02 * last_gate &&
+          (fit_.theta - previous).cwiseAbs().maxCoeff() < 5e-5)
+        break;
+    }
+    return std::move(fit_);
+  }
+
+ private:
+  // Samples are in frame order: each frame is one run.
+  void split_runs() {
+    auto& starts = fit_.starts;
+    starts.push_back(0);
+    for (std::size_t k = 1; k < floor_.size(); ++k)
+      if (floor_[k].frame != floor_[k - 1].frame) starts.push_back(k);
+    starts.push_back(floor_.size());
+    runs_ = starts.size() - 1;
+  }
+
+  // Each run's mean slopes: the origin of its plane.
+  void centre_runs() {
+    const auto& starts = fit_.starts;
+    auto& centre = fit_.centre;
+    centre.assign(runs_, Eigen::Vector2d::Zero());
+    for (std::size_t j = 0; j < runs_; ++j) {
+      for (std::size_t k = starts[j]; k < starts[j + 1]; ++k) centre[j] += Eigen::Vector2d(floor_[k].x, floor_[k].y);
+      centre[j] /= double(starts[j + 1] - starts[j]);
+    }
+  }
+
+  // Stretches of consecutive frames, for the delete-a-group jackknife: the pose drift is correlated in time, so a
+  // group must be a stretch of the walk, not every 16th frame of all of it.
+  std::size_t group_of(std::size_t j) const { return std::size_t(floor_[fit_.starts[j]].frame) * kGroups / frames_; }
+
+  void reduce_frames(double gate) {
+    const std::int64_t nruns = static_cast<std::int64_t>(runs_);
+#pragma omp parallel for num_threads(team_) schedule(dynamic, 4)
+    for (std::int64_t jj = 0; jj < nruns; ++jj) reduce_frame(static_cast<std::size_t>(jj), gate);
+  }
+
+  // Frame j's pixels within `gate` of the field and its plane: its plane's normal equations (M, C, wb) and, when
+  // they carry a plane, the field's with the plane eliminated.
+  void reduce_frame(std::size_t j, double gate) {
+    const auto& starts = fit_.starts;
+    const VecK& theta = fit_.theta;
+    Mat3& M = fit_.M[j];
+    Eigen::Matrix<double, 3, K>& C = fit_.C[j];
+    Vec3& wb = fit_.wb[j];
+    M.setZero();
+    C.setZero();
+    wb.setZero();
+    MatK A = MatK::Zero();
+    VecK ab = VecK::Zero();
+    std::size_t count = 0;
+    for (std::size_t k = starts[j]; k < starts[j + 1]; ++k) {
+      const Sample& p = floor_[k];
+      const Vec3 w = across(p, fit_.centre[j]);
+      const VecK a = terms(p);
+      const double b = rhs(p);
+      keep_[k] = std::abs(b - a.dot(theta) - w.dot(fit_.plane[j])) <= gate;
+      if (!keep_[k]) continue;
+      M.noalias() += w * w.transpose();
+      C.noalias() += w * a.transpose();
+      wb += w * b;
+      A.selfadjointView<Eigen::Lower>().rankUpdate(a);
+      ab += a * b;
+      ++count;
+    }
+    // A frame needs enough floor, spread enough to carry its own plane.
+    fit_.fits[j] = count >= 50 && M.determinant() > 1e-12 * std::pow(double(count), 3);
+    kept_[j] = fit_.fits[j] ? count : 0;
+    if (!fit_.fits[j]) {
+      for (std::size_t k = starts[j]; k < starts[j + 1]; ++k) keep_[k] = 0;
+      return;
+    }
+    A.triangularView<Eigen::StrictlyUpper>() = A.transpose();
+    const Eigen::Matrix<double, 3, K> MiC = M.ldlt().solve(C);
+    frame_AtA_[j] = A - C.transpose() * MiC;
+    frame_Atb_[j] = ab - MiC.transpose() * wb;
+  }
+
+  // The frames' equations summed per stretch and in all; false when too few pixels or frames carried a plane.
+  bool sum_stretches() {
+    Normal& n = fit_.normal;
+    n.group_AtA.assign(kGroups, MatK::Zero());
+    n.group_Atb.assign(kGroups, VecK::Zero());
+    fit_.used = fit_.frames_seen = 0;
+    for (std::size_t j = 0; j < runs_; ++j) {
+      if (!fit_.fits[j]) continue;
+      n.group_AtA[group_of(j)] += frame_AtA_[j];
+      n.group_Atb[group_of(j)] += frame_Atb_[j];
+      fit_.used += kept_[j];
+      ++fit_.frames_seen;
+    }
+    if (fit_.used < kNeeded || fit_.frames_seen < 3) return false;
+    n.AtA.setZero();
+    n.Atb.setZero();
+    for (std::size_t g = 0; g < kGroups; ++g) {
+      n.AtA += n.group_AtA[g];
+      n.Atb += n.group_Atb[g];
+    }
+    return true;
+  }
+
+  // Each frame's plane for the new field, and every pixel's residual against both (-1: not kept).
+  void residuals() {
+    const auto& starts = fit_.starts;
+    const VecK& theta = fit_.theta;
+    const std::int64_t nruns = static_cast<std::int64_t>(runs_);
+#pragma omp parallel for num_threads(team_) schedule(dynamic, 4)
+    for (std::int64_t jj = 0; jj < nruns; ++jj) {
+      const std::size_t j = static_cast<std::size_t>(jj);
+      if (fit_.fits[j]) fit_.plane[j] = fit_.M[j].ldlt().solve(fit_.wb[j] - fit_.C[j] * theta);
+      for (std::size_t k = starts[j]; k < starts[j + 1]; ++k)
+        resid_[k] = keep_[k] ? static_cast<float>(std::abs(rhs(floor_[k]) - terms(floor_[k]).dot(theta) -
+                                                           across(floor_[k], fit_.centre[j]).dot(fit_.plane[j])))
+                             : -1.0f;
+    }
+  }
+
+  std::vector<double> kept_residuals() const {
+    std::vector<double> res;
+    res.reserve(fit_.used);
+    for (float r : resid_)
+      if (r >= 0) res.push_back(r);
+    return res;
+  }
+
+  const std::vector<Sample>& floor_;
+  const std::size_t frames_;  // in the recording
+  const int team_;
+  std::size_t runs_ = 0;
+  Fit fit_;
+  std::vector<char> keep_;  // the pixel passed the last pass's gate
+  // Per frame, its reduced normal equations (its plane eliminated) and how many pixels it kept.
+  std::vector<MatK> frame_AtA_;
+  std::vector<VecK> frame_Atb_;
+  std::vector<std::size_t> kept_;
+  std::vector<float> resid_;
+};
+
 // Corrected height = origin_up + (range - field(u, v)) * ray_up = level_k + tx_k x + ty_k y, with x, y the
 // ray's slopes across `up`.
 // - One floor plane per frame: the reported poses jitter and drift (millimetres in height, a tenth of a degree in
@@ -416,123 +591,7 @@ Vec3 across(const Sample& p, const Eigen::Vector2d& centre) { return Vec3(1.0, p
 //   (objects on the floor, flying pixels) leave the next of at most 8 solves.
 Fit fit_floor(const std::vector<Sample>& floor, double level0, std::size_t frames, const MatK& gram, double gate,
               double term_sigma, int threads) {
-  Fit fit;
-  // Samples are in frame order: each frame is one run.
-  auto& starts = fit.starts;
-  starts.push_back(0);
-  for (std::size_t k = 1; k < floor.size(); ++k)
-    if (floor[k].frame != floor[k - 1].frame) starts.push_back(k);
-  starts.push_back(floor.size());
-  const std::size_t runs = starts.size() - 1;
-  auto& centre = fit.centre;
-  centre.assign(runs, Eigen::Vector2d::Zero());
-  for (std::size_t j = 0; j < runs; ++j) {
-    for (std::size_t k = starts[j]; k < starts[j + 1]; ++k) centre[j] += Eigen::Vector2d(floor[k].x, floor[k].y);
-    centre[j] /= double(starts[j + 1] - starts[j]);
-  }
-  auto& plane = fit.plane;
-  auto& fits = fit.fits;
-  auto& theta = fit.theta;
-  auto& n = fit.normal;
-  plane.assign(runs, Vec3(level0, 0, 0));
-  fits.assign(runs, 0);
-  // Stretches of consecutive frames, for the delete-a-group jackknife: the pose drift is correlated in time, so a
-  // group must be a stretch of the walk, not every 16th frame of all of it.
-  const auto group_of = [&](std::size_t j) { return std::size_t(floor[starts[j]].frame) * kGroups / frames; };
-  std::vector<char> keep(floor.size(), 0);
-  auto& M = fit.M;
-  auto& C = fit.C;
-  auto& wb = fit.wb;
-  M.resize(runs);
-  C.resize(runs);
-  wb.resize(runs);
-  // Per frame, its reduced normal equations (its plane eliminated) and how many pixels it kept.
-  std::vector<MatK> frame_AtA(runs);
-  std::vector<VecK> frame_Atb(runs);
-  std::vector<std::size_t> kept(runs, 0);
-  std::vector<float> resid(floor.size());
-  const std::int64_t nruns = static_cast<std::int64_t>(runs);
-  const int team = std::max(1, threads);
-  for (int it = 0; it < 8; ++it) {
-#pragma omp parallel for num_threads(team) schedule(dynamic, 4)
-    for (std::int64_t jj = 0; jj < nruns; ++jj) {
-      const std::size_t j = static_cast<std::size_t>(jj);
-      M[j].setZero();
-      C[j].setZero();
-      wb[j].setZero();
-      MatK A = MatK::Zero();
-      VecK ab = VecK::Zero();
-      std::size_t count = 0;
-      for (std::size_t k = starts[j]; k < starts[j + 1]; ++k) {
-        const Sample& p = floor[k];
-        const Vec3 w = across(p, centre[j]);
-        const VecK a = terms(p);
-        const double b = rhs(p);
-        keep[k] = std::abs(b - a.dot(theta) - w.dot(plane[j])) <= gate;
-        if (!keep[k]) continue;
-        M[j].noalias() += w * w.transpose();
-        C[j].noalias() += w * a.transpose();
-        wb[j] += w * b;
-        A.selfadjointView<Eigen::Lower>().rankUpdate(a);
-        ab += a * b;
-        ++count;
-      }
-      // A frame needs enough floor, spread enough to carry its own plane.
-      fits[j] = count >= 50 && M[j].determinant() > 1e-12 * std::pow(double(count), 3);
-      kept[j] = fits[j] ? count : 0;
-      if (!fits[j]) {
-        for (std::size_t k = starts[j]; k < starts[j + 1]; ++k) keep[k] = 0;
-        continue;
-      }
-      A.triangularView<Eigen::StrictlyUpper>() = A.transpose();
-      const Eigen::Matrix<double, 3, K> MiC = M[j].ldlt().solve(C[j]);
-      frame_AtA[j] = A - C[j].transpose() * MiC;
-      frame_Atb[j] = ab - MiC.transpose() * wb[j];
-    }
-    n.group_AtA.assign(kGroups, MatK::Zero());
-    n.group_Atb.assign(kGroups, VecK::Zero());
-    fit.used = fit.frames_seen = 0;
-    for (std::size_t j = 0; j < runs; ++j) {
-      if (!fits[j]) continue;
-      n.group_AtA[group_of(j)] += frame_AtA[j];
-      n.group_Atb[group_of(j)] += frame_Atb[j];
-      fit.used += kept[j];
-      ++fit.frames_seen;
-    }
-    if (fit.used < kNeeded || fit.frames_seen < 3) break;
-    n.AtA.setZero();
-    n.Atb.setZero();
-    for (std::size_t g = 0; g < kGroups; ++g) {
-      n.AtA += n.group_AtA[g];
-      n.Atb += n.group_Atb[g];
-    }
-    const VecK previous = theta;
-    const std::size_t last_chosen = fit.solution.chosen;
-    fit.solution = solve_fields(n, gram, term_sigma);
-    theta = fit.solution.used().theta;
-    if (!theta.allFinite()) break;
-#pragma omp parallel for num_threads(team) schedule(dynamic, 4)
-    for (std::int64_t jj = 0; jj < nruns; ++jj) {
-      const std::size_t j = static_cast<std::size_t>(jj);
-      if (fits[j]) plane[j] = M[j].ldlt().solve(wb[j] - C[j] * theta);
-      for (std::size_t k = starts[j]; k < starts[j + 1]; ++k)
-        resid[k] = keep[k] ? static_cast<float>(std::abs(rhs(floor[k]) - terms(floor[k]).dot(theta) -
-                                                         across(floor[k], centre[j]).dot(plane[j])))
-                           : -1.0f;
-    }
-    std::vector<double> res;
-    res.reserve(fit.used);
-    for (float r : resid)
-      if (r >= 0) res.push_back(r);
-    const double last_gate = gate;
-    fit.sigma = 1.4826 * median(res);
-    gate = std::max(3.0 * fit.sigma, 0.003);
-    // Settled: the same degree, the gate moved by under 2% and the terms by under 0.05 mm.
-    if (it > 0 && fit.solution.chosen == last_chosen && std::abs(gate - last_gate) < 0.02 * last_gate &&
-        (theta - previous).cwiseAbs().maxCoeff() < 5e-5)
-      break;
-  }
-  return fit;
+  return FloorFitter(floor, level0, frames, threads).run(gram, gate, term_sigma);
 }
 
 // The model's misfit: what the fitted floor leaves, along the ray, per image cell and range band, as the median
