@@ -183,103 +183,134 @@ Fit fit_point(const Eigen::Vector3f& query, const Eigen::Vector3f* nb, std::size
   }
 }
 
-}  // namespace
-
-MlsOutput mls_smooth(const PointCloud& in, const MlsOptions& o, Phases* phases) {
+// The options a fit can run with; anything else is an Error naming it.
+void check_options(const PointCloud& in, const MlsOptions& o) {
   require_points(in, "MLS input");
   if (!(o.radius > 0)) throw Error(fmt::format("MLS radius {} is not positive", o.radius));
   if (o.order < 0 || o.order > kMaxOrder) throw Error(fmt::format("MLS order {} is outside 0..{}", o.order, kMaxOrder));
-  const std::size_t n = in.size();
-  const int threads = std::max(1, o.threads);
-  const float r2f = static_cast<float>(o.radius * o.radius);
-  const double r2 = o.radius * o.radius;
-  // A hair over radius: every neighbour is in the 27 cells around, float rounding included.
-  begin_phase(phases, "grid");
-  CellGrid grid(in.points, o.radius * (1.0 + 1e-5), threads);
-  const auto& s = grid.sorted();
-  const auto& order = grid.order();
+}
 
-  kit::Scratch<Eigen::Vector3f> pos(n), nrm(o.normals ? n : 0);
-  kit::Scratch<std::uint8_t> state(n);  // 0 dropped, 1 plane only, 2 polynomial
-  std::fill(state.data(), state.data() + n, 0);
-  // A cell whose box is farther than radius from a point holds none of its neighbours; the slack covers the
-  // float rounding of the neighbour test.
-  const double prune = r2 * (1.0 + 1e-4);
-  const double cell = grid.cell();
-  begin_phase(phases, "fit");
-  const auto& dim = grid.dims();
-  const std::size_t cells = grid.cells();
-  // Cells in blocks swept in order: the 9 rows (dy, dz) around a cell are found by forward-moving pointers into
-  // the cell order (see CellGrid::key), not by 27 hash lookups, most of which miss.
-  constexpr std::size_t kBlock = 256;
-  const std::size_t blocks = (cells + kBlock - 1) / kBlock;
-#pragma omp parallel num_threads(threads)
-  {
-    struct Range {
-      std::uint32_t begin, end;
-      Eigen::Vector3d lo;
-    };
-    std::vector<Range> around;
-    std::vector<Eigen::Vector3f> nb;
-    std::vector<Eigen::Vector3d> d0;
-    std::vector<double> w;
-#pragma omp for schedule(dynamic, 1)
-    for (std::size_t blk = 0; blk < blocks; ++blk) {
-      std::size_t row_at[9];
-      bool row_set[9] = {};
-      for (std::size_t c = blk * kBlock; c < std::min(cells, (blk + 1) * kBlock); ++c) {
-        const auto k = grid.coords_of_cell(c);
-        const std::uint64_t key = grid.key(c);
-        around.clear();
-        for (int r = 0; r < 9; ++r) {
-          const std::int64_t y = k[1] + r % 3 - 1, z = k[2] + r / 3 - 1;
-          if (y < 0 || z < 0 || static_cast<std::uint64_t>(y) >= dim[1] || static_cast<std::uint64_t>(z) >= dim[2])
-            continue;
-          const std::uint64_t row = grid.key_of({0, y, z});
-          const std::uint64_t lo = row + static_cast<std::uint64_t>(k[0] > 0 ? k[0] - 1 : 0);
-          const std::uint64_t hi = row + static_cast<std::uint64_t>(k[0]) + (static_cast<std::uint64_t>(k[0]) + 1 < dim[0]);
-          std::size_t& q = row_at[r];
-          if (!row_set[r]) {
-            q = grid.lower_bound(lo);
-            row_set[r] = true;
-          }
-          while (q < cells && grid.key(q) < lo) ++q;
-          for (std::size_t e = q; e < cells && grid.key(e) <= hi; ++e) {
-            const auto x = static_cast<std::int64_t>(grid.key(e) - row);
-            around.push_back({grid.begin(e), grid.end(e), Eigen::Vector3d(grid.corner(0, x), grid.corner(1, y), grid.corner(2, z))});
-          }
-        }
-        for (std::uint32_t j = grid.begin(c); j < grid.end(c); ++j) {
-          const Eigen::Vector3f& p = s[j];
-          // Every candidate is written and the count advances only for a neighbour: about a third of the
-          // candidates are, so a branch would mispredict on most of them.
-          std::size_t found = 0;
-          for (const Range& rg : around) {
-            if (box_sq_dist(p, rg.lo, cell) > prune) continue;
-            if (nb.size() < found + (rg.end - rg.begin)) nb.resize(2 * (found + (rg.end - rg.begin)));
-            Eigen::Vector3f* out = nb.data();
-            for (std::uint32_t q = rg.begin; q < rg.end; ++q) {
-              out[found] = s[q];
-              found += flann_sq_dist(p, s[q]) < r2f;
-            }
-          }
-          if (found < 3) continue;
-          const Fit f = fit_point(p, nb.data(), found, r2, o.order, d0, w);
-          const auto i = order[j];
-          pos[i] = f.point.cast<float>();
-          if (o.normals) nrm[i] = f.normal.cast<float>();
-          state[i] = f.polynomial ? 2 : 1;
-        }
+// What each input point's fit gave: where it moves, its surface normal (with o.normals) and how it was fitted.
+struct Smoothed {
+  Smoothed(std::size_t n, bool normals) : pos(n), nrm(normals ? n : 0), state(n) {
+    std::fill(state.data(), state.data() + n, 0);
+  }
+  kit::Scratch<Eigen::Vector3f> pos, nrm;
+  kit::Scratch<std::uint8_t> state;  // 0 dropped, 1 plane only, 2 polynomial
+};
+
+// Cells in blocks swept in order: the 9 rows (dy, dz) around a cell are found by forward-moving pointers into
+// the cell order (see CellGrid::key), not by 27 hash lookups, most of which miss.
+constexpr std::size_t kBlock = 256;
+
+// One thread's sweep: for each cell of a block, the cells around it, then each of its points' neighbours and fit.
+// The buffers are the thread's, kept from point to point.
+class Sweep {
+ public:
+  Sweep(const CellGrid& grid, const MlsOptions& o, Smoothed& out)
+      : grid_(grid), o_(o), out_(out), r2f_(static_cast<float>(o.radius * o.radius)), r2_(o.radius * o.radius),
+        prune_(r2_ * (1.0 + 1e-4)) {}
+
+  void block(std::size_t blk) {
+    const std::size_t cells = grid_.cells();
+    std::size_t row_at[9];
+    bool row_set[9] = {};
+    for (std::size_t c = blk * kBlock; c < std::min(cells, (blk + 1) * kBlock); ++c) {
+      cells_around(c, row_at, row_set);
+      fit_cell(c);
+    }
+  }
+
+ private:
+  struct Range {
+    std::uint32_t begin, end;
+    Eigen::Vector3d lo;
+  };
+
+  // The occupied cells among the 27 around cell c, as ranges of the sorted points with their low corners.
+  // row_at[r] is where row r's pointer stands in the cell order; it only moves forward within a block.
+  void cells_around(std::size_t c, std::size_t (&row_at)[9], bool (&row_set)[9]) {
+    const std::size_t cells = grid_.cells();
+    const auto& dim = grid_.dims();
+    const auto k = grid_.coords_of_cell(c);
+    around_.clear();
+    for (int r = 0; r < 9; ++r) {
+      const std::int64_t y = k[1] + r % 3 - 1, z = k[2] + r / 3 - 1;
+      if (y < 0 || z < 0 || static_cast<std::uint64_t>(y) >= dim[1] || static_cast<std::uint64_t>(z) >= dim[2])
+        continue;
+      const std::uint64_t row = grid_.key_of({0, y, z});
+      const std::uint64_t lo = row + static_cast<std::uint64_t>(k[0] > 0 ? k[0] - 1 : 0);
+      const std::uint64_t hi = row + static_cast<std::uint64_t>(k[0]) + (static_cast<std::uint64_t>(k[0]) + 1 < dim[0]);
+      std::size_t& q = row_at[r];
+      if (!row_set[r]) {
+        q = grid_.lower_bound(lo);
+        row_set[r] = true;
+      }
+      while (q < cells && grid_.key(q) < lo) ++q;
+      for (std::size_t e = q; e < cells && grid_.key(e) <= hi; ++e) {
+        const auto x = static_cast<std::int64_t>(grid_.key(e) - row);
+        around_.push_back({grid_.begin(e), grid_.end(e), Eigen::Vector3d(grid_.corner(0, x), grid_.corner(1, y), grid_.corner(2, z))});
       }
     }
   }
-  begin_phase(phases, "gather");
+
+  // Each point of cell c fitted to its neighbours (a point with fewer than 3, itself included, stays dropped).
+  void fit_cell(std::size_t c) {
+    const auto& order = grid_.order();
+    for (std::uint32_t j = grid_.begin(c); j < grid_.end(c); ++j) {
+      const Eigen::Vector3f& p = grid_.sorted()[j];
+      const std::size_t found = neighbours(p);
+      if (found < 3) continue;
+      const Fit f = fit_point(p, nb_.data(), found, r2_, o_.order, d0_, w_);
+      const auto i = order[j];
+      out_.pos[i] = f.point.cast<float>();
+      if (o_.normals) out_.nrm[i] = f.normal.cast<float>();
+      out_.state[i] = f.polynomial ? 2 : 1;
+    }
+  }
+
+  // p's neighbours within the radius, into nb_; their count. A cell whose box is farther than the radius from p
+  // holds none (prune_'s slack covers the float rounding of the neighbour test).
+  std::size_t neighbours(const Eigen::Vector3f& p) {
+    const auto& s = grid_.sorted();
+    const double cell = grid_.cell(), prune = prune_;
+    const float r2f = r2f_;
+    // Every candidate is written and the count advances only for a neighbour: about a third of the
+    // candidates are, so a branch would mispredict on most of them.
+    std::size_t found = 0;
+    for (const Range& rg : around_) {
+      if (box_sq_dist(p, rg.lo, cell) > prune) continue;
+      if (nb_.size() < found + (rg.end - rg.begin)) nb_.resize(2 * (found + (rg.end - rg.begin)));
+      Eigen::Vector3f* out = nb_.data();
+      for (std::uint32_t q = rg.begin; q < rg.end; ++q) {
+        out[found] = s[q];
+        found += flann_sq_dist(p, s[q]) < r2f;
+      }
+    }
+    return found;
+  }
+
+  const CellGrid& grid_;
+  const MlsOptions& o_;
+  Smoothed& out_;
+  const float r2f_;
+  const double r2_, prune_;
+  std::vector<Range> around_;
+  std::vector<Eigen::Vector3f> nb_;
+  std::vector<Eigen::Vector3d> d0_;
+  std::vector<double> w_;
+};
+
+// The output in input order: the points a fit kept, with their input index, normals (the fit's with o.normals,
+// else the input's) and colours.
+MlsOutput gather(const PointCloud& in, const MlsOptions& o, const Smoothed& sm) {
+  const std::size_t n = in.size();
   MlsOutput out;
   out.cloud.frame = in.frame;
   std::size_t kept = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    kept += state[i] != 0;
-    out.plane_only += state[i] == 1;
+    kept += sm.state[i] != 0;
+    out.plane_only += sm.state[i] == 1;
   }
   out.too_few = n - kept;
   if (o.order < 2) out.plane_only = 0;
@@ -289,14 +320,35 @@ MlsOutput mls_smooth(const PointCloud& in, const MlsOptions& o, Phases* phases) 
   if (normals) kit::resize_huge(out.cloud.normals, kept);
   if (in.has_colors()) kit::resize_huge(out.cloud.colors, kept);
   for (std::size_t i = 0, k = 0; i < n; ++i) {
-    if (!state[i]) continue;
+    if (!sm.state[i]) continue;
     out.source[k] = static_cast<std::uint32_t>(i);
-    out.cloud.points[k] = pos[i];
-    if (normals) out.cloud.normals[k] = o.normals ? nrm[i] : in.normals[i];
+    out.cloud.points[k] = sm.pos[i];
+    if (normals) out.cloud.normals[k] = o.normals ? sm.nrm[i] : in.normals[i];
     if (in.has_colors()) out.cloud.colors[k] = in.colors[i];
     ++k;
   }
   return out;
+}
+
+}  // namespace
+
+MlsOutput mls_smooth(const PointCloud& in, const MlsOptions& o, Phases* phases) {
+  check_options(in, o);
+  const int threads = std::max(1, o.threads);
+  // A hair over radius: every neighbour is in the 27 cells around, float rounding included.
+  begin_phase(phases, "grid");
+  const CellGrid grid(in.points, o.radius * (1.0 + 1e-5), threads);
+  Smoothed sm(in.size(), o.normals);
+  begin_phase(phases, "fit");
+  const std::size_t blocks = (grid.cells() + kBlock - 1) / kBlock;
+#pragma omp parallel num_threads(threads)
+  {
+    Sweep sweep(grid, o, sm);
+#pragma omp for schedule(dynamic, 1)
+    for (std::size_t blk = 0; blk < blocks; ++blk) sweep.block(blk);
+  }
+  begin_phase(phases, "gather");
+  return gather(in, o, sm);
 }
 
 }  // namespace cellmap::filters
