@@ -20,6 +20,7 @@ cellmap_add_plugin(mapping
     src/voxel_map.cpp
     src/icp.cpp
     src/range_bias.cpp
+    src/floor_fit.cpp
     src/depth_fusion.cpp
     src/depth_fuser_node.cpp
   LIBRARIES OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json fmt::fmt)
