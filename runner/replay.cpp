@@ -4,6 +4,7 @@
 
 #include <filesystem>
 
+#include "cellmap/kit/stream_recorder.hpp"
 #include "new_cell.hpp"
 
 namespace fs = std::filesystem;
@@ -13,8 +14,9 @@ namespace cellmap::runner {
 engine::RunRequest replay_request(const ReplayArgs& a) {
   fs::path recording = a.recording;
   // A simulated cell's output folder (graphs/simulate_cell.yaml) holds its recording one level down.
-  if (!fs::exists(recording / "Depth Long Throw_lut.bin") && fs::exists(recording / "recording" / "Depth Long Throw_lut.bin"))
-    recording /= "recording";
+  // The layout is the kit's (the reader's and sim's writer's), so the runner spells no file name of it.
+  const auto has_lut = [](const fs::path& f) { return fs::exists(kit::StreamRecorderLayout{f}.lut()); };
+  if (!has_lut(recording) && has_lut(recording / "recording")) recording /= "recording";
   engine::RunRequest req;
   req.graph = shipped_graphs_dir() / "hl2ss" / (a.mesh.empty() ? "replay.yaml" : "replay_mesh.yaml");
   req.sets = {{"recording", fs::absolute(recording).string()},
