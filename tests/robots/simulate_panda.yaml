@@ -14,6 +14,7 @@ nodes:
     params:
       urdf: "${urdf}"
       packages: {example-robot-data: ../data/robots/example-robot-data}
+      geometry: visual   # the surface a headset sees (the Panda's collision meshes are coarser shells)
       joints: {panda_joint2: -0.785, panda_joint4: -2.356, panda_joint6: 1.571, panda_joint7: 0.785}
   - id: sim
     type: sim.cell

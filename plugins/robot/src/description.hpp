@@ -31,9 +31,12 @@ struct RobotDescription {
   std::string root;                // root link
   std::vector<RobotLink> links;    // pose is identity here
   std::vector<JointDesc> joints;   // in parent-before-child order
+  std::vector<std::string> surface_fallbacks;  // Geometry::Surface: links sampled from collision, and why
 };
 
-enum class Geometry { Collision, Visual };
+// Surface: each link's visual geometry where it declares one, else its collision geometry. What a depth sensor
+// sees is the visual surface; collision meshes are often hulls grown past it, which bias a fit to the seen points.
+enum class Geometry { Collision, Visual, Surface };
 
 // Reads a URDF with urdfdom and loads every mesh it references. Throws Error naming the URDF (and the link
 // and resolved path for a missing or broken mesh).

@@ -13,7 +13,8 @@ NodeSpec ModelNode::spec() {
           "mesh scale honoured; box, cylinder and sphere primitives). Mesh URIs: package://NAME/... through "
           "`packages`, then ROS_PACKAGE_PATH; file://; paths relative to the URDF. Forward kinematics at "
           "`joints`; mimic joints follow their leader. The cloud is the robot surface sampled at `density` "
-          "points per m2 (area-weighted, repeatable by `seed`) with outward normals, in the base frame.")
+          "points per m2 (area-weighted, repeatable by `seed`) with outward normals, in the base frame, from "
+          "the `surface` geometry; the robot output holds the `geometry` one.")
       .output<RobotModel>("robot", "the posed robot: every link's pose and shapes in the base frame")
       .output<PointCloud>("cloud", "the robot's surface, sampled, with normals, in the base frame")
 ;
@@ -27,7 +28,13 @@ void ModelNode::params(ParamBinder& b) {
   b.boolean("use_ros_package_path", lookup_.use_ros_package_path, true)
       .describe("look up packages missing from `packages` on ROS_PACKAGE_PATH");
   b.choice("geometry", geometry_, "collision", {{"collision", Geometry::Collision}, {"visual", Geometry::Visual}})
-      .describe("which link geometry to load");
+      .describe("the link geometry of the robot output: the volume kept free in the workspace, and the base "
+                "link's foot under which registration looks for the support");
+  b.choice("surface", surface_, "visual", {{"visual", Geometry::Surface}, {"collision", Geometry::Collision}})
+      .describe("the link geometry sampled into the cloud that registration fits to the map: visual is the "
+                "surface a depth sensor sees (a link without visual geometry, or whose visual mesh does not "
+                "load, gives its collision geometry, said in the log); collision meshes are often hulls grown "
+                "past the robot, which moved the fit by up to 15 mm on the corpus's KR 16");
   b.real_map("joints", joints_)
                  .with_unit("rad or m")
       .describe("joint name -> position; unlisted joints sit at 0 clamped into their limits; "
@@ -49,8 +56,16 @@ void ModelNode::run(Context& ctx) {
   if (!base_frame_.empty()) why = "set by base_frame";
   ctx.log().info("robot.model: base frame '{}' ({})", base, why);
   auto model = pose_robot(desc, joints_, base);
+  std::shared_ptr<RobotModel> surface = model;
+  if (surface_ != geometry_) {
+    const RobotDescription seen = load_urdf(urdf_, surface_, lookup_);
+    for (const auto& why_not : seen.surface_fallbacks)
+      ctx.log().warn("robot.model: the surface samples the collision geometry of {}", why_not);
+    ctx.metric("surface_fallbacks", static_cast<std::int64_t>(seen.surface_fallbacks.size()));
+    surface = pose_robot(seen, joints_, base);
+  }
   SampleStats stats;
-  auto cloud = sample_robot(*model, density_, seed_, &stats);
+  auto cloud = sample_robot(*surface, density_, seed_, &stats);
   ctx.metric("links", static_cast<std::int64_t>(model->links.size()));
   ctx.metric("movable_joints", static_cast<std::int64_t>(model->joints.size()));
   ctx.metric("shapes", static_cast<std::int64_t>(stats.shapes));

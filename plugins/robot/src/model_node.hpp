@@ -15,6 +15,7 @@ class ModelNode final : public Node {
   std::filesystem::path urdf_;
   PackageLookup lookup_;
   Geometry geometry_ = Geometry::Collision;
+  Geometry surface_ = Geometry::Surface;
   std::map<std::string, double> joints_;
   std::string base_frame_;
   double density_ = 0;

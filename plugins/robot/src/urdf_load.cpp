@@ -150,7 +150,7 @@ void refuse_lost_geometry(const urdf::ModelInterface& model, const RobotDescript
     if (first.empty()) first = name;
     ++other;
   }
-  if (other == 0) return;  // no geometry at all: a kinematic description, nothing was lost
+  if (other == 0 || geometry == Geometry::Surface) return;  // no geometry at all, or the surface took what there was
   const bool collision = geometry == Geometry::Collision;
   link_error(urdf, xml, first,
              fmt::format("no link has {} geometry, but {} declare {} geometry: set robot.model's geometry: {}",
@@ -241,14 +241,30 @@ RobotDescription load_urdf(const fs::path& urdf, Geometry geometry, const Packag
   std::function<void(const urdf::LinkConstSharedPtr&)> visit = [&](const urdf::LinkConstSharedPtr& link) {
     RobotLink rl;
     rl.name = link->name;
-    if (geometry == Geometry::Collision) {
-      for (const auto& c : link->collision_array)
-        if (c && c->geometry)
-          rl.shapes.push_back(make_shape(*c->geometry, c->origin, link->name, urdf, xml, lookup, cache));
+    const auto declares = [](const auto& array) {
+      return std::any_of(array.begin(), array.end(), [](const auto& g) { return g && g->geometry; });
+    };
+    const bool visual = geometry == Geometry::Visual ||
+                        (geometry == Geometry::Surface && (declares(link->visual_array) || !declares(link->collision_array)));
+    const auto load = [&](const auto& array) {
+      for (const auto& g : array)
+        if (g && g->geometry) rl.shapes.push_back(make_shape(*g->geometry, g->origin, link->name, urdf, xml, lookup, cache));
+    };
+    if (!visual) {
+      load(link->collision_array);
+    } else if (geometry == Geometry::Visual || !declares(link->collision_array)) {
+      load(link->visual_array);
     } else {
-      for (const auto& v : link->visual_array)
-        if (v && v->geometry)
-          rl.shapes.push_back(make_shape(*v->geometry, v->origin, link->name, urdf, xml, lookup, cache));
+      // The surface is a default: a visual mesh that does not load (a description shipped without its visual
+      // files, say) must not fail a robot whose collision geometry loads, as it did not before the surface was
+      // sampled from the visual geometry. The link's collision geometry stands in, and the log says so.
+      try {
+        load(link->visual_array);
+      } catch (const Error& e) {
+        rl.shapes.clear();
+        load(link->collision_array);
+        d.surface_fallbacks.push_back(fmt::format("link '{}': {}", link->name, e.what()));
+      }
     }
     d.links.push_back(std::move(rl));
     for (const auto& child : link->child_links) {
