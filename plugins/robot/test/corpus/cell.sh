@@ -22,6 +22,7 @@ IFS='|' read -r _ urdf package base size joints <<<"$line"
 # The true base in the z-up map (sim's truth is in the HoloLens world, y up: z-up (x, y, z) = world (x, -z, y)),
 # moved by the seed's offset.
 seed_args=$(awk -v dx="$dx" -v dy="$dy" -v dyaw="$dyaw" '
+  BEGIN { r = 0 }  # a subscript of an unset r would be "", not 0
   /^matrix:/ { m = 1; next }
   m && r < 3 { s = $0; gsub(/^ *- *\[|\]/, "", s); split(s, a, ","); for (i = 1; i <= 4; i++) M[r, i - 1] = a[i] + 0; r++ }
   END { printf "%.4f %.4f %.4f %.3f", M[0,3] + dx, -M[2,3] + dy, M[1,3], atan2(-M[2,0], M[0,0]) * 45 / atan2(1, 1) + dyaw }' \
