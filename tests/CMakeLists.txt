@@ -22,6 +22,10 @@ get_target_property(cellmap_eigen_include Eigen3::Eigen INTERFACE_INCLUDE_DIRECT
 add_test(NAME sdk.registry_asserts
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sdk/registry_asserts.sh ${CMAKE_CXX_COMPILER}
     ${PROJECT_SOURCE_DIR}/framework/sdk/include -I${cellmap_eigen_include} -DSPDLOG_FMT_EXTERNAL)
+# Ports named once: a mistyped port constant, a port of the wrong kind or a value of the wrong type is one
+# readable compile error (cellmap/ports.hpp).
+add_test(NAME sdk.port_asserts
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sdk/port_asserts.sh ${CMAKE_CXX_COMPILER} ${PROJECT_SOURCE_DIR}/framework/sdk/include)
 
 # The command line: an unknown command is named, with or without --help after it.
 add_test(NAME cli.unknown_command COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/unknown_command.sh $<TARGET_FILE:cellmap>)

@@ -3,10 +3,13 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "cellmap/data.hpp"
 #include "cellmap/error.hpp"
+#include "cellmap/ports.hpp"
 #include "cellmap/types/metrics.hpp"
 
 namespace spdlog {
@@ -24,6 +27,43 @@ class Context {
   virtual spdlog::logger& log() = 0;
   // Threads this node may use (the engine's budget for it); OpenMP regions should pass it to num_threads.
   virtual int threads() const = 0;
+
+  // The value wired into an Input<T> or OptionalInput<T> (cellmap/ports.hpp); nullptr when an optional input
+  // is not wired.
+  template <class P, std::enable_if_t<detail::is_port<P>, int> = 0>
+  std::shared_ptr<const detail::port_type<P>> input(const P& port) const {
+    constexpr PortKind kind = detail::port_traits<P>::kind;
+    constexpr bool kind_ok = kind == PortKind::Input || kind == PortKind::OptionalInput;
+    static_assert(kind_ok, "Context::input(port): port must be an Input<T> or OptionalInput<T> "
+                           "(a MultiInput<T> is read with ctx.inputs(port), an Output<T> written with ctx.output)");
+    if constexpr (kind_ok) {
+      auto v = inputs_raw(port.name());
+      if (!v.empty()) return checked_cast<detail::port_type<P>>(v.front(), port.name());
+    }
+    return nullptr;
+  }
+  // Every value wired into a MultiInput<T>, in graph order.
+  template <class P, std::enable_if_t<detail::is_port<P>, int> = 0>
+  std::vector<std::shared_ptr<const detail::port_type<P>>> inputs(const P& port) const {
+    constexpr bool kind_ok = detail::port_traits<P>::kind == PortKind::MultiInput;
+    static_assert(kind_ok, "Context::inputs(port): port must be a MultiInput<T> "
+                           "(an Input<T> or OptionalInput<T> is read with ctx.input(port))");
+    std::vector<std::shared_ptr<const detail::port_type<P>>> out;
+    if constexpr (kind_ok)
+      for (auto& v : inputs_raw(port.name())) out.push_back(checked_cast<detail::port_type<P>>(v, port.name()));
+    return out;
+  }
+  // Publishes `value`, a std::shared_ptr<T> or std::shared_ptr<const T>, to an Output<T>.
+  template <class P, class V, std::enable_if_t<detail::is_port<P>, int> = 0>
+  void output(const P& port, V&& value) {
+    constexpr bool kind_ok = detail::port_traits<P>::output;
+    constexpr bool value_ok = detail::is_shared_ptr_of<std::decay_t<V>, detail::port_type<P>>::value;
+    static_assert(kind_ok, "Context::output(port, value): port must be an Output<T> "
+                           "(an input is read with ctx.input(port))");
+    static_assert(!kind_ok || value_ok, "Context::output(port, value): value must be a std::shared_ptr<T> or "
+                                        "std::shared_ptr<const T> of the port's own T");
+    if constexpr (kind_ok && value_ok) output_raw(port.name(), DataPtr(std::forward<V>(value)));
+  }
 
   // The value wired into a required or optional input; nullptr when an optional input is not wired.
   template <class T>

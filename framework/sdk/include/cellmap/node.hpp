@@ -3,9 +3,12 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <type_traits>
 #include <vector>
 
+#include "cellmap/data.hpp"
 #include "cellmap/params.hpp"
+#include "cellmap/ports.hpp"
 #include "cellmap/roles.hpp"
 
 namespace cellmap {
@@ -34,7 +37,24 @@ struct NodeSpec {
 
   NodeSpec(std::string type_, std::string summary_) : type(std::move(type_)), summary(std::move(summary_)) {}
 
-  // `role`, when given, says what the port is to the editor (cellmap/roles.hpp).
+  // A port by its constant (cellmap/ports.hpp), whose kind says whether it must be wired, may be, or takes a
+  // list of wires; `role`, when given, says what the port is to the editor (cellmap/roles.hpp).
+  template <class P, std::enable_if_t<detail::is_port<P>, int> = 0>
+  NodeSpec& input(const P& port, std::string doc_, std::optional<Role> role = {}) {
+    constexpr bool kind_ok = detail::port_traits<P>::input;
+    static_assert(kind_ok, "NodeSpec::input(port, doc): port must be an Input<T>, OptionalInput<T> or MultiInput<T> "
+                           "(an Output<T> is declared with .output(port, doc))");
+    if constexpr (kind_ok) add_port<P>(inputs, port.name(), std::move(doc_), role);
+    return *this;
+  }
+  template <class P, std::enable_if_t<detail::is_port<P>, int> = 0>
+  NodeSpec& output(const P& port, std::string doc_, std::optional<Role> role = {}) {
+    constexpr bool kind_ok = detail::port_traits<P>::output;
+    static_assert(kind_ok, "NodeSpec::output(port, doc): port must be an Output<T> "
+                           "(an input is declared with .input(port, doc))");
+    if constexpr (kind_ok) add_port<P>(outputs, port.name(), std::move(doc_), role);
+    return *this;
+  }
   template <class T>
   NodeSpec& input(std::string name, std::string doc_, std::optional<Role> role = {}) {
     inputs.push_back({std::move(name), std::string(T::kType), std::move(doc_), true, false, role});
@@ -73,6 +93,17 @@ struct NodeSpec {
   }
   NodeSpec& param(ParamSpec p) { params.push_back(std::move(p)); return *this; }
   NodeSpec& describe(std::string d) { doc = std::move(d); return *this; }
+
+ private:
+  template <class P>
+  static void add_port(std::vector<PortSpec>& to, const char* name, std::string doc_, std::optional<Role> role) {
+    using T = typename P::type;
+    static_assert(std::is_base_of_v<Data, T>, "NodeSpec: a port's T must be a data type (a struct deriving from "
+                                              "cellmap::Data with CELLMAP_DATA_TYPE)");
+    if constexpr (std::is_base_of_v<Data, T>)
+      to.push_back({name, std::string(T::kType), std::move(doc_), P::kind != PortKind::OptionalInput,
+                    P::kind == PortKind::MultiInput, role});
+  }
 };
 
 // A node instance. Its params(ParamBinder&) declares and fills every parameter (cellmap/bind.hpp), refusing a bad

@@ -2,15 +2,16 @@
 // Testing a node outside a graph, for in-tree and third-party plugin tests (link cellmap::testing):
 //   auto node = cellmap::testing::make_node<VoxelGridNode>("leaf: 0.01");
 //   cellmap::testing::TestContext ctx;
-//   ctx.set("cloud", cloud);
+//   ctx.set(VoxelGridNode::kCloud, cloud);         // or by the port's name: ctx.set("cloud", cloud)
 //   node->run(ctx);
-//   auto out = ctx.out<PointCloud>("cloud");
+//   auto out = ctx.out(VoxelGridNode::kCloudOut);   // or ctx.out<PointCloud>("cloud")
 // make_node sends the parameters through the validator's own conversion and range checks (the engine's
 // convert_params), so a test node gets exactly what a graph's would, and a value a graph could not set fails.
 #include <filesystem>
 #include <map>
 #include <memory>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -34,12 +35,17 @@ class TestContext final : public Context {
 
   // Adds one value to an input port (a port that takes several wires gets one per call).
   void set(const std::string& port, DataPtr value) { in[port].push_back(std::move(value)); }
+  // The same by the node's port constant (cellmap/ports.hpp): ctx.set(VoxelGridNode::kCloud, cloud).
+  template <class P, std::enable_if_t<detail::is_port<P> && detail::port_traits<P>::input, int> = 0>
+  void set(const P& port, std::shared_ptr<const detail::port_type<P>> value) { set(port.name(), std::move(value)); }
   // The value written to an output port, or nullptr when the node wrote none.
   template <class T>
   std::shared_ptr<const T> out(const std::string& port) const {
     auto it = outs.find(port);
     return it == outs.end() ? nullptr : std::static_pointer_cast<const T>(it->second);
   }
+  template <class T>
+  std::shared_ptr<const T> out(const Output<T>& port) const { return out<T>(port.name()); }
   double real_metric(const std::string& name) const;   // a double or an integer metric
   std::int64_t int_metric(const std::string& name) const;
   void commit();

@@ -1,0 +1,75 @@
+#!/usr/bin/env bash
+# Ports are named once, as typed constants (cellmap/ports.hpp): compiles a node that uses every port kind
+# correctly (it must compile), then the same node with one mistake each (a mistyped constant, a port of the
+# wrong kind, a value of the wrong type, a string instead of a constant) against the SDK headers, and expects
+# exactly one error with that mistake's message. A precompiled header of the two SDK headers keeps it quick.
+set -euo pipefail
+export LC_ALL=C  # the compiler quotes names in ASCII
+cxx=$1
+include=$2
+shift 2
+flags=("$@")
+work=$(mktemp -d /tmp/cellmap-ports-XXXXXX)
+trap 'rm -rf "$work"' EXIT
+printf '#include "cellmap/context.hpp"\n#include "cellmap/node.hpp"\n' > "$work/sdk.hpp"
+"$cxx" -std=c++17 -x c++-header -I"$include" "${flags[@]}" "$work/sdk.hpp" -o "$work/sdk.hpp.gch"
+# A node with one port of each kind; $1 goes into spec()'s chain, $2 into run().
+node() {
+  cat <<CPP
+#include "sdk.hpp"
+using namespace cellmap;
+struct Cloud : Data { CELLMAP_DATA_TYPE("cloud") };
+struct Pose : Data { CELLMAP_DATA_TYPE("transform") };
+struct N final : Node {
+  static constexpr Input<Cloud> kCloud{"cloud"};
+  static constexpr OptionalInput<Pose> kSeed{"seed"};
+  static constexpr MultiInput<Cloud> kClouds{"clouds"};
+  static constexpr Output<Cloud> kCloudOut{"cloud"};
+  static constexpr Input<int> kNumber{"number"};
+  static NodeSpec spec() {
+    return NodeSpec("t.n", "n").input(kCloud, "in").input(kSeed, "seed", Role::Seed).input(kClouds, "more")
+        .output(kCloudOut, "out")$1;
+  }
+  void run(Context& ctx) override {
+    std::shared_ptr<const Cloud> cloud = ctx.input(kCloud);
+    std::shared_ptr<const Pose> seed = ctx.input(kSeed);
+    std::vector<std::shared_ptr<const Cloud>> more = ctx.inputs(kClouds);
+    if (seed) ctx.output(kCloudOut, cloud); else ctx.output(kCloudOut, std::make_shared<Cloud>(*more.front()));
+    $2;
+  }
+};
+CPP
+}
+compile() { "$cxx" -std=c++17 -fsyntax-only -Winvalid-pch -I"$work" -I"$include" "${flags[@]}" "$1" 2>&1; }
+node '' '' > "$work/ok.cpp"
+out=$(compile "$work/ok.cpp") || { echo "FAIL: the correct node did not compile:"; echo "$out" | head -20; exit 1; }
+n=0
+check() {
+  local name=$1 spec=$2 body=$3 want=$4
+  node "$spec" "$body" > "$work/$name.cpp"
+  if out=$(compile "$work/$name.cpp"); then echo "FAIL: $name compiled"; exit 1; fi
+  grep -qF -- "$want" <<<"$out" || { echo "FAIL: $name: no '$want' in:"; echo "$out" | head -20; exit 1; }
+  [ "$(grep -c 'error:' <<<"$out")" = 1 ] || { echo "FAIL: $name: more than one error:"; echo "$out" | grep 'error:'; exit 1; }
+  n=$((n + 1))
+}
+check typo '' 'ctx.input(kClod)' "'kClod' was not declared in this scope"
+check wrong_input_type '' 'std::shared_ptr<const Pose> p = ctx.input(kCloud)' \
+  "conversion from 'shared_ptr<const Cloud>' to non-scalar type 'shared_ptr<const Pose>' requested"
+check inputs_of_input '' 'ctx.inputs(kCloud)' \
+  'Context::inputs(port): port must be a MultiInput<T> (an Input<T> or OptionalInput<T> is read with ctx.input(port))'
+check input_of_multi '' 'ctx.input(kClouds)' \
+  'Context::input(port): port must be an Input<T> or OptionalInput<T> (a MultiInput<T> is read with ctx.inputs(port)'
+check input_of_output '' 'ctx.input(kCloudOut)' 'Context::input(port): port must be an Input<T> or OptionalInput<T>'
+check output_to_input '' 'ctx.output(kCloud, cloud)' \
+  'Context::output(port, value): port must be an Output<T> (an input is read with ctx.input(port))'
+check output_wrong_type '' 'ctx.output(kCloudOut, std::make_shared<Pose>())' \
+  "Context::output(port, value): value must be a std::shared_ptr<T> or std::shared_ptr<const T> of the port's own T"
+check output_not_shared '' 'ctx.output(kCloudOut, *cloud)' \
+  "Context::output(port, value): value must be a std::shared_ptr<T> or std::shared_ptr<const T> of the port's own T"
+check spec_input_of_output '.input(kCloudOut, "x")' '' \
+  'NodeSpec::input(port, doc): port must be an Input<T>, OptionalInput<T> or MultiInput<T> (an Output<T> is declared with .output(port, doc))'
+check spec_output_of_input '.output(kCloud, "x")' '' \
+  'NodeSpec::output(port, doc): port must be an Output<T> (an input is declared with .input(port, doc))'
+check spec_not_data '.input(kNumber, "x")' '' \
+  "NodeSpec: a port's T must be a data type (a struct deriving from cellmap::Data with CELLMAP_DATA_TYPE)"
+echo "ports: the correct node compiles; $n mistakes refused, each with its one message"
