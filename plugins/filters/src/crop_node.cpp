@@ -10,8 +10,8 @@ NodeSpec CropNode::spec() {
   return NodeSpec("filter.crop", "Keeps the points inside (or outside) a box, a sphere or a half-space")
       .describe("A sphere about the robot base with its reach as radius keeps what the robot can touch. Boundaries "
                 "count as inside. Only the parameters of the chosen shape may be set.")
-      .input<PointCloud>("cloud", "points")
-      .output<PointCloud>("cloud", "the kept points, input order");
+      .input(kCloud, "points")
+      .output(kCloudOut, "the kept points, input order");
 }
 
 void CropNode::params(ParamBinder& b) {
@@ -34,12 +34,12 @@ void CropNode::params(ParamBinder& b) {
 
 void CropNode::run(Context& ctx) {
   std::size_t dropped = 0;
-  auto in = usable_cloud(ctx.input<PointCloud>("cloud"), "cloud", nan_, &dropped);
+  auto in = usable_cloud(ctx.input(kCloud), kCloud.name(), nan_, &dropped);
   auto out = std::make_shared<PointCloud>(kit::keep_points(*in, crop_keep(in->points, region_, ctx.threads())));
   ctx.metric("points_in", static_cast<std::int64_t>(in->size()));
   ctx.metric("points_out", static_cast<std::int64_t>(out->size()));
   ctx.metric("nan_dropped", static_cast<std::int64_t>(dropped));
-  ctx.output("cloud", std::move(out));
+  ctx.output(kCloudOut, std::move(out));
 }
 
 }  // namespace cellmap::filters

@@ -8,14 +8,14 @@ NodeSpec MergeNode::spec() {
   return NodeSpec("filter.merge", "Concatenates clouds of the same frame")
       .describe("Points in wiring order. Normals and colours survive only when every input has them (the "
                 "normals_kept / colors_kept metrics say). Clouds in different frames are refused: transform them first.")
-      .multi_input<PointCloud>("clouds", "clouds to concatenate, in order")
-      .output<PointCloud>("cloud", "all points");
+      .input(kClouds, "clouds to concatenate, in order")
+      .output(kCloud, "all points");
 }
 
 void MergeNode::params(ParamBinder& b) { nan_param(b, nan_); }
 
 void MergeNode::run(Context& ctx) {
-  auto raw = ctx.inputs<PointCloud>("clouds");
+  auto raw = ctx.inputs(kClouds);
   std::vector<std::shared_ptr<const PointCloud>> parts;
   std::size_t dropped = 0;
   for (std::size_t i = 0; i < raw.size(); ++i) {
@@ -29,7 +29,7 @@ void MergeNode::run(Context& ctx) {
   ctx.metric("normals_kept", static_cast<std::int64_t>(out->has_normals()));
   ctx.metric("colors_kept", static_cast<std::int64_t>(out->has_colors()));
   ctx.metric("nan_dropped", static_cast<std::int64_t>(dropped));
-  ctx.output("cloud", std::move(out));
+  ctx.output(kCloud, std::move(out));
 }
 
 }  // namespace cellmap::filters

@@ -7,6 +7,9 @@ namespace cellmap::filters {
 
 class MergeNode final : public Node {
  public:
+  static constexpr MultiInput<PointCloud> kClouds{"clouds"};
+  static constexpr Output<PointCloud> kCloud{"cloud"};
+
   static NodeSpec spec();
   void params(ParamBinder& b);
   void run(Context& ctx) override;

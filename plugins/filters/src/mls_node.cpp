@@ -10,8 +10,8 @@ NodeSpec MlsNode::spec() {
                 "search radius): each point moves along the local plane normal onto the weighted polynomial fit "
                 "of its neighbours within radius. Points with fewer than 3 points within radius (itself "
                 "included) are dropped, as PCL drops them.")
-      .input<PointCloud>("cloud", "points to smooth")
-      .output<PointCloud>("cloud", "smoothed points, input order; with MLS normals when normals is true");
+      .input(kCloud, "points to smooth")
+      .output(kCloudOut, "smoothed points, input order; with MLS normals when normals is true");
 }
 
 void MlsNode::params(ParamBinder& b) {
@@ -23,7 +23,7 @@ void MlsNode::params(ParamBinder& b) {
 
 void MlsNode::run(Context& ctx) {
   std::size_t dropped = 0;
-  auto in = usable_cloud(ctx.input<PointCloud>("cloud"), "cloud", nan_, &dropped);
+  auto in = usable_cloud(ctx.input(kCloud), kCloud.name(), nan_, &dropped);
   auto o = options_;
   o.threads = ctx.threads();
   Phases phases;
@@ -39,7 +39,7 @@ void MlsNode::run(Context& ctx) {
   ctx.metric("rms_displacement", r.source.empty() ? 0.0 : std::sqrt(sq / static_cast<double>(r.source.size())));
   ctx.metric("nan_dropped", static_cast<std::int64_t>(dropped));
   phases.report(ctx);
-  ctx.output("cloud", std::make_shared<PointCloud>(std::move(r.cloud)));
+  ctx.output(kCloudOut, std::make_shared<PointCloud>(std::move(r.cloud)));
 }
 
 }  // namespace cellmap::filters

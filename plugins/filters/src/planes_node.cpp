@@ -12,9 +12,9 @@ NodeSpec PlanesNode::spec() {
                 "objects standing on floors and tables. The planes go to the run report as "
                 "plane_<i>_normal = [a, b, c, d] (unit normal; normal towards the origin, or up for a plane "
                 "through it) and plane_<i>_inliers, largest first.")
-      .input<PointCloud>("cloud", "points")
-      .output<PointCloud>("cloud", "the input with points near a plane projected onto it, input order")
-      .output<MetricReport>("planes", "plane_<i>_normal and plane_<i>_inliers, as in the run report");
+      .input(kCloud, "points")
+      .output(kCloudOut, "the input with points near a plane projected onto it, input order")
+      .output(kPlanes, "plane_<i>_normal and plane_<i>_inliers, as in the run report");
 }
 
 void PlanesNode::params(ParamBinder& b) {
@@ -34,7 +34,7 @@ void PlanesNode::params(ParamBinder& b) {
 
 void PlanesNode::run(Context& ctx) {
   std::size_t dropped = 0;
-  auto in = usable_cloud(ctx.input<PointCloud>("cloud"), "cloud", nan_, &dropped);
+  auto in = usable_cloud(ctx.input(kCloud), kCloud.name(), nan_, &dropped);
   auto o = options_;
   o.threads = ctx.threads();
   const auto planes = detect_planes(in->points, o);
@@ -55,8 +55,8 @@ void PlanesNode::run(Context& ctx) {
   ctx.metric("projected", static_cast<std::int64_t>(moved));
   ctx.metric("points_in", static_cast<std::int64_t>(in->size()));
   ctx.metric("nan_dropped", static_cast<std::int64_t>(dropped));
-  ctx.output("cloud", std::move(out));
-  ctx.output("planes", std::move(report));
+  ctx.output(kCloudOut, std::move(out));
+  ctx.output(kPlanes, std::move(report));
 }
 
 }  // namespace cellmap::filters

@@ -10,8 +10,8 @@ NodeSpec RadiusOutlierNode::spec() {
   return NodeSpec("filter.radius_outlier", "Removes points with too few neighbours within a radius")
       .describe("Keeps exactly the points pcl::RadiusOutlierRemoval keeps: those with at least min_neighbors other "
                 "points within radius.")
-      .input<PointCloud>("cloud", "points to clean")
-      .output<PointCloud>("cloud", "the points that have enough neighbours, in input order");
+      .input(kCloud, "points to clean")
+      .output(kCloudOut, "the points that have enough neighbours, in input order");
 }
 
 void RadiusOutlierNode::params(ParamBinder& b) {
@@ -23,7 +23,7 @@ void RadiusOutlierNode::params(ParamBinder& b) {
 
 void RadiusOutlierNode::run(Context& ctx) {
   std::size_t dropped = 0;
-  auto in = usable_cloud(ctx.input<PointCloud>("cloud"), "cloud", nan_, &dropped);
+  auto in = usable_cloud(ctx.input(kCloud), kCloud.name(), nan_, &dropped);
   auto o = options_;
   o.threads = ctx.threads();
   const auto keep = radius_outlier_keep(in->points, o);
@@ -33,7 +33,7 @@ void RadiusOutlierNode::run(Context& ctx) {
   ctx.metric("points_out", static_cast<std::int64_t>(out->size()));
   ctx.metric("removed", static_cast<std::int64_t>(in->size() - out->size()));
   ctx.metric("nan_dropped", static_cast<std::int64_t>(dropped));
-  ctx.output("cloud", std::move(out));
+  ctx.output(kCloudOut, std::move(out));
 }
 
 }  // namespace cellmap::filters

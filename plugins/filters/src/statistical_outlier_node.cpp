@@ -10,8 +10,8 @@ NodeSpec StatisticalOutlierNode::spec() {
   return NodeSpec("filter.statistical_outlier", "Removes points whose mean k-NN distance is unusually large")
       .describe("Keeps the points pcl::StatisticalOutlierRemoval keeps: a point goes when its mean distance to its "
                 "mean_k nearest neighbours exceeds mean + std_mul * stddev over the cloud.")
-      .input<PointCloud>("cloud", "points to clean")
-      .output<PointCloud>("cloud", "kept points, in input order");
+      .input(kCloud, "points to clean")
+      .output(kCloudOut, "kept points, in input order");
 }
 
 void StatisticalOutlierNode::params(ParamBinder& b) {
@@ -22,7 +22,7 @@ void StatisticalOutlierNode::params(ParamBinder& b) {
 
 void StatisticalOutlierNode::run(Context& ctx) {
   std::size_t dropped = 0;
-  auto in = usable_cloud(ctx.input<PointCloud>("cloud"), "cloud", nan_, &dropped);
+  auto in = usable_cloud(ctx.input(kCloud), kCloud.name(), nan_, &dropped);
   auto o = options_;
   o.threads = ctx.threads();
   const auto r = statistical_outlier(in->points, o);
@@ -33,7 +33,7 @@ void StatisticalOutlierNode::run(Context& ctx) {
   ctx.metric("removed", static_cast<std::int64_t>(in->size() - out->size()));
   ctx.metric("threshold", r.threshold);
   ctx.metric("nan_dropped", static_cast<std::int64_t>(dropped));
-  ctx.output("cloud", std::move(out));
+  ctx.output(kCloudOut, std::move(out));
 }
 
 }  // namespace cellmap::filters

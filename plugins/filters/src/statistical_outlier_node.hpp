@@ -7,6 +7,9 @@ namespace cellmap::filters {
 
 class StatisticalOutlierNode final : public Node {
  public:
+  static constexpr Input<PointCloud> kCloud{"cloud"};
+  static constexpr Output<PointCloud> kCloudOut{"cloud"};
+
   static NodeSpec spec();
   void params(ParamBinder& b);
   void run(Context& ctx) override;

@@ -13,13 +13,13 @@ NodeSpec TransformNode::spec() {
                 "any of them together; an output whose input is not wired is published empty. Scans whose points "
                 "are the wired cloud (the depth fuser's two outputs) share the transformed cloud instead of a "
                 "second copy.")
-      .optional_input<PointCloud>("cloud", "points to transform")
-      .optional_input<TriangleMesh>("mesh", "mesh to transform (e.g. a HoloLens spatial-mapping mesh)")
-      .optional_input<ScanSet>("scans", "scans with their sensor origins (mapping.depth_fuser), for ray casting")
-      .optional_input<RigidTransform>("transform", "applied last, e.g. a registration result")
-      .output<PointCloud>("cloud", "transformed points (empty when no cloud is wired)")
-      .output<TriangleMesh>("mesh", "transformed mesh (empty when no mesh is wired)")
-      .output<ScanSet>("scans", "transformed scans and origins (empty when no scans are wired)");
+      .input(kCloud, "points to transform")
+      .input(kMesh, "mesh to transform (e.g. a HoloLens spatial-mapping mesh)")
+      .input(kScans, "scans with their sensor origins (mapping.depth_fuser), for ray casting")
+      .input(kTransform, "applied last, e.g. a registration result")
+      .output(kCloudOut, "transformed points (empty when no cloud is wired)")
+      .output(kMeshOut, "transformed mesh (empty when no mesh is wired)")
+      .output(kScansOut, "transformed scans and origins (empty when no scans are wired)");
 }
 
 void TransformNode::params(ParamBinder& b) {
@@ -64,13 +64,13 @@ void TransformNode::initialize() {
 }
 
 void TransformNode::run(Context& ctx) {
-  auto cloud_in = ctx.input<PointCloud>("cloud");
-  auto mesh_in = ctx.input<TriangleMesh>("mesh");
-  auto scans_in = ctx.input<ScanSet>("scans");
+  auto cloud_in = ctx.input(kCloud);
+  auto mesh_in = ctx.input(kMesh);
+  auto scans_in = ctx.input(kScans);
   if (!cloud_in && !mesh_in && !scans_in) throw Error("filter.transform: wire a 'cloud', a 'mesh' or a 'scans' input");
   Eigen::Isometry3d t = transform_;
   std::optional<std::string> frame = frame_;
-  if (auto tin = ctx.input<RigidTransform>("transform")) {
+  if (auto tin = ctx.input(kTransform)) {
     t = tin->transform * t;
     if (!frame) frame = tin->target_frame;
   }
@@ -78,7 +78,7 @@ void TransformNode::run(Context& ctx) {
   bool cloud_is_scans = false;  // the transformed cloud is also the scans' points
   if (cloud_in) {
     std::size_t dropped = 0;
-    auto in = usable_cloud(cloud_in, "cloud", nan_, &dropped);
+    auto in = usable_cloud(cloud_in, kCloud.name(), nan_, &dropped);
     cloud_is_scans = scans_in && scans_in->cloud.get() == cloud_in.get() && dropped == 0;
     *cloud = transform_cloud(*in, t, ctx.threads());
     ctx.metric("points", static_cast<std::int64_t>(cloud->size()));
@@ -118,9 +118,9 @@ void TransformNode::run(Context& ctx) {
   for (int r = 0; r < 4; ++r)
     for (int c = 0; c < 4; ++c) m[4 * r + c] = t.matrix()(r, c);
   ctx.metric("matrix", m);
-  ctx.output("cloud", std::move(cloud));
-  ctx.output("mesh", std::move(mesh));
-  ctx.output("scans", std::move(scans));
+  ctx.output(kCloudOut, std::move(cloud));
+  ctx.output(kMeshOut, std::move(mesh));
+  ctx.output(kScansOut, std::move(scans));
 }
 
 }  // namespace cellmap::filters

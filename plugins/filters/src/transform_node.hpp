@@ -7,6 +7,14 @@ namespace cellmap::filters {
 
 class TransformNode final : public Node {
  public:
+  static constexpr OptionalInput<PointCloud> kCloud{"cloud"};
+  static constexpr OptionalInput<TriangleMesh> kMesh{"mesh"};
+  static constexpr OptionalInput<ScanSet> kScans{"scans"};
+  static constexpr OptionalInput<RigidTransform> kTransform{"transform"};
+  static constexpr Output<PointCloud> kCloudOut{"cloud"};
+  static constexpr Output<TriangleMesh> kMeshOut{"mesh"};
+  static constexpr Output<ScanSet> kScansOut{"scans"};
+
   static NodeSpec spec();
   void params(ParamBinder& b);
   void initialize();

@@ -9,8 +9,8 @@ NodeSpec VoxelGridNode::spec() {
       .describe("Voxels are PCL VoxelGrid's (floor(p/leaf) per axis from the cloud's minimum) and so is the output "
                 "order. The index is 64-bit, so a huge extent with a tiny leaf is downsampled correctly instead of "
                 "being passed through as PCL does.")
-      .input<PointCloud>("cloud", "points to downsample")
-      .output<PointCloud>("cloud", "one point per voxel");
+      .input(kCloud, "points to downsample")
+      .output(kCloudOut, "one point per voxel");
 }
 
 void VoxelGridNode::params(ParamBinder& b) {
@@ -23,7 +23,7 @@ void VoxelGridNode::params(ParamBinder& b) {
 
 void VoxelGridNode::run(Context& ctx) {
   std::size_t dropped = 0;
-  auto in = usable_cloud(ctx.input<PointCloud>("cloud"), "cloud", nan_, &dropped);
+  auto in = usable_cloud(ctx.input(kCloud), kCloud.name(), nan_, &dropped);
   auto o = options_;
   o.threads = ctx.threads();
   VoxelGridStats stats;
@@ -35,7 +35,7 @@ void VoxelGridNode::run(Context& ctx) {
   ctx.metric("voxels", static_cast<std::int64_t>(stats.voxels));
   ctx.metric("nan_dropped", static_cast<std::int64_t>(dropped));
   ctx.metric("leaf", options_.leaf);
-  ctx.output("cloud", std::move(out));
+  ctx.output(kCloudOut, std::move(out));
 }
 
 }  // namespace cellmap::filters
