@@ -6,12 +6,12 @@ namespace cellmap::io {
 NodeSpec CloudStatsNode::spec() {
   return NodeSpec("io.cloud_stats", "Reports a cloud's size, bounding box and centroid; passes it on unchanged")
       .describe("The output is the input itself (the same shared value, no copy). One pass over the points.")
-      .input<PointCloud>("cloud", "any cloud, empty allowed")
-      .output<PointCloud>("cloud", "the input, unchanged");
+      .input(kCloud, "any cloud, empty allowed")
+      .output(kCloudOut, "the input, unchanged");
 }
 
 void CloudStatsNode::run(Context& ctx) {
-  auto cloud = ctx.input<PointCloud>("cloud");
+  auto cloud = ctx.input(kCloud);
   const CloudStats s = compute_stats(*cloud, ctx.threads());
   ctx.metric("points", static_cast<std::int64_t>(s.points));
   ctx.metric("has_normals", static_cast<std::int64_t>(s.has_normals));
@@ -20,7 +20,7 @@ void CloudStatsNode::run(Context& ctx) {
     ctx.metric("bbox_max", std::vector<double>{s.max.x(), s.max.y(), s.max.z()});
     ctx.metric("centroid", std::vector<double>{s.centroid.x(), s.centroid.y(), s.centroid.z()});
   }
-  ctx.output("cloud", std::move(cloud));
+  ctx.output(kCloudOut, std::move(cloud));
 }
 
 }  // namespace cellmap::io

@@ -8,7 +8,7 @@ namespace cellmap::io {
 NodeSpec ReadCloudNode::spec() {
   return NodeSpec("io.read_cloud", "Reads a point cloud from " + cloud_format_names(false))
       .describe(cloud_reader_description())
-      .output<PointCloud>("cloud", "the points, in file order");
+      .output(kCloud, "the points, in file order");
 }
 
 void ReadCloudNode::params(ParamBinder& b) {
@@ -38,7 +38,7 @@ void ReadCloudNode::run(Context& ctx) {
   ctx.metric("format", cloud_format_metric(r));
   ctx.metric("file_type", r.file_type);
   ctx.metric("nan_dropped", static_cast<std::int64_t>(r.nan_dropped));
-  ctx.output("cloud", std::move(r.cloud));
+  ctx.output(kCloud, std::move(r.cloud));
 }
 
 }  // namespace cellmap::io

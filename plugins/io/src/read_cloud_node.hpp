@@ -8,6 +8,8 @@ namespace cellmap::io {
 
 class ReadCloudNode final : public Node {
  public:
+  static constexpr Output<PointCloud> kCloud{"cloud"};
+
   static NodeSpec spec();
   void params(ParamBinder& b);
   void run(Context& ctx) override;

@@ -12,7 +12,7 @@ NodeSpec ReadMeshNode::spec() {
                 "v/vn/f with v, v/vt, v//vn, v/vt/vn and negative indices; polygons are fan-triangulated. PLY "
                 "face lists. STL binary or ascii (told apart by size, not by the 'solid' keyword); identical "
                 "STL corners are welded into one vertex.")
-      .output<TriangleMesh>("mesh", "the mesh, in file units (metres for HoloLens exports)");
+      .output(kMesh, "the mesh, in file units (metres for HoloLens exports)");
 }
 
 void ReadMeshNode::params(ParamBinder& b) {
@@ -35,7 +35,7 @@ void ReadMeshNode::run(Context& ctx) {
   ctx.metric("groups", static_cast<std::int64_t>(r.mesh->group_names.size()));
   ctx.metric("area_m2", area);
   ctx.metric("format", r.file_type + " " + r.encoding);
-  ctx.output("mesh", std::move(r.mesh));
+  ctx.output(kMesh, std::move(r.mesh));
 }
 
 }  // namespace cellmap::io

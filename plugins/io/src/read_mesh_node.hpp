@@ -8,6 +8,8 @@ namespace cellmap::io {
 
 class ReadMeshNode final : public Node {
  public:
+  static constexpr Output<TriangleMesh> kMesh{"mesh"};
+
   static NodeSpec spec();
   void params(ParamBinder& b);
   void run(Context& ctx) override;

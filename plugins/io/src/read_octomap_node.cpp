@@ -11,7 +11,7 @@ NodeSpec ReadOctomapNode::spec() {
   return NodeSpec("io.read_octomap", "Reads an OctoMap occupancy tree (.bt or .ot)")
       .describe(".bt: the binary (maximum-likelihood) format of OcTree::writeBinary; .ot: the full-probability "
                 "format of AbstractOcTree::write. Only octomap::OcTree is accepted.")
-      .output<OccupancyMap>("map", "the occupancy tree");
+      .output(kMap, "the occupancy tree");
 }
 
 void ReadOctomapNode::params(ParamBinder& b) {
@@ -35,7 +35,7 @@ void ReadOctomapNode::run(Context& ctx) {
   ctx.metric("resolution", tree->getResolution());
   map->tree = std::move(tree);
   map->frame = frame_ ? *frame_ : kit::pose_file_base_frame(pose_);
-  ctx.output("map", std::move(map));
+  ctx.output(kMap, std::move(map));
 }
 
 }  // namespace cellmap::io

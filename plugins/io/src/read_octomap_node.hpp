@@ -9,6 +9,8 @@ namespace cellmap::io {
 
 class ReadOctomapNode final : public Node {
  public:
+  static constexpr Output<OccupancyMap> kMap{"map"};
+
   static NodeSpec spec();
   void params(ParamBinder& b);
   void run(Context& ctx) override;

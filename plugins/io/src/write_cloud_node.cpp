@@ -10,7 +10,7 @@ namespace cellmap::io {
 NodeSpec WriteCloudNode::spec() {
   return NodeSpec("io.write_cloud", "Writes a point cloud as " + cloud_format_names(true))
       .describe(cloud_writer_description())
-      .input<PointCloud>("cloud", "the points to write");
+      .input(kCloud, "the points to write");
 }
 
 void WriteCloudNode::params(ParamBinder& b) {
@@ -34,7 +34,7 @@ const CloudFormat* WriteCloudNode::resolved_format() const { return resolve_clou
 void WriteCloudNode::initialize() { format_ = resolved_format()->name; }
 
 void WriteCloudNode::run(Context& ctx) {
-  const auto cloud = ctx.input<PointCloud>("cloud");
+  const auto cloud = ctx.input(kCloud);
   // An empty cloud is legitimate here (a crop that keeps nothing), but rarely what the author meant.
   if (cloud->empty()) ctx.log().warn("{}: writing an empty cloud", path_.string());
   const std::filesystem::path tmp = ctx.stage_file(path_);

@@ -9,6 +9,8 @@ namespace cellmap::io {
 
 class WriteCloudNode final : public Node {
  public:
+  static constexpr Input<PointCloud> kCloud{"cloud"};
+
   static NodeSpec spec();
   void params(ParamBinder& b);
   void initialize();

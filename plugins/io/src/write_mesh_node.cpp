@@ -7,7 +7,7 @@ NodeSpec WriteMeshNode::spec() {
   return NodeSpec("io.write_mesh", "Writes a triangle mesh as OBJ, PLY or STL")
       .describe("OBJ keeps the groups as `o` objects and the vertex normals; PLY keeps vertex normals; STL "
                 "stores one facet normal per triangle. The file appears only when the whole run succeeds.")
-      .input<TriangleMesh>("mesh", "the mesh to write");
+      .input(kMesh, "the mesh to write");
 }
 
 void WriteMeshNode::params(ParamBinder& b) {
@@ -27,7 +27,7 @@ std::string WriteMeshNode::resolved_format() const {
 void WriteMeshNode::initialize() { format_ = resolved_format(); }
 
 void WriteMeshNode::run(Context& ctx) {
-  const auto mesh = ctx.input<TriangleMesh>("mesh");
+  const auto mesh = ctx.input(kMesh);
   write_mesh_file(*mesh, ctx.stage_file(path_), format_, encoding_, path_);
   ctx.metric("vertices", static_cast<std::int64_t>(mesh->vertices.size()));
   ctx.metric("triangles", static_cast<std::int64_t>(mesh->triangles.size()));

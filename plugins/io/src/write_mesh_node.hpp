@@ -8,6 +8,8 @@ namespace cellmap::io {
 
 class WriteMeshNode final : public Node {
  public:
+  static constexpr Input<TriangleMesh> kMesh{"mesh"};
+
   static NodeSpec spec();
   void params(ParamBinder& b);
   void initialize();

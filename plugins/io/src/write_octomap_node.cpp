@@ -10,7 +10,7 @@ NodeSpec WriteOctomapNode::spec() {
   return NodeSpec("io.write_octomap", "Writes an OctoMap occupancy tree (.bt or .ot)")
       .describe(".bt keeps occupied/free only (what octovis, convert_octree and edit_octree read); .ot keeps "
                 "the log-odds. The file appears only when the whole run succeeds.")
-      .input<OccupancyMap>("map", "the occupancy tree", Role::Workspace);
+      .input(kMap, "the occupancy tree", Role::Workspace);
 }
 
 void WriteOctomapNode::params(ParamBinder& b) {
@@ -28,7 +28,7 @@ std::string WriteOctomapNode::resolved_format() const {
 void WriteOctomapNode::initialize() { format_ = resolved_format(); }
 
 void WriteOctomapNode::run(Context& ctx) {
-  const auto map = ctx.input<OccupancyMap>("map");
+  const auto map = ctx.input(kMap);
   if (!map->tree) throw Error("input 'map' holds no tree");
   write_octomap(*map->tree, ctx.stage_file(path_), format_, path_);
   ctx.metric("nodes", static_cast<std::int64_t>(map->tree->size()));

@@ -8,6 +8,8 @@ namespace cellmap::io {
 
 class WriteOctomapNode final : public Node {
  public:
+  static constexpr Input<OccupancyMap> kMap{"map"};
+
   static NodeSpec spec();
   void params(ParamBinder& b);
   void initialize();
