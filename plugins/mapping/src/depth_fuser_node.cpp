@@ -21,9 +21,9 @@ NodeSpec DepthFuserNode::spec() {
           "(`range_offset`, `range_edge`: an offset plus a term growing with the squared ray angle, the paper's "
           "Tables I-II), or estimated from the recording's own floor as a cubic field over the image "
           "(`calibrate_range`: `floor` refuses a floor that cannot tell it, `auto` then goes on uncalibrated).")
-      .input<DepthSequence>("depth", "posed depth frames from a reader")
-      .output<PointCloud>("cloud", "all frames' points in the world frame")
-      .output<ScanSet>("scans", "one scan per frame with its sensor origin, for free-space ray casting");
+      .input(kDepth, "posed depth frames from a reader")
+      .output(kCloud, "all frames' points in the world frame")
+      .output(kScans, "one scan per frame with its sensor origin, for free-space ray casting");
 }
 
 void DepthFuserNode::params(ParamBinder& b) {
@@ -156,7 +156,7 @@ std::vector<float> DepthFuserNode::calibrate(Context& ctx, std::shared_ptr<const
 }
 
 void DepthFuserNode::run(Context& ctx) {
-  auto seq = ctx.input<DepthSequence>("depth");
+  auto seq = ctx.input(kDepth);
   const std::size_t frames_in = seq->frames.size();
   if (frame_step_ > 1) {
     // A view of every n-th frame: frames still load lazily from the reader's own source.
@@ -213,8 +213,8 @@ void DepthFuserNode::run(Context& ctx) {
     ctx.metric("icp_angle", a);
     ctx.metric("icp_unregistered", unregistered);
   }
-  ctx.output("cloud", r.cloud);
-  ctx.output("scans", r.scans);
+  ctx.output(kCloud, r.cloud);
+  ctx.output(kScans, r.scans);
 }
 
 }  // namespace cellmap::mapping

@@ -6,6 +6,10 @@ namespace cellmap::mapping {
 
 class DepthFuserNode final : public Node {
  public:
+  static constexpr Input<DepthSequence> kDepth{"depth"};
+  static constexpr Output<PointCloud> kCloud{"cloud"};
+  static constexpr Output<ScanSet> kScans{"scans"};
+
   static NodeSpec spec();
   void params(ParamBinder& b);
   void run(Context& ctx) override;

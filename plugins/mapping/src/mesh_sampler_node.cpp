@@ -11,8 +11,8 @@ NodeSpec MeshSamplerNode::spec() {
           "coordinates with the square-root trick). Degenerate triangles never yield a point. Draws go block by "
           "block of 4096 triangles (a multinomial over the blocks, then guide tables inside each), so points come "
           "grouped by block; the same seed gives the same cloud whatever the thread count.")
-      .input<TriangleMesh>("mesh", "surface to sample, e.g. the HoloLens spatial-mapping mesh")
-      .output<PointCloud>("cloud", "sampled points (with normals when asked)");
+      .input(kMesh, "surface to sample, e.g. the HoloLens spatial-mapping mesh")
+      .output(kCloud, "sampled points (with normals when asked)");
 }
 
 void MeshSamplerNode::params(ParamBinder& b) {
@@ -30,7 +30,7 @@ void MeshSamplerNode::params(ParamBinder& b) {
 }
 
 void MeshSamplerNode::run(Context& ctx) {
-  const auto mesh = ctx.input<TriangleMesh>("mesh");
+  const auto mesh = ctx.input(kMesh);
   const std::string what = fmt::format("{}: input 'mesh'", ctx.node_id());
   SampleOptions o = options_;
   const MeshAreas areas = measure_areas(*mesh, ctx.threads(), what);
@@ -45,7 +45,7 @@ void MeshSamplerNode::run(Context& ctx) {
   ctx.metric("degenerate_triangles", degenerate);
   ctx.metric("area", area);
   ctx.metric("density", area > 0 ? cloud->size() / area : 0.0);
-  ctx.output("cloud", std::move(cloud));
+  ctx.output(kCloud, std::move(cloud));
 }
 
 }  // namespace cellmap::mapping

@@ -9,6 +9,9 @@ namespace cellmap::mapping {
 
 class MeshSamplerNode final : public Node {
  public:
+  static constexpr Input<TriangleMesh> kMesh{"mesh"};
+  static constexpr Output<PointCloud> kCloud{"cloud"};
+
   static NodeSpec spec();
   void params(ParamBinder& b);
   void run(Context& ctx) override;

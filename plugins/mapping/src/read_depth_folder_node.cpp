@@ -10,7 +10,7 @@ NodeSpec ReadDepthFolderNode::spec() {
           "the folder's PNGs (or its depth/ subfolder's), sorted by name. 7-Scenes layout: leave `trajectory` "
           "unset; frame-XXXXXX.depth.png with frame-XXXXXX.pose.txt beside it. Intrinsics from an Open3D "
           "camera JSON (`intrinsics`) or from fx, fy, cx, cy (only read when `intrinsics` is not set).")
-      .output<DepthSequence>("depth", "frames with rays and camera-to-world poses");
+      .output(kDepth, "frames with rays and camera-to-world poses");
 }
 
 void ReadDepthFolderNode::params(ParamBinder& b) {
@@ -26,7 +26,7 @@ void ReadDepthFolderNode::params(ParamBinder& b) {
 void ReadDepthFolderNode::run(Context& ctx) {
   auto seq = read_depth_folder(options_);
   report_sequence(ctx, *seq);
-  ctx.output("depth", std::move(seq));
+  ctx.output(kDepth, std::move(seq));
 }
 
 }  // namespace cellmap::mapping

@@ -11,7 +11,7 @@ NodeSpec ReadHl2ssNode::spec() {
           "`<timestamp>.pgm` 16-bit depth images in `frames` (optional `<timestamp>_ab.*` brightness). Poses: "
           "one line per pose, `timestamp m00 m01 ... m33` (commas or spaces), the 4x4 rig-to-world matrix row by "
           "row in column-vector convention, the layout of StreamRecorder's rig2world.txt.")
-      .output<DepthSequence>("depth", "frames with rays and camera-to-world poses");
+      .output(kDepth, "frames with rays and camera-to-world poses");
 }
 
 void ReadHl2ssNode::params(ParamBinder& b) {
@@ -27,7 +27,7 @@ void ReadHl2ssNode::params(ParamBinder& b) {
 void ReadHl2ssNode::run(Context& ctx) {
   auto seq = read_hl2ss(options_);
   report_sequence(ctx, *seq);
-  ctx.output("depth", std::move(seq));
+  ctx.output(kDepth, std::move(seq));
 }
 
 }  // namespace cellmap::mapping

@@ -6,6 +6,8 @@ namespace cellmap::mapping {
 
 class ReadHl2ssNode final : public Node {
  public:
+  static constexpr Output<DepthSequence> kDepth{"depth"};
+
   static NodeSpec spec();
   void params(ParamBinder& b);
   void run(Context& ctx) override;

@@ -13,7 +13,7 @@ NodeSpec ReadStreamRecorderNode::spec() {
           "`<timestamp>_ab.pgm` active brightness, `<sensor>_lut.bin` (one unit ray per pixel), "
           "`<sensor>_extrinsics.txt` (rig to camera) and `<sensor>_rig2world.txt` (timestamp + 16 values per "
           "frame). camera_to_world = rig2world(t) * inverse(rig2cam). Frames are loaded only when fused.")
-      .output<DepthSequence>("depth", "frames with rays and camera-to-world poses");
+      .output(kDepth, "frames with rays and camera-to-world poses");
 }
 
 void ReadStreamRecorderNode::params(ParamBinder& b) {
@@ -30,7 +30,7 @@ void ReadStreamRecorderNode::run(Context& ctx) {
   auto seq = read_stream_recorder(options_);
   report_sequence(ctx, *seq);
   ctx.metric("duration", (seq->frames.back().timestamp - seq->frames.front().timestamp) * 1e-7);
-  ctx.output("depth", std::move(seq));
+  ctx.output(kDepth, std::move(seq));
 }
 
 }  // namespace cellmap::mapping

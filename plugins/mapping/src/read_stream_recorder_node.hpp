@@ -6,6 +6,8 @@ namespace cellmap::mapping {
 
 class ReadStreamRecorderNode final : public Node {
  public:
+  static constexpr Output<DepthSequence> kDepth{"depth"};
+
   static NodeSpec spec();
   void params(ParamBinder& b);
   void run(Context& ctx) override;

@@ -9,7 +9,7 @@ NodeSpec ReadTumNode::spec() {
           "Frames from `depth_list` (\"timestamp path\" lines; when absent, depth/<timestamp>.png), each with the "
           "groundtruth pose (\"timestamp tx ty tz qx qy qz qw\") nearest in time within `tolerance`. Pinhole "
           "z-depth; value * depth_scale = metres (TUM: 1/5000).")
-      .output<DepthSequence>("depth", "frames with rays and camera-to-world poses");
+      .output(kDepth, "frames with rays and camera-to-world poses");
 }
 
 void ReadTumNode::params(ParamBinder& b) {
@@ -25,7 +25,7 @@ void ReadTumNode::params(ParamBinder& b) {
 void ReadTumNode::run(Context& ctx) {
   auto seq = read_tum(options_);
   report_sequence(ctx, *seq);
-  ctx.output("depth", std::move(seq));
+  ctx.output(kDepth, std::move(seq));
 }
 
 }  // namespace cellmap::mapping
