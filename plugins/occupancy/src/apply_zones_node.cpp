@@ -8,9 +8,9 @@ namespace cellmap::occupancy {
 
 NodeSpec ApplyZonesNode::spec() {
   return NodeSpec("occupancy.apply_zones", "Clears the voxels inside allowed-contact zones")
-      .input<OccupancyMap>("occupancy", "the map")
-      .input<ZoneSet>("zones", "zones in the map's frame (zones.read)")
-      .output<OccupancyMap>("occupancy", "the map with those voxels free")
+      .input(kOccupancy, "the map")
+      .input(kZones, "zones in the map's frame (zones.read)")
+      .output(kOccupancyOut, "the map with those voxels free")
       .describe("A voxel is cleared when its centre lies in the zone. Reports zones (applied) and cleared "
                 "(finest voxels).");
 }
@@ -31,18 +31,18 @@ void ApplyZonesNode::params(ParamBinder& b) {
 }
 
 void ApplyZonesNode::run(Context& ctx) {
-  auto in = ctx.input<OccupancyMap>("occupancy");
-  auto zones = ctx.input<ZoneSet>("zones");
+  auto in = ctx.input(kOccupancy);
+  auto zones = ctx.input(kZones);
   if (!in->tree) throw Error("occupancy.apply_zones: the input map has no tree");
   ClearStats st;
   const auto cells = zone_cells(*in->tree, *zones, in->frame, kinds_, &st);
   ctx.metric("zones", std::int64_t(st.zones));
   ctx.metric("cleared", std::int64_t(st.cleared));
   // A map no zone touches goes on as it is: copying its tree was most of this node's time on the demo cell.
-  if (cells.empty()) return publish_map(ctx, in->tree, in->frame);
+  if (cells.empty()) return publish_map(ctx, kOccupancyOut, in->tree, in->frame);
   auto tree = std::make_shared<octomap::OcTree>(*in->tree);
   clear_cells(*tree, cells);
-  publish_map(ctx, std::move(tree), in->frame);
+  publish_map(ctx, kOccupancyOut, std::move(tree), in->frame);
 }
 
 }  // namespace cellmap::occupancy

@@ -8,9 +8,9 @@ namespace cellmap::occupancy {
 
 NodeSpec BuildNode::spec() {
   return NodeSpec("occupancy.build", "An OctoMap of a cloud (marking) or of scans with sensor origins (ray casting)")
-      .optional_input<PointCloud>("cloud", "mode mark: points in the robot base frame, downsampled at `leaf`")
-      .optional_input<ScanSet>("scans", "mode raycast: scans with their sensor origins, in the base frame")
-      .output<OccupancyMap>("occupancy", "the map; finest voxel size `leaf`")
+      .input(kCloud, "mode mark: points in the robot base frame, downsampled at `leaf`")
+      .input(kScans, "mode raycast: scans with their sensor origins, in the base frame")
+      .output(kOccupancy, "the map; finest voxel size `leaf`")
       .describe("The map MoveIt gets: build it in the robot's base frame (the map takes the input's frame), after "
                 "filter.transform, filter.crop, "
                 "filter.voxel_grid and robot.self_filter. Reports occupied and free cells (finest voxels), "
@@ -41,8 +41,8 @@ void BuildNode::params(ParamBinder& b) {
 }
 
 void BuildNode::run(Context& ctx) {
-  auto cloud = ctx.input<PointCloud>("cloud");
-  auto scans = ctx.input<ScanSet>("scans");
+  auto cloud = ctx.input(kCloud);
+  auto scans = ctx.input(kScans);
   std::shared_ptr<octomap::OcTree> tree;
   if (!raycast_) {
     if (!cloud) throw Error("occupancy.build: mode 'mark' needs the 'cloud' input");
@@ -51,7 +51,7 @@ void BuildNode::run(Context& ctx) {
       throw Error("occupancy.build: cloud is in frame '" + cloud->frame + "', expected '" + *frame_ +
                   "' (transform it first)");
     MarkStats st;
-    tree = mark_points(cloud->points, leaf_, model_, ctx.threads(), "cloud", &st);
+    tree = mark_points(cloud->points, leaf_, model_, ctx.threads(), kCloud.name(), &st);
     ctx.metric("points", std::int64_t(st.points));
   } else {
     if (!scans) throw Error("occupancy.build: mode 'raycast' needs the 'scans' input");
@@ -62,14 +62,14 @@ void BuildNode::run(Context& ctx) {
     for (std::size_t i = 0; i < scans->scans.size(); ++i)
       rs.push_back({scans->scans[i].origin.cast<float>(), scans->points_of(i)});
     RaycastStats st;
-    tree = raycast_scans(rs, leaf_, model_, max_range_, ctx.threads(), "scans", &st,
+    tree = raycast_scans(rs, leaf_, model_, max_range_, ctx.threads(), kScans.name(), &st,
                          [&](double f) { ctx.progress(f); });
     ctx.metric("points", std::int64_t(st.points));
     ctx.metric("endpoints", std::int64_t(st.endpoints));
   }
   ctx.metric("leaf", leaf_);
   if (keep_radius_ > 0) ctx.metric("cropped_cells", static_cast<std::int64_t>(crop_to_sphere(*tree, keep_radius_)));
-  publish_map(ctx, std::move(tree), cloud ? cloud->frame : scans->frame);
+  publish_map(ctx, kOccupancy, std::move(tree), cloud ? cloud->frame : scans->frame);
 }
 
 }  // namespace cellmap::occupancy

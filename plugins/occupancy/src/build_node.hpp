@@ -9,6 +9,10 @@ namespace cellmap::occupancy {
 
 class BuildNode final : public Node {
  public:
+  static constexpr OptionalInput<PointCloud> kCloud{"cloud"};
+  static constexpr OptionalInput<ScanSet> kScans{"scans"};
+  static constexpr Output<OccupancyMap> kOccupancy{"occupancy"};
+
   static NodeSpec spec();
   void params(ParamBinder& b);
   void run(Context& ctx) override;

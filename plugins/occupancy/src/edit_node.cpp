@@ -9,9 +9,9 @@ namespace cellmap::occupancy {
 
 NodeSpec EditNode::spec() {
   return NodeSpec("occupancy.edit", "Applies voxel edits to a map, positions snapped to its grid")
-      .input<OccupancyMap>("occupancy", "the map")
-      .input<VoxelEditSet>("voxel_edits", "the edits, in the map's frame")
-      .output<OccupancyMap>("occupancy", "the edited map")
+      .input(kOccupancy, "the map")
+      .input(kVoxelEdits, "the edits, in the map's frame")
+      .output(kOccupancyOut, "the edited map")
       .describe("Snaps to the voxel containing each position at the map's own resolution (edit before "
                 "occupancy.pad for 5 cm voxels). Added voxels get the clamping maximum, removed ones the "
                 "clamping minimum. Reports <op>_edits and <op>_voxels per op, and skipped.");
@@ -22,8 +22,8 @@ void EditNode::params(ParamBinder& b) {
 }
 
 void EditNode::run(Context& ctx) {
-  auto in = ctx.input<OccupancyMap>("occupancy");
-  auto edits = ctx.input<VoxelEditSet>("voxel_edits");
+  auto in = ctx.input(kOccupancy);
+  auto edits = ctx.input(kVoxelEdits);
   if (!in->tree) throw Error("occupancy.edit: the input map has no tree");
   if (edits->frame != in->frame)
     throw Error("occupancy.edit: edits are in frame '" + edits->frame + "', the map in '" + in->frame + "'");
@@ -35,7 +35,7 @@ void EditNode::run(Context& ctx) {
     ctx.metric(std::string(op) + "_voxels", st.voxels[op]);
   }
   ctx.metric("skipped", st.skipped);
-  publish_map(ctx, std::move(tree), in->frame);
+  publish_map(ctx, kOccupancyOut, std::move(tree), in->frame);
 }
 
 }  // namespace cellmap::occupancy

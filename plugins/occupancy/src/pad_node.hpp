@@ -5,6 +5,9 @@ namespace cellmap::occupancy {
 
 class PadNode final : public Node {
  public:
+  static constexpr Input<OccupancyMap> kOccupancy{"occupancy"};
+  static constexpr Output<OccupancyMap> kOccupancyOut{"occupancy"};
+
   static NodeSpec spec();
   void params(ParamBinder& b);
   void run(Context& ctx) override;

@@ -4,7 +4,8 @@
 
 namespace cellmap::occupancy {
 
-void publish_map(Context& ctx, std::shared_ptr<const octomap::OcTree> tree, const std::string& frame) {
+void publish_map(Context& ctx, const Output<OccupancyMap>& port, std::shared_ptr<const octomap::OcTree> tree,
+                 const std::string& frame) {
   const CellCounts c = count_cells(*tree);
   ctx.metric("occupied", std::int64_t(c.occupied));
   ctx.metric("free", std::int64_t(c.free));
@@ -13,7 +14,7 @@ void publish_map(Context& ctx, std::shared_ptr<const octomap::OcTree> tree, cons
   auto map = std::make_shared<OccupancyMap>();
   map->tree = std::move(tree);
   map->frame = frame;
-  ctx.output("occupancy", std::move(map));
+  ctx.output(port, std::move(map));
 }
 
 }  // namespace cellmap::occupancy

@@ -8,7 +8,8 @@
 
 namespace cellmap::occupancy {
 
-// Publishes a tree with the figures every node that makes a map reports.
-void publish_map(Context& ctx, std::shared_ptr<const octomap::OcTree> tree, const std::string& frame);
+// Publishes a tree to the node's `port` with the figures every node that makes a map reports.
+void publish_map(Context& ctx, const Output<OccupancyMap>& port, std::shared_ptr<const octomap::OcTree> tree,
+                 const std::string& frame);
 
 }  // namespace cellmap::occupancy

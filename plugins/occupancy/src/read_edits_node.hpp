@@ -7,6 +7,9 @@ namespace cellmap::occupancy {
 
 class ReadEditsNode final : public Node {
  public:
+  static constexpr OptionalInput<RobotModel> kRobot{"robot"};
+  static constexpr Output<VoxelEditSet> kVoxelEdits{"voxel_edits"};
+
   static NodeSpec spec();
   void params(ParamBinder& b);
   void run(Context& ctx) override;

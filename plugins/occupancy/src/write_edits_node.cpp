@@ -9,7 +9,7 @@ namespace cellmap::occupancy {
 
 NodeSpec WriteEditsNode::spec() {
   return NodeSpec("occupancy.write_edits", "Writes voxel edits as YAML or JSON (by the file's extension)")
-      .input<VoxelEditSet>("voxel_edits", "the edits")
+      .input(kVoxelEdits, "the edits")
       .describe("Reading the file back with occupancy.read_edits gives the same edits, numbers bit-identical.");
 }
 
@@ -18,7 +18,7 @@ void WriteEditsNode::params(ParamBinder& b) {
 }
 
 void WriteEditsNode::run(Context& ctx) {
-  auto set = ctx.input<VoxelEditSet>("voxel_edits");
+  auto set = ctx.input(kVoxelEdits);
   const std::filesystem::path final_path = path_;
   const std::filesystem::path tmp = ctx.stage_file(final_path);
   // The format follows the final name, not the staging name.

@@ -7,6 +7,8 @@ namespace cellmap::occupancy {
 
 class WriteEditsNode final : public Node {
  public:
+  static constexpr Input<VoxelEditSet> kVoxelEdits{"voxel_edits"};
+
   static NodeSpec spec();
   void params(ParamBinder& b);
   void run(Context& ctx) override;
