@@ -14,9 +14,9 @@ NodeSpec ClearSelfNode::spec() {
           "at samples³ points with the shapes grown by a further half diagonal of the sample spacing, so no "
           "voxel that meets the grown shapes stays occupied (a voxel up to that much farther may be freed too). "
           "Metrics: voxels_inside (occupied voxels meeting the grown shapes before), voxels_cleared.")
-      .input<OccupancyMap>("occupancy", "the map, in the robot's base frame")
-      .input<RobotModel>("robot", "the posed robot (robot.model), base frame")
-      .output<OccupancyMap>("occupancy", "the map with the robot's volume free")
+      .input(kOccupancy, "the map, in the robot's base frame")
+      .input(kRobot, "the posed robot (robot.model), base frame")
+      .output(kOccupancyOut, "the map with the robot's volume free")
 ;
 }
 
@@ -27,8 +27,8 @@ void ClearSelfNode::params(ParamBinder& b) {
 }
 
 void ClearSelfNode::run(Context& ctx) {
-  const auto in = ctx.input<OccupancyMap>("occupancy");
-  const auto robot = ctx.input<RobotModel>("robot");
+  const auto in = ctx.input(kOccupancy);
+  const auto robot = ctx.input(kRobot);
   if (!in->tree) throw Error("robot.clear_self: input 'occupancy' holds no tree");
   if (!robot->base_frame.empty() && in->frame != robot->base_frame)
     throw Error("robot.clear_self: the map is in frame '" + in->frame + "', the robot in '" + robot->base_frame +
@@ -43,7 +43,7 @@ void ClearSelfNode::run(Context& ctx) {
   auto out = std::make_shared<OccupancyMap>();
   out->tree = std::move(tree);
   out->frame = in->frame;
-  ctx.output("occupancy", std::move(out));
+  ctx.output(kOccupancyOut, std::move(out));
 }
 
 }  // namespace cellmap::robot

@@ -7,6 +7,10 @@ namespace cellmap::robot {
 // in collision.
 class ClearSelfNode final : public Node {
  public:
+  static constexpr Input<OccupancyMap> kOccupancy{"occupancy"};
+  static constexpr Input<RobotModel> kRobot{"robot"};
+  static constexpr Output<OccupancyMap> kOccupancyOut{"occupancy"};
+
   static NodeSpec spec();
   void params(ParamBinder& b);
   void run(Context& ctx) override;

@@ -14,8 +14,8 @@ NodeSpec ModelNode::spec() {
           "`packages`, then ROS_PACKAGE_PATH; file://; paths relative to the URDF. Forward kinematics at "
           "`joints`; mimic joints follow their leader. The cloud is the robot surface sampled at `density` "
           "points per m2 (area-weighted, repeatable by `seed`) with outward normals, in the base frame.")
-      .output<RobotModel>("robot", "the posed robot: every link's pose and shapes in the base frame")
-      .output<PointCloud>("cloud", "the robot's surface, sampled, with normals, in the base frame")
+      .output(kRobot, "the posed robot: every link's pose and shapes in the base frame")
+      .output(kCloud, "the robot's surface, sampled, with normals, in the base frame")
 ;
 }
 
@@ -57,8 +57,8 @@ void ModelNode::run(Context& ctx) {
   ctx.metric("triangles", static_cast<std::int64_t>(stats.triangles));
   ctx.metric("area", stats.area);
   ctx.metric("points", static_cast<std::int64_t>(cloud->size()));
-  ctx.output("robot", std::move(model));
-  ctx.output("cloud", std::move(cloud));
+  ctx.output(kRobot, std::move(model));
+  ctx.output(kCloud, std::move(cloud));
 }
 
 }  // namespace cellmap::robot

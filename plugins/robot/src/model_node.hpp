@@ -7,6 +7,9 @@ namespace cellmap::robot {
 // robot.model: URDF + meshes + joint positions -> posed RobotModel and its sampled cloud.
 class ModelNode final : public Node {
  public:
+  static constexpr Output<RobotModel> kRobot{"robot"};
+  static constexpr Output<PointCloud> kCloud{"cloud"};
+
   static NodeSpec spec();
   void params(ParamBinder& b);
   void run(Context& ctx) override;

@@ -25,16 +25,16 @@ NodeSpec RegisterNode::spec() {
           "fit brings back to the best pose is the same answer, counted in rivals_merged); a margin below "
           "min_margin is a doubtful fit. Fails when the "
           "inlier ratio is below min_fitness, the RMSE above max_rmse, or (on_doubt: fail) the fit is doubtful.")
-      .input<PointCloud>("map", "the map cloud (e.g. the headset's), in the map frame", Role::Map)
-      .input<PointCloud>("robot", "the robot's sampled cloud with normals, in its base frame (robot.model)",
-                         Role::RobotSurface)
-      .input<RigidTransform>("seed", "the seed pose (robot.seed): base -> map, or its inverse", Role::Seed)
-      .optional_input<RobotModel>("model", "the posed robot (robot.model): the support is looked for under its "
-                                           "base link's geometry (without it, under the robot cloud's lowest point)",
-                                  Role::Robot)
-      .output<RigidTransform>("transform", "map -> robot base: p_base = transform * p_map", Role::MapToBase)
-      .output<MetricReport>("quality", "fitness, rmse, covariance (36, row-major), score, rival_score, margin, "
-                                       "doubtful: for robot.write_pose")
+      .input(kMap, "the map cloud (e.g. the headset's), in the map frame", Role::Map)
+      .input(kRobot, "the robot's sampled cloud with normals, in its base frame (robot.model)",
+             Role::RobotSurface)
+      .input(kSeed, "the seed pose (robot.seed): base -> map, or its inverse", Role::Seed)
+      .input(kModel, "the posed robot (robot.model): the support is looked for under its "
+                     "base link's geometry (without it, under the robot cloud's lowest point)",
+             Role::Robot)
+      .output(kTransform, "map -> robot base: p_base = transform * p_map", Role::MapToBase)
+      .output(kQuality, "fitness, rmse, covariance (36, row-major), score, rival_score, margin, "
+                        "doubtful: for robot.write_pose")
       // What the editor's panel shows; a 1-sigma doubt above 10 mm or 1 degree asks for a look at the fit.
       .figure("fitness", "fitness")
       .figure("rmse", "rmse", "mm", 1e3, 1)
@@ -173,16 +173,16 @@ std::optional<double> RegisterNode::foot_height(const RobotModel& model, const s
 void RegisterNode::initialize() { opt_.coarse.anneal_iterations = std::max(1, opt_.coarse.max_iterations / 2); }
 
 void RegisterNode::run(Context& ctx) {
-  auto map = ctx.input<PointCloud>("map");
-  auto robot = ctx.input<PointCloud>("robot");
-  auto seed_in = ctx.input<RigidTransform>("seed");
-  const Eigen::Isometry3d seed = base_from_map(*seed_in, map->frame, "seed").inverse();
+  auto map = ctx.input(kMap);
+  auto robot = ctx.input(kRobot);
+  auto seed_in = ctx.input(kSeed);
+  const Eigen::Isometry3d seed = base_from_map(*seed_in, map->frame, kSeed.name()).inverse();
   const std::string& seed_base = seed_in->source_frame == map->frame ? seed_in->target_frame : seed_in->source_frame;
   if (seed_base != robot->frame)
     throw Error("robot.register: the seed is the pose of '" + seed_base + "', the robot cloud is in '" + robot->frame +
                 "': wire the same robot (robot.model) into robot.seed");
   RegistrationOptions opt = opt_;
-  if (auto model = ctx.input<RobotModel>("model")) {
+  if (auto model = ctx.input(kModel)) {
     opt.foot_height = foot_height(*model, robot->frame);
     if (!opt.foot_height)
       ctx.log().warn("robot.register: the base link '{}' has no geometry: the support is looked for under the "
@@ -240,13 +240,13 @@ void RegisterNode::run(Context& ctx) {
   quality->values.emplace_back("covariance", cov);
   quality->values.emplace_back("sigma_translation", sigma_t);
   quality->values.emplace_back("sigma_rotation_deg", sigma_r);
-  ctx.output("quality", std::move(quality));
+  ctx.output(kQuality, std::move(quality));
 
   auto out = std::make_shared<RigidTransform>();
   out->transform = r.base_from_map;
   out->source_frame = map->frame;
   out->target_frame = robot->frame;
-  ctx.output("transform", std::move(out));
+  ctx.output(kTransform, std::move(out));
 }
 
 }  // namespace cellmap::robot

@@ -11,6 +11,13 @@ namespace cellmap::robot {
 // robot.register: finds the robot in the map from a seed; coarse ICP, Ceres refinement, covariance.
 class RegisterNode final : public Node {
  public:
+  static constexpr Input<PointCloud> kMap{"map"};
+  static constexpr Input<PointCloud> kRobot{"robot"};
+  static constexpr Input<RigidTransform> kSeed{"seed"};
+  static constexpr OptionalInput<RobotModel> kModel{"model"};
+  static constexpr Output<RigidTransform> kTransform{"transform"};
+  static constexpr Output<MetricReport> kQuality{"quality"};
+
   static NodeSpec spec();
   void params(ParamBinder& b);
   void initialize();

@@ -13,8 +13,8 @@ NodeSpec SeedNode::spec() {
           "quaternion x y z w), or `xyz` with `rpy` or `quaternion`. The output maps base-frame points into the "
           "map: p_map = transform * p_base (source_frame = the robot's base frame, target_frame = map_frame). "
           "The base frame's name is the wired robot's (robot.model), or `base_frame` without one.")
-      .optional_input<RobotModel>("robot", "the robot (robot.model): the seed is the pose of its base frame")
-      .output<RigidTransform>("transform", "base -> map: the seed pose of the robot's base in the map")
+      .input(kRobot, "the robot (robot.model): the seed is the pose of its base frame")
+      .output(kTransform, "base -> map: the seed pose of the robot's base in the map")
 ;
 }
 
@@ -52,7 +52,7 @@ std::string SeedNode::base_frame(const RobotModel* robot) const {
 void SeedNode::run(Context& ctx) {
   auto out = std::make_shared<RigidTransform>();
   out->transform = file_.empty() ? pose_ : kit::read_pose_file(file_);
-  out->source_frame = base_frame(ctx.input<RobotModel>("robot").get());
+  out->source_frame = base_frame(ctx.input(kRobot).get());
   out->target_frame = map_frame_;
   const Eigen::Vector3d t = out->transform.translation();
   ctx.metric("x", t.x());
@@ -60,7 +60,7 @@ void SeedNode::run(Context& ctx) {
   ctx.metric("z", t.z());
   const Eigen::Vector3d fwd = out->transform.linear().col(0);
   ctx.metric("yaw_deg", std::atan2(fwd.y(), fwd.x()) * 180.0 / M_PI);
-  ctx.output("transform", std::move(out));
+  ctx.output(kTransform, std::move(out));
 }
 
 }  // namespace cellmap::robot

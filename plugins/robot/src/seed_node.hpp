@@ -9,6 +9,9 @@ namespace cellmap::robot {
 // robot.seed: the hologram's pose (where the user put the robot's base) as a transform base -> map.
 class SeedNode final : public Node {
  public:
+  static constexpr OptionalInput<RobotModel> kRobot{"robot"};
+  static constexpr Output<RigidTransform> kTransform{"transform"};
+
   static NodeSpec spec();
   void params(ParamBinder& b);
   void run(Context& ctx) override;

@@ -13,15 +13,15 @@ NodeSpec SelfFilterNode::spec() {
           "neighbour, needs `robot_cloud`); method=shapes removes map points inside the link shapes grown by "
           "`scale` then `padding` as robot_body_filter grows them (needs `robot`). `transform` places the robot "
           "in the map: robot.register's output (map -> base) or its inverse.")
-      .input<PointCloud>("cloud", "the map cloud")
-      .input<RigidTransform>("transform", "map -> robot base (robot.register)")
-      .optional_input<RobotModel>("robot", "the posed robot (robot.model), for method=shapes")
-      .optional_input<PointCloud>("robot_cloud", "the robot's sampled cloud (robot.model), for method=distance")
-      .optional_input<ScanSet>("scans", "scans (mapping.depth_fuser) to take the robot out of as well, for ray "
-                                        "casting: the robot's own points must not become obstacles")
-      .output<PointCloud>("cloud", "the map without the robot")
-      .output<PointCloud>("removed", "the points taken out")
-      .output<ScanSet>("scans", "the scans without the robot's points (empty when no scans are wired)")
+      .input(kCloud, "the map cloud")
+      .input(kTransform, "map -> robot base (robot.register)")
+      .input(kRobot, "the posed robot (robot.model), for method=shapes")
+      .input(kRobotCloud, "the robot's sampled cloud (robot.model), for method=distance")
+      .input(kScans, "scans (mapping.depth_fuser) to take the robot out of as well, for ray "
+                     "casting: the robot's own points must not become obstacles")
+      .output(kCloudOut, "the map without the robot")
+      .output(kRemoved, "the points taken out")
+      .output(kScansOut, "the scans without the robot's points (empty when no scans are wired)")
 ;
 }
 
@@ -38,11 +38,11 @@ void SelfFilterNode::params(ParamBinder& b) {
 }
 
 void SelfFilterNode::run(Context& ctx) {
-  auto map = ctx.input<PointCloud>("cloud");
+  auto map = ctx.input(kCloud);
   map->check_consistent("input 'cloud'");
-  const Eigen::Isometry3d T = base_from_map(*ctx.input<RigidTransform>("transform"), map->frame, "transform");
-  auto robot = ctx.input<RobotModel>("robot");
-  auto rc = ctx.input<PointCloud>("robot_cloud");
+  const Eigen::Isometry3d T = base_from_map(*ctx.input(kTransform), map->frame, kTransform.name());
+  auto robot = ctx.input(kRobot);
+  auto rc = ctx.input(kRobotCloud);
   if (shapes_ && !robot) throw Error("robot.self_filter: method=shapes needs the 'robot' input wired");
   if (!shapes_ && !rc) throw Error("robot.self_filter: method=distance needs the 'robot_cloud' input wired");
   if (!shapes_ && rc->empty()) throw Error("input 'robot_cloud': cloud is empty");
@@ -52,13 +52,13 @@ void SelfFilterNode::run(Context& ctx) {
   };
   const std::vector<char> keep = keep_of(*map, T);
   auto scans = std::make_shared<ScanSet>();
-  if (auto in = ctx.input<ScanSet>("scans")) {
+  if (auto in = ctx.input(kScans)) {
     if (!in->cloud) throw Error("input 'scans': no cloud holding the scans' points");
     // The fuser's scans are often the very cloud filtered above; then its flags serve both.
     const std::vector<char> scan_keep =
         in->cloud.get() == map.get()
             ? keep
-            : keep_of(*in->cloud, base_from_map(*ctx.input<RigidTransform>("transform"), in->frame, "transform"));
+            : keep_of(*in->cloud, base_from_map(*ctx.input(kTransform), in->frame, kTransform.name()));
     *scans = in->subset(scan_keep);
     ctx.metric("scan_points_removed", static_cast<std::int64_t>(in->points() - scans->points()));
   }
@@ -69,9 +69,9 @@ void SelfFilterNode::run(Context& ctx) {
   ctx.metric("points_in", static_cast<std::int64_t>(map->size()));
   ctx.metric("points_removed", static_cast<std::int64_t>(removed->size()));
   ctx.metric("points_out", static_cast<std::int64_t>(out->size()));
-  ctx.output("cloud", std::move(out));
-  ctx.output("removed", std::move(removed));
-  ctx.output("scans", std::move(scans));
+  ctx.output(kCloudOut, std::move(out));
+  ctx.output(kRemoved, std::move(removed));
+  ctx.output(kScansOut, std::move(scans));
 }
 
 }  // namespace cellmap::robot

@@ -14,8 +14,8 @@ NodeSpec WritePoseNode::spec() {
           "`map_to_base` (its inverse, same fields), `urdf_origin` (an <origin> line to paste into a joint from "
           "the map to the base) and `registration` (robot.register's quality: covariance, sigma, fitness, rmse, "
           "score, rival score, margin, doubtful). Both files appear only when the whole run succeeds.")
-      .input<RigidTransform>("transform", "map -> base as robot.register outputs it (source_frame = the map)")
-      .optional_input<MetricReport>("quality", "robot.register's `quality`")
+      .input(kTransform, "map -> base as robot.register outputs it (source_frame = the map)")
+      .input(kQuality, "robot.register's `quality`")
 ;
 }
 
@@ -26,12 +26,12 @@ void WritePoseNode::params(ParamBinder& b) {
 }
 
 void WritePoseNode::run(Context& ctx) {
-  const auto t = ctx.input<RigidTransform>("transform");
+  const auto t = ctx.input(kTransform);
   PoseRecord rec;
   rec.base_in_map = t->transform.inverse();
   rec.map_frame = t->source_frame;
   rec.base_frame = t->target_frame;
-  if (const auto q = ctx.input<MetricReport>("quality")) rec.quality = q->values;
+  if (const auto q = ctx.input(kQuality)) rec.quality = q->values;
   for (const auto& [path, text] : {std::pair{yaml_, pose_yaml(rec)}, std::pair{json_, pose_json(rec)}}) {
     const std::filesystem::path tmp = ctx.stage_file(path);
     std::ofstream out(tmp, std::ios::binary);
