@@ -15,9 +15,9 @@ NodeSpec CloudDistanceNode::spec() {
        "For every point of `cloud` the distance to its nearest neighbour in `reference` (as CloudCompare's C2C "
        "without a local model), and the other way round. Points farther than max_distance from the other cloud are "
        "outside the overlap and left out, as the paper compared only the overlapping parts of the two scans.")
-      .input<PointCloud>("cloud", "the compared cloud (e.g. the HoloLens map)")
-      .input<PointCloud>("reference", "the reference cloud (e.g. the ground truth scan)")
-      .output<MetricReport>("metrics", "the figures, for a report node");
+      .input(kCloud, "the compared cloud (e.g. the HoloLens map)")
+      .input(kReference, "the reference cloud (e.g. the ground truth scan)")
+      .output(kMetrics, "the figures, for a report node");
   return s;
 }
 
@@ -39,10 +39,10 @@ void check(const PointCloud& c, const std::string& port) {
 }  // namespace
 
 void CloudDistanceNode::run(Context& ctx) {
-  const auto a = ctx.input<PointCloud>("cloud");
-  const auto b = ctx.input<PointCloud>("reference");
-  check(*a, "cloud");
-  check(*b, "reference");
+  const auto a = ctx.input(kCloud);
+  const auto b = ctx.input(kReference);
+  check(*a, kCloud.name());
+  check(*b, kReference.name());
   if (a->frame != b->frame)
     ctx.log().warn("cloud is in frame '{}', reference in '{}': distances assume they are the same", a->frame, b->frame);
   const auto t0 = std::chrono::steady_clock::now();
@@ -76,7 +76,7 @@ void CloudDistanceNode::run(Context& ctx) {
     put("hausdorff", std::max(ab.max, ba.max));
   }
   put("seconds", seconds);
-  ctx.output("metrics", report);
+  ctx.output(kMetrics, report);
 }
 
 }  // namespace cellmap::eval

@@ -8,6 +8,10 @@ namespace cellmap::eval {
 // eval.cloud_distance: nearest-neighbour distances of a cloud to a reference, restricted to the overlap.
 class CloudDistanceNode final : public Node {
  public:
+  static constexpr Input<PointCloud> kCloud{"cloud"};
+  static constexpr Input<PointCloud> kReference{"reference"};
+  static constexpr Output<MetricReport> kMetrics{"metrics"};
+
   static NodeSpec spec();
   void params(ParamBinder& b);
   void run(Context& ctx) override;

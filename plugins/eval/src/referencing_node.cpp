@@ -7,9 +7,9 @@ namespace cellmap::eval {
 
 NodeSpec ReferencingNode::spec() {
   NodeSpec s("eval.referencing", "Error of a referencing transform against the true one, in mm and degrees");
-  s.input<RigidTransform>("transform", "the estimate (e.g. robot.register's map -> robot base)")
-      .optional_input<RigidTransform>("truth", "the true transform (sim.cell `transform`)")
-      .output<MetricReport>("metrics", "the errors, for a report node");
+  s.input(kTransform, "the estimate (e.g. robot.register's map -> robot base)")
+      .input(kTruth, "the true transform (sim.cell `transform`)")
+      .output(kMetrics, "the errors, for a report node");
   return s;
 }
 
@@ -22,8 +22,8 @@ void ReferencingNode::params(ParamBinder& b) {
 }
 
 void ReferencingNode::run(Context& ctx) {
-  const auto est = ctx.input<RigidTransform>("transform");
-  const auto truth = ctx.input<RigidTransform>("truth");
+  const auto est = ctx.input(kTransform);
+  const auto truth = ctx.input(kTruth);
   if (truth && truth_file_) throw Error("eval.referencing: give the truth either as the `truth` input or as truth_file, not both");
   if (!truth && !truth_file_) throw Error("eval.referencing: no truth: wire `truth` or set truth_file");
   Eigen::Isometry3d T = truth ? truth->transform : kit::read_pose_file(*truth_file_);
@@ -45,7 +45,7 @@ void ReferencingNode::run(Context& ctx) {
   put("dx_mm", e.translation_xyz_mm.x());
   put("dy_mm", e.translation_xyz_mm.y());
   put("dz_mm", e.translation_xyz_mm.z());
-  ctx.output("metrics", report);
+  ctx.output(kMetrics, report);
 }
 
 }  // namespace cellmap::eval

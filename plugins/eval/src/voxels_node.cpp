@@ -18,12 +18,12 @@ NodeSpec VoxelsNode::spec() {
        "occupied (false negatives), as the paper's Table V. A false negative no path through space free in the "
        "map and in truth can reach (behind occupied voxels, inside the object, under a table top) is counted as "
        "hidden, apart from a reachable one. Ground truth comes from `objects` (sim.cell's output) or objects_file.")
-      .input<OccupancyMap>("map", "the occupancy map, in the objects' frame (the robot's base frame)")
-      .optional_input<ZoneSet>("objects", "ground-truth objects as zones (sim.cell `objects`)")
-      .optional_input<RobotModel>("robot", "the posed robot (robot.model), base frame: counts the occupied "
-                                           "voxels with a point inside its true shapes (robot_inside), by "
-                                           "ray parity, a test apart from robot.clear_self's")
-      .output<MetricReport>("metrics", "the counts, for a report node");
+      .input(kMap, "the occupancy map, in the objects' frame (the robot's base frame)")
+      .input(kObjects, "ground-truth objects as zones (sim.cell `objects`)")
+      .input(kRobot, "the posed robot (robot.model), base frame: counts the occupied "
+                     "voxels with a point inside its true shapes (robot_inside), by "
+                     "ray parity, a test apart from robot.clear_self's")
+      .output(kMetrics, "the counts, for a report node");
   return s;
 }
 
@@ -37,8 +37,8 @@ void VoxelsNode::params(ParamBinder& b) {
 }
 
 void VoxelsNode::run(Context& ctx) {
-  const auto map = ctx.input<OccupancyMap>("map");
-  const auto zones = ctx.input<ZoneSet>("objects");
+  const auto map = ctx.input(kMap);
+  const auto zones = ctx.input(kObjects);
   if (!map->tree) throw Error("eval.voxels: input 'map' holds no tree");
   if (zones && objects_file_) throw Error("eval.voxels: give the ground truth either as the `objects` input or as objects_file, not both");
   if (!zones && !objects_file_) throw Error("eval.voxels: no ground truth: wire `objects` or set objects_file");
@@ -66,7 +66,7 @@ void VoxelsNode::run(Context& ctx) {
   put("fp_elsewhere", static_cast<std::int64_t>(r.fp_elsewhere));
   for (const auto& c : r.objects) counts(c.name + ".", c);
   ctx.metric("resolution", r.resolution);
-  if (const auto robot = ctx.input<RobotModel>("robot"))
+  if (const auto robot = ctx.input(kRobot))
     // Voxels inside the robot: what puts a planner's start state in collision.
     put("robot_inside", static_cast<std::int64_t>(voxels_inside_robot(*map->tree, RobotInsideOracle(*robot), params_.samples)));
   if (!csv_.empty()) {
@@ -77,7 +77,7 @@ void VoxelsNode::run(Context& ctx) {
       out << c.name << "," << c.truth << "," << c.fp << "," << c.fn << "," << c.fn_reachable << "," << c.fn_hidden << "," << c.fn_unknown << "\n";
     if (!out) throw Error(csv_ + ": write failed");
   }
-  ctx.output("metrics", report);
+  ctx.output(kMetrics, report);
 }
 
 }  // namespace cellmap::eval

@@ -11,6 +11,11 @@ namespace cellmap::eval {
 // eval.voxels: false-positive and false-negative voxels of an occupancy map against ground-truth objects.
 class VoxelsNode final : public Node {
  public:
+  static constexpr Input<OccupancyMap> kMap{"map"};
+  static constexpr OptionalInput<ZoneSet> kObjects{"objects"};
+  static constexpr OptionalInput<RobotModel> kRobot{"robot"};
+  static constexpr Output<MetricReport> kMetrics{"metrics"};
+
   static NodeSpec spec();
   void params(ParamBinder& b);
   void run(Context& ctx) override;
