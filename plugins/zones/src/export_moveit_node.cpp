@@ -7,7 +7,7 @@ namespace cellmap::zones {
 
 NodeSpec ExportMoveitNode::spec() {
   return NodeSpec("zones.export_moveit", "Keep-out zones as MoveIt collision objects (.scene) and all zones as controller YAML")
-      .input<ZoneSet>("zones", "zones in the robot base frame (the planning frame)")
+      .input(kZones, "zones in the robot base frame (the planning frame)")
       .describe("Prisms become closed meshes. Load the scene in RViz's MoveIt panel (Scene Objects > Import) "
                 "or with PlanningScene::loadGeometryFromStream. Reports objects and zones.");
 }
@@ -27,7 +27,7 @@ void ExportMoveitNode::params(ParamBinder& b) {
       .describe("depth of that box into the half-space");
 }
 void ExportMoveitNode::run(Context& ctx) {
-  auto set = ctx.input<ZoneSet>("zones");
+  auto set = ctx.input(kZones);
   const std::string frame = frame_ ? *frame_ : set->frame;
   if (set->frame != frame)
     throw Error("zones.export_moveit: zones are in frame '" + set->frame + "', the planning frame is '" + frame + "'");

@@ -9,6 +9,8 @@ namespace cellmap::zones {
 
 class ExportMoveitNode final : public Node {
  public:
+  static constexpr Input<ZoneSet> kZones{"zones"};
+
   static NodeSpec spec();
   void params(ParamBinder& b);
   void run(Context& ctx) override;

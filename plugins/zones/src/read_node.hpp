@@ -7,6 +7,9 @@ namespace cellmap::zones {
 
 class ReadNode final : public Node {
  public:
+  static constexpr OptionalInput<RobotModel> kRobot{"robot"};
+  static constexpr Output<ZoneSet> kZones{"zones"};
+
   static NodeSpec spec();
   void params(ParamBinder& b);
   void run(Context& ctx) override;

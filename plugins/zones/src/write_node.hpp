@@ -7,6 +7,8 @@ namespace cellmap::zones {
 
 class WriteNode final : public Node {
  public:
+  static constexpr Input<ZoneSet> kZones{"zones"};
+
   static NodeSpec spec();
   void params(ParamBinder& b);
   void run(Context& ctx) override;
