@@ -48,8 +48,8 @@ NodeSpec ReplayNode::spec() {
           "(connection closed halfway through frame N), `stall@N` (frame N stops halfway until the client gives "
           "up), `corrupt_png@N`, `invalid_pose@N` (pose[3][3] = 0) and `calibration_size` (a calibration one row "
           "short). Ends when every loop was sent and `linger` passed without a connection.")
-      .input<DepthSequence>("depth", "the recording: 320x288 long-throw ranges with camera-to-world poses")
-      .optional_input<TriangleMesh>("mesh", "the spatial-mapping mesh to serve, world frame");
+      .input(kDepth, "the recording: 320x288 long-throw ranges with camera-to-world poses")
+      .input(kMesh, "the spatial-mapping mesh to serve, world frame");
 }
 
 void ReplayNode::params(ParamBinder& b) {
@@ -71,7 +71,7 @@ void ReplayNode::params(ParamBinder& b) {
 void ReplayNode::run(Context& ctx) {
   auto& log = ctx.log();
   options_.log = [&log](const std::string& s) { log.info("{}", s); };
-  ReplayServer server(replay_source(ctx.input<DepthSequence>("depth"), ctx.input<TriangleMesh>("mesh")), options_);
+  ReplayServer server(replay_source(ctx.input(kDepth), ctx.input(kMesh)), options_);
   log.info("replay: long throw on 127.0.0.1:{}, spatial mapping on 127.0.0.1:{}", server.port(), server.mesh_port());
   std::atomic<bool> finished{false};
   std::thread watch([&] {

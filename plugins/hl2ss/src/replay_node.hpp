@@ -6,6 +6,9 @@ namespace cellmap::hl2ss {
 
 class ReplayNode final : public Node {
  public:
+  static constexpr Input<DepthSequence> kDepth{"depth"};
+  static constexpr OptionalInput<TriangleMesh> kMesh{"mesh"};
+
   static NodeSpec spec();
   void params(ParamBinder& b);
   void run(Context& ctx) override;

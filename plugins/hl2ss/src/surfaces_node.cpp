@@ -8,7 +8,7 @@ NodeSpec SurfacesNode::spec() {
           "Sets the observed volume (a box), lists the surfaces the device has mapped in it and fetches every "
           "one's mesh, SNORM16 positions with their scale and pose, into one mesh in the device's world frame (y "
           "up, metres), one group per surface. A surface the device could not compute now is left out.")
-      .output<TriangleMesh>("mesh", "the surfaces, world frame");
+      .output(kMesh, "the surfaces, world frame");
 }
 
 void SurfacesNode::params(ParamBinder& b) {
@@ -26,7 +26,7 @@ void SurfacesNode::run(Context& ctx) {
   auto mesh = fetch_surfaces(at_, volume_, triangles_per_m3_);
   ctx.metric("surfaces", static_cast<std::int64_t>(mesh->group_names.size()));
   ctx.metric("triangles", static_cast<std::int64_t>(mesh->triangles.size()));
-  ctx.output("mesh", std::move(mesh));
+  ctx.output(kMesh, std::move(mesh));
 }
 
 }  // namespace cellmap::hl2ss

@@ -6,6 +6,8 @@ namespace cellmap::hl2ss {
 
 class SurfacesNode final : public Node {
  public:
+  static constexpr Output<TriangleMesh> kMesh{"mesh"};
+
   static NodeSpec spec();
   void params(ParamBinder& b);
   void run(Context& ctx) override;
