@@ -18,13 +18,13 @@ NodeSpec CellNode::spec() {
        "wired into `robot` placed at the description's robot pose), walks a HoloLens 2 around it and renders the "
        "long-throw depth camera through a real ray table with the paper's noise model. Writes the recording in the "
        "StreamRecorder layout, a Device-Portal-like spatial mesh (OBJ, y up) and the ground truth.")
-      .optional_input<RobotModel>("robot", "robot posed in its base frame, placed at the description's `robot` pose")
-      .output<DepthSequence>("depth", "the rendered recording, poses with localisation error (world frame)")
-      .output<PointCloud>("cloud", "ground truth: dense laser-like cloud of the scene (world frame)")
-      .output<TriangleMesh>("mesh", "ground truth: scene mesh (world frame)")
-      .output<TriangleMesh>("spatial_mesh", "the HoloLens-like spatial-mapping mesh (world frame)")
-      .output<RigidTransform>("transform", "true robot base: the robot's base frame -> world")
-      .output<ZoneSet>("objects", "ground-truth occupancy: every object part as a named zone (the robot's base frame)");
+      .input(kRobot, "robot posed in its base frame, placed at the description's `robot` pose")
+      .output(kDepth, "the rendered recording, poses with localisation error (world frame)")
+      .output(kCloud, "ground truth: dense laser-like cloud of the scene (world frame)")
+      .output(kMesh, "ground truth: scene mesh (world frame)")
+      .output(kSpatialMesh, "the HoloLens-like spatial-mapping mesh (world frame)")
+      .output(kTransform, "true robot base: the robot's base frame -> world")
+      .output(kObjects, "ground-truth occupancy: every object part as a named zone (the robot's base frame)");
   return s;
 }
 
@@ -144,7 +144,7 @@ void CellNode::initialize() { sim_.mesh.max_range = sim_.noise.max_range; }
 
 void CellNode::run(Context& ctx) {
   const CellDescription cell = load_cell(description_);
-  const auto robot = ctx.input<RobotModel>("robot");
+  const auto robot = ctx.input(kRobot);
   auto r = std::make_shared<SimResult>(
       simulate(cell, robot.get(), sim_, ctx.threads(), [&](double f) { ctx.progress(0.8 * f); }));
 
@@ -175,12 +175,12 @@ void CellNode::run(Context& ctx) {
   ctx.metric("objects", static_cast<std::int64_t>(cell.objects.size()));
   if (sim_.noise.enabled) report_bias(ctx, r->rays, SensorBias(r->rays, sim_.noise.bias, sim_.seed));
 
-  ctx.output("depth", depth);
-  ctx.output("cloud", std::make_shared<PointCloud>(r->ground_truth));
-  ctx.output("mesh", std::make_shared<TriangleMesh>(r->scene_mesh));
-  ctx.output("spatial_mesh", std::make_shared<TriangleMesh>(r->spatial));
-  ctx.output("transform", tf);
-  ctx.output("objects", std::make_shared<ZoneSet>(r->objects));
+  ctx.output(kDepth, depth);
+  ctx.output(kCloud, std::make_shared<PointCloud>(r->ground_truth));
+  ctx.output(kMesh, std::make_shared<TriangleMesh>(r->scene_mesh));
+  ctx.output(kSpatialMesh, std::make_shared<TriangleMesh>(r->spatial));
+  ctx.output(kTransform, tf);
+  ctx.output(kObjects, std::make_shared<ZoneSet>(r->objects));
 }
 
 }  // namespace cellmap::sim

@@ -10,6 +10,14 @@ namespace cellmap::sim {
 // sim.cell: a synthetic work cell seen by a HoloLens 2 walking around it.
 class CellNode final : public Node {
  public:
+  static constexpr OptionalInput<RobotModel> kRobot{"robot"};
+  static constexpr Output<DepthSequence> kDepth{"depth"};
+  static constexpr Output<PointCloud> kCloud{"cloud"};
+  static constexpr Output<TriangleMesh> kMesh{"mesh"};
+  static constexpr Output<TriangleMesh> kSpatialMesh{"spatial_mesh"};
+  static constexpr Output<RigidTransform> kTransform{"transform"};
+  static constexpr Output<ZoneSet> kObjects{"objects"};
+
   static NodeSpec spec();
   void params(ParamBinder& b);
   void initialize();
