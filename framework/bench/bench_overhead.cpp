@@ -41,9 +41,10 @@ std::shared_ptr<const PointCloud> shared_cloud() {
 
 class SharedCloud final : public Node {
  public:
-  static NodeSpec spec() { return NodeSpec("bench.shared_cloud", "a prebuilt cloud").output<PointCloud>("cloud", "it"); }
+  static constexpr Output<PointCloud> kCloud{"cloud"};
+  static NodeSpec spec() { return NodeSpec("bench.shared_cloud", "a prebuilt cloud").output(kCloud, "it"); }
   explicit SharedCloud(const Params&) {}
-  void run(Context& ctx) override { ctx.output("cloud", shared_cloud()); }
+  void run(Context& ctx) override { ctx.output(kCloud, shared_cloud()); }
 };
 
 fs::path write_graph() {

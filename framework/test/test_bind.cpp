@@ -18,7 +18,8 @@ struct Options {
 
 class Bound final : public Node {
  public:
-  static NodeSpec spec() { return NodeSpec("test.bound", "binder").output<PointCloud>("cloud", "nothing"); }
+  static constexpr Output<PointCloud> kCloud{"cloud"};
+  static NodeSpec spec() { return NodeSpec("test.bound", "binder").output(kCloud, "nothing"); }
   void params(ParamBinder& b) {
     b.real("leaf", o_.leaf, 0.01).range(1e-6, 100).with_unit("m").describe("edge of a cubic voxel");
     b.choice("rep", rep_, "centroid", {{"centroid", Rep::Centroid}, {"nearest", Rep::Nearest}}).describe("which point");

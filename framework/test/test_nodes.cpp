@@ -7,7 +7,7 @@ namespace cellmap::testing {
 
 NodeSpec Line::spec() {
   return NodeSpec("test.line", "points on a line")
-      .output<PointCloud>("cloud", "the points")
+      .output(kCloud, "the points")
       .param(ParamSpec::integer("n", 10).range(0, 1e9).describe("point count"))
       .param(ParamSpec::real("step", 0.01).range(0, 10).with_unit("m").describe("spacing"));
 }
@@ -17,7 +17,7 @@ void Line::run(Context& ctx) {
   c->points.resize(static_cast<std::size_t>(n));
   for (std::int64_t i = 0; i < n; ++i) c->points[i] = Eigen::Vector3f(float(i * step), 0, 0);
   ctx.metric("points", n);
-  ctx.output("cloud", std::move(c));
+  ctx.output(kCloud, std::move(c));
 }
 
 double sum_x(const PointCloud& c) {
@@ -28,24 +28,24 @@ double sum_x(const PointCloud& c) {
 
 NodeSpec SumX::spec() {
   return NodeSpec("test.sum_x", "sum of x, cloud passed through")
-      .input<PointCloud>("cloud", "in")
-      .output<PointCloud>("cloud", "the same cloud");
+      .input(kCloud, "in")
+      .output(kCloudOut, "the same cloud");
 }
 void SumX::run(Context& ctx) {
-  auto c = ctx.input<PointCloud>("cloud");
+  auto c = ctx.input(kCloud);
   ctx.metric("sum_x", sum_x(*c));
-  ctx.output("cloud", c);
+  ctx.output(kCloudOut, c);
 }
 
 NodeSpec WriteCount::spec() {
   return NodeSpec("test.write_count", "writes the point count to a text file")
-      .input<PointCloud>("cloud", "in")
+      .input(kCloud, "in")
       .param(ParamSpec::output_path("path", "count.txt").describe("file"))
       .param(ParamSpec::boolean("fail", false).describe("throw after writing"));
 }
 WriteCount::WriteCount(const Params& p) : path(p.get<std::filesystem::path>("path")), fail(p.get<bool>("fail")) {}
 void WriteCount::run(Context& ctx) {
-  auto c = ctx.input<PointCloud>("cloud");
+  auto c = ctx.input(kCloud);
   std::ofstream(ctx.stage_file(path)) << c->size() << "\n";
   if (fail) throw Error("asked to fail");
 }
@@ -53,8 +53,8 @@ void WriteCount::run(Context& ctx) {
 std::atomic<int> Rendezvous::arrived{0};
 NodeSpec Rendezvous::spec() {
   return NodeSpec("test.rendezvous", "waits for its peers")
-      .input<PointCloud>("cloud", "in")
-      .output<PointCloud>("cloud", "out")
+      .input(kCloud, "in")
+      .output(kCloudOut, "out")
       .param(ParamSpec::integer("peers", 2).range(1, 64).describe("how many must run at once"))
       .param(ParamSpec::integer("timeout_ms", 5000).range(1, 60000).with_unit("ms").describe("give up after"));
 }
@@ -66,7 +66,7 @@ void Rendezvous::run(Context& ctx) {
     if (std::chrono::steady_clock::now() > deadline) throw Error("peers never ran at the same time");
     std::this_thread::sleep_for(std::chrono::milliseconds(1));
   }
-  ctx.output("cloud", ctx.input<PointCloud>("cloud"));
+  ctx.output(kCloudOut, ctx.input(kCloud));
 }
 
 NodeSpec Conditional::spec() {

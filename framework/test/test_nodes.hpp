@@ -13,6 +13,7 @@ namespace cellmap::testing {
 // Makes n points on a line, x = i * step.
 class Line final : public Node {
  public:
+  static constexpr Output<PointCloud> kCloud{"cloud"};
   static NodeSpec spec();
   explicit Line(const Params& p);
   void run(Context& ctx) override;
@@ -24,6 +25,8 @@ class Line final : public Node {
 // also calls directly.
 class SumX final : public Node {
  public:
+  static constexpr Input<PointCloud> kCloud{"cloud"};
+  static constexpr Output<PointCloud> kCloudOut{"cloud"};
   static NodeSpec spec();
   explicit SumX(const Params&) {}
   void run(Context& ctx) override;
@@ -33,6 +36,7 @@ double sum_x(const PointCloud& c);
 // Writes the point count to a file through the staging area, optionally failing after it.
 class WriteCount final : public Node {
  public:
+  static constexpr Input<PointCloud> kCloud{"cloud"};
   static NodeSpec spec();
   explicit WriteCount(const Params& p);
   void run(Context& ctx) override;
@@ -43,6 +47,8 @@ class WriteCount final : public Node {
 // Waits until `peers` nodes of this kind are running at once (or times out): proves branches run in parallel.
 class Rendezvous final : public Node {
  public:
+  static constexpr Input<PointCloud> kCloud{"cloud"};
+  static constexpr Output<PointCloud> kCloudOut{"cloud"};
   static NodeSpec spec();
   explicit Rendezvous(const Params& p);
   void run(Context& ctx) override;

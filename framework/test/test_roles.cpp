@@ -13,10 +13,12 @@ namespace {
 
 class Reader final : public Node {
  public:
+  static constexpr Input<PointCloud> kMap{"map"};
+  static constexpr Output<RigidTransform> kTransform{"transform"};
   static NodeSpec spec() {
     return NodeSpec("test.reader", "roles where they belong")
-        .input<PointCloud>("map", "map", Role::Map)
-        .output<RigidTransform>("transform", "result", Role::MapToBase)
+        .input(kMap, "map", Role::Map)
+        .output(kTransform, "result", Role::MapToBase)
         .figure("rmse", "rmse", "mm", 1e3, 1)
         .doubt("sigma", "σ position", "mm", 1e3, 1, 10)
         .metric_role(Role::FreeSpace, "free");
@@ -28,12 +30,16 @@ class Reader final : public Node {
 
 class Misplaced final : public Node {
  public:
+  static constexpr Input<PointCloud> kA{"a"};
+  static constexpr Input<PointCloud> kB{"b"};
+  static constexpr Input<RigidTransform> kSeed{"seed"};
+  static constexpr Output<PointCloud> kCloud{"cloud"};
   static NodeSpec spec() {
     return NodeSpec("test.misplaced", "roles where they do not belong")
-        .input<PointCloud>("a", "a", Role::Map)
-        .input<PointCloud>("b", "b", Role::Map)
-        .input<RigidTransform>("seed", "not a cloud", Role::RobotSurface)
-        .output<PointCloud>("cloud", "an input's role", Role::Map)
+        .input(kA, "a", Role::Map)
+        .input(kB, "b", Role::Map)
+        .input(kSeed, "not a cloud", Role::RobotSurface)
+        .output(kCloud, "an input's role", Role::Map)
         .figure("fitness", "")
         .doubt("sigma", "σ", "mm", 1, 1, 0)
         .metric_role(Role::EditsFile, "free");
