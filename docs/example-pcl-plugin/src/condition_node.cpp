@@ -7,8 +7,8 @@ namespace example_pcl {
 
 cellmap::NodeSpec ConditionNode::spec() {
   return cellmap::NodeSpec("example_pcl.keep_between", "Keep the points whose x, y or z lies between two values (pcl::ConditionalRemoval)")
-      .input<cellmap::PointCloud>("cloud", "points to filter")
-      .output<cellmap::PointCloud>("cloud", "the points kept, in the input's frame; normals and colours are not kept");
+      .input(kCloud, "points to filter")
+      .output(kCloudOut, "the points kept, in the input's frame; normals and colours are not kept");
 }
 
 void ConditionNode::params(cellmap::ParamBinder& b) {
@@ -19,12 +19,12 @@ void ConditionNode::params(cellmap::ParamBinder& b) {
 }
 
 void ConditionNode::run(cellmap::Context& ctx) {
-  const auto in = ctx.input<cellmap::PointCloud>("cloud");
+  const auto in = ctx.input(kCloud);
   const auto kept = keep_between(cellmap::to_pcl_xyz(*in), field_, min_, max_);
   auto out = std::make_shared<cellmap::PointCloud>(cellmap::from_pcl(*kept, in->frame));
   ctx.metric("points_in", static_cast<std::int64_t>(in->size()));
   ctx.metric("points_out", static_cast<std::int64_t>(out->size()));
-  ctx.output("cloud", std::move(out));
+  ctx.output(kCloudOut, std::move(out));
 }
 
 }  // namespace example_pcl

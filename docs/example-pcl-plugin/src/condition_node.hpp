@@ -6,6 +6,9 @@ namespace example_pcl {
 // example_pcl.keep_between: a PCL filter the project does not have, wrapped as a node through cellmap/pcl.hpp.
 class ConditionNode final : public cellmap::Node {
  public:
+  static constexpr cellmap::Input<cellmap::PointCloud> kCloud{"cloud"};
+  static constexpr cellmap::Output<cellmap::PointCloud> kCloudOut{"cloud"};
+
   static cellmap::NodeSpec spec();
   void params(cellmap::ParamBinder& b);
   void run(cellmap::Context& ctx) override;

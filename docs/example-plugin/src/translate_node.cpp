@@ -6,8 +6,8 @@ namespace example {
 
 cellmap::NodeSpec TranslateNode::spec() {
   return cellmap::NodeSpec("example.translate", "Move every point by a fixed offset")
-      .input<cellmap::PointCloud>("cloud", "points to move")
-      .output<cellmap::PointCloud>("cloud", "the moved points, normals unchanged");
+      .input(kCloud, "points to move")
+      .output(kCloudOut, "the moved points, normals unchanged");
 }
 
 void TranslateNode::params(cellmap::ParamBinder& b) {
@@ -15,11 +15,11 @@ void TranslateNode::params(cellmap::ParamBinder& b) {
 }
 
 void TranslateNode::run(cellmap::Context& ctx) {
-  auto in = ctx.input<cellmap::PointCloud>("cloud");
+  auto in = ctx.input(kCloud);
   if (in->empty()) throw cellmap::Error("input cloud is empty");
   auto out = std::make_shared<cellmap::PointCloud>(translate(*in, offset_));
   ctx.metric("points", static_cast<std::int64_t>(out->size()));
-  ctx.output("cloud", std::move(out));
+  ctx.output(kCloudOut, std::move(out));
 }
 
 }  // namespace example

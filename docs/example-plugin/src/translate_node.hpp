@@ -6,6 +6,9 @@ namespace example {
 // Moves every point by a fixed offset: the smallest useful node, to show the shape of one.
 class TranslateNode final : public cellmap::Node {
  public:
+  static constexpr cellmap::Input<cellmap::PointCloud> kCloud{"cloud"};
+  static constexpr cellmap::Output<cellmap::PointCloud> kCloudOut{"cloud"};
+
   static cellmap::NodeSpec spec();
   void params(cellmap::ParamBinder& b);
   void run(cellmap::Context& ctx) override;
