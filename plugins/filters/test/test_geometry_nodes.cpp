@@ -22,9 +22,9 @@ std::shared_ptr<PointCloud> grid_cloud() {
 
 std::size_t crop_count(const std::map<std::string, ParamValue>& params) {
   cellmap::testing::TestContext h;
-  h.set("cloud", grid_cloud());
+  h.set(CropNode::kCloud, grid_cloud());
   cellmap::testing::make_node<CropNode>(params)->run(h);
-  return h.out<PointCloud>("cloud")->size();
+  return h.out(CropNode::kCloudOut)->size();
 }
 
 }  // namespace
@@ -47,11 +47,11 @@ TEST(Transform, HoloLensYUpBecomesZUpForCloudAndMesh) {
   mesh->vertices = {{0, 1, 0}, {0, 0, -1}, {1, 0, 0}};
   mesh->triangles = {{0, 1, 2}};
   cellmap::testing::TestContext h;
-  h.set("cloud", cloud);
-  h.set("mesh", mesh);
+  h.set(TransformNode::kCloud, cloud);
+  h.set(TransformNode::kMesh, mesh);
   cellmap::testing::make_node<TransformNode>({{"preset", std::string("y_up_to_z_up")}})->run(h);
-  const auto c = h.out<PointCloud>("cloud");
-  const auto m = h.out<TriangleMesh>("mesh");
+  const auto c = h.out(TransformNode::kCloudOut);
+  const auto m = h.out(TransformNode::kMeshOut);
   EXPECT_TRUE(c->points[0].isApprox(Eigen::Vector3f(0, 0, 1)));  // up stays up
   EXPECT_TRUE(c->points[1].isApprox(Eigen::Vector3f(0, 1, 0)));  // HoloLens forward is +y
   EXPECT_TRUE(c->points[2].isApprox(Eigen::Vector3f(1, 0, 0)));
@@ -60,10 +60,10 @@ TEST(Transform, HoloLensYUpBecomesZUpForCloudAndMesh) {
   EXPECT_TRUE(m->vertices[1].isApprox(Eigen::Vector3f(0, 1, 0)));
   // z_up_to_y_up undoes it.
   cellmap::testing::TestContext back;
-  back.set("cloud", c);
+  back.set(TransformNode::kCloud, c);
   cellmap::testing::make_node<TransformNode>({{"preset", std::string("z_up_to_y_up")}})->run(back);
-  for (std::size_t i = 0; i < 3; ++i) EXPECT_TRUE(back.out<PointCloud>("cloud")->points[i].isApprox(cloud->points[i]));
-  EXPECT_TRUE(back.out<TriangleMesh>("mesh")->vertices.empty()) << "no mesh wired: empty mesh out";
+  for (std::size_t i = 0; i < 3; ++i) EXPECT_TRUE(back.out(TransformNode::kCloudOut)->points[i].isApprox(cloud->points[i]));
+  EXPECT_TRUE(back.out(TransformNode::kMeshOut)->vertices.empty()) << "no mesh wired: empty mesh out";
 }
 
 TEST(Transform, RpyQuaternionAndMatrixAgree) {
@@ -94,11 +94,11 @@ TEST(Transform, ScansMoveWithTheirCloudAndShareIt) {
   scans->cloud = cloud;
   scans->scans = {{Eigen::Vector3d(0, 1, 0), 0, 1}, {Eigen::Vector3d(0, 0, -1), 1, 4}};
   cellmap::testing::TestContext h;
-  h.set("cloud", cloud);
-  h.set("scans", scans);
+  h.set(TransformNode::kCloud, cloud);
+  h.set(TransformNode::kScans, scans);
   cellmap::testing::make_node<TransformNode>({{"preset", std::string("y_up_to_z_up")}, {"frame", std::string("map")}})->run(h);
-  const auto c = h.out<PointCloud>("cloud");
-  const auto s = h.out<ScanSet>("scans");
+  const auto c = h.out(TransformNode::kCloudOut);
+  const auto s = h.out(TransformNode::kScansOut);
   EXPECT_EQ(s->cloud.get(), c.get()) << "one copy of the points";
   EXPECT_EQ(s->frame, "map");
   EXPECT_TRUE(s->scans[0].origin.isApprox(Eigen::Vector3d(0, 0, 1)));
@@ -106,11 +106,11 @@ TEST(Transform, ScansMoveWithTheirCloudAndShareIt) {
   EXPECT_TRUE(s->points_of(1)[0].isApprox(Eigen::Vector3f(0, 1, 0)));
   // Scans alone: their own cloud is moved.
   cellmap::testing::TestContext alone;
-  alone.set("scans", scans);
+  alone.set(TransformNode::kScans, scans);
   cellmap::testing::make_node<TransformNode>({{"translation", std::vector<double>{1, 0, 0}}})->run(alone);
-  const auto moved = alone.out<ScanSet>("scans");
+  const auto moved = alone.out(TransformNode::kScansOut);
   EXPECT_TRUE(moved->points_of(1)[2].isApprox(Eigen::Vector3f(3, 0, 0)));
-  EXPECT_TRUE(alone.out<PointCloud>("cloud")->empty());
+  EXPECT_TRUE(alone.out(TransformNode::kCloudOut)->empty());
   const ScanSet kept = moved->subset({1, 0, 1, 1});
   ASSERT_EQ(kept.scans.size(), 2u);
   EXPECT_EQ(kept.points_of(0).size(), 1u);
@@ -129,16 +129,16 @@ TEST(Merge, ConcatenatesAndRefusesMixedFrames) {
   auto b = grid_cloud();
   b->colors.assign(b->size(), 0xff0000u);
   cellmap::testing::TestContext h;
-  h.set("clouds", a);
-  h.set("clouds", b);
+  h.set(MergeNode::kClouds, a);
+  h.set(MergeNode::kClouds, b);
   cellmap::testing::make_node<MergeNode>()->run(h);
-  EXPECT_EQ(h.out<PointCloud>("cloud")->size(), 2 * 1331u);
-  EXPECT_FALSE(h.out<PointCloud>("cloud")->has_colors()) << "only one part had colours";
+  EXPECT_EQ(h.out(MergeNode::kCloud)->size(), 2 * 1331u);
+  EXPECT_FALSE(h.out(MergeNode::kCloud)->has_colors()) << "only one part had colours";
   auto c = grid_cloud();
   c->frame = "hololens";
   cellmap::testing::TestContext bad;
-  bad.set("clouds", a);
-  bad.set("clouds", c);
+  bad.set(MergeNode::kClouds, a);
+  bad.set(MergeNode::kClouds, c);
   try {
     cellmap::testing::make_node<MergeNode>()->run(bad);
     FAIL();
@@ -151,8 +151,8 @@ TEST(Merge, NanPolicyPerInput) {
   auto a = grid_cloud();
   a->points[3] = {0, NAN, 0};
   cellmap::testing::TestContext h;
-  h.set("clouds", grid_cloud());
-  h.set("clouds", a);
+  h.set(MergeNode::kClouds, grid_cloud());
+  h.set(MergeNode::kClouds, a);
   try {
     cellmap::testing::make_node<MergeNode>()->run(h);
     FAIL();

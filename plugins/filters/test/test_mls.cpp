@@ -93,9 +93,9 @@ TEST(Mls, OrderOneProjectsOnThePlaneLikePcl) {
 TEST(Mls, NodeOutputsNormals) {
   auto in = std::make_shared<PointCloud>(test::load_test_cloud("milk.pcd").ours);
   cellmap::testing::TestContext h;
-  h.set("cloud", in);
+  h.set(MlsNode::kCloud, in);
   cellmap::testing::make_node<MlsNode>({{"radius", 0.01}, {"normals", true}})->run(h);
-  const auto out = h.out<PointCloud>("cloud");
+  const auto out = h.out(MlsNode::kCloudOut);
   ASSERT_TRUE(out->has_normals());
   for (const auto& n : out->normals) ASSERT_NEAR(n.norm(), 1.0f, 1e-4f);
   EXPECT_GT(std::get<double>(h.metrics.at("rms_displacement")), 0.0);

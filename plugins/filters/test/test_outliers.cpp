@@ -68,8 +68,8 @@ TEST(RadiusOutlier, NodeRemovesAnIsolatedPoint) {
   for (int i = 0; i < 20; ++i) cloud->points.emplace_back(0.001f * i, 0, 0);
   cloud->points.emplace_back(5, 5, 5);
   cellmap::testing::TestContext h;
-  h.set("cloud", cloud);
+  h.set(RadiusOutlierNode::kCloud, cloud);
   cellmap::testing::make_node<RadiusOutlierNode>({{"radius", 0.05}, {"min_neighbors", std::int64_t(9)}})->run(h);
-  EXPECT_EQ(h.out<PointCloud>("cloud")->size(), 20u);
+  EXPECT_EQ(h.out(RadiusOutlierNode::kCloudOut)->size(), 20u);
   EXPECT_EQ(std::get<std::int64_t>(h.metrics.at("removed")), 1);
 }

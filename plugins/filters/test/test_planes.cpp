@@ -52,7 +52,7 @@ TEST(Planes, FindsThreeKnownPlanesLargestFirstAndProjects) {
   for (int i = 0; i < 3000; ++i) cloud->points.emplace_back(2 + noise(rng), 3 * u(rng), 0.1f + 2 * u(rng));
   for (int i = 0; i < 1500; ++i) cloud->points.emplace_back(0.5f + 0.8f * u(rng), 0.5f + 0.6f * u(rng), 0.75f + noise(rng));
   cellmap::testing::TestContext h;
-  h.set("cloud", cloud);
+  h.set(PlanesNode::kCloud, cloud);
   cellmap::testing::make_node<PlanesNode>({{"max_planes", std::int64_t(5)}, {"min_inliers", std::int64_t(500)}})->run(h);
   EXPECT_EQ(std::get<std::int64_t>(h.metrics.at("planes")), 3);
   const auto n0 = std::get<std::vector<double>>(h.metrics.at("plane_0_normal"));
@@ -66,7 +66,7 @@ TEST(Planes, FindsThreeKnownPlanesLargestFirstAndProjects) {
   EXPECT_NEAR(std::abs(n2[3]), 0.75, 0.001);
   EXPECT_GT(std::get<std::int64_t>(h.metrics.at("plane_0_inliers")), 5900);
   // Floor points are projected: their height is now exactly the plane's.
-  const auto out = h.out<PointCloud>("cloud");
+  const auto out = h.out(PlanesNode::kCloudOut);
   for (int i = 0; i < 100; ++i) {
     const auto& p = out->points[i];
     if (p.x() > 1.9f) continue;  // nearer the wall: projected onto it instead

@@ -144,7 +144,7 @@ TEST(VoxelGrid, NodeRejectsNanUnlessToldToDrop) {
   cloud->points = {{0, 0, 0}, {0.001f, 0, 0}, {NAN, 0, 0}, {1, 1, 1}};
   {
     cellmap::testing::TestContext h;
-    h.set("cloud", cloud);
+    h.set(VoxelGridNode::kCloud, cloud);
     auto node = cellmap::testing::make_node<VoxelGridNode>({{"leaf", 0.1}});
     try {
       node->run(h);
@@ -154,12 +154,12 @@ TEST(VoxelGrid, NodeRejectsNanUnlessToldToDrop) {
     }
   }
   cellmap::testing::TestContext h;
-  h.set("cloud", cloud);
+  h.set(VoxelGridNode::kCloud, cloud);
   cellmap::testing::make_node<VoxelGridNode>({{"leaf", 0.1}, {"nan", std::string("drop")}})->run(h);
-  EXPECT_EQ(h.out<PointCloud>("cloud")->size(), 2u);
+  EXPECT_EQ(h.out(VoxelGridNode::kCloudOut)->size(), 2u);
   EXPECT_EQ(std::get<std::int64_t>(h.metrics.at("nan_dropped")), 1);
   cellmap::testing::TestContext e;
-  e.set("cloud", std::make_shared<PointCloud>());
+  e.set(VoxelGridNode::kCloud, std::make_shared<PointCloud>());
   EXPECT_THROW(cellmap::testing::make_node<VoxelGridNode>()->run(e), Error);
 }
 

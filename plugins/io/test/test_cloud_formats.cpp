@@ -62,7 +62,7 @@ TEST(CloudFormats, WriteTakesEveryExtensionOfItsEntry) {
   cloud->points = {{1, 2, 3}, {4, 5, 6}};
   const auto node = make_node<io::WriteCloudNode>(std::map<std::string, ParamValue>{{"path", (dir / "out.txt").string()}});
   TestContext ctx;
-  ctx.set("cloud", cloud);
+  ctx.set(io::WriteCloudNode::kCloud, cloud);
   node->run(ctx);
   ctx.commit();
   EXPECT_EQ(read_text(dir / "out.txt"), "1 2 3\n4 5 6\n");

@@ -23,7 +23,7 @@ TEST(Nodes, ReadStatsWriteOnARealCloud) {
   const auto read = make_node<io::ReadCloudNode>(std::map<std::string, ParamValue>{{"path", pcl_test("table_scene_mug_stereo_textured.pcd").string()}});
   TestContext c1;
   read->run(c1);
-  const auto cloud = c1.out<PointCloud>("cloud");
+  const auto cloud = c1.out(io::ReadCloudNode::kCloud);
   ASSERT_TRUE(cloud);
   EXPECT_EQ(c1.int_metric("points"), static_cast<std::int64_t>(cloud->size()));
   EXPECT_EQ(c1.int_metric("points") + c1.int_metric("nan_dropped"), 307200);
@@ -31,7 +31,7 @@ TEST(Nodes, ReadStatsWriteOnARealCloud) {
 
   const auto stats = make_node<io::CloudStatsNode>();
   TestContext c2;
-  c2.set("cloud", cloud);
+  c2.set(io::CloudStatsNode::kCloud, cloud);
   stats->run(c2);
   EXPECT_EQ(c2.outs.at("cloud").get(), cloud.get());  // passed through, not copied
   const auto mn = std::get<std::vector<double>>(c2.metrics.at("bbox_min"));
@@ -52,7 +52,7 @@ TEST(Nodes, ReadStatsWriteOnARealCloud) {
 
   const auto write = make_node<io::WriteCloudNode>(std::map<std::string, ParamValue>{{"path", (dir / "out.ply").string()}, {"encoding", std::string("ascii")}});
   TestContext c3;
-  c3.set("cloud", cloud);
+  c3.set(io::WriteCloudNode::kCloud, cloud);
   write->run(c3);
   EXPECT_FALSE(fs::exists(dir / "out.ply"));  // staged until the run commits
   c3.commit();
@@ -83,7 +83,7 @@ TEST(Nodes, MeshAndOctomapNodes) {
   EXPECT_NEAR(std::get<double>(c.metrics.at("area_m2")), 2.0 + 1.0, 1e-9);
   const auto wm = make_node<io::WriteMeshNode>(std::map<std::string, ParamValue>{{"path", (dir / "o.stl").string()}, {"encoding", std::string("ascii")}});
   TestContext c2;
-  c2.set("mesh", c.outs.at("mesh"));
+  c2.set(io::WriteMeshNode::kMesh, c.out(io::ReadMeshNode::kMesh));
   wm->run(c2);
   c2.commit();
   EXPECT_EQ(io::read_stl(dir / "o.stl").mesh->triangles.size(), 2u);
@@ -94,13 +94,13 @@ TEST(Nodes, MeshAndOctomapNodes) {
   map->tree = tree;
   const auto wo = make_node<io::WriteOctomapNode>(std::map<std::string, ParamValue>{{"path", (dir / "m.bt").string()}});
   TestContext c3;
-  c3.set("map", map);
+  c3.set(io::WriteOctomapNode::kMap, map);
   wo->run(c3);
   c3.commit();
   const auto ro = make_node<io::ReadOctomapNode>(std::map<std::string, ParamValue>{{"path", (dir / "m.bt").string()}, {"frame", std::string("world")}});
   TestContext c4;
   ro->run(c4);
-  const auto back = c4.out<OccupancyMap>("map");
+  const auto back = c4.out(io::ReadOctomapNode::kMap);
   EXPECT_EQ(back->frame, "world");
   EXPECT_EQ(back->tree->size(), tree->size());
 }

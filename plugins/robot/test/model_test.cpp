@@ -225,8 +225,8 @@ TEST(Model, NodeOutputsRobotAndCloud) {
                 {"density", 5000.0}});
   TestContext ctx;
   node->run(ctx);
-  auto robot = ctx.out<RobotModel>("robot");
-  auto cloud = ctx.out<PointCloud>("cloud");
+  auto robot = ctx.out(ModelNode::kRobot);
+  auto cloud = ctx.out(ModelNode::kCloud);
   ASSERT_TRUE(robot && cloud);
   EXPECT_EQ(robot->base_frame, "base_link");
   EXPECT_EQ(cloud->frame, "base_link");

@@ -87,11 +87,11 @@ TEST(ClearSelf, FreesEveryVoxelMeetingTheGrownRobotAndNoFarOne) {
   auto map = std::make_shared<OccupancyMap>();
   map->tree = tree;
   map->frame = robot->base_frame;
-  ctx.set("occupancy", map);
-  ctx.set("robot", robot);
+  ctx.set(ClearSelfNode::kOccupancy, map);
+  ctx.set(ClearSelfNode::kRobot, robot);
   const auto node = make_node<ClearSelfNode>(std::map<std::string, ParamValue>{{"self_padding", 0.03}});
   node->run(ctx);
-  const auto out = ctx.out<OccupancyMap>("occupancy");
+  const auto out = ctx.out(ClearSelfNode::kOccupancyOut);
   ASSERT_TRUE(out && out->tree);
   EXPECT_EQ(robot_voxels(*out->tree, *robot, 0.03, 8).meeting.size(), 0u);
   EXPECT_GT(std::get<std::int64_t>(ctx.metrics.at("voxels_cleared")), 0);

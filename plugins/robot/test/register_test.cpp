@@ -179,11 +179,11 @@ TEST(Register, NodePublishesMapToBaseAndFailsOnPoorFit) {
   {
     const auto node = make_node<RegisterNode>();
     TestContext ctx;
-    ctx.set("map", map);
-    ctx.set("robot", f.model_cloud);
-    ctx.set("seed", seed);
+    ctx.set(RegisterNode::kMap, map);
+    ctx.set(RegisterNode::kRobot, f.model_cloud);
+    ctx.set(RegisterNode::kSeed, seed);
     node->run(ctx);
-    auto t = ctx.out<RigidTransform>("transform");
+    auto t = ctx.out(RegisterNode::kTransform);
     ASSERT_TRUE(t);
     EXPECT_EQ(t->source_frame, "map");
     EXPECT_EQ(t->target_frame, f.model_cloud->frame);
@@ -200,9 +200,9 @@ TEST(Register, NodePublishesMapToBaseAndFailsOnPoorFit) {
     // An RMSE bound tighter than the 2 mm noise allows cannot be met: a clear error, no output.
     const auto node = make_node<RegisterNode>(std::map<std::string, ParamValue>{{"max_rmse", 0.0005}});
     TestContext ctx;
-    ctx.set("map", map);
-    ctx.set("robot", f.model_cloud);
-    ctx.set("seed", seed);
+    ctx.set(RegisterNode::kMap, map);
+    ctx.set(RegisterNode::kRobot, f.model_cloud);
+    ctx.set(RegisterNode::kSeed, seed);
     try {
       node->run(ctx);
       ADD_FAILURE() << "no error";
@@ -210,7 +210,7 @@ TEST(Register, NodePublishesMapToBaseAndFailsOnPoorFit) {
       EXPECT_NE(std::string(e.what()).find("robot.register: poor fit: rmse"), std::string::npos) << e.what();
       EXPECT_NE(std::string(e.what()).find("above max_rmse 0.0005 m"), std::string::npos) << e.what();
     }
-    EXPECT_FALSE(ctx.out<RigidTransform>("transform"));
+    EXPECT_FALSE(ctx.out(RegisterNode::kTransform));
   }
 }
 
@@ -250,10 +250,10 @@ TEST(Register, NoSupportOnAMeshMapIsADoubt) {
   for (const char* on_doubt : {"fail", "warn"}) {
     const auto node = make_node<RegisterNode>("map: mesh\non_doubt: " + std::string(on_doubt));
     TestContext ctx;
-    ctx.set("map", std::make_shared<PointCloud>(cut));
-    ctx.set("robot", f.model_cloud);
-    ctx.set("model", f.robot);
-    ctx.set("seed", seed);
+    ctx.set(RegisterNode::kMap, std::make_shared<PointCloud>(cut));
+    ctx.set(RegisterNode::kRobot, f.model_cloud);
+    ctx.set(RegisterNode::kModel, f.robot);
+    ctx.set(RegisterNode::kSeed, seed);
     if (std::string(on_doubt) == "fail") {
       try {
         node->run(ctx);
@@ -262,10 +262,10 @@ TEST(Register, NoSupportOnAMeshMapIsADoubt) {
         EXPECT_NE(std::string(e.what()).find("robot.register: doubtful fit: no surface the robot stands on"),
                   std::string::npos) << e.what();
       }
-      EXPECT_FALSE(ctx.out<RigidTransform>("transform"));
+      EXPECT_FALSE(ctx.out(RegisterNode::kTransform));
     } else {
       node->run(ctx);
-      EXPECT_TRUE(ctx.out<RigidTransform>("transform"));
+      EXPECT_TRUE(ctx.out(RegisterNode::kTransform));
       EXPECT_EQ(ctx.int_metric("doubtful"), 1);
       EXPECT_NE(std::get<std::string>(ctx.metrics.at("doubt")).find("no surface the robot stands on"),
                 std::string::npos);
@@ -282,9 +282,9 @@ TEST(Register, SeedOfAnotherBaseIsRefused) {
   seed->source_frame = "base_link";
   const auto node = make_node<RegisterNode>();
   TestContext ctx;
-  ctx.set("map", std::make_shared<PointCloud>(f.cell.map));
-  ctx.set("robot", f.model_cloud);
-  ctx.set("seed", seed);
+  ctx.set(RegisterNode::kMap, std::make_shared<PointCloud>(f.cell.map));
+  ctx.set(RegisterNode::kRobot, f.model_cloud);
+  ctx.set(RegisterNode::kSeed, seed);
   try {
     node->run(ctx);
     ADD_FAILURE() << "no error";

@@ -92,9 +92,9 @@ TEST(Seed, NodeFromParamsAndFromFile) {
     TestContext ctx;
     auto robot = std::make_shared<RobotModel>();
     robot->base_frame = "panda_link0";
-    ctx.set("robot", robot);
+    ctx.set(SeedNode::kRobot, robot);
     node->run(ctx);
-    auto t = ctx.out<RigidTransform>("transform");
+    auto t = ctx.out(SeedNode::kTransform);
     ASSERT_TRUE(t);
     EXPECT_TRUE(t->transform.isApprox(kTruth, 1e-12));
     EXPECT_EQ(t->source_frame, "panda_link0");  // the wired robot's base, not a default
@@ -108,20 +108,20 @@ TEST(Seed, NodeFromParamsAndFromFile) {
                                                                              {"base_frame", std::string("mount")}});
     TestContext ctx;
     node->run(ctx);
-    EXPECT_TRUE(ctx.out<RigidTransform>("transform")->transform.isApprox(kTruth, 1e-5));
-    EXPECT_EQ(ctx.out<RigidTransform>("transform")->source_frame, "mount");
+    EXPECT_TRUE(ctx.out(SeedNode::kTransform)->transform.isApprox(kTruth, 1e-5));
+    EXPECT_EQ(ctx.out(SeedNode::kTransform)->source_frame, "mount");
     // A base_frame that is not the wired robot's, and neither of them: one line each, no output.
     auto robot = std::make_shared<RobotModel>();
     robot->base_frame = "panda_link0";
     TestContext wired;
-    wired.set("robot", robot);
+    wired.set(SeedNode::kRobot, robot);
     std::string msg = error_of([&] { node->run(wired); });
     EXPECT_EQ(msg, "robot.seed: base_frame 'mount' is not the wired robot's base frame 'panda_link0'");
     TestContext bare;
     msg = error_of([&] { make_node<SeedNode>("file: " + file.string())->run(bare); });
     EXPECT_EQ(msg, "robot.seed: wire 'robot' (robot.model) or set base_frame: the seed is the pose of the robot's "
                    "base frame, which it names");
-    EXPECT_FALSE(bare.out<RigidTransform>("transform"));
+    EXPECT_FALSE(bare.out(SeedNode::kTransform));
     fs::remove(file);
   }
   {

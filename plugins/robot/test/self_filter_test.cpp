@@ -108,10 +108,10 @@ TEST(SelfFilter, RegisteredRobotLeavesNoPointBehind) {
       t->transform = reg.base_from_map;
       t->source_frame = "map";
       t->target_frame = robot->base_frame;
-      ctx.set("cloud", map);
-      ctx.set("transform", t);
-      ctx.set("robot", robot);
-      ctx.set("robot_cloud", model);
+      ctx.set(SelfFilterNode::kCloud, map);
+      ctx.set(SelfFilterNode::kTransform, t);
+      ctx.set(SelfFilterNode::kRobot, robot);
+      ctx.set(SelfFilterNode::kRobotCloud, model);
       node->run(ctx);
       const auto keep = shapes ? keep_outside_shapes(cell.map, *robot, reg.base_from_map, 0.02, 1.0, 2)
                                : keep_far_from_cloud(cell.map, *model, reg.base_from_map, 0.02, 2);
@@ -124,7 +124,7 @@ TEST(SelfFilter, RegisteredRobotLeavesNoPointBehind) {
       // Only the table right around the base (within the padding) may go with the robot.
       EXPECT_LT(other_removed, robot_pts / 4) << s.name;
       EXPECT_EQ(ctx.real_metric("points_removed"), static_cast<double>(robot_pts + other_removed));
-      EXPECT_EQ(ctx.out<PointCloud>("cloud")->size() + ctx.out<PointCloud>("removed")->size(), cell.map.size());
+      EXPECT_EQ(ctx.out(SelfFilterNode::kCloudOut)->size() + ctx.out(SelfFilterNode::kRemoved)->size(), cell.map.size());
       std::printf("%s %s: %zu robot points all removed, %zu other points removed with them\n", s.name.c_str(),
                   shapes ? "shapes" : "distance", robot_pts, other_removed);
     }
