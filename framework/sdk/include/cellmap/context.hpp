@@ -30,12 +30,14 @@ class Context {
 
   // The value wired into an Input<T> or OptionalInput<T> (cellmap/ports.hpp); nullptr when an optional input
   // is not wired.
-  template <class P, std::enable_if_t<detail::is_port<P>, int> = 0>
+  template <class... NoTemplateArgs, class P>
   std::shared_ptr<const detail::port_type<P>> input(const P& port) const {
+    constexpr bool named = detail::named_port<P, sizeof...(NoTemplateArgs)>();
     constexpr PortKind kind = detail::port_traits<P>::kind;
-    constexpr bool kind_ok = kind == PortKind::Input || kind == PortKind::OptionalInput;
-    static_assert(kind_ok, "Context::input(port): port must be an Input<T> or OptionalInput<T> "
-                           "(a MultiInput<T> is read with ctx.inputs(port), an Output<T> written with ctx.output)");
+    constexpr bool kind_ok = named && (kind == PortKind::Input || kind == PortKind::OptionalInput);
+    static_assert(!named || kind_ok,
+                  "Context::input(port): port must be an Input<T> or OptionalInput<T> "
+                  "(a MultiInput<T> is read with ctx.inputs(port), an Output<T> written with ctx.output)");
     if constexpr (kind_ok) {
       auto v = inputs_raw(port.name());
       if (!v.empty()) return checked_cast<detail::port_type<P>>(v.front(), port.name());
@@ -43,49 +45,30 @@ class Context {
     return nullptr;
   }
   // Every value wired into a MultiInput<T>, in graph order.
-  template <class P, std::enable_if_t<detail::is_port<P>, int> = 0>
+  template <class... NoTemplateArgs, class P>
   std::vector<std::shared_ptr<const detail::port_type<P>>> inputs(const P& port) const {
-    constexpr bool kind_ok = detail::port_traits<P>::kind == PortKind::MultiInput;
-    static_assert(kind_ok, "Context::inputs(port): port must be a MultiInput<T> "
-                           "(an Input<T> or OptionalInput<T> is read with ctx.input(port))");
+    constexpr bool named = detail::named_port<P, sizeof...(NoTemplateArgs)>();
+    constexpr bool kind_ok = named && detail::port_traits<P>::kind == PortKind::MultiInput;
+    static_assert(!named || kind_ok,
+                  "Context::inputs(port): port must be a MultiInput<T> "
+                  "(an Input<T> or OptionalInput<T> is read with ctx.input(port))");
     std::vector<std::shared_ptr<const detail::port_type<P>>> out;
     if constexpr (kind_ok)
       for (auto& v : inputs_raw(port.name())) out.push_back(checked_cast<detail::port_type<P>>(v, port.name()));
     return out;
   }
   // Publishes `value`, a std::shared_ptr<T> or std::shared_ptr<const T>, to an Output<T>.
-  template <class P, class V, std::enable_if_t<detail::is_port<P>, int> = 0>
+  template <class... NoTemplateArgs, class P, class V>
   void output(const P& port, V&& value) {
-    constexpr bool kind_ok = detail::port_traits<P>::output;
+    constexpr bool named = detail::named_port<P, sizeof...(NoTemplateArgs)>();
+    constexpr bool kind_ok = named && detail::port_traits<P>::output;
     constexpr bool value_ok = detail::is_shared_ptr_of<std::decay_t<V>, detail::port_type<P>>::value;
-    static_assert(kind_ok, "Context::output(port, value): port must be an Output<T> "
-                           "(an input is read with ctx.input(port))");
-    static_assert(!kind_ok || value_ok, "Context::output(port, value): value must be a std::shared_ptr<T> or "
-                                        "std::shared_ptr<const T> of the port's own T");
+    static_assert(!named || kind_ok,
+                  "Context::output(port, value): port must be an Output<T> (an input is read with ctx.input(port))");
+    static_assert(!kind_ok || value_ok,
+                  "Context::output(port, value): value must be a std::shared_ptr<T> or std::shared_ptr<const T> of "
+                  "the port's own T");
     if constexpr (kind_ok && value_ok) output_raw(port.name(), DataPtr(std::forward<V>(value)));
-  }
-
-  // The value wired into a required or optional input; nullptr when an optional input is not wired.
-  template <class T>
-  std::shared_ptr<const T> input(const std::string& port) const {
-    auto v = inputs_raw(port);
-    if (v.empty()) return nullptr;
-    return checked_cast<T>(v.front(), port);
-  }
-  // Every value wired into a multi-input port, in graph order.
-  template <class T>
-  std::vector<std::shared_ptr<const T>> inputs(const std::string& port) const {
-    std::vector<std::shared_ptr<const T>> out;
-    for (auto& v : inputs_raw(port)) out.push_back(checked_cast<T>(v, port));
-    return out;
-  }
-  template <class T>
-  void output(const std::string& port, std::shared_ptr<const T> value) {
-    output_raw(port, std::static_pointer_cast<const Data>(std::move(value)));
-  }
-  template <class T>
-  void output(const std::string& port, std::shared_ptr<T> value) {
-    output(port, std::shared_ptr<const T>(std::move(value)));
   }
 
   // A figure for the run report, under "<node id>.<name>".

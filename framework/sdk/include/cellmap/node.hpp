@@ -39,41 +39,23 @@ struct NodeSpec {
 
   // A port by its constant (cellmap/ports.hpp), whose kind says whether it must be wired, may be, or takes a
   // list of wires; `role`, when given, says what the port is to the editor (cellmap/roles.hpp).
-  template <class P, std::enable_if_t<detail::is_port<P>, int> = 0>
+  template <class... NoTemplateArgs, class P>
   NodeSpec& input(const P& port, std::string doc_, std::optional<Role> role = {}) {
-    constexpr bool kind_ok = detail::port_traits<P>::input;
-    static_assert(kind_ok, "NodeSpec::input(port, doc): port must be an Input<T>, OptionalInput<T> or MultiInput<T> "
-                           "(an Output<T> is declared with .output(port, doc))");
+    constexpr bool named = detail::named_port<P, sizeof...(NoTemplateArgs)>();
+    constexpr bool kind_ok = named && detail::port_traits<P>::input;
+    static_assert(!named || kind_ok,
+                  "NodeSpec::input(port, doc): port must be an Input<T>, OptionalInput<T> or MultiInput<T> "
+                  "(an Output<T> is declared with .output(port, doc))");
     if constexpr (kind_ok) add_port<P>(inputs, port.name(), std::move(doc_), role);
     return *this;
   }
-  template <class P, std::enable_if_t<detail::is_port<P>, int> = 0>
+  template <class... NoTemplateArgs, class P>
   NodeSpec& output(const P& port, std::string doc_, std::optional<Role> role = {}) {
-    constexpr bool kind_ok = detail::port_traits<P>::output;
-    static_assert(kind_ok, "NodeSpec::output(port, doc): port must be an Output<T> "
-                           "(an input is declared with .input(port, doc))");
+    constexpr bool named = detail::named_port<P, sizeof...(NoTemplateArgs)>();
+    constexpr bool kind_ok = named && detail::port_traits<P>::output;
+    static_assert(!named || kind_ok,
+                  "NodeSpec::output(port, doc): port must be an Output<T> (an input is declared with .input(port, doc))");
     if constexpr (kind_ok) add_port<P>(outputs, port.name(), std::move(doc_), role);
-    return *this;
-  }
-  template <class T>
-  NodeSpec& input(std::string name, std::string doc_, std::optional<Role> role = {}) {
-    inputs.push_back({std::move(name), std::string(T::kType), std::move(doc_), true, false, role});
-    return *this;
-  }
-  template <class T>
-  NodeSpec& optional_input(std::string name, std::string doc_, std::optional<Role> role = {}) {
-    inputs.push_back({std::move(name), std::string(T::kType), std::move(doc_), false, false, role});
-    return *this;
-  }
-  // One or more wires into the same port, in the order the graph lists them.
-  template <class T>
-  NodeSpec& multi_input(std::string name, std::string doc_, std::optional<Role> role = {}) {
-    inputs.push_back({std::move(name), std::string(T::kType), std::move(doc_), true, true, role});
-    return *this;
-  }
-  template <class T>
-  NodeSpec& output(std::string name, std::string doc_, std::optional<Role> role = {}) {
-    outputs.push_back({std::move(name), std::string(T::kType), std::move(doc_), true, false, role});
     return *this;
   }
   // A metric a person reads: shown as `label`, the value times `scale` in `unit` with `decimals` decimals.

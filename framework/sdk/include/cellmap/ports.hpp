@@ -8,6 +8,7 @@
 //   run():   auto in = ctx.input(kCloud); ... ctx.output(kCloudOut, std::move(out));
 // The kind says how the port is wired: Input must be, OptionalInput may be (ctx.input gives nullptr when it is
 // not), MultiInput takes a list of wires (ctx.inputs). T may be incomplete where the constant is declared.
+#include <cstddef>
 #include <memory>
 #include <type_traits>
 
@@ -21,12 +22,13 @@ namespace detail {
 struct PortTag {};
 }  // namespace detail
 
+// What the four kinds below share: the name, the data type T and the kind.
 template <class T, PortKind K>
-class PortConstant : public detail::PortTag {
+class Port : public detail::PortTag {
  public:
   using type = T;
   static constexpr PortKind kind = K;
-  constexpr explicit PortConstant(const char* name) : name_(name) {}
+  constexpr explicit Port(const char* name) : name_(name) {}
   // The port's name in graphs, as spec() declares it and `cellmap describe` prints it.
   constexpr const char* name() const { return name_; }
 
@@ -34,22 +36,11 @@ class PortConstant : public detail::PortTag {
   const char* name_;
 };
 
-template <class T>
-struct Input : PortConstant<T, PortKind::Input> {
-  using PortConstant<T, PortKind::Input>::PortConstant;
-};
-template <class T>
-struct OptionalInput : PortConstant<T, PortKind::OptionalInput> {
-  using PortConstant<T, PortKind::OptionalInput>::PortConstant;
-};
-template <class T>
-struct MultiInput : PortConstant<T, PortKind::MultiInput> {
-  using PortConstant<T, PortKind::MultiInput>::PortConstant;
-};
-template <class T>
-struct Output : PortConstant<T, PortKind::Output> {
-  using PortConstant<T, PortKind::Output>::PortConstant;
-};
+// Four types, not aliases of Port, so a compiler's notes name the kind: `P = cellmap::Input<PointCloud>`.
+template <class T> struct Input : Port<T, PortKind::Input> { using Port<T, PortKind::Input>::Port; };
+template <class T> struct OptionalInput : Port<T, PortKind::OptionalInput> { using Port<T, PortKind::OptionalInput>::Port; };
+template <class T> struct MultiInput : Port<T, PortKind::MultiInput> { using Port<T, PortKind::MultiInput>::Port; };
+template <class T> struct Output : Port<T, PortKind::Output> { using Port<T, PortKind::Output>::Port; };
 
 namespace detail {
 template <class P>
@@ -69,6 +60,18 @@ struct port_traits<P, true> {
 };
 template <class P>
 using port_type = typename port_traits<P>::type;
+
+// What every call that takes a port checks first: a constant, not a string, and no template argument (the constant
+// gives the type). `explicit_args` counts the template arguments the call was given.
+template <class P, std::size_t explicit_args>
+constexpr bool named_port() {
+  static_assert(explicit_args == 0, "cellmap port: the port's constant gives its data type: write input(kCloud), "
+                                    "inputs(kClouds), output(kCloudOut, value), not input<T>(...)");
+  static_assert(explicit_args != 0 || is_port<P>,
+                "cellmap port: name the port by the constant the node declares once, "
+                "`static constexpr cellmap::Input<T> kName{\"name\"};`, not by a string");
+  return explicit_args == 0 && is_port<P>;
+}
 
 template <class V, class T>
 struct is_shared_ptr_of : std::false_type {};
