@@ -3,9 +3,12 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <type_traits>
 #include <vector>
 
+#include "cellmap/data.hpp"
 #include "cellmap/params.hpp"
+#include "cellmap/ports.hpp"
 #include "cellmap/roles.hpp"
 
 namespace cellmap {
@@ -34,26 +37,25 @@ struct NodeSpec {
 
   NodeSpec(std::string type_, std::string summary_) : type(std::move(type_)), summary(std::move(summary_)) {}
 
-  // `role`, when given, says what the port is to the editor (cellmap/roles.hpp).
-  template <class T>
-  NodeSpec& input(std::string name, std::string doc_, std::optional<Role> role = {}) {
-    inputs.push_back({std::move(name), std::string(T::kType), std::move(doc_), true, false, role});
+  // A port by its constant (cellmap/ports.hpp), whose kind says whether it must be wired, may be, or takes a
+  // list of wires; `role`, when given, says what the port is to the editor (cellmap/roles.hpp).
+  template <class... NoTemplateArgs, class P>
+  NodeSpec& input(const P& port, std::string doc_, std::optional<Role> role = {}) {
+    constexpr bool named = detail::named_port<P, sizeof...(NoTemplateArgs)>();
+    constexpr bool kind_ok = named && detail::port_traits<P>::input;
+    static_assert(!named || kind_ok,
+                  "NodeSpec::input(port, doc): port must be an Input<T>, OptionalInput<T> or MultiInput<T> "
+                  "(an Output<T> is declared with .output(port, doc))");
+    if constexpr (kind_ok) add_port<P>(inputs, port.name(), std::move(doc_), role);
     return *this;
   }
-  template <class T>
-  NodeSpec& optional_input(std::string name, std::string doc_, std::optional<Role> role = {}) {
-    inputs.push_back({std::move(name), std::string(T::kType), std::move(doc_), false, false, role});
-    return *this;
-  }
-  // One or more wires into the same port, in the order the graph lists them.
-  template <class T>
-  NodeSpec& multi_input(std::string name, std::string doc_, std::optional<Role> role = {}) {
-    inputs.push_back({std::move(name), std::string(T::kType), std::move(doc_), true, true, role});
-    return *this;
-  }
-  template <class T>
-  NodeSpec& output(std::string name, std::string doc_, std::optional<Role> role = {}) {
-    outputs.push_back({std::move(name), std::string(T::kType), std::move(doc_), true, false, role});
+  template <class... NoTemplateArgs, class P>
+  NodeSpec& output(const P& port, std::string doc_, std::optional<Role> role = {}) {
+    constexpr bool named = detail::named_port<P, sizeof...(NoTemplateArgs)>();
+    constexpr bool kind_ok = named && detail::port_traits<P>::output;
+    static_assert(!named || kind_ok,
+                  "NodeSpec::output(port, doc): port must be an Output<T> (an input is declared with .input(port, doc))");
+    if constexpr (kind_ok) add_port<P>(outputs, port.name(), std::move(doc_), role);
     return *this;
   }
   // A metric a person reads: shown as `label`, the value times `scale` in `unit` with `decimals` decimals.
@@ -73,6 +75,17 @@ struct NodeSpec {
   }
   NodeSpec& param(ParamSpec p) { params.push_back(std::move(p)); return *this; }
   NodeSpec& describe(std::string d) { doc = std::move(d); return *this; }
+
+ private:
+  template <class P>
+  static void add_port(std::vector<PortSpec>& to, const char* name, std::string doc_, std::optional<Role> role) {
+    using T = typename P::type;
+    static_assert(std::is_base_of_v<Data, T>, "NodeSpec: a port's T must be a data type (a struct deriving from "
+                                              "cellmap::Data with CELLMAP_DATA_TYPE)");
+    if constexpr (std::is_base_of_v<Data, T>)
+      to.push_back({name, std::string(T::kType), std::move(doc_), P::kind != PortKind::OptionalInput,
+                    P::kind == PortKind::MultiInput, role});
+  }
 };
 
 // A node instance. Its params(ParamBinder&) declares and fills every parameter (cellmap/bind.hpp), refusing a bad
