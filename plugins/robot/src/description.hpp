@@ -41,6 +41,9 @@ enum class Geometry { Collision, Visual, Surface };
 // Reads a URDF with urdfdom and loads every mesh it references. Throws Error naming the URDF (and the link
 // and resolved path for a missing or broken mesh).
 RobotDescription load_urdf(const std::filesystem::path& urdf, Geometry geometry, const PackageLookup& lookup);
+// The same for several geometries at once (one parse, one mesh cache): one description per geometry, in order.
+std::vector<RobotDescription> load_urdf(const std::filesystem::path& urdf, const std::vector<Geometry>& geometries,
+                                        const PackageLookup& lookup);
 
 // The link the robot stands on, whose frame the outputs are in, when the graph names none: the URDF root, or,
 // when the root carries no geometry and is joined by exactly one fixed joint to one child (a `world` link, a

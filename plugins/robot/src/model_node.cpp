@@ -49,7 +49,10 @@ void ModelNode::params(ParamBinder& b) {
 }
 
 void ModelNode::run(Context& ctx) {
-  const RobotDescription desc = load_urdf(urdf_, geometry_, lookup_);
+  // The surface is loaded beside the geometry only when it differs, through the same parse and mesh cache.
+  const auto descs = surface_ == geometry_ ? load_urdf(urdf_, std::vector<Geometry>{geometry_}, lookup_)
+                                           : load_urdf(urdf_, {geometry_, surface_}, lookup_);
+  const RobotDescription& desc = descs.front();
   ctx.progress(0.6);
   std::string why;
   const std::string base = base_frame_.empty() ? default_base(desc, &why) : base_frame_;
@@ -57,8 +60,8 @@ void ModelNode::run(Context& ctx) {
   ctx.log().info("robot.model: base frame '{}' ({})", base, why);
   auto model = pose_robot(desc, joints_, base);
   std::shared_ptr<RobotModel> surface = model;
-  if (surface_ != geometry_) {
-    const RobotDescription seen = load_urdf(urdf_, surface_, lookup_);
+  if (descs.size() > 1) {
+    const RobotDescription& seen = descs.back();
     for (const auto& why_not : seen.surface_fallbacks)
       ctx.log().warn("robot.model: the surface samples the collision geometry of {}", why_not);
     ctx.metric("surface_fallbacks", static_cast<std::int64_t>(seen.surface_fallbacks.size()));

@@ -211,9 +211,44 @@ LinkShape make_shape(const urdf::Geometry& g, const urdf::Pose& origin, const st
   if (s.kind != LinkShape::Kind::Mesh) check_primitive(s, urdf, xml, link);
   return s;
 }
+// A link's shapes of `geometry`. Surface: the visual geometry where the link declares it, else its collision
+// geometry. The surface is a default, so a visual mesh that does not load (a description shipped without its
+// visual files, say) must not fail a robot whose collision geometry loads: that link's collision geometry stands
+// in, and `fallbacks` says why.
+std::vector<LinkShape> link_shapes(const urdf::Link& link, Geometry geometry, const fs::path& urdf,
+                                   const std::string& xml, const PackageLookup& lookup, MeshCache& cache,
+                                   std::vector<std::string>& fallbacks) {
+  const auto declares = [](const auto& array) {
+    return std::any_of(array.begin(), array.end(), [](const auto& g) { return g && g->geometry; });
+  };
+  std::vector<LinkShape> shapes;
+  const auto load = [&](const auto& array) {
+    for (const auto& g : array)
+      if (g && g->geometry) shapes.push_back(make_shape(*g->geometry, g->origin, link.name, urdf, xml, lookup, cache));
+  };
+  const bool visual = declares(link.visual_array), collision = declares(link.collision_array);
+  if (geometry == Geometry::Collision || (geometry == Geometry::Surface && !visual)) {
+    load(link.collision_array);
+  } else if (geometry == Geometry::Visual || !collision) {
+    load(link.visual_array);
+  } else {
+    try {
+      load(link.visual_array);
+    } catch (const Error& e) {
+      shapes.clear();
+      load(link.collision_array);
+      fallbacks.push_back(fmt::format("link '{}': {}", link.name, e.what()));
+    }
+  }
+  return shapes;
+}
+
 }  // namespace
 
-RobotDescription load_urdf(const fs::path& urdf, Geometry geometry, const PackageLookup& lookup) {
+std::vector<RobotDescription> load_urdf(const fs::path& urdf, const std::vector<Geometry>& geometries,
+                                        const PackageLookup& lookup) {
+  if (geometries.empty()) throw Error(urdf.string() + ": load_urdf: no geometry asked for");
+  const Geometry geometry = geometries.front();
   if (!fs::is_regular_file(urdf)) throw Error(urdf.string() + ": file not found");
   const std::string xml = read_text(urdf);
   urdf::ModelInterfaceSharedPtr model;
@@ -241,31 +276,7 @@ RobotDescription load_urdf(const fs::path& urdf, Geometry geometry, const Packag
   std::function<void(const urdf::LinkConstSharedPtr&)> visit = [&](const urdf::LinkConstSharedPtr& link) {
     RobotLink rl;
     rl.name = link->name;
-    const auto declares = [](const auto& array) {
-      return std::any_of(array.begin(), array.end(), [](const auto& g) { return g && g->geometry; });
-    };
-    const bool visual = geometry == Geometry::Visual ||
-                        (geometry == Geometry::Surface && (declares(link->visual_array) || !declares(link->collision_array)));
-    const auto load = [&](const auto& array) {
-      for (const auto& g : array)
-        if (g && g->geometry) rl.shapes.push_back(make_shape(*g->geometry, g->origin, link->name, urdf, xml, lookup, cache));
-    };
-    if (!visual) {
-      load(link->collision_array);
-    } else if (geometry == Geometry::Visual || !declares(link->collision_array)) {
-      load(link->visual_array);
-    } else {
-      // The surface is a default: a visual mesh that does not load (a description shipped without its visual
-      // files, say) must not fail a robot whose collision geometry loads, as it did not before the surface was
-      // sampled from the visual geometry. The link's collision geometry stands in, and the log says so.
-      try {
-        load(link->visual_array);
-      } catch (const Error& e) {
-        rl.shapes.clear();
-        load(link->collision_array);
-        d.surface_fallbacks.push_back(fmt::format("link '{}': {}", link->name, e.what()));
-      }
-    }
+    rl.shapes = link_shapes(*link, geometry, urdf, xml, lookup, cache, d.surface_fallbacks);
     d.links.push_back(std::move(rl));
     for (const auto& child : link->child_links) {
       const auto& j = child->parent_joint;
@@ -301,7 +312,22 @@ RobotDescription load_urdf(const fs::path& urdf, Geometry geometry, const Packag
   for (const auto& j : d.joints)
     if (!j.mimic.empty() && std::none_of(d.joints.begin(), d.joints.end(), [&](auto& o) { return o.name == j.mimic; }))
       throw Error(fmt::format("{}: joint '{}' mimics unknown joint '{}'", urdf.string(), j.name, j.mimic));
-  return d;
+  // The other geometries: the same links and joints, each link's shapes loaded again through the same cache,
+  // so a mesh both geometries name (many URDFs give one file for both) is read once.
+  std::vector<RobotDescription> out{d};
+  for (std::size_t g = 1; g < geometries.size(); ++g) {
+    RobotDescription other = d;
+    other.surface_fallbacks.clear();
+    for (auto& l : other.links)
+      l.shapes = link_shapes(*model->getLink(l.name), geometries[g], urdf, xml, lookup, cache, other.surface_fallbacks);
+    refuse_lost_geometry(*model, other, geometries[g], urdf, xml);
+    out.push_back(std::move(other));
+  }
+  return out;
+}
+
+RobotDescription load_urdf(const fs::path& urdf, Geometry geometry, const PackageLookup& lookup) {
+  return load_urdf(urdf, std::vector<Geometry>{geometry}, lookup).front();
 }
 
 }  // namespace cellmap::robot
