@@ -1,4 +1,4 @@
-add_executable(cellmap main.cpp new_cell.cpp replay.cpp)
+add_executable(cellmap main.cpp new_cell.cpp replay.cpp live.cpp)
 # new-cell includes the shipped pipelines: from the install's share/cellmap/graphs, else from this source tree.
 # (On this one file only: the path differs between checkouts, and the compile cache keys on it.)
 set_source_files_properties(new_cell.cpp PROPERTIES COMPILE_DEFINITIONS CELLMAP_SOURCE_GRAPHS="${PROJECT_SOURCE_DIR}/graphs")

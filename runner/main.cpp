@@ -16,6 +16,7 @@
 #include "cellmap/engine/node_cache.hpp"
 #include "cellmap/version.hpp"
 #include "new_cell.hpp"
+#include "live.hpp"
 #include "replay.hpp"
 #include "serve/serve_command.hpp"
 
@@ -171,6 +172,12 @@ int main(int argc, char** argv) {
   add_graph_opts(serve, true);
   cellmap::serve::add_serve_options(*serve, serve_opt);
 
+  cellmap::runner::LiveArgs live_args;
+  auto* live = app.add_subcommand("live", "Map while the person walks: a graph with a live source (hl2ss.stream) fed by a "
+                                          "HoloLens 2, the rest of the graph re-run on a schedule, the editor page following");
+  add_graph_opts(live, true);
+  cellmap::runner::add_live_options(*live, live_args);
+
   if (unknown_command(app, argc, argv)) return cellmap::engine::kExitInvalid;
   try {
     app.parse(argc, argv);
@@ -198,7 +205,7 @@ int main(int argc, char** argv) {
   // 144-frame cell took 1.43 s (median of 5) against 1.27 s with passive waiting, alternated in one run. A user's
   // own OMP_WAIT_POLICY wins. libgomp reads it when the first plugin that uses it is loaded, below.
   setenv("OMP_WAIT_POLICY", "passive", 0);
-  if (serve->parsed()) {
+  if (serve->parsed() || live->parsed()) {
 #ifdef __GLIBC__
     // Each save re-runs the same nodes on trees and clouds of the same sizes. With glibc's defaults their blocks
     // go back to the kernel after every run (large ones are mmap'd, the heap's top is trimmed) and are faulted in
@@ -239,6 +246,7 @@ int main(int argc, char** argv) {
       return rc;
     }
     if (serve->parsed()) return cellmap::serve::serve(engine, req, serve_opt);
+    if (live->parsed()) return cellmap::runner::live(engine, req, live_args);
     if (replay->parsed()) return engine.run(cellmap::runner::replay_request(replay_args), std::cout, std::cerr);
     if (validate->parsed()) {
       req.validate_only = true;

@@ -11,7 +11,9 @@ cellmap_add_plugin(hl2ss
     src/replay_node.cpp
     src/recording_writer.cpp
     src/capture.cpp
+    src/capture_params.cpp
     src/capture_node.cpp
+    src/stream_node.cpp
     src/surfaces_node.cpp
   LIBRARIES PNG::PNG Threads::Threads fmt::fmt)
 # Its headers hold the kit's types (the calibration).

@@ -42,8 +42,6 @@ fs::path find_web_dir(const ServeOptions& opt) {
 }  // namespace
 
 int serve(engine::Engine& engine, const engine::RunRequest& req, const ServeOptions& opt) {
-  const fs::path web = find_web_dir(opt);
-  Access access(opt.host, opt.port);  // Http keeps a reference: the port is set once bound
   SceneOptions scene;
   scene.max_map_points = opt.max_map_points;
   scene.max_robot_triangles = opt.max_robot_triangles;
@@ -54,6 +52,12 @@ int serve(engine::Engine& engine, const engine::RunRequest& req, const ServeOpti
     std::cerr << "error: " << e.what() << "\n";
     return engine::kExitFailed;
   }
+  return serve_session(session, opt, "cellmap serve");
+}
+
+int serve_session(Session& session, const ServeOptions& opt, const std::string& name) {
+  const fs::path web = find_web_dir(opt);
+  Access access(opt.host, opt.port);  // Http keeps a reference: the port is set once bound
   Http http(session, access, web, opt.max_body);
   const int port = http.bind(opt.host, opt.port);
   if (port < 0) {
@@ -62,7 +66,7 @@ int serve(engine::Engine& engine, const engine::RunRequest& req, const ServeOpti
   }
   access.set_port(port);
   const std::string shown = opt.host.find(':') != std::string::npos ? "[" + opt.host + "]" : opt.host;
-  std::cout << "cellmap serve: http://" << shown << ":" << port << "/"
+  std::cout << name << ": http://" << shown << ":" << port << "/"
             << (access.loopback() ? "" : "?token=" + access.token()) << "\n";
   if (!access.loopback()) std::cout << "token: " << access.token() << " (needed on every write)\n";
   std::cout << "writes: ";

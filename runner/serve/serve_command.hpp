@@ -23,4 +23,8 @@ void add_serve_options(CLI::App& cmd, ServeOptions& opt);
 // Runs the graph, then serves the editor page until interrupted. Returns the runner's exit status.
 int serve(engine::Engine& engine, const engine::RunRequest& req, const ServeOptions& opt);
 
+class Session;
+// Serves a started session's page until interrupted, printing the address as `name`'s.
+int serve_session(Session& session, const ServeOptions& opt, const std::string& name);
+
 }  // namespace cellmap::serve

@@ -72,7 +72,7 @@ Session::RunOutcome Session::run_graph() {
   hooks.on_node = [&](const engine::NodeView& v) { cap.add(v); };
   std::ostringstream out, err;
   const auto t0 = Clock::now();
-  const int status = engine_.run(req_, out, err, hooks);
+  const int status = runner_ ? runner_(req_, out, err, hooks) : engine_.run(req_, out, err, hooks);
   const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
   RunOutcome r;
   r.ok = status == engine::kExitOk;
@@ -140,6 +140,7 @@ json Session::state() const {
   s["revision"] = revision_;
   s["files"] = docs_;
   s["run"] = last_run_;
+  if (live_status_) s["live"] = live_status_();
   return s;
 }
 
@@ -212,6 +213,17 @@ Session::Reply Session::save(const json& body) {
   json st = state();
   st["run"]["save_ms"] = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();  // all of it
   return {200, st};
+}
+
+bool Session::rerun() {
+  std::lock_guard<std::mutex> save(save_mu_);
+  auto r = run_graph();
+  std::lock_guard<std::mutex> lock(mu_);
+  if (r.ok) scene_ = r.scene;
+  last_run_ = r.stats;
+  ++revision_;
+  changed_.notify_all();
+  return r.ok;
 }
 
 bool Session::wait_change(std::uint64_t seen, std::chrono::milliseconds timeout) {

@@ -3,6 +3,8 @@
 
 #include <chrono>
 #include <condition_variable>
+#include <functional>
+#include <iosfwd>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -20,6 +22,13 @@ class Session {
  public:
   Session(engine::Engine& engine, engine::RunRequest req, SceneOptions opt);
 
+  // How the graph runs (default: Engine::run of the request): `cellmap live` runs a pass on its live snapshot.
+  using Runner = std::function<int(const engine::RunRequest& req, std::ostream& out, std::ostream& err,
+                                   engine::RunHooks& hooks)>;
+  void set_runner(Runner r) { runner_ = std::move(r); }
+  // An object the state carries as "live" (cellmap live's walk: frames, passes, calibration), read per request.
+  void set_live_status(std::function<nlohmann::ordered_json()> f) { live_status_ = std::move(f); }
+
   // Finds the cell's files and runs the graph once. Throws std::runtime_error if the graph is invalid or fails.
   void start();
 
@@ -35,6 +44,9 @@ class Session {
   // one (the files are left alone); 400 for a malformed body; 422 if the graph refused the files (they are put
   // back as they were).
   Reply save(const nlohmann::ordered_json& body);
+  // Runs the graph on the files as they are (a live pass), between saves; the revision moves on either way, so
+  // the page reloads, and a failed run keeps the previous scene with the run's error. Returns whether it ran ok.
+  bool rerun();
 
   // Blocks until the revision passes `seen` or the timeout ends; false on timeout or stop().
   bool wait_change(std::uint64_t seen, std::chrono::milliseconds timeout);
@@ -61,6 +73,8 @@ class Session {
   CellFiles files_;
   std::filesystem::path journal_;  // of the save in progress (FileSwap)
   engine::NodeCache cache_;
+  Runner runner_;
+  std::function<nlohmann::ordered_json()> live_status_;
 
   std::mutex save_mu_;  // one save (and run) at a time
   mutable std::mutex mu_;

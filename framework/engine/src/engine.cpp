@@ -73,9 +73,24 @@ int Engine::run(const RunRequest& req, std::ostream& out, std::ostream& err, con
   if (fs::is_directory(out_dir) && recover(out_dir, out, err) != kExitOk) return kExitFailed;
   Staging staging(out_dir);
   ExecOptions eo{jobs, static_cast<bool>(isatty(STDERR_FILENO)) && !std::getenv("CI")};
+  std::map<std::size_t, const GivenNode*> given;
+  std::map<std::size_t, std::string> salt;
+  if (hooks.given)
+    for (const auto& [id, g] : *hooks.given) {
+      const auto it = std::find_if(plan->nodes.begin(), plan->nodes.end(),
+                                   [&id = id](const PlannedNode& pn) { return pn.graph->id == id; });
+      if (it == plan->nodes.end()) {
+        err << "error: " << req.graph.string() << ": no node '" << id << "' to give values to\n";
+        return kExitInvalid;
+      }
+      const auto i = static_cast<std::size_t>(it - plan->nodes.begin());
+      given[i] = &g;
+      salt[i] = g.salt;
+    }
+  eo.given = &given;
   std::vector<std::string> keys;
   if (hooks.cache) {
-    keys = node_keys(*plan);
+    keys = node_keys(*plan, salt);
     eo.cache = hooks.cache;
     eo.keys = &keys;
   }

@@ -253,8 +253,17 @@ class Run {
     const double c0 = process_cpu_seconds();
     std::string err;
     std::optional<NodeCache::Entry> hit;
-    if (opt_.cache && opt_.keys) hit = opt_.cache->find(res.id, (*opt_.keys)[i]);
-    if (hit) {
+    const GivenNode* given = nullptr;
+    if (opt_.given)
+      if (auto it = opt_.given->find(i); it != opt_.given->end()) given = it->second;
+    if (opt_.cache && opt_.keys && !given) hit = opt_.cache->find(res.id, (*opt_.keys)[i]);
+    if (given) {
+      slot.outputs = given->outputs;
+      res.metrics = given->metrics;
+      res.live = true;
+      for (const auto& p : pn.reg->spec.outputs)
+        if (!slot.outputs.count(p.name)) err = fmt::format("the live node has no value for its output '{}' yet", p.name);
+    } else if (hit) {
       slot.outputs = hit->outputs;
       res.metrics = hit->metrics;
       res.cached = true;
@@ -273,7 +282,7 @@ class Run {
     } catch (const std::exception& e) {
       err = e.what();
     }
-    from_cache = hit.has_value();
+    from_cache = hit.has_value() || given;
     slot.running.store(false);
     res.wall_s = std::chrono::duration<double>(Clock::now() - slot.start).count();
     res.cpu_s = process_cpu_seconds() - c0;
@@ -286,7 +295,7 @@ class Run {
         res.outputs.emplace_back(port, v->summary());
         summary += fmt::format("{}{}: {}", summary.empty() ? "" : "; ", port, v->summary());
       }
-      spdlog::info("{} {} in {:.3f} s{}{}", res.id, from_cache ? "from the cache" : "done", res.wall_s,
+      spdlog::info("{} {} in {:.3f} s{}{}", res.id, res.live ? "given" : from_cache ? "from the cache" : "done", res.wall_s,
                    summary.empty() ? "" : ": ", summary);
       if (opt_.on_outputs) opt_.on_outputs(i, slot.outputs, res);
     }

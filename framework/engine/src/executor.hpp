@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "cellmap/engine/engine.hpp"
 #include "cellmap/engine/node_cache.hpp"
 #include "cellmap/types/metrics.hpp"
 #include "plan.hpp"
@@ -19,6 +20,7 @@ struct NodeResult {
   std::string type;
   bool ran = false;
   bool cached = false;      // its values came from the NodeCache; it did not run
+  bool live = false;        // its values were given (a live run's snapshot, RunHooks::given); it did not run
   double wall_s = 0;
   double cpu_s = 0;         // process CPU time while the node ran (shared with nodes that overlapped it)
   std::int64_t peak_rss = 0;
@@ -45,6 +47,7 @@ struct ExecOptions {
   bool tty = false;  // draw progress bars; otherwise plain progress lines
   const NodeCache* cache = nullptr;            // with keys: a hit publishes the remembered values
   const std::vector<std::string>* keys = nullptr;
+  const std::map<std::size_t, const GivenNode*>* given = nullptr;  // by plan index: published, never run
   // Called on the node's thread with everything it published, before any of it is released.
   std::function<void(std::size_t node, const std::map<std::string, DataPtr>& outputs, const NodeResult& result)>
       on_outputs;

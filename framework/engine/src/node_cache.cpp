@@ -240,7 +240,7 @@ std::optional<NodeCache::Entry> NodeCache::load(const std::string& key) const {
   }
 }
 
-std::vector<std::string> node_keys(const Plan& plan) {
+std::vector<std::string> node_keys(const Plan& plan, const std::map<std::size_t, std::string>& salt) {
   std::vector<std::string> keys(plan.nodes.size());
   for (auto i : plan.order) {
     const auto& pn = plan.nodes[i];
@@ -254,6 +254,7 @@ std::vector<std::string> node_keys(const Plan& plan) {
     for (const auto& f : pn.output_files) h.text(absolute_path(f.path).string());
     for (const auto& [port, sources] : pn.inputs)
       for (const auto& s : sources) h.text(port + "<" + keys[s.node] + "." + s.port);
+    if (auto it = salt.find(i); it != salt.end()) h.text("live:" + it->second);
     keys[i] = fmt::format("{:016x}", h.h);
   }
   return keys;

@@ -1,4 +1,5 @@
 #pragma once
+#include <map>
 #include <string>
 #include <vector>
 
@@ -9,7 +10,8 @@
 namespace cellmap::engine {
 
 // Each node's cache key (NodeCache), in plan.nodes order.
-std::vector<std::string> node_keys(const Plan& plan);
+// `salt`, by plan index, is folded into a node's key and so into every key downstream of it.
+std::vector<std::string> node_keys(const Plan& plan, const std::map<std::size_t, std::string>& salt = {});
 
 // Puts the values of the nodes that ran into the cache, with the stamps of the files they wrote. Call it once the
 // run's files are committed: only then are a writer's files in place to vouch for.

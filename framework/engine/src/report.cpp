@@ -59,7 +59,7 @@ nlohmann::json make_report(const Plan& plan, const RunResult& rr, const EngineRe
     }
     json o = json::object();
     for (const auto& [k, v] : r.outputs) o[k] = v;
-    nodes.push_back({{"id", r.id}, {"type", r.type}, {"ran", r.ran}, {"cached", r.cached}, {"wall_s", r.wall_s}, {"cpu_s", r.cpu_s},
+    nodes.push_back({{"id", r.id}, {"type", r.type}, {"ran", r.ran}, {"cached", r.cached}, {"live", r.live}, {"wall_s", r.wall_s}, {"cpu_s", r.cpu_s},
                      {"peak_rss_bytes", r.peak_rss}, {"threads", r.threads}, {"overlapped", r.overlapped},
                      {"outputs", o}, {"metrics", m}});
   }
@@ -76,7 +76,7 @@ void print_table(const RunResult& rr, std::ostream& out) {
   out << fmt::format("{:<{}} {:>9} {:>9} {:>10} {:>4}\n", "node", w, "wall s", "cpu s", "peak MiB", "thr");
   for (const auto& r : rr.nodes)
     out << fmt::format("{:<{}} {:>9.3f} {:>9.3f} {:>10.1f} {:>4}{}\n", r.id + " (" + r.type + ")", w, r.wall_s,
-                       r.cpu_s, r.peak_rss / 1048576.0, r.threads, !r.ran ? "  (not run)" : r.cached ? "  (cached)" : "");
+                       r.cpu_s, r.peak_rss / 1048576.0, r.threads, !r.ran ? "  (not run)" : r.live ? "  (live)" : r.cached ? "  (cached)" : "");
   out << fmt::format("{:<{}} {:>9.3f} {:>9.3f} {:>10.1f}\n", "total", w, rr.wall_s, rr.cpu_s, rr.peak_rss / 1048576.0);
 }
 

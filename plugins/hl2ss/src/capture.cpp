@@ -91,6 +91,7 @@ CaptureStats capture(const CaptureOptions& o) {
         }
         writer.add(f);
         last_timestamp = f.timestamp;
+        if (o.on_frame) o.on_frame(f, cal);
         if (++st.frames == o.frames) {
           st.ended = fmt::format("{} frames recorded", st.frames);
           return st;

@@ -19,6 +19,8 @@ struct CaptureOptions {
   std::filesystem::path folder;
   std::function<bool()> cancelled = [] { return false; };
   std::function<void(const std::string&)> log = [](const std::string&) {};
+  // After each frame is on disk, with the calibration the recording holds (a live run follows the walk by it).
+  std::function<void(const Frame&, const kit::Hl2ssCalibration&)> on_frame;
 };
 
 struct CaptureStats {

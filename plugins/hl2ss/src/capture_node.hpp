@@ -1,5 +1,5 @@
 #pragma once
-#include "capture.hpp"
+#include "capture_params.hpp"
 #include "cellmap/sdk.hpp"
 
 namespace cellmap::hl2ss {

@@ -21,6 +21,7 @@ NodeSpec DepthFuserNode::spec() {
           "(`range_offset`, `range_edge`: an offset plus a term growing with the squared ray angle, the paper's "
           "Tables I-II), or estimated from the recording's own floor as a cubic field over the image "
           "(`calibrate_range`: `floor` refuses a floor that cannot tell it, `auto` then goes on uncalibrated).")
+      .per_frame()
       .input(kDepth, "posed depth frames from a reader")
       .output(kCloud, "all frames' points in the world frame")
       .output(kScans, "one scan per frame with its sensor origin, for free-space ray casting");
@@ -155,40 +156,55 @@ std::vector<float> DepthFuserNode::calibrate(Context& ctx, std::shared_ptr<const
   return c.field.per_pixel(*seq);
 }
 
-void DepthFuserNode::run(Context& ctx) {
-  auto seq = ctx.input(kDepth);
-  const std::size_t frames_in = seq->frames.size();
-  if (frame_step_ > 1) {
-    // A view of every n-th frame: frames still load lazily from the reader's own source.
-    auto every = std::make_shared<DepthSequence>(*seq);
-    every->frames.clear();
-    for (std::size_t i = 0; i < frames_in; i += static_cast<std::size_t>(frame_step_))
-      every->frames.push_back(seq->frames[i]);
-    const std::size_t step = static_cast<std::size_t>(frame_step_);
-    every->load = [seq, step](std::size_t i, DepthImage& out) { seq->load(i * step, out); };
-    seq = std::move(every);
+std::shared_ptr<const DepthSequence> DepthFuserNode::every_step(const std::shared_ptr<const DepthSequence>& seq,
+                                                                std::size_t from) const {
+  if (frame_step_ == 1 && from == 0) return seq;
+  const std::size_t step = static_cast<std::size_t>(frame_step_);
+  auto view = std::make_shared<DepthSequence>(*seq);
+  view->frames.clear();
+  std::vector<std::size_t> index;
+  for (std::size_t i = (from + step - 1) / step * step; i < seq->frames.size(); i += step) {
+    view->frames.push_back(seq->frames[i]);
+    index.push_back(i);
   }
+  // Frames still load lazily from the reader's own source.
+  view->load = [seq, index = std::move(index)](std::size_t i, DepthImage& out) { seq->load(index.at(i), out); };
+  return view;
+}
+
+DepthFuserNode::Fused DepthFuserNode::fuse_all(Context& ctx, std::shared_ptr<const DepthSequence> seq) {
+  const std::size_t frames_in = seq->frames.size();
+  seq = every_step(seq, 0);
   const auto t0 = std::chrono::steady_clock::now();
-  FusionOptions options = options_;
+  Fused f;
+  f.options = options_;
   if (calibrate_ != Calibrate::Off) {
-    options.range_bias = calibrate(ctx, seq);
+    f.options.range_bias = calibrate(ctx, seq);
   } else {
     ctx.metric("range_calibration", std::string("off"));
     const BiasField given = radial_field(given_);
     report_field(ctx, *seq, given);
-    if (!given_.zero()) options.range_bias = given.per_pixel(*seq);
+    if (!given_.zero()) f.options.range_bias = given.per_pixel(*seq);
   }
   ctx.metric("range_offset", given_.offset);
   ctx.metric("range_edge", given_.edge);
-  FusionResult r = fuse_depth(*seq, options, ctx.threads(), [&](double f) { ctx.progress(f); });
-  check_fused(*seq, options, r);
+  f.result = fuse_depth(*seq, f.options, ctx.threads(), [&](double x) { ctx.progress(x); });
+  check_fused(*seq, f.options, f.result);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   ctx.metric("frames", static_cast<std::int64_t>(seq->frames.size()));
   ctx.metric("frames_in", static_cast<std::int64_t>(frames_in));
-  ctx.metric("pixels", static_cast<std::int64_t>(r.pixels));
-  ctx.metric("points", static_cast<std::int64_t>(r.cloud->size()));
+  ctx.metric("pixels", static_cast<std::int64_t>(f.result.pixels));
+  ctx.metric("points", static_cast<std::int64_t>(f.result.cloud->size()));
   ctx.metric("seconds", seconds);
-  ctx.metric("points_per_second", seconds > 0 ? r.cloud->size() / seconds : 0.0);
+  ctx.metric("points_per_second", seconds > 0 ? f.result.cloud->size() / seconds : 0.0);
+  f.seq = std::move(seq);
+  return f;
+}
+
+void DepthFuserNode::run(Context& ctx) { publish(ctx, fuse_all(ctx, ctx.input(kDepth))); }
+
+void DepthFuserNode::publish(Context& ctx, const Fused& f) {
+  const FusionResult& r = f.result;
   if (options_.icp) {
     std::vector<double> t, a;
     std::int64_t unregistered = 0;

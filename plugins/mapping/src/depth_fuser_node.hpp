@@ -4,7 +4,7 @@
 
 namespace cellmap::mapping {
 
-class DepthFuserNode final : public Node {
+class DepthFuserNode final : public FrameNode {
  public:
   static constexpr Input<DepthSequence> kDepth{"depth"};
   static constexpr Output<PointCloud> kCloud{"cloud"};
@@ -13,8 +13,22 @@ class DepthFuserNode final : public Node {
   static NodeSpec spec();
   void params(ParamBinder& b);
   void run(Context& ctx) override;
+  // A live run (depth_fuser_live.cpp): each new frame is fused as it comes with the bias known so far.
+  void begin(Context& ctx) override;
+  void add(Context& ctx) override;
+  void snapshot(Context& ctx, bool last) override;
 
  private:
+  // What one batch fusion used and gave: run() publishes it, a live snapshot that recalibrates starts from it.
+  struct Fused {
+    std::shared_ptr<const DepthSequence> seq;  // after frame_step and the levelled poses
+    FusionOptions options;                     // with the bias the fusion took off
+    FusionResult result;
+  };
+  Fused fuse_all(Context& ctx, std::shared_ptr<const DepthSequence> seq);
+  void publish(Context& ctx, const Fused& f);
+  // Every frame_step-th of frames [from, end) of `seq`, a view that loads from seq's own source.
+  std::shared_ptr<const DepthSequence> every_step(const std::shared_ptr<const DepthSequence>& seq, std::size_t from) const;
   enum class Calibrate { Off, Floor, Auto };
   // The calibration's field, or none with why, as `auto` goes on without it; the bias to take off per pixel.
   std::vector<float> calibrate(Context& ctx, std::shared_ptr<const DepthSequence>& seq);
@@ -26,6 +40,17 @@ class DepthFuserNode final : public Node {
   Calibrate calibrate_ = Calibrate::Off;
   bool level_poses_ = true, offset_set_ = false, edge_set_ = false;
   Eigen::Vector3d up_{0, 1, 0};
+
+  struct Live {
+    std::shared_ptr<PointCloud> cloud;
+    std::shared_ptr<ScanSet> scans;
+    std::size_t frames_in = 0;       // input frames looked at
+    std::size_t frames = 0;          // of them, fused (every frame_step-th)
+    std::size_t pixels = 0;
+    std::size_t calibrated_at = 0;   // frames fused when the bias was last estimated; 0: never
+    std::string calibration;         // what the bias in use is, for the report
+    std::vector<float> bias;         // per pixel, the bias the new frames are fused with
+  } live_;
 };
 
 }  // namespace cellmap::mapping

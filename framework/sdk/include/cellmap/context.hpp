@@ -71,6 +71,20 @@ class Context {
     if constexpr (kind_ok && value_ok) output_raw(port.name(), DataPtr(std::forward<V>(value)));
   }
 
+  // A live source's value so far (NodeSpec::live_source): the engine hands it to the per-frame nodes it feeds.
+  // Outside a live run it is dropped: a batch run sees only what output() publishes at the end.
+  template <class... NoTemplateArgs, class P, class V>
+  void emit(const P& port, V&& value) {
+    constexpr bool named = detail::named_port<P, sizeof...(NoTemplateArgs)>();
+    constexpr bool kind_ok = named && detail::port_traits<P>::output;
+    constexpr bool value_ok = detail::is_shared_ptr_of<std::decay_t<V>, detail::port_type<P>>::value;
+    static_assert(!named || kind_ok, "Context::emit(port, value): port must be an Output<T>");
+    static_assert(!kind_ok || value_ok,
+                  "Context::emit(port, value): value must be a std::shared_ptr<T> or std::shared_ptr<const T> of "
+                  "the port's own T");
+    if constexpr (kind_ok && value_ok) emit_raw(port.name(), DataPtr(std::forward<V>(value)));
+  }
+
   // A figure for the run report, under "<node id>.<name>".
   virtual void metric(const std::string& name, MetricValue value) = 0;
   // Fraction done, 0..1; cheap and thread-safe: call it from inner loops. Throws Cancelled after an interrupt.
@@ -84,6 +98,7 @@ class Context {
  protected:
   virtual std::vector<DataPtr> inputs_raw(const std::string& port) const = 0;
   virtual void output_raw(const std::string& port, DataPtr value) = 0;
+  virtual void emit_raw(const std::string& port, DataPtr value) { (void)port; (void)value; }
 
  private:
   template <class T>

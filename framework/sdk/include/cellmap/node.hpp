@@ -24,6 +24,11 @@ struct PortSpec {
   std::optional<Role> role;  // what the port is to the editor (cellmap/roles.hpp)
 };
 
+// How a node takes part in a live run (`cellmap live`, docs/live.md): a batch node runs once per scheduled pass;
+// a live source runs for the whole walk and emits its outputs as they grow (Context::emit); a per-frame node fed
+// by a live source integrates each growth as it comes (FrameNode) and publishes on the schedule.
+enum class Liveness { Batch, LiveSource, PerFrame };
+
 // What a node type declares about itself, next to its code (BehaviorTree.CPP's providedPorts, PDAL's options):
 // the engine checks a whole graph against these before any data flows.
 struct NodeSpec {
@@ -34,6 +39,7 @@ struct NodeSpec {
   std::vector<PortSpec> outputs;
   std::vector<ParamSpec> params;
   std::vector<MetricRole> metric_roles;  // the metrics the editor reads (cellmap/roles.hpp)
+  Liveness liveness = Liveness::Batch;
 
   NodeSpec(std::string type_, std::string summary_) : type(std::move(type_)), summary(std::move(summary_)) {}
 
@@ -73,6 +79,11 @@ struct NodeSpec {
     metric_roles.push_back({role, std::move(metric), {}, {}, 1, 3, 0});
     return *this;
   }
+  // Runs for the whole walk in a live run, emitting its outputs as they grow; its run() returns at the walk's end
+  // with the final values. Never a cache hit: what it produces is not a function of its parameters.
+  NodeSpec& live_source() { liveness = Liveness::LiveSource; return *this; }
+  // Implements FrameNode: fed by a live source, it integrates each new frame instead of running per pass.
+  NodeSpec& per_frame() { liveness = Liveness::PerFrame; return *this; }
   NodeSpec& param(ParamSpec p) { params.push_back(std::move(p)); return *this; }
   NodeSpec& describe(std::string d) { doc = std::move(d); return *this; }
 
@@ -94,6 +105,19 @@ class Node {
  public:
   virtual ~Node() = default;
   virtual void run(Context& ctx) = 0;
+};
+
+// A node that can follow a growing input (NodeSpec::per_frame). In a live run the engine calls begin() once,
+// add() each time its live input grew (it reads the input as run() does and integrates only what is new), and
+// snapshot() when the schedule fires, which publishes the outputs run() would publish on everything added so far.
+// The three are called from one thread at a time. `last` is the walk's final snapshot: it must equal run() on the
+// whole input, so a node that approximates while the walk goes on (a calibration fitted on part of it) does the
+// whole work there. run() stays the batch path.
+class FrameNode : public Node {
+ public:
+  virtual void begin(Context& ctx) = 0;
+  virtual void add(Context& ctx) = 0;
+  virtual void snapshot(Context& ctx, bool last) = 0;
 };
 
 using NodeFactory = std::function<std::unique_ptr<Node>(const Params&)>;

@@ -36,9 +36,19 @@ struct NodeView {
   std::vector<std::pair<std::string, std::vector<std::string>>> inputs;  // port, its sources as "node.port"
 };
 
+// A node that publishes values it already holds instead of running: a live run's source and per-frame nodes
+// (cellmap/engine/live.hpp) on a scheduled pass. `salt` goes into its cache key (the frames it has integrated),
+// so a node it feeds is a cache hit only when nothing new came.
+struct GivenNode {
+  std::map<std::string, DataPtr> outputs;
+  std::vector<std::pair<std::string, MetricValue>> metrics;
+  std::string salt;
+};
+
 struct RunHooks {
   NodeCache* cache = nullptr;               // remembered values: only what changed runs again
   std::function<void(const NodeView&)> on_node;  // after each node, on its thread, in any order
+  const std::map<std::string, GivenNode>* given = nullptr;  // by node id; such a node does not run
 };
 
 // A node of the graph that declares an editor role (cellmap/roles.hpp): how the editor and the other runner
@@ -102,6 +112,7 @@ class Engine {
   std::vector<std::string> load_warnings() const;
 
  private:
+  friend class LiveRun;
   std::unique_ptr<EngineRegistry> registry_;
 };
 

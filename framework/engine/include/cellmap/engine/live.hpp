@@ -1,0 +1,53 @@
+#pragma once
+// A live run (docs/live.md): the graph's live source runs for the whole walk, the per-frame nodes it feeds
+// integrate each frame as it comes, and a caller runs the rest of the graph on a schedule, on snapshots of those
+// nodes (Engine::run with RunHooks::given). `cellmap live` is one such caller.
+#include <chrono>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cellmap/engine/engine.hpp"
+
+namespace cellmap::engine {
+
+struct LiveStatus {
+  std::string source;                  // the live source's node id
+  std::vector<std::string> per_frame;  // the per-frame nodes it feeds
+  std::size_t emitted = 0;     // values the source emitted so far (for a depth source: frames)
+  std::size_t integrated = 0;  // of those, integrated by the per-frame nodes
+  std::size_t rounds = 0;      // add() rounds: fewer than `integrated` when frames came faster than they were taken
+  bool source_done = false;    // the source's run() returned (or failed)
+  bool ended = false;          // and its final value is integrated: the next snapshot is the last
+  std::string error;           // the source or a per-frame node failed: one line; the run cannot go on
+  double last_add_ms = 0;      // the latest add() round, every per-frame node
+  double max_add_ms = 0;
+};
+
+class LiveRun {
+ public:
+  // Plans the graph once (the live nodes keep their state across passes). Throws Error with the graph's
+  // diagnostics, or when it has no live source, more than one, or a live source with wired inputs.
+  LiveRun(Engine& engine, const RunRequest& req);
+  ~LiveRun();  // stops the source (it sees Context::cancelled) and joins its threads
+  LiveRun(const LiveRun&) = delete;
+  LiveRun& operator=(const LiveRun&) = delete;
+
+  void start();
+  LiveStatus status() const;
+  // Blocks until more than `integrated` frames are integrated, the walk ended or `timeout` passed.
+  void wait(std::size_t integrated, std::chrono::milliseconds timeout) const;
+  // The source's value and every per-frame node's outputs as of the frames integrated so far, for
+  // RunHooks::given; after the walk ended, the last snapshot (FrameNode::snapshot with last = true). Throws
+  // Error when a per-frame node's snapshot fails, naming the node.
+  std::map<std::string, GivenNode> snapshot();
+  // When the source emitted values [from, to) (steady clock): a caller's frame-to-map latency.
+  std::vector<std::chrono::steady_clock::time_point> arrivals(std::size_t from, std::size_t to) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace cellmap::engine

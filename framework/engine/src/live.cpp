@@ -1,0 +1,338 @@
+#include "cellmap/engine/live.hpp"
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include <condition_variable>
+#include <mutex>
+#include <thread>
+
+#include "cellmap/context.hpp"
+#include "executor.hpp"
+#include "graph.hpp"
+#include "plan.hpp"
+#include "registry.hpp"
+
+namespace cellmap::engine {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using Metrics = std::vector<std::pair<std::string, MetricValue>>;
+
+void set_metric(Metrics& m, const std::string& name, MetricValue v) {
+  for (auto& [k, old] : m)
+    if (k == name) { old = std::move(v); return; }
+  m.emplace_back(name, std::move(v));
+}
+
+// What a live node sees of the engine. The source's inputs are none (the constructor checks); a per-frame node's
+// inputs are the source's value it is integrating.
+class LiveContext final : public Context {
+ public:
+  LiveContext(const PlannedNode& pn, int threads, std::mutex& mu, const std::atomic<bool>& stop)
+      : pn_(pn), threads_(threads), mu_(mu), stop_(stop) {}
+
+  const std::string& node_id() const override { return pn_.graph->id; }
+  spdlog::logger& log() override { return *spdlog::default_logger(); }
+  int threads() const override { return threads_; }
+  void metric(const std::string& name, MetricValue value) override {
+    std::lock_guard<std::mutex> lock(mu_);
+    set_metric(metrics, name, std::move(value));
+  }
+  void progress(double) override {
+    if (cancelled()) throw Cancelled();
+  }
+  bool cancelled() const override { return g_cancel.load() || stop_.load(); }
+  std::filesystem::path stage_file(const std::filesystem::path& final_path) override {
+    throw Error(fmt::format("a live node writes {} in place: a staged file of a walk would only appear at its end",
+                            final_path.string()));
+  }
+
+  Metrics metrics;                         // under mu
+  std::map<std::string, DataPtr> outputs;  // what output() published, under mu
+  std::function<void(const std::string&, DataPtr)> on_emit;
+  std::map<std::string, DataPtr> fed;      // a per-frame node's inputs: port -> the source's value
+
+ protected:
+  std::vector<DataPtr> inputs_raw(const std::string& port) const override {
+    auto it = fed.find(port);
+    if (it == fed.end()) return {};
+    return {it->second};
+  }
+  void output_raw(const std::string& port, DataPtr value) override {
+    check(port, value);
+    std::lock_guard<std::mutex> lock(mu_);
+    outputs[port] = std::move(value);
+  }
+  void emit_raw(const std::string& port, DataPtr value) override {
+    check(port, value);
+    if (on_emit) on_emit(port, std::move(value));
+  }
+
+ private:
+  void check(const std::string& port, const DataPtr& value) const {
+    const auto& outs = pn_.reg->spec.outputs;
+    auto it = std::find_if(outs.begin(), outs.end(), [&](const PortSpec& p) { return p.name == port; });
+    if (it == outs.end()) throw Error(fmt::format("the node published '{}', which its spec does not declare", port));
+    if (!value) throw Error(fmt::format("the node published nothing (null) on '{}'", port));
+    if (value->type_name() != it->type)
+      throw Error(fmt::format("the node published {} on '{}', declared {}", value->type_name(), port, it->type));
+  }
+
+  const PlannedNode& pn_;
+  int threads_;
+  std::mutex& mu_;
+  const std::atomic<bool>& stop_;
+};
+
+std::string error_line(const PlannedNode& pn, const std::exception& e) {
+  std::string what = e.what();
+  if (const auto* ce = dynamic_cast<const Error*>(&e); ce && ce->where().known()) what = ce->where().str() + ": " + what;
+  return fmt::format("node '{}' ({}, {}): {}", pn.graph->id, pn.graph->type, pn.graph->where.str(), what);
+}
+
+}  // namespace
+
+struct LiveRun::Impl {
+  std::unique_ptr<Plan> plan;
+  std::size_t source = 0;
+  struct PerFrame {
+    std::size_t node;
+    FrameNode* frames;
+    std::vector<std::pair<std::string, std::string>> wires;  // its input port <- the source's port
+    std::unique_ptr<LiveContext> ctx;
+  };
+  std::vector<PerFrame> per_frame;
+  int jobs = 2;
+
+  std::atomic<bool> stop{false};
+  mutable std::mutex mu;  // everything below
+  mutable std::condition_variable cv;
+  std::unique_ptr<LiveContext> source_ctx;
+  std::map<std::string, DataPtr> latest;      // the source's newest emitted value per port
+  std::map<std::string, DataPtr> integrated;  // the value the per-frame nodes last took in
+  std::size_t emitted = 0, taken = 0;
+  std::vector<Clock::time_point> arrival;  // of each emitted value
+  std::mutex frames_mu;  // add() and snapshot() of the per-frame nodes: one at a time
+  LiveStatus st;
+  std::thread source_thread, frame_thread;
+
+  void run_source();
+  void run_frames();
+  void fail(const std::string& line) {
+    std::lock_guard<std::mutex> lock(mu);
+    if (st.error.empty()) st.error = line;
+    st.source_done = st.ended = true;
+    stop = true;
+    cv.notify_all();
+  }
+};
+
+LiveRun::LiveRun(Engine& engine, const RunRequest& req) : impl_(std::make_unique<Impl>()) {
+  auto& im = *impl_;
+  const std::filesystem::path out_dir =
+      std::filesystem::absolute(req.out_dir.empty() ? std::filesystem::current_path() / "cellmap-out" / req.graph.stem()
+                                                    : req.out_dir);
+  Diagnostics diag;
+  std::vector<Override> sets;
+  for (const auto& [k, v] : req.sets) sets.push_back({k, v});
+  Graph g = load_graph(req.graph, sets, diag);
+  if (diag.empty()) im.plan = make_plan(std::move(g), *engine.registry_, PlanOptions{out_dir, true}, diag);
+  if (!diag.empty()) {
+    std::string lines;
+    for (const auto& l : diag.lines()) lines += (lines.empty() ? "" : "\n") + l;
+    throw Error(lines);
+  }
+  im.jobs = req.jobs > 0 ? req.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const auto& nodes = im.plan->nodes;
+  std::vector<std::size_t> sources;
+  for (std::size_t i = 0; i < nodes.size(); ++i)
+    if (nodes[i].reg->spec.liveness == Liveness::LiveSource) sources.push_back(i);
+  const std::string graph = req.graph.string();
+  if (sources.empty())
+    throw Error(fmt::format("{}: no live source (a node such as hl2ss.stream): a live run follows one", graph));
+  if (sources.size() > 1)
+    throw Error(fmt::format("{}: two live sources, '{}' and '{}': a live run follows one", graph,
+                            nodes[sources[0]].graph->id, nodes[sources[1]].graph->id));
+  im.source = sources[0];
+  const auto& src = nodes[im.source];
+  for (const auto& [port, wires] : src.inputs)
+    if (!wires.empty())
+      throw Error(fmt::format("{}: live source '{}' has its input '{}' wired: a live source starts the walk's data",
+                              graph, src.graph->id, port));
+  // A per-frame node takes part when every wire into it comes from the source; fed by anything else it runs on
+  // the schedule as any node does.
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    const auto& pn = nodes[i];
+    if (pn.reg->spec.liveness != Liveness::PerFrame) continue;
+    Impl::PerFrame pf{i, dynamic_cast<FrameNode*>(pn.instance.get()), {}, nullptr};
+    bool fed = !pn.inputs.empty();
+    for (const auto& [port, wires] : pn.inputs)
+      for (const auto& w : wires) {
+        fed = fed && w.node == im.source;
+        pf.wires.emplace_back(port, w.port);
+      }
+    if (!fed) continue;
+    if (!pf.frames)
+      throw Error(fmt::format("node type {} declares per_frame() but does not implement FrameNode", pn.graph->type));
+    pf.ctx = std::make_unique<LiveContext>(pn, im.jobs, im.mu, im.stop);
+    im.per_frame.push_back(std::move(pf));
+    im.st.per_frame.push_back(pn.graph->id);
+  }
+  im.st.source = src.graph->id;
+  im.source_ctx = std::make_unique<LiveContext>(src, 1, im.mu, im.stop);
+  im.source_ctx->on_emit = [&im](const std::string& port, DataPtr v) {
+    std::lock_guard<std::mutex> lock(im.mu);
+    im.latest[port] = std::move(v);
+    ++im.emitted;
+    im.arrival.push_back(Clock::now());
+    im.st.emitted = im.emitted;
+    im.cv.notify_all();
+  };
+}
+
+LiveRun::~LiveRun() {
+  impl_->stop = true;
+  impl_->cv.notify_all();
+  if (impl_->source_thread.joinable()) impl_->source_thread.join();
+  if (impl_->frame_thread.joinable()) impl_->frame_thread.join();
+}
+
+void LiveRun::start() {
+  impl_->source_thread = std::thread([this] { impl_->run_source(); });
+  impl_->frame_thread = std::thread([this] { impl_->run_frames(); });
+}
+
+void LiveRun::Impl::run_source() {
+  const auto& pn = plan->nodes[source];
+  try {
+    spdlog::info("{} ({}) started: the live source", pn.graph->id, pn.graph->type);
+    pn.instance->run(*source_ctx);
+    std::lock_guard<std::mutex> lock(mu);
+    for (const auto& p : pn.reg->spec.outputs)
+      if (!source_ctx->outputs.count(p.name))
+        throw Error(fmt::format("the node did not publish its output '{}'", p.name));
+    // The final value may differ from the last one emitted (a last frame only the end completes): it is the one
+    // the last snapshot must hold.
+    if (source_ctx->outputs != latest) {
+      latest = source_ctx->outputs;
+      ++emitted;
+      arrival.push_back(Clock::now());
+      st.emitted = emitted;
+    }
+    st.source_done = true;
+    cv.notify_all();
+  } catch (const Cancelled&) {
+    fail("interrupted");
+  } catch (const std::exception& e) {
+    fail(error_line(pn, e));
+  }
+}
+
+void LiveRun::Impl::run_frames() {
+  try {
+    for (auto& pf : per_frame) pf.frames->begin(*pf.ctx);
+  } catch (const std::exception& e) {
+    fail(error_line(plan->nodes[per_frame.front().node], e));
+    return;
+  }
+  for (;;) {
+    std::map<std::string, DataPtr> value;
+    std::size_t version = 0;
+    {
+      std::unique_lock<std::mutex> lock(mu);
+      cv.wait(lock, [&] { return stop.load() || emitted > taken || st.source_done; });
+      if (!st.error.empty() || (stop.load() && emitted == taken)) return;
+      if (emitted == taken) {  // the source is done and everything it gave is in
+        st.ended = true;
+        cv.notify_all();
+        return;
+      }
+      value = latest;
+      version = emitted;
+    }
+    std::size_t failed = per_frame.size();
+    Clock::time_point t0;
+    try {
+      std::lock_guard<std::mutex> lock(frames_mu);
+      t0 = Clock::now();
+      for (std::size_t k = 0; k < per_frame.size(); ++k) {
+        failed = k;
+        auto& pf = per_frame[k];
+        for (const auto& [port, from] : pf.wires) pf.ctx->fed[port] = value.at(from);
+        pf.frames->add(*pf.ctx);
+      }
+      integrated = value;
+    } catch (const std::exception& e) {
+      fail(failed < per_frame.size() ? error_line(plan->nodes[per_frame[failed].node], e) : e.what());
+      return;
+    }
+    const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+    std::lock_guard<std::mutex> lock(mu);
+    taken = version;
+    st.integrated = version;
+    ++st.rounds;
+    st.last_add_ms = ms;
+    st.max_add_ms = std::max(st.max_add_ms, ms);
+    cv.notify_all();
+  }
+}
+
+std::vector<Clock::time_point> LiveRun::arrivals(std::size_t from, std::size_t to) const {
+  std::lock_guard<std::mutex> lock(impl_->mu);
+  const auto& a = impl_->arrival;
+  to = std::min(to, a.size());
+  if (from >= to) return {};
+  return {a.begin() + static_cast<std::ptrdiff_t>(from), a.begin() + static_cast<std::ptrdiff_t>(to)};
+}
+
+LiveStatus LiveRun::status() const {
+  std::lock_guard<std::mutex> lock(impl_->mu);
+  return impl_->st;
+}
+
+void LiveRun::wait(std::size_t integrated, std::chrono::milliseconds timeout) const {
+  std::unique_lock<std::mutex> lock(impl_->mu);
+  impl_->cv.wait_for(lock, timeout, [&] { return impl_->st.integrated > integrated || impl_->st.ended; });
+}
+
+std::map<std::string, GivenNode> LiveRun::snapshot() {
+  auto& im = *impl_;
+  std::lock_guard<std::mutex> frames(im.frames_mu);
+  std::map<std::string, GivenNode> out;
+  bool last = false;
+  std::string salt;
+  {
+    std::lock_guard<std::mutex> lock(im.mu);
+    if (!im.st.error.empty()) throw Error(im.st.error);
+    last = im.st.ended;
+    salt = std::to_string(im.taken) + (last ? " last" : "");
+    auto& g = out[im.plan->nodes[im.source].graph->id];
+    g.outputs = im.integrated;
+    g.metrics = im.source_ctx->metrics;
+    g.salt = salt;
+  }
+  for (auto& pf : im.per_frame) {
+    const auto& pn = im.plan->nodes[pf.node];
+    {
+      std::lock_guard<std::mutex> lock(im.mu);
+      pf.ctx->outputs.clear();
+    }
+    if (im.taken > 0) {
+      try {
+        pf.frames->snapshot(*pf.ctx, last);
+      } catch (const std::exception& e) {
+        throw Error(error_line(pn, e));
+      }
+    }
+    std::lock_guard<std::mutex> lock(im.mu);
+    auto& g = out[pn.graph->id];
+    g.outputs = pf.ctx->outputs;
+    g.metrics = pf.ctx->metrics;
+    g.salt = salt;
+  }
+  return out;
+}
+
+}  // namespace cellmap::engine

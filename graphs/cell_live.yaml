@@ -1,0 +1,59 @@
+cellmap: 1
+description: >
+  Live raw-depth mapping (`cellmap live graphs/cell_live.yaml --hl2ss HOST`): a HoloLens 2's long-throw stream
+  over hl2ss, recorded into the output's recording/ as it comes and fused frame by frame (1 m to 3.3 m); the rest
+  is cell_raw_depth.yaml, run on a schedule while the person walks and once more when the walk ends. The recording
+  maps offline with cell_raw_depth.yaml to the same workspace.
+params:
+  host: 127.0.0.1        # the headset (cellmap live --hl2ss HOST[:PORT] sets host and port)
+  port: 3805
+  reconnect_for: 10      # the walk ends after this long without a frame (s): a Wi-Fi drop shorter than it is ridden out
+  stride: 1
+  icp: false
+  calibrate_range: auto    # the range bias, fitted on the floor where it fits (floor: fail if not; off: as recorded)
+  range_offset: 0          # with calibrate_range off: the headset's bias on the axis, measured once (m)
+  range_edge: 0
+  seed_file: cells/demo_seed.yaml      # the seed hologram's pose: where registration starts
+  robot: cells/demo_robot.yaml        # sub-graph: robot.model with the URDF and the joint values
+  urdf: robots/cellbot/cellbot.urdf
+  zones: cells/demo_zones.yaml        # safety zones (zones.read), robot base frame
+  edits: cells/demo_edits.yaml        # the user's voxel edits (occupancy.read_edits), robot base frame
+  clean: common/clean.yaml    # common/clean_basic.yaml: without MLS and planes
+  workspace: common/workspace.yaml   # common/workspace_raycast.yaml: free space ray-cast (cell_raw_depth_raycast.yaml)
+outputs:
+  map: clean.cloud
+  transform: workspace.transform
+  occupancy: workspace.occupancy
+  unpadded: workspace.unpadded
+  robot: robot.robot
+nodes:
+  - id: stream
+    type: hl2ss.stream
+    params: {host: "${host}", port: "${port}", recording: recording, reconnect_for: "${reconnect_for}"}
+  - id: fuse
+    type: mapping.depth_fuser
+    inputs: {depth: stream.depth}
+    params: {min_range: 1.0, max_range: 3.3, stride: "${stride}", icp: "${icp}", calibrate_range: "${calibrate_range}",
+             range_offset: "${range_offset}", range_edge: "${range_edge}"}
+  - id: zup
+    type: filter.transform
+    inputs: {cloud: fuse.cloud, scans: fuse.scans}
+    params: {preset: y_up_to_z_up, frame: map}
+  - id: clean
+    include: "${clean}"
+    inputs: {cloud: zup.cloud}
+  - id: robot
+    include: "${robot}"
+    params: {urdf: "${urdf}"}
+  - id: seed
+    type: robot.seed
+    inputs: {robot: robot.robot}
+    params: {file: "${seed_file}"}
+  - id: workspace
+    include: "${workspace}"
+    params: {zones: "${zones}", edits: "${edits}"}
+    inputs: {cloud: clean.cloud, register_map: clean.cloud, robot_cloud: robot.cloud, robot: robot.robot, seed: seed.transform, scans: zup.scans}
+  - id: write_map
+    type: io.write_cloud
+    inputs: {cloud: clean.cloud}
+    params: {path: map.pcd}

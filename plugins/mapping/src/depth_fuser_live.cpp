@@ -1,0 +1,99 @@
+// mapping.depth_fuser in a live run (docs/live.md): a frame costs its own fusion, not the map's.
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include "depth_fuser_node.hpp"
+
+namespace cellmap::mapping {
+
+namespace {
+
+// A floor estimate on a part of the walk is redone when the walk has grown by this much since: often enough to
+// follow it early, rarely enough that the re-fusion it needs stays a small share of the walk's time.
+constexpr double kRecalibrateGrowth = 1.5;
+constexpr std::size_t kFirstCalibration = 10;  // frames before the floor is first tried
+
+}  // namespace
+
+void DepthFuserNode::begin(Context& ctx) {
+  live_ = Live{};
+  live_.cloud = std::make_shared<PointCloud>();
+  live_.scans = std::make_shared<ScanSet>();
+  if (calibrate_ != Calibrate::Off) {
+    live_.calibration = "pending: not enough frames yet to fit the floor";
+  } else {
+    live_.calibration = given_.zero() ? "off" : "given (range_offset, range_edge)";
+  }
+  if (options_.icp)
+    ctx.log().warn("mapping.depth_fuser: icp registers each frame against the whole map: in a live run it runs on the "
+                   "schedule over every frame so far, not per frame");
+}
+
+void DepthFuserNode::add(Context& ctx) {
+  const auto seq = ctx.input(kDepth);
+  if (options_.icp || seq->frames.size() <= live_.frames_in) return;
+  const auto fresh = every_step(seq, live_.frames_in);
+  live_.frames_in = seq->frames.size();
+  if (fresh->frames.empty()) return;
+  if (live_.frames == 0) {
+    live_.cloud->frame = live_.scans->frame = seq->frame;
+    if (calibrate_ == Calibrate::Off && !given_.zero()) live_.bias = radial_field(given_).per_pixel(*seq);
+  }
+  FusionOptions o = options_;
+  o.range_bias = live_.bias;
+  const FusionResult r = fuse_depth(*fresh, o, ctx.threads());
+  auto& points = live_.cloud->points;
+  const std::size_t at = points.size();
+  points.insert(points.end(), r.cloud->points.begin(), r.cloud->points.end());
+  for (auto s : r.scans->scans) {
+    s.begin += at;
+    s.end += at;
+    live_.scans->scans.push_back(s);
+  }
+  live_.frames += fresh->frames.size();
+  live_.pixels += r.pixels;
+}
+
+void DepthFuserNode::snapshot(Context& ctx, bool last) {
+  const auto seq = ctx.input(kDepth);
+  const bool calibrating = calibrate_ != Calibrate::Off;
+  const bool recalibrate =
+      calibrating && live_.frames >= kFirstCalibration &&
+      (live_.calibrated_at == 0 || static_cast<double>(live_.frames) >= kRecalibrateGrowth * live_.calibrated_at);
+  // The last snapshot is the batch fusion whenever the live one took a shortcut, so the walk's final map is the
+  // one `cellmap run` makes of its recording.
+  if (options_.icp || (last && calibrating) || recalibrate) {
+    Fused f = fuse_all(ctx, seq);
+    if (calibrating && !options_.icp) {
+      // Later frames are fused with this estimate (not levelled: their height error is known only to a later fit).
+      live_.bias = f.options.range_bias;
+      live_.calibrated_at = f.seq->frames.size();
+      live_.calibration = f.options.range_bias.empty()
+                              ? fmt::format("skipped at {} frames (the floor did not tell it; see the log)", live_.calibrated_at)
+                              : fmt::format("estimated on the floor of the first {} frames", live_.calibrated_at);
+      live_.cloud = std::make_shared<PointCloud>(*f.result.cloud);
+      live_.scans = std::make_shared<ScanSet>(*f.result.scans);
+      live_.frames = f.seq->frames.size();
+      live_.frames_in = seq->frames.size();
+      live_.pixels = f.result.pixels;
+    }
+    ctx.metric("live_calibration", live_.calibration);
+    publish(ctx, f);
+    return;
+  }
+  if (live_.frames == 0) throw Error(fmt::format("{}: no frame fused yet", seq->frames.empty() ? "depth sequence" : seq->frames.front().source));
+  // A copy: the frames that come next are appended to the live cloud while this one is read downstream.
+  auto cloud = std::make_shared<PointCloud>(*live_.cloud);
+  auto scans = std::make_shared<ScanSet>(*live_.scans);
+  scans->cloud = cloud;
+  ctx.metric("range_calibration", calibrating ? std::string("live") : std::string("off"));
+  ctx.metric("live_calibration", live_.calibration);
+  ctx.metric("frames", static_cast<std::int64_t>(live_.frames));
+  ctx.metric("frames_in", static_cast<std::int64_t>(live_.frames_in));
+  ctx.metric("pixels", static_cast<std::int64_t>(live_.pixels));
+  ctx.metric("points", static_cast<std::int64_t>(cloud->size()));
+  ctx.output(kCloud, std::shared_ptr<const PointCloud>(cloud));
+  ctx.output(kScans, std::shared_ptr<const ScanSet>(scans));
+}
+
+}  // namespace cellmap::mapping

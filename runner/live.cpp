@@ -1,0 +1,258 @@
+#include "live.hpp"
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <iostream>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+#include "cellmap/engine/live.hpp"
+#include "cellmap/engine/node_cache.hpp"
+#include "serve/atomic_write.hpp"
+#include "serve/session.hpp"
+
+namespace fs = std::filesystem;
+
+namespace cellmap::runner {
+
+using Clock = std::chrono::steady_clock;
+using json = nlohmann::ordered_json;
+
+void add_live_options(CLI::App& cmd, LiveArgs& a) {
+  cmd.add_option("--hl2ss", a.hl2ss, "The headset's hl2ss server, HOST[:PORT] (sets the graph's host and port)")
+      ->required();
+  cmd.add_option("--period", a.period, "Seconds between passes of the graph's scheduled nodes")
+      ->check(CLI::Range(0.05, 600.0))->capture_default_str();
+  cmd.add_flag("--no-serve", a.no_serve, "No page: map until the walk ends, write the last pass and exit");
+  serve::add_serve_options(cmd, a.serve);
+}
+
+namespace {
+
+// HOST[:PORT] as the graph's parameters; an IPv6 address goes in brackets ([::1]:3805).
+void add_endpoint(const std::string& at, std::vector<std::pair<std::string, std::string>>& sets) {
+  std::string host = at, port;
+  if (!at.empty() && at.front() == '[') {
+    const auto close = at.find(']');
+    if (close == std::string::npos) throw CLI::ValidationError("--hl2ss", at + ": an IPv6 address needs its closing ]");
+    host = at.substr(1, close - 1);
+    if (close + 1 < at.size()) {
+      if (at[close + 1] != ':') throw CLI::ValidationError("--hl2ss", at + ": expected :PORT after ]");
+      port = at.substr(close + 2);
+    }
+  } else if (const auto colon = at.rfind(':'); colon != std::string::npos && at.find(':') == colon) {
+    host = at.substr(0, colon);
+    port = at.substr(colon + 1);
+  }
+  if (host.empty()) throw CLI::ValidationError("--hl2ss", "'" + at + "': no host");
+  if (!port.empty() && (port.find_first_not_of("0123456789") != std::string::npos || port.size() > 5 ||
+                        std::stoi(port) < 1 || std::stoi(port) > 65535))
+    throw CLI::ValidationError("--hl2ss", "'" + at + "': the port must be a number from 1 to 65535");
+  sets.insert(sets.begin(), {"host", host});
+  if (!port.empty()) sets.insert(sets.begin() + 1, {"port", port});
+}
+
+double percentile(std::vector<double> v, double q) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  return v[std::min(v.size() - 1, static_cast<std::size_t>(q * (v.size() - 1) + 0.5))];
+}
+
+// The passes of one walk and what each cost, for the page and live-report.json.
+class Passes {
+ public:
+  explicit Passes(engine::LiveRun& live) : live_(live) {}
+
+  // One pass of the scheduled nodes on the live snapshot; the frames it newly holds get their latency when it
+  // ends.
+  int run(engine::Engine& engine, const engine::RunRequest& req, std::ostream& out, std::ostream& err,
+          engine::RunHooks& hooks) {
+    const auto t0 = Clock::now();
+    std::map<std::string, engine::GivenNode> given;
+    std::size_t frames = 0;
+    try {
+      frames = live_.status().integrated;
+      given = live_.snapshot();
+    } catch (const Error& e) {
+      err << "error: " << e.what() << "\n";
+      return engine::kExitFailed;
+    }
+    hooks.given = &given;
+    std::ostringstream errors;
+    const int rc = engine.run(req, out, errors, hooks);
+    err << errors.str();
+    const auto t1 = Clock::now();
+    std::lock_guard<std::mutex> lock(mu_);
+    json p = {{"frames", frames}, {"ok", rc == engine::kExitOk},
+              {"ms", std::chrono::duration<double, std::milli>(t1 - t0).count()}};
+    if (rc == engine::kExitOk) {
+      for (const auto& t : live_.arrivals(shown_, frames))
+        latency_ms_.push_back(std::chrono::duration<double, std::milli>(t1 - t).count());
+      shown_ = std::max(shown_, frames);
+    } else {
+      std::string e = errors.str();
+      if (auto nl = e.find('\n'); nl != std::string::npos) e = e.substr(0, nl);
+      p["error"] = e.rfind("error: ", 0) == 0 ? e.substr(7) : e;
+    }
+    passes_.push_back(p);
+    return rc;
+  }
+
+  json status(double period) const {
+    const engine::LiveStatus st = live_.status();
+    std::lock_guard<std::mutex> lock(mu_);
+    std::size_t ok = 0;
+    for (const auto& p : passes_) ok += p["ok"].get<bool>();
+    json j = {{"source", st.source},    {"frames", st.emitted},        {"integrated", st.integrated},
+              {"rounds", st.rounds},    {"passes", passes_.size()},     {"passes_ok", ok},
+              {"shown", shown_},        {"ended", st.ended},            {"period_s", period},
+              {"add_ms_last", st.last_add_ms}, {"add_ms_max", st.max_add_ms},
+              {"latency_ms_median", percentile(latency_ms_, 0.5)}, {"latency_ms_p95", percentile(latency_ms_, 0.95)}};
+    if (!passes_.empty()) j["last_pass"] = passes_.back();
+    if (!st.error.empty()) j["error"] = st.error;
+    return j;
+  }
+  json report(double period) const {
+    json j = status(period);
+    std::lock_guard<std::mutex> lock(mu_);
+    j["pass_list"] = passes_;
+    j["latency_ms"] = latency_ms_;
+    return j;
+  }
+
+ private:
+  engine::LiveRun& live_;
+  mutable std::mutex mu_;
+  std::vector<json> passes_;
+  std::vector<double> latency_ms_;
+  std::size_t shown_ = 0;  // frames the last good pass held
+};
+
+fs::path out_folder(const engine::RunRequest& req) {
+  return fs::absolute(req.out_dir.empty() ? fs::current_path() / "cellmap-out" / req.graph.stem() : req.out_dir);
+}
+
+// The range calibration the fuser reports, for the page: the per-frame nodes' "live_calibration" metric.
+void write_report(const fs::path& out, const json& report) {
+  fs::create_directories(out);
+  serve::write_atomically(out / "live-report.json", report.dump(2) + "\n");
+}
+
+// Waits until the schedule fires: a period since the last pass with new frames in, or the walk's end.
+// false when the run stops (the walk ended and its last pass is to run, or an error, or an interrupt).
+bool next_pass(engine::LiveRun& live, std::size_t passed, Clock::time_point last, double period) {
+  const auto due = last + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(period));
+  for (;;) {
+    if (engine::cancel_requested()) return false;
+    const auto st = live.status();
+    if (st.ended || !st.error.empty()) return false;
+    if (st.integrated > passed && Clock::now() >= due) return true;
+    live.wait(st.integrated, std::chrono::milliseconds(50));
+    if (Clock::now() < due) std::this_thread::sleep_for(std::min<Clock::duration>(std::chrono::milliseconds(50), due - Clock::now()));
+  }
+}
+
+int finish(engine::LiveRun& live, const Passes& passes, const fs::path& out, double period, bool last_ok) {
+  const auto st = live.status();
+  write_report(out, passes.report(period));
+  if (!st.error.empty()) {
+    std::cerr << "error: " << st.error << "\n";
+    return st.error == "interrupted" ? engine::kExitInterrupted : engine::kExitFailed;
+  }
+  if (engine::cancel_requested()) return engine::kExitInterrupted;
+  return last_ok ? engine::kExitOk : engine::kExitFailed;
+}
+
+}  // namespace
+
+int live(engine::Engine& engine, engine::RunRequest req, const LiveArgs& a) {
+  add_endpoint(a.hl2ss, req.sets);
+  const fs::path out = out_folder(req);
+  engine::LiveRun live(engine, req);
+  Passes passes(live);
+  live.start();
+  spdlog::info("live: following '{}' at {} (a pass every {:.2f} s)", live.status().source, a.hl2ss, a.period);
+
+  if (a.no_serve) {
+    engine::NodeCache cache;
+    std::size_t passed = 0;
+    auto last = Clock::now();
+    auto pass = [&](bool final_pass) {
+      engine::RunHooks hooks;
+      hooks.cache = &cache;
+      std::ostringstream table, err;
+      const std::size_t frames = live.status().integrated;
+      const int rc = passes.run(engine, req, table, err, hooks);
+      if (rc == engine::kExitOk) {
+        spdlog::info("live: pass on {} frames done", frames);
+      } else {
+        const std::string why = passes.status(a.period)["last_pass"].value("error", std::string());
+        if (final_pass) spdlog::error("live: the last pass, on {} frames, failed: {}", frames, why);
+        else spdlog::warn("live: pass on {} frames failed: {}", frames, why);
+      }
+      if (final_pass) std::cout << table.str();
+      passed = frames;
+      last = Clock::now();
+      return rc == engine::kExitOk;
+    };
+    while (next_pass(live, passed, last, a.period)) pass(false);
+    const bool ok = live.status().ended && live.status().error.empty() && !engine::cancel_requested() && pass(true);
+    return finish(live, passes, out, a.period, ok);
+  }
+
+  serve::SceneOptions scene;
+  scene.max_map_points = a.serve.max_map_points;
+  scene.max_robot_triangles = a.serve.max_robot_triangles;
+  serve::Session session(engine, req, scene);
+  session.set_runner([&](const engine::RunRequest& r, std::ostream& o, std::ostream& e, engine::RunHooks& hooks) {
+    return passes.run(engine, r, o, e, hooks);
+  });
+  session.set_live_status([&] { return passes.status(a.period); });
+  // The page needs a first scene: passes until one holds enough of the walk to run (the robot found).
+  std::size_t passed = 0;
+  auto last = Clock::now();
+  for (;;) {
+    if (!next_pass(live, passed, last, a.period) && (!live.status().ended || !live.status().error.empty() ||
+                                                      engine::cancel_requested()))
+      return finish(live, passes, out, a.period, false);
+    passed = live.status().integrated;
+    last = Clock::now();
+    try {
+      session.start();
+      break;
+    } catch (const std::exception& e) {
+      if (live.status().ended) {
+        std::cerr << "error: " << e.what() << "\n";
+        return finish(live, passes, out, a.period, false);
+      }
+      spdlog::warn("live: no workspace yet from {} frames: {}", passed, e.what());
+    }
+  }
+  bool last_ok = true;
+  std::thread scheduler([&] {
+    while (next_pass(live, passed, last, a.period)) {
+      passed = live.status().integrated;
+      session.rerun();
+      last = Clock::now();
+    }
+    const auto st = live.status();
+    if (st.ended && st.error.empty() && !engine::cancel_requested()) {
+      last_ok = session.rerun();
+      write_report(out, passes.report(a.period));
+      spdlog::info("live: the walk ended after {} frames; the last pass {} (outputs in {}). Ctrl-C ends the page.",
+                   st.integrated, last_ok ? "is done" : "failed", out.string());
+    } else if (!st.error.empty()) {
+      spdlog::error("live: {}", st.error);
+    }
+  });
+  const int rc = serve::serve_session(session, a.serve, "cellmap live");
+  scheduler.join();
+  const int end = finish(live, passes, out, a.period, last_ok);
+  return rc != engine::kExitOk ? rc : end;
+}
+
+}  // namespace cellmap::runner
