@@ -34,7 +34,8 @@ void add_live_options(CLI::App& cmd, LiveArgs& a) {
 namespace {
 
 // HOST[:PORT] as the graph's parameters; an IPv6 address goes in brackets ([::1]:3805).
-void add_endpoint(const std::string& at, std::vector<std::pair<std::string, std::string>>& sets) {
+std::vector<std::pair<std::string, std::string>> endpoint_sets(const std::string& at) {
+  std::vector<std::pair<std::string, std::string>> sets;
   std::string host = at, port;
   if (!at.empty() && at.front() == '[') {
     const auto close = at.find(']');
@@ -52,8 +53,9 @@ void add_endpoint(const std::string& at, std::vector<std::pair<std::string, std:
   if (!port.empty() && (port.find_first_not_of("0123456789") != std::string::npos || port.size() > 5 ||
                         std::stoi(port) < 1 || std::stoi(port) > 65535))
     throw CLI::ValidationError("--hl2ss", "'" + at + "': the port must be a number from 1 to 65535");
-  sets.insert(sets.begin(), {"host", host});
-  if (!port.empty()) sets.insert(sets.begin() + 1, {"port", port});
+  sets.emplace_back("host", host);
+  if (!port.empty()) sets.emplace_back("port", port);
+  return sets;
 }
 
 double percentile(std::vector<double> v, double q) {
@@ -116,6 +118,10 @@ class Passes {
     if (!st.error.empty()) j["error"] = st.error;
     return j;
   }
+  std::size_t count() const {
+    std::lock_guard<std::mutex> lock(mu_);
+    return passes_.size();
+  }
   json report(double period) const {
     json j = status(period);
     std::lock_guard<std::mutex> lock(mu_);
@@ -158,7 +164,8 @@ bool next_pass(engine::LiveRun& live, std::size_t passed, Clock::time_point last
 
 int finish(engine::LiveRun& live, const Passes& passes, const fs::path& out, double period, bool last_ok) {
   const auto st = live.status();
-  write_report(out, passes.report(period));
+  // A walk that never got to a pass wrote nothing but its recording: no report to leave beside it.
+  if (passes.count() > 0) write_report(out, passes.report(period));
   if (!st.error.empty()) {
     std::cerr << "error: " << st.error << "\n";
     return st.error == "interrupted" ? engine::kExitInterrupted : engine::kExitFailed;
@@ -170,9 +177,21 @@ int finish(engine::LiveRun& live, const Passes& passes, const fs::path& out, dou
 }  // namespace
 
 int live(engine::Engine& engine, engine::RunRequest req, const LiveArgs& a) {
-  add_endpoint(a.hl2ss, req.sets);
   const fs::path out = out_folder(req);
-  engine::LiveRun live(engine, req);
+  std::unique_ptr<engine::LiveRun> made;
+  try {
+    made = std::make_unique<engine::LiveRun>(engine, req, endpoint_sets(a.hl2ss));
+  } catch (const Error& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return engine::kExitInvalid;
+  }
+  engine::LiveRun& live = *made;
+  // The passes plan the graph as the live run did: with the source's parameters, the user's --set last.
+  {
+    auto sets = endpoint_sets(a.hl2ss);
+    sets.insert(sets.end(), req.sets.begin(), req.sets.end());
+    req.sets = sets;
+  }
   Passes passes(live);
   live.start();
   spdlog::info("live: following '{}' at {} (a pass every {:.2f} s)", live.status().source, a.hl2ss, a.period);

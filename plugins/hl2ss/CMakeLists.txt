@@ -33,3 +33,9 @@ if(TARGET cellmap AND CELLMAP_BUILD_TESTS)
     ${PROJECT_SOURCE_DIR})
   set_tests_properties(hl2ss.replay_capture PROPERTIES TIMEOUT 600)
 endif()
+
+# cellmap live on a replayed cell: the last pass equals the batch run of the captured recording; faults; refusals.
+if(TARGET cellmap AND CELLMAP_BUILD_TESTS)
+  add_test(NAME hl2ss.live COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test/live.sh $<TARGET_FILE:cellmap> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(hl2ss.live PROPERTIES TIMEOUT 900)
+endif()

@@ -129,20 +129,44 @@ struct LiveRun::Impl {
   }
 };
 
-LiveRun::LiveRun(Engine& engine, const RunRequest& req) : impl_(std::make_unique<Impl>()) {
-  auto& im = *impl_;
-  const std::filesystem::path out_dir =
-      std::filesystem::absolute(req.out_dir.empty() ? std::filesystem::current_path() / "cellmap-out" / req.graph.stem()
-                                                    : req.out_dir);
+namespace {
+
+std::unique_ptr<Plan> plan_graph(Engine& engine, const EngineRegistry& registry, const RunRequest& req,
+                                 const std::vector<std::pair<std::string, std::string>>& sets,
+                                 const std::filesystem::path& out_dir) {
+  (void)engine;
   Diagnostics diag;
-  std::vector<Override> sets;
-  for (const auto& [k, v] : req.sets) sets.push_back({k, v});
-  Graph g = load_graph(req.graph, sets, diag);
-  if (diag.empty()) im.plan = make_plan(std::move(g), *engine.registry_, PlanOptions{out_dir, true}, diag);
+  std::vector<Override> o;
+  for (const auto& [k, v] : sets) o.push_back({k, v});
+  Graph g = load_graph(req.graph, o, diag);
+  std::unique_ptr<Plan> plan;
+  if (diag.empty()) plan = make_plan(std::move(g), registry, PlanOptions{out_dir, true}, diag);
   if (!diag.empty()) {
     std::string lines;
     for (const auto& l : diag.lines()) lines += (lines.empty() ? "" : "\n") + l;
     throw Error(lines);
+  }
+  return plan;
+}
+
+bool has_live_source(const Plan& plan) {
+  return std::any_of(plan.nodes.begin(), plan.nodes.end(),
+                     [](const PlannedNode& pn) { return pn.reg->spec.liveness == Liveness::LiveSource; });
+}
+
+}  // namespace
+
+LiveRun::LiveRun(Engine& engine, const RunRequest& req, const std::vector<std::pair<std::string, std::string>>& source_sets)
+    : impl_(std::make_unique<Impl>()) {
+  auto& im = *impl_;
+  const std::filesystem::path out_dir =
+      std::filesystem::absolute(req.out_dir.empty() ? std::filesystem::current_path() / "cellmap-out" / req.graph.stem()
+                                                    : req.out_dir);
+  im.plan = plan_graph(engine, *engine.registry_, req, req.sets, out_dir);
+  if (!source_sets.empty() && has_live_source(*im.plan)) {
+    auto sets = source_sets;
+    sets.insert(sets.end(), req.sets.begin(), req.sets.end());
+    im.plan = plan_graph(engine, *engine.registry_, req, sets, out_dir);
   }
   im.jobs = req.jobs > 0 ? req.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const auto& nodes = im.plan->nodes;

@@ -39,7 +39,7 @@ kit::Hl2ssCalibration fetch_checked_calibration(const CaptureOptions& o) {
       return cal;
     } catch (const NetError& e) {
       if (Clock::now() - start > o.reconnect_for)
-        throw Error(fmt::format("{}: no hl2ss long-throw server answered for {:.0f} s ({})", o.at.name(),
+        throw Error(fmt::format("{}: no hl2ss long-throw server answered for {:.3g} s ({})", o.at.name(),
                                 o.reconnect_for.count(), e.what()));
       if (!wait(delay, o)) throw Cancelled();
       delay = std::min(delay * 2, kBackoffMax);

@@ -206,7 +206,7 @@ TEST(Loopback, NoServerEndsTheCaptureWithOneLine) {
   auto o = capture_options({"127.0.0.1", port, Seconds(0.5)}, fresh_dir("no-server"));
   o.reconnect_for = Seconds(0.2);
   const std::string e = error_of([&] { capture(o); });
-  EXPECT_EQ(e.rfind("127.0.0.1:" + std::to_string(port) + ": no hl2ss long-throw server answered for 0 s (", 0), 0u)
+  EXPECT_EQ(e.rfind("127.0.0.1:" + std::to_string(port) + ": no hl2ss long-throw server answered for 0.2 s (", 0), 0u)
       << e;
 }
 

@@ -28,8 +28,10 @@ struct LiveStatus {
 class LiveRun {
  public:
   // Plans the graph once (the live nodes keep their state across passes). Throws Error with the graph's
-  // diagnostics, or when it has no live source, more than one, or a live source with wired inputs.
-  LiveRun(Engine& engine, const RunRequest& req);
+  // diagnostics, or when it has no live source, more than one, or a live source with wired inputs. `source_sets`
+  // are parameters for the source (cellmap live's --hl2ss), applied only once the graph is known to have one, so
+  // a graph without a source is refused for that and not for a parameter it lacks.
+  LiveRun(Engine& engine, const RunRequest& req, const std::vector<std::pair<std::string, std::string>>& source_sets = {});
   ~LiveRun();  // stops the source (it sees Context::cancelled) and joins its threads
   LiveRun(const LiveRun&) = delete;
   LiveRun& operator=(const LiveRun&) = delete;

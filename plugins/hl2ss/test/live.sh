@@ -1,0 +1,90 @@
+#!/usr/bin/env bash
+# `cellmap live` through the real runner: a simulated cell served by `cellmap replay` on loopback is mapped
+# while it streams (graphs/cell_live.yaml, --no-serve), and the walk's last pass must write the files that
+# `cellmap run graphs/cell_raw_depth.yaml` writes from the recording the live run captured. Then the same with
+# faults in the stream (counted, ridden out), and the refusals: no server, a graph without a live source, a bad
+# --hl2ss. Every wait is bounded (the replay's linger, reconnect_for, timeout).
+set -euo pipefail
+cellmap=$(realpath "$1")
+src=$2
+frames=${3:-20}
+tmp=$(mktemp -d /tmp/cellmap-live-XXXXXX)
+pid=
+trap '[ -n "$pid" ] && kill "$pid" 2>/dev/null; [ -n "${CELLMAP_KEEP_LIVE:-}" ] || rm -rf "$tmp"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+"$cellmap" -q run "$src/graphs/simulate_cell.yaml" --set frames="$frames" --out "$tmp/cell" >/dev/null
+# replay NAME ARGS...: `cellmap replay` on a free port at 10 frames a second; sets pid and port.
+replay() {
+  local name=$1
+  shift
+  (cd "$tmp" && exec "$cellmap" replay "$tmp/cell" --port 0 --rate 10 --linger 1 "$@") >"$tmp/$name.out" 2>"$tmp/$name.log" &
+  pid=$!
+  port=
+  for _ in $(seq 100); do
+    port=$(grep -o 'long throw on 127.0.0.1:[0-9]*' "$tmp/$name.log" | grep -o '[0-9]*$' || true)
+    [ -n "$port" ] && break
+    sleep 0.1
+  done
+  [ -n "$port" ] || { cat "$tmp/$name.log"; fail "the replay did not start"; }
+}
+# live NAME [--set ...]: maps the running replay live; then the graph's batch twin, with the same --set, on the
+# captured recording.
+live() {
+  local name=$1
+  shift
+  timeout 300 "$cellmap" live "$src/graphs/cell_live.yaml" --hl2ss "127.0.0.1:$port" --no-serve --period 0.3 \
+    --set reconnect_for=1 "$@" --out "$tmp/$name" -j2 >"$tmp/$name.table" 2>"$tmp/$name.err" ||
+    { tail -20 "$tmp/$name.err"; fail "$name: cellmap live"; }
+  wait "$pid" || fail "$name: the replay"
+  pid=
+  "$cellmap" -q run "$src/graphs/cell_raw_depth.yaml" --set recording="$tmp/$name/recording" "$@" --out "$tmp/$name-batch" -j2 \
+    >/dev/null 2>"$tmp/$name-batch.err" || { cat "$tmp/$name-batch.err"; fail "$name: the batch run"; }
+  for f in map.pcd workspace.bt workspace.ot robot_pose.yaml zones.scene workspace_cloud.pcd; do
+    cmp -s "$tmp/$name/$f" "$tmp/$name-batch/$f" || fail "$name: $f of the live run differs from the batch run's"
+  done
+  echo "ok $name: the last pass's files equal the batch run's on the captured recording"
+}
+# check NAME PY: asserts on live-report.json (r) and the last pass's run-report.json metrics (m).
+check() {
+  python3 - "$tmp/$1/live-report.json" "$tmp/$1/run-report.json" "$2" <<'PY'
+import json, sys
+r = json.load(open(sys.argv[1])); m = json.load(open(sys.argv[2]))["metrics"]
+ok = eval(sys.argv[3])
+print(f"{'ok' if ok else 'FAIL'} {sys.argv[3]}: frames {r['frames']}, passes {r['passes']} ({r['passes_ok']} ok), "
+      f"latency median {r['latency_ms_median']:.0f} ms, p95 {r['latency_ms_p95']:.0f} ms")
+sys.exit(0 if ok else 1)
+PY
+}
+
+replay clean
+live clean
+check clean "r['frames'] == $frames and r['integrated'] == $frames and r['ended'] and r['passes'] >= 2 and r['last_pass']['ok'] and m['fuse.frames'] == $frames and m['stream.frames'] == $frames"
+
+# With the bias given, not estimated, the last pass is the per-frame fusion itself (no batch re-fusion).
+replay given
+live given --set calibrate_range=off --set range_offset=0.004
+check given "m['fuse.range_calibration'] == 'off' and m['fuse.frames'] == $frames and r['ended']"
+
+# A drop (the frame comes again), a corrupt PNG and an invalid pose (each skipped and counted).
+replay faults --fault drop@3 --fault corrupt_png@5 --fault invalid_pose@8
+live faults
+check faults "m['stream.corrupt_frames'] == 1 and m['stream.invalid_poses'] == 1 and m['stream.reconnects'] >= 1 and m['fuse.frames'] == $frames - 2 and r['ended']"
+
+# refuse WHAT STATUS LINE ARGS...: exits with STATUS and prints LINE (a fixed string) on stderr, writing nothing.
+refuse() {
+  local what=$1 status=$2 line=$3 rc=0
+  shift 3
+  rm -rf "$tmp/refused"
+  timeout 60 "$cellmap" live "$@" --no-serve --out "$tmp/refused" >/dev/null 2>"$tmp/refused.err" || rc=$?
+  [ "$rc" = "$status" ] || { cat "$tmp/refused.err"; fail "$what: exit $rc, expected $status"; }
+  grep -qF -- "$line" "$tmp/refused.err" || { cat "$tmp/refused.err"; fail "$what: no line '$line'"; }
+  [ -z "$(ls -A "$tmp/refused" 2>/dev/null)" ] || fail "$what: wrote $(ls "$tmp/refused")"
+  echo "ok $what: exit $status, '$line'"
+}
+# A port nothing listens on: the one the last replay used, now closed.
+refuse "no server" 1 "no hl2ss long-throw server answered for 0.2 s" "$src/graphs/cell_live.yaml" --hl2ss "127.0.0.1:$port" \
+  --set reconnect_for=0.2
+refuse "no live source" 2 "cell_raw_depth.yaml: no live source (a node such as hl2ss.stream): a live run follows one" \
+  "$src/graphs/cell_raw_depth.yaml" --set recording="$tmp/cell/recording" --hl2ss 127.0.0.1
+refuse "bad port" 2 "'127.0.0.1:99999': the port must be a number from 1 to 65535" "$src/graphs/cell_live.yaml" \
+  --hl2ss 127.0.0.1:99999
