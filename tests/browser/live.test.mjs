@@ -1,0 +1,82 @@
+// `cellmap live` in a real browser: the demo cell replayed over hl2ss's protocol on loopback, mapped while it
+// streams, and the page following the walk: the workspace grows on screen pass after pass, and when the walk
+// ends the page holds the last pass's workspace, the one written to disk.
+import { after, before, test } from 'node:test';
+import assert from 'node:assert/strict';
+import fs from 'node:fs';
+import path from 'node:path';
+import { spawn } from 'node:child_process';
+import { browser, cell, cellmap, occupiedLeaves, open, workspace } from './harness.mjs';
+
+// Starts `cmd args` and resolves with the first match of `re` in its stdout+stderr (bounded by `ms`).
+function started(args, re, ms = 120000) {
+  const proc = spawn(cellmap, args, { stdio: ['ignore', 'pipe', 'pipe'] });
+  let text = '';
+  return new Promise((resolve, reject) => {
+    const timer = setTimeout(() => { proc.kill(); reject(new Error(`${args[0]} did not start in ${ms} ms: ${text}`)); }, ms);
+    const seen = (d) => {
+      text += d;
+      const m = text.match(re);
+      if (m) { clearTimeout(timer); resolve({ proc, match: m, log: () => text }); }
+    };
+    proc.stdout.on('data', seen);
+    proc.stderr.on('data', seen);
+    proc.on('exit', (code) => { clearTimeout(timer); reject(new Error(`${args[0]} exited ${code}: ${text}`)); });
+  });
+}
+
+let ws, replay, live, b, ed;
+const seen = [];  // what the page held at each revision it loaded: [revision, frames shown, voxels, voxels loaded, ended]
+
+before(async () => {
+  ws = workspace();
+  b = await browser();  // first: the page should see the walk's early passes
+  // The demo walk (run.sh's 90 frames) at the headset's 5 frames a second.
+  replay = await started(['replay', cell, '--port', '0', '--rate', '5', '--linger', '1'], /long throw on 127\.0\.0\.1:(\d+)/);
+  live = await started(['live', path.join(ws.graphs, 'cell_live.yaml'), '--hl2ss', `127.0.0.1:${replay.match[1]}`,
+    '--set', 'reconnect_for=1', '--period', '0.5', '--port', '0', '--out', ws.out, '-j', '2'],
+  /cellmap live: (http:\/\/\S+)/, 180000);
+  ed = await open(b, live.match[1]);
+  await ed.page.exposeFunction('recordState', (s) => seen.push(s));
+  await ed.page.evaluate(() => {
+    const app = window.cellmap.app;
+    setInterval(() => {
+      const s = app.state;
+      const last = window.lastRecorded;
+      if (s && s.revision !== last) {
+        window.lastRecorded = s.revision;
+        window.recordState([s.revision, s.live?.shown ?? -1, s.buffers?.voxels?.total ?? 0,
+          app.versions?.voxels === s.buffers?.voxels?.version, !!s.live?.ended]);
+      }
+    }, 100);
+  });
+});
+
+after(async () => {
+  await b?.close();
+  live?.proc.kill('SIGINT');
+  replay?.proc.kill();
+});
+
+test('live 1: the page follows the walk: the workspace grows pass after pass, and ends as the last pass wrote it', async () => {
+  const { page, errors } = ed;
+  await page.waitForFunction(() => window.cellmap.app.state?.live?.ended &&
+    window.cellmap.app.state.live.passes_ok === window.cellmap.app.state.live.passes &&
+    window.cellmap.app.state.run?.ok, { timeout: 240000 });
+  // The last pass's revision may land just after `ended`: wait for the page to have loaded the voxels it names.
+  await page.waitForFunction(() => window.cellmap.app.versions?.voxels === window.cellmap.app.state.buffers.voxels.version,
+    { timeout: 30000 });
+  const end = await page.evaluate(() => ({ live: window.cellmap.app.state.live, voxels: window.cellmap.app.state.buffers.voxels.total }));
+  assert.deepEqual(errors, []);
+  const frames = fs.readdirSync(path.join(cell, 'recording', 'Depth Long Throw')).filter((f) => /^\d+\.pgm$/.test(f)).length;
+  assert.equal(end.live.frames, frames);
+  assert.equal(end.live.integrated, frames);
+  // Growth the page saw: at least three revisions with more frames and more voxels than the one before.
+  let grew = 0;
+  for (let i = 1; i < seen.length; ++i) if (seen[i][1] > seen[i - 1][1] && seen[i][2] > seen[i - 1][2]) ++grew;
+  assert.ok(grew >= 3, `the page saw the workspace grow ${grew} times: ${JSON.stringify(seen)}`);
+  assert.ok(seen[0][1] < frames, `the first revision the page loaded already held the whole walk: ${JSON.stringify(seen)}`);
+  // What the page shows at the end is the workspace the last pass wrote: as many voxels as its occupied leaves.
+  const leaves = await occupiedLeaves(path.join(ws.out, 'workspace.bt'));
+  assert.equal(end.voxels, leaves.length, `the page shows ${end.voxels} voxels, workspace.bt holds ${leaves.length}`);
+});
