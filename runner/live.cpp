@@ -4,7 +4,11 @@
 #include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <atomic>
+#include <csignal>
 #include <iostream>
 #include <mutex>
 #include <sstream>
@@ -32,6 +36,20 @@ void add_live_options(CLI::App& cmd, LiveArgs& a) {
 }
 
 namespace {
+
+// The first Ctrl-C ends the walk (its last pass still runs); the next one stops everything, as elsewhere.
+std::atomic<int> g_interrupts{0};
+std::atomic<bool> g_walk_over{false};
+void on_interrupt(int) {
+  if (g_interrupts.fetch_add(1) == 0 && !g_walk_over.load()) {
+    const char msg[] = "\ninterrupt: ending the walk; its last pass runs now (press again to stop)\n";
+    (void)!write(STDERR_FILENO, msg, sizeof msg - 1);
+    return;
+  }
+  if (engine::request_cancel()) _exit(engine::kExitInterrupted);
+  const char msg[] = "\ninterrupt: stopping after the running nodes; press again to abort\n";
+  (void)!write(STDERR_FILENO, msg, sizeof msg - 1);
+}
 
 // HOST[:PORT] as the graph's parameters; an IPv6 address goes in brackets ([::1]:3805).
 std::vector<std::pair<std::string, std::string>> endpoint_sets(const std::string& at) {
@@ -111,7 +129,7 @@ class Passes {
     for (const auto& p : passes_) ok += p["ok"].get<bool>();
     json j = {{"source", st.source},    {"frames", st.emitted},        {"integrated", st.integrated},
               {"rounds", st.rounds},    {"passes", passes_.size()},     {"passes_ok", ok},
-              {"shown", shown_},        {"ended", st.ended},            {"period_s", period},
+              {"shown", shown_},        {"ended", st.ended},  {"end_asked", st.end_asked},            {"period_s", period},
               {"add_ms_last", st.last_add_ms}, {"add_ms_max", st.max_add_ms},
               {"latency_ms_median", percentile(latency_ms_, 0.5)}, {"latency_ms_p95", percentile(latency_ms_, 0.95)}};
     if (!passes_.empty()) j["last_pass"] = passes_.back();
@@ -154,6 +172,7 @@ bool next_pass(engine::LiveRun& live, std::size_t passed, Clock::time_point last
   const auto due = last + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(period));
   for (;;) {
     if (engine::cancel_requested()) return false;
+    if (g_interrupts.load() > 0 && !live.status().end_asked) live.end_walk();
     const auto st = live.status();
     if (st.ended || !st.error.empty()) return false;
     if (st.integrated > passed && Clock::now() >= due) return true;
@@ -186,6 +205,8 @@ int live(engine::Engine& engine, engine::RunRequest req, const LiveArgs& a) {
     return engine::kExitInvalid;
   }
   engine::LiveRun& live = *made;
+  std::signal(SIGINT, on_interrupt);
+  std::signal(SIGTERM, on_interrupt);
   // The passes plan the graph as the live run did: with the source's parameters, the user's --set last.
   {
     auto sets = endpoint_sets(a.hl2ss);
@@ -231,6 +252,7 @@ int live(engine::Engine& engine, engine::RunRequest req, const LiveArgs& a) {
     return passes.run(engine, r, o, e, hooks);
   });
   session.set_live_status([&] { return passes.status(a.period); });
+  session.set_live_end([&] { live.end_walk(); });
   // The page needs a first scene: passes until one holds enough of the walk to run (the robot found).
   std::size_t passed = 0;
   auto last = Clock::now();
@@ -261,6 +283,7 @@ int live(engine::Engine& engine, engine::RunRequest req, const LiveArgs& a) {
     const auto st = live.status();
     if (st.ended && st.error.empty() && !engine::cancel_requested()) {
       last_ok = session.rerun();
+      g_walk_over = true;
       write_report(out, passes.report(a.period));
       spdlog::info("live: the walk ended after {} frames; the last pass {} (outputs in {}). Ctrl-C ends the page.",
                    st.integrated, last_ok ? "is done" : "failed", out.string());

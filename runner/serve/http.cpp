@@ -88,6 +88,12 @@ Http::Http(Session& session, const Access& access, const fs::path& web, std::siz
       return sink.write(msg.data(), msg.size());
     });
   });
+  s.Post("/api/live/end", [&session, &access](const httplib::Request& req, httplib::Response& res) {
+    if (!access.write_ok(req.get_header_value("Host"), req.get_header_value("X-Cellmap-Token")))
+      return reply_json(res, 403, {{"error", "writes need the token printed when the server started"}});
+    if (!session.end_walk()) return reply_json(res, 404, {{"error", "not a live run: there is no walk to end"}});
+    reply_json(res, 202, {{"ending", true}});
+  });
   s.Post("/api/save", [&session, &access](const httplib::Request& req, httplib::Response& res) {
     if (!access.write_ok(req.get_header_value("Host"), req.get_header_value("X-Cellmap-Token")))
       return reply_json(res, 403, {{"error", "writes need the token printed when the server started"}});

@@ -28,6 +28,12 @@ class Session {
   void set_runner(Runner r) { runner_ = std::move(r); }
   // An object the state carries as "live" (cellmap live's walk: frames, passes, calibration), read per request.
   void set_live_status(std::function<nlohmann::ordered_json()> f) { live_status_ = std::move(f); }
+  // What the page's "end the walk" asks for (POST /api/live/end); none outside cellmap live.
+  void set_live_end(std::function<void()> f) { live_end_ = std::move(f); }
+  bool end_walk() const {
+    if (live_end_) live_end_();
+    return static_cast<bool>(live_end_);
+  }
 
   // Finds the cell's files and runs the graph once. Throws std::runtime_error if the graph is invalid or fails.
   void start();
@@ -75,6 +81,7 @@ class Session {
   engine::NodeCache cache_;
   Runner runner_;
   std::function<nlohmann::ordered_json()> live_status_;
+  std::function<void()> live_end_;
 
   std::mutex save_mu_;  // one save (and run) at a time
   mutable std::mutex mu_;

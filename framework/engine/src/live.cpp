@@ -30,8 +30,9 @@ void set_metric(Metrics& m, const std::string& name, MetricValue v) {
 // inputs are the source's value it is integrating.
 class LiveContext final : public Context {
  public:
-  LiveContext(const PlannedNode& pn, int threads, std::mutex& mu, const std::atomic<bool>& stop)
-      : pn_(pn), threads_(threads), mu_(mu), stop_(stop) {}
+  LiveContext(const PlannedNode& pn, int threads, std::mutex& mu, const std::atomic<bool>& stop,
+              const std::atomic<bool>* end = nullptr)
+      : pn_(pn), threads_(threads), mu_(mu), stop_(stop), end_(end) {}
 
   const std::string& node_id() const override { return pn_.graph->id; }
   spdlog::logger& log() override { return *spdlog::default_logger(); }
@@ -43,7 +44,7 @@ class LiveContext final : public Context {
   void progress(double) override {
     if (cancelled()) throw Cancelled();
   }
-  bool cancelled() const override { return g_cancel.load() || stop_.load(); }
+  bool cancelled() const override { return g_cancel.load() || stop_.load() || (end_ && end_->load()); }
   std::filesystem::path stage_file(const std::filesystem::path& final_path) override {
     throw Error(fmt::format("a live node writes {} in place: a staged file of a walk would only appear at its end",
                             final_path.string()));
@@ -84,6 +85,7 @@ class LiveContext final : public Context {
   int threads_;
   std::mutex& mu_;
   const std::atomic<bool>& stop_;
+  const std::atomic<bool>* end_;  // the source's: the walk is over
 };
 
 std::string error_line(const PlannedNode& pn, const std::exception& e) {
@@ -107,6 +109,7 @@ struct LiveRun::Impl {
   int jobs = 2;
 
   std::atomic<bool> stop{false};
+  std::atomic<bool> end{false};
   mutable std::mutex mu;  // everything below
   mutable std::condition_variable cv;
   std::unique_ptr<LiveContext> source_ctx;
@@ -205,7 +208,7 @@ LiveRun::LiveRun(Engine& engine, const RunRequest& req, const std::vector<std::p
     im.st.per_frame.push_back(pn.graph->id);
   }
   im.st.source = src.graph->id;
-  im.source_ctx = std::make_unique<LiveContext>(src, 1, im.mu, im.stop);
+  im.source_ctx = std::make_unique<LiveContext>(src, 1, im.mu, im.stop, &im.end);
   im.source_ctx->on_emit = [&im](const std::string& port, DataPtr v) {
     std::lock_guard<std::mutex> lock(im.mu);
     im.latest[port] = std::move(v);
@@ -248,7 +251,7 @@ void LiveRun::Impl::run_source() {
     st.source_done = true;
     cv.notify_all();
   } catch (const Cancelled&) {
-    fail("interrupted");
+    fail(end.load() && !g_cancel.load() ? "the walk was ended before any frame came" : "interrupted");
   } catch (const std::exception& e) {
     fail(error_line(pn, e));
   }
@@ -309,6 +312,13 @@ std::vector<Clock::time_point> LiveRun::arrivals(std::size_t from, std::size_t t
   to = std::min(to, a.size());
   if (from >= to) return {};
   return {a.begin() + static_cast<std::ptrdiff_t>(from), a.begin() + static_cast<std::ptrdiff_t>(to)};
+}
+
+void LiveRun::end_walk() {
+  impl_->end = true;
+  std::lock_guard<std::mutex> lock(impl_->mu);
+  impl_->st.end_asked = true;
+  impl_->cv.notify_all();
 }
 
 LiveStatus LiveRun::status() const {

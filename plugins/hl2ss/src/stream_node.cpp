@@ -41,7 +41,7 @@ NodeSpec StreamNode::spec() {
       .describe(
           "Records the stream exactly as hl2ss.capture does (the same parameters, faults and StreamRecorder folder), "
           "and after each frame is on disk emits the recording so far, so that in `cellmap live` the fuser integrates "
-          "each frame as it arrives. Its last value, when the stream ends, is the whole recording, the one "
+          "each frame as it arrives. Its last value, when the stream ends or the person ends the walk, is the whole recording, the one "
           "`cellmap run` of a raw-depth graph maps from the folder afterwards. In `cellmap run` it records the walk "
           "and then publishes it, which maps the walk after it ends.");
 }
@@ -98,7 +98,8 @@ void StreamNode::run(Context& ctx) {
   ctx.metric("duplicate_frames", static_cast<std::int64_t>(st.duplicate));
   ctx.metric("reconnects", static_cast<std::int64_t>(st.reconnects));
   log.info("stream: {} frames in {} ({})", st.frames, options_.folder.string(), st.ended);
-  if (st.cancelled) throw Cancelled();
+  // Asked to stop with frames recorded: the walk is over (cellmap live's end, or Ctrl-C in cellmap run, whose
+  // engine then rolls the run back as interrupted); the recording so far is the value.
   ctx.output(kDepth, std::shared_ptr<const DepthSequence>(seq));
 }
 

@@ -70,6 +70,30 @@ replay faults --fault drop@3 --fault corrupt_png@5 --fault invalid_pose@8
 live faults
 check faults "m['stream.corrupt_frames'] == 1 and m['stream.invalid_poses'] == 1 and m['stream.reconnects'] >= 1 and m['fuse.frames'] == $frames - 2 and r['ended']"
 
+# The person ends the walk (Ctrl-C, as the page's button does): the stream would go on (the replay loops), the
+# last pass runs on the frames so far, the run exits 0 and its files are the batch run's on what was captured.
+replay ended --loops 1000
+"$cellmap" live "$src/graphs/cell_live.yaml" --hl2ss "127.0.0.1:$port" --no-serve --period 0.3 --out "$tmp/ended" -j2 \
+  >"$tmp/ended.table" 2>"$tmp/ended.err" &
+live_pid=$!
+for _ in $(seq 300); do
+  [ -f "$tmp/ended/run-report.json" ] && break
+  sleep 0.1
+done
+kill -INT "$live_pid"
+timeout 120 tail --pid="$live_pid" -f /dev/null || fail "ended: the live run did not end"
+wait "$live_pid" || { tail "$tmp/ended.err"; fail "ended: cellmap live exited $?"; }
+kill "$pid" 2>/dev/null || true
+wait "$pid" 2>/dev/null || true
+pid=
+grep -qF "interrupt: ending the walk; its last pass runs now" "$tmp/ended.err" || fail "ended: no line for the walk's end"
+"$cellmap" -q run "$src/graphs/cell_raw_depth.yaml" --set recording="$tmp/ended/recording" --out "$tmp/ended-batch" -j2 \
+  >/dev/null 2>&1 || fail "ended: the batch run"
+for f in map.pcd workspace.bt robot_pose.yaml; do
+  cmp -s "$tmp/ended/$f" "$tmp/ended-batch/$f" || fail "ended: $f of the live run differs from the batch run's"
+done
+check ended "r['end_asked'] and r['ended'] and r['last_pass']['ok'] and m['stream.frames'] == r['frames']"
+
 # refuse WHAT STATUS LINE ARGS...: exits with STATUS and prints LINE (a fixed string) on stderr, writing nothing.
 refuse() {
   local what=$1 status=$2 line=$3 rc=0

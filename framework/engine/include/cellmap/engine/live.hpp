@@ -20,6 +20,7 @@ struct LiveStatus {
   std::size_t rounds = 0;      // add() rounds: fewer than `integrated` when frames came faster than they were taken
   bool source_done = false;    // the source's run() returned (or failed)
   bool ended = false;          // and its final value is integrated: the next snapshot is the last
+  bool end_asked = false;      // end_walk() was called
   std::string error;           // the source or a per-frame node failed: one line; the run cannot go on
   double last_add_ms = 0;      // the latest add() round, every per-frame node
   double max_add_ms = 0;
@@ -37,6 +38,9 @@ class LiveRun {
   LiveRun& operator=(const LiveRun&) = delete;
 
   void start();
+  // Ends the walk: the source sees Context::cancelled and returns with what it has, the per-frame nodes take that
+  // in, and the next snapshot is the last. The person's "done" (cellmap live's first Ctrl-C, the page's button).
+  void end_walk();
   LiveStatus status() const;
   // Blocks until more than `integrated` frames are integrated, the walk ended or `timeout` passed.
   void wait(std::size_t integrated, std::chrono::milliseconds timeout) const;
