@@ -130,7 +130,7 @@ class Passes {
     json j = {{"source", st.source},    {"frames", st.emitted},        {"integrated", st.integrated},
               {"rounds", st.rounds},    {"passes", passes_.size()},     {"passes_ok", ok},
               {"shown", shown_},        {"ended", st.ended},  {"end_asked", st.end_asked},            {"period_s", period},
-              {"add_ms_last", st.last_add_ms}, {"add_ms_max", st.max_add_ms},
+              {"add_ms_median", st.median_add_ms}, {"add_ms_p95", st.p95_add_ms}, {"add_ms_max", st.max_add_ms},
               {"latency_ms_median", percentile(latency_ms_, 0.5)}, {"latency_ms_p95", percentile(latency_ms_, 0.95)}};
     if (!passes_.empty()) j["last_pass"] = passes_.back();
     if (!st.error.empty()) j["error"] = st.error;
@@ -166,7 +166,7 @@ void write_report(const fs::path& out, const json& report) {
   serve::write_atomically(out / "live-report.json", report.dump(2) + "\n");
 }
 
-// Waits until the schedule fires: a period since the last pass with new frames in, or the walk's end.
+// Waits until the schedule fires: a period since the last pass started, with new frames in, or the walk's end.
 // false when the run stops (the walk ended and its last pass is to run, or an error, or an interrupt).
 bool next_pass(engine::LiveRun& live, std::size_t passed, Clock::time_point last, double period) {
   const auto due = last + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(period));
@@ -226,6 +226,7 @@ int live(engine::Engine& engine, engine::RunRequest req, const LiveArgs& a) {
       hooks.cache = &cache;
       std::ostringstream table, err;
       const std::size_t frames = live.status().integrated;
+      last = Clock::now();  // the period counts from a pass's start: a pass longer than it is followed at once
       const int rc = passes.run(engine, req, table, err, hooks);
       if (rc == engine::kExitOk) {
         spdlog::info("live: pass on {} frames done", frames);
@@ -236,7 +237,6 @@ int live(engine::Engine& engine, engine::RunRequest req, const LiveArgs& a) {
       }
       if (final_pass) std::cout << table.str();
       passed = frames;
-      last = Clock::now();
       return rc == engine::kExitOk;
     };
     while (next_pass(live, passed, last, a.period)) pass(false);
@@ -277,8 +277,8 @@ int live(engine::Engine& engine, engine::RunRequest req, const LiveArgs& a) {
   std::thread scheduler([&] {
     while (next_pass(live, passed, last, a.period)) {
       passed = live.status().integrated;
-      session.rerun();
       last = Clock::now();
+      session.rerun();
     }
     const auto st = live.status();
     if (st.ended && st.error.empty() && !engine::cancel_requested()) {

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <condition_variable>
 #include <mutex>
 #include <thread>
@@ -37,6 +38,7 @@ class LiveContext final : public Context {
   const std::string& node_id() const override { return pn_.graph->id; }
   spdlog::logger& log() override { return *spdlog::default_logger(); }
   int threads() const override { return threads_; }
+  void set_threads(int n) { threads_ = n; }
   void metric(const std::string& name, MetricValue value) override {
     std::lock_guard<std::mutex> lock(mu_);
     set_metric(metrics, name, std::move(value));
@@ -117,6 +119,7 @@ struct LiveRun::Impl {
   std::map<std::string, DataPtr> integrated;  // the value the per-frame nodes last took in
   std::size_t emitted = 0, taken = 0;
   std::vector<Clock::time_point> arrival;  // of each emitted value
+  std::vector<double> add_ms;               // each add() round
   std::mutex frames_mu;  // add() and snapshot() of the per-frame nodes: one at a time
   LiveStatus st;
   std::thread source_thread, frame_thread;
@@ -288,6 +291,8 @@ void LiveRun::Impl::run_frames() {
         failed = k;
         auto& pf = per_frame[k];
         for (const auto& [port, from] : pf.wires) pf.ctx->fed[port] = value.at(from);
+        // One thread: a frame is small, and the scheduled pass running beside it has the cores.
+        pf.ctx->set_threads(1);
         pf.frames->add(*pf.ctx);
       }
       integrated = value;
@@ -302,6 +307,7 @@ void LiveRun::Impl::run_frames() {
     ++st.rounds;
     st.last_add_ms = ms;
     st.max_add_ms = std::max(st.max_add_ms, ms);
+    add_ms.push_back(ms);
     cv.notify_all();
   }
 }
@@ -323,7 +329,14 @@ void LiveRun::end_walk() {
 
 LiveStatus LiveRun::status() const {
   std::lock_guard<std::mutex> lock(impl_->mu);
-  return impl_->st;
+  LiveStatus st = impl_->st;
+  if (!impl_->add_ms.empty()) {
+    std::vector<double> v = impl_->add_ms;
+    std::sort(v.begin(), v.end());
+    st.median_add_ms = v[v.size() / 2];
+    st.p95_add_ms = v[std::min(v.size() - 1, static_cast<std::size_t>(0.95 * (v.size() - 1) + 0.5))];
+  }
+  return st;
 }
 
 void LiveRun::wait(std::size_t integrated, std::chrono::milliseconds timeout) const {
@@ -355,6 +368,7 @@ std::map<std::string, GivenNode> LiveRun::snapshot() {
     }
     if (im.taken > 0) {
       try {
+        pf.ctx->set_threads(im.jobs);
         pf.frames->snapshot(*pf.ctx, last);
       } catch (const std::exception& e) {
         throw Error(error_line(pn, e));

@@ -18,12 +18,14 @@ struct LiveStatus {
   std::size_t emitted = 0;     // values the source emitted so far (for a depth source: frames)
   std::size_t integrated = 0;  // of those, integrated by the per-frame nodes
   std::size_t rounds = 0;      // add() rounds: fewer than `integrated` when frames came faster than they were taken
+                               // (each round then takes every frame that came meanwhile: none is lost)
   bool source_done = false;    // the source's run() returned (or failed)
   bool ended = false;          // and its final value is integrated: the next snapshot is the last
   bool end_asked = false;      // end_walk() was called
   std::string error;           // the source or a per-frame node failed: one line; the run cannot go on
   double last_add_ms = 0;      // the latest add() round, every per-frame node
   double max_add_ms = 0;
+  double median_add_ms = 0, p95_add_ms = 0;
 };
 
 class LiveRun {
