@@ -256,7 +256,9 @@ class Run {
     const GivenNode* given = nullptr;
     if (opt_.given)
       if (auto it = opt_.given->find(i); it != opt_.given->end()) given = it->second;
-    if (opt_.cache && opt_.keys && !given) hit = opt_.cache->find(res.id, (*opt_.keys)[i]);
+    // A live source's values come from outside (a headset), never from its parameters: never a cache hit.
+    const bool cacheable = pn.reg->spec.liveness != Liveness::LiveSource;
+    if (opt_.cache && opt_.keys && !given && cacheable) hit = opt_.cache->find(res.id, (*opt_.keys)[i]);
     if (given) {
       slot.outputs = given->outputs;
       res.metrics = given->metrics;
@@ -319,7 +321,7 @@ class Run {
       }
       return;
     }
-    if (opt_.cache && opt_.keys && !from_cache)
+    if (opt_.cache && opt_.keys && !from_cache && pn.reg->spec.liveness != Liveness::LiveSource)
       rr_.fresh.push_back({i, NodeCache::Entry{(*opt_.keys)[i], slot.outputs, rr_.nodes[i].metrics, {}}});
     // Release inputs no one else needs, so a long chain holds at most what is still to be consumed.
     for (const auto& [port, sources] : pn.inputs)
