@@ -55,7 +55,8 @@ class LiveContext final : public Context {
   Metrics metrics;                         // under mu
   std::map<std::string, DataPtr> outputs;  // what output() published, under mu
   std::function<void(const std::string&, DataPtr)> on_emit;
-  std::map<std::string, DataPtr> fed;      // a per-frame node's inputs: port -> the source's value
+  std::map<std::string, DataPtr> fed;      // a per-frame node's inputs: port -> the value it integrates
+  std::map<std::string, DataPtr> emitted;  // a per-frame node's delta of its latest add(), by port
 
  protected:
   std::vector<DataPtr> inputs_raw(const std::string& port) const override {
@@ -104,11 +105,19 @@ struct LiveRun::Impl {
   struct PerFrame {
     std::size_t node;
     FrameNode* frames;
-    std::vector<std::pair<std::string, std::string>> wires;  // its input port <- the source's port
+    struct Wire {
+      std::string port;
+      std::size_t from;  // plan index: the source, or a per-frame node before it
+      std::string from_port;
+    };
+    std::vector<Wire> wires;
+    bool tail = true;  // no per-frame node reads it: its deltas go to the on_delta hook
     std::unique_ptr<LiveContext> ctx;
   };
-  std::vector<PerFrame> per_frame;
+  std::vector<PerFrame> per_frame;  // in plan order
+  std::map<std::size_t, std::size_t> per_frame_at;  // plan index -> its place in per_frame
   int jobs = 2;
+  std::function<void(const std::string&, const std::map<std::string, DataPtr>&)> on_delta;
 
   std::atomic<bool> stop{false};
   std::atomic<bool> end{false};
@@ -191,22 +200,27 @@ LiveRun::LiveRun(Engine& engine, const RunRequest& req, const std::vector<std::p
     if (!wires.empty())
       throw Error(fmt::format("{}: live source '{}' has its input '{}' wired: a live source starts the walk's data",
                               graph, src.graph->id, port));
-  // A per-frame node takes part when every wire into it comes from the source; fed by anything else it runs on
-  // the schedule as any node does.
-  for (std::size_t i = 0; i < nodes.size(); ++i) {
+  // A per-frame node takes part when every wire into it comes from the source or from a per-frame node that
+  // takes part; fed by anything else it runs on the schedule as any node does.
+  for (const std::size_t i : im.plan->order) {
     const auto& pn = nodes[i];
     if (pn.reg->spec.liveness != Liveness::PerFrame) continue;
-    Impl::PerFrame pf{i, dynamic_cast<FrameNode*>(pn.instance.get()), {}, nullptr};
+    Impl::PerFrame pf{i, dynamic_cast<FrameNode*>(pn.instance.get()), {}, true, nullptr};
     bool fed = !pn.inputs.empty();
     for (const auto& [port, wires] : pn.inputs)
       for (const auto& w : wires) {
-        fed = fed && w.node == im.source;
-        pf.wires.emplace_back(port, w.port);
+        fed = fed && (w.node == im.source || im.per_frame_at.count(w.node));
+        pf.wires.push_back({port, w.node, w.port});
       }
     if (!fed) continue;
     if (!pf.frames)
       throw Error(fmt::format("node type {} declares per_frame() but does not implement FrameNode", pn.graph->type));
     pf.ctx = std::make_unique<LiveContext>(pn, im.jobs, im.mu, im.stop);
+    auto* ctx = pf.ctx.get();
+    pf.ctx->on_emit = [ctx](const std::string& port, DataPtr v) { ctx->emitted[port] = std::move(v); };
+    for (const auto& w : pf.wires)
+      if (w.from != im.source) im.per_frame[im.per_frame_at.at(w.from)].tail = false;
+    im.per_frame_at[i] = im.per_frame.size();
     im.per_frame.push_back(std::move(pf));
     im.st.per_frame.push_back(pn.graph->id);
   }
@@ -227,6 +241,10 @@ LiveRun::~LiveRun() {
   impl_->cv.notify_all();
   if (impl_->source_thread.joinable()) impl_->source_thread.join();
   if (impl_->frame_thread.joinable()) impl_->frame_thread.join();
+}
+
+void LiveRun::on_delta(std::function<void(const std::string&, const std::map<std::string, DataPtr>&)> f) {
+  impl_->on_delta = std::move(f);
 }
 
 void LiveRun::start() {
@@ -290,11 +308,28 @@ void LiveRun::Impl::run_frames() {
       for (std::size_t k = 0; k < per_frame.size(); ++k) {
         failed = k;
         auto& pf = per_frame[k];
-        for (const auto& [port, from] : pf.wires) pf.ctx->fed[port] = value.at(from);
+        pf.ctx->emitted.clear();
+        // Fed by the source: its value so far; by a per-frame node: that node's delta of this round, and nothing
+        // new when it emitted none.
+        bool fresh = true;
+        for (const auto& w : pf.wires) {
+          if (w.from == source) {
+            pf.ctx->fed[w.port] = value.at(w.from_port);
+            continue;
+          }
+          const auto& up = per_frame[per_frame_at.at(w.from)].ctx->emitted;
+          auto it = up.find(w.from_port);
+          if (it == up.end()) fresh = false;
+          else pf.ctx->fed[w.port] = it->second;
+        }
+        if (!fresh) continue;
         // One thread: a frame is small, and the scheduled pass running beside it has the cores.
         pf.ctx->set_threads(1);
         pf.frames->add(*pf.ctx);
       }
+      if (on_delta)
+        for (auto& pf : per_frame)
+          if (pf.tail && !pf.ctx->emitted.empty()) on_delta(plan->nodes[pf.node].graph->id, pf.ctx->emitted);
       integrated = value;
     } catch (const std::exception& e) {
       fail(failed < per_frame.size() ? error_line(plan->nodes[per_frame[failed].node], e) : e.what());
@@ -366,6 +401,9 @@ std::map<std::string, GivenNode> LiveRun::snapshot() {
       std::lock_guard<std::mutex> lock(im.mu);
       pf.ctx->outputs.clear();
     }
+    // A chained node snapshots on its upstream's snapshot, not on the deltas it was fed.
+    for (const auto& w : pf.wires)
+      if (w.from != im.source) pf.ctx->fed[w.port] = out[im.plan->nodes[w.from].graph->id].outputs.at(w.from_port);
     if (im.taken > 0) {
       try {
         pf.ctx->set_threads(im.jobs);

@@ -6,6 +6,7 @@ namespace cellmap::filters {
 
 NodeSpec TransformNode::spec() {
   return NodeSpec("filter.transform", "Rigid transform of a cloud and/or a mesh, with frame presets")
+      .per_frame()
       .describe("Applies p' = T_input * T_given * T_preset * p: first the preset (y_up_to_z_up turns HoloLens "
                 "world coordinates, right-handed y-up with -z forward, into the z-up cell frame: (x, y, z) -> "
                 "(x, -z, y)), then the given transform (translation with rpy or quaternion, or a 4x4 matrix), "
@@ -63,7 +64,7 @@ void TransformNode::initialize() {
   transform_ = given * preset_;
 }
 
-void TransformNode::run(Context& ctx) {
+TransformNode::Moved TransformNode::move(Context& ctx) const {
   auto cloud_in = ctx.input(kCloud);
   auto mesh_in = ctx.input(kMesh);
   auto scans_in = ctx.input(kScans);
@@ -118,9 +119,25 @@ void TransformNode::run(Context& ctx) {
   for (int r = 0; r < 4; ++r)
     for (int c = 0; c < 4; ++c) m[4 * r + c] = t.matrix()(r, c);
   ctx.metric("matrix", m);
-  ctx.output(kCloudOut, std::move(cloud));
-  ctx.output(kMeshOut, std::move(mesh));
-  ctx.output(kScansOut, std::move(scans));
+  return {std::move(cloud), std::move(mesh), std::move(scans)};
 }
+
+void TransformNode::run(Context& ctx) {
+  Moved m = move(ctx);
+  ctx.output(kCloudOut, std::move(m.cloud));
+  ctx.output(kMeshOut, std::move(m.mesh));
+  ctx.output(kScansOut, std::move(m.scans));
+}
+
+// In a live run its inputs are the fuser's delta, the frame's new points: moved and passed on, so whatever
+// follows the walk frame by frame sees them in this node's frame. Nothing is kept: a snapshot moves the
+// upstream snapshot whole, which costs a copy of the map.
+void TransformNode::add(Context& ctx) {
+  Moved m = move(ctx);
+  ctx.emit(kCloudOut, std::move(m.cloud));
+  ctx.emit(kScansOut, std::move(m.scans));
+}
+
+void TransformNode::snapshot(Context& ctx, bool) { run(ctx); }
 
 }  // namespace cellmap::filters

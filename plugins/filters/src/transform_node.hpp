@@ -5,7 +5,7 @@
 
 namespace cellmap::filters {
 
-class TransformNode final : public Node {
+class TransformNode final : public FrameNode {
  public:
   static constexpr OptionalInput<PointCloud> kCloud{"cloud"};
   static constexpr OptionalInput<TriangleMesh> kMesh{"mesh"};
@@ -19,10 +19,19 @@ class TransformNode final : public Node {
   void params(ParamBinder& b);
   void initialize();
   void run(Context& ctx) override;
+  void begin(Context&) override {}
+  void add(Context& ctx) override;
+  void snapshot(Context& ctx, bool last) override;
   // The transform from the parameters alone: given * preset.
   const Eigen::Isometry3d& transform() const { return transform_; }
 
  private:
+  struct Moved {
+    std::shared_ptr<PointCloud> cloud;
+    std::shared_ptr<TriangleMesh> mesh;
+    std::shared_ptr<ScanSet> scans;
+  };
+  Moved move(Context& ctx) const;
   Eigen::Isometry3d preset_ = Eigen::Isometry3d::Identity();
   Eigen::Vector3d translation_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d rpy_ = Eigen::Vector3d::Zero();

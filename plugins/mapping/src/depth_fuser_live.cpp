@@ -41,7 +41,10 @@ void DepthFuserNode::add(Context& ctx) {
   }
   FusionOptions o = options_;
   o.range_bias = live_.bias;
-  const FusionResult r = fuse_depth(*fresh, o, ctx.threads());
+  FusionResult r = fuse_depth(*fresh, o, ctx.threads());
+  // The delta, for what follows the walk frame by frame (the page's marking): the new frames' points and scans.
+  ctx.emit(kCloud, std::shared_ptr<const PointCloud>(r.cloud));
+  ctx.emit(kScans, std::shared_ptr<const ScanSet>(r.scans));
   auto& points = live_.cloud->points;
   const std::size_t at = points.size();
   points.insert(points.end(), r.cloud->points.begin(), r.cloud->points.end());
