@@ -17,6 +17,7 @@
 #include "cellmap/engine/live.hpp"
 #include "cellmap/engine/node_cache.hpp"
 #include "serve/atomic_write.hpp"
+#include "cellmap/types/cloud.hpp"
 #include "serve/session.hpp"
 
 namespace fs = std::filesystem;
@@ -90,13 +91,14 @@ class Passes {
   // One pass of the scheduled nodes on the live snapshot; the frames it newly holds get their latency when it
   // ends.
   int run(engine::Engine& engine, const engine::RunRequest& req, std::ostream& out, std::ostream& err,
-          engine::RunHooks& hooks) {
+          engine::RunHooks& hooks, const std::function<void(std::size_t)>& on_frames = {}) {
     const auto t0 = Clock::now();
     std::map<std::string, engine::GivenNode> given;
     std::size_t frames = 0;
     try {
       frames = live_.status().integrated;
       given = live_.snapshot();
+      if (on_frames) on_frames(frames);
     } catch (const Error& e) {
       err << "error: " << e.what() << "\n";
       return engine::kExitFailed;
@@ -131,10 +133,19 @@ class Passes {
               {"rounds", st.rounds},    {"passes", passes_.size()},     {"passes_ok", ok},
               {"shown", shown_},        {"ended", st.ended},  {"end_asked", st.end_asked},            {"period_s", period},
               {"add_ms_median", st.median_add_ms}, {"add_ms_p95", st.p95_add_ms}, {"add_ms_max", st.max_add_ms},
-              {"latency_ms_median", percentile(latency_ms_, 0.5)}, {"latency_ms_p95", percentile(latency_ms_, 0.95)}};
+              {"latency_ms_median", percentile(latency_ms_, 0.5)}, {"latency_ms_p95", percentile(latency_ms_, 0.95)},
+              {"marked", marked_}, {"mark_ms_median", percentile(mark_ms_, 0.5)}, {"mark_ms_p95", percentile(mark_ms_, 0.95)}};
     if (!passes_.empty()) j["last_pass"] = passes_.back();
     if (!st.error.empty()) j["error"] = st.error;
     return j;
+  }
+  // The frames up to `frames` are on the page, marked: their frame-to-screen-data latency.
+  void marked(std::size_t frames) {
+    const auto now = Clock::now();
+    std::lock_guard<std::mutex> lock(mu_);
+    for (const auto& t : live_.arrivals(marked_, frames))
+      mark_ms_.push_back(std::chrono::duration<double, std::milli>(now - t).count());
+    marked_ = std::max(marked_, frames);
   }
   std::size_t count() const {
     std::lock_guard<std::mutex> lock(mu_);
@@ -145,6 +156,7 @@ class Passes {
     std::lock_guard<std::mutex> lock(mu_);
     j["pass_list"] = passes_;
     j["latency_ms"] = latency_ms_;
+    j["mark_ms"] = mark_ms_;
     return j;
   }
 
@@ -154,6 +166,8 @@ class Passes {
   std::vector<json> passes_;
   std::vector<double> latency_ms_;
   std::size_t shown_ = 0;  // frames the last good pass held
+  std::vector<double> mark_ms_;
+  std::size_t marked_ = 0;
 };
 
 fs::path out_folder(const engine::RunRequest& req) {
@@ -214,10 +228,13 @@ int live(engine::Engine& engine, engine::RunRequest req, const LiveArgs& a) {
     req.sets = sets;
   }
   Passes passes(live);
-  live.start();
-  spdlog::info("live: following '{}' at {} (a pass every {:.2f} s)", live.status().source, a.hl2ss, a.period);
+  const auto follow = [&] {
+    live.start();
+    spdlog::info("live: following '{}' at {} (a pass every {:.2f} s)", live.status().source, a.hl2ss, a.period);
+  };
 
   if (a.no_serve) {
+    follow();
     engine::NodeCache cache;
     std::size_t passed = 0;
     auto last = Clock::now();
@@ -249,8 +266,17 @@ int live(engine::Engine& engine, engine::RunRequest req, const LiveArgs& a) {
   scene.max_robot_triangles = a.serve.max_robot_triangles;
   serve::Session session(engine, req, scene);
   session.set_runner([&](const engine::RunRequest& r, std::ostream& o, std::ostream& e, engine::RunHooks& hooks) {
-    return passes.run(engine, r, o, e, hooks);
+    return passes.run(engine, r, o, e, hooks, [&](std::size_t frames) { session.pass_frames(frames); });
   });
+  // Each round's new points, as the per-frame chain's last nodes emit them, marked into the shown workspace.
+  live.on_delta([&](const std::string&, const std::map<std::string, DataPtr>& delta, std::size_t frames) {
+    for (const auto& [port, v] : delta)
+      if (v && v->type_name() == PointCloud::kType) {
+        session.mark_frame(*std::static_pointer_cast<const PointCloud>(v), frames);
+        passes.marked(frames);
+      }
+  });
+  follow();
   session.set_live_status([&] { return passes.status(a.period); });
   session.set_live_end([&] { live.end_walk(); });
   // The page needs a first scene: passes until one holds enough of the walk to run (the robot found).

@@ -1,5 +1,8 @@
 #include "http.hpp"
 
+// Before httplib: it includes <resolv.h>, whose `_res` macro breaks Eigen's headers (the scene's transforms).
+#include "session.hpp"
+
 #include <httplib.h>
 #include <spdlog/spdlog.h>
 

@@ -321,6 +321,13 @@ json figures_json(const Capture& cap, const std::vector<engine::RoleBinding>& ro
 
 }  // namespace
 
+std::uint64_t next_buffer_version() { return g_version++; }
+
+json buffer_json(const std::string& name, const Buffer& b) {
+  return {{"url", "/api/buffer/" + name + "?v=" + std::to_string(b.version)}, {"count", b.count},
+          {"stride", b.stride}, {"version", b.version}, {"total", b.total}};
+}
+
 std::shared_ptr<Scene> make_scene(const Capture& cap, const std::vector<engine::RoleBinding>& roles,
                                   const SceneOptions& opt, const Scene* previous) {
   auto scene = std::make_shared<Scene>();
@@ -337,6 +344,9 @@ std::shared_ptr<Scene> make_scene(const Capture& cap, const std::vector<engine::
     auto v = cap.values.find(reg + "." + result->name);
     if (v != cap.values.end()) reg_t = as<RigidTransform>(v->second);
     if (reg_t) map_to_base = reg_t->transform;
+    scene->basis.map_to_base = map_to_base;
+    scene->basis.registered = reg_t != nullptr;
+    if (reg_t) scene->basis.map_frame = reg_t->source_frame;
     m["register"] = {{"node", reg}, {"metrics", cap.nodes.at(reg).metrics}};
     if (reg_t) m["register"]["map_to_base"] = matrix_json(map_to_base);
   }
@@ -369,6 +379,7 @@ std::shared_ptr<Scene> make_scene(const Capture& cap, const std::vector<engine::
     if (map) m["map_points"] = map->size();
     // The robot's sampled points (the page's distance colours; drawn when no model is wired) and its surface.
     auto robot = as<PointCloud>(input(Role::RobotSurface));
+    scene->basis.robot = robot;
     auto model = as<RobotModel>(input(Role::Robot));
     if (robot && !reuse("robot", {robot})) {
       auto b = cloud_buffer(*robot, Eigen::Isometry3d::Identity(), opt.max_robot_points);
@@ -392,6 +403,7 @@ std::shared_ptr<Scene> make_scene(const Capture& cap, const std::vector<engine::
   std::shared_ptr<const OccupancyMap> occ, unpadded = as<OccupancyMap>(input(Role::Unpadded));
   for (const auto& b : roles)
     if (b.role == Role::Workspace && !occ) occ = as<OccupancyMap>(cap.input(b.node, b.name));
+  scene->basis.workspace = occ;
   if (occ && occ->tree) {
     if (!reuse("voxels", {occ})) {
       auto b = voxel_buffer(*occ->tree);
@@ -401,6 +413,7 @@ std::shared_ptr<Scene> make_scene(const Capture& cap, const std::vector<engine::
     m["resolution"] = occ->tree->getResolution();
   }
   m["leaf"] = unpadded && unpadded->tree ? unpadded->tree->getResolution() : m.value("resolution", 0.05);
+  scene->basis.leaf = m["leaf"].get<double>();
   // Free and unknown space only for a map that knows free space: one that was ray-cast.
   bool raycast = false;
   for (const auto& b : roles)
@@ -416,9 +429,7 @@ std::shared_ptr<Scene> make_scene(const Capture& cap, const std::vector<engine::
   }
 
   json bufs = json::object();
-  for (const auto& [name, b] : scene->buffers)
-    bufs[name] = {{"url", "/api/buffer/" + name + "?v=" + std::to_string(b->version)}, {"count", b->count},
-                  {"stride", b->stride}, {"version", b->version}, {"total", b->total}};
+  for (const auto& [name, b] : scene->buffers) bufs[name] = buffer_json(name, *b);
   m["buffers"] = bufs;
   json nodes = json::object();
   for (const auto& [id, n] : cap.nodes) nodes[id] = {{"type", n.type}, {"cached", n.cached}};

@@ -9,6 +9,10 @@
 
 #include "cellmap/data.hpp"
 #include "cellmap/engine/engine.hpp"
+#include "cellmap/types/cloud.hpp"
+#include "cellmap/types/occupancy.hpp"
+
+#include <Eigen/Geometry>
 
 namespace cellmap::serve {
 
@@ -43,8 +47,20 @@ struct Buffer {
   std::uint64_t version = 0;
 };
 
+// What a live walk's frames are marked against between passes (live_marks.hpp): the pass's workspace, its
+// map-to-base transform and the robot's own surface, all from the pass that made the scene.
+struct LiveBasis {
+  std::shared_ptr<const OccupancyMap> workspace;
+  std::shared_ptr<const PointCloud> robot;  // base frame
+  Eigen::Isometry3d map_to_base = Eigen::Isometry3d::Identity();
+  bool registered = false;
+  std::string map_frame;  // the frame the transform takes points from
+  double leaf = 0;  // the workspace before padding: the cells a frame marks
+};
+
 // The page's view of the cell: metadata as JSON and the map, voxel and robot buffers.
 struct Scene {
+  LiveBasis basis;
   nlohmann::ordered_json meta;
   std::map<std::string, std::shared_ptr<const Buffer>> buffers;  // "map", "voxels", "robot", "robot_mesh", and "free", "unknown" of a ray-cast map
   // The values each buffer was made from, held so that "the same object" cannot mean a reused address.
@@ -57,6 +73,11 @@ struct SceneOptions {
   std::size_t max_robot_triangles = 50'000;  // the robot's surface; a finer one is decimated (vertex clustering)
   std::size_t max_space_points = 300'000;  // free and unknown cells shown, each
 };
+
+// A version no buffer had before: a buffer's content changed.
+std::uint64_t next_buffer_version();
+// The metadata the page reads of a buffer ({url, count, stride, version, total}).
+nlohmann::ordered_json buffer_json(const std::string& name, const Buffer& b);
 
 // The first binding of a role, by node id (Engine::roles sorts them so), or null.
 const engine::RoleBinding* first(const std::vector<engine::RoleBinding>& roles, Role role);

@@ -60,6 +60,7 @@ void Session::start() {
   if (!r.ok) throw std::runtime_error(r.error);
   std::lock_guard<std::mutex> lock(mu_);
   scene_ = r.scene;
+  scene_frames_ = pass_frames_.load();
   last_run_ = r.stats;
   docs_ = read_docs();
   known_texts_ = disk_texts();
@@ -204,6 +205,7 @@ Session::Reply Session::save(const json& body) {
   {
     std::lock_guard<std::mutex> lock(mu_);
     scene_ = r.scene;
+    scene_frames_ = pass_frames_.load();
     last_run_ = r.stats;
     docs_ = read_docs();
     known_texts_ = disk_texts();
@@ -219,11 +221,44 @@ bool Session::rerun() {
   std::lock_guard<std::mutex> save(save_mu_);
   auto r = run_graph();
   std::lock_guard<std::mutex> lock(mu_);
-  if (r.ok) scene_ = r.scene;
+  if (r.ok) {
+    scene_ = r.scene;
+    scene_frames_ = pass_frames_.load();
+    // The frames that came during the pass stay marked over its workspace.
+    marks_.reset(scene_->basis, scene_frames_);
+    marks_basis_ = scene_.get();
+    publish_marks_locked();
+  }
   last_run_ = r.stats;
   ++revision_;
   changed_.notify_all();
   return r.ok;
+}
+
+void Session::mark_frame(const PointCloud& points, std::size_t frame) {
+  std::lock_guard<std::mutex> lock(mu_);
+  if (!scene_) return;
+  if (marks_basis_ != scene_.get()) {  // a save's pass made this scene
+    marks_.reset(scene_->basis, scene_frames_);
+    marks_basis_ = scene_.get();
+  }
+  if (!marks_.add(points, frame)) return;
+  publish_marks_locked();
+  ++revision_;
+  changed_.notify_all();
+}
+
+// A copy of the scene with the marks' buffer: the pass's buffers are shared, not copied.
+void Session::publish_marks_locked() {
+  if (!scene_ || !marks_.ready()) return;
+  auto sc = std::make_shared<Scene>(*scene_);
+  auto b = marks_.buffer();
+  b->version = next_buffer_version();
+  sc->buffers["marks"] = b;
+  sc->meta["buffers"]["marks"] = buffer_json("marks", *b);
+  sc->meta["marks_frames"] = scene_frames_;
+  scene_ = sc;
+  marks_basis_ = sc.get();
 }
 
 bool Session::wait_change(std::uint64_t seen, std::chrono::milliseconds timeout) {

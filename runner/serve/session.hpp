@@ -1,6 +1,7 @@
 #pragma once
 #include <nlohmann/json.hpp>
 
+#include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <functional>
@@ -12,6 +13,7 @@
 #include "cell_files.hpp"
 #include "cellmap/engine/engine.hpp"
 #include "cellmap/engine/node_cache.hpp"
+#include "live_marks.hpp"
 #include "scene.hpp"
 
 namespace cellmap::serve {
@@ -53,6 +55,10 @@ class Session {
   // Runs the graph on the files as they are (a live pass), between saves; the revision moves on either way, so
   // the page reloads, and a failed run keeps the previous scene with the run's error. Returns whether it ran ok.
   bool rerun();
+  // cellmap live: a frame's points (map frame) marked into the shown workspace until a pass holds them
+  // (live_marks.hpp); `frame` counts the walk's frames so far. And how many frames the pass running now holds.
+  void mark_frame(const PointCloud& points, std::size_t frame);
+  void pass_frames(std::size_t frames) { pass_frames_ = frames; }
 
   // Blocks until the revision passes `seen` or the timeout ends; false on timeout or stop().
   bool wait_change(std::uint64_t seen, std::chrono::milliseconds timeout);
@@ -82,6 +88,11 @@ class Session {
   Runner runner_;
   std::function<nlohmann::ordered_json()> live_status_;
   std::function<void()> live_end_;
+  LiveMarks marks_;                 // under mu_
+  const Scene* marks_basis_ = nullptr;  // the scene marks_ was reset on
+  std::atomic<std::size_t> pass_frames_{0};
+  std::size_t scene_frames_ = 0;    // what the shown scene's pass held
+  void publish_marks_locked();
 
   std::mutex save_mu_;  // one save (and run) at a time
   mutable std::mutex mu_;

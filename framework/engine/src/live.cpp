@@ -117,7 +117,7 @@ struct LiveRun::Impl {
   std::vector<PerFrame> per_frame;  // in plan order
   std::map<std::size_t, std::size_t> per_frame_at;  // plan index -> its place in per_frame
   int jobs = 2;
-  std::function<void(const std::string&, const std::map<std::string, DataPtr>&)> on_delta;
+  std::function<void(const std::string&, const std::map<std::string, DataPtr>&, std::size_t)> on_delta;
 
   std::atomic<bool> stop{false};
   std::atomic<bool> end{false};
@@ -243,7 +243,7 @@ LiveRun::~LiveRun() {
   if (impl_->frame_thread.joinable()) impl_->frame_thread.join();
 }
 
-void LiveRun::on_delta(std::function<void(const std::string&, const std::map<std::string, DataPtr>&)> f) {
+void LiveRun::on_delta(std::function<void(const std::string&, const std::map<std::string, DataPtr>&, std::size_t)> f) {
   impl_->on_delta = std::move(f);
 }
 
@@ -329,7 +329,7 @@ void LiveRun::Impl::run_frames() {
       }
       if (on_delta)
         for (auto& pf : per_frame)
-          if (pf.tail && !pf.ctx->emitted.empty()) on_delta(plan->nodes[pf.node].graph->id, pf.ctx->emitted);
+          if (pf.tail && !pf.ctx->emitted.empty()) on_delta(plan->nodes[pf.node].graph->id, pf.ctx->emitted, version);
       integrated = value;
     } catch (const std::exception& e) {
       fail(failed < per_frame.size() ? error_line(plan->nodes[per_frame[failed].node], e) : e.what());

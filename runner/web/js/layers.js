@@ -331,6 +331,23 @@ export class Layers {
 
   // Free or unknown cells of a ray-cast map (x y z of cell centres at the map's leaf) as translucent points
   // about a cell wide: one vertex per cell, drawn without depth writes so what is behind still shows.
+  // cellmap live: the cells the walk's frames reached since the last pass, which the next pass's workspace will
+  // hold (cleaned and padded): drawn as bright points over the voxels, shown and hidden with them.
+  setMarks(xyz, leaf) {
+    const old = this.marks;
+    if (old) { this.root.remove(old); old.geometry.dispose(); }
+    this.marks = null;
+    if (!xyz.length) return;
+    const g = new THREE.BufferGeometry();
+    g.setAttribute('position', new THREE.BufferAttribute(xyz, 3));
+    g.boundingSphere = sphereOf(xyz, 3, leaf);
+    const pts = new THREE.Points(g, new THREE.PointsMaterial({ size: leaf * 0.8, color: 0x40e0c0, clippingPlanes: this.clipPlanes ?? null }));
+    pts.name = 'marks';
+    pts.visible = this.voxels ? this.voxels.visible : true;
+    this.marks = pts;
+    this.root.add(pts);
+  }
+
   setSpace(name, xyz, leaf) {
     const old = this.space[name];
     if (old) { this.root.remove(old); old.geometry.dispose(); }

@@ -112,6 +112,7 @@ class App {
       if (state !== this.state) return;  // a newer state came in meanwhile; its own fetch applies it
       if (name === 'map') this.layers.setMap(data, colors);
       if (name === 'voxels') this.layers.setVoxels(data, this.leaf());
+      if (name === 'marks') this.layers.setMarks(data, this.leaf());
       if (name === 'robot') this.layers.setRobot(data, state.seed_in_base);
       if (name === 'robot_mesh') this.layers.setRobotMesh(data, state.seed_in_base);
       if (SPACE.includes(name)) this.layers.setSpace(name, data, this.leaf());
@@ -142,7 +143,7 @@ class App {
     }
     $('undo').disabled = !this.history.canUndo();
     $('redo').disabled = !this.history.canRedo();
-    for (const [id, layer] of [['show-map', this.layers.map], ['show-voxels', this.layers.voxels], ['show-zones', this.zones.group]])
+    for (const [id, layer] of [['show-map', this.layers.map], ['show-voxels', this.layers.voxels], ['show-voxels', this.layers.marks], ['show-zones', this.zones.group]])
       if (layer) layer.visible = $(id).checked;
     this.layers.showRobot($('show-robot').checked);
     for (const name of SPACE) if (this.layers.space[name]) this.layers.space[name].visible = $('show-' + name).checked;

@@ -41,8 +41,9 @@ class LiveRun {
   LiveRun& operator=(const LiveRun&) = delete;
 
   // Called on the per-frame thread after each round with what the last per-frame nodes of the chain emitted in
-  // add() (their delta: e.g. the frame's new points), by node id. Set it before start().
-  void on_delta(std::function<void(const std::string& node, const std::map<std::string, DataPtr>& delta)> f);
+  // add() (their delta: e.g. the frame's new points), by node id, and the frames integrated with this round.
+  // Set it before start().
+  void on_delta(std::function<void(const std::string& node, const std::map<std::string, DataPtr>& delta, std::size_t frames)> f);
   void start();
   // Ends the walk: the source sees Context::cancelled and returns with what it has, the per-frame nodes take that
   // in, and the next snapshot is the last. The person's "done" (cellmap live's first Ctrl-C, the page's button).
