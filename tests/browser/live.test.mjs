@@ -26,7 +26,8 @@ function started(args, re, ms = 120000) {
 }
 
 let ws, replay, live, b, ed;
-const seen = [];  // what the page held at each revision it loaded: [revision, frames shown, voxels, voxels loaded, ended]
+const seen = [];  // what the page held at each revision it loaded: [revision, frames shown, voxels, voxels loaded, ended,
+                  //  marked cells served, frames marked, marked cells drawn]
 
 before(async () => {
   ws = workspace();
@@ -46,7 +47,8 @@ before(async () => {
       if (s && s.revision !== last) {
         window.lastRecorded = s.revision;
         window.recordState([s.revision, s.live?.shown ?? -1, s.buffers?.voxels?.total ?? 0,
-          app.versions?.voxels === s.buffers?.voxels?.version, !!s.live?.ended]);
+          app.versions?.voxels === s.buffers?.voxels?.version, !!s.live?.ended, s.buffers?.marks?.count ?? 0,
+          s.live?.marked ?? 0, app.layers.marks ? app.layers.marks.geometry.attributes.position.count : 0]);
       }
     }, 100);
   });
@@ -58,7 +60,7 @@ after(async () => {
   replay?.proc.kill();
 });
 
-test('live 1: the page follows the walk: the workspace grows pass after pass, and ends as the last pass wrote it', async () => {
+test('live 1: the page follows the walk: the workspace grows pass after pass, frames are marked between passes, and it ends as the last pass wrote it', async () => {
   const { page, errors } = ed;
   await page.waitForFunction(() => window.cellmap.app.state?.live?.ended &&
     window.cellmap.app.state.live.passes_ok === window.cellmap.app.state.live.passes &&
@@ -76,6 +78,9 @@ test('live 1: the page follows the walk: the workspace grows pass after pass, an
   for (let i = 1; i < seen.length; ++i) if (seen[i][1] > seen[i - 1][1] && seen[i][2] > seen[i - 1][2]) ++grew;
   assert.ok(grew >= 3, `the page saw the workspace grow ${grew} times: ${JSON.stringify(seen)}`);
   assert.ok(seen[0][1] < frames, `the first revision the page loaded already held the whole walk: ${JSON.stringify(seen)}`);
+  // Between passes the frames are marked: the page drew marked cells while frames past the pass's were marked.
+  const between = seen.filter((r) => r[6] > r[1] && r[7] > 0);
+  assert.ok(between.length >= 3, `the page drew the frames' marks between passes ${between.length} times: ${JSON.stringify(seen)}`);
   // What the page shows at the end is the workspace the last pass wrote: as many voxels as its occupied leaves.
   const leaves = await occupiedLeaves(path.join(ws.out, 'workspace.bt'));
   assert.equal(end.voxels, leaves.length, `the page shows ${end.voxels} voxels, workspace.bt holds ${leaves.length}`);

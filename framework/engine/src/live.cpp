@@ -112,7 +112,8 @@ struct LiveRun::Impl {
     };
     std::vector<Wire> wires;
     bool tail = true;  // no per-frame node reads it: its deltas go to the on_delta hook
-    std::unique_ptr<LiveContext> ctx;
+    std::unique_ptr<LiveContext> ctx;       // add()'s, on the frame thread
+    std::unique_ptr<LiveContext> snap_ctx;  // snapshot()'s, on the pass's thread
   };
   std::vector<PerFrame> per_frame;  // in plan order
   std::map<std::size_t, std::size_t> per_frame_at;  // plan index -> its place in per_frame
@@ -129,7 +130,8 @@ struct LiveRun::Impl {
   std::size_t emitted = 0, taken = 0;
   std::vector<Clock::time_point> arrival;  // of each emitted value
   std::vector<double> add_ms;               // each add() round
-  std::mutex frames_mu;  // add() and snapshot() of the per-frame nodes: one at a time
+  std::mutex frames_mu;  // add() rounds: the frame thread's, and a round's deltas
+  std::mutex snap_mu;    // snapshots, one at a time; they run beside add() rounds (FrameNode says so)
   LiveStatus st;
   std::thread source_thread, frame_thread;
 
@@ -205,7 +207,7 @@ LiveRun::LiveRun(Engine& engine, const RunRequest& req, const std::vector<std::p
   for (const std::size_t i : im.plan->order) {
     const auto& pn = nodes[i];
     if (pn.reg->spec.liveness != Liveness::PerFrame) continue;
-    Impl::PerFrame pf{i, dynamic_cast<FrameNode*>(pn.instance.get()), {}, true, nullptr};
+    Impl::PerFrame pf{i, dynamic_cast<FrameNode*>(pn.instance.get()), {}, true, nullptr, nullptr};
     bool fed = !pn.inputs.empty();
     for (const auto& [port, wires] : pn.inputs)
       for (const auto& w : wires) {
@@ -215,7 +217,8 @@ LiveRun::LiveRun(Engine& engine, const RunRequest& req, const std::vector<std::p
     if (!fed) continue;
     if (!pf.frames)
       throw Error(fmt::format("node type {} declares per_frame() but does not implement FrameNode", pn.graph->type));
-    pf.ctx = std::make_unique<LiveContext>(pn, im.jobs, im.mu, im.stop);
+    pf.ctx = std::make_unique<LiveContext>(pn, 1, im.mu, im.stop);
+    pf.snap_ctx = std::make_unique<LiveContext>(pn, im.jobs, im.mu, im.stop);
     auto* ctx = pf.ctx.get();
     pf.ctx->on_emit = [ctx](const std::string& port, DataPtr v) { ctx->emitted[port] = std::move(v); };
     for (const auto& w : pf.wires)
@@ -323,8 +326,7 @@ void LiveRun::Impl::run_frames() {
           else pf.ctx->fed[w.port] = it->second;
         }
         if (!fresh) continue;
-        // One thread: a frame is small, and the scheduled pass running beside it has the cores.
-        pf.ctx->set_threads(1);
+        // On one thread (the context's): a frame is small, and the scheduled pass running beside it has the cores.
         pf.frames->add(*pf.ctx);
       }
       if (on_delta)
@@ -381,7 +383,8 @@ void LiveRun::wait(std::size_t integrated, std::chrono::milliseconds timeout) co
 
 std::map<std::string, GivenNode> LiveRun::snapshot() {
   auto& im = *impl_;
-  std::lock_guard<std::mutex> frames(im.frames_mu);
+  // Not under frames_mu: a snapshot that refits the whole walk would hold the frames (and the page's marks) back.
+  std::lock_guard<std::mutex> snapshots(im.snap_mu);
   std::map<std::string, GivenNode> out;
   bool last = false;
   std::string salt;
@@ -397,25 +400,27 @@ std::map<std::string, GivenNode> LiveRun::snapshot() {
   }
   for (auto& pf : im.per_frame) {
     const auto& pn = im.plan->nodes[pf.node];
+    auto& ctx = *pf.snap_ctx;
     {
       std::lock_guard<std::mutex> lock(im.mu);
-      pf.ctx->outputs.clear();
+      ctx.outputs.clear();
     }
-    // A chained node snapshots on its upstream's snapshot, not on the deltas it was fed.
+    // Its inputs: the source's value the frames so far came in, or a chained node's upstream snapshot (not the
+    // deltas it was fed).
     for (const auto& w : pf.wires)
-      if (w.from != im.source) pf.ctx->fed[w.port] = out[im.plan->nodes[w.from].graph->id].outputs.at(w.from_port);
+      ctx.fed[w.port] = w.from == im.source ? out[im.plan->nodes[im.source].graph->id].outputs.at(w.from_port)
+                                            : out[im.plan->nodes[w.from].graph->id].outputs.at(w.from_port);
     if (im.taken > 0) {
       try {
-        pf.ctx->set_threads(im.jobs);
-        pf.frames->snapshot(*pf.ctx, last);
+        pf.frames->snapshot(ctx, last);
       } catch (const std::exception& e) {
         throw Error(error_line(pn, e));
       }
     }
     std::lock_guard<std::mutex> lock(im.mu);
     auto& g = out[pn.graph->id];
-    g.outputs = pf.ctx->outputs;
-    g.metrics = pf.ctx->metrics;
+    g.outputs = ctx.outputs;
+    g.metrics = ctx.metrics;
     g.salt = salt;
   }
   return out;

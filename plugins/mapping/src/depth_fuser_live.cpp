@@ -29,12 +29,11 @@ void DepthFuserNode::begin(Context& ctx) {
                    "schedule over every frame so far, not per frame");
 }
 
-void DepthFuserNode::add(Context& ctx) {
-  const auto seq = ctx.input(kDepth);
-  if (options_.icp || seq->frames.size() <= live_.frames_in) return;
-  const auto fresh = every_step(seq, live_.frames_in);
+FusionResult DepthFuserNode::append(Context& ctx, const std::shared_ptr<const DepthSequence>& seq, std::size_t from) {
+  const auto fresh = every_step(seq, from);
   live_.frames_in = seq->frames.size();
-  if (fresh->frames.empty()) return;
+  live_.seq = seq;
+  if (fresh->frames.empty()) return {};
   if (live_.frames == 0) {
     live_.cloud->frame = live_.scans->frame = seq->frame;
     if (calibrate_ == Calibrate::Off && !given_.zero()) live_.bias = radial_field(given_).per_pixel(*seq);
@@ -42,9 +41,6 @@ void DepthFuserNode::add(Context& ctx) {
   FusionOptions o = options_;
   o.range_bias = live_.bias;
   FusionResult r = fuse_depth(*fresh, o, ctx.threads());
-  // The delta, for what follows the walk frame by frame (the page's marking): the new frames' points and scans.
-  ctx.emit(kCloud, std::shared_ptr<const PointCloud>(r.cloud));
-  ctx.emit(kScans, std::shared_ptr<const ScanSet>(r.scans));
   auto& points = live_.cloud->points;
   const std::size_t at = points.size();
   points.insert(points.end(), r.cloud->points.begin(), r.cloud->points.end());
@@ -55,45 +51,79 @@ void DepthFuserNode::add(Context& ctx) {
   }
   live_.frames += fresh->frames.size();
   live_.pixels += r.pixels;
+  return r;
+}
+
+void DepthFuserNode::add(Context& ctx) {
+  const auto seq = ctx.input(kDepth);
+  FusionResult r;
+  {
+    std::lock_guard<std::mutex> lock(live_mu_);
+    if (options_.icp || seq->frames.size() <= live_.frames_in) return;
+    r = append(ctx, seq, live_.frames_in);
+  }
+  if (!r.cloud) return;
+  // The delta, for what follows the walk frame by frame (the page's marking): the new frames' points and scans.
+  ctx.emit(kCloud, std::shared_ptr<const PointCloud>(r.cloud));
+  ctx.emit(kScans, std::shared_ptr<const ScanSet>(r.scans));
 }
 
 void DepthFuserNode::snapshot(Context& ctx, bool last) {
   const auto seq = ctx.input(kDepth);
   const bool calibrating = calibrate_ != Calibrate::Off;
-  const bool recalibrate =
-      calibrating && live_.frames >= kFirstCalibration &&
-      (live_.calibrated_at == 0 || static_cast<double>(live_.frames) >= kRecalibrateGrowth * live_.calibrated_at);
+  bool recalibrate = false;
+  std::shared_ptr<PointCloud> cloud;
+  std::shared_ptr<ScanSet> scans;
+  std::size_t frames = 0, frames_in = 0, pixels = 0;
+  std::string calibration;
+  {
+    std::lock_guard<std::mutex> lock(live_mu_);
+    recalibrate = calibrating && live_.frames >= kFirstCalibration &&
+                  (live_.calibrated_at == 0 || static_cast<double>(live_.frames) >= kRecalibrateGrowth * live_.calibrated_at);
+    if (!(options_.icp || (last && calibrating) || recalibrate)) {
+      if (live_.frames == 0)
+        throw Error(fmt::format("{}: no frame fused yet", seq->frames.empty() ? "depth sequence" : seq->frames.front().source));
+      // A copy: the frames that come next are appended to the live cloud while this one is read downstream.
+      cloud = std::make_shared<PointCloud>(*live_.cloud);
+      scans = std::make_shared<ScanSet>(*live_.scans);
+      frames = live_.frames;
+      frames_in = live_.frames_in;
+      pixels = live_.pixels;
+      calibration = live_.calibration;
+    }
+  }
   // The last snapshot is the batch fusion whenever the live one took a shortcut, so the walk's final map is the
-  // one `cellmap run` makes of its recording.
-  if (options_.icp || (last && calibrating) || recalibrate) {
+  // one `cellmap run` makes of its recording. A refit runs beside the frames still coming, outside the lock.
+  if (!cloud) {
     Fused f = fuse_all(ctx, seq);
     if (calibrating && !options_.icp) {
+      std::lock_guard<std::mutex> lock(live_mu_);
       // Later frames are fused with this estimate (not levelled: their height error is known only to a later fit).
       live_.bias = f.options.range_bias;
       live_.calibrated_at = f.seq->frames.size();
       live_.calibration = f.options.range_bias.empty()
                               ? fmt::format("skipped at {} frames (the floor did not tell it; see the log)", live_.calibrated_at)
                               : fmt::format("estimated on the floor of the first {} frames", live_.calibrated_at);
+      const auto latest = live_.seq;
+      const std::size_t had = live_.frames_in;
       live_.cloud = std::make_shared<PointCloud>(*f.result.cloud);
       live_.scans = std::make_shared<ScanSet>(*f.result.scans);
       live_.frames = f.seq->frames.size();
       live_.frames_in = seq->frames.size();
       live_.pixels = f.result.pixels;
+      // The frames that came while the fit ran, fused again with its estimate.
+      if (latest && had > live_.frames_in) append(ctx, latest, live_.frames_in);
+      ctx.metric("live_calibration", live_.calibration);
     }
-    ctx.metric("live_calibration", live_.calibration);
     publish(ctx, f);
     return;
   }
-  if (live_.frames == 0) throw Error(fmt::format("{}: no frame fused yet", seq->frames.empty() ? "depth sequence" : seq->frames.front().source));
-  // A copy: the frames that come next are appended to the live cloud while this one is read downstream.
-  auto cloud = std::make_shared<PointCloud>(*live_.cloud);
-  auto scans = std::make_shared<ScanSet>(*live_.scans);
   scans->cloud = cloud;
   ctx.metric("range_calibration", calibrating ? std::string("live") : std::string("off"));
-  ctx.metric("live_calibration", live_.calibration);
-  ctx.metric("frames", static_cast<std::int64_t>(live_.frames));
-  ctx.metric("frames_in", static_cast<std::int64_t>(live_.frames_in));
-  ctx.metric("pixels", static_cast<std::int64_t>(live_.pixels));
+  ctx.metric("live_calibration", calibration);
+  ctx.metric("frames", static_cast<std::int64_t>(frames));
+  ctx.metric("frames_in", static_cast<std::int64_t>(frames_in));
+  ctx.metric("pixels", static_cast<std::int64_t>(pixels));
   ctx.metric("points", static_cast<std::int64_t>(cloud->size()));
   ctx.output(kCloud, std::shared_ptr<const PointCloud>(cloud));
   ctx.output(kScans, std::shared_ptr<const ScanSet>(scans));

@@ -1,4 +1,6 @@
 #pragma once
+#include <mutex>
+
 #include "cellmap/sdk.hpp"
 #include "depth_fusion.hpp"
 
@@ -50,7 +52,11 @@ class DepthFuserNode final : public FrameNode {
     std::size_t calibrated_at = 0;   // frames fused when the bias was last estimated; 0: never
     std::string calibration;         // what the bias in use is, for the report
     std::vector<float> bias;         // per pixel, the bias the new frames are fused with
+    std::shared_ptr<const DepthSequence> seq;  // the input as add() last took it in
   } live_;
+  std::mutex live_mu_;  // live_: add() on the frame thread, snapshot() on the pass's
+  // Fuses frames [from, end) of seq with the live bias and appends them; under live_mu_. The delta it appended.
+  FusionResult append(Context& ctx, const std::shared_ptr<const DepthSequence>& seq, std::size_t from);
 };
 
 }  // namespace cellmap::mapping

@@ -110,7 +110,10 @@ class Node {
 // A node that can follow a growing input (NodeSpec::per_frame). In a live run the engine calls begin() once,
 // add() each time its live input grew (it reads the input as run() does and integrates only what is new), and
 // snapshot() when the schedule fires, which publishes the outputs run() would publish on everything added so far.
-// The three are called from one thread at a time. `last` is the walk's final snapshot: it must equal run() on the
+// begin() and add() come from the frame thread; snapshot() from the pass's thread, and may run while add() does
+// (a snapshot that refits the whole walk must not hold the frames back): a node guards what both touch. An add()
+// may emit (Context::emit) its delta, what it added, for the per-frame nodes it feeds and the page's marking.
+// `last` is the walk's final snapshot, after every add(): it must equal run() on the
 // whole input, so a node that approximates while the walk goes on (a calibration fitted on part of it) does the
 // whole work there. run() stays the batch path.
 class FrameNode : public Node {
