@@ -134,7 +134,8 @@ class Passes {
               {"shown", shown_},        {"ended", st.ended},  {"end_asked", st.end_asked},            {"period_s", period},
               {"add_ms_median", st.median_add_ms}, {"add_ms_p95", st.p95_add_ms}, {"add_ms_max", st.max_add_ms},
               {"latency_ms_median", percentile(latency_ms_, 0.5)}, {"latency_ms_p95", percentile(latency_ms_, 0.95)},
-              {"marked", marked_}, {"mark_ms_median", percentile(mark_ms_, 0.5)}, {"mark_ms_p95", percentile(mark_ms_, 0.95)}};
+              {"marked", marked_}, {"mark_ms_median", percentile(mark_ms_, 0.5)}, {"mark_ms_p95", percentile(mark_ms_, 0.95)},
+              {"marked_arrival_unix_ms", marked_arrival_ms_}};
     if (!passes_.empty()) j["last_pass"] = passes_.back();
     if (!st.error.empty()) j["error"] = st.error;
     return j;
@@ -143,9 +144,15 @@ class Passes {
   void marked(std::size_t frames) {
     const auto now = Clock::now();
     std::lock_guard<std::mutex> lock(mu_);
-    for (const auto& t : live_.arrivals(marked_, frames))
-      mark_ms_.push_back(std::chrono::duration<double, std::milli>(now - t).count());
+    const auto arrived = live_.arrivals(marked_, frames);
+    for (const auto& t : arrived) mark_ms_.push_back(std::chrono::duration<double, std::milli>(now - t).count());
     marked_ = std::max(marked_, frames);
+    // The newest marked frame's arrival on the wall clock, which a page on this machine shares: its frame to
+    // screen is the time it drew the marks less this.
+    if (!arrived.empty())
+      marked_arrival_ms_ = std::chrono::duration<double, std::milli>(
+                               (std::chrono::system_clock::now() - (now - arrived.back())).time_since_epoch())
+                               .count();
   }
   std::size_t count() const {
     std::lock_guard<std::mutex> lock(mu_);
@@ -168,6 +175,7 @@ class Passes {
   std::size_t shown_ = 0;  // frames the last good pass held
   std::vector<double> mark_ms_;
   std::size_t marked_ = 0;
+  double marked_arrival_ms_ = 0;  // Unix time
 };
 
 fs::path out_folder(const engine::RunRequest& req) {

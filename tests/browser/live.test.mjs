@@ -10,7 +10,7 @@ import { browser, cell, cellmap, occupiedLeaves, open, workspace } from './harne
 
 // Starts `cmd args` and resolves with the first match of `re` in its stdout+stderr (bounded by `ms`).
 function started(args, re, ms = 120000) {
-  const proc = spawn(cellmap, args, { stdio: ['ignore', 'pipe', 'pipe'] });
+  const proc = spawn(cellmap, args, { stdio: ['ignore', 'pipe', 'pipe'], cwd: ws.dir });
   let text = '';
   return new Promise((resolve, reject) => {
     const timer = setTimeout(() => { proc.kill(); reject(new Error(`${args[0]} did not start in ${ms} ms: ${text}`)); }, ms);
@@ -33,7 +33,7 @@ before(async () => {
   ws = workspace();
   b = await browser();  // first: the page should see the walk's early passes
   // The demo walk (run.sh's 90 frames) at the headset's 5 frames a second.
-  replay = await started(['replay', cell, '--port', '0', '--rate', '5', '--linger', '1'], /long throw on 127\.0\.0\.1:(\d+)/);
+  replay = await started(['replay', cell, '--port', '0', '--mesh-port', '0', '--rate', '5', '--linger', '1'], /long throw on 127\.0\.0\.1:(\d+)/);
   live = await started(['live', path.join(ws.graphs, 'cell_live.yaml'), '--hl2ss', `127.0.0.1:${replay.match[1]}`,
     '--set', 'reconnect_for=1', '--period', '0.5', '--port', '0', '--out', ws.out, '-j', '2'],
   /cellmap live: (http:\/\/\S+)/, 180000);
