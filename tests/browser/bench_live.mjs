@@ -24,13 +24,16 @@ const live = await started(['live', path.join(ws.graphs, 'cell_live.yaml'), '--h
   '--set', 'reconnect_for=1', '--port', '0', '--out', ws.out, '-j', '2'], /cellmap live: (http:\/\/\S+)/);
 const ed = await open(b, live.match[1]);
 const samples = await ed.page.evaluate(() => new Promise((done) => {
-  const app = window.cellmap.app, out = [];
-  let last = 0;
+  const app = window.cellmap.app, out = [], arrival = {};
+  let shown = null;
   const tick = () => {
-    const s = app.state, l = s?.live;
-    if (l && l.marked_arrival_unix_ms > last && app.versions?.marks === s.buffers?.marks?.version) {
-      last = l.marked_arrival_unix_ms;
-      requestAnimationFrame(() => out.push(Date.now() - last));
+    const s = app.state, l = s?.live, v = s?.buffers?.marks?.version;
+    if (v !== undefined && !(v in arrival)) arrival[v] = l.marked_arrival_unix_ms;
+    const drawn = app.versions?.marks;
+    if (drawn !== undefined && drawn !== shown) {
+      shown = drawn;
+      const t = arrival[drawn];
+      if (t) requestAnimationFrame(() => out.push(Date.now() - t));
     }
     if (l?.ended && l.passes_ok === l.passes) return done(out);
     setTimeout(tick, 5);
@@ -39,7 +42,7 @@ const samples = await ed.page.evaluate(() => new Promise((done) => {
 }));
 const q = (v, f) => { v = [...v].sort((x, y) => x - y); return v[Math.min(v.length - 1, Math.round(f * (v.length - 1)))]; };
 const st = await ed.page.evaluate(() => window.cellmap.app.state.live);
-console.log(`frame to screen over ${samples.length} mark updates: median ${q(samples, 0.5).toFixed(0)} ms, p95 ${q(samples, 0.95).toFixed(0)} ms; ` +
+console.log(`frame to screen over ${samples.length} mark updates drawn: median ${q(samples, 0.5).toFixed(0)} ms, p95 ${q(samples, 0.95).toFixed(0)} ms; ` +
   `frame to marks (server) median ${st.mark_ms_median.toFixed(0)} ms, p95 ${st.mark_ms_p95.toFixed(0)} ms; frame to pass median ` +
   `${st.latency_ms_median.toFixed(0)} ms, p95 ${st.latency_ms_p95.toFixed(0)} ms; ${st.passes} passes`);
 await b.close();

@@ -106,10 +106,14 @@ class App {
   // and most saves are made with them hidden).
   async fetchBuffers() {
     const state = this.state, bufs = state.buffers || {};
+    this.inflight ??= {};
     await Promise.all(Object.entries(bufs).filter(([name, b]) => this.versions[name] !== b.version && name !== 'map_colors' &&
-      (!SPACE.includes(name) || $('show-' + name).checked)).map(async ([name, b]) => {
+      this.inflight[name] !== b.version && (!SPACE.includes(name) || $('show-' + name).checked)).map(async ([name, b]) => {
+      this.inflight[name] = b.version;  // a state that follows soon (cellmap live's marks, five a second) fetches it once
       const [data, colors] = await Promise.all([api.getBuffer(b), name === 'map' && bufs.map_colors ? api.getBuffer(bufs.map_colors) : null]);
-      if (state !== this.state) return;  // a newer state came in meanwhile; its own fetch applies it
+      if (this.inflight[name] === b.version) delete this.inflight[name];
+      // Dropped only when this buffer changed again meanwhile: a newer state that changed others still shows it.
+      if (this.state.buffers?.[name]?.version !== b.version) return;
       if (name === 'map') this.layers.setMap(data, colors);
       if (name === 'voxels') this.layers.setVoxels(data, this.leaf());
       if (name === 'marks') this.layers.setMarks(data, this.leaf());
