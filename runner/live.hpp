@@ -1,5 +1,5 @@
 #pragma once
-// `cellmap live`: a graph with a live source (hl2ss.stream) run while the person walks: frames fused as they
+// `cellmap live`: a graph with a live source (NodeSpec::live_source) run while the person walks: frames fused as they
 // arrive, the rest of the graph on a schedule, the editor page following (docs/live.md).
 #include <CLI/CLI.hpp>
 
