@@ -30,7 +30,7 @@ using json = nlohmann::ordered_json;
 void add_live_options(CLI::App& cmd, LiveArgs& a) {
   cmd.add_option("--hl2ss", a.hl2ss, "The headset's hl2ss server, HOST[:PORT] (sets the graph's host and port)")
       ->required();
-  cmd.add_option("--period", a.period, "Seconds between passes of the graph's scheduled nodes")
+  cmd.add_option("--period", a.period, "Seconds from one pass of the scheduled nodes to the next (one that takes longer is followed at once)")
       ->check(CLI::Range(0.05, 600.0))->capture_default_str();
   cmd.add_flag("--no-serve", a.no_serve, "No page: map until the walk ends, write the last pass and exit");
   serve::add_serve_options(cmd, a.serve);
