@@ -37,7 +37,7 @@ for i in $(seq "$runs"); do
   for f in map.pcd workspace.bt workspace.ot robot_pose.yaml zones.scene; do cmp -s "$out/run$i/$f" "$out/batch$i/$f" || same="no ($f)"; done
   echo "run $i: last pass equals the batch run on the captured recording: $same"
 done
-python3 - "$out" "$runs" <<'PY'
+[ "$runs" -gt 0 ] && python3 - "$out" "$runs" <<'PY'
 import json, statistics, sys
 out, runs = sys.argv[1], int(sys.argv[2])
 lat, adds, passes, last = [], [], [], []
