@@ -108,8 +108,10 @@ InflatedShape::Ball InflatedShape::ball(const Eigen::Vector3d& centre_base, doub
     const auto& e = memo.seen[i];
     const double g = (c - e.q).norm();
     if (e.exact && e.d + g + radius <= padding_) return Ball::Inside;
-    // The path q -> c and the ball stay more than padding from the mesh: no triangle crossed, the same side.
-    if (e.d - g - radius > padding_ && e.side != 0) return e.side > 0 ? Ball::Inside : Ball::Outside;
+    // No triangle between q and the ball, so a closed mesh's side is the same through it: inside stays inside,
+    // outside is outside when the padding does not reach the ball either.
+    if (e.side > 0 && e.d - g - radius > 0) return Ball::Inside;
+    if (e.side < 0 && e.d - g - radius > padding_) return Ball::Outside;
   }
   // Beyond this the distance only serves later balls' memos: a bounded search prunes most of the tree.
   const double bound = padding_ + 3 * radius;
@@ -119,10 +121,13 @@ InflatedShape::Ball InflatedShape::ball(const Eigen::Vector3d& centre_base, doub
   memo.next = (memo.next + 1) % static_cast<int>(memo.seen.size());
   memo.size = std::max(memo.size, memo.next == 0 ? static_cast<int>(memo.seen.size()) : memo.next);
   if (d + radius <= padding_) return Ball::Inside;
-  // An open mesh's winding number moves off the surface too (near its holes): its samples decide.
-  if (d - radius <= padding_ || !mesh_->closed()) return Ball::Unsure;
-  slot.side = mesh_->winding_inside(c) ? 1 : -1;
-  return slot.side > 0 ? Ball::Inside : Ball::Outside;
+  // Nearer, the ball's samples decide: the padding reaches into it (asking the winding number there too, for the
+  // few balls inside the mesh, cost more than it saved).
+  if (d - radius <= padding_) return Ball::Unsure;
+  // An open mesh's winding number moves off the surface too (near its holes), by as much as winding_side bounds.
+  const int side = mesh_->winding_side(c, radius);
+  if (mesh_->closed()) slot.side = side;
+  return side > 0 ? Ball::Inside : side < 0 ? Ball::Outside : Ball::Unsure;
 }
 
 std::vector<InflatedShape> inflate_robot(const RobotModel& robot, double padding, double scale) {

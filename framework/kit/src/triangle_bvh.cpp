@@ -178,11 +178,41 @@ double TriangleBvh::node_estimate(std::uint32_t n, const Eigen::Vector3d& p) con
   return node_estimate(node.left, p) + node_estimate(node.right, p);
 }
 
-bool TriangleBvh::winding_inside(const Eigen::Vector3d& p) const {
-  if (nodes_.empty()) return false;
+bool TriangleBvh::winding_inside(const Eigen::Vector3d& p) const { return winding_side(p, 0) > 0; }
+
+// Σ over the open edges of length / (distance - r)², over 4π, times r: how far the winding number can move within
+// r of p (each edge's Biot-Savart integrand |dl × (x - l)| / |x - l|³ is at most |dl| / |x - l|²); `limit` once
+// it would reach it (the sum only grows).
+double TriangleBvh::winding_variation(const Eigen::Vector3d& p, double r, double limit) const {
+  if (r <= 0 || closed()) return 0;
+  const Node& root = nodes_[0];
+  double sum = 0;
+  const double stop = limit * 4 * M_PI / r;
+  for (std::uint32_t i = root.cap_first; i < root.cap_first + root.cap_count; ++i) {
+    const Eigen::Vector3d& a = vertices_[caps_[i][0]];
+    const Eigen::Vector3d ab = vertices_[caps_[i][1]] - a, ap = p - a;
+    const double length2 = ab.squaredNorm();
+    const double s = length2 > 0 ? std::clamp(ap.dot(ab) / length2, 0.0, 1.0) : 0.0;
+    const double gap = (ap - s * ab).norm() - r;
+    if (gap <= 0) return limit;
+    sum += std::sqrt(length2) / (gap * gap);
+    if (sum >= stop) return limit;
+  }
+  return sum * r / (4 * M_PI);
+}
+
+int TriangleBvh::winding_side(const Eigen::Vector3d& p, double r) const {
+  if (nodes_.empty()) return -1;
+  // |w| > 0.5 through the whole ball needs |w(p)| - v > 0.5, outside everywhere |w(p)| + v <= 0.5: v >= 0.5 tells nothing.
+  const double v = winding_variation(p, r, 0.5);
+  if (v >= 0.5) return 0;
   const double estimate = std::abs(node_estimate(0, p) / (4 * M_PI));
-  if (std::abs(estimate - 0.5) > kTrust) return estimate > 0.5;
-  return std::abs(winding_number(p)) > 0.5;
+  if (estimate - v > 0.5 + kTrust) return 1;
+  if (estimate + v < 0.5 - kTrust) return -1;
+  const double exact = std::abs(winding_number(p));
+  if (exact - v > 0.5) return 1;
+  if (exact + v <= 0.5) return -1;
+  return 0;
 }
 
 double TriangleBvh::winding_number(const Eigen::Vector3d& p) const {

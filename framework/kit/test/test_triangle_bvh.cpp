@@ -81,3 +81,51 @@ TEST(TriangleBvh, OpenBowlAndOverlappingSpheresMatchTheLoops) {
   expect_same_as_loops(w, s, true);
   EXPECT_NEAR(TriangleBvh(w, s).winding_number({0.15, 0.05, 0.0}), 2.0, 1e-9);
 }
+
+namespace {
+
+// winding_side against the exact winding number at points all through each ball it answers for; returns how
+// many balls off the surface it was asked about and answered for.
+std::pair<int, int> expect_sides_hold(const TriangleBvh& bvh, double radius) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-0.35, 0.35), unit(-1, 1);
+  int asked = 0, told = 0;
+  for (int i = 0; i < 400; ++i) {
+    const Eigen::Vector3d c(u(rng), u(rng), u(rng));
+    if (bvh.distance(c, 1e9) <= radius) continue;  // the surface may cross the ball: not asked
+    ++asked;
+    EXPECT_EQ(bvh.winding_side(c, 0) > 0, bvh.winding_inside(c));
+    const int side = bvh.winding_side(c, radius);
+    if (side == 0) continue;
+    ++told;
+    for (int k = 0; k < 40; ++k) {
+      Eigen::Vector3d q(unit(rng), unit(rng), unit(rng));
+      if (q.norm() > 1) q.normalize();
+      q = c + radius * q;
+      EXPECT_EQ(std::abs(bvh.winding_number(q)) > 0.5, side > 0) << c.transpose() << " r " << radius;
+    }
+  }
+  return {asked, told};
+}
+
+}  // namespace
+
+TEST(TriangleBvh, WindingSideHoldsThroughTheBall) {
+  std::vector<Eigen::Vector3d> v;
+  std::vector<Tri> t;
+  add_sphere(v, t, {0, 0, 0}, 0.2);
+  const TriangleBvh sphere(v, t);
+  // Closed: the number is constant off the surface, so every ball is told.
+  const auto [asked, told] = expect_sides_hold(sphere, 0.03);
+  EXPECT_EQ(told, asked);
+  EXPECT_GT(asked, 300);  // measured 364 of 400
+  std::vector<Eigen::Vector3d> bv;
+  std::vector<Tri> bt;
+  add_sphere(bv, bt, {0, 0, 0}, 0.2, 0.08);  // a bowl: near its rim the number moves off the surface
+  const TriangleBvh bowl(bv, bt);
+  ASSERT_FALSE(bowl.closed());
+  // Away from the rim the bound tells; near it, not (measured: 358 of the 367 balls off the surface told).
+  const auto [bowl_asked, bowl_told] = expect_sides_hold(bowl, 0.03);
+  EXPECT_GT(bowl_told, 330);
+  EXPECT_LT(bowl_told, bowl_asked);
+}

@@ -1,5 +1,5 @@
 // robot.clear_self's volume test on real robots' meshes (tests/data/robots: the UR5's and the Panda's visual
-// COLLADA and collision STL meshes), against the method it replaced in the same run: every sample of every voxel
+// COLLADA and collision STL meshes, the corpus iiwa's OBJ and STL), against the method it replaced in the same run: every sample of every voxel
 // tested against every triangle (winding number and distance), run twice (the metric, then the voxels to free).
 // The map is the hardest one: every 5 cm voxel within 30 cm of the robot's bounds occupied. Prints, per case,
 // the median wall time of each (and of ours on 2 threads) and the process CPU time of the one-thread runs (the
@@ -118,8 +118,15 @@ int main(int argc, char** argv) {
   std::printf("%-16s %6s %9s %6s %8s %9s %9s %6s %6s %9s %10s %7s %s\n", "robot", "voxels", "triangles", "freed",
               "old s", "ours 1t s", "ours 2t s", "old/1t", "old/2t", "old cpu s", "ours cpu s", "cpu old/1t",
               "differ (metric, freed)");
-  for (const auto& sc : rt::scenarios()) {
-    if (sc.name != "ur5" && sc.name != "panda") continue;
+  std::vector<rt::Scenario> cases;
+  for (const auto& sc : rt::scenarios())
+    if (sc.name == "ur5" || sc.name == "panda") cases.push_back(sc);
+  // The corpus's iiwa as its cells pose it: STL meshes open only at T-junctions (edges split on one side and not on
+  // the other), so no mesh is closed by the tree's welding and the winding number's bound decides.
+  cases.push_back({"iiwa", rt::shared_data() / "robots/kuka-iiwa-bullet/model.urdf",
+                   {{"lbr_iiwa_joint_2", 0.6}, {"lbr_iiwa_joint_4", -1.2}, {"lbr_iiwa_joint_6", 0.6}},
+                   Eigen::Isometry3d::Identity()});
+  for (const auto& sc : cases) {
     for (const auto geometry : {cellmap::robot::Geometry::Visual, cellmap::robot::Geometry::Collision}) {
       const auto robot = cellmap::robot::pose_robot(cellmap::robot::load_urdf(sc.urdf, geometry, rt::example_packages()), sc.joints);
       std::size_t triangles = 0;

@@ -23,7 +23,8 @@ class InflatedShape {
   bool contains(const Eigen::Vector3d& p_base) const;
   // What contains() answers for every point of a ball (base frame), when one test at its centre can tell:
   // a mesh's distance to the centre bounds every point's, and a closed mesh's winding number is the same all
-  // through a ball no triangle enters. Primitives, cheap per point, always answer Unsure.
+  // through a ball no triangle enters (an open mesh's moves by at most what TriangleBvh::winding_side bounds).
+  // Primitives, cheap per point, always answer Unsure.
   enum class Ball { Inside, Outside, Unsure };
   // What earlier ball tests on this shape (or on it regrown: the same frame and mesh) found: at q (shape frame)
   // the mesh lies d away (exactly, or at least d when !exact), and q is inside (side 1) or outside (-1; 0: not

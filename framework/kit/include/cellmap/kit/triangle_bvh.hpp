@@ -25,6 +25,13 @@ class TriangleBvh {
   // it is more than kTrust from 0.5, else winding_number(p) decides. The far field's error is far below kTrust
   // (tests: every point of a sphere, a bowl and overlapping spheres, against the loop).
   bool winding_inside(const Eigen::Vector3d& p) const;
+  // What winding_inside answers all through the ball of radius r around p, which no triangle may enter: 1 (inside
+  // everywhere), -1 (outside everywhere), 0 (cannot tell). Off the surface the winding number's gradient is the
+  // Biot-Savart field of the open boundary (a current along each open edge; none on a closed mesh, whose number is
+  // then constant), so across the ball it moves by at most r / 4π Σ length / (distance - r)² over the open edges.
+  // The centre's number is the far-field estimate, trusted kTrust beyond the bound, else summed exactly.
+  // winding_side(p, 0) > 0 is winding_inside(p).
+  int winding_side(const Eigen::Vector3d& p, double r) const;
   // Every edge is met as often in one direction as in the other (vertices welded by position): then the winding
   // number is an integer off the surface, the same all through a ball no triangle enters.
   bool closed() const { return nodes_.empty() || nodes_[0].cap_count == 0; }
@@ -51,6 +58,7 @@ class TriangleBvh {
   double leaf_solid_angle(const Node& leaf, const Eigen::Vector3d& p) const;
   double node_winding(std::uint32_t node, const Eigen::Vector3d& p) const;
   double node_estimate(std::uint32_t node, const Eigen::Vector3d& p) const;
+  double winding_variation(const Eigen::Vector3d& p, double r, double limit) const;
   bool node_within(std::uint32_t node, const Eigen::Vector3d& p, double r2) const;
   void node_distance(std::uint32_t node, const Eigen::Vector3d& p, double& best2) const;
 
