@@ -6,6 +6,8 @@
 #   ROBOTS="kr5 iiwa ..." (robots.txt ids; default all)  PLACES="floor table pedestal wall"
 #   PIPES="raw mesh frames"  TRIALS=10  FRAMES=30  MESH_ERRORS="0.01 0.02 0.03" (cycled over the matrix's cells)
 #   TABLE_ONLY=1: print the table of what OUT/trials.tsv holds, run nothing
+#   CELL_PARAMS="icp: true": lines added to the params of the shipped graph each new cell includes (a variant
+#   of the pipeline, measured as a user would set it in cell.yaml; use a new OUT per variant)
 # Per trial k the seed stands 20 cm off the true base in the direction 36k deg and 20 deg off in yaw, alternately
 # + and -. raw: cell_raw_depth.yaml (new-cell --recording); mesh: cell_mesh.yaml (new-cell --mesh); frames: the
 # mesh referenced with the recording's frames (cell_mesh_frames.yaml: new-cell --mesh --recording).
@@ -71,6 +73,11 @@ for robot in $robots; do
         mkdir -p "$cell"; ln -s "$sim/sim" "$cell/sim"
         bash "$corpus/cell.sh" "$cellmap" "$robot" "$place" "$cell" "$frames" 1 "$dx" "$dy" "$dyaw" \
           "$mesh_error" "$input" >/dev/null
+        if [ -n "${CELL_PARAMS:-}" ]; then
+          while IFS= read -r line; do
+            [ -n "$line" ] && sed -i "/^    params:\$/a\\      $line" "$cell/cell/cell.yaml"
+          done <<<"$CELL_PARAMS"
+        fi
         if [ "$pipe" = mesh ] && [ -f "$vsmap" ]; then
           cat >> "$cell/check.yaml" <<YAML
   - id: vs_map
