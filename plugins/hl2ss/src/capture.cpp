@@ -39,7 +39,7 @@ kit::Hl2ssCalibration fetch_checked_calibration(const CaptureOptions& o) {
       return cal;
     } catch (const NetError& e) {
       if (Clock::now() - start > o.reconnect_for)
-        throw Error(fmt::format("{}: no hl2ss long-throw server answered for {:.0f} s ({})", o.at.name(),
+        throw Error(fmt::format("{}: no hl2ss long-throw server answered for {:.3g} s ({})", o.at.name(),
                                 o.reconnect_for.count(), e.what()));
       if (!wait(delay, o)) throw Cancelled();
       delay = std::min(delay * 2, kBackoffMax);
@@ -91,6 +91,7 @@ CaptureStats capture(const CaptureOptions& o) {
         }
         writer.add(f);
         last_timestamp = f.timestamp;
+        if (o.on_frame) o.on_frame(f, cal);
         if (++st.frames == o.frames) {
           st.ended = fmt::format("{} frames recorded", st.frames);
           return st;
