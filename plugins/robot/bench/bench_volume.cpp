@@ -121,8 +121,8 @@ int main(int argc, char** argv) {
   std::vector<rt::Scenario> cases;
   for (const auto& sc : rt::scenarios())
     if (sc.name == "ur5" || sc.name == "panda") cases.push_back(sc);
-  // The corpus's iiwa as its cells pose it: STL meshes open only at T-junctions (edges split on one side and not on
-  // the other), so no mesh is closed by the tree's welding and the winding number's bound decides.
+  // The corpus's iiwa as its cells pose it: every STL open after welding (12-284 open edges each), so the winding
+  // number's bound decides its balls.
   cases.push_back({"iiwa", rt::shared_data() / "robots/kuka-iiwa-bullet/model.urdf",
                    {{"lbr_iiwa_joint_2", 0.6}, {"lbr_iiwa_joint_4", -1.2}, {"lbr_iiwa_joint_6", 0.6}},
                    Eigen::Isometry3d::Identity()});
