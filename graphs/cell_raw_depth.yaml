@@ -5,6 +5,7 @@ description: >
   after the mapping nodes.
 params:
   recording: ../cellmap-out/demo/cell/recording
+  frames: 0               # map the recording's first this many frames (a walk cut short); 0: all
   stride: 1
   icp: false
   calibrate_range: auto    # the range bias, fitted on the floor where it fits (floor: fail if not; off: as recorded)
@@ -23,13 +24,19 @@ outputs:
   occupancy: workspace.occupancy
   unpadded: workspace.unpadded
   robot: robot.robot
+  unseen: coverage.unseen
+  standpoints: coverage.standpoints
 nodes:
   - id: recording
     type: mapping.read_stream_recorder
     params: {folder: "${recording}"}
+  - id: take
+    type: mapping.take_frames
+    inputs: {depth: recording.depth}
+    params: {count: "${frames}"}
   - id: fuse
     type: mapping.depth_fuser
-    inputs: {depth: recording.depth}
+    inputs: {depth: take.depth}
     params: {min_range: 1.0, max_range: 3.3, stride: "${stride}", icp: "${icp}", calibrate_range: "${calibrate_range}",
              range_offset: "${range_offset}", range_edge: "${range_edge}"}
   - id: zup
@@ -50,6 +57,10 @@ nodes:
     include: "${workspace}"
     params: {zones: "${zones}", edits: "${edits}"}
     inputs: {cloud: clean.cloud, register_map: clean.cloud, robot_cloud: robot.cloud, robot: robot.robot, seed: seed.transform, scans: zup.scans}
+  # What of the robot's reach the walk has not seen, and where to stand to see it (the editor's coverage panel).
+  - id: coverage
+    include: common/coverage.yaml
+    inputs: {scans: zup.scans, transform: workspace.transform, occupancy: workspace.unpadded, robot: robot.robot}
   - id: write_map
     type: io.write_cloud
     inputs: {cloud: clean.cloud}

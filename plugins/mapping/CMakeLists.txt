@@ -23,6 +23,7 @@ cellmap_add_plugin(mapping
     src/floor_fit.cpp
     src/depth_fusion.cpp
     src/depth_fuser_node.cpp
+    src/take_frames_node.cpp
   LIBRARIES OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json fmt::fmt)
 # Its headers hold the kit's types (the hl2ss calibration).
 target_link_libraries(cellmap_mapping PUBLIC cellmap::kit)

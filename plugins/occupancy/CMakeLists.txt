@@ -15,6 +15,11 @@ cellmap_add_plugin(occupancy
     src/edit_node.cpp
     src/publish_map.cpp
     src/apply_zones_node.cpp
+    src/coverage_grid.cpp
+    src/coverage_cast.cpp
+    src/coverage_measure.cpp
+    src/coverage_standpoints.cpp
+    src/coverage_node.cpp
   LIBRARIES octomap octomath yaml-cpp fmt::fmt OpenMP::OpenMP_CXX cellmap::kit)
 # The tests include OctoMap's headers and link it to compare with the real library.
 target_link_libraries(cellmap_occupancy PUBLIC octomap octomath)

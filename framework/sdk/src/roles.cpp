@@ -23,6 +23,12 @@ const std::vector<RoleInfo>& role_table() {
       {Role::Figure, "figure", T::Metric, "", false, "a figure of the result a person reads"},
       {Role::Doubt, "doubt", T::Metric, "", false, "a standard deviation of the result, uncertain above its limit"},
       {Role::FreeSpace, "free_space", T::Metric, "", false, "free cells: above 0, the map knows free space"},
+      {Role::Unseen, "unseen", T::Output, PointCloud::kType, true, "the unseen surface cells within reach, base frame"},
+      {Role::Standpoints, "standpoints", T::Output, PointCloud::kType, true,
+       "where to stand to see the largest unseen patches (normals: the way to look), base frame"},
+      {Role::UnseenShare, "unseen_share", T::Metric, "", true, "the share of the reachable surface unseen; done under its limit"},
+      {Role::UnseenCells, "unseen_cells", T::Metric, "", true, "the unseen surface cells within reach"},
+      {Role::ReachableCells, "reachable_cells", T::Metric, "", true, "the surface cells within reach, seen and unseen"},
   };
   return table;
 }

@@ -5,6 +5,7 @@
 #include "read_hl2ss_node.hpp"
 #include "read_stream_recorder_node.hpp"
 #include "read_tum_node.hpp"
+#include "take_frames_node.hpp"
 
 CELLMAP_PLUGIN("mapping", "0.1.0", "Mesh sampling, HoloLens/RGB-D depth readers and depth fusion") {
   using namespace cellmap::mapping;
@@ -14,4 +15,5 @@ CELLMAP_PLUGIN("mapping", "0.1.0", "Mesh sampling, HoloLens/RGB-D depth readers 
   registry.add<ReadTumNode>();
   registry.add<ReadDepthFolderNode>();
   registry.add<DepthFuserNode>();
+  registry.add<TakeFramesNode>();
 }

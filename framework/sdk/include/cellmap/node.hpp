@@ -68,9 +68,9 @@ struct NodeSpec {
     metric_roles.push_back({Role::Doubt, std::move(metric), std::move(label), std::move(unit), scale, decimals, limit});
     return *this;
   }
-  // Any other metric role (Role::FreeSpace).
-  NodeSpec& metric_role(Role role, std::string metric) {
-    metric_roles.push_back({role, std::move(metric), {}, {}, 1, 3, 0});
+  // Any other metric role (Role::FreeSpace, the coverage counts); `limit` for one that has it (Role::UnseenShare).
+  NodeSpec& metric_role(Role role, std::string metric, double limit = 0) {
+    metric_roles.push_back({role, std::move(metric), {}, {}, 1, 3, limit});
     return *this;
   }
   NodeSpec& param(ParamSpec p) { params.push_back(std::move(p)); return *this; }

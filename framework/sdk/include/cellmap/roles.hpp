@@ -28,6 +28,12 @@ enum class Role {
   Figure,        // a figure of the node's result that a person reads, with its label and unit
   Doubt,         // such a figure that is a standard deviation of the result, with the limit above which it is uncertain
   FreeSpace,     // a count of free cells: above 0, the map knows free space (it was ray-cast)
+  // coverage (occupancy.coverage): what of the robot's reach the walk has not seen yet
+  Unseen,        // output cloud: the unseen surface cells' centres, robot base frame
+  Standpoints,   // output cloud: where to stand (points) and which way to look (normals, unit), base frame
+  UnseenShare,   // metric: the share of the reachable surface still unseen; under its limit the cell is done
+  UnseenCells,   // metric: the unseen surface cells within reach
+  ReachableCells,  // metric: the surface cells within reach, seen and unseen
 };
 
 enum class RoleTarget { Parameter, Input, Output, Metric };
@@ -53,7 +59,7 @@ struct MetricRole {
   std::string unit;
   double scale = 1;
   int decimals = 3;
-  double limit = 0;  // Doubt: above this (in `unit`) the result is uncertain
+  double limit = 0;  // Doubt: above this (in `unit`) the result is uncertain; UnseenShare: under this the cell is done
 };
 
 }  // namespace cellmap
