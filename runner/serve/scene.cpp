@@ -319,6 +319,37 @@ json figures_json(const Capture& cap, const std::vector<engine::RoleBinding>& ro
   return out;
 }
 
+// Where each standpoint is and which way it looks: x y z, then the unit direction.
+std::shared_ptr<Buffer> standpoint_buffer(const PointCloud& c) {
+  auto b = std::make_shared<Buffer>();
+  b->stride = 6;
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    const Eigen::Vector3f d = c.has_normals() ? c.normals[i] : Eigen::Vector3f::UnitX();
+    for (float f : {c.points[i].x(), c.points[i].y(), c.points[i].z(), d.x(), d.y(), d.z()}) put(b->bytes, f);
+    ++b->count;
+  }
+  b->total = c.size();
+  return b;
+}
+
+// The coverage figures (Role::UnseenShare, UnseenCells, ReachableCells) of the node that declares the share, or
+// null when the graph measures none.
+json coverage_json(const Capture& cap, const std::vector<engine::RoleBinding>& roles) {
+  const auto* share = first(roles, Role::UnseenShare);
+  if (!share || !cap.nodes.count(share->node)) return json();
+  const auto& metrics = cap.nodes.at(share->node).metrics;
+  auto count = [&](Role r) {
+    for (const auto& b : roles)
+      if (b.role == r && b.node == share->node) return metrics.value(b.name, json());
+    return json();
+  };
+  const json v = metrics.value(share->name, json());
+  json out = {{"node", share->node}, {"share", v}, {"unseen", count(Role::UnseenCells)},
+              {"reachable", count(Role::ReachableCells)}, {"done_below", share->metric.limit}};
+  out["done"] = v.is_number() && v.get<double>() < share->metric.limit;
+  return out;
+}
+
 }  // namespace
 
 std::shared_ptr<Scene> make_scene(const Capture& cap, const std::vector<engine::RoleBinding>& roles,
@@ -413,6 +444,25 @@ std::shared_ptr<Scene> make_scene(const Capture& cap, const std::vector<engine::
     sp.unknown->version = g_version++;
     scene->buffers["free"] = sp.free;
     scene->buffers["unknown"] = sp.unknown;
+  }
+
+  // Coverage: its figures, the unseen cells and the standpoints (base frame, as the node gives them).
+  m["coverage"] = coverage_json(cap, roles);
+  auto output = [&](Role r) -> std::shared_ptr<const PointCloud> {
+    const auto* b = first(roles, r);
+    if (!b) return nullptr;
+    auto v = cap.values.find(b->node + "." + b->name);
+    return v == cap.values.end() ? nullptr : as<PointCloud>(v->second);
+  };
+  if (auto unseen = output(Role::Unseen); unseen && !reuse("unseen", {unseen})) {
+    auto b = cloud_buffer(*unseen, Eigen::Isometry3d::Identity(), opt.max_space_points);
+    b->version = g_version++;
+    scene->buffers["unseen"] = b;
+  }
+  if (auto stands = output(Role::Standpoints); stands && !reuse("standpoints", {stands})) {
+    auto b = standpoint_buffer(*stands);
+    b->version = g_version++;
+    scene->buffers["standpoints"] = b;
   }
 
   json bufs = json::object();

@@ -46,7 +46,9 @@ struct Buffer {
 // The page's view of the cell: metadata as JSON and the map, voxel and robot buffers.
 struct Scene {
   nlohmann::ordered_json meta;
-  std::map<std::string, std::shared_ptr<const Buffer>> buffers;  // "map", "voxels", "robot", "robot_mesh", and "free", "unknown" of a ray-cast map
+  // "map", "voxels", "robot", "robot_mesh", "free" and "unknown" of a ray-cast map, "unseen" and "standpoints" of
+  // a graph that measures coverage
+  std::map<std::string, std::shared_ptr<const Buffer>> buffers;
   // The values each buffer was made from, held so that "the same object" cannot mean a reused address.
   std::map<std::string, std::vector<DataPtr>> sources;
 };

@@ -829,3 +829,107 @@ test('24: a save that removes, changes and adds entries rewrites only those line
     '  - {name: spare, kind: keep_out, shape: sphere, position: [0, 0, 1], radius: 0.2}\n');
   assert.equal(fs.readFileSync(files.seed, 'utf8'), text.seed.replace('position: [0.69, 1.54, -1.6]', 'position: [0.7, 1.54, -1.6]'));
 });
+
+// The coverage panel and the unseen layer of a page, against the run report the graph wrote (ws.out) and the
+// state the server sent: the panel's share, counts and verdict; the unseen cells and the standpoints drawn where
+// the buffers put them, and gone when the layer is off.
+async function checkCoverage(page, out) {
+  const metrics = JSON.parse(fs.readFileSync(path.join(out, 'run-report.json'), 'utf8')).metrics;
+  const report = { share: metrics['coverage/coverage.unseen_share'], unseen: metrics['coverage/coverage.unseen_cells'],
+    reachable: metrics['coverage/coverage.reachable_cells'], standpoints: metrics['coverage/coverage.standpoints'] };
+  const served = await page.evaluate(() => window.cellmap.app.state.coverage);
+  assert.equal(served.share, report.share);
+  assert.equal(served.unseen, report.unseen);
+  assert.equal(served.reachable, report.reachable);
+  const panel = await page.evaluate(() => ({
+    hidden: document.getElementById('coverage').hidden,
+    share: document.getElementById('coverage-share').textContent,
+    counts: document.getElementById('coverage-counts').textContent,
+    state: document.getElementById('coverage-state').textContent,
+  }));
+  assert.equal(panel.hidden, false);
+  assert.equal(panel.share, (report.share * 100).toFixed(1) + '%');
+  assert.equal(panel.counts, `${report.unseen} unseen of ${report.reachable}`);
+  assert.equal(/^cell done/.test(panel.state), report.share < served.done_below, `the panel says "${panel.state}" at ${panel.share}`);
+  // What the layer draws: every unseen cell and a point on each standpoint's arrow, those in view.
+  const drawn = await page.evaluate(async () => {
+    const bufs = window.cellmap.app.state.buffers;
+    const get = async (b) => new Float32Array(await (await fetch(b.url)).arrayBuffer());
+    const unseen = await get(bufs.unseen), stands = await get(bufs.standpoints);
+    const r = document.querySelector('#viewport canvas').getBoundingClientRect();
+    const inView = (p) => p.x > r.left + 8 && p.x < r.right - 8 && p.y > r.top + 8 && p.y < r.bottom - 8;
+    const cells = [], arrows = [];
+    for (let i = 0; i < unseen.length; i += 3) {
+      const p = window.cellmap.project(unseen[i], unseen[i + 1], unseen[i + 2]);
+      if (inView(p)) cells.push(p);
+    }
+    for (let i = 0; i < stands.length; i += 6) {
+      const p = window.cellmap.project(stands[i] + 0.3 * stands[i + 3], stands[i + 1] + 0.3 * stands[i + 4], stands[i + 2] + 0.3 * stands[i + 5]);
+      if (inView(p)) arrows.push(p);
+    }
+    return { unseen: unseen.length / 3, standpoints: stands.length / 6, cells, arrows };
+  });
+  assert.equal(drawn.unseen, report.unseen);
+  assert.equal(drawn.standpoints, report.standpoints);
+  const look = async (at) => { await page.evaluate(() => window.cellmap.app.view.render()); return pixelsAt(page, at, 1); };
+  const red = (d) => { for (let i = 0; i < d.length; i += 4) if (d[i] > 200 && d[i + 1] < 90 && d[i + 2] < 90) return true; return false; };
+  const yellow = (d) => { for (let i = 0; i < d.length; i += 4) if (d[i] > 200 && d[i + 1] > 170 && d[i + 2] < 130) return true; return false; };
+  const cellsOn = await look(drawn.cells), arrowsOn = await look(drawn.arrows);
+  assert.ok(drawn.cells.length > 0 && cellsOn.filter(red).length >= drawn.cells.length / 2,
+    `unseen red at ${cellsOn.filter(red).length} of ${drawn.cells.length} cells in view`);
+  assert.ok(arrowsOn.filter(yellow).length === drawn.arrows.length, `a standpoint's arrow is not drawn`);
+  await page.click('#show-unseen');
+  assert.equal((await look(drawn.cells)).filter(red).length, 0, 'unseen cells drawn with the layer off');
+  assert.equal((await look(drawn.arrows)).filter(yellow).length, 0, 'an arrow drawn with the layer off');
+  await page.click('#show-unseen');
+  return report;
+}
+
+test('28: coverage: the panel shows the share and counts the graph measured, the layer the unseen cells and where to stand; the cut walk is not done, the whole walk is', async () => {
+  // The first 22 of the demo walk's 90 frames: much unseen, places to stand.
+  const wsCut = workspace();
+  const cut = await serve(wsCut, '127.0.0.1', ['--set', 'frames=22']);
+  let part;
+  try {
+    const { page, errors } = await open(b, cut.url + '?zones=0');
+    assert.equal(await page.$eval('#live', (el) => el.hidden), true, 'cellmap serve sends no live state: the line is hidden');
+    part = await checkCoverage(page, wsCut.out);
+    assert.ok(part.share > 0.05 && part.standpoints > 0, `the cut walk: ${part.share} unseen, ${part.standpoints} standpoints`);
+    assert.match(await page.$eval('#coverage-state', (el) => el.textContent), /not done/);
+    assert.match(await page.$eval('#legend', (el) => el.textContent), /unseen surface.*where to stand/);
+    assert.deepEqual(errors, []);
+    await page.close();
+  } finally {
+    cut.stop();
+  }
+  // The whole walk (the page every other test uses): the count fell, under 5% of the reachable surface.
+  const { page } = ed;
+  await page.bringToFront();
+  await withoutZones(page, async () => {
+    await page.evaluate(() => {
+      const v = window.cellmap.app.view;
+      v.camera.position.set(2.6, -2.3, 2.1); v.controls.target.set(0.45, 0.05, 0.55); v.controls.update();
+    });
+    const whole = await checkCoverage(page, ws.out);
+    assert.ok(whole.unseen < part.unseen, `unseen ${part.unseen} cells after 22 frames, ${whole.unseen} after 90`);
+    assert.ok(whole.share < 0.05, `the whole walk leaves ${(whole.share * 100).toFixed(1)}% unseen`);
+    assert.match(await page.$eval('#coverage-state', (el) => el.textContent), /^cell done/);
+  });
+});
+
+test('29: the live line shows what cellmap live sends, and hides without it', async () => {
+  const { page } = ed;
+  await page.bringToFront();
+  const shown = await page.evaluate(async () => {
+    const panel = await import('/js/panel.js');
+    panel.showLive({ frames: 42, integrated: 40, passes: 3, ended: false, range_calibration: 'stored', period_s: 1 });
+    const live = document.getElementById('live').textContent;
+    panel.showLive({ frames: 90, integrated: 90, passes: 9, ended: true, range_calibration: 'floor', period_s: 1 });
+    const ended = document.getElementById('live').textContent;
+    panel.showLive(undefined);
+    return { live, ended, hidden: document.getElementById('live').hidden };
+  });
+  assert.equal(shown.live, 'live · 42 frames · 40 integrated · 3 passes · range calibration: stored · every 1.0 s');
+  assert.equal(shown.ended, 'walk ended · 90 frames · 90 integrated · 9 passes · range calibration: floor · every 1.0 s');
+  assert.equal(shown.hidden, true);
+});

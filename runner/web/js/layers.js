@@ -17,6 +17,9 @@ export const LEVEL_COLORS = [0xe8743b, 0xf2a65a, 0xf7cd8c, 0xfbe3bd, 0xfdf0dc];
 // Unknown space grey, as OctoMap's viewers show it: the robot's magenta and the seed's cyan are no other layer's.
 export const SPACE_COLORS = { free: 0x4fd1a0, unknown: 0xb4b9c2 };
 export const ROBOT_COLOR = 0xff3dd8, SEED_COLOR = 0x39d0e0;
+// Coverage: the unseen surface red, where to stand yellow (no other layer's colours).
+export const UNSEEN_COLOR = 0xff2e2e, STANDPOINT_COLOR = 0xffe14d;
+const UNSEEN_PIXELS = 7;  // an unseen cell's point, in pixels: readable at any distance
 export const COLOR_MODES = ['height', 'source', 'distance'];  // of the map's points
 export const MOVING_POINTS = 30_000;  // map points drawn while the camera moves (a software renderer's frame rate)
 const MOVING_ROBOT = 1 / 3;  // the share of the robot's points drawn while moving
@@ -152,6 +155,11 @@ export class Layers {
     this.voxelData = null;
     this.robot = null;
     this.space = {};  // "free", "unknown": only for a ray-cast map
+    this.coverage = new THREE.Group();  // the unseen cells and the standpoints, of a graph that measures coverage
+    this.coverage.name = 'coverage';
+    this.unseen = null;
+    this.standpoints = null;
+    root.add(this.coverage);
     this.hologram = new THREE.Group();
     this.hologram.matrixAutoUpdate = false;
     root.add(this.hologram);
@@ -345,6 +353,41 @@ export class Layers {
     this.space[name] = pts;
     this.root.add(pts);
   }
+
+  // The unseen surface cells (x y z of their centres, base frame) as red points a fixed number of pixels wide.
+  setUnseen(xyz) {
+    if (this.unseen) { this.coverage.remove(this.unseen); this.unseen.geometry.dispose(); }
+    const g = new THREE.BufferGeometry();
+    g.setAttribute('position', new THREE.BufferAttribute(xyz, 3));
+    g.boundingSphere = sphereOf(xyz, 3, 0.1);
+    this.unseen = new THREE.Points(g, new THREE.PointsMaterial({ size: UNSEEN_PIXELS, sizeAttenuation: false, color: UNSEEN_COLOR }));
+    this.unseen.name = 'unseen';
+    this.coverage.add(this.unseen);
+  }
+
+  // Where to stand (rows x y z of the eye, then the unit direction to look): an arrow from the eye the way to
+  // look, and a line down from the eye to the floor of the base frame (z 0), where the person stands.
+  setStandpoints(rows) {
+    if (this.standpoints) {
+      this.coverage.remove(this.standpoints);
+      this.standpoints.traverse((o) => { o.geometry?.dispose(); o.material?.dispose(); });
+    }
+    this.standpoints = new THREE.Group();
+    this.standpoints.name = 'standpoints';
+    const stands = [];
+    for (let i = 0; i + 5 < rows.length; i += 6) {
+      const eye = new THREE.Vector3(rows[i], rows[i + 1], rows[i + 2]);
+      const dir = new THREE.Vector3(rows[i + 3], rows[i + 4], rows[i + 5]).normalize();
+      this.standpoints.add(new THREE.ArrowHelper(dir, eye, 0.6, STANDPOINT_COLOR, 0.18, 0.12));
+      stands.push(eye.x, eye.y, eye.z, eye.x, eye.y, 0);
+    }
+    const legs = new THREE.BufferGeometry();
+    legs.setAttribute('position', new THREE.BufferAttribute(new Float32Array(stands), 3));
+    this.standpoints.add(new THREE.LineSegments(legs, new THREE.LineBasicMaterial({ color: STANDPOINT_COLOR })));
+    this.coverage.add(this.standpoints);
+  }
+
+  showCoverage(on) { this.coverage.visible = on; }
 
   // The robot at the registered pose, drawn twice: where nothing is in front of it, solid; and over everything,
   // faint (the voxels it stands in or behind hide it otherwise: the paper's AR view is the robot over the voxels).

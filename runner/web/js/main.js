@@ -69,6 +69,7 @@ class App {
     this.state = state;
     const bufs = state.buffers || {};
     for (const name of SPACE) $('show-' + name).parentElement.hidden = !bufs[name];
+    $('show-unseen').parentElement.hidden = !bufs.unseen && !bufs.standpoints;
     await this.fetchBuffers();
     const fetched = Object.keys(this.versions).filter((n) => this.versions[n] !== versions[n]);
     if (state.seed_in_base) this.layers.setHologram(new THREE.Matrix4().fromArray(state.seed_in_base));
@@ -96,6 +97,8 @@ class App {
     this.robotLabel.classList.add(doubt ? 'doubt' : 'robot');
     this.robotLabel.classList.remove(doubt ? 'robot' : 'doubt');
     this.seedLabel.classList.add('seed');
+    panel.showCoverage(state.coverage, bufs.standpoints?.count ?? 0);
+    panel.showLive(state.live);
     $('color-mode').querySelector('[value=source]').disabled = !bufs.map_colors;
     panel.legend(state, this.layers);
     this.refresh();
@@ -115,6 +118,8 @@ class App {
       if (name === 'robot') this.layers.setRobot(data, state.seed_in_base);
       if (name === 'robot_mesh') this.layers.setRobotMesh(data, state.seed_in_base);
       if (SPACE.includes(name)) this.layers.setSpace(name, data, this.leaf());
+      if (name === 'unseen') this.layers.setUnseen(data);
+      if (name === 'standpoints') this.layers.setStandpoints(data);
       this.versions[name] = b.version;
     }));
   }
@@ -145,6 +150,7 @@ class App {
     for (const [id, layer] of [['show-map', this.layers.map], ['show-voxels', this.layers.voxels], ['show-zones', this.zones.group]])
       if (layer) layer.visible = $(id).checked;
     this.layers.showRobot($('show-robot').checked);
+    this.layers.showCoverage($('show-unseen').checked);
     for (const name of SPACE) if (this.layers.space[name]) this.layers.space[name].visible = $('show-' + name).checked;
     this.layers.showPadding($('show-padding').checked);
     this.view.requestRender(this.region);
@@ -407,9 +413,9 @@ function wire(app) {
   $('zone-add').onclick = () => app.addZone($('zone-shape').value);
   // View settings may come in the URL (?padding=0&zones=0), e.g. for a lighter page on a slow machine.
   const q = new URLSearchParams(location.search);
-  for (const k of ['map', 'voxels', 'padding', 'zones', 'robot']) if (q.get(k) === '0') $('show-' + k).checked = false;
+  for (const k of ['map', 'voxels', 'padding', 'zones', 'robot', 'unseen']) if (q.get(k) === '0') $('show-' + k).checked = false;
   for (const k of SPACE) if (q.get(k) === '1') $('show-' + k).checked = true;
-  for (const id of ['show-map', 'show-voxels', 'show-padding', 'show-zones', 'show-robot']) $(id).onchange = () => app.refresh();
+  for (const id of ['show-map', 'show-voxels', 'show-padding', 'show-zones', 'show-robot', 'show-unseen']) $(id).onchange = () => app.refresh();
   for (const k of SPACE) $('show-' + k).onchange = async () => { await app.fetchBuffers(); app.refresh(); };
   window.addEventListener('keydown', (e) => {
     // Typing in a field is not a shortcut; a layer checkbox or a button keeps the focus but takes no letters.

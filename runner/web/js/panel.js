@@ -1,6 +1,6 @@
 // The side panel: run status, referencing figures, the zone list and the selected zone's fields, the edit list.
 import { KIND_COLORS, KINDS } from './zones.js';
-import { LEVEL_COLORS, ROBOT_COLOR, SEED_COLOR, SPACE_COLORS } from './layers.js';
+import { LEVEL_COLORS, ROBOT_COLOR, SEED_COLOR, SPACE_COLORS, STANDPOINT_COLOR, UNSEEN_COLOR } from './layers.js';
 import { TOOLS } from './tools.js';
 
 const $ = (id) => document.getElementById(id);
@@ -14,6 +14,32 @@ export function showStatus(state, dirty) {
     <div class="${run.ok ? 'ok' : 'bad'}">last run ${run.ok ? 'ok' : 'failed'}: ${fmt(run.ms, 0)} ms, ${run.cached ?? 0} of ${run.nodes ?? 0} nodes from the cache</div>
     <div>${Object.values(state.files || {}).map((f) => esc(f.file)).join(' · ')}</div>
     <div>map ${state.map_points ?? 0} points (${state.buffers?.map?.count ?? 0} shown) · ${state.buffers?.voxels?.total ?? 0} voxels (${state.buffers?.voxels?.count ?? 0} not enclosed) · leaf ${state.leaf} m</div>`;
+}
+
+// The coverage of the robot's reach (state.coverage, from the node that declares the unseen share): the share and
+// the counts, "cell done" under the node's limit, else how many places to stand the view shows. Hidden when the
+// graph measures none.
+export function showCoverage(cov, standpoints = 0) {
+  const el = $('coverage');
+  el.hidden = !cov;
+  if (!cov) return;
+  const pct = (v) => (typeof v === 'number' ? (v * 100).toFixed(1) + '%' : '–');
+  const done = cov.done
+    ? `<div class="done" id="coverage-state">cell done: under ${pct(cov.done_below)} unseen</div>`
+    : `<div class="todo" id="coverage-state">not done: ${standpoints ? `stand where the ${standpoints === 1 ? 'yellow arrow is' : `${standpoints} yellow arrows are`} and look their way` : 'walk on'} (done under ${pct(cov.done_below)})</div>`;
+  $('coverage-figures').innerHTML = `<div class="row"><label>unseen</label><span id="coverage-share">${pct(cov.share)}</span>&nbsp;of the surface within reach</div>
+    <div class="row"><label>cells</label><span id="coverage-counts">${cov.unseen ?? '–'} unseen of ${cov.reachable ?? '–'}</span></div>${done}`;
+}
+
+// What `cellmap live` says of the walk (state.live): frames received and integrated, scheduled passes, whether the
+// walk ended, where the range bias comes from, the schedule's period. Hidden without it (`cellmap serve`).
+export function showLive(live) {
+  const el = $('live');
+  el.hidden = !live;
+  if (!live) return;
+  const parts = [`${live.frames ?? 0} frames`, `${live.integrated ?? 0} integrated`, `${live.passes ?? 0} passes`,
+    `range calibration: ${live.range_calibration ?? '–'}`, `every ${fmt(live.period_s, 1)} s`];
+  el.innerHTML = `<b>${live.ended ? 'walk ended' : 'live'}</b> · ${esc(parts.join(' · '))}`;
 }
 
 // A figure in its unit, as the node declared it: "4.3 mm", "0.34°" (a unit that is a sign follows without a space).
@@ -138,6 +164,8 @@ export function legend(state, layers) {
     KINDS.map((k) => row(KIND_COLORS[k], k)).join('') +
     (state.buffers?.robot || state.buffers?.robot_mesh ? row(ROBOT_COLOR, `robot, registered (${state.buffers.robot_mesh ? 'its surface' : 'its points'}; faint where hidden)`) : '') +
     (state.seed_in_base ? row(SEED_COLOR, 'seed hologram') : '') +
+    (state.buffers?.unseen ? row(UNSEEN_COLOR, 'unseen surface within reach') : '') +
+    (state.buffers?.standpoints ? row(STANDPOINT_COLOR, 'where to stand, and the way to look') : '') +
     Object.entries(SPACE_COLORS).filter(([k]) => state.buffers?.[k]).map(([k, c]) => row(c, `${k} space (ray-cast map)`)).join('') +
     `<small>Keys: ${TOOLS.map((t) => `${t.key.toUpperCase()} ${t.legend}`).join(' · ')} · Space home · P ortho · ` +
     'Ctrl-Z / Ctrl-Shift-Z · Ctrl-S save</small>';
