@@ -1,0 +1,165 @@
+// occupancy.coverage's stages on the synthetic room (room.hpp): the grid walk against a dense sampling of the
+// segment, and what a walk on one side of the table leaves unseen, where it says to stand, and what walking the
+// other side then leaves.
+#include <gtest/gtest.h>
+
+#include <random>
+#include <set>
+
+#include "cellmap/error.hpp"
+#include "coverage_cast.hpp"
+#include "coverage_measure.hpp"
+#include "coverage_standpoints.hpp"
+#include "room.hpp"
+
+using namespace cellmap;
+using namespace cellmap::occupancy;
+
+namespace {
+
+// The robot's base on the table top's centre: the room moved so that it is the origin.
+const Eigen::Vector3d kBase(1.8, 1.4, 0.75);
+
+CoverageGrid grid_about_base(double leaf = 0.1) { return CoverageGrid({-4.3, -4.3, -1.3}, {4.3, 4.3, 1.8}, leaf); }
+
+ScanSet scans_from(const std::vector<Eigen::Vector3f>& origins, std::size_t n) {
+  auto cloud = std::make_shared<PointCloud>();
+  ScanSet s;
+  for (std::size_t v = 0; v < origins.size(); ++v) {
+    const auto pts = room::scan(origins[v], n, 50 + unsigned(v));
+    ScanSet::Scan sc;
+    sc.origin = origins[v].cast<double>();
+    sc.begin = cloud->points.size();
+    cloud->points.insert(cloud->points.end(), pts.begin(), pts.end());
+    sc.end = cloud->points.size();
+    s.scans.push_back(sc);
+  }
+  s.cloud = cloud;
+  return s;
+}
+
+// Heads at 1.6 m on the room's +y side (y 2.2 to 4.4), or on its -y side (y 0.3 to 0.7): the table spans y 1.0-1.8.
+std::vector<Eigen::Vector3f> heads(bool far_side, int n) {
+  std::vector<Eigen::Vector3f> out;
+  for (int i = 0; i < n; ++i) {
+    const float x = 0.6f + 4.8f * float(i) / float(n - 1);
+    out.push_back({x, far_side ? 0.3f + 0.4f * float(i % 2) : 2.2f + 2.2f * float(i % 3) / 2, 1.6f});
+  }
+  return out;
+}
+
+struct Result {
+  Coverage cov;
+  std::vector<Standpoint> stands;
+};
+
+Result measure(const ScanSet& scans) {
+  CoverageGrid g = grid_about_base();
+  CastOptions o;
+  o.reach = 1.3;
+  o.threads = 2;
+  cast_scans(g, scans, Eigen::Isometry3d(Eigen::Translation3d(-kBase)), o, "scans");
+  Result r{measure_coverage(g, 1.3), {}};
+  std::vector<std::uint8_t> unseen(g.size(), 0);
+  for (std::size_t c : r.cov.unseen) unseen[c] = 1;
+  r.stands = find_standpoints(g, unseen_patches(g, r.cov.unseen), unseen, StandpointOptions{});
+  return r;
+}
+
+}  // namespace
+
+TEST(CoverageWalk, EveryCellTheSegmentCrossesInOrder) {
+  const CoverageGrid g = grid_about_base(0.1);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-5, 5);
+  for (int trial = 0; trial < 200; ++trial) {
+    const Eigen::Vector3d a(u(rng), u(rng), u(rng) * 0.4), b(u(rng), u(rng), u(rng) * 0.4);
+    std::vector<std::size_t> walked;
+    walk_segment(g, a, b, false, [&](std::size_t c) { walked.push_back(c); return true; });
+    // A dense sampling of the segment: its cells in order, each once.
+    std::vector<std::size_t> sampled;
+    for (int k = 0; k <= 200000; ++k) {
+      int c[3];
+      if (!g.cell_of(a + (b - a) * (k / 200000.0), c)) continue;
+      const std::size_t i = g.index(c[0], c[1], c[2]);
+      if (sampled.empty() || sampled.back() != i) sampled.push_back(i);
+    }
+    // The walk holds every sampled cell, in the same order; a cell the sampling skipped (the segment clipping a
+    // corner for less than a sample) may be between them.
+    std::size_t at = 0;
+    for (std::size_t c : walked)
+      if (at < sampled.size() && c == sampled[at]) ++at;
+    EXPECT_EQ(at, sampled.size()) << "trial " << trial;
+    EXPECT_LE(walked.size(), sampled.size() + 4) << "trial " << trial;
+    std::set<std::size_t> once(walked.begin(), walked.end());
+    EXPECT_EQ(once.size(), walked.size()) << "trial " << trial;
+  }
+}
+
+TEST(CoverageWalk, LeavesTheLastCellOutWhenAsked) {
+  const CoverageGrid g = grid_about_base(0.1);
+  std::vector<std::size_t> all, but_last;
+  const Eigen::Vector3d a(-2.05, 0.05, 0.05), b(0.95, 0.05, 0.05);
+  walk_segment(g, a, b, false, [&](std::size_t c) { all.push_back(c); return true; });
+  walk_segment(g, a, b, true, [&](std::size_t c) { but_last.push_back(c); return true; });
+  ASSERT_EQ(all.size(), 31u);  // x cells -21 .. 9
+  EXPECT_EQ(but_last.size(), 30u);
+  EXPECT_TRUE(std::equal(but_last.begin(), but_last.end(), all.begin()));
+}
+
+TEST(Coverage, OneSideOfTheTableLeavesItsOtherSideUnseenAndSaysWhereToStand) {
+  const Result near = measure(scans_from(heads(false, 12), 60000));
+  // The table's -y face and the floor behind it are out of sight from the +y side: measured 0.128 (122 of 956
+  // cells), the eye at (-0.10, -1.12, 1.60).
+  EXPECT_NEAR(near.cov.share(), 0.128, 0.03);
+  EXPECT_GT(near.cov.seen, 200u);
+  ASSERT_FALSE(near.stands.empty());
+  const Standpoint& s = near.stands.front();
+  // Base frame: the table's -y face is at y -0.4; the eye stands beyond it at head height, looking back at it.
+  EXPECT_LT(s.eye.y(), -0.4);
+  EXPECT_NEAR(s.eye.z(), 1.6, 1e-9);
+  EXPECT_GT(s.look.y() / s.look.head<2>().norm(), 0.5);  // facing +y, towards the table, more than sideways
+  EXPECT_LT(s.look.z(), 0);
+
+  EXPECT_NEAR(s.look.norm(), 1.0, 1e-9);
+  EXPECT_GT(s.seen_cells, 0u);
+
+  // Walking the other side too: most of what was unseen is seen (measured 0.001: 1 of 1094 cells).
+  auto both = heads(false, 12);
+  const auto far = heads(true, 12);
+  both.insert(both.end(), far.begin(), far.end());
+  const Result all = measure(scans_from(both, 60000));
+  EXPECT_LT(all.cov.share(), near.cov.share() / 3);
+  EXPECT_LT(all.cov.share(), 0.01);
+  EXPECT_GT(all.cov.seen, near.cov.seen);
+
+}
+
+TEST(Coverage, SameOnOneThreadAndTwo) {
+  const ScanSet scans = scans_from(heads(false, 6), 20000);
+  CoverageGrid a = grid_about_base(), b = grid_about_base();
+  CastOptions o;
+  o.threads = 1;
+  const Eigen::Isometry3d to_base(Eigen::Translation3d(-kBase));
+  const CastStats sa = cast_scans(a, scans, to_base, o, "scans");
+  o.threads = 2;
+  const CastStats sb = cast_scans(b, scans, to_base, o, "scans");
+  EXPECT_EQ(sa.rays, sb.rays);
+  std::size_t differ = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) differ += a.at(i) != b.at(i);
+  EXPECT_EQ(differ, 0u);
+}
+
+TEST(Coverage, NonFinitePointNamesItsScanAndPoint) {
+  ScanSet scans = scans_from(heads(false, 3), 100);
+  auto cloud = std::make_shared<PointCloud>(*scans.cloud);
+  cloud->points[scans.scans[1].begin + 7].x() = std::numeric_limits<float>::quiet_NaN();
+  scans.cloud = cloud;
+  CoverageGrid g = grid_about_base();
+  try {
+    cast_scans(g, scans, Eigen::Isometry3d::Identity(), CastOptions{}, "occupancy.coverage: scans");
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_STREQ(e.what(), "occupancy.coverage: scans: scan 1, point 7 is not finite");
+  }
+}
