@@ -11,7 +11,9 @@ cellmap_add_plugin(hl2ss
     src/replay_node.cpp
     src/recording_writer.cpp
     src/capture.cpp
+    src/capture_params.cpp
     src/capture_node.cpp
+    src/stream_node.cpp
     src/surfaces_node.cpp
   LIBRARIES PNG::PNG Threads::Threads fmt::fmt)
 # Its headers hold the kit's types (the calibration).
@@ -30,4 +32,10 @@ if(TARGET cellmap AND CELLMAP_BUILD_TESTS)
   add_test(NAME hl2ss.replay_capture COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test/replay_capture.sh $<TARGET_FILE:cellmap>
     ${PROJECT_SOURCE_DIR})
   set_tests_properties(hl2ss.replay_capture PROPERTIES TIMEOUT 600)
+endif()
+
+# cellmap live on a replayed cell: the last pass equals the batch run of the captured recording; faults; refusals.
+if(TARGET cellmap AND CELLMAP_BUILD_TESTS)
+  add_test(NAME hl2ss.live COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test/live.sh $<TARGET_FILE:cellmap> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(hl2ss.live PROPERTIES TIMEOUT 900)
 endif()
