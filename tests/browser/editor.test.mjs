@@ -6,7 +6,7 @@ import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 import { execFileSync } from 'node:child_process';
-import { browser, cellmap, coverage, occupiedAt, occupiedLeaves, open, pixels, pixelsAt, serve, workspace } from './harness.mjs';
+import { browser, cellmap, coverage, live, occupiedAt, occupiedLeaves, open, pixels, pixelsAt, serve, workspace } from './harness.mjs';
 
 const until = async (page, fn, ms = 60000, ...args) => page.waitForFunction(fn, { timeout: ms }, ...args);
 // The voxels' orange, lit or on a face turned from the light (130,89,47 on the demo cuboid's shaded side): red well
@@ -932,4 +932,62 @@ test('29: the live line shows what cellmap live sends, and hides without it', as
   assert.equal(shown.live, 'live · 42 frames · 40 integrated · 3 passes · range calibration: stored · every 1.0 s');
   assert.equal(shown.ended, 'walk ended · 90 frames · 90 integrated · 9 passes · range calibration: floor · every 1.0 s');
   assert.equal(shown.hidden, true);
+});
+
+test('30: cellmap live: the unseen count the page shows falls while the demo walk streams in, to under 5% of the reachable surface at its end', async (t) => {
+  // graphs/cell_live.yaml with the coverage sub-graph wired to its scans, registration, workspace and robot.
+  const wsLive = workspace();
+  const graph = path.join(wsLive.graphs, 'live_coverage.yaml');
+  fs.writeFileSync(graph, `cellmap: 1
+description: cell_live.yaml with coverage measured on each pass (browser test 30).
+params: {host: 127.0.0.1, port: 3805, reconnect_for: 10}
+nodes:
+  - id: cell
+    include: cell_live.yaml
+    params: {host: "\${host}", port: "\${port}", reconnect_for: "\${reconnect_for}"}
+  - id: coverage
+    include: common/coverage.yaml
+    inputs: {scans: cell/zup.scans, transform: cell.transform, occupancy: cell.unpadded, robot: cell.robot}
+`);
+  const srv2 = await live(wsLive, graph, { rate: 2.5 });  // 36 s of walk: the page is up well before its end
+  try {
+    const { page, errors } = await open(b, srv2.url + '?zones=0');
+    // Every state the page showed (recorded once its load is done: the panel drawn): its live frames and the
+    // coverage panel's counts, until the walk's last pass.
+    const seen = await page.evaluate(() => new Promise((resolve, reject) => {
+      const app = window.cellmap.app, rows = [], t0 = Date.now(), load = app.load.bind(app);
+      const record = () => {
+        const s = app.state;
+        if (!s.live || !s.coverage || rows.some((r) => r.revision === s.revision)) return;
+        rows.push({ revision: s.revision, frames: s.live.integrated, ended: s.live.ended, unseen: s.coverage.unseen,
+          reachable: s.coverage.reachable, share: s.coverage.share, counts: document.getElementById('coverage-counts').textContent,
+          live: document.getElementById('live').textContent, state: document.getElementById('coverage-state').textContent });
+      };
+      app.load = async (...a) => { await load(...a); record(); };
+      record();
+      const done = () => {
+        const last = rows[rows.length - 1];
+        if (last?.ended) return resolve(rows);
+        if (Date.now() - t0 > 240000) return reject(new Error('the walk did not end in 240 s: ' + JSON.stringify(rows)));
+        setTimeout(done, 200);
+      };
+      done();
+    }));
+    t.diagnostic('frames: unseen of reachable: ' + seen.map((r) => `${r.frames}: ${r.unseen} of ${r.reachable} (${(r.share * 100).toFixed(1)}%)`).join(', '));
+    assert.ok(seen.length >= 3, `the page showed ${seen.length} live states: ${JSON.stringify(seen)}`);
+    for (const r of seen) assert.equal(r.counts, `${r.unseen} unseen of ${r.reachable}`);
+    const first = seen[0], end = seen[seen.length - 1];
+    assert.ok(first.frames < 90 && first.share > 0.05, `the first state: ${first.frames} frames, ${first.share} unseen`);
+    assert.ok(end.unseen < first.unseen, `unseen ${first.unseen} at ${first.frames} frames, ${end.unseen} at the end`);
+    assert.ok(end.share < 0.05, `the walk ends with ${(end.share * 100).toFixed(1)}% unseen`);
+    assert.match(end.state, /^cell done/);
+    assert.match(end.live, /^walk ended · 90 frames · 90 integrated/);
+    // The page's last figures are the last pass's run report.
+    const metrics = JSON.parse(fs.readFileSync(path.join(wsLive.out, 'run-report.json'), 'utf8')).metrics;
+    assert.equal(end.unseen, metrics['coverage/coverage.unseen_cells']);
+    assert.deepEqual(errors, []);
+    await page.close();
+  } finally {
+    srv2.stop();
+  }
 });

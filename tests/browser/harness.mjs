@@ -44,6 +44,37 @@ export function serve(ws, host = '127.0.0.1', extra = [], graph = 'cell_raw_dept
   });
 }
 
+// `cellmap replay` of a simulated cell on a free port at `rate` frames a second, and `cellmap live GRAPH` (a graph
+// of ws.graphs, or a path) mapping it with the page served; resolves once the page's address is printed. stop()
+// ends both.
+export function live(ws, graph, { rate = 5, period = 1, extra = [] } = {}) {
+  const replay = spawn(cellmap, ['replay', cell, '--port', '0', '--rate', String(rate), '--linger', '1'], { stdio: ['ignore', 'ignore', 'pipe'] });
+  let rlog = '';
+  replay.stderr.on('data', (d) => { rlog += d; });
+  const started = (proc, pattern, what) => new Promise((resolve, reject) => {
+    let text = '';
+    const timer = setTimeout(() => reject(new Error(`${what} did not start in 180 s: ${text}`)), 180000);
+    const take = (d) => {
+      text += d;
+      const m = text.match(pattern);
+      if (m) { clearTimeout(timer); resolve(m[1]); }
+    };
+    proc.stdout?.on('data', take);
+    proc.stderr?.on('data', take);
+    proc.on('exit', (code) => { clearTimeout(timer); reject(new Error(`${what} exited ${code}: ${text}`)); });
+  });
+  return started(replay, /long throw on 127\.0\.0\.1:(\d+)/, 'replay').then((port) => {
+    const args = ['-q', 'live', path.isAbsolute(graph) ? graph : path.join(ws.graphs, graph), '--hl2ss', `127.0.0.1:${port}`,
+      '--period', String(period), '--set', 'reconnect_for=1', '--out', ws.out, '--port', '0', '--max-map-points', '300000', ...web, ...extra];
+    const proc = spawn(cellmap, args, { stdio: ['ignore', 'pipe', 'pipe'] });
+    return started(proc, /cellmap live: (http:\/\/\S+)/, 'live').then((url) => {
+      proc.removeAllListeners('exit');
+      replay.removeAllListeners('exit');
+      return { url, stop: () => { proc.kill('SIGINT'); replay.kill('SIGINT'); } };
+    }, (e) => { replay.kill('SIGINT'); throw new Error(e.message + ' | replay: ' + rlog); });
+  });
+}
+
 export async function browser(size = [1200, 760]) {
   return puppeteer.launch({ executablePath: process.env.CHROMIUM || '/usr/bin/chromium', headless: true,
     args: ['--no-sandbox', '--disable-gpu', '--use-angle=swiftshader', '--enable-unsafe-swiftshader', `--window-size=${size[0]},${size[1]}`] });
