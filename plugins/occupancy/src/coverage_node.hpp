@@ -18,6 +18,7 @@ class CoverageNode final : public Node {
   static constexpr Output<PointCloud> kStandpoints{"standpoints"};
   // The "cell done": under this share of the reachable surface unseen.
   static constexpr double kDoneShare = 0.05;
+  static constexpr std::size_t kMaxCells = 50'000'000;  // the grid's cells, at most (the demo's: 222 000)
 
   static NodeSpec spec();
   void params(ParamBinder& b);

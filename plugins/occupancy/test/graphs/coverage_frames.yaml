@@ -2,7 +2,7 @@ cellmap: 1
 description: >
   occupancy.coverage given scans in another frame than the robot's or the transform's: two frames of the demo
   cell (in memory) fused and turned z-up, so in the map frame. `wire` picks the mistake: robot (the robot wired,
-  no transform) or seed (the seed, base -> map, wired as if it were map -> base).
+  no transform), seed (the seed, base -> map, wired as if it were map -> base) or huge (a grid too large).
 params:
   graphs: ../../../../graphs
   data: ../../../../tests/data
