@@ -1,5 +1,5 @@
 graph: coverage_frames.yaml
-# A grid of 4.5e10 cells would take hundreds of gigabytes: refused before it is made.
+# A grid of 8.5e10 cells would take terabytes: refused before it is made.
 set:
   wire: huge
 expect:
