@@ -58,9 +58,10 @@ nodes:
     params: {zones: "${zones}", edits: "${edits}"}
     inputs: {cloud: clean.cloud, register_map: clean.cloud, robot_cloud: robot.cloud, robot: robot.robot, seed: seed.transform, scans: zup.scans}
   # What of the robot's reach the walk has not seen, and where to stand to see it (the editor's coverage panel).
+  # The workspace is left unwired: a voxel, zone or edit save then re-runs none of it.
   - id: coverage
     include: common/coverage.yaml
-    inputs: {scans: zup.scans, transform: workspace.transform, occupancy: workspace.unpadded, robot: robot.robot}
+    inputs: {scans: zup.scans, transform: workspace.transform, robot: robot.robot}
   - id: write_map
     type: io.write_cloud
     inputs: {cloud: clean.cloud}

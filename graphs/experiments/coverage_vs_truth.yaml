@@ -1,6 +1,7 @@
 cellmap: 1
 description: >
-  occupancy.coverage's unseen share on the raw-depth map of a simulated walk, beside what the ground truth says:
+  The raw-depth pipeline's coverage (occupancy.coverage, in cell_raw_depth.yaml: pipeline/coverage/coverage) on
+  a simulated walk, beside what the ground truth says:
   of the true surface within the robot's reach (sim.cell's scene cloud, in the base frame the pipeline found),
   the share with no map point within `near`. `--set frames=N` maps the walk's first N frames (a walk cut short).
 params:
@@ -12,10 +13,6 @@ nodes:
   - id: pipeline
     include: ../cell_raw_depth.yaml
     params: {recording: "${cell}/recording", frames: "${frames}"}
-  - id: coverage
-    include: ../common/coverage.yaml
-    params: {reach: "${reach}"}
-    inputs: {scans: pipeline/zup.scans, transform: pipeline.transform, occupancy: pipeline.unpadded, robot: pipeline.robot}
   - id: truth_cloud
     type: io.read_cloud
     params: {path: "${cell}/ground_truth/scene.pcd"}

@@ -454,16 +454,21 @@ std::shared_ptr<Scene> make_scene(const Capture& cap, const std::vector<engine::
     auto v = cap.values.find(b->node + "." + b->name);
     return v == cap.values.end() ? nullptr : as<PointCloud>(v->second);
   };
-  if (auto unseen = output(Role::Unseen); unseen && !reuse("unseen", {unseen})) {
-    auto b = cloud_buffer(*unseen, Eigen::Isometry3d::Identity(), opt.max_space_points);
+  // A save re-runs the coverage node (the workspace is its input) but mostly leaves its result as it was: a buffer
+  // of the same bytes keeps its version, so the page fetches nothing and redraws only what the save changed.
+  auto unless_same = [&](const std::string& name, std::shared_ptr<Buffer> b) {
+    const auto old = previous ? previous->buffers.find(name) : scene->buffers.end();
+    if (previous && old != previous->buffers.end() && old->second->bytes == b->bytes && old->second->stride == b->stride) {
+      scene->buffers[name] = old->second;
+      return;
+    }
     b->version = g_version++;
-    scene->buffers["unseen"] = b;
-  }
-  if (auto stands = output(Role::Standpoints); stands && !reuse("standpoints", {stands})) {
-    auto b = standpoint_buffer(*stands);
-    b->version = g_version++;
-    scene->buffers["standpoints"] = b;
-  }
+    scene->buffers[name] = b;
+  };
+  if (auto unseen = output(Role::Unseen); unseen && !reuse("unseen", {unseen}))
+    unless_same("unseen", cloud_buffer(*unseen, Eigen::Isometry3d::Identity(), opt.max_space_points));
+  if (auto stands = output(Role::Standpoints); stands && !reuse("standpoints", {stands}))
+    unless_same("standpoints", standpoint_buffer(*stands));
 
   json bufs = json::object();
   for (const auto& [name, b] : scene->buffers)

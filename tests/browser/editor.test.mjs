@@ -947,7 +947,7 @@ nodes:
     params: {host: "\${host}", port: "\${port}", reconnect_for: "\${reconnect_for}"}
   - id: coverage
     include: common/coverage.yaml
-    inputs: {scans: cell/zup.scans, transform: cell.transform, occupancy: cell.unpadded, robot: cell.robot}
+    inputs: {scans: cell/zup.scans, transform: cell.transform, robot: cell.robot}
 `);
   const srv2 = await live(wsLive, graph, { rate: 2.5 });  // 36 s of walk: the page is up well before its end
   try {

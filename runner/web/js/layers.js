@@ -354,13 +354,16 @@ export class Layers {
     this.root.add(pts);
   }
 
-  // The unseen surface cells (x y z of their centres, base frame) as red points a fixed number of pixels wide.
+  // The unseen surface cells (x y z of their centres, base frame) as red points a fixed number of pixels wide,
+  // drawn over everything: what is unseen is mostly behind something (the far side of a box, under the table).
   setUnseen(xyz) {
     if (this.unseen) { this.coverage.remove(this.unseen); this.unseen.geometry.dispose(); }
     const g = new THREE.BufferGeometry();
     g.setAttribute('position', new THREE.BufferAttribute(xyz, 3));
     g.boundingSphere = sphereOf(xyz, 3, 0.1);
-    this.unseen = new THREE.Points(g, new THREE.PointsMaterial({ size: UNSEEN_PIXELS, sizeAttenuation: false, color: UNSEEN_COLOR }));
+    this.unseen = new THREE.Points(g, new THREE.PointsMaterial({ size: UNSEEN_PIXELS, sizeAttenuation: false, color: UNSEEN_COLOR,
+      depthTest: false, depthWrite: false }));
+    this.unseen.renderOrder = 10;
     this.unseen.name = 'unseen';
     this.coverage.add(this.unseen);
   }
