@@ -24,20 +24,29 @@ bool meets_ball(const Eigen::Vector3d& o, const Eigen::Vector3d& p, double r) {
   return (o + t * d).squaredNorm() <= r * r;
 }
 
-// One thread's counts: hits and misses per cell, and the scan that last touched a cell as an endpoint or as
-// free, so that a scan updates each cell once and its hits win over its misses, as OctoMap's computeUpdate does.
+// One thread's counts, a cell's in one record so that a ray's step touches one cache line: hits, misses, and the
+// scan that last touched the cell with how (an endpoint, an endpoint whose ray misses the reach, or free), so that
+// a scan updates each cell once and its hits win over its misses, as OctoMap's computeUpdate does.
+struct CellTally {
+  std::uint32_t stamp = 0;  // scan + 1, times 4, plus kEnd, kSkip or kFree
+  std::uint16_t hits = 0, misses = 0;
+};
+constexpr std::uint32_t kEnd = 1, kSkip = 2, kFree = 3;
+
 struct Tally {
-  std::vector<std::uint16_t> hits, misses;
-  std::vector<std::uint32_t> end_stamp, free_stamp, skip_stamp;  // skip: an endpoint cell whose ray misses the reach
+  std::vector<CellTally> cells;
   std::vector<std::size_t> ends;          // this scan's endpoint cells
   std::vector<Eigen::Vector3d> through;   // this scan's points outside the grid whose rays cross the reach
   CastStats stats;
-  explicit Tally(std::size_t n) : hits(n, 0), misses(n, 0), end_stamp(n, 0), free_stamp(n, 0), skip_stamp(n, 0) {}
+  explicit Tally(std::size_t n) : cells(n) {}
 
-  void miss(std::size_t c, std::uint32_t stamp) {
-    if (end_stamp[c] == stamp || free_stamp[c] == stamp) return;
-    free_stamp[c] = stamp;
-    if (misses[c] < std::numeric_limits<std::uint16_t>::max()) ++misses[c];
+  static bool this_scan(const CellTally& c, std::uint32_t scan) { return c.stamp >> 2 == scan; }
+  // A miss, once a scan and never on one of the scan's endpoints.
+  void miss(std::size_t i, std::uint32_t scan) {
+    CellTally& c = cells[i];
+    if (this_scan(c, scan)) return;
+    c.stamp = scan << 2 | kFree;
+    if (c.misses < std::numeric_limits<std::uint16_t>::max()) ++c.misses;
   }
 };
 
@@ -47,7 +56,7 @@ std::string describe(const std::string& what, std::size_t scan, std::size_t poin
 
 void cast_scan(const CoverageGrid& g, const ScanSet& scans, std::size_t s, const Eigen::Isometry3d& to_grid,
                const CastOptions& opt, const std::string& what, Tally& t) {
-  const auto stamp = static_cast<std::uint32_t>(s + 1);
+  const auto scan = static_cast<std::uint32_t>(s + 1);
   const Eigen::Vector3d o = to_grid * scans.scans[s].origin;
   if (!o.allFinite()) throw Error(what + ": scan " + std::to_string(s) + "'s origin is not finite");
   const PointSpan pts = scans.points_of(s);
@@ -77,20 +86,21 @@ void cast_scan(const CoverageGrid& g, const ScanSet& scans, std::size_t s, const
     if (c[0] >= n[0] || c[1] >= n[1] || c[2] >= n[2]) continue;  // a float just under n rounds up to it
     // An endpoint cell once a scan; the ball test on its centre, which stands for every ray into it.
     const std::size_t e = g.index(c[0], c[1], c[2]);
-    if (t.end_stamp[e] == stamp || t.skip_stamp[e] == stamp) continue;
+    CellTally& ct = t.cells[e];
+    if (Tally::this_scan(ct, scan)) continue;
     if (!meets_ball(o, g.centre(c[0], c[1], c[2]), r)) {
-      t.skip_stamp[e] = stamp;
+      ct.stamp = scan << 2 | kSkip;
       continue;
     }
-    t.end_stamp[e] = stamp;
+    ct.stamp = scan << 2 | kEnd;
     t.ends.push_back(e);
   }
   for (std::size_t e : t.ends) {
     // One ray per endpoint cell, to its centre, as OctoMap's discretized insertion casts.
-    walk_segment(g, o, g.centre(e), true, [&](std::size_t c) { t.miss(c, stamp); return true; });
-    if (t.hits[e] < std::numeric_limits<std::uint16_t>::max()) ++t.hits[e];
+    walk_segment(g, o, g.centre(e), true, [&](std::size_t c) { t.miss(c, scan); return true; });
+    if (t.cells[e].hits < std::numeric_limits<std::uint16_t>::max()) ++t.cells[e].hits;
   }
-  for (const auto& p : t.through) walk_segment(g, o, p, false, [&](std::size_t c) { t.miss(c, stamp); return true; });
+  for (const auto& p : t.through) walk_segment(g, o, p, false, [&](std::size_t c) { t.miss(c, scan); return true; });
   t.stats.rays += t.ends.size() + t.through.size();
 }
 
@@ -119,7 +129,7 @@ CastStats cast_scans(CoverageGrid& grid, const ScanSet& scans, const Eigen::Isom
   CastStats total;
   for (std::size_t c = 0; c < n; ++c) {
     double hits = 0, misses = 0;
-    for (const auto& t : tallies) hits += t.hits[c], misses += t.misses[c];
+    for (const auto& t : tallies) hits += t.cells[c].hits, misses += t.cells[c].misses;
     if (hits + misses == 0) continue;
     grid.set(c, hits * kHit + misses * kMiss > 0 ? CoverageGrid::kOccupied : CoverageGrid::kFree);
   }
