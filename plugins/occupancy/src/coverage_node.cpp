@@ -130,7 +130,7 @@ void CoverageNode::run(Context& ctx) {
   // The reach, and around it the places a person looks from.
   const double wide = cast_.reach + stand_.max_distance;
   const double top = std::max(cast_.reach, stand_.head_height) + leaf_;
-  // Each thread keeps 16 bytes a cell: a grid is refused before it could take gigabytes.
+  // Each thread keeps 8 bytes a cell: a grid is refused before it could take gigabytes.
   const double cells = std::ceil(2 * wide / leaf_) * std::ceil(2 * wide / leaf_) * std::ceil((top + cast_.reach) / leaf_);
   if (cells > double(kMaxCells))
     throw Error(fmt::format("occupancy.coverage: reach {} m and max_distance {} m at leaf {} m make a grid of {:.0f} "
