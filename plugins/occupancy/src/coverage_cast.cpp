@@ -24,6 +24,16 @@ bool meets_ball(const Eigen::Vector3d& o, const Eigen::Vector3d& p, double r) {
   return (o + t * d).squaredNorm() <= r * r;
 }
 
+// Where the segment o -> p enters the ball of radius r about the origin (o itself when inside); the segment is
+// known to meet the ball.
+Eigen::Vector3d ball_entry(const Eigen::Vector3d& o, const Eigen::Vector3d& p, double r) {
+  if (o.squaredNorm() <= r * r) return o;
+  const Eigen::Vector3d d = p - o;
+  const double a = d.squaredNorm(), b = o.dot(d), c = o.squaredNorm() - r * r;
+  const double disc = std::max(0.0, b * b - a * c);
+  return o + std::clamp((-b - std::sqrt(disc)) / a, 0.0, 1.0) * d;
+}
+
 // One thread's counts, a cell's in one record so that a ray's step touches one cache line: hits, misses, and the
 // scan that last touched the cell with how (an endpoint, an endpoint whose ray misses the reach, or free), so that
 // a scan updates each cell once and its hits win over its misses, as OctoMap's computeUpdate does.
@@ -97,10 +107,11 @@ void cast_scan(const CoverageGrid& g, const ScanSet& scans, std::size_t s, const
   }
   for (std::size_t e : t.ends) {
     // One ray per endpoint cell, to its centre, as OctoMap's discretized insertion casts.
-    walk_segment(g, o, g.centre(e), true, [&](std::size_t c) { t.miss(c, scan); return true; });
+    walk_segment(g, ball_entry(o, g.centre(e), r), g.centre(e), true, [&](std::size_t c) { t.miss(c, scan); return true; });
     if (t.cells[e].hits < std::numeric_limits<std::uint16_t>::max()) ++t.cells[e].hits;
   }
-  for (const auto& p : t.through) walk_segment(g, o, p, false, [&](std::size_t c) { t.miss(c, scan); return true; });
+  for (const auto& p : t.through)
+    walk_segment(g, ball_entry(o, p, r), p, false, [&](std::size_t c) { t.miss(c, scan); return true; });
   t.stats.rays += t.ends.size() + t.through.size();
 }
 

@@ -25,7 +25,8 @@ NodeSpec CoverageNode::spec() {
           "{:g}. The largest unseen patches (cells touching by a face, an edge or a corner) get a standpoint "
           "each: of head-height places on rings 0.5 m apart about the patch, min_distance to max_distance from "
           "its centre, with nothing occupied below the eye, the one whose sight lines reach most of the patch "
-          "through free cells or the patch's own. Metrics: unseen_share, unseen_cells, seen_cells, "
+          "through free cells or the patch's own (outside the reach, through any cell not seen occupied). "
+          "Metrics: unseen_share, unseen_cells, seen_cells, "
           "reachable_cells, free_cells (within reach), robot_cells, patches, largest_patch, standpoints, rays, "
           "points.",
           kDoneShare))
@@ -152,7 +153,9 @@ void CoverageNode::run(Context& ctx) {
   std::vector<std::uint8_t> unseen(grid.size(), 0);
   for (std::size_t c : cov.unseen) unseen[c] = 1;
   phases.begin("standpoints");
-  const auto stands = find_standpoints(grid, patches, unseen, stand_);
+  StandpointOptions stand = stand_;
+  stand.walked = cast_.reach + leaf_ * std::sqrt(3.0);  // as cast_scans walks them
+  const auto stands = find_standpoints(grid, patches, unseen, stand);
 
   auto unseen_cloud = std::make_shared<PointCloud>();
   unseen_cloud->frame = base;

@@ -22,12 +22,14 @@ bool standable(const CoverageGrid& g, const Eigen::Vector3d& eye) {
 }
 
 std::size_t seen_from(const CoverageGrid& g, const Eigen::Vector3d& eye, const std::vector<std::size_t>& targets,
-                      const std::vector<std::uint8_t>& unseen) {
+                      const std::vector<std::uint8_t>& unseen, double walked) {
   std::size_t seen = 0;
   for (std::size_t t : targets) {
     bool clear = true;
     walk_segment(g, eye, g.centre(t), true, [&](std::size_t c) {
-      clear = g.at(c) == CoverageGrid::kFree || unseen[c];
+      const auto s = g.at(c);
+      clear = s == CoverageGrid::kFree || unseen[c] ||
+              (s == CoverageGrid::kUnknown && g.centre(c).squaredNorm() > walked * walked);
       return clear;
     });
     seen += clear;
@@ -56,7 +58,7 @@ std::vector<Standpoint> find_standpoints(const CoverageGrid& g, const std::vecto
         const Eigen::Vector3d eye(centre.x() + ring * std::cos(a), centre.y() + ring * std::sin(a), opt.head_height);
         const double d = (centre - eye).norm();
         if (d < opt.min_distance || d > opt.max_distance || !standable(g, eye)) continue;
-        const std::size_t seen = seen_from(g, eye, targets, unseen);
+        const std::size_t seen = seen_from(g, eye, targets, unseen, opt.walked);
         if (seen <= best.seen_cells) continue;
         best = {eye, (centre - eye) / d, cells.size(), seen};
       }

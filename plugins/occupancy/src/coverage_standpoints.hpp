@@ -16,6 +16,7 @@ struct StandpointOptions {
   double max_distance = 3.0;
   int patches = 3;             // the largest this many patches get a standpoint each
   int min_patch = 4;           // cells: smaller patches get none
+  double walked = 0;           // rays are walked only this far from the origin: beyond, a cell is passable unless occupied
 };
 
 struct Standpoint {

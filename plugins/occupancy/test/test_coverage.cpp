@@ -3,6 +3,7 @@
 // other side then leaves.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 #include <set>
 
@@ -62,7 +63,9 @@ Result measure(const ScanSet& scans) {
   Result r{measure_coverage(g, 1.3), {}};
   std::vector<std::uint8_t> unseen(g.size(), 0);
   for (std::size_t c : r.cov.unseen) unseen[c] = 1;
-  r.stands = find_standpoints(g, unseen_patches(g, r.cov.unseen), unseen, StandpointOptions{});
+  StandpointOptions so;
+  so.walked = 1.3 + 0.1 * std::sqrt(3.0);  // as the node sets it: the reach and a cell's diagonal
+  r.stands = find_standpoints(g, unseen_patches(g, r.cov.unseen), unseen, so);
   return r;
 }
 

@@ -10,7 +10,7 @@ expect:
     # A quarter of the walk: 19.5% of the reachable surface unseen by the measure, 15.9% by the truth.
     quarter/coverage/coverage.unseen_share: {min: 0.1484, max: 0.242, measured: 0.1952}
     quarter/truth_seen.reference_overlap_fraction: {min: 0.6391, max: 1, measured: 0.8409}
-    quarter/coverage/coverage.standpoints: {equals: 2}
+    quarter/coverage/coverage.standpoints: {equals: 3}
     # Half: 5.9% by the measure (it errs on the side of unseen), 0.45% by the truth.
     half/coverage/coverage.unseen_share: {min: 0.04475, max: 0.07301, measured: 0.05888}
     half/truth_seen.reference_overlap_fraction: {min: 0.7566, max: 1, measured: 0.9955}
