@@ -24,8 +24,6 @@ outputs:
   occupancy: workspace.occupancy
   unpadded: workspace.unpadded
   robot: robot.robot
-  unseen: coverage.unseen
-  standpoints: coverage.standpoints
 nodes:
   - id: recording
     type: mapping.read_stream_recorder
@@ -57,11 +55,6 @@ nodes:
     include: "${workspace}"
     params: {zones: "${zones}", edits: "${edits}"}
     inputs: {cloud: clean.cloud, register_map: clean.cloud, robot_cloud: robot.cloud, robot: robot.robot, seed: seed.transform, scans: zup.scans}
-  # What of the robot's reach the walk has not seen, and where to stand to see it (the editor's coverage panel).
-  # The workspace is left unwired: a voxel, zone or edit save then re-runs none of it.
-  - id: coverage
-    include: common/coverage.yaml
-    inputs: {scans: zup.scans, transform: workspace.transform, robot: robot.robot}
   - id: write_map
     type: io.write_cloud
     inputs: {cloud: clean.cloud}

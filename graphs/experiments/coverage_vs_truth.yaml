@@ -1,7 +1,7 @@
 cellmap: 1
 description: >
-  The raw-depth pipeline's coverage (occupancy.coverage, in cell_raw_depth.yaml: pipeline/coverage/coverage) on
-  a simulated walk, beside what the ground truth says:
+  The raw-depth pipeline's coverage (cell_raw_depth_coverage.yaml: pipeline/coverage/coverage) on a simulated
+  walk, beside what the ground truth says:
   of the true surface within the robot's reach (sim.cell's scene cloud, in the base frame the pipeline found),
   the share with no map point within `near`. `--set frames=N` maps the walk's first N frames (a walk cut short).
 params:
@@ -11,7 +11,7 @@ params:
   near: 0.05            # a true surface point with a map point this close is seen [m]
 nodes:
   - id: pipeline
-    include: ../cell_raw_depth.yaml
+    include: ../cell_raw_depth_coverage.yaml
     params: {recording: "${cell}/recording", frames: "${frames}"}
   - id: truth_cloud
     type: io.read_cloud

@@ -886,33 +886,38 @@ async function checkCoverage(page, out) {
 }
 
 test('28: coverage: the panel shows the share and counts the graph measured, the layer the unseen cells and where to stand; the cut walk is not done, the whole walk is', async () => {
-  // The first 22 of the demo walk's 90 frames: much unseen, places to stand.
-  const wsCut = workspace();
-  const cut = await serve(wsCut, '127.0.0.1', ['--set', 'frames=22']);
-  let part;
-  try {
-    const { page, errors } = await open(b, cut.url + '?zones=0');
-    assert.equal(await page.$eval('#live', (el) => el.hidden), true, 'cellmap serve sends no live state: the line is hidden');
-    part = await checkCoverage(page, wsCut.out);
-    assert.ok(part.share > 0.05 && part.standpoints > 0, `the cut walk: ${part.share} unseen, ${part.standpoints} standpoints`);
+  // The demo cell without coverage (cell_raw_depth.yaml, the page every other test uses): no panel, no layer.
+  assert.deepEqual(await ed.page.evaluate(() => [document.getElementById('coverage').hidden,
+    document.getElementById('show-unseen').parentElement.hidden, window.cellmap.app.state.coverage]), [true, true, null]);
+  // cell_raw_depth_coverage.yaml on the first 22 of the demo walk's 90 frames (much unseen, places to stand), then
+  // on all of them (the count fell, under 5% of the reachable surface).
+  const shown = async (frames, fn) => {
+    const w = workspace();
+    const s = await serve(w, '127.0.0.1', ['--set', `frames=${frames}`], 'cell_raw_depth_coverage.yaml');
+    try {
+      const { page, errors } = await open(b, s.url + '?zones=0');
+      assert.equal(await page.$eval('#live', (el) => el.hidden), true, 'cellmap serve sends no live state: the line is hidden');
+      await page.evaluate(() => {
+        const v = window.cellmap.app.view;
+        v.camera.position.set(2.6, -2.3, 2.1); v.controls.target.set(0.45, 0.05, 0.55); v.controls.update();
+      });
+      const figures = await checkCoverage(page, w.out);
+      await fn(page, figures);
+      assert.deepEqual(errors, []);
+      await page.close();
+      return figures;
+    } finally {
+      s.stop();
+    }
+  };
+  const part = await shown(22, async (page, f) => {
+    assert.ok(f.share > 0.05 && f.standpoints > 0, `the cut walk: ${f.share} unseen, ${f.standpoints} standpoints`);
     assert.match(await page.$eval('#coverage-state', (el) => el.textContent), /not done/);
     assert.match(await page.$eval('#legend', (el) => el.textContent), /unseen surface.*where to stand/);
-    assert.deepEqual(errors, []);
-    await page.close();
-  } finally {
-    cut.stop();
-  }
-  // The whole walk (the page every other test uses): the count fell, under 5% of the reachable surface.
-  const { page } = ed;
-  await page.bringToFront();
-  await withoutZones(page, async () => {
-    await page.evaluate(() => {
-      const v = window.cellmap.app.view;
-      v.camera.position.set(2.6, -2.3, 2.1); v.controls.target.set(0.45, 0.05, 0.55); v.controls.update();
-    });
-    const whole = await checkCoverage(page, ws.out);
-    assert.ok(whole.unseen < part.unseen, `unseen ${part.unseen} cells after 22 frames, ${whole.unseen} after 90`);
-    assert.ok(whole.share < 0.05, `the whole walk leaves ${(whole.share * 100).toFixed(1)}% unseen`);
+  });
+  await shown(0, async (page, f) => {
+    assert.ok(f.unseen < part.unseen, `unseen ${part.unseen} cells after 22 frames, ${f.unseen} after 90`);
+    assert.ok(f.share < 0.05, `the whole walk leaves ${(f.share * 100).toFixed(1)}% unseen`);
     assert.match(await page.$eval('#coverage-state', (el) => el.textContent), /^cell done/);
   });
 });
@@ -939,7 +944,7 @@ test('30: cellmap live: the unseen count the page shows falls while the demo wal
   const wsLive = workspace();
   const graph = path.join(wsLive.graphs, 'live_coverage.yaml');
   fs.writeFileSync(graph, `cellmap: 1
-description: cell_live.yaml with coverage measured on each pass (browser test 30).
+description: cell_live.yaml with coverage measured on each pass (browser test 30), as cell_raw_depth_coverage.yaml adds it.
 params: {host: 127.0.0.1, port: 3805, reconnect_for: 10}
 nodes:
   - id: cell

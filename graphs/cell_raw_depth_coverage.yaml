@@ -1,0 +1,28 @@
+cellmap: 1
+description: >
+  cell_raw_depth.yaml with coverage (common/coverage.yaml): what of the robot's reach the walk has not seen, and
+  where to stand to see it, which the editor shows in its Coverage panel and unseen layer. Not in
+  cell_raw_depth.yaml itself: it adds 7% to the demo job (plugins/occupancy/README.md, occupancy.coverage). The
+  workspace is left unwired, so a voxel, zone or edit save re-runs none of it. Everything else is
+  cell_raw_depth.yaml's; `frames` maps the recording's first frames (a walk cut short).
+params:
+  recording: ../cellmap-out/demo/cell/recording
+  frames: 0
+  seed_file: cells/demo_seed.yaml
+  zones: cells/demo_zones.yaml
+  edits: cells/demo_edits.yaml
+outputs:
+  map: cell.map
+  transform: cell.transform
+  occupancy: cell.occupancy
+  unpadded: cell.unpadded
+  robot: cell.robot
+  unseen: coverage.unseen
+  standpoints: coverage.standpoints
+nodes:
+  - id: cell
+    include: cell_raw_depth.yaml
+    params: {recording: "${recording}", frames: "${frames}", seed_file: "${seed_file}", zones: "${zones}", edits: "${edits}"}
+  - id: coverage
+    include: common/coverage.yaml
+    inputs: {scans: cell/zup.scans, transform: cell.transform, robot: cell.robot}
