@@ -2,7 +2,7 @@ cellmap: 1
 description: >
   cell_raw_depth.yaml with coverage (common/coverage.yaml): what of the robot's reach the walk has not seen, and
   where to stand to see it, which the editor shows in its Coverage panel and unseen layer. Not in
-  cell_raw_depth.yaml itself: it adds 7% to the demo job (plugins/occupancy/README.md, occupancy.coverage). The
+  cell_raw_depth.yaml itself: it adds 6% to the demo job (plugins/occupancy/README.md, occupancy.coverage). The
   workspace is left unwired, so a voxel, zone or edit save re-runs none of it. Everything else is
   cell_raw_depth.yaml's; `frames` maps the recording's first frames (a walk cut short).
 params:
