@@ -4,7 +4,11 @@
 #include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <atomic>
+#include <csignal>
 #include <iostream>
 #include <mutex>
 #include <sstream>
@@ -13,6 +17,7 @@
 #include "cellmap/engine/live.hpp"
 #include "cellmap/engine/node_cache.hpp"
 #include "serve/atomic_write.hpp"
+#include "cellmap/types/cloud.hpp"
 #include "serve/session.hpp"
 
 namespace fs = std::filesystem;
@@ -32,6 +37,20 @@ void add_live_options(CLI::App& cmd, LiveArgs& a) {
 }
 
 namespace {
+
+// The first Ctrl-C ends the walk (its last pass still runs); the next one stops everything, as elsewhere.
+std::atomic<int> g_interrupts{0};
+std::atomic<bool> g_walk_over{false};
+void on_interrupt(int) {
+  if (g_interrupts.fetch_add(1) == 0 && !g_walk_over.load()) {
+    const char msg[] = "\ninterrupt: ending the walk; its last pass runs now (press again to stop)\n";
+    (void)!write(STDERR_FILENO, msg, sizeof msg - 1);
+    return;
+  }
+  if (engine::request_cancel()) _exit(engine::kExitInterrupted);
+  const char msg[] = "\ninterrupt: stopping after the running nodes; press again to abort\n";
+  (void)!write(STDERR_FILENO, msg, sizeof msg - 1);
+}
 
 // HOST[:PORT] as the graph's parameters; an IPv6 address goes in brackets ([::1]:3805).
 std::vector<std::pair<std::string, std::string>> endpoint_sets(const std::string& at) {
@@ -72,13 +91,14 @@ class Passes {
   // One pass of the scheduled nodes on the live snapshot; the frames it newly holds get their latency when it
   // ends.
   int run(engine::Engine& engine, const engine::RunRequest& req, std::ostream& out, std::ostream& err,
-          engine::RunHooks& hooks) {
+          engine::RunHooks& hooks, const std::function<void(std::size_t)>& on_frames = {}) {
     const auto t0 = Clock::now();
     std::map<std::string, engine::GivenNode> given;
     std::size_t frames = 0;
     try {
       frames = live_.status().integrated;
       given = live_.snapshot();
+      if (on_frames) on_frames(frames);
     } catch (const Error& e) {
       err << "error: " << e.what() << "\n";
       return engine::kExitFailed;
@@ -111,12 +131,28 @@ class Passes {
     for (const auto& p : passes_) ok += p["ok"].get<bool>();
     json j = {{"source", st.source},    {"frames", st.emitted},        {"integrated", st.integrated},
               {"rounds", st.rounds},    {"passes", passes_.size()},     {"passes_ok", ok},
-              {"shown", shown_},        {"ended", st.ended},            {"period_s", period},
-              {"add_ms_last", st.last_add_ms}, {"add_ms_max", st.max_add_ms},
-              {"latency_ms_median", percentile(latency_ms_, 0.5)}, {"latency_ms_p95", percentile(latency_ms_, 0.95)}};
+              {"shown", shown_},        {"ended", st.ended},  {"end_asked", st.end_asked},            {"period_s", period},
+              {"add_ms_median", st.median_add_ms}, {"add_ms_p95", st.p95_add_ms}, {"add_ms_max", st.max_add_ms},
+              {"latency_ms_median", percentile(latency_ms_, 0.5)}, {"latency_ms_p95", percentile(latency_ms_, 0.95)},
+              {"marked", marked_}, {"mark_ms_median", percentile(mark_ms_, 0.5)}, {"mark_ms_p95", percentile(mark_ms_, 0.95)},
+              {"marked_arrival_unix_ms", marked_arrival_ms_}};
     if (!passes_.empty()) j["last_pass"] = passes_.back();
     if (!st.error.empty()) j["error"] = st.error;
     return j;
+  }
+  // The frames up to `frames` are on the page, marked: their frame-to-screen-data latency.
+  void marked(std::size_t frames) {
+    const auto now = Clock::now();
+    std::lock_guard<std::mutex> lock(mu_);
+    const auto arrived = live_.arrivals(marked_, frames);
+    for (const auto& t : arrived) mark_ms_.push_back(std::chrono::duration<double, std::milli>(now - t).count());
+    marked_ = std::max(marked_, frames);
+    // The newest marked frame's arrival on the wall clock, which a page on this machine shares: its frame to
+    // screen is the time it drew the marks less this.
+    if (!arrived.empty())
+      marked_arrival_ms_ = std::chrono::duration<double, std::milli>(
+                               (std::chrono::system_clock::now() - (now - arrived.back())).time_since_epoch())
+                               .count();
   }
   std::size_t count() const {
     std::lock_guard<std::mutex> lock(mu_);
@@ -127,6 +163,7 @@ class Passes {
     std::lock_guard<std::mutex> lock(mu_);
     j["pass_list"] = passes_;
     j["latency_ms"] = latency_ms_;
+    j["mark_ms"] = mark_ms_;
     return j;
   }
 
@@ -136,6 +173,9 @@ class Passes {
   std::vector<json> passes_;
   std::vector<double> latency_ms_;
   std::size_t shown_ = 0;  // frames the last good pass held
+  std::vector<double> mark_ms_;
+  std::size_t marked_ = 0;
+  double marked_arrival_ms_ = 0;  // Unix time
 };
 
 fs::path out_folder(const engine::RunRequest& req) {
@@ -148,12 +188,13 @@ void write_report(const fs::path& out, const json& report) {
   serve::write_atomically(out / "live-report.json", report.dump(2) + "\n");
 }
 
-// Waits until the schedule fires: a period since the last pass with new frames in, or the walk's end.
+// Waits until the schedule fires: a period since the last pass started, with new frames in, or the walk's end.
 // false when the run stops (the walk ended and its last pass is to run, or an error, or an interrupt).
 bool next_pass(engine::LiveRun& live, std::size_t passed, Clock::time_point last, double period) {
   const auto due = last + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(period));
   for (;;) {
     if (engine::cancel_requested()) return false;
+    if (g_interrupts.load() > 0 && !live.status().end_asked) live.end_walk();
     const auto st = live.status();
     if (st.ended || !st.error.empty()) return false;
     if (st.integrated > passed && Clock::now() >= due) return true;
@@ -186,6 +227,8 @@ int live(engine::Engine& engine, engine::RunRequest req, const LiveArgs& a) {
     return engine::kExitInvalid;
   }
   engine::LiveRun& live = *made;
+  std::signal(SIGINT, on_interrupt);
+  std::signal(SIGTERM, on_interrupt);
   // The passes plan the graph as the live run did: with the source's parameters, the user's --set last.
   {
     auto sets = endpoint_sets(a.hl2ss);
@@ -193,10 +236,13 @@ int live(engine::Engine& engine, engine::RunRequest req, const LiveArgs& a) {
     req.sets = sets;
   }
   Passes passes(live);
-  live.start();
-  spdlog::info("live: following '{}' at {} (a pass every {:.2f} s)", live.status().source, a.hl2ss, a.period);
+  const auto follow = [&] {
+    live.start();
+    spdlog::info("live: following '{}' at {} (a pass every {:.2f} s)", live.status().source, a.hl2ss, a.period);
+  };
 
   if (a.no_serve) {
+    follow();
     engine::NodeCache cache;
     std::size_t passed = 0;
     auto last = Clock::now();
@@ -205,6 +251,7 @@ int live(engine::Engine& engine, engine::RunRequest req, const LiveArgs& a) {
       hooks.cache = &cache;
       std::ostringstream table, err;
       const std::size_t frames = live.status().integrated;
+      last = Clock::now();  // the period counts from a pass's start: a pass longer than it is followed at once
       const int rc = passes.run(engine, req, table, err, hooks);
       if (rc == engine::kExitOk) {
         spdlog::info("live: pass on {} frames done", frames);
@@ -215,7 +262,6 @@ int live(engine::Engine& engine, engine::RunRequest req, const LiveArgs& a) {
       }
       if (final_pass) std::cout << table.str();
       passed = frames;
-      last = Clock::now();
       return rc == engine::kExitOk;
     };
     while (next_pass(live, passed, last, a.period)) pass(false);
@@ -228,9 +274,19 @@ int live(engine::Engine& engine, engine::RunRequest req, const LiveArgs& a) {
   scene.max_robot_triangles = a.serve.max_robot_triangles;
   serve::Session session(engine, req, scene);
   session.set_runner([&](const engine::RunRequest& r, std::ostream& o, std::ostream& e, engine::RunHooks& hooks) {
-    return passes.run(engine, r, o, e, hooks);
+    return passes.run(engine, r, o, e, hooks, [&](std::size_t frames) { session.pass_frames(frames); });
   });
+  // Each round's new points, as the per-frame chain's last nodes emit them, marked into the shown workspace.
+  live.on_delta([&](const std::string&, const std::map<std::string, DataPtr>& delta, std::size_t frames) {
+    for (const auto& [port, v] : delta)
+      if (v && v->type_name() == PointCloud::kType) {
+        session.mark_frame(*std::static_pointer_cast<const PointCloud>(v), frames);
+        passes.marked(frames);
+      }
+  });
+  follow();
   session.set_live_status([&] { return passes.status(a.period); });
+  session.set_live_end([&] { live.end_walk(); });
   // The page needs a first scene: passes until one holds enough of the walk to run (the robot found).
   std::size_t passed = 0;
   auto last = Clock::now();
@@ -255,12 +311,13 @@ int live(engine::Engine& engine, engine::RunRequest req, const LiveArgs& a) {
   std::thread scheduler([&] {
     while (next_pass(live, passed, last, a.period)) {
       passed = live.status().integrated;
-      session.rerun();
       last = Clock::now();
+      session.rerun();
     }
     const auto st = live.status();
     if (st.ended && st.error.empty() && !engine::cancel_requested()) {
       last_ok = session.rerun();
+      g_walk_over = true;
       write_report(out, passes.report(a.period));
       spdlog::info("live: the walk ended after {} frames; the last pass {} (outputs in {}). Ctrl-C ends the page.",
                    st.integrated, last_ok ? "is done" : "failed", out.string());

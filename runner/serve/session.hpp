@@ -1,6 +1,7 @@
 #pragma once
 #include <nlohmann/json.hpp>
 
+#include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <functional>
@@ -12,6 +13,7 @@
 #include "cell_files.hpp"
 #include "cellmap/engine/engine.hpp"
 #include "cellmap/engine/node_cache.hpp"
+#include "live_marks.hpp"
 #include "scene.hpp"
 
 namespace cellmap::serve {
@@ -28,6 +30,12 @@ class Session {
   void set_runner(Runner r) { runner_ = std::move(r); }
   // An object the state carries as "live" (cellmap live's walk: frames, passes, calibration), read per request.
   void set_live_status(std::function<nlohmann::ordered_json()> f) { live_status_ = std::move(f); }
+  // What the page's "end the walk" asks for (POST /api/live/end); none outside cellmap live.
+  void set_live_end(std::function<void()> f) { live_end_ = std::move(f); }
+  bool end_walk() const {
+    if (live_end_) live_end_();
+    return static_cast<bool>(live_end_);
+  }
 
   // Finds the cell's files and runs the graph once. Throws std::runtime_error if the graph is invalid or fails.
   void start();
@@ -47,6 +55,10 @@ class Session {
   // Runs the graph on the files as they are (a live pass), between saves; the revision moves on either way, so
   // the page reloads, and a failed run keeps the previous scene with the run's error. Returns whether it ran ok.
   bool rerun();
+  // cellmap live: a frame's points (map frame) marked into the shown workspace until a pass holds them
+  // (live_marks.hpp); `frame` counts the walk's frames so far. And how many frames the pass running now holds.
+  void mark_frame(const PointCloud& points, std::size_t frame);
+  void pass_frames(std::size_t frames) { pass_frames_ = frames; }
 
   // Blocks until the revision passes `seen` or the timeout ends; false on timeout or stop().
   bool wait_change(std::uint64_t seen, std::chrono::milliseconds timeout);
@@ -75,6 +87,12 @@ class Session {
   engine::NodeCache cache_;
   Runner runner_;
   std::function<nlohmann::ordered_json()> live_status_;
+  std::function<void()> live_end_;
+  LiveMarks marks_;                 // under mu_
+  const Scene* marks_basis_ = nullptr;  // the scene marks_ was reset on
+  std::atomic<std::size_t> pass_frames_{0};
+  std::size_t scene_frames_ = 0;    // what the shown scene's pass held
+  void publish_marks_locked();
 
   std::mutex save_mu_;  // one save (and run) at a time
   mutable std::mutex mu_;

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <condition_variable>
 #include <mutex>
 #include <thread>
@@ -30,12 +31,14 @@ void set_metric(Metrics& m, const std::string& name, MetricValue v) {
 // inputs are the source's value it is integrating.
 class LiveContext final : public Context {
  public:
-  LiveContext(const PlannedNode& pn, int threads, std::mutex& mu, const std::atomic<bool>& stop)
-      : pn_(pn), threads_(threads), mu_(mu), stop_(stop) {}
+  LiveContext(const PlannedNode& pn, int threads, std::mutex& mu, const std::atomic<bool>& stop,
+              const std::atomic<bool>* end = nullptr)
+      : pn_(pn), threads_(threads), mu_(mu), stop_(stop), end_(end) {}
 
   const std::string& node_id() const override { return pn_.graph->id; }
   spdlog::logger& log() override { return *spdlog::default_logger(); }
   int threads() const override { return threads_; }
+  void set_threads(int n) { threads_ = n; }
   void metric(const std::string& name, MetricValue value) override {
     std::lock_guard<std::mutex> lock(mu_);
     set_metric(metrics, name, std::move(value));
@@ -43,7 +46,7 @@ class LiveContext final : public Context {
   void progress(double) override {
     if (cancelled()) throw Cancelled();
   }
-  bool cancelled() const override { return g_cancel.load() || stop_.load(); }
+  bool cancelled() const override { return g_cancel.load() || stop_.load() || (end_ && end_->load()); }
   std::filesystem::path stage_file(const std::filesystem::path& final_path) override {
     throw Error(fmt::format("a live node writes {} in place: a staged file of a walk would only appear at its end",
                             final_path.string()));
@@ -52,7 +55,8 @@ class LiveContext final : public Context {
   Metrics metrics;                         // under mu
   std::map<std::string, DataPtr> outputs;  // what output() published, under mu
   std::function<void(const std::string&, DataPtr)> on_emit;
-  std::map<std::string, DataPtr> fed;      // a per-frame node's inputs: port -> the source's value
+  std::map<std::string, DataPtr> fed;      // a per-frame node's inputs: port -> the value it integrates
+  std::map<std::string, DataPtr> emitted;  // a per-frame node's delta of its latest add(), by port
 
  protected:
   std::vector<DataPtr> inputs_raw(const std::string& port) const override {
@@ -84,6 +88,7 @@ class LiveContext final : public Context {
   int threads_;
   std::mutex& mu_;
   const std::atomic<bool>& stop_;
+  const std::atomic<bool>* end_;  // the source's: the walk is over
 };
 
 std::string error_line(const PlannedNode& pn, const std::exception& e) {
@@ -100,13 +105,23 @@ struct LiveRun::Impl {
   struct PerFrame {
     std::size_t node;
     FrameNode* frames;
-    std::vector<std::pair<std::string, std::string>> wires;  // its input port <- the source's port
-    std::unique_ptr<LiveContext> ctx;
+    struct Wire {
+      std::string port;
+      std::size_t from;  // plan index: the source, or a per-frame node before it
+      std::string from_port;
+    };
+    std::vector<Wire> wires;
+    bool tail = true;  // no per-frame node reads it: its deltas go to the on_delta hook
+    std::unique_ptr<LiveContext> ctx;       // add()'s, on the frame thread
+    std::unique_ptr<LiveContext> snap_ctx;  // snapshot()'s, on the pass's thread
   };
-  std::vector<PerFrame> per_frame;
+  std::vector<PerFrame> per_frame;  // in plan order
+  std::map<std::size_t, std::size_t> per_frame_at;  // plan index -> its place in per_frame
   int jobs = 2;
+  std::function<void(const std::string&, const std::map<std::string, DataPtr>&, std::size_t)> on_delta;
 
   std::atomic<bool> stop{false};
+  std::atomic<bool> end{false};
   mutable std::mutex mu;  // everything below
   mutable std::condition_variable cv;
   std::unique_ptr<LiveContext> source_ctx;
@@ -114,7 +129,9 @@ struct LiveRun::Impl {
   std::map<std::string, DataPtr> integrated;  // the value the per-frame nodes last took in
   std::size_t emitted = 0, taken = 0;
   std::vector<Clock::time_point> arrival;  // of each emitted value
-  std::mutex frames_mu;  // add() and snapshot() of the per-frame nodes: one at a time
+  std::vector<double> add_ms;               // each add() round
+  std::mutex frames_mu;  // add() rounds: the frame thread's, and a round's deltas
+  std::mutex snap_mu;    // snapshots, one at a time; they run beside add() rounds (FrameNode says so)
   LiveStatus st;
   std::thread source_thread, frame_thread;
 
@@ -185,27 +202,33 @@ LiveRun::LiveRun(Engine& engine, const RunRequest& req, const std::vector<std::p
     if (!wires.empty())
       throw Error(fmt::format("{}: live source '{}' has its input '{}' wired: a live source starts the walk's data",
                               graph, src.graph->id, port));
-  // A per-frame node takes part when every wire into it comes from the source; fed by anything else it runs on
-  // the schedule as any node does.
-  for (std::size_t i = 0; i < nodes.size(); ++i) {
+  // A per-frame node takes part when every wire into it comes from the source or from a per-frame node that
+  // takes part; fed by anything else it runs on the schedule as any node does.
+  for (const std::size_t i : im.plan->order) {
     const auto& pn = nodes[i];
     if (pn.reg->spec.liveness != Liveness::PerFrame) continue;
-    Impl::PerFrame pf{i, dynamic_cast<FrameNode*>(pn.instance.get()), {}, nullptr};
+    Impl::PerFrame pf{i, dynamic_cast<FrameNode*>(pn.instance.get()), {}, true, nullptr, nullptr};
     bool fed = !pn.inputs.empty();
     for (const auto& [port, wires] : pn.inputs)
       for (const auto& w : wires) {
-        fed = fed && w.node == im.source;
-        pf.wires.emplace_back(port, w.port);
+        fed = fed && (w.node == im.source || im.per_frame_at.count(w.node));
+        pf.wires.push_back({port, w.node, w.port});
       }
     if (!fed) continue;
     if (!pf.frames)
       throw Error(fmt::format("node type {} declares per_frame() but does not implement FrameNode", pn.graph->type));
-    pf.ctx = std::make_unique<LiveContext>(pn, im.jobs, im.mu, im.stop);
+    pf.ctx = std::make_unique<LiveContext>(pn, 1, im.mu, im.stop);
+    pf.snap_ctx = std::make_unique<LiveContext>(pn, im.jobs, im.mu, im.stop);
+    auto* ctx = pf.ctx.get();
+    pf.ctx->on_emit = [ctx](const std::string& port, DataPtr v) { ctx->emitted[port] = std::move(v); };
+    for (const auto& w : pf.wires)
+      if (w.from != im.source) im.per_frame[im.per_frame_at.at(w.from)].tail = false;
+    im.per_frame_at[i] = im.per_frame.size();
     im.per_frame.push_back(std::move(pf));
     im.st.per_frame.push_back(pn.graph->id);
   }
   im.st.source = src.graph->id;
-  im.source_ctx = std::make_unique<LiveContext>(src, 1, im.mu, im.stop);
+  im.source_ctx = std::make_unique<LiveContext>(src, 1, im.mu, im.stop, &im.end);
   im.source_ctx->on_emit = [&im](const std::string& port, DataPtr v) {
     std::lock_guard<std::mutex> lock(im.mu);
     im.latest[port] = std::move(v);
@@ -221,6 +244,10 @@ LiveRun::~LiveRun() {
   impl_->cv.notify_all();
   if (impl_->source_thread.joinable()) impl_->source_thread.join();
   if (impl_->frame_thread.joinable()) impl_->frame_thread.join();
+}
+
+void LiveRun::on_delta(std::function<void(const std::string&, const std::map<std::string, DataPtr>&, std::size_t)> f) {
+  impl_->on_delta = std::move(f);
 }
 
 void LiveRun::start() {
@@ -248,7 +275,7 @@ void LiveRun::Impl::run_source() {
     st.source_done = true;
     cv.notify_all();
   } catch (const Cancelled&) {
-    fail("interrupted");
+    fail(end.load() && !g_cancel.load() ? "the walk was ended before any frame came" : "interrupted");
   } catch (const std::exception& e) {
     fail(error_line(pn, e));
   }
@@ -284,9 +311,27 @@ void LiveRun::Impl::run_frames() {
       for (std::size_t k = 0; k < per_frame.size(); ++k) {
         failed = k;
         auto& pf = per_frame[k];
-        for (const auto& [port, from] : pf.wires) pf.ctx->fed[port] = value.at(from);
+        pf.ctx->emitted.clear();
+        // Fed by the source: its value so far; by a per-frame node: that node's delta of this round, and nothing
+        // new when it emitted none.
+        bool fresh = true;
+        for (const auto& w : pf.wires) {
+          if (w.from == source) {
+            pf.ctx->fed[w.port] = value.at(w.from_port);
+            continue;
+          }
+          const auto& up = per_frame[per_frame_at.at(w.from)].ctx->emitted;
+          auto it = up.find(w.from_port);
+          if (it == up.end()) fresh = false;
+          else pf.ctx->fed[w.port] = it->second;
+        }
+        if (!fresh) continue;
+        // On one thread (the context's): a frame is small, and the scheduled pass running beside it has the cores.
         pf.frames->add(*pf.ctx);
       }
+      if (on_delta)
+        for (auto& pf : per_frame)
+          if (pf.tail && !pf.ctx->emitted.empty()) on_delta(plan->nodes[pf.node].graph->id, pf.ctx->emitted, version);
       integrated = value;
     } catch (const std::exception& e) {
       fail(failed < per_frame.size() ? error_line(plan->nodes[per_frame[failed].node], e) : e.what());
@@ -299,6 +344,7 @@ void LiveRun::Impl::run_frames() {
     ++st.rounds;
     st.last_add_ms = ms;
     st.max_add_ms = std::max(st.max_add_ms, ms);
+    add_ms.push_back(ms);
     cv.notify_all();
   }
 }
@@ -311,9 +357,23 @@ std::vector<Clock::time_point> LiveRun::arrivals(std::size_t from, std::size_t t
   return {a.begin() + static_cast<std::ptrdiff_t>(from), a.begin() + static_cast<std::ptrdiff_t>(to)};
 }
 
+void LiveRun::end_walk() {
+  impl_->end = true;
+  std::lock_guard<std::mutex> lock(impl_->mu);
+  impl_->st.end_asked = true;
+  impl_->cv.notify_all();
+}
+
 LiveStatus LiveRun::status() const {
   std::lock_guard<std::mutex> lock(impl_->mu);
-  return impl_->st;
+  LiveStatus st = impl_->st;
+  if (!impl_->add_ms.empty()) {
+    std::vector<double> v = impl_->add_ms;
+    std::sort(v.begin(), v.end());
+    st.median_add_ms = v[v.size() / 2];
+    st.p95_add_ms = v[std::min(v.size() - 1, static_cast<std::size_t>(0.95 * (v.size() - 1) + 0.5))];
+  }
+  return st;
 }
 
 void LiveRun::wait(std::size_t integrated, std::chrono::milliseconds timeout) const {
@@ -323,7 +383,8 @@ void LiveRun::wait(std::size_t integrated, std::chrono::milliseconds timeout) co
 
 std::map<std::string, GivenNode> LiveRun::snapshot() {
   auto& im = *impl_;
-  std::lock_guard<std::mutex> frames(im.frames_mu);
+  // Not under frames_mu: a snapshot that refits the whole walk would hold the frames (and the page's marks) back.
+  std::lock_guard<std::mutex> snapshots(im.snap_mu);
   std::map<std::string, GivenNode> out;
   bool last = false;
   std::string salt;
@@ -339,21 +400,27 @@ std::map<std::string, GivenNode> LiveRun::snapshot() {
   }
   for (auto& pf : im.per_frame) {
     const auto& pn = im.plan->nodes[pf.node];
+    auto& ctx = *pf.snap_ctx;
     {
       std::lock_guard<std::mutex> lock(im.mu);
-      pf.ctx->outputs.clear();
+      ctx.outputs.clear();
     }
+    // Its inputs: the source's value the frames so far came in, or a chained node's upstream snapshot (not the
+    // deltas it was fed).
+    for (const auto& w : pf.wires)
+      ctx.fed[w.port] = w.from == im.source ? out[im.plan->nodes[im.source].graph->id].outputs.at(w.from_port)
+                                            : out[im.plan->nodes[w.from].graph->id].outputs.at(w.from_port);
     if (im.taken > 0) {
       try {
-        pf.frames->snapshot(*pf.ctx, last);
+        pf.frames->snapshot(ctx, last);
       } catch (const std::exception& e) {
         throw Error(error_line(pn, e));
       }
     }
     std::lock_guard<std::mutex> lock(im.mu);
     auto& g = out[pn.graph->id];
-    g.outputs = pf.ctx->outputs;
-    g.metrics = pf.ctx->metrics;
+    g.outputs = ctx.outputs;
+    g.metrics = ctx.metrics;
     g.salt = salt;
   }
   return out;

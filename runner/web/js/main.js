@@ -109,12 +109,17 @@ class App {
   // and most saves are made with them hidden).
   async fetchBuffers() {
     const state = this.state, bufs = state.buffers || {};
+    this.inflight ??= {};
     await Promise.all(Object.entries(bufs).filter(([name, b]) => this.versions[name] !== b.version && name !== 'map_colors' &&
-      (!SPACE.includes(name) || $('show-' + name).checked)).map(async ([name, b]) => {
+      this.inflight[name] !== b.version && (!SPACE.includes(name) || $('show-' + name).checked)).map(async ([name, b]) => {
+      this.inflight[name] = b.version;  // a state that follows soon (cellmap live's marks, five a second) fetches it once
       const [data, colors] = await Promise.all([api.getBuffer(b), name === 'map' && bufs.map_colors ? api.getBuffer(bufs.map_colors) : null]);
-      if (state !== this.state) return;  // a newer state came in meanwhile; its own fetch applies it
+      if (this.inflight[name] === b.version) delete this.inflight[name];
+      // Dropped only when this buffer changed again meanwhile: a newer state that changed others still shows it.
+      if (this.state.buffers?.[name]?.version !== b.version) return;
       if (name === 'map') this.layers.setMap(data, colors);
       if (name === 'voxels') this.layers.setVoxels(data, this.leaf());
+      if (name === 'marks') this.layers.setMarks(data, this.leaf());
       if (name === 'robot') this.layers.setRobot(data, state.seed_in_base);
       if (name === 'robot_mesh') this.layers.setRobotMesh(data, state.seed_in_base);
       if (SPACE.includes(name)) this.layers.setSpace(name, data, this.leaf());
@@ -147,7 +152,7 @@ class App {
     }
     $('undo').disabled = !this.history.canUndo();
     $('redo').disabled = !this.history.canRedo();
-    for (const [id, layer] of [['show-map', this.layers.map], ['show-voxels', this.layers.voxels], ['show-zones', this.zones.group]])
+    for (const [id, layer] of [['show-map', this.layers.map], ['show-voxels', this.layers.voxels], ['show-voxels', this.layers.marks], ['show-zones', this.zones.group]])
       if (layer) layer.visible = $(id).checked;
     this.layers.showRobot($('show-robot').checked);
     this.layers.showCoverage($('show-unseen').checked);

@@ -3,6 +3,7 @@
 // integrate each frame as it comes, and a caller runs the rest of the graph on a schedule, on snapshots of those
 // nodes (Engine::run with RunHooks::given). `cellmap live` is one such caller.
 #include <chrono>
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>
@@ -18,11 +19,14 @@ struct LiveStatus {
   std::size_t emitted = 0;     // values the source emitted so far (for a depth source: frames)
   std::size_t integrated = 0;  // of those, integrated by the per-frame nodes
   std::size_t rounds = 0;      // add() rounds: fewer than `integrated` when frames came faster than they were taken
+                               // (each round then takes every frame that came meanwhile: none is lost)
   bool source_done = false;    // the source's run() returned (or failed)
   bool ended = false;          // and its final value is integrated: the next snapshot is the last
+  bool end_asked = false;      // end_walk() was called
   std::string error;           // the source or a per-frame node failed: one line; the run cannot go on
   double last_add_ms = 0;      // the latest add() round, every per-frame node
   double max_add_ms = 0;
+  double median_add_ms = 0, p95_add_ms = 0;
 };
 
 class LiveRun {
@@ -36,7 +40,14 @@ class LiveRun {
   LiveRun(const LiveRun&) = delete;
   LiveRun& operator=(const LiveRun&) = delete;
 
+  // Called on the per-frame thread after each round with what the last per-frame nodes of the chain emitted in
+  // add() (their delta: e.g. the frame's new points), by node id, and the frames integrated with this round.
+  // Set it before start().
+  void on_delta(std::function<void(const std::string& node, const std::map<std::string, DataPtr>& delta, std::size_t frames)> f);
   void start();
+  // Ends the walk: the source sees Context::cancelled and returns with what it has, the per-frame nodes take that
+  // in, and the next snapshot is the last. The person's "done" (cellmap live's first Ctrl-C, the page's button).
+  void end_walk();
   LiveStatus status() const;
   // Blocks until more than `integrated` frames are integrated, the walk ended or `timeout` passed.
   void wait(std::size_t integrated, std::chrono::milliseconds timeout) const;
