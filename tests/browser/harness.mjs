@@ -48,7 +48,9 @@ export function serve(ws, host = '127.0.0.1', extra = [], graph = 'cell_raw_dept
 // of ws.graphs, or a path) mapping it with the page served; resolves once the page's address is printed. stop()
 // ends both.
 export function live(ws, graph, { rate = 5, period = 1, extra = [] } = {}) {
-  const replay = spawn(cellmap, ['replay', cell, '--port', '0', '--rate', String(rate), '--linger', '1'], { stdio: ['ignore', 'ignore', 'pipe'] });
+  // Both in the workspace (what they write stays there), every port a free one.
+  const replay = spawn(cellmap, ['replay', cell, '--port', '0', '--mesh-port', '0', '--rate', String(rate), '--linger', '1'],
+    { stdio: ['ignore', 'ignore', 'pipe'], cwd: ws.dir });
   let rlog = '';
   replay.stderr.on('data', (d) => { rlog += d; });
   const started = (proc, pattern, what) => new Promise((resolve, reject) => {
@@ -66,7 +68,7 @@ export function live(ws, graph, { rate = 5, period = 1, extra = [] } = {}) {
   return started(replay, /long throw on 127\.0\.0\.1:(\d+)/, 'replay').then((port) => {
     const args = ['-q', 'live', path.isAbsolute(graph) ? graph : path.join(ws.graphs, graph), '--hl2ss', `127.0.0.1:${port}`,
       '--period', String(period), '--set', 'reconnect_for=1', '--out', ws.out, '--port', '0', '--max-map-points', '300000', ...web, ...extra];
-    const proc = spawn(cellmap, args, { stdio: ['ignore', 'pipe', 'pipe'] });
+    const proc = spawn(cellmap, args, { stdio: ['ignore', 'pipe', 'pipe'], cwd: ws.dir });
     return started(proc, /cellmap live: (http:\/\/\S+)/, 'live').then((url) => {
       proc.removeAllListeners('exit');
       replay.removeAllListeners('exit');
