@@ -5,6 +5,7 @@ description: >
   after the mapping nodes.
 params:
   recording: ../cellmap-out/demo/cell/recording
+  frames: 0               # map the recording's first this many frames (a walk cut short); 0: all
   stride: 1
   icp: false
   calibrate_range: auto    # the range bias, fitted on the floor where it fits (floor: fail if not; off: as recorded)
@@ -27,9 +28,13 @@ nodes:
   - id: recording
     type: mapping.read_stream_recorder
     params: {folder: "${recording}"}
+  - id: take
+    type: mapping.take_frames
+    inputs: {depth: recording.depth}
+    params: {count: "${frames}"}
   - id: fuse
     type: mapping.depth_fuser
-    inputs: {depth: recording.depth}
+    inputs: {depth: take.depth}
     params: {min_range: 1.0, max_range: 3.3, stride: "${stride}", icp: "${icp}", calibrate_range: "${calibrate_range}",
              range_offset: "${range_offset}", range_edge: "${range_edge}"}
   - id: zup

@@ -15,6 +15,11 @@ cellmap_add_plugin(occupancy
     src/edit_node.cpp
     src/publish_map.cpp
     src/apply_zones_node.cpp
+    src/coverage_grid.cpp
+    src/coverage_cast.cpp
+    src/coverage_measure.cpp
+    src/coverage_standpoints.cpp
+    src/coverage_node.cpp
   LIBRARIES octomap octomath yaml-cpp fmt::fmt OpenMP::OpenMP_CXX cellmap::kit)
 # The tests include OctoMap's headers and link it to compare with the real library.
 target_link_libraries(cellmap_occupancy PUBLIC octomap octomath)
@@ -26,6 +31,7 @@ cellmap_add_plugin_test(occupancy
     test/test_edits.cpp
     test/test_zones_clear.cpp
     test/test_tools.cpp
+    test/test_coverage.cpp
   LIBRARIES cellmap_occupancy octomap octomath)
 
 cellmap_add_fixtures(occupancy.graphs ${CMAKE_CURRENT_SOURCE_DIR}/test/graphs)

@@ -319,6 +319,37 @@ json figures_json(const Capture& cap, const std::vector<engine::RoleBinding>& ro
   return out;
 }
 
+// Where each standpoint is and which way it looks: x y z, then the unit direction.
+std::shared_ptr<Buffer> standpoint_buffer(const PointCloud& c) {
+  auto b = std::make_shared<Buffer>();
+  b->stride = 6;
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    const Eigen::Vector3f d = c.has_normals() ? c.normals[i] : Eigen::Vector3f::UnitX();
+    for (float f : {c.points[i].x(), c.points[i].y(), c.points[i].z(), d.x(), d.y(), d.z()}) put(b->bytes, f);
+    ++b->count;
+  }
+  b->total = c.size();
+  return b;
+}
+
+// The coverage figures (Role::UnseenShare, UnseenCells, ReachableCells) of the node that declares the share, or
+// null when the graph measures none.
+json coverage_json(const Capture& cap, const std::vector<engine::RoleBinding>& roles) {
+  const auto* share = first(roles, Role::UnseenShare);
+  if (!share || !cap.nodes.count(share->node)) return json();
+  const auto& metrics = cap.nodes.at(share->node).metrics;
+  auto count = [&](Role r) {
+    for (const auto& b : roles)
+      if (b.role == r && b.node == share->node) return metrics.value(b.name, json());
+    return json();
+  };
+  const json v = metrics.value(share->name, json());
+  json out = {{"node", share->node}, {"share", v}, {"unseen", count(Role::UnseenCells)},
+              {"reachable", count(Role::ReachableCells)}, {"done_below", share->metric.limit}};
+  out["done"] = v.is_number() && v.get<double>() < share->metric.limit;
+  return out;
+}
+
 }  // namespace
 
 std::uint64_t next_buffer_version() { return g_version++; }
@@ -427,6 +458,30 @@ std::shared_ptr<Scene> make_scene(const Capture& cap, const std::vector<engine::
     scene->buffers["free"] = sp.free;
     scene->buffers["unknown"] = sp.unknown;
   }
+
+  // Coverage: its figures, the unseen cells and the standpoints (base frame, as the node gives them).
+  m["coverage"] = coverage_json(cap, roles);
+  auto output = [&](Role r) -> std::shared_ptr<const PointCloud> {
+    const auto* b = first(roles, r);
+    if (!b) return nullptr;
+    auto v = cap.values.find(b->node + "." + b->name);
+    return v == cap.values.end() ? nullptr : as<PointCloud>(v->second);
+  };
+  // A save re-runs the coverage node (the workspace is its input) but mostly leaves its result as it was: a buffer
+  // of the same bytes keeps its version, so the page fetches nothing and redraws only what the save changed.
+  auto unless_same = [&](const std::string& name, std::shared_ptr<Buffer> b) {
+    const auto old = previous ? previous->buffers.find(name) : scene->buffers.end();
+    if (previous && old != previous->buffers.end() && old->second->bytes == b->bytes && old->second->stride == b->stride) {
+      scene->buffers[name] = old->second;
+      return;
+    }
+    b->version = g_version++;
+    scene->buffers[name] = b;
+  };
+  if (auto unseen = output(Role::Unseen); unseen && !reuse("unseen", {unseen}))
+    unless_same("unseen", cloud_buffer(*unseen, Eigen::Isometry3d::Identity(), opt.max_space_points));
+  if (auto stands = output(Role::Standpoints); stands && !reuse("standpoints", {stands}))
+    unless_same("standpoints", standpoint_buffer(*stands));
 
   json bufs = json::object();
   for (const auto& [name, b] : scene->buffers) bufs[name] = buffer_json(name, *b);
