@@ -2,8 +2,10 @@ cellmap: 1
 description: >
   Live raw-depth mapping (`cellmap live graphs/cell_live.yaml --hl2ss HOST`): a HoloLens 2's long-throw stream
   over hl2ss, recorded into the output's recording/ as it comes and fused frame by frame (1 m to 3.3 m); the rest
-  is cell_raw_depth.yaml, run on a schedule while the person walks and once more when the walk ends. The recording
-  maps offline with cell_raw_depth.yaml to the same workspace.
+  is cell_raw_depth.yaml, run on a schedule while the person walks and once more when the walk ends, with
+  coverage (common/coverage.yaml: what of the reach the walk has not seen yet, and where to stand), which the page
+  shows while the person walks. The recording maps offline with cell_raw_depth.yaml to the same workspace
+  (cell_raw_depth_coverage.yaml: with the coverage too).
 params:
   host: 127.0.0.1        # the headset (cellmap live --hl2ss HOST[:PORT] sets host and port)
   port: 3805
@@ -26,6 +28,8 @@ outputs:
   occupancy: workspace.occupancy
   unpadded: workspace.unpadded
   robot: robot.robot
+  unseen: coverage.unseen
+  standpoints: coverage.standpoints
 nodes:
   - id: stream
     type: hl2ss.stream
@@ -57,3 +61,6 @@ nodes:
     type: io.write_cloud
     inputs: {cloud: clean.cloud}
     params: {path: map.pcd}
+  - id: coverage
+    include: common/coverage.yaml
+    inputs: {scans: zup.scans, transform: workspace.transform, robot: robot.robot}

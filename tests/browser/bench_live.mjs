@@ -1,28 +1,13 @@
 // Frame to screen (a benchmark, not a test; docs/live.md): the demo walk replayed at the headset's 5 Hz into
 // `cellmap live`, the page in headless chromium. For each state whose marks hold a newer frame, the time from that
 // frame's arrival at the server (state.live.marked_arrival_unix_ms, the wall clock the page shares on this machine)
-// to the page's next drawn frame after it loaded the marks. Usage: node bench_live.mjs CELL (a simulated cell).
-import path from 'node:path';
-import { spawn } from 'node:child_process';
-import { browser, cellmap, open, workspace } from './harness.mjs';
+// to the page's next drawn frame after it loaded the marks. Usage: CELLMAP_TEST_CELL=CELL node bench_live.mjs.
+import { browser, live, open, workspace } from './harness.mjs';
 
-const cell = path.resolve(process.argv[2] || process.env.CELLMAP_TEST_CELL);
-function started(args, re) {
-  const proc = spawn(cellmap, args, { stdio: ['ignore', 'pipe', 'pipe'], cwd: ws.dir });
-  let text = '';
-  return new Promise((resolve, reject) => {
-    const seen = (d) => { text += d; const m = text.match(re); if (m) resolve({ proc, match: m }); };
-    proc.stdout.on('data', seen);
-    proc.stderr.on('data', seen);
-    proc.on('exit', (code) => reject(new Error(`${args[0]} exited ${code}: ${text}`)));
-  });
-}
 const ws = workspace();
 const b = await browser();
-const replay = await started(['replay', cell, '--port', '0', '--mesh-port', '0', '--rate', '5', '--linger', '1'], /long throw on 127\.0\.0\.1:(\d+)/);
-const live = await started(['live', path.join(ws.graphs, 'cell_live.yaml'), '--hl2ss', `127.0.0.1:${replay.match[1]}`,
-  '--set', 'reconnect_for=1', '--port', '0', '--out', ws.out, '-j', '2'], /cellmap live: (http:\/\/\S+)/);
-const ed = await open(b, live.match[1]);
+const srv = await live(ws, 'cell_live.yaml', { rate: 5, extra: ['-j', '2'] });
+const ed = await open(b, srv.url);
 const samples = await ed.page.evaluate(() => new Promise((done) => {
   const app = window.cellmap.app, out = [], arrival = {};
   let shown = null;
@@ -46,6 +31,5 @@ console.log(`frame to screen over ${samples.length} mark updates drawn: median $
   `frame to marks (server) median ${st.mark_ms_median.toFixed(0)} ms, p95 ${st.mark_ms_p95.toFixed(0)} ms; frame to pass median ` +
   `${st.latency_ms_median.toFixed(0)} ms, p95 ${st.latency_ms_p95.toFixed(0)} ms; ${st.passes} passes`);
 await b.close();
-live.proc.kill('SIGINT');
-replay.proc.kill();
+srv.stop();
 process.exit(0);

@@ -940,20 +940,9 @@ test('29: the live line shows what cellmap live sends, and hides without it', as
 });
 
 test('30: cellmap live: the unseen count the page shows falls while the demo walk streams in, to under 5% of the reachable surface at its end', async (t) => {
-  // graphs/cell_live.yaml with the coverage sub-graph wired to its scans, registration, workspace and robot.
+  // graphs/cell_live.yaml, whose passes measure the coverage.
   const wsLive = workspace();
-  const graph = path.join(wsLive.graphs, 'live_coverage.yaml');
-  fs.writeFileSync(graph, `cellmap: 1
-description: cell_live.yaml with coverage measured on each pass (browser test 30), as cell_raw_depth_coverage.yaml adds it.
-params: {host: 127.0.0.1, port: 3805, reconnect_for: 10}
-nodes:
-  - id: cell
-    include: cell_live.yaml
-    params: {host: "\${host}", port: "\${port}", reconnect_for: "\${reconnect_for}"}
-  - id: coverage
-    include: common/coverage.yaml
-    inputs: {scans: cell/zup.scans, transform: cell.transform, robot: cell.robot}
-`);
+  const graph = path.join(wsLive.graphs, 'cell_live.yaml');
   const srv2 = await live(wsLive, graph, { rate: 2.5 });  // 36 s of walk: the page is up well before its end
   try {
     const { page, errors } = await open(b, srv2.url + '?zones=0');

@@ -5,39 +5,18 @@ import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
-import { spawn } from 'node:child_process';
-import { browser, cell, cellmap, occupiedLeaves, open, workspace } from './harness.mjs';
+import { browser, cell, live, occupiedLeaves, open, workspace } from './harness.mjs';
 
-// Starts `cmd args` and resolves with the first match of `re` in its stdout+stderr (bounded by `ms`).
-function started(args, re, ms = 120000) {
-  const proc = spawn(cellmap, args, { stdio: ['ignore', 'pipe', 'pipe'], cwd: ws.dir });
-  let text = '';
-  return new Promise((resolve, reject) => {
-    const timer = setTimeout(() => { proc.kill(); reject(new Error(`${args[0]} did not start in ${ms} ms: ${text}`)); }, ms);
-    const seen = (d) => {
-      text += d;
-      const m = text.match(re);
-      if (m) { clearTimeout(timer); resolve({ proc, match: m, log: () => text }); }
-    };
-    proc.stdout.on('data', seen);
-    proc.stderr.on('data', seen);
-    proc.on('exit', (code) => { clearTimeout(timer); reject(new Error(`${args[0]} exited ${code}: ${text}`)); });
-  });
-}
-
-let ws, replay, live, b, ed;
+let ws, srv, b, ed;
 const seen = [];  // what the page held at each revision it loaded: [revision, frames shown, voxels, voxels loaded, ended,
                   //  marked cells served, frames marked, marked cells drawn]
 
 before(async () => {
   ws = workspace();
   b = await browser();  // first: the page should see the walk's early passes
-  // The demo walk (run.sh's 90 frames) at the headset's 5 frames a second.
-  replay = await started(['replay', cell, '--port', '0', '--mesh-port', '0', '--rate', '5', '--linger', '1'], /long throw on 127\.0\.0\.1:(\d+)/);
-  live = await started(['live', path.join(ws.graphs, 'cell_live.yaml'), '--hl2ss', `127.0.0.1:${replay.match[1]}`,
-    '--set', 'reconnect_for=1', '--period', '0.5', '--port', '0', '--out', ws.out, '-j', '2'],
-  /cellmap live: (http:\/\/\S+)/, 180000);
-  ed = await open(b, live.match[1]);
+  // The demo walk (run.sh's 90 frames) at the headset's 5 frames a second, a pass every half second.
+  srv = await live(ws, 'cell_live.yaml', { rate: 5, period: 0.5, extra: ['-j', '2'] });
+  ed = await open(b, srv.url);
   await ed.page.exposeFunction('recordState', (s) => seen.push(s));
   await ed.page.evaluate(() => {
     const app = window.cellmap.app;
@@ -56,8 +35,7 @@ before(async () => {
 
 after(async () => {
   await b?.close();
-  live?.proc.kill('SIGINT');
-  replay?.proc.kill();
+  srv?.stop();
 });
 
 test('live 1: the page follows the walk: the workspace grows pass after pass, frames are marked between passes, and it ends as the last pass wrote it', async () => {
