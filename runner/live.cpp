@@ -38,7 +38,8 @@ void add_live_options(CLI::App& cmd, LiveArgs& a) {
 
 namespace {
 
-// The first Ctrl-C ends the walk (its last pass still runs); the next one stops everything, as elsewhere.
+// The first Ctrl-C ends the walk (its last pass still runs); once the walk has ended, or at the next one, the
+// run stops, as elsewhere. SIGTERM (a service manager, a test's teardown) stops it at once.
 std::atomic<int> g_interrupts{0};
 std::atomic<bool> g_walk_over{false};
 void on_interrupt(int) {
@@ -50,6 +51,9 @@ void on_interrupt(int) {
   if (engine::request_cancel()) _exit(engine::kExitInterrupted);
   const char msg[] = "\ninterrupt: stopping after the running nodes; press again to abort\n";
   (void)!write(STDERR_FILENO, msg, sizeof msg - 1);
+}
+void on_terminate(int) {
+  if (engine::request_cancel()) _exit(engine::kExitInterrupted);
 }
 
 // HOST[:PORT] as the graph's parameters; an IPv6 address goes in brackets ([::1]:3805).
@@ -196,7 +200,10 @@ bool next_pass(engine::LiveRun& live, std::size_t passed, Clock::time_point last
     if (engine::cancel_requested()) return false;
     if (g_interrupts.load() > 0 && !live.status().end_asked) live.end_walk();
     const auto st = live.status();
-    if (st.ended || !st.error.empty()) return false;
+    if (st.ended || !st.error.empty()) {
+      g_walk_over = true;  // a Ctrl-C from now on stops the run: there is no walk left to end
+      return false;
+    }
     if (st.integrated > passed && Clock::now() >= due) return true;
     live.wait(st.integrated, std::chrono::milliseconds(50));
     if (Clock::now() < due) std::this_thread::sleep_for(std::min<Clock::duration>(std::chrono::milliseconds(50), due - Clock::now()));
@@ -228,7 +235,7 @@ int live(engine::Engine& engine, engine::RunRequest req, const LiveArgs& a) {
   }
   engine::LiveRun& live = *made;
   std::signal(SIGINT, on_interrupt);
-  std::signal(SIGTERM, on_interrupt);
+  std::signal(SIGTERM, on_terminate);
   // The passes plan the graph as the live run did: with the source's parameters, the user's --set last.
   {
     auto sets = endpoint_sets(a.hl2ss);
@@ -317,7 +324,6 @@ int live(engine::Engine& engine, engine::RunRequest req, const LiveArgs& a) {
     const auto st = live.status();
     if (st.ended && st.error.empty() && !engine::cancel_requested()) {
       last_ok = session.rerun();
-      g_walk_over = true;
       write_report(out, passes.report(a.period));
       spdlog::info("live: the walk ended after {} frames; the last pass {} (outputs in {}). Ctrl-C ends the page.",
                    st.integrated, last_ok ? "is done" : "failed", out.string());

@@ -957,7 +957,8 @@ test('30: cellmap live: the unseen count the page shows falls while the demo wal
           reachable: s.coverage.reachable, share: s.coverage.share, counts: document.getElementById('coverage-counts').textContent,
           live: document.getElementById('live').textContent, state: document.getElementById('coverage-state').textContent });
       };
-      app.load = async (...a) => { await load(...a); record(); };
+      // Only a load that is still the page's state drew its panels (a newer one supersedes it).
+      app.load = async (st, ...a) => { await load(st, ...a); if (app.state === st) record(); };
       record();
       const done = () => {
         const last = rows[rows.length - 1];

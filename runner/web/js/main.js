@@ -71,6 +71,9 @@ class App {
     for (const name of SPACE) $('show-' + name).parentElement.hidden = !bufs[name];
     $('show-unseen').parentElement.hidden = !bufs.unseen && !bufs.standpoints;
     await this.fetchBuffers();
+    // A newer state came in while the buffers came (cellmap live sends several a second): its own load draws the
+    // panels, and this one must not draw its older figures over them.
+    if (this.state !== state) return this.lastSave;
     const fetched = Object.keys(this.versions).filter((n) => this.versions[n] !== versions[n]);
     if (state.seed_in_base) this.layers.setHologram(new THREE.Matrix4().fromArray(state.seed_in_base));
     const f = state.files || {};
