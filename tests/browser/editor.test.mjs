@@ -954,7 +954,7 @@ nodes:
     include: common/coverage.yaml
     inputs: {scans: cell/zup.scans, transform: cell.transform, robot: cell.robot}
 `);
-  const srv2 = await live(wsLive, graph, { rate: 2.5 });  // 36 s of walk: the page is up well before its end
+  const srv2 = await live(wsLive, graph, { rate: 1.5 });  // 60 s of walk: the page is up well before its end
   try {
     const { page, errors } = await open(b, srv2.url + '?zones=0');
     // Every state the page showed (recorded once its load is done: the panel drawn): its live frames and the
@@ -993,6 +993,6 @@ nodes:
     assert.deepEqual(errors, []);
     await page.close();
   } finally {
-    srv2.stop();
+    await srv2.stop();
   }
 });

@@ -72,7 +72,14 @@ export function live(ws, graph, { rate = 5, period = 1, extra = [] } = {}) {
     return started(proc, /cellmap live: (http:\/\/\S+)/, 'live').then((url) => {
       proc.removeAllListeners('exit');
       replay.removeAllListeners('exit');
-      return { url, stop: () => { proc.kill('SIGINT'); replay.kill('SIGINT'); } };
+      // SIGINT ends the page; a live run that does not end in 10 s after it is killed, so a test cannot hang on it.
+      const end = (p) => new Promise((resolve) => {
+        if (p.exitCode !== null || p.signalCode !== null) return resolve();
+        const timer = setTimeout(() => { p.kill('SIGKILL'); }, 10000);
+        p.on('exit', () => { clearTimeout(timer); resolve(); });
+        p.kill('SIGINT');
+      });
+      return { url, stop: () => Promise.all([end(proc), end(replay)]) };
     }, (e) => { replay.kill('SIGINT'); throw new Error(e.message + ' | replay: ' + rlog); });
   });
 }

@@ -97,8 +97,10 @@ class App {
     this.robotLabel.classList.add(doubt ? 'doubt' : 'robot');
     this.robotLabel.classList.remove(doubt ? 'robot' : 'doubt');
     this.seedLabel.classList.add('seed');
-    panel.showCoverage(state.coverage, bufs.standpoints?.count ?? 0);
-    panel.showLive(state.live);
+    // The newest state's: a load that a newer state overtook while fetching (cellmap live pushes several a
+    // second) must not put older figures back over the newer ones.
+    panel.showCoverage(this.state.coverage, this.state.buffers?.standpoints?.count ?? 0);
+    panel.showLive(this.state.live);
     $('color-mode').querySelector('[value=source]').disabled = !bufs.map_colors;
     panel.legend(state, this.layers);
     this.refresh();
