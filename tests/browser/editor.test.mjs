@@ -943,7 +943,7 @@ test('30: cellmap live: the unseen count the page shows falls while the demo wal
   // graphs/cell_live.yaml, whose passes measure the coverage.
   const wsLive = workspace();
   const graph = path.join(wsLive.graphs, 'cell_live.yaml');
-  const srv2 = await live(wsLive, graph, { rate: 2.5 });  // 36 s of walk: the page is up well before its end
+  const srv2 = await live(wsLive, graph, { rate: 1.5 });  // 60 s of walk: the page is up well before its end
   try {
     const { page, errors } = await open(b, srv2.url + '?zones=0');
     // Every state the page showed (recorded once its load is done: the panel drawn): its live frames and the
@@ -983,6 +983,6 @@ test('30: cellmap live: the unseen count the page shows falls while the demo wal
     assert.deepEqual(errors, []);
     await page.close();
   } finally {
-    srv2.stop();
+    await srv2.stop();
   }
 });
