@@ -31,5 +31,5 @@ console.log(`frame to screen over ${samples.length} mark updates drawn: median $
   `frame to marks (server) median ${st.mark_ms_median.toFixed(0)} ms, p95 ${st.mark_ms_p95.toFixed(0)} ms; frame to pass median ` +
   `${st.latency_ms_median.toFixed(0)} ms, p95 ${st.latency_ms_p95.toFixed(0)} ms; ${st.passes} passes`);
 await b.close();
-srv.stop();
+await srv.stop();
 process.exit(0);

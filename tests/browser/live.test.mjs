@@ -35,7 +35,7 @@ before(async () => {
 
 after(async () => {
   await b?.close();
-  srv?.stop();
+  await srv?.stop();
 });
 
 test('live 1: the page follows the walk: the workspace grows pass after pass, frames are marked between passes, and it ends as the last pass wrote it', async () => {
