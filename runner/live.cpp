@@ -7,6 +7,8 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <optional>
+#include <variant>
 #include <atomic>
 #include <csignal>
 #include <iostream>
@@ -90,7 +92,9 @@ double percentile(std::vector<double> v, double q) {
 // The passes of one walk and what each cost, for the page and live-report.json.
 class Passes {
  public:
-  explicit Passes(engine::LiveRun& live) : live_(live) {}
+  // `calibration`: the node and metric with the RangeCalibration role (cellmap/roles.hpp), if the graph has one.
+  Passes(engine::LiveRun& live, std::optional<std::pair<std::string, std::string>> calibration)
+      : live_(live), calibration_(std::move(calibration)) {}
 
   // One pass of the scheduled nodes on the live snapshot; the frames it newly holds get their latency when it
   // ends.
@@ -103,6 +107,7 @@ class Passes {
       frames = live_.status().integrated;
       given = live_.snapshot();
       if (on_frames) on_frames(frames);
+      note_calibration(given);
     } catch (const Error& e) {
       err << "error: " << e.what() << "\n";
       return engine::kExitFailed;
@@ -140,6 +145,7 @@ class Passes {
               {"latency_ms_median", percentile(latency_ms_, 0.5)}, {"latency_ms_p95", percentile(latency_ms_, 0.95)},
               {"marked", marked_}, {"mark_ms_median", percentile(mark_ms_, 0.5)}, {"mark_ms_p95", percentile(mark_ms_, 0.95)},
               {"marked_arrival_unix_ms", marked_arrival_ms_}};
+    if (!range_calibration_.empty()) j["range_calibration"] = range_calibration_;
     if (!passes_.empty()) j["last_pass"] = passes_.back();
     if (!st.error.empty()) j["error"] = st.error;
     return j;
@@ -157,6 +163,16 @@ class Passes {
       marked_arrival_ms_ = std::chrono::duration<double, std::milli>(
                                (std::chrono::system_clock::now() - (now - arrived.back())).time_since_epoch())
                                .count();
+  }
+  void note_calibration(const std::map<std::string, engine::GivenNode>& given) {
+    if (!calibration_) return;
+    auto g = given.find(calibration_->first);
+    if (g == given.end()) return;
+    for (const auto& [name, v] : g->second.metrics)
+      if (name == calibration_->second && std::holds_alternative<std::string>(v)) {
+        std::lock_guard<std::mutex> lock(mu_);
+        range_calibration_ = std::get<std::string>(v);
+      }
   }
   std::size_t count() const {
     std::lock_guard<std::mutex> lock(mu_);
@@ -180,6 +196,8 @@ class Passes {
   std::vector<double> mark_ms_;
   std::size_t marked_ = 0;
   double marked_arrival_ms_ = 0;  // Unix time
+  std::optional<std::pair<std::string, std::string>> calibration_;
+  std::string range_calibration_;
 };
 
 fs::path out_folder(const engine::RunRequest& req) {
@@ -234,6 +252,10 @@ int live(engine::Engine& engine, engine::RunRequest req, const LiveArgs& a) {
     return engine::kExitInvalid;
   }
   engine::LiveRun& live = *made;
+  // The per-frame node that says which range bias it fuses with, for the page's live line.
+  std::optional<std::pair<std::string, std::string>> calibration;
+  for (const auto& b : engine.roles(req))
+    if (b.role == Role::RangeCalibration && !calibration) calibration.emplace(b.node, b.name);
   std::signal(SIGINT, on_interrupt);
   std::signal(SIGTERM, on_terminate);
   // The passes plan the graph as the live run did: with the source's parameters, the user's --set last.
@@ -242,7 +264,7 @@ int live(engine::Engine& engine, engine::RunRequest req, const LiveArgs& a) {
     sets.insert(sets.end(), req.sets.begin(), req.sets.end());
     req.sets = sets;
   }
-  Passes passes(live);
+  Passes passes(live, calibration);
   const auto follow = [&] {
     live.start();
     spdlog::info("live: following '{}' at {} (a pass every {:.2f} s)", live.status().source, a.hl2ss, a.period);

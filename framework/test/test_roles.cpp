@@ -53,7 +53,7 @@ class Misplaced final : public Node {
 
 TEST(Roles, TableInEnumOrder) {
   for (std::size_t i = 0; i < role_table().size(); ++i) EXPECT_EQ(static_cast<std::size_t>(role_table()[i].role), i);
-  EXPECT_EQ(role_table().size(), static_cast<std::size_t>(Role::ReachableCells) + 1);
+  EXPECT_EQ(role_table().size(), static_cast<std::size_t>(Role::RangeCalibration) + 1);
 }
 
 TEST(Roles, DeclaredWhereTheyBelong) {

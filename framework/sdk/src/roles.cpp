@@ -29,6 +29,8 @@ const std::vector<RoleInfo>& role_table() {
       {Role::UnseenShare, "unseen_share", T::Metric, "", true, "the share of the reachable surface unseen; done under its limit"},
       {Role::UnseenCells, "unseen_cells", T::Metric, "", true, "the unseen surface cells within reach"},
       {Role::ReachableCells, "reachable_cells", T::Metric, "", true, "the surface cells within reach, seen and unseen"},
+      {Role::RangeCalibration, "range_calibration", T::Metric, "", true,
+       "which range bias the map is fused with: given, estimated on the floor, or none (a live walk's page says which)"},
   };
   return table;
 }

@@ -22,6 +22,7 @@ NodeSpec DepthFuserNode::spec() {
           "Tables I-II), or estimated from the recording's own floor as a cubic field over the image "
           "(`calibrate_range`: `floor` refuses a floor that cannot tell it, `auto` then goes on uncalibrated).")
       .per_frame()
+      .metric_role(Role::RangeCalibration, "live_calibration")
       .input(kDepth, "posed depth frames from a reader")
       .output(kCloud, "all frames' points in the world frame")
       .output(kScans, "one scan per frame with its sensor origin, for free-space ray casting");

@@ -34,6 +34,7 @@ enum class Role {
   UnseenShare,   // metric: the share of the reachable surface still unseen; under its limit the cell is done
   UnseenCells,   // metric: the unseen surface cells within reach
   ReachableCells,  // metric: the surface cells within reach, seen and unseen
+  RangeCalibration,  // metric (text): which range bias the map is fused with (given, estimated on the floor, none)
 };
 
 enum class RoleTarget { Parameter, Input, Output, Metric };
