@@ -14,21 +14,16 @@ minutes=${4:-0}
 here=$(cd "$(dirname "$0")/../../.." && pwd)
 mkdir -p "$out"
 [ -d "$out/cell" ] || "$cellmap" -q run "$here/graphs/simulate_cell.yaml" --set frames=144 --out "$out/cell" >/dev/null
-start_replay() {  # ARGS...: sets rpid and port
-  "$cellmap" replay "$out/cell" --port 0 --rate 5 --linger 1 "$@" >/dev/null 2>"$out/replay.log" &
-  rpid=$!
-  port=
-  for _ in $(seq 100); do
-    port=$(grep -o 'long throw on 127.0.0.1:[0-9]*' "$out/replay.log" | grep -o '[0-9]*$' || true)
-    [ -n "$port" ] && break
-    sleep 0.1
-  done
-  [ -n "$port" ] || { cat "$out/replay.log"; exit 1; }
+. "$here/plugins/hl2ss/test/replay_lib.sh"
+replay() {  # ARGS...: sets rpid and port
+  start_replay "$out" "$out/replay.log" "$cellmap" "$out/cell" --port 0 --mesh-port 0 --rate 5 --linger 1 "$@"
+  rpid=$REPLAY_PID
+  port=$REPLAY_PORT
 }
 echo "load before: $(cut -d' ' -f1-3 /proc/loadavg)"
 for i in $(seq "$runs"); do
   rm -rf "$out/run$i" "$out/batch$i"
-  start_replay
+  replay
   "$cellmap" -q live "$here/graphs/cell_live.yaml" --hl2ss "127.0.0.1:$port" --no-serve --set reconnect_for=1 -j2 \
     --out "$out/run$i" >/dev/null 2>"$out/run$i.err"
   wait "$rpid" || true
@@ -55,7 +50,7 @@ PY
 echo "load after: $(cut -d' ' -f1-3 /proc/loadavg)"
 if [ "$minutes" -gt 0 ]; then
   rm -rf "$out/sustained"
-  start_replay --loops 1000
+  replay --loops 1000
   "$cellmap" -q live "$here/graphs/cell_live.yaml" --hl2ss "127.0.0.1:$port" --no-serve --set reconnect_for=1 -j2 \
     --out "$out/sustained" >/dev/null 2>"$out/sustained.err" &
   lpid=$!

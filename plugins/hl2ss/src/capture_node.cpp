@@ -20,18 +20,7 @@ NodeSpec CaptureNode::spec() {
 void CaptureNode::params(ParamBinder& b) { bind_capture_params(b, options_); }
 
 void CaptureNode::run(Context& ctx) {
-  auto& log = ctx.log();
-  CaptureOptions o = options_;
-  o.cancelled = [&ctx] { return ctx.cancelled(); };
-  o.log = [&log](const std::string& s) { log.info("{}", s); };
-  const CaptureStats st = capture(o);
-  ctx.metric("frames", static_cast<std::int64_t>(st.frames));
-  ctx.metric("corrupt_frames", static_cast<std::int64_t>(st.corrupt));
-  ctx.metric("invalid_poses", static_cast<std::int64_t>(st.invalid_pose));
-  ctx.metric("duplicate_frames", static_cast<std::int64_t>(st.duplicate));
-  ctx.metric("reconnects", static_cast<std::int64_t>(st.reconnects));
-  log.info("capture: {} frames in {} ({})", st.frames, options_.folder.string(), st.ended);
-  if (st.cancelled) throw Cancelled();
+  if (run_capture(ctx, options_, "capture").cancelled) throw Cancelled();
 }
 
 }  // namespace cellmap::hl2ss

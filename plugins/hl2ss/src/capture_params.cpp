@@ -1,5 +1,7 @@
 #include "capture_params.hpp"
 
+#include <spdlog/spdlog.h>
+
 namespace cellmap::hl2ss {
 
 void bind_capture_params(ParamBinder& b, CaptureOptions& o) {
@@ -17,6 +19,20 @@ void bind_capture_params(ParamBinder& b, CaptureOptions& o) {
   b.integer("divisor", o.divisor, 1).range(1, 255).describe("the device sends every n-th frame");
   b.integer("png_filter", o.png_filter, kPngFilterPaeth).range(0, 6)
       .describe("the device's PNG filter: 0 unspecified, 1 none, 2 sub, 3 up, 4 average, 5 paeth, 6 adaptive");
+}
+
+CaptureStats run_capture(Context& ctx, CaptureOptions o, const char* what) {
+  auto& log = ctx.log();
+  o.cancelled = [&ctx] { return ctx.cancelled(); };
+  o.log = [&log](const std::string& s) { log.info("{}", s); };
+  const CaptureStats st = capture(o);
+  ctx.metric("frames", static_cast<std::int64_t>(st.frames));
+  ctx.metric("corrupt_frames", static_cast<std::int64_t>(st.corrupt));
+  ctx.metric("invalid_poses", static_cast<std::int64_t>(st.invalid_pose));
+  ctx.metric("duplicate_frames", static_cast<std::int64_t>(st.duplicate));
+  ctx.metric("reconnects", static_cast<std::int64_t>(st.reconnects));
+  log.info("{}: {} frames in {} ({})", what, st.frames, o.folder.string(), st.ended);
+  return st;
 }
 
 }  // namespace cellmap::hl2ss

@@ -50,10 +50,7 @@ void StreamNode::params(ParamBinder& b) { bind_capture_params(b, options_); }
 
 void StreamNode::run(Context& ctx) {
   using Layout = kit::StreamRecorderLayout;
-  auto& log = ctx.log();
   CaptureOptions o = options_;
-  o.cancelled = [&ctx] { return ctx.cancelled(); };
-  o.log = [&log](const std::string& s) { log.info("{}", s); };
   const Layout layout{o.folder, Layout::kLongThrow};
   // The sequence as the recording's reader builds it from the files (the rays read back from the lut written,
   // the pose as rig to world times camera to rig), so the walk's final value maps as its folder does.
@@ -91,13 +88,7 @@ void StreamNode::run(Context& ctx) {
     seq = next;
     ctx.emit(kDepth, std::shared_ptr<const DepthSequence>(seq));
   };
-  const CaptureStats st = capture(o);
-  ctx.metric("frames", static_cast<std::int64_t>(st.frames));
-  ctx.metric("corrupt_frames", static_cast<std::int64_t>(st.corrupt));
-  ctx.metric("invalid_poses", static_cast<std::int64_t>(st.invalid_pose));
-  ctx.metric("duplicate_frames", static_cast<std::int64_t>(st.duplicate));
-  ctx.metric("reconnects", static_cast<std::int64_t>(st.reconnects));
-  log.info("stream: {} frames in {} ({})", st.frames, options_.folder.string(), st.ended);
+  run_capture(ctx, o, "stream");
   // Asked to stop with frames recorded: the walk is over (cellmap live's end, or Ctrl-C in cellmap run, whose
   // engine then rolls the run back as interrupted); the recording so far is the value.
   ctx.output(kDepth, std::shared_ptr<const DepthSequence>(seq));

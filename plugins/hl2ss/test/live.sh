@@ -13,19 +13,14 @@ pid=
 trap '[ -n "$pid" ] && kill "$pid" 2>/dev/null; [ -n "${CELLMAP_KEEP_LIVE:-}" ] || rm -rf "$tmp"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
 "$cellmap" -q run "$src/graphs/simulate_cell.yaml" --set frames="$frames" --out "$tmp/cell" >/dev/null
+. "$(dirname "$0")/replay_lib.sh"
 # replay NAME ARGS...: `cellmap replay` on a free port at 10 frames a second; sets pid and port.
 replay() {
   local name=$1
   shift
-  (cd "$tmp" && exec "$cellmap" replay "$tmp/cell" --port 0 --rate 10 --linger 1 "$@") >"$tmp/$name.out" 2>"$tmp/$name.log" &
-  pid=$!
-  port=
-  for _ in $(seq 100); do
-    port=$(grep -o 'long throw on 127.0.0.1:[0-9]*' "$tmp/$name.log" | grep -o '[0-9]*$' || true)
-    [ -n "$port" ] && break
-    sleep 0.1
-  done
-  [ -n "$port" ] || { cat "$tmp/$name.log"; fail "the replay did not start"; }
+  start_replay "$tmp" "$tmp/$name.log" "$cellmap" "$tmp/cell" --port 0 --mesh-port 0 --rate 10 --linger 1 "$@"
+  pid=$REPLAY_PID
+  port=$REPLAY_PORT
 }
 # live NAME [--set ...]: maps the running replay live; then the graph's batch twin, with the same --set, on the
 # captured recording.

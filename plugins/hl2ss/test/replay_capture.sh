@@ -12,21 +12,15 @@ tmp=$(mktemp -d /tmp/cellmap-hl2ss-XXXXXX)
 pid=
 trap '[ -n "$pid" ] && kill "$pid" 2>/dev/null; [ -n "${CELLMAP_KEEP_HL2SS:-}" ] || rm -rf "$tmp"' EXIT
 "$cellmap" -q run "$src/graphs/simulate_cell.yaml" --set frames="$frames" --out "$tmp/cell" >/dev/null
+. "$(dirname "$0")/replay_lib.sh"
 # replay NAME ARGS...: starts `cellmap replay` on free ports; sets pid, port and mesh_port.
 replay() {
   local name=$1
   shift
-  (cd "$tmp" && exec "$cellmap" replay "$tmp/cell" --port 0 --mesh-port 0 --rate 20 --linger 1 "$@") \
-    >"$tmp/$name.out" 2>"$tmp/$name.log" &
-  pid=$!
-  port=
-  for _ in $(seq 100); do
-    port=$(grep -o 'long throw on 127.0.0.1:[0-9]*' "$tmp/$name.log" | grep -o '[0-9]*$' || true)
-    [ -n "$port" ] && break
-    sleep 0.1
-  done
-  [ -n "$port" ] || { echo "FAIL: the replay did not start"; cat "$tmp/$name.log"; exit 1; }
-  mesh_port=$(grep -o 'spatial mapping on 127.0.0.1:[0-9]*' "$tmp/$name.log" | grep -o '[0-9]*$')
+  start_replay "$tmp" "$tmp/$name.log" "$cellmap" "$tmp/cell" --port 0 --mesh-port 0 --rate 20 --linger 1 "$@"
+  pid=$REPLAY_PID
+  port=$REPLAY_PORT
+  mesh_port=$REPLAY_MESH_PORT
 }
 replay replay --mesh "$tmp/cell/spatial_mesh.obj"
 # The mesh first: the replay's frames start when the capture connects, and it ends 1 s after the last one.
