@@ -200,10 +200,6 @@ class Passes {
   std::string range_calibration_;
 };
 
-fs::path out_folder(const engine::RunRequest& req) {
-  return fs::absolute(req.out_dir.empty() ? fs::current_path() / "cellmap-out" / req.graph.stem() : req.out_dir);
-}
-
 // The range calibration the fuser reports, for the page: the per-frame nodes' "live_calibration" metric.
 void write_report(const fs::path& out, const json& report) {
   fs::create_directories(out);
@@ -243,7 +239,7 @@ int finish(engine::LiveRun& live, const Passes& passes, const fs::path& out, dou
 }  // namespace
 
 int live(engine::Engine& engine, engine::RunRequest req, const LiveArgs& a) {
-  const fs::path out = out_folder(req);
+  const fs::path out = engine::output_folder(req);
   std::unique_ptr<engine::LiveRun> made;
   try {
     made = std::make_unique<engine::LiveRun>(engine, req, endpoint_sets(a.hl2ss));

@@ -29,6 +29,10 @@ Engine::Engine(const std::vector<fs::path>& plugin_dirs) : registry_(std::make_u
 
 Engine::~Engine() = default;
 
+fs::path output_folder(const RunRequest& req) {
+  return fs::absolute(req.out_dir.empty() ? fs::current_path() / "cellmap-out" / req.graph.stem() : req.out_dir);
+}
+
 std::vector<std::string> Engine::load_warnings() const {
   std::vector<std::string> out;
   for (const auto& f : registry_->failures()) out.push_back(fmt::format("plugin {} not loaded: {}", f.library, f.reason));
@@ -37,7 +41,6 @@ std::vector<std::string> Engine::load_warnings() const {
 
 namespace {
 
-fs::path default_out(const fs::path& graph) { return fs::current_path() / "cellmap-out" / graph.stem(); }
 
 std::vector<Override> overrides(const RunRequest& req) {
   std::vector<Override> o;
@@ -52,7 +55,7 @@ void print(const Diagnostics& d, std::ostream& err) {
 }  // namespace
 
 int Engine::run(const RunRequest& req, std::ostream& out, std::ostream& err, const RunHooks& hooks) {
-  const fs::path out_dir = fs::absolute(req.out_dir.empty() ? default_out(req.graph) : req.out_dir);
+  const fs::path out_dir = output_folder(req);
   Diagnostics diag;
   Graph g = load_graph(req.graph, overrides(req), diag);
   if (!diag.empty()) {

@@ -130,7 +130,6 @@ struct LiveRun::Impl {
   std::size_t emitted = 0, taken = 0;
   std::vector<Clock::time_point> arrival;  // of each emitted value
   std::vector<double> add_ms;               // each add() round
-  std::mutex frames_mu;  // add() rounds: the frame thread's, and a round's deltas
   std::mutex snap_mu;    // snapshots, one at a time; they run beside add() rounds (FrameNode says so)
   LiveStatus st;
   std::thread source_thread, frame_thread;
@@ -148,10 +147,9 @@ struct LiveRun::Impl {
 
 namespace {
 
-std::unique_ptr<Plan> plan_graph(Engine& engine, const EngineRegistry& registry, const RunRequest& req,
+std::unique_ptr<Plan> plan_graph(const EngineRegistry& registry, const RunRequest& req,
                                  const std::vector<std::pair<std::string, std::string>>& sets,
                                  const std::filesystem::path& out_dir) {
-  (void)engine;
   Diagnostics diag;
   std::vector<Override> o;
   for (const auto& [k, v] : sets) o.push_back({k, v});
@@ -176,14 +174,12 @@ bool has_live_source(const Plan& plan) {
 LiveRun::LiveRun(Engine& engine, const RunRequest& req, const std::vector<std::pair<std::string, std::string>>& source_sets)
     : impl_(std::make_unique<Impl>()) {
   auto& im = *impl_;
-  const std::filesystem::path out_dir =
-      std::filesystem::absolute(req.out_dir.empty() ? std::filesystem::current_path() / "cellmap-out" / req.graph.stem()
-                                                    : req.out_dir);
-  im.plan = plan_graph(engine, *engine.registry_, req, req.sets, out_dir);
+  const std::filesystem::path out_dir = output_folder(req);
+  im.plan = plan_graph(*engine.registry_, req, req.sets, out_dir);
   if (!source_sets.empty() && has_live_source(*im.plan)) {
     auto sets = source_sets;
     sets.insert(sets.end(), req.sets.begin(), req.sets.end());
-    im.plan = plan_graph(engine, *engine.registry_, req, sets, out_dir);
+    im.plan = plan_graph(*engine.registry_, req, sets, out_dir);
   }
   im.jobs = req.jobs > 0 ? req.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const auto& nodes = im.plan->nodes;
@@ -306,7 +302,6 @@ void LiveRun::Impl::run_frames() {
     std::size_t failed = per_frame.size();
     Clock::time_point t0;
     try {
-      std::lock_guard<std::mutex> lock(frames_mu);
       t0 = Clock::now();
       for (std::size_t k = 0; k < per_frame.size(); ++k) {
         failed = k;
@@ -383,7 +378,8 @@ void LiveRun::wait(std::size_t integrated, std::chrono::milliseconds timeout) co
 
 std::map<std::string, GivenNode> LiveRun::snapshot() {
   auto& im = *impl_;
-  // Not under frames_mu: a snapshot that refits the whole walk would hold the frames (and the page's marks) back.
+  // Not one at a time with the frame thread's rounds: a snapshot that refits the whole walk would hold the frames
+  // (and the page's marks) back.
   std::lock_guard<std::mutex> snapshots(im.snap_mu);
   std::map<std::string, GivenNode> out;
   bool last = false;

@@ -36,6 +36,9 @@ struct NodeView {
   std::vector<std::pair<std::string, std::vector<std::string>>> inputs;  // port, its sources as "node.port"
 };
 
+// Where a run writes: --out, or ./cellmap-out/<graph name>; absolute.
+std::filesystem::path output_folder(const RunRequest& req);
+
 // A node that publishes values it already holds instead of running: a live run's source and per-frame nodes
 // (cellmap/engine/live.hpp) on a scheduled pass. `salt` goes into its cache key (the frames it has integrated),
 // so a node it feeds is a cache hit only when nothing new came.
