@@ -11,6 +11,8 @@ params:
   calibrate_range: auto    # the range bias, fitted on the floor where it fits (floor: fail if not; off: as recorded)
   range_offset: 0          # with calibrate_range off: the headset's bias on the axis, measured once (m)
   range_edge: 0
+  map_voxel: 0.01          # the fuser keeps one point per voxel of this edge, their mean: common/clean.yaml's leaf
+  scan_voxel: 0.05         # the scans keep one ray per voxel of this edge and frame (0: every point, for ray casting)
   seed_file: cells/demo_seed.yaml      # the seed hologram's pose: where registration starts
   robot: cells/demo_robot.yaml        # sub-graph: robot.model with the URDF and the joint values
   urdf: robots/cellbot/cellbot.urdf
@@ -36,6 +38,7 @@ nodes:
     type: mapping.depth_fuser
     inputs: {depth: take.depth}
     params: {min_range: 1.0, max_range: 3.3, stride: "${stride}", icp: "${icp}", calibrate_range: "${calibrate_range}",
+             voxel: "${map_voxel}", scan_voxel: "${scan_voxel}",
              range_offset: "${range_offset}", range_edge: "${range_edge}"}
   - id: zup
     type: filter.transform

@@ -1,3 +1,5 @@
+# robin_map: the fuser's voxel reduction (voxel_means.hpp) hashes every point of the walk.
+find_package(tsl-robin-map REQUIRED)
 cellmap_add_plugin(mapping
   SOURCES
     src/plugin.cpp
@@ -18,6 +20,7 @@ cellmap_add_plugin(mapping
     src/depth_folder_reader.cpp
     src/read_depth_folder_node.cpp
     src/voxel_map.cpp
+    src/voxel_means.cpp
     src/icp.cpp
     src/range_bias.cpp
     src/floor_fit.cpp
@@ -25,7 +28,7 @@ cellmap_add_plugin(mapping
     src/depth_fuser_node.cpp
     src/depth_fuser_live.cpp
     src/take_frames_node.cpp
-  LIBRARIES OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json fmt::fmt)
+  LIBRARIES OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json fmt::fmt tsl::robin_map)
 # Its headers hold the kit's types (the hl2ss calibration).
 target_link_libraries(cellmap_mapping PUBLIC cellmap::kit)
 # Nothing here reads errno or traps on floating-point exceptions; with both assumed, the compiler vectorises the

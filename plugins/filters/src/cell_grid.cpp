@@ -7,7 +7,7 @@
 #include <fmt/format.h>
 
 #include "cellmap/error.hpp"
-#include "radix_sort.hpp"
+#include "cellmap/kit/radix_sort.hpp"
 #include "cellmap/kit/huge_pages.hpp"
 
 namespace cellmap::filters {
@@ -22,7 +22,7 @@ void sort_into(std::size_t n, const KeyOf& key_of, int bits, int threads, kit::S
   using Item = typename Traits::Item;
   kit::Scratch<Item> a, b;
   const auto make = [&](std::size_t i) { return Traits::make(key_of(i), static_cast<std::uint32_t>(i)); };
-  const Item* it = radix_sort_made<Traits>(n, bits, threads, make, a, b);
+  const Item* it = kit::radix_sort_made<Traits>(n, bits, threads, make, a, b);
   order = kit::Scratch<std::uint32_t>(n);
 #pragma omp parallel for num_threads(threads) schedule(static)
   for (std::size_t i = 0; i < n; ++i) order[i] = Traits::index(it[i]);
@@ -63,12 +63,12 @@ CellGrid::CellGrid(const std::vector<Eigen::Vector3f>& points, double cell, int 
   if (total > static_cast<unsigned __int128>(std::numeric_limits<std::uint64_t>::max() / 2))
     throw Error(fmt::format("cell size {} m is too small for an extent of {} x {} x {} m (more than 2^63 cells)", cell,
                             hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]));
-  const int bits = bits_for(total);
+  const int bits = kit::bits_for(total);
   const auto key_of = [&](std::size_t i) { return linear(coords_of(points[i])); };
   if (bits <= 32)
-    sort_into<PackedItem>(n, key_of, bits, threads, order_, start_, cell_key_);
+    sort_into<kit::PackedItem>(n, key_of, bits, threads, order_, start_, cell_key_);
   else
-    sort_into<WideItem>(n, key_of, bits, threads, order_, start_, cell_key_);
+    sort_into<kit::WideItem>(n, key_of, bits, threads, order_, start_, cell_key_);
 
   // The input order is random with respect to cells: prefetching a little ahead keeps several misses in flight.
   constexpr std::size_t kPrefetch = 24;

@@ -7,9 +7,10 @@
 #include <fmt/format.h>
 
 #include "cloud_checks.hpp"
-#include "radix_sort.hpp"
+#include "cellmap/kit/radix_sort.hpp"
 #include "voxel_buckets.hpp"
 #include "cellmap/kit/huge_pages.hpp"
+#include "cellmap/kit/voxel_index.hpp"
 
 namespace cellmap::filters {
 namespace {
@@ -185,18 +186,13 @@ PointCloud voxel_grid(const PointCloud& in, const VoxelGridOptions& o, VoxelGrid
   // double beyond, where float would merge neighbouring voxels.
   const float inv_f = 1.0f / static_cast<float>(o.leaf);
   const float reach = std::max(lo.cwiseAbs().maxCoeff(), hi.cwiseAbs().maxCoeff()) * inv_f;
-  const bool use_float = std::isfinite(inv_f) && reach < 4194304.0f;
+  const bool use_float = std::isfinite(inv_f) && reach < kit::kVoxelIndexFloatReach;
   const double inv_d = 1.0 / o.leaf;
   const auto cell = [&](float x) -> double {
     return use_float ? static_cast<double>(std::floor(x * inv_f)) : std::floor(static_cast<double>(x) * inv_d);
   };
-  // floor() without SSE4.1 is a library call per coordinate; truncation corrected by one below zero is the same
-  // integer for every float under 2^22 in magnitude (use_float guarantees that).
   const auto index = [&](float x) -> std::int64_t {
-    if (!use_float) return static_cast<std::int64_t>(std::floor(static_cast<double>(x) * inv_d));
-    const float v = x * inv_f;
-    const auto t = static_cast<std::int32_t>(v);
-    return t - (v < static_cast<float>(t));
+    return use_float ? kit::voxel_index(x, inv_f) : kit::voxel_index_wide(x, inv_d);
   };
   Coords base;
   std::array<std::uint64_t, 3> dim;
@@ -219,7 +215,7 @@ PointCloud voxel_grid(const PointCloud& in, const VoxelGridOptions& o, VoxelGrid
     return static_cast<std::uint64_t>(k[0]) +
            dim[0] * (static_cast<std::uint64_t>(k[1]) + dim[1] * static_cast<std::uint64_t>(k[2]));
   };
-  const int bits = bits_for(total);
+  const int bits = kit::bits_for(total);
   std::size_t voxels = 0;
   PointCloud out;
   const bool bucketed = try_buckets && voxel_buckets_apply(bits);
@@ -235,12 +231,12 @@ PointCloud voxel_grid(const PointCloud& in, const VoxelGridOptions& o, VoxelGrid
       begin_phase(phases, "sort");
       kit::Scratch<Item> a, b;
       const auto make = [&](std::size_t i) { return Traits::make(linear(i), static_cast<std::uint32_t>(i)); };
-      const Item* it = radix_sort_made<Traits>(n, bits, threads, make, a, b);
+      const Item* it = kit::radix_sort_made<Traits>(n, bits, threads, make, a, b);
       return reduce_runs(
           in, o, threads, n, [&](std::size_t i) { return Traits::key(it[i]) != Traits::key(it[i - 1]); },
           [&](std::size_t i) { return Traits::index(it[i]); }, voxels, phases);
     };
-    out = bits <= 32 ? sorted(PackedItem{}) : sorted(WideItem{});
+    out = bits <= 32 ? sorted(kit::PackedItem{}) : sorted(kit::WideItem{});
   } else {
     begin_phase(phases, "sort");
     const auto items = sort_triples(n, coords_of);

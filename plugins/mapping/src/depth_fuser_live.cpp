@@ -17,8 +17,9 @@ constexpr std::size_t kFirstCalibration = 10;  // frames before the floor is fir
 
 void DepthFuserNode::begin(Context& ctx) {
   live_ = Live{};
-  live_.cloud = std::make_shared<PointCloud>();
+  live_.points = std::make_shared<PointCloud>();
   live_.scans = std::make_shared<ScanSet>();
+  if (options_.voxel > 0) live_.means = std::make_shared<VoxelMeans>(options_.voxel);
   if (calibrate_ != Calibrate::Off) {
     live_.calibration = "pending: not enough frames yet to fit the floor";
   } else {
@@ -35,15 +36,16 @@ FusionResult DepthFuserNode::append(Context& ctx, const std::shared_ptr<const De
   live_.seq = seq;
   if (fresh->frames.empty()) return {};
   if (live_.frames == 0) {
-    live_.cloud->frame = live_.scans->frame = seq->frame;
+    live_.points->frame = live_.scans->frame = seq->frame;
     if (calibrate_ == Calibrate::Off && !given_.zero()) live_.bias = radial_field(given_).per_pixel(*seq);
   }
   FusionOptions o = options_;
   o.range_bias = live_.bias;
-  FusionResult r = fuse_depth(*fresh, o, ctx.threads());
-  auto& points = live_.cloud->points;
+  FusionResult r = fuse_depth(*fresh, o, ctx.threads(), {}, live_.means.get());
+  auto& points = live_.points->points;
   const std::size_t at = points.size();
-  points.insert(points.end(), r.cloud->points.begin(), r.cloud->points.end());
+  const auto& scanned = r.scans->cloud->points;
+  points.insert(points.end(), scanned.begin(), scanned.end());
   for (auto s : r.scans->scans) {
     s.begin += at;
     s.end += at;
@@ -83,9 +85,17 @@ void DepthFuserNode::snapshot(Context& ctx, bool last) {
     if (!(options_.icp || (last && calibrating) || recalibrate)) {
       if (live_.frames == 0)
         throw Error(fmt::format("{}: no frame fused yet", seq->frames.empty() ? "depth sequence" : seq->frames.front().source));
-      // A copy: the frames that come next are appended to the live cloud while this one is read downstream.
-      cloud = std::make_shared<PointCloud>(*live_.cloud);
+      // Copies: the frames that come next are added to the live state while this one is read downstream.
       scans = std::make_shared<ScanSet>(*live_.scans);
+      if (live_.means) {
+        cloud = std::make_shared<PointCloud>();
+        cloud->frame = live_.points->frame;
+        live_.means->append_means(cloud->points);
+        scans->cloud = std::make_shared<PointCloud>(*live_.points);
+      } else {
+        cloud = std::make_shared<PointCloud>(*live_.points);
+        scans->cloud = cloud;
+      }
       frames = live_.frames;
       frames_in = live_.frames_in;
       pixels = live_.pixels;
@@ -95,7 +105,8 @@ void DepthFuserNode::snapshot(Context& ctx, bool last) {
   // The last snapshot is the batch fusion whenever the live one took a shortcut, so the walk's final map is the
   // one `cellmap run` makes of its recording. A refit runs beside the frames still coming, outside the lock.
   if (!cloud) {
-    Fused f = fuse_all(ctx, seq);
+    auto means = options_.voxel > 0 ? std::make_shared<VoxelMeans>(options_.voxel) : nullptr;
+    Fused f = fuse_all(ctx, seq, means.get());
     if (calibrating && !options_.icp) {
       std::lock_guard<std::mutex> lock(live_mu_);
       // Later frames are fused with this estimate (not levelled: their height error is known only to a later fit).
@@ -106,8 +117,10 @@ void DepthFuserNode::snapshot(Context& ctx, bool last) {
                               : fmt::format("estimated on the floor of the first {} frames", live_.calibrated_at);
       const auto latest = live_.seq;
       const std::size_t had = live_.frames_in;
-      live_.cloud = std::make_shared<PointCloud>(*f.result.cloud);
+      live_.points = std::make_shared<PointCloud>(*f.result.scans->cloud);
       live_.scans = std::make_shared<ScanSet>(*f.result.scans);
+      live_.scans->cloud.reset();
+      live_.means = std::move(means);
       live_.frames = f.seq->frames.size();
       live_.frames_in = seq->frames.size();
       live_.pixels = f.result.pixels;
@@ -118,7 +131,6 @@ void DepthFuserNode::snapshot(Context& ctx, bool last) {
     publish(ctx, f);
     return;
   }
-  scans->cloud = cloud;
   ctx.metric("range_calibration", calibrating ? std::string("live") : std::string("off"));
   ctx.metric("live_calibration", calibration);
   ctx.metric("frames", static_cast<std::int64_t>(frames));

@@ -49,6 +49,20 @@ void DepthFuserNode::params(ParamBinder& b) {
         return fmt::format("icp_max_distance {} exceeds icp_voxel {}: the search covers one voxel around a point",
                            o.icp_max_distance, o.icp_voxel);
       });
+  b.real("voxel", o.voxel, 0).range(0, 1).with_unit("m")
+      .describe("0: the cloud holds every point; else one point per voxel of this edge, the mean of the points in "
+                "it, reduced as the frames are fused: the voxel filter's result (filter.voxel_grid) when its leaf is "
+                "the same, in memory that grows with the surface seen, not with the frames (a live walk)");
+  b.real("scan_voxel", o.scan_voxel, 0).range(0, 1).with_unit("m")
+      .describe("0: each scan holds every point of its frame; else one point per voxel of this edge, the mean of "
+                "the frame's points in it: rays enough for a map of that resolution (coverage), at a fraction of "
+                "the memory")
+      .check([&o] { return o.scan_voxel == 0 || o.voxel > 0; },
+             [&o] {
+               return fmt::format("scan_voxel {} is set and voxel is 0: the cloud holds every point and the scans "
+                                  "share them; set voxel too (e.g. 0.01) for scans of their own",
+                                  o.scan_voxel);
+             });
   b.integer("icp_iterations", o.icp_iterations, 20).range(1, 200).describe("Gauss-Newton steps per frame").when(icp);
   b.integer("icp_points", o.icp_points, 3000).range(50, 1000000).with_unit("points")
       .describe("points of each frame used to register it").when(icp);
@@ -173,7 +187,7 @@ std::shared_ptr<const DepthSequence> DepthFuserNode::every_step(const std::share
   return view;
 }
 
-DepthFuserNode::Fused DepthFuserNode::fuse_all(Context& ctx, std::shared_ptr<const DepthSequence> seq) {
+DepthFuserNode::Fused DepthFuserNode::fuse_all(Context& ctx, std::shared_ptr<const DepthSequence> seq, VoxelMeans* into) {
   const std::size_t frames_in = seq->frames.size();
   seq = every_step(seq, 0);
   const auto t0 = std::chrono::steady_clock::now();
@@ -189,15 +203,22 @@ DepthFuserNode::Fused DepthFuserNode::fuse_all(Context& ctx, std::shared_ptr<con
   }
   ctx.metric("range_offset", given_.offset);
   ctx.metric("range_edge", given_.edge);
-  f.result = fuse_depth(*seq, f.options, ctx.threads(), [&](double x) { ctx.progress(x); });
+  f.result = fuse_depth(*seq, f.options, ctx.threads(), [&](double x) { ctx.progress(x); }, into);
+  if (into) {
+    f.result.cloud = std::make_shared<PointCloud>();
+    f.result.cloud->frame = seq->frame;
+    into->append_means(f.result.cloud->points);
+  }
   check_fused(*seq, f.options, f.result);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   ctx.metric("frames", static_cast<std::int64_t>(seq->frames.size()));
   ctx.metric("frames_in", static_cast<std::int64_t>(frames_in));
   ctx.metric("pixels", static_cast<std::int64_t>(f.result.pixels));
   ctx.metric("points", static_cast<std::int64_t>(f.result.cloud->size()));
+  ctx.metric("scan_points", static_cast<std::int64_t>(f.result.scans->points()));
+  ctx.metric("fused_points", static_cast<std::int64_t>(f.result.points));
   ctx.metric("seconds", seconds);
-  ctx.metric("points_per_second", seconds > 0 ? f.result.cloud->size() / seconds : 0.0);
+  ctx.metric("points_per_second", seconds > 0 ? f.result.points / seconds : 0.0);
   f.seq = std::move(seq);
   return f;
 }

@@ -3,6 +3,7 @@
 
 #include "cellmap/sdk.hpp"
 #include "depth_fusion.hpp"
+#include "voxel_means.hpp"
 
 namespace cellmap::mapping {
 
@@ -27,7 +28,8 @@ class DepthFuserNode final : public FrameNode {
     FusionOptions options;                     // with the bias the fusion took off
     FusionResult result;
   };
-  Fused fuse_all(Context& ctx, std::shared_ptr<const DepthSequence> seq);
+  // With `into` (options_.voxel), the frames' reduction goes there and the result's cloud is its means.
+  Fused fuse_all(Context& ctx, std::shared_ptr<const DepthSequence> seq, VoxelMeans* into = nullptr);
   void publish(Context& ctx, const Fused& f);
   // Every frame_step-th of frames [from, end) of `seq`, a view that loads from seq's own source.
   std::shared_ptr<const DepthSequence> every_step(const std::shared_ptr<const DepthSequence>& seq, std::size_t from) const;
@@ -44,8 +46,9 @@ class DepthFuserNode final : public FrameNode {
   Eigen::Vector3d up_{0, 1, 0};
 
   struct Live {
-    std::shared_ptr<PointCloud> cloud;
+    std::shared_ptr<PointCloud> points;  // the scans' points; without `voxel`, also the fused cloud
     std::shared_ptr<ScanSet> scans;
+    std::shared_ptr<VoxelMeans> means;   // with `voxel`: the fused cloud, as sums
     std::size_t frames_in = 0;       // input frames looked at
     std::size_t frames = 0;          // of them, fused (every frame_step-th)
     std::size_t pixels = 0;

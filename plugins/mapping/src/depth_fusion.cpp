@@ -5,11 +5,13 @@
 #include <algorithm>
 #include <cmath>
 #include <exception>
+#include <optional>
 
 #include "cellmap/error.hpp"
 #include "cellmap/kit/huge_pages.hpp"
 #include "icp.hpp"
 #include "voxel_map.hpp"
+#include "voxel_means.hpp"
 
 namespace cellmap::mapping {
 
@@ -97,7 +99,7 @@ void parallel_frames(std::size_t begin, std::size_t end, int threads, F&& f) {
 }  // namespace
 
 FusionResult fuse_depth(const DepthSequence& seq, const FusionOptions& o, int threads,
-                        const std::function<void(double)>& progress) {
+                        const std::function<void(double)>& progress, VoxelMeans* into) {
   check_sequence(seq);
   threads = std::max(1, threads);
   const std::vector<float> norms = ray_norms(seq);
@@ -125,6 +127,19 @@ FusionResult fuse_depth(const DepthSequence& seq, const FusionOptions& o, int th
   const std::size_t per_frame =
       static_cast<std::size_t>((seq.width + s - 1) / s) * static_cast<std::size_t>((seq.height + s - 1) / s);
   auto& points = cloud->points;
+  // The reduction (options.voxel): its sums are exact, so a whole walk is reduced a chunk at a time by sorting,
+  // and a live run adds frame after frame to its hashed map (`into`), and both come to the same cloud.
+  const bool reduce = o.voxel > 0, reduce_scans = o.scan_voxel > 0;
+  const bool hashed = reduce && into && (into->size() > 0 || frames <= chunk);
+  std::optional<SortedVoxels> sorted;
+  if (reduce && !hashed) sorted.emplace(o.voxel);
+  std::vector<VoxelMeans> scan_means;
+  if (reduce_scans) scan_means.assign(pending.size(), VoxelMeans(o.scan_voxel));
+  std::vector<const std::string*> names(pending.size());
+  if (reduce && into) {
+    r.fresh = std::make_shared<PointCloud>();
+    r.fresh->frame = seq.frame;
+  }
 
   for (std::size_t begin = 0; begin < frames; begin += chunk) {
     const std::size_t end = std::min(frames, begin + chunk);
@@ -135,13 +150,6 @@ FusionResult fuse_depth(const DepthSequence& seq, const FusionOptions& o, int th
       unproject_frame(seq, i, image, o, norms, bias, o.icp ? Eigen::Isometry3d::Identity() : seq.frames[i].camera_to_world,
                       pending[i - begin]);
     });
-    if (begin == 0) {
-      // Room for the whole recording at the first chunk's rate plus a quarter, so the output is rarely moved.
-      std::size_t seen = 0;
-      for (std::size_t i = 0; i < end; ++i) seen += pending[i].size();
-      const std::size_t estimate = seen / end * frames + seen / end * frames / 4 + seen;
-      kit::reserve_huge(points, std::min(estimate, per_frame * frames));
-    }
     for (std::size_t i = begin; i < end; ++i) {
       auto& pts = pending[i - begin];
       r.poses[i] = seq.frames[i].camera_to_world;
@@ -165,6 +173,33 @@ FusionResult fuse_depth(const DepthSequence& seq, const FusionOptions& o, int th
         map->insert(pts, threads);
       }
     }
+    for (std::size_t i = begin; i < end; ++i) r.points += pending[i - begin].size();
+    for (std::size_t i = begin; r.fresh && i < end; ++i) {
+      const auto& pts = pending[i - begin];
+      if (hashed) into->add(pts, seq.frames[i].source);
+      r.fresh->points.insert(r.fresh->points.end(), pts.begin(), pts.end());
+    }
+    if (sorted) {
+      for (std::size_t i = begin; i < end; ++i) names[i - begin] = &seq.frames[i].source;
+      sorted->add(pending, end - begin, names, threads);
+    }
+    if (reduce_scans) {
+      parallel_frames(begin, end, threads, [&](std::size_t i) {
+        auto& pts = pending[i - begin];
+        auto& m = scan_means[i - begin];
+        m.clear();
+        m.add(pts, seq.frames[i].source);
+        pts.clear();
+        m.append_means(pts);
+      });
+    }
+    if (begin == 0) {
+      // Room for the whole recording at the first chunk's rate plus a quarter, so the output is rarely moved.
+      std::size_t seen = 0;
+      for (std::size_t i = 0; i < end; ++i) seen += pending[i].size();
+      const std::size_t estimate = seen / end * frames + seen / end * frames / 4 + seen;
+      kit::reserve_huge(points, std::min(estimate, per_frame * frames));
+    }
     // Appended in parallel: the copy also first-touches the output's pages, which costs more than the copy.
     std::size_t at = points.size();
     for (std::size_t i = begin; i < end; ++i) {
@@ -182,8 +217,18 @@ FusionResult fuse_depth(const DepthSequence& seq, const FusionOptions& o, int th
     });
     if (progress) progress(static_cast<double>(end) / frames);
   }
-  r.cloud = cloud;
   r.scans->cloud = cloud;
+  if (sorted) sorted->flush(threads);
+  if (reduce && into) {
+    if (sorted) into->add(*sorted);
+    r.cloud = r.fresh;  // the map's means are the caller's to take when it needs them, not at every frame
+  } else if (reduce) {
+    r.cloud = std::make_shared<PointCloud>();
+    r.cloud->frame = seq.frame;
+    sorted->append_means(r.cloud->points);
+  } else {
+    r.cloud = cloud;
+  }
   r.pixels = per_frame * frames;
   return r;
 }

@@ -23,6 +23,12 @@ struct FusionOptions {
   int icp_iterations = 20;
   std::size_t icp_points = 3000;   // source points per frame used by ICP
   std::size_t chunk_frames = 0;    // frames loaded at once; 0: 4 per thread, at least 8
+  // > 0: the cloud is one point per voxel of this edge, the mean of the points in it, reduced as the frames are
+  // fused (VoxelMeans), so it costs the surface seen, not the frames; 0: every point.
+  double voxel = 0;
+  // > 0: each scan keeps one point per voxel of this edge, the mean of its own points there (rays for a map of
+  // this resolution); 0: every point.
+  double scan_voxel = 0;
   // Per pixel, m along the ray (radial_bias, BiasField::per_pixel), taken off every measured range (the cut-offs
   // apply to the measured one); empty: none.
   std::vector<float> range_bias;
@@ -40,7 +46,13 @@ struct FusionResult {
   std::vector<Eigen::Isometry3d> poses;      // camera_to_world used for each frame
   std::vector<FrameCorrection> corrections;  // per frame, when ICP ran
   std::size_t pixels = 0;                    // pixels looked at (after stride)
+  std::size_t points = 0;                    // pixels made into points, before any reduction
+  // With `voxel` and a VoxelMeans to add to: these frames' points, each frame reduced on its own, in frame order
+  // (what a live run passes on as the frames' delta).
+  std::shared_ptr<PointCloud> fresh;
 };
+
+class VoxelMeans;
 
 // Unprojects one frame: keeps pixels with a ray, a depth, a range inside [min, max] and enough brightness, and
 // writes pose * point, the range less the bias (`bias`: bias_table(), empty when there is none). Throws Error
@@ -54,9 +66,11 @@ std::vector<float> ray_norms(const DepthSequence& seq);
 
 // Fuses all frames: in parallel over frames, chunk by chunk so only a chunk's pixels are ever loaded; with ICP,
 // frames are registered one after another against the map fused so far (the search itself is parallel).
-// `progress` is called from the calling thread between chunks with the fraction done.
+// `progress` is called from the calling thread between chunks with the fraction done. With options.voxel, the
+// frames' reduction is added to `into` when given (a live run's map), and the result's cloud is then `fresh`;
+// without `into`, the cloud is the frames' means. Either way the scans' points are then a cloud of their own.
 FusionResult fuse_depth(const DepthSequence& seq, const FusionOptions& options, int threads,
-                        const std::function<void(double)>& progress = {});
+                        const std::function<void(double)>& progress = {}, VoxelMeans* into = nullptr);
 
 // Nothing to map is an error: when `r` holds no point, throws one line naming the first frame, the pixels looked
 // at, the cut-offs, the ranges the frames did measure (their median) and the sequence's scale_check.

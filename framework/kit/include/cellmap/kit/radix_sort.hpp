@@ -1,4 +1,5 @@
 #pragma once
+// Shared by the filters (voxel grid, cell grid) and the depth fuser's voxel reduction. Header-only.
 #include <algorithm>
 #include <cstdint>
 #include <vector>
@@ -7,7 +8,7 @@
 
 #include "cellmap/kit/huge_pages.hpp"
 
-namespace cellmap::filters {
+namespace cellmap::kit {
 
 // Item types for radix_sort_made: a key of at most 32 bits and a 32-bit point index packed in one word (the key
 // above, so a pass moves 8 B per point with one write instead of two), or a wider key beside its index.
@@ -31,12 +32,13 @@ struct WideItem {
 // from them (26 bits, a 1 cm grid over a 5 x 4 x 2.6 m room, are two passes of 13 bits, not three of 11), and the
 // passes split evenly over threads. Each thread counts the next pass's digits while it scatters, per chunk the
 // item lands in, so a pass is one read and one write of the items and one barrier (on a loaded machine every
-// barrier can wait for a descheduled thread). Returns the sorted items, in `a` or `b` (both are sized n here).
+// barrier can wait for a descheduled thread). Returns the sorted items, in `a` or `b` (both are sized n here unless
+// they already hold n: a caller sorting batch after batch keeps them, and fresh memory's page faults, across).
 template <class Traits, class Item, class Make>
 const Item* radix_sort_made(std::size_t n, int bits, int threads, const Make& make, kit::Scratch<Item>& a,
                             kit::Scratch<Item>& b) {
   constexpr int kMaxDigit = 13;
-  a = kit::Scratch<Item>(n);
+  if (a.size() < n) a = kit::Scratch<Item>(n);
   threads = std::max(1, std::min<int>(threads, static_cast<int>(n / 65536) + 1));
   const int passes = bits <= 0 || n < 2 ? 0 : (bits + kMaxDigit - 1) / kMaxDigit;
   if (passes == 0) {
@@ -44,7 +46,7 @@ const Item* radix_sort_made(std::size_t n, int bits, int threads, const Make& ma
     for (std::size_t i = 0; i < n; ++i) a[i] = make(i);
     return a.data();
   }
-  b = kit::Scratch<Item>(n);
+  if (b.size() < n) b = kit::Scratch<Item>(n);
   const int digit = (bits + passes - 1) / passes;
   const std::size_t buckets = std::size_t(1) << digit, mask = buckets - 1;
   const auto T = static_cast<std::size_t>(threads);
@@ -115,4 +117,4 @@ inline int bits_for(unsigned __int128 count) {
   return b;
 }
 
-}  // namespace cellmap::filters
+}  // namespace cellmap::kit
