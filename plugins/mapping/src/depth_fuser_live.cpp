@@ -41,7 +41,7 @@ FusionResult DepthFuserNode::append(Context& ctx, const std::shared_ptr<const De
   }
   FusionOptions o = options_;
   o.range_bias = live_.bias;
-  FusionResult r = fuse_depth(*fresh, o, ctx.threads(), {}, live_.means.get());
+  FusionResult r = fuse_depth(*fresh, o, ctx.threads(), {}, live_.means.get(), true);
   auto& points = live_.points->points;
   const std::size_t at = points.size();
   const auto& scanned = r.scans->cloud->points;
@@ -105,7 +105,9 @@ void DepthFuserNode::snapshot(Context& ctx, bool last) {
   // The last snapshot is the batch fusion whenever the live one took a shortcut, so the walk's final map is the
   // one `cellmap run` makes of its recording. A refit runs beside the frames still coming, outside the lock.
   if (!cloud) {
-    auto means = options_.voxel > 0 ? std::make_shared<VoxelMeans>(options_.voxel) : nullptr;
+    // After the last snapshot no frame comes: its state would be built for nothing.
+    const bool carry_on = calibrating && !options_.icp && !last;
+    auto means = options_.voxel > 0 && carry_on ? std::make_shared<VoxelMeans>(options_.voxel) : nullptr;
     Fused f = fuse_all(ctx, seq, means.get());
     if (calibrating && !options_.icp) {
       std::lock_guard<std::mutex> lock(live_mu_);
@@ -115,17 +117,19 @@ void DepthFuserNode::snapshot(Context& ctx, bool last) {
       live_.calibration = f.options.range_bias.empty()
                               ? fmt::format("skipped at {} frames (the floor did not tell it; see the log)", live_.calibrated_at)
                               : fmt::format("estimated on the floor of the first {} frames", live_.calibrated_at);
-      const auto latest = live_.seq;
-      const std::size_t had = live_.frames_in;
-      live_.points = std::make_shared<PointCloud>(*f.result.scans->cloud);
-      live_.scans = std::make_shared<ScanSet>(*f.result.scans);
-      live_.scans->cloud.reset();
-      live_.means = std::move(means);
-      live_.frames = f.seq->frames.size();
-      live_.frames_in = seq->frames.size();
-      live_.pixels = f.result.pixels;
-      // The frames that came while the fit ran, fused again with its estimate.
-      if (latest && had > live_.frames_in) append(ctx, latest, live_.frames_in);
+      if (carry_on) {
+        const auto latest = live_.seq;
+        const std::size_t had = live_.frames_in;
+        live_.points = std::make_shared<PointCloud>(*f.result.scans->cloud);
+        live_.scans = std::make_shared<ScanSet>(*f.result.scans);
+        live_.scans->cloud.reset();
+        live_.means = std::move(means);
+        live_.frames = f.seq->frames.size();
+        live_.frames_in = seq->frames.size();
+        live_.pixels = f.result.pixels;
+        // The frames that came while the fit ran, fused again with its estimate.
+        if (latest && had > live_.frames_in) append(ctx, latest, live_.frames_in);
+      }
       ctx.metric("live_calibration", live_.calibration);
     }
     publish(ctx, f);

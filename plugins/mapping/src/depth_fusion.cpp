@@ -99,7 +99,7 @@ void parallel_frames(std::size_t begin, std::size_t end, int threads, F&& f) {
 }  // namespace
 
 FusionResult fuse_depth(const DepthSequence& seq, const FusionOptions& o, int threads,
-                        const std::function<void(double)>& progress, VoxelMeans* into) {
+                        const std::function<void(double)>& progress, VoxelMeans* into, bool delta) {
   check_sequence(seq);
   threads = std::max(1, threads);
   const std::vector<float> norms = ray_norms(seq);
@@ -130,13 +130,13 @@ FusionResult fuse_depth(const DepthSequence& seq, const FusionOptions& o, int th
   // The reduction (options.voxel): its sums are exact, so a whole walk is reduced a chunk at a time by sorting,
   // and a live run adds frame after frame to its hashed map (`into`), and both come to the same cloud.
   const bool reduce = o.voxel > 0, reduce_scans = o.scan_voxel > 0;
-  const bool hashed = reduce && into && (into->size() > 0 || frames <= chunk);
+  const bool hashed = reduce && into && delta;
   std::optional<SortedVoxels> sorted;
   if (reduce && !hashed) sorted.emplace(o.voxel);
   std::vector<VoxelMeans> scan_means;
   if (reduce_scans) scan_means.assign(pending.size(), VoxelMeans(o.scan_voxel));
   std::vector<const std::string*> names(pending.size());
-  if (reduce && into) {
+  if (hashed) {
     r.fresh = std::make_shared<PointCloud>();
     r.fresh->frame = seq.frame;
   }

@@ -67,10 +67,13 @@ std::vector<float> ray_norms(const DepthSequence& seq);
 // Fuses all frames: in parallel over frames, chunk by chunk so only a chunk's pixels are ever loaded; with ICP,
 // frames are registered one after another against the map fused so far (the search itself is parallel).
 // `progress` is called from the calling thread between chunks with the fraction done. With options.voxel, the
-// frames' reduction is added to `into` when given (a live run's map), and the result's cloud is then `fresh`;
-// without `into`, the cloud is the frames' means. Either way the scans' points are then a cloud of their own.
+// frames' reduction is added to `into` when given (a live run's map): with `delta`, frame by frame into its hash,
+// and the result's cloud is then `fresh`, the frames' own points (a few frames of a walk as it streams); without,
+// sorted a batch at a time and added at the end (a whole walk). Without `into`, the cloud is the frames' means.
+// Either way the scans' points are then a cloud of their own.
 FusionResult fuse_depth(const DepthSequence& seq, const FusionOptions& options, int threads,
-                        const std::function<void(double)>& progress = {}, VoxelMeans* into = nullptr);
+                        const std::function<void(double)>& progress = {}, VoxelMeans* into = nullptr,
+                        bool delta = false);
 
 // Nothing to map is an error: when `r` holds no point, throws one line naming the first frame, the pixels looked
 // at, the cut-offs, the ranges the frames did measure (their median) and the sequence's scale_check.

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <stdexcept>
 
 #include "cellmap/error.hpp"
@@ -126,17 +127,25 @@ void SortedVoxels::add(const std::vector<std::vector<Eigen::Vector3f>>& frames, 
                        const std::vector<const std::string*>& what, int threads) {
   // Checked per frame, so an error names the frame; the bounds number the batch's voxels densely for the sort.
   std::vector<Bounds> b(count, bounds_);
+  std::vector<std::exception_ptr> errors(count);
+  const auto n = static_cast<std::int64_t>(count);
 #pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
-  for (std::size_t f = 0; f < count; ++f) {
-    for (const auto& p : frames[f]) {
-      const Index v = index_of(p, inv_, leaf_, *what[f]);
-      const std::int64_t c[3] = {v.i, v.j, v.k};
-      for (int a = 0; a < 3; ++a) {
-        b[f].lo[a] = std::min(b[f].lo[a], c[a]);
-        b[f].hi[a] = std::max(b[f].hi[a], c[a]);
+  for (std::int64_t f = 0; f < n; ++f) {
+    try {
+      for (const auto& p : frames[f]) {
+        const Index v = index_of(p, inv_, leaf_, *what[f]);
+        const std::int64_t c[3] = {v.i, v.j, v.k};
+        for (int a = 0; a < 3; ++a) {
+          b[f].lo[a] = std::min(b[f].lo[a], c[a]);
+          b[f].hi[a] = std::max(b[f].hi[a], c[a]);
+        }
       }
+    } catch (...) {
+      errors[f] = std::current_exception();  // an exception may not leave an OpenMP region
     }
   }
+  for (auto& e : errors)
+    if (e) std::rethrow_exception(e);
   // Room for a whole batch at once: growing by doubling would fault in fresh pages at each step.
   if (points_.capacity() < kBatchPoints) points_.reserve(kBatchPoints + kBatchPoints / 2);
   for (std::size_t f = 0; f < count; ++f) {

@@ -5,10 +5,13 @@
 #include <algorithm>
 #include <cstring>
 #include <fstream>
+#include <map>
 
+#include "cellmap/error.hpp"
 #include "depth_folder_reader.hpp"
 #include "depth_fusion.hpp"
 #include "pose_files.hpp"
+#include "voxel_means.hpp"
 #include "test_util.hpp"
 
 namespace cellmap::mapping {
@@ -106,6 +109,71 @@ TEST(RedwoodFusion, ResultDoesNotDependOnThreadsOrChunks) {
   const auto two = fuse_depth(*seq, b, 2);
   ASSERT_EQ(one.cloud->size(), two.cloud->size());
   EXPECT_EQ(0, std::memcmp(one.cloud->points.data(), two.cloud->points.data(), one.cloud->size() * 12));
+}
+
+// The reduction (FusionOptions::voxel) against the unreduced fusion grouped here by PCL's voxel and averaged in
+// double: the same voxels, each mean within float rounding; and frame by frame into one hashed map (a live run)
+// against the whole walk sorted at once, bit for bit.
+TEST(RedwoodFusion, VoxelReductionIsTheVoxelMeansWhateverTheOrder) {
+  const auto seq = redwood_sequence(redwood() / "trajectory.log");
+  FusionOptions plain = wide();
+  const auto all = fuse_depth(*seq, plain, 2);
+  FusionOptions o = wide();
+  o.voxel = 0.01;
+  o.scan_voxel = 0.05;
+  const auto reduced = fuse_depth(*seq, o, 2);
+
+  const float inv = 1.0f / 0.01f;
+  std::map<std::array<std::int64_t, 3>, std::pair<Eigen::Vector3d, int>> groups;
+  for (const auto& p : all.cloud->points) {
+    auto& g = groups[{static_cast<std::int64_t>(std::floor(p.x() * inv)), static_cast<std::int64_t>(std::floor(p.y() * inv)),
+                      static_cast<std::int64_t>(std::floor(p.z() * inv))}];
+    if (g.second++ == 0) g.first.setZero();  // Eigen leaves a value-initialised vector unset
+    g.first += p.cast<double>();
+  }
+  ASSERT_EQ(groups.size(), reduced.cloud->size());
+  std::size_t at = 0;
+  double worst = 0;
+  // Both in PCL's order: x fastest, then y, then z.
+  std::vector<std::pair<std::array<std::int64_t, 3>, Eigen::Vector3d>> expected;
+  for (const auto& [k, g] : groups) expected.push_back({{k[2], k[1], k[0]}, g.first / g.second});
+  std::sort(expected.begin(), expected.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (const auto& e : expected) worst = std::max(worst, (reduced.cloud->points[at++].cast<double>() - e.second).norm());
+  EXPECT_LT(worst, 1e-6);
+  EXPECT_EQ(all.points, reduced.points);
+
+  // The scans: rays of their own, one per 5 cm voxel of each frame, far fewer than the points.
+  ASSERT_EQ(reduced.scans->scans.size(), seq->frames.size());
+  EXPECT_NE(reduced.scans->cloud.get(), reduced.cloud.get());
+  EXPECT_LT(reduced.scans->points() * 4, all.cloud->size());
+
+  VoxelMeans live(0.01);
+  for (std::size_t i = 0; i < seq->frames.size(); ++i) {
+    auto one = std::make_shared<DepthSequence>(*seq);
+    one->frames = {seq->frames[i]};
+    one->load = [seq, i](std::size_t, DepthImage& out) { seq->load(i, out); };
+    const auto r = fuse_depth(*one, o, 1, {}, &live, true);
+    EXPECT_EQ(r.cloud->size(), r.points) << "the delta is the frame's own points";
+  }
+  std::vector<Eigen::Vector3f> means;
+  live.append_means(means);
+  ASSERT_EQ(means.size(), reduced.cloud->size());
+  EXPECT_EQ(0, std::memcmp(means.data(), reduced.cloud->points.data(), means.size() * 12));
+}
+
+TEST(RedwoodFusion, AVoxelReductionNamesThePointBeyondItsReach) {
+  const auto seq = redwood_sequence(redwood() / "trajectory.log");
+  auto far = std::make_shared<DepthSequence>(*seq);
+  far->frames[3].camera_to_world.translation().x() += 2e4;  // 20 km: beyond 2^20 voxels of 1 cm
+  FusionOptions o = wide();
+  o.voxel = 0.01;
+  try {
+    fuse_depth(*far, o, 2);
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find(far->frames[3].source + ": point ("), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("beyond the reach of 0.01 m voxels"), std::string::npos) << e.what();
+  }
 }
 
 TEST(RedwoodFusion, RangeCutOffAndStride) {
