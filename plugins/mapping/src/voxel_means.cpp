@@ -119,8 +119,10 @@ SortedVoxels::SortedVoxels(double leaf) : leaf_(leaf), inv_(inverse(leaf)) {
 }
 
 namespace {
-// Points gathered before a sort: the demo walk's 7.1M in four batches, in 24 MB however long the walk.
-constexpr std::size_t kBatchPoints = std::size_t{2} << 20;
+// Points gathered before a sort: the demo walk's 7.1M in seven batches, in 12 MB however long the walk. Fresh
+// memory's first touch is what a batch costs most (the kernel zeroes each page), so batches are small and their
+// buffers are kept from one to the next.
+constexpr std::size_t kBatchPoints = std::size_t{1} << 20;
 }  // namespace
 
 void SortedVoxels::add(const std::vector<std::vector<Eigen::Vector3f>>& frames, std::size_t count,
@@ -179,19 +181,43 @@ void SortedVoxels::flush(int threads) {
   batch_.reserve(n);
   const auto reduce = [&](auto traits, auto& scratch) {
     using Traits = decltype(traits);
+    using Item = typename Traits::Item;
+    // Sized once for a batch and a half: the sort keeps them while they hold n.
+    for (auto& buffer : scratch)
+      if (buffer.size() < n) buffer = kit::Scratch<Item>(std::max(n, kBatchPoints + kBatchPoints / 2));
     const auto* it = kit::radix_sort_made<Traits>(
         n, bits, threads, [&](std::size_t q) { return Traits::make(dense(q), static_cast<std::uint32_t>(q)); },
         scratch[0], scratch[1]);
-    for (std::size_t q = 0; q < n; ++q) {
-      const std::size_t at = Traits::index(it[q]);
-      const Eigen::Vector3f& p = points_[at];
-      if (q == 0 || Traits::key(it[q]) != Traits::key(it[q - 1])) batch_.push_back({pack(index(at)), {}});
-      auto& c = batch_.back().sums;
-      c.x += fixed(p.x());
-      c.y += fixed(p.y());
-      c.z += fixed(p.z());
-      ++c.count;
+    // Each thread reduces a stretch of the sorted items that starts at a voxel's first point; the stretches are
+    // then joined in order. The points are read in voxel order, all over the batch: fetched a few dozen ahead, the
+    // misses overlap.
+    const std::size_t T = static_cast<std::size_t>(std::max(1, threads));
+    std::vector<std::size_t> from(T + 1, n);
+    for (std::size_t t = 0; t < T; ++t) {
+      std::size_t q = n * t / T;
+      while (q > 0 && q < n && Traits::key(it[q]) == Traits::key(it[q - 1])) ++q;
+      from[t] = q;
     }
+    parts_.resize(T);
+    for (auto& part : parts_) part.clear();
+#pragma omp parallel for num_threads(threads) schedule(static, 1)
+    for (std::size_t t = 0; t < T; ++t) {
+      constexpr std::size_t kAhead = 32;
+      auto& part = parts_[t];
+      const std::size_t end = std::max(from[t], from[t + 1]);
+      for (std::size_t q = from[t]; q < end; ++q) {
+        if (q + kAhead < end) __builtin_prefetch(&points_[Traits::index(it[q + kAhead])]);
+        const std::size_t at = Traits::index(it[q]);
+        const Eigen::Vector3f& p = points_[at];
+        if (q == from[t] || Traits::key(it[q]) != Traits::key(it[q - 1])) part.push_back({pack(index(at)), {}});
+        auto& c = part.back().sums;
+        c.x += fixed(p.x());
+        c.y += fixed(p.y());
+        c.z += fixed(p.z());
+        ++c.count;
+      }
+    }
+    for (const auto& part : parts_) batch_.insert(batch_.end(), part.begin(), part.end());
   };
   // A few metres of 1 cm voxels take under 32 bits: then the item is 8 B, the key beside a 32-bit index.
   if (bits <= 32) {
@@ -203,7 +229,9 @@ void SortedVoxels::flush(int threads) {
   bounds_ = {{kReach, kReach, kReach}, {-kReach, -kReach, -kReach}};
   // Both in key order: one pass merges them.
   merged_.clear();
-  merged_.reserve(cells_.size() + batch_.size());
+  // With room to grow: the two arrays take turns, and each new block is fresh memory to fault in.
+  const std::size_t need = cells_.size() + batch_.size();
+  if (merged_.capacity() < need) merged_.reserve(need + need / 2);
   std::size_t x = 0, y = 0;
   while (x < cells_.size() || y < batch_.size()) {
     if (y == batch_.size() || (x < cells_.size() && cells_[x].key < batch_[y].key)) {

@@ -88,6 +88,7 @@ class SortedVoxels {
   double leaf_;
   float inv_;
   std::vector<Cell, kit::HugePageAllocator<Cell>> cells_, merged_, batch_;
+  std::vector<std::vector<Cell, kit::HugePageAllocator<Cell>>> parts_;  // a thread's stretch of a batch
   // Kept from batch to batch: fresh memory's page faults cost more than the sort.
   std::vector<Eigen::Vector3f, kit::HugePageAllocator<Eigen::Vector3f>> points_;
   Bounds bounds_;
