@@ -75,7 +75,7 @@ void VoxelMeans::add(PointSpan points, const std::string& what) {
 
 void VoxelMeans::add(const VoxelMeans& other) {
   if (other.leaf_ != leaf_) throw Error(fmt::format("voxel means of {} m added to {} m ones", other.leaf_, leaf_));
-  reserve(std::max(size(), other.size()));
+  reserve(size() + other.size());
   for (const auto& [key, o] : other.cells_) {
     Sums& c = cells_[key];
     c.x += o.x;
@@ -88,7 +88,7 @@ void VoxelMeans::add(const VoxelMeans& other) {
 void VoxelMeans::add(const SortedVoxels& other) {
   other.require_flushed();
   if (other.leaf_ != leaf_) throw Error(fmt::format("voxel means of {} m added to {} m ones", other.leaf_, leaf_));
-  reserve(std::max(size(), other.size()));
+  reserve(size() + other.size());
   for (const auto& o : other.cells_) {
     Sums& c = cells_[o.key];
     c.x += o.sums.x;
@@ -100,7 +100,12 @@ void VoxelMeans::add(const SortedVoxels& other) {
 
 void VoxelMeans::clear() { cells_.clear(); }
 
-void VoxelMeans::reserve(std::size_t voxels) { cells_.reserve(voxels); }
+void VoxelMeans::reserve(std::size_t voxels) {
+  // robin_map's reserve rehashes to the size asked, smaller too: only ever grow, or a frame's merge would rebuild
+  // the walk's map.
+  if (static_cast<double>(voxels) > static_cast<double>(cells_.bucket_count()) * cells_.max_load_factor())
+    cells_.reserve(voxels);
+}
 
 void VoxelMeans::append_means(std::vector<Eigen::Vector3f>& out) const {
   std::vector<std::pair<std::uint64_t, const Sums*>> order;
