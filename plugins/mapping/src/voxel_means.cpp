@@ -54,7 +54,10 @@ Eigen::Vector3f mean_of(std::int64_t x, std::int64_t y, std::int64_t z, std::uin
 
 }  // namespace
 
-VoxelMeans::VoxelMeans(double leaf) : leaf_(leaf), inv_(inverse(leaf)) {}
+VoxelMeans::VoxelMeans(double leaf) : leaf_(leaf), inv_(inverse(leaf)) {
+  // Robin-hood probing stays short at 0.8; the default 0.5 doubled the walk's map (the demo's 653k voxels: 100 MB).
+  cells_.max_load_factor(0.8f);
+}
 
 void VoxelMeans::add(PointSpan points, const std::string& what) {
   // A frame's points come row by row, and neighbouring pixels mostly share a voxel: the last one is kept at hand.
