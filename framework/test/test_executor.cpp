@@ -79,6 +79,42 @@ TEST_F(Executor, FailedRunCommitsNothingAndKeepsTheOldFile) {
   EXPECT_EQ(files, 1) << "a temporary file was left behind";
 }
 
+// A run its caller gave up (RunHooks::abandon: a live pass that the walk's last supersedes) starts no node after
+// that, says so, and its staged file is discarded as a failed run's is.
+TEST_F(Executor, AbandonedRunStartsNoFurtherNodeAndCommitsNothing) {
+  fs::create_directories(dir / "out");
+  std::ofstream(dir / "out" / "count.txt") << "old\n";
+  write("g.yaml", "nodes:\n  - id: a\n    type: test.line\n"
+                  "  - id: w\n    type: test.write_count\n    inputs: {cloud: a.cloud}\n"
+                  "  - id: s\n    type: test.sum_x\n    inputs: {cloud: a.cloud}\n");
+  ASSERT_TRUE(errors("g.yaml").empty());
+  std::atomic<bool> abandon{false};
+  cellmap::engine::ExecOptions opt{1, false};  // one worker: w runs before s
+  opt.abandon = &abandon;
+  opt.on_outputs = [&](std::size_t node, const auto&, const auto&) {
+    if (plan->nodes[node].graph->id == "w") abandon = true;
+  };
+  {
+    cellmap::engine::Staging st(dir / "out");
+    auto rr = cellmap::engine::execute(*plan, opt, st);
+    EXPECT_FALSE(rr.ok);
+    EXPECT_TRUE(rr.cancelled);
+    EXPECT_EQ(rr.error, "abandoned");
+    for (const auto& n : rr.nodes) {
+      if (n.id == "w") EXPECT_TRUE(n.ran);
+      if (n.id == "s") EXPECT_FALSE(n.ran) << "a node started after the run was abandoned";
+    }
+    st.discard();
+  }
+  std::ifstream in(dir / "out" / "count.txt");
+  std::string s;
+  in >> s;
+  EXPECT_EQ(s, "old");
+  int files = 0;
+  for (auto& e : fs::directory_iterator(dir / "out")) (void)e, ++files;
+  EXPECT_EQ(files, 1) << "a temporary file was left behind";
+}
+
 TEST_F(Executor, SuccessfulRunRenamesIntoPlace) {
   write("g.yaml", "nodes:\n  - id: a\n    type: test.line\n    params: {n: 42}\n"
                   "  - id: w\n    type: test.write_count\n    inputs: {cloud: a.cloud}\n");

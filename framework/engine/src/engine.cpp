@@ -91,6 +91,7 @@ int Engine::run(const RunRequest& req, std::ostream& out, std::ostream& err, con
       salt[i] = g.salt;
     }
   eo.given = &given;
+  eo.abandon = hooks.abandon;
   std::vector<std::string> keys;
   if (hooks.cache) {
     keys = node_keys(*plan, salt);

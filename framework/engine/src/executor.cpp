@@ -25,6 +25,11 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// The run is to stop: the process was interrupted, or the caller abandoned the run (RunHooks::abandon).
+bool stopping(const std::atomic<bool>* abandon) {
+  return g_cancel.load(std::memory_order_relaxed) || (abandon && abandon->load(std::memory_order_relaxed));
+}
+
 struct Slot {
   std::map<std::string, DataPtr> outputs;
   std::atomic<double> progress{0};
@@ -41,9 +46,9 @@ struct Slot {
 class NodeContext final : public Context {
  public:
   NodeContext(const PlannedNode& pn, std::vector<Slot>& slots, Slot& self, Staging& staging, int threads,
-              NodeResult& result, std::mutex& metrics_mu)
+              NodeResult& result, std::mutex& metrics_mu, const std::atomic<bool>* abandon)
       : pn_(pn), slots_(slots), self_(self), staging_(staging), threads_(threads), result_(result),
-        metrics_mu_(metrics_mu) {}
+        metrics_mu_(metrics_mu), abandon_(abandon) {}
 
   const std::string& node_id() const override { return pn_.graph->id; }
   spdlog::logger& log() override { return *spdlog::default_logger(); }
@@ -55,10 +60,10 @@ class NodeContext final : public Context {
     result_.metrics.emplace_back(name, std::move(value));
   }
   void progress(double fraction) override {
-    if (g_cancel.load(std::memory_order_relaxed)) throw Cancelled();
+    if (stopping(abandon_)) throw Cancelled();
     self_.progress.store(std::clamp(fraction, 0.0, 1.0), std::memory_order_relaxed);
   }
-  bool cancelled() const override { return g_cancel.load(std::memory_order_relaxed); }
+  bool cancelled() const override { return stopping(abandon_); }
   std::filesystem::path stage_file(const std::filesystem::path& final_path) override {
     return staging_.stage(final_path);
   }
@@ -94,6 +99,7 @@ class NodeContext final : public Context {
   int threads_;
   NodeResult& result_;
   std::mutex& metrics_mu_;
+  const std::atomic<bool>* abandon_;
 };
 
 std::string bar(double f, int width) {
@@ -125,10 +131,10 @@ class Run {
     rr_.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
     rr_.cpu_s = process_cpu_seconds() - cpu0;
     rr_.peak_rss = peak_rss_bytes();
-    if (g_cancel.load() && !failed_) {
+    if (stopping() && !failed_) {
       failed_ = true;
       rr_.cancelled = true;
-      rr_.error = "interrupted";
+      rr_.error = stop_reason();
     }
     rr_.ok = !failed_ && finished_ == n_;
     if (!rr_.ok && rr_.error.empty()) rr_.error = "the run stopped before every node ran";
@@ -136,6 +142,9 @@ class Run {
   }
 
  private:
+  bool stopping() const { return engine::stopping(opt_.abandon); }
+  const char* stop_reason() const { return g_cancel.load() ? "interrupted" : "abandoned"; }
+
   // Who waits for whom: each node's count of inputs still to come, and of consumers still to read its outputs.
   void wire() {
     for (std::size_t i = 0; i < n_; ++i) {
@@ -209,9 +218,9 @@ class Run {
   void work() {
     std::unique_lock<std::mutex> lock(mu_);
     for (;;) {
-      cv_.wait(lock, [&] { return failed_ || finished_ + running_ == n_ || !ready_.empty() || g_cancel.load(); });
-      if (failed_ || g_cancel.load() || ready_.empty()) {
-        if (failed_ || g_cancel.load() || finished_ + running_ == n_) return;
+      cv_.wait(lock, [&] { return failed_ || finished_ + running_ == n_ || !ready_.empty() || stopping(); });
+      if (failed_ || stopping() || ready_.empty()) {
+        if (failed_ || stopping() || finished_ + running_ == n_) return;
         continue;
       }
       const std::size_t i = ready_.front();
@@ -270,7 +279,7 @@ class Run {
       res.metrics = hit->metrics;
       res.cached = true;
     } else try {
-      NodeContext ctx(pn, slots_, slot, staging_, res.threads, res, metrics_mu_);
+      NodeContext ctx(pn, slots_, slot, staging_, res.threads, res, metrics_mu_, opt_.abandon);
       pn.instance->run(ctx);
       for (const auto& p : pn.reg->spec.outputs)
         if (!slot.outputs.count(p.name)) throw Error(fmt::format("the node did not publish its output '{}'", p.name));
@@ -317,7 +326,7 @@ class Run {
         failed_ = true;
         rr_.cancelled = cancelled;
         const auto& g = *pn.graph;
-        rr_.error = cancelled ? "interrupted" : fmt::format("node '{}' ({}, {}): {}", g.id, g.type, g.where.str(), err);
+        rr_.error = cancelled ? stop_reason() : fmt::format("node '{}' ({}, {}): {}", g.id, g.type, g.where.str(), err);
       }
       return;
     }

@@ -48,6 +48,7 @@ struct ExecOptions {
   const NodeCache* cache = nullptr;            // with keys: a hit publishes the remembered values
   const std::vector<std::string>* keys = nullptr;
   const std::map<std::size_t, const GivenNode*>* given = nullptr;  // by plan index: published, never run
+  const std::atomic<bool>* abandon = nullptr;  // RunHooks::abandon
   // Called on the node's thread with everything it published, before any of it is released.
   std::function<void(std::size_t node, const std::map<std::string, DataPtr>& outputs, const NodeResult& result)>
       on_outputs;

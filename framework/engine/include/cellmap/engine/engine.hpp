@@ -1,4 +1,5 @@
 #pragma once
+#include <atomic>
 #include <filesystem>
 #include <functional>
 #include <map>
@@ -52,6 +53,10 @@ struct RunHooks {
   NodeCache* cache = nullptr;               // remembered values: only what changed runs again
   std::function<void(const NodeView&)> on_node;  // after each node, on its thread, in any order
   const std::map<std::string, GivenNode>* given = nullptr;  // by node id; such a node does not run
+  // The run is no longer wanted once this turns true (a live pass that the walk's last pass supersedes): no node
+  // starts after it, a running node sees Context::cancelled, and the run writes nothing (its staged outputs are
+  // discarded) and returns kExitInterrupted with the error "abandoned".
+  const std::atomic<bool>* abandon = nullptr;
 };
 
 // A node of the graph that declares an editor role (cellmap/roles.hpp): how the editor and the other runner
