@@ -64,19 +64,20 @@ CaptureStats capture(const CaptureOptions& o) {
     try {
       client.emplace(o.at, o.divisor, o.png_filter);
       for (;;) {
-        if (o.cancelled()) {
-          st.cancelled = true;
-          st.ended = "interrupted";
-          break;
-        }
+        bool got = false;
         try {
-          client->next(f);
+          got = !o.cancelled() && client->next(f, o.cancelled);
         } catch (const NetError&) {
           throw;
         } catch (const Error& e) {  // arrived whole but does not decode: the stream is still in step
           ++st.corrupt;
           o.log(fmt::format("skipped: {}", e.what()));
           continue;
+        }
+        if (!got) {
+          st.cancelled = true;
+          st.ended = "interrupted";
+          break;
         }
         outage = false;
         last_frame = Clock::now();

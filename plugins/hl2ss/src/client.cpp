@@ -33,7 +33,20 @@ LongThrowClient::LongThrowClient(const Endpoint& at, std::uint8_t divisor, std::
   socket_.send_all(frames_request(kModeFramesWithPose, divisor, png_filter), at.timeout);
 }
 
-void LongThrowClient::next(Frame& out) {
+bool LongThrowClient::next(Frame& out, const std::function<bool()>& stop) {
+  if (stop) {
+    // The packet's first byte, in steps short enough that a stop is seen at once; the packet then reads whole.
+    constexpr Seconds kStep{0.01};
+    Seconds waited{0};
+    while (!socket_.readable(kStep)) {
+      if (stop()) return false;
+      waited += kStep;
+      if (waited >= at_.timeout)
+        throw NetError(NetError::timeout,
+                       fmt::format("no data for {:.1f} s (0 of {} bytes)", at_.timeout.count(), kHeaderBytes));
+    }
+    if (stop()) return false;
+  }
   unsigned char head[kHeaderBytes];
   socket_.recv_exact(head, sizeof head, at_.timeout);
   Reader r(head, sizeof head, at_.name());
@@ -49,6 +62,7 @@ void LongThrowClient::next(Frame& out) {
   Reader rp(pose, sizeof pose, at_.name() + " pose");
   for (int k = 0; k < 16; ++k) out.pose_stored(k / 4, k % 4) = rp.f32();
   decode_payload(payload_.data(), payload_.size(), fmt::format("{} frame {}", at_.name(), out.timestamp), out);
+  return true;
 }
 
 namespace {

@@ -1,5 +1,6 @@
 #pragma once
 // A client of hl2ss's long-throw and spatial-mapping streams.
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -26,8 +27,9 @@ class LongThrowClient {
   LongThrowClient(const Endpoint& at, std::uint8_t divisor, std::uint32_t png_filter);
   // The next packet, its payload decoded into `out`. NetError when the connection ends or stalls (the stream
   // cannot be trusted after it: reconnect); Error for a packet that arrived whole but does not decode (a corrupt
-  // PNG, another size): the stream is still in step, the next packet can be read.
-  void next(Frame& out);
+  // PNG, another size): the stream is still in step, the next packet can be read. false, with nothing read, when
+  // `stop` turned true before the packet began: the wait between frames ends at once (the person ended the walk).
+  bool next(Frame& out, const std::function<bool()>& stop = {});
 
  private:
   Endpoint at_;

@@ -122,6 +122,8 @@ void Socket::recv_exact(void* out, std::size_t n, Seconds timeout, std::size_t* 
   }
 }
 
+bool Socket::readable(Seconds timeout) { return wait_for(fd_, POLLIN, timeout); }
+
 bool Socket::wait_closed(Seconds timeout) {
   if (!wait_for(fd_, POLLIN, timeout)) return false;
   char c;

@@ -35,6 +35,8 @@ class Socket {
   // Exactly n bytes, each wait at most `timeout`; NetError closed when the peer ends the stream first, with the
   // count received in `got` (when given).
   void recv_exact(void* out, std::size_t n, Seconds timeout, std::size_t* got = nullptr);
+  // Whether bytes (or the peer's close) are there to read within `timeout`.
+  bool readable(Seconds timeout);
   // Waits until the peer closes (or sends), at most `timeout`: true when it closed.
   bool wait_closed(Seconds timeout);
   // Whether more bytes arrive within `timeout` (false when the peer closes or stays silent).
