@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
 
+#include <time.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -44,8 +45,15 @@ namespace {
 // run stops, as elsewhere. SIGTERM (a service manager, a test's teardown) stops it at once.
 std::atomic<int> g_interrupts{0};
 std::atomic<bool> g_walk_over{false};
+std::atomic<std::int64_t> g_interrupt_ns{0};  // CLOCK_MONOTONIC at the first Ctrl-C: when the person ended the walk
+std::int64_t monotonic_ns() {
+  timespec t{};
+  clock_gettime(CLOCK_MONOTONIC, &t);  // async-signal-safe
+  return static_cast<std::int64_t>(t.tv_sec) * 1000000000 + t.tv_nsec;
+}
 void on_interrupt(int) {
   if (g_interrupts.fetch_add(1) == 0 && !g_walk_over.load()) {
+    g_interrupt_ns = monotonic_ns();
     const char msg[] = "\ninterrupt: ending the walk; its last pass runs now (press again to stop)\n";
     (void)!write(STDERR_FILENO, msg, sizeof msg - 1);
     return;
@@ -101,25 +109,42 @@ class Passes {
   int run(engine::Engine& engine, const engine::RunRequest& req, std::ostream& out, std::ostream& err,
           engine::RunHooks& hooks, const std::function<void(std::size_t)>& on_frames = {}) {
     const auto t0 = Clock::now();
+    latest_abandoned_ = false;
     std::map<std::string, engine::GivenNode> given;
     std::size_t frames = 0;
+    bool last = false;
     try {
       frames = live_.status().integrated;
-      given = live_.snapshot();
+      given = live_.snapshot(&last);
       if (on_frames) on_frames(frames);
       note_calibration(given);
+    } catch (const Cancelled&) {
+      if (engine::cancel_requested()) {
+        err << "error: interrupted\n";
+        return engine::kExitInterrupted;
+      }
+      abandoned(frames, t0, err);
+      return engine::kExitInterrupted;
     } catch (const Error& e) {
       err << "error: " << e.what() << "\n";
       return engine::kExitFailed;
     }
     hooks.given = &given;
+    // A pass before the last is superseded once the walk is over: it stops and writes nothing.
+    hooks.abandon = last ? nullptr : &live_.walk_over();
     std::ostringstream errors;
     const int rc = engine.run(req, out, errors, hooks);
+    if (rc == engine::kExitInterrupted && !last && !engine::cancel_requested()) {
+      abandoned(frames, t0, err);
+      return rc;
+    }
     err << errors.str();
     const auto t1 = Clock::now();
     std::lock_guard<std::mutex> lock(mu_);
     json p = {{"frames", frames}, {"ok", rc == engine::kExitOk},
               {"ms", std::chrono::duration<double, std::milli>(t1 - t0).count()}};
+    if (rc == engine::kExitOk && last && end_asked_ && !end_to_final_ms_)
+      end_to_final_ms_ = std::chrono::duration<double, std::milli>(t1 - *end_asked_).count();
     if (rc == engine::kExitOk) {
       for (const auto& t : live_.arrivals(shown_, frames))
         latency_ms_.push_back(std::chrono::duration<double, std::milli>(t1 - t).count());
@@ -133,19 +158,34 @@ class Passes {
     return rc;
   }
 
+  // The person ends the walk (`asked`: when the Ctrl-C or the page's request came).
+  void end_walk(Clock::time_point asked) {
+    {
+      std::lock_guard<std::mutex> lock(mu_);
+      if (!end_asked_) end_asked_ = asked;
+    }
+    live_.end_walk();
+  }
+
   json status(double period) const {
     const engine::LiveStatus st = live_.status();
     std::lock_guard<std::mutex> lock(mu_);
-    std::size_t ok = 0;
-    for (const auto& p : passes_) ok += p["ok"].get<bool>();
+    // A pass the walk's end abandoned ran neither well nor badly: counted apart.
+    std::size_t ok = 0, abandoned = 0;
+    for (const auto& p : passes_) {
+      ok += p["ok"].get<bool>();
+      abandoned += p.value("abandoned", false);
+    }
     json j = {{"source", st.source},    {"frames", st.emitted},        {"integrated", st.integrated},
-              {"rounds", st.rounds},    {"passes", passes_.size()},     {"passes_ok", ok},
+              {"rounds", st.rounds},    {"passes", passes_.size() - abandoned}, {"passes_ok", ok},
+              {"passes_abandoned", abandoned},
               {"shown", shown_},        {"ended", st.ended},  {"end_asked", st.end_asked},            {"period_s", period},
               {"add_ms_median", st.median_add_ms}, {"add_ms_p95", st.p95_add_ms}, {"add_ms_max", st.max_add_ms},
               {"latency_ms_median", percentile(latency_ms_, 0.5)}, {"latency_ms_p95", percentile(latency_ms_, 0.95)},
               {"marked", marked_}, {"mark_ms_median", percentile(mark_ms_, 0.5)}, {"mark_ms_p95", percentile(mark_ms_, 0.95)},
               {"marked_arrival_unix_ms", marked_arrival_ms_}};
     if (!range_calibration_.empty()) j["range_calibration"] = range_calibration_;
+    if (end_to_final_ms_) j["end_to_final_ms"] = *end_to_final_ms_;
     if (!passes_.empty()) j["last_pass"] = passes_.back();
     if (!st.error.empty()) j["error"] = st.error;
     return j;
@@ -178,6 +218,8 @@ class Passes {
     std::lock_guard<std::mutex> lock(mu_);
     return passes_.size();
   }
+  // The latest run() was abandoned (and not failed).
+  bool last_abandoned() const { return latest_abandoned_.load(); }
   json report(double period) const {
     json j = status(period);
     std::lock_guard<std::mutex> lock(mu_);
@@ -188,6 +230,15 @@ class Passes {
   }
 
  private:
+  // A pass the walk's end cut short: recorded, not counted as failed.
+  void abandoned(std::size_t frames, Clock::time_point t0, std::ostream& err) {
+    err << "error: abandoned: the walk is over and its last pass follows\n";
+    latest_abandoned_ = true;
+    std::lock_guard<std::mutex> lock(mu_);
+    passes_.push_back({{"frames", frames}, {"ok", false}, {"abandoned", true},
+                       {"ms", std::chrono::duration<double, std::milli>(Clock::now() - t0).count()}});
+  }
+
   engine::LiveRun& live_;
   mutable std::mutex mu_;
   std::vector<json> passes_;
@@ -198,6 +249,36 @@ class Passes {
   double marked_arrival_ms_ = 0;  // Unix time
   std::optional<std::pair<std::string, std::string>> calibration_;
   std::string range_calibration_;
+  std::optional<Clock::time_point> end_asked_;  // the person's end of the walk
+  std::optional<double> end_to_final_ms_;       // from it to the last pass's files in place
+  std::atomic<bool> latest_abandoned_{false};
+};
+
+// The first Ctrl-C ends the walk at once, also while a pass runs (which then stops: the last one supersedes it).
+// The signal handler cannot take the live run's locks, so this thread looks every 10 ms.
+class InterruptWatch {
+ public:
+  explicit InterruptWatch(Passes& passes)
+      : thread_([this, &passes] {
+          while (!done_.load()) {
+            if (const std::int64_t at = g_interrupt_ns.load(); at != 0) {
+              const auto age = std::chrono::nanoseconds(monotonic_ns() - at);
+              passes.end_walk(Clock::now() - std::chrono::duration_cast<Clock::duration>(age));
+              return;
+            }
+            std::this_thread::sleep_for(std::chrono::milliseconds(10));
+          }
+        }) {}
+  ~InterruptWatch() {
+    done_ = true;
+    thread_.join();
+  }
+  InterruptWatch(const InterruptWatch&) = delete;
+  InterruptWatch& operator=(const InterruptWatch&) = delete;
+
+ private:
+  std::atomic<bool> done_{false};
+  std::thread thread_;
 };
 
 // The range calibration the fuser reports, for the page: the per-frame nodes' "live_calibration" metric.
@@ -207,16 +288,20 @@ void write_report(const fs::path& out, const json& report) {
 }
 
 // Waits until the schedule fires: a period since the last pass started, with new frames in, or the walk's end.
-// false when the run stops (the walk ended and its last pass is to run, or an error, or an interrupt).
+// false when the run stops (the walk ended and its last pass is to run, or an error, or an interrupt). Once the
+// walk is over no pass starts before the last: it would be superseded.
 bool next_pass(engine::LiveRun& live, std::size_t passed, Clock::time_point last, double period) {
   const auto due = last + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(period));
   for (;;) {
     if (engine::cancel_requested()) return false;
-    if (g_interrupts.load() > 0 && !live.status().end_asked) live.end_walk();
     const auto st = live.status();
     if (st.ended || !st.error.empty()) {
       g_walk_over = true;  // a Ctrl-C from now on stops the run: there is no walk left to end
       return false;
+    }
+    if (live.walk_over().load()) {
+      live.wait(st.integrated, std::chrono::milliseconds(50));
+      continue;
     }
     if (st.integrated > passed && Clock::now() >= due) return true;
     live.wait(st.integrated, std::chrono::milliseconds(50));
@@ -261,6 +346,7 @@ int live(engine::Engine& engine, engine::RunRequest req, const LiveArgs& a) {
     req.sets = sets;
   }
   Passes passes(live, calibration);
+  InterruptWatch interrupts(passes);
   const auto follow = [&] {
     live.start();
     spdlog::info("live: following '{}' at {} (a pass every {:.2f} s)", live.status().source, a.hl2ss, a.period);
@@ -280,6 +366,8 @@ int live(engine::Engine& engine, engine::RunRequest req, const LiveArgs& a) {
       const int rc = passes.run(engine, req, table, err, hooks);
       if (rc == engine::kExitOk) {
         spdlog::info("live: pass on {} frames done", frames);
+      } else if (rc == engine::kExitInterrupted && !final_pass && !engine::cancel_requested()) {
+        spdlog::info("live: pass on {} frames abandoned: the walk is over and its last pass follows", frames);
       } else {
         const std::string why = passes.status(a.period)["last_pass"].value("error", std::string());
         if (final_pass) spdlog::error("live: the last pass, on {} frames, failed: {}", frames, why);
@@ -311,7 +399,7 @@ int live(engine::Engine& engine, engine::RunRequest req, const LiveArgs& a) {
   });
   follow();
   session.set_live_status([&] { return passes.status(a.period); });
-  session.set_live_end([&] { live.end_walk(); });
+  session.set_live_end([&] { passes.end_walk(Clock::now()); });
   // The page needs a first scene: passes until one holds enough of the walk to run (the robot found).
   std::size_t passed = 0;
   auto last = Clock::now();
@@ -325,6 +413,7 @@ int live(engine::Engine& engine, engine::RunRequest req, const LiveArgs& a) {
       session.start();
       break;
     } catch (const std::exception& e) {
+      if (passes.last_abandoned()) continue;  // the walk is over: the next try is on its last snapshot
       if (live.status().ended) {
         std::cerr << "error: " << e.what() << "\n";
         return finish(live, passes, out, a.period, false);

@@ -47,6 +47,7 @@ class LiveContext final : public Context {
     if (cancelled()) throw Cancelled();
   }
   bool cancelled() const override { return g_cancel.load() || stop_.load() || (end_ && end_->load()); }
+  void set_end(const std::atomic<bool>* end) { end_ = end; }
   std::filesystem::path stage_file(const std::filesystem::path& final_path) override {
     throw Error(fmt::format("a live node writes {} in place: a staged file of a walk would only appear at its end",
                             final_path.string()));
@@ -88,7 +89,7 @@ class LiveContext final : public Context {
   int threads_;
   std::mutex& mu_;
   const std::atomic<bool>& stop_;
-  const std::atomic<bool>* end_;  // the source's: the walk is over
+  const std::atomic<bool>* end_;  // the source's: the person ended the walk; a snapshot's: the walk is over
 };
 
 std::string error_line(const PlannedNode& pn, const std::exception& e) {
@@ -122,6 +123,7 @@ struct LiveRun::Impl {
 
   std::atomic<bool> stop{false};
   std::atomic<bool> end{false};
+  std::atomic<bool> over{false};  // end, or the source returned: the passes before the last are superseded
   mutable std::mutex mu;  // everything below
   mutable std::condition_variable cv;
   std::unique_ptr<LiveContext> source_ctx;
@@ -269,6 +271,7 @@ void LiveRun::Impl::run_source() {
       st.emitted = emitted;
     }
     st.source_done = true;
+    over = true;
     cv.notify_all();
   } catch (const Cancelled&) {
     fail(end.load() && !g_cancel.load() ? "the walk was ended before any frame came" : "interrupted");
@@ -354,10 +357,13 @@ std::vector<Clock::time_point> LiveRun::arrivals(std::size_t from, std::size_t t
 
 void LiveRun::end_walk() {
   impl_->end = true;
+  impl_->over = true;
   std::lock_guard<std::mutex> lock(impl_->mu);
   impl_->st.end_asked = true;
   impl_->cv.notify_all();
 }
+
+const std::atomic<bool>& LiveRun::walk_over() const { return impl_->over; }
 
 LiveStatus LiveRun::status() const {
   std::lock_guard<std::mutex> lock(impl_->mu);
@@ -376,7 +382,7 @@ void LiveRun::wait(std::size_t integrated, std::chrono::milliseconds timeout) co
   impl_->cv.wait_for(lock, timeout, [&] { return impl_->st.integrated > integrated || impl_->st.ended; });
 }
 
-std::map<std::string, GivenNode> LiveRun::snapshot() {
+std::map<std::string, GivenNode> LiveRun::snapshot(bool* is_last) {
   auto& im = *impl_;
   // Not one at a time with the frame thread's rounds: a snapshot that refits the whole walk would hold the frames
   // (and the page's marks) back.
@@ -388,6 +394,7 @@ std::map<std::string, GivenNode> LiveRun::snapshot() {
     std::lock_guard<std::mutex> lock(im.mu);
     if (!im.st.error.empty()) throw Error(im.st.error);
     last = im.st.ended;
+    if (is_last) *is_last = last;
     salt = std::to_string(im.taken) + (last ? " last" : "");
     auto& g = out[im.plan->nodes[im.source].graph->id];
     g.outputs = im.integrated;
@@ -401,6 +408,8 @@ std::map<std::string, GivenNode> LiveRun::snapshot() {
       std::lock_guard<std::mutex> lock(im.mu);
       ctx.outputs.clear();
     }
+    // One before the last stops when the walk is over: the last snapshot does the whole work again.
+    ctx.set_end(last ? nullptr : &im.over);
     // Its inputs: the source's value the frames so far came in, or a chained node's upstream snapshot (not the
     // deltas it was fed).
     for (const auto& w : pf.wires)
@@ -409,6 +418,8 @@ std::map<std::string, GivenNode> LiveRun::snapshot() {
     if (im.taken > 0) {
       try {
         pf.frames->snapshot(ctx, last);
+      } catch (const Cancelled&) {
+        throw;
       } catch (const std::exception& e) {
         throw Error(error_line(pn, e));
       }

@@ -87,7 +87,7 @@ grep -qF "interrupt: ending the walk; its last pass runs now" "$tmp/ended.err" |
 for f in map.pcd workspace.bt robot_pose.yaml; do
   cmp -s "$tmp/ended/$f" "$tmp/ended-batch/$f" || fail "ended: $f of the live run differs from the batch run's"
 done
-check ended "r['end_asked'] and r['ended'] and r['last_pass']['ok'] and m['stream.frames'] == r['frames']"
+check ended "r['end_asked'] and r['ended'] and r['last_pass']['ok'] and m['stream.frames'] == r['frames'] and r['end_to_final_ms'] > 0"
 
 # refuse WHAT STATUS LINE ARGS...: exits with STATUS and prints LINE (a fixed string) on stderr, writing nothing.
 refuse() {

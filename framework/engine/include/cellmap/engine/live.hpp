@@ -2,6 +2,7 @@
 // A live run (docs/live.md): the graph's live source runs for the whole walk, the per-frame nodes it feeds
 // integrate each frame as it comes, and a caller runs the rest of the graph on a schedule, on snapshots of those
 // nodes (Engine::run with RunHooks::given). `cellmap live` is one such caller.
+#include <atomic>
 #include <chrono>
 #include <functional>
 #include <map>
@@ -48,13 +49,17 @@ class LiveRun {
   // Ends the walk: the source sees Context::cancelled and returns with what it has, the per-frame nodes take that
   // in, and the next snapshot is the last. The person's "done" (cellmap live's first Ctrl-C, the page's button).
   void end_walk();
+  // Turns true once the walk is over, by end_walk() or the source's return (not its failure): a pass on an
+  // earlier snapshot is then superseded by the last one, so a caller gives it as RunHooks::abandon.
+  const std::atomic<bool>& walk_over() const;
   LiveStatus status() const;
   // Blocks until more than `integrated` frames are integrated, the walk ended or `timeout` passed.
   void wait(std::size_t integrated, std::chrono::milliseconds timeout) const;
   // The source's value and every per-frame node's outputs as of the frames integrated so far, for
-  // RunHooks::given; after the walk ended, the last snapshot (FrameNode::snapshot with last = true). Throws
-  // Error when a per-frame node's snapshot fails, naming the node.
-  std::map<std::string, GivenNode> snapshot();
+  // RunHooks::given; after the walk ended, the last snapshot (FrameNode::snapshot with last = true), which `last`
+  // says. Throws Error when a per-frame node's snapshot fails, naming the node, and Cancelled when one before the
+  // last was cut short because the walk is over (a refit of the whole walk that the last snapshot redoes).
+  std::map<std::string, GivenNode> snapshot(bool* last = nullptr);
   // When the source emitted values [from, to) (steady clock): a caller's frame-to-map latency.
   std::vector<std::chrono::steady_clock::time_point> arrivals(std::size_t from, std::size_t to) const;
 
