@@ -19,6 +19,16 @@ class Executor : public Harness {
     EXPECT_TRUE(e.empty()) << (e.empty() ? "" : e[0]);
     return cellmap::engine::execute(*plan, {jobs, false}, st);
   }
+  // out/ holds count.txt as it was before the run ("old") and nothing else: the run committed nothing.
+  void expect_only_the_old_file() {
+    std::ifstream in(dir / "out" / "count.txt");
+    std::string s;
+    in >> s;
+    EXPECT_EQ(s, "old");
+    int files = 0;
+    for (auto& e : fs::directory_iterator(dir / "out")) (void)e, ++files;
+    EXPECT_EQ(files, 1) << "a temporary file was left behind";
+  }
 };
 
 TEST_F(Executor, RunsChainAndReportsMetrics) {
@@ -70,13 +80,7 @@ TEST_F(Executor, FailedRunCommitsNothingAndKeepsTheOldFile) {
     EXPECT_EQ(rr.error, "node 'w' (test.write_count, " + (dir / "g.yaml").string() + ":4:9): asked to fail");
     st.discard();
   }
-  std::ifstream in(dir / "out" / "count.txt");
-  std::string s;
-  in >> s;
-  EXPECT_EQ(s, "old");
-  int files = 0;
-  for (auto& e : fs::directory_iterator(dir / "out")) (void)e, ++files;
-  EXPECT_EQ(files, 1) << "a temporary file was left behind";
+  expect_only_the_old_file();
 }
 
 // A run its caller gave up (RunHooks::abandon: a live pass that the walk's last supersedes) starts no node after
@@ -106,13 +110,7 @@ TEST_F(Executor, AbandonedRunStartsNoFurtherNodeAndCommitsNothing) {
     }
     st.discard();
   }
-  std::ifstream in(dir / "out" / "count.txt");
-  std::string s;
-  in >> s;
-  EXPECT_EQ(s, "old");
-  int files = 0;
-  for (auto& e : fs::directory_iterator(dir / "out")) (void)e, ++files;
-  EXPECT_EQ(files, 1) << "a temporary file was left behind";
+  expect_only_the_old_file();
 }
 
 TEST_F(Executor, SuccessfulRunRenamesIntoPlace) {
