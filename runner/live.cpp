@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
 
+#include <malloc.h>
 #include <time.h>
 #include <unistd.h>
 
@@ -140,6 +141,9 @@ class Passes {
     }
     err << errors.str();
     const auto t1 = Clock::now();
+    // A pass frees its intermediates, and a refit the fuser's batch buffers, but glibc keeps freed heap for the
+    // next allocation: without this the walk's RSS stepped up at each refit and stayed there (docs/live.md).
+    malloc_trim(0);
     std::lock_guard<std::mutex> lock(mu_);
     json p = {{"frames", frames}, {"ok", rc == engine::kExitOk},
               {"ms", std::chrono::duration<double, std::milli>(t1 - t0).count()}};
