@@ -126,7 +126,7 @@ class Passes {
       }
       abandoned(frames, t0, err);
       return engine::kExitInterrupted;
-    } catch (const Error& e) {
+    } catch (const std::exception& e) {  // a snapshot's failure is this pass's, not the walk's
       err << "error: " << e.what() << "\n";
       return engine::kExitFailed;
     }

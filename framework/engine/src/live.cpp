@@ -128,7 +128,7 @@ struct LiveRun::Impl {
   mutable std::condition_variable cv;
   std::unique_ptr<LiveContext> source_ctx;
   std::map<std::string, DataPtr> latest;      // the source's newest emitted value per port
-  std::map<std::string, DataPtr> integrated;  // the value the per-frame nodes last took in
+  std::map<std::string, DataPtr> integrated;  // the value the per-frame nodes last took in; under mu
   std::size_t emitted = 0, taken = 0;
   std::vector<Clock::time_point> arrival;  // of each emitted value
   std::vector<double> add_ms;               // each add() round
@@ -330,13 +330,15 @@ void LiveRun::Impl::run_frames() {
       if (on_delta)
         for (auto& pf : per_frame)
           if (pf.tail && !pf.ctx->emitted.empty()) on_delta(plan->nodes[pf.node].graph->id, pf.ctx->emitted, version);
-      integrated = value;
     } catch (const std::exception& e) {
       fail(failed < per_frame.size() ? error_line(plan->nodes[per_frame[failed].node], e) : e.what());
       return;
     }
     const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+    // Under the lock: a snapshot copies it on the pass's thread (assigned outside, a snapshot once copied a map
+    // half assigned and the pass died on "map::at" 1,850 frames into a walk).
     std::lock_guard<std::mutex> lock(mu);
+    integrated = std::move(value);
     taken = version;
     st.integrated = version;
     ++st.rounds;
