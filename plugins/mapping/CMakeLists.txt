@@ -1,5 +1,5 @@
 # robin_map: the fuser's voxel reduction (voxel_means.hpp) hashes every point of the walk.
-find_package(tsl-robin-map REQUIRED)
+find_package(tsl-robin-map REQUIRED GLOBAL)  # GLOBAL: tests/fuzz links the plugin's libraries by name
 cellmap_add_plugin(mapping
   SOURCES
     src/plugin.cpp
