@@ -1,6 +1,7 @@
 #include "mls.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 
 #if defined(__x86_64__)
@@ -341,12 +342,21 @@ MlsOutput mls_smooth(const PointCloud& in, const MlsOptions& o, Phases* phases) 
   Smoothed sm(in.size(), o.normals);
   begin_phase(phases, "fit");
   const std::size_t blocks = (grid.cells() + kBlock - 1) / kBlock;
+  std::atomic<bool> stopped{false};
 #pragma omp parallel num_threads(threads)
   {
     Sweep sweep(grid, o, sm);
 #pragma omp for schedule(dynamic, 1)
-    for (std::size_t blk = 0; blk < blocks; ++blk) sweep.block(blk);
+    for (std::size_t blk = 0; blk < blocks; ++blk) {
+      if (stopped.load(std::memory_order_relaxed)) continue;
+      if (o.stop && o.stop()) {
+        stopped = true;
+        continue;
+      }
+      sweep.block(blk);
+    }
   }
+  if (stopped) throw Cancelled();
   begin_phase(phases, "gather");
   return gather(in, o, sm);
 }

@@ -1,4 +1,5 @@
 #pragma once
+#include <functional>
 #include <cstdint>
 #include <vector>
 
@@ -16,6 +17,9 @@ struct MlsOptions {
   int order = 2;         // polynomial order; 0 or 1: projection onto the local plane only
   bool normals = false;  // output the MLS surface normals
   int threads = 1;
+  // Asked before each block of cells, on every thread (so thread-safe); once it says true the blocks left are
+  // skipped and mls_smooth throws Cancelled: a live pass the walk's end abandons waits out no smoothing.
+  std::function<bool()> stop;
 };
 
 struct MlsOutput {

@@ -26,6 +26,7 @@ void MlsNode::run(Context& ctx) {
   auto in = usable_cloud(ctx.input(kCloud), kCloud.name(), nan_, &dropped);
   auto o = options_;
   o.threads = ctx.threads();
+  o.stop = [&ctx] { return ctx.cancelled(); };
   Phases phases;
   auto r = mls_smooth(*in, o, &phases);
   ctx.progress(0.95);

@@ -1,3 +1,4 @@
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 
@@ -82,6 +83,28 @@ TEST(Mls, MovesPointsAsPclDoesOnMilk) {
   EXPECT_GT(c.rms_pcl, 1e-5);
   EXPECT_NEAR(c.rms_ours, c.rms_pcl, 0.01 * c.rms_pcl);
   EXPECT_LT(c.worst_gap, 1e-4);
+}
+
+// A stop asked for partway (a live pass abandoned at the walk's end) skips the blocks left and throws Cancelled;
+// never asked, the same cloud smooths in full.
+TEST(Mls, AStopSkipsTheBlocksLeftAndThrowsCancelled) {
+  // A wavy sheet of 2 m x 2 m at 5 mm: thousands of 1 cm cells, so many blocks.
+  PointCloud sheet;
+  for (int i = 0; i < 400; ++i)
+    for (int j = 0; j < 400; ++j)
+      sheet.points.emplace_back(i * 0.005f, j * 0.005f, 0.002f * std::sin(i * 0.3f) * std::cos(j * 0.2f));
+  MlsOptions o;
+  o.radius = 0.01;
+  o.threads = 2;
+  std::atomic<int> asked{0};
+  o.stop = [&asked] { return ++asked > 3; };
+  EXPECT_THROW(mls_smooth(sheet, o), Cancelled);
+  const int when_stopped = asked.load();
+  o.stop = [&asked] { return ++asked < 0; };
+  asked = 0;
+  const auto full = mls_smooth(sheet, o);
+  EXPECT_GT(full.cloud.size(), 0u);
+  EXPECT_GT(asked.load(), when_stopped) << "the stopped run asked fewer times: it skipped blocks";
 }
 
 TEST(Mls, OrderOneProjectsOnThePlaneLikePcl) {
