@@ -11,16 +11,10 @@ rate=${4:-5}
 serve=${5:-}
 here=$(cd "$(dirname "$0")" && pwd)
 log=$(mktemp)
-"$cellmap" replay "$cell" --port 0 --rate "$rate" --linger 1 >/dev/null 2>"$log" &
-replay=$!
-trap 'kill $replay 2>/dev/null || true; rm -f "$log"' EXIT
-port=
-for _ in $(seq 100); do
-  port=$(grep -o 'long throw on 127.0.0.1:[0-9]*' "$log" | grep -o '[0-9]*$' || true)
-  [ -n "$port" ] && break
-  sleep 0.1
-done
-[ -n "$port" ] || { cat "$log"; echo "error: the replay did not start" >&2; exit 1; }
+. "$here/../plugins/hl2ss/scripts/replay_lib.sh"
+start_replay . "$log" "$cellmap" "$cell" --port 0 --rate "$rate" --linger 1
+trap 'kill $REPLAY_PID 2>/dev/null || true; rm -f "$log"' EXIT
+port=$REPLAY_PORT
 rm -rf "$out"
 if [ "$serve" = "--serve" ]; then
   "$cellmap" live "$here/cell_live.yaml" --hl2ss "127.0.0.1:$port" --set reconnect_for=2 --out "$out"

@@ -18,7 +18,7 @@ ends=${5:-0}
 here=$(cd "$(dirname "$0")/../../.." && pwd)
 mkdir -p "$out"
 [ -d "$out/cell" ] || "$cellmap" -q run "$here/graphs/simulate_cell.yaml" --set frames=144 --out "$out/cell" >/dev/null
-. "$here/plugins/hl2ss/test/replay_lib.sh"
+. "$here/plugins/hl2ss/scripts/replay_lib.sh"
 replay() {  # ARGS...: sets rpid and port
   start_replay "$out" "$out/replay.log" "$cellmap" "$out/cell" --port 0 --mesh-port 0 --rate 5 --linger 1 "$@"
   rpid=$REPLAY_PID

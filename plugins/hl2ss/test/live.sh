@@ -13,7 +13,7 @@ pid=
 trap '[ -n "$pid" ] && kill "$pid" 2>/dev/null; [ -n "${CELLMAP_KEEP_LIVE:-}" ] || rm -rf "$tmp"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
 "$cellmap" -q run "$src/graphs/simulate_cell.yaml" --set frames="$frames" --out "$tmp/cell" >/dev/null
-. "$(dirname "$0")/replay_lib.sh"
+. "$(dirname "$0")/../scripts/replay_lib.sh"
 # replay NAME ARGS...: `cellmap replay` on a free port at 10 frames a second; sets pid and port.
 replay() {
   local name=$1

@@ -12,7 +12,7 @@ tmp=$(mktemp -d /tmp/cellmap-hl2ss-XXXXXX)
 pid=
 trap '[ -n "$pid" ] && kill "$pid" 2>/dev/null; [ -n "${CELLMAP_KEEP_HL2SS:-}" ] || rm -rf "$tmp"' EXIT
 "$cellmap" -q run "$src/graphs/simulate_cell.yaml" --set frames="$frames" --out "$tmp/cell" >/dev/null
-. "$(dirname "$0")/replay_lib.sh"
+. "$(dirname "$0")/../scripts/replay_lib.sh"
 # replay NAME ARGS...: starts `cellmap replay` on free ports; sets pid, port and mesh_port.
 replay() {
   local name=$1

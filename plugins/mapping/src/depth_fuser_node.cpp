@@ -204,11 +204,6 @@ DepthFuserNode::Fused DepthFuserNode::fuse_all(Context& ctx, std::shared_ptr<con
   ctx.metric("range_offset", given_.offset);
   ctx.metric("range_edge", given_.edge);
   f.result = fuse_depth(*seq, f.options, ctx.threads(), [&](double x) { ctx.progress(x); }, into);
-  if (into) {
-    f.result.cloud = std::make_shared<PointCloud>();
-    f.result.cloud->frame = seq->frame;
-    into->append_means(f.result.cloud->points);
-  }
   check_fused(*seq, f.options, f.result);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   ctx.metric("frames", static_cast<std::int64_t>(seq->frames.size()));

@@ -28,7 +28,7 @@ class DepthFuserNode final : public FrameNode {
     FusionOptions options;                     // with the bias the fusion took off
     FusionResult result;
   };
-  // With `into` (options_.voxel), the frames' reduction goes there and the result's cloud is its means.
+  // With `into` (options_.voxel), the frames' reduction also goes there, to be added to frame by frame.
   Fused fuse_all(Context& ctx, std::shared_ptr<const DepthSequence> seq, VoxelMeans* into = nullptr);
   void publish(Context& ctx, const Fused& f);
   // Every frame_step-th of frames [from, end) of `seq`, a view that loads from seq's own source.

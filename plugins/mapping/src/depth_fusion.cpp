@@ -219,10 +219,10 @@ FusionResult fuse_depth(const DepthSequence& seq, const FusionOptions& o, int th
   }
   r.scans->cloud = cloud;
   if (sorted) sorted->flush(threads);
-  if (reduce && into) {
-    if (sorted) into->add(*sorted);
+  if (hashed) {
     r.cloud = r.fresh;  // the map's means are the caller's to take when it needs them, not at every frame
-  } else if (reduce) {
+  } else if (sorted) {
+    if (into) into->add(*sorted);
     r.cloud = std::make_shared<PointCloud>();
     r.cloud->frame = seq.frame;
     sorted->append_means(r.cloud->points);

@@ -69,8 +69,8 @@ std::vector<float> ray_norms(const DepthSequence& seq);
 // `progress` is called from the calling thread between chunks with the fraction done. With options.voxel, the
 // frames' reduction is added to `into` when given (a live run's map): with `delta`, frame by frame into its hash,
 // and the result's cloud is then `fresh`, the frames' own points (a few frames of a walk as it streams); without,
-// sorted a batch at a time and added at the end (a whole walk). Without `into`, the cloud is the frames' means.
-// Either way the scans' points are then a cloud of their own.
+// sorted a batch at a time and added at the end (a whole walk). Otherwise the cloud is the frames' means. Either
+// way the scans' points are then a cloud of their own.
 FusionResult fuse_depth(const DepthSequence& seq, const FusionOptions& options, int threads,
                         const std::function<void(double)>& progress = {}, VoxelMeans* into = nullptr,
                         bool delta = false);

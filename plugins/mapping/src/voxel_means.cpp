@@ -76,29 +76,11 @@ void VoxelMeans::add(PointSpan points, const std::string& what) {
   }
 }
 
-void VoxelMeans::add(const VoxelMeans& other) {
-  if (other.leaf_ != leaf_) throw Error(fmt::format("voxel means of {} m added to {} m ones", other.leaf_, leaf_));
-  reserve(size() + other.size());
-  for (const auto& [key, o] : other.cells_) {
-    Sums& c = cells_[key];
-    c.x += o.x;
-    c.y += o.y;
-    c.z += o.z;
-    c.count += o.count;
-  }
-}
-
 void VoxelMeans::add(const SortedVoxels& other) {
   other.require_flushed();
   if (other.leaf_ != leaf_) throw Error(fmt::format("voxel means of {} m added to {} m ones", other.leaf_, leaf_));
   reserve(size() + other.size());
-  for (const auto& o : other.cells_) {
-    Sums& c = cells_[o.key];
-    c.x += o.sums.x;
-    c.y += o.sums.y;
-    c.z += o.sums.z;
-    c.count += o.sums.count;
-  }
+  for (const auto& o : other.cells_) cells_[o.key] += o.sums;
 }
 
 void VoxelMeans::clear() { cells_.clear(); }
@@ -248,11 +230,7 @@ void SortedVoxels::flush(int threads) {
       merged_.push_back(batch_[y++]);
     } else {
       Cell c = cells_[x++];
-      const auto& o = batch_[y++].sums;
-      c.sums.x += o.x;
-      c.sums.y += o.y;
-      c.sums.z += o.z;
-      c.sums.count += o.count;
+      c.sums += batch_[y++].sums;
       merged_.push_back(c);
     }
   }

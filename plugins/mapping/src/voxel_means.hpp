@@ -27,7 +27,6 @@ class VoxelMeans {
   // Throws Error "<what>: point (x, y, z) ..." for a point beyond the grid's reach (2^20 voxels from the origin).
   void add(PointSpan points, const std::string& what);
   // other's sums added to these: as if its points had been added here.
-  void add(const VoxelMeans& other);
   void add(const SortedVoxels& other);
   void clear();
   void reserve(std::size_t voxels);
@@ -42,6 +41,13 @@ class VoxelMeans {
   struct Sums {
     std::int64_t x = 0, y = 0, z = 0;
     std::uint32_t count = 0;
+    Sums& operator+=(const Sums& o) {
+      x += o.x;
+      y += o.y;
+      z += o.z;
+      count += o.count;
+      return *this;
+    }
   };
   struct Mix {
     std::size_t operator()(std::uint64_t k) const {

@@ -1,5 +1,5 @@
 # Sourced by the scripts that stream a recording over loopback (test/live.sh, test/replay_capture.sh,
-# bench/live_bench.sh).
+# bench/live_bench.sh, graphs/run_live_demo.sh).
 # start_replay DIR LOG CELLMAP ARGS...: `CELLMAP replay ARGS...` in the background, run in DIR with its log in LOG;
 # sets REPLAY_PID, REPLAY_PORT (long throw) and REPLAY_MESH_PORT (spatial mapping, when served) once it listens,
 # or fails after 10 s with its log.
@@ -14,6 +14,6 @@ start_replay() {
     [ -n "$REPLAY_PORT" ] && break
     sleep 0.1
   done
-  [ -n "$REPLAY_PORT" ] || { cat "$log"; echo "FAIL: the replay did not start"; exit 1; }
+  [ -n "$REPLAY_PORT" ] || { cat "$log"; echo "error: the replay did not start" >&2; exit 1; }
   REPLAY_MESH_PORT=$(grep -o 'spatial mapping on 127.0.0.1:[0-9]*' "$log" | grep -o '[0-9]*$' || true)
 }
