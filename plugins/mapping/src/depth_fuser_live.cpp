@@ -31,7 +31,22 @@ void DepthFuserNode::begin(Context& ctx) {
 }
 
 FusionResult DepthFuserNode::append(Context& ctx, const std::shared_ptr<const DepthSequence>& seq, std::size_t from) {
-  const auto fresh = every_step(seq, from);
+  auto fresh = every_step(seq, from);
+  if (live_.level.valid && !fresh->frames.empty()) {
+    // Levelled as the last fit levelled its own frames, so that a walk's later frames sit on the same floor.
+    auto levelled = std::make_shared<DepthSequence>(*fresh);
+    const FloorCalibrationOptions fo = floor_options();
+    const std::size_t step = static_cast<std::size_t>(frame_step_), first = (from + step - 1) / step * step;
+    DepthImage im;
+    for (std::size_t i = 0; i < levelled->frames.size(); ++i) {
+      // By its index in the walk, as the fit takes its floor pixels.
+      const std::size_t f = first + i * step;
+      seq->load(f, im);
+      levelled->frames[i].camera_to_world.translation() -= frame_height_error(*seq, f, im, live_.level, fo) * live_.level.up;
+    }
+    live_.levelled += levelled->frames.size();
+    fresh = std::move(levelled);
+  }
   live_.frames_in = seq->frames.size();
   live_.seq = seq;
   if (fresh->frames.empty()) return {};
@@ -76,13 +91,16 @@ void DepthFuserNode::snapshot(Context& ctx, bool last) {
   bool recalibrate = false;
   std::shared_ptr<PointCloud> cloud;
   std::shared_ptr<ScanSet> scans;
-  std::size_t frames = 0, frames_in = 0, pixels = 0;
+  std::size_t frames = 0, frames_in = 0, pixels = 0, levelled = 0;
   std::string calibration;
   {
     std::lock_guard<std::mutex> lock(live_mu_);
-    recalibrate = calibrating && live_.frames >= kFirstCalibration &&
+    recalibrate = calibrating && !last && live_.frames >= kFirstCalibration &&
                   (live_.calibrated_at == 0 || static_cast<double>(live_.frames) >= kRecalibrateGrowth * live_.calibrated_at);
-    if (!(options_.icp || (last && calibrating) || recalibrate)) {
+    // A long walk ends with its map as fused: the batch fusion would cost every frame again (final_refit_frames).
+    const bool batch_end = last && calibrating &&
+                           (live_.frames <= static_cast<std::size_t>(final_refit_) || live_.calibrated_at == 0);
+    if (!(options_.icp || batch_end || recalibrate)) {
       if (live_.frames == 0)
         throw Error(fmt::format("{}: no frame fused yet", seq->frames.empty() ? "depth sequence" : seq->frames.front().source));
       // Copies: the frames that come next are added to the live state while this one is read downstream.
@@ -99,11 +117,13 @@ void DepthFuserNode::snapshot(Context& ctx, bool last) {
       frames = live_.frames;
       frames_in = live_.frames_in;
       pixels = live_.pixels;
+      levelled = live_.levelled;
       calibration = live_.calibration;
     }
   }
-  // The last snapshot is the batch fusion whenever the live one took a shortcut, so the walk's final map is the
-  // one `cellmap run` makes of its recording. A refit runs beside the frames still coming, outside the lock.
+  // The last snapshot of a walk up to final_refit_frames is the batch fusion whenever the live one took a shortcut,
+  // so the walk's final map is the one `cellmap run` makes of its recording. A refit runs beside the frames still
+  // coming, outside the lock.
   if (!cloud) {
     // After the last snapshot no frame comes: its state would be built for nothing.
     const bool carry_on = calibrating && !options_.icp && !last;
@@ -113,6 +133,7 @@ void DepthFuserNode::snapshot(Context& ctx, bool last) {
       std::lock_guard<std::mutex> lock(live_mu_);
       // Later frames are fused with this estimate (not levelled: their height error is known only to a later fit).
       live_.bias = f.options.range_bias;
+      live_.level = f.level;
       live_.calibrated_at = f.seq->frames.size();
       live_.calibration = f.options.range_bias.empty()
                               ? fmt::format("skipped at {} frames (the floor did not tell it; see the log)", live_.calibrated_at)
@@ -125,6 +146,7 @@ void DepthFuserNode::snapshot(Context& ctx, bool last) {
         live_.scans->cloud.reset();
         live_.means = std::move(means);
         live_.frames = f.seq->frames.size();
+        live_.levelled = 0;
         live_.frames_in = seq->frames.size();
         live_.pixels = f.result.pixels;
         // The frames that came while the fit ran, fused again with its estimate.
@@ -132,12 +154,17 @@ void DepthFuserNode::snapshot(Context& ctx, bool last) {
       }
       ctx.metric("live_calibration", live_.calibration);
     }
+    if (last) ctx.metric("final_map", std::string("the batch fusion of every frame"));
     publish(ctx, f);
     return;
   }
   ctx.metric("range_calibration", calibrating ? std::string("live") : std::string("off"));
   ctx.metric("live_calibration", calibration);
+  if (last && calibrating)
+    ctx.metric("final_map", fmt::format("as fused frame by frame: {} frames, more than final_refit_frames {}", frames,
+                                        final_refit_));
   ctx.metric("frames", static_cast<std::int64_t>(frames));
+  ctx.metric("frames_levelled_live", static_cast<std::int64_t>(levelled));
   ctx.metric("frames_in", static_cast<std::int64_t>(frames_in));
   ctx.metric("pixels", static_cast<std::int64_t>(pixels));
   ctx.metric("points", static_cast<std::int64_t>(cloud->size()));

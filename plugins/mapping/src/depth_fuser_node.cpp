@@ -87,6 +87,14 @@ void DepthFuserNode::params(ParamBinder& b) {
       .describe("estimate the range bias from this recording's floor (flat, level, seen near and far) as a cubic field "
                 "over the image; floor: the run fails with what is missing when the floor cannot tell it or does not "
                 "fit it; auto: then the fuser goes on uncalibrated, with a warning");
+  // Not `when(calibrating)`: with the bias given, the live fusion is the batch fusion, so it holds either way.
+  b.integer("final_refit_frames", final_refit_, 300).range(0, 100000000).with_unit("frames")
+      .describe("a live walk (cellmap live) of at most this many frames ends with the batch fusion: the floor fitted "
+                "again over every frame and all of them fused with it, the map `cellmap run` makes of the recording; "
+                "a longer walk ends with the map as it was fused, frame by frame, with the estimate of the last refit "
+                "(made on at least two thirds of the walk), so that its end costs a pass and not a fusion of every "
+                "frame (300 frames, a minute at 5 Hz, take about 0.7 s to fuse on 2 cores). With the bias given it "
+                "changes nothing: the map fused frame by frame is then the batch fusion");
   b.boolean("level_poses", level_poses_, true).when(calibrating, "is read only with calibrate_range: floor or auto")
       .describe("take each frame's height error, seen as its floor's height against the median, off its pose");
   b.vector("up", up_, {0, 1, 0}, 3)
@@ -119,12 +127,16 @@ void DepthFuserNode::report_field(Context& ctx, const DepthSequence& seq, const 
   }
 }
 
-std::vector<float> DepthFuserNode::calibrate(Context& ctx, std::shared_ptr<const DepthSequence>& seq) {
+FloorCalibrationOptions DepthFuserNode::floor_options() const {
   FloorCalibrationOptions fo;
   fo.up = up_;
   fo.min_range = options_.min_range;
   fo.max_range = options_.max_range;
-  const FloorCalibration c = calibrate_on_floor(*seq, fo, ctx.threads());
+  return fo;
+}
+
+std::vector<float> DepthFuserNode::calibrate(Context& ctx, std::shared_ptr<const DepthSequence>& seq, FloorLevel& level) {
+  const FloorCalibration c = calibrate_on_floor(*seq, floor_options(), ctx.threads());
   if (c.pixels > 0) {
     ctx.metric("floor_pixels", static_cast<std::int64_t>(c.pixels));
     ctx.metric("floor_frames", static_cast<std::int64_t>(c.frames));
@@ -159,6 +171,7 @@ std::vector<float> DepthFuserNode::calibrate(Context& ctx, std::shared_ptr<const
     ctx.metric("pose_height_rms", std::sqrt(sum / std::max<std::size_t>(1, levelled->frames.size())));
     ctx.metric("pose_height_max", worst);
     seq = std::move(levelled);
+    level = c.level;
   }
   std::string terms;
   for (std::size_t k = 0; k < kFieldTerms; ++k)
@@ -194,7 +207,7 @@ DepthFuserNode::Fused DepthFuserNode::fuse_all(Context& ctx, std::shared_ptr<con
   Fused f;
   f.options = options_;
   if (calibrate_ != Calibrate::Off) {
-    f.options.range_bias = calibrate(ctx, seq);
+    f.options.range_bias = calibrate(ctx, seq, f.level);
   } else {
     ctx.metric("range_calibration", std::string("off"));
     const BiasField given = radial_field(given_);

@@ -27,6 +27,7 @@ class DepthFuserNode final : public FrameNode {
     std::shared_ptr<const DepthSequence> seq;  // after frame_step and the levelled poses
     FusionOptions options;                     // with the bias the fusion took off
     FusionResult result;
+    FloorLevel level;                          // how the fit levelled the frames, for the frames after them
   };
   // With `into` (options_.voxel), the frames' reduction also goes there, to be added to frame by frame.
   Fused fuse_all(Context& ctx, std::shared_ptr<const DepthSequence> seq, VoxelMeans* into = nullptr);
@@ -35,12 +36,14 @@ class DepthFuserNode final : public FrameNode {
   std::shared_ptr<const DepthSequence> every_step(const std::shared_ptr<const DepthSequence>& seq, std::size_t from) const;
   enum class Calibrate { Off, Floor, Auto };
   // The calibration's field, or none with why, as `auto` goes on without it; the bias to take off per pixel.
-  std::vector<float> calibrate(Context& ctx, std::shared_ptr<const DepthSequence>& seq);
+  std::vector<float> calibrate(Context& ctx, std::shared_ptr<const DepthSequence>& seq, FloorLevel& level);
+  FloorCalibrationOptions floor_options() const;
   void report_field(Context& ctx, const DepthSequence& seq, const BiasField& field);
 
   FusionOptions options_;
   RangeBias given_;
   int frame_step_ = 1;
+  int final_refit_ = 300;  // frames: a live walk up to this long ends with the batch fusion
   Calibrate calibrate_ = Calibrate::Off;
   bool level_poses_ = true, offset_set_ = false, edge_set_ = false;
   Eigen::Vector3d up_{0, 1, 0};
@@ -55,6 +58,8 @@ class DepthFuserNode final : public FrameNode {
     std::size_t calibrated_at = 0;   // frames fused when the bias was last estimated; 0: never
     std::string calibration;         // what the bias in use is, for the report
     std::vector<float> bias;         // per pixel, the bias the new frames are fused with
+    FloorLevel level;                // with level_poses: how the new frames' poses are levelled
+    std::size_t levelled = 0;        // frames fused after a fit whose pose was levelled
     std::shared_ptr<const DepthSequence> seq;  // the input as add() last took it in
   } live_;
   std::mutex live_mu_;  // live_: add() on the frame thread, snapshot() on the pass's

@@ -105,18 +105,49 @@ struct Axes {
   Vec3 up, e1, e2;  // e1, e2: across `up`
 };
 
-// The pixels that look down at a point below `top` (1 m below the headset), each frame's on a grid, in frame order.
-std::vector<std::vector<Sample>> candidates(const DepthSequence& seq, const FloorCalibrationOptions& o, const Axes& ax,
-                                            double top, int threads) {
-  const std::size_t frames = seq.frames.size();
+// The candidates' grid: about three per sample the fit may use (most pixels are not floor), but never fewer than
+// kPerFrame per frame.
+int candidate_stride(const DepthSequence& seq, const FloorCalibrationOptions& o, std::size_t frames) {
   const std::size_t px = static_cast<std::size_t>(seq.width) * seq.height;
-  const std::vector<Eigen::Vector2f> uv = ray_angles(seq);
-  const std::vector<float> norms = ray_norms(seq);
-  // About three candidates per sample the fit may use (most pixels are not floor), but never fewer than
-  // kPerFrame per frame.
   const double want = 3.0 * static_cast<double>(std::max(o.max_samples, kPerFrame * frames));
   const int coarsest = std::max(1, static_cast<int>(std::sqrt(static_cast<double>(px) / (8.0 * kPerFrame))));
-  const int s = std::clamp(static_cast<int>(std::ceil(std::sqrt(static_cast<double>(px) * frames / want))), 1, coarsest);
+  return std::clamp(static_cast<int>(std::ceil(std::sqrt(static_cast<double>(px) * frames / want))), 1, coarsest);
+}
+
+// Frame f's pixels, on a grid of `s` (its rows offset by the frame), that look down at a point below `top`.
+void frame_candidates(const DepthSequence& seq, std::size_t f, const DepthImage& im, const FloorCalibrationOptions& o,
+                      const Axes& ax, double top, int s, const std::vector<Eigen::Vector2f>& uv,
+                      const std::vector<float>& norms, std::vector<Sample>& out) {
+  const std::size_t px = static_cast<std::size_t>(seq.width) * seq.height;
+  if (im.depth.size() != px)
+    throw Error(fmt::format("{}: {} depth pixels, expected {}x{}", seq.frames[f].source, im.depth.size(), seq.width,
+                            seq.height));
+  const Eigen::Isometry3d& pose = seq.frames[f].camera_to_world;
+  const float ou = static_cast<float>(ax.up.dot(pose.translation()));
+  out.reserve(static_cast<std::size_t>(seq.width / s + 1) * static_cast<std::size_t>(seq.height / s + 1) / 2);
+  for (int v = (static_cast<int>(f) % s); v < seq.height; v += s)
+    for (int u = 0; u < seq.width; u += s) {
+      const std::size_t i = static_cast<std::size_t>(v) * seq.width + u;
+      if (im.depth[i] == 0 || norms[i] == 0) continue;
+      const double range = im.depth[i] * seq.depth_scale * norms[i];
+      if (range < o.min_range || range > o.max_range) continue;
+      const Vec3 d = pose.linear() * (seq.rays[i].cast<double>() / norms[i]);
+      const double du = ax.up.dot(d);
+      if (du > -0.05) continue;  // a floor below is seen looking down
+      if (ou + range * du >= top) continue;
+      const auto cell = static_cast<std::uint8_t>((v * kCells / seq.height) * kCells + u * kCells / seq.width);
+      out.push_back({ou, static_cast<float>(du), static_cast<float>(range), uv[i].x(), uv[i].y(),
+                     static_cast<float>(ax.e1.dot(d) / du), static_cast<float>(ax.e2.dot(d) / du),
+                     static_cast<std::uint32_t>(f), cell});
+    }
+}
+
+// Every frame's candidates, in frame order.
+std::vector<std::vector<Sample>> candidates(const DepthSequence& seq, const FloorCalibrationOptions& o, const Axes& ax,
+                                            double top, int s, int threads) {
+  const std::size_t frames = seq.frames.size();
+  const std::vector<Eigen::Vector2f> uv = ray_angles(seq);
+  const std::vector<float> norms = ray_norms(seq);
   std::vector<std::vector<Sample>> per_frame(frames);
   std::vector<std::exception_ptr> errors(frames);
   const std::int64_t nf = static_cast<std::int64_t>(frames);
@@ -126,28 +157,7 @@ std::vector<std::vector<Sample>> candidates(const DepthSequence& seq, const Floo
     try {
       thread_local DepthImage im;
       seq.load(f, im);
-      if (im.depth.size() != px)
-        throw Error(fmt::format("{}: {} depth pixels, expected {}x{}", seq.frames[f].source, im.depth.size(),
-                                seq.width, seq.height));
-      const Eigen::Isometry3d& pose = seq.frames[f].camera_to_world;
-      const float ou = static_cast<float>(ax.up.dot(pose.translation()));
-      auto& out = per_frame[f];
-      out.reserve(static_cast<std::size_t>(seq.width / s + 1) * static_cast<std::size_t>(seq.height / s + 1) / 2);
-      for (int v = (static_cast<int>(f) % s); v < seq.height; v += s)
-        for (int u = 0; u < seq.width; u += s) {
-          const std::size_t i = static_cast<std::size_t>(v) * seq.width + u;
-          if (im.depth[i] == 0 || norms[i] == 0) continue;
-          const double range = im.depth[i] * seq.depth_scale * norms[i];
-          if (range < o.min_range || range > o.max_range) continue;
-          const Vec3 d = pose.linear() * (seq.rays[i].cast<double>() / norms[i]);
-          const double du = ax.up.dot(d);
-          if (du > -0.05) continue;  // a floor below is seen looking down
-          if (ou + range * du >= top) continue;
-          const auto cell = static_cast<std::uint8_t>((v * kCells / seq.height) * kCells + u * kCells / seq.width);
-          out.push_back({ou, static_cast<float>(du), static_cast<float>(range), uv[i].x(), uv[i].y(),
-                         static_cast<float>(ax.e1.dot(d) / du), static_cast<float>(ax.e2.dot(d) / du),
-                         static_cast<std::uint32_t>(f), cell});
-        }
+      frame_candidates(seq, f, im, o, ax, top, s, uv, norms, per_frame[f]);
     } catch (...) {
       errors[f] = std::current_exception();
     }
@@ -245,7 +255,7 @@ std::pair<double, std::string> misfit(const Fit& fit, const std::vector<Sample>&
 // not the poses' error). Frames beyond 5 robust sigmas of the rest (a step, a ramp, a misread floor) keep
 // their pose (0).
 std::vector<double> height_errors(const DepthSequence& seq, const Fit& fit, const std::vector<Sample>& floor,
-                                  const Axes& ax) {
+                                  const Axes& ax, FloorLevel& level) {
   std::vector<std::size_t> frame;
   std::vector<Vec3> at;
   std::vector<double> below;
@@ -269,6 +279,8 @@ std::vector<double> height_errors(const DepthSequence& seq, const Fit& fit, cons
     spread[k] = std::abs(err[k]);
   }
   const double limit = std::max(0.005, 5 * 1.4826 * median(spread));
+  level.heights = g;
+  level.limit = limit;
   std::vector<double> out(seq.frames.size(), 0.0);
   for (std::size_t k = 0; k < below.size(); ++k)
     if (spread[k] <= limit) out[frame[k]] = err[k];
@@ -333,7 +345,8 @@ FloorCalibration calibrate_on_floor(const DepthSequence& seq, const FloorCalibra
     std::vector<double> heads(frames);
     for (std::size_t f = 0; f < frames; ++f) heads[f] = ax.up.dot(seq.frames[f].camera_to_world.translation());
     const double head = median(heads), top = head - 1.0;
-    const Band band = floor_band(candidates(seq, o, ax, top, threads), o, ax, head, top);
+    const int stride = candidate_stride(seq, o, frames);
+    const Band band = floor_band(candidates(seq, o, ax, top, stride, threads), o, ax, head, top);
     const std::vector<Eigen::Vector2f> uv = ray_angles(seq);
     const MatK gram = gram_of(uv, seq);
     const Fit fit = fit_floor(band.samples, band.height, frames, gram, o.gate, o.term_sigma, threads);
@@ -365,13 +378,63 @@ FloorCalibration calibrate_on_floor(const DepthSequence& seq, const FloorCalibra
     c.frames = fit.frames_seen;
     c.rms = fit.sigma;
     std::tie(c.misfit, c.misfit_where) = misfit(fit, band.samples, o.gate);
-    c.frame_height_error = height_errors(seq, fit, band.samples, ax);
+    FloorLevel level;
+    c.frame_height_error = height_errors(seq, fit, band.samples, ax, level);
     judge(c, fit, band.height, o, ax, largest(c.field, uv, seq));
+    level.up = ax.up;
+    level.e1 = ax.e1;
+    level.e2 = ax.e2;
+    level.top = top;
+    level.band = band.height;
+    level.gate = std::max(3.0 * fit.sigma, 0.003);
+    level.stride = stride;
+    level.terms = c.field.terms;
+    level.valid = true;
+    c.level = level;
   } catch (const Refused& r) {
     c.refusal = r.reason;
     c.advice = r.advice;
   }
   return c;
+}
+
+double frame_height_error(const DepthSequence& seq, std::size_t f, const DepthImage& im, const FloorLevel& level,
+                          const FloorCalibrationOptions& o) {
+  if (!level.valid) return 0;
+  const Axes ax{level.up, level.e1, level.e2};
+  std::vector<Sample> all;
+  frame_candidates(seq, f, im, o, ax, level.top, level.stride, ray_angles(seq), ray_norms(seq), all);
+  std::vector<Sample> floor;
+  for (const auto& p : all)
+    if (std::abs(p.height() - level.band) < o.gate) floor.push_back(p);
+  if (floor.empty()) return 0;
+  const VecK theta = Eigen::Map<const VecK>(level.terms.data());
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+  for (const auto& p : floor) centre += Eigen::Vector2d(p.x, p.y);
+  centre /= double(floor.size());
+  // The frame's plane with the field held, as the fit's passes find it: within the first gate, then the last one's.
+  Vec3 plane(level.band, 0, 0);
+  bool fits = false;
+  for (const double gate : {o.gate, level.gate, level.gate}) {
+    Mat3 M = Mat3::Zero();
+    Vec3 r = Vec3::Zero();
+    std::size_t count = 0;
+    for (const auto& p : floor) {
+      const Vec3 w = across(p, centre);
+      const double b = rhs(p) - terms(p).dot(theta);
+      if (!(std::abs(b - w.dot(plane)) <= gate)) continue;
+      M.noalias() += w * w.transpose();
+      r += w * b;
+      ++count;
+    }
+    fits = count >= 50 && M.determinant() > 1e-12 * std::pow(double(count), 3);
+    if (!fits) return 0;
+    plane = M.ldlt().solve(r);
+  }
+  const Eigen::Vector3d t = seq.frames[f].camera_to_world.translation();
+  const double below = plane[0] - plane[1] * centre.x() - plane[2] * centre.y();
+  const double e = below - level.heights.dot(Vec3(1.0, ax.e1.dot(t), ax.e2.dot(t)));
+  return std::abs(e) <= level.limit ? e : 0.0;
 }
 
 }  // namespace cellmap::mapping

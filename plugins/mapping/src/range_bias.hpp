@@ -66,8 +66,24 @@ struct FloorCalibrationOptions {
   double change = 2;          // the next degree may move the field by this many of its sigmas (+ 0.5 mm) at most
 };
 
+// What levels a frame the fit did not see (the frames a live walk fuses after its last fit), as the fit levelled
+// its own: the floor's band, the plane of the frames' floor heights over where the headset stood, the limit past
+// which a frame's offset is the floor's (a step), not its pose's.
+struct FloorLevel {
+  bool valid = false;
+  Eigen::Vector3d up{0, 1, 0}, e1{1, 0, 0}, e2{0, 0, 1};  // e1, e2: across up
+  double top = 0;     // m along up: floor pixels lie below it
+  double band = 0;    // m along up: the floor band's height
+  double gate = 0;    // m: the fit's last gate about each frame's plane
+  Eigen::Vector3d heights = Eigen::Vector3d::Zero();  // floor height = heights . (1, e1 . t, e2 . t), t the headset
+  double limit = 0;   // m
+  int stride = 1;     // px: the candidates' grid
+  std::array<double, kFieldTerms> terms{};  // the field it was fitted with
+};
+
 struct FloorCalibration {
   BiasField field;
+  FloorLevel level;  // valid when the field may be used
   double tilt_deg = 0;       // floor's tilt against `up`
   double rms = 0;            // m, floor residual after the fit
   std::size_t pixels = 0;    // floor pixels in the final fit
@@ -92,5 +108,10 @@ struct FloorCalibration {
 // seen, it is tilted, not even the linear field is determined, the field is out of bounds, the fitted floor leaves
 // a residual the model cannot hold, or the next degree moves the field by more than its sigma allows.
 FloorCalibration calibrate_on_floor(const DepthSequence& seq, const FloorCalibrationOptions& options, int threads);
+
+// Frame `f`'s height error (m along up; 0 when it sees too little floor or stands past the limit), from its image
+// `im`, against a calibration's level: what calibrate_on_floor would have taken off its pose.
+double frame_height_error(const DepthSequence& seq, std::size_t f, const DepthImage& im, const FloorLevel& level,
+                          const FloorCalibrationOptions& options);
 
 }  // namespace cellmap::mapping

@@ -176,6 +176,42 @@ TEST(RangeBias, TheFloorTellsTheRadialField) {
   EXPECT_LT(levelling_residual(rec, c), 0.001);
 }
 
+TEST(RangeBias, AFrameTheFitDidNotSeeIsLevelledAsItsOwn) {
+  // A live walk levels the frames after its last fit with that fit (mapping.depth_fuser's live add): fitted on the
+  // first 40 frames of 60, the other 20 are levelled by it.
+  const Truth truth = radial(0.005, 0.03);
+  const Recording rec = record(truth, 60, 0.003, 0.1);
+  auto first = std::make_shared<DepthSequence>(*rec.seq);
+  first->frames.resize(40);
+  const FloorCalibration part = calibrate_on_floor(*first, {}, 2);
+  ASSERT_EQ(part.refusal, "");
+  ASSERT_TRUE(part.level.valid);
+  double mean = 0;
+  for (double e : rec.height_error) mean += e;
+  mean /= rec.height_error.size();
+  DepthImage im;
+  double own = 0, sq_levelled = 0, sq_raw = 0;
+  for (std::size_t f = 0; f < 60; ++f) {
+    rec.seq->load(f, im);
+    const double e = frame_height_error(*rec.seq, f, im, part.level, {});
+    const double truth = rec.height_error[f] - mean;
+    if (f < 40) {
+      own = std::max(own, std::abs(e - part.frame_height_error[f]));
+      continue;
+    }
+    sq_levelled += std::pow(truth - e, 2);
+    sq_raw += truth * truth;
+  }
+  // The fit's own frames get its own figures: the same pixels, the same plane.
+  EXPECT_LT(own, 5e-5);
+  // The later frames: 1.39 mm RMS from the truth, where their poses were 2.76 mm off (the fit's own frames:
+  // 0.3-1.4 mm; a floor plane fitted over where the first 40 frames stood leans as the walk goes on).
+  EXPECT_LT(std::sqrt(sq_levelled / 20), 0.0015);
+  EXPECT_GT(std::sqrt(sq_raw / 20), 1.5 * std::sqrt(sq_levelled / 20));
+  // Without a fit there is nothing to level by.
+  EXPECT_EQ(frame_height_error(*rec.seq, 50, im, FloorLevel{}, {}), 0.0);
+}
+
 TEST(RangeBias, TheFloorTellsARowGradient) {
   // 0 at the top row, 14 mm at the bottom: not radial, not symmetric.
   const Truth truth = [](const Eigen::Vector3d&, int, int row, double) { return 0.014 * (row + 0.5) / kH; };
