@@ -25,8 +25,9 @@ std::int64_t pack(std::int64_t x, std::int64_t y, std::int64_t z) {
   return ((x + kPad) << (2 * kBits)) | ((y + kPad) << kBits) | (z + kPad);
 }
 
-// More voxels than this and a map is not one a robot cell makes (a coarse leaf near the root of a broken file).
-constexpr std::size_t kMaxVoxels = std::size_t{1} << 28;
+// More voxels than this (about 1.3 GB of hash set) and a map is not one a robot cell makes: a coarse occupied
+// leaf near the root of a broken file, refused before the set is filled.
+constexpr std::size_t kMaxVoxels = std::size_t{1} << 25;
 
 using VoxelSet = std::unordered_set<std::int64_t>;
 

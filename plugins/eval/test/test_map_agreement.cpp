@@ -3,6 +3,7 @@
 
 #include <array>
 #include <memory>
+#include <sstream>
 #include <vector>
 
 #include "cellmap/error.hpp"
@@ -128,4 +129,19 @@ TEST(MapAgreement, RefusesOtherFramesResolutionsAndEmptyMaps) {
   free_map.frame = "base";
   EXPECT_EQ(error_of(free_map, make_map(v)),
             "eval.map_agreement: input 'map' holds no occupied voxel: no share of it can agree or disagree");
+}
+
+// A file whose root's first child is an occupied leaf (one byte of child bits, OcTree::readBinary's format) stands
+// for 2^45 finest voxels: refused before a set of them is built.
+TEST(MapAgreement, RefusesAMapTooLargeToExpand) {
+  std::stringstream bt;
+  bt << "# Octomap OcTree binary file\nid OcTree\nsize 2\nres 0.05\ndata\n" << char(0x02) << char(0x00);
+  auto tree = std::make_shared<octomap::OcTree>(0.05);
+  ASSERT_TRUE(tree->readBinary(bt));
+  ASSERT_EQ(tree->getNumLeafNodes(), 1u);
+  OccupancyMap huge;
+  huge.tree = tree;
+  huge.frame = "base";
+  EXPECT_EQ(error_of(huge, make_map({{0, 0, 0}})),
+            "eval.map_agreement: input 'map' holds more than 33554432 occupied voxels at its finest resolution");
 }
