@@ -11,7 +11,6 @@
 #include <unordered_set>
 #include <vector>
 
-
 namespace cellmap::eval {
 
 namespace {
@@ -96,6 +95,8 @@ std::size_t agreeing(const VoxelSet& from, const VoxelSet& to, const std::vector
 }  // namespace
 
 MapAgreement compare_maps(const OccupancyMap& map, const OccupancyMap& reference, int tolerance, int threads) {
+  if (tolerance < 0 || tolerance > kPad)
+    throw Error(fmt::format("eval.map_agreement: tolerance {} is outside 0..{} voxels", tolerance, kPad));
   const octomap::OcTree& a = tree_of(map, "map");
   const octomap::OcTree& b = tree_of(reference, "reference");
   if (map.frame != reference.frame)

@@ -121,6 +121,8 @@ TEST(MapAgreement, RefusesOtherFramesResolutionsAndEmptyMaps) {
             "eval.map_agreement: input 'map' holds no occupied voxel: no share of it can agree or disagree");
   EXPECT_EQ(error_of(make_map(v), make_map({})),
             "eval.map_agreement: input 'reference' holds no occupied voxel: no share of it can agree or disagree");
+  // Beyond what a packed key's margin holds: refused, not wrapped (the node's bounds stop it at 5).
+  EXPECT_THROW(compare_maps(make_map(v), make_map(v), 9), Error);
   // Free space alone is no occupied voxel either.
   auto free_only = std::make_shared<octomap::OcTree>(0.05);
   free_only->updateNode(octomap::OcTreeKey(32768, 32768, 32768), false);
