@@ -6,6 +6,7 @@ graph: ../../graphs/map_agreement.yaml
 set:
   map: ../data/block.bt
   reference: ../data/block_shifted.bt
+  frame: base_link    # the frame make_blocks.yaml wrote them in
 expect:
   metrics:
     read_map.leaves: {equals: 30}
