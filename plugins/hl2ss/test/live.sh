@@ -62,11 +62,10 @@ check given "m['fuse.range_calibration'] == 'off' and m['fuse.frames'] == $frame
 
 # A walk longer than final_refit_frames ends with its map as fused, not with the batch fusion, and is compared
 # with the batch map voxel by voxel (eval.map_agreement: the padded map's 2.5 cm voxels, both ways). Which frames
-# the floor's fits saw depends on when the passes ran. In nine runs, six fitted it last on 14-20 of the 20 frames,
-# and their shares within one voxel of the other map were 98.66-100% (a last fit on all 20: the batch map itself);
-# in three the fit on 15 frames found the floor too thin, the walk ended uncalibrated (the next fit was due at 23
-# frames), and the shares were 98.05% and 98.3% against the calibrated batch map. Issue 25 asks 99% (docs/live.md,
-# "Measured").
+# the floor's fits saw depends on when the passes ran: in twelve runs the last fit saw 14-20 of the 20 frames, and
+# the shares within one voxel of the other map were 98.5-100% (a last fit on all 20: the batch map itself). Before
+# a fit the floor could not tell was tried again at 1.2 times its frames (it waited for 1.5), three of nine runs
+# ended uncalibrated that way: 98.05% and 98.3%. Issue 25 asks 99% (docs/live.md, "Measured").
 # At 4 frames a second, so that a pass refits the floor after the 10th frame and before the walk ends, even on a
 # loaded machine (at 10, a pass of 1.5 s under load could miss it: the walk then ends with the batch fusion).
 RATE=4 replay long

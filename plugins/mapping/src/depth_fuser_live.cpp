@@ -11,6 +11,7 @@ namespace {
 // A floor estimate on a part of the walk is redone when the walk has grown by this much since: often enough to
 // follow it early, rarely enough that the re-fusion it needs stays a small share of the walk's time.
 constexpr double kRecalibrateGrowth = 1.5;
+constexpr double kRetryGrowth = 1.2;           // after a fit the floor could not tell
 constexpr std::size_t kFirstCalibration = 10;  // frames before the floor is first tried
 
 }  // namespace
@@ -88,75 +89,46 @@ void DepthFuserNode::add(Context& ctx) {
 void DepthFuserNode::snapshot(Context& ctx, bool last) {
   const auto seq = ctx.input(kDepth);
   const bool calibrating = calibrate_ != Calibrate::Off;
-  bool recalibrate = false;
+  bool refit = false;
+  {
+    std::lock_guard<std::mutex> lock(live_mu_);
+    // After a fit the floor could not tell, sooner: the walk may show it a few frames on.
+    const double growth = live_.calibrated_at > 0 && live_.bias.empty() ? kRetryGrowth : kRecalibrateGrowth;
+    const bool due = calibrating && !last && live_.frames >= kFirstCalibration &&
+                     (live_.calibrated_at == 0 || static_cast<double>(live_.frames) >= growth * live_.calibrated_at);
+    // A long walk ends with its map as fused: the batch fusion would cost every frame again (final_refit_frames).
+    const bool batch_end = last && calibrating &&
+                           (live_.frames <= static_cast<std::size_t>(final_refit_) || live_.calibrated_at == 0);
+    refit = options_.icp || batch_end || due;
+  }
+  // The last snapshot of a walk up to final_refit_frames is the batch fusion whenever the live one took a shortcut,
+  // so the walk's final map is the one `cellmap run` makes of its recording. A refit runs beside the frames still
+  // coming, outside the lock.
+  if (refit && refit_snapshot(ctx, seq, last)) return;
   std::shared_ptr<PointCloud> cloud;
   std::shared_ptr<ScanSet> scans;
   std::size_t frames = 0, frames_in = 0, pixels = 0, levelled = 0;
   std::string calibration;
   {
     std::lock_guard<std::mutex> lock(live_mu_);
-    recalibrate = calibrating && !last && live_.frames >= kFirstCalibration &&
-                  (live_.calibrated_at == 0 || static_cast<double>(live_.frames) >= kRecalibrateGrowth * live_.calibrated_at);
-    // A long walk ends with its map as fused: the batch fusion would cost every frame again (final_refit_frames).
-    const bool batch_end = last && calibrating &&
-                           (live_.frames <= static_cast<std::size_t>(final_refit_) || live_.calibrated_at == 0);
-    if (!(options_.icp || batch_end || recalibrate)) {
-      if (live_.frames == 0)
-        throw Error(fmt::format("{}: no frame fused yet", seq->frames.empty() ? "depth sequence" : seq->frames.front().source));
-      // Copies: the frames that come next are added to the live state while this one is read downstream.
-      scans = std::make_shared<ScanSet>(*live_.scans);
-      if (live_.means) {
-        cloud = std::make_shared<PointCloud>();
-        cloud->frame = live_.points->frame;
-        live_.means->append_means(cloud->points);
-        scans->cloud = std::make_shared<PointCloud>(*live_.points);
-      } else {
-        cloud = std::make_shared<PointCloud>(*live_.points);
-        scans->cloud = cloud;
-      }
-      frames = live_.frames;
-      frames_in = live_.frames_in;
-      pixels = live_.pixels;
-      levelled = live_.levelled;
-      calibration = live_.calibration;
+    if (live_.frames == 0)
+      throw Error(fmt::format("{}: no frame fused yet", seq->frames.empty() ? "depth sequence" : seq->frames.front().source));
+    // Copies: the frames that come next are added to the live state while this one is read downstream.
+    scans = std::make_shared<ScanSet>(*live_.scans);
+    if (live_.means) {
+      cloud = std::make_shared<PointCloud>();
+      cloud->frame = live_.points->frame;
+      live_.means->append_means(cloud->points);
+      scans->cloud = std::make_shared<PointCloud>(*live_.points);
+    } else {
+      cloud = std::make_shared<PointCloud>(*live_.points);
+      scans->cloud = cloud;
     }
-  }
-  // The last snapshot of a walk up to final_refit_frames is the batch fusion whenever the live one took a shortcut,
-  // so the walk's final map is the one `cellmap run` makes of its recording. A refit runs beside the frames still
-  // coming, outside the lock.
-  if (!cloud) {
-    // After the last snapshot no frame comes: its state would be built for nothing.
-    const bool carry_on = calibrating && !options_.icp && !last;
-    auto means = options_.voxel > 0 && carry_on ? std::make_shared<VoxelMeans>(options_.voxel) : nullptr;
-    Fused f = fuse_all(ctx, seq, means.get());
-    if (calibrating && !options_.icp) {
-      std::lock_guard<std::mutex> lock(live_mu_);
-      // Later frames are fused with this estimate (not levelled: their height error is known only to a later fit).
-      live_.bias = f.options.range_bias;
-      live_.level = f.level;
-      live_.calibrated_at = f.seq->frames.size();
-      live_.calibration = f.options.range_bias.empty()
-                              ? fmt::format("skipped at {} frames (the floor did not tell it; see the log)", live_.calibrated_at)
-                              : fmt::format("estimated on the floor of the first {} frames", live_.calibrated_at);
-      if (carry_on) {
-        const auto latest = live_.seq;
-        const std::size_t had = live_.frames_in;
-        live_.points = std::make_shared<PointCloud>(*f.result.scans->cloud);
-        live_.scans = std::make_shared<ScanSet>(*f.result.scans);
-        live_.scans->cloud.reset();
-        live_.means = std::move(means);
-        live_.frames = f.seq->frames.size();
-        live_.levelled = 0;
-        live_.frames_in = seq->frames.size();
-        live_.pixels = f.result.pixels;
-        // The frames that came while the fit ran, fused again with its estimate.
-        if (latest && had > live_.frames_in) append(ctx, latest, live_.frames_in);
-      }
-      ctx.metric("live_calibration", live_.calibration);
-    }
-    if (last) ctx.metric("final_map", std::string("the batch fusion of every frame"));
-    publish(ctx, f);
-    return;
+    frames = live_.frames;
+    frames_in = live_.frames_in;
+    pixels = live_.pixels;
+    levelled = live_.levelled;
+    calibration = live_.calibration;
   }
   ctx.metric("range_calibration", calibrating ? std::string("live") : std::string("off"));
   ctx.metric("live_calibration", calibration);
@@ -170,6 +142,49 @@ void DepthFuserNode::snapshot(Context& ctx, bool last) {
   ctx.metric("points", static_cast<std::int64_t>(cloud->size()));
   ctx.output(kCloud, std::shared_ptr<const PointCloud>(cloud));
   ctx.output(kScans, std::shared_ptr<const ScanSet>(scans));
+}
+
+bool DepthFuserNode::refit_snapshot(Context& ctx, const std::shared_ptr<const DepthSequence>& seq, bool last) {
+  const bool calibrating = calibrate_ != Calibrate::Off;
+  // After the last snapshot no frame comes: its state would be built for nothing.
+  const bool carry_on = calibrating && !options_.icp && !last;
+  Fused f = prepare(ctx, seq);
+  if (calibrating && !options_.icp) {
+    std::lock_guard<std::mutex> lock(live_mu_);
+    // Skipped again: every frame so far was fused uncalibrated and unlevelled, which is what fusing them again
+    // would give (the sums are exact), so the fit cost only its look at the floor.
+    const bool same = carry_on && f.options.range_bias.empty() && live_.bias.empty();
+    live_.bias = f.options.range_bias;
+    live_.level = f.level;
+    live_.calibrated_at = f.seq->frames.size();
+    live_.calibration = f.options.range_bias.empty()
+                            ? fmt::format("skipped at {} frames (the floor did not tell it; see the log)", live_.calibrated_at)
+                            : fmt::format("estimated on the floor of the first {} frames", live_.calibrated_at);
+    if (same) return false;
+  }
+  auto means = options_.voxel > 0 && carry_on ? std::make_shared<VoxelMeans>(options_.voxel) : nullptr;
+  fuse(ctx, f, means.get());
+  if (calibrating && !options_.icp) {
+    std::lock_guard<std::mutex> lock(live_mu_);
+    if (carry_on) {
+      const auto latest = live_.seq;
+      const std::size_t had = live_.frames_in;
+      live_.points = std::make_shared<PointCloud>(*f.result.scans->cloud);
+      live_.scans = std::make_shared<ScanSet>(*f.result.scans);
+      live_.scans->cloud.reset();
+      live_.means = std::move(means);
+      live_.frames = f.seq->frames.size();
+      live_.levelled = 0;
+      live_.frames_in = seq->frames.size();
+      live_.pixels = f.result.pixels;
+      // The frames that came while the fit ran, fused again with its estimate and levelled by it.
+      if (latest && had > live_.frames_in) append(ctx, latest, live_.frames_in);
+    }
+    ctx.metric("live_calibration", live_.calibration);
+  }
+  if (last) ctx.metric("final_map", std::string("the batch fusion of every frame"));
+  publish(ctx, f);
+  return true;
 }
 
 }  // namespace cellmap::mapping

@@ -201,10 +201,16 @@ std::shared_ptr<const DepthSequence> DepthFuserNode::every_step(const std::share
 }
 
 DepthFuserNode::Fused DepthFuserNode::fuse_all(Context& ctx, std::shared_ptr<const DepthSequence> seq, VoxelMeans* into) {
-  const std::size_t frames_in = seq->frames.size();
-  seq = every_step(seq, 0);
-  const auto t0 = std::chrono::steady_clock::now();
+  Fused f = prepare(ctx, std::move(seq));
+  fuse(ctx, f, into);
+  return f;
+}
+
+DepthFuserNode::Fused DepthFuserNode::prepare(Context& ctx, std::shared_ptr<const DepthSequence> seq) {
   Fused f;
+  f.frames_in = seq->frames.size();
+  f.start = std::chrono::steady_clock::now();
+  seq = every_step(seq, 0);
   f.options = options_;
   if (calibrate_ != Calibrate::Off) {
     f.options.range_bias = calibrate(ctx, seq, f.level);
@@ -216,19 +222,23 @@ DepthFuserNode::Fused DepthFuserNode::fuse_all(Context& ctx, std::shared_ptr<con
   }
   ctx.metric("range_offset", given_.offset);
   ctx.metric("range_edge", given_.edge);
-  f.result = fuse_depth(*seq, f.options, ctx.threads(), [&](double x) { ctx.progress(x); }, into);
-  check_fused(*seq, f.options, f.result);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  ctx.metric("frames", static_cast<std::int64_t>(seq->frames.size()));
-  ctx.metric("frames_in", static_cast<std::int64_t>(frames_in));
+  f.seq = std::move(seq);
+  return f;
+}
+
+void DepthFuserNode::fuse(Context& ctx, Fused& f, VoxelMeans* into) {
+  const DepthSequence& seq = *f.seq;
+  f.result = fuse_depth(seq, f.options, ctx.threads(), [&](double x) { ctx.progress(x); }, into);
+  check_fused(seq, f.options, f.result);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - f.start).count();
+  ctx.metric("frames", static_cast<std::int64_t>(seq.frames.size()));
+  ctx.metric("frames_in", static_cast<std::int64_t>(f.frames_in));
   ctx.metric("pixels", static_cast<std::int64_t>(f.result.pixels));
   ctx.metric("points", static_cast<std::int64_t>(f.result.cloud->size()));
   ctx.metric("scan_points", static_cast<std::int64_t>(f.result.scans->points()));
   ctx.metric("fused_points", static_cast<std::int64_t>(f.result.points));
   ctx.metric("seconds", seconds);
   ctx.metric("points_per_second", seconds > 0 ? f.result.points / seconds : 0.0);
-  f.seq = std::move(seq);
-  return f;
 }
 
 void DepthFuserNode::run(Context& ctx) { publish(ctx, fuse_all(ctx, ctx.input(kDepth))); }

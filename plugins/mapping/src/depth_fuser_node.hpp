@@ -1,4 +1,5 @@
 #pragma once
+#include <chrono>
 #include <mutex>
 
 #include "cellmap/sdk.hpp"
@@ -28,9 +29,14 @@ class DepthFuserNode final : public FrameNode {
     FusionOptions options;                     // with the bias the fusion took off
     FusionResult result;
     FloorLevel level;                          // how the fit levelled the frames, for the frames after them
+    std::size_t frames_in = 0;                 // before frame_step
+    std::chrono::steady_clock::time_point start;
   };
   // With `into` (options_.voxel), the frames' reduction also goes there, to be added to frame by frame.
   Fused fuse_all(Context& ctx, std::shared_ptr<const DepthSequence> seq, VoxelMeans* into = nullptr);
+  // fuse_all's two steps: the bias (estimated or given) and the levelled frames; then their fusion.
+  Fused prepare(Context& ctx, std::shared_ptr<const DepthSequence> seq);
+  void fuse(Context& ctx, Fused& f, VoxelMeans* into);
   void publish(Context& ctx, const Fused& f);
   // Every frame_step-th of frames [from, end) of `seq`, a view that loads from seq's own source.
   std::shared_ptr<const DepthSequence> every_step(const std::shared_ptr<const DepthSequence>& seq, std::size_t from) const;
@@ -63,6 +69,8 @@ class DepthFuserNode final : public FrameNode {
     std::shared_ptr<const DepthSequence> seq;  // the input as add() last took it in
   } live_;
   std::mutex live_mu_;  // live_: add() on the frame thread, snapshot() on the pass's
+  // A snapshot that fits the floor again (or the batch fusion at the end); false when the live state stands.
+  bool refit_snapshot(Context& ctx, const std::shared_ptr<const DepthSequence>& seq, bool last);
   // Fuses frames [from, end) of seq with the live bias and appends them; under live_mu_. The delta it appended.
   FusionResult append(Context& ctx, const std::shared_ptr<const DepthSequence>& seq, std::size_t from);
 };
