@@ -4,8 +4,9 @@
 #  1. the demo walk (144 frames) at the headset's 5 Hz, RUNS times: frame to map (a frame's arrival to the end of
 #     the first pass holding it: the workspace written and ready for the page), median and p95 over every frame;
 #     the per-frame fusion; the last frame's latency; the last pass against `cellmap run` on the captured recording;
-#  2. with SUSTAINED_MINUTES > 0: the walk looped at 5 Hz for that long, the process's RSS and CPU sampled every
-#     5 s, the passes' time over the walk;
+#  2. with SUSTAINED_MINUTES > 0: the walk looped at 5 Hz (RATE=N: N frames a second, to find the fastest rate the
+#     per-frame fusion keeps up with) for that long, the process's RSS and CPU sampled every 5 s, the passes' time
+#     over the walk, the per-frame fusion and the walk's end (SIGINT) to the final files;
 #  3. with ENDS > 0: the walk ended by the person (SIGINT, as the first Ctrl-C) at its 144th frame while the stream
 #     goes on (the replay loops), ENDS times: the walk's end to the final files (live-report.json's end_to_final_ms)
 #     and to the process's exit, medians; the last pass against `cellmap run` on the captured recording.
@@ -20,7 +21,7 @@ mkdir -p "$out"
 [ -d "$out/cell" ] || "$cellmap" -q run "$here/graphs/simulate_cell.yaml" --set frames=144 --out "$out/cell" >/dev/null
 . "$here/plugins/hl2ss/scripts/replay_lib.sh"
 replay() {  # ARGS...: sets rpid and port
-  start_replay "$out" "$out/replay.log" "$cellmap" "$out/cell" --port 0 --mesh-port 0 --rate 5 --linger 1 "$@"
+  start_replay "$out" "$out/replay.log" "$cellmap" "$out/cell" --port 0 --mesh-port 0 --rate "${rate:-5}" --linger 1 "$@"
   rpid=$REPLAY_PID
   port=$REPLAY_PORT
 }
@@ -87,7 +88,7 @@ PY
 echo "load after the ends: $(cut -d' ' -f1-3 /proc/loadavg)"
 if [ "$minutes" -gt 0 ]; then
   rm -rf "$out/sustained"
-  replay --loops 1000
+  rate=${RATE:-5} replay --loops 1000
   "$cellmap" -q live "$here/graphs/cell_live.yaml" --hl2ss "127.0.0.1:$port" --no-serve --set reconnect_for=1 -j2 \
     --out "$out/sustained" >/dev/null 2>"$out/sustained.err" &
   lpid=$!
@@ -106,7 +107,9 @@ if [ "$minutes" -gt 0 ]; then
 import json, sys
 r = json.load(open(sys.argv[1]))
 ps = r["pass_list"]
-print(f"sustained: {r['frames']} frames, {r['integrated']} integrated in {r['rounds']} rounds, {len(ps)} passes")
+print(f"sustained: {r['frames']} frames, {r['integrated']} integrated in {r['rounds']} rounds, {len(ps)} passes; "
+      f"per-frame fusion median {r['add_ms_median']:.1f} ms, p95 {r['add_ms_p95']:.1f} ms; "
+      f"the end to the final files {r.get('end_to_final_ms', 0):.0f} ms")
 for p in ps[:: max(1, len(ps) // 10)] + ps[-1:]: print(f"  pass at {p['frames']} frames: {p['ms']:.0f} ms {'ok' if p['ok'] else p.get('error', '')[:80]}")
 PY
 fi

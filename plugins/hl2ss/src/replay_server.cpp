@@ -139,14 +139,14 @@ void ReplayServer::stream(Socket& c, std::uint8_t divisor, std::uint32_t filter)
     const double due = opt_.rate > 0 ? static_cast<double>(i - first) / opt_.rate
                                      : static_cast<double>(src_.timestamps[i] - src_.timestamps[first]) * 1e-7;
     std::this_thread::sleep_until(start + std::chrono::duration_cast<Clock::duration>(Seconds(due)));
-    src_.load(i, f);
+    Bytes payload;
+    frame_payload(i, filter, f, payload);
     f.timestamp = src_.timestamps[i] + static_cast<std::uint64_t>(loop_) * (span + period);
     if (Fault* x = fault_at(Fault::invalid_pose, i)) {
       x->fired = true;
       f.pose_stored(3, 3) = 0.0f;
       opt_.log(fmt::format("replay: fault: frame {} with an invalid pose", i));
     }
-    Bytes payload = encode_payload(f, filter);
     if (Fault* x = fault_at(Fault::corrupt_png, i)) {
       x->fired = true;
       for (std::size_t k = payload.size() / 2; k < payload.size() / 2 + 16; ++k) payload[k] ^= 0x5a;
@@ -172,6 +172,27 @@ void ReplayServer::stream(Socket& c, std::uint8_t divisor, std::uint32_t filter)
     c.send_all(packet, opt_.timeout);
     ++next_;
     ++stats_.frames_sent;
+  }
+}
+
+void ReplayServer::frame_payload(std::size_t i, std::uint32_t filter, Frame& f, Bytes& payload) {
+  // Up to this much is kept (a 3,000-frame walk's payloads are about 400 MB; the demo walk's 17 MB).
+  constexpr std::size_t kKeep = std::size_t{512} << 20;
+  if (encoded_.size() != src_.frames || encoded_filter_ != filter) {
+    encoded_.assign(src_.frames, std::nullopt);
+    encoded_filter_ = filter;
+    encoded_bytes_ = 0;
+  }
+  if (const auto& e = encoded_[i]) {
+    payload = e->payload;
+    f.pose_stored = e->pose_stored;
+    return;
+  }
+  src_.load(i, f);
+  payload = encode_payload(f, filter);
+  if (encoded_bytes_ + payload.size() <= kKeep) {
+    encoded_[i] = Encoded{payload, f.pose_stored};
+    encoded_bytes_ += payload.size();
   }
 }
 

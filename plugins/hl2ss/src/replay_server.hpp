@@ -4,6 +4,7 @@
 #include <atomic>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -74,6 +75,17 @@ class ReplayServer {
   int loop_ = 0;
   ReplayStats stats_;
   std::atomic<std::size_t> meshes_sent_{0};
+  // Each frame's payload and pose as first loaded and encoded, for the loops after the first: the PNG's encoding
+  // (libpng trying every filter on each row) bounded a looped replay to about 15 frames a second on 2 cores.
+  struct Encoded {
+    Bytes payload;
+    Eigen::Matrix4f pose_stored;
+  };
+  std::vector<std::optional<Encoded>> encoded_;
+  std::uint32_t encoded_filter_ = 0;  // the PNG filter they were encoded with
+  std::size_t encoded_bytes_ = 0;
+  // Load and encode frame i (or take it from encoded_); its payload and stored pose into payload, f.
+  void frame_payload(std::size_t i, std::uint32_t filter, Frame& f, Bytes& payload);
 };
 
 }  // namespace cellmap::hl2ss
