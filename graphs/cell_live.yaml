@@ -2,10 +2,10 @@ cellmap: 1
 description: >
   Live raw-depth mapping (`cellmap live graphs/cell_live.yaml --hl2ss HOST`): a HoloLens 2's long-throw stream
   over hl2ss, recorded into the output's recording/ as it comes and fused frame by frame (1 m to 3.3 m); the rest
-  is cell_raw_depth.yaml, run on a schedule while the person walks and once more when the walk ends, with
-  coverage (common/coverage.yaml: what of the reach the walk has not seen yet, and where to stand), which the page
-  shows while the person walks. The recording maps offline with cell_raw_depth.yaml to the same workspace
-  (cell_raw_depth_coverage.yaml: with the coverage too).
+  (common/walk_cell.yaml) is cell_raw_depth.yaml, run on a schedule while the person walks and once more when the
+  walk ends, with coverage (common/coverage.yaml: what of the reach the walk has not seen yet, and where to stand),
+  which the page shows while the person walks. The recording maps offline with cell_raw_depth.yaml to the same
+  workspace (cell_raw_depth_coverage.yaml: with the coverage too); cell_live_replay.yaml follows it again live.
 params:
   host: 127.0.0.1        # the headset (cellmap live --hl2ss HOST[:PORT] sets host and port)
   port: 3805
@@ -25,45 +25,21 @@ params:
   clean: common/clean.yaml    # common/clean_basic.yaml: without MLS and planes
   workspace: common/workspace.yaml   # common/workspace_raycast.yaml: free space ray-cast (cell_raw_depth_raycast.yaml)
 outputs:
-  map: clean.cloud
-  transform: workspace.transform
-  occupancy: workspace.occupancy
-  unpadded: workspace.unpadded
-  robot: robot.robot
-  unseen: coverage.unseen
-  standpoints: coverage.standpoints
+  map: cell.map
+  transform: cell.transform
+  occupancy: cell.occupancy
+  unpadded: cell.unpadded
+  robot: cell.robot
+  unseen: cell.unseen
+  standpoints: cell.standpoints
 nodes:
   - id: stream
     type: hl2ss.stream
     params: {host: "${host}", port: "${port}", recording: recording, reconnect_for: "${reconnect_for}"}
-  - id: fuse
-    type: mapping.depth_fuser
+  - id: cell
+    include: common/walk_cell.yaml
     inputs: {depth: stream.depth}
-    params: {min_range: 1.0, max_range: 3.3, stride: "${stride}", icp: "${icp}", calibrate_range: "${calibrate_range}",
-             voxel: "${map_voxel}", scan_voxel: "${scan_voxel}",
-             range_offset: "${range_offset}", range_edge: "${range_edge}"}
-  - id: zup
-    type: filter.transform
-    inputs: {cloud: fuse.cloud, scans: fuse.scans}
-    params: {preset: y_up_to_z_up, frame: map}
-  - id: clean
-    include: "${clean}"
-    inputs: {cloud: zup.cloud}
-  - id: robot
-    include: "${robot}"
-    params: {urdf: "${urdf}"}
-  - id: seed
-    type: robot.seed
-    inputs: {robot: robot.robot}
-    params: {file: "${seed_file}"}
-  - id: workspace
-    include: "${workspace}"
-    params: {zones: "${zones}", edits: "${edits}"}
-    inputs: {cloud: clean.cloud, register_map: clean.cloud, robot_cloud: robot.cloud, robot: robot.robot, seed: seed.transform, scans: zup.scans}
-  - id: write_map
-    type: io.write_cloud
-    inputs: {cloud: clean.cloud}
-    params: {path: map.pcd}
-  - id: coverage
-    include: common/coverage.yaml
-    inputs: {scans: zup.scans, transform: workspace.transform, robot: robot.robot}
+    params: {stride: "${stride}", icp: "${icp}", calibrate_range: "${calibrate_range}", range_offset: "${range_offset}",
+             range_edge: "${range_edge}", map_voxel: "${map_voxel}", scan_voxel: "${scan_voxel}",
+             seed_file: "${seed_file}", robot: "${robot}", urdf: "${urdf}", zones: "${zones}", edits: "${edits}",
+             clean: "${clean}", workspace: "${workspace}"}

@@ -27,6 +27,6 @@ ok = [p for p in r["pass_list"] if p["ok"]]
 print(f"live: {r['frames']} frames, {r['passes']} passes ({len(ok)} ok, each {min(p['ms'] for p in ok):.0f}-"
       f"{max(p['ms'] for p in ok):.0f} ms); frame to map median {r['latency_ms_median']:.0f} ms, p95 "
       f"{r['latency_ms_p95']:.0f} ms; per-frame fusion median {r['add_ms_median']:.1f} ms, p95 {r['add_ms_p95']:.1f} ms; range bias: "
-      f"{m.get('fuse.live_calibration', m.get('fuse.range_calibration'))}")
+      f"{m.get('cell/fuse.live_calibration', m.get('cell/fuse.range_calibration'))}")
 PY
 fi

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <optional>
+#include <regex>
 #include <variant>
 #include <atomic>
 #include <csignal>
@@ -32,8 +33,10 @@ using Clock = std::chrono::steady_clock;
 using json = nlohmann::ordered_json;
 
 void add_live_options(CLI::App& cmd, LiveArgs& a) {
-  cmd.add_option("--hl2ss", a.hl2ss, "The headset's hl2ss server, HOST[:PORT] (sets the graph's host and port)")
-      ->required();
+  cmd.add_option("--hl2ss", a.hl2ss,
+                 "The headset's hl2ss server, HOST[:PORT] (sets the graph's host and port, as graphs/cell_live.yaml "
+                 "takes them). Without it the graph's own live source runs: a recording replayed at its pace "
+                 "(graphs/cell_live_replay.yaml with --set recording=FOLDER)");
   cmd.add_option("--period", a.period, "Seconds from one pass of the scheduled nodes to the next (one that takes longer is followed at once)")
       ->check(CLI::Range(0.05, 600.0))->capture_default_str();
   cmd.add_flag("--no-serve", a.no_serve, "No page: map until the walk ends, write the last pass and exit");
@@ -67,9 +70,11 @@ void on_terminate(int) {
   if (engine::request_cancel()) _exit(engine::kExitInterrupted);
 }
 
-// HOST[:PORT] as the graph's parameters; an IPv6 address goes in brackets ([::1]:3805).
+// HOST[:PORT] as the graph's parameters; an IPv6 address goes in brackets ([::1]:3805). None without --hl2ss: the
+// graph's source is then its own (a recording replayed).
 std::vector<std::pair<std::string, std::string>> endpoint_sets(const std::string& at) {
   std::vector<std::pair<std::string, std::string>> sets;
+  if (at.empty()) return sets;
   std::string host = at, port;
   if (!at.empty() && at.front() == '[') {
     const auto close = at.find(']');
@@ -333,7 +338,10 @@ int live(engine::Engine& engine, engine::RunRequest req, const LiveArgs& a) {
   try {
     made = std::make_unique<engine::LiveRun>(engine, req, endpoint_sets(a.hl2ss));
   } catch (const Error& e) {
-    std::cerr << "error: " << e.what() << "\n";
+    // The graph's diagnostics say "FILE:LINE:COL: error: ..." themselves; the live run's refusals name the graph.
+    const std::string what = e.what();
+    static const std::regex diagnostic(R"(^[^\n]*:[0-9]+:[0-9]+: error: )");
+    std::cerr << (std::regex_search(what, diagnostic) ? "" : "error: ") << what << "\n";
     return engine::kExitInvalid;
   }
   engine::LiveRun& live = *made;
@@ -353,7 +361,8 @@ int live(engine::Engine& engine, engine::RunRequest req, const LiveArgs& a) {
   InterruptWatch interrupts(passes);
   const auto follow = [&] {
     live.start();
-    spdlog::info("live: following '{}' at {} (a pass every {:.2f} s)", live.status().source, a.hl2ss, a.period);
+    spdlog::info("live: following '{}'{} (a pass every {:.2f} s)", live.status().source,
+                 a.hl2ss.empty() ? std::string() : " at " + a.hl2ss, a.period);
   };
 
   if (a.no_serve) {

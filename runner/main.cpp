@@ -173,8 +173,9 @@ int main(int argc, char** argv) {
   cellmap::serve::add_serve_options(*serve, serve_opt);
 
   cellmap::runner::LiveArgs live_args;
-  auto* live = app.add_subcommand("live", "Map while the person walks: a graph with a live source fed by a HoloLens 2 over "
-                                          "hl2ss, the rest of the graph re-run on a schedule, the editor page following");
+  auto* live = app.add_subcommand("live", "Map while the person walks: a graph with a live source (a HoloLens 2 over hl2ss "
+                                          "with --hl2ss, or a recording replayed at its pace), the rest of the graph "
+                                          "re-run on a schedule, the editor page following");
   add_graph_opts(live, true);
   cellmap::runner::add_live_options(*live, live_args);
 

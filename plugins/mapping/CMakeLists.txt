@@ -28,6 +28,7 @@ cellmap_add_plugin(mapping
     src/depth_fuser_node.cpp
     src/depth_fuser_live.cpp
     src/take_frames_node.cpp
+    src/paced_release.cpp
   LIBRARIES OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json fmt::fmt tsl::robin_map)
 # Its headers hold the kit's types (the hl2ss calibration).
 target_link_libraries(cellmap_mapping PUBLIC cellmap::kit)
@@ -67,4 +68,11 @@ if(CELLMAP_BUILD_BENCHMARKS)
     target_link_libraries(bench_mapping PRIVATE Open3D::Open3D)
     target_compile_definitions(bench_mapping PRIVATE MAPPING_HAVE_OPEN3D=1)
   endif()
+endif()
+
+# cellmap live following a recording (the readers' pace): the last pass equals the batch run; the person's end; refusals.
+if(TARGET cellmap AND CELLMAP_BUILD_TESTS)
+  add_test(NAME mapping.live_replay COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test/live_replay.sh $<TARGET_FILE:cellmap>
+    ${PROJECT_SOURCE_DIR})
+  set_tests_properties(mapping.live_replay PROPERTIES TIMEOUT 600)
 endif()

@@ -30,6 +30,10 @@ bool stopping(const std::atomic<bool>* abandon) {
   return g_cancel.load(std::memory_order_relaxed) || (abandon && abandon->load(std::memory_order_relaxed));
 }
 
+bool cacheable_node(const PlannedNode& pn) {
+  return pn.reg->spec.liveness != Liveness::LiveSource || pn.reg->spec.live_origin == LiveOrigin::Files;
+}
+
 struct Slot {
   std::map<std::string, DataPtr> outputs;
   std::atomic<double> progress{0};
@@ -265,8 +269,9 @@ class Run {
     const GivenNode* given = nullptr;
     if (opt_.given)
       if (auto it = opt_.given->find(i); it != opt_.given->end()) given = it->second;
-    // A live source's values come from outside (a headset), never from its parameters: never a cache hit.
-    const bool cacheable = pn.reg->spec.liveness != Liveness::LiveSource;
+    // A live source's values come from outside (a headset), never from its parameters: never a cache hit; one
+    // replaying files is a function of them.
+    const bool cacheable = cacheable_node(pn);
     if (opt_.cache && opt_.keys && !given && cacheable) hit = opt_.cache->find(res.id, (*opt_.keys)[i]);
     if (given) {
       slot.outputs = given->outputs;
@@ -330,7 +335,7 @@ class Run {
       }
       return;
     }
-    if (opt_.cache && opt_.keys && !from_cache && pn.reg->spec.liveness != Liveness::LiveSource)
+    if (opt_.cache && opt_.keys && !from_cache && cacheable_node(pn))
       rr_.fresh.push_back({i, NodeCache::Entry{(*opt_.keys)[i], slot.outputs, rr_.nodes[i].metrics, {}}});
     // Release inputs no one else needs, so a long chain holds at most what is still to be consumed.
     for (const auto& [port, sources] : pn.inputs)

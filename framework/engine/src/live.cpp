@@ -166,9 +166,10 @@ std::unique_ptr<Plan> plan_graph(const EngineRegistry& registry, const RunReques
   return plan;
 }
 
-bool has_live_source(const Plan& plan) {
-  return std::any_of(plan.nodes.begin(), plan.nodes.end(),
-                     [](const PlannedNode& pn) { return pn.reg->spec.liveness == Liveness::LiveSource; });
+bool is_live_source(const PlannedNode& pn) { return pn.reg->spec.liveness == Liveness::LiveSource; }
+bool has_live_source(const Plan& plan) { return std::any_of(plan.nodes.begin(), plan.nodes.end(), is_live_source); }
+const PlannedNode& live_source_node(const Plan& plan) {
+  return *std::find_if(plan.nodes.begin(), plan.nodes.end(), is_live_source);
 }
 
 }  // namespace
@@ -179,6 +180,10 @@ LiveRun::LiveRun(Engine& engine, const RunRequest& req, const std::vector<std::p
   const std::filesystem::path out_dir = output_folder(req);
   im.plan = plan_graph(*engine.registry_, req, req.sets, out_dir);
   if (!source_sets.empty() && has_live_source(*im.plan)) {
+    for (const auto& [name, value] : source_sets)
+      if (!im.plan->graph.params.count(name))
+        throw Error(fmt::format("{}: no parameter '{}' for its live source '{}' ({})", req.graph.string(), name,
+                                live_source_node(*im.plan).graph->id, live_source_node(*im.plan).graph->type));
     auto sets = source_sets;
     sets.insert(sets.end(), req.sets.begin(), req.sets.end());
     im.plan = plan_graph(*engine.registry_, req, sets, out_dir);
@@ -190,7 +195,8 @@ LiveRun::LiveRun(Engine& engine, const RunRequest& req, const std::vector<std::p
     if (nodes[i].reg->spec.liveness == Liveness::LiveSource) sources.push_back(i);
   const std::string graph = req.graph.string();
   if (sources.empty())
-    throw Error(fmt::format("{}: no live source (a node such as hl2ss.stream): a live run follows one", graph));
+    throw Error(fmt::format("{}: no live source (hl2ss.stream, or a recording reader such as "
+                            "mapping.read_stream_recorder): a live run follows one", graph));
   if (sources.size() > 1)
     throw Error(fmt::format("{}: two live sources, '{}' and '{}': a live run follows one", graph,
                             nodes[sources[0]].graph->id, nodes[sources[1]].graph->id));

@@ -53,17 +53,17 @@ PY
 
 replay clean
 live clean
-check clean "r['frames'] == $frames and r['integrated'] == $frames and r['ended'] and r['passes'] >= 2 and r['last_pass']['ok'] and m['fuse.frames'] == $frames and m['stream.frames'] == $frames"
+check clean "r['frames'] == $frames and r['integrated'] == $frames and r['ended'] and r['passes'] >= 2 and r['last_pass']['ok'] and m['cell/fuse.frames'] == $frames and m['stream.frames'] == $frames"
 
 # With the bias given, not estimated, the last pass is the per-frame fusion itself (no batch re-fusion).
 replay given
 live given --set calibrate_range=off --set range_offset=0.004
-check given "m['fuse.range_calibration'] == 'off' and m['fuse.frames'] == $frames and r['ended']"
+check given "m['cell/fuse.range_calibration'] == 'off' and m['cell/fuse.frames'] == $frames and r['ended']"
 
 # A drop (the frame comes again), a corrupt PNG and an invalid pose (each skipped and counted).
 replay faults --fault drop@3 --fault corrupt_png@5 --fault invalid_pose@8
 live faults
-check faults "m['stream.corrupt_frames'] == 1 and m['stream.invalid_poses'] == 1 and m['stream.reconnects'] >= 1 and m['fuse.frames'] == $frames - 2 and r['ended']"
+check faults "m['stream.corrupt_frames'] == 1 and m['stream.invalid_poses'] == 1 and m['stream.reconnects'] >= 1 and m['cell/fuse.frames'] == $frames - 2 and r['ended']"
 
 # The person ends the walk (Ctrl-C, as the page's button does): the stream would go on (the replay loops), the
 # last pass runs on the frames so far, the run exits 0 and its files are the batch run's on what was captured.
@@ -103,7 +103,7 @@ refuse() {
 # A port nothing listens on: the one the last replay used, now closed.
 refuse "no server" 1 "no hl2ss long-throw server answered for 0.2 s" "$src/graphs/cell_live.yaml" --hl2ss "127.0.0.1:$port" \
   --set reconnect_for=0.2
-refuse "no live source" 2 "cell_raw_depth.yaml: no live source (a node such as hl2ss.stream): a live run follows one" \
-  "$src/graphs/cell_raw_depth.yaml" --set recording="$tmp/cell/recording" --hl2ss 127.0.0.1
+refuse "no live source" 2 "cell_mesh.yaml: no live source (hl2ss.stream, or a recording reader such as mapping.read_stream_recorder): a live run follows one" \
+  "$src/graphs/cell_mesh.yaml" --set mesh="$tmp/cell/spatial_mesh.obj" --hl2ss 127.0.0.1
 refuse "bad port" 2 "'127.0.0.1:99999': the port must be a number from 1 to 65535" "$src/graphs/cell_live.yaml" \
   --hl2ss 127.0.0.1:99999

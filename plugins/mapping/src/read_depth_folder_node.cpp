@@ -1,10 +1,12 @@
 #include "read_depth_folder_node.hpp"
 #include "depth_readers.hpp"
+#include "paced_release.hpp"
 
 namespace cellmap::mapping {
 
 NodeSpec ReadDepthFolderNode::spec() {
   return NodeSpec("mapping.read_depth_folder", "Folder of depth PNGs with one camera-to-world pose per frame")
+      .live_source(LiveOrigin::Files)
       .describe(
           "Redwood/Open3D layout: set `trajectory` to the .log (\"i j n\" then 4 rows per frame); the images are "
           "the folder's PNGs (or its depth/ subfolder's), sorted by name. 7-Scenes layout: leave `trajectory` "
@@ -21,12 +23,16 @@ void ReadDepthFolderNode::params(ParamBinder& b) {
   b.real("depth_scale", options_.depth_scale, 0.001).range(1e-9, 1).with_unit("m/unit")
       .describe("metres per depth unit (Redwood, 7-Scenes: 0.001)");
   pinhole_params(b, options_.camera, [this] { return !options_.intrinsics; });
+  pace_param(b, pace_);
+  b.real("rate", rate_, 30).range(0.01, 10000).with_unit("Hz")
+      .when([this] { return pace_ > 0; }, "times a paced release: it is read only with pace above 0")
+      .describe("the frames' rate as recorded, for `pace` (the folder's frames carry no times; Redwood, 7-Scenes: 30)");
 }
 
 void ReadDepthFolderNode::run(Context& ctx) {
-  auto seq = read_depth_folder(options_);
+  // A frame's timestamp is its index.
+  const auto seq = release_paced(ctx, kDepth, read_depth_folder(options_), pace_, 1.0 / rate_);
   report_sequence(ctx, *seq);
-  ctx.output(kDepth, std::move(seq));
 }
 
 }  // namespace cellmap::mapping

@@ -14,6 +14,8 @@ class ReadDepthFolderNode final : public Node {
 
  private:
   DepthFolderOptions options_;
+  double pace_ = 0;
+  double rate_ = 30;  // frames a second, for pace_: the folder holds no times
 };
 
 }  // namespace cellmap::mapping

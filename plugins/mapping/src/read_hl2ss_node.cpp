@@ -1,10 +1,12 @@
 #include "read_hl2ss_node.hpp"
 #include "depth_readers.hpp"
+#include "paced_release.hpp"
 
 namespace cellmap::mapping {
 
 NodeSpec ReadHl2ssNode::spec() {
   return NodeSpec("mapping.read_hl2ss", "HoloLens 2 depth frames with an hl2ss calibration folder")
+      .live_source(LiveOrigin::Files)
       .describe(
           "Rays from the hl2ss calibration (uv2xy.bin: ray = normalize([x, y, 1]); scale.bin: depth units per "
           "metre; extrinsics.bin: rig to camera, stored row-vector convention). Frames: `<timestamp>.png` or "
@@ -22,12 +24,12 @@ void ReadHl2ssNode::params(ParamBinder& b) {
   b.integer("height", options_.height, 288).range(1, 4096).with_unit("px").describe("image height");
   b.integer("pose_tolerance", options_.pose_tolerance, 0).at_least(0).with_unit("ticks")
       .describe("0: exact timestamp match; else the nearest pose within this");
+  pace_param(b, pace_);
 }
 
 void ReadHl2ssNode::run(Context& ctx) {
-  auto seq = read_hl2ss(options_);
+  const auto seq = release_paced(ctx, kDepth, read_hl2ss(options_), pace_, 1e-7);  // 100 ns ticks
   report_sequence(ctx, *seq);
-  ctx.output(kDepth, std::move(seq));
 }
 
 }  // namespace cellmap::mapping

@@ -14,6 +14,7 @@ class ReadHl2ssNode final : public Node {
 
  private:
   Hl2ssOptions options_;
+  double pace_ = 0;
 };
 
 }  // namespace cellmap::mapping

@@ -14,6 +14,7 @@ class ReadStreamRecorderNode final : public Node {
 
  private:
   StreamRecorderOptions options_;
+  double pace_ = 0;
 };
 
 }  // namespace cellmap::mapping

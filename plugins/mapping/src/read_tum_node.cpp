@@ -1,10 +1,12 @@
 #include "read_tum_node.hpp"
 #include "depth_readers.hpp"
+#include "paced_release.hpp"
 
 namespace cellmap::mapping {
 
 NodeSpec ReadTumNode::spec() {
   return NodeSpec("mapping.read_tum", "TUM RGB-D depth sequence with groundtruth poses")
+      .live_source(LiveOrigin::Files)
       .describe(
           "Frames from `depth_list` (\"timestamp path\" lines; when absent, depth/<timestamp>.png), each with the "
           "groundtruth pose (\"timestamp tx ty tz qx qy qz qw\") nearest in time within `tolerance`. Pinhole "
@@ -20,12 +22,12 @@ void ReadTumNode::params(ParamBinder& b) {
       .describe("largest time between a frame and its pose");
   b.real("depth_scale", options_.depth_scale, 0.0002).range(1e-9, 1).with_unit("m/unit").describe("metres per depth unit");
   pinhole_params(b, options_.camera);
+  pace_param(b, pace_);
 }
 
 void ReadTumNode::run(Context& ctx) {
-  auto seq = read_tum(options_);
+  const auto seq = release_paced(ctx, kDepth, read_tum(options_), pace_, 1e-6);  // the reader keeps microseconds
   report_sequence(ctx, *seq);
-  ctx.output(kDepth, std::move(seq));
 }
 
 }  // namespace cellmap::mapping

@@ -14,6 +14,7 @@ class ReadTumNode final : public Node {
 
  private:
   TumOptions options_;
+  double pace_ = 0;
 };
 
 }  // namespace cellmap::mapping

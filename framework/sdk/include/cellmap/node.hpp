@@ -28,6 +28,9 @@ struct PortSpec {
 // a live source runs for the whole walk and emits its outputs as they grow (Context::emit); a per-frame node fed
 // by a live source integrates each growth as it comes (FrameNode) and publishes on the schedule.
 enum class Liveness { Batch, LiveSource, PerFrame };
+// What a live source's value is a function of: the outside world (a headset's stream: two walks under one set of
+// parameters differ), or its parameters and the files they name (a recording released at its own pace).
+enum class LiveOrigin { Outside, Files };
 
 // What a node type declares about itself, next to its code (BehaviorTree.CPP's providedPorts, PDAL's options):
 // the engine checks a whole graph against these before any data flows.
@@ -40,6 +43,7 @@ struct NodeSpec {
   std::vector<ParamSpec> params;
   std::vector<MetricRole> metric_roles;  // the metrics the editor reads (cellmap/roles.hpp)
   Liveness liveness = Liveness::Batch;
+  LiveOrigin live_origin = LiveOrigin::Outside;  // a live source's only
 
   NodeSpec(std::string type_, std::string summary_) : type(std::move(type_)), summary(std::move(summary_)) {}
 
@@ -80,8 +84,13 @@ struct NodeSpec {
     return *this;
   }
   // Runs for the whole walk in a live run, emitting its outputs as they grow; its run() returns at the walk's end
-  // with the final values. Never a cache hit: what it produces is not a function of its parameters.
-  NodeSpec& live_source() { liveness = Liveness::LiveSource; return *this; }
+  // with the final values. From the outside it is never a cache hit: what it produces is not a function of its
+  // parameters. From files (a recording replayed) a batch run may take it from the cache as any node.
+  NodeSpec& live_source(LiveOrigin origin = LiveOrigin::Outside) {
+    liveness = Liveness::LiveSource;
+    live_origin = origin;
+    return *this;
+  }
   // Implements FrameNode: fed by a live source, it integrates each new frame instead of running per pass.
   NodeSpec& per_frame() { liveness = Liveness::PerFrame; return *this; }
   NodeSpec& param(ParamSpec p) { params.push_back(std::move(p)); return *this; }

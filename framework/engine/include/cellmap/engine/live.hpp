@@ -35,7 +35,8 @@ class LiveRun {
   // Plans the graph once (the live nodes keep their state across passes). Throws Error with the graph's
   // diagnostics, or when it has no live source, more than one, or a live source with wired inputs. `source_sets`
   // are parameters for the source (cellmap live's --hl2ss), applied only once the graph is known to have one, so
-  // a graph without a source is refused for that and not for a parameter it lacks.
+  // a graph without a source is refused for that and not for a parameter it lacks; a graph whose source is
+  // another (a recording replayed) is refused for the parameter it lacks, naming its source.
   LiveRun(Engine& engine, const RunRequest& req, const std::vector<std::pair<std::string, std::string>>& source_sets = {});
   ~LiveRun();  // stops the source (it sees Context::cancelled) and joins its threads
   LiveRun(const LiveRun&) = delete;

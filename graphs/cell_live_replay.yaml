@@ -1,0 +1,34 @@
+cellmap: 1
+description: >
+  cell_live.yaml following a recording instead of a headset (`cellmap live graphs/cell_live_replay.yaml --set
+  recording=FOLDER`): a StreamRecorder recording (a capture's recording/, or a simulated cell's) released frame by
+  frame at its own timestamps, `pace` times as fast, and fused as it comes; the rest is cell_live.yaml's
+  (common/walk_cell.yaml). The walk's last pass writes what cell_raw_depth.yaml writes from the same recording.
+params:
+  recording: ../cellmap-out/demo/cell/recording
+  pace: 1                  # 1: the recording's own rate; 2: twice as fast; 0: every frame at once (one pass)
+  calibrate_range: auto    # the range bias, fitted on the floor where it fits (floor: fail if not; off: as recorded)
+  range_offset: 0          # with calibrate_range off: the headset's bias on the axis, measured once (m)
+  range_edge: 0
+  seed_file: cells/demo_seed.yaml      # the seed hologram's pose: where registration starts
+  robot: cells/demo_robot.yaml        # sub-graph: robot.model with the URDF and the joint values
+  urdf: robots/cellbot/cellbot.urdf
+  zones: cells/demo_zones.yaml        # safety zones (zones.read), robot base frame
+  edits: cells/demo_edits.yaml        # the user's voxel edits (occupancy.read_edits), robot base frame
+outputs:
+  map: cell.map
+  transform: cell.transform
+  occupancy: cell.occupancy
+  unpadded: cell.unpadded
+  robot: cell.robot
+  unseen: cell.unseen
+  standpoints: cell.standpoints
+nodes:
+  - id: recording
+    type: mapping.read_stream_recorder
+    params: {folder: "${recording}", pace: "${pace}"}
+  - id: cell
+    include: common/walk_cell.yaml
+    inputs: {depth: recording.depth}
+    params: {calibrate_range: "${calibrate_range}", range_offset: "${range_offset}", range_edge: "${range_edge}",
+             seed_file: "${seed_file}", robot: "${robot}", urdf: "${urdf}", zones: "${zones}", edits: "${edits}"}

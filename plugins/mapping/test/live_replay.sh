@@ -1,0 +1,94 @@
+#!/usr/bin/env bash
+# `cellmap live` following a recording (graphs/cell_live_replay.yaml: mapping.read_stream_recorder with `pace`,
+# docs/live.md "Following a recording") through the real runner, on a simulated cell's recording (5 Hz):
+# - at the recording's own rate (20 frames: 3.8 s), the walk's last pass writes the files that
+#   `cellmap run graphs/cell_raw_depth.yaml` writes from the same recording, after more than one pass, with every
+#   frame integrated;
+# - ended by the person (Ctrl-C) at a tenth of the rate, the release stops there, and the last pass writes what
+#   the batch run writes from the frames released;
+# - the refusals: a pace out of bounds, a graph without a live source, --hl2ss on a graph that streams none.
+#   live_replay.sh CELLMAP SOURCE_DIR [FRAMES]
+set -euo pipefail
+cellmap=$(realpath "$1")
+src=$2
+frames=${3:-20}
+tmp=$(mktemp -d /tmp/cellmap-live-replay-XXXXXX)
+live_pid=
+trap '[ -n "$live_pid" ] && kill "$live_pid" 2>/dev/null; [ -n "${CELLMAP_KEEP_LIVE:-}" ] || rm -rf "$tmp"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+"$cellmap" -q run "$src/graphs/simulate_cell.yaml" --set frames="$frames" --out "$tmp/cell" >/dev/null
+recording=$tmp/cell/recording
+
+# same NAME FILES [--set ...]: the batch run of the recording (with the --set given) writes NAME's files.
+same() {
+  local name=$1 files=$2
+  shift 2
+  "$cellmap" -q run "$src/graphs/cell_raw_depth.yaml" --set recording="$recording" "$@" --out "$tmp/$name-batch" -j2 \
+    >/dev/null 2>"$tmp/$name-batch.err" || { cat "$tmp/$name-batch.err"; fail "$name: the batch run"; }
+  for f in $files; do
+    cmp -s "$tmp/$name/$f" "$tmp/$name-batch/$f" || fail "$name: $f of the live run differs from the batch run's"
+  done
+  echo "ok $name: the last pass's files equal the batch run's"
+}
+# check NAME PY: asserts on live-report.json (r) and the last pass's run-report.json metrics (m).
+check() {
+  python3 - "$tmp/$1/live-report.json" "$tmp/$1/run-report.json" "$2" <<'PY'
+import json, sys
+r = json.load(open(sys.argv[1])); m = json.load(open(sys.argv[2]))["metrics"]
+ok = eval(sys.argv[3])
+print(f"{'ok' if ok else 'FAIL'} {sys.argv[3]}: frames {r['frames']}, integrated {r['integrated']} in "
+      f"{r['rounds']} rounds, passes {r['passes']} ({r['passes_ok']} ok)")
+sys.exit(0 if ok else 1)
+PY
+}
+
+# The recording at its own rate, to its end.
+timeout 300 "$cellmap" live "$src/graphs/cell_live_replay.yaml" --set recording="$recording" --set pace=1 --no-serve \
+  --period 0.3 --out "$tmp/paced" -j2 >"$tmp/paced.table" 2>"$tmp/paced.err" ||
+  { tail -20 "$tmp/paced.err"; fail "paced: cellmap live"; }
+same paced "map.pcd workspace.bt workspace.ot robot_pose.yaml zones.scene workspace_cloud.pcd"
+check paced "r['frames'] == $frames and r['integrated'] == $frames and r['ended'] and not r['end_asked'] and r['passes'] >= 2 and r['last_pass']['ok'] and m['recording.frames'] == $frames and m['cell/fuse.frames'] == $frames"
+
+# Ended by the person: at a quarter of the rate the walk would take 15 s; the Ctrl-C once a pass on 5 frames is
+# written ends it there (the release looks at the stop every 10 ms).
+"$cellmap" live "$src/graphs/cell_live_replay.yaml" --set recording="$recording" --set pace=0.25 --no-serve \
+  --period 0.3 --out "$tmp/ended" -j2 >"$tmp/ended.table" 2>"$tmp/ended.err" &
+live_pid=$!
+passed() {
+  python3 -c "import json, sys; print(json.load(open(sys.argv[1]))['metrics']['cell/fuse.frames'])" \
+    "$tmp/ended/run-report.json" 2>/dev/null || echo 0
+}
+for _ in $(seq 600); do
+  [ "$(passed)" -ge 5 ] && break
+  sleep 0.1
+done
+kill -INT "$live_pid"
+timeout 120 tail --pid="$live_pid" -f /dev/null || fail "ended: the live run did not end"
+wait "$live_pid" || { tail "$tmp/ended.err"; fail "ended: cellmap live exited $?"; }
+live_pid=
+grep -qF "interrupt: ending the walk; its last pass runs now" "$tmp/ended.err" || fail "ended: no line for the walk's end"
+released=$(python3 -c "import json, sys; print(json.load(open(sys.argv[1]))['frames'])" "$tmp/ended/live-report.json")
+same ended "map.pcd workspace.bt robot_pose.yaml" --set frames="$released"
+check ended "r['end_asked'] and r['ended'] and r['last_pass']['ok'] and 5 <= r['frames'] < $frames and r['integrated'] == r['frames'] and m['recording.frames'] == r['frames'] and r['end_to_final_ms'] > 0"
+
+# refuse WHAT STATUS LINE ARGS...: exits with STATUS and prints LINE (one whole line) on stderr, writing nothing.
+refuse() {
+  local what=$1 status=$2 line=$3 rc=0
+  shift 3
+  rm -rf "$tmp/refused"
+  timeout 60 "$cellmap" live "$@" --no-serve --out "$tmp/refused" >/dev/null 2>"$tmp/refused.err" || rc=$?
+  [ "$rc" = "$status" ] || { cat "$tmp/refused.err"; fail "$what: exit $rc, expected $status"; }
+  grep -qxF -- "$line" "$tmp/refused.err" || { cat "$tmp/refused.err"; fail "$what: no line '$line'"; }
+  [ -z "$(ls -A "$tmp/refused" 2>/dev/null)" ] || fail "$what: wrote $(ls "$tmp/refused")"
+  echo "ok $what: exit $status, '$line'"
+}
+cd "$src/graphs"
+refuse "pace out of bounds" 2 \
+  "cell_live_replay.yaml:29:44: error: parameter 'pace' of node 'recording' (mapping.read_stream_recorder) = 2000 is above its maximum 1000 times the recorded rate" \
+  cell_live_replay.yaml --set recording="$recording" --set pace=2000
+refuse "no live source" 2 \
+  "error: cell_mesh.yaml: no live source (hl2ss.stream, or a recording reader such as mapping.read_stream_recorder): a live run follows one" \
+  cell_mesh.yaml --set mesh="$tmp/cell/spatial_mesh.obj"
+refuse "--hl2ss without a stream" 2 \
+  "error: cell_live_replay.yaml: no parameter 'host' for its live source 'recording' (mapping.read_stream_recorder)" \
+  cell_live_replay.yaml --set recording="$recording" --hl2ss 127.0.0.1
