@@ -11,7 +11,7 @@ frames=${3:-20}
 tmp=$(mktemp -d /tmp/cellmap-live-XXXXXX)
 pid=
 trap '[ -n "$pid" ] && kill "$pid" 2>/dev/null; [ -n "${CELLMAP_KEEP_LIVE:-}" ] || rm -rf "$tmp"' EXIT
-fail() { echo "FAIL: $*"; exit 1; }
+. "$(dirname "$0")/../../../framework/testing/live_checks.sh"
 "$cellmap" -q run "$src/graphs/simulate_cell.yaml" --set frames="$frames" --out "$tmp/cell" >/dev/null
 . "$(dirname "$0")/../scripts/replay_lib.sh"
 # replay NAME ARGS...: `cellmap replay` on a free port at 10 frames a second; sets pid and port.
@@ -34,23 +34,9 @@ live() {
   pid=
   "$cellmap" -q run "$src/graphs/cell_raw_depth.yaml" --set recording="$tmp/$name/recording" "$@" --out "$tmp/$name-batch" -j2 \
     >/dev/null 2>"$tmp/$name-batch.err" || { cat "$tmp/$name-batch.err"; fail "$name: the batch run"; }
-  for f in map.pcd workspace.bt workspace.ot robot_pose.yaml zones.scene workspace_cloud.pcd; do
-    cmp -s "$tmp/$name/$f" "$tmp/$name-batch/$f" || fail "$name: $f of the live run differs from the batch run's"
-  done
+  same_files "$name" "$tmp/$name-batch" map.pcd workspace.bt workspace.ot robot_pose.yaml zones.scene workspace_cloud.pcd
   echo "ok $name: the last pass's files equal the batch run's on the captured recording"
 }
-# check NAME PY: asserts on live-report.json (r) and the last pass's run-report.json metrics (m).
-check() {
-  python3 - "$tmp/$1/live-report.json" "$tmp/$1/run-report.json" "$2" <<'PY'
-import json, sys
-r = json.load(open(sys.argv[1])); m = json.load(open(sys.argv[2]))["metrics"]
-ok = eval(sys.argv[3])
-print(f"{'ok' if ok else 'FAIL'} {sys.argv[3]}: frames {r['frames']}, passes {r['passes']} ({r['passes_ok']} ok), "
-      f"latency median {r['latency_ms_median']:.0f} ms, p95 {r['latency_ms_p95']:.0f} ms")
-sys.exit(0 if ok else 1)
-PY
-}
-
 replay clean
 live clean
 check clean "r['frames'] == $frames and r['integrated'] == $frames and r['ended'] and r['passes'] >= 2 and r['last_pass']['ok'] and m['cell/fuse.frames'] == $frames and m['stream.frames'] == $frames"
@@ -84,26 +70,15 @@ pid=
 grep -qF "interrupt: ending the walk; its last pass runs now" "$tmp/ended.err" || fail "ended: no line for the walk's end"
 "$cellmap" -q run "$src/graphs/cell_raw_depth.yaml" --set recording="$tmp/ended/recording" --out "$tmp/ended-batch" -j2 \
   >/dev/null 2>&1 || fail "ended: the batch run"
-for f in map.pcd workspace.bt robot_pose.yaml; do
-  cmp -s "$tmp/ended/$f" "$tmp/ended-batch/$f" || fail "ended: $f of the live run differs from the batch run's"
-done
+same_files ended "$tmp/ended-batch" map.pcd workspace.bt robot_pose.yaml
 check ended "r['end_asked'] and r['ended'] and r['last_pass']['ok'] and m['stream.frames'] == r['frames'] and r['end_to_final_ms'] > 0"
 
-# refuse WHAT STATUS LINE ARGS...: exits with STATUS and prints LINE (a fixed string) on stderr, writing nothing.
-refuse() {
-  local what=$1 status=$2 line=$3 rc=0
-  shift 3
-  rm -rf "$tmp/refused"
-  timeout 60 "$cellmap" live "$@" --no-serve --out "$tmp/refused" >/dev/null 2>"$tmp/refused.err" || rc=$?
-  [ "$rc" = "$status" ] || { cat "$tmp/refused.err"; fail "$what: exit $rc, expected $status"; }
-  grep -qF -- "$line" "$tmp/refused.err" || { cat "$tmp/refused.err"; fail "$what: no line '$line'"; }
-  [ -z "$(ls -A "$tmp/refused" 2>/dev/null)" ] || fail "$what: wrote $(ls "$tmp/refused")"
-  echo "ok $what: exit $status, '$line'"
-}
-# A port nothing listens on: the one the last replay used, now closed.
-refuse "no server" 1 "no hl2ss long-throw server answered for 0.2 s" "$src/graphs/cell_live.yaml" --hl2ss "127.0.0.1:$port" \
-  --set reconnect_for=0.2
-refuse "no live source" 2 "cell_mesh.yaml: no live source (hl2ss.stream, or a recording reader such as mapping.read_stream_recorder): a live run follows one" \
-  "$src/graphs/cell_mesh.yaml" --set mesh="$tmp/cell/spatial_mesh.obj" --hl2ss 127.0.0.1
-refuse "bad port" 2 "'127.0.0.1:99999': the port must be a number from 1 to 65535" "$src/graphs/cell_live.yaml" \
+# A port nothing listens on: the one the last replay used, now closed. From the graphs' folder, so that the lines
+# name them as given.
+cd "$src/graphs"
+refuse "no server" 1 "error: node 'stream' (hl2ss.stream, cell_live.yaml:36:9): 127.0.0.1:$port: no hl2ss long-throw server answered for 0.2 s (127.0.0.1:$port: cannot connect: Connection refused)" \
+  cell_live.yaml --hl2ss "127.0.0.1:$port" --set reconnect_for=0.2
+refuse "no live source" 2 "error: cell_mesh.yaml: no live source (hl2ss.stream, or a recording reader such as mapping.read_stream_recorder): a live run follows one" \
+  cell_mesh.yaml --set mesh="$tmp/cell/spatial_mesh.obj" --hl2ss 127.0.0.1
+refuse "bad port" 2 "error: --hl2ss: '127.0.0.1:99999': the port must be a number from 1 to 65535" cell_live.yaml \
   --hl2ss 127.0.0.1:99999

@@ -15,7 +15,7 @@ frames=${3:-20}
 tmp=$(mktemp -d /tmp/cellmap-live-replay-XXXXXX)
 live_pid=
 trap '[ -n "$live_pid" ] && kill "$live_pid" 2>/dev/null; [ -n "${CELLMAP_KEEP_LIVE:-}" ] || rm -rf "$tmp"' EXIT
-fail() { echo "FAIL: $*"; exit 1; }
+. "$(dirname "$0")/../../../framework/testing/live_checks.sh"
 "$cellmap" -q run "$src/graphs/simulate_cell.yaml" --set frames="$frames" --out "$tmp/cell" >/dev/null
 recording=$tmp/cell/recording
 
@@ -25,23 +25,10 @@ same() {
   shift 2
   "$cellmap" -q run "$src/graphs/cell_raw_depth.yaml" --set recording="$recording" "$@" --out "$tmp/$name-batch" -j2 \
     >/dev/null 2>"$tmp/$name-batch.err" || { cat "$tmp/$name-batch.err"; fail "$name: the batch run"; }
-  for f in $files; do
-    cmp -s "$tmp/$name/$f" "$tmp/$name-batch/$f" || fail "$name: $f of the live run differs from the batch run's"
-  done
+  # shellcheck disable=SC2086
+  same_files "$name" "$tmp/$name-batch" $files
   echo "ok $name: the last pass's files equal the batch run's"
 }
-# check NAME PY: asserts on live-report.json (r) and the last pass's run-report.json metrics (m).
-check() {
-  python3 - "$tmp/$1/live-report.json" "$tmp/$1/run-report.json" "$2" <<'PY'
-import json, sys
-r = json.load(open(sys.argv[1])); m = json.load(open(sys.argv[2]))["metrics"]
-ok = eval(sys.argv[3])
-print(f"{'ok' if ok else 'FAIL'} {sys.argv[3]}: frames {r['frames']}, integrated {r['integrated']} in "
-      f"{r['rounds']} rounds, passes {r['passes']} ({r['passes_ok']} ok)")
-sys.exit(0 if ok else 1)
-PY
-}
-
 # The recording at its own rate, to its end.
 timeout 300 "$cellmap" live "$src/graphs/cell_live_replay.yaml" --set recording="$recording" --set pace=1 --no-serve \
   --period 0.3 --out "$tmp/paced" -j2 >"$tmp/paced.table" 2>"$tmp/paced.err" ||
@@ -71,17 +58,6 @@ released=$(python3 -c "import json, sys; print(json.load(open(sys.argv[1]))['fra
 same ended "map.pcd workspace.bt robot_pose.yaml" --set frames="$released"
 check ended "r['end_asked'] and r['ended'] and r['last_pass']['ok'] and 5 <= r['frames'] < $frames and r['integrated'] == r['frames'] and m['recording.frames'] == r['frames'] and r['end_to_final_ms'] > 0"
 
-# refuse WHAT STATUS LINE ARGS...: exits with STATUS and prints LINE (one whole line) on stderr, writing nothing.
-refuse() {
-  local what=$1 status=$2 line=$3 rc=0
-  shift 3
-  rm -rf "$tmp/refused"
-  timeout 60 "$cellmap" live "$@" --no-serve --out "$tmp/refused" >/dev/null 2>"$tmp/refused.err" || rc=$?
-  [ "$rc" = "$status" ] || { cat "$tmp/refused.err"; fail "$what: exit $rc, expected $status"; }
-  grep -qxF -- "$line" "$tmp/refused.err" || { cat "$tmp/refused.err"; fail "$what: no line '$line'"; }
-  [ -z "$(ls -A "$tmp/refused" 2>/dev/null)" ] || fail "$what: wrote $(ls "$tmp/refused")"
-  echo "ok $what: exit $status, '$line'"
-}
 cd "$src/graphs"
 refuse "pace out of bounds" 2 \
   "cell_live_replay.yaml:29:44: error: parameter 'pace' of node 'recording' (mapping.read_stream_recorder) = 2000 is above its maximum 1000 times the recorded rate" \
