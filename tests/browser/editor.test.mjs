@@ -979,7 +979,7 @@ test('30: cellmap live: the unseen count the page shows falls while the demo wal
     assert.match(end.live, /^walk ended · 90 frames · 90 integrated/);
     // The page's last figures are the last pass's run report.
     const metrics = JSON.parse(fs.readFileSync(path.join(wsLive.out, 'run-report.json'), 'utf8')).metrics;
-    assert.equal(end.unseen, metrics['coverage/coverage.unseen_cells']);
+    assert.equal(end.unseen, metrics['cell/coverage/coverage.unseen_cells']);
     assert.deepEqual(errors, []);
     await page.close();
   } finally {

@@ -76,7 +76,8 @@ check ended "r['end_asked'] and r['ended'] and r['last_pass']['ok'] and m['strea
 # A port nothing listens on: the one the last replay used, now closed. From the graphs' folder, so that the lines
 # name them as given.
 cd "$src/graphs"
-refuse "no server" 1 "error: node 'stream' (hl2ss.stream, cell_live.yaml:36:9): 127.0.0.1:$port: no hl2ss long-throw server answered for 0.2 s (127.0.0.1:$port: cannot connect: Connection refused)" \
+at=$(grep -n -- "- id: stream$" cell_live.yaml | cut -d: -f1)  # the line the error names the node at
+refuse "no server" 1 "error: node 'stream' (hl2ss.stream, cell_live.yaml:$at:9): 127.0.0.1:$port: no hl2ss long-throw server answered for 0.2 s (127.0.0.1:$port: cannot connect: Connection refused)" \
   cell_live.yaml --hl2ss "127.0.0.1:$port" --set reconnect_for=0.2
 refuse "no live source" 2 "error: cell_mesh.yaml: no live source (hl2ss.stream, or a recording reader such as mapping.read_stream_recorder): a live run follows one" \
   cell_mesh.yaml --set mesh="$tmp/cell/spatial_mesh.obj" --hl2ss 127.0.0.1

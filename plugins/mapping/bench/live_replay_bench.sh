@@ -14,10 +14,8 @@ ends=${4:-3}
 src=$(cd "$(dirname "$0")/../../.." && pwd)
 mkdir -p "$out"
 [ -d "$out/cell" ] || "$cellmap" -q run "$src/graphs/simulate_cell.yaml" --set frames=144 --out "$out/cell" >/dev/null
-follow() {  # OUT: the walk live, without a page
-  "$cellmap" -q live "$src/graphs/cell_live_replay.yaml" --set recording="$out/cell/recording" --no-serve -j2 \
-    --out "$1" >/dev/null 2>"$1.err"
-}
+# The walk live, without a page (a run's own process, so that the SIGINT reaches it).
+follow=(-q live "$src/graphs/cell_live_replay.yaml" --set recording="$out/cell/recording" --no-serve -j2)
 # against NAME [--set ...]: NAME's last pass against the batch run of the same frames.
 against() {
   local name=$1
@@ -32,12 +30,12 @@ against() {
 echo "load before: $(cut -d' ' -f1-3 /proc/loadavg)"
 for i in $(seq "$runs"); do
   rm -rf "$out/run$i"
-  follow "$out/run$i"
+  "$cellmap" "${follow[@]}" --out "$out/run$i" >/dev/null 2>"$out/run$i.err"
   echo "walk $i done, load $(cut -d' ' -f1-3 /proc/loadavg)"
 done
 for i in $(seq "$ends"); do
   rm -rf "$out/end$i"
-  follow "$out/end$i" &
+  "$cellmap" "${follow[@]}" --out "$out/end$i" >/dev/null 2>"$out/end$i.err" &
   pid=$!
   sleep 20
   kill -INT "$pid"
