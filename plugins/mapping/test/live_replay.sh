@@ -4,8 +4,9 @@
 # - at the recording's own rate (20 frames: 3.8 s), the walk's last pass writes the files that
 #   `cellmap run graphs/cell_raw_depth.yaml` writes from the same recording, after more than one pass, with every
 #   frame integrated;
-# - ended by the person (Ctrl-C) at a tenth of the rate, the release stops there, and the last pass writes what
+# - ended by the person (Ctrl-C) at a quarter of the rate, the release stops there, and the last pass writes what
 #   the batch run writes from the frames released;
+# - mapping.read_depth_folder (a Redwood folder, at its `rate`) followed live fuses what its batch run fuses;
 # - the refusals: a pace out of bounds, a graph without a live source, --hl2ss on a graph that streams none.
 #   live_replay.sh CELLMAP SOURCE_DIR [FRAMES]
 set -euo pipefail
@@ -57,6 +58,17 @@ grep -qF "interrupt: ending the walk; its last pass runs now" "$tmp/ended.err" |
 released=$(python3 -c "import json, sys; print(json.load(open(sys.argv[1]))['frames'])" "$tmp/ended/live-report.json")
 same ended "map.pcd workspace.bt robot_pose.yaml" --set frames="$released"
 check ended "r['end_asked'] and r['ended'] and r['last_pass']['ok'] and 5 <= r['frames'] < $frames and r['integrated'] == r['frames'] and m['recording.frames'] == r['frames'] and r['end_to_final_ms'] > 0"
+
+# Another reader, another layout: the 5 Redwood frames of a depth folder (no timestamps: its `rate`, 30 Hz) at
+# a fifth of their rate, fused frame by frame by a graph without the cell; the last pass fuses what the batch run
+# (paced, so that `rate` is read, but published at once at its end) does.
+timeout 120 "$cellmap" live "$src/plugins/mapping/test/graphs/redwood_paced.yaml" --set pace=0.2 --no-serve --period 0.1 \
+  --out "$tmp/folder" -j2 >/dev/null 2>"$tmp/folder.err" || { tail -20 "$tmp/folder.err"; fail "folder: cellmap live"; }
+"$cellmap" -q run "$src/plugins/mapping/test/graphs/redwood_paced.yaml" --set pace=100 --out "$tmp/folder-batch" -j2 \
+  >/dev/null 2>"$tmp/folder-batch.err" || { cat "$tmp/folder-batch.err"; fail "folder: the batch run"; }
+batch_points=$(python3 -c "import json, sys; print(json.load(open(sys.argv[1]))['metrics']['fuse.points'])" \
+  "$tmp/folder-batch/run-report.json")
+check folder "r['frames'] == 5 and r['integrated'] == 5 and r['rounds'] >= 2 and r['ended'] and r['last_pass']['ok'] and m['read.frames'] == 5 and m['fuse.frames'] == 5 and m['fuse.points'] == $batch_points"
 
 cd "$src/graphs"
 refuse "pace out of bounds" 2 \
