@@ -173,8 +173,10 @@ TEST(Loopback, NothingRecordedIsLostWhenTheCaptureStops) {
   Running server;
   const auto folder = fresh_dir("cancel");
   auto o = capture_options(server.frames(), folder);
-  int polls = 0;
-  o.cancelled = [&polls] { return ++polls > 4; };  // a Ctrl-C a few frames in
+  // A Ctrl-C two frames in. Counting polls instead (the capture looks every 10 ms) stopped it before its first frame
+  // on a loaded machine, which is the other test's case (no frame: nothing written).
+  const fs::path poses = folder / "Depth Long Throw_rig2world.txt";
+  o.cancelled = [&poses] { return lines(poses).size() >= 2; };
   const CaptureStats st = capture(o);
   EXPECT_TRUE(st.cancelled);
   EXPECT_GE(st.frames, 1u);
