@@ -10,6 +10,7 @@ params:
   calibrate_range: auto    # the range bias, fitted on the floor where it fits (floor: fail if not; off: as recorded)
   range_offset: 0          # with calibrate_range off: the headset's bias on the axis, measured once (m)
   range_edge: 0
+  final_refit_frames: 300  # a walk up to this long ends with the batch fusion (the files cellmap run writes); a longer one with its map as fused
   seed_file: cells/demo_seed.yaml      # the seed hologram's pose: where registration starts
   robot: cells/demo_robot.yaml        # sub-graph: robot.model with the URDF and the joint values
   urdf: robots/cellbot/cellbot.urdf
@@ -31,4 +32,5 @@ nodes:
     include: common/walk_cell.yaml
     inputs: {depth: recording.depth}
     params: {calibrate_range: "${calibrate_range}", range_offset: "${range_offset}", range_edge: "${range_edge}",
+             final_refit_frames: "${final_refit_frames}",
              seed_file: "${seed_file}", robot: "${robot}", urdf: "${urdf}", zones: "${zones}", edits: "${edits}"}
