@@ -71,8 +71,9 @@ batch_points=$(python3 -c "import json, sys; print(json.load(open(sys.argv[1]))[
 check folder "r['frames'] == 5 and r['integrated'] == 5 and r['rounds'] >= 2 and r['ended'] and r['last_pass']['ok'] and m['read.frames'] == 5 and m['fuse.frames'] == 5 and m['fuse.points'] == $batch_points"
 
 cd "$src/graphs"
+at=$(grep -n -- 'pace: "${pace}"}$' cell_live_replay.yaml | cut -d: -f1)  # the line the error names the parameter at
 refuse "pace out of bounds" 2 \
-  "cell_live_replay.yaml:29:44: error: parameter 'pace' of node 'recording' (mapping.read_stream_recorder) = 2000 is above its maximum 1000 times the recorded rate" \
+  "cell_live_replay.yaml:$at:44: error: parameter 'pace' of node 'recording' (mapping.read_stream_recorder) = 2000 is above its maximum 1000 times the recorded rate" \
   cell_live_replay.yaml --set recording="$recording" --set pace=2000
 refuse "no live source" 2 \
   "error: cell_mesh.yaml: no live source (hl2ss.stream, or a recording reader such as mapping.read_stream_recorder): a live run follows one" \
