@@ -837,6 +837,9 @@ async function checkCoverage(page, out) {
   const metrics = JSON.parse(fs.readFileSync(path.join(out, 'run-report.json'), 'utf8')).metrics;
   const report = { share: metrics['coverage/coverage.unseen_share'], unseen: metrics['coverage/coverage.unseen_cells'],
     reachable: metrics['coverage/coverage.reachable_cells'], standpoints: metrics['coverage/coverage.standpoints'] };
+  // The coverage panel the load unhid resizes the view a frame later (its ResizeObserver): the points are projected
+  // and the canvas read only after that, or the pixels come from another projection (1 run of 4 saw 7 of 234 red).
+  await page.evaluate(() => new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done))));
   const served = await page.evaluate(() => window.cellmap.app.state.coverage);
   assert.equal(served.share, report.share);
   assert.equal(served.unseen, report.unseen);
