@@ -38,13 +38,16 @@ FusionResult DepthFuserNode::append(Context& ctx, const std::shared_ptr<const De
     auto levelled = std::make_shared<DepthSequence>(*fresh);
     const FloorCalibrationOptions fo = floor_options();
     const std::size_t step = static_cast<std::size_t>(frame_step_), first = (from + step - 1) / step * step;
-    DepthImage im;
+    // Read once: the fusion takes the images the levelling read.
+    auto images = std::make_shared<std::vector<DepthImage>>(levelled->frames.size());
     for (std::size_t i = 0; i < levelled->frames.size(); ++i) {
       // By its index in the walk, as the fit takes its floor pixels.
       const std::size_t f = first + i * step;
-      seq->load(f, im);
-      levelled->frames[i].camera_to_world.translation() -= frame_height_error(*seq, f, im, live_.level, fo) * live_.level.up;
+      seq->load(f, (*images)[i]);
+      levelled->frames[i].camera_to_world.translation() -=
+          frame_height_error(*seq, f, (*images)[i], live_.level, fo) * live_.level.up;
     }
+    levelled->load = [images](std::size_t i, DepthImage& out) { out = images->at(i); };
     live_.levelled += levelled->frames.size();
     fresh = std::move(levelled);
   }

@@ -139,7 +139,7 @@ class FloorFitter {
       residuals();
       const double last_gate = gate;
       fit_.sigma = 1.4826 * median(kept_residuals());
-      gate = std::max(3.0 * fit_.sigma, 0.003);
+      gate = gate_after(fit_.sigma);
       // Settled: the same degree, the gate moved by under 2% and the terms by under 0.05 mm.
       if (it > 0 && fit_.solution.chosen == last_chosen && std::abs(gate - last_gate) < 0.02 * last_gate &&
           (fit_.theta - previous).cwiseAbs().maxCoeff() < 5e-5)
@@ -209,7 +209,7 @@ class FloorFitter {
       ++count;
     }
     // A frame needs enough floor, spread enough to carry its own plane.
-    fit_.fits[j] = count >= 50 && M.determinant() > 1e-12 * std::pow(double(count), 3);
+    fit_.fits[j] = carries_plane(M, count);
     kept_[j] = fit_.fits[j] ? count : 0;
     if (!fit_.fits[j]) {
       for (std::size_t k = starts[j]; k < starts[j + 1]; ++k) keep_[k] = 0;

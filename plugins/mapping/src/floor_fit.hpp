@@ -2,6 +2,9 @@
 // The floor fit of the range calibration (calibrate_on_floor): the floor's pixels as samples, and the field over
 // the image with every frame's floor plane, fitted to them.
 #include <Eigen/Core>
+#include <Eigen/LU>
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -38,6 +41,13 @@ constexpr std::size_t kGroups = 16;
 
 // The middle value (of an even count, the upper of the two); 0 of none.
 double median(std::vector<double> v);
+
+// A frame's floor pixels carry a plane of their own: enough of them, spread enough (M: the plane's normal equations).
+inline bool carries_plane(const Eigen::Matrix3d& M, std::size_t count) {
+  return count >= 50 && M.determinant() > 1e-12 * std::pow(double(count), 3);
+}
+// The gate about each frame's plane that a pass's residual sigma sets for the next pass.
+inline double gate_after(double sigma) { return std::max(3.0 * sigma, 0.003); }
 
 // The field's normal equations with every frame's plane eliminated, summed per stretch of frames.
 struct Normal {

@@ -144,10 +144,9 @@ void frame_candidates(const DepthSequence& seq, std::size_t f, const DepthImage&
 
 // Every frame's candidates, in frame order.
 std::vector<std::vector<Sample>> candidates(const DepthSequence& seq, const FloorCalibrationOptions& o, const Axes& ax,
-                                            double top, int s, int threads) {
+                                            double top, int s, const std::vector<Eigen::Vector2f>& uv,
+                                            const std::vector<float>& norms, int threads) {
   const std::size_t frames = seq.frames.size();
-  const std::vector<Eigen::Vector2f> uv = ray_angles(seq);
-  const std::vector<float> norms = ray_norms(seq);
   std::vector<std::vector<Sample>> per_frame(frames);
   std::vector<std::exception_ptr> errors(frames);
   const std::int64_t nf = static_cast<std::int64_t>(frames);
@@ -346,9 +345,10 @@ FloorCalibration calibrate_on_floor(const DepthSequence& seq, const FloorCalibra
     for (std::size_t f = 0; f < frames; ++f) heads[f] = ax.up.dot(seq.frames[f].camera_to_world.translation());
     const double head = median(heads), top = head - 1.0;
     const int stride = candidate_stride(seq, o, frames);
-    const Band band = floor_band(candidates(seq, o, ax, top, stride, threads), o, ax, head, top);
-    const std::vector<Eigen::Vector2f> uv = ray_angles(seq);
-    const MatK gram = gram_of(uv, seq);
+    const auto uv = std::make_shared<const std::vector<Eigen::Vector2f>>(ray_angles(seq));
+    const auto norms = std::make_shared<const std::vector<float>>(ray_norms(seq));
+    const Band band = floor_band(candidates(seq, o, ax, top, stride, *uv, *norms, threads), o, ax, head, top);
+    const MatK gram = gram_of(*uv, seq);
     const Fit fit = fit_floor(band.samples, band.height, frames, gram, o.gate, o.term_sigma, threads);
     if (fit.used < kNeeded || fit.frames_seen < 3)
       throw Refused{fmt::format("the floor band at {:.3f} m kept {} pixels in {} frames; at least {} pixels in 3 "
@@ -380,15 +380,17 @@ FloorCalibration calibrate_on_floor(const DepthSequence& seq, const FloorCalibra
     std::tie(c.misfit, c.misfit_where) = misfit(fit, band.samples, o.gate);
     FloorLevel level;
     c.frame_height_error = height_errors(seq, fit, band.samples, ax, level);
-    judge(c, fit, band.height, o, ax, largest(c.field, uv, seq));
+    judge(c, fit, band.height, o, ax, largest(c.field, *uv, seq));
     level.up = ax.up;
     level.e1 = ax.e1;
     level.e2 = ax.e2;
     level.top = top;
     level.band = band.height;
-    level.gate = std::max(3.0 * fit.sigma, 0.003);
+    level.gate = gate_after(fit.sigma);
     level.stride = stride;
     level.terms = c.field.terms;
+    level.uv = uv;
+    level.norms = norms;
     level.valid = true;
     c.level = level;
   } catch (const Refused& r) {
@@ -403,7 +405,7 @@ double frame_height_error(const DepthSequence& seq, std::size_t f, const DepthIm
   if (!level.valid) return 0;
   const Axes ax{level.up, level.e1, level.e2};
   std::vector<Sample> all;
-  frame_candidates(seq, f, im, o, ax, level.top, level.stride, ray_angles(seq), ray_norms(seq), all);
+  frame_candidates(seq, f, im, o, ax, level.top, level.stride, *level.uv, *level.norms, all);
   std::vector<Sample> floor;
   for (const auto& p : all)
     if (std::abs(p.height() - level.band) < o.gate) floor.push_back(p);
@@ -414,7 +416,6 @@ double frame_height_error(const DepthSequence& seq, std::size_t f, const DepthIm
   centre /= double(floor.size());
   // The frame's plane with the field held, as the fit's passes find it: within the first gate, then the last one's.
   Vec3 plane(level.band, 0, 0);
-  bool fits = false;
   for (const double gate : {o.gate, level.gate, level.gate}) {
     Mat3 M = Mat3::Zero();
     Vec3 r = Vec3::Zero();
@@ -427,8 +428,7 @@ double frame_height_error(const DepthSequence& seq, std::size_t f, const DepthIm
       r += w * b;
       ++count;
     }
-    fits = count >= 50 && M.determinant() > 1e-12 * std::pow(double(count), 3);
-    if (!fits) return 0;
+    if (!carries_plane(M, count)) return 0;
     plane = M.ldlt().solve(r);
   }
   const Eigen::Vector3d t = seq.frames[f].camera_to_world.translation();

@@ -2,6 +2,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <cstddef>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -79,6 +80,9 @@ struct FloorLevel {
   double limit = 0;   // m
   int stride = 1;     // px: the candidates' grid
   std::array<double, kFieldTerms> terms{};  // the field it was fitted with
+  // The sequence's rays as the fit took them (ray_angles, and their lengths), so that a frame costs its pixels only.
+  std::shared_ptr<const std::vector<Eigen::Vector2f>> uv;
+  std::shared_ptr<const std::vector<float>> norms;
 };
 
 struct FloorCalibration {
