@@ -10,7 +10,6 @@
 
 #include <algorithm>
 #include <optional>
-#include <regex>
 #include <variant>
 #include <atomic>
 #include <csignal>
@@ -337,11 +336,11 @@ int live(engine::Engine& engine, engine::RunRequest req, const LiveArgs& a) {
   std::unique_ptr<engine::LiveRun> made;
   try {
     made = std::make_unique<engine::LiveRun>(engine, req, endpoint_sets(a.hl2ss));
+  } catch (const engine::GraphInvalid& e) {
+    std::cerr << e.what() << "\n";
+    return engine::kExitInvalid;
   } catch (const Error& e) {
-    // The graph's diagnostics say "FILE:LINE:COL: error: ..." themselves; the live run's refusals name the graph.
-    const std::string what = e.what();
-    static const std::regex diagnostic(R"(^[^\n]*:[0-9]+:[0-9]+: error: )");
-    std::cerr << (std::regex_search(what, diagnostic) ? "" : "error: ") << what << "\n";
+    std::cerr << "error: " << e.what() << "\n";
     return engine::kExitInvalid;
   }
   engine::LiveRun& live = *made;

@@ -161,7 +161,7 @@ std::unique_ptr<Plan> plan_graph(const EngineRegistry& registry, const RunReques
   if (!diag.empty()) {
     std::string lines;
     for (const auto& l : diag.lines()) lines += (lines.empty() ? "" : "\n") + l;
-    throw Error(lines);
+    throw GraphInvalid(lines);
   }
   return plan;
 }
@@ -170,6 +170,14 @@ bool is_live_source(const PlannedNode& pn) { return pn.reg->spec.liveness == Liv
 bool has_live_source(const Plan& plan) { return std::any_of(plan.nodes.begin(), plan.nodes.end(), is_live_source); }
 const PlannedNode& live_source_node(const Plan& plan) {
   return *std::find_if(plan.nodes.begin(), plan.nodes.end(), is_live_source);
+}
+
+// The loaded node types a live run can follow, from the plugins' own specs: "a, b, c".
+std::string live_source_types(const EngineRegistry& registry) {
+  std::string out;
+  for (const auto& [type, node] : registry.nodes())
+    if (node.spec.liveness == Liveness::LiveSource) out += (out.empty() ? "" : ", ") + type;
+  return out.empty() ? "none of the loaded plugins has one" : out;
 }
 
 }  // namespace
@@ -195,8 +203,8 @@ LiveRun::LiveRun(Engine& engine, const RunRequest& req, const std::vector<std::p
     if (nodes[i].reg->spec.liveness == Liveness::LiveSource) sources.push_back(i);
   const std::string graph = req.graph.string();
   if (sources.empty())
-    throw Error(fmt::format("{}: no live source (hl2ss.stream, or a recording reader such as "
-                            "mapping.read_stream_recorder): a live run follows one", graph));
+    throw Error(fmt::format("{}: no live source ({}): a live run follows one", graph,
+                            live_source_types(*engine.registry_)));
   if (sources.size() > 1)
     throw Error(fmt::format("{}: two live sources, '{}' and '{}': a live run follows one", graph,
                             nodes[sources[0]].graph->id, nodes[sources[1]].graph->id));

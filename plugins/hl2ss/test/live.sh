@@ -111,7 +111,7 @@ cd "$src/graphs"
 at=$(grep -n -- "- id: stream$" cell_live.yaml | cut -d: -f1)  # the line the error names the node at
 refuse "no server" 1 "error: node 'stream' (hl2ss.stream, cell_live.yaml:$at:9): 127.0.0.1:$port: no hl2ss long-throw server answered for 0.2 s (127.0.0.1:$port: cannot connect: Connection refused)" \
   cell_live.yaml --hl2ss "127.0.0.1:$port" --set reconnect_for=0.2
-refuse "no live source" 2 "error: cell_mesh.yaml: no live source (hl2ss.stream, or a recording reader such as mapping.read_stream_recorder): a live run follows one" \
+refuse "no live source" 2 "error: cell_mesh.yaml: no live source (hl2ss.stream, mapping.read_depth_folder, mapping.read_hl2ss, mapping.read_stream_recorder, mapping.read_tum): a live run follows one" \
   cell_mesh.yaml --set mesh="$tmp/cell/spatial_mesh.obj" --hl2ss 127.0.0.1
 refuse "bad port" 2 "error: --hl2ss: '127.0.0.1:99999': the port must be a number from 1 to 65535" cell_live.yaml \
   --hl2ss 127.0.0.1:99999

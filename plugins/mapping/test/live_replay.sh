@@ -76,7 +76,7 @@ refuse "pace out of bounds" 2 \
   "cell_live_replay.yaml:$at:44: error: parameter 'pace' of node 'recording' (mapping.read_stream_recorder) = 2000 is above its maximum 1000 times the recorded rate" \
   cell_live_replay.yaml --set recording="$recording" --set pace=2000
 refuse "no live source" 2 \
-  "error: cell_mesh.yaml: no live source (hl2ss.stream, or a recording reader such as mapping.read_stream_recorder): a live run follows one" \
+  "error: cell_mesh.yaml: no live source (hl2ss.stream, mapping.read_depth_folder, mapping.read_hl2ss, mapping.read_stream_recorder, mapping.read_tum): a live run follows one" \
   cell_mesh.yaml --set mesh="$tmp/cell/spatial_mesh.obj"
 refuse "--hl2ss without a stream" 2 \
   "error: cell_live_replay.yaml: no parameter 'host' for its live source 'recording' (mapping.read_stream_recorder)" \

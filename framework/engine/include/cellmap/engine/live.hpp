@@ -14,6 +14,13 @@
 
 namespace cellmap::engine {
 
+// The graph's own diagnostics, as LiveRun's constructor throws them: each line already reads
+// "FILE:LINE:COL: error: ...", so a caller prints them as they are (its other refusals are one clause).
+class GraphInvalid : public Error {
+ public:
+  using Error::Error;
+};
+
 struct LiveStatus {
   std::string source;                  // the live source's node id
   std::vector<std::string> per_frame;  // the per-frame nodes it feeds
