@@ -200,7 +200,7 @@ LiveRun::LiveRun(Engine& engine, const RunRequest& req, const std::vector<std::p
   const auto& nodes = im.plan->nodes;
   std::vector<std::size_t> sources;
   for (std::size_t i = 0; i < nodes.size(); ++i)
-    if (nodes[i].reg->spec.liveness == Liveness::LiveSource) sources.push_back(i);
+    if (is_live_source(nodes[i])) sources.push_back(i);
   const std::string graph = req.graph.string();
   if (sources.empty())
     throw Error(fmt::format("{}: no live source ({}): a live run follows one", graph,
