@@ -1,4 +1,6 @@
 # robin_map: the fuser's voxel reduction (voxel_means.hpp) hashes every point of the walk.
+# Ceres: the fuser's joint alignment of a walk's frames (joint_align.cpp).
+find_package(Ceres REQUIRED)
 find_package(tsl-robin-map REQUIRED GLOBAL)  # GLOBAL: tests/fuzz links the plugin's libraries by name
 cellmap_add_plugin(mapping
   SOURCES
@@ -22,6 +24,7 @@ cellmap_add_plugin(mapping
     src/voxel_map.cpp
     src/voxel_means.cpp
     src/icp.cpp
+    src/joint_align.cpp
     src/range_bias.cpp
     src/floor_fit.cpp
     src/depth_fusion.cpp
@@ -29,7 +32,7 @@ cellmap_add_plugin(mapping
     src/depth_fuser_live.cpp
     src/take_frames_node.cpp
     src/paced_release.cpp
-  LIBRARIES OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json fmt::fmt tsl::robin_map)
+  LIBRARIES OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json fmt::fmt tsl::robin_map Ceres::ceres)
 # Its headers hold the kit's types (the hl2ss calibration).
 target_link_libraries(cellmap_mapping PUBLIC cellmap::kit)
 # Nothing here reads errno or traps on floating-point exceptions; with both assumed, the compiler vectorises the
@@ -49,6 +52,7 @@ cellmap_add_plugin_test(mapping
     test/test_rgbd_readers.cpp
     test/test_depth_fusion.cpp
     test/test_range_bias.cpp
+    test/test_joint_align.cpp
     test/test_bad_input.cpp
     test/test_header_claims.cpp
   LIBRARIES cellmap_mapping cellmap::testing ZLIB::ZLIB OpenMP::OpenMP_CXX pcl_common pcl_kdtree fmt::fmt)

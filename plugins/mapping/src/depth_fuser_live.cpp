@@ -26,9 +26,9 @@ void DepthFuserNode::begin(Context& ctx) {
   } else {
     live_.calibration = given_.zero() ? "off" : "given (range_offset, range_edge)";
   }
-  if (options_.icp)
-    ctx.log().warn("mapping.depth_fuser: icp registers each frame against the whole map: in a live run it runs on the "
-                   "schedule over every frame so far, not per frame");
+  if (whole_walk())
+    ctx.log().warn("mapping.depth_fuser: {} moves each frame by what the whole walk shows: in a live run it runs on the "
+                   "schedule over every frame so far, not per frame", options_.icp ? "icp" : "align joint");
 }
 
 FusionResult DepthFuserNode::append(Context& ctx, const std::shared_ptr<const DepthSequence>& seq, std::size_t from) {
@@ -80,7 +80,7 @@ void DepthFuserNode::add(Context& ctx) {
   FusionResult r;
   {
     std::lock_guard<std::mutex> lock(live_mu_);
-    if (options_.icp || seq->frames.size() <= live_.frames_in) return;
+    if (whole_walk() || seq->frames.size() <= live_.frames_in) return;
     r = append(ctx, seq, live_.frames_in);
   }
   if (!r.cloud) return;
@@ -102,7 +102,7 @@ void DepthFuserNode::snapshot(Context& ctx, bool last) {
     // A long walk ends with its map as fused: the batch fusion would cost every frame again (final_refit_frames).
     const bool batch_end = last && calibrating &&
                            (live_.frames <= static_cast<std::size_t>(final_refit_) || live_.calibrated_at == 0);
-    refit = options_.icp || batch_end || due;
+    refit = whole_walk() || batch_end || due;
   }
   // The last snapshot of a walk up to final_refit_frames is the batch fusion whenever the live one took a shortcut,
   // so the walk's final map is the one `cellmap run` makes of its recording. A refit runs beside the frames still
@@ -150,9 +150,9 @@ void DepthFuserNode::snapshot(Context& ctx, bool last) {
 bool DepthFuserNode::refit_snapshot(Context& ctx, const std::shared_ptr<const DepthSequence>& seq, bool last) {
   const bool calibrating = calibrate_ != Calibrate::Off;
   // After the last snapshot no frame comes: its state would be built for nothing.
-  const bool carry_on = calibrating && !options_.icp && !last;
+  const bool carry_on = calibrating && !whole_walk() && !last;
   Fused f = prepare(ctx, seq);
-  if (calibrating && !options_.icp) {
+  if (calibrating && !whole_walk()) {
     std::lock_guard<std::mutex> lock(live_mu_);
     // Skipped again: every frame so far was fused uncalibrated and unlevelled, which is what fusing them again
     // would give (the sums are exact), so the fit cost only its look at the floor.
@@ -167,7 +167,7 @@ bool DepthFuserNode::refit_snapshot(Context& ctx, const std::shared_ptr<const De
   }
   auto means = options_.voxel > 0 && carry_on ? std::make_shared<VoxelMeans>(options_.voxel) : nullptr;
   fuse(ctx, f, means.get());
-  if (calibrating && !options_.icp) {
+  if (calibrating && !whole_walk()) {
     std::lock_guard<std::mutex> lock(live_mu_);
     if (carry_on) {
       const auto latest = live_.seq;

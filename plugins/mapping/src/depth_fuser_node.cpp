@@ -17,7 +17,10 @@ NodeSpec DepthFuserNode::spec() {
           "only pixels with active brightness >= min_brightness. Frames run in parallel, a chunk at a time, so "
           "memory holds the output and one chunk of pixels. With `icp`, each frame is first registered "
           "(point-to-plane, seeded by the device pose) against the map fused so far, frame after frame; the "
-          "per-frame corrections are reported. The sensor's range bias is taken off every range: given once per device "
+          "per-frame corrections are reported. With `align: joint`, every frame's pose is first adjusted together "
+          "with all the others (point to plane on the frames that overlap it, held near the device pose at its "
+          "per-frame error, the walk's leftover range bias estimated with them). The sensor's range bias is taken "
+          "off every range: given once per device "
           "(`range_offset`, `range_edge`: an offset plus a term growing with the squared ray angle, the paper's "
           "Tables I-II), or estimated from the recording's own floor as a cubic field over the image "
           "(`calibrate_range`: `floor` refuses a floor that cannot tell it, `auto` then goes on uncalibrated).")
@@ -66,6 +69,24 @@ void DepthFuserNode::params(ParamBinder& b) {
   b.integer("icp_iterations", o.icp_iterations, 20).range(1, 200).describe("Gauss-Newton steps per frame").when(icp);
   b.integer("icp_points", o.icp_points, 3000).range(50, 1000000).with_unit("points")
       .describe("points of each frame used to register it").when(icp);
+  const auto aligning = [this] { return align_ == Align::Joint; };
+  auto& ao = align_options_;
+  b.choice("align", align_, "none", {{"none", Align::None}, {"joint", Align::Joint}})
+      .describe("joint: before fusing, adjust every frame's pose together, a small turn and shift each, so that each "
+                "frame's points lie on its overlapping neighbours' surfaces, held near the device pose at its "
+                "per-frame error (align_sigma_*) where the overlaps do not constrain it")
+      .check([&o, this] { return !(o.icp && align_ == Align::Joint); },
+             [] { return std::string("align joint and icp both correct the frames' poses: choose one"); });
+  b.real("align_sigma_translation", ao.sigma_translation, 0.002).range(1e-5, 0.1).with_unit("m")
+      .describe("the device's per-frame position error, per axis: how far the alignment may move a frame on its own")
+      .when(aligning);
+  b.real("align_sigma_rotation", ao.sigma_rotation_deg, 0.1).range(1e-4, 5).with_unit("deg")
+      .describe("the device's per-frame orientation error, per axis: how far the alignment may turn a frame on its own")
+      .when(aligning);
+  b.integer("align_points", ao.points, 500).range(50, 100000).with_unit("points")
+      .describe("points of each frame compared with its neighbours' surfaces").when(aligning);
+  b.integer("align_neighbours", ao.neighbours, 6).range(1, 100).with_unit("frames")
+      .describe("the frames each frame is compared with: those that overlap it most").when(aligning);
   const auto calibrating = [this] { return calibrate_ != Calibrate::Off; };
   // A 0 given with the calibration says "no bias" and is let through, so that a graph can pass both on.
   const auto not_both = [this](const char* name) {
@@ -200,6 +221,42 @@ std::shared_ptr<const DepthSequence> DepthFuserNode::every_step(const std::share
   return view;
 }
 
+void DepthFuserNode::align(Context& ctx, std::shared_ptr<const DepthSequence>& seq, FusionOptions& fusion) {
+  const auto start = std::chrono::steady_clock::now();
+  const JointAlignResult a = joint_align(*seq, fusion, align_options_, ctx.threads());
+  // The bias the alignment saw left is taken off as well: the poses were adjusted to the ranges without it.
+  if (fusion.range_bias.empty()) fusion.range_bias.assign(a.range_bias.size(), 0.0f);
+  for (std::size_t px = 0; px < fusion.range_bias.size() && px < a.range_bias.size(); ++px)
+    fusion.range_bias[px] += a.range_bias[px];
+  auto adjusted = std::make_shared<DepthSequence>(*seq);
+  for (std::size_t i = 0; i < adjusted->frames.size(); ++i) adjusted->frames[i].camera_to_world = a.poses[i];
+  seq = std::move(adjusted);
+  const auto mean = [](const std::vector<double>& v) {
+    double s = 0;
+    for (double x : v) s += x;
+    return v.empty() ? 0.0 : s / static_cast<double>(v.size());
+  };
+  const auto most = [](const std::vector<double>& v) {
+    return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end());
+  };
+  ctx.metric("align_mean_translation", mean(a.translation));
+  ctx.metric("align_max_translation", most(a.translation));
+  ctx.metric("align_mean_angle", mean(a.angle));
+  ctx.metric("align_max_angle", most(a.angle));
+  ctx.metric("align_translation", a.translation);
+  ctx.metric("align_angle", a.angle);
+  ctx.metric("align_links", static_cast<std::int64_t>(a.links));
+  ctx.metric("align_unlinked", static_cast<std::int64_t>(a.unlinked));
+  ctx.metric("align_terms", static_cast<std::int64_t>(a.terms));
+  ctx.metric("align_residual_before", a.residual_before);
+  ctx.metric("align_residual_after", a.residual_after);
+  ctx.metric("align_range_bias_centre", a.range_bias_centre);
+  ctx.metric("align_seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  if (a.unlinked > 0)
+    ctx.log().warn("mapping.depth_fuser: align joint: {} of {} frames overlap no other frame and keep their device "
+                   "pose", a.unlinked, seq->frames.size());
+}
+
 DepthFuserNode::Fused DepthFuserNode::fuse_all(Context& ctx, std::shared_ptr<const DepthSequence> seq, VoxelMeans* into) {
   Fused f = prepare(ctx, std::move(seq));
   fuse(ctx, f, into);
@@ -222,6 +279,7 @@ DepthFuserNode::Fused DepthFuserNode::prepare(Context& ctx, std::shared_ptr<cons
   }
   ctx.metric("range_offset", given_.offset);
   ctx.metric("range_edge", given_.edge);
+  if (align_ == Align::Joint) align(ctx, seq, f.options);
   f.seq = std::move(seq);
   return f;
 }

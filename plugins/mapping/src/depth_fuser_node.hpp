@@ -4,6 +4,7 @@
 
 #include "cellmap/sdk.hpp"
 #include "depth_fusion.hpp"
+#include "joint_align.hpp"
 #include "voxel_means.hpp"
 
 namespace cellmap::mapping {
@@ -44,6 +45,11 @@ class DepthFuserNode final : public FrameNode {
   // The calibration's field, or none with why, as `auto` goes on without it; the bias to take off per pixel.
   std::vector<float> calibrate(Context& ctx, std::shared_ptr<const DepthSequence>& seq, FloorLevel& level);
   FloorCalibrationOptions floor_options() const;
+  // align: joint: the frames' poses adjusted together (joint_align.hpp), reported; `seq` then holds them.
+  void align(Context& ctx, std::shared_ptr<const DepthSequence>& seq, FusionOptions& fusion);
+  // ICP and the joint alignment move every frame's pose by what the whole walk shows: a live run cannot fuse a
+  // frame as it comes and keep it, so every snapshot fuses the walk so far again.
+  bool whole_walk() const { return options_.icp || align_ == Align::Joint; }
   void report_field(Context& ctx, const DepthSequence& seq, const BiasField& field);
 
   FusionOptions options_;
@@ -51,6 +57,9 @@ class DepthFuserNode final : public FrameNode {
   int frame_step_ = 1;
   int final_refit_ = 300;  // frames: a live walk up to this long ends with the batch fusion
   Calibrate calibrate_ = Calibrate::Off;
+  enum class Align { None, Joint };
+  Align align_ = Align::None;
+  JointAlignOptions align_options_;
   bool level_poses_ = true, offset_set_ = false, edge_set_ = false;
   Eigen::Vector3d up_{0, 1, 0};
 

@@ -1,0 +1,313 @@
+#include "joint_align.hpp"
+
+#include <ceres/ceres.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <memory>
+
+#include "range_bias.hpp"
+#include "voxel_map.hpp"
+
+namespace cellmap::mapping {
+
+namespace {
+
+// Each frame's own surface: voxels of 3 cm, their normals fitted over 9 cm (VoxelMap), fine enough for a robot's
+// links and coarse enough that one frame's pixels (about 1 cm apart at 2 m) fill them.
+constexpr double kSurfaceVoxel = 0.03;
+// A point and its neighbour's surface are one place when this close: the frames' disagreement is a few mm.
+constexpr double kGate = 0.02;
+// Point-to-plane residuals are in units of this (the range noise, ~2.5 mm), and beyond 2 of them count linearly.
+constexpr double kPointSigma = 0.003;
+constexpr double kHuber = 2.0;
+// Correspondences are found again this many times, each followed by a solve.
+constexpr int kRounds = 3;
+constexpr int kIterations = 10;
+// Neighbour candidates: optical axes within this angle; kept when this share of the tested points overlaps.
+constexpr double kMaxAxisAngleDeg = 75;
+constexpr std::size_t kOverlapTests = 200;
+constexpr double kMinOverlap = 0.1;
+
+struct Frame {
+  std::vector<Eigen::Vector3d> sample;  // camera frame
+  std::unique_ptr<VoxelMap> surface;    // camera frame
+};
+
+// The walk's range bias the fusion did not take off, as a field over the image shared by every frame: a quadratic
+// in the ray's tangents (x/z, y/z). It is estimated with the poses, so that what a biased range makes frames
+// disagree about is not turned into pose corrections.
+constexpr int kBiasTerms = 6;
+using BiasBasis = std::array<double, kBiasTerms>;
+BiasBasis bias_basis(const Eigen::Vector3d& p) {
+  const double x = p.x() / p.z(), y = p.y() / p.z();
+  return {1, x, y, x * x, x * y, y * y};
+}
+// A weak prior on the field's terms: 2 cm, to keep them determined where the walk does not tell them.
+constexpr double kBiasSigma = 0.02;
+
+// One point of frame i on frame j's surface, in the device poses' terms: the correction x = (turn, shift) acts as
+// R = Exp(turn) R0, t = t0 + shift, so a = R0_i p, b = R0_j c, m = R0_j n and d = t0_i - t0_j are constants.
+// With the field k, the point is a - k.fa ga (ga its ray's unit direction, fa the basis at it) and the surface point
+// b - k.fb gb.
+struct PlaneTerm {
+  Eigen::Vector3d a, b, m, d, ga, gb;
+  BiasBasis fa, fb;
+};
+
+// The point-to-plane distance, to first order in the corrections and the field: they are a few mm and tenths of a
+// degree, where the second order is a few hundredths of a mm at 2 m. So the residual is linear, its Jacobian a
+// constant row: m.(a - b + d) + turn_i.(a x m) + shift_i.m - turn_j.(b x m) - shift_j.m - k.(fa m.ga - fb m.gb). The
+// normal's own turn and the field's turn with the frame are of second order too.
+class PlaneCost final : public ceres::SizedCostFunction<1, 6, 6, kBiasTerms> {
+ public:
+  explicit PlaneCost(const PlaneTerm& t) {
+    r0_ = t.m.dot(t.a - t.b + t.d);
+    const Eigen::Vector3d am = t.a.cross(t.m), bm = t.b.cross(t.m);
+    for (int k = 0; k < 3; ++k) {
+      ji_[k] = am[k];
+      ji_[3 + k] = t.m[k];
+      jj_[k] = -bm[k];
+      jj_[3 + k] = -t.m[k];
+    }
+    const double ma = t.m.dot(t.ga), mb = t.m.dot(t.gb);
+    for (int k = 0; k < kBiasTerms; ++k) jk_[k] = -t.fa[k] * ma + t.fb[k] * mb;
+  }
+  bool Evaluate(double const* const* x, double* r, double** jac) const override {
+    double s = r0_;
+    for (int k = 0; k < 6; ++k) s += ji_[k] * x[0][k] + jj_[k] * x[1][k];
+    for (int k = 0; k < kBiasTerms; ++k) s += jk_[k] * x[2][k];
+    r[0] = s / kPointSigma;
+    if (jac) {
+      for (int k = 0; k < 6; ++k) {
+        if (jac[0]) jac[0][k] = ji_[k] / kPointSigma;
+        if (jac[1]) jac[1][k] = jj_[k] / kPointSigma;
+      }
+      for (int k = 0; k < kBiasTerms && jac[2]; ++k) jac[2][k] = jk_[k] / kPointSigma;
+    }
+    return true;
+  }
+
+ private:
+  double r0_;
+  std::array<double, 6> ji_, jj_;
+  std::array<double, kBiasTerms> jk_;
+};
+
+struct BiasPrior {
+  template <class T>
+  bool operator()(const T* k, T* r) const {
+    for (int t = 0; t < kBiasTerms; ++t) r[t] = k[t] / T(kBiasSigma);
+    return true;
+  }
+};
+
+struct Prior {
+  double rot, trans;  // 1 / sigma
+  template <class T>
+  bool operator()(const T* x, T* r) const {
+    for (int k = 0; k < 3; ++k) {
+      r[k] = x[k] * T(rot);
+      r[3 + k] = x[3 + k] * T(trans);
+    }
+    return true;
+  }
+};
+
+using Correction = std::array<double, 6>;  // turn (axis-angle, rad), shift (m)
+
+Eigen::Isometry3d adjusted(const Eigen::Isometry3d& device, const Correction& x) {
+  const Eigen::Vector3d w(x[0], x[1], x[2]);
+  Eigen::Isometry3d T = device;
+  if (w.norm() > 0) T.linear() = Eigen::AngleAxisd(w.norm(), w.normalized()).toRotationMatrix() * device.linear();
+  T.translation() += Eigen::Vector3d(x[3], x[4], x[5]);
+  return T;
+}
+
+// Every frame in the camera frame: a spread sample of its points and its surface.
+std::vector<Frame> load_frames(const DepthSequence& seq, const FusionOptions& fusion, std::size_t points, int threads) {
+  const std::vector<float> norms = ray_norms(seq);
+  const std::vector<float> bias = fusion.range_bias.empty() ? std::vector<float>{} : bias_table(seq, fusion.range_bias);
+  const std::int64_t n = static_cast<std::int64_t>(seq.frames.size());
+  std::vector<Frame> frames(seq.frames.size());
+  std::vector<std::exception_ptr> errors(frames.size());
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
+  for (std::int64_t i = 0; i < n; ++i) {
+    try {
+      thread_local DepthImage image;
+      std::vector<Eigen::Vector3f> pts;
+      seq.load(static_cast<std::size_t>(i), image);
+      unproject_frame(seq, static_cast<std::size_t>(i), image, fusion, norms, bias, Eigen::Isometry3d::Identity(), pts);
+      Frame& f = frames[static_cast<std::size_t>(i)];
+      f.surface = std::make_unique<VoxelMap>(kSurfaceVoxel);
+      f.surface->insert(pts, 1);
+      // Every k-th pixel: spread over the image as the pixels are.
+      const std::size_t step = std::max<std::size_t>(1, pts.size() / std::max<std::size_t>(1, points));
+      for (std::size_t k = step / 2; k < pts.size(); k += step) f.sample.push_back(pts[k].cast<double>());
+    } catch (...) {
+      errors[static_cast<std::size_t>(i)] = std::current_exception();
+    }
+  }
+  for (auto& e : errors)
+    if (e) std::rethrow_exception(e);
+  return frames;
+}
+
+// Found at poses `at`: frame i's points on frame j's surface, as terms in the device poses `device`.
+struct Match {
+  std::size_t i, j;
+  PlaneTerm term;
+  double distance;  // point to plane at `at`
+};
+
+double field_at(const BiasBasis& k, const Eigen::Vector3d& p) {
+  const BiasBasis f = bias_basis(p);
+  double b = 0;
+  for (int t = 0; t < kBiasTerms; ++t) b += k[t] * f[t];
+  return b;
+}
+
+// The matches are found, and their distance measured, with the field estimated so far taken off both points.
+void match_pair(const std::vector<Frame>& frames, const std::vector<Eigen::Isometry3d>& device,
+                const std::vector<Eigen::Isometry3d>& at, const BiasBasis& field, std::size_t i, std::size_t j,
+                std::size_t limit, std::vector<Match>& out) {
+  // Eigen::Vector3d, not auto: an expression would outlive the temporaries it refers to.
+  const auto unbiased = [&field](const Eigen::Vector3d& p) -> Eigen::Vector3d {
+    return p - field_at(field, p) * p.normalized();
+  };
+  const Eigen::Isometry3d i_to_j = at[j].inverse() * at[i];
+  const auto& sample = frames[i].sample;
+  const std::size_t step = std::max<std::size_t>(1, sample.size() / std::max<std::size_t>(1, limit));
+  for (std::size_t s = 0; s < sample.size(); s += step) {
+    Eigen::Vector3d c, n;
+    const Eigen::Vector3d q = i_to_j * unbiased(sample[s]);
+    if (!frames[j].surface->nearest(q, kGate, c, n)) continue;
+    Match mt{i, j, {}, n.dot(q - unbiased(c))};
+    mt.term.a = device[i].linear() * sample[s];
+    mt.term.b = device[j].linear() * c;
+    mt.term.ga = device[i].linear() * sample[s].normalized();
+    mt.term.gb = device[j].linear() * c.normalized();
+    mt.term.fa = bias_basis(sample[s]);
+    mt.term.fb = bias_basis(c);
+    mt.term.m = device[j].linear() * n;
+    mt.term.d = device[i].translation() - device[j].translation();
+    out.push_back(mt);
+  }
+}
+
+// For each frame, the frames that overlap it most at the device poses (optical axes within kMaxAxisAngleDeg).
+std::vector<std::vector<std::size_t>> find_neighbours(const std::vector<Frame>& frames,
+                                                      const std::vector<Eigen::Isometry3d>& device,
+                                                      std::size_t keep, int threads) {
+  const std::size_t n = frames.size();
+  std::vector<std::vector<std::size_t>> out(n);
+  const double min_dot = std::cos(kMaxAxisAngleDeg * M_PI / 180);
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
+  for (std::int64_t si = 0; si < static_cast<std::int64_t>(n); ++si) {
+    const std::size_t i = static_cast<std::size_t>(si);
+    std::vector<std::pair<std::size_t, std::size_t>> scored;  // (overlap, j)
+    const std::size_t tested = std::min(kOverlapTests, frames[i].sample.size());
+    for (std::size_t j = 0; j < n && tested > 0; ++j) {
+      if (j == i || device[i].linear().col(2).dot(device[j].linear().col(2)) < min_dot) continue;
+      std::vector<Match> m;
+      match_pair(frames, device, device, BiasBasis{}, i, j, kOverlapTests, m);
+      if (static_cast<double>(m.size()) >= kMinOverlap * tested) scored.push_back({m.size(), j});
+    }
+    std::sort(scored.begin(), scored.end(), [](const auto& a, const auto& b) {
+      return a.first != b.first ? a.first > b.first : a.second < b.second;
+    });
+    for (std::size_t k = 0; k < std::min(keep, scored.size()); ++k) out[i].push_back(scored[k].second);
+  }
+  return out;
+}
+
+std::vector<Match> match_all(const std::vector<Frame>& frames, const std::vector<Eigen::Isometry3d>& device,
+                             const std::vector<Eigen::Isometry3d>& at, const BiasBasis& field,
+                             const std::vector<std::vector<std::size_t>>& neighbours, int threads) {
+  std::vector<std::vector<Match>> per(frames.size());
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
+  for (std::int64_t si = 0; si < static_cast<std::int64_t>(frames.size()); ++si) {
+    const std::size_t i = static_cast<std::size_t>(si);
+    for (std::size_t j : neighbours[i]) match_pair(frames, device, at, field, i, j, frames[i].sample.size(), per[i]);
+  }
+  std::vector<Match> all;
+  for (auto& p : per) all.insert(all.end(), p.begin(), p.end());
+  return all;
+}
+
+double robust_spread(const std::vector<Match>& matches) {
+  if (matches.empty()) return 0;
+  std::vector<double> d;
+  d.reserve(matches.size());
+  for (const auto& m : matches) d.push_back(std::abs(m.distance));
+  std::nth_element(d.begin(), d.begin() + d.size() / 2, d.end());
+  return 1.4826 * d[d.size() / 2];
+}
+
+void solve(const std::vector<Match>& matches, const JointAlignOptions& o, int threads, std::vector<Correction>& x,
+           BiasBasis& k) {
+  ceres::Problem::Options popt;
+  popt.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  ceres::Problem problem(popt);
+  ceres::HuberLoss loss(kHuber);
+  const Prior prior{1.0 / (o.sigma_rotation_deg * M_PI / 180), 1.0 / o.sigma_translation};
+  for (auto& xi : x)
+    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<Prior, 6, 6>(new Prior(prior)), nullptr, xi.data());
+  problem.AddResidualBlock(new ceres::AutoDiffCostFunction<BiasPrior, kBiasTerms, kBiasTerms>(new BiasPrior), nullptr,
+                           k.data());
+  for (const auto& m : matches)
+    problem.AddResidualBlock(new PlaneCost(m.term), &loss, x[m.i].data(), x[m.j].data(), k.data());
+  ceres::Solver::Options so;
+  so.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
+  so.max_num_iterations = kIterations;
+  so.num_threads = threads;
+  so.logging_type = ceres::SILENT;
+  ceres::Solver::Summary summary;
+  ceres::Solve(so, &problem, &summary);
+}
+
+}  // namespace
+
+JointAlignResult joint_align(const DepthSequence& seq, const FusionOptions& fusion, const JointAlignOptions& o,
+                             int threads) {
+  threads = std::max(1, threads);
+  const std::size_t n = seq.frames.size();
+  std::vector<Eigen::Isometry3d> device(n);
+  for (std::size_t i = 0; i < n; ++i) device[i] = seq.frames[i].camera_to_world;
+  const std::vector<Frame> frames = load_frames(seq, fusion, o.points, threads);
+  const auto neighbours = find_neighbours(frames, device, o.neighbours, threads);
+
+  JointAlignResult r;
+  std::vector<bool> linked(n, false);
+  for (std::size_t i = 0; i < n; ++i) {
+    r.links += neighbours[i].size();
+    for (std::size_t j : neighbours[i]) linked[i] = linked[j] = true;
+  }
+  r.unlinked = static_cast<std::size_t>(std::count(linked.begin(), linked.end(), false));
+
+  std::vector<Correction> x(n, Correction{});
+  BiasBasis k{};
+  r.poses = device;
+  for (int round = 0; round < kRounds; ++round) {
+    const std::vector<Match> matches = match_all(frames, device, r.poses, k, neighbours, threads);
+    if (round == 0) r.residual_before = robust_spread(matches);
+    r.terms = matches.size();
+    solve(matches, o, threads, x, k);
+    for (std::size_t i = 0; i < n; ++i) r.poses[i] = adjusted(device[i], x[i]);
+  }
+  r.range_bias_centre = k[0];
+  r.range_bias.assign(seq.rays.size(), 0.0f);
+  for (std::size_t px = 0; px < seq.rays.size(); ++px) {
+    const Eigen::Vector3d ray = seq.rays[px].cast<double>();
+    if (ray.z() > 0) r.range_bias[px] = static_cast<float>(field_at(k, ray));
+  }
+  r.residual_after = robust_spread(match_all(frames, device, r.poses, k, neighbours, threads));
+  for (std::size_t i = 0; i < n; ++i) {
+    r.translation.push_back(Eigen::Vector3d(x[i][3], x[i][4], x[i][5]).norm());
+    r.angle.push_back(Eigen::Vector3d(x[i][0], x[i][1], x[i][2]).norm() * 180.0 / M_PI);
+  }
+  return r;
+}
+
+}  // namespace cellmap::mapping

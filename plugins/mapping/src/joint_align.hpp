@@ -1,0 +1,44 @@
+#pragma once
+#include <Eigen/Geometry>
+#include <vector>
+
+#include "cellmap/types/depth.hpp"
+#include "depth_fusion.hpp"
+
+namespace cellmap::mapping {
+
+// Joint alignment of a walk's frames before they are fused: every frame gets a small correction (a turn about its
+// own camera centre and a shift), all solved together so that each frame's points lie on its overlapping
+// neighbours' surfaces, with a prior that holds each correction near zero at the device's own per-frame error, so
+// that a frame keeps its device pose along whatever its overlaps leave unconstrained (a floor seen alone does not
+// say where along itself a frame lies). The prior also fixes the gauge: moving every frame together changes no
+// overlap, so the prior alone decides it, and it puts the corrections' common part near zero.
+struct JointAlignOptions {
+  std::size_t points = 500;         // sampled per frame for the point-to-plane terms
+  std::size_t neighbours = 6;       // overlapping frames each frame is compared with (the most overlapping ones)
+  double sigma_translation = 0.002; // m, per axis: the device's per-frame position error
+  double sigma_rotation_deg = 0.1;  // degrees, per axis: its per-frame orientation error
+};
+
+struct JointAlignResult {
+  std::vector<Eigen::Isometry3d> poses;  // adjusted camera_to_world, one per frame
+  std::vector<double> translation;       // per frame: metres the camera centre moved
+  std::vector<double> angle;             // per frame: degrees it turned
+  std::size_t links = 0;                 // (frame, neighbour) pairs compared
+  std::size_t unlinked = 0;              // frames no neighbour overlaps: they keep their device pose
+  std::size_t terms = 0;                 // point-to-plane terms in the last solve
+  // The frames' disagreement: the robust spread (1.4826 x median absolute) of the point-to-plane distances between
+  // neighbouring frames, found at the device poses and again at the adjusted ones.
+  double residual_before = 0, residual_after = 0;
+  // The range bias the frames still showed, estimated with the poses: per pixel, m too long along its ray (empty
+  // rays: 0), to be taken off with the fusion's own; and its value at the image centre.
+  std::vector<float> range_bias;
+  double range_bias_centre = 0;
+};
+
+// Loads every frame of `seq` (with fusion's cut-offs and range bias) and aligns them. Throws Error naming the frame
+// when a frame cannot be loaded.
+JointAlignResult joint_align(const DepthSequence& seq, const FusionOptions& fusion, const JointAlignOptions& options,
+                             int threads);
+
+}  // namespace cellmap::mapping

@@ -1,0 +1,189 @@
+// The joint alignment of a walk's frames, on a walk ray-cast here: a headset goes round two boxes (one turned) on a
+// level floor (world y up, as HoloLens), with range noise and millimetre rounding, and every reported pose off the
+// true one by a known error about the camera, as a head tracker's is.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "depth_fusion.hpp"
+#include "joint_align.hpp"
+
+namespace cellmap::mapping {
+namespace {
+
+constexpr double kFloorY = -1.6;
+constexpr int kW = 160, kH = 128;
+
+struct Box {
+  Eigen::Isometry3d world_from_box;  // centred at the origin of its own frame
+  Eigen::Vector3d half;
+};
+
+// Range along a unit ray `d` from `o` to the nearest of the floor and the boxes; 0 when nothing is hit.
+double cast(const Eigen::Vector3d& o, const Eigen::Vector3d& d, const std::vector<Box>& boxes) {
+  double best = d.y() < -1e-6 ? (kFloorY - o.y()) / d.y() : 0;
+  for (const Box& b : boxes) {
+    const Eigen::Vector3d lo = b.world_from_box.inverse() * o, ld = b.world_from_box.linear().transpose() * d;
+    double t0 = 0, t1 = 1e9;
+    bool miss = false;
+    for (int k = 0; k < 3 && !miss; ++k) {
+      if (std::abs(ld[k]) < 1e-12) {
+        miss = std::abs(lo[k]) > b.half[k];
+        continue;
+      }
+      double a = (-b.half[k] - lo[k]) / ld[k], c = (b.half[k] - lo[k]) / ld[k];
+      if (a > c) std::swap(a, c);
+      t0 = std::max(t0, a);
+      t1 = std::min(t1, c);
+    }
+    if (!miss && t0 <= t1 && t0 > 0 && (best == 0 || t0 < best)) best = t0;
+  }
+  return best;
+}
+
+struct Walk {
+  std::shared_ptr<DepthSequence> seq;  // with the reported poses
+  std::vector<Eigen::Isometry3d> truth;
+};
+
+// `frames` views from 2.2 m around the boxes, 300 degrees of a circle; reported = truth with a turn about the
+// camera of `turn_deg` and a shift of `shift` m per axis (normal, seeded). Ranges read too long by `offset` plus a
+// gradient from 0 at the top row to `rows` at the bottom one.
+Walk walk(int frames, double turn_deg, double shift, double offset = 0, double rows = 0, std::uint64_t seed = 3) {
+  Eigen::Isometry3d turned = Eigen::Isometry3d::Identity();
+  turned.linear() = Eigen::AngleAxisd(0.5, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  turned.translation() = Eigen::Vector3d(0.45, kFloorY + 0.6, 0.3);
+  Eigen::Isometry3d upright = Eigen::Isometry3d::Identity();
+  upright.translation() = Eigen::Vector3d(-0.2, kFloorY + 0.3, -0.1);
+  const std::vector<Box> boxes = {{upright, {0.3, 0.3, 0.4}}, {turned, {0.12, 0.6, 0.2}}};
+  auto seq = std::make_shared<DepthSequence>();
+  seq->width = kW;
+  seq->height = kH;
+  const double fx = (kW / 2.0) / std::tan(35.0 * M_PI / 180), fy = (kH / 2.0) / std::tan(28.0 * M_PI / 180);
+  for (int v = 0; v < kH; ++v)
+    for (int u = 0; u < kW; ++u)
+      seq->rays.push_back(
+          Eigen::Vector3d((u + 0.5 - kW / 2.0) / fx, (v + 0.5 - kH / 2.0) / fy, 1).normalized().cast<float>());
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> g(0, 1);
+  auto images = std::make_shared<std::vector<std::vector<std::uint16_t>>>();
+  Walk w;
+  for (int f = 0; f < frames; ++f) {
+    const double a = (300.0 * f / frames) * M_PI / 180;
+    const Eigen::Vector3d head(2.2 * std::cos(a), 0.05 * std::sin(3 * a), 2.2 * std::sin(a));
+    const Eigen::Vector3d target(0, kFloorY + 0.4, 0), up(0, 1, 0);
+    const Eigen::Vector3d z = (target - head).normalized(), x = z.cross(-up).normalized(), y = z.cross(x);
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    T.linear().col(0) = x;
+    T.linear().col(1) = y;
+    T.linear().col(2) = z;
+    T.translation() = head;
+    std::vector<std::uint16_t> depth(static_cast<std::size_t>(kW) * kH, 0);
+    for (std::size_t i = 0; i < depth.size(); ++i) {
+      const double t = cast(head, T.linear() * seq->rays[i].cast<double>(), boxes);
+      const double bias = offset + rows * static_cast<double>(i / kW) / (kH - 1);
+      if (t > 0)
+        depth[i] = static_cast<std::uint16_t>(std::clamp(std::lround((t + bias + 0.002 * g(rng)) * 1000), 0L, 65535L));
+    }
+    images->push_back(std::move(depth));
+    Eigen::Isometry3d reported = T;
+    const Eigen::Vector3d e(g(rng), g(rng), g(rng));
+    reported.linear() =
+        Eigen::AngleAxisd(turn_deg * M_PI / 180 * e.norm(), e.normalized()).toRotationMatrix() * T.linear();
+    reported.translation() += shift * Eigen::Vector3d(g(rng), g(rng), g(rng));
+    w.truth.push_back(T);
+    seq->frames.push_back({f, reported, "frame " + std::to_string(f)});
+  }
+  seq->load = [images](std::size_t i, DepthImage& out) { out.depth = (*images)[i]; };
+  w.seq = seq;
+  return w;
+}
+
+FusionOptions near() {
+  FusionOptions f;
+  f.min_range = 0.5;
+  f.max_range = 4.0;
+  return f;
+}
+
+// The poses' error against the truth, RMS over the frames: where a point 2 m ahead of the camera lands (so the
+// turn counts in), and the turn alone.
+struct Error {
+  double ahead_mm = 0, turn_deg = 0;
+};
+Error pose_error(const std::vector<Eigen::Isometry3d>& poses, const std::vector<Eigen::Isometry3d>& truth) {
+  Error e;
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    const Eigen::Vector3d ahead = truth[i] * Eigen::Vector3d(0, 0, 2);
+    e.ahead_mm += (poses[i] * (truth[i].inverse() * ahead) - ahead).squaredNorm();
+    const double turn = Eigen::AngleAxisd(poses[i].linear() * truth[i].linear().transpose()).angle() * 180 / M_PI;
+    e.turn_deg += turn * turn;
+  }
+  e.ahead_mm = 1000 * std::sqrt(e.ahead_mm / poses.size());
+  e.turn_deg = std::sqrt(e.turn_deg / poses.size());
+  return e;
+}
+
+TEST(JointAlign, BringsAWalksFramesBackTogether) {
+  // 0.2 deg and 3 mm per axis: about twice the sim's per-frame jitter.
+  const Walk w = walk(24, 0.2, 0.003);
+  std::vector<Eigen::Isometry3d> reported;
+  for (const auto& f : w.seq->frames) reported.push_back(f.camera_to_world);
+  const Error before = pose_error(reported, w.truth);
+  const JointAlignResult r = joint_align(*w.seq, near(), JointAlignOptions{}, 2);
+  const Error after = pose_error(r.poses, w.truth);
+  // Measured: 11.3 mm / 0.39 deg before, 3.2 mm / 0.050 deg after; the frames' disagreement 7.8 mm -> 1.7 mm.
+  EXPECT_GT(before.ahead_mm, 8.0);
+  EXPECT_LT(after.ahead_mm, 0.5 * before.ahead_mm);
+  EXPECT_LT(after.turn_deg, 0.5 * before.turn_deg);
+  EXPECT_LT(r.residual_after, 0.8 * r.residual_before);
+  EXPECT_EQ(r.unlinked, 0u);
+  EXPECT_EQ(r.links, 24u * JointAlignOptions{}.neighbours);
+  std::printf("pose error %.2f mm / %.3f deg -> %.2f mm / %.3f deg; disagreement %.2f -> %.2f mm\n", before.ahead_mm,
+              before.turn_deg, after.ahead_mm, after.turn_deg, 1000 * r.residual_before, 1000 * r.residual_after);
+}
+
+TEST(JointAlign, TruePosesStayWhereTheyAre) {
+  const Walk w = walk(24, 0, 0);
+  const JointAlignResult r = joint_align(*w.seq, near(), JointAlignOptions{}, 2);
+  const Error after = pose_error(r.poses, w.truth);
+  // Measured: 0.93 mm / 0.033 deg (the range noise and rounding move them that much).
+  EXPECT_LT(after.ahead_mm, 1.5);
+  EXPECT_LT(after.turn_deg, 0.05);
+  std::printf("true poses moved %.2f mm / %.3f deg\n", after.ahead_mm, after.turn_deg);
+}
+
+TEST(JointAlign, TheResultDoesNotDependOnTheThreads) {
+  const Walk w = walk(12, 0.2, 0.003);
+  const JointAlignResult one = joint_align(*w.seq, near(), JointAlignOptions{}, 1);
+  const JointAlignResult two = joint_align(*w.seq, near(), JointAlignOptions{}, 2);
+  ASSERT_EQ(one.poses.size(), two.poses.size());
+  for (std::size_t i = 0; i < one.poses.size(); ++i)
+    EXPECT_EQ(one.poses[i].matrix(), two.poses[i].matrix()) << "frame " << i;
+  EXPECT_EQ(one.range_bias, two.range_bias);
+}
+
+TEST(JointAlign, ARangeBiasIsNotTakenForPoseErrors) {
+  // Ranges 6 mm too long, 6 to 16 mm from the top row to the bottom, which no fusion option took off: frames that see
+  // a surface at other pixels disagree about it by several mm, which moving the frames would hide.
+  const Walk w = walk(24, 0.2, 0.003, 0.006, 0.010);
+  std::vector<Eigen::Isometry3d> reported;
+  for (const auto& f : w.seq->frames) reported.push_back(f.camera_to_world);
+  const Error before = pose_error(reported, w.truth);
+  const JointAlignResult r = joint_align(*w.seq, near(), JointAlignOptions{}, 2);
+  const Error after = pose_error(r.poses, w.truth);
+  // Measured: 11.3 mm / 0.39 deg before, 3.6 mm / 0.069 deg after; the field at the image centre 11.8 mm (true 11),
+  // at the top row 7.6 mm (6) and at the bottom 13.4 (16): a gradient down the image is partly a pitch of every frame,
+  // which the poses' prior lets through, so it comes out weaker; the offset, which no turn or shift makes, does not.
+  EXPECT_LT(after.ahead_mm, 0.5 * before.ahead_mm);
+  EXPECT_LT(after.turn_deg, 0.5 * before.turn_deg);
+  EXPECT_NEAR(r.range_bias_centre, 0.011, 0.0015);
+  EXPECT_LT(r.range_bias[kW / 2], r.range_bias[(kH - 1) * kW + kW / 2] - 0.003);
+  std::printf("pose error %.2f mm / %.3f deg -> %.2f mm / %.3f deg; bias centre %.2f mm, top %.2f, bottom %.2f\n",
+              before.ahead_mm, before.turn_deg, after.ahead_mm, after.turn_deg, 1000 * r.range_bias_centre,
+              1000 * r.range_bias[kW / 2], 1000 * r.range_bias[(kH - 1) * kW + kW / 2]);
+}
+
+}  // namespace
+}  // namespace cellmap::mapping
