@@ -17,6 +17,7 @@ params:
   range_edge: 0
   map_voxel: 0.01          # the fuser keeps one point per voxel, their mean: the walk's memory grows with the surface seen
   scan_voxel: 0.05         # and one ray per voxel of this edge and frame, for coverage
+  scan_view_cell: 0.2      # and a frame's rays only when no earlier frame stood in this cell looking the same way: bounded memory
   final_refit_frames: 300  # a walk up to this long ends with the batch fusion (the files cellmap run writes); a longer one with its map as fused
   seed_file: cells/demo_seed.yaml      # the seed hologram's pose: where registration starts
   robot: cells/demo_robot.yaml        # sub-graph: robot.model with the URDF and the joint values
@@ -42,6 +43,7 @@ nodes:
     inputs: {depth: stream.depth}
     params: {stride: "${stride}", icp: "${icp}", calibrate_range: "${calibrate_range}", range_offset: "${range_offset}",
              range_edge: "${range_edge}", map_voxel: "${map_voxel}", scan_voxel: "${scan_voxel}",
+             scan_view_cell: "${scan_view_cell}",
              final_refit_frames: "${final_refit_frames}",
              seed_file: "${seed_file}", robot: "${robot}", urdf: "${urdf}", zones: "${zones}", edits: "${edits}",
              clean: "${clean}", workspace: "${workspace}"}

@@ -13,6 +13,7 @@ params:
   range_edge: 0
   map_voxel: 0.01          # the fuser keeps one point per voxel of this edge, their mean: common/clean.yaml's leaf
   scan_voxel: 0.05         # the scans keep one ray per voxel of this edge and frame (0: every point, for ray casting)
+  scan_view_cell: 0.2      # and a frame's rays only when no earlier frame stood in this cell looking the same way (0: all)
   seed_file: cells/demo_seed.yaml      # the seed hologram's pose: where registration starts
   robot: cells/demo_robot.yaml        # sub-graph: robot.model with the URDF and the joint values
   urdf: robots/cellbot/cellbot.urdf
@@ -38,7 +39,7 @@ nodes:
     type: mapping.depth_fuser
     inputs: {depth: take.depth}
     params: {min_range: 1.0, max_range: 3.3, stride: "${stride}", icp: "${icp}", calibrate_range: "${calibrate_range}",
-             voxel: "${map_voxel}", scan_voxel: "${scan_voxel}",
+             voxel: "${map_voxel}", scan_voxel: "${scan_voxel}", scan_view_cell: "${scan_view_cell}",
              range_offset: "${range_offset}", range_edge: "${range_edge}"}
   - id: zup
     type: filter.transform

@@ -8,6 +8,7 @@ description: >
 params:
   recording: ../cellmap-out/demo/cell/recording
   frames: 0
+  scan_view_cell: 0.2   # coverage casts a frame's rays only when no earlier frame stood in this cell looking the same way
   seed_file: cells/demo_seed.yaml
   zones: cells/demo_zones.yaml
   edits: cells/demo_edits.yaml
@@ -22,7 +23,7 @@ outputs:
 nodes:
   - id: cell
     include: cell_raw_depth.yaml
-    params: {recording: "${recording}", frames: "${frames}", seed_file: "${seed_file}", zones: "${zones}", edits: "${edits}"}
+    params: {recording: "${recording}", frames: "${frames}", scan_view_cell: "${scan_view_cell}", seed_file: "${seed_file}", zones: "${zones}", edits: "${edits}"}
   - id: coverage
     include: common/coverage.yaml
     inputs: {scans: cell/zup.scans, transform: cell.transform, robot: cell.robot}

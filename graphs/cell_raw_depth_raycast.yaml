@@ -18,4 +18,4 @@ nodes:
   - id: cell
     include: cell_raw_depth.yaml
     params: {recording: "${recording}", seed_file: "${seed_file}", zones: "${zones}", edits: "${edits}",
-             workspace: common/workspace_raycast.yaml, scan_voxel: 0}   # every point's ray carves free space
+             workspace: common/workspace_raycast.yaml, scan_voxel: 0, scan_view_cell: 0}   # every point's ray, of every frame, carves free space

@@ -21,6 +21,7 @@ cellmap_add_plugin(mapping
     src/read_depth_folder_node.cpp
     src/voxel_map.cpp
     src/voxel_means.cpp
+    src/scan_views.cpp
     src/icp.cpp
     src/range_bias.cpp
     src/floor_fit.cpp

@@ -2,6 +2,8 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
+
 #include "depth_fuser_node.hpp"
 
 namespace cellmap::mapping {
@@ -13,6 +15,9 @@ namespace {
 constexpr double kRecalibrateGrowth = 1.5;
 constexpr double kRetryGrowth = 1.2;           // after a fit the floor could not tell
 constexpr std::size_t kFirstCalibration = 10;  // frames before the floor is first tried
+// Frames fused at a time after a refit: a long refit of a fast walk has hundreds of frames to fuse again, whose
+// images and points held at once took gigabytes (a 40 Hz replay).
+constexpr std::size_t kCatchUpFrames = 16;
 
 }  // namespace
 
@@ -21,6 +26,7 @@ void DepthFuserNode::begin(Context& ctx) {
   live_.points = std::make_shared<PointCloud>();
   live_.scans = std::make_shared<ScanSet>();
   if (options_.voxel > 0) live_.means = std::make_shared<VoxelMeans>(options_.voxel);
+  if (options_.scan_view_cell > 0) live_.views = std::make_shared<ScanViews>(options_.scan_view_cell, options_.scan_view_angle);
   if (calibrate_ != Calibrate::Off) {
     live_.calibration = "pending: not enough frames yet to fit the floor";
   } else {
@@ -60,7 +66,7 @@ FusionResult DepthFuserNode::append(Context& ctx, const std::shared_ptr<const De
   }
   FusionOptions o = options_;
   o.range_bias = live_.bias;
-  FusionResult r = fuse_depth(*fresh, o, ctx.threads(), {}, live_.means.get(), true);
+  FusionResult r = fuse_depth(*fresh, o, ctx.threads(), {}, live_.means.get(), true, live_.views.get());
   auto& points = live_.points->points;
   const std::size_t at = points.size();
   const auto& scanned = r.scans->cloud->points;
@@ -73,6 +79,21 @@ FusionResult DepthFuserNode::append(Context& ctx, const std::shared_ptr<const De
   live_.frames += fresh->frames.size();
   live_.pixels += r.pixels;
   return r;
+}
+
+void DepthFuserNode::catch_up(Context& ctx, const std::shared_ptr<const DepthSequence>& seq, std::size_t from) {
+  for (std::size_t at = from; at < seq->frames.size(); at += kCatchUpFrames) {
+    const std::size_t to = std::min(seq->frames.size(), at + kCatchUpFrames);
+    auto part = seq;
+    if (to < seq->frames.size()) {
+      // The first `to` frames, loading as seq's do.
+      auto first = std::make_shared<DepthSequence>(*seq);
+      first->frames.resize(to);
+      part = std::move(first);
+    }
+    append(ctx, part, at);
+  }
+  live_.seq = seq;
 }
 
 void DepthFuserNode::add(Context& ctx) {
@@ -166,7 +187,10 @@ bool DepthFuserNode::refit_snapshot(Context& ctx, const std::shared_ptr<const De
     if (same) return false;
   }
   auto means = options_.voxel > 0 && carry_on ? std::make_shared<VoxelMeans>(options_.voxel) : nullptr;
-  fuse(ctx, f, means.get());
+  auto views = options_.scan_view_cell > 0 && carry_on
+                   ? std::make_shared<ScanViews>(options_.scan_view_cell, options_.scan_view_angle)
+                   : nullptr;
+  fuse(ctx, f, means.get(), views.get());
   if (calibrating && !options_.icp) {
     std::lock_guard<std::mutex> lock(live_mu_);
     if (carry_on) {
@@ -176,12 +200,13 @@ bool DepthFuserNode::refit_snapshot(Context& ctx, const std::shared_ptr<const De
       live_.scans = std::make_shared<ScanSet>(*f.result.scans);
       live_.scans->cloud.reset();
       live_.means = std::move(means);
+      live_.views = std::move(views);
       live_.frames = f.seq->frames.size();
       live_.levelled = 0;
       live_.frames_in = seq->frames.size();
       live_.pixels = f.result.pixels;
       // The frames that came while the fit ran, fused again with its estimate and levelled by it.
-      if (latest && had > live_.frames_in) append(ctx, latest, live_.frames_in);
+      if (latest && had > live_.frames_in) catch_up(ctx, latest, live_.frames_in);
     }
     ctx.metric("live_calibration", live_.calibration);
   }

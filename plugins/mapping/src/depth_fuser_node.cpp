@@ -53,16 +53,30 @@ void DepthFuserNode::params(ParamBinder& b) {
       .describe("0: the cloud holds every point; else one point per voxel of this edge, the mean of the points in "
                 "it, reduced as the frames are fused: the voxel filter's result (filter.voxel_grid) when its leaf is "
                 "the same, in memory that grows with the surface seen, not with the frames (a live walk)");
+  // The scan parameters that give the scans points of their own, which only the reduced cloud leaves them.
+  const auto with_voxel = [&o](const double& v) { return [&o, &v] { return v == 0 || o.voxel > 0; }; };
+  const auto needs_voxel = [](const char* name, const double& v, const char* why) {
+    return [name, &v, why] { return fmt::format("{} {} is set and voxel is 0: {}", name, v, why); };
+  };
   b.real("scan_voxel", o.scan_voxel, 0).range(0, 1).with_unit("m")
       .describe("0: each scan holds every point of its frame; else one point per voxel of this edge, the mean of "
                 "the frame's points in it: rays enough for a map of that resolution (coverage), at a fraction of "
                 "the memory")
-      .check([&o] { return o.scan_voxel == 0 || o.voxel > 0; },
-             [&o] {
-               return fmt::format("scan_voxel {} is set and voxel is 0: the cloud holds every point and the scans "
-                                  "share them; set voxel too (e.g. 0.01) for scans of their own",
-                                  o.scan_voxel);
-             });
+      .check(with_voxel(o.scan_voxel), needs_voxel("scan_voxel", o.scan_voxel,
+                                                   "the cloud holds every point and the scans share them; set voxel "
+                                                   "too (e.g. 0.01) for scans of their own"));
+  b.real("scan_view_cell", o.scan_view_cell, 0).range(0, 10).with_unit("m")
+      .describe("0: every frame's scan is kept; else a frame whose sensor stands in the same cell of this edge as an "
+                "earlier frame's, looking the same way (scan_view_angle), gets an empty scan: its points still go "
+                "into the cloud, but its rays are those the scans hold already, so the scans (coverage's rays) grow "
+                "with the ground walked and the ways looked, not with the time a person stands or walks the same "
+                "loop")
+      .check(with_voxel(o.scan_view_cell), needs_voxel("scan_view_cell", o.scan_view_cell,
+                                                       "the cloud is the scans' points, which an empty scan would "
+                                                       "take from it; set voxel too (e.g. 0.01)"));
+  b.real("scan_view_angle", o.scan_view_angle, 15).range(1, 90).with_unit("deg")
+      .describe("the width of the bins a frame's view direction falls in, for scan_view_cell")
+      .when([&o] { return o.scan_view_cell > 0; }, "is read only with scan_view_cell above 0");
   b.integer("icp_iterations", o.icp_iterations, 20).range(1, 200).describe("Gauss-Newton steps per frame").when(icp);
   b.integer("icp_points", o.icp_points, 3000).range(50, 1000000).with_unit("points")
       .describe("points of each frame used to register it").when(icp);
@@ -200,12 +214,6 @@ std::shared_ptr<const DepthSequence> DepthFuserNode::every_step(const std::share
   return view;
 }
 
-DepthFuserNode::Fused DepthFuserNode::fuse_all(Context& ctx, std::shared_ptr<const DepthSequence> seq, VoxelMeans* into) {
-  Fused f = prepare(ctx, std::move(seq));
-  fuse(ctx, f, into);
-  return f;
-}
-
 DepthFuserNode::Fused DepthFuserNode::prepare(Context& ctx, std::shared_ptr<const DepthSequence> seq) {
   Fused f;
   f.frames_in = seq->frames.size();
@@ -226,9 +234,9 @@ DepthFuserNode::Fused DepthFuserNode::prepare(Context& ctx, std::shared_ptr<cons
   return f;
 }
 
-void DepthFuserNode::fuse(Context& ctx, Fused& f, VoxelMeans* into) {
+void DepthFuserNode::fuse(Context& ctx, Fused& f, VoxelMeans* into, ScanViews* views) {
   const DepthSequence& seq = *f.seq;
-  f.result = fuse_depth(seq, f.options, ctx.threads(), [&](double x) { ctx.progress(x); }, into);
+  f.result = fuse_depth(seq, f.options, ctx.threads(), [&](double x) { ctx.progress(x); }, into, false, views);
   check_fused(seq, f.options, f.result);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - f.start).count();
   ctx.metric("frames", static_cast<std::int64_t>(seq.frames.size()));
@@ -236,12 +244,17 @@ void DepthFuserNode::fuse(Context& ctx, Fused& f, VoxelMeans* into) {
   ctx.metric("pixels", static_cast<std::int64_t>(f.result.pixels));
   ctx.metric("points", static_cast<std::int64_t>(f.result.cloud->size()));
   ctx.metric("scan_points", static_cast<std::int64_t>(f.result.scans->points()));
+  if (f.options.scan_view_cell > 0) ctx.metric("scan_views", static_cast<std::int64_t>(f.result.views));
   ctx.metric("fused_points", static_cast<std::int64_t>(f.result.points));
   ctx.metric("seconds", seconds);
   ctx.metric("points_per_second", seconds > 0 ? f.result.points / seconds : 0.0);
 }
 
-void DepthFuserNode::run(Context& ctx) { publish(ctx, fuse_all(ctx, ctx.input(kDepth))); }
+void DepthFuserNode::run(Context& ctx) {
+  Fused f = prepare(ctx, ctx.input(kDepth));
+  fuse(ctx, f);
+  publish(ctx, f);
+}
 
 void DepthFuserNode::publish(Context& ctx, const Fused& f) {
   const FusionResult& r = f.result;

@@ -4,6 +4,7 @@
 
 #include "cellmap/sdk.hpp"
 #include "depth_fusion.hpp"
+#include "scan_views.hpp"
 #include "voxel_means.hpp"
 
 namespace cellmap::mapping {
@@ -32,11 +33,11 @@ class DepthFuserNode final : public FrameNode {
     std::size_t frames_in = 0;                 // before frame_step
     std::chrono::steady_clock::time_point start;
   };
-  // With `into` (options_.voxel), the frames' reduction also goes there, to be added to frame by frame.
-  Fused fuse_all(Context& ctx, std::shared_ptr<const DepthSequence> seq, VoxelMeans* into = nullptr);
-  // fuse_all's two steps: the bias (estimated or given) and the levelled frames; then their fusion.
+  // A whole walk: the bias (estimated or given) and the levelled frames (prepare), then their fusion (fuse). With
+  // `into` (options_.voxel) the frames' reduction also goes there, and with `views` (scan_view_cell) the views
+  // their scans took, for a live run to go on adding to.
   Fused prepare(Context& ctx, std::shared_ptr<const DepthSequence> seq);
-  void fuse(Context& ctx, Fused& f, VoxelMeans* into);
+  void fuse(Context& ctx, Fused& f, VoxelMeans* into = nullptr, ScanViews* views = nullptr);
   void publish(Context& ctx, const Fused& f);
   // Every frame_step-th of frames [from, end) of `seq`, a view that loads from seq's own source.
   std::shared_ptr<const DepthSequence> every_step(const std::shared_ptr<const DepthSequence>& seq, std::size_t from) const;
@@ -58,6 +59,7 @@ class DepthFuserNode final : public FrameNode {
     std::shared_ptr<PointCloud> points;  // the scans' points; without `voxel`, also the fused cloud
     std::shared_ptr<ScanSet> scans;
     std::shared_ptr<VoxelMeans> means;   // with `voxel`: the fused cloud, as sums
+    std::shared_ptr<ScanViews> views;    // with `scan_view_cell`: the views the scans so far took
     std::size_t frames_in = 0;       // input frames looked at
     std::size_t frames = 0;          // of them, fused (every frame_step-th)
     std::size_t pixels = 0;
@@ -73,6 +75,9 @@ class DepthFuserNode final : public FrameNode {
   bool refit_snapshot(Context& ctx, const std::shared_ptr<const DepthSequence>& seq, bool last);
   // Fuses frames [from, end) of seq with the live bias and appends them; under live_mu_. The delta it appended.
   FusionResult append(Context& ctx, const std::shared_ptr<const DepthSequence>& seq, std::size_t from);
+  // append() of frames [from, end) a few at a time, their delta dropped: the frames a refit was not fused with, so
+  // that memory holds a few frames' pixels however many came while it ran.
+  void catch_up(Context& ctx, const std::shared_ptr<const DepthSequence>& seq, std::size_t from);
 };
 
 }  // namespace cellmap::mapping

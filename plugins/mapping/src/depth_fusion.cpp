@@ -10,6 +10,7 @@
 #include "cellmap/error.hpp"
 #include "cellmap/kit/huge_pages.hpp"
 #include "icp.hpp"
+#include "scan_views.hpp"
 #include "voxel_map.hpp"
 #include "voxel_means.hpp"
 
@@ -99,7 +100,8 @@ void parallel_frames(std::size_t begin, std::size_t end, int threads, F&& f) {
 }  // namespace
 
 FusionResult fuse_depth(const DepthSequence& seq, const FusionOptions& o, int threads,
-                        const std::function<void(double)>& progress, VoxelMeans* into, bool delta) {
+                        const std::function<void(double)>& progress, VoxelMeans* into, bool delta,
+                        ScanViews* views) {
   check_sequence(seq);
   threads = std::max(1, threads);
   const std::vector<float> norms = ray_norms(seq);
@@ -136,6 +138,15 @@ FusionResult fuse_depth(const DepthSequence& seq, const FusionOptions& o, int th
   std::vector<VoxelMeans> scan_means;
   if (reduce_scans) scan_means.assign(pending.size(), VoxelMeans(o.scan_voxel));
   std::vector<const std::string*> names(pending.size());
+  std::optional<ScanViews> own_views;
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
+  if (o.scan_view_cell > 0) {
+    // Without the voxel reduction the scans' points are the cloud's, and an empty scan would take them from it.
+    if (!reduce) throw Error("fuse_depth: scan_view_cell needs voxel: the scans and the cloud would be one");
+    if (!views) views = &own_views.emplace(o.scan_view_cell, o.scan_view_angle);
+    axis = view_axis(seq);
+  }
+  std::vector<char> scanned(pending.size(), 1);
   if (hashed) {
     r.fresh = std::make_shared<PointCloud>();
     r.fresh->frame = seq.frame;
@@ -183,9 +194,16 @@ FusionResult fuse_depth(const DepthSequence& seq, const FusionOptions& o, int th
       for (std::size_t i = begin; i < end; ++i) names[i - begin] = &seq.frames[i].source;
       sorted->add(pending, end - begin, names, threads);
     }
+    // In frame order, after ICP has settled the poses: whether a frame's view is new does not depend on chunks.
+    for (std::size_t i = begin; views && i < end; ++i) {
+      scanned[i - begin] = views->fresh(r.poses[i], axis);
+      if (scanned[i - begin]) ++r.views;
+      else pending[i - begin].clear();
+    }
     if (reduce_scans) {
       parallel_frames(begin, end, threads, [&](std::size_t i) {
         auto& pts = pending[i - begin];
+        if (!scanned[i - begin]) return;
         auto& m = scan_means[i - begin];
         m.clear();
         m.add(pts, seq.frames[i].source);

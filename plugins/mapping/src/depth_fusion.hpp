@@ -29,6 +29,10 @@ struct FusionOptions {
   // > 0: each scan keeps one point per voxel of this edge, the mean of its own points there (rays for a map of
   // this resolution); 0: every point.
   double scan_voxel = 0;
+  // > 0: a frame taken in the same cell of this edge as an earlier one, looking the same way (bins of
+  // scan_view_angle), gets an empty scan (ScanViews); 0: every frame's scan is kept.
+  double scan_view_cell = 0;
+  double scan_view_angle = 15;  // degrees
   // Per pixel, m along the ray (radial_bias, BiasField::per_pixel), taken off every measured range (the cut-offs
   // apply to the measured one); empty: none.
   std::vector<float> range_bias;
@@ -47,12 +51,14 @@ struct FusionResult {
   std::vector<FrameCorrection> corrections;  // per frame, when ICP ran
   std::size_t pixels = 0;                    // pixels looked at (after stride)
   std::size_t points = 0;                    // pixels made into points, before any reduction
+  std::size_t views = 0;                     // with scan_view_cell: frames whose scan was kept (a new view)
   // With `voxel` and a VoxelMeans to add to: these frames' points, each frame reduced on its own, in frame order
   // (what a live run passes on as the frames' delta).
   std::shared_ptr<PointCloud> fresh;
 };
 
 class VoxelMeans;
+class ScanViews;
 
 // Unprojects one frame: keeps pixels with a ray, a depth, a range inside [min, max] and enough brightness, and
 // writes pose * point, the range less the bias (`bias`: bias_table(), empty when there is none). Throws Error
@@ -70,10 +76,11 @@ std::vector<float> ray_norms(const DepthSequence& seq);
 // frames' reduction is added to `into` when given (a live run's map): with `delta`, frame by frame into its hash,
 // and the result's cloud is then `fresh`, the frames' own points (a few frames of a walk as it streams); without,
 // sorted a batch at a time and added at the end (a whole walk). Otherwise the cloud is the frames' means. Either
-// way the scans' points are then a cloud of their own.
+// way the scans' points are then a cloud of their own. With options.scan_view_cell, the views seen so far are
+// `views` (a live run's, carried from call to call), or the walk's own when it is null.
 FusionResult fuse_depth(const DepthSequence& seq, const FusionOptions& options, int threads,
                         const std::function<void(double)>& progress = {}, VoxelMeans* into = nullptr,
-                        bool delta = false);
+                        bool delta = false, ScanViews* views = nullptr);
 
 // Nothing to map is an error: when `r` holds no point, throws one line naming the first frame, the pixels looked
 // at, the cut-offs, the ranges the frames did measure (their median) and the sequence's scale_check.

@@ -11,6 +11,7 @@
 #include "depth_folder_reader.hpp"
 #include "depth_fusion.hpp"
 #include "pose_files.hpp"
+#include "scan_views.hpp"
 #include "voxel_means.hpp"
 #include "test_util.hpp"
 
@@ -159,6 +160,72 @@ TEST(RedwoodFusion, VoxelReductionIsTheVoxelMeansWhateverTheOrder) {
   live.append_means(means);
   ASSERT_EQ(means.size(), reduced.cloud->size());
   EXPECT_EQ(0, std::memcmp(means.data(), reduced.cloud->points.data(), means.size() * 12));
+}
+
+// A pose's view is its sensor's cell and the way it looks: a step inside the cell or a turn inside the angle's bin
+// is the same view, a step to the next cell or a half turn is not.
+TEST(ScanViews, APoseIsNewOnlyWhereNoEarlierPoseStoodLookingTheSameWay) {
+  ScanViews v(0.2, 15);
+  const Eigen::Vector3d axis(0, 0, 1);
+  Eigen::Isometry3d p = Eigen::Isometry3d::Identity();
+  p.translation() << 0.05, 0.05, 0.05;
+  EXPECT_TRUE(v.fresh(p, axis));
+  EXPECT_FALSE(v.fresh(p, axis));
+  Eigen::Isometry3d q = p;
+  q.translation().x() += 0.1;  // 0.15: the same cell
+  q.linear() = Eigen::AngleAxisd(0.05, Eigen::Vector3d::UnitY()).toRotationMatrix();  // 2.9 degrees: the same bin
+  EXPECT_FALSE(v.fresh(q, axis));
+  q.translation().x() += 0.1;  // 0.25: the next cell
+  EXPECT_TRUE(v.fresh(q, axis));
+  Eigen::Isometry3d back = p;
+  back.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  EXPECT_TRUE(v.fresh(back, axis));
+  EXPECT_EQ(v.size(), 3u);
+  EXPECT_THROW(ScanViews(0, 15), Error);
+}
+
+// The walk looped: a second pass over the same poses adds points to the cloud's means (the same voxels) but no
+// ray, whether the walk is fused at once or frame by frame as it streams; the cloud is the one without the views.
+TEST(RedwoodFusion, ALoopedWalkAddsNoScanAfterItsFirstLoop) {
+  const auto seq = redwood_sequence(redwood() / "trajectory.log");
+  const std::size_t n = seq->frames.size();
+  auto looped = std::make_shared<DepthSequence>(*seq);
+  for (std::size_t i = 0; i < n; ++i) looped->frames.push_back(seq->frames[i]);
+  looped->load = [seq, n](std::size_t i, DepthImage& out) { seq->load(i % n, out); };
+  FusionOptions o = wide();
+  o.voxel = 0.01;
+  o.scan_voxel = 0.05;
+  const auto all = fuse_depth(*looped, o, 2);
+  // Cells small enough that the five frames, a few centimetres apart, are five views.
+  o.scan_view_cell = 0.005;
+  o.scan_view_angle = 1;
+  const auto viewed = fuse_depth(*looped, o, 2);
+  ASSERT_EQ(viewed.scans->scans.size(), 2 * n);
+  std::size_t first = 0;
+  for (std::size_t i = 0; i < n; ++i) first += viewed.scans->points_of(i).size();
+  for (std::size_t i = n; i < 2 * n; ++i) EXPECT_EQ(viewed.scans->points_of(i).size(), 0u) << "frame " << i;
+  EXPECT_GT(first, 0u);
+  EXPECT_EQ(viewed.scans->points(), first);
+  EXPECT_EQ(all.scans->points(), 2 * first) << "without the views, the second loop's rays again";
+  ASSERT_EQ(viewed.cloud->size(), all.cloud->size());
+  EXPECT_EQ(0, std::memcmp(viewed.cloud->points.data(), all.cloud->points.data(), all.cloud->size() * 12));
+
+  // Frame by frame, the views carried from call to call: the same scans.
+  VoxelMeans live(0.01);
+  ScanViews views(0.005, 1);
+  std::size_t streamed = 0;
+  for (std::size_t i = 0; i < 2 * n; ++i) {
+    auto one = std::make_shared<DepthSequence>(*looped);
+    one->frames = {looped->frames[i]};
+    one->load = [looped, i](std::size_t, DepthImage& out) { looped->load(i, out); };
+    const auto r = fuse_depth(*one, o, 1, {}, &live, true, &views);
+    EXPECT_EQ(r.scans->points(), viewed.scans->points_of(i).size()) << "frame " << i;
+    streamed += r.scans->points();
+  }
+  EXPECT_EQ(streamed, first);
+
+  o.voxel = 0;
+  EXPECT_THROW(fuse_depth(*looped, o, 2), Error) << "without voxel the scans' points are the cloud";
 }
 
 TEST(RedwoodFusion, AVoxelReductionNamesThePointBeyondItsReach) {
