@@ -6,7 +6,8 @@
 #   frame integrated;
 # - ended by the person (Ctrl-C) at a quarter of the rate, the release stops there, and the last pass writes what
 #   the batch run writes from the frames released;
-# - mapping.read_depth_folder (a Redwood folder, at its `rate`) followed live fuses what its batch run fuses;
+# - mapping.read_depth_folder (a Redwood folder, at its `rate`) followed live fuses what its batch run fuses, and so
+#   does mapping.read_tum on the same frames written in the TUM layout;
 # - the refusals: a pace out of bounds, a graph without a live source, --hl2ss on a graph that streams none.
 #   live_replay.sh CELLMAP SOURCE_DIR [FRAMES]
 set -euo pipefail
@@ -68,7 +69,46 @@ timeout 120 "$cellmap" live "$src/plugins/mapping/test/graphs/redwood_paced.yaml
   >/dev/null 2>"$tmp/folder-batch.err" || { cat "$tmp/folder-batch.err"; fail "folder: the batch run"; }
 batch_points=$(python3 -c "import json, sys; print(json.load(open(sys.argv[1]))['metrics']['fuse.points'])" \
   "$tmp/folder-batch/run-report.json")
+folder_points=$batch_points
 check folder "r['frames'] == 5 and r['integrated'] == 5 and r['rounds'] >= 2 and r['ended'] and r['last_pass']['ok'] and m['read.frames'] == 5 and m['fuse.frames'] == 5 and m['fuse.points'] == $batch_points"
+
+# And a third: the same frames in the TUM layout (mapping.read_tum: a frame list and quaternion poses by timestamp,
+# 0.2 s apart), at half their rate.
+mkdir -p "$tmp/tum-seq"
+ln -s "$(realpath "$src/tests/data/rgbd/redwood-icl-livingroom-5/depth")" "$tmp/tum-seq/depth"
+python3 - "$src/tests/data/rgbd/redwood-icl-livingroom-5/trajectory.log" "$tmp/tum-seq" <<'PY'
+import sys
+lines = open(sys.argv[1]).read().split("\n")
+depth, truth = ["# timestamp filename"], ["# timestamp tx ty tz qx qy qz qw"]
+for i in range(5):
+    m = [[float(v) for v in lines[5 * i + 1 + r].split()] for r in range(4)]
+    # The rotation's quaternion (Shepperd: from the largest of w, x, y, z).
+    t = m[0][0] + m[1][1] + m[2][2]
+    if t > 0:
+        s = (t + 1) ** 0.5 * 2; w, x, y, z = s / 4, (m[2][1] - m[1][2]) / s, (m[0][2] - m[2][0]) / s, (m[1][0] - m[0][1]) / s
+    elif m[0][0] > m[1][1] and m[0][0] > m[2][2]:
+        s = (1 + m[0][0] - m[1][1] - m[2][2]) ** 0.5 * 2; w, x, y, z = (m[2][1] - m[1][2]) / s, s / 4, (m[0][1] + m[1][0]) / s, (m[0][2] + m[2][0]) / s
+    elif m[1][1] > m[2][2]:
+        s = (1 + m[1][1] - m[0][0] - m[2][2]) ** 0.5 * 2; w, x, y, z = (m[0][2] - m[2][0]) / s, (m[0][1] + m[1][0]) / s, s / 4, (m[1][2] + m[2][1]) / s
+    else:
+        s = (1 + m[2][2] - m[0][0] - m[1][1]) ** 0.5 * 2; w, x, y, z = (m[1][0] - m[0][1]) / s, (m[0][2] + m[2][0]) / s, (m[1][2] + m[2][1]) / s, s / 4
+    stamp = "%.6f" % (1000 + 0.2 * i)
+    depth.append("%s depth/%05d.png" % (stamp, i))
+    truth.append("%s %.17g %.17g %.17g %.17g %.17g %.17g %.17g" % (stamp, m[0][3], m[1][3], m[2][3], x, y, z, w))
+open(sys.argv[2] + "/depth.txt", "w").write("\n".join(depth) + "\n")
+open(sys.argv[2] + "/groundtruth.txt", "w").write("\n".join(truth) + "\n")
+PY
+timeout 120 "$cellmap" live "$src/plugins/mapping/test/graphs/tum_paced.yaml" --set folder="$tmp/tum-seq" --set pace=0.5 \
+  --no-serve --period 0.1 --out "$tmp/tum" -j2 >/dev/null 2>"$tmp/tum.err" ||
+  { tail -20 "$tmp/tum.err"; fail "tum: cellmap live"; }
+"$cellmap" -q run "$src/plugins/mapping/test/graphs/tum_paced.yaml" --set folder="$tmp/tum-seq" --set pace=0 \
+  --out "$tmp/tum-batch" -j2 >/dev/null 2>"$tmp/tum-batch.err" || { cat "$tmp/tum-batch.err"; fail "tum: the batch run"; }
+batch_points=$(python3 -c "import json, sys; print(json.load(open(sys.argv[1]))['metrics']['fuse.points'])" \
+  "$tmp/tum-batch/run-report.json")
+check tum "r['frames'] == 5 and r['integrated'] == 5 and r['rounds'] >= 2 and r['ended'] and r['last_pass']['ok'] and m['read.frames'] == 5 and m['fuse.frames'] == 5 and m['fuse.points'] == $batch_points"
+# The two layouts of the same frames and poses (the TUM one's through quaternions) fuse the same points.
+[ "$batch_points" = "$folder_points" ] || fail "tum: $batch_points points, the depth folder's $folder_points"
+echo "ok tum: the TUM layout fuses the depth folder's $folder_points points"
 
 cd "$src/graphs"
 at=$(grep -n -- 'pace: "${pace}"}$' cell_live_replay.yaml | cut -d: -f1)  # the line the error names the parameter at
