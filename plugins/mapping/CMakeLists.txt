@@ -23,6 +23,7 @@ cellmap_add_plugin(mapping
     src/read_depth_folder_node.cpp
     src/voxel_map.cpp
     src/voxel_means.cpp
+    src/scan_views.cpp
     src/icp.cpp
     src/joint_align.cpp
     src/range_bias.cpp
