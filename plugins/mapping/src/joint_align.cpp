@@ -2,6 +2,8 @@
 
 #include <ceres/ceres.h>
 
+#include <Eigen/Eigenvalues>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -24,7 +26,8 @@ constexpr double kPointSigma = 0.003;
 constexpr double kHuber = 2.0;
 // Correspondences are found again this many times, each followed by a solve.
 constexpr int kRounds = 3;
-constexpr int kIterations = 10;
+// Reweightings of each round's solve (the Huber loss).
+constexpr int kIterations = 5;
 // Neighbour candidates: optical axes within this angle; kept when this share of the tested points overlaps.
 constexpr double kMaxAxisAngleDeg = 75;
 constexpr std::size_t kOverlapTests = 200;
@@ -40,7 +43,9 @@ struct Frame {
 // disagree about is not turned into pose corrections.
 constexpr int kBiasTerms = 6;
 using BiasBasis = std::array<double, kBiasTerms>;
+// A ray at or beyond 90 degrees from the axis (a fisheye's) has no tangents: the field is 0 there.
 BiasBasis bias_basis(const Eigen::Vector3d& p) {
+  if (!(p.z() > 1e-3 * p.norm())) return {};
   const double x = p.x() / p.z(), y = p.y() / p.z();
   return {1, x, y, x * x, x * y, y * y};
 }
@@ -57,42 +62,52 @@ struct PlaneTerm {
 };
 
 // The point-to-plane distance, to first order in the corrections and the field: they are a few mm and tenths of a
-// degree, where the second order is a few hundredths of a mm at 2 m. So the residual is linear, its Jacobian a
-// constant row: m.(a - b + d) + turn_i.(a x m) + shift_i.m - turn_j.(b x m) - shift_j.m - k.(fa m.ga - fb m.gb). The
-// normal's own turn and the field's turn with the frame are of second order too.
-class PlaneCost final : public ceres::SizedCostFunction<1, 6, 6, kBiasTerms> {
+// degree, where the second order is a few hundredths of a mm at 2 m. So the residual is linear, r0 + J.z with
+// z = (x_i, x_j, k) and a constant row J: m.(a - b + d) + turn_i.(a x m) + shift_i.m - turn_j.(b x m) - shift_j.m
+// - k.(fa m.ga - fb m.gb). The normal's own turn and the field's turn with the frame are of second order too.
+// In units of kPointSigma.
+using Vec18 = Eigen::Matrix<double, 18, 1>;
+using Mat18 = Eigen::Matrix<double, 18, 18>;
+struct Row {
+  double r0;
+  Vec18 J;
+};
+Row row_of(const PlaneTerm& t) {
+  Row r;
+  r.r0 = t.m.dot(t.a - t.b + t.d) / kPointSigma;
+  r.J.segment<3>(0) = t.a.cross(t.m);
+  r.J.segment<3>(3) = t.m;
+  r.J.segment<3>(6) = -t.b.cross(t.m);
+  r.J.segment<3>(9) = -t.m;
+  const double ma = t.m.dot(t.ga), mb = t.m.dot(t.gb);
+  for (int k = 0; k < kBiasTerms; ++k) r.J[12 + k] = -t.fa[k] * ma + t.fb[k] * mb;
+  r.J /= kPointSigma;
+  return r;
+}
+
+// One (frame, neighbour) pair's terms at fixed robust weights, as one block: the sum of w (r0 + J.z)^2 is
+// |A z + c|^2 and a constant, with A and c from the eigen-decomposition of the sum of w J J^T. So a solve holds a
+// few hundred blocks, not one per point (tens of thousands), and the Huber loss is applied by reweighting them.
+class PairCost final : public ceres::SizedCostFunction<18, 6, 6, kBiasTerms> {
  public:
-  explicit PlaneCost(const PlaneTerm& t) {
-    r0_ = t.m.dot(t.a - t.b + t.d);
-    const Eigen::Vector3d am = t.a.cross(t.m), bm = t.b.cross(t.m);
-    for (int k = 0; k < 3; ++k) {
-      ji_[k] = am[k];
-      ji_[3 + k] = t.m[k];
-      jj_[k] = -bm[k];
-      jj_[3 + k] = -t.m[k];
-    }
-    const double ma = t.m.dot(t.ga), mb = t.m.dot(t.gb);
-    for (int k = 0; k < kBiasTerms; ++k) jk_[k] = -t.fa[k] * ma + t.fb[k] * mb;
-  }
+  PairCost(const Mat18& A, const Vec18& c) : A_(A), c_(c) {}
   bool Evaluate(double const* const* x, double* r, double** jac) const override {
-    double s = r0_;
-    for (int k = 0; k < 6; ++k) s += ji_[k] * x[0][k] + jj_[k] * x[1][k];
-    for (int k = 0; k < kBiasTerms; ++k) s += jk_[k] * x[2][k];
-    r[0] = s / kPointSigma;
-    if (jac) {
-      for (int k = 0; k < 6; ++k) {
-        if (jac[0]) jac[0][k] = ji_[k] / kPointSigma;
-        if (jac[1]) jac[1][k] = jj_[k] / kPointSigma;
-      }
-      for (int k = 0; k < kBiasTerms && jac[2]; ++k) jac[2][k] = jk_[k] / kPointSigma;
+    Vec18 z;
+    for (int b = 0; b < 3; ++b)
+      for (int k = 0; k < 6; ++k) z[6 * b + k] = x[b][k];
+    Eigen::Map<Vec18> residual(r);
+    residual = A_ * z + c_;
+    for (int b = 0; jac && b < 3; ++b) {
+      if (!jac[b]) continue;
+      Eigen::Map<Eigen::Matrix<double, 18, 6, Eigen::RowMajor>> block(jac[b]);
+      block = A_.middleCols<6>(6 * b);
     }
     return true;
   }
 
  private:
-  double r0_;
-  std::array<double, 6> ji_, jj_;
-  std::array<double, kBiasTerms> jk_;
+  Mat18 A_;
+  Vec18 c_;
 };
 
 struct BiasPrior {
@@ -182,7 +197,7 @@ void match_pair(const std::vector<Frame>& frames, const std::vector<Eigen::Isome
   for (std::size_t s = 0; s < sample.size(); s += step) {
     Eigen::Vector3d c, n;
     const Eigen::Vector3d q = i_to_j * unbiased(sample[s]);
-    if (!frames[j].surface->nearest(q, kGate, c, n)) continue;
+    if (!frames[j].surface->plane_at(q, kGate, c, n)) continue;
     Match mt{i, j, {}, n.dot(q - unbiased(c))};
     mt.term.a = device[i].linear() * sample[s];
     mt.term.b = device[j].linear() * c;
@@ -245,26 +260,71 @@ double robust_spread(const std::vector<Match>& matches) {
   return 1.4826 * d[d.size() / 2];
 }
 
+// The weight Huber's loss gives a residual (in units of kPointSigma) when it is minimised by reweighting.
+double huber_weight(double r) { return std::abs(r) <= kHuber ? 1.0 : kHuber / std::abs(r); }
+
 void solve(const std::vector<Match>& matches, const JointAlignOptions& o, int threads, std::vector<Correction>& x,
            BiasBasis& k) {
-  ceres::Problem::Options popt;
-  popt.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
-  ceres::Problem problem(popt);
-  ceres::HuberLoss loss(kHuber);
+  std::vector<Row> rows(matches.size());
+  // The matches come frame by frame, neighbour by neighbour: a pair's are consecutive.
+  std::vector<std::size_t> starts;
+  for (std::size_t m = 0; m < matches.size(); ++m) {
+    rows[m] = row_of(matches[m].term);
+    if (m == 0 || matches[m].i != matches[m - 1].i || matches[m].j != matches[m - 1].j) starts.push_back(m);
+  }
+  starts.push_back(matches.size());
+  const std::size_t pairs = starts.size() - 1;
   const Prior prior{1.0 / (o.sigma_rotation_deg * M_PI / 180), 1.0 / o.sigma_translation};
-  for (auto& xi : x)
-    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<Prior, 6, 6>(new Prior(prior)), nullptr, xi.data());
-  problem.AddResidualBlock(new ceres::AutoDiffCostFunction<BiasPrior, kBiasTerms, kBiasTerms>(new BiasPrior), nullptr,
-                           k.data());
-  for (const auto& m : matches)
-    problem.AddResidualBlock(new PlaneCost(m.term), &loss, x[m.i].data(), x[m.j].data(), k.data());
-  ceres::Solver::Options so;
-  so.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
-  so.max_num_iterations = kIterations;
-  so.num_threads = threads;
-  so.logging_type = ceres::SILENT;
-  ceres::Solver::Summary summary;
-  ceres::Solve(so, &problem, &summary);
+  for (int it = 0; it < kIterations; ++it) {
+    std::vector<Mat18> A(pairs);
+    std::vector<Vec18> c(pairs);
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 4)
+    for (std::int64_t sp = 0; sp < static_cast<std::int64_t>(pairs); ++sp) {
+      const std::size_t p = static_cast<std::size_t>(sp);
+      const Match& first = matches[starts[p]];
+      Vec18 z;
+      for (int t = 0; t < 6; ++t) {
+        z[t] = x[first.i][t];
+        z[6 + t] = x[first.j][t];
+        z[12 + t] = k[t];
+      }
+      Mat18 H = Mat18::Zero();
+      Vec18 g = Vec18::Zero();
+      for (std::size_t m = starts[p]; m < starts[p + 1]; ++m) {
+        const Row& r = rows[m];
+        const double w = huber_weight(r.r0 + r.J.dot(z));
+        H.selfadjointView<Eigen::Lower>().rankUpdate(r.J, w);
+        g += w * r.r0 * r.J;
+      }
+      H = H.selfadjointView<Eigen::Lower>();
+      const Eigen::SelfAdjointEigenSolver<Mat18> es(H);
+      const double floor = 1e-12 * std::max(1e-300, es.eigenvalues().maxCoeff());
+      A[p].setZero();
+      c[p].setZero();
+      for (int e = 0; e < 18; ++e) {
+        const double l = es.eigenvalues()[e];
+        if (!(l > floor)) continue;
+        A[p].row(e) = std::sqrt(l) * es.eigenvectors().col(e).transpose();
+        c[p][e] = es.eigenvectors().col(e).dot(g) / std::sqrt(l);
+      }
+    }
+    ceres::Problem problem;
+    for (auto& xi : x)
+      problem.AddResidualBlock(new ceres::AutoDiffCostFunction<Prior, 6, 6>(new Prior(prior)), nullptr, xi.data());
+    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<BiasPrior, kBiasTerms, kBiasTerms>(new BiasPrior),
+                             nullptr, k.data());
+    for (std::size_t p = 0; p < pairs; ++p) {
+      const Match& first = matches[starts[p]];
+      problem.AddResidualBlock(new PairCost(A[p], c[p]), nullptr, x[first.i].data(), x[first.j].data(), k.data());
+    }
+    ceres::Solver::Options so;
+    so.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
+    so.max_num_iterations = 5;  // a linear problem: the first step is all but the solution
+    so.num_threads = threads;
+    so.logging_type = ceres::SILENT;
+    ceres::Solver::Summary summary;
+    ceres::Solve(so, &problem, &summary);
+  }
 }
 
 }  // namespace

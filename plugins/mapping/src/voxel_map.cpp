@@ -105,4 +105,17 @@ bool VoxelMap::nearest(const Eigen::Vector3d& p, double max_distance, Eigen::Vec
   return found;
 }
 
+bool VoxelMap::plane_at(const Eigen::Vector3d& p, double max_distance, Eigen::Vector3d& centroid,
+                        Eigen::Vector3d& normal) const {
+  std::int64_t x, y, z;
+  const auto it = cells_.find(key_of(p, x, y, z));
+  if (it != cells_.end() && it->second.has_normal &&
+      std::abs(it->second.normal.dot(p - it->second.centroid)) <= max_distance) {
+    centroid = it->second.centroid;
+    normal = it->second.normal;
+    return true;
+  }
+  return nearest(p, max_distance, centroid, normal);
+}
+
 }  // namespace cellmap::mapping

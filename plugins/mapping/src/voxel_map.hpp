@@ -19,6 +19,9 @@ class VoxelMap {
 
   // Nearest centroid with a normal among the voxels around p, no farther than max_distance.
   bool nearest(const Eigen::Vector3d& p, double max_distance, Eigen::Vector3d& centroid, Eigen::Vector3d& normal) const;
+  // The plane of the voxel p falls in (its centroid and normal), when it has one and p lies within max_distance of
+  // it; else nearest()'s. One lookup where the surface is, for a point-to-plane term, instead of 27.
+  bool plane_at(const Eigen::Vector3d& p, double max_distance, Eigen::Vector3d& centroid, Eigen::Vector3d& normal) const;
 
   std::size_t size() const { return cells_.size(); }
   double voxel() const { return voxel_; }

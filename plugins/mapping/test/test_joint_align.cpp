@@ -133,7 +133,7 @@ TEST(JointAlign, BringsAWalksFramesBackTogether) {
   const Error before = pose_error(reported, w.truth);
   const JointAlignResult r = joint_align(*w.seq, near(), JointAlignOptions{}, 2);
   const Error after = pose_error(r.poses, w.truth);
-  // Measured: 11.3 mm / 0.39 deg before, 3.2 mm / 0.050 deg after; the frames' disagreement 7.8 mm -> 1.7 mm.
+  // Measured: 11.3 mm / 0.39 deg before, 3.3 mm / 0.052 deg after; the frames' disagreement 8.4 mm -> 1.7 mm.
   EXPECT_GT(before.ahead_mm, 8.0);
   EXPECT_LT(after.ahead_mm, 0.5 * before.ahead_mm);
   EXPECT_LT(after.turn_deg, 0.5 * before.turn_deg);
@@ -148,7 +148,7 @@ TEST(JointAlign, TruePosesStayWhereTheyAre) {
   const Walk w = walk(24, 0, 0);
   const JointAlignResult r = joint_align(*w.seq, near(), JointAlignOptions{}, 2);
   const Error after = pose_error(r.poses, w.truth);
-  // Measured: 0.93 mm / 0.033 deg (the range noise and rounding move them that much).
+  // Measured: 0.77 mm / 0.032 deg (the range noise and rounding move them that much).
   EXPECT_LT(after.ahead_mm, 1.5);
   EXPECT_LT(after.turn_deg, 0.05);
   std::printf("true poses moved %.2f mm / %.3f deg\n", after.ahead_mm, after.turn_deg);
@@ -173,8 +173,8 @@ TEST(JointAlign, ARangeBiasIsNotTakenForPoseErrors) {
   const Error before = pose_error(reported, w.truth);
   const JointAlignResult r = joint_align(*w.seq, near(), JointAlignOptions{}, 2);
   const Error after = pose_error(r.poses, w.truth);
-  // Measured: 11.3 mm / 0.39 deg before, 3.6 mm / 0.069 deg after; the field at the image centre 11.8 mm (true 11),
-  // at the top row 7.6 mm (6) and at the bottom 13.4 (16): a gradient down the image is partly a pitch of every frame,
+  // Measured: 11.3 mm / 0.39 deg before, 3.5 mm / 0.063 deg after; the field at the image centre 11.6 mm (true 11),
+  // at the top row 7.4 mm (6) and at the bottom 13.3 (16): a gradient down the image is partly a pitch of every frame,
   // which the poses' prior lets through, so it comes out weaker; the offset, which no turn or shift makes, does not.
   EXPECT_LT(after.ahead_mm, 0.5 * before.ahead_mm);
   EXPECT_LT(after.turn_deg, 0.5 * before.turn_deg);

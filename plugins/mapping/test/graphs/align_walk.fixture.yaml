@@ -1,17 +1,17 @@
 # The joint alignment on sim's walk of the demo cell (40 frames, seed 1): sim's pose error and a smooth range bias
 # field (at most 14 mm) that calibrate_range auto skips. The alignment moves the frames by 4.1 mm and 0.16 deg on
 # average (sim's per-frame error: 2 mm and 0.1 deg per axis, 3.5 mm and 0.17 deg in all, plus drift), takes the
-# frames' disagreement from 5.43 to 2.01 mm and the map's mean distance to the truth from 7.57 to 6.05 mm (its
-# median from 7.25 to 5.58 mm), taking off a leftover field of 8.0 mm at the optical axis with the poses.
+# frames' disagreement from 5.31 to 1.94 mm and the map's mean distance to the truth from 7.57 to 5.96 mm (its
+# median from 7.25 to 5.49 mm), taking off a leftover field of 7.3 mm at the optical axis with the poses.
 graph: align_walk.yaml
 expect:
   metrics:
     off.range_calibration: {equals: "skipped (the bias is not of the field's form: degree 3 moves the degree-2 field by 47.9 mm RMS over the image, 11.4 sigmas (at most 2 sigmas + 0.5 mm))"}
     fuse.align_unlinked: {equals: 0}
     fuse.align_links: {equals: 240}
-    fuse.align_mean_translation: {min: 0.0032, max: 0.0050, measured: 0.00407}
-    fuse.align_mean_angle: {min: 0.13, max: 0.20, measured: 0.164}
-    fuse.align_residual_before: {near: 0.00543, tol: 0.0002}
-    fuse.align_residual_after: {min: 0.0017, max: 0.0024, measured: 0.00201}
+    fuse.align_mean_translation: {min: 0.0032, max: 0.0050, measured: 0.00412}
+    fuse.align_mean_angle: {min: 0.13, max: 0.20, measured: 0.163}
+    fuse.align_residual_before: {near: 0.00531, tol: 0.0002}
+    fuse.align_residual_after: {min: 0.0016, max: 0.0024, measured: 0.00194}
     distance_off.mean: {near: 0.00757, tol: 0.0001}
-    distance.mean: {min: 0.0057, max: 0.0064, measured: 0.00605}
+    distance.mean: {min: 0.0056, max: 0.0063, measured: 0.00596}
