@@ -31,6 +31,7 @@ constexpr int kIterations = 5;
 // Neighbour candidates: optical axes within this angle; kept when this share of the tested points overlaps.
 constexpr double kMaxAxisAngleDeg = 75;
 constexpr std::size_t kOverlapTests = 200;
+constexpr std::size_t kCoarseTests = 40;
 constexpr double kMinOverlap = 0.1;
 
 struct Frame {
@@ -172,7 +173,7 @@ std::vector<Frame> load_frames(const DepthSequence& seq, const FusionOptions& fu
 // Found at poses `at`: frame i's points on frame j's surface, as terms in the device poses `device`.
 struct Match {
   std::size_t i, j;
-  PlaneTerm term;
+  Row row;          // the term, in the device poses
   double distance;  // point to plane at `at`
 };
 
@@ -198,16 +199,16 @@ void match_pair(const std::vector<Frame>& frames, const std::vector<Eigen::Isome
     Eigen::Vector3d c, n;
     const Eigen::Vector3d q = i_to_j * unbiased(sample[s]);
     if (!frames[j].surface->plane_at(q, kGate, c, n)) continue;
-    Match mt{i, j, {}, n.dot(q - unbiased(c))};
-    mt.term.a = device[i].linear() * sample[s];
-    mt.term.b = device[j].linear() * c;
-    mt.term.ga = device[i].linear() * sample[s].normalized();
-    mt.term.gb = device[j].linear() * c.normalized();
-    mt.term.fa = bias_basis(sample[s]);
-    mt.term.fb = bias_basis(c);
-    mt.term.m = device[j].linear() * n;
-    mt.term.d = device[i].translation() - device[j].translation();
-    out.push_back(mt);
+    PlaneTerm t;
+    t.a = device[i].linear() * sample[s];
+    t.b = device[j].linear() * c;
+    t.ga = device[i].linear() * sample[s].normalized();
+    t.gb = device[j].linear() * c.normalized();
+    t.fa = bias_basis(sample[s]);
+    t.fb = bias_basis(c);
+    t.m = device[j].linear() * n;
+    t.d = device[i].translation() - device[j].translation();
+    out.push_back({i, j, row_of(t), n.dot(q - unbiased(c))});
   }
 }
 
@@ -221,17 +222,26 @@ std::vector<std::vector<std::size_t>> find_neighbours(const std::vector<Frame>& 
 #pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
   for (std::int64_t si = 0; si < static_cast<std::int64_t>(n); ++si) {
     const std::size_t i = static_cast<std::size_t>(si);
-    std::vector<std::pair<std::size_t, std::size_t>> scored;  // (overlap, j)
-    const std::size_t tested = std::min(kOverlapTests, frames[i].sample.size());
-    for (std::size_t j = 0; j < n && tested > 0; ++j) {
-      if (j == i || device[i].linear().col(2).dot(device[j].linear().col(2)) < min_dot) continue;
+    const auto overlap = [&](std::size_t j, std::size_t tests) {
       std::vector<Match> m;
-      match_pair(frames, device, device, BiasBasis{}, i, j, kOverlapTests, m);
-      if (static_cast<double>(m.size()) >= kMinOverlap * tested) scored.push_back({m.size(), j});
-    }
-    std::sort(scored.begin(), scored.end(), [](const auto& a, const auto& b) {
+      match_pair(frames, device, device, BiasBasis{}, i, j, tests, m);
+      return m.size();
+    };
+    const auto by_overlap = [](const auto& a, const auto& b) {
       return a.first != b.first ? a.first > b.first : a.second < b.second;
-    });
+    };
+    // A few points tell most candidates apart (a long walk has many); the likeliest are then scored on more.
+    std::vector<std::pair<std::size_t, std::size_t>> coarse, scored;  // (overlap, j)
+    for (std::size_t j = 0; j < n; ++j)
+      if (j != i && device[i].linear().col(2).dot(device[j].linear().col(2)) >= min_dot)
+        coarse.push_back({overlap(j, kCoarseTests), j});
+    std::sort(coarse.begin(), coarse.end(), by_overlap);
+    const std::size_t tested = std::min(kOverlapTests, frames[i].sample.size());
+    for (std::size_t c = 0; c < std::min(2 * keep, coarse.size()) && coarse[c].first > 0; ++c) {
+      const std::size_t o = overlap(coarse[c].second, kOverlapTests);
+      if (static_cast<double>(o) >= kMinOverlap * tested) scored.push_back({o, coarse[c].second});
+    }
+    std::sort(scored.begin(), scored.end(), by_overlap);
     for (std::size_t k = 0; k < std::min(keep, scored.size()); ++k) out[i].push_back(scored[k].second);
   }
   return out;
@@ -265,11 +275,9 @@ double huber_weight(double r) { return std::abs(r) <= kHuber ? 1.0 : kHuber / st
 
 void solve(const std::vector<Match>& matches, const JointAlignOptions& o, int threads, std::vector<Correction>& x,
            BiasBasis& k) {
-  std::vector<Row> rows(matches.size());
   // The matches come frame by frame, neighbour by neighbour: a pair's are consecutive.
   std::vector<std::size_t> starts;
   for (std::size_t m = 0; m < matches.size(); ++m) {
-    rows[m] = row_of(matches[m].term);
     if (m == 0 || matches[m].i != matches[m - 1].i || matches[m].j != matches[m - 1].j) starts.push_back(m);
   }
   starts.push_back(matches.size());
@@ -291,7 +299,7 @@ void solve(const std::vector<Match>& matches, const JointAlignOptions& o, int th
       Mat18 H = Mat18::Zero();
       Vec18 g = Vec18::Zero();
       for (std::size_t m = starts[p]; m < starts[p + 1]; ++m) {
-        const Row& r = rows[m];
+        const Row& r = matches[m].row;
         const double w = huber_weight(r.r0 + r.J.dot(z));
         H.selfadjointView<Eigen::Lower>().rankUpdate(r.J, w);
         g += w * r.r0 * r.J;
