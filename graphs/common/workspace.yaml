@@ -9,6 +9,7 @@ params:
   reach: 1.3            # D_reach: radius of the robot's reach about its base [m]
   leaf: 0.05            # D_leaf: the planner's voxel size [m]
   pad_levels: 1
+  base_snap: 0.004      # map points within this above z = 0 (the surface the robot stands on) go to the voxel below [m]
   self_distance: 0.03   # map points this close to the robot's surface are the robot's own [m]
   self_padding: 0.02    # no occupied voxel may meet the robot's shapes grown by this [m]
   map: depth            # what the map was made from: depth or mesh (robot.register's defaults for it)
@@ -56,7 +57,7 @@ nodes:
   - id: build
     type: occupancy.build
     inputs: {cloud: voxel.cloud}
-    params: {mode: mark, leaf: "${leaf}"}
+    params: {mode: mark, leaf: "${leaf}", base_snap: "${base_snap}"}
   - id: finish
     include: finish.yaml
     params: {pad_levels: "${pad_levels}", self_padding: "${self_padding}", zones: "${zones}", edits: "${edits}"}

@@ -36,6 +36,12 @@ void BuildNode::params(ParamBinder& b) {
   b.real("keep_radius", keep_radius_, 0).at_least(0).with_unit("m")
       .describe("drop every voxel whose centre is farther than this from the frame's origin, after "
                 "building: the robot's reach for a ray-cast map, whose rays start far away; 0: keep all");
+  b.real("base_snap", base_snap_, 0).range(0, 0.02).with_unit("m").when([this] { return !raycast_; }, "is read only with mode mark")
+      .describe("mark: points up to this far above the frame's xy plane (z = 0: in the robot's base frame, the surface "
+                "it stands on) are marked in the voxels below it, where that surface's material is. The plane is a "
+                "face of the voxels by construction, so without it a millimetre of the floor's height or tilt "
+                "decides, patch by patch, whether the floor also fills the voxel layer above; 0: every point where "
+                "it lies");
   b.string("frame", frame_, "").make_optional()
       .describe("the frame the input must be in (the robot base); unset: the map is in the input's frame");
 }
@@ -51,7 +57,18 @@ void BuildNode::run(Context& ctx) {
       throw Error("occupancy.build: cloud is in frame '" + cloud->frame + "', expected '" + *frame_ +
                   "' (transform it first)");
     MarkStats st;
-    tree = mark_points(cloud->points, leaf_, model_, ctx.threads(), kCloud.name(), &st);
+    if (base_snap_ > 0) {
+      std::vector<Eigen::Vector3f> points = cloud->points;
+      std::int64_t snapped = 0;
+      // Below the face by a hundredth of a voxel: into the voxel under it, whatever the float rounding.
+      const float below = static_cast<float>(-leaf_ / 100), snap = static_cast<float>(base_snap_);
+      for (auto& p : points)
+        if (p.z() >= 0 && p.z() < snap) p.z() = below, ++snapped;
+      tree = mark_points(points, leaf_, model_, ctx.threads(), kCloud.name(), &st);
+      ctx.metric("base_snapped", snapped);
+    } else {
+      tree = mark_points(cloud->points, leaf_, model_, ctx.threads(), kCloud.name(), &st);
+    }
     ctx.metric("points", std::int64_t(st.points));
   } else {
     if (!scans) throw Error("occupancy.build: mode 'raycast' needs the 'scans' input");

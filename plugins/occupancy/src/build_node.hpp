@@ -23,6 +23,7 @@ class BuildNode final : public Node {
   SensorModel model_;
   double max_range_ = -1.0;
   double keep_radius_ = 0;
+  double base_snap_ = 0;
   std::optional<std::string> frame_;
 };
 

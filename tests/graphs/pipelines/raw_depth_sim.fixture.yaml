@@ -24,10 +24,11 @@ expect:
     # millimetre of registration height (24 voxels at dz -9.5 mm, none at -8.9 mm): the zone is applied, not counted.
     workspace/finish/contact.zones: {equals: 1}
     # The robot's own volume is free in the final map; the registration is written.
-    workspace/finish/self_free.voxels_cleared: {min: 410, max: 682, measured: 546}
+    workspace/finish/self_free.voxels_cleared: {min: 395, max: 593, measured: 494}
     # robot_inside: occupied voxels with a point inside the robot's true shapes, by eval.voxels' ray parity (not the
-    # kit's test robot.clear_self frees voxels with). The unpadded map, before clear_self: measured 6.
-    voxels.robot_inside: {min: 5, max: 7, measured: 6}
+    # kit's test robot.clear_self frees voxels with). The unpadded map, before clear_self: measured 1 (6 before
+    # occupancy.build's base_snap: the floor under the robot's foot also filled the layer above z = 0).
+    voxels.robot_inside: {equals: 1}
     voxels_final.robot_inside: {equals: 0}
     workspace/register.doubtful: {equals: 0}
     workspace/finish/pad.added_1: {min: 20640, max: 34400, measured: 27520}
