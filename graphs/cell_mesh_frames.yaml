@@ -14,6 +14,7 @@ params:
   frame_step: 3         # every 3rd long-throw frame (30 of the demo's 90) for referencing
   icp: false            # mapping.depth_fuser icp on the referencing frames (it made the corpus fits worse: plugins/robot/README.md)
   align: none          # mapping.depth_fuser align: joint adjusts the frames' poses together first (plugins/robot/README.md)
+  align_frames: 0      # with align joint: at most this many frames aligned, spread over the walk (0: all)
   calibrate_range: auto    # the range bias, fitted on the floor where it fits (floor: fail if not; off: as recorded)
   range_offset: 0          # with calibrate_range off: the headset's bias on the axis, measured once (m)
   range_edge: 0
@@ -53,7 +54,7 @@ nodes:
   - id: fuse
     type: mapping.depth_fuser
     inputs: {depth: recording.depth}
-    params: {min_range: 1.0, max_range: 3.3, frame_step: "${frame_step}", icp: "${icp}", align: "${align}", calibrate_range: "${calibrate_range}",
+    params: {min_range: 1.0, max_range: 3.3, frame_step: "${frame_step}", icp: "${icp}", align: "${align}", align_frames: "${align_frames}", calibrate_range: "${calibrate_range}",
              range_offset: "${range_offset}", range_edge: "${range_edge}"}
   - id: ref_zup
     type: filter.transform

@@ -8,6 +8,7 @@ params:
   stride: 1
   icp: false
   align: none             # joint: the frames' poses adjusted together (every pass of a live walk: mapping.depth_fuser align)
+  align_frames: 0         # with align joint: at most this many frames aligned, spread over the walk (0: all)
   calibrate_range: auto    # the range bias, fitted on the floor where it fits (floor: fail if not; off: as recorded)
   range_offset: 0          # with calibrate_range off: the headset's bias on the axis, measured once (m)
   range_edge: 0
@@ -36,7 +37,7 @@ nodes:
   - id: fuse
     type: mapping.depth_fuser
     inputs: {depth: graph.depth}
-    params: {min_range: 1.0, max_range: 3.3, stride: "${stride}", icp: "${icp}", align: "${align}", calibrate_range: "${calibrate_range}",
+    params: {min_range: 1.0, max_range: 3.3, stride: "${stride}", icp: "${icp}", align: "${align}", align_frames: "${align_frames}", calibrate_range: "${calibrate_range}",
              voxel: "${map_voxel}", scan_voxel: "${scan_voxel}", scan_view_cell: "${scan_view_cell}", final_refit_frames: "${final_refit_frames}",
              range_offset: "${range_offset}", range_edge: "${range_edge}"}
   - id: zup

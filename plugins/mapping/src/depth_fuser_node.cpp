@@ -101,6 +101,15 @@ void DepthFuserNode::params(ParamBinder& b) {
       .describe("points of each frame compared with its neighbours' surfaces").when(aligning);
   b.integer("align_neighbours", ao.neighbours, 6).range(1, 100).with_unit("frames")
       .describe("the frames each frame is compared with: those that overlap it most").when(aligning);
+  b.integer("align_frames", ao.frames, 0).range(0, 100000000).with_unit("frames")
+      .describe("0: every frame is aligned; else at most this many, spread evenly over the walk, and the range bias "
+                "they show is taken off every frame: the frames not aligned keep their device pose (a cheaper "
+                "alignment whose field still corrects the whole walk)")
+      // Read with align none too, as range_offset is, so that a graph can pass it on; only 0 is let through then.
+      .check([this] { return align_ == Align::Joint || align_options_.frames == 0; }, [this] {
+        return fmt::format("align_frames {} is set and align is none: it limits the joint alignment's frames",
+                           align_options_.frames);
+      });
   const auto calibrating = [this] { return calibrate_ != Calibrate::Off; };
   // A 0 given with the calibration says "no bias" and is let through, so that a graph can pass both on.
   const auto not_both = [this](const char* name) {
@@ -259,6 +268,7 @@ void DepthFuserNode::align(Context& ctx, std::shared_ptr<const DepthSequence>& s
   ctx.metric("align_max_angle", most(a.angle));
   ctx.metric("align_translation", a.translation);
   ctx.metric("align_angle", a.angle);
+  ctx.metric("align_aligned", static_cast<std::int64_t>(a.aligned));
   ctx.metric("align_links", static_cast<std::int64_t>(a.links));
   ctx.metric("align_unlinked", static_cast<std::int64_t>(a.unlinked));
   ctx.metric("align_terms", static_cast<std::int64_t>(a.terms));
@@ -267,8 +277,8 @@ void DepthFuserNode::align(Context& ctx, std::shared_ptr<const DepthSequence>& s
   ctx.metric("align_range_bias_centre", a.range_bias_centre);
   ctx.metric("align_seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   if (a.unlinked > 0)
-    ctx.log().warn("mapping.depth_fuser: align joint: {} of {} frames overlap no other frame and keep their device "
-                   "pose", a.unlinked, seq->frames.size());
+    ctx.log().warn("mapping.depth_fuser: align joint: {} of {} aligned frames overlap no other frame and keep their "
+                   "device pose", a.unlinked, a.aligned);
 }
 
 DepthFuserNode::Fused DepthFuserNode::prepare(Context& ctx, std::shared_ptr<const DepthSequence> seq) {

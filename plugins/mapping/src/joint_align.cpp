@@ -335,11 +335,8 @@ void solve(const std::vector<Match>& matches, const JointAlignOptions& o, int th
   }
 }
 
-}  // namespace
-
-JointAlignResult joint_align(const DepthSequence& seq, const FusionOptions& fusion, const JointAlignOptions& o,
-                             int threads) {
-  threads = std::max(1, threads);
+JointAlignResult align_every_frame(const DepthSequence& seq, const FusionOptions& fusion, const JointAlignOptions& o,
+                                   int threads) {
   const std::size_t n = seq.frames.size();
   std::vector<Eigen::Isometry3d> device(n);
   for (std::size_t i = 0; i < n; ++i) device[i] = seq.frames[i].camera_to_world;
@@ -374,6 +371,45 @@ JointAlignResult joint_align(const DepthSequence& seq, const FusionOptions& fusi
   for (std::size_t i = 0; i < n; ++i) {
     r.translation.push_back(Eigen::Vector3d(x[i][3], x[i][4], x[i][5]).norm());
     r.angle.push_back(Eigen::Vector3d(x[i][0], x[i][1], x[i][2]).norm() * 180.0 / M_PI);
+  }
+  r.aligned = n;
+  return r;
+}
+
+// At most `limit` of n frames, spread evenly from the first to the last (limit 0: all).
+std::vector<std::size_t> spread(std::size_t n, std::size_t limit) {
+  std::vector<std::size_t> out;
+  if (limit == 0 || limit >= n) {
+    for (std::size_t i = 0; i < n; ++i) out.push_back(i);
+  } else if (limit == 1) {
+    out.push_back(n / 2);
+  } else {
+    for (std::size_t k = 0; k < limit; ++k) out.push_back((k * (n - 1) + (limit - 1) / 2) / (limit - 1));
+  }
+  return out;
+}
+
+}  // namespace
+
+JointAlignResult joint_align(const DepthSequence& seq, const FusionOptions& fusion, const JointAlignOptions& o,
+                             int threads) {
+  threads = std::max(1, threads);
+  const std::vector<std::size_t> chosen = spread(seq.frames.size(), o.frames);
+  if (chosen.size() == seq.frames.size()) return align_every_frame(seq, fusion, o, threads);
+  DepthSequence some = seq;
+  some.frames.clear();
+  for (std::size_t i : chosen) some.frames.push_back(seq.frames[i]);
+  some.load = [&seq, &chosen](std::size_t i, DepthImage& out) { seq.load(chosen.at(i), out); };
+  JointAlignResult a = align_every_frame(some, fusion, o, threads);
+  JointAlignResult r = a;
+  r.poses.clear();
+  for (const auto& f : seq.frames) r.poses.push_back(f.camera_to_world);
+  r.translation.assign(seq.frames.size(), 0.0);
+  r.angle.assign(seq.frames.size(), 0.0);
+  for (std::size_t k = 0; k < chosen.size(); ++k) {
+    r.poses[chosen[k]] = a.poses[k];
+    r.translation[chosen[k]] = a.translation[k];
+    r.angle[chosen[k]] = a.angle[k];
   }
   return r;
 }

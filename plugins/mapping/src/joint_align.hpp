@@ -18,14 +18,19 @@ struct JointAlignOptions {
   std::size_t neighbours = 6;       // overlapping frames each frame is compared with (the most overlapping ones)
   double sigma_translation = 0.002; // m, per axis: the device's per-frame position error
   double sigma_rotation_deg = 0.1;  // degrees, per axis: its per-frame orientation error
+  // 0: every frame is aligned; else at most this many, spread evenly over the walk (the first and the last among
+  // them). The field is the walk's, so it holds for every frame; a frame not aligned keeps its device pose, since
+  // its error is its own and its neighbours' corrections do not tell it.
+  std::size_t frames = 0;
 };
 
 struct JointAlignResult {
   std::vector<Eigen::Isometry3d> poses;  // adjusted camera_to_world, one per frame
-  std::vector<double> translation;       // per frame: metres the camera centre moved
+  std::vector<double> translation;       // per frame: metres the camera centre moved (0: not aligned)
   std::vector<double> angle;             // per frame: degrees it turned
   std::size_t links = 0;                 // (frame, neighbour) pairs compared
-  std::size_t unlinked = 0;              // frames no neighbour overlaps: they keep their device pose
+  std::size_t aligned = 0;               // frames aligned (JointAlignOptions::frames); the others keep their pose
+  std::size_t unlinked = 0;              // aligned frames no neighbour overlaps: they keep their device pose
   std::size_t terms = 0;                 // point-to-plane terms in the last solve
   // The frames' disagreement: the robust spread (1.4826 x median absolute) of the point-to-plane distances between
   // neighbouring frames, found at the device poses and again at the adjusted ones.

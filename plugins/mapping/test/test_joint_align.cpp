@@ -185,5 +185,54 @@ TEST(JointAlign, ARangeBiasIsNotTakenForPoseErrors) {
               1000 * r.range_bias[kW / 2], 1000 * r.range_bias[(kH - 1) * kW + kW / 2]);
 }
 
+TEST(JointAlign, AFewFramesSpreadOverTheWalkRecoverItsField) {
+  // The biased walk above, 36 frames of which 9 are aligned: the field those show is the whole walk's.
+  const Walk w = walk(36, 0.2, 0.003, 0.006, 0.010);
+  JointAlignOptions o;
+  o.frames = 9;
+  const JointAlignResult r = joint_align(*w.seq, near(), o, 2);
+  ASSERT_EQ(r.poses.size(), 36u);
+  EXPECT_EQ(r.aligned, 9u);
+  // 40 degrees apart, a frame overlaps fewer than six others enough (measured: 32 links).
+  EXPECT_EQ(r.unlinked, 0u);
+  EXPECT_GE(r.links, 9u * 3);
+  // Every 35/8-th frame, rounded: 0, 4, 9, ..., 35. The others keep their device pose.
+  std::vector<Eigen::Isometry3d> reported, aligned_truth, aligned_reported, aligned_poses;
+  for (std::size_t i = 0; i < 36; ++i) {
+    const Eigen::Isometry3d& device = w.seq->frames[i].camera_to_world;
+    const bool chosen = i == 0 || i == 35 || i == 4 || i == 9 || i == 13 || i == 18 || i == 22 || i == 26 || i == 31;
+    if (!chosen) {
+      EXPECT_EQ(r.poses[i].matrix(), device.matrix()) << "frame " << i;
+      EXPECT_EQ(r.translation[i], 0.0) << "frame " << i;
+      continue;
+    }
+    EXPECT_NE(r.poses[i].matrix(), device.matrix()) << "frame " << i;
+    aligned_truth.push_back(w.truth[i]);
+    aligned_reported.push_back(device);
+    aligned_poses.push_back(r.poses[i]);
+  }
+  ASSERT_EQ(aligned_poses.size(), 9u);
+  const Error before = pose_error(aligned_reported, aligned_truth);
+  const Error after = pose_error(aligned_poses, aligned_truth);
+  // Measured: the 9 frames' error 12.0 mm / 0.35 deg -> 3.4 mm / 0.074 deg; the field 10.1 mm at the centre (true
+  // 11; 11.6 with all 24 frames of the walk above), 6.4 at the top row (6) and 10.6 at the bottom (16).
+  EXPECT_LT(after.ahead_mm, 0.5 * before.ahead_mm);
+  EXPECT_NEAR(r.range_bias_centre, 0.011, 0.0015);
+  EXPECT_LT(r.range_bias[kW / 2], r.range_bias[(kH - 1) * kW + kW / 2] - 0.003);
+  // With the poses pinned, the field alone: on these poses the field would take up their errors, so on the true ones.
+  o.sigma_translation = 1e-5;
+  o.sigma_rotation_deg = 1e-4;
+  const JointAlignResult pinned = joint_align(*walk(36, 0, 0, 0.006, 0.010).seq, near(), o, 2);
+  // Measured: 10.3 mm at the centre, 5.6 at the top, 11.8 at the bottom.
+  EXPECT_NEAR(pinned.range_bias_centre, 0.011, 0.0015);
+  EXPECT_LT(pinned.range_bias[kW / 2], pinned.range_bias[(kH - 1) * kW + kW / 2] - 0.003);
+  std::printf("9 of 36 aligned: pose error %.2f mm / %.3f deg -> %.2f mm / %.3f deg; bias centre %.2f mm, top %.2f, "
+              "bottom %.2f; pinned: centre %.2f, top %.2f, bottom %.2f\n",
+              before.ahead_mm, before.turn_deg, after.ahead_mm, after.turn_deg, 1000 * r.range_bias_centre,
+              1000 * r.range_bias[kW / 2], 1000 * r.range_bias[(kH - 1) * kW + kW / 2],
+              1000 * pinned.range_bias_centre, 1000 * pinned.range_bias[kW / 2],
+              1000 * pinned.range_bias[(kH - 1) * kW + kW / 2]);
+}
+
 }  // namespace
 }  // namespace cellmap::mapping
