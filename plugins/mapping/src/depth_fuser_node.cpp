@@ -254,10 +254,11 @@ void DepthFuserNode::align(Context& ctx, std::shared_ptr<const DepthSequence>& s
   auto adjusted = std::make_shared<DepthSequence>(*seq);
   for (std::size_t i = 0; i < adjusted->frames.size(); ++i) adjusted->frames[i].camera_to_world = a.poses[i];
   seq = std::move(adjusted);
-  const auto mean = [](const std::vector<double>& v) {
+  // Over the aligned frames: the others' entries are 0.
+  const auto mean = [&a](const std::vector<double>& v) {
     double s = 0;
     for (double x : v) s += x;
-    return v.empty() ? 0.0 : s / static_cast<double>(v.size());
+    return a.aligned == 0 ? 0.0 : s / static_cast<double>(a.aligned);
   };
   const auto most = [](const std::vector<double>& v) {
     return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end());
