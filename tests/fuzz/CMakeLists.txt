@@ -8,6 +8,7 @@ endif()
 # The plugins' own imported targets are scoped to their folders.
 find_package(EXPAT REQUIRED)
 find_package(PNG REQUIRED)
+find_package(Ceres REQUIRED)  # the mapping plugin's joint alignment
 add_custom_target(fuzz_all)
 set(CELLMAP_FUZZ_INSTRUMENT -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined)
 
