@@ -13,8 +13,8 @@ params:
   recording: ../cellmap-out/demo/cell/recording
   frame_step: 3         # every 3rd long-throw frame (30 of the demo's 90) for referencing
   icp: false            # mapping.depth_fuser icp on the referencing frames (it made the corpus fits worse: plugins/robot/README.md)
-  align: none          # mapping.depth_fuser align: joint adjusts the frames' poses together first (plugins/robot/README.md)
-  align_frames: 0      # with align joint: at most this many frames aligned, spread over the walk (0: all)
+  align: joint         # the frames' poses and the walk's leftover range bias adjusted together first (mapping.depth_fuser; none: as recorded)
+  align_frames: 10     # on at most this many frames spread over the walk, the field taken off all (0: every frame; plugins/robot/README.md)
   calibrate_range: auto    # the range bias, fitted on the floor where it fits (floor: fail if not; off: as recorded)
   range_offset: 0          # with calibrate_range off: the headset's bias on the axis, measured once (m)
   range_edge: 0
