@@ -11,6 +11,8 @@ params:
   range_offset: 0          # with calibrate_range off: the headset's bias on the axis, measured once (m)
   range_edge: 0
   final_refit_frames: 300  # a walk up to this long ends with the batch fusion (the files cellmap run writes); a longer one with its map as fused
+  align: none              # joint: the frames' poses and leftover range bias adjusted together (mapping.depth_fuser align)
+  align_frames: 0          # with align joint, at most this many frames: then refitted on the floor's schedule, not every pass
   seed_file: cells/demo_seed.yaml      # the seed hologram's pose: where registration starts
   robot: cells/demo_robot.yaml        # sub-graph: robot.model with the URDF and the joint values
   urdf: robots/cellbot/cellbot.urdf
@@ -32,5 +34,5 @@ nodes:
     include: common/walk_cell.yaml
     inputs: {depth: recording.depth}
     params: {calibrate_range: "${calibrate_range}", range_offset: "${range_offset}", range_edge: "${range_edge}",
-             final_refit_frames: "${final_refit_frames}",
+             final_refit_frames: "${final_refit_frames}", align: "${align}", align_frames: "${align_frames}",
              seed_file: "${seed_file}", robot: "${robot}", urdf: "${urdf}", zones: "${zones}", edits: "${edits}"}

@@ -118,10 +118,10 @@ void DepthFuserNode::snapshot(Context& ctx, bool last) {
     std::lock_guard<std::mutex> lock(live_mu_);
     // After a fit the floor could not tell, sooner: the walk may show it a few frames on.
     const double growth = live_.calibrated_at > 0 && live_.bias.empty() ? kRetryGrowth : kRecalibrateGrowth;
-    const bool due = calibrating && !last && live_.frames >= kFirstCalibration &&
+    const bool due = refitting() && !last && live_.frames >= kFirstCalibration &&
                      (live_.calibrated_at == 0 || static_cast<double>(live_.frames) >= growth * live_.calibrated_at);
     // A long walk ends with its map as fused: the batch fusion would cost every frame again (final_refit_frames).
-    const bool batch_end = last && calibrating &&
+    const bool batch_end = last && refitting() &&
                            (live_.frames <= static_cast<std::size_t>(final_refit_) || live_.calibrated_at == 0);
     refit = whole_walk() || batch_end || due;
   }
@@ -156,7 +156,7 @@ void DepthFuserNode::snapshot(Context& ctx, bool last) {
   }
   ctx.metric("range_calibration", calibrating ? std::string("live") : std::string("off"));
   ctx.metric("live_calibration", calibration);
-  if (last && calibrating)
+  if (last && refitting())
     ctx.metric("final_map", fmt::format("as fused frame by frame: {} frames, more than final_refit_frames {}", frames,
                                         final_refit_));
   ctx.metric("frames", static_cast<std::int64_t>(frames));
@@ -169,21 +169,27 @@ void DepthFuserNode::snapshot(Context& ctx, bool last) {
 }
 
 bool DepthFuserNode::refit_snapshot(Context& ctx, const std::shared_ptr<const DepthSequence>& seq, bool last) {
-  const bool calibrating = calibrate_ != Calibrate::Off;
+  const bool calibrating = calibrate_ != Calibrate::Off, refits = refitting() && !whole_walk();
   // After the last snapshot no frame comes: its state would be built for nothing.
-  const bool carry_on = calibrating && !whole_walk() && !last;
+  const bool carry_on = refits && !last;
   Fused f = prepare(ctx, seq);
-  if (calibrating && !whole_walk()) {
+  if (refits) {
     std::lock_guard<std::mutex> lock(live_mu_);
     // Skipped again: every frame so far was fused uncalibrated and unlevelled, which is what fusing them again
-    // would give (the sums are exact), so the fit cost only its look at the floor.
-    const bool same = carry_on && f.options.range_bias.empty() && live_.bias.empty();
+    // would give (the sums are exact), so the fit cost only its look at the floor. Not so with the alignment: it
+    // moved the frames it aligned.
+    const bool same = carry_on && align_ == Align::None && f.options.range_bias.empty() && live_.bias.empty();
     live_.bias = f.options.range_bias;
     live_.level = f.level;
     live_.calibrated_at = f.seq->frames.size();
-    live_.calibration = f.options.range_bias.empty()
-                            ? fmt::format("skipped at {} frames (the floor did not tell it; see the log)", live_.calibrated_at)
-                            : fmt::format("estimated on the floor of the first {} frames", live_.calibrated_at);
+    if (align_ == Align::Joint)
+      live_.calibration = fmt::format("the joint alignment's field{}, from the first {} frames",
+                                      calibrating ? " and the floor's fit (see the log)" : "", live_.calibrated_at);
+    else
+      live_.calibration =
+          f.options.range_bias.empty()
+              ? fmt::format("skipped at {} frames (the floor did not tell it; see the log)", live_.calibrated_at)
+              : fmt::format("estimated on the floor of the first {} frames", live_.calibrated_at);
     if (same) return false;
   }
   auto means = options_.voxel > 0 && carry_on ? std::make_shared<VoxelMeans>(options_.voxel) : nullptr;
@@ -191,7 +197,7 @@ bool DepthFuserNode::refit_snapshot(Context& ctx, const std::shared_ptr<const De
                    ? std::make_shared<ScanViews>(options_.scan_view_cell, options_.scan_view_angle)
                    : nullptr;
   fuse(ctx, f, means.get(), views.get());
-  if (calibrating && !whole_walk()) {
+  if (refits) {
     std::lock_guard<std::mutex> lock(live_mu_);
     if (carry_on) {
       const auto latest = live_.seq;

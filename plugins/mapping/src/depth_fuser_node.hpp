@@ -48,9 +48,15 @@ class DepthFuserNode final : public FrameNode {
   FloorCalibrationOptions floor_options() const;
   // align: joint: the frames' poses adjusted together (joint_align.hpp), reported; `seq` then holds them.
   void align(Context& ctx, std::shared_ptr<const DepthSequence>& seq, FusionOptions& fusion);
-  // ICP and the joint alignment move every frame's pose by what the whole walk shows: a live run cannot fuse a
-  // frame as it comes and keep it, so every snapshot fuses the walk so far again.
-  bool whole_walk() const { return options_.icp || align_ == Align::Joint; }
+  // ICP and the joint alignment of every frame move each frame's pose by what the whole walk shows: a live run
+  // cannot fuse a frame as it comes and keep it, so every snapshot fuses the walk so far again.
+  bool whole_walk() const { return options_.icp || (align_ == Align::Joint && align_options_.frames == 0); }
+  // What a live run estimates from the walk so far and fuses the frames after it with: the floor's field and
+  // levelling, and the joint alignment of at most align_frames frames (its field; the frames it aligned are in
+  // the refit's own fusion). Refitted on a schedule, as the walk grows.
+  bool refitting() const {
+    return calibrate_ != Calibrate::Off || (align_ == Align::Joint && align_options_.frames > 0);
+  }
   void report_field(Context& ctx, const DepthSequence& seq, const BiasField& field);
 
   FusionOptions options_;

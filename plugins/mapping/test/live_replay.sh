@@ -4,6 +4,7 @@
 # - at the recording's own rate (20 frames: 3.8 s), the walk's last pass writes the files that
 #   `cellmap run graphs/cell_raw_depth.yaml` writes from the same recording, after more than one pass, with every
 #   frame integrated;
+# - with the joint alignment on 10 frames (align_frames), refitted on the floor's schedule, the same;
 # - ended by the person (Ctrl-C) at a quarter of the rate, the release stops there, and the last pass writes what
 #   the batch run writes from the frames released;
 # - mapping.read_depth_folder (a Redwood folder, at its `rate`) followed live fuses what its batch run fuses, and so
@@ -37,6 +38,14 @@ timeout 300 "$cellmap" live "$src/graphs/cell_live_replay.yaml" --set recording=
   { tail -20 "$tmp/paced.err"; fail "paced: cellmap live"; }
 same paced "map.pcd workspace.bt workspace.ot robot_pose.yaml zones.scene workspace_cloud.pcd"
 check paced "r['frames'] == $frames and r['integrated'] == $frames and r['ended'] and not r['end_asked'] and r['passes'] >= 2 and r['last_pass']['ok'] and m['recording.frames'] == $frames and m['cell/fuse.frames'] == $frames"
+
+# The joint alignment on a bounded set of frames (align_frames) is refitted on the floor's schedule, not every pass:
+# the frames are still fused as they come, and the walk's last pass is the batch run's with the same parameters.
+timeout 300 "$cellmap" live "$src/graphs/cell_live_replay.yaml" --set recording="$recording" --set pace=2 \
+  --set align=joint --set align_frames=10 --no-serve --period 0.3 --out "$tmp/aligned" -j2 >/dev/null 2>"$tmp/aligned.err" ||
+  { tail -20 "$tmp/aligned.err"; fail "aligned: cellmap live"; }
+same aligned "map.pcd workspace.bt robot_pose.yaml zones.scene" --set align=joint --set align_frames=10
+check aligned "r['integrated'] == $frames and r['rounds'] >= 5 and r['passes'] >= 2 and r['last_pass']['ok'] and m['cell/fuse.align_aligned'] == 10 and m['cell/fuse.live_calibration'].startswith(\"the joint alignment's field\")"
 
 # Ended by the person: at a quarter of the rate the walk would take 15 s; the Ctrl-C once a pass on 5 frames is
 # written ends it there (the release looks at the stop every 10 ms).
