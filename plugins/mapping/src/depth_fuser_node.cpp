@@ -107,7 +107,8 @@ void DepthFuserNode::params(ParamBinder& b) {
                 "alignment whose field still corrects the whole walk)")
       // Read with align none too, as range_offset is, so that a graph can pass it on; only 0 is let through then.
       .check([this] { return align_ == Align::Joint || align_options_.frames == 0; }, [this] {
-        return fmt::format("align_frames {} is set and align is none: it limits the joint alignment's frames",
+        return fmt::format("align_frames {} is set and align is none: it limits the joint alignment's frames; "
+                           "with align none, set align_frames to 0 too (cell_mesh_frames.yaml sets 10)",
                            align_options_.frames);
       });
   const auto calibrating = [this] { return calibrate_ != Calibrate::Off; };
