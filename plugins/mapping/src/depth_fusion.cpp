@@ -139,14 +139,11 @@ FusionResult fuse_depth(const DepthSequence& seq, const FusionOptions& o, int th
   if (reduce_scans) scan_means.assign(pending.size(), VoxelMeans(o.scan_voxel));
   std::vector<const std::string*> names(pending.size());
   std::optional<ScanViews> own_views;
-  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
   if (o.scan_view_cell > 0) {
     // Without the voxel reduction the scans' points are the cloud's, and an empty scan would take them from it.
     if (!reduce) throw Error("fuse_depth: scan_view_cell needs voxel: the scans and the cloud would be one");
     if (!views) views = &own_views.emplace(o.scan_view_cell, o.scan_view_angle);
-    axis = view_axis(seq);
   }
-  std::vector<char> scanned(pending.size(), 1);
   if (hashed) {
     r.fresh = std::make_shared<PointCloud>();
     r.fresh->frame = seq.frame;
@@ -195,15 +192,14 @@ FusionResult fuse_depth(const DepthSequence& seq, const FusionOptions& o, int th
       sorted->add(pending, end - begin, names, threads);
     }
     // In frame order, after ICP has settled the poses: whether a frame's view is new does not depend on chunks.
+    // A frame seen before gets an empty scan.
     for (std::size_t i = begin; views && i < end; ++i) {
-      scanned[i - begin] = views->fresh(r.poses[i], axis);
-      if (scanned[i - begin]) ++r.views;
+      if (views->fresh(r.poses[i], seq)) ++r.views;
       else pending[i - begin].clear();
     }
     if (reduce_scans) {
       parallel_frames(begin, end, threads, [&](std::size_t i) {
         auto& pts = pending[i - begin];
-        if (!scanned[i - begin]) return;
         auto& m = scan_means[i - begin];
         m.clear();
         m.add(pts, seq.frames[i].source);

@@ -38,6 +38,11 @@ bool ScanViews::fresh(const Eigen::Isometry3d& camera_to_world, const Eigen::Vec
   return seen_.insert(key).second;
 }
 
+bool ScanViews::fresh(const Eigen::Isometry3d& camera_to_world, const DepthSequence& seq) {
+  if (!axis_) axis_ = view_axis(seq);
+  return fresh(camera_to_world, *axis_);
+}
+
 Eigen::Vector3d view_axis(const DepthSequence& seq) {
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   for (const auto& r : seq.rays)

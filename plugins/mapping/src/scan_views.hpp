@@ -2,6 +2,7 @@
 #include <Eigen/Geometry>
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <unordered_set>
 
 #include "cellmap/types/depth.hpp"
@@ -22,6 +23,9 @@ class ScanViews {
   // True the first time a sensor pose's bin is seen (and then remembered); false for every later pose in it.
   // `axis` is the sensor's view direction in its own frame (view_axis).
   bool fresh(const Eigen::Isometry3d& camera_to_world, const Eigen::Vector3d& axis);
+  // The same, with the view axis of `seq`'s rays, taken once: the views are one walk's, of one sensor, and a live
+  // run asks for every frame.
+  bool fresh(const Eigen::Isometry3d& camera_to_world, const DepthSequence& seq);
   std::size_t size() const { return seen_.size(); }
 
  private:
@@ -30,6 +34,7 @@ class ScanViews {
     std::size_t operator()(const Key& k) const;
   };
   double cell_, bin_;
+  std::optional<Eigen::Vector3d> axis_;
   std::unordered_set<Key, Hash> seen_;
 };
 
