@@ -12,6 +12,8 @@ params:
   reconnect_for: 10      # the walk ends after this long without a frame (s): a Wi-Fi drop shorter than it is ridden out
   stride: 1
   icp: false
+  align: joint             # the frames' poses and leftover range bias adjusted together (mapping.depth_fuser; none: as recorded)
+  align_frames: 10         # on at most this many frames, refitted on the floor's schedule (0: all, every pass)
   calibrate_range: auto    # the range bias, fitted on the floor where it fits (floor: fail if not; off: as recorded)
   range_offset: 0          # with calibrate_range off: the headset's bias on the axis, measured once (m)
   range_edge: 0
@@ -41,7 +43,7 @@ nodes:
   - id: cell
     include: common/walk_cell.yaml
     inputs: {depth: stream.depth}
-    params: {stride: "${stride}", icp: "${icp}", calibrate_range: "${calibrate_range}", range_offset: "${range_offset}",
+    params: {stride: "${stride}", icp: "${icp}", align: "${align}", align_frames: "${align_frames}", calibrate_range: "${calibrate_range}", range_offset: "${range_offset}",
              range_edge: "${range_edge}", map_voxel: "${map_voxel}", scan_voxel: "${scan_voxel}",
              scan_view_cell: "${scan_view_cell}",
              final_refit_frames: "${final_refit_frames}",

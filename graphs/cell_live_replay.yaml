@@ -11,8 +11,8 @@ params:
   range_offset: 0          # with calibrate_range off: the headset's bias on the axis, measured once (m)
   range_edge: 0
   final_refit_frames: 300  # a walk up to this long ends with the batch fusion (the files cellmap run writes); a longer one with its map as fused
-  align: none              # joint: the frames' poses and leftover range bias adjusted together (mapping.depth_fuser align)
-  align_frames: 0          # with align joint, at most this many frames: then refitted on the floor's schedule, not every pass
+  align: joint             # the frames' poses and leftover range bias adjusted together (mapping.depth_fuser; none: as recorded)
+  align_frames: 10         # on at most this many frames, refitted on the floor's schedule (0: all, every pass)
   seed_file: cells/demo_seed.yaml      # the seed hologram's pose: where registration starts
   robot: cells/demo_robot.yaml        # sub-graph: robot.model with the URDF and the joint values
   urdf: robots/cellbot/cellbot.urdf

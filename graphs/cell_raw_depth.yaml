@@ -8,8 +8,8 @@ params:
   frames: 0               # map the recording's first this many frames (a walk cut short); 0: all
   stride: 1
   icp: false
-  align: none             # joint: the frames' poses adjusted together before fusing (mapping.depth_fuser align)
-  align_frames: 0         # with align joint: at most this many frames aligned, spread over the walk (0: all)
+  align: joint            # the frames' poses and the walk's leftover range bias adjusted together first (mapping.depth_fuser; none: as recorded)
+  align_frames: 10        # on at most this many frames spread over the walk, the field taken off all (0: every frame; plugins/robot/README.md)
   calibrate_range: auto    # the range bias, fitted on the floor where it fits (floor: fail if not; off: as recorded)
   range_offset: 0          # with calibrate_range off: the headset's bias on the axis, measured once (m)
   range_edge: 0

@@ -55,6 +55,23 @@ TEST_F(Validator, SetButNeverRead) {
   EXPECT_TRUE(errors("h.yaml").empty());
 }
 
+// A graph's default that reaches a node through "${x}" was chosen by no one for it: a shipped graph's
+// align_frames: 10 must not refuse a cell that sets align: none. What someone writes or --sets must still be read.
+TEST_F(Validator, ADefaultPassedOnNeedNotBeRead) {
+  write("sub.yaml", "params:\n  b: 2\n  use_b: true\nnodes:\n  - id: a\n    type: test.conditional\n"
+                    "    params: {b: \"${b}\", use_b: \"${use_b}\"}\n");
+  write("g.yaml", "params:\n  use: false\nnodes:\n  - id: s\n    include: sub.yaml\n    params: {use_b: \"${use}\"}\n");
+  EXPECT_TRUE(errors("g.yaml").empty());
+  const std::string unread =
+      "sub.yaml:7:14: error: parameter 'b' of node 's/a' (test.conditional) was set but is never read with these settings";
+  EXPECT_THAT(errors("g.yaml", {{"use", "false"}}), ElementsAre());
+  write("h.yaml", "nodes:\n  - id: s\n    include: sub.yaml\n    params: {use_b: false, b: 3}\n");
+  EXPECT_THAT(errors("h.yaml"), ElementsAre(unread));
+  write("k.yaml", "params:\n  b: 4\nnodes:\n  - id: s\n    include: sub.yaml\n    params: {use_b: false, b: \"${b}\"}\n");
+  EXPECT_TRUE(errors("k.yaml").empty());
+  EXPECT_THAT(errors("k.yaml", {{"b", "5"}}), ElementsAre(unread));
+}
+
 TEST_F(Validator, ConstructorParamErrorPointsAtTheParameter) {
   write("g.yaml", "nodes:\n  - id: a\n    type: test.conditional\n    params: {a: -1}\n");
   EXPECT_THAT(errors("g.yaml"),

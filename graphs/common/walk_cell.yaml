@@ -7,8 +7,8 @@ description: >
 params:
   stride: 1
   icp: false
-  align: none             # joint: the frames' poses and leftover range bias adjusted together (mapping.depth_fuser align)
-  align_frames: 0         # with align joint, at most this many frames: refitted on the floor's schedule (0: all, every pass)
+  align: joint            # the frames' poses and the walk's leftover range bias adjusted together (mapping.depth_fuser; none: as recorded)
+  align_frames: 10        # on at most this many frames, refitted on the floor's schedule (0: all, every pass)
   calibrate_range: auto    # the range bias, fitted on the floor where it fits (floor: fail if not; off: as recorded)
   range_offset: 0          # with calibrate_range off: the headset's bias on the axis, measured once (m)
   range_edge: 0

@@ -26,6 +26,7 @@ struct RawParam {
   YAML::Node value;
   Location where;
   std::filesystem::path base_dir;
+  bool chosen = true;  // false: a graph's default passed on unchanged, which the node need not read
 };
 
 struct InputBinding {

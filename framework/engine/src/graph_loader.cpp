@@ -23,6 +23,9 @@ struct ParamDef {
   YAML::Node value;
   Location where;
   fs::path base_dir;
+  // False for a graph's own default and for whatever passes one on unchanged ("${x}" of an unchosen x): no one
+  // chose that value for the node it reaches, so the node not reading it is no mistake (validator.cpp).
+  bool chosen = true;
 };
 using Scope = std::map<std::string, ParamDef>;
 
@@ -183,7 +186,7 @@ class Loader {
           if (auto o = overrides.find(name); o != overrides.end()) scope[name] = o->second;
           else {
             auto [v, base] = substitute(kv.second, scope, f.dir);
-            scope[name] = ParamDef{v, location(f.fname, kv.second), base};
+            scope[name] = ParamDef{v, location(f.fname, kv.second), base, passes_on_chosen(kv.second, scope)};
           }
         }
     }
@@ -304,7 +307,7 @@ class Loader {
       else
         for (const auto& kv : ps) {
           auto [v, base] = substitute(kv.second, f.scope, f.dir);
-          sub_over[kv.first.Scalar()] = ParamDef{v, location(f.fname, kv.first), base};
+          sub_over[kv.first.Scalar()] = ParamDef{v, location(f.fname, kv.first), base, chosen(kv.second, f.scope)};
         }
     }
     return sub_over;
@@ -337,7 +340,7 @@ class Loader {
       else
         for (const auto& kv : ps) {
           auto [v, base] = substitute(kv.second, f.scope, f.dir);
-          n.params[kv.first.Scalar()] = RawParam{v, location(f.fname, kv.second), base};
+          n.params[kv.first.Scalar()] = RawParam{v, location(f.fname, kv.second), base, chosen(kv.second, f.scope)};
           n.param_key_where[kv.first.Scalar()] = location(f.fname, kv.first);
         }
     }
@@ -426,6 +429,19 @@ class Loader {
         }
     }
   }
+  // A value written here is chosen; "${x}" alone is as chosen as x is.
+  static bool chosen(const YAML::Node& n, const Scope& scope) {
+    std::smatch m;
+    if (!n.IsScalar() || !std::regex_match(n.Scalar(), m, kWhole)) return true;
+    const auto it = scope.find(m[1]);
+    return it == scope.end() || it->second.chosen;
+  }
+  // A graph's default is chosen only when it is "${x}" of a chosen x.
+  static bool passes_on_chosen(const YAML::Node& n, const Scope& scope) {
+    std::smatch m;
+    return n.IsScalar() && std::regex_match(n.Scalar(), m, kWhole) && chosen(n, scope);
+  }
+
   std::pair<YAML::Node, fs::path> substitute(const YAML::Node& n, const Scope& scope, const fs::path& dir) {
     if (n.IsScalar()) {
       const std::string& s = n.Scalar();

@@ -449,8 +449,10 @@ class Planner {
       diag_.error(n.where, fmt::format("{}: {}", node_label(n), e.what()));
       return;
     }
+    // A value only passed on from a graph's default (align_frames 10 with a cell's align none) was chosen by no one
+    // for this node, so leaving it unread is no mistake; every value someone wrote or --set must be read.
     for (const auto& name : pn.params.unread())
-      if (n.params.count(name))
+      if (const auto it = n.params.find(name); it != n.params.end() && it->second.chosen)
         diag_.error(n.param_key_where.at(name),
                     fmt::format("parameter '{}' of {} was set but is never read with these settings", name,
                                 node_label(n)));

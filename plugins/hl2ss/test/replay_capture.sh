@@ -63,10 +63,15 @@ sys.exit(0 if got == want else 1)
 PY
 recorded=$(ls "$tmp/capture/recording/Depth Long Throw" | grep -c '^[0-9]*\.pgm$')
 [ "$recorded" = "$frames" ] || { echo "FAIL: $recorded of $frames frames recorded"; cat "$tmp/capture.log"; exit 1; }
+# Twice: as shipped, and with align none, which shows the transport alone (the joint alignment samples each
+# frame's points, so a pixel either side of a range limit moves its answer by a few tenths of a mm).
 for r in cell/recording capture/recording; do
   "$cellmap" -q run "$src/graphs/cell_raw_depth.yaml" --set recording="$tmp/$r" --out "$tmp/map-${r%%/*}" >/dev/null
+  "$cellmap" -q run "$src/graphs/cell_raw_depth.yaml" --set recording="$tmp/$r" --set align=none \
+    --out "$tmp/none-${r%%/*}" >/dev/null
 done
-python3 - "$tmp/map-cell/run-report.json" "$tmp/map-capture/run-report.json" <<'PY'
+python3 - "$tmp/none-cell/run-report.json" "$tmp/none-capture/run-report.json" \
+  "$tmp/map-cell/run-report.json" "$tmp/map-capture/run-report.json" <<'PY'
 import json, sys
 def metrics(path):
     out = {}
@@ -75,6 +80,7 @@ def metrics(path):
             out[n["id"] + "." + k] = v
     return out
 a, b = metrics(sys.argv[1]), metrics(sys.argv[2])
+shipped_a, shipped_b = metrics(sys.argv[3]), metrics(sys.argv[4])
 # Measured on the 20-frame cell: the fuser kept 971 964 points of the captured recording against 971 967 of the
 # original (the rays and poses travel as float32: a few pixels fall the other side of the range limits). Those
 # pixels move the range calibration's floor fit (calibrate_range auto) a hair: the map came out 349 652 points
@@ -84,10 +90,15 @@ checks = [("fuse.points", 1e-4), ("write_map.points", 1e-4), ("clean/voxel.voxel
           ("workspace/finish/contact.occupied", 1e-3), ("workspace/write_pose.x", 1e-4),
           ("workspace/write_pose.y", 1e-4), ("workspace/write_pose.z", 1e-4)]
 ok = True
-for key, tol in checks:
-    x, y = a.get(key), b.get(key)
-    good = x is not None and y is not None and abs(x - y) <= tol * (1 if "write_pose" in key else abs(x))
-    print(f"{'ok' if good else 'FAIL'} {key}: original {x}, captured {y}")
-    ok &= good
+# As shipped (align joint on 10 frames), measured on the same cell: 345 909 against 344 792 points (0.32%), 49 224
+# against 49 128 occupied voxels (0.20%), the robot's pose within 0.31 mm.
+shipped = [("fuse.points", 1e-2), ("workspace/finish/contact.occupied", 1e-2), ("workspace/write_pose.x", 1e-3),
+           ("workspace/write_pose.y", 1e-3), ("workspace/write_pose.z", 1e-3)]
+for label, (x_of, y_of), keys in (("align none", (a, b), checks), ("as shipped", (shipped_a, shipped_b), shipped)):
+    for key, tol in keys:
+        x, y = x_of.get(key), y_of.get(key)
+        good = x is not None and y is not None and abs(x - y) <= tol * (1 if "write_pose" in key else abs(x))
+        print(f"{'ok' if good else 'FAIL'} {label} {key}: original {x}, captured {y}")
+        ok &= good
 sys.exit(0 if ok else 1)
 PY

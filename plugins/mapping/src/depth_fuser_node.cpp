@@ -16,7 +16,7 @@ NodeSpec DepthFuserNode::spec() {
           "`frame_step`-th frame, and optionally "
           "only pixels with active brightness >= min_brightness. Frames run in parallel, a chunk at a time, so "
           "memory holds the output and one chunk of pixels. With `icp`, each frame is first registered "
-          "(point-to-plane, seeded by the device pose) against the map fused so far, frame after frame; the "
+          "(point-to-plane, seeded by the device pose, or with `align: joint` the aligned one) against the map fused so far, frame after frame; the "
           "per-frame corrections are reported. With `align: joint`, every frame's pose is first adjusted together "
           "with all the others (point to plane on the frames that overlap it, held near the device pose at its "
           "per-frame error, the walk's leftover range bias estimated with them). The sensor's range bias is taken "
@@ -88,9 +88,8 @@ void DepthFuserNode::params(ParamBinder& b) {
   b.choice("align", align_, "none", {{"none", Align::None}, {"joint", Align::Joint}})
       .describe("joint: before fusing, adjust every frame's pose together, a small turn and shift each, so that each "
                 "frame's points lie on its overlapping neighbours' surfaces, held near the device pose at its "
-                "per-frame error (align_sigma_*) where the overlaps do not constrain it")
-      .check([&o, this] { return !(o.icp && align_ == Align::Joint); },
-             [] { return std::string("align joint and icp both correct the frames' poses: choose one"); });
+                "per-frame error (align_sigma_*) where the overlaps do not constrain it; with icp, each frame is "
+                "then registered from its aligned pose");
   b.real("align_sigma_translation", ao.sigma_translation, 0.002).range(1e-5, 0.1).with_unit("m")
       .describe("the device's per-frame position error, per axis: how far the alignment may move a frame on its own")
       .when(aligning);
@@ -105,12 +104,7 @@ void DepthFuserNode::params(ParamBinder& b) {
       .describe("0: every frame is aligned; else at most this many, spread evenly over the walk, and the range bias "
                 "they show is taken off every frame: the frames not aligned keep their device pose (a cheaper "
                 "alignment whose field still corrects the whole walk)")
-      // Read with align none too, as range_offset is, so that a graph can pass it on; only 0 is let through then.
-      .check([this] { return align_ == Align::Joint || align_options_.frames == 0; }, [this] {
-        return fmt::format("align_frames {} is set and align is none: it limits the joint alignment's frames; "
-                           "with align none, set align_frames to 0 too (cell_mesh_frames.yaml sets 10)",
-                           align_options_.frames);
-      });
+      .when(aligning);
   const auto calibrating = [this] { return calibrate_ != Calibrate::Off; };
   // A 0 given with the calibration says "no bias" and is let through, so that a graph can pass both on.
   const auto not_both = [this](const char* name) {

@@ -3,6 +3,9 @@
 # average (sim's per-frame error: 2 mm and 0.1 deg per axis, 3.5 mm and 0.17 deg in all, plus drift), takes the
 # frames' disagreement from 5.31 to 1.94 mm and the map's mean distance to the truth from 7.57 to 5.96 mm (its
 # median from 7.25 to 5.49 mm), taking off a leftover field of 7.3 mm at the optical axis with the poses.
+# With icp as well (`both`), each aligned frame is then registered against the map fused before it: the same
+# alignment, icp moves the frames 13.4 mm on average, and the map is 6.32 mm from the truth (icp pulls each frame
+# onto the error of the ones before it, as on the corpus: plugins/robot/README.md).
 graph: align_walk.yaml
 expect:
   metrics:
@@ -15,3 +18,8 @@ expect:
     fuse.align_residual_after: {min: 0.0016, max: 0.0024, measured: 0.00194}
     distance_off.mean: {near: 0.00757, tol: 0.0001}
     distance.mean: {min: 0.0056, max: 0.0063, measured: 0.00596}
+    both.align_aligned: {equals: 40}
+    both.align_residual_after: {near: 0.00194, tol: 0.0001}
+    both.icp_unregistered: {equals: 0}
+    both.icp_mean_translation: {min: 0.0105, max: 0.0165, measured: 0.01339}
+    distance_both.mean: {min: 0.0058, max: 0.0069, measured: 0.00632}
