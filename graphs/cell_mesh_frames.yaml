@@ -58,7 +58,7 @@ nodes:
              range_offset: "${range_offset}", range_edge: "${range_edge}"}
   - id: ref_zup
     type: filter.transform
-    inputs: {cloud: fuse.cloud}
+    inputs: {cloud: fuse.cloud, scans: fuse.scans}
     params: {preset: y_up_to_z_up, frame: map}
   - id: ref_clean
     include: "${clean}"
@@ -73,7 +73,7 @@ nodes:
   - id: workspace
     include: common/workspace.yaml
     params: {zones: "${zones}", edits: "${edits}", map: depth, map_error: 0.005}
-    inputs: {cloud: clean.cloud, register_map: ref_clean.cloud, robot_cloud: robot.cloud, robot: robot.robot, seed: seed.transform}
+    inputs: {cloud: clean.cloud, register_map: ref_clean.cloud, robot_cloud: robot.cloud, robot: robot.robot, seed: seed.transform, scans: ref_zup.scans}
   - id: write_map
     type: io.write_cloud
     inputs: {cloud: clean.cloud}

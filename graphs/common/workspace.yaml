@@ -23,7 +23,7 @@ inputs:
   robot_cloud: the robot's sampled surface in its base frame (robot.model)
   robot: the posed robot (robot.model), for its own volume
   seed: the seed hologram's pose (robot.seed)
-  scans: the fuser's scans, z up, map frame (read only by workspace_raycast.yaml, which takes the same inputs)
+  scans: the fuser's scans, z up, map frame (robot.register checks the fit against them; workspace_raycast.yaml also ray-casts them)
 outputs:
   transform: register.transform
   cloud: voxel.cloud
@@ -33,7 +33,7 @@ outputs:
 nodes:
   - id: register
     type: robot.register
-    inputs: {map: graph.register_map, robot: graph.robot_cloud, model: graph.robot, seed: graph.seed}
+    inputs: {map: graph.register_map, robot: graph.robot_cloud, model: graph.robot, seed: graph.seed, scans: graph.scans}
     params: {map: "${map}", map_error: "${map_error}", on_doubt: "${on_doubt}"}
   - id: write_pose
     type: robot.write_pose

@@ -32,7 +32,7 @@ outputs:
 nodes:
   - id: register
     type: robot.register
-    inputs: {map: graph.register_map, robot: graph.robot_cloud, model: graph.robot, seed: graph.seed}
+    inputs: {map: graph.register_map, robot: graph.robot_cloud, model: graph.robot, seed: graph.seed, scans: graph.scans}
     params: {map: "${map}", map_error: "${map_error}", on_doubt: "${on_doubt}"}
   - id: write_pose
     type: robot.write_pose

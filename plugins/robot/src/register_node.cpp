@@ -1,8 +1,11 @@
 #include "register_node.hpp"
 
+#include <fmt/format.h>
+
 #include <cmath>
 
 #include "frames.hpp"
+#include "see_through.hpp"
 
 #include <spdlog/spdlog.h>
 
@@ -24,7 +27,8 @@ NodeSpec RegisterNode::spec() {
           "and from ICP probes around the winner; a rival within min_margin is first refined itself, and one the fine "
           "fit brings back to the best pose is the same answer, counted in rivals_merged); a margin below "
           "min_margin is a doubtful fit. Fails when the "
-          "inlier ratio is below min_fitness, the RMSE above max_rmse, or (on_doubt: fail) the fit is doubtful.")
+          "inlier ratio is below min_fitness, the RMSE above max_rmse, or (on_doubt: fail) the fit is doubtful. With "
+          "`scans`, a fit whose robot stands where the frames saw through it (max_seen_through) is doubtful too.")
       .input(kMap, "the map cloud (e.g. the headset's), in the map frame", Role::Map)
       .input(kRobot, "the robot's sampled cloud with normals, in its base frame (robot.model)",
              Role::RobotSurface)
@@ -32,6 +36,8 @@ NodeSpec RegisterNode::spec() {
       .input(kModel, "the posed robot (robot.model): the support is looked for under its "
                      "base link's geometry (without it, under the robot cloud's lowest point)",
              Role::Robot)
+      .input(kScans, "the depth frames' rays, in the map frame (mapping.depth_fuser): the fit is doubtful where "
+                     "they passed through the posed robot (max_seen_through)")
       .output(kTransform, "map -> robot base: p_base = transform * p_map", Role::MapToBase)
       .output(kQuality, "fitness, rmse, covariance (36, row-major), score, rival_score, margin, "
                         "doubtful: for robot.write_pose")
@@ -136,6 +142,10 @@ void RegisterNode::params(ParamBinder& b) {
   b.choice("on_doubt", fail_on_doubt_, "fail", {{"fail", true}, {"warn", false}})
       .describe("a doubtful fit fails the node (one line naming both poses, their scores and what to "
                 "do), or, warn, proceeds with `doubtful` = 1 in the run report");
+  b.real("max_seen_through", max_seen_through_, 0.03).range(0, 1)
+      .describe("with scans: doubtful when more than this share of the robot's surface samples stands where a "
+                "ray passed through to a point at least 5 cm beyond, with no map point within 2 cm (the posed "
+                "model is not the robot the frames saw: its joint values, its URDF, or the fit); 1: never");
 }
 
 std::optional<double> RegisterNode::foot_height(const RobotModel& model, const std::string& cloud_frame) {
@@ -170,6 +180,26 @@ std::optional<double> RegisterNode::foot_height(const RobotModel& model, const s
   return lowest;
 }
 
+void RegisterNode::see_through_check(Context& ctx, const ScanSet& scans, const PointCloud& map, const PointCloud& robot,
+                                     RegistrationResult& r, std::vector<std::pair<std::string, MetricValue>>& figures) {
+  if (scans.frame != map.frame)
+    throw Error(fmt::format("robot.register: the scans are in frame '{}', the map in '{}': wire the scans the map "
+                            "was made with", scans.frame, map.frame));
+  const SeenThrough st = seen_through(robot, r.base_from_map.inverse(), scans, map, ctx.threads());
+  figures.emplace_back("seen_through", st.share());
+  figures.emplace_back("seen_through_samples", static_cast<std::int64_t>(st.seen_through));
+  figures.emplace_back("seen_through_rays", static_cast<std::int64_t>(st.rays));
+  if (st.share() <= max_seen_through_) return;
+  const std::string why = fmt::format(
+      "{:.0f}% of the robot's surface ({} of {} samples, around ({:.2f}, {:.2f}, {:.2f}) m in '{}') stands where the "
+      "depth frames saw through it to the room behind (max_seen_through {}): the robot model is not posed as the "
+      "robot stands. Are its joint values (robot.model joints, new-cell --joint) and its URDF the robot's?",
+      100 * st.share(), st.seen_through, st.samples, st.centre.x(), st.centre.y(), st.centre.z(), robot.frame,
+      max_seen_through_);
+  r.doubt = r.doubtful ? why + "; and " + r.doubt : why;  // the model first: a rival of a wrong model is moot
+  r.doubtful = true;
+}
+
 void RegisterNode::initialize() { opt_.coarse.anneal_iterations = std::max(1, opt_.coarse.max_iterations / 2); }
 
 void RegisterNode::run(Context& ctx) {
@@ -191,7 +221,9 @@ void RegisterNode::run(Context& ctx) {
   }
   opt.threads = ctx.threads();
   opt.progress = [&ctx](double f) { ctx.progress(f); };
-  const RegistrationResult r = register_robot(*map, *robot, seed, opt);
+  RegistrationResult r = register_robot(*map, *robot, seed, opt);
+  std::vector<std::pair<std::string, MetricValue>> seen;
+  if (auto scans = ctx.input(kScans); scans && r.ok) see_through_check(ctx, *scans, *map, *robot, r, seen);
 
   const double sigma_t = std::sqrt(r.covariance.bottomRightCorner<3, 3>().trace());
   const double sigma_r = std::sqrt(r.covariance.topLeftCorner<3, 3>().trace()) * 180.0 / M_PI;
@@ -211,6 +243,7 @@ void RegisterNode::run(Context& ctx) {
       {"rivals_merged", static_cast<std::int64_t>(r.rivals_merged)},
       {"doubtful", static_cast<std::int64_t>(r.doubtful)},
   };
+  figures.insert(figures.end(), seen.begin(), seen.end());
   if (r.doubtful) figures.emplace_back("doubt", r.doubt);  // the reason, in the run report and the pose file
   for (const auto& [k, v] : figures) ctx.metric(k, v);
   if (!r.ok) throw Error("robot.register: " + r.failure);

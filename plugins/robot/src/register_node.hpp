@@ -15,6 +15,7 @@ class RegisterNode final : public Node {
   static constexpr Input<PointCloud> kRobot{"robot"};
   static constexpr Input<RigidTransform> kSeed{"seed"};
   static constexpr OptionalInput<RobotModel> kModel{"model"};
+  static constexpr OptionalInput<ScanSet> kScans{"scans"};
   static constexpr Output<RigidTransform> kTransform{"transform"};
   static constexpr Output<MetricReport> kQuality{"quality"};
 
@@ -27,8 +28,14 @@ class RegisterNode final : public Node {
   static std::optional<double> foot_height(const RobotModel& model, const std::string& cloud_frame);
 
  private:
+  // With scans: the share of the posed robot the frames saw through (see_through.hpp), as figures, and a doubt
+  // above max_seen_through.
+  void see_through_check(Context& ctx, const ScanSet& scans, const PointCloud& map, const PointCloud& robot,
+                         RegistrationResult& r, std::vector<std::pair<std::string, MetricValue>>& figures);
+
   RegistrationOptions opt_;
   bool fail_on_doubt_ = true;
+  double max_seen_through_ = 0.03;
   bool mesh_ = false;
   std::deque<bool> preset_overridden_;  // per preset parameter: set by the graph (a deque: references stay valid)
 };

@@ -1,0 +1,200 @@
+#include "see_through.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+namespace cellmap::robot {
+
+namespace {
+
+// A ray counts when it crosses a sample's tangent plane this close to it: a disc about the robot cloud's sample
+// spacing (7 mm on robot.model's default density). The crossing, not the distance to the ray: a ray passing
+// just outside a curved link or an edge passes close to samples whose surface it never went through.
+constexpr double kRadius = 0.008;
+// ... and ends this far beyond it: a ray that ends on the robot's own surface, give or take the range noise, saw
+// the robot, not past it.
+constexpr double kBeyond = 0.05;
+// ... and crosses the surface at more than 15 degrees: a ray grazing a silhouette passes close to samples it
+// never went through.
+constexpr double kMinCrossing = 0.26;  // |cos| of the angle to the normal, cos 75 deg
+// A sample with a map point this close was seen where it is: a ray through it is one of the frames that saw
+// it a few millimetres off (each frame's own pose error, at a silhouette), not the room behind it.
+constexpr double kSeen = 0.02;
+// The samples' grid: a ray visits the cells it passes through and tests the samples in them; at least kSeen.
+constexpr double kCell = 0.02;
+// Rays tested per scan at most: a full-resolution frame (a fuser without scan_voxel) holds ~100k points, which
+// say no more about a robot-sized object than a few thousand spread over the image do.
+constexpr std::size_t kRaysPerScan = 4000;
+
+// A dense grid over the samples' box (a hash lookup per cell stepped cost most of the time): cell c's samples
+// are points[start[c], start[c + 1]). At most kMaxCells cells; a larger box gets larger cells.
+constexpr double kMaxCells = 8e6;
+
+struct Grid {
+  std::vector<Eigen::Vector3d> points, normals;  // posed in the scans' frame, sorted by cell
+  std::vector<std::uint32_t> start;
+  Eigen::Vector3d lo, hi;  // the samples' box, grown by kRadius; cell (0, 0, 0) has its corner at lo
+  Eigen::Array3i dims;
+  double cell = kCell;
+  bool inside(const Eigen::Array3i& c) const { return (c >= 0).all() && (c < dims).all(); }
+  std::size_t index(const Eigen::Array3i& c) const {
+    return (static_cast<std::size_t>(c.z()) * dims.y() + c.y()) * dims.x() + c.x();
+  }
+  Eigen::Array3i cell_of(const Eigen::Vector3d& p) const { return ((p - lo) / cell).array().floor().cast<int>(); }
+};
+
+Grid build_grid(const PointCloud& robot, const Eigen::Isometry3d& base_to_map) {
+  Grid g;
+  std::vector<Eigen::Vector3d> p(robot.size()), n(robot.size());
+  g.lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::max());
+  g.hi = -g.lo;
+  for (std::size_t i = 0; i < robot.size(); ++i) {
+    p[i] = base_to_map * robot.points[i].cast<double>();
+    n[i] = base_to_map.linear() * robot.normals[i].cast<double>().normalized();
+    g.lo = g.lo.cwiseMin(p[i]);
+    g.hi = g.hi.cwiseMax(p[i]);
+  }
+  g.lo.array() -= kRadius;
+  g.hi.array() += kRadius;
+  const Eigen::Vector3d size = g.hi - g.lo;
+  g.cell = std::max(kCell, std::cbrt(size.prod() / kMaxCells));
+  g.dims = (size / g.cell).array().floor().cast<int>() + 1;
+  const std::size_t cells = static_cast<std::size_t>(g.dims.prod());
+  std::vector<std::size_t> of(p.size());
+  g.start.assign(cells + 1, 0);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    Eigen::Array3i c = g.cell_of(p[i]).min(g.dims - 1).max(0);
+    of[i] = g.index(c);
+    ++g.start[of[i] + 1];
+  }
+  for (std::size_t c = 0; c < cells; ++c) g.start[c + 1] += g.start[c];
+  std::vector<std::uint32_t> fill(g.start.begin(), g.start.end() - 1);
+  g.points.resize(p.size());
+  g.normals.resize(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const std::uint32_t at = fill[of[i]]++;
+    g.points[at] = p[i];
+    g.normals[at] = n[i];
+  }
+  return g;
+}
+
+// The part [t0, t1] of o + t d (t in [0, t_max]) inside the box; false when it misses.
+bool clip(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double t_max, const Grid& g, double& t0, double& t1) {
+  t0 = 0;
+  t1 = t_max;
+  for (int a = 0; a < 3; ++a) {
+    if (std::abs(d[a]) < 1e-12) {
+      if (o[a] < g.lo[a] || o[a] > g.hi[a]) return false;
+      continue;
+    }
+    double u = (g.lo[a] - o[a]) / d[a], v = (g.hi[a] - o[a]) / d[a];
+    if (u > v) std::swap(u, v);
+    t0 = std::max(t0, u);
+    t1 = std::min(t1, v);
+    if (t0 > t1) return false;
+  }
+  return true;
+}
+
+// Marks in `hit` the samples the ray o + t d, t up to `end`, passes through (cells stepped Amanatides-Woo).
+void cast(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double end, double t0, double t1, const Grid& g,
+          std::vector<char>& hit) {
+  const Eigen::Vector3d start = o + t0 * d;
+  Eigen::Array3i cell = g.cell_of(start).min(g.dims - 1).max(0);
+  Eigen::Array3i step;
+  Eigen::Array3d next, delta;
+  for (int a = 0; a < 3; ++a) {
+    step[a] = d[a] > 0 ? 1 : -1;
+    const double boundary = g.lo[a] + (cell[a] + (d[a] > 0 ? 1 : 0)) * g.cell;
+    next[a] = std::abs(d[a]) < 1e-12 ? std::numeric_limits<double>::infinity() : t0 + (boundary - start[a]) / d[a];
+    delta[a] = std::abs(d[a]) < 1e-12 ? std::numeric_limits<double>::infinity() : g.cell / std::abs(d[a]);
+  }
+  for (double t = t0; t <= t1 && g.inside(cell);) {
+    const std::size_t c = g.index(cell);
+    for (std::uint32_t j = g.start[c]; j < g.start[c + 1]; ++j) {
+      const Eigen::Vector3d& n = g.normals[j];
+      const double facing = d.dot(n);
+      if (std::abs(facing) < kMinCrossing) continue;
+      const double at = (g.points[j] - o).dot(n) / facing;  // where the ray crosses the sample's tangent plane
+      if (at <= 0 || at > end) continue;
+      if ((o + at * d - g.points[j]).squaredNorm() > kRadius * kRadius) continue;
+      hit[j] = 1;
+    }
+    int a = 0;
+    if (next[1] < next[a]) a = 1;
+    if (next[2] < next[a]) a = 2;
+    t = next[a];
+    next[a] += delta[a];
+    cell[a] += step[a];
+  }
+}
+
+// Marks in `seen` the samples with a map point within kSeen (the map points near the samples' cells).
+void mark_seen(const Grid& g, const PointCloud& map, std::vector<char>& seen) {
+  for (const auto& pf : map.points) {
+    const Eigen::Vector3d p = pf.cast<double>();
+    if ((p.array() < g.lo.array() - kSeen).any() || (p.array() > g.hi.array() + kSeen).any()) continue;
+    const Eigen::Array3i c = g.cell_of(p);
+    for (int dz = -1; dz <= 1; ++dz)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const Eigen::Array3i n = c + Eigen::Array3i(dx, dy, dz);
+          if (!g.inside(n)) continue;
+          const std::size_t k = g.index(n);
+          for (std::uint32_t j = g.start[k]; j < g.start[k + 1]; ++j)
+            if ((g.points[j] - p).squaredNorm() < kSeen * kSeen) seen[j] = 1;
+        }
+  }
+}
+
+}  // namespace
+
+SeenThrough seen_through(const PointCloud& robot, const Eigen::Isometry3d& base_to_map, const ScanSet& scans,
+                         const PointCloud& map, int threads) {
+  SeenThrough out;
+  out.samples = robot.size();
+  if (robot.empty() || !robot.has_normals() || !scans.cloud) return out;
+  const Grid g = build_grid(robot, base_to_map);
+  const auto& pts = scans.cloud->points;
+  std::vector<char> hit(g.points.size(), 0);
+  std::size_t rays = 0;
+#pragma omp parallel num_threads(std::max(1, threads)) reduction(+ : rays)
+  {
+    std::vector<char> mine(g.points.size(), 0);
+#pragma omp for schedule(dynamic, 4)
+    for (std::size_t s = 0; s < scans.scans.size(); ++s) {
+      const auto& scan = scans.scans[s];
+      const std::size_t n = scan.end - scan.begin, stride = std::max<std::size_t>(1, (n + kRaysPerScan - 1) / kRaysPerScan);
+      for (std::size_t i = scan.begin; i < scan.end; i += stride) {
+        const Eigen::Vector3d q = pts[i].cast<double>();
+        Eigen::Vector3d d = q - scan.origin;
+        const double length = d.norm();
+        if (length <= kBeyond) continue;
+        d /= length;
+        ++rays;
+        double t0, t1;
+        if (clip(scan.origin, d, length - kBeyond, g, t0, t1)) cast(scan.origin, d, length - kBeyond, t0, t1, g, mine);
+      }
+    }
+#pragma omp critical
+    for (std::size_t j = 0; j < mine.size(); ++j) hit[j] |= mine[j];
+  }
+  out.rays = rays;
+  std::vector<char> seen(g.points.size(), 0);
+  mark_seen(g, map, seen);
+  for (std::size_t j = 0; j < hit.size(); ++j) hit[j] = hit[j] && !seen[j];
+  const Eigen::Isometry3d map_to_base = base_to_map.inverse();
+  for (std::size_t j = 0; j < hit.size(); ++j)
+    if (hit[j]) {
+      ++out.seen_through;
+      out.centre += map_to_base * g.points[j];
+    }
+  if (out.seen_through > 0) out.centre /= static_cast<double>(out.seen_through);
+  return out;
+}
+
+}  // namespace cellmap::robot
