@@ -1,5 +1,7 @@
 #include "see_through.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -158,8 +160,15 @@ SeenThrough seen_through(const PointCloud& robot, const Eigen::Isometry3d& base_
   SeenThrough out;
   out.samples = robot.size();
   if (robot.empty() || !robot.has_normals() || !scans.cloud) return out;
+  for (std::size_t i = 0; i < robot.size(); ++i)
+    if (!robot.points[i].allFinite() || !robot.normals[i].allFinite())
+      throw Error(fmt::format("robot.register: robot cloud point {} is not finite", i));
   const Grid g = build_grid(robot, base_to_map);
   const auto& pts = scans.cloud->points;
+  for (std::size_t s = 0; s < scans.scans.size(); ++s)  // checked here: the casting below runs in parallel
+    if (scans.scans[s].begin > scans.scans[s].end || scans.scans[s].end > pts.size())
+      throw Error(fmt::format("robot.register: scan {} names points [{}, {}) of a cloud of {}", s,
+                              scans.scans[s].begin, scans.scans[s].end, pts.size()));
   std::vector<char> hit(g.points.size(), 0);
   std::size_t rays = 0;
 #pragma omp parallel num_threads(std::max(1, threads)) reduction(+ : rays)
@@ -173,7 +182,7 @@ SeenThrough seen_through(const PointCloud& robot, const Eigen::Isometry3d& base_
         const Eigen::Vector3d q = pts[i].cast<double>();
         Eigen::Vector3d d = q - scan.origin;
         const double length = d.norm();
-        if (length <= kBeyond) continue;
+        if (!std::isfinite(length) || length <= kBeyond) continue;  // a NaN point or origin casts no ray
         d /= length;
         ++rays;
         double t0, t1;

@@ -116,5 +116,27 @@ TEST(SeeThrough, ASampleTheMapHasAPointNearIsSeenNotSeenThrough) {
   EXPECT_EQ(seen_through(model, aside, scans, both, 2).seen_through, 0u);
 }
 
+// Hostile scans: a NaN point casts no ray; a scan naming points past its cloud is refused with its numbers.
+TEST(SeeThrough, ANanRayIsSkippedAndABadScanRefused) {
+  ScanSet scans;
+  PointCloud map;
+  scene(scans, map);
+  const PointCloud model = box_model();
+  const std::size_t clean = seen_through(model, Eigen::Isometry3d::Identity(), scans, map, 2).rays;
+  auto cloud = std::make_shared<PointCloud>(*scans.cloud);
+  cloud->points[scans.scans[0].begin] = Eigen::Vector3f::Constant(std::nanf(""));
+  scans.cloud = cloud;
+  const SeenThrough st = seen_through(model, Eigen::Isometry3d::Identity(), scans, map, 2);
+  EXPECT_EQ(st.seen_through, 0u);
+  EXPECT_EQ(st.rays + 1, clean);  // the scan's first point is one of the rays each scan's stride keeps
+  scans.scans[1].end = cloud->points.size() + 5;
+  try {
+    seen_through(model, Eigen::Isometry3d::Identity(), scans, map, 2);
+    FAIL() << "a scan past its cloud was not refused";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("scan 1 names points ["), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace cellmap::robot
