@@ -47,7 +47,8 @@ NodeSpec RegisterNode::spec() {
       .doubt("sigma_translation", "σ position", "mm", 1e3, 1, 10)
       .doubt("sigma_rotation_deg", "σ rotation", "°", 1, 2, 1)
       .figure("seed_offset", "seed offset", "m")
-      .figure("seed_offset_deg", "seed offset", "°", 1, 1);
+      .figure("seed_offset_deg", "seed offset", "°", 1, 1)
+      .figure("seen_through", "seen through", "%", 100, 2);
 }
 
 void RegisterNode::params(ParamBinder& b) {
