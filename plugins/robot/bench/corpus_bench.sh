@@ -5,6 +5,8 @@
 #   corpus_bench.sh CELLMAP OUT
 #   ROBOTS="kr5 iiwa ..." (robots.txt ids; default all)  PLACES="floor table pedestal wall"
 #   PIPES="raw mesh frames"  TRIALS=10  FRAMES=30  MESH_ERRORS="0.01 0.02 0.03" (cycled over the matrix's cells)
+#   BIAS_FORMS="radial" (sim.cell's range-bias forms, cycled over the cells as the mesh errors are: e.g.
+#   "table1 smooth rows"; a session already in OUT/sessions keeps the form it was made with)
 #   TABLE_ONLY=1: print the table of what OUT/trials.tsv holds, run nothing
 #   CELL_PARAMS="icp: true": lines added to the params of the shipped graph each new cell includes (a variant
 #   of the pipeline, measured as a user would set it in cell.yaml; use a new OUT per variant)
@@ -26,7 +28,7 @@ here=$(cd "$(dirname "$0")" && pwd)
 corpus=$here/../test/corpus
 robots=${ROBOTS:-$(grep -v '^#' "$corpus/robots.txt" | cut -d'|' -f1 | tr '\n' ' ')}
 places=${PLACES:-floor table pedestal wall} pipes=${PIPES:-raw mesh frames}
-trials=${TRIALS:-10} frames=${FRAMES:-30} mesh_errors=(${MESH_ERRORS:-0.01 0.02 0.03})
+trials=${TRIALS:-10} frames=${FRAMES:-30} mesh_errors=(${MESH_ERRORS:-0.01 0.02 0.03}) bias_forms=(${BIAS_FORMS:-radial})
 mkdir -p "$out"
 tsv=$out/trials.tsv
 header='robot\tplacement\tpipeline\ttrial\tmesh_error\texit\terr_mm\terr_deg\tsigma_mm\tsigma_deg\tseconds\tvs_mm\tvs_deg\tinside\treason'
@@ -44,6 +46,7 @@ for robot in $robots; do
     # The cell's mesh error by its place in the whole matrix, so a subset or a resumed run gives it the same.
     pi=0; for i in "${!all_places[@]}"; do [ "${all_places[$i]}" = "$place" ] && pi=$i; done
     mesh_error=${mesh_errors[$(((ri * 4 + pi) % ${#mesh_errors[@]}))]}
+    bias_form=${bias_forms[$(((ri * 4 + pi) % ${#bias_forms[@]}))]}
     for k in $(seq 0 $((trials - 1))); do
       dx=$(awk -v k=$k 'BEGIN { printf "%.4f", 0.2 * cos(k * 36 * atan2(1, 1) / 45) }')
       dy=$(awk -v k=$k 'BEGIN { printf "%.4f", 0.2 * sin(k * 36 * atan2(1, 1) / 45) }')
@@ -55,7 +58,7 @@ for robot in $robots; do
         input=recording; [ "$pipe" = mesh ] && input=mesh; [ "$pipe" = frames ] && input=frames
         # One session per robot and placement (the same seed for every trial and pipeline).
         sim=$out/sessions/$robot-$place
-        if [ ! -d "$sim/sim" ]; then bash "$corpus/simulate.sh" "$cellmap" "$robot" "$place" "$sim" "$frames" 1 "$mesh_error" >/dev/null; fi
+        if [ ! -d "$sim/sim" ]; then bash "$corpus/simulate.sh" "$cellmap" "$robot" "$place" "$sim" "$frames" 1 "$mesh_error" "$bias_form" >/dev/null; fi
         vsmap=$sim/vsmap_pose.yaml
         if [ "$pipe" = mesh ] && [ ! -f "$vsmap" ] && [ ! -f "$sim/vsmap_refused" ]; then
           v=$out/vsmap/$robot-$place
