@@ -32,7 +32,7 @@ cellmap_add_plugin_test(occupancy
     test/test_zones_clear.cpp
     test/test_tools.cpp
     test/test_coverage.cpp
-  LIBRARIES cellmap_occupancy octomap octomath)
+  LIBRARIES cellmap_occupancy octomap octomath cellmap::kit)
 
 cellmap_add_fixtures(occupancy.graphs ${CMAKE_CURRENT_SOURCE_DIR}/test/graphs)
 

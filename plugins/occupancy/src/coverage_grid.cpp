@@ -5,9 +5,15 @@
 
 namespace cellmap::occupancy {
 
-CoverageGrid::CoverageGrid(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, double leaf) : lo_(lo), leaf_(leaf), inv_leaf_(1 / leaf) {
-  for (int k = 0; k < 3; ++k) n_[k] = std::max(1, static_cast<int>(std::ceil((hi[k] - lo[k]) / leaf - 1e-9)));
-  state_.assign(std::size_t(n_[0]) * std::size_t(n_[1]) * std::size_t(n_[2]), kUnknown);
+namespace {
+int cells_along(double lo, double hi, double leaf) {
+  return std::max(1, static_cast<int>(std::ceil((hi - lo) / leaf - 1e-9)));
+}
+}  // namespace
+
+CoverageGrid::CoverageGrid(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, double leaf)
+    : box_(lo, leaf, cells_along(lo[0], hi[0], leaf), cells_along(lo[1], hi[1], leaf), cells_along(lo[2], hi[2], leaf)) {
+  state_.assign(box_.cells(), kUnknown);
 }
 
 }  // namespace cellmap::occupancy

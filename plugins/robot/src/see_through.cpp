@@ -8,6 +8,8 @@
 #include <limits>
 #include <vector>
 
+#include "cellmap/kit/grid_walk.hpp"
+
 namespace cellmap::robot {
 
 namespace {
@@ -38,38 +40,34 @@ constexpr double kMaxCells = 8e6;
 struct Grid {
   std::vector<Eigen::Vector3d> points, normals;  // posed in the scans' frame, sorted by cell
   std::vector<std::uint32_t> start;
-  Eigen::Vector3d lo, hi;  // the samples' box, grown by kRadius; cell (0, 0, 0) has its corner at lo
-  Eigen::Array3i dims;
-  double cell = kCell;
-  bool inside(const Eigen::Array3i& c) const { return (c >= 0).all() && (c < dims).all(); }
-  std::size_t index(const Eigen::Array3i& c) const {
-    return (static_cast<std::size_t>(c.z()) * dims.y() + c.y()) * dims.x() + c.x();
-  }
-  Eigen::Array3i cell_of(const Eigen::Vector3d& p) const { return ((p - lo) / cell).array().floor().cast<int>(); }
+  kit::BoxGrid box;  // over the samples' box, grown by kRadius
 };
 
 Grid build_grid(const PointCloud& robot, const Eigen::Isometry3d& base_to_map) {
   Grid g;
   std::vector<Eigen::Vector3d> p(robot.size()), n(robot.size());
-  g.lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::max());
-  g.hi = -g.lo;
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::max()), hi = -lo;
   for (std::size_t i = 0; i < robot.size(); ++i) {
     p[i] = base_to_map * robot.points[i].cast<double>();
     n[i] = base_to_map.linear() * robot.normals[i].cast<double>().normalized();
-    g.lo = g.lo.cwiseMin(p[i]);
-    g.hi = g.hi.cwiseMax(p[i]);
+    lo = lo.cwiseMin(p[i]);
+    hi = hi.cwiseMax(p[i]);
   }
-  g.lo.array() -= kRadius;
-  g.hi.array() += kRadius;
-  const Eigen::Vector3d size = g.hi - g.lo;
-  g.cell = std::max(kCell, std::cbrt(size.prod() / kMaxCells));
-  g.dims = (size / g.cell).array().floor().cast<int>() + 1;
-  const std::size_t cells = static_cast<std::size_t>(g.dims.prod());
+  lo.array() -= kRadius;
+  hi.array() += kRadius;
+  const Eigen::Vector3d size = hi - lo;
+  const double cell = std::max(kCell, std::cbrt(size.prod() / kMaxCells));
+  const Eigen::Array3i dims = (size / cell).array().floor().cast<int>() + 1;
+  g.box = kit::BoxGrid(lo, cell, dims.x(), dims.y(), dims.z());
+  const std::size_t cells = g.box.cells();
   std::vector<std::size_t> of(p.size());
   g.start.assign(cells + 1, 0);
   for (std::size_t i = 0; i < p.size(); ++i) {
-    Eigen::Array3i c = g.cell_of(p[i]).min(g.dims - 1).max(0);
-    of[i] = g.index(c);
+    int c[3] = {0, 0, 0};
+    if (!g.box.cell_of(p[i], c))  // the box holds every sample; a rounding at its far face is its last cell
+      for (int k = 0; k < 3; ++k)
+        c[k] = std::clamp(static_cast<int>((p[i][k] - g.box.lo[k]) * g.box.inv_leaf), 0, g.box.n[k] - 1);
+    of[i] = g.box.index(c[0], c[1], c[2]);
     ++g.start[of[i] + 1];
   }
   for (std::size_t c = 0; c < cells; ++c) g.start[c + 1] += g.start[c];
@@ -84,39 +82,9 @@ Grid build_grid(const PointCloud& robot, const Eigen::Isometry3d& base_to_map) {
   return g;
 }
 
-// The part [t0, t1] of o + t d (t in [0, t_max]) inside the box; false when it misses.
-bool clip(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double t_max, const Grid& g, double& t0, double& t1) {
-  t0 = 0;
-  t1 = t_max;
-  for (int a = 0; a < 3; ++a) {
-    if (std::abs(d[a]) < 1e-12) {
-      if (o[a] < g.lo[a] || o[a] > g.hi[a]) return false;
-      continue;
-    }
-    double u = (g.lo[a] - o[a]) / d[a], v = (g.hi[a] - o[a]) / d[a];
-    if (u > v) std::swap(u, v);
-    t0 = std::max(t0, u);
-    t1 = std::min(t1, v);
-    if (t0 > t1) return false;
-  }
-  return true;
-}
-
-// Marks in `hit` the samples the ray o + t d, t up to `end`, passes through (cells stepped Amanatides-Woo).
-void cast(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double end, double t0, double t1, const Grid& g,
-          std::vector<char>& hit) {
-  const Eigen::Vector3d start = o + t0 * d;
-  Eigen::Array3i cell = g.cell_of(start).min(g.dims - 1).max(0);
-  Eigen::Array3i step;
-  Eigen::Array3d next, delta;
-  for (int a = 0; a < 3; ++a) {
-    step[a] = d[a] > 0 ? 1 : -1;
-    const double boundary = g.lo[a] + (cell[a] + (d[a] > 0 ? 1 : 0)) * g.cell;
-    next[a] = std::abs(d[a]) < 1e-12 ? std::numeric_limits<double>::infinity() : t0 + (boundary - start[a]) / d[a];
-    delta[a] = std::abs(d[a]) < 1e-12 ? std::numeric_limits<double>::infinity() : g.cell / std::abs(d[a]);
-  }
-  for (double t = t0; t <= t1 && g.inside(cell);) {
-    const std::size_t c = g.index(cell);
+// Marks in `hit` the samples the ray o + t d, t up to `end`, passes through.
+void cast(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double end, const Grid& g, std::vector<char>& hit) {
+  kit::walk_segment(g.box, o, o + end * d, false, [&](std::size_t c) {
     for (std::uint32_t j = g.start[c]; j < g.start[c + 1]; ++j) {
       const Eigen::Vector3d& n = g.normals[j];
       const double facing = d.dot(n);
@@ -126,27 +94,22 @@ void cast(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double end, double
       if ((o + at * d - g.points[j]).squaredNorm() > kRadius * kRadius) continue;
       hit[j] = 1;
     }
-    int a = 0;
-    if (next[1] < next[a]) a = 1;
-    if (next[2] < next[a]) a = 2;
-    t = next[a];
-    next[a] += delta[a];
-    cell[a] += step[a];
-  }
+    return true;
+  });
 }
 
 // Marks in `seen` the samples with a map point within kSeen (the map points near the samples' cells).
 void mark_seen(const Grid& g, const PointCloud& map, std::vector<char>& seen) {
+  const kit::BoxGrid& b = g.box;
   for (const auto& pf : map.points) {
     const Eigen::Vector3d p = pf.cast<double>();
-    if ((p.array() < g.lo.array() - kSeen).any() || (p.array() > g.hi.array() + kSeen).any()) continue;
-    const Eigen::Array3i c = g.cell_of(p);
+    const Eigen::Array3i c = ((p - b.lo) * b.inv_leaf).array().floor().cast<int>();
     for (int dz = -1; dz <= 1; ++dz)
       for (int dy = -1; dy <= 1; ++dy)
         for (int dx = -1; dx <= 1; ++dx) {
-          const Eigen::Array3i n = c + Eigen::Array3i(dx, dy, dz);
-          if (!g.inside(n)) continue;
-          const std::size_t k = g.index(n);
+          const Eigen::Array3i q = c + Eigen::Array3i(dx, dy, dz);
+          if ((q < 0).any() || q.x() >= b.n[0] || q.y() >= b.n[1] || q.z() >= b.n[2]) continue;
+          const std::size_t k = b.index(q.x(), q.y(), q.z());
           for (std::uint32_t j = g.start[k]; j < g.start[k + 1]; ++j)
             if ((g.points[j] - p).squaredNorm() < kSeen * kSeen) seen[j] = 1;
         }
@@ -185,8 +148,7 @@ SeenThrough seen_through(const PointCloud& robot, const Eigen::Isometry3d& base_
         if (!std::isfinite(length) || length <= kBeyond) continue;  // a NaN point or origin casts no ray
         d /= length;
         ++rays;
-        double t0, t1;
-        if (clip(scan.origin, d, length - kBeyond, g, t0, t1)) cast(scan.origin, d, length - kBeyond, t0, t1, g, mine);
+        cast(scan.origin, d, length - kBeyond, g, mine);
       }
     }
 #pragma omp critical
