@@ -183,9 +183,6 @@ std::optional<double> RegisterNode::foot_height(const RobotModel& model, const s
 
 void RegisterNode::see_through_check(Context& ctx, const ScanSet& scans, const PointCloud& map, const PointCloud& robot,
                                      RegistrationResult& r, std::vector<std::pair<std::string, MetricValue>>& figures) {
-  if (scans.frame != map.frame)
-    throw Error(fmt::format("robot.register: the scans are in frame '{}', the map in '{}': wire the scans the map "
-                            "was made with", scans.frame, map.frame));
   const SeenThrough st = seen_through(robot, r.base_from_map.inverse(), scans, map, ctx.threads());
   figures.emplace_back("seen_through", st.share());
   figures.emplace_back("seen_through_samples", static_cast<std::int64_t>(st.seen_through));
@@ -207,6 +204,10 @@ void RegisterNode::run(Context& ctx) {
   auto map = ctx.input(kMap);
   auto robot = ctx.input(kRobot);
   auto seed_in = ctx.input(kSeed);
+  const auto scans = ctx.input(kScans);
+  if (scans && scans->frame != map->frame)  // before the fit: a wiring error should not wait for it
+    throw Error(fmt::format("robot.register: the scans are in frame '{}', the map in '{}': wire the scans the map "
+                            "was made with", scans->frame, map->frame));
   const Eigen::Isometry3d seed = base_from_map(*seed_in, map->frame, kSeed.name()).inverse();
   const std::string& seed_base = seed_in->source_frame == map->frame ? seed_in->target_frame : seed_in->source_frame;
   if (seed_base != robot->frame)
@@ -224,7 +225,7 @@ void RegisterNode::run(Context& ctx) {
   opt.progress = [&ctx](double f) { ctx.progress(f); };
   RegistrationResult r = register_robot(*map, *robot, seed, opt);
   std::vector<std::pair<std::string, MetricValue>> seen;
-  if (auto scans = ctx.input(kScans); scans && r.ok) see_through_check(ctx, *scans, *map, *robot, r, seen);
+  if (scans && r.ok) see_through_check(ctx, *scans, *map, *robot, r, seen);
 
   const double sigma_t = std::sqrt(r.covariance.bottomRightCorner<3, 3>().trace());
   const double sigma_r = std::sqrt(r.covariance.topLeftCorner<3, 3>().trace()) * 180.0 / M_PI;
