@@ -7,6 +7,7 @@ description: >
   which the page shows while the person walks. The recording maps offline with cell_raw_depth.yaml to the same
   workspace (cell_raw_depth_coverage.yaml: with the coverage too); cell_live_replay.yaml follows it again live.
 params:
+  on_doubt: fail           # a doubtful registration fails the run (warn: goes on, the fit flagged in the report and the pose file)
   host: 127.0.0.1        # the headset (cellmap live --hl2ss HOST[:PORT] sets host and port)
   port: 3805
   reconnect_for: 10      # the walk ends after this long without a frame (s): a Wi-Fi drop shorter than it is ridden out
@@ -48,4 +49,4 @@ nodes:
              scan_view_cell: "${scan_view_cell}",
              final_refit_frames: "${final_refit_frames}",
              seed_file: "${seed_file}", robot: "${robot}", urdf: "${urdf}", zones: "${zones}", edits: "${edits}",
-             clean: "${clean}", workspace: "${workspace}"}
+             clean: "${clean}", workspace: "${workspace}", on_doubt: "${on_doubt}"}

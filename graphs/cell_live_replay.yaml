@@ -5,6 +5,7 @@ description: >
   frame at its own timestamps, `pace` times as fast, and fused as it comes; the rest is cell_live.yaml's
   (common/walk_cell.yaml). The walk's last pass writes what cell_raw_depth.yaml writes from the same recording.
 params:
+  on_doubt: fail           # a doubtful registration fails the run (warn: goes on, the fit flagged in the report and the pose file)
   recording: ../cellmap-out/demo/cell/recording
   pace: 1                  # 1: the recording's own rate; 2: twice as fast; 0: every frame at once (one pass)
   calibrate_range: auto    # the range bias, fitted on the floor where it fits (floor: fail if not; off: as recorded)
@@ -35,4 +36,5 @@ nodes:
     inputs: {depth: recording.depth}
     params: {calibrate_range: "${calibrate_range}", range_offset: "${range_offset}", range_edge: "${range_edge}",
              final_refit_frames: "${final_refit_frames}", align: "${align}", align_frames: "${align_frames}",
-             seed_file: "${seed_file}", robot: "${robot}", urdf: "${urdf}", zones: "${zones}", edits: "${edits}"}
+             seed_file: "${seed_file}", robot: "${robot}", urdf: "${urdf}", zones: "${zones}", edits: "${edits}",
+             on_doubt: "${on_doubt}"}

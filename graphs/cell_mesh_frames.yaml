@@ -9,6 +9,7 @@ description: >
   session (spatial mapping and the StreamRecorder's poses share the device's world), not of a mesh from another
   session.
 params:
+  on_doubt: fail           # a doubtful registration fails the run (warn: goes on, the fit flagged in the report and the pose file)
   mesh: ../cellmap-out/demo/cell/spatial_mesh.obj
   recording: ../cellmap-out/demo/cell/recording
   frame_step: 3         # every 3rd long-throw frame (30 of the demo's 90) for referencing
@@ -72,7 +73,7 @@ nodes:
     params: {file: "${seed_file}"}
   - id: workspace
     include: common/workspace.yaml
-    params: {zones: "${zones}", edits: "${edits}", map: depth, map_error: 0.005}
+    params: {zones: "${zones}", edits: "${edits}", map: depth, map_error: 0.005, on_doubt: "${on_doubt}"}
     inputs: {cloud: clean.cloud, register_map: ref_clean.cloud, robot_cloud: robot.cloud, robot: robot.robot, seed: seed.transform, scans: ref_zup.scans}
   - id: write_map
     type: io.write_cloud

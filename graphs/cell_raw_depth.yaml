@@ -4,6 +4,7 @@ description: >
   poses (1 m to 3.3 m), turned z-up, cleaned, and made into the robot's workspace. Identical to cell_mesh.yaml
   after the mapping nodes.
 params:
+  on_doubt: fail           # a doubtful registration fails the run (warn: goes on, the fit flagged in the report and the pose file)
   recording: ../cellmap-out/demo/cell/recording
   frames: 0               # map the recording's first this many frames (a walk cut short); 0: all
   stride: 1
@@ -59,7 +60,7 @@ nodes:
     params: {file: "${seed_file}"}
   - id: workspace
     include: "${workspace}"
-    params: {zones: "${zones}", edits: "${edits}"}
+    params: {zones: "${zones}", edits: "${edits}", on_doubt: "${on_doubt}"}
     inputs: {cloud: clean.cloud, register_map: clean.cloud, robot_cloud: robot.cloud, robot: robot.robot, seed: seed.transform, scans: zup.scans}
   - id: write_map
     type: io.write_cloud

@@ -5,6 +5,7 @@ description: >
   coverage (common/coverage.yaml: what of the reach the walk has not seen yet, and where to stand). Fed by a live
   source, the fuser integrates each frame as it comes and the rest runs on the schedule (docs/live.md).
 params:
+  on_doubt: fail           # a doubtful registration fails the run (warn: goes on, the fit flagged in the report and the pose file)
   stride: 1
   icp: false
   align: joint            # the frames' poses and the walk's leftover range bias adjusted together (mapping.depth_fuser; none: as recorded)
@@ -56,7 +57,7 @@ nodes:
     params: {file: "${seed_file}"}
   - id: workspace
     include: "${workspace}"
-    params: {zones: "${zones}", edits: "${edits}"}
+    params: {zones: "${zones}", edits: "${edits}", on_doubt: "${on_doubt}"}
     inputs: {cloud: clean.cloud, register_map: clean.cloud, robot_cloud: robot.cloud, robot: robot.robot, seed: seed.transform, scans: zup.scans}
   - id: write_map
     type: io.write_cloud

@@ -245,6 +245,7 @@ bool encode_value(const Data& d, std::string& out) {
     for (const auto& x : z->zones) put_zone(w, x);
   } else if (auto* s = as<ScanSet>(d)) {
     w.str(s->frame);
+    w.pod(s->disagreement);
     w.pod<std::uint8_t>(s->cloud ? 1 : 0);
     if (s->cloud) put_cloud(w, *s->cloud);
     w.pod<std::uint64_t>(s->scans.size());
@@ -324,6 +325,7 @@ DataPtr decode_value(std::string_view type, std::string_view bytes) {
   } else if (type == ScanSet::kType) {
     auto s = std::make_shared<ScanSet>();
     s->frame = r.str();
+    s->disagreement = r.pod<double>();
     if (r.pod<std::uint8_t>()) s->cloud = get_cloud(r);
     s->scans.resize(r.count(40));
     for (auto& x : s->scans) {

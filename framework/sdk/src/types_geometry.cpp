@@ -79,6 +79,7 @@ ScanSet ScanSet::subset(const std::vector<char>& keep) const {
   const bool normals = !cloud->normals.empty(), colors = !cloud->colors.empty();
   ScanSet r;
   r.frame = frame;
+  r.disagreement = disagreement;
   r.scans.reserve(scans.size());
   for (std::size_t i = 0; i < scans.size(); ++i) {
     points_of(i);  // checks the range

@@ -239,7 +239,7 @@ std::shared_ptr<const DepthSequence> DepthFuserNode::every_step(const std::share
   return view;
 }
 
-void DepthFuserNode::align(Context& ctx, std::shared_ptr<const DepthSequence>& seq, FusionOptions& fusion) {
+double DepthFuserNode::align(Context& ctx, std::shared_ptr<const DepthSequence>& seq, FusionOptions& fusion) {
   const auto start = std::chrono::steady_clock::now();
   const JointAlignResult a = joint_align(*seq, fusion, align_options_, ctx.threads());
   // The bias the alignment saw left is taken off as well: the poses were adjusted to the ranges without it.
@@ -270,11 +270,17 @@ void DepthFuserNode::align(Context& ctx, std::shared_ptr<const DepthSequence>& s
   ctx.metric("align_terms", static_cast<std::int64_t>(a.terms));
   ctx.metric("align_residual_before", a.residual_before);
   ctx.metric("align_residual_after", a.residual_after);
+  ctx.metric("align_residual_self", a.residual_self);
+  // What the frames' noise explains of their disagreement is taken out; the rest is their poses' and the ranges'
+  // error the alignment could not take off.
+  const double excess = std::sqrt(std::max(0.0, a.residual_after * a.residual_after - a.residual_self * a.residual_self));
+  ctx.metric("align_disagreement", excess);
   ctx.metric("align_range_bias_centre", a.range_bias_centre);
   ctx.metric("align_seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   if (a.unlinked > 0)
     ctx.log().warn("mapping.depth_fuser: align joint: {} of {} aligned frames overlap no other frame and keep their "
                    "device pose", a.unlinked, a.aligned);
+  return excess;
 }
 
 DepthFuserNode::Fused DepthFuserNode::prepare(Context& ctx, std::shared_ptr<const DepthSequence> seq) {
@@ -293,7 +299,7 @@ DepthFuserNode::Fused DepthFuserNode::prepare(Context& ctx, std::shared_ptr<cons
   }
   ctx.metric("range_offset", given_.offset);
   ctx.metric("range_edge", given_.edge);
-  if (align_ == Align::Joint) align(ctx, seq, f.options);
+  if (align_ == Align::Joint) f.disagreement = align(ctx, seq, f.options);
   f.seq = std::move(seq);
   return f;
 }
@@ -302,6 +308,7 @@ void DepthFuserNode::fuse(Context& ctx, Fused& f, VoxelMeans* into, ScanViews* v
   const DepthSequence& seq = *f.seq;
   f.result = fuse_depth(seq, f.options, ctx.threads(), [&](double x) { ctx.progress(x); }, into, false, views);
   check_fused(seq, f.options, f.result);
+  f.result.scans->disagreement = f.disagreement;
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - f.start).count();
   ctx.metric("frames", static_cast<std::int64_t>(seq.frames.size()));
   ctx.metric("frames_in", static_cast<std::int64_t>(f.frames_in));

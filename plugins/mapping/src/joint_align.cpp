@@ -261,6 +261,27 @@ std::vector<Match> match_all(const std::vector<Frame>& frames, const std::vector
   return all;
 }
 
+// Every frame's points on its own surface, the field taken off: the spread the frames' noise alone leaves, which
+// the spread between neighbours is to be read against.
+double self_spread(const std::vector<Frame>& frames, const BiasBasis& field, int threads) {
+  std::vector<std::vector<double>> per(frames.size());
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
+  for (std::int64_t si = 0; si < static_cast<std::int64_t>(frames.size()); ++si) {
+    const Frame& f = frames[static_cast<std::size_t>(si)];
+    for (const auto& p : f.sample) {
+      const Eigen::Vector3d q = p - field_at(field, p) * p.normalized();
+      Eigen::Vector3d c, n;
+      if (!f.surface->plane_at(q, kGate, c, n)) continue;
+      per[static_cast<std::size_t>(si)].push_back(std::abs(n.dot(q - (c - field_at(field, c) * c.normalized()))));
+    }
+  }
+  std::vector<double> d;
+  for (const auto& v : per) d.insert(d.end(), v.begin(), v.end());
+  if (d.empty()) return 0;
+  std::nth_element(d.begin(), d.begin() + d.size() / 2, d.end());
+  return 1.4826 * d[d.size() / 2];
+}
+
 double robust_spread(const std::vector<Match>& matches) {
   if (matches.empty()) return 0;
   std::vector<double> d;
@@ -368,6 +389,7 @@ JointAlignResult align_every_frame(const DepthSequence& seq, const FusionOptions
     if (ray.z() > 0) r.range_bias[px] = static_cast<float>(field_at(k, ray));
   }
   r.residual_after = robust_spread(match_all(frames, device, r.poses, k, neighbours, threads));
+  r.residual_self = self_spread(frames, k, threads);
   for (std::size_t i = 0; i < n; ++i) {
     r.translation.push_back(Eigen::Vector3d(x[i][3], x[i][4], x[i][5]).norm());
     r.angle.push_back(Eigen::Vector3d(x[i][0], x[i][1], x[i][2]).norm() * 180.0 / M_PI);

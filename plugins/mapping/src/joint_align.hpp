@@ -35,6 +35,8 @@ struct JointAlignResult {
   // The frames' disagreement: the robust spread (1.4826 x median absolute) of the point-to-plane distances between
   // neighbouring frames, found at the device poses and again at the adjusted ones.
   double residual_before = 0, residual_after = 0;
+  // The same spread of every aligned frame's points about its own surface: what the frames' noise alone leaves.
+  double residual_self = 0;
   // The range bias the frames still showed, estimated with the poses: per pixel, m too long along its ray (empty
   // rays: 0), to be taken off with the fusion's own; and its value at the image centre.
   std::vector<float> range_bias;

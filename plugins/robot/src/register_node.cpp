@@ -28,7 +28,8 @@ NodeSpec RegisterNode::spec() {
           "fit brings back to the best pose is the same answer, counted in rivals_merged); a margin below "
           "min_margin is a doubtful fit. Fails when the "
           "inlier ratio is below min_fitness, the RMSE above max_rmse, or (on_doubt: fail) the fit is doubtful. With "
-          "`scans`, a fit whose robot stands where the frames saw through it (max_seen_through) is doubtful too.")
+          "`scans`, a fit whose robot stands where the frames saw through it (max_seen_through), or to a map whose "
+          "frames disagree beyond their noise (max_disagreement), is doubtful too.")
       .input(kMap, "the map cloud (e.g. the headset's), in the map frame", Role::Map)
       .input(kRobot, "the robot's sampled cloud with normals, in its base frame (robot.model)",
              Role::RobotSurface)
@@ -37,7 +38,8 @@ NodeSpec RegisterNode::spec() {
                      "base link's geometry (without it, under the robot cloud's lowest point)",
              Role::Robot)
       .input(kScans, "the depth frames' rays, in the map frame (mapping.depth_fuser): the fit is doubtful where "
-                     "they passed through the posed robot (max_seen_through)")
+                     "they passed through the posed robot (max_seen_through), or when the frames disagree "
+                     "(max_disagreement)")
       .output(kTransform, "map -> robot base: p_base = transform * p_map", Role::MapToBase)
       .output(kQuality, "fitness, rmse, covariance (36, row-major), score, rival_score, margin, "
                         "doubtful: for robot.write_pose")
@@ -48,7 +50,8 @@ NodeSpec RegisterNode::spec() {
       .doubt("sigma_rotation_deg", "σ rotation", "°", 1, 2, 1)
       .figure("seed_offset", "seed offset", "m")
       .figure("seed_offset_deg", "seed offset", "°", 1, 1)
-      .figure("seen_through", "seen through", "%", 100, 2);
+      .figure("seen_through", "seen through", "%", 100, 2)
+      .figure("map_disagreement", "frames disagree", "mm", 1e3, 1);
 }
 
 void RegisterNode::params(ParamBinder& b) {
@@ -143,6 +146,11 @@ void RegisterNode::params(ParamBinder& b) {
   b.choice("on_doubt", fail_on_doubt_, "fail", {{"fail", true}, {"warn", false}})
       .describe("a doubtful fit fails the node (one line naming both poses, their scores and what to "
                 "do), or, warn, proceeds with `doubtful` = 1 in the run report");
+  b.real("max_disagreement", max_disagreement_, 0.0026).range(0, 1).with_unit("m")
+      .describe("with scans from an aligned walk (mapping.depth_fuser align: joint): doubtful when the frames "
+                "disagree about the surfaces they share by more than this, RMS, beyond what their own noise "
+                "explains (the map is blurred by a sensor error the fuser did not model, a range bias of another "
+                "form than its field; no fit to it can be vouched for); 1: never");
   b.real("max_seen_through", max_seen_through_, 0.03).range(0, 1)
       .describe("with scans: doubtful when more than this share of the robot's surface samples stands where a "
                 "ray passed through to a point at least 5 cm beyond, with no map point within 2 cm (the posed "
@@ -181,12 +189,25 @@ std::optional<double> RegisterNode::foot_height(const RobotModel& model, const s
   return lowest;
 }
 
-void RegisterNode::see_through_check(Context& ctx, const ScanSet& scans, const PointCloud& map, const PointCloud& robot,
+void RegisterNode::check_against_scans(Context& ctx, const ScanSet& scans, const PointCloud& map, const PointCloud& robot,
                                      RegistrationResult& r, std::vector<std::pair<std::string, MetricValue>>& figures) {
   const SeenThrough st = seen_through(robot, r.base_from_map.inverse(), scans, map, ctx.threads());
   figures.emplace_back("seen_through", st.share());
   figures.emplace_back("seen_through_samples", static_cast<std::int64_t>(st.seen_through));
   figures.emplace_back("seen_through_rays", static_cast<std::int64_t>(st.rays));
+  if (scans.disagreement >= 0) figures.emplace_back("map_disagreement", scans.disagreement);
+  if (scans.disagreement > max_disagreement_) {
+    const std::string why = fmt::format(
+        "the depth frames disagree by {:.1f} mm RMS about the surfaces they share beyond what their noise explains "
+        "(max_disagreement {:.1f} mm): the map is blurred by a sensor error the fuser did not take off, most likely "
+        "a range bias of another form than its field (mapping.depth_fuser's range_calibration says whether the "
+        "floor fitted one), so the robot's surface in it is not where the robot is, to a few millimetres. To go on "
+        "with the fit flagged as doubtful, set on_doubt: warn (the cell's params); a known radial bias can be given "
+        "instead (calibrate_range: off with range_offset and range_edge)",
+        1e3 * scans.disagreement, 1e3 * max_disagreement_);
+    r.doubt = r.doubtful ? why + "; and " + r.doubt : why;
+    r.doubtful = true;
+  }
   if (st.share() <= max_seen_through_) return;
   const std::string why = fmt::format(
       "{:.0f}% of the robot's surface ({} of {} samples, around ({:.2f}, {:.2f}, {:.2f}) m in '{}') stands where the "
@@ -225,7 +246,7 @@ void RegisterNode::run(Context& ctx) {
   opt.progress = [&ctx](double f) { ctx.progress(f); };
   RegistrationResult r = register_robot(*map, *robot, seed, opt);
   std::vector<std::pair<std::string, MetricValue>> seen;
-  if (scans && r.ok) see_through_check(ctx, *scans, *map, *robot, r, seen);
+  if (scans && r.ok) check_against_scans(ctx, *scans, *map, *robot, r, seen);
 
   const double sigma_t = std::sqrt(r.covariance.bottomRightCorner<3, 3>().trace());
   const double sigma_r = std::sqrt(r.covariance.topLeftCorner<3, 3>().trace()) * 180.0 / M_PI;

@@ -29,13 +29,14 @@ class RegisterNode final : public Node {
 
  private:
   // With scans: the share of the posed robot the frames saw through (see_through.hpp), as figures, and a doubt
-  // above max_seen_through.
-  void see_through_check(Context& ctx, const ScanSet& scans, const PointCloud& map, const PointCloud& robot,
+  // above max_seen_through; and one when the frames disagree beyond max_disagreement.
+  void check_against_scans(Context& ctx, const ScanSet& scans, const PointCloud& map, const PointCloud& robot,
                          RegistrationResult& r, std::vector<std::pair<std::string, MetricValue>>& figures);
 
   RegistrationOptions opt_;
   bool fail_on_doubt_ = true;
   double max_seen_through_ = 0.03;
+  double max_disagreement_ = 0.0026;
   bool mesh_ = false;
   std::deque<bool> preset_overridden_;  // per preset parameter: set by the graph (a deque: references stay valid)
 };

@@ -1,13 +1,14 @@
 #!/usr/bin/env bash
 # Makes one corpus cell as a user would: simulate it, `cellmap new-cell` on the recording (or the spatial mesh),
 # and a graph check.yaml beside that includes the new cell and measures it against the simulation's truth.
-# cell.sh CELLMAP ROBOT PLACEMENT OUT [FRAMES [SEED [DX DY DYAW [MESH_ERROR [INPUT]]]]]
+# cell.sh CELLMAP ROBOT PLACEMENT OUT [FRAMES [SEED [DX DY DYAW [MESH_ERROR [INPUT [BIAS_FORM]]]]]]
 # The seed hologram stands DX, DY (m) and DYAW (deg) off the true base (default 0.05 -0.04 6); INPUT is
 # recording (new-cell --recording: the raw-depth pipeline, default), mesh (--mesh: the spatial mesh) or frames
-# (both: the mesh referenced with the depth frames). Run OUT/check.yaml to map and measure.
+# (both: the mesh referenced with the depth frames); BIAS_FORM is sim.cell's range-bias form (simulate.sh; default
+# radial). Run OUT/check.yaml to map and measure.
 set -euo pipefail
 cellmap=$1 robot=$2 placement=$3 out=$(realpath -m "$4") frames=${5:-12} seed=${6:-1}
-dx=${7:-0.05} dy=${8:--0.04} dyaw=${9:-6} mesh_error=${10:-0.02} input=${11:-recording}
+dx=${7:-0.05} dy=${8:--0.04} dyaw=${9:-6} mesh_error=${10:-0.02} input=${11:-recording} bias_form=${12:-radial}
 here=$(cd "$(dirname "$0")" && pwd)
 repo=$(cd "$here/../../../.." && pwd)
 data=$repo/tests/data/robots
@@ -15,7 +16,7 @@ data=$repo/tests/data/robots
 if [ -d "$out/sim" ]; then
   line=$(grep "^$robot|" "$here/robots.txt")
 else
-  line=$(bash "$here/simulate.sh" "$cellmap" "$robot" "$placement" "$out" "$frames" "$seed" "$mesh_error")
+  line=$(bash "$here/simulate.sh" "$cellmap" "$robot" "$placement" "$out" "$frames" "$seed" "$mesh_error" "$bias_form")
 fi
 IFS='|' read -r _ urdf package base size joints <<<"$line"
 

@@ -36,6 +36,10 @@ struct ScanSet final : Data {
   std::shared_ptr<const PointCloud> cloud;  // in `frame`
   std::vector<Scan> scans;
   std::string frame = "map";
+  // m RMS: how far the scans disagree about the surfaces they share beyond their own noise, as the fuser's
+  // alignment measured it; negative: not measured. A map whose frames disagree by this much is blurred by a
+  // sensor error its fuser did not model, so no fit to it can vouch for less.
+  double disagreement = -1;
 
   // Points of scan i; throws Error when its range is not inside the cloud.
   PointSpan points_of(std::size_t i) const;
