@@ -6,6 +6,9 @@
 # With icp as well (`both`), each aligned frame is then registered against the map fused before it: the same
 # alignment, icp moves the frames 13.4 mm on average, and the map is 6.32 mm from the truth (icp pulls each frame
 # onto the error of the ones before it, as on the corpus: plugins/robot/README.md).
+# Each aligned frame's points lie 1.58 mm (robust spread) about its own surface, which is the frames' noise, so
+# they disagree by 1.13 mm beyond it (align_disagreement, which robot.register reads off the scans; a walk with the
+# paper's Table I bias: 3.0-5.4 mm).
 graph: align_walk.yaml
 expect:
   metrics:
@@ -16,6 +19,8 @@ expect:
     fuse.align_mean_angle: {min: 0.13, max: 0.20, measured: 0.163}
     fuse.align_residual_before: {near: 0.00531, tol: 0.0002}
     fuse.align_residual_after: {min: 0.0016, max: 0.0024, measured: 0.00194}
+    fuse.align_residual_self: {min: 0.0013, max: 0.0019, measured: 0.00158}
+    fuse.align_disagreement: {min: 0.00086, max: 0.0014, measured: 0.00113}
     distance_off.mean: {near: 0.00757, tol: 0.0001}
     distance.mean: {min: 0.0056, max: 0.0063, measured: 0.00596}
     both.align_aligned: {equals: 40}
