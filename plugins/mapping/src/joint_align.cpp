@@ -262,7 +262,8 @@ std::vector<Match> match_all(const std::vector<Frame>& frames, const std::vector
 }
 
 // Every frame's points on its own surface, the field taken off: the spread the frames' noise alone leaves, which
-// the spread between neighbours is to be read against.
+// the spread between neighbours is to be read against. A point is one of the tens its voxel's plane is fitted to,
+// so this reads the noise a few percent low, which errs towards a larger disagreement.
 double self_spread(const std::vector<Frame>& frames, const BiasBasis& field, int threads) {
   std::vector<std::vector<double>> per(frames.size());
 #pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
