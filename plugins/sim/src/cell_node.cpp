@@ -60,18 +60,20 @@ void CellNode::params(ParamBinder& b) {
   };
   b.choice("bias_form", n.bias.form, "radial",
            {{"radial", BiasForm::Radial}, {"table1", BiasForm::TableOne}, {"smooth", BiasForm::Smooth},
-            {"rows", BiasForm::Rows}, {"none", BiasForm::None}})
+            {"rows", BiasForm::Rows}, {"scale", BiasForm::Scale}, {"none", BiasForm::None}})
       .describe("the range bias's form: radial (bias_center + bias_edge ∝ squared ray angle), table1 (the paper's "
                 "Table I, asymmetric and varying with range), smooth (a random low-frequency field over the image, at "
-                "most bias_amplitude), rows (0 at the top row to bias_amplitude at the bottom), none")
+                "most bias_amplitude), rows (0 at the top row to bias_amplitude at the bottom), scale (a scale error of "
+                "the range, the same at every pixel: bias_amplitude at 2 m), none")
       .when(noise);
   b.real("bias_center", n.bias.center, 0.005).range(-0.1, 0.1).with_unit("m").describe("range bias on the optical axis (Table II: 6 mm mean error)")
       .when(form({BiasForm::Radial}), "is read only with noise on and bias_form radial");
   b.real("bias_edge", n.bias.edge, 0.03).range(-0.2, 0.2).with_unit("m").describe("extra bias at the widest ray, ∝ (ray angle / max angle)² (Table I: cm-level towards the edges)")
       .when(form({BiasForm::Radial}), "is read only with noise on and bias_form radial");
   b.real("bias_amplitude", n.bias.amplitude, 0.014).range(-0.2, 0.2).with_unit("m")
-      .describe("the largest bias of the smooth and rows forms")
-      .when(form({BiasForm::Smooth, BiasForm::Rows}), "is read only with noise on and bias_form smooth or rows");
+      .describe("the largest bias of the smooth and rows forms; the scale form's at 2 m")
+      .when(form({BiasForm::Smooth, BiasForm::Rows, BiasForm::Scale}),
+            "is read only with noise on and bias_form smooth, rows or scale");
   b.real("flying_start", n.flying_start, 3.3).range(0, 10).with_unit("m").describe("range beyond which flying pixels appear (Fig. 2)")
       .when(noise);
   b.real("flying_rate", n.flying_rate, 0.5).range(0, 10).with_unit("1/m").describe("fraction of pixels that fly per metre beyond flying_start")

@@ -15,15 +15,17 @@ namespace cellmap::sim {
 // - smooth: a low-frequency random field over the image (four waves of 1.4-3 image widths), at most
 //   bias_amplitude;
 // - rows: growing linearly down the image rows, from 0 at the top to bias_amplitude at the bottom;
+// - scale: a scale error of the range (a time-of-flight camera's modulation clock), the same at every pixel:
+//   bias_amplitude at 2 m, in proportion to the range;
 // - none.
 // Written apart from mapping's calibration, which must find these, not share their code.
-enum class BiasForm { Radial, TableOne, Smooth, Rows, None };
+enum class BiasForm { Radial, TableOne, Smooth, Rows, Scale, None };
 
 struct BiasParams {
   BiasForm form = BiasForm::Radial;
   double center = 0.005;     // m, radial: on the optical axis (Table II: 6 mm mean error)
   double edge = 0.03;        // m, radial: extra at the widest ray
-  double amplitude = 0.014;  // m, smooth and rows: the largest bias
+  double amplitude = 0.014;  // m, smooth and rows: the largest bias; scale: the bias at 2 m
 };
 
 class SensorBias {
@@ -35,6 +37,7 @@ class SensorBias {
 
  private:
   std::vector<float> at_1m_, at_2m_;  // the same for every form but table1, which is interpolated between them
+  double per_metre_ = 0;              // scale: the bias per metre of range (the tables are 0)
 };
 
 }  // namespace cellmap::sim
