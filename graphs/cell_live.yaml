@@ -18,6 +18,7 @@ params:
   calibrate_range: auto    # the range bias, fitted on the floor where it fits (floor: fail if not; off: as recorded)
   range_offset: 0          # with calibrate_range off: the headset's bias on the axis, measured once (m)
   range_edge: 0
+  range_scale: 0           # the headset's range scale error, measured once (with any calibrate_range: the floor cannot tell it)
   map_voxel: 0.01          # the fuser keeps one point per voxel, their mean: the walk's memory grows with the surface seen
   scan_voxel: 0.05         # and one ray per voxel of this edge and frame, for coverage
   scan_view_cell: 0.2      # and a frame's rays only when no earlier frame stood in this cell looking the same way: bounded memory
@@ -45,7 +46,7 @@ nodes:
     include: common/walk_cell.yaml
     inputs: {depth: stream.depth}
     params: {stride: "${stride}", icp: "${icp}", align: "${align}", align_frames: "${align_frames}", calibrate_range: "${calibrate_range}", range_offset: "${range_offset}",
-             range_edge: "${range_edge}", map_voxel: "${map_voxel}", scan_voxel: "${scan_voxel}",
+             range_edge: "${range_edge}", range_scale: "${range_scale}", map_voxel: "${map_voxel}", scan_voxel: "${scan_voxel}",
              scan_view_cell: "${scan_view_cell}",
              final_refit_frames: "${final_refit_frames}",
              seed_file: "${seed_file}", robot: "${robot}", urdf: "${urdf}", zones: "${zones}", edits: "${edits}",

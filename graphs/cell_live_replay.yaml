@@ -11,6 +11,7 @@ params:
   calibrate_range: auto    # the range bias, fitted on the floor where it fits (floor: fail if not; off: as recorded)
   range_offset: 0          # with calibrate_range off: the headset's bias on the axis, measured once (m)
   range_edge: 0
+  range_scale: 0           # the headset's range scale error, measured once (with any calibrate_range: the floor cannot tell it)
   final_refit_frames: 300  # a walk up to this long ends with the batch fusion (the files cellmap run writes); a longer one with its map as fused
   align: joint             # the frames' poses and leftover range bias adjusted together (mapping.depth_fuser; none: as recorded)
   align_frames: 10         # on at most this many frames, refitted on the floor's schedule (0: all, every pass)
@@ -34,7 +35,7 @@ nodes:
   - id: cell
     include: common/walk_cell.yaml
     inputs: {depth: recording.depth}
-    params: {calibrate_range: "${calibrate_range}", range_offset: "${range_offset}", range_edge: "${range_edge}",
+    params: {calibrate_range: "${calibrate_range}", range_offset: "${range_offset}", range_edge: "${range_edge}", range_scale: "${range_scale}",
              final_refit_frames: "${final_refit_frames}", align: "${align}", align_frames: "${align_frames}",
              seed_file: "${seed_file}", robot: "${robot}", urdf: "${urdf}", zones: "${zones}", edits: "${edits}",
              on_doubt: "${on_doubt}"}

@@ -19,6 +19,7 @@ params:
   calibrate_range: auto    # the range bias, fitted on the floor where it fits (floor: fail if not; off: as recorded)
   range_offset: 0          # with calibrate_range off: the headset's bias on the axis, measured once (m)
   range_edge: 0
+  range_scale: 0           # the headset's range scale error, measured once (with any calibrate_range: the floor cannot tell it)
   density: 40000        # points per square metre of mesh
   sample_seed: 1
   seed_file: cells/demo_seed.yaml
@@ -56,7 +57,7 @@ nodes:
     type: mapping.depth_fuser
     inputs: {depth: recording.depth}
     params: {min_range: 1.0, max_range: 3.3, frame_step: "${frame_step}", icp: "${icp}", align: "${align}", align_frames: "${align_frames}", calibrate_range: "${calibrate_range}",
-             range_offset: "${range_offset}", range_edge: "${range_edge}"}
+             range_offset: "${range_offset}", range_edge: "${range_edge}", range_scale: "${range_scale}"}
   - id: ref_zup
     type: filter.transform
     inputs: {cloud: fuse.cloud, scans: fuse.scans}

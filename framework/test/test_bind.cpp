@@ -132,6 +132,22 @@ TEST(Bind, ConditionsChecksSettersAndIntegersNameTheParameter) {
   EXPECT_EQ(error_of("small: 256"), "small: parameter 'small' = 256 does not fit the node's integer");
 }
 
+// A graph's default passed on to the node ("${x}" of an x no one set) was chosen by no one: it may stand where
+// its `when` does not hold, as it may stay unread (Validator.ADefaultPassedOnNeedNotBeRead). A corpus graph that
+// passes sim's bias_amplitude on to a radial bias must run.
+TEST(Bind, ADefaultPassedOnMayStandWhereItsWhenFails) {
+  static const NodeSpec spec = node_spec<Bound>();
+  const auto values = engine::convert_params(spec, "matrix: [1, 2]\noffset: [1, 1]", ".", ".");
+  const Params passed(&spec.params, values, {"offset"});
+  auto n = make_instance<Bound>(passed);
+  EXPECT_EQ(n->offset_, Eigen::Vector2f(-1, -1));  // not filled: matrix is given
+  EXPECT_TRUE(passed.unread() == std::vector<std::string>{"offset"});
+  EXPECT_FALSE(passed.chosen("offset"));
+  EXPECT_TRUE(passed.chosen("matrix"));
+  const Params written(&spec.params, values);
+  EXPECT_THROW(make_instance<Bound>(written), ParamError);
+}
+
 namespace {
 struct Twice final : Node {
   static NodeSpec spec() { return NodeSpec("test.twice", "twice"); }

@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <map>
+#include <set>
+#include <string>
 
 #include "suggest.hpp"
 #include "cellmap/real_text.hpp"
@@ -438,7 +440,10 @@ class Planner {
   void create_node(std::size_t i) {
     auto& pn = plan_->nodes[i];
     const auto& n = nodes()[i];
-    pn.params = Params(&pn.specs, values_[i]);
+    std::set<std::string> passed_on;
+    for (const auto& [name, raw] : n.params)
+      if (!raw.chosen) passed_on.insert(name);
+    pn.params = Params(&pn.specs, values_[i], std::move(passed_on));
     try {
       pn.instance = pn.reg->factory(pn.params);
     } catch (const ParamError& e) {

@@ -58,7 +58,7 @@ void ParamBinder::apply() const {
     if (!failed) {
       fill(b);
       applied.push_back(&b);
-    } else if (!failed->reason.empty() && p.has(b.spec_.name)) {
+    } else if (!failed->reason.empty() && p.chosen(b.spec_.name)) {
       throw ParamError(b.spec_.name, fmt::format("parameter '{}' {}", b.spec_.name, failed->reason));
     }
   }

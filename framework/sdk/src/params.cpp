@@ -94,8 +94,9 @@ ParamSpec ParamSpec::string_map(std::string name) {
   return make(std::move(name), ParamType::StringMap, std::map<std::string, std::string>{});
 }
 
-Params::Params(const std::vector<ParamSpec>* specs, std::map<std::string, ParamValue> set_values)
-    : specs_(specs), values_(std::move(set_values)) {}
+Params::Params(const std::vector<ParamSpec>* specs, std::map<std::string, ParamValue> set_values,
+               std::set<std::string> passed_on)
+    : specs_(specs), values_(std::move(set_values)), passed_on_(std::move(passed_on)) {}
 
 const ParamSpec& Params::spec(const std::string& name) const {
   if (specs_)

@@ -121,6 +121,12 @@ void DepthFuserNode::params(ParamBinder& b) {
       .describe("extra range bias at the widest ray, growing with (ray angle / widest angle)^2; the angle is taken "
                 "from the optical axis, the ray table's z")
       .check([this] { return !(calibrate_ != Calibrate::Off && edge_set_ && given_.edge != 0); }, not_both("range_edge"));
+  b.real("range_scale", options_.range_scale, 0).range(-0.05, 0.05)
+      .describe("the sensor's range scale error: every measured range reads too long by this share of it (a "
+                "time-of-flight camera's modulation clock; the paper's Table II reads 0.27% long at 1 m and 0.32% at "
+                "2 m), taken off before the bias. Given, not estimated, with any calibrate_range: a scaled floor is "
+                "still a level plane, so no floor tells it, and a walk at one distance from the robot shifts it "
+                "away by this share of that distance (plugins/robot/README.md)");
   b.choice("calibrate_range", calibrate_, "off",
            {{"off", Calibrate::Off}, {"floor", Calibrate::Floor}, {"auto", Calibrate::Auto}})
       .describe("estimate the range bias from this recording's floor (flat, level, seen near and far) as a cubic field "
@@ -171,6 +177,7 @@ FloorCalibrationOptions DepthFuserNode::floor_options() const {
   fo.up = up_;
   fo.min_range = options_.min_range;
   fo.max_range = options_.max_range;
+  fo.range_scale = options_.range_scale;
   return fo;
 }
 
@@ -299,6 +306,7 @@ DepthFuserNode::Fused DepthFuserNode::prepare(Context& ctx, std::shared_ptr<cons
   }
   ctx.metric("range_offset", given_.offset);
   ctx.metric("range_edge", given_.edge);
+  ctx.metric("range_scale", options_.range_scale);
   if (align_ == Align::Joint) f.disagreement = align(ctx, seq, f.options);
   f.seq = std::move(seq);
   return f;

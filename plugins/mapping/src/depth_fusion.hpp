@@ -36,6 +36,8 @@ struct FusionOptions {
   // Per pixel, m along the ray (radial_bias, BiasField::per_pixel), taken off every measured range (the cut-offs
   // apply to the measured one); empty: none.
   std::vector<float> range_bias;
+  // The share of every measured range it reads too long (a scale error), taken off before range_bias.
+  double range_scale = 0;
 };
 
 struct FrameCorrection {

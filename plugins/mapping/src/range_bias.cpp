@@ -129,8 +129,9 @@ void frame_candidates(const DepthSequence& seq, std::size_t f, const DepthImage&
     for (int u = 0; u < seq.width; u += s) {
       const std::size_t i = static_cast<std::size_t>(v) * seq.width + u;
       if (im.depth[i] == 0 || norms[i] == 0) continue;
-      const double range = im.depth[i] * seq.depth_scale * norms[i];
-      if (range < o.min_range || range > o.max_range) continue;
+      const double measured = im.depth[i] * seq.depth_scale * norms[i];
+      if (measured < o.min_range || measured > o.max_range) continue;
+      const double range = measured * (1.0 - o.range_scale);
       const Vec3 d = pose.linear() * (seq.rays[i].cast<double>() / norms[i]);
       const double du = ax.up.dot(d);
       if (du > -0.05) continue;  // a floor below is seen looking down

@@ -60,6 +60,7 @@ BiasField radial_field(const RangeBias& bias);
 struct FloorCalibrationOptions {
   Eigen::Vector3d up{0, 1, 0};  // world frame: HoloLens world coordinates are y-up
   double min_range = 1.0, max_range = 3.3;  // m, measured range, as the fuser's cut-off
+  double range_scale = 0;                   // the fuser's: the share of each range taken off before the fit
   std::size_t max_samples = 150000;         // floor pixels the fit uses at most (evenly spread over frames)
   double gate = 0.04;                       // m: pixels this close to the floor's height take part at first
   double term_sigma = 0.002;  // m RMS over the image: the highest degree whose weakest component is within it is used

@@ -74,10 +74,17 @@ struct ParamSpec {
 class Params {
  public:
   Params() = default;
-  Params(const std::vector<ParamSpec>* specs, std::map<std::string, ParamValue> set_values);
+  // `passed_on`: those of the set values that only pass a graph's default on ("${x}" of an x no one set), which no
+  // one chose for this node.
+  Params(const std::vector<ParamSpec>* specs, std::map<std::string, ParamValue> set_values,
+         std::set<std::string> passed_on = {});
 
   // True when the graph set it (defaults do not count).
   bool has(const std::string& name) const;
+  // True when the graph set it and someone chose the value: written for the node, or --set, not a graph's default
+  // passed on. A value no one chose may be left unread, and may stand where its node does not read it. Asking does
+  // not count as reading.
+  bool chosen(const std::string& name) const { return values_.count(name) != 0 && passed_on_.count(name) == 0; }
   // The set value, else the default; throws ParamError for an undeclared name, a missing required value or a
   // type the value cannot convert to. Supported T: bool, int, std::int64_t, std::size_t, double, float,
   // std::string, std::filesystem::path, std::vector<double>, std::vector<std::string>,
@@ -103,6 +110,7 @@ class Params {
 
   const std::vector<ParamSpec>* specs_ = nullptr;
   std::map<std::string, ParamValue> values_;
+  std::set<std::string> passed_on_;
   mutable std::set<std::string> read_;
 };
 

@@ -8,6 +8,7 @@ params:
   cells: ../../../../graphs/cells
   bias_form: radial
   calibrate_range: auto
+  range_scale: 0             # the fuser's range_scale (with bias_form scale: the scale given, as measured once)
   frames: 40
   seed: 1
 nodes:
@@ -27,7 +28,7 @@ nodes:
   - id: fuse
     type: mapping.depth_fuser
     inputs: {depth: sim.depth}
-    params: {min_range: 1.0, max_range: 3.3, calibrate_range: "${calibrate_range}"}
+    params: {min_range: 1.0, max_range: 3.3, calibrate_range: "${calibrate_range}", range_scale: "${range_scale}"}
   - id: distance_off
     type: eval.cloud_distance
     inputs: {cloud: off.cloud, reference: sim.cloud}

@@ -2,7 +2,7 @@
 # 3.3 m), 40 frames: what the floor cannot see. A scaled floor is still a level plane from every frame, so the
 # fit finds a field within 1 sigma of zero (-0.46 ± 0.77 mm at the centre), applies it, and the map stays as far
 # from the truth as uncalibrated (13.64 mm; 13.81 mm with the near-zero field). What it does to referencing
-# (right up to 0.7%, the LR Mate at the wall 8.7 mm off at 1%): plugins/robot/README.md, "A range scale error".
+# (at 0.7% most robots at the wall 5-12 mm off, and accepted; with `range_scale` given, right): plugins/robot/README.md, "A range scale error".
 graph: range_bias_forms.yaml
 set: {bias_form: scale}
 expect:
