@@ -201,12 +201,13 @@ void RegisterNode::check_against_scans(Context& ctx, const ScanSet& scans, const
         "the depth frames disagree by {:.1f} mm RMS about the surfaces they share beyond what their noise explains "
         "(max_disagreement {:.1f} mm): the map is blurred by a sensor error the fuser did not take off, most likely "
         "a range bias of another form than its field (mapping.depth_fuser's range_calibration says whether the "
-        "floor fitted one), so the robot's surface in it is not where the robot is, to a few millimetres. To go on "
-        "with the fit flagged as doubtful, set on_doubt: warn (the cell's params); a known radial bias can be given "
-        "instead (calibrate_range: off with range_offset and range_edge)",
+        "floor fitted one), so the robot's surface in it is not where the robot is, to a few millimetres",
         1e3 * scans.disagreement, 1e3 * max_disagreement_);
     r.doubt = r.doubtful ? why + "; and " + r.doubt : why;
     r.doubtful = true;
+    // Said when the run stops, not in the pose file of a run that went on with it.
+    doubt_advice_ = ". To go on with the fit flagged as doubtful, set on_doubt: warn (the cell's params); a known "
+                    "radial bias can be given instead (calibrate_range: off with range_offset and range_edge)";
   }
   if (st.share() <= max_seen_through_) return;
   const std::string why = fmt::format(
@@ -226,6 +227,7 @@ void RegisterNode::run(Context& ctx) {
   auto robot = ctx.input(kRobot);
   auto seed_in = ctx.input(kSeed);
   const auto scans = ctx.input(kScans);
+  doubt_advice_.clear();
   if (scans && scans->frame != map->frame)  // before the fit: a wiring error should not wait for it
     throw Error(fmt::format("robot.register: the scans are in frame '{}', the map in '{}': wire the scans the map "
                             "was made with", scans->frame, map->frame));
@@ -270,7 +272,7 @@ void RegisterNode::run(Context& ctx) {
   if (r.doubtful) figures.emplace_back("doubt", r.doubt);  // the reason, in the run report and the pose file
   for (const auto& [k, v] : figures) ctx.metric(k, v);
   if (!r.ok) throw Error("robot.register: " + r.failure);
-  if (r.doubtful && fail_on_doubt_) throw Error("robot.register: " + r.doubt);
+  if (r.doubtful && fail_on_doubt_) throw Error("robot.register: " + r.doubt + doubt_advice_);
   if (r.doubtful) ctx.log().warn("robot.register: {} (on_doubt: warn, so the run goes on)", r.doubt);
   ctx.metric("correspondences", static_cast<std::int64_t>(r.correspondences));
   ctx.metric("restart_yaw_deg", r.restart_yaw * 180.0 / M_PI);

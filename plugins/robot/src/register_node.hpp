@@ -37,6 +37,7 @@ class RegisterNode final : public Node {
   bool fail_on_doubt_ = true;
   double max_seen_through_ = 0.03;
   double max_disagreement_ = 0.0026;
+  std::string doubt_advice_;  // what to do about a doubt, for the line that stops the run
   bool mesh_ = false;
   std::deque<bool> preset_overridden_;  // per preset parameter: set by the graph (a deque: references stay valid)
 };
