@@ -31,6 +31,8 @@ void DepthFuserNode::begin(Context& ctx) {
     live_.calibration = "pending: not enough frames yet to fit the floor";
   } else {
     live_.calibration = given_.zero() ? "off" : "given (range_offset, range_edge)";
+    if (options_.range_scale != 0)
+      live_.calibration = given_.zero() ? "given (range_scale)" : "given (range_offset, range_edge, range_scale)";
   }
   if (whole_walk())
     ctx.log().warn("mapping.depth_fuser: {} moves each frame by what the whole walk shows: in a live run it runs on the "
