@@ -261,6 +261,14 @@ std::vector<Match> match_all(const std::vector<Frame>& frames, const std::vector
   return all;
 }
 
+// 1.4826 x the median of |d|: the standard deviation of normal noise, robust to the points off the surface.
+double robust_spread(std::vector<double> d) {
+  if (d.empty()) return 0;
+  for (auto& x : d) x = std::abs(x);
+  std::nth_element(d.begin(), d.begin() + d.size() / 2, d.end());
+  return 1.4826 * d[d.size() / 2];
+}
+
 // Every frame's points on its own surface, the field taken off: the spread the frames' noise alone leaves, which
 // the spread between neighbours is to be read against. A point is one of the tens its voxel's plane is fitted to,
 // so this reads the noise a few percent low, which errs towards a larger disagreement.
@@ -273,23 +281,19 @@ double self_spread(const std::vector<Frame>& frames, const BiasBasis& field, int
       const Eigen::Vector3d q = p - field_at(field, p) * p.normalized();
       Eigen::Vector3d c, n;
       if (!f.surface->plane_at(q, kGate, c, n)) continue;
-      per[static_cast<std::size_t>(si)].push_back(std::abs(n.dot(q - (c - field_at(field, c) * c.normalized()))));
+      per[static_cast<std::size_t>(si)].push_back(n.dot(q - (c - field_at(field, c) * c.normalized())));
     }
   }
   std::vector<double> d;
   for (const auto& v : per) d.insert(d.end(), v.begin(), v.end());
-  if (d.empty()) return 0;
-  std::nth_element(d.begin(), d.begin() + d.size() / 2, d.end());
-  return 1.4826 * d[d.size() / 2];
+  return robust_spread(std::move(d));
 }
 
 double robust_spread(const std::vector<Match>& matches) {
-  if (matches.empty()) return 0;
   std::vector<double> d;
   d.reserve(matches.size());
-  for (const auto& m : matches) d.push_back(std::abs(m.distance));
-  std::nth_element(d.begin(), d.begin() + d.size() / 2, d.end());
-  return 1.4826 * d[d.size() / 2];
+  for (const auto& m : matches) d.push_back(m.distance);
+  return robust_spread(std::move(d));
 }
 
 // The weight Huber's loss gives a residual (in units of kPointSigma) when it is minimised by reweighting.
