@@ -189,6 +189,15 @@ std::optional<double> RegisterNode::foot_height(const RobotModel& model, const s
   return lowest;
 }
 
+namespace {
+// What the frames say about the map and the model comes before a rival's doubt: a rival of a wrong model, or in a
+// blurred map, is moot.
+void doubt_first(RegistrationResult& r, const std::string& why) {
+  r.doubt = r.doubtful ? why + "; and " + r.doubt : why;
+  r.doubtful = true;
+}
+}  // namespace
+
 void RegisterNode::check_against_scans(Context& ctx, const ScanSet& scans, const PointCloud& map, const PointCloud& robot,
                                      RegistrationResult& r, std::vector<std::pair<std::string, MetricValue>>& figures) {
   const SeenThrough st = seen_through(robot, r.base_from_map.inverse(), scans, map, ctx.threads());
@@ -203,8 +212,7 @@ void RegisterNode::check_against_scans(Context& ctx, const ScanSet& scans, const
         "a range bias of another form than its field (mapping.depth_fuser's range_calibration says whether the "
         "floor fitted one), so the robot's surface in it is not where the robot is, to a few millimetres",
         1e3 * scans.disagreement, 1e3 * max_disagreement_);
-    r.doubt = r.doubtful ? why + "; and " + r.doubt : why;
-    r.doubtful = true;
+    doubt_first(r, why);
     // Said when the run stops, not in the pose file of a run that went on with it.
     doubt_advice_ = ". To go on with the fit flagged as doubtful, set on_doubt: warn (the cell's params); a known "
                     "radial bias can be given instead (calibrate_range: off with range_offset and range_edge)";
@@ -216,8 +224,7 @@ void RegisterNode::check_against_scans(Context& ctx, const ScanSet& scans, const
       "robot stands. Are its joint values (robot.model joints, new-cell --joint) and its URDF the robot's?",
       100 * st.share(), st.seen_through, st.samples, st.centre.x(), st.centre.y(), st.centre.z(), robot.frame,
       max_seen_through_);
-  r.doubt = r.doubtful ? why + "; and " + r.doubt : why;  // the model first: a rival of a wrong model is moot
-  r.doubtful = true;
+  doubt_first(r, why);
 }
 
 void RegisterNode::initialize() { opt_.coarse.anneal_iterations = std::max(1, opt_.coarse.max_iterations / 2); }
