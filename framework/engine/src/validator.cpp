@@ -457,7 +457,7 @@ class Planner {
     // A value only passed on from a graph's default (align_frames 10 with a cell's align none) was chosen by no one
     // for this node, so leaving it unread is no mistake; every value someone wrote or --set must be read.
     for (const auto& name : pn.params.unread())
-      if (pn.params.chosen(name))
+      if (n.params.count(name) && pn.params.chosen(name))  // not an output path the validator filled in
         diag_.error(n.param_key_where.at(name),
                     fmt::format("parameter '{}' of {} was set but is never read with these settings", name,
                                 node_label(n)));
