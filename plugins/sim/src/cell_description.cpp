@@ -180,9 +180,14 @@ CellDescription parse_cell(const std::string& text, const std::string& file) {
   }
 
   if (const YAML::Node rb = root["robot"]) {
-    r.only_keys(rb, {"position", "yaw", "rpy"}, "robot");
+    r.only_keys(rb, {"position", "yaw", "rpy", "stand"}, "robot");
     cell.has_robot = true;
     cell.robot_where = r.where(rb);
+    const std::string stand = r.str_at(rb, "stand", "robot", std::string("origin"));
+    if (stand != "origin" && stand != "foot")
+      r.fail(rb["stand"], "robot.stand: '" + stand + "' is neither origin (the base frame's origin at the position) "
+                          "nor foot (the base link's lowest point there)");
+    cell.robot_on_foot = stand == "foot";
     cell.cell_from_base.linear() = rotation(r, rb, "robot");
     cell.cell_from_base.translation() = r.reals_at(rb, "position", "robot", 3, -kBig, kBig);
   }

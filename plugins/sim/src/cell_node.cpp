@@ -60,20 +60,25 @@ void CellNode::params(ParamBinder& b) {
   };
   b.choice("bias_form", n.bias.form, "radial",
            {{"radial", BiasForm::Radial}, {"table1", BiasForm::TableOne}, {"smooth", BiasForm::Smooth},
-            {"rows", BiasForm::Rows}, {"scale", BiasForm::Scale}, {"none", BiasForm::None}})
+            {"rows", BiasForm::Rows}, {"scale", BiasForm::Scale}, {"wiggle", BiasForm::Wiggle},
+            {"none", BiasForm::None}})
       .describe("the range bias's form: radial (bias_center + bias_edge ∝ squared ray angle), table1 (the paper's "
                 "Table I, asymmetric and varying with range), smooth (a random low-frequency field over the image, at "
                 "most bias_amplitude), rows (0 at the top row to bias_amplitude at the bottom), scale (a scale error of "
-                "the range, the same at every pixel: bias_amplitude at 2 m), none")
+                "the range, the same at every pixel: bias_amplitude at 2 m), wiggle (a time-of-flight wiggling error, "
+                "bias_amplitude * sin(2 pi range / bias_period) at every pixel), none")
       .when(noise);
   b.real("bias_center", n.bias.center, 0.005).range(-0.1, 0.1).with_unit("m").describe("range bias on the optical axis (Table II: 6 mm mean error)")
       .when(form({BiasForm::Radial}), "is read only with noise on and bias_form radial");
   b.real("bias_edge", n.bias.edge, 0.03).range(-0.2, 0.2).with_unit("m").describe("extra bias at the widest ray, ∝ (ray angle / max angle)² (Table I: cm-level towards the edges)")
       .when(form({BiasForm::Radial}), "is read only with noise on and bias_form radial");
   b.real("bias_amplitude", n.bias.amplitude, 0.014).range(-0.2, 0.2).with_unit("m")
-      .describe("the largest bias of the smooth and rows forms; the scale form's at 2 m")
-      .when(form({BiasForm::Smooth, BiasForm::Rows, BiasForm::Scale}),
-            "is read only with noise on and bias_form smooth, rows or scale");
+      .describe("the largest bias of the smooth, rows and wiggle forms; the scale form's at 2 m")
+      .when(form({BiasForm::Smooth, BiasForm::Rows, BiasForm::Scale, BiasForm::Wiggle}),
+            "is read only with noise on and bias_form smooth, rows, scale or wiggle");
+  b.real("bias_period", n.bias.period, 1.2).range(0.1, 20).with_unit("m")
+      .describe("the range over which the wiggle form repeats")
+      .when(form({BiasForm::Wiggle}), "is read only with noise on and bias_form wiggle");
   b.real("flying_start", n.flying_start, 3.3).range(0, 10).with_unit("m").describe("range beyond which flying pixels appear (Fig. 2)")
       .when(noise);
   b.real("flying_rate", n.flying_rate, 0.5).range(0, 10).with_unit("1/m").describe("fraction of pixels that fly per metre beyond flying_start")
@@ -171,6 +176,8 @@ void CellNode::run(Context& ctx) {
   ctx.metric("flying_pixels", static_cast<std::int64_t>(r->flying));
   ctx.metric("render_seconds", r->render_seconds);
   ctx.metric("scene_triangles", static_cast<std::int64_t>(r->scene.mesh.triangles.size()));
+  if (cell.has_robot)  // stand: foot's lift (0 with stand: origin)
+    ctx.metric("robot_lift", r->scene.cell.cell_from_base.translation().z() - cell.cell_from_base.translation().z());
   ctx.metric("gt_points", static_cast<std::int64_t>(r->ground_truth.size()));
   ctx.metric("spatial_triangles", static_cast<std::int64_t>(r->spatial.triangles.size()));
   ctx.metric("spatial_objects", static_cast<std::int64_t>(r->spatial.group_names.size()));

@@ -1,5 +1,6 @@
 #include "scene.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "cellmap/error.hpp"
@@ -22,6 +23,20 @@ void sphere(double r, const Eigen::Isometry3d& T, TriangleMesh& m) {
       m.triangles.push_back({id(i, j), id(i, j + 1), id(i + 1, j + 1)});
       m.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i + 1, j)});
     }
+}
+
+// How far the base frame must rise for the base link's lowest point to be at the position's height.
+double foot_lift(const RobotModel& robot, const CellDescription& cell) {
+  RobotModel base;
+  for (const auto& l : robot.links)
+    if (l.name == robot.base_frame) base.links.push_back(l);
+  const TriangleMesh m = robot_triangles(base);
+  if (m.vertices.empty())
+    throw Error(cell.robot_where + ": robot.stand: foot, but the base link '" + robot.base_frame +
+                "' has no geometry to stand on (stand: origin puts the base frame's origin at the position)");
+  double lowest = INFINITY;
+  for (const auto& v : m.vertices) lowest = std::min(lowest, (cell.cell_from_base.linear() * v.cast<double>()).z());
+  return -lowest;
 }
 
 }  // namespace
@@ -83,7 +98,8 @@ Scene build_scene(const CellDescription& cell, const RobotModel* robot, double m
     sc.mesh.group_names.push_back("robot");
     const TriangleMesh rm = robot_triangles(*robot);
     if (rm.triangles.empty()) throw Error(cell.robot_where + ": the wired robot '" + robot->name + "' has no geometry");
-    append_mesh(rm, cell.cell_from_base, sc.mesh, g);
+    if (cell.robot_on_foot) sc.cell.cell_from_base.translation().z() += foot_lift(*robot, cell);
+    append_mesh(rm, sc.cell.cell_from_base, sc.mesh, g);
     sc.triangle_solid.resize(sc.mesh.triangles.size(), -1);
   }
   sc.mesh.frame = "cell";

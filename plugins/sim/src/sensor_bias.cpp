@@ -65,6 +65,7 @@ SensorBias::SensorBias(const RayTable& rays, const BiasParams& p, std::uint64_t 
   at_1m_.assign(n, 0.0f);
   if (p.form == BiasForm::Smooth) at_1m_ = smooth_field(rays, p.amplitude, seed);
   if (p.form == BiasForm::Scale) per_metre_ = p.amplitude / 2.0;
+  if (p.form == BiasForm::Wiggle) wiggle_ = p.amplitude, period_ = p.period;
   const double widest = std::max(rays.max_angle, 1e-6);
   at_2m_ = at_1m_;
   for (int v = 0; v < rays.height; ++v)
@@ -89,6 +90,7 @@ SensorBias::SensorBias(const RayTable& rays, const BiasParams& p, std::uint64_t 
 
 double SensorBias::at(std::size_t pixel, double range) const {
   if (per_metre_ != 0) return per_metre_ * range;
+  if (wiggle_ != 0) return wiggle_ * std::sin(2 * M_PI * range / period_);
   // Linear in the range between the table's 1 m and 2 m; its value beyond them.
   const double w = std::clamp(range - 1.0, 0.0, 1.0);
   return (1 - w) * at_1m_[pixel] + w * at_2m_[pixel];

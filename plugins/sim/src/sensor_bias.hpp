@@ -17,15 +17,18 @@ namespace cellmap::sim {
 // - rows: growing linearly down the image rows, from 0 at the top to bias_amplitude at the bottom;
 // - scale: a scale error of the range (a time-of-flight camera's modulation clock), the same at every pixel:
 //   bias_amplitude at 2 m, in proportion to the range;
+// - wiggle: a time-of-flight camera's "wiggling" error, periodic in the range and the same at every pixel
+//   (the harmonics of a modulation that is not a pure sine): bias_amplitude * sin(2 pi range / bias_period);
 // - none.
 // Written apart from mapping's calibration, which must find these, not share their code.
-enum class BiasForm { Radial, TableOne, Smooth, Rows, Scale, None };
+enum class BiasForm { Radial, TableOne, Smooth, Rows, Scale, Wiggle, None };
 
 struct BiasParams {
   BiasForm form = BiasForm::Radial;
   double center = 0.005;     // m, radial: on the optical axis (Table II: 6 mm mean error)
   double edge = 0.03;        // m, radial: extra at the widest ray
-  double amplitude = 0.014;  // m, smooth and rows: the largest bias; scale: the bias at 2 m
+  double amplitude = 0.014;  // m, smooth, rows and wiggle: the largest bias; scale: the bias at 2 m
+  double period = 1.2;       // m, wiggle: the range over which it repeats
 };
 
 class SensorBias {
@@ -38,6 +41,7 @@ class SensorBias {
  private:
   std::vector<float> at_1m_, at_2m_;  // the same for every form but table1, which is interpolated between them
   double per_metre_ = 0;              // scale: the bias per metre of range (the tables are 0)
+  double wiggle_ = 0, period_ = 1;    // wiggle: its amplitude and period (the tables are 0)
 };
 
 }  // namespace cellmap::sim

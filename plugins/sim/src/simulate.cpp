@@ -15,7 +15,7 @@ SimResult simulate(const CellDescription& cell, const RobotModel* robot, const S
   const Bvh bvh(r.scene.mesh);
   const auto cams = walk(r.scene, p.walk);
   r.world_from_cell = hololens_world(cams.front());
-  r.world_from_base = r.world_from_cell * cell.cell_from_base;
+  r.world_from_base = r.world_from_cell * r.scene.cell.cell_from_base;  // the scene's: stand: foot moves it
   const auto reported = p.pose_noise ? perturb_poses(cams, p.pose_error, p.seed) : cams;
   const auto interval = static_cast<std::int64_t>(1e7 / p.fps);
   for (std::size_t i = 0; i < cams.size(); ++i) {

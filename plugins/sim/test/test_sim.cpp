@@ -435,3 +435,50 @@ TEST(SensorBias, RowsGrowDownTheImageAndTheSmoothFieldReachesItsAmplitude) {
   EXPECT_GT(differ, 0.003);  // another seed, another field
   EXPECT_LT(step, 0.001);   // smooth: under half a millimetre from one pixel to the next
 }
+
+TEST(SensorBias, ScaleGrowsWithTheRangeAndTheWiggleRepeatsOverItsPeriod) {
+  const RayTable rays = pinhole_ray_table();
+  BiasParams p;
+  p.form = BiasForm::Scale;
+  p.amplitude = 0.014;
+  const SensorBias scale(rays, p, 1);
+  EXPECT_NEAR(scale.at(0, 2.0), 0.014, 1e-9);
+  EXPECT_NEAR(scale.at(rays.rays.size() - 1, 1.0), 0.007, 1e-9);  // the same at every pixel
+  p.form = BiasForm::Wiggle;
+  p.period = 1.2;
+  const SensorBias wiggle(rays, p, 1);
+  EXPECT_NEAR(wiggle.at(0, 0.3), 0.014, 1e-9);   // a quarter period: the crest
+  EXPECT_NEAR(wiggle.at(0, 0.9), -0.014, 1e-9);  // three quarters: the trough
+  EXPECT_NEAR(wiggle.at(rays.rays.size() - 1, 1.2 + 0.3), wiggle.at(0, 0.3), 1e-9);
+  EXPECT_NEAR(wiggle.at(0, 1.2), 0.0, 1e-9);
+}
+
+// A robot whose base frame is not at its underside (a mount's plate reaching 4 cm below it): stand: foot puts the
+// underside at the position's height, origin (the default) the base frame's origin; a word other than these two
+// is refused at its line.
+TEST(CellDescription, StandFootPutsTheBaseLinksUndersideOnThePosition) {
+  RobotModel robot;
+  robot.base_frame = "mount";
+  RobotLink mount{"mount", Eigen::Isometry3d::Identity(), {}};
+  LinkShape plate;
+  plate.kind = LinkShape::Kind::Box;
+  plate.size = {0.3, 0.3, 0.08};  // centred on the origin: 4 cm below it
+  mount.shapes.push_back(plate);
+  RobotLink arm{"arm", Eigen::Isometry3d(Eigen::Translation3d(0, 0, -0.5)), {plate}};  // below the foot: not it
+  robot.links = {mount, arm};
+  const std::string floor = "floor: {size: [4, 4]}\n";
+  const Scene at_origin = build_scene(parse_cell(floor + "robot: {position: [0, 0, 0.75]}\n", "c.yaml"), &robot);
+  EXPECT_NEAR(at_origin.cell.cell_from_base.translation().z(), 0.75, 1e-12);
+  const Scene on_foot =
+      build_scene(parse_cell(floor + "robot: {position: [0, 0, 0.75], rpy: [0, 0, 30], stand: foot}\n", "c.yaml"), &robot);
+  EXPECT_NEAR(on_foot.cell.cell_from_base.translation().z(), 0.79, 1e-6);
+  try {
+    parse_cell(floor + "robot: {position: [0, 0, 0], stand: feet}\n", "c.yaml");
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_STREQ(e.what(), "c.yaml:2:37: robot.stand: 'feet' is neither origin (the base frame's origin at the "
+                           "position) nor foot (the base link's lowest point there)");
+  }
+  robot.links[0].shapes.clear();
+  EXPECT_THROW(build_scene(parse_cell(floor + "robot: {position: [0, 0, 0], stand: foot}\n", "c.yaml"), &robot), Error);
+}

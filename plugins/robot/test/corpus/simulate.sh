@@ -1,14 +1,16 @@
 #!/usr/bin/env bash
 # Simulates one corpus robot in one placement:
-#   simulate.sh CELLMAP ROBOT PLACEMENT OUT [FRAMES [SEED [MESH_ERROR [BIAS_FORM[:AMPLITUDE]]]]]
+#   simulate.sh CELLMAP ROBOT PLACEMENT OUT [FRAMES [SEED [MESH_ERROR [BIAS_FORM[:AMPLITUDE[:PERIOD]]]]]]
 # ROBOT is an id of robots.txt, PLACEMENT one of floor, table, pedestal, wall. Writes OUT/robot.yaml (the robot
 # as rendered: visual geometry, posed, in the base link the pipeline's map is in) and OUT/sim/ (sim.cell's
 # recording, spatial_mesh.obj and ground_truth/), and prints the robot's line of robots.txt.
 set -euo pipefail
 cellmap=$1 robot=$2 placement=$3 out=$(realpath -m "$4") frames=${5:-12} seed=${6:-1} mesh_error=${7:-0.02}
-bias_form=${8:-radial}  # sim.cell's bias_form: radial (sim's default), table1, smooth, rows, scale
-amplitude=()            # :AMPLITUDE (m): sim.cell's bias_amplitude for smooth, rows and scale (default 0.014)
-case $bias_form in *:*) amplitude=(--set "bias_amplitude=${bias_form#*:}"); bias_form=${bias_form%%:*} ;; esac
+bias_form=${8:-radial}  # sim.cell's bias_form: radial (sim's default), table1, smooth, rows, scale, wiggle
+amplitude=()            # :AMPLITUDE (m): sim.cell's bias_amplitude for smooth, rows, scale and wiggle (default 0.014)
+IFS=: read -r bias_form amp period <<<"$bias_form"  # :PERIOD (m): the wiggle form's bias_period (default 1.2)
+[ -n "$amp" ] && amplitude+=(--set "bias_amplitude=$amp")
+[ -n "$period" ] && amplitude+=(--set "bias_period=$period")
 here=$(cd "$(dirname "$0")" && pwd)
 data=$(cd "$here/../../../../tests/data/robots" && pwd)
 line=$(grep "^$robot|" "$here/robots.txt") || { echo "simulate.sh: no robot '$robot' in $here/robots.txt" >&2; exit 2; }

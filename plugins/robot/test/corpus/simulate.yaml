@@ -8,8 +8,9 @@ params:
   frames: 12
   seed: 1
   mesh_error: 0.02           # RMS vertex displacement of the spatial mesh's error field (m)
-  bias_form: radial          # the long-throw range bias's form (sim.cell: radial, table1, smooth, rows, scale, none)
-  bias_amplitude: 0.014      # the smooth and rows forms' largest bias, the scale form's at 2 m (m)
+  bias_form: radial          # the long-throw range bias's form (sim.cell: radial, table1, smooth, rows, scale, wiggle, none)
+  bias_amplitude: 0.014      # the smooth, rows and wiggle forms' largest bias, the scale form's at 2 m (m)
+  bias_period: 1.2           # the wiggle form's period in range (m)
   walk_radius: 1.8
   walk_center: [0, 0]
   arc: 300
@@ -24,5 +25,6 @@ nodes:
     type: sim.cell
     inputs: {robot: robot.robot}
     params: {description: "${cell}", frames: "${frames}", seed: "${seed}", calibration: "${calibration}",
-             mesh_error: "${mesh_error}", bias_form: "${bias_form}", bias_amplitude: "${bias_amplitude}", walk_radius: "${walk_radius}", walk_center: "${walk_center}", arc: "${arc}",
+             mesh_error: "${mesh_error}", bias_form: "${bias_form}", bias_amplitude: "${bias_amplitude}", bias_period: "${bias_period}",
+             walk_radius: "${walk_radius}", walk_center: "${walk_center}", arc: "${arc}",
              start_angle: "${start_angle}", look_height: "${look_height}", gt_spacing: "${gt_spacing}"}

@@ -7,4 +7,4 @@ tables:
 objects:
   - {name: cuboid, type: box, size: [0.2, 0.2, 0.3], position: [0.6, -0.25, 0], on: table, yaw: 15}
   - {name: crate, type: box, size: [0.5, 0.4, 0.4], position: [-0.9, 1.0, 0], yaw: -10}
-robot: {position: [-0.2, 0, 0.75], yaw: 0}
+robot: {position: [-0.2, 0, 0.75], yaw: 0, stand: foot}

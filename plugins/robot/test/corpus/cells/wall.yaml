@@ -6,4 +6,4 @@ walls: {height: 2.5, thickness: 0.1, sides: [x_min]}
 objects:
   - {name: cuboid, type: box, size: [0.2, 0.2, 0.3], position: [0.55, -0.6, 0], yaw: 15}
   - {name: crate, type: box, size: [0.5, 0.4, 0.4], position: [0.2, 1.1, 0], yaw: -10}
-robot: {position: [0, 0, 0], yaw: 0}
+robot: {position: [0, 0, 0], yaw: 0, stand: foot}

@@ -6,4 +6,4 @@ tables:
 objects:
   - {name: cuboid, type: box, size: [0.2, 0.2, 0.3], position: [0.8, -0.45, 0], on: table, yaw: 15}
   - {name: crate, type: box, size: [0.5, 0.4, 0.4], position: [-1.3, 1.4, 0], yaw: -10}
-robot: {position: [-0.05, 0, 0.75], yaw: 0}
+robot: {position: [-0.05, 0, 0.75], yaw: 0, stand: foot}

@@ -5,4 +5,4 @@ walls: {height: 2.8, thickness: 0.1, sides: [x_min]}
 objects:
   - {name: cuboid, type: box, size: [0.2, 0.2, 0.3], position: [0.9, -1.0, 0], yaw: 15}
   - {name: crate, type: box, size: [0.5, 0.4, 0.4], position: [0.2, 1.5, 0], yaw: -10}
-robot: {position: [0, 0, 0], yaw: 0}
+robot: {position: [0, 0, 0], yaw: 0, stand: foot}
