@@ -246,6 +246,7 @@ bool encode_value(const Data& d, std::string& out) {
   } else if (auto* s = as<ScanSet>(d)) {
     w.str(s->frame);
     w.pod(s->disagreement);
+    w.pod(s->noise);
     w.pod<std::uint8_t>(s->cloud ? 1 : 0);
     if (s->cloud) put_cloud(w, *s->cloud);
     w.pod<std::uint64_t>(s->scans.size());
@@ -326,6 +327,7 @@ DataPtr decode_value(std::string_view type, std::string_view bytes) {
     auto s = std::make_shared<ScanSet>();
     s->frame = r.str();
     s->disagreement = r.pod<double>();
+    s->noise = r.pod<double>();
     if (r.pod<std::uint8_t>()) s->cloud = get_cloud(r);
     s->scans.resize(r.count(40));
     for (auto& x : s->scans) {

@@ -114,6 +114,7 @@ TransformNode::Moved TransformNode::move(Context& ctx) const {
     for (auto& sc : scans->scans) sc.origin = t * sc.origin;
     scans->frame = frame ? *frame : scans_in->frame;
     scans->disagreement = scans_in->disagreement;
+    scans->noise = scans_in->noise;
     ctx.metric("scans", static_cast<std::int64_t>(scans->scans.size()));
   }
   std::vector<double> m(16);

@@ -246,7 +246,8 @@ std::shared_ptr<const DepthSequence> DepthFuserNode::every_step(const std::share
   return view;
 }
 
-double DepthFuserNode::align(Context& ctx, std::shared_ptr<const DepthSequence>& seq, FusionOptions& fusion) {
+void DepthFuserNode::align(Context& ctx, Fused& f, std::shared_ptr<const DepthSequence>& seq) {
+  FusionOptions& fusion = f.options;
   const auto start = std::chrono::steady_clock::now();
   const JointAlignResult a = joint_align(*seq, fusion, align_options_, ctx.threads());
   // The bias the alignment saw left is taken off as well: the poses were adjusted to the ranges without it.
@@ -287,7 +288,8 @@ double DepthFuserNode::align(Context& ctx, std::shared_ptr<const DepthSequence>&
   if (a.unlinked > 0)
     ctx.log().warn("mapping.depth_fuser: align joint: {} of {} aligned frames overlap no other frame and keep their "
                    "device pose", a.unlinked, a.aligned);
-  return excess;
+  f.disagreement = excess;
+  f.noise = a.residual_self;
 }
 
 DepthFuserNode::Fused DepthFuserNode::prepare(Context& ctx, std::shared_ptr<const DepthSequence> seq) {
@@ -307,7 +309,7 @@ DepthFuserNode::Fused DepthFuserNode::prepare(Context& ctx, std::shared_ptr<cons
   ctx.metric("range_offset", given_.offset);
   ctx.metric("range_edge", given_.edge);
   ctx.metric("range_scale", options_.range_scale);
-  if (align_ == Align::Joint) f.disagreement = align(ctx, seq, f.options);
+  if (align_ == Align::Joint) align(ctx, f, seq);
   f.seq = std::move(seq);
   return f;
 }
@@ -317,6 +319,7 @@ void DepthFuserNode::fuse(Context& ctx, Fused& f, VoxelMeans* into, ScanViews* v
   f.result = fuse_depth(seq, f.options, ctx.threads(), [&](double x) { ctx.progress(x); }, into, false, views);
   check_fused(seq, f.options, f.result);
   f.result.scans->disagreement = f.disagreement;
+  f.result.scans->noise = f.noise;
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - f.start).count();
   ctx.metric("frames", static_cast<std::int64_t>(seq.frames.size()));
   ctx.metric("frames_in", static_cast<std::int64_t>(f.frames_in));

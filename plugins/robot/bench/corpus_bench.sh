@@ -7,6 +7,7 @@
 #   PIPES="raw mesh frames"  TRIALS=10  FRAMES=30  MESH_ERRORS="0.01 0.02 0.03" (cycled over the matrix's cells)
 #   BIAS_FORMS="radial" (sim.cell's range-bias forms, cycled over the cells as the mesh errors are: e.g.
 #   "table1 smooth rows"; a session already in OUT/sessions keeps the form it was made with)
+#   WALK_SEED=1: sim.cell's seed for the sessions made (the walk, its pose drift, the noise)
 #   TABLE_ONLY=1: print the table of what OUT/trials.tsv holds, run nothing
 #   CELL_PARAMS="icp: true": lines added to the params of the shipped graph each new cell includes (a variant
 #   of the pipeline, measured as a user would set it in cell.yaml; use a new OUT per variant)
@@ -58,7 +59,7 @@ for robot in $robots; do
         input=recording; [ "$pipe" = mesh ] && input=mesh; [ "$pipe" = frames ] && input=frames
         # One session per robot and placement (the same seed for every trial and pipeline).
         sim=$out/sessions/$robot-$place
-        if [ ! -d "$sim/sim" ]; then bash "$corpus/simulate.sh" "$cellmap" "$robot" "$place" "$sim" "$frames" 1 "$mesh_error" "$bias_form" >/dev/null; fi
+        if [ ! -d "$sim/sim" ]; then bash "$corpus/simulate.sh" "$cellmap" "$robot" "$place" "$sim" "$frames" "${WALK_SEED:-1}" "$mesh_error" "$bias_form" >/dev/null; fi
         vsmap=$sim/vsmap_pose.yaml
         if [ "$pipe" = mesh ] && [ ! -f "$vsmap" ] && [ ! -f "$sim/vsmap_refused" ]; then
           v=$out/vsmap/$robot-$place

@@ -29,7 +29,7 @@ NodeSpec RegisterNode::spec() {
           "min_margin is a doubtful fit. Fails when the "
           "inlier ratio is below min_fitness, the RMSE above max_rmse, or (on_doubt: fail) the fit is doubtful. With "
           "`scans`, a fit whose robot stands where the frames saw through it (max_seen_through), or to a map whose "
-          "frames disagree beyond their noise (max_disagreement), is doubtful too.")
+          "frames disagree beyond their noise (max_disagreement, max_disagreement_ratio), is doubtful too.")
       .input(kMap, "the map cloud (e.g. the headset's), in the map frame", Role::Map)
       .input(kRobot, "the robot's sampled cloud with normals, in its base frame (robot.model)",
              Role::RobotSurface)
@@ -151,6 +151,10 @@ void RegisterNode::params(ParamBinder& b) {
                 "disagree about the surfaces they share by more than this, RMS, beyond what their own noise "
                 "explains (the map is blurred by a sensor error the fuser did not model, a range bias of another "
                 "form than its field; no fit to it can be vouched for); 1: never");
+  b.real("max_disagreement_ratio", max_disagreement_ratio_, 1.3).range(0, 1000)
+      .describe("with scans from an aligned walk: doubtful, too, when that disagreement is more than this many "
+                "times the frames' own noise about their surfaces (the same blur on a less noisy sensor, or one "
+                "too small for max_disagreement on this one); 1000: never");
   b.real("max_seen_through", max_seen_through_, 0.03).range(0, 1)
       .describe("with scans: doubtful when more than this share of the robot's surface samples stands where a "
                 "ray passed through to a point at least 5 cm beyond, with no map point within 2 cm (the posed "
@@ -205,13 +209,21 @@ void RegisterNode::check_against_scans(Context& ctx, const ScanSet& scans, const
   figures.emplace_back("seen_through_samples", static_cast<std::int64_t>(st.seen_through));
   figures.emplace_back("seen_through_rays", static_cast<std::int64_t>(st.rays));
   if (scans.disagreement >= 0) figures.emplace_back("map_disagreement", scans.disagreement);
-  if (scans.disagreement > max_disagreement_) {
+  // Read against the frames' own noise as well: a sensor twice as noisy spreads the frames' surfaces twice as far
+  // apart on a right map, while a blur of a bias the fuser did not model stands out of the noise at any level.
+  const bool over_noise = scans.noise > 0 && scans.disagreement > max_disagreement_ratio_ * scans.noise;
+  if (scans.disagreement > max_disagreement_ || over_noise) {
+    const std::string bound =
+        scans.disagreement > max_disagreement_
+            ? fmt::format("max_disagreement {:.1f} mm", 1e3 * max_disagreement_)
+            : fmt::format("{:.2f} times their own noise of {:.1f} mm RMS, max_disagreement_ratio {:.2f}",
+                          scans.disagreement / scans.noise, 1e3 * scans.noise, max_disagreement_ratio_);
     const std::string why = fmt::format(
         "the depth frames disagree by {:.1f} mm RMS about the surfaces they share beyond what their noise explains "
-        "(max_disagreement {:.1f} mm): the map is blurred by a sensor error the fuser did not take off, most likely "
+        "({}): the map is blurred by a sensor error the fuser did not take off, most likely "
         "a range bias of another form than its field (mapping.depth_fuser's range_calibration says whether the "
         "floor fitted one), so the robot's surface in it is not where the robot is, to a few millimetres",
-        1e3 * scans.disagreement, 1e3 * max_disagreement_);
+        1e3 * scans.disagreement, bound);
     doubt_first(r, why);
     // Said when the run stops, not in the pose file of a run that went on with it.
     doubt_advice_ = ". To go on with the fit flagged as doubtful, set on_doubt: warn (the cell's params); a known "

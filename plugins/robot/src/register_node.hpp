@@ -29,7 +29,7 @@ class RegisterNode final : public Node {
 
  private:
   // With scans: the share of the posed robot the frames saw through (see_through.hpp), as figures, and a doubt
-  // above max_seen_through; and one when the frames disagree beyond max_disagreement.
+  // above max_seen_through; and one when the frames disagree beyond max_disagreement or max_disagreement_ratio.
   void check_against_scans(Context& ctx, const ScanSet& scans, const PointCloud& map, const PointCloud& robot,
                          RegistrationResult& r, std::vector<std::pair<std::string, MetricValue>>& figures);
 
@@ -37,6 +37,7 @@ class RegisterNode final : public Node {
   bool fail_on_doubt_ = true;
   double max_seen_through_ = 0.03;
   double max_disagreement_ = 0.0026;
+  double max_disagreement_ratio_ = 1.3;
   std::string doubt_advice_;  // what to do about a doubt, for the line that stops the run
   bool mesh_ = false;
   std::deque<bool> preset_overridden_;  // per preset parameter: set by the graph (a deque: references stay valid)

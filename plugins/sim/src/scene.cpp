@@ -36,7 +36,9 @@ double foot_lift(const RobotModel& robot, const CellDescription& cell) {
                 "' has no geometry to stand on (stand: origin puts the base frame's origin at the position)");
   double lowest = INFINITY;
   for (const auto& v : m.vertices) lowest = std::min(lowest, (cell.cell_from_base.linear() * v.cast<double>()).z());
-  return -lowest;
+  // A base whose underside is at its origin comes out a tenth of a micron off it through the meshes' float
+  // vertices: it stands where `origin` puts it, so that the rendering (ranges rounded to the mm) is the same.
+  return std::abs(lowest) < 1e-6 ? 0.0 : -lowest;
 }
 
 }  // namespace

@@ -40,6 +40,9 @@ struct ScanSet final : Data {
   // alignment measured it; negative: not measured. A map whose frames disagree by this much is blurred by a
   // sensor error its fuser did not model, so no fit to it can vouch for less.
   double disagreement = -1;
+  // m RMS: the scans' own noise about their surfaces, measured with `disagreement` (each scan's points about its
+  // own surface); negative: not measured. The disagreement read against it tells a blur from a noisy sensor.
+  double noise = -1;
 
   // Points of scan i; throws Error when its range is not inside the cloud.
   PointSpan points_of(std::size_t i) const;
