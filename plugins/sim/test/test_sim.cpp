@@ -414,17 +414,23 @@ TEST(SensorBias, TableOneHoldsThePapersFivePointsAtOneAndTwoMetres) {
   EXPECT_NEAR(at(W / 2, H - 1, 1.0), -0.11187, 0.001);
 }
 
+namespace {
+// One form of the bias at `amplitude` over `rays`, its random field (smooth) drawn from `seed`.
+SensorBias bias_of(const RayTable& rays, BiasForm form, double amplitude, std::uint64_t seed = 1) {
+  BiasParams p;
+  p.form = form;
+  p.amplitude = amplitude;
+  return SensorBias(rays, p, seed);
+}
+}  // namespace
+
 TEST(SensorBias, RowsGrowDownTheImageAndTheSmoothFieldReachesItsAmplitude) {
   const RayTable rays = pinhole_ray_table();
-  BiasParams p;
-  p.form = BiasForm::Rows;
-  p.amplitude = 0.014;
-  const SensorBias rows(rays, p, 1);
+  const SensorBias rows = bias_of(rays, BiasForm::Rows, 0.014);
   EXPECT_NEAR(rows.at(0, 1.0), 0.0, 0.0001);
   EXPECT_NEAR(rows.at(rays.rays.size() - 1, 3.0), 0.014, 0.0001);
   EXPECT_NEAR(rows.at(std::size_t(rays.height / 2) * rays.width, 2.0), 0.007, 0.0001);
-  p.form = BiasForm::Smooth;
-  const SensorBias a(rays, p, 1), b(rays, p, 2);
+  const SensorBias a = bias_of(rays, BiasForm::Smooth, 0.014, 1), b = bias_of(rays, BiasForm::Smooth, 0.014, 2);
   double largest = 0, differ = 0, step = 0;
   for (std::size_t i = 0; i < rays.rays.size(); ++i) {
     largest = std::max(largest, std::abs(a.at(i, 1.0)));
@@ -438,15 +444,10 @@ TEST(SensorBias, RowsGrowDownTheImageAndTheSmoothFieldReachesItsAmplitude) {
 
 TEST(SensorBias, ScaleGrowsWithTheRangeAndTheWiggleRepeatsOverItsPeriod) {
   const RayTable rays = pinhole_ray_table();
-  BiasParams p;
-  p.form = BiasForm::Scale;
-  p.amplitude = 0.014;
-  const SensorBias scale(rays, p, 1);
+  const SensorBias scale = bias_of(rays, BiasForm::Scale, 0.014);
   EXPECT_NEAR(scale.at(0, 2.0), 0.014, 1e-9);
   EXPECT_NEAR(scale.at(rays.rays.size() - 1, 1.0), 0.007, 1e-9);  // the same at every pixel
-  p.form = BiasForm::Wiggle;
-  p.period = 1.2;
-  const SensorBias wiggle(rays, p, 1);
+  const SensorBias wiggle = bias_of(rays, BiasForm::Wiggle, 0.014);  // BiasParams' period: 1.2 m
   EXPECT_NEAR(wiggle.at(0, 0.3), 0.014, 1e-9);   // a quarter period: the crest
   EXPECT_NEAR(wiggle.at(0, 0.9), -0.014, 1e-9);  // three quarters: the trough
   EXPECT_NEAR(wiggle.at(rays.rays.size() - 1, 1.2 + 0.3), wiggle.at(0, 0.3), 1e-9);
