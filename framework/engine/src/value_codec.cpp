@@ -247,6 +247,7 @@ bool encode_value(const Data& d, std::string& out) {
     w.str(s->frame);
     w.pod(s->disagreement);
     w.pod(s->noise);
+    w.pod(s->range_share);
     w.pod<std::uint8_t>(s->cloud ? 1 : 0);
     if (s->cloud) put_cloud(w, *s->cloud);
     w.pod<std::uint64_t>(s->scans.size());
@@ -328,6 +329,7 @@ DataPtr decode_value(std::string_view type, std::string_view bytes) {
     s->frame = r.str();
     s->disagreement = r.pod<double>();
     s->noise = r.pod<double>();
+    s->range_share = r.pod<double>();
     if (r.pod<std::uint8_t>()) s->cloud = get_cloud(r);
     s->scans.resize(r.count(40));
     for (auto& x : s->scans) {

@@ -81,6 +81,7 @@ ScanSet ScanSet::subset(const std::vector<char>& keep) const {
   r.frame = frame;
   r.disagreement = disagreement;
   r.noise = noise;
+  r.range_share = range_share;
   r.scans.reserve(scans.size());
   for (std::size_t i = 0; i < scans.size(); ++i) {
     points_of(i);  // checks the range

@@ -115,6 +115,7 @@ TransformNode::Moved TransformNode::move(Context& ctx) const {
     scans->frame = frame ? *frame : scans_in->frame;
     scans->disagreement = scans_in->disagreement;
     scans->noise = scans_in->noise;
+    scans->range_share = scans_in->range_share;
     ctx.metric("scans", static_cast<std::int64_t>(scans->scans.size()));
   }
   std::vector<double> m(16);

@@ -283,6 +283,16 @@ void DepthFuserNode::align(Context& ctx, Fused& f, std::shared_ptr<const DepthSe
   // error the alignment could not take off.
   const double excess = std::sqrt(std::max(0.0, a.residual_after * a.residual_after - a.residual_self * a.residual_self));
   ctx.metric("align_disagreement", excess);
+  // The same with a bias of the range let free too; the share of the disagreement (as a variance) it explains.
+  const auto beyond_noise = [&a](double spread) {
+    return std::max(0.0, spread * spread - a.residual_self * a.residual_self);
+  };
+  const double excess_table = std::sqrt(beyond_noise(a.residual_after_table));
+  const double linear = beyond_noise(a.residual_linear);
+  const double share = linear > 0 ? std::clamp(1 - excess_table * excess_table / linear, 0.0, 1.0) : 0.0;
+  ctx.metric("align_residual_after_table", a.residual_after_table);
+  ctx.metric("align_disagreement_table", excess_table);
+  ctx.metric("align_range_share", share);
   ctx.metric("align_range_bias_centre", a.range_bias_centre);
   ctx.metric("align_seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   if (a.unlinked > 0)
@@ -290,6 +300,7 @@ void DepthFuserNode::align(Context& ctx, Fused& f, std::shared_ptr<const DepthSe
                    "device pose", a.unlinked, a.aligned);
   f.disagreement = excess;
   f.noise = a.residual_self;
+  f.range_share = share;
 }
 
 DepthFuserNode::Fused DepthFuserNode::prepare(Context& ctx, std::shared_ptr<const DepthSequence> seq) {
@@ -320,6 +331,7 @@ void DepthFuserNode::fuse(Context& ctx, Fused& f, VoxelMeans* into, ScanViews* v
   check_fused(seq, f.options, f.result);
   f.result.scans->disagreement = f.disagreement;
   f.result.scans->noise = f.noise;
+  f.result.scans->range_share = f.range_share;
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - f.start).count();
   ctx.metric("frames", static_cast<std::int64_t>(seq.frames.size()));
   ctx.metric("frames_in", static_cast<std::int64_t>(f.frames_in));

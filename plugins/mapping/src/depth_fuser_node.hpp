@@ -32,7 +32,7 @@ class DepthFuserNode final : public FrameNode {
     FusionResult result;
     FloorLevel level;                          // how the fit levelled the frames, for the frames after them
     std::size_t frames_in = 0;                 // before frame_step
-    double disagreement = -1, noise = -1;      // the aligned frames' (ScanSet's); -1: not aligned
+    double disagreement = -1, noise = -1, range_share = -1;  // the aligned frames' (ScanSet's); -1: not aligned
     std::chrono::steady_clock::time_point start;
   };
   // A whole walk: the bias (estimated or given) and the levelled frames (prepare), then their fusion (fuse). With
@@ -48,7 +48,7 @@ class DepthFuserNode final : public FrameNode {
   std::vector<float> calibrate(Context& ctx, std::shared_ptr<const DepthSequence>& seq, FloorLevel& level);
   FloorCalibrationOptions floor_options() const;
   // align: joint: the frames' poses adjusted together (joint_align.hpp), reported; `seq` then holds them.
-  // Sets f.disagreement, the aligned frames' disagreement beyond their noise, and f.noise (ScanSet's).
+  // Sets f.disagreement, the aligned frames' disagreement beyond their noise, f.noise and f.range_share (ScanSet's).
   void align(Context& ctx, Fused& f, std::shared_ptr<const DepthSequence>& seq);
   // ICP and the joint alignment of every frame move each frame's pose by what the whole walk shows: a live run
   // cannot fuse a frame as it comes and keep it, so every snapshot fuses the walk so far again.

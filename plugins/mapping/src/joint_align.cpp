@@ -2,12 +2,14 @@
 
 #include <ceres/ceres.h>
 
+#include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <memory>
+#include <tuple>
 
 #include "range_bias.hpp"
 #include "voxel_map.hpp"
@@ -170,11 +172,35 @@ std::vector<Frame> load_frames(const DepthSequence& seq, const FusionOptions& fu
   return frames;
 }
 
+// A table of the range alone (a time-of-flight camera's wiggling error), linear between knots every kRangeStep
+// from kRangeFirst, each end knot's value beyond it: not part of the alignment (free, it traded against the frames'
+// poses where a walk sees the robot from one side; robot/README.md, step 10), only of its test afterwards.
+constexpr int kRangeKnots = 13;
+constexpr double kRangeFirst = 1.0, kRangeStep = 0.2;
+// Its knots within 5 mm; its mean and its slope over the knots held at zero (0.5 mm, 0.5 mm a metre): the field's
+// offset holds the one, and a bias growing with the range is a scale error, which a walk around the cell cannot
+// tell from every frame standing a little farther out.
+constexpr double kTableSigma = 0.005, kTableMeanSigma = 0.0005, kTableSlopeSigma = 0.0005;
+
+// Where a range falls among the knots: the knot below and the weight of the next one.
+struct Knot {
+  int k = 0;
+  double w = 0;
+};
+Knot knot_of(double range) {
+  const double s = std::clamp((range - kRangeFirst) / kRangeStep, 0.0, double(kRangeKnots - 1));
+  const int k = std::min(static_cast<int>(s), kRangeKnots - 2);
+  return {k, s - k};
+}
+
 // Found at poses `at`: frame i's points on frame j's surface, as terms in the device poses `device`.
 struct Match {
   std::size_t i, j;
   Row row;          // the term, in the device poses
   double distance;  // point to plane at `at`
+  // For the test of a bias of the range: the knots of both points' ranges, and the plane's normal along each ray.
+  Knot ka, kb;
+  double ma = 0, mb = 0;
 };
 
 double field_at(const BiasBasis& k, const Eigen::Vector3d& p) {
@@ -208,7 +234,8 @@ void match_pair(const std::vector<Frame>& frames, const std::vector<Eigen::Isome
     t.fb = bias_basis(c);
     t.m = device[j].linear() * n;
     t.d = device[i].translation() - device[j].translation();
-    out.push_back({i, j, row_of(t), n.dot(q - unbiased(c))});
+    out.push_back({i, j, row_of(t), n.dot(q - unbiased(c)), knot_of(sample[s].norm()), knot_of(c.norm()),
+                   t.m.dot(t.ga), t.m.dot(t.gb)});
   }
 }
 
@@ -361,6 +388,76 @@ void solve(const std::vector<Match>& matches, const JointAlignOptions& o, int th
   }
 }
 
+// The test: the alignment's last matches solved once more, at its solution's Huber weights, with a table of the
+// range let free beside the corrections and the field (one linear solve of the same terms, to first order as the
+// alignment's own), and the robust spread of the residuals that leaves, and of those it started from (m).
+std::pair<double, double> spread_with_range_table(const std::vector<Match>& matches, const JointAlignOptions& o,
+                                                  const std::vector<Correction>& x, const BiasBasis& k, std::size_t n) {
+  const Eigen::Index field = static_cast<Eigen::Index>(6 * n), table = field + kBiasTerms;
+  const Eigen::Index dims = table + kRangeKnots;
+  Eigen::VectorXd z = Eigen::VectorXd::Zero(dims);
+  for (std::size_t i = 0; i < n; ++i)
+    for (int t = 0; t < 6; ++t) z[static_cast<Eigen::Index>(6 * i) + t] = x[i][t];
+  for (int t = 0; t < kBiasTerms; ++t) z[field + t] = k[t];
+  // One term's row over every unknown, as (index, value) pairs: the alignment's row and the table's entries.
+  std::vector<std::pair<Eigen::Index, double>> row;
+  const auto row_of_match = [&](const Match& m) {
+    row.clear();
+    for (int t = 0; t < 6; ++t) {
+      row.push_back({static_cast<Eigen::Index>(6 * m.i) + t, m.row.J[t]});
+      row.push_back({static_cast<Eigen::Index>(6 * m.j) + t, m.row.J[6 + t]});
+    }
+    for (int t = 0; t < kBiasTerms; ++t) row.push_back({field + t, m.row.J[12 + t]});
+    const double a = m.ma / kPointSigma, b = m.mb / kPointSigma;
+    row.push_back({table + m.ka.k, -(1 - m.ka.w) * a});
+    row.push_back({table + m.ka.k + 1, -m.ka.w * a});
+    row.push_back({table + m.kb.k, (1 - m.kb.w) * b});
+    row.push_back({table + m.kb.k + 1, m.kb.w * b});
+  };
+  const auto residual = [&](const Match& m, const Eigen::VectorXd& at) {
+    row_of_match(m);
+    double r = m.row.r0;
+    for (const auto& [c, v] : row) r += v * at[c];
+    return r;
+  };
+  Eigen::MatrixXd H = Eigen::MatrixXd::Zero(dims, dims);
+  Eigen::VectorXd g = Eigen::VectorXd::Zero(dims);
+  std::vector<double> before;
+  for (const Match& m : matches) {
+    const double r = residual(m, z), w = huber_weight(r);
+    before.push_back(r * kPointSigma);
+    for (const auto& [c1, v1] : row) {
+      g[c1] += w * r * v1;
+      for (const auto& [c2, v2] : row) H(c1, c2) += w * v1 * v2;
+    }
+  }
+  // The alignment's priors, and the table's.
+  const double rot = 1.0 / (o.sigma_rotation_deg * M_PI / 180), shift = 1.0 / o.sigma_translation;
+  const auto prior = [&](const Eigen::VectorXd& a, double weight) {  // the residual weight * a.z
+    H += weight * weight * a * a.transpose();
+    g += weight * weight * a * a.dot(z);
+  };
+  for (Eigen::Index c = 0; c < dims; ++c) {
+    const double weight = c >= table ? 1 / kTableSigma : c >= field ? 1 / kBiasSigma : (c % 6 < 3 ? rot : shift);
+    H(c, c) += weight * weight;
+    g[c] += weight * weight * z[c];
+  }
+  Eigen::VectorXd mean = Eigen::VectorXd::Zero(dims), slope = Eigen::VectorXd::Zero(dims);
+  const double middle = (kRangeKnots - 1) / 2.0;
+  double spread = 0;
+  for (int t = 0; t < kRangeKnots; ++t) spread += std::pow((t - middle) * kRangeStep, 2);
+  for (int t = 0; t < kRangeKnots; ++t) {
+    mean[table + t] = 1.0 / kRangeKnots;
+    slope[table + t] = (t - middle) * kRangeStep / spread;
+  }
+  prior(mean, 1 / kTableMeanSigma);
+  prior(slope, 1 / kTableSlopeSigma);
+  const Eigen::VectorXd moved = z - H.ldlt().solve(g);
+  std::vector<double> after;
+  for (const Match& m : matches) after.push_back(residual(m, moved) * kPointSigma);
+  return {robust_spread(std::move(after)), robust_spread(std::move(before))};
+}
+
 JointAlignResult align_every_frame(const DepthSequence& seq, const FusionOptions& fusion, const JointAlignOptions& o,
                                    int threads) {
   const std::size_t n = seq.frames.size();
@@ -393,8 +490,10 @@ JointAlignResult align_every_frame(const DepthSequence& seq, const FusionOptions
     const Eigen::Vector3d ray = seq.rays[px].cast<double>();
     if (ray.z() > 0) r.range_bias[px] = static_cast<float>(field_at(k, ray));
   }
-  r.residual_after = robust_spread(match_all(frames, device, r.poses, k, neighbours, threads));
+  const std::vector<Match> last = match_all(frames, device, r.poses, k, neighbours, threads);
+  r.residual_after = robust_spread(last);
   r.residual_self = self_spread(frames, k, threads);
+  std::tie(r.residual_after_table, r.residual_linear) = spread_with_range_table(last, o, x, k, n);
   for (std::size_t i = 0; i < n; ++i) {
     r.translation.push_back(Eigen::Vector3d(x[i][3], x[i][4], x[i][5]).norm());
     r.angle.push_back(Eigen::Vector3d(x[i][0], x[i][1], x[i][2]).norm() * 180.0 / M_PI);

@@ -29,7 +29,8 @@ NodeSpec RegisterNode::spec() {
           "min_margin is a doubtful fit. Fails when the "
           "inlier ratio is below min_fitness, the RMSE above max_rmse, or (on_doubt: fail) the fit is doubtful. With "
           "`scans`, a fit whose robot stands where the frames saw through it (max_seen_through), or to a map whose "
-          "frames disagree beyond their noise (max_disagreement, max_disagreement_ratio), is doubtful too.")
+          "frames disagree beyond their noise (max_disagreement, max_disagreement_ratio) or in a way a bias of the range "
+          "explains (max_range_share), is doubtful too.")
       .input(kMap, "the map cloud (e.g. the headset's), in the map frame", Role::Map)
       .input(kRobot, "the robot's sampled cloud with normals, in its base frame (robot.model)",
              Role::RobotSurface)
@@ -151,6 +152,10 @@ void RegisterNode::params(ParamBinder& b) {
                 "disagree about the surfaces they share by more than this, RMS, beyond what their own noise "
                 "explains (the map is blurred by a sensor error the fuser did not model, a range bias of another "
                 "form than its field; no fit to it can be vouched for); 1: never");
+  b.real("max_range_share", max_range_share_, 0.15).range(0, 1)
+      .describe("with scans from an aligned walk: doubtful, too, when a bias of the range alone would explain more "
+                "than this share of the frames' disagreement (as a variance): the fuser's field over the image cannot "
+                "hold such a bias (a time-of-flight camera's wiggling error) and takes a wrong share of it; 1: never");
   b.real("max_disagreement_ratio", max_disagreement_ratio_, 1.3).range(0, 1000)
       .describe("with scans from an aligned walk: doubtful, too, when that disagreement is more than this many "
                 "times the frames' own noise about their surfaces (the same blur on a less noisy sensor, or one "
@@ -209,6 +214,7 @@ void RegisterNode::check_against_scans(Context& ctx, const ScanSet& scans, const
   figures.emplace_back("seen_through_samples", static_cast<std::int64_t>(st.seen_through));
   figures.emplace_back("seen_through_rays", static_cast<std::int64_t>(st.rays));
   if (scans.disagreement >= 0) figures.emplace_back("map_disagreement", scans.disagreement);
+  if (scans.range_share >= 0) figures.emplace_back("map_range_share", scans.range_share);
   // Read against the frames' own noise as well: a sensor twice as noisy spreads the frames' surfaces twice as far
   // apart on a right map, while a blur of a bias the fuser did not model stands out of the noise at any level.
   const bool over_noise = scans.noise > 0 && scans.disagreement > max_disagreement_ratio_ * scans.noise;
@@ -228,6 +234,14 @@ void RegisterNode::check_against_scans(Context& ctx, const ScanSet& scans, const
     // Said when the run stops, not in the pose file of a run that went on with it.
     doubt_advice_ = ". To go on with the fit flagged as doubtful, set on_doubt: warn (the cell's params); a known "
                     "radial bias can be given instead (calibrate_range: off with range_offset and range_edge)";
+  } else if (scans.range_share > max_range_share_) {
+    doubt_first(r, fmt::format("a bias of the range alone would explain {:.0f}% of what the depth frames disagree "
+                               "about (max_range_share {:.0f}%): the fuser's field over the image cannot hold such a "
+                               "bias (a time-of-flight camera's wiggling error) and took a wrong share of it off, so "
+                               "the robot's surface in the map is not where the robot is, to a few millimetres",
+                               100 * scans.range_share, 100 * max_range_share_));
+    doubt_advice_ = ". To go on with the fit flagged as doubtful, set on_doubt: warn (the cell's params); align: none "
+                    "maps without the alignment's field";
   }
   if (st.share() <= max_seen_through_) return;
   const std::string why = fmt::format(

@@ -38,6 +38,7 @@ class RegisterNode final : public Node {
   double max_seen_through_ = 0.03;
   double max_disagreement_ = 0.0026;
   double max_disagreement_ratio_ = 1.3;
+  double max_range_share_ = 0.15;
   std::string doubt_advice_;  // what to do about a doubt, for the line that stops the run
   bool mesh_ = false;
   std::deque<bool> preset_overridden_;  // per preset parameter: set by the graph (a deque: references stay valid)

@@ -43,6 +43,9 @@ struct ScanSet final : Data {
   // m RMS: the scans' own noise about their surfaces, measured with `disagreement` (each scan's points about its
   // own surface); negative: not measured. The disagreement read against it tells a blur from a noisy sensor.
   double noise = -1;
+  // The share of that disagreement a bias of the range alone would explain (0-1; negative: not measured): a field
+  // over the image, which is what the fuser took off, cannot hold such a bias, and takes a wrong share of it.
+  double range_share = -1;
 
   // Points of scan i; throws Error when its range is not inside the cloud.
   PointSpan points_of(std::size_t i) const;
