@@ -52,7 +52,8 @@ NodeSpec RegisterNode::spec() {
       .figure("seed_offset", "seed offset", "m")
       .figure("seed_offset_deg", "seed offset", "°", 1, 1)
       .figure("seen_through", "seen through", "%", 100, 2)
-      .figure("map_disagreement", "frames disagree", "mm", 1e3, 1);
+      .figure("map_disagreement", "frames disagree", "mm", 1e3, 1)
+      .figure("map_range_share", "of it a range bias", "%", 100, 0);
 }
 
 void RegisterNode::params(ParamBinder& b) {
