@@ -287,12 +287,19 @@ void DepthFuserNode::align(Context& ctx, Fused& f, std::shared_ptr<const DepthSe
   const auto beyond_noise = [&a](double spread) {
     return std::max(0.0, spread * spread - a.residual_self * a.residual_self);
   };
-  const double excess_table = std::sqrt(beyond_noise(a.residual_after_table));
-  const double linear = beyond_noise(a.residual_linear);
-  const double share = linear > 0 ? std::clamp(1 - excess_table * excess_table / linear, 0.0, 1.0) : 0.0;
-  ctx.metric("align_residual_after_table", a.residual_after_table);
-  ctx.metric("align_disagreement_table", excess_table);
-  ctx.metric("align_range_share", share);
+  double share = -1;  // not measured
+  if (a.residual_linear >= 0) {
+    const double excess_table = std::sqrt(beyond_noise(a.residual_after_table));
+    const double linear = beyond_noise(a.residual_linear);
+    share = linear > 0 ? std::clamp(1 - excess_table * excess_table / linear, 0.0, 1.0) : 0.0;
+    ctx.metric("align_residual_after_table", a.residual_after_table);
+    ctx.metric("align_disagreement_table", excess_table);
+    ctx.metric("align_range_share", share);
+  } else {
+    ctx.log().warn("mapping.depth_fuser: align joint: the test for a bias of the range is not made on {} aligned "
+                   "frames (at most 200; align_frames bounds them), so robot.register cannot doubt a fit by it",
+                   a.aligned);
+  }
   ctx.metric("align_range_bias_centre", a.range_bias_centre);
   ctx.metric("align_seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   if (a.unlinked > 0)

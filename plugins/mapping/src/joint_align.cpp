@@ -181,6 +181,9 @@ constexpr double kRangeFirst = 1.0, kRangeStep = 0.2;
 // offset holds the one, and a bias growing with the range is a scale error, which a walk around the cell cannot
 // tell from every frame standing a little farther out.
 constexpr double kTableSigma = 0.005, kTableMeanSigma = 0.0005, kTableSlopeSigma = 0.0005;
+// The test solves every aligned frame's corrections densely (6 per frame): bounded, so that a long walk aligned
+// frame by frame (align_frames: 0) does not pay seconds and hundreds of MB for it; beyond, it is not measured.
+constexpr std::size_t kTestFrames = 200;
 
 // Where a range falls among the knots: the knot below and the weight of the next one.
 struct Knot {
@@ -493,7 +496,7 @@ JointAlignResult align_every_frame(const DepthSequence& seq, const FusionOptions
   const std::vector<Match> last = match_all(frames, device, r.poses, k, neighbours, threads);
   r.residual_after = robust_spread(last);
   r.residual_self = self_spread(frames, k, threads);
-  std::tie(r.residual_after_table, r.residual_linear) = spread_with_range_table(last, o, x, k, n);
+  if (n <= kTestFrames) std::tie(r.residual_after_table, r.residual_linear) = spread_with_range_table(last, o, x, k, n);
   for (std::size_t i = 0; i < n; ++i) {
     r.translation.push_back(Eigen::Vector3d(x[i][3], x[i][4], x[i][5]).norm());
     r.angle.push_back(Eigen::Vector3d(x[i][0], x[i][1], x[i][2]).norm() * 180.0 / M_PI);

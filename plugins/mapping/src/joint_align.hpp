@@ -40,7 +40,8 @@ struct JointAlignResult {
   // The test of a bias of the range alone, which a field over the image cannot hold: the spread between frames
   // once the alignment's last terms are solved again with a table of the range let free as well, and the spread of
   // the same terms, to first order, at the alignment's solution (the two are read against each other).
-  double residual_after_table = 0, residual_linear = 0;
+  // Both -1 when more than 200 frames were aligned (not measured).
+  double residual_after_table = -1, residual_linear = -1;
   // The range bias the frames still showed, estimated with the poses: per pixel, m too long along its ray (empty
   // rays: 0), to be taken off with the fusion's own; and its value at the image centre.
   std::vector<float> range_bias;
