@@ -1,6 +1,9 @@
 #include <fmt/format.h>
 #include <octomap/OcTree.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "cellmap/types/depth.hpp"
 #include "cellmap/types/edits.hpp"
 #include "cellmap/types/metrics.hpp"
@@ -23,6 +26,37 @@ std::size_t RobotModel::bytes() const {
   for (const auto& l : links)
     for (const auto& s : l.shapes) b += s.mesh ? s.mesh->bytes() : 0;
   return b;
+}
+
+std::optional<double> lowest_point(const RobotModel& robot, const std::string& link, const Eigen::Matrix3d& turn) {
+  std::optional<double> lowest;
+  const auto low = [&](double z) { lowest = lowest ? std::min(*lowest, z) : z; };
+  for (const auto& l : robot.links) {
+    if (l.name != link) continue;
+    for (const auto& s : l.shapes) {
+      Eigen::Isometry3d T = l.pose * s.origin;
+      T.linear() = turn * T.linear();
+      T.translation() = turn * T.translation();
+      switch (s.kind) {
+        case LinkShape::Kind::Mesh:
+          if (s.mesh)
+            for (const auto& v : s.mesh->vertices) low((T * v.cast<double>()).z());
+          break;
+        case LinkShape::Kind::Box:
+          for (int k = 0; k < 8; ++k)
+            low((T * Eigen::Vector3d((k & 1 ? 0.5 : -0.5) * s.size.x(), (k & 2 ? 0.5 : -0.5) * s.size.y(),
+                                     (k & 4 ? 0.5 : -0.5) * s.size.z())).z());
+          break;
+        case LinkShape::Kind::Cylinder: {  // its axis tilted by a: the rim's lowest point
+          const double az = std::abs(T.linear().col(2).z());
+          low(T.translation().z() - s.size[1] / 2 * az - s.size[0] * std::sqrt(std::max(0.0, 1 - az * az)));
+          break;
+        }
+        case LinkShape::Kind::Sphere: low(T.translation().z() - s.size[0]); break;
+      }
+    }
+  }
+  return lowest;
 }
 
 std::string RobotModel::summary() const {

@@ -171,32 +171,7 @@ std::optional<double> RegisterNode::foot_height(const RobotModel& model, const s
   if (model.base_frame != cloud_frame)
     throw Error("robot.register: input 'model' is in frame '" + model.base_frame + "', the robot cloud in '" +
                 cloud_frame + "': wire the same robot.model into both");
-  std::optional<double> lowest;
-  const auto low = [&](double z) { lowest = lowest ? std::min(*lowest, z) : z; };
-  for (const auto& l : model.links) {
-    if (l.name != model.base_frame) continue;
-    for (const auto& s : l.shapes) {
-      const Eigen::Isometry3d T = l.pose * s.origin;
-      const Eigen::Vector3d c = T.translation();
-      switch (s.kind) {
-        case LinkShape::Kind::Mesh:
-          for (const auto& v : s.mesh->vertices) low((T * v.cast<double>()).z());
-          break;
-        case LinkShape::Kind::Box:
-          for (int k = 0; k < 8; ++k)
-            low((T * Eigen::Vector3d((k & 1 ? 0.5 : -0.5) * s.size.x(), (k & 2 ? 0.5 : -0.5) * s.size.y(),
-                                     (k & 4 ? 0.5 : -0.5) * s.size.z())).z());
-          break;
-        case LinkShape::Kind::Cylinder: {  // its axis tilted by a: the rim's lowest point
-          const double az = std::abs(T.linear().col(2).z());
-          low(c.z() - s.size[1] / 2 * az - s.size[0] * std::sqrt(std::max(0.0, 1 - az * az)));
-          break;
-        }
-        case LinkShape::Kind::Sphere: low(c.z() - s.size[0]); break;
-      }
-    }
-  }
-  return lowest;
+  return lowest_point(model, model.base_frame);
 }
 
 namespace {

@@ -1,6 +1,5 @@
 #include "scene.hpp"
 
-#include <algorithm>
 #include <cmath>
 
 #include "cellmap/error.hpp"
@@ -27,15 +26,11 @@ void sphere(double r, const Eigen::Isometry3d& T, TriangleMesh& m) {
 
 // How far the base frame must rise for the base link's lowest point to be at the position's height.
 double foot_lift(const RobotModel& robot, const CellDescription& cell) {
-  RobotModel base;
-  for (const auto& l : robot.links)
-    if (l.name == robot.base_frame) base.links.push_back(l);
-  const TriangleMesh m = robot_triangles(base);
-  if (m.vertices.empty())
+  const std::optional<double> foot = lowest_point(robot, robot.base_frame, cell.cell_from_base.linear());
+  if (!foot)
     throw Error(cell.robot_where + ": robot.stand: foot, but the base link '" + robot.base_frame +
                 "' has no geometry to stand on (stand: origin puts the base frame's origin at the position)");
-  double lowest = INFINITY;
-  for (const auto& v : m.vertices) lowest = std::min(lowest, (cell.cell_from_base.linear() * v.cast<double>()).z());
+  const double lowest = *foot;
   // A base whose underside is at its origin comes out a tenth of a micron off it through the meshes' float
   // vertices: it stands where `origin` puts it, so that the rendering (ranges rounded to the mm) is the same.
   return std::abs(lowest) < 1e-6 ? 0.0 : -lowest;

@@ -2,6 +2,7 @@
 #include <Eigen/Geometry>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -38,5 +39,10 @@ struct RobotModel final : Data {
   std::size_t bytes() const override;
   std::string summary() const override;
 };
+
+// The height of the lowest point of link `link`'s shapes, posed, in the base frame turned by `turn` (a robot placed
+// turned in a cell): where a robot standing on that link touches its support. None when the link has no geometry.
+std::optional<double> lowest_point(const RobotModel& robot, const std::string& link,
+                                   const Eigen::Matrix3d& turn = Eigen::Matrix3d::Identity());
 
 }  // namespace cellmap
