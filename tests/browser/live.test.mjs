@@ -9,13 +9,15 @@ import { browser, cell, live, occupiedLeaves, open, workspace } from './harness.
 
 let ws, srv, b, ed;
 const seen = [];  // what the page held at each revision it loaded: [revision, frames shown, voxels, voxels loaded, ended,
-                  //  marked cells served, frames marked, marked cells drawn]
+                  //  marked cells served, frames marked, marked cells drawn, voxels version]
 
 before(async () => {
   ws = workspace();
   b = await browser();  // first: the page should see the walk's early passes
-  // The demo walk (run.sh's 90 frames) at the headset's 5 frames a second, a pass every half second.
-  srv = await live(ws, 'cell_live.yaml', { rate: 5, period: 0.5, extra: ['-j', '2'] });
+  // The demo walk (run.sh's 90 frames) at 3 frames a second, a pass every half second. Not the headset's 5: a pass
+  // refits the whole walk so far, and on 2 busy cores (the page renders in software) passes came 4-5 s apart,
+  // so a 5-a-second walk was over in as few as 3 passes after the page had opened.
+  srv = await live(ws, 'cell_live.yaml', { rate: 3, period: 0.5, extra: ['-j', '2'] });
   ed = await open(b, srv.url);
   await ed.page.exposeFunction('recordState', (s) => seen.push(s));
   await ed.page.evaluate(() => {
@@ -27,7 +29,8 @@ before(async () => {
         window.lastRecorded = s.revision;
         window.recordState([s.revision, s.live?.shown ?? -1, s.buffers?.voxels?.total ?? 0,
           app.versions?.voxels === s.buffers?.voxels?.version, !!s.live?.ended, s.buffers?.marks?.count ?? 0,
-          s.live?.marked ?? 0, app.layers.marks ? app.layers.marks.geometry.attributes.position.count : 0]);
+          s.live?.marked ?? 0, app.layers.marks ? app.layers.marks.geometry.attributes.position.count : 0,
+          s.buffers?.voxels?.version ?? null]);
       }
     }, 100);
   });
@@ -51,10 +54,14 @@ test('live 1: the page follows the walk: the workspace grows pass after pass, fr
   const frames = fs.readdirSync(path.join(cell, 'recording', 'Depth Long Throw')).filter((f) => /^\d+\.pgm$/.test(f)).length;
   assert.equal(end.live.frames, frames);
   assert.equal(end.live.integrated, frames);
-  // Growth the page saw: at least three revisions with more frames and more voxels than the one before.
-  let grew = 0;
-  for (let i = 1; i < seen.length; ++i) if (seen[i][1] > seen[i - 1][1] && seen[i][2] > seen[i - 1][2]) ++grew;
-  assert.ok(grew >= 3, `the page saw the workspace grow ${grew} times: ${JSON.stringify(seen)}`);
+  // Passes the page followed: at least three revisions with more frames and a new workspace than the one before.
+  // Not "more voxels" each time: a pass refits the whole walk, and a refit can shrink the count a little
+  // (30895 voxels at 44 frames, 30840 at 52, in one CI run); the growth is over the walk, asserted after.
+  let passes = 0;
+  for (let i = 1; i < seen.length; ++i) if (seen[i][1] > seen[i - 1][1] && seen[i][8] !== seen[i - 1][8]) ++passes;
+  assert.ok(passes >= 3, `the page followed ${passes} passes: ${JSON.stringify(seen)}`);
+  const most = Math.max(...seen.map((r) => r[2]));
+  assert.ok(most > seen[0][2], `the workspace never grew past the first the page saw: ${JSON.stringify(seen)}`);
   assert.ok(seen[0][1] < frames, `the first revision the page loaded already held the whole walk: ${JSON.stringify(seen)}`);
   // Between passes the frames are marked: the page drew marked cells while frames past the pass's were marked.
   const between = seen.filter((r) => r[6] > r[1] && r[7] > 0);
