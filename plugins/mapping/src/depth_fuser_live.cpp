@@ -68,6 +68,7 @@ FusionResult DepthFuserNode::append(Context& ctx, const std::shared_ptr<const De
   }
   FusionOptions o = options_;
   o.range_bias = live_.bias;
+  o.range_table = live_.range_table;
   FusionResult r = fuse_depth(*fresh, o, ctx.threads(), {}, live_.means.get(), true, live_.views.get());
   auto& points = live_.points->points;
   const std::size_t at = points.size();
@@ -182,6 +183,7 @@ bool DepthFuserNode::refit_snapshot(Context& ctx, const std::shared_ptr<const De
     // moved the frames it aligned.
     const bool same = carry_on && align_ == Align::None && f.options.range_bias.empty() && live_.bias.empty();
     live_.bias = f.options.range_bias;
+    live_.range_table = f.options.range_table;
     live_.level = f.level;
     live_.calibrated_at = f.seq->frames.size();
     if (align_ == Align::Joint)

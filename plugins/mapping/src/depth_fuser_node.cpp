@@ -105,6 +105,14 @@ void DepthFuserNode::params(ParamBinder& b) {
                 "they show is taken off every frame: the frames not aligned keep their device pose (a cheaper "
                 "alignment whose field still corrects the whole walk)")
       .when(aligning);
+  b.real("range_table_share", ao.table_share, 0.15).range(0, 1)
+      .describe("when a bias of the range alone (a time-of-flight camera's wiggling error, the same at every pixel) "
+                "explains more than this share of the aligned frames' disagreement beyond their noise, it is taken "
+                "off every frame as a table of the range (knots every 0.2 m), with the poses and the field solved "
+                "with it: the field over the image cannot hold it and took a wrong share of it into the poses; "
+                "below, the table is left out, since a walk that sees the robot from one side trades a bend of the "
+                "range against the frames' poses; 1: never (robot.register then doubts the fit by max_range_share)")
+      .when(aligning);
   const auto calibrating = [this] { return calibrate_ != Calibrate::Off; };
   // A 0 given with the calibration says "no bias" and is let through, so that a graph can pass both on.
   const auto not_both = [this](const char* name) {
@@ -254,6 +262,7 @@ void DepthFuserNode::align(Context& ctx, Fused& f, std::shared_ptr<const DepthSe
   if (fusion.range_bias.empty()) fusion.range_bias.assign(a.range_bias.size(), 0.0f);
   for (std::size_t px = 0; px < fusion.range_bias.size() && px < a.range_bias.size(); ++px)
     fusion.range_bias[px] += a.range_bias[px];
+  fusion.range_table.add(a.range_table);
   auto adjusted = std::make_shared<DepthSequence>(*seq);
   for (std::size_t i = 0; i < adjusted->frames.size(); ++i) adjusted->frames[i].camera_to_world = a.poses[i];
   seq = std::move(adjusted);
@@ -281,20 +290,29 @@ void DepthFuserNode::align(Context& ctx, Fused& f, std::shared_ptr<const DepthSe
   ctx.metric("align_residual_self", a.residual_self);
   // What the frames' noise explains of their disagreement is taken out; the rest is their poses' and the ranges'
   // error the alignment could not take off.
-  const double excess = std::sqrt(std::max(0.0, a.residual_after * a.residual_after - a.residual_self * a.residual_self));
+  double excess = std::sqrt(std::max(0.0, a.residual_after * a.residual_after - a.residual_self * a.residual_self));
   ctx.metric("align_disagreement", excess);
   // The same with a bias of the range let free too; the share of the disagreement (as a variance) it explains.
-  const auto beyond_noise = [&a](double spread) {
-    return std::max(0.0, spread * spread - a.residual_self * a.residual_self);
-  };
-  double share = -1;  // not measured
+  double share = a.range_share;  // -1: not measured
   if (a.residual_linear >= 0) {
-    const double excess_table = std::sqrt(beyond_noise(a.residual_after_table));
-    const double linear = beyond_noise(a.residual_linear);
-    share = linear > 0 ? std::clamp(1 - excess_table * excess_table / linear, 0.0, 1.0) : 0.0;
+    const double excess_table = std::sqrt(std::max(0.0, a.residual_after_table * a.residual_after_table -
+                                                        a.residual_self * a.residual_self));
     ctx.metric("align_residual_after_table", a.residual_after_table);
     ctx.metric("align_disagreement_table", excess_table);
     ctx.metric("align_range_share", share);
+    ctx.metric("align_range_table", std::string(a.range_table.empty() ? "not taken" : "taken off"));
+    if (!a.range_table.empty()) {
+      // What goes on is the map without it: the disagreement it leaves, none of it the range's.
+      const auto [lo, hi] = std::minmax_element(a.range_table.bias.begin(), a.range_table.bias.end());
+      ctx.metric("align_range_table_knots", a.range_table.bias);
+      ctx.log().info("mapping.depth_fuser: align joint: a bias of the range alone explained {:.0f}% of the frames' "
+                     "disagreement (range_table_share {:.0f}%): taken off with the poses and the field solved with it "
+                     "({:.1f} to {:.1f} mm over 1-3.4 m; the frames disagree by {:.1f} mm beyond their noise after it, "
+                     "{:.1f} mm before)", 100 * share, 100 * align_options_.table_share, 1e3 * *lo, 1e3 * *hi,
+                     1e3 * excess_table, 1e3 * excess);
+      excess = excess_table;
+      share = 0;
+    }
   } else {
     ctx.log().warn("mapping.depth_fuser: align joint: the test for a bias of the range is not made on {} aligned "
                    "frames (at most 200; align_frames bounds them), so robot.register cannot doubt a fit by it",

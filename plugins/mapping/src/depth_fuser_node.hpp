@@ -83,6 +83,7 @@ class DepthFuserNode final : public FrameNode {
     std::size_t calibrated_at = 0;   // frames fused when the bias was last estimated; 0: never
     std::string calibration;         // what the bias in use is, for the report
     std::vector<float> bias;         // per pixel, the bias the new frames are fused with
+    RangeTable range_table;          // and the range's, when the alignment took one off
     FloorLevel level;                // with level_poses: how the new frames' poses are levelled
     std::size_t levelled = 0;        // frames fused after a fit whose pose was levelled
     std::shared_ptr<const DepthSequence> seq;  // the input as add() last took it in

@@ -48,7 +48,7 @@ void unproject_frame(const DepthSequence& seq, std::size_t index, const DepthIma
   const float lo = static_cast<float>(o.min_range), hi = static_cast<float>(o.max_range);
   const float ab_min = bright ? static_cast<float>(*o.min_brightness) : 0.0f;
   const int s = std::max(1, o.stride);
-  const bool biased = !bias.empty();
+  const bool biased = !bias.empty(), by_range = !o.range_table.empty();
   const float unscale = static_cast<float>(1.0 - o.range_scale);
   // Filled through a vector on this thread's stack: the callers keep one vector per frame side by side, and
   // pushing through their headers made two threads share those cache lines on every point.
@@ -67,8 +67,10 @@ void unproject_frame(const DepthSequence& seq, std::size_t index, const DepthIma
       // A zero ray has zero range and falls below any positive minimum; with min_range 0 it is caught here.
       if (range < lo || range > hi || norms[i] == 0.0f) continue;
       if (bright && im.brightness[i] < ab_min) continue;
-      const float m = metres * unscale;
-      points.push_back(R * ((biased ? m - bias[i] : m) * seq.rays[i]) + t);
+      float m = metres * unscale;
+      if (biased) m -= bias[i];
+      if (by_range) m -= static_cast<float>(o.range_table.at(range)) / norms[i];
+      points.push_back(R * (m * seq.rays[i]) + t);
     }
   }
   out.swap(points);

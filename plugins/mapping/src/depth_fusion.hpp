@@ -38,6 +38,9 @@ struct FusionOptions {
   std::vector<float> range_bias;
   // The share of every measured range it reads too long (a scale error), taken off before range_bias.
   double range_scale = 0;
+  // A bias of the range alone (the joint alignment's, when it took one), taken off with range_bias at the
+  // measured range; empty: none.
+  RangeTable range_table;
 };
 
 struct FrameCorrection {

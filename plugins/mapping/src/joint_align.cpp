@@ -172,11 +172,12 @@ std::vector<Frame> load_frames(const DepthSequence& seq, const FusionOptions& fu
   return frames;
 }
 
-// A table of the range alone (a time-of-flight camera's wiggling error), linear between knots every kRangeStep
-// from kRangeFirst, each end knot's value beyond it: not part of the alignment (free, it traded against the frames'
-// poses where a walk sees the robot from one side; robot/README.md, step 10), only of its test afterwards.
-constexpr int kRangeKnots = 13;
-constexpr double kRangeFirst = 1.0, kRangeStep = 0.2;
+// A table of the range alone (RangeTable: a time-of-flight camera's wiggling error): not part of the alignment
+// itself (always free, it traded against the frames' poses where a walk sees the robot from one side, and made
+// right fits wrong; robot/README.md, step 10), only of its test afterwards, whose solution is taken when the
+// table explains more of the frames' disagreement than table_share.
+constexpr int kRangeKnots = RangeTable::kKnots;
+constexpr double kRangeStep = RangeTable::kStep;
 // Its knots within 5 mm; its mean and its slope over the knots held at zero (0.5 mm, 0.5 mm a metre): the field's
 // offset holds the one, and a bias growing with the range is a scale error, which a walk around the cell cannot
 // tell from every frame standing a little farther out.
@@ -191,9 +192,8 @@ struct Knot {
   double w = 0;
 };
 Knot knot_of(double range) {
-  const double s = std::clamp((range - kRangeFirst) / kRangeStep, 0.0, double(kRangeKnots - 1));
-  const int k = std::min(static_cast<int>(s), kRangeKnots - 2);
-  return {k, s - k};
+  const auto [k, w] = RangeTable::knot(range);
+  return {k, w};
 }
 
 // Found at poses `at`: frame i's points on frame j's surface, as terms in the device poses `device`.
@@ -393,8 +393,13 @@ void solve(const std::vector<Match>& matches, const JointAlignOptions& o, int th
 
 // The test: the alignment's last matches solved once more, at its solution's Huber weights, with a table of the
 // range let free beside the corrections and the field (one linear solve of the same terms, to first order as the
-// alignment's own), and the robust spread of the residuals that leaves, and of those it started from (m).
-std::pair<double, double> spread_with_range_table(const std::vector<Match>& matches, const JointAlignOptions& o,
+// alignment's own): the robust spread of the residuals that leaves, and of those it started from (m), and the
+// solution (every frame's correction, the field's terms, the table's knots).
+struct TableTest {
+  double after = -1, before = -1;
+  Eigen::VectorXd solution;
+};
+TableTest spread_with_range_table(const std::vector<Match>& matches, const JointAlignOptions& o,
                                                   const std::vector<Correction>& x, const BiasBasis& k, std::size_t n) {
   const Eigen::Index field = static_cast<Eigen::Index>(6 * n), table = field + kBiasTerms;
   const Eigen::Index dims = table + kRangeKnots;
@@ -455,10 +460,23 @@ std::pair<double, double> spread_with_range_table(const std::vector<Match>& matc
   }
   prior(mean, 1 / kTableMeanSigma);
   prior(slope, 1 / kTableSlopeSigma);
-  const Eigen::VectorXd moved = z - H.ldlt().solve(g);
+  TableTest out;
+  out.solution = z - H.ldlt().solve(g);
   std::vector<double> after;
-  for (const Match& m : matches) after.push_back(residual(m, moved) * kPointSigma);
-  return {robust_spread(std::move(after)), robust_spread(std::move(before))};
+  for (const Match& m : matches) after.push_back(residual(m, out.solution) * kPointSigma);
+  out.after = robust_spread(std::move(after));
+  out.before = robust_spread(std::move(before));
+  return out;
+}
+
+// Per pixel, the field's bias along its ray (rays at or beyond 90 degrees from the axis: 0).
+std::vector<float> field_per_pixel(const DepthSequence& seq, const BiasBasis& k) {
+  std::vector<float> out(seq.rays.size(), 0.0f);
+  for (std::size_t px = 0; px < seq.rays.size(); ++px) {
+    const Eigen::Vector3d ray = seq.rays[px].cast<double>();
+    if (ray.z() > 0) out[px] = static_cast<float>(field_at(k, ray));
+  }
+  return out;
 }
 
 JointAlignResult align_every_frame(const DepthSequence& seq, const FusionOptions& fusion, const JointAlignOptions& o,
@@ -488,15 +506,31 @@ JointAlignResult align_every_frame(const DepthSequence& seq, const FusionOptions
     for (std::size_t i = 0; i < n; ++i) r.poses[i] = adjusted(device[i], x[i]);
   }
   r.range_bias_centre = k[0];
-  r.range_bias.assign(seq.rays.size(), 0.0f);
-  for (std::size_t px = 0; px < seq.rays.size(); ++px) {
-    const Eigen::Vector3d ray = seq.rays[px].cast<double>();
-    if (ray.z() > 0) r.range_bias[px] = static_cast<float>(field_at(k, ray));
-  }
   const std::vector<Match> last = match_all(frames, device, r.poses, k, neighbours, threads);
   r.residual_after = robust_spread(last);
   r.residual_self = self_spread(frames, k, threads);
-  if (n <= kTestFrames) std::tie(r.residual_after_table, r.residual_linear) = spread_with_range_table(last, o, x, k, n);
+  if (n <= kTestFrames) {
+    const TableTest t = spread_with_range_table(last, o, x, k, n);
+    r.residual_after_table = t.after;
+    r.residual_linear = t.before;
+    // What the frames' noise explains is taken out of both: the share is of the disagreement beyond it.
+    const auto beyond_noise = [&r](double spread) {
+      return std::max(0.0, spread * spread - r.residual_self * r.residual_self);
+    };
+    const double linear = beyond_noise(t.before);
+    r.range_share = linear > 0 ? std::clamp(1 - beyond_noise(t.after) / linear, 0.0, 1.0) : 0.0;
+    if (r.range_share > o.table_share) {
+      // The solution with the table: its corrections and field replace the alignment's, and the table goes on.
+      const Eigen::Index field = static_cast<Eigen::Index>(6 * n);
+      for (std::size_t i = 0; i < n; ++i)
+        for (int c = 0; c < 6; ++c) x[i][c] = t.solution[static_cast<Eigen::Index>(6 * i) + c];
+      for (int c = 0; c < kBiasTerms; ++c) k[c] = t.solution[field + c];
+      r.range_table.bias.assign(t.solution.data() + field + kBiasTerms, t.solution.data() + t.solution.size());
+      for (std::size_t i = 0; i < n; ++i) r.poses[i] = adjusted(device[i], x[i]);
+      r.range_bias_centre = k[0];
+    }
+  }
+  r.range_bias = field_per_pixel(seq, k);
   for (std::size_t i = 0; i < n; ++i) {
     r.translation.push_back(Eigen::Vector3d(x[i][3], x[i][4], x[i][5]).norm());
     r.angle.push_back(Eigen::Vector3d(x[i][0], x[i][1], x[i][2]).norm() * 180.0 / M_PI);

@@ -22,6 +22,10 @@ struct JointAlignOptions {
   // them). The field is the walk's, so it holds for every frame; a frame not aligned keeps its device pose, since
   // its error is its own and its neighbours' corrections do not tell it.
   std::size_t frames = 0;
+  // When a bias of the range alone explains more than this share of the frames' disagreement (the test below), the
+  // alignment takes the solution with its table instead: the field over the image cannot hold such a bias, and
+  // takes a wrong share of it into the frames' poses. 1: never (the test is still made).
+  double table_share = 1;
 };
 
 struct JointAlignResult {
@@ -42,6 +46,10 @@ struct JointAlignResult {
   // the same terms, to first order, at the alignment's solution (the two are read against each other).
   // Both -1 when more than 200 frames were aligned (not measured).
   double residual_after_table = -1, residual_linear = -1;
+  // The share of the disagreement beyond the noise (as a variance) that the table explains; -1: not measured.
+  double range_share = -1;
+  // The table, when its share was above table_share and the poses and the field are its solution's; else empty.
+  RangeTable range_table;
   // The range bias the frames still showed, estimated with the poses: per pixel, m too long along its ray (empty
   // rays: 0), to be taken off with the fusion's own; and its value at the image centre.
   std::vector<float> range_bias;

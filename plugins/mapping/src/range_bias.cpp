@@ -86,6 +86,24 @@ BiasField radial_field(const RangeBias& bias) {
 // The calibration's samples, its fit and its checks speak the fit's types.
 using namespace floor_fit;
 
+std::pair<int, double> RangeTable::knot(double range) {
+  const double s = std::clamp((range - kFirst) / kStep, 0.0, double(kKnots - 1));
+  const int k = std::min(static_cast<int>(s), kKnots - 2);
+  return {k, s - k};
+}
+
+double RangeTable::at(double range) const {
+  if (bias.empty()) return 0;
+  const auto [k, w] = knot(range);
+  return (1 - w) * bias[static_cast<std::size_t>(k)] + w * bias[static_cast<std::size_t>(k) + 1];
+}
+
+void RangeTable::add(const RangeTable& other) {
+  if (other.bias.empty()) return;
+  if (bias.empty()) bias.assign(other.bias.size(), 0.0);
+  for (std::size_t k = 0; k < bias.size() && k < other.bias.size(); ++k) bias[k] += other.bias[k];
+}
+
 namespace {
 
 // What a step found that stops the calibration: why (one clause) and what to do.

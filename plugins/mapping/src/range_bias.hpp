@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "cellmap/types/depth.hpp"
@@ -19,6 +20,21 @@ struct RangeBias {
   double offset = 0;  // m
   double edge = 0;    // m at the widest ray
   bool zero() const { return offset == 0 && edge == 0; }
+};
+
+// A bias of the range alone, m too long at a range, the same at every pixel: linear between knots every kStep
+// from kFirst (the fuser's 1-3.3 m), each end knot's value beyond it. A time-of-flight camera's wiggling error
+// (harmonics of a modulation that is not a pure sine) is of this form; mapping.depth_fuser's joint alignment
+// measures it from what frames that see one surface at different ranges disagree about.
+struct RangeTable {
+  static constexpr int kKnots = 13;
+  static constexpr double kFirst = 1.0, kStep = 0.2;
+  std::vector<double> bias;  // kKnots values; empty: none
+  // The knot at or below `range` and the weight of the next one, the range clamped to the knots.
+  static std::pair<int, double> knot(double range);
+  double at(double range) const;
+  bool empty() const { return bias.empty(); }
+  void add(const RangeTable& other);  // either may be empty
 };
 
 // Per pixel, the ray's angle from the optical axis split along the camera's x (right) and y (down), over the
