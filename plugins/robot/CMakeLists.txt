@@ -19,7 +19,6 @@ cellmap_add_plugin(robot
     src/rival.cpp
     src/verdict.cpp
     src/see_through.cpp
-    src/range_scale.cpp
     src/self_filter.cpp
     src/model_node.cpp
     src/seed_node.cpp

@@ -178,8 +178,8 @@ std::vector<Frame> load_frames(const DepthSequence& seq, const FusionOptions& fu
 // table explains more of the frames' disagreement than table_share.
 constexpr int kRangeKnots = RangeTable::kKnots;
 constexpr double kRangeStep = RangeTable::kStep;
-// Its knots within 5 mm; its mean and its slope over the knots held at zero (0.5 mm, 0.5 mm a metre): the field's
-// offset holds the one, and a bias growing with the range is a scale error, which a walk around the cell cannot
+// Its knots within 5 mm; its mean and its slope over the ranges its terms use held at zero (0.5 mm, 0.5 mm a
+// metre): the field's offset holds the one, and a bias growing with the range is a scale error, which a walk around the cell cannot
 // tell from every frame standing a little farther out.
 constexpr double kTableSigma = 0.005, kTableMeanSigma = 0.0005, kTableSlopeSigma = 0.0005;
 // The test solves every aligned frame's corrections densely (6 per frame): bounded, so that a long walk aligned
@@ -450,13 +450,30 @@ TableTest spread_with_range_table(const std::vector<Match>& matches, const Joint
     H(c, c) += weight * weight;
     g[c] += weight * weight * z[c];
   }
-  Eigen::VectorXd mean = Eigen::VectorXd::Zero(dims), slope = Eigen::VectorXd::Zero(dims);
-  const double middle = (kRangeKnots - 1) / 2.0;
-  double spread = 0;
-  for (int t = 0; t < kRangeKnots; ++t) spread += std::pow((t - middle) * kRangeStep, 2);
+  // The table's mean and slope over the ranges the terms use, each knot weighted by its share of them: a knot no
+  // term uses would otherwise hold the mean for the others, and the field's offset then traded against those
+  // (9 mm on a wall cell, the robot 6.5 mm off; robot/README.md, step 10).
+  std::vector<double> use(kRangeKnots, 0.0);
+  for (const Match& m : matches) {
+    use[m.ka.k] += 1 - m.ka.w;
+    use[m.ka.k + 1] += m.ka.w;
+    use[m.kb.k] += 1 - m.kb.w;
+    use[m.kb.k + 1] += m.kb.w;
+  }
+  double total = 0, centre = 0;
   for (int t = 0; t < kRangeKnots; ++t) {
-    mean[table + t] = 1.0 / kRangeKnots;
-    slope[table + t] = (t - middle) * kRangeStep / spread;
+    total += use[t];
+    centre += use[t] * t * kRangeStep;
+  }
+  Eigen::VectorXd mean = Eigen::VectorXd::Zero(dims), slope = Eigen::VectorXd::Zero(dims);
+  if (total > 0) {
+    centre /= total;
+    double spread = 0;
+    for (int t = 0; t < kRangeKnots; ++t) spread += use[t] / total * std::pow(t * kRangeStep - centre, 2);
+    for (int t = 0; t < kRangeKnots; ++t) {
+      mean[table + t] = use[t] / total;
+      if (spread > 0) slope[table + t] = use[t] / total * (t * kRangeStep - centre) / spread;
+    }
   }
   prior(mean, 1 / kTableMeanSigma);
   prior(slope, 1 / kTableSlopeSigma);

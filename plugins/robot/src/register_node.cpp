@@ -5,7 +5,6 @@
 #include <cmath>
 
 #include "frames.hpp"
-#include "range_scale.hpp"
 #include "see_through.hpp"
 
 #include <spdlog/spdlog.h>
@@ -192,10 +191,6 @@ void RegisterNode::check_against_scans(Context& ctx, const ScanSet& scans, const
   figures.emplace_back("seen_through_rays", static_cast<std::int64_t>(st.rays));
   if (scans.disagreement >= 0) figures.emplace_back("map_disagreement", scans.disagreement);
   if (scans.range_share >= 0) figures.emplace_back("map_range_share", scans.range_share);
-  const RangeScale rs = range_scale(robot, r.base_from_map.inverse(), scans, ctx.threads());
-  figures.emplace_back("range_scale", rs.scale);
-  figures.emplace_back("range_scale_sigma", rs.sigma);
-  figures.emplace_back("range_scale_points", static_cast<std::int64_t>(rs.points));
   // Read against the frames' own noise as well: a sensor twice as noisy spreads the frames' surfaces twice as far
   // apart on a right map, while a blur of a bias the fuser did not model stands out of the noise at any level.
   const bool over_noise = scans.noise > 0 && scans.disagreement > max_disagreement_ratio_ * scans.noise;
