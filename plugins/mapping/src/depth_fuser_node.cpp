@@ -300,7 +300,16 @@ void DepthFuserNode::align(Context& ctx, Fused& f, std::shared_ptr<const DepthSe
     ctx.metric("align_residual_after_table", a.residual_after_table);
     ctx.metric("align_disagreement_table", excess_table);
     ctx.metric("align_range_share", share);
-    ctx.metric("align_range_table", std::string(a.range_table.empty() ? "not taken" : "taken off"));
+    ctx.metric("align_range_table_correlation", a.table_correlation);
+    const bool tangled = share > align_options_.table_share && a.range_table.empty();
+    ctx.metric("align_range_table",
+               std::string(!a.range_table.empty() ? "taken off" : tangled ? "not taken: the walk cannot tell it from the field" : "not taken"));
+    if (tangled)
+      ctx.log().warn("mapping.depth_fuser: align joint: a bias of the range alone explains {:.0f}% of the frames' "
+                     "disagreement, but this walk cannot tell it from the field over the image (their correlation "
+                     "{:.2f}, at most 0.93: each range is seen at one row), so it is not taken off; robot.register "
+                     "doubts the fit by max_range_share. A walk that varies its distance from the cell tells them apart",
+                     100 * share, a.table_correlation);
     if (!a.range_table.empty()) {
       // What goes on is the map without it: the disagreement it leaves, none of it the range's.
       const auto [lo, hi] = std::minmax_element(a.range_table.bias.begin(), a.range_table.bias.end());

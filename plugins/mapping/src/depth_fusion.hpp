@@ -66,7 +66,8 @@ class VoxelMeans;
 class ScanViews;
 
 // Unprojects one frame: keeps pixels with a ray, a depth, a range inside [min, max] and enough brightness, and
-// writes pose * point, the range less the bias (`bias`: bias_table(), empty when there is none). Throws Error
+// writes pose * point, the range less the bias (`bias`: bias_table(), empty when there is none) and less
+// o.range_table at the measured range. Throws Error
 // naming the frame when it asks for brightness the frame lacks.
 void unproject_frame(const DepthSequence& seq, std::size_t index, const DepthImage& image, const FusionOptions& o,
                      const std::vector<float>& ray_norms, const std::vector<float>& bias,

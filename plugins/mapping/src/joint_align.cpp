@@ -4,6 +4,7 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
+#include <Eigen/SVD>
 
 #include <algorithm>
 #include <array>
@@ -185,6 +186,8 @@ constexpr double kTableSigma = 0.005, kTableMeanSigma = 0.0005, kTableSlopeSigma
 // The test solves every aligned frame's corrections densely (6 per frame): bounded, so that a long walk aligned
 // frame by frame (align_frames: 0) does not pay seconds and hundreds of MB for it; beyond, it is not measured.
 constexpr std::size_t kTestFrames = 200;
+// Above this table_field_correlation the test's table is not taken, whatever its share.
+constexpr double kMaxTableCorrelation = 0.93;
 
 // Where a range falls among the knots: the knot below and the weight of the next one.
 struct Knot {
@@ -398,7 +401,37 @@ void solve(const std::vector<Match>& matches, const JointAlignOptions& o, int th
 struct TableTest {
   double after = -1, before = -1;
   Eigen::VectorXd solution;
+  double correlation = 1;  // table_field_correlation
 };
+
+// How well the terms tell the table from the field over the image: the largest canonical correlation of the
+// knots the terms use with the field's terms, in the solve's covariance (the inverse of its normal matrix). Near 1
+// one holds what the other would: a walk that keeps one distance and one height sees each range at one row of
+// the image, and the table's bend then trades against the field's terms in the rows (a circle of frames 2.2 m
+// about two boxes: 0.96, its map 1.9 mm worse with the table; the corpus walks 0.78-0.88).
+double table_field_correlation(const Eigen::LDLT<Eigen::MatrixXd>& normal, const std::vector<double>& use,
+                               Eigen::Index field, Eigen::Index table) {
+  std::vector<Eigen::Index> knots, fields;
+  for (int t = 0; t < kRangeKnots; ++t)
+    if (use[t] > 0) knots.push_back(table + t);
+  for (int t = 0; t < kBiasTerms; ++t) fields.push_back(field + t);
+  const Eigen::Index u = static_cast<Eigen::Index>(knots.size()), f = kBiasTerms;
+  if (u == 0) return 1;
+  Eigen::MatrixXd unit = Eigen::MatrixXd::Zero(normal.rows(), u + f);
+  for (Eigen::Index a = 0; a < u; ++a) unit(knots[a], a) = 1;
+  for (Eigen::Index b = 0; b < f; ++b) unit(fields[b], u + b) = 1;
+  const Eigen::MatrixXd columns = normal.solve(unit);  // the covariance's columns of the knots and the field
+  Eigen::MatrixXd C(u + f, u + f);
+  for (Eigen::Index a = 0; a < u + f; ++a) C.row(a) = columns.row(a < u ? knots[a] : fields[a - u]);
+  const auto inverse_root = [](const Eigen::MatrixXd& M) {
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(M);
+    const Eigen::VectorXd l = es.eigenvalues().cwiseMax(1e-300).cwiseSqrt().cwiseInverse();
+    return Eigen::MatrixXd(es.eigenvectors() * l.asDiagonal() * es.eigenvectors().transpose());
+  };
+  const Eigen::MatrixXd M = inverse_root(C.topLeftCorner(u, u)) * C.topRightCorner(u, f) *
+                            inverse_root(C.bottomRightCorner(f, f));
+  return Eigen::JacobiSVD<Eigen::MatrixXd>(M).singularValues()[0];
+}
 TableTest spread_with_range_table(const std::vector<Match>& matches, const JointAlignOptions& o,
                                                   const std::vector<Correction>& x, const BiasBasis& k, std::size_t n) {
   const Eigen::Index field = static_cast<Eigen::Index>(6 * n), table = field + kBiasTerms;
@@ -478,7 +511,9 @@ TableTest spread_with_range_table(const std::vector<Match>& matches, const Joint
   prior(mean, 1 / kTableMeanSigma);
   prior(slope, 1 / kTableSlopeSigma);
   TableTest out;
-  out.solution = z - H.ldlt().solve(g);
+  const Eigen::LDLT<Eigen::MatrixXd> ldlt(H);
+  out.solution = z - ldlt.solve(g);
+  out.correlation = table_field_correlation(ldlt, use, field, table);
   std::vector<double> after;
   for (const Match& m : matches) after.push_back(residual(m, out.solution) * kPointSigma);
   out.after = robust_spread(std::move(after));
@@ -536,7 +571,8 @@ JointAlignResult align_every_frame(const DepthSequence& seq, const FusionOptions
     };
     const double linear = beyond_noise(t.before);
     r.range_share = linear > 0 ? std::clamp(1 - beyond_noise(t.after) / linear, 0.0, 1.0) : 0.0;
-    if (r.range_share > o.table_share) {
+    r.table_correlation = t.correlation;
+    if (r.range_share > o.table_share && t.correlation < kMaxTableCorrelation) {
       // The solution with the table: its corrections and field replace the alignment's, and the table goes on.
       const Eigen::Index field = static_cast<Eigen::Index>(6 * n);
       for (std::size_t i = 0; i < n; ++i)

@@ -48,7 +48,11 @@ struct JointAlignResult {
   double residual_after_table = -1, residual_linear = -1;
   // The share of the disagreement beyond the noise (as a variance) that the table explains; -1: not measured.
   double range_share = -1;
-  // The table, when its share was above table_share and the poses and the field are its solution's; else empty.
+  // How well the walk told the table from the field over the image (1: not at all; -1: not measured). Above 0.93
+  // the table is not taken, whatever its share: the walk cannot say which of the two the bias is.
+  double table_correlation = -1;
+  // The table, when its share was above table_share, its correlation below 0.93, and the poses and the field are
+  // its solution's; else empty.
   RangeTable range_table;
   // The range bias the frames still showed, estimated with the poses: per pixel, m too long along its ray (empty
   // rays: 0), to be taken off with the fusion's own; and its value at the image centre.

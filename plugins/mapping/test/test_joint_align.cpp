@@ -45,12 +45,16 @@ double cast(const Eigen::Vector3d& o, const Eigen::Vector3d& d, const std::vecto
 struct Walk {
   std::shared_ptr<DepthSequence> seq;  // with the reported poses
   std::vector<Eigen::Isometry3d> truth;
+  std::vector<std::vector<double>> range;  // per frame and pixel, the true range (0: nothing hit)
 };
 
 // `frames` views from 2.2 m around the boxes, 300 degrees of a circle; reported = truth with a turn about the
 // camera of `turn_deg` and a shift of `shift` m per axis (normal, seeded). Ranges read too long by `offset` plus a
-// gradient from 0 at the top row to `rows` at the bottom one.
-Walk walk(int frames, double turn_deg, double shift, double offset = 0, double rows = 0, std::uint64_t seed = 3) {
+// gradient from 0 at the top row to `rows` at the bottom one, and by `wiggle` sin(2 pi range / 1.2 m) (a
+// time-of-flight camera's wiggling error, the same at every pixel).
+// `swing`: the walk's distance from the boxes swings by this (m) about its 2.2 m, and its height by half of it.
+Walk walk(int frames, double turn_deg, double shift, double offset = 0, double rows = 0, std::uint64_t seed = 3,
+          double wiggle = 0, double swing = 0) {
   Eigen::Isometry3d turned = Eigen::Isometry3d::Identity();
   turned.linear() = Eigen::AngleAxisd(0.5, Eigen::Vector3d::UnitY()).toRotationMatrix();
   turned.translation() = Eigen::Vector3d(0.45, kFloorY + 0.6, 0.3);
@@ -71,7 +75,9 @@ Walk walk(int frames, double turn_deg, double shift, double offset = 0, double r
   Walk w;
   for (int f = 0; f < frames; ++f) {
     const double a = (300.0 * f / frames) * M_PI / 180;
-    const Eigen::Vector3d head(2.2 * std::cos(a), 0.05 * std::sin(3 * a), 2.2 * std::sin(a));
+    const double radius = 2.2 + swing * std::sin(5 * a);
+    const Eigen::Vector3d head(radius * std::cos(a), 0.05 * std::sin(3 * a) + 0.5 * swing * std::cos(4 * a),
+                               radius * std::sin(a));
     const Eigen::Vector3d target(0, kFloorY + 0.4, 0), up(0, 1, 0);
     const Eigen::Vector3d z = (target - head).normalized(), x = z.cross(-up).normalized(), y = z.cross(x);
     Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
@@ -80,9 +86,11 @@ Walk walk(int frames, double turn_deg, double shift, double offset = 0, double r
     T.linear().col(2) = z;
     T.translation() = head;
     std::vector<std::uint16_t> depth(static_cast<std::size_t>(kW) * kH, 0);
+    std::vector<double>& truth_range = w.range.emplace_back(depth.size(), 0.0);
     for (std::size_t i = 0; i < depth.size(); ++i) {
       const double t = cast(head, T.linear() * seq->rays[i].cast<double>(), boxes);
-      const double bias = offset + rows * static_cast<double>(i / kW) / (kH - 1);
+      truth_range[i] = t;
+      const double bias = offset + rows * static_cast<double>(i / kW) / (kH - 1) + wiggle * std::sin(2 * M_PI * t / 1.2);
       if (t > 0)
         depth[i] = static_cast<std::uint16_t>(std::clamp(std::lround((t + bias + 0.002 * g(rng)) * 1000), 0L, 65535L));
     }
@@ -183,6 +191,79 @@ TEST(JointAlign, ARangeBiasIsNotTakenForPoseErrors) {
   std::printf("pose error %.2f mm / %.3f deg -> %.2f mm / %.3f deg; bias centre %.2f mm, top %.2f, bottom %.2f\n",
               before.ahead_mm, before.turn_deg, after.ahead_mm, after.turn_deg, 1000 * r.range_bias_centre,
               1000 * r.range_bias[kW / 2], 1000 * r.range_bias[(kH - 1) * kW + kW / 2]);
+}
+
+// How far the walk's points, fused as the alignment says (its poses, its field and its table taken off the ranges),
+// lie from where they are: RMS over every pixel of every frame, in mm.
+double map_error_mm(const Walk& w, const JointAlignResult& r) {
+  FusionOptions o = near();
+  o.range_table = r.range_table;
+  const std::vector<float> norms = ray_norms(*w.seq), bias = bias_table(*w.seq, r.range_bias);
+  double sum = 0;
+  std::size_t n = 0;
+  for (std::size_t f = 0; f < w.seq->frames.size(); ++f) {
+    DepthImage im;
+    w.seq->load(f, im);
+    std::vector<Eigen::Vector3f> points;
+    unproject_frame(*w.seq, f, im, o, norms, bias, r.poses[f], points);
+    std::size_t at = 0;  // the points come pixel by pixel, those in range
+    for (std::size_t i = 0; i < im.depth.size(); ++i) {
+      const double range = im.depth[i] * w.seq->depth_scale * norms[i];
+      if (im.depth[i] == 0 || range < o.min_range || range > o.max_range) continue;
+      const Eigen::Vector3d truth = w.truth[f] * (w.range[f][i] * w.seq->rays[i].cast<double>());
+      const double e2 = (points.at(at++).cast<double>() - truth).squaredNorm();
+      sum += e2;
+      ++n;
+    }
+  }
+  return 1000 * std::sqrt(sum / static_cast<double>(std::max<std::size_t>(1, n)));
+}
+
+TEST(JointAlign, ABiasOfTheRangeAloneIsTakenOffAsATableWhereTheWalkTellsIt) {
+  // A 4 mm wiggle over a 1.2 m period of the range, which no field over the image holds, on a walk whose distance
+  // from the boxes swings from 1.7 to 2.7 m.
+  const auto truth = [](double range) { return 0.004 * std::sin(2 * M_PI * range / 1.2); };
+  const Walk w = walk(24, 0.2, 0.003, 0, 0, 3, 0.004, 0.5);
+  JointAlignOptions test_only;  // table_share 1: the test is made, its table never taken
+  const JointAlignResult plain = joint_align(*w.seq, near(), test_only, 2);
+  JointAlignOptions taken;
+  taken.table_share = 0.15;
+  const JointAlignResult r = joint_align(*w.seq, near(), taken, 2);
+  EXPECT_TRUE(plain.range_table.empty());
+  EXPECT_EQ(r.range_share, plain.range_share);  // the same test either way
+  EXPECT_GT(r.range_share, 0.15);
+  EXPECT_LT(r.table_correlation, 0.93);
+  ASSERT_EQ(r.range_table.bias.size(), static_cast<std::size_t>(RangeTable::kKnots));
+  // The table follows the wiggle where the walk's ranges lie: its steps between knots, since its mean and slope
+  // over those ranges are held at zero.
+  for (double a = 2.0; a < 2.85; a += 0.2)
+    EXPECT_NEAR(r.range_table.at(a + 0.2) - r.range_table.at(a), truth(a + 0.2) - truth(a), 0.002) << a << " m";
+  // And the map comes out nearer the truth than the alignment's own, which took a share of the wiggle into the
+  // poses and the field (measured: 6.51 mm RMS against 7.35).
+  const double with = map_error_mm(w, r), without = map_error_mm(w, plain);
+  EXPECT_LT(with, without - 0.4);
+  std::printf("swinging walk: range share %.2f, correlation %.3f; the map %.2f mm RMS from the truth with the "
+              "table, %.2f mm without\n", r.range_share, r.table_correlation, with, without);
+}
+
+TEST(JointAlign, ARangeBiasAWalkCannotTellFromTheFieldIsLeftToTheDoubt) {
+  // The same wiggle on the walk that keeps its 2.2 m: every frame sees each range at one row, and the table traded
+  // against the field's terms in the rows (taken, the map came out 8.64 mm RMS from the truth, against 6.76 mm).
+  // The test still finds the bias, for robot.register's max_range_share; the table is not taken.
+  const Walk w = walk(24, 0.2, 0.003, 0, 0, 3, 0.004);
+  JointAlignOptions taken;
+  taken.table_share = 0.15;
+  const JointAlignResult r = joint_align(*w.seq, near(), taken, 2);
+  EXPECT_GT(r.range_share, 0.15);
+  EXPECT_GE(r.table_correlation, 0.93);
+  EXPECT_TRUE(r.range_table.empty());
+  // A walk without such a bias: the test finds little, and the alignment stays its own.
+  const Walk clean = walk(24, 0.2, 0.003, 0.006, 0.010, 3, 0, 0.5);
+  const JointAlignResult c = joint_align(*clean.seq, near(), taken, 2);
+  EXPECT_LT(c.range_share, 0.15);
+  EXPECT_TRUE(c.range_table.empty());
+  std::printf("a walk at one distance: share %.2f, correlation %.3f; without the wiggle: share %.2f\n",
+              r.range_share, r.table_correlation, c.range_share);
 }
 
 TEST(JointAlign, AFewFramesSpreadOverTheWalkRecoverItsField) {

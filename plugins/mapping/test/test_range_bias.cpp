@@ -321,5 +321,43 @@ TEST(RangeBias, TheTableCorrectsAlongTheRayForZDepthToo) {
   EXPECT_NEAR(t[1] * seq.rays[1].norm(), 0.035, 1e-7);
 }
 
+TEST(RangeTable, LinearBetweenItsKnotsAndHeldBeyondItsEnds) {
+  RangeTable t;
+  EXPECT_EQ(t.at(2.0), 0.0);  // none: no bias
+  for (int k = 0; k < RangeTable::kKnots; ++k) t.bias.push_back(0.001 * k);
+  EXPECT_NEAR(t.at(1.0), 0.0, 1e-12);
+  EXPECT_NEAR(t.at(1.3), 0.0015, 1e-12);  // halfway from the 1.2 m knot to the 1.4 m one
+  EXPECT_NEAR(t.at(3.4), 0.012, 1e-12);
+  EXPECT_NEAR(t.at(0.5), 0.0, 1e-12);  // the end knots' values beyond them
+  EXPECT_NEAR(t.at(9.0), 0.012, 1e-12);
+  RangeTable sum;
+  sum.add(t);
+  sum.add(t);
+  EXPECT_NEAR(sum.at(1.3), 0.003, 1e-12);
+}
+
+TEST(RangeTable, TheFusionTakesItOffAlongTheRayForZDepthToo) {
+  DepthSequence seq;
+  seq.width = 2;
+  seq.height = 1;
+  seq.depth_scale = 0.001;
+  seq.rays = {Eigen::Vector3f(0, 0, 1), Eigen::Vector3f(std::tan(M_PI / 6), 0, 1)};  // z-depth: z = 1
+  seq.frames.push_back({0, Eigen::Isometry3d::Identity(), "frame 0"});
+  DepthImage im;
+  im.depth = {2000, 2000};  // 2 m deep: ranges 2 m and 2.309 m
+  FusionOptions o;
+  o.min_range = 0.5;
+  o.max_range = 4;
+  o.range_table.bias.assign(RangeTable::kKnots, 0.004);  // every range 4 mm too long
+  o.range_table.bias[7] = 0.010;                          // but 10 mm at 2.4 m
+  std::vector<Eigen::Vector3f> out;
+  unproject_frame(seq, 0, im, o, ray_norms(seq), {}, Eigen::Isometry3d::Identity(), out);
+  ASSERT_EQ(out.size(), 2u);
+  EXPECT_NEAR(out[0].norm(), 2.0 - 0.004, 1e-5);
+  const double range = 2.0 / std::cos(M_PI / 6);
+  EXPECT_NEAR(out[1].norm(), range - o.range_table.at(range), 1e-5);
+  EXPECT_GT(o.range_table.at(range), 0.004);  // between the 2.2 and 2.4 m knots
+}
+
 }  // namespace
 }  // namespace cellmap::mapping

@@ -44,7 +44,8 @@ struct ScanSet final : Data {
   // own surface); negative: not measured. The disagreement read against it tells a blur from a noisy sensor.
   double noise = -1;
   // The share of that disagreement a bias of the range alone would explain (0-1; negative: not measured): a field
-  // over the image, which is what the fuser took off, cannot hold such a bias, and takes a wrong share of it.
+  // over the image cannot hold such a bias, and takes a wrong share of it. 0 when the fuser took a table of the
+  // range off (mapping.depth_fuser range_table_share): the disagreement above is then what the table left.
   double range_share = -1;
 
   // Points of scan i; throws Error when its range is not inside the cloud.
