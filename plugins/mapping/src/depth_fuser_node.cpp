@@ -111,7 +111,9 @@ void DepthFuserNode::params(ParamBinder& b) {
                 "off every frame as a table of the range (knots every 0.2 m), with the poses and the field solved "
                 "with it: the field over the image cannot hold it and took a wrong share of it into the poses; "
                 "below, the table is left out, since a walk that sees the robot from one side trades a bend of the "
-                "range against the frames' poses; 1: never (robot.register then doubts the fit by max_range_share)")
+                "range against the frames' poses; nor is it taken where the walk cannot tell it from the field "
+                "(align_range_table_correlation above 0.93: each range seen at one row of the image); 1: never "
+                "(robot.register doubts a fit by max_range_share wherever it is not taken)")
       .when(aligning);
   const auto calibrating = [this] { return calibrate_ != Calibrate::Off; };
   // A 0 given with the calibration says "no bias" and is let through, so that a graph can pass both on.

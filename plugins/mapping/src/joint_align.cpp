@@ -186,8 +186,6 @@ constexpr double kTableSigma = 0.005, kTableMeanSigma = 0.0005, kTableSlopeSigma
 // The test solves every aligned frame's corrections densely (6 per frame): bounded, so that a long walk aligned
 // frame by frame (align_frames: 0) does not pay seconds and hundreds of MB for it; beyond, it is not measured.
 constexpr std::size_t kTestFrames = 200;
-// Above this table_field_correlation the test's table is not taken, whatever its share.
-constexpr double kMaxTableCorrelation = 0.93;
 
 // Where a range falls among the knots: the knot below and the weight of the next one.
 struct Knot {
@@ -572,7 +570,7 @@ JointAlignResult align_every_frame(const DepthSequence& seq, const FusionOptions
     const double linear = beyond_noise(t.before);
     r.range_share = linear > 0 ? std::clamp(1 - beyond_noise(t.after) / linear, 0.0, 1.0) : 0.0;
     r.table_correlation = t.correlation;
-    if (r.range_share > o.table_share && t.correlation < kMaxTableCorrelation) {
+    if (r.range_share > o.table_share && t.correlation < o.table_correlation) {
       // The solution with the table: its corrections and field replace the alignment's, and the table goes on.
       const Eigen::Index field = static_cast<Eigen::Index>(6 * n);
       for (std::size_t i = 0; i < n; ++i)

@@ -26,6 +26,10 @@ struct JointAlignOptions {
   // alignment takes the solution with its table instead: the field over the image cannot hold such a bias, and
   // takes a wrong share of it into the frames' poses. 1: never (the test is still made).
   double table_share = 1;
+  // ... and only where the walk tells the table from the field over the image: their largest canonical
+  // correlation below this (JointAlignResult::table_correlation; the corpus walks 0.70-0.92, a circle of frames at
+  // one distance, where the table made the map worse, 0.96).
+  double table_correlation = 0.93;
 };
 
 struct JointAlignResult {
@@ -48,11 +52,11 @@ struct JointAlignResult {
   double residual_after_table = -1, residual_linear = -1;
   // The share of the disagreement beyond the noise (as a variance) that the table explains; -1: not measured.
   double range_share = -1;
-  // How well the walk told the table from the field over the image (1: not at all; -1: not measured). Above 0.93
-  // the table is not taken, whatever its share: the walk cannot say which of the two the bias is.
+  // How well the walk told the table from the field over the image (1: not at all; -1: not measured). At or above
+  // table_correlation the table is not taken, whatever its share: the walk cannot say which of the two it is.
   double table_correlation = -1;
-  // The table, when its share was above table_share, its correlation below 0.93, and the poses and the field are
-  // its solution's; else empty.
+  // The table, when its share was above table_share and its correlation below table_correlation, and the poses
+  // and the field are its solution's; else empty.
   RangeTable range_table;
   // The range bias the frames still showed, estimated with the poses: per pixel, m too long along its ray (empty
   // rays: 0), to be taken off with the fusion's own; and its value at the image centre.

@@ -249,7 +249,10 @@ TEST(JointAlign, ABiasOfTheRangeAloneIsTakenOffAsATableWhereTheWalkTellsIt) {
 TEST(JointAlign, ARangeBiasAWalkCannotTellFromTheFieldIsLeftToTheDoubt) {
   // The same wiggle on the walk that keeps its 2.2 m: every frame sees each range at one row, and the table traded
   // against the field's terms in the rows (taken, the map came out 8.64 mm RMS from the truth, against 6.76 mm).
-  // The test still finds the bias, for robot.register's max_range_share; the table is not taken.
+  // The test still finds the bias, for robot.register's max_range_share; the table is not taken. Measured over the
+  // walk's swing (table_correlation 1.1: always taken): 0 m, correlation 0.961, the map 8.64 mm with the table and
+  // 6.76 without; 0.2 m, 0.951, 6.91 and 5.65; 0.3 m, 0.939, 6.44 and 5.76; 0.4 m, 0.929, 4.53 and 5.43; 0.5 m,
+  // 0.924, 6.51 and 7.35. The bound, 0.93, is where the table begins to help.
   const Walk w = walk(24, 0.2, 0.003, 0, 0, 3, 0.004);
   JointAlignOptions taken;
   taken.table_share = 0.15;
