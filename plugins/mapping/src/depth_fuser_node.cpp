@@ -112,7 +112,7 @@ void DepthFuserNode::params(ParamBinder& b) {
                 "with it: the field over the image cannot hold it and took a wrong share of it into the poses; "
                 "below, the table is left out, since a walk that sees the robot from one side trades a bend of the "
                 "range against the frames' poses; nor is it taken where the walk cannot tell it from the field "
-                "(align_range_table_correlation above 0.93: each range seen at one row of the image); 1: never "
+                "(align_range_table_correlation at or above 0.93: each range seen at one row of the image); 1: never "
                 "(robot.register doubts a fit by max_range_share wherever it is not taken)")
       .when(aligning);
   const auto calibrating = [this] { return calibrate_ != Calibrate::Off; };
@@ -292,13 +292,12 @@ void DepthFuserNode::align(Context& ctx, Fused& f, std::shared_ptr<const DepthSe
   ctx.metric("align_residual_self", a.residual_self);
   // What the frames' noise explains of their disagreement is taken out; the rest is their poses' and the ranges'
   // error the alignment could not take off.
-  double excess = std::sqrt(std::max(0.0, a.residual_after * a.residual_after - a.residual_self * a.residual_self));
+  const double excess = beyond_noise(a.residual_after, a.residual_self);
   ctx.metric("align_disagreement", excess);
   // The same with a bias of the range let free too; the share of the disagreement (as a variance) it explains.
   double share = a.range_share;  // -1: not measured
   if (a.residual_linear >= 0) {
-    const double excess_table = std::sqrt(std::max(0.0, a.residual_after_table * a.residual_after_table -
-                                                        a.residual_self * a.residual_self));
+    const double excess_table = beyond_noise(a.residual_after_table, a.residual_self);
     ctx.metric("align_residual_after_table", a.residual_after_table);
     ctx.metric("align_disagreement_table", excess_table);
     ctx.metric("align_range_share", share);
@@ -309,19 +308,20 @@ void DepthFuserNode::align(Context& ctx, Fused& f, std::shared_ptr<const DepthSe
     if (tangled)
       ctx.log().warn("mapping.depth_fuser: align joint: a bias of the range alone explains {:.0f}% of the frames' "
                      "disagreement, but this walk cannot tell it from the field over the image (their correlation "
-                     "{:.2f}, at most 0.93: each range is seen at one row), so it is not taken off; robot.register "
+                     "{:.2f}, not below {:.2f}: each range is seen at one row), so it is not taken off; robot.register "
                      "doubts the fit by max_range_share. A walk that varies its distance from the cell tells them apart",
-                     100 * share, a.table_correlation);
+                     100 * share, a.table_correlation, align_options_.table_correlation);
     if (!a.range_table.empty()) {
-      // What goes on is the map without it: the disagreement it leaves, none of it the range's.
+      // What goes on is the map without it: the disagreement measured again with it off (align_disagreement),
+      // none of it the range's.
       const auto [lo, hi] = std::minmax_element(a.range_table.bias.begin(), a.range_table.bias.end());
       ctx.metric("align_range_table_knots", a.range_table.bias);
+      ctx.metric("align_disagreement_before_table", beyond_noise(a.residual_before_table, a.residual_self));
       ctx.log().info("mapping.depth_fuser: align joint: a bias of the range alone explained {:.0f}% of the frames' "
                      "disagreement (range_table_share {:.0f}%): taken off with the poses and the field solved with it "
                      "({:.1f} to {:.1f} mm over 1-3.4 m; the frames disagree by {:.1f} mm beyond their noise after it, "
                      "{:.1f} mm before)", 100 * share, 100 * align_options_.table_share, 1e3 * *lo, 1e3 * *hi,
-                     1e3 * excess_table, 1e3 * excess);
-      excess = excess_table;
+                     1e3 * excess, 1e3 * beyond_noise(a.residual_before_table, a.residual_self));
       share = 0;
     }
   } else {

@@ -69,7 +69,8 @@ void unproject_frame(const DepthSequence& seq, std::size_t index, const DepthIma
       if (bright && im.brightness[i] < ab_min) continue;
       float m = metres * unscale;
       if (biased) m -= bias[i];
-      if (by_range) m -= static_cast<float>(o.range_table.at(range)) / norms[i];
+      // At the range as the rest of the correction leaves it: the one the alignment measured the table at.
+      if (by_range) m -= static_cast<float>(o.range_table.at(m * norms[i])) / norms[i];
       points.push_back(R * (m * seq.rays[i]) + t);
     }
   }

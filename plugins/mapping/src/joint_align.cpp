@@ -10,7 +10,6 @@
 #include <array>
 #include <cmath>
 #include <memory>
-#include <tuple>
 
 #include "range_bias.hpp"
 #include "voxel_map.hpp"
@@ -399,14 +398,37 @@ void solve(const std::vector<Match>& matches, const JointAlignOptions& o, int th
 struct TableTest {
   double after = -1, before = -1;
   Eigen::VectorXd solution;
-  double correlation = 1;  // table_field_correlation
+  double correlation = 1;   // table_field_correlation
+  std::vector<double> use;  // per knot, the terms' weight on it (0: no term's range near it)
 };
+
+// The solution's table with its knots no term used filled from those that were: the end ones' values carried
+// outwards (a range beyond the terms' keeps the nearest correction, not none), a gap's linear across it.
+RangeTable filled_table(const Eigen::VectorXd& knots, const std::vector<double>& use) {
+  RangeTable t;
+  t.bias.assign(knots.data(), knots.data() + knots.size());
+  std::vector<int> used;
+  for (int k = 0; k < static_cast<int>(use.size()); ++k)
+    if (use[k] > 0) used.push_back(k);
+  if (used.empty()) return t;
+  for (int k = 0; k < static_cast<int>(t.bias.size()); ++k) {
+    const auto above = std::lower_bound(used.begin(), used.end(), k);
+    if (above != used.end() && *above == k) continue;
+    if (above == used.begin()) t.bias[k] = t.bias[used.front()];
+    else if (above == used.end()) t.bias[k] = t.bias[used.back()];
+    else {
+      const int lo = *(above - 1), hi = *above;
+      t.bias[k] = t.bias[lo] + (t.bias[hi] - t.bias[lo]) * (k - lo) / double(hi - lo);
+    }
+  }
+  return t;
+}
 
 // How well the terms tell the table from the field over the image: the largest canonical correlation of the
 // knots the terms use with the field's terms, in the solve's covariance (the inverse of its normal matrix). Near 1
 // one holds what the other would: a walk that keeps one distance and one height sees each range at one row of
 // the image, and the table's bend then trades against the field's terms in the rows (a circle of frames 2.2 m
-// about two boxes: 0.96, its map 1.9 mm worse with the table; the corpus walks 0.78-0.88).
+// about two boxes: 0.96, its map 1.9 mm worse with the table; the corpus walks 0.70-0.92).
 double table_field_correlation(const Eigen::LDLT<Eigen::MatrixXd>& normal, const std::vector<double>& use,
                                Eigen::Index field, Eigen::Index table) {
   std::vector<Eigen::Index> knots, fields;
@@ -512,6 +534,7 @@ TableTest spread_with_range_table(const std::vector<Match>& matches, const Joint
   const Eigen::LDLT<Eigen::MatrixXd> ldlt(H);
   out.solution = z - ldlt.solve(g);
   out.correlation = table_field_correlation(ldlt, use, field, table);
+  out.use = use;
   std::vector<double> after;
   for (const Match& m : matches) after.push_back(residual(m, out.solution) * kPointSigma);
   out.after = robust_spread(std::move(after));
@@ -564,11 +587,9 @@ JointAlignResult align_every_frame(const DepthSequence& seq, const FusionOptions
     r.residual_after_table = t.after;
     r.residual_linear = t.before;
     // What the frames' noise explains is taken out of both: the share is of the disagreement beyond it.
-    const auto beyond_noise = [&r](double spread) {
-      return std::max(0.0, spread * spread - r.residual_self * r.residual_self);
-    };
-    const double linear = beyond_noise(t.before);
-    r.range_share = linear > 0 ? std::clamp(1 - beyond_noise(t.after) / linear, 0.0, 1.0) : 0.0;
+    const double linear = std::pow(beyond_noise(t.before, r.residual_self), 2);
+    r.range_share =
+        linear > 0 ? std::clamp(1 - std::pow(beyond_noise(t.after, r.residual_self), 2) / linear, 0.0, 1.0) : 0.0;
     r.table_correlation = t.correlation;
     if (r.range_share > o.table_share && t.correlation < o.table_correlation) {
       // The solution with the table: its corrections and field replace the alignment's, and the table goes on.
@@ -576,9 +597,18 @@ JointAlignResult align_every_frame(const DepthSequence& seq, const FusionOptions
       for (std::size_t i = 0; i < n; ++i)
         for (int c = 0; c < 6; ++c) x[i][c] = t.solution[static_cast<Eigen::Index>(6 * i) + c];
       for (int c = 0; c < kBiasTerms; ++c) k[c] = t.solution[field + c];
-      r.range_table.bias.assign(t.solution.data() + field + kBiasTerms, t.solution.data() + t.solution.size());
+      r.range_table = filled_table(t.solution.tail(kRangeKnots), t.use);
       for (std::size_t i = 0; i < n; ++i) r.poses[i] = adjusted(device[i], x[i]);
       r.range_bias_centre = k[0];
+      // What the frames disagree about now, measured again as before it: the frames loaded with the table taken
+      // off, matched afresh at the new poses (the linear solve's own leftover, on the matches it was solved from
+      // with 13 more unknowns, errs low). Their own noise is the one measured before: a smooth bias of the range
+      // moves a frame's points along its rays together.
+      FusionOptions with = fusion;
+      with.range_table.add(r.range_table);
+      const std::vector<Frame> again = load_frames(seq, with, o.points, threads);
+      r.residual_before_table = r.residual_after;
+      r.residual_after = robust_spread(match_all(again, device, r.poses, k, neighbours, threads));
     }
   }
   r.range_bias = field_per_pixel(seq, k);
@@ -604,6 +634,8 @@ std::vector<std::size_t> spread(std::size_t n, std::size_t limit) {
 }
 
 }  // namespace
+
+double beyond_noise(double spread, double self) { return std::sqrt(std::max(0.0, spread * spread - self * self)); }
 
 JointAlignResult joint_align(const DepthSequence& seq, const FusionOptions& fusion, const JointAlignOptions& o,
                              int threads) {

@@ -41,7 +41,8 @@ struct JointAlignResult {
   std::size_t unlinked = 0;              // aligned frames no neighbour overlaps: they keep their device pose
   std::size_t terms = 0;                 // point-to-plane terms in the last solve
   // The frames' disagreement: the robust spread (1.4826 x median absolute) of the point-to-plane distances between
-  // neighbouring frames, found at the device poses and again at the adjusted ones.
+  // neighbouring frames, found at the device poses and again at the adjusted ones (with a range table taken, with
+  // it taken off too).
   double residual_before = 0, residual_after = 0;
   // The same spread of every aligned frame's points about its own surface: what the frames' noise alone leaves.
   double residual_self = 0;
@@ -52,6 +53,8 @@ struct JointAlignResult {
   double residual_after_table = -1, residual_linear = -1;
   // The share of the disagreement beyond the noise (as a variance) that the table explains; -1: not measured.
   double range_share = -1;
+  // With the table taken, residual_after as the alignment left it, before the table; else -1.
+  double residual_before_table = -1;
   // How well the walk told the table from the field over the image (1: not at all; -1: not measured). At or above
   // table_correlation the table is not taken, whatever its share: the walk cannot say which of the two it is.
   double table_correlation = -1;
@@ -63,6 +66,10 @@ struct JointAlignResult {
   std::vector<float> range_bias;
   double range_bias_centre = 0;
 };
+
+// A spread between frames with their own noise `self` taken out, √(spread² − self²) (m): what they disagree
+// about beyond it.
+double beyond_noise(double spread, double self);
 
 // Loads every frame of `seq` (with fusion's cut-offs and range bias) and aligns them. Throws Error naming the frame
 // when a frame cannot be loaded.

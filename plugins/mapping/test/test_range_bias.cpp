@@ -324,16 +324,16 @@ TEST(RangeBias, TheTableCorrectsAlongTheRayForZDepthToo) {
 TEST(RangeTable, LinearBetweenItsKnotsAndHeldBeyondItsEnds) {
   RangeTable t;
   EXPECT_EQ(t.at(2.0), 0.0);  // none: no bias
-  for (int k = 0; k < RangeTable::kKnots; ++k) t.bias.push_back(0.001 * k);
-  EXPECT_NEAR(t.at(1.0), 0.0, 1e-12);
-  EXPECT_NEAR(t.at(1.3), 0.0015, 1e-12);  // halfway from the 1.2 m knot to the 1.4 m one
-  EXPECT_NEAR(t.at(3.4), 0.012, 1e-12);
-  EXPECT_NEAR(t.at(0.5), 0.0, 1e-12);  // the end knots' values beyond them
-  EXPECT_NEAR(t.at(9.0), 0.012, 1e-12);
+  for (int k = 0; k < RangeTable::kKnots; ++k) t.bias.push_back(0.002 + 0.001 * k);
+  EXPECT_NEAR(t.at(1.0), 0.002, 1e-12);
+  EXPECT_NEAR(t.at(1.3), 0.0035, 1e-12);  // halfway from the 1.2 m knot to the 1.4 m one
+  EXPECT_NEAR(t.at(3.4), 0.014, 1e-12);
+  EXPECT_NEAR(t.at(0.5), 0.002, 1e-12);  // the end knots' values beyond them
+  EXPECT_NEAR(t.at(9.0), 0.014, 1e-12);
   RangeTable sum;
   sum.add(t);
   sum.add(t);
-  EXPECT_NEAR(sum.at(1.3), 0.003, 1e-12);
+  EXPECT_NEAR(sum.at(1.3), 0.007, 1e-12);
 }
 
 TEST(RangeTable, TheFusionTakesItOffAlongTheRayForZDepthToo) {
@@ -354,9 +354,9 @@ TEST(RangeTable, TheFusionTakesItOffAlongTheRayForZDepthToo) {
   unproject_frame(seq, 0, im, o, ray_norms(seq), {}, Eigen::Isometry3d::Identity(), out);
   ASSERT_EQ(out.size(), 2u);
   EXPECT_NEAR(out[0].norm(), 2.0 - 0.004, 1e-5);
-  const double range = 2.0 / std::cos(M_PI / 6);
-  EXPECT_NEAR(out[1].norm(), range - o.range_table.at(range), 1e-5);
-  EXPECT_GT(o.range_table.at(range), 0.004);  // between the 2.2 and 2.4 m knots
+  // 2.309 m falls between the 2.2 m knot (4 mm) and the 2.4 m one (10 mm), 0.547 of the way: 7.28 mm.
+  const double range = 2.0 / std::cos(M_PI / 6), w = (range - 2.2) / 0.2;
+  EXPECT_NEAR(out[1].norm(), range - ((1 - w) * 0.004 + w * 0.010), 2e-5);
 }
 
 }  // namespace
