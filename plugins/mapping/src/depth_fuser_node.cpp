@@ -315,13 +315,14 @@ void DepthFuserNode::align(Context& ctx, Fused& f, std::shared_ptr<const DepthSe
       // What goes on is the map without it: the disagreement measured again with it off (align_disagreement),
       // none of it the range's.
       const auto [lo, hi] = std::minmax_element(a.range_table.bias.begin(), a.range_table.bias.end());
+      const double before = beyond_noise(a.residual_before_table, a.residual_self);
       ctx.metric("align_range_table_knots", a.range_table.bias);
-      ctx.metric("align_disagreement_before_table", beyond_noise(a.residual_before_table, a.residual_self));
+      ctx.metric("align_disagreement_before_table", before);
       ctx.log().info("mapping.depth_fuser: align joint: a bias of the range alone explained {:.0f}% of the frames' "
                      "disagreement (range_table_share {:.0f}%): taken off with the poses and the field solved with it "
                      "({:.1f} to {:.1f} mm over 1-3.4 m; the frames disagree by {:.1f} mm beyond their noise after it, "
                      "{:.1f} mm before)", 100 * share, 100 * align_options_.table_share, 1e3 * *lo, 1e3 * *hi,
-                     1e3 * excess, 1e3 * beyond_noise(a.residual_before_table, a.residual_self));
+                     1e3 * excess, 1e3 * before);
       share = 0;
     }
   } else {

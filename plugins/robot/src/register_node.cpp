@@ -217,8 +217,10 @@ void RegisterNode::check_against_scans(Context& ctx, const ScanSet& scans, const
                                "bias (a time-of-flight camera's wiggling error) and took a wrong share of it off, so "
                                "the robot's surface in the map is not where the robot is, to a few millimetres",
                                100 * scans.range_share, 100 * max_range_share_));
-    doubt_advice_ = ". To go on with the fit flagged as doubtful, set on_doubt: warn (the cell's params); align: none "
-                    "maps without the alignment's field";
+    doubt_advice_ = ". The fuser takes such a bias off where the walk tells it from its field (mapping.depth_fuser "
+                    "range_table_share; its log says why not): walk at more than one distance from the cell. To go on "
+                    "with the fit flagged as doubtful, set on_doubt: warn (the cell's params); align: none maps without "
+                    "the alignment's field";
   }
   if (st.share() <= max_seen_through_) return;
   const std::string why = fmt::format(
