@@ -110,10 +110,18 @@ void DepthFuserNode::params(ParamBinder& b) {
                 "explains more than this share of the aligned frames' disagreement beyond their noise, it is taken "
                 "off every frame as a table of the range (knots every 0.2 m), with the poses and the field solved "
                 "with it: the field over the image cannot hold it and took a wrong share of it into the poses; "
-                "below, the table is left out, since a walk that sees the robot from one side trades a bend of the "
-                "range against the frames' poses; nor is it taken where the walk cannot tell it from the field "
-                "(align_range_table_correlation at or above 0.93: each range seen at one row of the image); 1: never "
-                "(robot.register doubts a fit by max_range_share wherever it is not taken)")
+                "below, the table is left out (unless range_table_moves takes it), since a walk that sees the robot "
+                "from one side trades a bend of the range against the frames' poses; nor is it taken where the walk "
+                "cannot tell it from the field (align_range_table_correlation at or above 0.93: each range seen at "
+                "one row of the image); 1: never by its share (robot.register doubts a fit by max_range_share "
+                "wherever it is not taken)")
+      .when(aligning);
+  b.real("range_table_moves", ao.table_moves, 0.005).range(0, 1).with_unit("m")
+      .describe("the table is taken off too, whatever its share, when its solution would put the aligned frames' "
+                "points farther than this (RMS) from the alignment's own (align_range_table_moves): a range scale "
+                "error on a walk that sees the robot from one side is explained about as well either way, but only "
+                "the table's places the map right (the corpus's wall cells at 0.7%: 5.4-9.7 mm apart; without a "
+                "scale error at most 4.5 mm); 1: never")
       .when(aligning);
   const auto calibrating = [this] { return calibrate_ != Calibrate::Off; };
   // A 0 given with the calibration says "no bias" and is let through, so that a graph can pass both on.
@@ -302,15 +310,20 @@ void DepthFuserNode::align(Context& ctx, Fused& f, std::shared_ptr<const DepthSe
     ctx.metric("align_disagreement_table", excess_table);
     ctx.metric("align_range_share", share);
     ctx.metric("align_range_table_correlation", a.table_correlation);
-    const bool tangled = share > align_options_.table_share && a.range_table.empty();
+    ctx.metric("align_range_table_moves", a.table_moves);
+    const bool by_share = share > align_options_.table_share, by_moves = a.table_moves > align_options_.table_moves;
+    const bool tangled = (by_share || by_moves) && a.range_table.empty();
     ctx.metric("align_range_table",
                std::string(!a.range_table.empty() ? "taken off" : tangled ? "not taken: the walk cannot tell it from the field" : "not taken"));
     if (tangled)
       ctx.log().warn("mapping.depth_fuser: align joint: a bias of the range alone explains {:.0f}% of the frames' "
-                     "disagreement, but this walk cannot tell it from the field over the image (their correlation "
-                     "{:.2f}, not below {:.2f}: each range is seen at one row), so it is not taken off; robot.register "
-                     "doubts the fit by max_range_share. A walk that varies its distance from the cell tells them apart",
-                     100 * share, a.table_correlation, align_options_.table_correlation);
+                     "disagreement and would move the map by {:.1f} mm, but this walk cannot tell it from the field "
+                     "over the image (their correlation {:.2f}, not below {:.2f}: each range is seen at one row), so "
+                     "it is not taken off; {}. A walk that varies its distance from the cell tells them apart",
+                     100 * share, 1e3 * a.table_moves, a.table_correlation, align_options_.table_correlation,
+                     by_share ? "robot.register doubts the fit by max_range_share"
+                              : "the map may stand that far off, which robot.register cannot see: give the device's "
+                                "range_scale if it is known");
     if (!a.range_table.empty()) {
       // What goes on is the map without it: the disagreement measured again with it off (align_disagreement),
       // none of it the range's.
@@ -319,10 +332,11 @@ void DepthFuserNode::align(Context& ctx, Fused& f, std::shared_ptr<const DepthSe
       ctx.metric("align_range_table_knots", a.range_table.bias);
       ctx.metric("align_disagreement_before_table", before);
       ctx.log().info("mapping.depth_fuser: align joint: a bias of the range alone explained {:.0f}% of the frames' "
-                     "disagreement (range_table_share {:.0f}%): taken off with the poses and the field solved with it "
-                     "({:.1f} to {:.1f} mm over 1-3.4 m; the frames disagree by {:.1f} mm beyond their noise after it, "
-                     "{:.1f} mm before)", 100 * share, 100 * align_options_.table_share, 1e3 * *lo, 1e3 * *hi,
-                     1e3 * excess, 1e3 * before);
+                     "disagreement (range_table_share {:.0f}%) and moved the map by {:.1f} mm (range_table_moves "
+                     "{:.1f} mm): taken off with the poses and the field solved with it ({:.1f} to {:.1f} mm over "
+                     "1-3.4 m; the frames disagree by {:.1f} mm beyond their noise after it, {:.1f} mm before)",
+                     100 * share, 100 * align_options_.table_share, 1e3 * a.table_moves,
+                     1e3 * align_options_.table_moves, 1e3 * *lo, 1e3 * *hi, 1e3 * excess, 1e3 * before);
       share = 0;
     }
   } else {

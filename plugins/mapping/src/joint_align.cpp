@@ -175,7 +175,8 @@ std::vector<Frame> load_frames(const DepthSequence& seq, const FusionOptions& fu
 // A table of the range alone (RangeTable: a time-of-flight camera's wiggling error): not part of the alignment
 // itself (always free, it traded against the frames' poses where a walk sees the robot from one side, and made
 // right fits wrong; robot/README.md, step 10), only of its test afterwards, whose solution is taken when the
-// table explains more of the frames' disagreement than table_share.
+// table explains more of the frames' disagreement than table_share, or would move the map by more than
+// table_moves.
 constexpr int kRangeKnots = RangeTable::kKnots;
 constexpr double kRangeStep = RangeTable::kStep;
 // Its knots within 5 mm; its mean and its slope over the ranges its terms use held at zero (0.5 mm, 0.5 mm a
@@ -542,6 +543,33 @@ TableTest spread_with_range_table(const std::vector<Match>& matches, const Joint
   return out;
 }
 
+// How far the test's solution (its corrections, field and table) puts every aligned frame's sampled points from
+// where the alignment's own puts them: RMS over the points (m). The share compares how well the two explain the
+// frames' disagreement; this, what the choice between them does to the map. A range scale error on a walk that
+// sees the robot from one side is explained about as well by either (share 0.03-0.09 on the corpus's walls at
+// 0.7%), but the two place the map 5.4-9.7 mm apart, and only the table's is right (robot/README.md, step 10).
+double table_moves_map(const std::vector<Frame>& frames, const std::vector<Eigen::Isometry3d>& device,
+                       const std::vector<Correction>& x, const BiasBasis& k, const TableTest& t) {
+  const std::size_t n = frames.size();
+  const Eigen::Index field = static_cast<Eigen::Index>(6 * n);
+  BiasBasis kt{};
+  for (int c = 0; c < kBiasTerms; ++c) kt[c] = t.solution[field + c];
+  const RangeTable table = filled_table(t.solution.tail(kRangeKnots), t.use);
+  double sum = 0;
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    Correction xt;
+    for (int c = 0; c < 6; ++c) xt[c] = t.solution[static_cast<Eigen::Index>(6 * i) + c];
+    const Eigen::Isometry3d own = adjusted(device[i], x[i]), with = adjusted(device[i], xt);
+    for (const auto& p : frames[i].sample) {
+      const Eigen::Vector3d g = p.normalized(), q = p - field_at(kt, p) * g;
+      sum += (with * (q - table.at(q.norm()) * g) - own * (p - field_at(k, p) * g)).squaredNorm();
+      ++count;
+    }
+  }
+  return count == 0 ? 0.0 : std::sqrt(sum / static_cast<double>(count));
+}
+
 // Per pixel, the field's bias along its ray (rays at or beyond 90 degrees from the axis: 0).
 std::vector<float> field_per_pixel(const DepthSequence& seq, const BiasBasis& k) {
   std::vector<float> out(seq.rays.size(), 0.0f);
@@ -591,7 +619,8 @@ JointAlignResult align_every_frame(const DepthSequence& seq, const FusionOptions
     r.range_share =
         linear > 0 ? std::clamp(1 - std::pow(beyond_noise(t.after, r.residual_self), 2) / linear, 0.0, 1.0) : 0.0;
     r.table_correlation = t.correlation;
-    if (r.range_share > o.table_share && t.correlation < o.table_correlation) {
+    r.table_moves = table_moves_map(frames, device, x, k, t);
+    if ((r.range_share > o.table_share || r.table_moves > o.table_moves) && t.correlation < o.table_correlation) {
       // The solution with the table: its corrections and field replace the alignment's, and the table goes on.
       const Eigen::Index field = static_cast<Eigen::Index>(6 * n);
       for (std::size_t i = 0; i < n; ++i)

@@ -1,5 +1,6 @@
 #pragma once
 #include <Eigen/Geometry>
+#include <limits>
 #include <vector>
 
 #include "cellmap/types/depth.hpp"
@@ -26,6 +27,12 @@ struct JointAlignOptions {
   // alignment takes the solution with its table instead: the field over the image cannot hold such a bias, and
   // takes a wrong share of it into the frames' poses. 1: never (the test is still made).
   double table_share = 1;
+  // ... or when its solution would put the map farther than this from the alignment's own (m, RMS over the aligned
+  // frames' points; JointAlignResult::table_moves): then the choice matters more than the share says. A range
+  // scale error on a walk that sees the robot from one side: the two explain the frames about as well, and place
+  // the map 5.4-9.7 mm apart on the corpus's wall cells at 0.7% (the walls without a scale error: 0.4-4.5 mm).
+  // Infinite: never.
+  double table_moves = std::numeric_limits<double>::infinity();
   // ... and only where the walk tells the table from the field over the image: their largest canonical
   // correlation below this (JointAlignResult::table_correlation; the corpus walks 0.70-0.92, a circle of frames at
   // one distance, where the table made the map worse, 0.96).
@@ -58,8 +65,10 @@ struct JointAlignResult {
   // How well the walk told the table from the field over the image (1: not at all; -1: not measured). At or above
   // table_correlation the table is not taken, whatever its share: the walk cannot say which of the two it is.
   double table_correlation = -1;
-  // The table, when its share was above table_share and its correlation below table_correlation, and the poses
-  // and the field are its solution's; else empty.
+  // How far the solution with the table would move the aligned frames' points (m, RMS; -1: not measured).
+  double table_moves = -1;
+  // The table, when its share was above table_share or its move above table_moves, and its correlation below
+  // table_correlation, and the poses and the field are its solution's; else empty.
   RangeTable range_table;
   // The range bias the frames still showed, estimated with the poses: per pixel, m too long along its ray (empty
   // rays: 0), to be taken off with the fusion's own; and its value at the image centre.

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include "depth_fusion.hpp"
@@ -51,10 +52,10 @@ struct Walk {
 // `frames` views from 2.2 m around the boxes, 300 degrees of a circle; reported = truth with a turn about the
 // camera of `turn_deg` and a shift of `shift` m per axis (normal, seeded). Ranges read too long by `offset` plus a
 // gradient from 0 at the top row to `rows` at the bottom one, and by `wiggle` sin(2 pi range / 1.2 m) (a
-// time-of-flight camera's wiggling error, the same at every pixel).
+// time-of-flight camera's wiggling error, the same at every pixel), and by `scale` times the range.
 // `swing`: the walk's distance from the boxes swings by this (m) about its 2.2 m, and its height by half of it.
 Walk walk(int frames, double turn_deg, double shift, double offset = 0, double rows = 0, std::uint64_t seed = 3,
-          double wiggle = 0, double swing = 0) {
+          double wiggle = 0, double swing = 0, double scale = 0) {
   Eigen::Isometry3d turned = Eigen::Isometry3d::Identity();
   turned.linear() = Eigen::AngleAxisd(0.5, Eigen::Vector3d::UnitY()).toRotationMatrix();
   turned.translation() = Eigen::Vector3d(0.45, kFloorY + 0.6, 0.3);
@@ -90,7 +91,8 @@ Walk walk(int frames, double turn_deg, double shift, double offset = 0, double r
     for (std::size_t i = 0; i < depth.size(); ++i) {
       const double t = cast(head, T.linear() * seq->rays[i].cast<double>(), boxes);
       truth_range[i] = t;
-      const double bias = offset + rows * static_cast<double>(i / kW) / (kH - 1) + wiggle * std::sin(2 * M_PI * t / 1.2);
+      const double bias = offset + rows * static_cast<double>(i / kW) / (kH - 1) +
+                          wiggle * std::sin(2 * M_PI * t / 1.2) + scale * t;
       if (t > 0)
         depth[i] = static_cast<std::uint16_t>(std::clamp(std::lround((t + bias + 0.002 * g(rng)) * 1000), 0L, 65535L));
     }
@@ -269,6 +271,45 @@ TEST(JointAlign, ARangeBiasAWalkCannotTellFromTheFieldIsLeftToTheDoubt) {
               r.range_share, r.table_correlation, c.range_share);
 }
 
+TEST(JointAlign, ARangeScaleTheFramesExplainEitherWayIsTakenOffByHowFarItWouldMoveTheMap) {
+  // Every range 0.7% too long (a time-of-flight clock's scale error), on the walk that swings from 1.7 to 2.7 m:
+  // the table of the range explains little more of the frames' disagreement than the alignment's own field and
+  // poses do, but the two solutions put the map several mm apart, and the table's is the right one.
+  const Walk w = walk(24, 0.2, 0.003, 0, 0, 3, 0, 0.5, 0.007);
+  JointAlignOptions shipped;  // mapping.depth_fuser's defaults
+  shipped.table_share = 0.15;
+  shipped.table_moves = 0.005;
+  JointAlignOptions by_share = shipped;
+  by_share.table_moves = std::numeric_limits<double>::infinity();
+  const JointAlignResult r = joint_align(*w.seq, near(), shipped, 2), plain = joint_align(*w.seq, near(), by_share, 2);
+  // Measured: share 0.02, the move 5.18 mm, correlation 0.924; the map 5.32 mm RMS from the truth with the table,
+  // 7.92 without.
+  EXPECT_LT(r.range_share, 0.15);
+  EXPECT_GT(r.table_moves, 0.005);
+  EXPECT_EQ(r.table_moves, plain.table_moves);  // the same test either way
+  EXPECT_FALSE(r.range_table.empty());
+  EXPECT_TRUE(plain.range_table.empty());
+  const double with = map_error_mm(w, r), without = map_error_mm(w, plain);
+  EXPECT_LT(with, 0.8 * without);
+  // Without the scale error the table would move the map by about 1 mm, and is left out (measured: 0.96 mm).
+  const Walk clean = walk(24, 0.2, 0.003, 0, 0, 3, 0, 0.5);
+  const JointAlignResult c = joint_align(*clean.seq, near(), shipped, 2);
+  EXPECT_LT(c.table_moves, 0.0025);
+  EXPECT_TRUE(c.range_table.empty());
+  // On the walk that keeps its distance the move is as large (measured: 6.25 mm), but the walk cannot tell the
+  // table from the field (correlation 0.962), and the table is not taken.
+  const Walk level = walk(24, 0.2, 0.003, 0, 0, 3, 0, 0, 0.007);
+  const JointAlignResult l = joint_align(*level.seq, near(), shipped, 2);
+  EXPECT_GT(l.table_moves, 0.005);
+  EXPECT_GE(l.table_correlation, 0.93);
+  EXPECT_TRUE(l.range_table.empty());
+  std::printf("a 0.7%% range scale: share %.2f, the table moves the map %.2f mm, the map %.2f mm RMS from the truth "
+              "with it, %.2f without; without the scale error it moves it %.2f mm; at one distance %.2f mm "
+              "(correlation %.3f)\n",
+              r.range_share, 1e3 * r.table_moves, with, without, 1e3 * c.table_moves, 1e3 * l.table_moves,
+              l.table_correlation);
+}
+
 TEST(JointAlign, AFewFramesSpreadOverTheWalkRecoverItsField) {
   // The biased walk above, 36 frames of which 9 are aligned: the field those show is the whole walk's.
   const Walk w = walk(36, 0.2, 0.003, 0.006, 0.010);
@@ -320,3 +361,4 @@ TEST(JointAlign, AFewFramesSpreadOverTheWalkRecoverItsField) {
 
 }  // namespace
 }  // namespace cellmap::mapping
+
