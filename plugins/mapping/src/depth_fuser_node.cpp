@@ -319,11 +319,10 @@ void DepthFuserNode::align(Context& ctx, Fused& f, std::shared_ptr<const DepthSe
       ctx.log().warn("mapping.depth_fuser: align joint: a bias of the range alone explains {:.0f}% of the frames' "
                      "disagreement and would move the map by {:.1f} mm, but this walk cannot tell it from the field "
                      "over the image (their correlation {:.2f}, not below {:.2f}: each range is seen at one row), so "
-                     "it is not taken off; {}. A walk that varies its distance from the cell tells them apart",
-                     100 * share, 1e3 * a.table_moves, a.table_correlation, align_options_.table_correlation,
-                     by_share ? "robot.register doubts the fit by max_range_share"
-                              : "the map may stand that far off, which robot.register cannot see: give the device's "
-                                "range_scale if it is known");
+                     "it is not taken off; robot.register doubts the fit by the share where it is above its "
+                     "max_range_share, but cannot see the move: the map may stand that far off (give the device's "
+                     "range_scale if it is known). A walk that varies its distance from the cell tells them apart",
+                     100 * share, 1e3 * a.table_moves, a.table_correlation, align_options_.table_correlation);
     if (!a.range_table.empty()) {
       // What goes on is the map without it: the disagreement measured again with it off (align_disagreement),
       // none of it the range's.
@@ -333,15 +332,18 @@ void DepthFuserNode::align(Context& ctx, Fused& f, std::shared_ptr<const DepthSe
       ctx.metric("align_disagreement_before_table", before);
       ctx.log().info("mapping.depth_fuser: align joint: a bias of the range alone explained {:.0f}% of the frames' "
                      "disagreement (range_table_share {:.0f}%) and moved the map by {:.1f} mm (range_table_moves "
-                     "{:.1f} mm): taken off with the poses and the field solved with it ({:.1f} to {:.1f} mm over "
-                     "1-3.4 m; the frames disagree by {:.1f} mm beyond their noise after it, {:.1f} mm before)",
+                     "{:.1f} mm): taken off by its {}, with the poses and the field solved with it ({:.1f} to {:.1f} "
+                     "mm over 1-3.4 m; the frames disagree by {:.1f} mm beyond their noise after it, {:.1f} mm "
+                     "before)",
                      100 * share, 100 * align_options_.table_share, 1e3 * a.table_moves,
-                     1e3 * align_options_.table_moves, 1e3 * *lo, 1e3 * *hi, 1e3 * excess, 1e3 * before);
+                     1e3 * align_options_.table_moves, by_share ? "share" : "move", 1e3 * *lo, 1e3 * *hi,
+                     1e3 * excess, 1e3 * before);
       share = 0;
     }
   } else {
-    ctx.log().warn("mapping.depth_fuser: align joint: the test for a bias of the range is not made on {} aligned "
-                   "frames (at most 200; align_frames bounds them), so robot.register cannot doubt a fit by it",
+    ctx.log().warn("mapping.depth_fuser: align joint: the test for a bias of the range (its share and its move) is "
+                   "not made on {} aligned frames (at most 200; align_frames bounds them), so no table is taken off "
+                   "and robot.register cannot doubt a fit by it",
                    a.aligned);
   }
   ctx.metric("align_range_bias_centre", a.range_bias_centre);

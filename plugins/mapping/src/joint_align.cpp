@@ -546,8 +546,8 @@ TableTest spread_with_range_table(const std::vector<Match>& matches, const Joint
 // How far the test's solution (its corrections, field and table) puts every aligned frame's sampled points from
 // where the alignment's own puts them: RMS over the points (m). The share compares how well the two explain the
 // frames' disagreement; this, what the choice between them does to the map. A range scale error on a walk that
-// sees the robot from one side is explained about as well by either (share 0.03-0.09 on the corpus's walls at
-// 0.7%), but the two place the map 5.4-9.7 mm apart, and only the table's is right (robot/README.md, step 10).
+// sees the robot from one side is explained about as well by either (share 0.03-0.09 on the corpus bench's walls
+// at 0.7%), but the two place the map 5.4-9.7 mm apart, and only the table's is right (robot/README.md, step 10).
 double table_moves_map(const std::vector<Frame>& frames, const std::vector<Eigen::Isometry3d>& device,
                        const std::vector<Correction>& x, const BiasBasis& k, const TableTest& t) {
   const std::size_t n = frames.size();

@@ -25,7 +25,7 @@ struct JointAlignOptions {
   std::size_t frames = 0;
   // When a bias of the range alone explains more than this share of the frames' disagreement (the test below), the
   // alignment takes the solution with its table instead: the field over the image cannot hold such a bias, and
-  // takes a wrong share of it into the frames' poses. 1: never (the test is still made).
+  // takes a wrong share of it into the frames' poses. 1: never by its share (the test is still made).
   double table_share = 1;
   // ... or when its solution would put the map farther than this from the alignment's own (m, RMS over the aligned
   // frames' points; JointAlignResult::table_moves): then the choice matters more than the share says. A range

@@ -272,42 +272,46 @@ TEST(JointAlign, ARangeBiasAWalkCannotTellFromTheFieldIsLeftToTheDoubt) {
 }
 
 TEST(JointAlign, ARangeScaleTheFramesExplainEitherWayIsTakenOffByHowFarItWouldMoveTheMap) {
-  // Every range 0.7% too long (a time-of-flight clock's scale error), on the walk that swings from 1.7 to 2.7 m:
-  // the table of the range explains little more of the frames' disagreement than the alignment's own field and
-  // poses do, but the two solutions put the map several mm apart, and the table's is the right one.
-  const Walk w = walk(24, 0.2, 0.003, 0, 0, 3, 0, 0.5, 0.007);
+  // Every range 1% too long (a time-of-flight clock's scale error), on the walk that swings from 1.7 to 2.7 m, with
+  // two seeds of its noise and pose errors: the table of the range explains little more of the frames'
+  // disagreement than the alignment's own field and poses do, but the two solutions put the map several mm apart,
+  // and the table's is the better one. Measured over seeds 3, 5, 7 and 11: share 0.03-0.04, the move 6.15-6.67 mm,
+  // the map 7.2-7.8 mm RMS from the truth with the table against 11.8-13.3 mm. At 0.7% the move is 4.74-5.18 mm,
+  // at the bound: taken on seed 3 alone (5.32 against 7.92 mm).
   JointAlignOptions shipped;  // mapping.depth_fuser's defaults
   shipped.table_share = 0.15;
   shipped.table_moves = 0.005;
   JointAlignOptions by_share = shipped;
   by_share.table_moves = std::numeric_limits<double>::infinity();
-  const JointAlignResult r = joint_align(*w.seq, near(), shipped, 2), plain = joint_align(*w.seq, near(), by_share, 2);
-  // Measured: share 0.02, the move 5.18 mm, correlation 0.924; the map 5.32 mm RMS from the truth with the table,
-  // 7.92 without.
-  EXPECT_LT(r.range_share, 0.15);
-  EXPECT_GT(r.table_moves, 0.005);
-  EXPECT_EQ(r.table_moves, plain.table_moves);  // the same test either way
-  EXPECT_FALSE(r.range_table.empty());
-  EXPECT_TRUE(plain.range_table.empty());
-  const double with = map_error_mm(w, r), without = map_error_mm(w, plain);
-  EXPECT_LT(with, 0.8 * without);
-  // Without the scale error the table would move the map by about 1 mm, and is left out (measured: 0.96 mm).
-  const Walk clean = walk(24, 0.2, 0.003, 0, 0, 3, 0, 0.5);
-  const JointAlignResult c = joint_align(*clean.seq, near(), shipped, 2);
-  EXPECT_LT(c.table_moves, 0.0025);
-  EXPECT_TRUE(c.range_table.empty());
-  // On the walk that keeps its distance the move is as large (measured: 6.25 mm), but the walk cannot tell the
-  // table from the field (correlation 0.962), and the table is not taken.
-  const Walk level = walk(24, 0.2, 0.003, 0, 0, 3, 0, 0, 0.007);
+  for (const std::uint64_t seed : {3, 7}) {
+    const Walk w = walk(24, 0.2, 0.003, 0, 0, seed, 0, 0.5, 0.01);
+    const JointAlignResult r = joint_align(*w.seq, near(), shipped, 2);
+    const JointAlignResult plain = joint_align(*w.seq, near(), by_share, 2);
+    EXPECT_LT(r.range_share, 0.15) << "seed " << seed;
+    EXPECT_GT(r.table_moves, 0.0055) << "seed " << seed;
+    EXPECT_EQ(r.table_moves, plain.table_moves) << "seed " << seed;  // the same test either way
+    EXPECT_FALSE(r.range_table.empty()) << "seed " << seed;
+    EXPECT_TRUE(plain.range_table.empty()) << "seed " << seed;
+    const double with = map_error_mm(w, r), without = map_error_mm(w, plain);
+    EXPECT_LT(with, 0.75 * without) << "seed " << seed;
+    // Without the scale error the table would move the map by about 1 mm, and is left out (measured: 0.46-0.96 mm
+    // over the four seeds).
+    const Walk clean = walk(24, 0.2, 0.003, 0, 0, seed, 0, 0.5);
+    const JointAlignResult c = joint_align(*clean.seq, near(), shipped, 2);
+    EXPECT_LT(c.table_moves, 0.002) << "seed " << seed;
+    EXPECT_TRUE(c.range_table.empty()) << "seed " << seed;
+    std::printf("seed %d, a 1%% range scale: share %.2f, the table moves the map %.2f mm, the map %.2f mm RMS from "
+                "the truth with it, %.2f without; without the scale error it moves it %.2f mm\n",
+                static_cast<int>(seed), r.range_share, 1e3 * r.table_moves, with, without, 1e3 * c.table_moves);
+  }
+  // On the walk that keeps its distance the move is as large (measured: 6.99 mm), but the walk cannot tell the table
+  // from the field (correlation 0.96), and the table is not taken.
+  const Walk level = walk(24, 0.2, 0.003, 0, 0, 3, 0, 0, 0.01);
   const JointAlignResult l = joint_align(*level.seq, near(), shipped, 2);
   EXPECT_GT(l.table_moves, 0.005);
   EXPECT_GE(l.table_correlation, 0.93);
   EXPECT_TRUE(l.range_table.empty());
-  std::printf("a 0.7%% range scale: share %.2f, the table moves the map %.2f mm, the map %.2f mm RMS from the truth "
-              "with it, %.2f without; without the scale error it moves it %.2f mm; at one distance %.2f mm "
-              "(correlation %.3f)\n",
-              r.range_share, 1e3 * r.table_moves, with, without, 1e3 * c.table_moves, 1e3 * l.table_moves,
-              l.table_correlation);
+  std::printf("at one distance: the move %.2f mm, correlation %.3f\n", 1e3 * l.table_moves, l.table_correlation);
 }
 
 TEST(JointAlign, AFewFramesSpreadOverTheWalkRecoverItsField) {
