@@ -157,8 +157,8 @@ void RegisterNode::params(ParamBinder& b) {
       .describe("with scans from an aligned walk: doubtful, too, when a bias of the range alone would explain more "
                 "than this share of the frames' disagreement (as a variance): the fuser's field over the image cannot "
                 "hold such a bias (a time-of-flight camera's wiggling error) and takes a wrong share of it; a fuser "
-                "that took a table of the range off (mapping.depth_fuser range_table_share or range_table_moves) hands on 0; "
-                "1: never");
+                "that took a table of the range off (mapping.depth_fuser range_table_share or range_table_moves) "
+                "hands on 0; 1: never");
   b.real("max_disagreement_ratio", max_disagreement_ratio_, 1.3).range(0, 1000)
       .describe("with scans from an aligned walk: doubtful, too, when that disagreement is more than this many "
                 "times the frames' own noise about their surfaces (the same blur on a less noisy sensor, or one "
