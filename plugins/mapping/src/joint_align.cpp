@@ -543,27 +543,38 @@ TableTest spread_with_range_table(const std::vector<Match>& matches, const Joint
   return out;
 }
 
-// How far the test's solution (its corrections, field and table) puts every aligned frame's sampled points from
-// where the alignment's own puts them: RMS over the points (m). The share compares how well the two explain the
-// frames' disagreement; this, what the choice between them does to the map. A range scale error on a walk that
-// sees the robot from one side is explained about as well by either (share 0.03-0.09 on the corpus bench's walls
-// at 0.7%), but the two place the map 5.4-9.7 mm apart, and only the table's is right (robot/README.md, step 10).
-double table_moves_map(const std::vector<Frame>& frames, const std::vector<Eigen::Isometry3d>& device,
-                       const std::vector<Correction>& x, const BiasBasis& k, const TableTest& t) {
-  const std::size_t n = frames.size();
+// The test's solution as the alignment's own terms: every frame's correction, the field, the table (its unused
+// knots filled).
+struct TableSolution {
+  std::vector<Correction> x;
+  BiasBasis k{};
+  RangeTable table;
+};
+TableSolution table_solution(const TableTest& t, std::size_t n) {
+  TableSolution out;
+  out.x.resize(n);
+  for (std::size_t i = 0; i < n; ++i)
+    for (int c = 0; c < 6; ++c) out.x[i][c] = t.solution[static_cast<Eigen::Index>(6 * i) + c];
   const Eigen::Index field = static_cast<Eigen::Index>(6 * n);
-  BiasBasis kt{};
-  for (int c = 0; c < kBiasTerms; ++c) kt[c] = t.solution[field + c];
-  const RangeTable table = filled_table(t.solution.tail(kRangeKnots), t.use);
+  for (int c = 0; c < kBiasTerms; ++c) out.k[c] = t.solution[field + c];
+  out.table = filled_table(t.solution.tail(kRangeKnots), t.use);
+  return out;
+}
+
+// How far the test's solution puts every aligned frame's sampled points from where the alignment's own puts them:
+// RMS over the points (m). The share compares how well the two explain the frames' disagreement; this, what the
+// choice between them does to the map. A range scale error on a walk that sees the robot from one side is
+// explained about as well by either (share 0.03-0.09 on the corpus bench's walls at 0.7%), but the two place the
+// map 5.4-9.7 mm apart, and only the table's is right (robot/README.md, step 10).
+double table_moves_map(const std::vector<Frame>& frames, const std::vector<Eigen::Isometry3d>& device,
+                       const std::vector<Correction>& x, const BiasBasis& k, const TableSolution& with) {
   double sum = 0;
   std::size_t count = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    Correction xt;
-    for (int c = 0; c < 6; ++c) xt[c] = t.solution[static_cast<Eigen::Index>(6 * i) + c];
-    const Eigen::Isometry3d own = adjusted(device[i], x[i]), with = adjusted(device[i], xt);
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    const Eigen::Isometry3d own = adjusted(device[i], x[i]), other = adjusted(device[i], with.x[i]);
     for (const auto& p : frames[i].sample) {
-      const Eigen::Vector3d g = p.normalized(), q = p - field_at(kt, p) * g;
-      sum += (with * (q - table.at(q.norm()) * g) - own * (p - field_at(k, p) * g)).squaredNorm();
+      const Eigen::Vector3d g = p.normalized(), q = p - field_at(with.k, p) * g;
+      sum += (other * (q - with.table.at(q.norm()) * g) - own * (p - field_at(k, p) * g)).squaredNorm();
       ++count;
     }
   }
@@ -619,14 +630,13 @@ JointAlignResult align_every_frame(const DepthSequence& seq, const FusionOptions
     r.range_share =
         linear > 0 ? std::clamp(1 - std::pow(beyond_noise(t.after, r.residual_self), 2) / linear, 0.0, 1.0) : 0.0;
     r.table_correlation = t.correlation;
-    r.table_moves = table_moves_map(frames, device, x, k, t);
+    TableSolution solved = table_solution(t, n);
+    r.table_moves = table_moves_map(frames, device, x, k, solved);
     if ((r.range_share > o.table_share || r.table_moves > o.table_moves) && t.correlation < o.table_correlation) {
       // The solution with the table: its corrections and field replace the alignment's, and the table goes on.
-      const Eigen::Index field = static_cast<Eigen::Index>(6 * n);
-      for (std::size_t i = 0; i < n; ++i)
-        for (int c = 0; c < 6; ++c) x[i][c] = t.solution[static_cast<Eigen::Index>(6 * i) + c];
-      for (int c = 0; c < kBiasTerms; ++c) k[c] = t.solution[field + c];
-      r.range_table = filled_table(t.solution.tail(kRangeKnots), t.use);
+      x = std::move(solved.x);
+      k = solved.k;
+      r.range_table = std::move(solved.table);
       for (std::size_t i = 0; i < n; ++i) r.poses[i] = adjusted(device[i], x[i]);
       r.range_bias_centre = k[0];
       // What the frames disagree about now, measured again as before it: the frames loaded with the table taken
