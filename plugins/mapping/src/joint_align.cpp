@@ -187,23 +187,13 @@ constexpr double kTableSigma = 0.005, kTableMeanSigma = 0.0005, kTableSlopeSigma
 // frame by frame (align_frames: 0) does not pay seconds and hundreds of MB for it; beyond, it is not measured.
 constexpr std::size_t kTestFrames = 200;
 
-// Where a range falls among the knots: the knot below and the weight of the next one.
-struct Knot {
-  int k = 0;
-  double w = 0;
-};
-Knot knot_of(double range) {
-  const auto [k, w] = RangeTable::knot(range);
-  return {k, w};
-}
-
 // Found at poses `at`: frame i's points on frame j's surface, as terms in the device poses `device`.
 struct Match {
   std::size_t i, j;
   Row row;          // the term, in the device poses
   double distance;  // point to plane at `at`
   // For the test of a bias of the range: the knots of both points' ranges, and the plane's normal along each ray.
-  Knot ka, kb;
+  RangeTable::Knot ka, kb;
   double ma = 0, mb = 0;
 };
 
@@ -238,8 +228,8 @@ void match_pair(const std::vector<Frame>& frames, const std::vector<Eigen::Isome
     t.fb = bias_basis(c);
     t.m = device[j].linear() * n;
     t.d = device[i].translation() - device[j].translation();
-    out.push_back({i, j, row_of(t), n.dot(q - unbiased(c)), knot_of(sample[s].norm()), knot_of(c.norm()),
-                   t.m.dot(t.ga), t.m.dot(t.gb)});
+    out.push_back({i, j, row_of(t), n.dot(q - unbiased(c)), RangeTable::knot(sample[s].norm()),
+                   RangeTable::knot(c.norm()), t.m.dot(t.ga), t.m.dot(t.gb)});
   }
 }
 

@@ -86,7 +86,7 @@ BiasField radial_field(const RangeBias& bias) {
 // The calibration's samples, its fit and its checks speak the fit's types.
 using namespace floor_fit;
 
-std::pair<int, double> RangeTable::knot(double range) {
+RangeTable::Knot RangeTable::knot(double range) {
   const double s = std::clamp((range - kFirst) / kStep, 0.0, double(kKnots - 1));
   const int k = std::min(static_cast<int>(s), kKnots - 2);
   return {k, s - k};

@@ -31,7 +31,11 @@ struct RangeTable {
   static constexpr double kFirst = 1.0, kStep = 0.2;
   std::vector<double> bias;  // kKnots values; empty: none
   // The knot at or below `range` and the weight of the next one, the range clamped to the knots.
-  static std::pair<int, double> knot(double range);
+  struct Knot {
+    int k = 0;
+    double w = 0;
+  };
+  static Knot knot(double range);
   double at(double range) const;
   bool empty() const { return bias.empty(); }
   void add(const RangeTable& other);  // either may be empty
