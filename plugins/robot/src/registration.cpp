@@ -125,7 +125,7 @@ class Registration {
     find_rival(runs_, win_, FitView{fit_map_, plane_tree_, model_, map_in_plane_, score_distance_}, ropt_, opt_,
                res_);
     measure_fit();
-    judge_fit(res_, opt_, foot_);
+    judge_fit(res_, opt_, foot_.translation());
     return res_;
   }
 
@@ -151,7 +151,9 @@ class Registration {
     // The base's underside: what stands on the support (an arm reaching below a pedestal's top must not move it).
     if (opt_.foot_height) min_z_ = *opt_.foot_height;
     radius_ = opt_.crop_radius > 0 ? opt_.crop_radius : reach_ + opt_.crop_margin;
-    foot_ = seed_ * Eigen::Vector3d(0, 0, min_z_);
+    axis_ = mount_axis(seed_);
+    foot_.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis_).toRotationMatrix();
+    foot_.translation() = seed_ * Eigen::Vector3d(0, 0, min_z_);
   }
 
   // The map points within the radius of the seed.
@@ -324,7 +326,8 @@ class Registration {
     if (!(sp_.found && opt_.support_prior)) return ropt;
     ropt.prior = true;
     ropt.normal = sp_.normal;
-    ropt.up = opt_.level ? Eigen::Vector3d::UnitZ() : sp_.normal;
+    // A wall mount has no gravity to be level with: its plane is all there is.
+    ropt.up = opt_.level && axis_.head<2>().norm() < 1e-9 ? axis_ : sp_.normal;
     ropt.offset = sp_.offset;
     ropt.height = -min_z_;
     const double cells = static_cast<double>(std::max<std::size_t>(1, sp_.cells));
@@ -375,7 +378,8 @@ class Registration {
   std::chrono::steady_clock::time_point clock_;
   RegistrationResult res_;
   double reach_ = 0, min_z_ = std::numeric_limits<double>::infinity(), radius_ = 0;
-  Eigen::Vector3d foot_;                // the seed's base underside, map frame
+  Eigen::Vector3d axis_;                // the mount's axis (mount_axis), map frame
+  Eigen::Isometry3d foot_ = Eigen::Isometry3d::Identity();  // at the seed's base underside, z the axis, map frame
   std::vector<Eigen::Vector3f> crop_;   // map frame
   SupportPlane sp_;
   Eigen::Isometry3d plane_in_map_ = Eigen::Isometry3d::Identity(), map_in_plane_;

@@ -4,8 +4,8 @@
 
 namespace cellmap::robot {
 
-// The surface the robot stands on (a table top, a stand, the floor) under the seed: n·p = offset in the map,
-// n pointing up. On a spatial mesh this is what the map can vouch for best: a large flat patch, many triangles,
+// The surface the robot stands on (a table top, a stand, the floor; a ceiling's plate it hangs from, a wall it is
+// mounted on) under the seed's base: n·p = offset in the map, n pointing from the surface to the robot. On a spatial mesh this is what the map can vouch for best: a large flat patch, many triangles,
 // while the robot itself is a few coarse ones.
 struct SupportPlane {
   bool found = false;
@@ -17,15 +17,21 @@ struct SupportPlane {
 };
 
 struct SupportOptions {
-  double search_height = 0.05;  // m: the plane is looked for this far above or below the seed's foot
-  double radius = 0.6;          // m: horizontally around the seed's foot
-  double max_tilt = 0.17;       // rad: steeper planes are not a support
+  double search_height = 0.05;  // m: the plane is looked for this far along the mount's axis from the seed's foot
+  double radius = 0.6;          // m: across that axis around the seed's foot
+  double max_tilt = 0.17;       // rad: planes turned more than this from square to the axis are not a support
   std::size_t min_points = 200;
   double cell = 0.05;           // m: correlation cell
 };
 
-// `foot` is where the seed puts the lowest point of the robot (the base's underside), in the map.
-SupportPlane find_support(const std::vector<Eigen::Vector3f>& crop, const Eigen::Vector3d& foot,
+// The axis the robot is mounted along, from the surface to the base, in the map: gravity's up or down for a robot
+// standing or hanging (the map is gravity-aligned, and a seed's few degrees of tilt are the user's hand, not the
+// mount's), the seed's own z for a robot on a wall.
+Eigen::Vector3d mount_axis(const Eigen::Isometry3d& seed);
+
+// `foot` is the frame the plane is looked for in, in the map: its origin where the seed puts the base's underside,
+// its z the mount's axis.
+SupportPlane find_support(const std::vector<Eigen::Vector3f>& crop, const Eigen::Isometry3d& foot,
                           const SupportOptions& opt);
 
 // Number of distinct cubic cells of side `cell` the points fall in: residuals of one cell share the map's

@@ -42,10 +42,11 @@ std::vector<std::string> doubts_of(const RegistrationResult& res, const Registra
         describe_pose(res.rival_base_from_map), res.rival_score, res.margin, opt.min_margin));
   if (opt.doubt_without_support && opt.support && !res.support)
     doubts.push_back(fmt::format(
-        "no surface the robot stands on was found under its base ({:.3f} m in the map, within {:.2f} m around it "
-        "and {:.2f} m up or down), so nothing holds the map's error off the base's height and tilt; check the "
-        "seed's height, or reference the robot in depth frames (cell_mesh_frames.yaml)",
-        foot.z(), opt.support_search.radius, opt.support_search.search_height));
+        "no surface the robot stands on was found under its base (at ({:.3f}, {:.3f}, {:.3f}) m in the map, within "
+        "{:.2f} m around it and {:.2f} m either way along its mount), so nothing holds the map's error off the "
+        "base's height and tilt; check the seed's height, or reference the robot in depth frames "
+        "(cell_mesh_frames.yaml)",
+        foot.x(), foot.y(), foot.z(), opt.support_search.radius, opt.support_search.search_height));
   return doubts;
 }
 }  // namespace

@@ -274,6 +274,37 @@ TEST(Register, NoSupportOnAMeshMapIsADoubt) {
 }
 
 // The seed names the robot's base frame: a seed of another robot's base is refused, not fitted.
+// The same cell turned as a whole, so the floor is a ceiling the robot hangs from, or a wall it is mounted on: the
+// support is looked for along the mount's axis, not the map's z, and the fit is as good as on the floor.
+TEST(Register, ARobotHangingOrOnAWallIsFoundOnItsMount) {
+  const auto s = scenarios()[0];
+  const Fixture f = make_fixture(s);
+  const std::pair<const char*, Eigen::Isometry3d> mounts[] = {
+      {"floor", Eigen::Isometry3d::Identity()},
+      {"ceiling", Eigen::Isometry3d(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()))},
+      {"wall", Eigen::Isometry3d(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()))}};
+  for (const auto& [name, turn] : mounts) {
+    PointCloud map = f.cell.map;
+    for (auto& p : map.points) p = (turn.cast<float>() * p).eval();
+    const Eigen::Isometry3d truth = turn * s.base_in_map;
+    std::mt19937_64 rng(7);
+    int good = 0;
+    double worst_t = 0, worst_r = 0;
+    for (int k = 0; k < 6; ++k) {
+      const Eigen::Isometry3d seed = turn * perturbed_seed(s.base_in_map, rng, 0.2, 20 * M_PI / 180);
+      const auto r = register_robot(map, *f.model_cloud, seed, test_options());
+      double et, er;
+      pose_error(r.base_from_map, truth, et, er);
+      EXPECT_TRUE(r.support) << name << " trial " << k;
+      good += r.ok && et < 0.01 && er < 0.5;
+      worst_t = std::max(worst_t, et);
+      worst_r = std::max(worst_r, er);
+    }
+    std::printf("%s: %d/6 within 1 cm and 0.5 deg; worst %.4f m %.3f deg\n", name, good, worst_t, worst_r);
+    EXPECT_EQ(good, 6) << name;
+  }
+}
+
 TEST(Register, SeedOfAnotherBaseIsRefused) {
   const auto s = scenarios()[1];
   Fixture f = make_fixture(s);
