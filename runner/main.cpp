@@ -62,8 +62,10 @@ CLI::App* add_new_cell_command(CLI::App& app, cellmap::runner::NewCellOptions& o
   c->add_option("--package", o.packages,
                 "Where a ROS package of the URDF's package:// mesh URIs is: NAME=FOLDER (repeatable; "
                 "ROS_PACKAGE_PATH is searched after these)");
-  c->add_option("--seed", o.seed, "The seed pose in the map: X Y Z YAW_DEGREES (default: a placeholder to fill in)")
-      ->expected(4);
+  c->add_option("--seed", o.seed,
+                "The seed pose in the map: X Y Z YAW_DEGREES, or X Y Z ROLL PITCH YAW in degrees about the map's fixed "
+                "axes for a robot hanging or on a wall (default: a placeholder to fill in)")
+      ->expected(4, 6);
   c->add_option("--out", o.out, "The cell folder to write")->required();
   c->add_flag("--force", o.force, "Replace files of an earlier new-cell in that folder");
   return c;

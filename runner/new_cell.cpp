@@ -1,6 +1,7 @@
 #include "new_cell.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -62,13 +63,28 @@ std::string seed_yaml(const std::vector<double>& seed) {
            "# around it. FILL IN before the first run: the values below are a placeholder.\n"
            "position: [0, 0, 0]\n"
            "orientation: [0, 0, 0, 1]   # qx qy qz qw\n";
-  const double half = seed[3] * M_PI / 360.0;
+  const std::string given = fmt::format("{}", fmt::join(seed, " "));
+  if (seed.size() == 4) {
+    const double half = seed[3] * M_PI / 360.0;
+    return fmt::format(
+        "# Where the robot's base stands in the map (z up, metres): registration starts here and searches about\n"
+        "# 30 cm and 30 degrees around it. Written by `cellmap new-cell --seed {}` (yaw in degrees).\n"
+        "position: [{}, {}, {}]\n"
+        "orientation: [0, 0, {}, {}]   # qx qy qz qw\n",
+        given, seed[0], seed[1], seed[2], std::sin(half), std::cos(half));
+  }
+  // Roll, pitch and yaw about the map's fixed x, y and z, in that order, as URDF's rpy.
+  const double r = seed[3] * M_PI / 360.0, p = seed[4] * M_PI / 360.0, y = seed[5] * M_PI / 360.0;
+  const double cr = std::cos(r), sr = std::sin(r), cp = std::cos(p), sp = std::sin(p), cy = std::cos(y),
+               sy = std::sin(y);
   return fmt::format(
       "# Where the robot's base stands in the map (z up, metres): registration starts here and searches about\n"
-      "# 30 cm and 30 degrees around it. Written by `cellmap new-cell --seed {} {} {} {}` (yaw in degrees).\n"
+      "# 30 cm and 30 degrees around it. Written by `cellmap new-cell --seed {}` (roll, pitch and yaw in degrees,\n"
+      "# about the map's fixed x, y and z).\n"
       "position: [{}, {}, {}]\n"
-      "orientation: [0, 0, {}, {}]   # qx qy qz qw\n",
-      seed[0], seed[1], seed[2], seed[3], seed[0], seed[1], seed[2], std::sin(half), std::cos(half));
+      "orientation: [{}, {}, {}, {}]   # qx qy qz qw\n",
+      given, seed[0], seed[1], seed[2], sr * cp * cy - cr * sp * sy, cr * sp * cy + sr * cp * sy,
+      cr * cp * sy - sr * sp * cy, cr * cp * cy + sr * sp * sy);
 }
 
 }  // namespace
@@ -125,6 +141,8 @@ std::string quoted_path(const std::string& path) {
 
 fs::path write_new_cell(const NewCellOptions& o, std::ostream& out) {
   if (o.recording.empty() && o.mesh.empty()) throw Error("new-cell: give --recording DIR, --mesh FILE or both");
+  if (!o.seed.empty() && o.seed.size() != 4 && o.seed.size() != 6)
+    throw Error(fmt::format("new-cell: --seed takes X Y Z YAW or X Y Z ROLL PITCH YAW, not {} values", o.seed.size()));
   for (double v : o.seed)
     if (!std::isfinite(v)) throw Error("new-cell: --seed values must be finite numbers");
   const Pipeline pipe = pick_pipeline(!o.recording.empty(), !o.mesh.empty());

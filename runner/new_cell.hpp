@@ -15,7 +15,7 @@ struct NewCellOptions {
   std::string base;                       // the link the robot stands on; empty: the robot model's choice
   std::vector<std::string> joints;        // name=radians
   std::vector<std::string> packages;      // name=folder, for package:// mesh URIs
-  std::vector<double> seed;               // x y z yaw_degrees, in the map (z up)
+  std::vector<double> seed;               // x y z yaw, or x y z roll pitch yaw (degrees), in the map (z up)
   std::string out;
   bool force = false;
 };

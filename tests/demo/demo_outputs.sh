@@ -52,4 +52,14 @@ grep -qx "error: new-cell: $nc/cell.yaml exists; pass --force to replace the cel
   [ "$before" = "$(md5sum "$nc"/*.yaml)" ] || { echo "FAIL: new-cell over an existing cell said: $msg"; exit 1; }
 "$cellmap" -q new-cell --urdf "$src/graphs/robots/cellbot/cellbot.urdf" --mesh "$out/cell/spatial_mesh.obj" \
   --out "$out/meshcell" >/dev/null || { echo "FAIL: new-cell --mesh does not validate"; exit 1; }
+# A seed of five numbers is neither X Y Z YAW nor X Y Z ROLL PITCH YAW: refused, nothing written.
+msg=$("$cellmap" -q new-cell --urdf "$src/graphs/robots/cellbot/cellbot.urdf" --mesh "$out/cell/spatial_mesh.obj" \
+  --seed 0.69 1.54 -1.6 0 101 --out "$out/seed5" 2>&1) && { echo "FAIL: new-cell took a seed of 5 values"; exit 1; }
+[ "$msg" = "error: new-cell: --seed takes X Y Z YAW or X Y Z ROLL PITCH YAW, not 5 values" ] && [ ! -e "$out/seed5" ] ||
+  { echo "FAIL: new-cell with a seed of 5 values said: $msg"; exit 1; }
+# Six are roll, pitch and yaw about the map's fixed axes: upside down and turned 90 degrees, qx = qy = 0.7071.
+"$cellmap" -q new-cell --urdf "$src/graphs/robots/cellbot/cellbot.urdf" --mesh "$out/cell/spatial_mesh.obj" \
+  --seed 0.69 1.54 0.4 180 0 90 --out "$out/hanging" >/dev/null || { echo "FAIL: new-cell --seed of 6 values"; exit 1; }
+grep -q "^orientation: \[0.707106781186547[0-9], 0.707106781186547[0-9], [-0-9.e]*, [-0-9.e]*\]" "$out/hanging/seed.yaml" ||
+  { echo "FAIL: new-cell --seed 0.69 1.54 0.4 180 0 90 wrote: $(grep orientation "$out/hanging/seed.yaml")"; exit 1; }
 echo "demo outputs: liboctomap rewrites .bt/.ot byte for byte and converts .ot to the same .bt; PCL reads every map point; the scenes follow MoveIt's parser; new-cell writes cells that validate and run"
