@@ -176,8 +176,9 @@ void CellNode::run(Context& ctx) {
   ctx.metric("flying_pixels", static_cast<std::int64_t>(r->flying));
   ctx.metric("render_seconds", r->render_seconds);
   ctx.metric("scene_triangles", static_cast<std::int64_t>(r->scene.mesh.triangles.size()));
-  if (cell.has_robot)  // stand: foot's lift (0 with stand: origin)
-    ctx.metric("robot_lift", r->scene.cell.cell_from_base.translation().z() - cell.cell_from_base.translation().z());
+  if (cell.has_robot)  // stand: foot's lift along the base's z (0 with stand: origin)
+    ctx.metric("robot_lift", (r->scene.cell.cell_from_base.translation() - cell.cell_from_base.translation())
+                                 .dot(cell.cell_from_base.linear().col(2)));
   ctx.metric("gt_points", static_cast<std::int64_t>(r->ground_truth.size()));
   ctx.metric("spatial_triangles", static_cast<std::int64_t>(r->spatial.triangles.size()));
   ctx.metric("spatial_objects", static_cast<std::int64_t>(r->spatial.group_names.size()));

@@ -24,9 +24,10 @@ void sphere(double r, const Eigen::Isometry3d& T, TriangleMesh& m) {
     }
 }
 
-// How far the base frame must rise for the base link's lowest point to be at the position's height.
+// How far the base frame must move along its own z for the base link's underside (its lowest point along that z)
+// to be at the position: a robot upright, hanging or on a wall stands on its mounting face.
 double foot_lift(const RobotModel& robot, const CellDescription& cell) {
-  const std::optional<double> foot = lowest_point(robot, robot.base_frame, cell.cell_from_base.linear());
+  const std::optional<double> foot = lowest_point(robot, robot.base_frame);
   if (!foot)
     throw Error(cell.robot_where + ": robot.stand: foot, but the base link '" + robot.base_frame +
                 "' has no geometry to stand on (stand: origin puts the base frame's origin at the position)");
@@ -95,7 +96,8 @@ Scene build_scene(const CellDescription& cell, const RobotModel* robot, double m
     sc.mesh.group_names.push_back("robot");
     const TriangleMesh rm = robot_triangles(*robot);
     if (rm.triangles.empty()) throw Error(cell.robot_where + ": the wired robot '" + robot->name + "' has no geometry");
-    if (cell.robot_on_foot) sc.cell.cell_from_base.translation().z() += foot_lift(*robot, cell);
+    if (cell.robot_on_foot)
+      sc.cell.cell_from_base.translation() += sc.cell.cell_from_base.linear().col(2) * foot_lift(*robot, cell);
     append_mesh(rm, sc.cell.cell_from_base, sc.mesh, g);
     sc.triangle_solid.resize(sc.mesh.triangles.size(), -1);
   }

@@ -21,12 +21,20 @@ fi
 IFS='|' read -r _ urdf package base size joints <<<"$line"
 
 # The true base in the z-up map (sim's truth is in the HoloLens world, y up: z-up (x, y, z) = world (x, -z, y)),
-# moved by the seed's offset.
+# moved by the seed's offset and turned DYAW about its own z; a robot not upright (hanging) gets roll and pitch too.
 seed_args=$(awk -v dx="$dx" -v dy="$dy" -v dyaw="$dyaw" '
   BEGIN { r = 0 }  # a subscript of an unset r would be "", not 0
   /^matrix:/ { m = 1; next }
   m && r < 3 { s = $0; gsub(/^ *- *\[|\]/, "", s); split(s, a, ","); for (i = 1; i <= 4; i++) M[r, i - 1] = a[i] + 0; r++ }
-  END { printf "%.4f %.4f %.4f %.3f", M[0,3] + dx, -M[2,3] + dy, M[1,3], atan2(-M[2,0], M[0,0]) * 45 / atan2(1, 1) + dyaw }' \
+  END {
+    for (j = 0; j < 3; j++) { R[0, j] = M[0, j]; R[1, j] = -M[2, j]; R[2, j] = M[1, j] }
+    deg = 45 / atan2(1, 1); c = cos(dyaw / deg); s = sin(dyaw / deg)
+    for (i = 0; i < 3; i++) { S[i, 0] = R[i, 0] * c + R[i, 1] * s; S[i, 1] = R[i, 1] * c - R[i, 0] * s; S[i, 2] = R[i, 2] }
+    yaw = atan2(S[1, 0], S[0, 0]) * deg; pitch = atan2(-S[2, 0], sqrt(S[0, 0] ^ 2 + S[1, 0] ^ 2)) * deg
+    roll = atan2(S[2, 1], S[2, 2]) * deg
+    printf "%.4f %.4f %.4f", M[0,3] + dx, -M[2,3] + dy, M[1,3]
+    if (roll * roll + pitch * pitch < 1e-8) printf " %.3f", atan2(-M[2,0], M[0,0]) * deg + dyaw
+    else printf " %.3f %.3f %.3f", roll, pitch, yaw }' \
   "$out/sim/ground_truth/robot_pose.yaml")
 args=(--urdf "$data/$urdf" --out "$out/cell" --seed $seed_args)
 case $input in
