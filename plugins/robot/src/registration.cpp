@@ -170,10 +170,12 @@ class Registration {
   }
 
   // The support plane, when there is one, becomes the fit's frame: z along its normal, the base's underside on
-  // it. Without one the fit is in the map's frame and takes every point.
+  // it. Without one the fit takes every point, in the map's frame, or for a robot on a wall in the foot's (the
+  // search and the upright ICP turn about its z, the mount's axis, not the map's).
   bool find_fit_frame() {
     if (opt_.support) sp_ = find_support(crop_, foot_, opt_.support_search);
     if (!sp_.found) {
+      if (axis_.head<2>().norm() > 1e-9) plane_in_map_ = foot_;
       fit_map_ = crop_;
       fit_robot_.points = robot_.points;
       fit_robot_.normals = robot_.normals;

@@ -283,26 +283,31 @@ TEST(Register, ARobotHangingOrOnAWallIsFoundOnItsMount) {
       {"floor", Eigen::Isometry3d::Identity()},
       {"ceiling", Eigen::Isometry3d(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()))},
       {"wall", Eigen::Isometry3d(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()))}};
-  for (const auto& [name, turn] : mounts) {
-    PointCloud map = f.cell.map;
-    for (auto& p : map.points) p = (turn.cast<float>() * p).eval();
-    const Eigen::Isometry3d truth = turn * s.base_in_map;
-    std::mt19937_64 rng(7);
-    int good = 0;
-    double worst_t = 0, worst_r = 0;
-    for (int k = 0; k < 6; ++k) {
-      const Eigen::Isometry3d seed = turn * perturbed_seed(s.base_in_map, rng, 0.2, 20 * M_PI / 180);
-      const auto r = register_robot(map, *f.model_cloud, seed, test_options());
-      double et, er;
-      pose_error(r.base_from_map, truth, et, er);
-      EXPECT_TRUE(r.support) << name << " trial " << k;
-      good += r.ok && et < 0.01 && er < 0.5;
-      worst_t = std::max(worst_t, et);
-      worst_r = std::max(worst_r, er);
+  // Without the support (support: false) the search and the upright ICP still turn about the mount's axis.
+  for (const bool support : {true, false})
+    for (const auto& [name, turn] : mounts) {
+      PointCloud map = f.cell.map;
+      for (auto& p : map.points) p = (turn.cast<float>() * p).eval();
+      const Eigen::Isometry3d truth = turn * s.base_in_map;
+      RegistrationOptions opt = test_options();
+      opt.support = support;
+      std::mt19937_64 rng(7);
+      int good = 0;
+      double worst_t = 0, worst_r = 0;
+      for (int k = 0; k < 6; ++k) {
+        const Eigen::Isometry3d seed = turn * perturbed_seed(s.base_in_map, rng, 0.2, 20 * M_PI / 180);
+        const auto r = register_robot(map, *f.model_cloud, seed, opt);
+        double et, er;
+        pose_error(r.base_from_map, truth, et, er);
+        EXPECT_EQ(r.support, support) << name << " trial " << k;
+        good += r.ok && et < 0.01 && er < 0.5;
+        worst_t = std::max(worst_t, et);
+        worst_r = std::max(worst_r, er);
+      }
+      std::printf("%s, support %d: %d/6 within 1 cm and 0.5 deg; worst %.4f m %.3f deg\n", name, support, good,
+                  worst_t, worst_r);
+      EXPECT_EQ(good, 6) << name << ", support " << support;
     }
-    std::printf("%s: %d/6 within 1 cm and 0.5 deg; worst %.4f m %.3f deg\n", name, good, worst_t, worst_r);
-    EXPECT_EQ(good, 6) << name;
-  }
 }
 
 TEST(Register, SeedOfAnotherBaseIsRefused) {
