@@ -97,8 +97,8 @@ void RegisterNode::params(ParamBinder& b) {
       .describe("search: distinct best poses refined by ICP; the best inlier ratio wins")
       .when(search);
   b.boolean("upright", opt_.coarse.upright, true)
-      .describe("coarse ICP estimates x y z yaw only (gravity-aligned map and upright robot); the "
-                "Ceres refinement is always 6-DoF");
+      .describe("coarse ICP estimates x y z and the turn about the mount's axis only (a gravity-aligned map; the "
+                "robot standing, hanging or on a wall); the Ceres refinement is always 6-DoF");
   b.integer("coarse_points", opt_.coarse_points, 3000).range(100, 1000000)
       .describe("map points the coarse ICP uses");
   b.real("coarse_max_distance", opt_.coarse.max_distance_start, 0.10).range(0.001, 5).with_unit("m")
