@@ -151,7 +151,7 @@ class Registration {
     // The base's underside: what stands on the support (an arm reaching below a pedestal's top must not move it).
     if (opt_.foot_height) min_z_ = *opt_.foot_height;
     radius_ = opt_.crop_radius > 0 ? opt_.crop_radius : reach_ + opt_.crop_margin;
-    axis_ = mount_axis(seed_);
+    axis_ = mount_axis(seed_, opt_.support_search.max_tilt);
     foot_.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis_).toRotationMatrix();
     foot_.translation() = seed_ * Eigen::Vector3d(0, 0, min_z_);
   }
@@ -170,8 +170,8 @@ class Registration {
   }
 
   // The support plane, when there is one, becomes the fit's frame: z along its normal, the base's underside on
-  // it. Without one the fit takes every point, in the map's frame, or for a robot on a wall in the foot's (the
-  // search and the upright ICP turn about its z, the mount's axis, not the map's).
+  // it. Without one the fit takes every point, in the map's frame, or for a robot on a wall or a tilted mount in
+  // the foot's (the search and the upright ICP turn about its z, the mount's axis, not the map's).
   bool find_fit_frame() {
     if (opt_.support) sp_ = find_support(crop_, foot_, opt_.support_search);
     if (!sp_.found) {
@@ -328,7 +328,7 @@ class Registration {
     if (!(sp_.found && opt_.support_prior)) return ropt;
     ropt.prior = true;
     ropt.normal = sp_.normal;
-    // A wall mount has no gravity to be level with: its plane is all there is.
+    // A wall or a tilted mount has no gravity to be level with: its plane is all there is.
     ropt.up = opt_.level && axis_.head<2>().norm() < 1e-9 ? axis_ : sp_.normal;
     ropt.offset = sp_.offset;
     ropt.height = -min_z_;

@@ -17,10 +17,10 @@ std::size_t distinct_cells(const std::vector<Eigen::Vector3d>& pts, double cell)
   return keys.size();
 }
 
-Eigen::Vector3d mount_axis(const Eigen::Isometry3d& seed) {
-  const Eigen::Vector3d z = seed.linear().col(2);
-  if (std::abs(z.z()) >= std::cos(M_PI / 4)) return {0, 0, z.z() > 0 ? 1.0 : -1.0};
-  return z.normalized();
+Eigen::Vector3d mount_axis(const Eigen::Isometry3d& seed, double max_tilt) {
+  const Eigen::Vector3d z = seed.linear().col(2).normalized();
+  if (std::abs(z.z()) >= std::cos(max_tilt)) return {0, 0, z.z() > 0 ? 1.0 : -1.0};
+  return z;
 }
 
 SupportPlane find_support(const std::vector<Eigen::Vector3f>& crop, const Eigen::Isometry3d& foot,

@@ -25,9 +25,9 @@ struct SupportOptions {
 };
 
 // The axis the robot is mounted along, from the surface to the base, in the map: gravity's up or down for a robot
-// standing or hanging (the map is gravity-aligned, and a seed's few degrees of tilt are the user's hand, not the
-// mount's), the seed's own z for a robot on a wall.
-Eigen::Vector3d mount_axis(const Eigen::Isometry3d& seed);
+// standing or hanging (the seed's z within `max_tilt` of it: the map is gravity-aligned, and a seed's few degrees
+// of tilt are the user's hand, not the mount's), else the seed's own z (a wall, a tilted mount).
+Eigen::Vector3d mount_axis(const Eigen::Isometry3d& seed, double max_tilt);
 
 // `foot` is the frame the plane is looked for in, in the map: its origin where the seed puts the base's underside,
 // its z the mount's axis.

@@ -274,15 +274,17 @@ TEST(Register, NoSupportOnAMeshMapIsADoubt) {
 }
 
 // The seed names the robot's base frame: a seed of another robot's base is refused, not fitted.
-// The same cell turned as a whole, so the floor is a ceiling the robot hangs from, or a wall it is mounted on: the
-// support is looked for along the mount's axis, not the map's z, and the fit is as good as on the floor.
-TEST(Register, ARobotHangingOrOnAWallIsFoundOnItsMount) {
+// The same cell turned as a whole, so the floor is a ceiling the robot hangs from, a wall it is mounted on, or a
+// 30-degree slope: the support is looked for along the mount's axis, not the map's z, and the fit is as good as on
+// the floor.
+TEST(Register, ARobotHangingOnAWallOrOnASlopeIsFoundOnItsMount) {
   const auto s = scenarios()[0];
   const Fixture f = make_fixture(s);
   const std::pair<const char*, Eigen::Isometry3d> mounts[] = {
       {"floor", Eigen::Isometry3d::Identity()},
       {"ceiling", Eigen::Isometry3d(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()))},
-      {"wall", Eigen::Isometry3d(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()))}};
+      {"wall", Eigen::Isometry3d(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()))},
+      {"slope", Eigen::Isometry3d(Eigen::AngleAxisd(M_PI / 6, Eigen::Vector3d::UnitY()))}};
   // Without the support (support: false) the search and the upright ICP still turn about the mount's axis.
   for (const bool support : {true, false})
     for (const auto& [name, turn] : mounts) {

@@ -32,10 +32,14 @@ seed_args=$(awk -v dx="$dx" -v dy="$dy" -v dyaw="$dyaw" '
     for (i = 0; i < 3; i++) { S[i, 0] = R[i, 0] * c + R[i, 1] * s; S[i, 1] = R[i, 1] * c - R[i, 0] * s; S[i, 2] = R[i, 2] }
     yaw = atan2(S[1, 0], S[0, 0]) * deg; pitch = atan2(-S[2, 0], sqrt(S[0, 0] ^ 2 + S[1, 0] ^ 2)) * deg
     roll = atan2(S[2, 1], S[2, 2]) * deg
-    # The offset lies in the plane the robot is mounted on: the horizontal one for a robot standing or
-    # hanging, for one on a wall DX along the wall and DY up it (a hologram set against the wall, not 20 cm off it).
+    # The offset lies in the plane the robot is mounted on: the horizontal one for a robot standing or hanging;
+    # on a wall or a tilted mount DX across it level and DY up it (a hologram set on the mount, not off it).
     ox = dx; oy = dy; oz = 0
-    if (R[2, 2] ^ 2 < 0.5) { h = sqrt(R[0, 2] ^ 2 + R[1, 2] ^ 2); ox = -dx * R[1, 2] / h; oy = dx * R[0, 2] / h; oz = dy }
+    if (R[2, 2] ^ 2 < 0.9999) {
+      h = sqrt(R[0, 2] ^ 2 + R[1, 2] ^ 2); hx = -R[1, 2] / h; hy = R[0, 2] / h    # level across: z x axis
+      vx = -R[2, 2] * hy; vy = R[2, 2] * hx; vz = R[0, 2] * hy - R[1, 2] * hx      # up it: axis x level
+      ox = dx * hx + dy * vx; oy = dx * hy + dy * vy; oz = dy * vz
+    }
     printf "%.4f %.4f %.4f", M[0,3] + ox, -M[2,3] + oy, M[1,3] + oz
     if (roll * roll + pitch * pitch < 1e-8) printf " %.3f", atan2(-M[2,0], M[0,0]) * deg + dyaw
     else printf " %.3f %.3f %.3f", roll, pitch, yaw }' \
