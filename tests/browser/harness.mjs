@@ -23,8 +23,13 @@ export function workspace() {
 // Runs the demo's raw-depth pipeline (or another graph of graphs/ that takes a `recording`) under `cellmap
 // serve`; resolves once it prints its address.
 export function serve(ws, host = '127.0.0.1', extra = [], graph = 'cell_raw_depth.yaml') {
-  const args = ['-q', 'serve', path.join(ws.graphs, graph), '--set', `recording=${path.join(cell, 'recording')}`,
-    '--out', ws.out, '--host', host, '--port', '0', '--max-map-points', '300000', ...web, ...extra];
+  return serveGraph(path.join(ws.graphs, graph), ws.out,
+    ['--set', `recording=${path.join(cell, 'recording')}`, '--host', host, ...extra]);
+}
+
+// `cellmap serve GRAPH` (a cell folder's cell.yaml, as new-cell writes it) on 127.0.0.1.
+export function serveGraph(graph, out, extra = []) {
+  const args = ['-q', 'serve', graph, '--out', out, '--port', '0', '--max-map-points', '300000', ...web, ...extra];
   const proc = spawn(cellmap, args, { stdio: ['ignore', 'pipe', 'pipe'] });
   let text = '', err = '';
   proc.stderr.on('data', (d) => { err += d; });

@@ -12,4 +12,4 @@ if [ -z "${CELLMAP_TEST_CELL:-}" ]; then
   export CELLMAP_TEST_CELL=$tmp/cell
 fi
 cd "$here"
-node --test --test-concurrency=1 editor.test.mjs live.test.mjs
+node --test --test-concurrency=1 editor.test.mjs live.test.mjs mount.test.mjs

@@ -76,6 +76,9 @@ class App {
     if (this.state !== state) return this.lastSave;
     const fetched = Object.keys(this.versions).filter((n) => this.versions[n] !== versions[n]);
     if (state.seed_in_base) this.layers.setHologram(new THREE.Matrix4().fromArray(state.seed_in_base));
+    // The map's z is gravity's up (the pipelines' z-up map): seen from the base, the registered turn's third column.
+    if (state.register?.map_to_base)
+      this.view.setUp(new THREE.Vector3().setFromMatrixColumn(new THREE.Matrix4().fromArray(state.register.map_to_base), 2));
     const f = state.files || {};
     this.baseline = {
       edits: f.edits?.doc ?? null,

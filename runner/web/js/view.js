@@ -132,9 +132,29 @@ export class View {
     this.stillChanged();
   }
 
+  // The world's up in the base frame: the camera's, and what the start's and the named views' directions are turned
+  // by. A robot hanging from a ceiling has its base z down, one on a wall across; the cell is shown as it stands.
+  setUp(up) {
+    const u = up.clone().normalize();
+    if (u.distanceTo(this.camera.up) < 1e-6) return;
+    this.turn = new THREE.Quaternion().setFromUnitVectors(new THREE.Vector3(0, 0, 1), u);
+    const t = this.controls.target;
+    this.camera.position.sub(t).applyQuaternion(new THREE.Quaternion().setFromUnitVectors(this.camera.up, u)).add(t);
+    this.camera.up.copy(u);
+    // OrbitControls takes its orbit's up from the camera once, when it is made.
+    this.controls._quat.setFromUnitVectors(u, new THREE.Vector3(0, 1, 0));
+    this.controls._quatInverse.copy(this.controls._quat).invert();
+    this.controls.update();
+    this.requestRender();
+  }
+  turned(x, y, z) {
+    const v = new THREE.Vector3(x, y, z);
+    return this.turn ? v.applyQuaternion(this.turn) : v;
+  }
+
   // The camera looking at `sphere` (base frame) from the start's direction, the sphere filling the view.
   fit(sphere) {
-    const dir = new THREE.Vector3(2.4, -2.5, 1.75).normalize();
+    const dir = this.turned(2.4, -2.5, 1.75).normalize();
     const cam = this.camera, fov = THREE.MathUtils.degToRad(50) / 2;
     const r = Math.max(sphere.radius, 0.05), fit = Math.min(fov, Math.atan(Math.tan(fov) * this.aspect));
     this.controls.target.copy(sphere.center);
@@ -258,7 +278,7 @@ export class View {
   setView(name) {
     const t = this.controls.target, d = 4.5;
     const dirs = { top: [0, -0.001, 1], front: [-1, 0, 0.25], side: [0, -1, 0.25] };
-    const v = new THREE.Vector3(...dirs[name]).normalize().multiplyScalar(d);
+    const v = this.turned(...dirs[name]).normalize().multiplyScalar(d);
     this.camera.position.copy(t).add(v);
     this.controls.update();
     this.requestRender();
