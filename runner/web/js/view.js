@@ -134,9 +134,10 @@ export class View {
 
   // The world's up in the base frame: the camera's, and what the start's and the named views' directions are turned
   // by. A robot hanging from a ceiling has its base z down, one on a wall across; the cell is shown as it stands.
+  // A new registration turns it by a fraction of a degree: that is kept out, or the view would creep run by run.
   setUp(up) {
     const u = up.clone().normalize();
-    if (u.distanceTo(this.camera.up) < 1e-6) return;
+    if (u.angleTo(this.camera.up) < 0.1) return;
     this.turn = new THREE.Quaternion().setFromUnitVectors(new THREE.Vector3(0, 0, 1), u);
     const t = this.controls.target;
     this.camera.position.sub(t).applyQuaternion(new THREE.Quaternion().setFromUnitVectors(this.camera.up, u)).add(t);
