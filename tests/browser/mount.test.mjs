@@ -43,8 +43,14 @@ test('mount 1: a robot hanging from a ceiling is shown as it hangs, at the start
   assert.ok(await floorBelowBase(page) > 20, 'at the start the floor is not below the base on screen');
   await page.evaluate(() => window.cellmap.app.home());
   assert.ok(await floorBelowBase(page) > 20, 'after home the floor is not below the base on screen');
-  for (const v of ['front', 'side']) {
-    await page.evaluate((name) => window.cellmap.app.view.setView(name), v);
+  // The named views look from the robot's own sides: the front from its -x, the side from its -y.
+  for (const [v, axis] of [['front', 0], ['side', 1]]) {
+    const off = await page.evaluate((name, k) => {
+      const view = window.cellmap.app.view;
+      view.setView(name);
+      return view.camera.position.getComponent(k) - view.controls.target.getComponent(k);
+    }, v, axis);
+    assert.ok(off < -1, `the ${v} view looks from ${off.toFixed(2)} m along the base's ${'xy'[axis]}`);
     assert.ok(await floorBelowBase(page) > 20, `from the ${v} view the floor is not below the base on screen`);
   }
   assert.deepEqual(errors, []);

@@ -125,7 +125,7 @@ class Registration {
     find_rival(runs_, win_, FitView{fit_map_, plane_tree_, model_, map_in_plane_, score_distance_}, ropt_, opt_,
                res_);
     measure_fit();
-    judge_fit(res_, opt_, foot_.translation());
+    judge_fit(res_, opt_, foot_);
     return res_;
   }
 
@@ -151,9 +151,17 @@ class Registration {
     // The base's underside: what stands on the support (an arm reaching below a pedestal's top must not move it).
     if (opt_.foot_height) min_z_ = *opt_.foot_height;
     radius_ = opt_.crop_radius > 0 ? opt_.crop_radius : reach_ + opt_.crop_margin;
-    axis_ = mount_axis(seed_, opt_.support_search.max_tilt);
-    foot_.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis_).toRotationMatrix();
-    foot_.translation() = seed_ * Eigen::Vector3d(0, 0, min_z_);
+    foot_ = seed_ * Eigen::Vector3d(0, 0, min_z_);
+    axes_ = mount_axes(seed_, opt_.support_search.max_tilt);
+    take_axis(axes_.back());
+  }
+
+  // The mount's axis, and the turn of the map into the frame whose z it is (none for a robot standing upright).
+  void take_axis(const Eigen::Vector3d& a) {
+    axis_ = a;
+    axis_in_map_ = a == Eigen::Vector3d::UnitZ()
+                       ? Eigen::Matrix3d::Identity()
+                       : Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), a).toRotationMatrix();
   }
 
   // The map points within the radius of the seed.
@@ -173,9 +181,22 @@ class Registration {
   // it. Without one the fit takes every point, in the map's frame, or for a robot on a wall or a tilted mount in
   // the foot's (the search and the upright ICP turn about its z, the mount's axis, not the map's).
   bool find_fit_frame() {
-    if (opt_.support) sp_ = find_support(crop_, foot_, opt_.support_search);
+    if (opt_.support) {
+      // Of the planes found, the widest: a search along the wrong axis cuts a strip of a plane, or of something
+      // else near the foot (a 30-degree mount's gravity search, an upright robot's seed tilted by hand).
+      Eigen::Vector3d chosen = axes_.back();
+      for (const auto& a : axes_) {
+        take_axis(a);
+        const SupportPlane sp = find_support(crop_, foot_, axis_in_map_.transpose(), opt_.support_search);
+        if (sp.found && (!sp_.found || sp.cells > sp_.cells)) sp_ = sp, chosen = a;
+      }
+      take_axis(chosen);
+    }
     if (!sp_.found) {
-      if (axis_.head<2>().norm() > 1e-9) plane_in_map_ = foot_;
+      if (axis_.head<2>().norm() > 1e-9) {
+        plane_in_map_.linear() = axis_in_map_;
+        plane_in_map_.translation() = foot_;
+      }
       fit_map_ = crop_;
       fit_robot_.points = robot_.points;
       fit_robot_.normals = robot_.normals;
@@ -380,8 +401,10 @@ class Registration {
   std::chrono::steady_clock::time_point clock_;
   RegistrationResult res_;
   double reach_ = 0, min_z_ = std::numeric_limits<double>::infinity(), radius_ = 0;
-  Eigen::Vector3d axis_;                // the mount's axis (mount_axis), map frame
-  Eigen::Isometry3d foot_ = Eigen::Isometry3d::Identity();  // at the seed's base underside, z the axis, map frame
+  Eigen::Vector3d foot_;                // the seed's base underside, map frame
+  std::vector<Eigen::Vector3d> axes_;   // the mount's axes to try (mount_axes), map frame
+  Eigen::Vector3d axis_;                // the one taken
+  Eigen::Matrix3d axis_in_map_;         // a frame whose z is axis_, in the map
   std::vector<Eigen::Vector3f> crop_;   // map frame
   SupportPlane sp_;
   Eigen::Isometry3d plane_in_map_ = Eigen::Isometry3d::Identity(), map_in_plane_;

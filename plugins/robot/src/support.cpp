@@ -17,36 +17,40 @@ std::size_t distinct_cells(const std::vector<Eigen::Vector3d>& pts, double cell)
   return keys.size();
 }
 
-Eigen::Vector3d mount_axis(const Eigen::Isometry3d& seed, double max_tilt) {
+std::vector<Eigen::Vector3d> mount_axes(const Eigen::Isometry3d& seed, double max_tilt) {
   const Eigen::Vector3d z = seed.linear().col(2).normalized();
-  if (std::abs(z.z()) >= std::cos(max_tilt)) return {0, 0, z.z() > 0 ? 1.0 : -1.0};
-  return z;
+  if (std::abs(z.z()) < std::cos(M_PI / 4)) return {z};
+  const Eigen::Vector3d g(0, 0, z.z() > 0 ? 1.0 : -1.0);
+  if (std::abs(z.z()) >= std::cos(max_tilt)) return {g};
+  return {g, z};
 }
 
-SupportPlane find_support(const std::vector<Eigen::Vector3f>& crop, const Eigen::Isometry3d& foot,
-                          const SupportOptions& opt) {
+SupportPlane find_support(const std::vector<Eigen::Vector3f>& crop, const Eigen::Vector3d& foot_in_map,
+                          const Eigen::Matrix3d& turn, const SupportOptions& opt) {
   SupportPlane sp;
-  // In the foot's frame the support is below the origin, square to z, whichever way the robot is mounted.
-  const Eigen::Isometry3d in_foot = foot.inverse();
+  // Turned, not moved: the plane's offset and the cells' grid stay the map's, and an upright robot's search is the
+  // map's own, to the bit.
+  const bool turned = !turn.isIdentity(0.0);
+  const Eigen::Vector3d foot = turned ? Eigen::Vector3d(turn * foot_in_map) : foot_in_map;
   std::vector<Eigen::Vector3d> near;
   const double r2 = opt.radius * opt.radius;
   for (const auto& pf : crop) {
-    const Eigen::Vector3d p = in_foot * pf.cast<double>();
-    if (p.head<2>().squaredNorm() <= r2 && std::abs(p.z()) <= opt.search_height) near.push_back(p);
+    const Eigen::Vector3d p = turned ? Eigen::Vector3d(turn * pf.cast<double>()) : Eigen::Vector3d(pf.cast<double>());
+    if ((p - foot).head<2>().squaredNorm() <= r2 && std::abs(p.z() - foot.z()) <= opt.search_height) near.push_back(p);
   }
   if (near.size() < opt.min_points) return sp;
   // The height where most points lie: the top face outnumbers the robot's walls and the clutter on it.
   const double bin = 0.005;
   const int nb = static_cast<int>(std::ceil(2 * opt.search_height / bin)) + 1;
   std::vector<int> hist(nb, 0);
-  for (const auto& p : near) hist[std::clamp(static_cast<int>((p.z() + opt.search_height) / bin), 0, nb - 1)]++;
+  for (const auto& p : near) hist[std::clamp(static_cast<int>((p.z() - foot.z() + opt.search_height) / bin), 0, nb - 1)]++;
   int best = 0, best_count = -1;
   for (int b = 0; b < nb; ++b) {
     const int c = hist[b] + (b > 0 ? hist[b - 1] : 0) + (b + 1 < nb ? hist[b + 1] : 0);
     if (c > best_count) { best_count = c; best = b; }
   }
   Eigen::Vector3d n = Eigen::Vector3d::UnitZ();
-  double d = -opt.search_height + (best + 0.5) * bin;
+  double d = foot.z() - opt.search_height + (best + 0.5) * bin;
   double band = 0.012;
   std::vector<Eigen::Vector3d> in;
   for (int round = 0; round < 4; ++round) {
@@ -70,9 +74,11 @@ SupportPlane find_support(const std::vector<Eigen::Vector3f>& crop, const Eigen:
   }
   if (std::acos(std::min(1.0, n.z())) > opt.max_tilt) return sp;
   sp.found = true;
-  sp.normal = foot.linear() * n;
-  sp.offset = d + sp.normal.dot(foot.translation());
+  sp.normal = turned ? Eigen::Vector3d(turn.transpose() * n) : n;
+  sp.offset = d;
   sp.points = in.size();
+  if (turned)
+    for (auto& p : in) p = turn.transpose() * p;
   sp.cells = distinct_cells(in, opt.cell);
   return sp;
 }

@@ -24,15 +24,16 @@ struct SupportOptions {
   double cell = 0.05;           // m: correlation cell
 };
 
-// The axis the robot is mounted along, from the surface to the base, in the map: gravity's up or down for a robot
-// standing or hanging (the seed's z within `max_tilt` of it: the map is gravity-aligned, and a seed's few degrees
-// of tilt are the user's hand, not the mount's), else the seed's own z (a wall, a tilted mount).
-Eigen::Vector3d mount_axis(const Eigen::Isometry3d& seed, double max_tilt);
+// The axes the robot may be mounted along, from the surface to the base, in the map, in the order to try them:
+// gravity's up or down for a seed within 45 degrees of it (the map is gravity-aligned, and a seed's tilt is mostly
+// the user's hand), then, for a seed tilted more than a support may be (`max_tilt`), its own z (a tilted mount);
+// for a seed farther off gravity, its own z alone (a wall).
+std::vector<Eigen::Vector3d> mount_axes(const Eigen::Isometry3d& seed, double max_tilt);
 
-// `foot` is the frame the plane is looked for in, in the map: its origin where the seed puts the base's underside,
-// its z the mount's axis.
-SupportPlane find_support(const std::vector<Eigen::Vector3f>& crop, const Eigen::Isometry3d& foot,
-                          const SupportOptions& opt);
+// `foot` is where the seed puts the base's underside, in the map; `turn` turns the map into the frame the plane is
+// looked for in, whose z is the mount's axis (identity for a robot standing upright).
+SupportPlane find_support(const std::vector<Eigen::Vector3f>& crop, const Eigen::Vector3d& foot,
+                          const Eigen::Matrix3d& turn, const SupportOptions& opt);
 
 // Number of distinct cubic cells of side `cell` the points fall in: residuals of one cell share the map's
 // local error (a mesh triangle, one frame's pose), so they are one observation, not many.

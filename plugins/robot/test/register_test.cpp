@@ -273,7 +273,6 @@ TEST(Register, NoSupportOnAMeshMapIsADoubt) {
   }
 }
 
-// The seed names the robot's base frame: a seed of another robot's base is refused, not fitted.
 // The same cell turned as a whole, so the floor is a ceiling the robot hangs from, a wall it is mounted on, or a
 // 30-degree slope: the support is looked for along the mount's axis, not the map's z, and the fit is as good as on
 // the floor.
@@ -312,6 +311,25 @@ TEST(Register, ARobotHangingOnAWallOrOnASlopeIsFoundOnItsMount) {
     }
 }
 
+// A seed tilted 12 degrees by hand (more than a support may be tilted) on a robot standing upright: the support is
+// still looked for along gravity first, and found, and the fit is right.
+TEST(Register, ASeedTiltedByHandStillFindsWhatTheRobotStandsOn) {
+  const auto s = scenarios()[0];
+  const Fixture f = make_fixture(s);
+  for (int k = 0; k < 4; ++k) {
+    const double dir = k * M_PI / 2;
+    Eigen::Isometry3d seed = s.base_in_map;
+    seed.linear() = Eigen::AngleAxisd(12 * M_PI / 180, Eigen::Vector3d(std::cos(dir), std::sin(dir), 0)) * seed.linear();
+    const auto r = register_robot(f.cell.map, *f.model_cloud, seed, test_options());
+    double et, er;
+    pose_error(r.base_from_map, s.base_in_map, et, er);
+    EXPECT_TRUE(r.support) << "tilted towards " << k * 90 << " deg";
+    EXPECT_GT(r.support_normal.z(), std::cos(0.5 * M_PI / 180));
+    EXPECT_TRUE(r.ok && et < 0.01 && er < 0.5) << et << " m " << er << " deg";
+  }
+}
+
+// The seed names the robot's base frame: a seed of another robot's base is refused, not fitted.
 TEST(Register, SeedOfAnotherBaseIsRefused) {
   const auto s = scenarios()[1];
   Fixture f = make_fixture(s);

@@ -132,15 +132,27 @@ export class View {
     this.stillChanged();
   }
 
-  // The world's up in the base frame: the camera's, and what the start's and the named views' directions are turned
-  // by. A robot hanging from a ceiling has its base z down, one on a wall across; the cell is shown as it stands.
-  // A new registration turns it by a fraction of a degree: that is kept out, or the view would creep run by run.
+  // The world's up in the base frame: the camera's, and the vertical of the start's and the named views'
+  // directions. A robot hanging from a ceiling has its base z down, one on a wall across; the cell is shown as it
+  // stands. Only a turn of more than 0.1 rad (5.7 degrees) moves it: a new registration turns it by a fraction of a
+  // degree, which would creep the view run by run, and a mount tilted less is shown level.
   setUp(up) {
     const u = up.clone().normalize();
     if (u.angleTo(this.camera.up) < 0.1) return;
-    this.turn = new THREE.Quaternion().setFromUnitVectors(new THREE.Vector3(0, 0, 1), u);
-    const t = this.controls.target;
-    this.camera.position.sub(t).applyQuaternion(new THREE.Quaternion().setFromUnitVectors(this.camera.up, u)).add(t);
+    // The views' level directions: the base's x and y as near as they go, square to the up. The named views still
+    // look from the sides of the robot they are named for.
+    const level = (v) => v.addScaledVector(u, -v.dot(u));
+    let e1 = level(new THREE.Vector3(1, 0, 0));
+    if (e1.lengthSq() < 1e-6) e1 = level(new THREE.Vector3(0, 1, 0));
+    e1.normalize();
+    let e2 = level(new THREE.Vector3(0, 1, 0));
+    e2.addScaledVector(e1, -e2.dot(e1));
+    if (e2.lengthSq() < 1e-6) e2 = u.clone().cross(e1);
+    e2.normalize();
+    const t = this.controls.target, o = this.camera.position.clone().sub(t);
+    const c = this.axes ? this.axes.map((a) => o.dot(a)) : o.toArray();
+    this.axes = [e1, e2, u];
+    this.camera.position.copy(t).add(this.turned(...c));
     this.camera.up.copy(u);
     // OrbitControls takes its orbit's up from the camera once, when it is made.
     this.controls._quat.setFromUnitVectors(u, new THREE.Vector3(0, 1, 0));
@@ -148,9 +160,11 @@ export class View {
     this.controls.update();
     this.requestRender();
   }
+  // A direction given in the base's x, y and z as the views' level axes and the up (the base's own when upright).
   turned(x, y, z) {
-    const v = new THREE.Vector3(x, y, z);
-    return this.turn ? v.applyQuaternion(this.turn) : v;
+    if (!this.axes) return new THREE.Vector3(x, y, z);
+    const [e1, e2, u] = this.axes;
+    return new THREE.Vector3().addScaledVector(e1, x).addScaledVector(e2, y).addScaledVector(u, z);
   }
 
   // The camera looking at `sphere` (base frame) from the start's direction, the sphere filling the view.

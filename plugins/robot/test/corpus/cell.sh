@@ -30,8 +30,9 @@ seed_args=$(awk -v dx="$dx" -v dy="$dy" -v dyaw="$dyaw" '
     for (j = 0; j < 3; j++) { R[0, j] = M[0, j]; R[1, j] = -M[2, j]; R[2, j] = M[1, j] }
     deg = 45 / atan2(1, 1); c = cos(dyaw / deg); s = sin(dyaw / deg)
     for (i = 0; i < 3; i++) { S[i, 0] = R[i, 0] * c + R[i, 1] * s; S[i, 1] = R[i, 1] * c - R[i, 0] * s; S[i, 2] = R[i, 2] }
-    yaw = atan2(S[1, 0], S[0, 0]) * deg; pitch = atan2(-S[2, 0], sqrt(S[0, 0] ^ 2 + S[1, 0] ^ 2)) * deg
-    roll = atan2(S[2, 1], S[2, 2]) * deg
+    c = sqrt(S[0, 0] ^ 2 + S[1, 0] ^ 2); pitch = atan2(-S[2, 0], c) * deg
+    yaw = atan2(S[1, 0], S[0, 0]) * deg; roll = atan2(S[2, 1], S[2, 2]) * deg
+    if (c < 1e-9) { roll = 0; yaw = atan2(-S[0, 1], S[1, 1]) * deg }  # pitch +-90: roll and yaw turn about one axis
     # The offset lies in the plane the robot is mounted on: the horizontal one for a robot standing or hanging;
     # on a wall or a tilted mount DX across it level and DY up it (a hologram set on the mount, not off it).
     ox = dx; oy = dy; oz = 0
