@@ -33,6 +33,7 @@ seed_args=$(awk -v dx="$dx" -v dy="$dy" -v dyaw="$dyaw" '
     c = sqrt(S[0, 0] ^ 2 + S[1, 0] ^ 2); pitch = atan2(-S[2, 0], c) * deg
     yaw = atan2(S[1, 0], S[0, 0]) * deg; roll = atan2(S[2, 1], S[2, 2]) * deg
     if (c < 1e-9) { roll = 0; yaw = atan2(-S[0, 1], S[1, 1]) * deg }  # pitch +-90: roll and yaw turn about one axis
+    if (pitch ^ 2 < 1e-12) pitch = 0; if (roll ^ 2 < 1e-12) roll = 0  # printed as 0, not -0
     # The offset lies in the plane the robot is mounted on: the horizontal one for a robot standing or hanging;
     # on a wall or a tilted mount DX across it level and DY up it (a hologram set on the mount, not off it).
     ox = dx; oy = dy; oz = 0
