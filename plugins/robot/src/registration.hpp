@@ -33,7 +33,8 @@ struct RegistrationOptions {
                                      // this close to the base's underside take no part in the fit
   bool support_prior = true;      // the plane holds z, roll and pitch in the refinement too (else: only the search)
   bool level = true;              // the tilt prior pulls the base's z axis to the map's z (gravity), not the plane's
-                                  // (a robot standing or hanging; one on a wall is held to its wall)
+                                  // (a robot standing or hanging; one on a wall or a tilted mount is held to its
+                                  // plane)
   double support_sigma_height = 0.002;  // m, floor of the support prior's height sigma
   double support_sigma_tilt = 0.002;    // rad, floor of its tilt sigma
   SupportOptions support_search;

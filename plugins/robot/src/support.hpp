@@ -5,8 +5,9 @@
 namespace cellmap::robot {
 
 // The surface the robot stands on (a table top, a stand, the floor; a ceiling's plate it hangs from, a wall it is
-// mounted on) under the seed's base: n·p = offset in the map, n pointing from the surface to the robot. On a spatial mesh this is what the map can vouch for best: a large flat patch, many triangles,
-// while the robot itself is a few coarse ones.
+// mounted on) under the seed's base: n·p = offset in the map, n pointing from the surface to the robot. On a
+// spatial mesh this is what the map can vouch for best: a large flat patch, many triangles, while the robot itself
+// is a few coarse ones.
 struct SupportPlane {
   bool found = false;
   Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
