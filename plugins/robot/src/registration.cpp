@@ -164,6 +164,9 @@ class Registration {
                        : Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), a).toRotationMatrix();
   }
 
+  // Whether the mount's axis is gravity's (a robot standing or hanging), not a wall's or a tilted plate's.
+  bool gravity_axis() const { return axis_.head<2>().norm() < 1e-9; }
+
   // The map points within the radius of the seed.
   bool crop() {
     const Eigen::Vector3f centre = seed_.translation().cast<float>();
@@ -193,7 +196,7 @@ class Registration {
       take_axis(chosen);
     }
     if (!sp_.found) {
-      if (axis_.head<2>().norm() > 1e-9) {
+      if (!gravity_axis()) {
         plane_in_map_.linear() = axis_in_map_;
         plane_in_map_.translation() = foot_;
       }
@@ -350,7 +353,7 @@ class Registration {
     ropt.prior = true;
     ropt.normal = sp_.normal;
     // A wall or a tilted mount has no gravity to be level with: its plane is all there is.
-    ropt.up = opt_.level && axis_.head<2>().norm() < 1e-9 ? axis_ : sp_.normal;
+    ropt.up = opt_.level && gravity_axis() ? axis_ : sp_.normal;
     ropt.offset = sp_.offset;
     ropt.height = -min_z_;
     const double cells = static_cast<double>(std::max<std::size_t>(1, sp_.cells));
