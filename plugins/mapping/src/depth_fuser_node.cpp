@@ -40,7 +40,8 @@ void DepthFuserNode::params(ParamBinder& b) {
              [&o] { return fmt::format("max_range {} must exceed min_range {}", o.max_range, o.min_range); });
   b.integer("stride", o.stride, 1).range(1, 64).with_unit("px").describe("use every n-th row and column");
   b.integer("frame_step", frame_step_, 1).range(1, 100000)
-      .describe("fuse the first frame and every n-th after it (a few frames are enough to find the robot in)");
+      .describe("fuse the first frame and every n-th after it (a few frames are enough to find the robot in); "
+                "the floor's fit for the range bias (calibrate_range) still reads every frame");
   b.real("min_brightness", o.min_brightness, 0).make_optional().range(0, 65535)
       .describe("drop pixels with lower active brightness; frames must have brightness images");
   b.boolean("icp", o.icp, false).describe("refine each frame's pose against the map so far");
@@ -360,8 +361,10 @@ DepthFuserNode::Fused DepthFuserNode::prepare(Context& ctx, std::shared_ptr<cons
   Fused f;
   f.frames_in = seq->frames.size();
   f.start = std::chrono::steady_clock::now();
-  seq = every_step(seq, 0);
   f.options = options_;
+  // The floor is fitted on every frame, frame_step or not: a frame left out of the map still sees the floor from
+  // its own place, and a walk that sees it only at the image's bottom (a robot on a wall's face) gave the fit on
+  // every third of its 30 frames too little to tell the field that all 30 told (plugins/robot/README.md).
   if (calibrate_ != Calibrate::Off) {
     f.options.range_bias = calibrate(ctx, seq, f.level);
   } else {
@@ -373,6 +376,7 @@ DepthFuserNode::Fused DepthFuserNode::prepare(Context& ctx, std::shared_ptr<cons
   ctx.metric("range_offset", given_.offset);
   ctx.metric("range_edge", given_.edge);
   ctx.metric("range_scale", options_.range_scale);
+  seq = every_step(seq, 0);
   if (align_ == Align::Joint) align(ctx, f, seq);
   f.seq = std::move(seq);
   return f;
