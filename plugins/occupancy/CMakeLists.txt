@@ -19,6 +19,7 @@ cellmap_add_plugin(occupancy
     src/coverage_cast.cpp
     src/coverage_measure.cpp
     src/coverage_standpoints.cpp
+    src/coverage_level.cpp
     src/coverage_node.cpp
   LIBRARIES octomap octomath yaml-cpp fmt::fmt OpenMP::OpenMP_CXX cellmap::kit)
 # The tests include OctoMap's headers and link it to compare with the real library.

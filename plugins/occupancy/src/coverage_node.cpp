@@ -8,6 +8,7 @@
 
 #include "cellmap/kit/robot_shapes.hpp"
 #include "cellmap/phases.hpp"
+#include "coverage_level.hpp"
 #include "coverage_measure.hpp"
 
 namespace cellmap::occupancy {
@@ -23,13 +24,16 @@ NodeSpec CoverageNode::spec() {
           "where the space the walk looked through ends without a surface. Cells inside the robot's shapes "
           "(with `robot` wired) count as neither. unseen_share = unseen / (seen + unseen); the cell is done under "
           "{:g}. The largest unseen patches (cells touching by a face, an edge or a corner) get a standpoint "
-          "each: of head-height places on rings 0.5 m apart about the patch, min_distance to max_distance from "
+          "each: of places at eye height on rings 0.5 m apart about the patch, min_distance to max_distance from "
           "its centre, with nothing occupied below the eye, the one whose sight lines reach most of the patch "
-          "through free cells or the patch's own (outside the reach, through any cell not seen occupied). "
+          "through free cells or the patch's own (outside the reach, through any cell not seen occupied). A base "
+          "mounted more than {:g} degrees off the map's up (hanging, on a wall; with `transform`) gets its grid "
+          "turned level about its origin, and the eye at the walk's own median height: a person stands on the "
+          "floor whatever the robot hangs from. "
           "Metrics: unseen_share, unseen_cells, seen_cells, "
           "reachable_cells, free_cells (within reach), robot_cells, patches, largest_patch, standpoints, rays, "
-          "points.",
-          kDoneShare))
+          "points, grid_turn_deg.",
+          kDoneShare, kLevelDeg))
       .input(kScans, "scans with sensor origins: in the robot base frame, or in the map frame with `transform`")
       .input(kTransform, "map -> robot base (robot.register's result), when the scans are in the map frame")
       .input(kOccupancy, "the workspace before padding, base frame: its occupied voxels are seen surface")
@@ -48,7 +52,8 @@ void CoverageNode::params(ParamBinder& b) {
   b.real("leaf", leaf_, 0.1).range(0.01, 1).with_unit("m").describe("cell size of the coverage grid");
   b.integer("ray_step", cast_.ray_step, 1).range(1, 1000).describe("cast every n-th point of a scan");
   b.real("head_height", stand_.head_height, 1.6).range(0.3, 3).with_unit("m")
-      .describe("a standpoint's eye above the base frame's xy plane");
+      .describe("a standpoint's eye above the ground it stands on: the base frame's xy plane for a level base; for "
+                "one mounted off level, the eye is the walk's median height and the ground this far below it");
   b.real("min_distance", stand_.min_distance, 1.0).range(0, 20).with_unit("m")
       .describe("a standpoint's eye at least this far from its patch's centre");
   b.real("max_distance", stand_.max_distance, 3.0).range(0.1, 20).with_unit("m")
@@ -61,12 +66,26 @@ void CoverageNode::params(ParamBinder& b) {
 
 namespace {
 
-// The occupied leaves of the workspace as occupied cells (a leaf finer than a cell marks the cell holding it).
-void mark_occupancy(CoverageGrid& g, const octomap::OcTree& tree) {
+// The occupied leaves of the workspace (base frame) as occupied cells (a leaf finer than a cell marks the cell
+// holding it). In a turned grid a leaf's box is no longer the grid's: it marks the cells of points spread through
+// it at most half a cell apart.
+void mark_occupancy(CoverageGrid& g, const octomap::OcTree& tree, const Eigen::Matrix3d& turn, bool turned) {
   for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it) {
     if (!tree.isNodeOccupied(*it)) continue;
     const double h = it.getSize() / 2 - 1e-6;
     const octomap::point3d c = it.getCoordinate();
+    if (turned) {
+      const int n = std::max(1, static_cast<int>(std::ceil(it.getSize() / (g.leaf() / 2))));
+      const double step = it.getSize() / n;
+      for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j)
+          for (int k = 0; k < n; ++k) {
+            const Eigen::Vector3d p(c.x() - h + (i + 0.5) * step, c.y() - h + (j + 0.5) * step, c.z() - h + (k + 0.5) * step);
+            int a[3];
+            if (g.cell_of(turn * p, a)) g.set(g.index(a[0], a[1], a[2]), CoverageGrid::kOccupied);
+          }
+      continue;
+    }
     int a[3], b[3];
     if (!g.cell_of({c.x() - h, c.y() - h, c.z() - h}, a) || !g.cell_of({c.x() + h, c.y() + h, c.z() + h}, b)) {
       if (!g.cell_of({c.x(), c.y(), c.z()}, a)) continue;
@@ -79,11 +98,16 @@ void mark_occupancy(CoverageGrid& g, const octomap::OcTree& tree) {
 }
 
 // Cells whose centre lies in the robot's shapes grown by half a cell's diagonal: cells the robot fills or meets.
-std::size_t mark_robot(CoverageGrid& g, const RobotModel& robot) {
+// The shapes are in the base frame; `turn` takes it to the grid's.
+std::size_t mark_robot(CoverageGrid& g, const RobotModel& robot, const Eigen::Matrix3d& turn) {
   const double pad = g.leaf() * std::sqrt(3.0) / 2;
   const auto shapes = kit::inflate_robot(robot, pad, 1.0);
-  const Eigen::AlignedBox3d box = kit::robot_bounds(robot);
-  if (box.isEmpty()) return 0;
+  const Eigen::AlignedBox3d in_base = kit::robot_bounds(robot);
+  if (in_base.isEmpty()) return 0;
+  Eigen::AlignedBox3d box;
+  for (int corner = 0; corner < 8; ++corner)
+    box.extend(turn * in_base.corner(static_cast<Eigen::AlignedBox3d::CornerType>(corner)));
+  const Eigen::Matrix3d back = turn.transpose();
   int a[3], b[3];
   const Eigen::Vector3d lo = box.min().array() - pad, hi = box.max().array() + pad;
   for (int k = 0; k < 3; ++k) {
@@ -94,7 +118,7 @@ std::size_t mark_robot(CoverageGrid& g, const RobotModel& robot) {
   for (int z = a[2]; z <= b[2]; ++z)
     for (int y = a[1]; y <= b[1]; ++y)
       for (int x = a[0]; x <= b[0]; ++x) {
-        const Eigen::Vector3d p = g.centre(x, y, z);
+        const Eigen::Vector3d p = back * g.centre(x, y, z);
         for (const auto& s : shapes)
           if (s.may_meet(p, 0) && s.contains(p)) {
             g.set(g.index(x, y, z), CoverageGrid::kRobot);
@@ -128,24 +152,29 @@ void CoverageNode::run(Context& ctx) {
   if (occupancy && occupancy->frame != base)
     throw Error(fmt::format("occupancy.coverage: the occupancy is in frame '{}', the scans in '{}'", occupancy->frame, base));
 
-  // The reach, and around it the places a person looks from.
+  const Eigen::Isometry3d map_to_base = to_base;
+  const GridFrame frame = grid_frame(transform ? &map_to_base : nullptr, *scans, stand_.head_height);
+  const bool turned = frame.turn_deg > 0;
+  Eigen::Isometry3d to_grid = to_base;
+  if (turned) to_grid.prerotate(frame.turn);
+  // The reach, and around it the places a person looks from, down to the ground they stand on.
   const double wide = cast_.reach + stand_.max_distance;
-  const double top = std::max(cast_.reach, stand_.head_height) + leaf_;
+  const double top = std::max(cast_.reach, frame.eye) + leaf_, bottom = std::min(-cast_.reach, frame.floor);
   // Each thread keeps 8 bytes a cell: a grid is refused before it could take gigabytes.
-  const double cells = std::ceil(2 * wide / leaf_) * std::ceil(2 * wide / leaf_) * std::ceil((top + cast_.reach) / leaf_);
+  const double cells = std::ceil(2 * wide / leaf_) * std::ceil(2 * wide / leaf_) * std::ceil((top - bottom) / leaf_);
   if (cells > double(kMaxCells))
     throw Error(fmt::format("occupancy.coverage: reach {} m and max_distance {} m at leaf {} m make a grid of {:.0f} "
                             "cells, more than {}: raise leaf", cast_.reach, stand_.max_distance, leaf_, cells, kMaxCells));
   Phases phases;
   phases.begin("grid");
-  CoverageGrid grid({-wide, -wide, -cast_.reach}, {wide, wide, top}, leaf_);
+  CoverageGrid grid({-wide, -wide, bottom}, {wide, wide, top}, leaf_);
   CastOptions cast = cast_;
   cast.threads = ctx.threads();
   phases.begin("cast");
-  const CastStats cs = cast_scans(grid, *scans, to_base, cast, "occupancy.coverage: scans");
+  const CastStats cs = cast_scans(grid, *scans, to_grid, cast, "occupancy.coverage: scans");
   phases.begin("marks");
-  if (occupancy && occupancy->tree) mark_occupancy(grid, *occupancy->tree);
-  const std::size_t robot_cells = robot ? mark_robot(grid, *robot) : 0;
+  if (occupancy && occupancy->tree) mark_occupancy(grid, *occupancy->tree, frame.turn, turned);
+  const std::size_t robot_cells = robot ? mark_robot(grid, *robot, frame.turn) : 0;
 
   phases.begin("measure");
   const Coverage cov = measure_coverage(grid, cast_.reach);
@@ -155,16 +184,23 @@ void CoverageNode::run(Context& ctx) {
   phases.begin("standpoints");
   StandpointOptions stand = stand_;
   stand.walked = cast_.reach + leaf_ * std::sqrt(3.0);  // as cast_scans walks them
+  stand.eye = frame.eye;
+  stand.floor = frame.floor;
   const auto stands = find_standpoints(grid, patches, unseen, stand);
 
+  // Back in the base frame (a level grid is the base's own).
+  const Eigen::Matrix3d back = frame.turn.transpose();
+  const auto in_base = [&](const Eigen::Vector3d& v) -> Eigen::Vector3f {
+    return turned ? Eigen::Vector3d(back * v).cast<float>() : v.cast<float>();
+  };
   auto unseen_cloud = std::make_shared<PointCloud>();
   unseen_cloud->frame = base;
-  for (std::size_t c : cov.unseen) unseen_cloud->points.push_back(grid.centre(c).cast<float>());
+  for (std::size_t c : cov.unseen) unseen_cloud->points.push_back(in_base(grid.centre(c)));
   auto stand_cloud = std::make_shared<PointCloud>();
   stand_cloud->frame = base;
   for (const auto& s : stands) {
-    stand_cloud->points.push_back(s.eye.cast<float>());
-    stand_cloud->normals.push_back(s.look.cast<float>());
+    stand_cloud->points.push_back(in_base(s.eye));
+    stand_cloud->normals.push_back(in_base(s.look));
   }
   phases.report(ctx);
   ctx.metric("unseen_share", cov.share());
@@ -178,6 +214,7 @@ void CoverageNode::run(Context& ctx) {
   ctx.metric("standpoints", static_cast<std::int64_t>(stands.size()));
   ctx.metric("rays", static_cast<std::int64_t>(cs.rays));
   ctx.metric("points", static_cast<std::int64_t>(cs.points));
+  ctx.metric("grid_turn_deg", frame.turn_deg);
   ctx.output(kUnseen, std::move(unseen_cloud));
   ctx.output(kStandpoints, std::move(stand_cloud));
 }

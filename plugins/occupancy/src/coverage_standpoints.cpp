@@ -10,9 +10,9 @@ constexpr double kRingStep = 0.5;      // m between rings
 constexpr std::size_t kTargets = 200;  // a patch's cells tried per place, spread over the patch
 
 // Whether a person can stand with the eye at `eye`: no occupied or robot cell in the column from just above the
-// base's plane up to the eye (a table, the robot).
-bool standable(const CoverageGrid& g, const Eigen::Vector3d& eye) {
-  for (double z = 0.1; z <= eye.z(); z += g.leaf()) {
+// ground up to the eye (a table, the robot).
+bool standable(const CoverageGrid& g, const Eigen::Vector3d& eye, double floor) {
+  for (double z = floor + 0.1; z <= eye.z(); z += g.leaf()) {
     int c[3];
     if (!g.cell_of({eye.x(), eye.y(), z}, c)) continue;
     const auto s = g.at(c[0], c[1], c[2]);
@@ -55,9 +55,9 @@ std::vector<Standpoint> find_standpoints(const CoverageGrid& g, const std::vecto
     for (double ring = 0; ring <= opt.max_distance + 1e-9; ring += kRingStep)
       for (int b = 0; b < (ring > 0 ? kBearings : 1); ++b) {
         const double a = 2 * M_PI * b / kBearings;
-        const Eigen::Vector3d eye(centre.x() + ring * std::cos(a), centre.y() + ring * std::sin(a), opt.head_height);
+        const Eigen::Vector3d eye(centre.x() + ring * std::cos(a), centre.y() + ring * std::sin(a), opt.eye);
         const double d = (centre - eye).norm();
-        if (d < opt.min_distance || d > opt.max_distance || !standable(g, eye)) continue;
+        if (d < opt.min_distance || d > opt.max_distance || !standable(g, eye, opt.floor)) continue;
         const std::size_t seen = seen_from(g, eye, targets, unseen, opt.walked);
         if (seen <= best.seen_cells) continue;
         best = {eye, (centre - eye) / d, cells.size(), seen};

@@ -1,6 +1,6 @@
 #pragma once
 // occupancy.coverage's last stage: where a person stands to see the largest unseen patches. For each patch,
-// head-height places on rings about it are tried; a place counts the patch's cells its sight lines reach
+// places at the eye's height on rings about it are tried; a place counts the patch's cells its sight lines reach
 // through known free space (or through the patch's own unseen cells), and the place that sees most is chosen.
 #include <Eigen/Core>
 #include <cstdint>
@@ -11,7 +11,9 @@
 namespace cellmap::occupancy {
 
 struct StandpointOptions {
-  double head_height = 1.6;    // the eye above the base frame's xy plane [m]
+  double head_height = 1.6;    // the eye above the ground a person stands on [m]
+  double eye = 1.6;            // the eye along the grid's z (coverage_level.hpp) [m]
+  double floor = 0;            // that ground along the grid's z: a body fills the column from it to the eye [m]
   double min_distance = 1.0;   // from the eye to the patch's centre [m]
   double max_distance = 3.0;
   int patches = 3;             // the largest this many patches get a standpoint each

@@ -9,6 +9,7 @@
 
 #include "cellmap/error.hpp"
 #include "coverage_cast.hpp"
+#include "coverage_level.hpp"
 #include "coverage_measure.hpp"
 #include "coverage_standpoints.hpp"
 #include "room.hpp"
@@ -165,4 +166,56 @@ TEST(Coverage, NonFinitePointNamesItsScanAndPoint) {
   } catch (const Error& e) {
     EXPECT_STREQ(e.what(), "occupancy.coverage: scans: scan 1, point 7 is not finite");
   }
+}
+
+// The grid's frame for a robot that is not standing: the base frame turned so that its z is the map's up, the eye
+// at the walk's own height; within kLevelDeg the base frame itself.
+TEST(CoverageLevel, AHangingOrWallMountedBaseGetsALevelGridAndTheWalksEyeHeight) {
+  ScanSet scans;
+  for (double h : {1.5, 1.6, 1.7, 1.62, 1.58}) {
+    ScanSet::Scan s;
+    s.origin = {0.5, -1.5, h};  // map frame, z up
+    scans.scans.push_back(s);
+  }
+  const auto base_at = [](const Eigen::Matrix3d& r, const Eigen::Vector3d& t) {
+    Eigen::Isometry3d base_in_map = Eigen::Isometry3d::Identity();
+    base_in_map.linear() = r;
+    base_in_map.translation() = t;
+    return Eigen::Isometry3d(base_in_map.inverse());  // map -> base, as robot.register gives it
+  };
+  // Upright, tilted 5 degrees: the base frame, the eye head_height above its plane.
+  const Eigen::Isometry3d tilted = base_at(Eigen::AngleAxisd(5 * M_PI / 180, Eigen::Vector3d::UnitX()).matrix(), {0, 0, 0.8});
+  GridFrame f = grid_frame(&tilted, scans, 1.6);
+  EXPECT_EQ(f.turn, Eigen::Matrix3d::Identity());
+  EXPECT_EQ(f.turn_deg, 0);
+  EXPECT_EQ(f.eye, 1.6);
+  EXPECT_EQ(f.floor, 0);
+  // Hanging upside down 2 m up: the grid's z is the map's up, the eye the walk's median (1.6 m), 0.4 m below
+  // the base, the floor 1.6 m below that.
+  const Eigen::Isometry3d hanging = base_at(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).matrix(), {0, 0, 2.0});
+  f = grid_frame(&hanging, scans, 1.6);
+  EXPECT_NEAR(f.turn_deg, 180, 1e-9);
+  EXPECT_NEAR(f.eye, -0.4, 1e-9);
+  EXPECT_NEAR(f.floor, -2.0, 1e-9);
+  const Eigen::Vector3d up_in_base = hanging.linear() * Eigen::Vector3d::UnitZ();
+  EXPECT_TRUE((f.turn * up_in_base).isApprox(Eigen::Vector3d::UnitZ(), 1e-12));
+  EXPECT_TRUE((f.turn * f.turn.transpose()).isApprox(Eigen::Matrix3d::Identity(), 1e-12));
+  EXPECT_NEAR(f.turn.determinant(), 1, 1e-12);
+  // A scan origin seen from the grid: its height is the eye's.
+  EXPECT_NEAR((f.turn * (hanging * scans.scans[1].origin)).z(), -0.4, 1e-9);
+  // On a wall's face, the base's z horizontal and its x pointing up: the base's y is laid level instead.
+  Eigen::Matrix3d wall;
+  wall.col(0) = Eigen::Vector3d::UnitZ();   // base x: up
+  wall.col(1) = -Eigen::Vector3d::UnitY();
+  wall.col(2) = Eigen::Vector3d::UnitX();   // base z: out of the wall
+  const Eigen::Isometry3d on_wall = base_at(wall, {-1, 0, 1.0});
+  f = grid_frame(&on_wall, scans, 1.6);
+  EXPECT_NEAR(f.turn_deg, 90, 1e-9);
+  EXPECT_NEAR(f.eye, 0.6, 1e-9);
+  EXPECT_TRUE((f.turn * Eigen::Vector3d::UnitY()).isApprox(Eigen::Vector3d::UnitX(), 1e-12));
+  EXPECT_NEAR(f.turn.determinant(), 1, 1e-12);
+  // Without a transform the scans are in the base frame, which is taken as level.
+  f = grid_frame(nullptr, scans, 1.6);
+  EXPECT_EQ(f.turn_deg, 0);
+  EXPECT_EQ(f.eye, 1.6);
 }

@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # CI: one corpus cell end to end through the shipped pipeline as a user runs it, then its fixture.
-# run_fixture.sh CELLMAP fixtures/ROBOT-PLACEMENT[-mesh|-frames|-nojoints|-table1|-wiggle|-wiggle3|-scale].fixture.yaml
+# run_fixture.sh CELLMAP fixtures/ROBOT-PLACEMENT[-mesh|-frames|-nojoints|-table1|-wiggle|-wiggle3|-scale|-coverage].fixture.yaml
 # Simulates ROBOT in PLACEMENT (cell.sh: 12 frames, the seed 6.4 cm / 6 deg off), writes the cell with
 # `cellmap new-cell` (the recording; -mesh: the spatial mesh; -frames: both; -nojoints: the recording, the cell's
 # robot.yaml without the joint values, as new-cell writes it when --joint is forgotten; -table1: the recording, sim's
 # range bias of the paper's Table I instead of the radial default; -wiggle, -wiggle3: the recording, sim's wiggle
-# form, 5 or 3 mm over a 1.2 m period of the range; -scale: the recording, every range 0.7% too long) and
+# form, 5 or 3 mm over a 1.2 m period of the range; -scale: the recording, every range 0.7% too long; -coverage: the
+# recording, the cell switched to cell_raw_depth_coverage.yaml and its standpoints cropped) and
 # `cellmap check`s the fixture on check.yaml, which runs the new cell's cell.yaml and measures it against the truth.
 set -euo pipefail
 cellmap=$(realpath "$1") fixture=$(realpath "$2")
@@ -21,7 +22,30 @@ bias_form=radial
 [ "$variant" = wiggle ] && input=recording bias_form=wiggle:0.005:1.2
 [ "$variant" = wiggle3 ] && input=recording bias_form=wiggle:0.003:1.2
 [ "$variant" = scale ] && input=recording bias_form=scale:0.014
+[ "$variant" = coverage ] && input=recording
 bash "$here/cell.sh" "$cellmap" "$robot" "$placement" "$work" 12 1 0.05 -0.04 6 0.02 "${input:-recording}" "$bias_form" >/dev/null
 [ "$variant" = nojoints ] && sed -i 's/^\(      joints: \).*/\1{}/' "$work/cell/robot.yaml"
+if [ "$variant" = coverage ]; then
+  # The cell measuring its coverage as cell_raw_depth_coverage.yaml's description says a user's cell does. Its
+  # standpoints are put in the world by the true base pose (y up) and cropped to eyes 1.2-2.0 m above the floor,
+  # where the walk's head was (1.6 m), whatever the robot is mounted on. The floor's world y is world_from_cell's
+  # (the cell's z up is the world's y).
+  sed -i 's#/cell_raw_depth.yaml"#/cell_raw_depth_coverage.yaml"#; s#^  robot: cell.robot$#&\n  unseen: cell.unseen\n  standpoints: cell.standpoints#' "$work/cell/cell.yaml"
+  truth=$work/sim/ground_truth/robot_pose.yaml
+  base_in_world=$(awk '/^matrix:/ { p = 1; next } p && /^ *- \[/ { r = $0; sub(/^ *- \[/, "", r); sub(/\].*/, "", r)
+    m = m (n++ ? ", " : "") r; if (n == 4) exit } END { print m }' "$truth")
+  floor_y=$(awk '/^world_from_cell:/ { p = 1; next } p && ++n == 2 { sub(/\].*/, ""); print $NF }' "$truth")
+  lo=$(awk -v f="$floor_y" 'BEGIN { print f + 1.2 }') hi=$(awk -v f="$floor_y" 'BEGIN { print f + 2.0 }')
+  cat >>"$work/check.yaml" <<EOF
+  - id: eyes_in_world
+    type: filter.transform
+    inputs: {cloud: cell.standpoints}
+    params: {matrix: [$base_in_world], frame: world}
+  - id: eyes
+    type: filter.crop
+    inputs: {cloud: eyes_in_world.cloud}
+    params: {shape: box, min: [-10, $lo, -10], max: [10, $hi, 10]}
+EOF
+fi
 cp "$fixture" "$work/"
 "$cellmap" check "$work"
