@@ -8,7 +8,7 @@ params:
   reach: 1.3            # D_reach: radius of the robot's reach about its base [m]
   leaf: 0.1             # the coverage grid's cell [m]
   ray_step: 1           # cast every n-th point of a scan
-  head_height: 1.6      # a standpoint's eye above the base's xy plane [m]
+  head_height: 1.6      # a person's eye above the floor: standpoints stand this far below the walk's own eye height [m]
 inputs:
   scans: the fuser's scans with their sensor origins, z up, map frame (or in the base frame, with transform unwired)
   transform: map -> robot base (the workspace's registration)

@@ -24,12 +24,12 @@ NodeSpec CoverageNode::spec() {
           "where the space the walk looked through ends without a surface. Cells inside the robot's shapes "
           "(with `robot` wired) count as neither. unseen_share = unseen / (seen + unseen); the cell is done under "
           "{:g}. The largest unseen patches (cells touching by a face, an edge or a corner) get a standpoint "
-          "each: of places at eye height on rings 0.5 m apart about the patch, min_distance to max_distance from "
-          "its centre, with nothing occupied below the eye, the one whose sight lines reach most of the patch "
-          "through free cells or the patch's own (outside the reach, through any cell not seen occupied). A base "
-          "mounted more than {:g} degrees off the map's up (hanging, on a wall; with `transform`) gets its grid "
-          "turned level about its origin, and the eye at the walk's own median height: a person stands on the "
-          "floor whatever the robot hangs from. "
+          "each: of places at the walk's own eye height (the median of the scans' origins) on rings 0.5 m apart "
+          "about the patch, min_distance to max_distance from its centre, with nothing occupied from the floor "
+          "(head_height below the eye) up to the eye, the one whose sight lines reach most of the patch through "
+          "free cells or the patch's own (outside the reach, through any cell not seen occupied). A base mounted "
+          "more than {:g} degrees off the map's up (hanging, on a wall; with `transform`) gets its grid turned "
+          "level about its origin: a person stands on the floor whatever the robot hangs from. "
           "Metrics: unseen_share, unseen_cells, seen_cells, "
           "reachable_cells, free_cells (within reach), robot_cells, patches, largest_patch, standpoints, rays, "
           "points, grid_turn_deg.",
@@ -52,8 +52,9 @@ void CoverageNode::params(ParamBinder& b) {
   b.real("leaf", leaf_, 0.1).range(0.01, 1).with_unit("m").describe("cell size of the coverage grid");
   b.integer("ray_step", cast_.ray_step, 1).range(1, 1000).describe("cast every n-th point of a scan");
   b.real("head_height", stand_.head_height, 1.6).range(0.3, 3).with_unit("m")
-      .describe("a standpoint's eye above the ground it stands on: the base frame's xy plane for a level base; for "
-                "one mounted off level, the eye is the walk's median height and the ground this far below it");
+      .describe("a person's eye above the floor: the standpoints' eye is the walk's own median height and the "
+                "floor they stand on this far below it (a walk without scans: the eye this far above the base's "
+                "plane)");
   b.real("min_distance", stand_.min_distance, 1.0).range(0, 20).with_unit("m")
       .describe("a standpoint's eye at least this far from its patch's centre");
   b.real("max_distance", stand_.max_distance, 3.0).range(0.1, 20).with_unit("m")

@@ -183,13 +183,19 @@ TEST(CoverageLevel, AHangingOrWallMountedBaseGetsALevelGridAndTheWalksEyeHeight)
     base_in_map.translation() = t;
     return Eigen::Isometry3d(base_in_map.inverse());  // map -> base, as robot.register gives it
   };
-  // Upright, tilted 5 degrees: the base frame, the eye head_height above its plane.
-  const Eigen::Isometry3d tilted = base_at(Eigen::AngleAxisd(5 * M_PI / 180, Eigen::Vector3d::UnitX()).matrix(), {0, 0, 0.8});
-  GridFrame f = grid_frame(&tilted, scans, 1.6);
+  // On a table 0.75 m up: the base frame, the eye the walk's 1.6 m above the floor, not head_height above the
+  // table top; the floor under the table.
+  const Eigen::Isometry3d on_table = base_at(Eigen::Matrix3d::Identity(), {0, 0, 0.75});
+  GridFrame f = grid_frame(&on_table, scans, 1.6);
   EXPECT_EQ(f.turn, Eigen::Matrix3d::Identity());
   EXPECT_EQ(f.turn_deg, 0);
-  EXPECT_EQ(f.eye, 1.6);
-  EXPECT_EQ(f.floor, 0);
+  EXPECT_NEAR(f.eye, 0.85, 1e-12);
+  EXPECT_NEAR(f.floor, -0.75, 1e-12);
+  // Tilted 5 degrees by its registration: still the base frame.
+  const Eigen::Isometry3d tilted = base_at(Eigen::AngleAxisd(5 * M_PI / 180, Eigen::Vector3d::UnitX()).matrix(), {0, 0, 0});
+  f = grid_frame(&tilted, scans, 1.6);
+  EXPECT_EQ(f.turn, Eigen::Matrix3d::Identity());
+  EXPECT_EQ(f.turn_deg, 0);
   // Hanging upside down 2 m up: the grid's z is the map's up, the eye the walk's median (1.6 m), 0.4 m below
   // the base, the floor 1.6 m below that.
   const Eigen::Isometry3d hanging = base_at(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).matrix(), {0, 0, 2.0});
@@ -214,8 +220,12 @@ TEST(CoverageLevel, AHangingOrWallMountedBaseGetsALevelGridAndTheWalksEyeHeight)
   EXPECT_NEAR(f.eye, 0.6, 1e-9);
   EXPECT_TRUE((f.turn * Eigen::Vector3d::UnitY()).isApprox(Eigen::Vector3d::UnitX(), 1e-12));
   EXPECT_NEAR(f.turn.determinant(), 1, 1e-12);
-  // Without a transform the scans are in the base frame, which is taken as level.
+  // Without a transform the scans are in the base frame, which is taken as level; without scans the eye is
+  // head_height above the base's plane.
   f = grid_frame(nullptr, scans, 1.6);
   EXPECT_EQ(f.turn_deg, 0);
   EXPECT_EQ(f.eye, 1.6);
+  f = grid_frame(&hanging, ScanSet{}, 1.7);
+  EXPECT_EQ(f.eye, 1.7);
+  EXPECT_EQ(f.floor, 0);
 }
