@@ -26,7 +26,9 @@ GridFrame grid_frame(const Eigen::Isometry3d* map_to_base, const ScanSet& scans,
   }
   std::vector<double> heights;
   heights.reserve(scans.scans.size());
-  for (const auto& s : scans.scans) heights.push_back(up.dot(to_base * s.origin));
+  // A non-finite origin is left to the cast, which names its scan.
+  for (const auto& s : scans.scans)
+    if (const double h = up.dot(to_base * s.origin); std::isfinite(h)) heights.push_back(h);
   if (heights.empty()) {
     f.eye = head_height;
   } else {
