@@ -165,7 +165,9 @@ void CoverageNode::run(Context& ctx) {
   const double cells = std::ceil(2 * wide / leaf_) * std::ceil(2 * wide / leaf_) * std::ceil((top - bottom) / leaf_);
   if (cells > double(kMaxCells))
     throw Error(fmt::format("occupancy.coverage: reach {} m and max_distance {} m at leaf {} m make a grid of {:.0f} "
-                            "cells, more than {}: raise leaf", cast_.reach, stand_.max_distance, leaf_, cells, kMaxCells));
+                            "cells, more than {}: raise leaf (the grid spans {:.2f} to {:.2f} m along the map's up "
+                            "about the base: the reach, the walk's eye and the floor below it)",
+                            cast_.reach, stand_.max_distance, leaf_, cells, kMaxCells, bottom, top));
   Phases phases;
   phases.begin("grid");
   CoverageGrid grid({-wide, -wide, bottom}, {wide, wide, top}, leaf_);
