@@ -5,8 +5,9 @@ description: >
   cell_raw_depth.yaml itself: it adds 6% to the demo job (plugins/occupancy/README.md, occupancy.coverage). The
   workspace is left unwired, so a voxel, zone or edit save re-runs none of it. Everything else is
   cell_raw_depth.yaml's; `frames` maps the recording's first frames (a walk cut short). A cell `cellmap new-cell
-  --recording` wrote measures it when its cell.yaml includes this graph instead of cell_raw_depth.yaml (the same
-  parameters) and lists `unseen: cell.unseen` and `standpoints: cell.standpoints` among its outputs.
+  --recording` wrote measures it when its cell.yaml includes this graph instead of cell_raw_depth.yaml (it takes
+  every parameter new-cell writes) and lists `unseen: cell.unseen` and `standpoints: cell.standpoints` among its
+  outputs.
 params:
   recording: ../cellmap-out/demo/cell/recording
   frames: 0

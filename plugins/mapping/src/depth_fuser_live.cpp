@@ -192,8 +192,8 @@ bool DepthFuserNode::refit_snapshot(Context& ctx, const std::shared_ptr<const De
     else
       live_.calibration =
           f.options.range_bias.empty()
-              ? fmt::format("skipped at {} frames (the floor did not tell it; see the log)", live_.calibrated_at)
-              : fmt::format("estimated on the floor of the first {} frames", live_.calibrated_at);
+              ? fmt::format("skipped at {} frames (the floor did not tell it; see the log)", f.frames_in)
+              : fmt::format("estimated on the floor of the first {} frames", f.frames_in);  // all read, frame_step or not
     if (same) return false;
   }
   auto means = options_.voxel > 0 && carry_on ? std::make_shared<VoxelMeans>(options_.voxel) : nullptr;

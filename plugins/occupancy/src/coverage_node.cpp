@@ -53,8 +53,7 @@ void CoverageNode::params(ParamBinder& b) {
   b.integer("ray_step", cast_.ray_step, 1).range(1, 1000).describe("cast every n-th point of a scan");
   b.real("head_height", stand_.head_height, 1.6).range(0.3, 3).with_unit("m")
       .describe("a person's eye above the floor: the standpoints' eye is the walk's own median height and the "
-                "floor they stand on this far below it (a walk without scans: the eye this far above the base's "
-                "plane)");
+                "floor they stand on this far below it");
   b.real("min_distance", stand_.min_distance, 1.0).range(0, 20).with_unit("m")
       .describe("a standpoint's eye at least this far from its patch's centre");
   b.real("max_distance", stand_.max_distance, 3.0).range(0.1, 20).with_unit("m")
@@ -69,19 +68,30 @@ namespace {
 
 // The occupied leaves of the workspace (base frame) as occupied cells (a leaf finer than a cell marks the cell
 // holding it). In a turned grid a leaf's box is no longer the grid's: it marks the cells of points spread through
-// it at most half a cell apart.
+// it at most half a cell apart (a leaf finer than that, its centre's cell).
 void mark_occupancy(CoverageGrid& g, const octomap::OcTree& tree, const Eigen::Matrix3d& turn, bool turned) {
+  // Every cell of a turned grid lies within this of the base's origin along each of the base's axes.
+  const Eigen::Vector3d far = g.lo() + g.leaf() * Eigen::Vector3d(g.dims()[0], g.dims()[1], g.dims()[2]);
+  const double extent = std::sqrt(3.0) * std::max(g.lo().cwiseAbs().maxCoeff(), far.cwiseAbs().maxCoeff());
   for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it) {
     if (!tree.isNodeOccupied(*it)) continue;
     const double h = it.getSize() / 2 - 1e-6;
     const octomap::point3d c = it.getCoordinate();
     if (turned) {
-      const int n = std::max(1, static_cast<int>(std::ceil(it.getSize() / (g.leaf() / 2))));
-      const double step = it.getSize() / n;
-      for (int i = 0; i < n; ++i)
-        for (int j = 0; j < n; ++j)
-          for (int k = 0; k < n; ++k) {
-            const Eigen::Vector3d p(c.x() - h + (i + 0.5) * step, c.y() - h + (j + 0.5) * step, c.z() - h + (k + 0.5) * step);
+      // Only the part of the leaf within the grid's extent is sampled: a coarse pruned leaf costs what the grid
+      // holds of it.
+      Eigen::Vector3d lo(c.x() - h, c.y() - h, c.z() - h), hi(c.x() + h, c.y() + h, c.z() + h);
+      lo = lo.cwiseMax(Eigen::Vector3d::Constant(-extent));
+      hi = hi.cwiseMin(Eigen::Vector3d::Constant(extent));
+      if ((hi.array() < lo.array()).any()) continue;
+      const double step = g.leaf() / 2;
+      int n[3];
+      for (int k = 0; k < 3; ++k) n[k] = std::max(1, static_cast<int>(std::ceil((hi[k] - lo[k]) / step)));
+      for (int i = 0; i < n[0]; ++i)
+        for (int j = 0; j < n[1]; ++j)
+          for (int k = 0; k < n[2]; ++k) {
+            const Eigen::Vector3d p(lo.x() + (i + 0.5) * (hi.x() - lo.x()) / n[0], lo.y() + (j + 0.5) * (hi.y() - lo.y()) / n[1],
+                                    lo.z() + (k + 0.5) * (hi.z() - lo.z()) / n[2]);
             int a[3];
             if (g.cell_of(turn * p, a)) g.set(g.index(a[0], a[1], a[2]), CoverageGrid::kOccupied);
           }
@@ -160,13 +170,15 @@ void CoverageNode::run(Context& ctx) {
   if (turned) to_grid.prerotate(frame.turn);
   // The reach, and around it the places a person looks from, down to the ground they stand on.
   const double wide = cast_.reach + stand_.max_distance;
-  const double top = std::max(cast_.reach, frame.eye) + leaf_, bottom = std::min(-cast_.reach, frame.floor);
+  const double top = std::max(cast_.reach, frame.eye) + leaf_;
+  // Down to the floor in whole cells below -reach, so that the cells are the same wherever the floor is.
+  const double bottom = -cast_.reach - leaf_ * std::max(0.0, std::ceil((-cast_.reach - frame.floor) / leaf_));
   // Each thread keeps 8 bytes a cell: a grid is refused before it could take gigabytes.
   const double cells = std::ceil(2 * wide / leaf_) * std::ceil(2 * wide / leaf_) * std::ceil((top - bottom) / leaf_);
   if (cells > double(kMaxCells))
     throw Error(fmt::format("occupancy.coverage: reach {} m and max_distance {} m at leaf {} m make a grid of {:.0f} "
-                            "cells, more than {}: raise leaf (the grid spans {:.2f} to {:.2f} m along the map's up "
-                            "about the base: the reach, the walk's eye and the floor below it)",
+                            "cells, more than {}: raise leaf (the grid spans {:.2f} to {:.2f} m up and down about the "
+                            "base: the reach, the walk's eye and the floor below it)",
                             cast_.reach, stand_.max_distance, leaf_, cells, kMaxCells, bottom, top));
   Phases phases;
   phases.begin("grid");

@@ -9,10 +9,14 @@ constexpr int kBearings = 16;          // places per ring
 constexpr double kRingStep = 0.5;      // m between rings
 constexpr std::size_t kTargets = 200;  // a patch's cells tried per place, spread over the patch
 
+// The column a body fills starts this far above the floor: the floor is the walk's eye less head_height, a few
+// cm either way, and its own cells stand up to a cell above it; a person steps over less.
+constexpr double kClearance = 0.3;
+
 // Whether a person can stand with the eye at `eye`: no occupied or robot cell in the column from just above the
-// ground up to the eye (a table, the robot).
+// floor up to the eye (a table, the robot).
 bool standable(const CoverageGrid& g, const Eigen::Vector3d& eye, double floor) {
-  for (double z = floor + 0.1; z <= eye.z(); z += g.leaf()) {
+  for (double z = floor + kClearance; z <= eye.z(); z += g.leaf()) {
     int c[3];
     if (!g.cell_of({eye.x(), eye.y(), z}, c)) continue;
     const auto s = g.at(c[0], c[1], c[2]);

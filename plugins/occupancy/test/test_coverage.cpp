@@ -220,12 +220,32 @@ TEST(CoverageLevel, AHangingOrWallMountedBaseGetsALevelGridAndTheWalksEyeHeight)
   EXPECT_NEAR(f.eye, 0.6, 1e-9);
   EXPECT_TRUE((f.turn * Eigen::Vector3d::UnitY()).isApprox(Eigen::Vector3d::UnitX(), 1e-12));
   EXPECT_NEAR(f.turn.determinant(), 1, 1e-12);
-  // Without a transform the scans are in the base frame, which is taken as level; without scans the eye is
-  // head_height above the base's plane.
-  f = grid_frame(nullptr, scans, 1.6);
+  // On a plate tilted 30 degrees about y, 0.6 m up: a turn that is not its own inverse. A point of the map seen
+  // from the grid keeps its height above the base's origin, and the base's x is laid level in the xz plane.
+  const Eigen::Isometry3d plate = base_at(Eigen::AngleAxisd(M_PI / 6, Eigen::Vector3d::UnitY()).matrix(), {0.2, 0.1, 0.6});
+  f = grid_frame(&plate, scans, 1.6);
+  EXPECT_NEAR(f.turn_deg, 30, 1e-9);
+  const Eigen::Vector3d p(1.3, -0.7, 1.9);
+  EXPECT_NEAR((f.turn * (plate * p)).z(), 1.9 - 0.6, 1e-12);
+  EXPECT_NEAR(f.eye, 1.0, 1e-12);
+  EXPECT_NEAR(f.floor, -0.6, 1e-12);
+  const Eigen::Vector3d x_in_map = plate.linear().transpose() * (f.turn.transpose() * Eigen::Vector3d::UnitX());
+  EXPECT_TRUE(x_in_map.isApprox(Eigen::Vector3d::UnitX(), 1e-12)) << x_in_map.transpose();
+  // The bound: 9.9 degrees keeps the base frame, 10.1 turns it.
+  for (const double deg : {9.9, 10.1}) {
+    const Eigen::Isometry3d b = base_at(Eigen::AngleAxisd(deg * M_PI / 180, Eigen::Vector3d::UnitX()).matrix(), {0, 0, 0});
+    EXPECT_EQ(grid_frame(&b, scans, 1.6).turn_deg > 0, deg > kLevelDeg) << deg;
+  }
+  // Without a transform the scans are in the base frame, taken as level: the eye is their median height, not
+  // head_height nor their mean.
+  ScanSet uneven;
+  for (double h : {1.2, 1.45, 1.5, 1.9, 2.3}) {
+    ScanSet::Scan s;
+    s.origin = {0, 0, h};
+    uneven.scans.push_back(s);
+  }
+  f = grid_frame(nullptr, uneven, 1.7);
   EXPECT_EQ(f.turn_deg, 0);
-  EXPECT_EQ(f.eye, 1.6);
-  f = grid_frame(&hanging, ScanSet{}, 1.7);
-  EXPECT_EQ(f.eye, 1.7);
-  EXPECT_EQ(f.floor, 0);
+  EXPECT_NEAR(f.eye, 1.5, 1e-12);
+  EXPECT_NEAR(f.floor, -0.2, 1e-12);
 }
