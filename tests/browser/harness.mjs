@@ -113,16 +113,42 @@ export async function pixels(page, x, y, r = 4) {
   return (await pixelsAt(page, [{ x, y }], r))[0];
 }
 
+// The WebGL canvas's pixels, read in the page (window.cellmapTestRead). A canvas with no opaque pixel is no frame:
+// a resize cleared it after the test's render (a page brought to the front lays out again; 1 run in 4 read
+// 0 of 202 robot points, all RGBA 0, and a second read a moment later all 202), so it is drawn again and read in
+// the same task, before anything can clear it.
+async function installRead(page) {
+  await page.evaluate(() => {
+    if (window.cellmapTestRead) return;
+    window.cellmapTestRead = () => {
+      const gl = document.querySelector('#viewport canvas');
+      const read = () => {
+        const c = document.createElement('canvas');
+        c.width = gl.width; c.height = gl.height;
+        const ctx = c.getContext('2d');
+        ctx.drawImage(gl, 0, 0);
+        return { d: ctx.getImageData(0, 0, c.width, c.height).data, width: c.width, height: c.height };
+      };
+      let out = read();
+      let opaque = false;
+      for (let i = 3; i < out.d.length && !opaque; i += 4 * 97) opaque = out.d[i] > 0;
+      if (!opaque) {
+        window.cellmap.app.view.render();
+        out = read();
+      }
+      return out;
+    };
+  });
+}
+
 // The pixels around many page points from one read of the canvas: [[RGBA...], ...] as pixels() gives each.
 export async function pixelsAt(page, points, r = 0) {
+  await installRead(page);
   return page.evaluate((points, r) => {
     const gl = document.querySelector('#viewport canvas');
     const rect = gl.getBoundingClientRect();
-    const c = document.createElement('canvas');
-    c.width = gl.width; c.height = gl.height;
-    const ctx = c.getContext('2d');
-    ctx.drawImage(gl, 0, 0);
-    const d = ctx.getImageData(0, 0, c.width, c.height).data, sx = gl.width / rect.width;
+    const { d, width, height } = window.cellmapTestRead();
+    const c = { width, height }, sx = gl.width / rect.width;
     return points.map(({ x, y }) => {
       const px = Math.round((x - rect.left) * sx), py = Math.round((y - rect.top) * sx), out = [];
       for (let v = py - r; v <= py + r; ++v)
@@ -137,13 +163,9 @@ export async function pixelsAt(page, points, r = 0) {
 
 // Every pixel of the canvas, subsampled: the share that is not the background.
 export async function coverage(page) {
+  await installRead(page);
   return page.evaluate(() => {
-    const gl = document.querySelector('#viewport canvas');
-    const c = document.createElement('canvas');
-    c.width = gl.width; c.height = gl.height;
-    const ctx = c.getContext('2d');
-    ctx.drawImage(gl, 0, 0);
-    const d = ctx.getImageData(0, 0, c.width, c.height).data;
+    const { d } = window.cellmapTestRead();
     let other = 0, n = 0;
     for (let i = 0; i < d.length; i += 4 * 7) {
       ++n;
