@@ -363,8 +363,8 @@ DepthFuserNode::Fused DepthFuserNode::prepare(Context& ctx, std::shared_ptr<cons
   f.start = std::chrono::steady_clock::now();
   f.options = options_;
   // The floor is fitted on every frame, frame_step or not: a frame left out of the map still sees the floor from
-  // its own place, and a walk that sees it only at the image's bottom (a robot on a wall's face) gave the fit on
-  // every third of its 30 frames too little to tell the field that all 30 told (plugins/robot/README.md).
+  // its own place. On walks that see it only at the image's bottom (a robot on a wall's face), every third of 30
+  // frames was too few for it where all 30 were not (two of the corpus's eight; plugins/robot/README.md).
   if (calibrate_ != Calibrate::Off) {
     f.options.range_bias = calibrate(ctx, seq, f.level);
   } else {
