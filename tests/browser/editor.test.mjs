@@ -960,9 +960,10 @@ test('30: cellmap live: the unseen count the page shows falls while the demo wal
           reachable: s.coverage.reachable, share: s.coverage.share, counts: document.getElementById('coverage-counts').textContent,
           live: document.getElementById('live').textContent, state: document.getElementById('coverage-state').textContent });
       };
-      // Only a load that is still the page's state drew its panels (a newer one supersedes it).
+      // Only a load that is still the page's state drew its panels (a newer one supersedes it). Not recorded
+      // here and now: a load may be under way, its state already the page's and its panel not yet drawn (a
+      // fresh-clone CI run read '572 unseen of 1396' beside the state's 563 of 1390).
       app.load = async (st, ...a) => { await load(st, ...a); if (app.state === st) record(); };
-      record();
       const done = () => {
         const last = rows[rows.length - 1];
         if (last?.ended) return resolve(rows);
