@@ -163,8 +163,7 @@ void CoverageNode::run(Context& ctx) {
   if (occupancy && occupancy->frame != base)
     throw Error(fmt::format("occupancy.coverage: the occupancy is in frame '{}', the scans in '{}'", occupancy->frame, base));
 
-  const Eigen::Isometry3d map_to_base = to_base;
-  const GridFrame frame = grid_frame(transform ? &map_to_base : nullptr, *scans, stand_.head_height);
+  const GridFrame frame = grid_frame(transform ? &to_base : nullptr, *scans, stand_.head_height);
   const bool turned = frame.turn_deg > 0;
   Eigen::Isometry3d to_grid = to_base;
   if (turned) to_grid.prerotate(frame.turn);
