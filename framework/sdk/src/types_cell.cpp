@@ -28,11 +28,13 @@ std::size_t RobotModel::bytes() const {
   return b;
 }
 
-std::optional<double> lowest_point(const RobotModel& robot, const std::string& link, const Eigen::Matrix3d& turn) {
+namespace {
+template <class Pick>
+std::optional<double> lowest_of(const RobotModel& robot, const Eigen::Matrix3d& turn, Pick pick) {
   std::optional<double> lowest;
   const auto low = [&](double z) { lowest = lowest ? std::min(*lowest, z) : z; };
   for (const auto& l : robot.links) {
-    if (l.name != link) continue;
+    if (!pick(l)) continue;
     for (const auto& s : l.shapes) {
       Eigen::Isometry3d T = l.pose * s.origin;
       T.linear() = turn * T.linear();
@@ -57,6 +59,15 @@ std::optional<double> lowest_point(const RobotModel& robot, const std::string& l
     }
   }
   return lowest;
+}
+}  // namespace
+
+std::optional<double> lowest_point(const RobotModel& robot, const std::string& link, const Eigen::Matrix3d& turn) {
+  return lowest_of(robot, turn, [&](const RobotLink& l) { return l.name == link; });
+}
+
+std::optional<double> foot_point(const RobotModel& robot, const Eigen::Matrix3d& turn) {
+  return lowest_of(robot, turn, [](const RobotLink& l) { return l.on_base; });
 }
 
 std::string RobotModel::summary() const {

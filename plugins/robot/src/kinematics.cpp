@@ -96,6 +96,11 @@ std::shared_ptr<RobotModel> pose_robot(const RobotDescription& d, const std::map
   if (bit == pose.end()) throw Error(fmt::format("{}: base frame '{}' is not a link of the URDF", d.urdf_path, base));
   const Eigen::Isometry3d base_inv = bit->second.inverse();
 
+  // Joints come parent before child, so one pass finds every link held to the base by fixed joints.
+  std::set<std::string> on_base{base};
+  for (const auto& j : d.joints)
+    if (j.type == JointDesc::Type::Fixed && on_base.count(j.parent)) on_base.insert(j.child);
+
   auto m = std::make_shared<RobotModel>();
   m->name = d.name;
   m->base_frame = base;
@@ -104,6 +109,7 @@ std::shared_ptr<RobotModel> pose_robot(const RobotDescription& d, const std::map
   for (const auto& l : d.links) {
     RobotLink rl = l;
     rl.pose = base_inv * pose.at(l.name);
+    rl.on_base = on_base.count(l.name) > 0;
     m->links.push_back(std::move(rl));
   }
   return m;

@@ -173,7 +173,7 @@ std::optional<double> RegisterNode::foot_height(const RobotModel& model, const s
   if (model.base_frame != cloud_frame)
     throw Error("robot.register: input 'model' is in frame '" + model.base_frame + "', the robot cloud in '" +
                 cloud_frame + "': wire the same robot.model into both");
-  return lowest_point(model, model.base_frame);
+  return foot_point(model);
 }
 
 namespace {
@@ -253,8 +253,9 @@ void RegisterNode::run(Context& ctx) {
   if (auto model = ctx.input(kModel)) {
     opt.foot_height = foot_height(*model, robot->frame);
     if (!opt.foot_height)
-      ctx.log().warn("robot.register: the base link '{}' has no geometry: the support is looked for under the "
-                     "robot's lowest point (robot.model's base_frame names the link the robot stands on)",
+      ctx.log().warn("robot.register: neither the base link '{}' nor a link fixed to it has geometry: the support "
+                     "is looked for under the robot's lowest point (robot.model's base_frame names the link the robot "
+                     "stands on)",
                      model->base_frame);
   }
   opt.threads = ctx.threads();

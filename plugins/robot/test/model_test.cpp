@@ -268,5 +268,21 @@ TEST(Model, WorldRootStandsOnItsOneFixedChild) {
   EXPECT_EQ(root, "the URDF's root 'panda_link0'");
 }
 
+// The body the robot stands on is its base link and what fixed joints hold below it, never the mount above it nor
+// a link behind a movable joint: example-robot-data's UR5 has the frame 'base' fixed under base_link.
+TEST(Model, TheBaseBodyIsTheBaseLinkAndItsFixedChildren) {
+  const auto ur = pose_robot(load_urdf(ur5_urdf(), Geometry::Collision, example_packages()), {});
+  std::vector<std::string> body;
+  for (const auto& l : ur->links)
+    if (l.on_base) body.push_back(l.name);
+  EXPECT_EQ(body, (std::vector<std::string>{"base_link", "base"}));
+  const auto held = pose_robot(load_urdf(ur5_urdf(), Geometry::Collision, example_packages()), {}, "forearm_link");
+  body.clear();
+  for (const auto& l : held->links)
+    if (l.on_base) body.push_back(l.name);
+  EXPECT_EQ(body, (std::vector<std::string>{"forearm_link"}));
+  EXPECT_EQ(foot_point(*ur), lowest_point(*ur, "base_link"));
+}
+
 }  // namespace
 }  // namespace cellmap::robot::test

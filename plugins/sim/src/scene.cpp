@@ -24,13 +24,15 @@ void sphere(double r, const Eigen::Isometry3d& T, TriangleMesh& m) {
     }
 }
 
-// How far the base frame must move along its own z for the base link's underside (its lowest point along that z)
-// to be at the position: a robot upright, hanging or on a wall stands on its mounting face.
+// How far the base frame must move along its own z for the base's underside (the lowest point along that z of the
+// links held to the base link by fixed joints) to be at the position: a robot upright, hanging or on a wall stands
+// on its mounting face, a robot whose pedestal is a link of its own on the pedestal's foot.
 double foot_lift(const RobotModel& robot, const CellDescription& cell) {
-  const std::optional<double> foot = lowest_point(robot, robot.base_frame);
+  const std::optional<double> foot = foot_point(robot);
   if (!foot)
-    throw Error(cell.robot_where + ": robot.stand: foot, but the base link '" + robot.base_frame +
-                "' has no geometry to stand on (stand: origin puts the base frame's origin at the position)");
+    throw Error(cell.robot_where + ": robot.stand: foot, but neither the base link '" + robot.base_frame +
+                "' nor a link fixed to it has geometry to stand on (stand: origin puts the base frame's origin at "
+                "the position)");
   const double lowest = *foot;
   // A base whose underside is at its origin comes out a tenth of a micron off it through the meshes' float
   // vertices: it stands where `origin` puts it, so that the rendering (ranges rounded to the mm) is the same.

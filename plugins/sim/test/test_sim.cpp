@@ -465,6 +465,7 @@ TEST(CellDescription, StandFootPutsTheBaseLinksUndersideOnThePosition) {
   plate.kind = LinkShape::Kind::Box;
   plate.size = {0.3, 0.3, 0.08};  // centred on the origin: 4 cm below it
   mount.shapes.push_back(plate);
+  mount.on_base = true;
   RobotLink arm{"arm", Eigen::Isometry3d(Eigen::Translation3d(0, 0, -0.5)), {plate}};  // below the foot: not it
   robot.links = {mount, arm};
   const std::string floor = "floor: {size: [4, 4]}\n";
@@ -480,6 +481,14 @@ TEST(CellDescription, StandFootPutsTheBaseLinksUndersideOnThePosition) {
     EXPECT_STREQ(e.what(), "c.yaml:2:37: robot.stand: 'feet' is neither origin (the base frame's origin at the "
                            "position) nor foot (the base link's lowest point there)");
   }
+  // A base link with no geometry whose pedestal is a link fixed to it (Baxter's torso and pedestal): the pedestal's
+  // underside, 6 cm lower, is the foot.
   robot.links[0].shapes.clear();
+  RobotLink pedestal{"pedestal", Eigen::Isometry3d(Eigen::Translation3d(0, 0, -0.02)), {plate}};
+  pedestal.on_base = true;
+  robot.links.push_back(pedestal);
+  const Scene on_pedestal = build_scene(parse_cell(floor + "robot: {position: [0, 0, 0.75], stand: foot}\n", "c.yaml"), &robot);
+  EXPECT_NEAR(on_pedestal.cell.cell_from_base.translation().z(), 0.81, 1e-6);
+  robot.links.pop_back();
   EXPECT_THROW(build_scene(parse_cell(floor + "robot: {position: [0, 0, 0], stand: foot}\n", "c.yaml"), &robot), Error);
 }

@@ -24,6 +24,9 @@ struct RobotLink {
   std::string name;
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  // link frame in the base frame, after kinematics
   std::vector<LinkShape> shapes;
+  // Held to the base link by fixed joints only, the base link itself too: with it, the rigid body the robot stands
+  // on (a pedestal or a mount plate is often a link of its own, fixed below a base link with no geometry).
+  bool on_base = false;
 };
 
 // A robot posed at one joint configuration, everything in its base frame.
@@ -41,8 +44,11 @@ struct RobotModel final : Data {
 };
 
 // The height of the lowest point of link `link`'s shapes, posed, in the base frame turned by `turn` (a robot placed
-// turned in a cell): where a robot standing on that link touches its support. None when the link has no geometry.
+// turned in a cell). None when the link has no geometry.
 std::optional<double> lowest_point(const RobotModel& robot, const std::string& link,
                                    const Eigen::Matrix3d& turn = Eigen::Matrix3d::Identity());
+// The same over every link held to the base (RobotLink::on_base): where the robot touches what it stands on. None
+// when none of them has geometry.
+std::optional<double> foot_point(const RobotModel& robot, const Eigen::Matrix3d& turn = Eigen::Matrix3d::Identity());
 
 }  // namespace cellmap
