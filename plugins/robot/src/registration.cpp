@@ -1,5 +1,6 @@
 #include "registration.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -81,6 +82,7 @@ void apply_mesh_preset(RegistrationOptions& opt, double mesh_error) {
   opt.doubt_without_support = true;
   // A mesh's field is no inset (measured: it moved nothing against the truth on 2 cm meshes).
   opt.surface_inset = false;
+  opt.max_fit_turn_sigma = 1.0 * M_PI / 180.0;
 }
 
 double kernel_score(const KdTree& map_tree, const ModelIndex& model, const Eigen::Isometry3d& base_from_map,
@@ -373,6 +375,11 @@ class Registration {
     res_.base_from_map = fine_.base_from_map;
     res_.covariance = fine_.covariance;
     res_.inset = fine_.inset;
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> turn(fine_.covariance.topLeftCorner<3, 3>());
+    if (turn.info() == Eigen::Success) {  // eigenvalues ascending
+      res_.fit_turn_sigma = std::sqrt(std::max(0.0, turn.eigenvalues()(2)));
+      res_.fit_turn_axis = turn.eigenvectors().col(2);
+    }
     if (opt_.map_error > 0) {
       // The map's own error moves robot and surroundings together; no residual shows it. Per axis, an RMS of
       // map_error over three axes; the rotation it brings, that error across the robot's reach.

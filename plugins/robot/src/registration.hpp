@@ -43,6 +43,12 @@ struct RegistrationOptions {
   double doubt_distance = 0.03;   // m: a rival pose is one this far from the best ...
   double doubt_angle = 0.0524;    // rad (3°): ... or turned this much
   double min_margin = 0.02;       // doubtful when the best score beats the rival's by less than this
+  // rad: doubtful when the fit alone (its own covariance, before map_error) pins the base's turn about some axis
+  // only to more than this, 1 sigma: a robot whose shape, as posed, is near-symmetric about that axis (a rounded
+  // arm folded over its round base) turns there on a few millimetres of map error. Two thirds of what the corpus
+  // bench calls right (0.3 deg with depth, 1.5 deg with a mesh): at 1 sigma 0.2 deg noise alone leaves 13% of
+  // fits beyond 0.3 deg.
+  double max_fit_turn_sigma = 0.2 * M_PI / 180.0;
   double probe_distance = 0.06;   // m: ICP is restarted this far from the best pose (x, y) to look for rivals
   double probe_angle = 0.14;      // rad (8°): ... and turned this much both ways
   bool surface_inset = true;      // refine.surface_inset (the long-throw range bias), with the support prior only
@@ -77,6 +83,10 @@ struct RegistrationResult {
   double rival_distance = 0, rival_angle = 0;  // m, rad from the winner
   int rivals_merged = 0;          // close rivals the fine fit, started there, brought back to the best pose
   double inset = 0;               // m, the surface inset the refinement estimated (surface_inset)
+  // rad, 1 sigma: the fit alone's widest turn (the rotation block of its covariance before map_error; its largest
+  // eigenvalue), and about which axis, base frame
+  double fit_turn_sigma = 0;
+  Eigen::Vector3d fit_turn_axis = Eigen::Vector3d::UnitZ();
   bool doubtful = false;          // margin below min_margin (ok stays true; the caller decides)
   std::string doubt;              // the one-line explanation when doubtful
   double seconds_prepare = 0, seconds_search = 0, seconds_icp = 0, seconds_refine = 0;  // wall time per stage

@@ -40,6 +40,20 @@ std::vector<std::string> doubts_of(const RegistrationResult& res, const Registra
         "min_margin {:.3f}); move the seed closer to the robot's base, add yaw_restarts or give scans",
         describe_pose(res.base_from_map), res.score, res.rival_distance * 100, res.rival_angle * 180 / M_PI,
         describe_pose(res.rival_base_from_map), res.rival_score, res.margin, opt.min_margin));
+  if (res.fit_turn_sigma > opt.max_fit_turn_sigma) {
+    const Eigen::Vector3d& a = res.fit_turn_axis;
+    const std::string axis = std::abs(a.z()) > 0.95 ? "its base's z"
+                             : std::abs(a.x()) > 0.95 ? "its base's x"
+                             : std::abs(a.y()) > 0.95 ? "its base's y"
+                                                      : fmt::format("({:.2f}, {:.2f}, {:.2f}) in its base frame",
+                                                                    a.x(), a.y(), a.z());
+    doubts.push_back(fmt::format(
+        "the robot's shape pins its turn about {} only to {:.2f} deg, 1 sigma of the fit alone, above "
+        "max_fit_turn_sigma {:.2f} deg: as posed, it is near-symmetric about that axis, so a few millimetres of "
+        "map error turn it there unseen; give joint values that reach the arm away from that axis, or set "
+        "on_doubt: warn (the cell's params) to go on with the fit flagged",
+        axis, res.fit_turn_sigma * 180 / M_PI, opt.max_fit_turn_sigma * 180 / M_PI));
+  }
   if (opt.doubt_without_support && opt.support && !res.support)
     doubts.push_back(fmt::format(
         "no surface the robot stands on was found under its base (at ({:.3f}, {:.3f}, {:.3f}) m in the map, within "

@@ -9,6 +9,7 @@
 #include "cellmap/testing.hpp"
 #include "sampling.hpp"
 #include "trials.hpp"
+#include "verdict.hpp"
 
 namespace cellmap::robot::test {
 namespace {
@@ -271,6 +272,89 @@ TEST(Register, NoSupportOnAMeshMapIsADoubt) {
                 std::string::npos);
     }
   }
+}
+
+// A robot round about its own axis, a column on a drum with only a stub off it, is found where it stands, but
+// little in its shape holds its turn about that axis: the fit says so by its own covariance, and is doubted (here
+// beside a rival a few degrees round). The same column with an arm reaching out from it is not.
+// The same column with an arm reaching out from it is not.
+TEST(Register, ARobotRoundAboutItsAxisIsADoubtForItsTurn) {
+  const auto shape = [](LinkShape::Kind kind, Eigen::Vector3d size, Eigen::Vector3d at) {
+    LinkShape s;
+    s.kind = kind;
+    s.size = size;
+    s.origin.translation() = at;
+    return s;
+  };
+  RobotModel round;
+  round.name = "round";
+  round.base_frame = "base";
+  RobotLink base{"base", Eigen::Isometry3d::Identity(), {}};
+  base.on_base = true;
+  base.shapes.push_back(shape(LinkShape::Kind::Cylinder, {0.12, 0.2, 0}, {0, 0, 0.1}));
+  base.shapes.push_back(shape(LinkShape::Kind::Cylinder, {0.06, 0.7, 0}, {0, 0, 0.55}));
+  base.shapes.push_back(shape(LinkShape::Kind::Box, {0.1, 0.06, 0.06}, {0.11, 0, 0.6}));
+  round.links = {base};
+  RobotModel reaching = round;
+  reaching.links[0].shapes.push_back(shape(LinkShape::Kind::Box, {0.4, 0.08, 0.08}, {0.26, 0, 0.8}));
+  const Eigen::Isometry3d at = scenarios()[0].base_in_map;
+  CellOptions co;
+  co.base_in_map = at;
+  co.occluder = false;
+  for (const RobotModel* robot : {&round, &reaching}) {
+    const auto cloud = sample_robot(*robot, 20000, 1);
+    const Cell cell = make_cell(*robot, co);
+    const auto r = register_robot(cell.map, *cloud, at, test_options());
+    ASSERT_TRUE(r.ok) << r.failure;
+    double et, er;
+    pose_error(r.base_from_map, at, et, er);
+    EXPECT_LT(et, 0.005);
+    if (robot == &round) {
+      EXPECT_GT(r.fit_turn_sigma * 180 / M_PI, 0.2);
+      EXPECT_GT(std::abs(r.fit_turn_axis.z()), 0.95);
+      EXPECT_TRUE(r.doubtful);
+      EXPECT_NE(r.doubt.find("the robot's shape pins its turn about its base's z only to"),
+                std::string::npos) << r.doubt;
+    } else {
+      EXPECT_LT(r.fit_turn_sigma * 180 / M_PI, 0.1);
+      EXPECT_LT(er, 0.3);
+      EXPECT_FALSE(r.doubtful) << r.doubt;
+    }
+  }
+}
+
+// The verdict on the fit's own turn alone: a fit with no rival near it is doubted when its widest turn is wider
+// than max_fit_turn_sigma, and the clause names the axis (the corpus's Jaco, folded over its base: 0.24-0.37 deg
+// about z, its fits 0.27-0.62 deg off; every other robot's at most 0.16 deg).
+TEST(Register, AFitWhoseOwnTurnIsWideIsADoubt) {
+  RegistrationResult r;
+  r.fitness = 0.8;
+  r.rmse = 0.003;
+  r.covariance_ok = true;
+  r.score = 0.8;
+  r.margin = 0.3;
+  r.support = true;
+  r.fit_turn_sigma = 0.37 * M_PI / 180;
+  const RegistrationOptions o = test_options();
+  judge_fit(r, o, Eigen::Vector3d::Zero());
+  EXPECT_TRUE(r.ok);
+  EXPECT_TRUE(r.doubtful);
+  EXPECT_EQ(r.doubt.rfind("doubtful fit: the robot's shape pins its turn about its base's z only to 0.37 deg, 1 sigma "
+                          "of the fit alone, above max_fit_turn_sigma 0.20 deg: ", 0), 0u) << r.doubt;
+  r.doubtful = false;
+  r.fit_turn_axis = Eigen::Vector3d(0.6, 0.8, 0);
+  judge_fit(r, o, Eigen::Vector3d::Zero());
+  EXPECT_NE(r.doubt.find("about (0.60, 0.80, 0.00) in its base frame"), std::string::npos) << r.doubt;
+  r.doubtful = false;
+  r.doubt.clear();
+  r.fit_turn_sigma = 0.16 * M_PI / 180;
+  judge_fit(r, o, Eigen::Vector3d::Zero());
+  EXPECT_FALSE(r.doubtful) << r.doubt;
+  RegistrationOptions mesh = o;
+  apply_mesh_preset(mesh, 0.02);
+  r.fit_turn_sigma = 0.9 * M_PI / 180;
+  judge_fit(r, mesh, Eigen::Vector3d::Zero());
+  EXPECT_FALSE(r.doubtful) << r.doubt;
 }
 
 // The same cell turned as a whole, so the floor is a ceiling the robot hangs from, a wall it is mounted on, or a
