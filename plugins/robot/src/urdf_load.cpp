@@ -78,6 +78,20 @@ std::string located(const fs::path& urdf, int line) {
   return line > 0 ? fmt::format("{}: line {}", urdf.string(), line) : urdf.string();
 }
 
+// ROS-Industrial and many vendors ship only xacro macros; urdfdom would say "no link elements found" of one, or
+// read it with its macros unexpanded. A xacro element or a $(...) substitution left in the text is the sign (an
+// expanded file may keep the xmlns:xacro declaration, so that alone is not).
+void refuse_xacro(const fs::path& urdf, const std::string& xml) {
+  std::size_t at = xml.find("<xacro:");
+  if (at == std::string::npos) at = xml.find("$(find ");
+  if (at == std::string::npos) return;
+  const int line = 1 + static_cast<int>(std::count(xml.begin(), xml.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
+  const std::size_t end = std::min(xml.find_first_of(" >\n", at + 1), at + 40);
+  throw Error(fmt::format("{}: a xacro file, not a URDF ('{}' is not expanded): expand it first with ROS's xacro "
+                          "(`xacro {} > robot.urdf`, with its packages on ROS_PACKAGE_PATH) and give that file",
+                          located(urdf, line), xml.substr(at, end - at), urdf.filename().string()));
+}
+
 // The line urdfdom's reason points at: the joint it names, else the link.
 int line_of_reason(const std::string& xml, const std::string& reason) {
   std::smatch m;
@@ -251,6 +265,7 @@ std::vector<RobotDescription> load_urdf(const fs::path& urdf, const std::vector<
   const Geometry geometry = geometries.front();
   if (!fs::is_regular_file(urdf)) throw Error(urdf.string() + ": file not found");
   const std::string xml = read_text(urdf);
+  refuse_xacro(urdf, xml);
   urdf::ModelInterfaceSharedPtr model;
   std::string reason;
   {

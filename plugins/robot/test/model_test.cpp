@@ -205,6 +205,26 @@ TEST(Model, MissingMeshNamesUrdfLinkAndPath) {
   EXPECT_NE(pkg.find("link 'base_link'"), std::string::npos) << pkg;
 }
 
+// A xacro file (what ROS-Industrial and many vendors ship) is named for what it is, at its first macro, with what
+// to run; an expanded file that keeps the xmlns:xacro declaration loads as the URDF it is.
+TEST(Model, AXacroFileIsRefusedWithWhatToRun) {
+  const fs::path dir = temp_dir("xacro");
+  fs::create_directories(dir);
+  const fs::path xacro = dir / "arm.urdf.xacro";
+  std::ofstream(xacro) << "<?xml version=\"1.0\"?>\n<robot xmlns:xacro=\"http://www.ros.org/wiki/xacro\" name=\"arm\">\n"
+                          "  <xacro:include filename=\"$(find arm_support)/urdf/arm_macro.xacro\"/>\n"
+                          "  <xacro:arm prefix=\"\"/>\n</robot>\n";
+  EXPECT_EQ(error_of([&] { load_urdf(xacro, Geometry::Collision, {}); }),
+            xacro.string() + ": line 3: a xacro file, not a URDF ('<xacro:include' is not expanded): expand it first "
+            "with ROS's xacro (`xacro arm.urdf.xacro > robot.urdf`, with its packages on ROS_PACKAGE_PATH) and give "
+            "that file");
+  const fs::path expanded = dir / "arm.urdf";
+  std::ofstream(expanded) << "<robot xmlns:xacro=\"http://www.ros.org/wiki/xacro\" name=\"arm\">\n"
+                             "<link name=\"base\"><collision><geometry><box size=\"0.1 0.1 0.1\"/></geometry></collision></link>\n"
+                             "</robot>\n";
+  EXPECT_EQ(load_urdf(expanded, Geometry::Collision, {}).root, "base");
+}
+
 TEST(Model, RosPackagePathResolvesPackages) {
   const std::string parent = fs::absolute(robots_dir()).lexically_normal().parent_path().string();
   ::setenv("ROS_PACKAGE_PATH", ("/nonexistent:" + parent).c_str(), 1);
