@@ -3,6 +3,8 @@
 #include "harness.hpp"
 #include "node_key.hpp"
 #include "staging.hpp"
+#include "value_codec.hpp"
+#include "cellmap/types/robot.hpp"
 
 using cellmap::testing::Harness;
 namespace fs = std::filesystem;
@@ -67,4 +69,34 @@ TEST_F(NodeCacheTest, AWriterWhoseFileWasRemovedRunsAgain) {
   auto rr = run();
   EXPECT_EQ(cached(rr), (std::vector<bool>{true, true, true, false}));
   EXPECT_TRUE(fs::exists(dir / "out" / "count.txt"));
+}
+
+// A robot model read back from its cache entry is the one written, the links that stand it (on_base) too: without
+// them its foot is lost, and robot.register looks for the support under the wrong point.
+TEST(ValueCodec, ARobotModelComesBackWithItsFoot) {
+  cellmap::RobotModel m;
+  m.name = "arm";
+  m.base_frame = "base_link";
+  m.urdf_path = "/r/arm.urdf";
+  m.joints = {{"j1", 0.5}};
+  cellmap::RobotLink base{"base_link", Eigen::Isometry3d::Identity(), {}};
+  base.on_base = true;
+  cellmap::LinkShape plate;
+  plate.kind = cellmap::LinkShape::Kind::Box;
+  plate.size = {0.3, 0.3, 0.04};
+  cellmap::RobotLink pedestal{"pedestal", Eigen::Isometry3d(Eigen::Translation3d(0, 0, -0.4)), {plate}};
+  pedestal.on_base = true;
+  cellmap::RobotLink arm{"arm", Eigen::Isometry3d(Eigen::Translation3d(0, 0, 0.3)), {plate}};
+  m.links = {base, pedestal, arm};
+  std::string bytes;
+  ASSERT_TRUE(eng::encode_value(m, bytes));
+  const auto back = std::dynamic_pointer_cast<const cellmap::RobotModel>(eng::decode_value(cellmap::RobotModel::kType, bytes));
+  ASSERT_TRUE(back);
+  ASSERT_EQ(back->links.size(), 3u);
+  EXPECT_TRUE(back->links[0].on_base);
+  EXPECT_TRUE(back->links[1].on_base);
+  EXPECT_FALSE(back->links[2].on_base);
+  EXPECT_TRUE(back->links[1].pose.isApprox(m.links[1].pose));
+  EXPECT_EQ(back->joints, m.joints);
+  EXPECT_NEAR(*cellmap::foot_point(*back), -0.42, 1e-12);
 }

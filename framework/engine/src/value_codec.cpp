@@ -267,6 +267,7 @@ bool encode_value(const Data& d, std::string& out) {
     for (const auto& l : rm->links) {
       w.str(l.name);
       w.iso(l.pose);
+      w.pod<std::uint8_t>(l.on_base ? 1 : 0);
       w.pod<std::uint64_t>(l.shapes.size());
       for (const auto& sh : l.shapes) {
         w.pod(static_cast<std::int32_t>(sh.kind));
@@ -349,6 +350,7 @@ DataPtr decode_value(std::string_view type, std::string_view bytes) {
     for (auto& l : m->links) {
       l.name = r.str();
       l.pose = r.iso();
+      l.on_base = r.pod<std::uint8_t>() != 0;
       l.shapes.resize(r.count(8));
       for (auto& sh : l.shapes) {
         sh.kind = static_cast<LinkShape::Kind>(r.pod<std::int32_t>());

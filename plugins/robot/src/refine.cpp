@@ -150,6 +150,10 @@ RefineResult refine_ceres(const std::vector<Eigen::Vector3f>& source_all, const 
         // Ceres assumes unit residual variance: scale by that of one independent pair (the prior's rows were
         // divided by the same unit above).
         res.covariance = c * (unit * unit);
+        // Ceres's quaternion manifold turns by twice its tangent's length (Plus(x, d) = [cos|d|, sin|d| d/|d|] x):
+        // doubled, the rotation rows and columns are a rotation vector's, as the covariance is documented.
+        res.covariance.topRows<3>() *= 2;
+        res.covariance.leftCols<3>() *= 2;
       }
       break;
     }

@@ -36,7 +36,8 @@ NodeSpec RegisterNode::spec() {
              Role::RobotSurface)
       .input(kSeed, "the seed pose (robot.seed): base -> map, or its inverse", Role::Seed)
       .input(kModel, "the posed robot (robot.model): the support is looked for under its "
-                     "base link's geometry (without it, under the robot cloud's lowest point)",
+                     "base link and the links fixed below it (without geometry there, under the robot cloud's lowest "
+                     "point)",
              Role::Robot)
       .input(kScans, "the depth frames' rays, in the map frame (mapping.depth_fuser): the fit is doubtful where "
                      "they passed through the posed robot (max_seen_through), or when the frames disagree "
@@ -70,7 +71,7 @@ void RegisterNode::params(ParamBinder& b) {
       .describe("what the map was made from. mesh (a spatial mapping mesh: coarse triangles, a smooth "
                 "error field) changes these defaults: inlier_distance 0.02, max_rmse 0.014, "
                 "refine_distance 0.03, loss_scale 0.01, correlation_cell 0.12, support_clearance 0.025, "
-                "map_error 0.02, surface_inset false, max_fit_turn_sigma 1; a parameter set explicitly still wins");
+                "map_error 0.02, surface_inset false, max_fit_turn_sigma 2; a parameter set explicitly still wins");
   b.real("crop_radius", opt_.crop_radius, 0).range(0, 100).with_unit("m")
       .describe("map points farther than this from the seed are ignored; 0: the robot cloud's reach "
                 "from its base plus crop_margin");
@@ -142,11 +143,11 @@ void RegisterNode::params(ParamBinder& b) {
   b.real("min_margin", opt_.min_margin, 0.02).range(0, 1)
       .describe("doubtful when the best pose's score (share of robot points with a map point within "
                 "2 inlier_distance) beats the best distinct rival's by less than this");
-  unless_preset(b.real("max_fit_turn_sigma", [this](double d) { opt_.max_fit_turn_sigma = d * M_PI / 180.0; }, 0.2)
+  unless_preset(b.real("max_fit_turn_sigma", [this](double d) { opt_.max_fit_turn_sigma = d * M_PI / 180.0; }, 0.4)
       .range(0.001, 180).with_unit("deg")
       .describe("doubtful when the fit alone (its covariance before map_error) pins the base's turn about some axis "
                 "only to more than this, 1 sigma: the robot's shape, as posed, is near-symmetric about it (a rounded "
-                "arm folded over its round base); metric fit_turn_sigma_deg (mesh: 1)"));
+                "arm folded over its round base); metric fit_turn_sigma_deg (mesh: 2)"));
   b.real("doubt_distance", opt_.doubt_distance, 0.03).range(0.001, 1).with_unit("m")
       .describe("a rival is at least this far from the best pose ...");
   b.real("doubt_angle", [this](double d) { opt_.doubt_angle = d * M_PI / 180.0; }, 3).range(0.01, 90).with_unit("deg").describe("... or turned this much");

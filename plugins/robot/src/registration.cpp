@@ -82,7 +82,9 @@ void apply_mesh_preset(RegistrationOptions& opt, double mesh_error) {
   opt.doubt_without_support = true;
   // A mesh's field is no inset (measured: it moved nothing against the truth on 2 cm meshes).
   opt.surface_inset = false;
-  opt.max_fit_turn_sigma = 1.0 * M_PI / 180.0;
+  // A mesh's fits are judged at 1.5 deg, not 0.3: the Jaco's 0.8-1.8 deg on meshes were right against the pose the
+  // mesh shows.
+  opt.max_fit_turn_sigma = 2.0 * M_PI / 180.0;
 }
 
 double kernel_score(const KdTree& map_tree, const ModelIndex& model, const Eigen::Isometry3d& base_from_map,

@@ -25,8 +25,8 @@ struct RegistrationOptions {
   double max_rmse = 0.007;
   bool search = true;             // grid search over x, y, yaw before ICP (else ICP from the starts directly)
   bool support = true;            // find the surface under the base: it fixes z, roll and pitch
-  // m, base frame: the height of the base's underside, the lowest point of the link the robot stands on (its
-  // base link's geometry, robot.register's `model`); unset: the robot cloud's lowest point.
+  // m, base frame: the height of the base's underside, the lowest point of the base link and the links fixed
+  // below it (robot.register's `model`, foot_point); unset: the robot cloud's lowest point.
   std::optional<double> foot_height;
   bool doubt_without_support = false;  // no support found is a doubt (a mesh map: its field is then unchecked)
   double support_clearance = 0.015;  // m: map points this close above the support (or below it) and robot points
@@ -45,10 +45,9 @@ struct RegistrationOptions {
   double min_margin = 0.02;       // doubtful when the best score beats the rival's by less than this
   // rad: doubtful when the fit alone (its own covariance, before map_error) pins the base's turn about some axis
   // only to more than this, 1 sigma: a robot whose shape, as posed, is near-symmetric about that axis (a rounded
-  // arm folded over its round base) turns there on a few millimetres of map error. Two thirds of what the corpus
-  // bench calls right (0.3 deg with depth, 1.5 deg with a mesh): at 1 sigma 0.2 deg noise alone leaves 13% of
-  // fits beyond 0.3 deg.
-  double max_fit_turn_sigma = 0.2 * M_PI / 180.0;
+  // arm folded over its round base) turns there on a few millimetres of map error. Between what the corpus
+  // measured: the Jaco folded over its base 0.48-0.74 deg, every other robot at most 0.31 deg (depth maps).
+  double max_fit_turn_sigma = 0.4 * M_PI / 180.0;
   double probe_distance = 0.06;   // m: ICP is restarted this far from the best pose (x, y) to look for rivals
   double probe_angle = 0.14;      // rad (8°): ... and turned this much both ways
   bool surface_inset = true;      // refine.surface_inset (the long-throw range bias), with the support prior only

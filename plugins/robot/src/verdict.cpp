@@ -50,8 +50,8 @@ std::vector<std::string> doubts_of(const RegistrationResult& res, const Registra
     doubts.push_back(fmt::format(
         "the robot's shape pins its turn about {} only to {:.2f} deg, 1 sigma of the fit alone, above "
         "max_fit_turn_sigma {:.2f} deg: as posed, it is near-symmetric about that axis, so a few millimetres of "
-        "map error turn it there unseen; give joint values that reach the arm away from that axis, or set "
-        "on_doubt: warn (the cell's params) to go on with the fit flagged",
+        "map error turn it there unseen; record the robot with its arm reaching away from that axis (and give "
+        "robot.model those joint values), or set on_doubt: warn (the cell's params) to go on with the fit flagged",
         axis, res.fit_turn_sigma * 180 / M_PI, opt.max_fit_turn_sigma * 180 / M_PI));
   }
   if (opt.doubt_without_support && opt.support && !res.support)

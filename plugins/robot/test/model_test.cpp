@@ -302,6 +302,13 @@ TEST(Model, TheBaseBodyIsTheBaseLinkAndItsFixedChildren) {
     if (l.on_base) body.push_back(l.name);
   EXPECT_EQ(body, (std::vector<std::string>{"forearm_link"}));
   EXPECT_EQ(foot_point(*ur), lowest_point(*ur, "base_link"));
+  // The y-up `world` mount the Panda hangs from by a fixed joint is above its base link, not part of what stands.
+  const auto wrapped = pose_robot(load_urdf(robots_dir().parent_path() / "panda_world/panda_world.urdf",
+                                            Geometry::Collision, example_packages()), {});
+  EXPECT_EQ(wrapped->base_frame, "panda_link0");
+  EXPECT_FALSE(link(*wrapped, "world").on_base);
+  EXPECT_TRUE(link(*wrapped, "panda_link0").on_base);
+  EXPECT_FALSE(link(*wrapped, "panda_link1").on_base);
 }
 
 }  // namespace

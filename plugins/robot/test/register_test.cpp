@@ -277,7 +277,6 @@ TEST(Register, NoSupportOnAMeshMapIsADoubt) {
 // A robot round about its own axis, a column on a drum with only a stub off it, is found where it stands, but
 // little in its shape holds its turn about that axis: the fit says so by its own covariance, and is doubted (here
 // beside a rival a few degrees round). The same column with an arm reaching out from it is not.
-// The same column with an arm reaching out from it is not.
 TEST(Register, ARobotRoundAboutItsAxisIsADoubtForItsTurn) {
   const auto shape = [](LinkShape::Kind kind, Eigen::Vector3d size, Eigen::Vector3d at) {
     LinkShape s;
@@ -293,7 +292,7 @@ TEST(Register, ARobotRoundAboutItsAxisIsADoubtForItsTurn) {
   base.on_base = true;
   base.shapes.push_back(shape(LinkShape::Kind::Cylinder, {0.12, 0.2, 0}, {0, 0, 0.1}));
   base.shapes.push_back(shape(LinkShape::Kind::Cylinder, {0.06, 0.7, 0}, {0, 0, 0.55}));
-  base.shapes.push_back(shape(LinkShape::Kind::Box, {0.1, 0.06, 0.06}, {0.11, 0, 0.6}));
+  base.shapes.push_back(shape(LinkShape::Kind::Box, {0.03, 0.03, 0.03}, {0.075, 0, 0.6}));
   round.links = {base};
   RobotModel reaching = round;
   reaching.links[0].shapes.push_back(shape(LinkShape::Kind::Box, {0.4, 0.08, 0.08}, {0.26, 0, 0.8}));
@@ -310,22 +309,48 @@ TEST(Register, ARobotRoundAboutItsAxisIsADoubtForItsTurn) {
     pose_error(r.base_from_map, at, et, er);
     EXPECT_LT(et, 0.005);
     if (robot == &round) {
-      EXPECT_GT(r.fit_turn_sigma * 180 / M_PI, 0.2);
+      EXPECT_GT(r.fit_turn_sigma * 180 / M_PI, 0.4);
       EXPECT_GT(std::abs(r.fit_turn_axis.z()), 0.95);
       EXPECT_TRUE(r.doubtful);
       EXPECT_NE(r.doubt.find("the robot's shape pins its turn about its base's z only to"),
                 std::string::npos) << r.doubt;
     } else {
-      EXPECT_LT(r.fit_turn_sigma * 180 / M_PI, 0.1);
+      EXPECT_LT(r.fit_turn_sigma * 180 / M_PI, 0.2);
       EXPECT_LT(er, 0.3);
       EXPECT_FALSE(r.doubtful) << r.doubt;
+    }
+  }
+  // Through the node on a mesh map: its preset's bound (2 deg) stands unless the graph sets one, and then that does.
+  RobotModel stub = round;
+  stub.links[0].shapes[2] = shape(LinkShape::Kind::Box, {0.1, 0.06, 0.06}, {0.11, 0, 0.6});
+  for (const RobotModel* robot : {&stub, &reaching}) {
+    const auto cloud = sample_robot(*robot, 20000, 1);
+    const Cell cell = make_cell(*robot, co);
+    auto seed = std::make_shared<RigidTransform>();
+    seed->transform = at;
+    seed->source_frame = cloud->frame;
+    for (const std::string bound : {"", "0.4", "0.1"}) {
+      const auto node = make_node<RegisterNode>("map: mesh\non_doubt: warn" +
+                                                (bound.empty() ? "" : "\nmax_fit_turn_sigma: " + bound));
+      TestContext ctx;
+      ctx.set(RegisterNode::kMap, std::make_shared<PointCloud>(cell.map));
+      ctx.set(RegisterNode::kRobot, cloud);
+      ctx.set(RegisterNode::kSeed, seed);
+      node->run(ctx);
+      const double sigma = ctx.real_metric("fit_turn_sigma_deg");
+      // Each case between the bounds it tells apart (measured 1.13 and 0.22 deg).
+      if (robot == &stub) EXPECT_TRUE(sigma > 0.5 && sigma < 1.8) << sigma;
+      else EXPECT_TRUE(sigma > 0.12 && sigma < 0.35) << sigma;
+      const auto doubt = ctx.metrics.count("doubt") ? std::get<std::string>(ctx.metrics.at("doubt")) : std::string();
+      EXPECT_EQ(doubt.find("pins its turn") != std::string::npos, sigma > (bound.empty() ? 2.0 : std::stod(bound)))
+          << bound << ": " << doubt;
     }
   }
 }
 
 // The verdict on the fit's own turn alone: a fit with no rival near it is doubted when its widest turn is wider
-// than max_fit_turn_sigma, and the clause names the axis (the corpus's Jaco, folded over its base: 0.24-0.37 deg
-// about z, its fits 0.27-0.62 deg off; every other robot's at most 0.16 deg).
+// than max_fit_turn_sigma, and the clause names the axis (the corpus's Jaco, folded over its base: 0.48-0.74 deg
+// about z, its fits 0.27-0.62 deg off; every other robot's at most 0.31 deg).
 TEST(Register, AFitWhoseOwnTurnIsWideIsADoubt) {
   RegistrationResult r;
   r.fitness = 0.8;
@@ -334,25 +359,25 @@ TEST(Register, AFitWhoseOwnTurnIsWideIsADoubt) {
   r.score = 0.8;
   r.margin = 0.3;
   r.support = true;
-  r.fit_turn_sigma = 0.37 * M_PI / 180;
+  r.fit_turn_sigma = 0.74 * M_PI / 180;
   const RegistrationOptions o = test_options();
   judge_fit(r, o, Eigen::Vector3d::Zero());
   EXPECT_TRUE(r.ok);
   EXPECT_TRUE(r.doubtful);
-  EXPECT_EQ(r.doubt.rfind("doubtful fit: the robot's shape pins its turn about its base's z only to 0.37 deg, 1 sigma "
-                          "of the fit alone, above max_fit_turn_sigma 0.20 deg: ", 0), 0u) << r.doubt;
+  EXPECT_EQ(r.doubt.rfind("doubtful fit: the robot's shape pins its turn about its base's z only to 0.74 deg, 1 sigma "
+                          "of the fit alone, above max_fit_turn_sigma 0.40 deg: ", 0), 0u) << r.doubt;
   r.doubtful = false;
   r.fit_turn_axis = Eigen::Vector3d(0.6, 0.8, 0);
   judge_fit(r, o, Eigen::Vector3d::Zero());
   EXPECT_NE(r.doubt.find("about (0.60, 0.80, 0.00) in its base frame"), std::string::npos) << r.doubt;
   r.doubtful = false;
   r.doubt.clear();
-  r.fit_turn_sigma = 0.16 * M_PI / 180;
+  r.fit_turn_sigma = 0.31 * M_PI / 180;
   judge_fit(r, o, Eigen::Vector3d::Zero());
   EXPECT_FALSE(r.doubtful) << r.doubt;
   RegistrationOptions mesh = o;
   apply_mesh_preset(mesh, 0.02);
-  r.fit_turn_sigma = 0.9 * M_PI / 180;
+  r.fit_turn_sigma = 1.8 * M_PI / 180;
   judge_fit(r, mesh, Eigen::Vector3d::Zero());
   EXPECT_FALSE(r.doubtful) << r.doubt;
 }

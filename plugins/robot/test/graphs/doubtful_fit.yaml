@@ -22,7 +22,7 @@ nodes:
   - id: register
     type: robot.register
     inputs: {map: map.cloud, robot: post.cloud, seed: seed.transform}
-    params: {on_doubt: "${on_doubt}"}
+    params: {on_doubt: "${on_doubt}", max_fit_turn_sigma: 90}   # the rival's doubt alone (its turn's: register_test)
   - id: pose
     type: robot.write_pose
     inputs: {transform: register.transform, quality: register.quality}

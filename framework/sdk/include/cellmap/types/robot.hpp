@@ -24,8 +24,9 @@ struct RobotLink {
   std::string name;
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  // link frame in the base frame, after kinematics
   std::vector<LinkShape> shapes;
-  // Held to the base link by fixed joints only, the base link itself too: with it, the rigid body the robot stands
-  // on (a pedestal or a mount plate is often a link of its own, fixed below a base link with no geometry).
+  // The base link itself and its fixed descendants (children held by fixed joints only, not a mount it hangs from):
+  // the rigid body the robot stands on (a pedestal or a mount plate is often a link of its own, fixed below a base
+  // link with no geometry).
   bool on_base = false;
 };
 
