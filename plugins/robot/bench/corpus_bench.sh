@@ -103,7 +103,8 @@ YAML
             "$(metric "$r" voxels_padded.robot_inside)" >> "$tsv"
           [ -n "${KEEP:-}" ] || rm -rf "$cell"
         else
-          reason=$(grep -m1 'error' "$cell/run.log" | sed 's/.*): //' | cut -c1-160 | tr '\t' ' ')
+          # Past the node's "(type, file:line:col): ", not past the last "): " (a message may hold one).
+          reason=$(grep -m1 'error' "$cell/run.log" | sed -E 's/^.*\.yaml:[0-9]+:[0-9]+\): //' | cut -c1-160 | tr '\t' ' ')
           printf '%s\t%s\t%s\t%s\t%s\t%s\tnan\tnan\tnan\tnan\t%s\tnan\tnan\tnan\t%s\n' "$robot" "$place" "$pipe" "$k" \
             "$mesh_error" "$rc" "$secs" "$reason" >> "$tsv"
         fi
