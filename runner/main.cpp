@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <sstream>
 
 #include "cellmap/engine/engine.hpp"
 #include "cellmap/engine/node_cache.hpp"
@@ -240,7 +241,16 @@ int main(int argc, char** argv) {
     }
     if (run->parsed()) return engine.run(req, std::cout, std::cerr);
     if (new_cell->parsed()) {
-      req.graph = cellmap::runner::write_new_cell(cell, std::cout);
+      // The robot sub-graph run once before the cell is written: its URDF's errors now, and nothing written.
+      const auto load_robot = [&](const fs::path& robot) {
+        cellmap::engine::RunRequest r;
+        r.graph = robot;
+        r.out_dir = robot.parent_path() / "out";
+        r.jobs = req.jobs;
+        std::ostringstream table;
+        return engine.run(r, table, std::cerr) == 0;
+      };
+      req.graph = cellmap::runner::write_new_cell(cell, std::cout, load_robot);
       req.validate_only = true;
       const int rc = engine.run(req, std::cout, std::cerr);
       if (rc == 0)

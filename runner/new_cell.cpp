@@ -9,6 +9,8 @@
 #include <map>
 #include <ostream>
 
+#include <unistd.h>
+
 #include "cellmap/error.hpp"
 #include "cellmap/yaml_reader.hpp"
 #include "serve/atomic_write.hpp"
@@ -139,7 +141,8 @@ std::string quoted_path(const std::string& path) {
 
 }  // namespace
 
-fs::path write_new_cell(const NewCellOptions& o, std::ostream& out) {
+fs::path write_new_cell(const NewCellOptions& o, std::ostream& out,
+                        const std::function<bool(const fs::path&)>& load_robot) {
   if (o.recording.empty() && o.mesh.empty()) throw Error("new-cell: give --recording DIR, --mesh FILE or both");
   if (!o.seed.empty() && o.seed.size() != 4 && o.seed.size() != 6)
     throw Error(fmt::format("new-cell: --seed takes X Y Z YAW or X Y Z ROLL PITCH YAW, not {} values", o.seed.size()));
@@ -174,6 +177,22 @@ fs::path write_new_cell(const NewCellOptions& o, std::ostream& out) {
       if (fs::exists(dir / name))
         throw Error(fmt::format("new-cell: {} exists; pass --force to replace the cell's files",
                                 (dir / name).string()));
+  // The URDF read now (a missing mesh, a xacro, a joint it does not have), not at the cell's first run, after the
+  // seed was filled in. The sub-graph names every path absolutely, so it runs from a folder of its own.
+  if (load_robot) {
+    const fs::path trial = fs::temp_directory_path() / fmt::format("cellmap-new-cell-{}", ::getpid());
+    fs::create_directories(trial);
+    serve::write_atomically(trial / "robot.yaml", files[1].second);
+    bool loads = false;
+    try {
+      loads = load_robot(trial / "robot.yaml");
+    } catch (...) {
+      fs::remove_all(trial);
+      throw;
+    }
+    fs::remove_all(trial);
+    if (!loads) throw Error("new-cell: the robot does not load (above), so no cell was written");
+  }
   fs::create_directories(dir);
   // Every file was checked above, so a refusal leaves the folder as it was.
   for (const auto& [name, text] : files) serve::write_atomically(dir / name, text);

@@ -1,6 +1,7 @@
 // `cellmap new-cell`: an integrator's first step, a folder holding a graph for their cell and the files it reads.
 #pragma once
 #include <filesystem>
+#include <functional>
 #include <iosfwd>
 #include <string>
 #include <vector>
@@ -24,7 +25,10 @@ struct NewCellOptions {
 std::filesystem::path shipped_graphs_dir();
 
 // Writes the cell folder (graph, robot sub-graph, seed, empty zones and edits; the pipeline for what it is given), each file atomically; refuses to
-// replace an existing file without `force`. Returns the graph's path; throws cellmap::Error on bad input.
-std::filesystem::path write_new_cell(const NewCellOptions& o, std::ostream& out);
+// replace an existing file without `force`. Before any file is written, `load_robot` (when given) is handed the
+// robot sub-graph, written to a folder of its own, and returns false when that robot does not load (having said
+// why): then nothing is written. Returns the graph's path; throws cellmap::Error on bad input.
+std::filesystem::path write_new_cell(const NewCellOptions& o, std::ostream& out,
+                                     const std::function<bool(const std::filesystem::path&)>& load_robot = {});
 
 }  // namespace cellmap::runner

@@ -57,9 +57,17 @@ msg=$("$cellmap" -q new-cell --urdf "$src/graphs/robots/cellbot/cellbot.urdf" --
   --seed 0.69 1.54 -1.6 0 101 --out "$out/seed5" 2>&1) && { echo "FAIL: new-cell took a seed of 5 values"; exit 1; }
 [ "$msg" = "error: new-cell: --seed takes X Y Z YAW or X Y Z ROLL PITCH YAW, not 5 values" ] && [ ! -e "$out/seed5" ] ||
   { echo "FAIL: new-cell with a seed of 5 values said: $msg"; exit 1; }
+# A robot that does not load (here a xacro file, what ROS-Industrial ships) is refused before any file is written,
+# with the URDF's line and what to run, not at the cell's first run.
+printf '<robot xmlns:xacro="http://www.ros.org/wiki/xacro" name="arm">\n  <xacro:include filename="$(find arm_support)/urdf/arm.xacro"/>\n</robot>\n' > "$out/arm.urdf.xacro"
+msg=$("$cellmap" -q new-cell --urdf "$out/arm.urdf.xacro" --mesh "$out/cell/spatial_mesh.obj" --out "$out/xacro" 2>&1) &&
+  { echo "FAIL: new-cell took a xacro file"; exit 1; }
+grep -q "^error: node 'model' (robot.model, .*robot.yaml:[0-9]*:[0-9]*): $out/arm.urdf.xacro: line 2: a xacro file, not a URDF ('<xacro:include' is not expanded): expand it first with ROS's xacro" <<<"$msg" &&
+  [ "$(tail -1 <<<"$msg")" = "error: new-cell: the robot does not load (above), so no cell was written" ] && [ ! -e "$out/xacro" ] ||
+  { echo "FAIL: new-cell with a xacro file said: $msg"; exit 1; }
 # Six are roll, pitch and yaw about the map's fixed axes: upside down and turned 90 degrees, qx = qy = 0.7071.
 "$cellmap" -q new-cell --urdf "$src/graphs/robots/cellbot/cellbot.urdf" --mesh "$out/cell/spatial_mesh.obj" \
   --seed 0.69 1.54 0.4 180 0 90 --out "$out/hanging" >/dev/null || { echo "FAIL: new-cell --seed of 6 values"; exit 1; }
 grep -q "^orientation: \[0.707106781186547[0-9], 0.707106781186547[0-9], [-0-9.e]*, [-0-9.e]*\]" "$out/hanging/seed.yaml" ||
   { echo "FAIL: new-cell --seed 0.69 1.54 0.4 180 0 90 wrote: $(grep orientation "$out/hanging/seed.yaml")"; exit 1; }
-echo "demo outputs: liboctomap rewrites .bt/.ot byte for byte and converts .ot to the same .bt; PCL reads every map point; the scenes follow MoveIt's parser; new-cell writes cells that validate and run"
+echo "demo outputs: liboctomap rewrites .bt/.ot byte for byte and converts .ot to the same .bt; PCL reads every map point; the scenes follow MoveIt's parser; new-cell writes cells that validate and run, and none whose robot does not load"
