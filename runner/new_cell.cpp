@@ -158,15 +158,17 @@ fs::path write_new_cell(const NewCellOptions& o, std::ostream& out,
   // The zone and edit files name no frame: they are in the robot's base frame, whatever the robot's model makes it.
   const fs::path templates = shipped_graphs_dir() / "new_cell";
   const std::string urdf = yaml_quoted(abs_urdf.string());
+  const std::string robot = fill_template(templates / "robot.yaml.in",
+                                          {{"urdf", urdf}, {"joints", joints_yaml(o.joints)},
+                                           {"packages", packages_yaml(o.packages)},
+                                           {"base", o.base.empty() ? "" : yaml_quoted(o.base)}});
   const std::vector<std::pair<std::string, std::string>> files = {
       {"cell.yaml", fill_template(templates / "cell.yaml.in",
                                   {{"what", pipe.what}, {"pipeline", yaml_quoted(pipeline.string())}, {"urdf", urdf},
                                    {"recording", quoted_path(o.recording)}, {"mesh", quoted_path(o.mesh)},
                                    {"recording_param", o.recording.empty() ? "" : "\"${recording}\""},
                                    {"mesh_param", o.mesh.empty() ? "" : "\"${mesh}\""}})},
-      {"robot.yaml", fill_template(templates / "robot.yaml.in",
-                                   {{"urdf", urdf}, {"joints", joints_yaml(o.joints)}, {"packages", packages_yaml(o.packages)},
-                                    {"base", o.base.empty() ? "" : yaml_quoted(o.base)}})},
+      {"robot.yaml", robot},
       {"seed.yaml", seed_yaml(o.seed)},
       {"zones.yaml", fill_template(templates / "zones.yaml", {})},
       {"edits.yaml", fill_template(templates / "edits.yaml", {})},
@@ -180,18 +182,17 @@ fs::path write_new_cell(const NewCellOptions& o, std::ostream& out,
   // The URDF read now (a missing mesh, a xacro, a joint it does not have), not at the cell's first run, after the
   // seed was filled in. The sub-graph names every path absolutely, so it runs from a folder of its own.
   if (load_robot) {
-    const fs::path trial = fs::temp_directory_path() / fmt::format("cellmap-new-cell-{}", ::getpid());
-    fs::create_directories(trial);
-    serve::write_atomically(trial / "robot.yaml", files[1].second);
-    bool loads = false;
-    try {
-      loads = load_robot(trial / "robot.yaml");
-    } catch (...) {
-      fs::remove_all(trial);
-      throw;
-    }
-    fs::remove_all(trial);
-    if (!loads) throw Error("new-cell: the robot does not load (above), so no cell was written");
+    struct Trial {  // removed however the load ends
+      fs::path dir = fs::temp_directory_path() / fmt::format("cellmap-new-cell-{}", ::getpid());
+      ~Trial() {
+        std::error_code ec;
+        fs::remove_all(dir, ec);
+      }
+    } trial;
+    fs::create_directories(trial.dir);
+    serve::write_atomically(trial.dir / "robot.yaml", robot);
+    if (!load_robot(trial.dir / "robot.yaml"))
+      throw Error("new-cell: the robot does not load (above), so no cell was written");
   }
   fs::create_directories(dir);
   // Every file was checked above, so a refusal leaves the folder as it was.
