@@ -16,10 +16,16 @@ cp -r "$src/graphs" "$work/graphs"
 "$cellmap" -q run "$src/graphs/simulate_cell.yaml" --set frames=10 --out "$work/cell" >/dev/null
 cells=$work/graphs/cells
 fail() { echo "FAIL: $*"; exit 1; }
+# A step that fails without a word of its own (curl -s, a grep) still names its line.
+trap 'echo "FAIL: line $LINENO exited $?"' ERR
 
 start() {  # starts the server; sets pid and origin
+  # Emptied here, not by the background job's redirection: that runs later, and the loop below could read the
+  # previous server's port from the file first.
+  : >"$work/serve.out"
+  : >"$work/serve.err"
   "$cellmap" -q serve "$work/graphs/cell_mesh.yaml" --set "mesh=$work/cell/spatial_mesh.obj" --out "$work/out" \
-    --port 0 >"$work/serve.out" 2>"$work/serve.err" &
+    --port 0 >>"$work/serve.out" 2>>"$work/serve.err" &
   pid=$!
   for _ in $(seq 600); do
     origin=$(sed -n 's|^cellmap serve: \(http://[^/]*\)/.*|\1|p' "$work/serve.out")
