@@ -242,13 +242,20 @@ int main(int argc, char** argv) {
     if (run->parsed()) return engine.run(req, std::cout, std::cerr);
     if (new_cell->parsed()) {
       // The robot sub-graph run once before the cell is written: its URDF's errors now, and nothing written.
-      const auto load_robot = [&](const fs::path& robot) {
+      // Its errors name the file as the cell will hold it, not the trial folder that is gone when they are read.
+      const auto load_robot = [&](const fs::path& robot, const fs::path& in_cell) {
         cellmap::engine::RunRequest r;
         r.graph = robot;
         r.out_dir = robot.parent_path() / "out";
         r.jobs = req.jobs;
-        std::ostringstream table;
-        return engine.run(r, table, std::cerr) == 0;
+        std::ostringstream table, errors;
+        const bool ok = engine.run(r, table, errors) == 0;
+        std::string text = errors.str();
+        const std::string from = robot.string(), to = in_cell.string();
+        for (auto at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size()))
+          text.replace(at, from.size(), to);
+        std::cerr << text;
+        return ok;
       };
       req.graph = cellmap::runner::write_new_cell(cell, std::cout, load_robot);
       req.validate_only = true;

@@ -141,8 +141,7 @@ std::string quoted_path(const std::string& path) {
 
 }  // namespace
 
-fs::path write_new_cell(const NewCellOptions& o, std::ostream& out,
-                        const std::function<bool(const fs::path&)>& load_robot) {
+fs::path write_new_cell(const NewCellOptions& o, std::ostream& out, const LoadRobot& load_robot) {
   if (o.recording.empty() && o.mesh.empty()) throw Error("new-cell: give --recording DIR, --mesh FILE or both");
   if (!o.seed.empty() && o.seed.size() != 4 && o.seed.size() != 6)
     throw Error(fmt::format("new-cell: --seed takes X Y Z YAW or X Y Z ROLL PITCH YAW, not {} values", o.seed.size()));
@@ -191,7 +190,7 @@ fs::path write_new_cell(const NewCellOptions& o, std::ostream& out,
     } trial;
     fs::create_directories(trial.dir);
     serve::write_atomically(trial.dir / "robot.yaml", robot);
-    if (!load_robot(trial.dir / "robot.yaml"))
+    if (!load_robot(trial.dir / "robot.yaml", dir / "robot.yaml"))
       throw Error("new-cell: the robot does not load (above), so no cell was written");
   }
   fs::create_directories(dir);

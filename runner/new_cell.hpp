@@ -26,9 +26,10 @@ std::filesystem::path shipped_graphs_dir();
 
 // Writes the cell folder (graph, robot sub-graph, seed, empty zones and edits; the pipeline for what it is given), each file atomically; refuses to
 // replace an existing file without `force`. Before any file is written, `load_robot` (when given) is handed the
-// robot sub-graph, written to a folder of its own, and returns false when that robot does not load (having said
-// why): then nothing is written. Returns the graph's path; throws cellmap::Error on bad input.
-std::filesystem::path write_new_cell(const NewCellOptions& o, std::ostream& out,
-                                     const std::function<bool(const std::filesystem::path&)>& load_robot = {});
+// robot sub-graph, written to a folder of its own, and the path it will have in the cell (for its messages), and
+// returns false when that robot does not load (having said why): then nothing is written. Returns the graph's
+// path; throws cellmap::Error on bad input.
+using LoadRobot = std::function<bool(const std::filesystem::path& trial, const std::filesystem::path& in_cell)>;
+std::filesystem::path write_new_cell(const NewCellOptions& o, std::ostream& out, const LoadRobot& load_robot = {});
 
 }  // namespace cellmap::runner

@@ -62,7 +62,7 @@ msg=$("$cellmap" -q new-cell --urdf "$src/graphs/robots/cellbot/cellbot.urdf" --
 printf '<robot xmlns:xacro="http://www.ros.org/wiki/xacro" name="arm">\n  <xacro:include filename="$(find arm_support)/urdf/arm.xacro"/>\n</robot>\n' > "$out/arm.urdf.xacro"
 msg=$("$cellmap" -q new-cell --urdf "$out/arm.urdf.xacro" --mesh "$out/cell/spatial_mesh.obj" --out "$out/xacro" 2>&1) &&
   { echo "FAIL: new-cell took a xacro file"; exit 1; }
-grep -q "^error: node 'model' (robot.model, .*robot.yaml:[0-9]*:[0-9]*): $out/arm.urdf.xacro: line 2: a xacro file, not a URDF ('<xacro:include' is not expanded): expand it first with ROS's xacro" <<<"$msg" &&
+grep -q "^error: node 'model' (robot.model, $out/xacro/robot.yaml:[0-9]*:[0-9]*): $out/arm.urdf.xacro: line 2: a xacro file, not a URDF ('<xacro:include' is not expanded): expand it first with ROS's xacro" <<<"$msg" &&
   [ "$(tail -1 <<<"$msg")" = "error: new-cell: the robot does not load (above), so no cell was written" ] && [ ! -e "$out/xacro" ] ||
   { echo "FAIL: new-cell with a xacro file said: $msg"; exit 1; }
 # Six are roll, pitch and yaw about the map's fixed axes: upside down and turned 90 degrees, qx = qy = 0.7071.

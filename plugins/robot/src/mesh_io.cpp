@@ -5,6 +5,11 @@
 #include <assimp/scene.h>
 
 #include <assimp/Importer.hpp>
+#include <algorithm>
+#include <cctype>
+#include <cstdint>
+#include <cstring>
+#include <fstream>
 #include <utility>
 
 #include <fmt/format.h>
@@ -14,6 +19,37 @@
 namespace cellmap::robot {
 
 namespace {
+// assimp takes an STL as binary only when its size is what its triangle count says, and otherwise says only
+// "Failed to determine STL storage representation": a truncated download or export gets its figures here.
+void check_binary_stl_size(const std::filesystem::path& path) {
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  if (ext != ".stl") return;
+  std::ifstream in(path, std::ios::binary);
+  char head[84] = {};
+  in.read(head, sizeof head);
+  const auto got = static_cast<std::size_t>(in.gcount());
+  std::size_t lead = 0;
+  while (lead < got && std::isspace(static_cast<unsigned char>(head[lead]))) ++lead;
+  // ASCII, or a binary file whose header starts with "solid" (SolidWorks writes those): binary if it adds up.
+  const bool solid = got - lead >= 5 && std::strncmp(head + lead, "solid", 5) == 0;
+  const auto size = std::filesystem::file_size(path);
+  if (got < sizeof head) {
+    if (solid || size == 0) return;  // a short ASCII file, or assimp's "File is empty"
+    throw Error(fmt::format("{}: {} bytes, too short for a binary STL (84 bytes of header and count) and not an "
+                            "ASCII one (no 'solid' at its start)",
+                            path.string(), size));
+  }
+  std::uint32_t count = 0;
+  std::memcpy(&count, head + 80, sizeof count);  // little-endian, as the format and every target here
+  const std::uint64_t want = 84 + 50 * static_cast<std::uint64_t>(count);
+  if (size == want || solid) return;
+  throw Error(fmt::format("{}: a binary STL whose header counts {} triangles ({} bytes), but the file has {} "
+                          "bytes: {}",
+                          path.string(), count, want, size,
+                          size < want ? "truncated" : "not an STL, or bytes after its last triangle"));
+}
+
 void append_node(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent, TriangleMesh& out) {
   const aiMatrix4x4 world = parent * node->mTransformation;
   for (unsigned m = 0; m < node->mNumMeshes; ++m) {
@@ -35,6 +71,7 @@ void append_node(const aiScene* scene, const aiNode* node, const aiMatrix4x4& pa
 
 std::shared_ptr<TriangleMesh> load_mesh(const std::filesystem::path& path, const Eigen::Vector3d& scale) {
   if (!std::filesystem::is_regular_file(path)) throw Error(path.string() + ": file not found");
+  check_binary_stl_size(path);
   Assimp::Importer importer;
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);

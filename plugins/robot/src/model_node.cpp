@@ -1,5 +1,6 @@
 #include "model_node.hpp"
 
+#include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
 #include "sampling.hpp"
@@ -16,8 +17,7 @@ NodeSpec ModelNode::spec() {
           "points per m2 (area-weighted, repeatable by `seed`) with outward normals, in the base frame, from "
           "the `surface` geometry; the robot output holds the `geometry` one.")
       .output(kRobot, "the posed robot: every link's pose and shapes in the base frame")
-      .output(kCloud, "the robot's surface, sampled, with normals, in the base frame")
-;
+      .output(kCloud, "the robot's surface, sampled, with normals, in the base frame");
 }
 
 void ModelNode::params(ParamBinder& b) {
@@ -69,6 +69,14 @@ void ModelNode::run(Context& ctx) {
   }
   SampleStats stats;
   auto cloud = sample_robot(*surface, density_, seed_, &stats);
+  // Refused here, with the URDF's name: downstream an empty robot cloud is only "cloud is empty" at the fit.
+  if (stats.shapes == 0)
+    throw Error(fmt::format("{}: no link has visual or collision geometry: the robot has no surface to be found "
+                            "by in the map and no volume to keep free",
+                            urdf_.string()));
+  if (cloud->empty())
+    throw Error(fmt::format("{}: its {:.4f} m2 of surface gave no point at density {} points/m2: raise density",
+                            urdf_.string(), stats.area, density_));
   ctx.metric("links", static_cast<std::int64_t>(model->links.size()));
   ctx.metric("movable_joints", static_cast<std::int64_t>(model->joints.size()));
   ctx.metric("shapes", static_cast<std::int64_t>(stats.shapes));

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <fstream>
 
+#include "mesh_io.hpp"
 #include "model_node.hpp"
 #include "sampling.hpp"
 #include "synthetic_cell.hpp"
@@ -223,6 +224,43 @@ TEST(Model, AXacroFileIsRefusedWithWhatToRun) {
                              "<link name=\"base\"><collision><geometry><box size=\"0.1 0.1 0.1\"/></geometry></collision></link>\n"
                              "</robot>\n";
   EXPECT_EQ(load_urdf(expanded, Geometry::Collision, {}).root, "base");
+}
+
+// A binary STL cut short (a download or an export that stopped) says so with its figures; assimp's own word is
+// only "Failed to determine STL storage representation". A binary file whose header starts "solid" still loads.
+TEST(Model, ATruncatedStlSaysHowShort) {
+  const fs::path dir = temp_dir("stl");
+  const auto write = [&](const std::string& name, const std::string& header, std::uint32_t count, int tris) {
+    std::string bytes = header;
+    bytes.resize(80, ' ');
+    bytes.append(reinterpret_cast<const char*>(&count), 4);
+    const float v[12] = {0, 0, 1, 0, 0, 0, 0.1f, 0, 0, 0, 0.1f, 0};
+    for (int t = 0; t < tris; ++t) bytes.append(reinterpret_cast<const char*>(v), sizeof v).append(2, '\0');
+    std::ofstream(dir / name, std::ios::binary) << bytes;
+    return dir / name;
+  };
+  const fs::path cut = write("cut.STL", "binary", 400, 4);
+  EXPECT_EQ(error_of([&] { load_mesh(cut, Eigen::Vector3d::Ones()); }),
+            cut.string() + ": a binary STL whose header counts 400 triangles (20084 bytes), but the file has 284 "
+            "bytes: truncated");
+  std::ofstream(dir / "stub.stl") << "not an stl";
+  EXPECT_EQ(error_of([&] { load_mesh(dir / "stub.stl", Eigen::Vector3d::Ones()); }),
+            (dir / "stub.stl").string() + ": 10 bytes, too short for a binary STL (84 bytes of header and count) and "
+            "not an ASCII one (no 'solid' at its start)");
+  EXPECT_EQ(load_mesh(write("sw.stl", "solid part exported as binary", 2, 2), Eigen::Vector3d::Ones())->triangles.size(),
+            2u);
+}
+
+// A URDF of frames only would run to robot.register's "cloud is empty"; it is refused where it is read.
+TEST(Model, ARobotWithoutGeometryIsRefusedByItsUrdf) {
+  const fs::path urdf = temp_dir("bare") / "bare.urdf";
+  std::ofstream(urdf) << "<robot name=\"bare\"><link name=\"a\"/><link name=\"b\"/>\n"
+                         "<joint name=\"j\" type=\"fixed\"><parent link=\"a\"/><child link=\"b\"/></joint></robot>\n";
+  const auto node = make_node<ModelNode>(std::map<std::string, ParamValue>{{"urdf", urdf.string()}});
+  TestContext ctx;
+  EXPECT_EQ(error_of([&] { node->run(ctx); }),
+            urdf.string() + ": no link has visual or collision geometry: the robot has no surface to be found by in "
+            "the map and no volume to keep free");
 }
 
 TEST(Model, RosPackagePathResolvesPackages) {
