@@ -21,10 +21,14 @@ namespace cellmap::robot {
 namespace {
 // assimp takes an STL as binary only when its size is what its triangle count says, and otherwise says only
 // "Failed to determine STL storage representation": a truncated download or export gets its figures here.
-void check_binary_stl_size(const std::filesystem::path& path) {
+std::string lower_extension(const std::filesystem::path& path) {
   std::string ext = path.extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-  if (ext != ".stl") return;
+  return ext;
+}
+
+void check_binary_stl_size(const std::filesystem::path& path) {
+  if (lower_extension(path) != ".stl") return;
   std::ifstream in(path, std::ios::binary);
   char head[84] = {};
   in.read(head, sizeof head);
@@ -81,7 +85,14 @@ std::shared_ptr<TriangleMesh> load_mesh(const std::filesystem::path& path, const
     throw Error(path.string() + ": cannot read mesh: " + importer.GetErrorString());
   auto mesh = std::make_shared<TriangleMesh>();
   mesh->frame = path.filename().string();
-  append_node(scene, scene->mRootNode, aiMatrix4x4(), *mesh);
+  // glTF is y-up by its specification, and assimp hands its coordinates over as they are; a URDF link is z-up.
+  // Drake, which publishes robots with glTF meshes, turns them +90 degrees about x; so does this, or each such
+  // link would lie on its side (Drake's UR3e: its base's cable connector along +z, not -y where its collision
+  // sphere is).
+  aiMatrix4x4 up;
+  if (const std::string ext = lower_extension(path); ext == ".gltf" || ext == ".glb")
+    up = aiMatrix4x4(1, 0, 0, 0, 0, 0, -1, 0, 0, 1, 0, 0, 0, 0, 0, 1);
+  append_node(scene, scene->mRootNode, up, *mesh);
   if (mesh->triangles.empty()) throw Error(path.string() + ": mesh holds no triangle");
   const Eigen::Vector3f s = scale.cast<float>();
   for (auto& v : mesh->vertices) {

@@ -89,6 +89,29 @@ TEST(Model, ColladaAndStlOfTheSameLinkAgree) {
   }
 }
 
+// glTF is y-up by its specification: Drake's UR3e (glTF visual meshes, spheres and cylinders for collision) has its
+// visual surface where its primitives are only with the meshes turned z-up. Unturned, the visual's y spans
+// -0.35..0.40 m against the primitives' -0.11..0.23. Its base's mesh keeps a cable hanging 0.35 m below the mounting
+// face, so the lowest z is not compared.
+TEST(Model, DrakesGltfMeshesStandZUp) {
+  const fs::path drake = robots_dir().parent_path() / "drake-ur3e/drake_models";
+  const fs::path urdf = drake / "ur_description/urdf/ur3e_cylinders_collision.urdf";
+  const PackageLookup packages{{{"drake_models", drake.string()}}, false};
+  const auto box_of = [&](Geometry g) {
+    SampleStats st;
+    const auto cloud = sample_robot(*pose_robot(load_urdf(urdf, g, packages), {}), 20000, 1, &st);
+    Eigen::AlignedBox3f b;
+    for (const auto& p : cloud->points) b.extend(p);
+    return b;
+  };
+  const Eigen::AlignedBox3f v = box_of(Geometry::Visual), c = box_of(Geometry::Collision);
+  for (int axis : {0, 1}) {
+    EXPECT_NEAR(v.min()(axis), c.min()(axis), 0.015) << "axis " << axis;
+    EXPECT_NEAR(v.max()(axis), c.max()(axis), 0.015) << "axis " << axis;
+  }
+  EXPECT_NEAR(v.max().z(), c.max().z(), 0.015);
+}
+
 // Expected positions worked out by hand from the URDF joint origins (see the README's FK note):
 // at zero, ee_link = (0, 0, 0.089159) + (0, 0.13585, 0) + Ry(90°)(0, -0.1197, 0.425) + Ry(90°)(0, 0, 0.39225)
 //                    + Ry(180°)(0, 0.093, 0) + Ry(180°)(0, 0, 0.09465) + Ry(180°)(0, 0.0823, 0)
