@@ -99,4 +99,13 @@ TEST(ValueCodec, ARobotModelComesBackWithItsFoot) {
   EXPECT_TRUE(back->links[1].pose.isApprox(m.links[1].pose));
   EXPECT_EQ(back->joints, m.joints);
   EXPECT_NEAR(*cellmap::foot_point(*back), -0.42, 1e-12);
+  EXPECT_FALSE(back->foot);
+  // A foot robot.model found on another geometry than the links hold comes back as it went.
+  m.foot = -0.395;
+  bytes.clear();
+  ASSERT_TRUE(eng::encode_value(m, bytes));
+  const auto with = std::dynamic_pointer_cast<const cellmap::RobotModel>(eng::decode_value(cellmap::RobotModel::kType, bytes));
+  ASSERT_TRUE(with && with->foot);
+  EXPECT_EQ(*with->foot, -0.395);
+  EXPECT_EQ(*cellmap::foot_point(*with), -0.395);
 }

@@ -16,7 +16,8 @@ cp -r "$src/graphs" "$work/graphs"
 "$cellmap" -q run "$src/graphs/simulate_cell.yaml" --set frames=10 --out "$work/cell" >/dev/null
 cells=$work/graphs/cells
 fail() { echo "FAIL: $*"; exit 1; }
-# A step that fails without a word of its own (curl -s, a grep) still names its line.
+# A step of this script's own that fails without a word (curl -s, a grep) still names its line. Not inherited by
+# the functions and subshells (no set -E): the save sent in the background fails by design when its server is killed.
 trap 'echo "FAIL: line $LINENO exited $?"' ERR
 
 start() {  # starts the server; sets pid and origin

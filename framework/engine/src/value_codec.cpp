@@ -278,6 +278,8 @@ bool encode_value(const Data& d, std::string& out) {
         w.str(sh.source);
       }
     }
+    w.pod<std::uint8_t>(rm->foot ? 1 : 0);
+    if (rm->foot) w.pod(*rm->foot);
   } else {
     return false;
   }
@@ -360,6 +362,7 @@ DataPtr decode_value(std::string_view type, std::string_view bytes) {
         sh.source = r.str();
       }
     }
+    if (r.pod<std::uint8_t>()) m->foot = r.pod<double>();
     out = m;
   } else {
     throw std::runtime_error("no file form for type '" + std::string(type) + "'");

@@ -66,8 +66,74 @@ std::optional<double> lowest_point(const RobotModel& robot, const std::string& l
   return lowest_of(robot, turn, [&](const RobotLink& l) { return l.name == link; });
 }
 
+namespace {
+// Points enough to see where a shape spreads across z (not its area): a mesh's vertices, a box's corners, a
+// cylinder's rims, a sphere's circles of latitude.
+template <class Emit>
+void shape_points(const LinkShape& s, const Eigen::Isometry3d& T, Emit emit) {
+  constexpr int kRound = 32;
+  switch (s.kind) {
+    case LinkShape::Kind::Mesh:
+      if (s.mesh)
+        for (const auto& v : s.mesh->vertices) emit(T * v.cast<double>());
+      break;
+    case LinkShape::Kind::Box:
+      for (int k = 0; k < 8; ++k)
+        emit(T * Eigen::Vector3d((k & 1 ? 0.5 : -0.5) * s.size.x(), (k & 2 ? 0.5 : -0.5) * s.size.y(),
+                                 (k & 4 ? 0.5 : -0.5) * s.size.z()));
+      break;
+    case LinkShape::Kind::Cylinder:
+      for (int k = 0; k < kRound; ++k) {
+        const double a = 2 * M_PI * k / kRound;
+        for (double h : {-0.5, 0.5})
+          emit(T * Eigen::Vector3d(s.size[0] * std::cos(a), s.size[0] * std::sin(a), h * s.size[1]));
+      }
+      break;
+    case LinkShape::Kind::Sphere:
+      for (int i = 0; i <= kRound / 2; ++i) {
+        const double polar = M_PI * i / (kRound / 2);
+        for (int k = 0; k < kRound; ++k) {
+          const double a = 2 * M_PI * k / kRound;
+          emit(T * (s.size[0] * Eigen::Vector3d(std::sin(polar) * std::cos(a), std::sin(polar) * std::sin(a),
+                                                std::cos(polar))));
+        }
+      }
+      break;
+  }
+}
+
+// Across-axis extent of points: the diagonal of their bounding box in x and y.
+double spread(const std::vector<Eigen::Vector3d>& p, std::size_t from, std::size_t to) {
+  Eigen::Vector2d lo = Eigen::Vector2d::Constant(INFINITY), hi = -lo;
+  for (std::size_t i = from; i < to; ++i) lo = lo.cwiseMin(p[i].head<2>()), hi = hi.cwiseMax(p[i].head<2>());
+  return to > from ? (hi - lo).norm() : 0.0;
+}
+}  // namespace
+
 std::optional<double> foot_point(const RobotModel& robot, const Eigen::Matrix3d& turn) {
-  return lowest_of(robot, turn, [](const RobotLink& l) { return l.on_base; });
+  if (robot.foot && turn.isIdentity(1e-12)) return robot.foot;
+  std::vector<Eigen::Vector3d> pts;
+  for (const auto& l : robot.links) {
+    if (!l.on_base) continue;
+    for (const auto& s : l.shapes) {
+      Eigen::Isometry3d T = l.pose * s.origin;
+      T.linear() = turn * T.linear();
+      T.translation() = turn * T.translation();
+      shape_points(s, T, [&](const Eigen::Vector3d& p) { pts.push_back(p); });
+    }
+  }
+  if (pts.empty()) return std::nullopt;
+  std::sort(pts.begin(), pts.end(), [](const auto& a, const auto& b) { return a.z() < b.z(); });
+  // A layer is the points within kLayer above one: a flat underside is one layer as wide as the base, a cable's
+  // or a bolt's end a narrow one, and a rounded bottom widens layer by layer.
+  constexpr double kLayer = 0.001, kShare = 0.25;
+  const double wide = kShare * spread(pts, 0, pts.size());
+  std::size_t top = 0;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    while (top < pts.size() && pts[top].z() <= pts[i].z() + kLayer) ++top;
+    if (spread(pts, i, top) >= wide) return pts[i].z();
+  }
+  return pts.front().z();  // never wide enough (a line): its lowest point
 }
 
 std::string RobotModel::summary() const {

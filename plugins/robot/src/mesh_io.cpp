@@ -30,24 +30,27 @@ std::string lower_extension(const std::filesystem::path& path) {
 void check_binary_stl_size(const std::filesystem::path& path) {
   if (lower_extension(path) != ".stl") return;
   std::ifstream in(path, std::ios::binary);
-  char head[84] = {};
+  if (!in) throw Error(path.string() + ": cannot be opened");
+  char head[512] = {};
   in.read(head, sizeof head);
   const auto got = static_cast<std::size_t>(in.gcount());
-  std::size_t lead = 0;
+  // assimp skips a UTF-8 byte-order mark and white space before an ASCII STL's "solid".
+  std::size_t lead = got >= 3 && std::memcmp(head, "\xEF\xBB\xBF", 3) == 0 ? 3 : 0;
   while (lead < got && std::isspace(static_cast<unsigned char>(head[lead]))) ++lead;
-  // ASCII, or a binary file whose header starts with "solid" (SolidWorks writes those): binary if it adds up.
-  const bool solid = got - lead >= 5 && std::strncmp(head + lead, "solid", 5) == 0;
+  // A binary file may start with "solid" too (SolidWorks writes those); ASCII text holds no NUL byte, binary
+  // triangles nearly always do.
+  const bool ascii = got - lead >= 5 && std::strncmp(head + lead, "solid", 5) == 0 &&
+                     std::memchr(head, '\0', got) == nullptr;
   const auto size = std::filesystem::file_size(path);
-  if (got < sizeof head) {
-    if (solid || size == 0) return;  // a short ASCII file, or assimp's "File is empty"
+  if (ascii || size == 0) return;  // assimp reads it, or says "File is empty"
+  if (got < 84)
     throw Error(fmt::format("{}: {} bytes, too short for a binary STL (84 bytes of header and count) and not an "
                             "ASCII one (no 'solid' at its start)",
                             path.string(), size));
-  }
   std::uint32_t count = 0;
   std::memcpy(&count, head + 80, sizeof count);  // little-endian, as the format and every target here
   const std::uint64_t want = 84 + 50 * static_cast<std::uint64_t>(count);
-  if (size == want || solid) return;
+  if (size == want) return;
   throw Error(fmt::format("{}: a binary STL whose header counts {} triangles ({} bytes), but the file has {} "
                           "bytes: {}",
                           path.string(), count, want, size,

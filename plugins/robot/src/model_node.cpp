@@ -28,13 +28,14 @@ void ModelNode::params(ParamBinder& b) {
   b.boolean("use_ros_package_path", lookup_.use_ros_package_path, true)
       .describe("look up packages missing from `packages` on ROS_PACKAGE_PATH");
   b.choice("geometry", geometry_, "collision", {{"collision", Geometry::Collision}, {"visual", Geometry::Visual}})
-      .describe("the link geometry of the robot output: the volume kept free in the workspace, and the base "
-                "link's foot under which registration looks for the support");
+      .describe("the link geometry of the robot output: the volume kept free in the workspace. The foot under "
+                "which registration looks for the support is the `surface` geometry's, when it differs");
   b.choice("surface", surface_, "visual", {{"visual", Geometry::Surface}, {"collision", Geometry::Collision}})
       .describe("the link geometry sampled into the cloud that registration fits to the map: visual is the "
                 "surface a depth sensor sees (a link without visual geometry, or whose visual mesh does not "
                 "load, gives its collision geometry, said in the log); collision meshes are often hulls grown "
-                "past the robot, which moved the fit by up to 15 mm on the corpus's KR 16");
+                "past the robot, which moved the fit by up to 15 mm on the corpus's KR 16. The base's underside "
+                "(the robot output's foot, metric `foot`) is found on it too");
   b.real_map("joints", joints_)
                  .with_unit("rad or m")
       .describe("joint name -> position; unlisted joints sit at 0 clamped into their limits; "
@@ -66,6 +67,9 @@ void ModelNode::run(Context& ctx) {
       ctx.log().warn("robot.model: the surface samples the collision geometry of {}", why_not);
     ctx.metric("surface_fallbacks", static_cast<std::int64_t>(seen.surface_fallbacks.size()));
     surface = pose_robot(seen, joints_, base);
+    // The foot from what a sensor sees: collision shapes are grown past the robot, and a sphere's bottom lies
+    // below the face the robot stands on (Drake's UR3e: 58 mm).
+    model->foot = foot_point(*surface);
   }
   SampleStats stats;
   auto cloud = sample_robot(*surface, density_, seed_, &stats);
@@ -83,6 +87,7 @@ void ModelNode::run(Context& ctx) {
   ctx.metric("triangles", static_cast<std::int64_t>(stats.triangles));
   ctx.metric("area", stats.area);
   ctx.metric("points", static_cast<std::int64_t>(cloud->size()));
+  if (const auto foot = foot_point(*model)) ctx.metric("foot", *foot);
   ctx.output(kRobot, std::move(model));
   ctx.output(kCloud, std::move(cloud));
 }

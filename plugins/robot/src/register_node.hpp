@@ -23,8 +23,8 @@ class RegisterNode final : public Node {
   void params(ParamBinder& b);
   void initialize();
   void run(Context& ctx) override;
-  // The height of the base's underside in the base frame: the lowest point of the base link's shapes; none when
-  // the base link has no geometry.
+  // The height of the base's underside in the base frame (foot_point: robot.model's foot, found on the surface
+  // geometry); none when neither the base link nor a link fixed to it has geometry.
   static std::optional<double> foot_height(const RobotModel& model, const std::string& cloud_frame);
 
  private:

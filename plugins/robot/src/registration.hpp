@@ -25,8 +25,8 @@ struct RegistrationOptions {
   double max_rmse = 0.007;
   bool search = true;             // grid search over x, y, yaw before ICP (else ICP from the starts directly)
   bool support = true;            // find the surface under the base: it fixes z, roll and pitch
-  // m, base frame: the height of the base's underside, the lowest point of the base link and the links fixed
-  // below it (robot.register's `model`, foot_point); unset: the robot cloud's lowest point.
+  // m, base frame: the height of the base's underside, where the base link and the links fixed below it spread
+  // (robot.register's `model`, foot_point); unset: the robot cloud's lowest point.
   std::optional<double> foot_height;
   bool doubt_without_support = false;  // no support found is a doubt (a mesh map: its field is then unchecked)
   double support_clearance = 0.015;  // m: map points this close above the support (or below it) and robot points

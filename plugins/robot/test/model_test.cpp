@@ -272,6 +272,14 @@ TEST(Model, ATruncatedStlSaysHowShort) {
             "not an ASCII one (no 'solid' at its start)");
   EXPECT_EQ(load_mesh(write("sw.stl", "solid part exported as binary", 2, 2), Eigen::Vector3d::Ones())->triangles.size(),
             2u);
+  const fs::path sw_cut = write("sw_cut.stl", "solid part exported as binary", 40, 2);
+  EXPECT_EQ(error_of([&] { load_mesh(sw_cut, Eigen::Vector3d::Ones()); }),
+            sw_cut.string() + ": a binary STL whose header counts 40 triangles (2084 bytes), but the file has 184 "
+            "bytes: truncated");
+  // An ASCII STL after a UTF-8 byte-order mark is read, as assimp reads it.
+  std::ofstream(dir / "bom.stl") << "\xEF\xBB\xBFsolid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\n"
+                                    "vertex 0.1 0 0\nvertex 0 0.1 0\nendloop\nendfacet\nendsolid t\n";
+  EXPECT_EQ(load_mesh(dir / "bom.stl", Eigen::Vector3d::Ones())->triangles.size(), 1u);
 }
 
 // A URDF of frames only would run to robot.register's "cloud is empty"; it is refused where it is read.
@@ -370,6 +378,47 @@ TEST(Model, TheBaseBodyIsTheBaseLinkAndItsFixedChildren) {
   EXPECT_FALSE(link(*wrapped, "world").on_base);
   EXPECT_TRUE(link(*wrapped, "panda_link0").on_base);
   EXPECT_FALSE(link(*wrapped, "panda_link1").on_base);
+}
+
+// The foot is where the base spreads, not its lowest point: a cable hanging below a flat base does not lift the
+// robot off its face, and a sphere's bottom is not a face. On Drake's UR3e the collision spheres alone put it
+// 53 mm below the mounting face (their lowest point 58 mm) and the visual's cable 345 mm; robot.model finds it on
+// the visual's underside and hands it on with the collision geometry.
+TEST(Model, TheFootIsWhereTheBaseSpreadsNotWhatHangsBelowIt) {
+  RobotModel m;
+  m.base_frame = "base";
+  RobotLink base{"base", Eigen::Isometry3d::Identity(), {}};
+  base.on_base = true;
+  LinkShape block;
+  block.kind = LinkShape::Kind::Box;
+  block.size = {0.2, 0.2, 0.1};
+  block.origin.translation() = Eigen::Vector3d(0, 0, 0.05);
+  LinkShape cable;
+  cable.kind = LinkShape::Kind::Cylinder;
+  cable.size = {0.005, 0.3, 0};
+  cable.origin.translation() = Eigen::Vector3d(0.05, 0, -0.15);
+  base.shapes = {block, cable};
+  m.links = {base};
+  EXPECT_NEAR(*lowest_point(m, "base"), -0.3, 1e-12);
+  EXPECT_NEAR(*foot_point(m), 0.0, 1e-12);
+  m.foot = -0.01;  // found by robot.model on another geometry: it wins
+  EXPECT_EQ(*foot_point(m), -0.01);
+
+  const fs::path drake = robots_dir().parent_path() / "drake-ur3e/drake_models";
+  const auto node = make_node<ModelNode>(std::map<std::string, ParamValue>{
+      {"urdf", (drake / "ur_description/urdf/ur3e_cylinders_collision.urdf").string()},
+      {"packages", std::map<std::string, std::string>{{"drake_models", drake.string()}}},
+      {"density", 2000.0}});
+  TestContext ctx;
+  node->run(ctx);
+  auto robot = ctx.out(ModelNode::kRobot);
+  ASSERT_TRUE(robot && robot->foot);
+  EXPECT_NEAR(*robot->foot, 0.0, 0.001);
+  EXPECT_NEAR(ctx.real_metric("foot"), *robot->foot, 1e-12);
+  RobotModel spheres = *robot;
+  spheres.foot.reset();
+  EXPECT_NEAR(*foot_point(spheres), -0.053, 0.002);
+  EXPECT_NEAR(*lowest_point(spheres, "ur_base_link"), -0.058, 1e-9);
 }
 
 }  // namespace

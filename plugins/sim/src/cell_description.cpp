@@ -186,7 +186,7 @@ CellDescription parse_cell(const std::string& text, const std::string& file) {
     const std::string stand = r.str_at(rb, "stand", "robot", std::string("origin"));
     if (stand != "origin" && stand != "foot")
       r.fail(rb["stand"], "robot.stand: '" + stand + "' is neither origin (the base frame's origin at the position) "
-                          "nor foot (the lowest point of the base link and the links fixed below it there)");
+                          "nor foot (the underside of the base link and the links fixed below it there)");
     cell.robot_on_foot = stand == "foot";
     cell.cell_from_base.linear() = rotation(r, rb, "robot");
     cell.cell_from_base.translation() = r.reals_at(rb, "position", "robot", 3, -kBig, kBig);

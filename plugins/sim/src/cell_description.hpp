@@ -16,7 +16,7 @@ struct CellDescription {
   bool has_robot = false;
   Eigen::Isometry3d cell_from_base = Eigen::Isometry3d::Identity();  // the robot's base frame in the cell frame
   std::string robot_where;  // "file:line:col" of the robot section, for messages about it
-  // robot.stand: foot puts the lowest point of the base link and the links fixed below it at the position's height
+  // robot.stand: foot puts the underside of the base link and the links fixed below it (foot_point) at the position's height
   // (along the base's z), as a robot whose
   // base frame is not at its underside stands (origin, the default: the base frame's origin there).
   bool robot_on_foot = false;

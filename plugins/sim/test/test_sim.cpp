@@ -479,7 +479,7 @@ TEST(CellDescription, StandFootPutsTheBaseLinksUndersideOnThePosition) {
     FAIL() << "no error";
   } catch (const Error& e) {
     EXPECT_STREQ(e.what(), "c.yaml:2:37: robot.stand: 'feet' is neither origin (the base frame's origin at the "
-                           "position) nor foot (the lowest point of the base link and the links fixed below it there)");
+                           "position) nor foot (the underside of the base link and the links fixed below it there)");
   }
   // A base link with no geometry whose pedestal is a link fixed to it (Baxter's torso and pedestal): the pedestal's
   // underside, 6 cm lower, is the foot.

@@ -18,7 +18,7 @@ if [ -d "$out/sim" ]; then
 else
   line=$(bash "$here/simulate.sh" "$cellmap" "$robot" "$placement" "$out" "$frames" "$seed" "$mesh_error" "$bias_form")
 fi
-IFS='|' read -r _ urdf package base size joints _ <<<"$line"
+IFS='|' read -r _ urdf package base size joints <<<"$line"
 
 # The true base in the z-up map (sim's truth is in the HoloLens world, y up: z-up (x, y, z) = world (x, -z, y)),
 # moved by the seed's offset and turned DYAW about its own z; a robot not upright (hanging) gets roll and pitch too.

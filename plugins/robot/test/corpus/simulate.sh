@@ -15,7 +15,7 @@ IFS=: read -r bias_form amp period <<<"$bias_form"  # :PERIOD (m): the wiggle fo
 here=$(cd "$(dirname "$0")" && pwd)
 data=$(cd "$here/../../../../tests/data/robots" && pwd)
 line=$(grep "^$robot|" "$here/robots.txt") || { echo "simulate.sh: no robot '$robot' in $here/robots.txt" >&2; exit 2; }
-IFS='|' read -r _ urdf package base size joints stand <<<"$line"
+IFS='|' read -r _ urdf package base size joints <<<"$line"
 case $placement in floor|table|pedestal|wall|ceiling|wallmount|tilted) ;; *) echo "simulate.sh: unknown placement '$placement'" >&2; exit 2;; esac
 cells=$here/cells; [ "$size" = large ] && cells=$here/cells/large
 
@@ -47,14 +47,7 @@ nodes:
       base_frame: "$base"
       joints: {$(sed 's/=/: /g; s/ /, /g; s/:,/:/g' <<<"$joints")}
 YAML
-# A robot stood on its origin gets the placement's description with that one word changed.
-cell=$cells/$placement.yaml
-if [ "${stand:-foot}" != foot ]; then
-  grep -q 'stand: foot' "$cell" || { echo "simulate.sh: $cell has no 'stand: foot' to change to '$stand'" >&2; exit 2; }
-  sed "s/stand: foot/stand: $stand/" "$cell" >"$out/cell_description.yaml"
-  cell=$out/cell_description.yaml
-fi
-"$cellmap" -q run "$here/simulate.yaml" --set robot="$out/robot.yaml" --set cell="$cell" \
+"$cellmap" -q run "$here/simulate.yaml" --set robot="$out/robot.yaml" --set cell="$cells/$placement.yaml" \
   --set frames="$frames" --set seed="$seed" --set mesh_error="$mesh_error" --set bias_form="$bias_form" "${amplitude[@]}" --set walk_radius=$radius \
   --set "walk_center=$center" --set arc=$arc --set start_angle=$start --set look_height=${look[$placement]} \
   --out "$out/sim" >/dev/null

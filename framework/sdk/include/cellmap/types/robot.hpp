@@ -39,6 +39,10 @@ struct RobotModel final : Data {
   std::string urdf_path;
   std::map<std::string, double> joints;  // every non-fixed joint's position
   std::vector<RobotLink> links;
+  // The base's underside along the base's z, where robot.model found it on the geometry a sensor sees (the visual,
+  // when the links hold the collision geometry: collision shapes are grown past the robot, a sphere's bottom lies
+  // below the face it stands on). Unset: foot_point finds it on the links' own shapes.
+  std::optional<double> foot;
 
   std::size_t bytes() const override;
   std::string summary() const override;
@@ -48,8 +52,10 @@ struct RobotModel final : Data {
 // turned in a cell). None when the link has no geometry.
 std::optional<double> lowest_point(const RobotModel& robot, const std::string& link,
                                    const Eigen::Matrix3d& turn = Eigen::Matrix3d::Identity());
-// The same over every link held to the base (RobotLink::on_base): where the robot touches what it stands on. None
-// when none of them has geometry.
+// Where the robot touches what it stands on: the underside of the links held to the base (RobotLink::on_base),
+// along the base's z turned by `turn`. It is the lowest level at which those links spread to at least a quarter of
+// their width across that axis, so a cable or a bolt hanging below the base does not lift the robot off its face.
+// RobotModel::foot when set and `turn` is the identity; else found on the shapes. None when none of them has geometry.
 std::optional<double> foot_point(const RobotModel& robot, const Eigen::Matrix3d& turn = Eigen::Matrix3d::Identity());
 
 }  // namespace cellmap
