@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
 
 #include "cellmap/types/depth.hpp"
 #include "cellmap/types/edits.hpp"
@@ -103,11 +104,34 @@ void shape_points(const LinkShape& s, const Eigen::Isometry3d& T, Emit emit) {
 }
 
 // Across-axis extent of points: the diagonal of their bounding box in x and y.
-double spread(const std::vector<Eigen::Vector3d>& p, std::size_t from, std::size_t to) {
+double spread(const std::vector<Eigen::Vector3d>& p) {
   Eigen::Vector2d lo = Eigen::Vector2d::Constant(INFINITY), hi = -lo;
-  for (std::size_t i = from; i < to; ++i) lo = lo.cwiseMin(p[i].head<2>()), hi = hi.cwiseMax(p[i].head<2>());
-  return to > from ? (hi - lo).norm() : 0.0;
+  for (const auto& q : p) lo = lo.cwiseMin(q.head<2>()), hi = hi.cwiseMax(q.head<2>());
+  return p.empty() ? 0.0 : (hi - lo).norm();
 }
+
+// The extremes of one coordinate over a window that only moves forward (both ends), in O(1) amortised a step: a
+// mesh with a million vertices within a layer must not cost a million squared.
+class WindowExtremes {
+ public:
+  WindowExtremes(const std::vector<Eigen::Vector3d>& p, int axis) : p_(p), axis_(axis) {}
+  void push(std::size_t i) {
+    while (!lo_.empty() && at(lo_.back()) >= at(i)) lo_.pop_back();
+    while (!hi_.empty() && at(hi_.back()) <= at(i)) hi_.pop_back();
+    lo_.push_back(i), hi_.push_back(i);
+  }
+  void drop_before(std::size_t i) {
+    while (!lo_.empty() && lo_.front() < i) lo_.pop_front();
+    while (!hi_.empty() && hi_.front() < i) hi_.pop_front();
+  }
+  double extent() const { return at(hi_.front()) - at(lo_.front()); }
+
+ private:
+  double at(std::size_t i) const { return p_[i][axis_]; }
+  const std::vector<Eigen::Vector3d>& p_;
+  int axis_;
+  std::deque<std::size_t> lo_, hi_;
+};
 }  // namespace
 
 std::optional<double> foot_point(const RobotModel& robot, const Eigen::Matrix3d& turn) {
@@ -125,13 +149,16 @@ std::optional<double> foot_point(const RobotModel& robot, const Eigen::Matrix3d&
   if (pts.empty()) return std::nullopt;
   std::sort(pts.begin(), pts.end(), [](const auto& a, const auto& b) { return a.z() < b.z(); });
   // A layer is the points within kLayer above one: a flat underside is one layer as wide as the base, a cable's
-  // or a bolt's end a narrow one, and a rounded bottom widens layer by layer.
-  constexpr double kLayer = 0.001, kShare = 0.25;
-  const double wide = kShare * spread(pts, 0, pts.size());
+  // end a narrow one, and a rounded bottom widens layer by layer. Wide is a quarter of the whole body's spread,
+  // but never more than kWide: a base 0.28 m across under a 2 m bar fixed to it stands on its own underside.
+  constexpr double kLayer = 0.001, kShare = 0.25, kWide = 0.05;
+  const double wide = std::min(kShare * spread(pts), kWide);
+  WindowExtremes x(pts, 0), y(pts, 1);
   std::size_t top = 0;
   for (std::size_t i = 0; i < pts.size(); ++i) {
-    while (top < pts.size() && pts[top].z() <= pts[i].z() + kLayer) ++top;
-    if (spread(pts, i, top) >= wide) return pts[i].z();
+    for (; top < pts.size() && pts[top].z() <= pts[i].z() + kLayer; ++top) x.push(top), y.push(top);
+    x.drop_before(i), y.drop_before(i);
+    if (std::hypot(x.extent(), y.extent()) >= wide) return pts[i].z();
   }
   return pts.front().z();  // never wide enough (a line): its lowest point
 }

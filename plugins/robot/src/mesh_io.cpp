@@ -44,8 +44,8 @@ void check_binary_stl_size(const std::filesystem::path& path) {
   const auto size = std::filesystem::file_size(path);
   if (ascii || size == 0) return;  // assimp reads it, or says "File is empty"
   if (got < 84)
-    throw Error(fmt::format("{}: {} bytes, too short for a binary STL (84 bytes of header and count) and not an "
-                            "ASCII one (no 'solid' at its start)",
+    throw Error(fmt::format("{}: {} bytes, too short for a binary STL (84 bytes of header and count) and not "
+                            "ASCII text starting with 'solid'",
                             path.string(), size));
   std::uint32_t count = 0;
   std::memcpy(&count, head + 80, sizeof count);  // little-endian, as the format and every target here

@@ -29,7 +29,7 @@ void ModelNode::params(ParamBinder& b) {
       .describe("look up packages missing from `packages` on ROS_PACKAGE_PATH");
   b.choice("geometry", geometry_, "collision", {{"collision", Geometry::Collision}, {"visual", Geometry::Visual}})
       .describe("the link geometry of the robot output: the volume kept free in the workspace. The foot under "
-                "which registration looks for the support is the `surface` geometry's, when it differs");
+                "which registration looks for the support is found on the `surface` geometry");
   b.choice("surface", surface_, "visual", {{"visual", Geometry::Surface}, {"collision", Geometry::Collision}})
       .describe("the link geometry sampled into the cloud that registration fits to the map: visual is the "
                 "surface a depth sensor sees (a link without visual geometry, or whose visual mesh does not "

@@ -269,7 +269,7 @@ TEST(Model, ATruncatedStlSaysHowShort) {
   std::ofstream(dir / "stub.stl") << "not an stl";
   EXPECT_EQ(error_of([&] { load_mesh(dir / "stub.stl", Eigen::Vector3d::Ones()); }),
             (dir / "stub.stl").string() + ": 10 bytes, too short for a binary STL (84 bytes of header and count) and "
-            "not an ASCII one (no 'solid' at its start)");
+            "not ASCII text starting with 'solid'");
   EXPECT_EQ(load_mesh(write("sw.stl", "solid part exported as binary", 2, 2), Eigen::Vector3d::Ones())->triangles.size(),
             2u);
   const fs::path sw_cut = write("sw_cut.stl", "solid part exported as binary", 40, 2);
@@ -401,6 +401,29 @@ TEST(Model, TheFootIsWhereTheBaseSpreadsNotWhatHangsBelowIt) {
   m.links = {base};
   EXPECT_NEAR(*lowest_point(m, "base"), -0.3, 1e-12);
   EXPECT_NEAR(*foot_point(m), 0.0, 1e-12);
+  // A cable's end meshed with 200k vertices in one layer: the layers are swept in one pass, not a pass each.
+  auto end = std::make_shared<TriangleMesh>();
+  for (int k = 0; k < 200000; ++k)
+    end->vertices.emplace_back(0.05f + 0.004f * std::cos(k * 0.1f), 0.004f * std::sin(k * 0.1f),
+                               -0.3f - 0.0005f * static_cast<float>(k % 2));
+  LinkShape cap;
+  cap.mesh = end;
+  m.links[0].shapes.push_back(cap);
+  EXPECT_NEAR(*foot_point(m), 0.0, 1e-12);
+  // A wide part fixed high on a narrow base (a 2 m bar 0.5 m up on a base 0.28 m across) leaves the foot below.
+  RobotLink post{"post", Eigen::Isometry3d::Identity(), {}};
+  post.on_base = true;
+  LinkShape body;
+  body.kind = LinkShape::Kind::Cylinder;
+  body.size = {0.1, 0.6, 0};
+  body.origin.translation() = Eigen::Vector3d(0, 0, 0.3);
+  LinkShape bar = block;
+  bar.size = {2.0, 0.05, 0.05};
+  bar.origin.translation() = Eigen::Vector3d(0, 0, 0.5);
+  post.shapes = {body, bar};
+  RobotModel tall;
+  tall.links = {post};
+  EXPECT_NEAR(*foot_point(tall), 0.0, 1e-12);
   m.foot = -0.01;  // found by robot.model on another geometry: it wins
   EXPECT_EQ(*foot_point(m), -0.01);
 

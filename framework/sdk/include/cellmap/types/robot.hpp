@@ -53,8 +53,9 @@ struct RobotModel final : Data {
 std::optional<double> lowest_point(const RobotModel& robot, const std::string& link,
                                    const Eigen::Matrix3d& turn = Eigen::Matrix3d::Identity());
 // Where the robot touches what it stands on: the underside of the links held to the base (RobotLink::on_base),
-// along the base's z turned by `turn`. It is the lowest level at which those links spread to at least a quarter of
-// their width across that axis, so a cable or a bolt hanging below the base does not lift the robot off its face.
+// along the base's z turned by `turn`. It is the lowest 1 mm layer that spreads across that axis to a quarter of
+// their width or 5 cm, whichever is less, so a cable hanging below the base does not lift the robot off its face
+// (four bolts at its corners do stand it: together they are as wide as the base).
 // RobotModel::foot when set and `turn` is the identity; else found on the shapes. None when none of them has geometry.
 std::optional<double> foot_point(const RobotModel& robot, const Eigen::Matrix3d& turn = Eigen::Matrix3d::Identity());
 
