@@ -385,20 +385,22 @@ TEST(Model, TheBaseBodyIsTheBaseLinkAndItsFixedChildren) {
 // 53 mm below the mounting face (their lowest point 58 mm) and the visual's cable 345 mm; robot.model finds it on
 // the visual's underside and hands it on with the collision geometry.
 TEST(Model, TheFootIsWhereTheBaseSpreadsNotWhatHangsBelowIt) {
+  const auto primitive = [](LinkShape::Kind kind, const Eigen::Vector3d& size, const Eigen::Vector3d& at) {
+    LinkShape s;
+    s.kind = kind;
+    s.size = size;
+    s.origin.translation() = at;
+    return s;
+  };
+  const auto standing = [](const char* name, std::vector<LinkShape> shapes) {
+    RobotLink l{name, Eigen::Isometry3d::Identity(), std::move(shapes)};
+    l.on_base = true;
+    return l;
+  };
   RobotModel m;
   m.base_frame = "base";
-  RobotLink base{"base", Eigen::Isometry3d::Identity(), {}};
-  base.on_base = true;
-  LinkShape block;
-  block.kind = LinkShape::Kind::Box;
-  block.size = {0.2, 0.2, 0.1};
-  block.origin.translation() = Eigen::Vector3d(0, 0, 0.05);
-  LinkShape cable;
-  cable.kind = LinkShape::Kind::Cylinder;
-  cable.size = {0.005, 0.3, 0};
-  cable.origin.translation() = Eigen::Vector3d(0.05, 0, -0.15);
-  base.shapes = {block, cable};
-  m.links = {base};
+  m.links = {standing("base", {primitive(LinkShape::Kind::Box, {0.2, 0.2, 0.1}, {0, 0, 0.05}),
+                               primitive(LinkShape::Kind::Cylinder, {0.005, 0.3, 0}, {0.05, 0, -0.15})})};
   EXPECT_NEAR(*lowest_point(m, "base"), -0.3, 1e-12);
   EXPECT_NEAR(*foot_point(m), 0.0, 1e-12);
   // A cable's end meshed with 200k vertices in one layer: the layers are swept in one pass, not a pass each.
@@ -411,18 +413,9 @@ TEST(Model, TheFootIsWhereTheBaseSpreadsNotWhatHangsBelowIt) {
   m.links[0].shapes.push_back(cap);
   EXPECT_NEAR(*foot_point(m), 0.0, 1e-12);
   // A wide part fixed high on a narrow base (a 2 m bar 0.5 m up on a base 0.28 m across) leaves the foot below.
-  RobotLink post{"post", Eigen::Isometry3d::Identity(), {}};
-  post.on_base = true;
-  LinkShape body;
-  body.kind = LinkShape::Kind::Cylinder;
-  body.size = {0.1, 0.6, 0};
-  body.origin.translation() = Eigen::Vector3d(0, 0, 0.3);
-  LinkShape bar = block;
-  bar.size = {2.0, 0.05, 0.05};
-  bar.origin.translation() = Eigen::Vector3d(0, 0, 0.5);
-  post.shapes = {body, bar};
   RobotModel tall;
-  tall.links = {post};
+  tall.links = {standing("post", {primitive(LinkShape::Kind::Cylinder, {0.1, 0.6, 0}, {0, 0, 0.3}),
+                                  primitive(LinkShape::Kind::Box, {2.0, 0.05, 0.05}, {0, 0, 0.5})})};
   EXPECT_NEAR(*foot_point(tall), 0.0, 1e-12);
   m.foot = -0.01;  // found by robot.model on another geometry: it wins
   EXPECT_EQ(*foot_point(m), -0.01);
