@@ -30,44 +30,6 @@ std::size_t RobotModel::bytes() const {
 }
 
 namespace {
-template <class Pick>
-std::optional<double> lowest_of(const RobotModel& robot, const Eigen::Matrix3d& turn, Pick pick) {
-  std::optional<double> lowest;
-  const auto low = [&](double z) { lowest = lowest ? std::min(*lowest, z) : z; };
-  for (const auto& l : robot.links) {
-    if (!pick(l)) continue;
-    for (const auto& s : l.shapes) {
-      Eigen::Isometry3d T = l.pose * s.origin;
-      T.linear() = turn * T.linear();
-      T.translation() = turn * T.translation();
-      switch (s.kind) {
-        case LinkShape::Kind::Mesh:
-          if (s.mesh)
-            for (const auto& v : s.mesh->vertices) low((T * v.cast<double>()).z());
-          break;
-        case LinkShape::Kind::Box:
-          for (int k = 0; k < 8; ++k)
-            low((T * Eigen::Vector3d((k & 1 ? 0.5 : -0.5) * s.size.x(), (k & 2 ? 0.5 : -0.5) * s.size.y(),
-                                     (k & 4 ? 0.5 : -0.5) * s.size.z())).z());
-          break;
-        case LinkShape::Kind::Cylinder: {  // its axis tilted by a: the rim's lowest point
-          const double az = std::abs(T.linear().col(2).z());
-          low(T.translation().z() - s.size[1] / 2 * az - s.size[0] * std::sqrt(std::max(0.0, 1 - az * az)));
-          break;
-        }
-        case LinkShape::Kind::Sphere: low(T.translation().z() - s.size[0]); break;
-      }
-    }
-  }
-  return lowest;
-}
-}  // namespace
-
-std::optional<double> lowest_point(const RobotModel& robot, const std::string& link, const Eigen::Matrix3d& turn) {
-  return lowest_of(robot, turn, [&](const RobotLink& l) { return l.name == link; });
-}
-
-namespace {
 // Points enough to see where a shape spreads across z (not its area): a mesh's vertices, a box's corners, a
 // cylinder's rims, a sphere's circles of latitude.
 template <class Emit>
@@ -103,6 +65,14 @@ void shape_points(const LinkShape& s, const Eigen::Isometry3d& T, Emit emit) {
   }
 }
 
+// A shape's frame in the base frame turned by `turn` (a robot placed turned in a cell).
+Eigen::Isometry3d posed(const RobotLink& l, const LinkShape& s, const Eigen::Matrix3d& turn) {
+  Eigen::Isometry3d T = l.pose * s.origin;
+  T.linear() = turn * T.linear();
+  T.translation() = turn * T.translation();
+  return T;
+}
+
 // Across-axis extent of points: the diagonal of their bounding box in x and y.
 double spread(const std::vector<Eigen::Vector3d>& p) {
   Eigen::Vector2d lo = Eigen::Vector2d::Constant(INFINITY), hi = -lo;
@@ -134,17 +104,35 @@ class WindowExtremes {
 };
 }  // namespace
 
+std::optional<double> lowest_point(const RobotModel& robot, const std::string& link, const Eigen::Matrix3d& turn) {
+  std::optional<double> lowest;
+  const auto low = [&](double z) { lowest = lowest ? std::min(*lowest, z) : z; };
+  for (const auto& l : robot.links) {
+    if (l.name != link) continue;
+    for (const auto& s : l.shapes) {
+      const Eigen::Isometry3d T = posed(l, s, turn);
+      switch (s.kind) {
+        case LinkShape::Kind::Mesh:
+        case LinkShape::Kind::Box: shape_points(s, T, [&](const Eigen::Vector3d& p) { low(p.z()); }); break;
+        case LinkShape::Kind::Cylinder: {  // its axis tilted by a: the rim's lowest point, exactly
+          const double az = std::abs(T.linear().col(2).z());
+          low(T.translation().z() - s.size[1] / 2 * az - s.size[0] * std::sqrt(std::max(0.0, 1 - az * az)));
+          break;
+        }
+        case LinkShape::Kind::Sphere: low(T.translation().z() - s.size[0]); break;
+      }
+    }
+  }
+  return lowest;
+}
+
 std::optional<double> foot_point(const RobotModel& robot, const Eigen::Matrix3d& turn) {
   if (robot.foot && turn.isIdentity(1e-12)) return robot.foot;
   std::vector<Eigen::Vector3d> pts;
   for (const auto& l : robot.links) {
     if (!l.on_base) continue;
-    for (const auto& s : l.shapes) {
-      Eigen::Isometry3d T = l.pose * s.origin;
-      T.linear() = turn * T.linear();
-      T.translation() = turn * T.translation();
-      shape_points(s, T, [&](const Eigen::Vector3d& p) { pts.push_back(p); });
-    }
+    for (const auto& s : l.shapes)
+      shape_points(s, posed(l, s, turn), [&](const Eigen::Vector3d& p) { pts.push_back(p); });
   }
   if (pts.empty()) return std::nullopt;
   std::sort(pts.begin(), pts.end(), [](const auto& a, const auto& b) { return a.z() < b.z(); });

@@ -11,8 +11,9 @@ NodeSpec ModelNode::spec() {
   return NodeSpec("robot.model", "Load a URDF with its meshes, pose it at given joint positions, sample its surface")
       .describe(
           "Reads the URDF with urdfdom and every mesh it references with assimp (STL binary/ASCII, COLLADA, OBJ, "
-          "glTF turned from its y-up to the link's z-up; mesh scale honoured; box, cylinder and sphere primitives). Mesh URIs: package://NAME/... through "
-          "`packages`, then ROS_PACKAGE_PATH; file://; paths relative to the URDF. Forward kinematics at "
+          "glTF turned from its y-up to the link's z-up; mesh scale honoured; box, cylinder and sphere "
+          "primitives). Mesh URIs: package://NAME/... through `packages`, then ROS_PACKAGE_PATH; file://; paths "
+          "relative to the URDF. Forward kinematics at "
           "`joints`; mimic joints follow their leader. The cloud is the robot surface sampled at `density` "
           "points per m2 (area-weighted, repeatable by `seed`) with outward normals, in the base frame, from "
           "the `surface` geometry; the robot output holds the `geometry` one.")

@@ -25,8 +25,8 @@ void sphere(double r, const Eigen::Isometry3d& T, TriangleMesh& m) {
 }
 
 // How far the base frame must move along its own z for the base's underside (foot_point: where the links held to
-// the base link by fixed joints spread along that z, not a cable below them) to be at the position: a robot upright, hanging or on a wall stands
-// on its mounting face, a robot whose pedestal is a link of its own on the pedestal's foot.
+// the base link by fixed joints spread along that z, not a cable below them) to be at the position: a robot
+// upright, hanging or on a wall stands on its mounting face, one whose pedestal is a link of its own on its foot.
 double foot_lift(const RobotModel& robot, const CellDescription& cell) {
   const std::optional<double> foot = foot_point(robot);
   if (!foot)
