@@ -12,9 +12,20 @@ export const cell = process.env.CELLMAP_TEST_CELL;  // a simulated demo cell (ru
 // Another page than the runner's own (CELLMAP_WEB=DIR: e.g. an older one, to see a test fail on it).
 const web = process.env.CELLMAP_WEB ? ['--web', process.env.CELLMAP_WEB] : [];
 
+// Every workspace is removed when the test file's process ends (each is a 41 MB copy with its outputs, and 32 of
+// them a run had filled /tmp with 7 GB), unless a test failed: then they stay, and the path of each is printed.
+const made = [];
+process.on('exit', (code) => {
+  for (const dir of made) {
+    if (code === 0) fs.rmSync(dir, { recursive: true, force: true });
+    else console.error(`kept for the failure: ${dir}`);
+  }
+});
+
 // A fresh copy of graphs/ and an output folder; returns their paths.
 export function workspace() {
   const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'cellmap-editor-'));
+  made.push(dir);
   fs.cpSync(path.join(root, 'graphs'), path.join(dir, 'graphs'), { recursive: true });
   return { dir, graphs: path.join(dir, 'graphs'), out: path.join(dir, 'out'),
     edits: path.join(dir, 'graphs/cells/demo_edits.yaml'), zones: path.join(dir, 'graphs/cells/demo_zones.yaml') };
