@@ -3,11 +3,14 @@
 
 Usage: python3 tests/data/robots/corpus_figures.py [ROBOT_DIR ...]   (from the repository root)
 
-The URDF is read with xml.etree; binary and ASCII STL and OBJ are read here (an OBJ polygon counts as a fan of
-n-2 triangles); COLLADA is converted to binary STL by Debian's `assimp export` (assimp-utils) and read back.
+The URDF is read with xml.etree; binary and ASCII STL, OBJ and glTF 2.0 are read here (an OBJ polygon counts as a
+fan of n-2 triangles; a glTF file's triangle primitives under its scene's nodes, their transforms applied);
+COLLADA is converted to binary STL by Debian's `assimp export` (assimp-utils) and read back.
 Primitive areas: box 2(xy+yz+zx), cylinder 2 pi r l + 2 pi r^2, sphere 4 pi r^2. Mesh `scale` is applied.
 The robot model test (plugins/robot/test/corpus_test.cpp) holds the figures this prints.
 """
+import base64
+import json
 import math
 import os
 import struct
@@ -29,6 +32,8 @@ ROBOTS = {
     "motoman-mh5": ("motoman_mh5_support/urdf/mh5.urdf", {"motoman_mh5_support": "motoman_mh5_support"}),
     "fanuc-lrmate200ic": ("fanuc_lrmate200ic_support/urdf/lrmate200ic.urdf",
                           {"fanuc_lrmate200ic_support": "fanuc_lrmate200ic_support"}),
+    "example-robot-data": ("robots/kinova_description/robots/kinova.urdf", {"example-robot-data": "."}),
+    "drake-ur3e": ("drake_models/ur_description/urdf/ur3e_cylinders_collision.urdf", {"drake_models": "drake_models"}),
 }
 
 
@@ -72,6 +77,73 @@ def obj_triangles(path):
     return tris
 
 
+def gltf_triangles(path):
+    """Triangles (mode 4) of every mesh the default scene's nodes place, in the file's own frame."""
+    raw = open(path, "rb").read()
+    chunks = []
+    if raw[:4] == b"glTF":  # .glb: a JSON chunk, then an optional binary one
+        at = 12
+        while at < len(raw):
+            length = struct.unpack_from("<I", raw, at)[0]
+            chunks.append(raw[at + 8:at + 8 + length])
+            at += 8 + length
+        doc = json.loads(chunks[0])
+    else:
+        doc = json.loads(raw)
+
+    def buffer(i):
+        uri = doc["buffers"][i].get("uri")
+        if uri is None:
+            return chunks[1]
+        if uri.startswith("data:"):
+            return base64.b64decode(uri.split(",", 1)[1])
+        return open(os.path.join(os.path.dirname(path), uri), "rb").read()
+
+    def accessor(i):
+        a = doc["accessors"][i]
+        view = doc["bufferViews"][a["bufferView"]]
+        data = buffer(view["buffer"])
+        fmt, size = {5121: ("B", 1), 5123: ("H", 2), 5125: ("I", 4), 5126: ("f", 4)}[a["componentType"]]
+        width = {"SCALAR": 1, "VEC3": 3}[a["type"]]
+        stride = view.get("byteStride", size * width)
+        base = view.get("byteOffset", 0) + a.get("byteOffset", 0)
+        return [struct.unpack_from("<%d%s" % (width, fmt), data, base + stride * k) for k in range(a["count"])]
+
+    def matrix(node):  # column-major 4x4 as glTF stores it, as rows here
+        if "matrix" in node:
+            m = node["matrix"]
+            return [[m[c * 4 + r] for c in range(4)] for r in range(4)]
+        x, y, z, w = node.get("rotation", [0, 0, 0, 1])
+        sx, sy, sz = node.get("scale", [1, 1, 1])
+        t = node.get("translation", [0, 0, 0])
+        r = [[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+             [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+             [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]]
+        return [[r[i][0] * sx, r[i][1] * sy, r[i][2] * sz, t[i]] for i in range(3)] + [[0, 0, 0, 1]]
+
+    def times(a, b):
+        return [[sum(a[i][k] * b[k][j] for k in range(4)) for j in range(4)] for i in range(4)]
+
+    tris = []
+
+    def visit(i, parent):
+        node = doc["nodes"][i]
+        m = times(parent, matrix(node))
+        for prim in doc["meshes"][node["mesh"]]["primitives"] if "mesh" in node else []:
+            if prim.get("mode", 4) != 4:
+                continue
+            pos = [tuple(sum(m[r][c] * p[c] for c in range(3)) + m[r][3] for r in range(3))
+                   for p in accessor(prim["attributes"]["POSITION"])]
+            idx = [t[0] for t in accessor(prim["indices"])] if "indices" in prim else list(range(len(pos)))
+            tris.extend([pos[idx[k]], pos[idx[k + 1]], pos[idx[k + 2]]] for k in range(0, len(idx) - 2, 3))
+        for child in node.get("children", []):
+            visit(child, m)
+
+    for i in doc["scenes"][doc.get("scene", 0)]["nodes"]:
+        visit(i, [[float(r == c) for c in range(4)] for r in range(4)])
+    return tris
+
+
 def dae_triangles(path):
     with tempfile.TemporaryDirectory() as d:
         out = os.path.join(d, "m.stl")
@@ -81,7 +153,8 @@ def dae_triangles(path):
 
 def mesh_figures(path, scale):
     ext = path.lower().rsplit(".", 1)[-1]
-    tris = {"stl": stl_triangles, "obj": obj_triangles, "dae": dae_triangles}[ext](path)
+    tris = {"stl": stl_triangles, "obj": obj_triangles, "dae": dae_triangles, "gltf": gltf_triangles,
+            "glb": gltf_triangles}[ext](path)
     area = sum(tri_area(*[[p[i] * scale[i] for i in range(3)] for p in t]) for t in tris)
     return len(tris), area
 

@@ -1,6 +1,8 @@
 # Each corpus robot loads through robot.model with every mesh, both geometries. The figures are the URDF's own
 # (links, movable joints, geometry elements) and the meshes' triangles and area as tests/data/robots/corpus_figures.py
-# computes them without cellmap (its own STL and OBJ readers, COLLADA through Debian's `assimp export`).
+# computes them without cellmap (its own STL, OBJ and glTF readers, COLLADA through Debian's `assimp export`). The
+# UR3e's glTF is y-up and robot.model turns it z-up: a turn leaves these figures as they are, and
+# Model.DrakesGltfMeshesStandZUp checks it against the URDF's own primitives.
 graph: corpus_models.yaml
 expect:
   exit: 0
@@ -85,3 +87,23 @@ expect:
     lrmate_visual.shapes: {equals: 7}
     lrmate_visual.triangles: {equals: 8136}
     lrmate_visual.area: {near: 0.964005, tol: 1.0e-5}
+    jaco_collision.links: {equals: 13}
+    jaco_collision.movable_joints: {equals: 6}
+    jaco_collision.shapes: {equals: 11}
+    jaco_collision.triangles: {equals: 27056}
+    jaco_collision.area: {near: 0.371626, tol: 1.0e-5}
+    jaco_visual.links: {equals: 13}
+    jaco_visual.movable_joints: {equals: 6}
+    jaco_visual.shapes: {equals: 17}
+    jaco_visual.triangles: {equals: 27728}
+    jaco_visual.area: {near: 0.437222, tol: 1.0e-5}
+    ur3e_collision.links: {equals: 10}
+    ur3e_collision.movable_joints: {equals: 6}
+    ur3e_collision.shapes: {equals: 13}
+    ur3e_collision.triangles: {equals: 0}
+    ur3e_collision.area: {near: 0.531426, tol: 1.0e-5}
+    ur3e_visual.links: {equals: 10}
+    ur3e_visual.movable_joints: {equals: 6}
+    ur3e_visual.shapes: {equals: 7}
+    ur3e_visual.triangles: {equals: 29818}
+    ur3e_visual.area: {near: 0.441800, tol: 1.0e-5}

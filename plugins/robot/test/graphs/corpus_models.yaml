@@ -51,3 +51,15 @@ nodes:
   - id: lrmate_visual
     type: robot.model
     params: {urdf: "${robots}/fanuc-lrmate200ic/fanuc_lrmate200ic_support/urdf/lrmate200ic.urdf", geometry: visual, packages: {fanuc_lrmate200ic_support: "${robots}/fanuc-lrmate200ic/fanuc_lrmate200ic_support"}, use_ros_package_path: false, density: 100}
+  - id: jaco_collision
+    type: robot.model
+    params: {urdf: "${robots}/example-robot-data/robots/kinova_description/robots/kinova.urdf", geometry: collision, surface: collision, packages: {example-robot-data: "${robots}/example-robot-data"}, use_ros_package_path: false, density: 100}
+  - id: jaco_visual
+    type: robot.model
+    params: {urdf: "${robots}/example-robot-data/robots/kinova_description/robots/kinova.urdf", geometry: visual, packages: {example-robot-data: "${robots}/example-robot-data"}, use_ros_package_path: false, density: 100}
+  - id: ur3e_collision
+    type: robot.model
+    params: {urdf: "${robots}/drake-ur3e/drake_models/ur_description/urdf/ur3e_cylinders_collision.urdf", geometry: collision, surface: collision, packages: {drake_models: "${robots}/drake-ur3e/drake_models"}, use_ros_package_path: false, density: 100}
+  - id: ur3e_visual
+    type: robot.model
+    params: {urdf: "${robots}/drake-ur3e/drake_models/ur_description/urdf/ur3e_cylinders_collision.urdf", geometry: visual, packages: {drake_models: "${robots}/drake-ur3e/drake_models"}, use_ros_package_path: false, density: 100}
