@@ -275,7 +275,19 @@ void DepthFuserNode::align(Context& ctx, Fused& f, std::shared_ptr<const DepthSe
     fusion.range_bias[px] += a.range_bias[px];
   fusion.range_table.add(a.range_table);
   auto adjusted = std::make_shared<DepthSequence>(*seq);
-  for (std::size_t i = 0; i < adjusted->frames.size(); ++i) adjusted->frames[i].camera_to_world = a.poses[i];
+  // How far the alignment moved the aligned frames as a whole (their camera centres' mean move, in the walk's
+  // world frame): no overlap sees that, so the prior decides it, unless the field's terms trade against it.
+  Eigen::Vector3d common = Eigen::Vector3d::Zero(), turn = Eigen::Vector3d::Zero();
+  for (std::size_t i = 0; i < adjusted->frames.size(); ++i) {
+    const Eigen::Isometry3d& device = adjusted->frames[i].camera_to_world;
+    common += a.poses[i].translation() - device.translation();
+    const Eigen::AngleAxisd d(a.poses[i].linear() * device.linear().transpose());
+    turn += d.angle() * d.axis();
+    adjusted->frames[i].camera_to_world = a.poses[i];
+  }
+  if (a.aligned > 0) common /= static_cast<double>(a.aligned), turn /= static_cast<double>(a.aligned);
+  ctx.metric("align_common_shift", std::vector<double>{common.x(), common.y(), common.z()});
+  ctx.metric("align_common_turn_deg", std::vector<double>{turn.x() * 180 / M_PI, turn.y() * 180 / M_PI, turn.z() * 180 / M_PI});
   seq = std::move(adjusted);
   // Over the aligned frames: the others' entries are 0.
   const auto mean = [&a](const std::vector<double>& v) {

@@ -28,3 +28,14 @@ expect:
     both.icp_unregistered: {equals: 0}
     both.icp_mean_translation: {min: 0.0105, max: 0.0165, measured: 0.01339}
     distance_both.mean: {min: 0.0058, max: 0.0069, measured: 0.00632}
+  files:
+    # No overlap sees the frames moved as a whole, so the prior holds their mean shift at 0; their mean turn is not
+    # held so (turning every frame alike about its own centre is not a rigid move of the map). Vector metrics are
+    # read by index from the report.
+    - path: run-report.json
+      keys:
+        metrics.fuse.align_common_shift.0: {min: -1.0e-5, max: 1.0e-5, measured: -8.4e-9, spread: 6.0e-6}  # the solver's tolerance
+        metrics.fuse.align_common_shift.1: {min: -1.0e-5, max: 1.0e-5, measured: 1.8e-7, spread: 6.0e-6}  # the solver's tolerance
+        metrics.fuse.align_common_shift.2: {min: -1.0e-5, max: 1.0e-5, measured: -7.0e-9, spread: 6.0e-6}  # the solver's tolerance
+        metrics.fuse.align_common_turn_deg.0: {min: -0.055, max: -0.034, measured: -0.0442}
+        metrics.fuse.align_common_turn_deg.2: {min: 0.024, max: 0.039, measured: 0.0318}
