@@ -129,6 +129,12 @@ void RegisterNode::params(ParamBinder& b) {
   unless_preset(b.real("support_clearance", opt_.support_clearance, 0.015).range(0, 0.2).with_unit("m")
       .describe("support: map points this close above the surface, and robot points this close to the "
                 "base's underside, take no part in the fit"));
+  b.real("max_support_gap", opt_.max_support_gap, 0.005).range(0, 1).with_unit("m")
+      .describe("support: when the robot's own points, fitted without the support, put its base farther than this "
+                "from standing on the surface found under it (either way) and more than max_support_gap_sigmas of "
+                "that height's sigma, it stands on something its URDF does not hold (a plate, a riser, wheels): the surface is "
+                "left out of the fit, with a warning (a mesh map: a doubt); metrics support_gap, support_gap_sigma");
+  b.real("max_support_gap_sigmas", opt_.max_support_gap_sigmas, 4).range(0, 100).describe("see max_support_gap");
   unless_preset(b.boolean("surface_inset", opt_.surface_inset, true)
       .describe("with a support: the refinement also estimates how far the map's surfaces lie inside "
                 "the true ones (the long-throw range bias pushes the robot's faces and the plane it "
@@ -267,6 +273,13 @@ void RegisterNode::run(Context& ctx) {
   opt.threads = ctx.threads();
   opt.progress = [&ctx](double f) { ctx.progress(f); };
   RegistrationResult r = register_robot(*map, *robot, seed, opt);
+  if (r.support_left_out)
+    ctx.log().warn("robot.register: the robot's own points, fitted without the surface found under its base, put "
+                   "it {:.1f} mm {} than standing on it ({:.1f} sigmas), so it stands on something its URDF does not "
+                   "hold (a plate, a riser, wheels): that surface is left out of the fit; add what the robot stands "
+                   "on to its URDF (its base link or a link fixed to it) to have it hold the base's height and tilt",
+                   std::abs(r.support_gap) * 1e3, r.support_gap > 0 ? "higher" : "lower",
+                   std::abs(r.support_gap) / std::max(1e-9, r.support_gap_sigma));
   std::vector<std::pair<std::string, MetricValue>> seen;
   if (scans && r.ok) check_against_scans(ctx, *scans, *map, *robot, r, seen);
 
@@ -280,6 +293,9 @@ void RegisterNode::run(Context& ctx) {
       {"support", static_cast<std::int64_t>(r.support)},
       {"support_points", static_cast<std::int64_t>(r.support_points)},
       {"surface_inset", r.inset},
+      {"support_gap", r.support_gap},
+      {"support_gap_sigma", r.support_gap_sigma},
+      {"support_left_out", static_cast<std::int64_t>(r.support_left_out)},
       {"fit_turn_sigma_deg", r.fit_turn_sigma * 180.0 / M_PI},
       {"score", r.score},
       {"rival_score", r.rival_score},

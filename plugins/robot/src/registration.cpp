@@ -377,6 +377,7 @@ class Registration {
     res_.base_from_map = fine_.base_from_map;
     res_.covariance = fine_.covariance;
     res_.inset = fine_.inset;
+    if (ropt_.prior) check_support_gap();
     const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> turn(fine_.covariance.topLeftCorner<3, 3>());
     if (turn.info() == Eigen::Success) {  // eigenvalues ascending
       res_.fit_turn_sigma = std::sqrt(std::max(0.0, turn.eigenvalues()(2)));
@@ -390,6 +391,34 @@ class Registration {
       res_.covariance.bottomRightCorner<3, 3>() += t2 * Eigen::Matrix3d::Identity();
       res_.covariance.topLeftCorner<3, 3>() += rr * rr / 3 * Eigen::Matrix3d::Identity();
     }
+  }
+
+  // The base's height above the support along its normal, in the map, for a base_from_map.
+  double height_above_support(const Eigen::Isometry3d& base_from_map) const {
+    return sp_.normal.dot(base_from_map.inverse().translation()) - sp_.offset;
+  }
+
+  // The same fine fit from the prior's pose with the prior left out: what the robot's own points say of its
+  // height. Where they say it stands off the surface, the fit without it is the fit (and so for the rivals').
+  void check_support_gap() {
+    RefineOptions alone = ropt_;
+    alone.prior = false;
+    alone.surface_inset = false;
+    RefineResult free = refine_ceres(fit_map_, model_, fine_.base_from_map, alone);
+    if (!free.covariance_ok) return;
+    res_.support_gap = height_above_support(free.base_from_map) - height_above_support(fine_.base_from_map);
+    // The base origin moves by -R^T dt for a shift dt of base_from_map's translation (base frame).
+    const Eigen::Vector3d n_base = free.base_from_map.linear() * sp_.normal;
+    res_.support_gap_sigma = std::sqrt(std::max(0.0, n_base.dot(free.covariance.bottomRightCorner<3, 3>() * n_base)));
+    const double gap = std::abs(res_.support_gap);
+    if (gap <= opt_.max_support_gap || gap <= opt_.max_support_gap_sigmas * res_.support_gap_sigma) return;
+    res_.support_left_out = true;
+    res_.support = false;
+    ropt_ = alone;
+    fine_ = std::move(free);
+    res_.base_from_map = fine_.base_from_map;
+    res_.covariance = fine_.covariance;
+    res_.inset = 0;
   }
 
   // The fit's figures at the fine pose: fitness and RMSE over the points it was fitted to.

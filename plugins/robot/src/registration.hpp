@@ -32,6 +32,12 @@ struct RegistrationOptions {
   double support_clearance = 0.015;  // m: map points this close above the support (or below it) and robot points
                                      // this close to the base's underside take no part in the fit
   bool support_prior = true;      // the plane holds z, roll and pitch in the refinement too (else: only the search)
+  // The robot's own points, fitted without the support prior, put its base off the support found under it by more
+  // than max_support_gap (m, either way) and more than max_support_gap_sigmas of that height's sigma: it stands on
+  // something its URDF does not hold (a plate, a riser, wheels), and the prior would pull it into the surface. The
+  // support is then left out of the fine fit (on a mesh map, where a fit without a support is a doubt, a doubt).
+  double max_support_gap = 0.005;
+  double max_support_gap_sigmas = 4;
   bool level = true;              // the tilt prior pulls the base's z axis to the map's z (gravity), not the plane's
                                   // (a robot standing or hanging; one on a wall or a tilted mount is held to its
                                   // plane)
@@ -82,6 +88,11 @@ struct RegistrationResult {
   double rival_distance = 0, rival_angle = 0;  // m, rad from the winner
   int rivals_merged = 0;          // close rivals the fine fit, started there, brought back to the best pose
   double inset = 0;               // m, the surface inset the refinement estimated (surface_inset)
+  // With the support prior: how far above the fit the robot's own points put its base along the support's normal
+  // when the prior is left out (m; a robot on something its URDF does not hold, a plate or wheels, stands off the
+  // surface found under it), and that height's sigma in the fit without it. 0: no support prior.
+  double support_gap = 0, support_gap_sigma = 0;
+  bool support_left_out = false;  // the gap was beyond both bounds: the fine fit is the one without the support
   // rad, 1 sigma: the fit alone's widest turn (the rotation block of its covariance before map_error; its largest
   // eigenvalue), and about which axis, base frame
   double fit_turn_sigma = 0;

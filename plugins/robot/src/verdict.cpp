@@ -54,7 +54,17 @@ std::vector<std::string> doubts_of(const RegistrationResult& res, const Registra
         "robot.model those joint values), or set on_doubt: warn (the cell's params) to go on with the fit flagged",
         axis, res.fit_turn_sigma * 180 / M_PI, opt.max_fit_turn_sigma * 180 / M_PI));
   }
-  if (opt.doubt_without_support && opt.support && !res.support)
+  if (opt.doubt_without_support && res.support_left_out)
+    doubts.push_back(fmt::format(
+        "the robot's own points, fitted without the surface found under its base, put it {:.1f} mm {} than "
+        "standing on it ({:.1f} sigmas of that height; max_support_gap {:.1f} mm, max_support_gap_sigmas {:.1f}), so "
+        "it stands on something its URDF does not hold (a plate, a riser, wheels) and nothing checks the map's "
+        "error off the base's height and tilt; add what it stands on to the URDF, or reference the robot in depth "
+        "frames (cell_mesh_frames.yaml)",
+        std::abs(res.support_gap) * 1e3, res.support_gap > 0 ? "higher" : "lower",
+        std::abs(res.support_gap) / std::max(1e-9, res.support_gap_sigma), opt.max_support_gap * 1e3,
+        opt.max_support_gap_sigmas));
+  if (opt.doubt_without_support && opt.support && !res.support && !res.support_left_out)
     doubts.push_back(fmt::format(
         "no surface the robot stands on was found under its base (at ({:.3f}, {:.3f}, {:.3f}) m in the map, within "
         "{:.2f} m around it and {:.2f} m either way along its mount), so nothing holds the map's error off the "

@@ -420,6 +420,42 @@ TEST(Register, ARobotHangingOnAWallOrOnASlopeIsFoundOnItsMount) {
     }
 }
 
+// A robot on something its URDF does not hold (a 4 cm riser, or wheels under a chassis) floats above the surface
+// found under its foot. The support prior would pull it into that surface (sim's corpus cells: 8-10 mm low, and
+// accepted); the robot's own points put it higher, so the surface is left out, and on a mesh map that is a doubt.
+TEST(Register, ARobotStandingOnWhatItsUrdfLacksIsNotPulledOntoTheSurfaceBelow) {
+  const auto s = scenarios()[0];
+  Fixture f = make_fixture(s);
+  const Eigen::Vector3f lift(0, 0, 0.04f);
+  PointCloud map = f.cell.map;
+  for (std::size_t i = 0; i < map.size(); ++i)
+    if (f.cell.is_robot[i]) map.points[i] += lift;
+  Eigen::Isometry3d truth = s.base_in_map;
+  truth.translation() += lift.cast<double>();
+  std::mt19937_64 rng(3);
+  for (int k = 0; k < 3; ++k) {
+    const Eigen::Isometry3d seed = perturbed_seed(truth, rng, 0.2, 20 * M_PI / 180);
+    const auto r = register_robot(map, *f.model_cloud, seed, test_options());
+    double et, er;
+    pose_error(r.base_from_map, truth, et, er);
+    EXPECT_TRUE(r.support_left_out) << "trial " << k << ": gap " << r.support_gap << " sigma " << r.support_gap_sigma;
+    EXPECT_FALSE(r.support);
+    EXPECT_GT(r.support_gap, 0.005);
+    EXPECT_TRUE(r.ok && et < 0.005 && er < 0.3) << "trial " << k << ": " << et << " m " << er << " deg";
+    EXPECT_FALSE(r.doubtful) << r.doubt;
+    RegistrationOptions mesh = test_options();
+    apply_mesh_preset(mesh, 0.02);
+    const auto m = register_robot(map, *f.model_cloud, seed, mesh);
+    EXPECT_TRUE(m.doubtful);
+    EXPECT_NE(m.doubt.find("so it stands on something its URDF does not hold"), std::string::npos) << m.doubt;
+  }
+  // Standing on the surface, the same fit keeps it.
+  const auto on = register_robot(f.cell.map, *f.model_cloud, s.base_in_map, test_options());
+  EXPECT_TRUE(on.support);
+  EXPECT_FALSE(on.support_left_out) << on.support_gap << " sigma " << on.support_gap_sigma;
+  EXPECT_LT(std::abs(on.support_gap), 0.003);
+}
+
 // A seed tilted 12 degrees by hand (more than a support may be tilted) on a robot standing upright: the support is
 // still looked for along gravity first, and found, and the fit is right.
 TEST(Register, ASeedTiltedByHandStillFindsWhatTheRobotStandsOn) {
