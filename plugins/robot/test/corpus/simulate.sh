@@ -2,7 +2,8 @@
 # Simulates one corpus robot in one placement:
 #   simulate.sh CELLMAP ROBOT PLACEMENT OUT [FRAMES [SEED [MESH_ERROR [BIAS_FORM[:AMPLITUDE[:PERIOD]]]]]]
 # ROBOT is an id of robots.txt, PLACEMENT one of floor, table, pedestal, wall, ceiling (hanging upside down),
-# wallmount (on the wall's face), tilted (on a plate tilted 30 deg). Writes OUT/robot.yaml (the robot
+# wallmount (on the wall's face), tilted (on a plate tilted 30 deg), riser (4 cm up on a block narrower than the
+# base, which the URDF does not hold). Writes OUT/robot.yaml (the robot
 # as rendered: visual geometry, posed, in the base link the pipeline's map is in) and OUT/sim/ (sim.cell's
 # recording, spatial_mesh.obj and ground_truth/), and prints the robot's line of robots.txt.
 set -euo pipefail
@@ -16,14 +17,14 @@ here=$(cd "$(dirname "$0")" && pwd)
 data=$(cd "$here/../../../../tests/data/robots" && pwd)
 line=$(grep "^$robot|" "$here/robots.txt") || { echo "simulate.sh: no robot '$robot' in $here/robots.txt" >&2; exit 2; }
 IFS='|' read -r _ urdf package base size joints <<<"$line"
-case $placement in floor|table|pedestal|wall|ceiling|wallmount|tilted) ;; *) echo "simulate.sh: unknown placement '$placement'" >&2; exit 2;; esac
+case $placement in floor|table|pedestal|wall|ceiling|wallmount|tilted|riser) ;; *) echo "simulate.sh: unknown placement '$placement'" >&2; exit 2;; esac
 cells=$here/cells; [ "$size" = large ] && cells=$here/cells/large
 
 # The walk: around the robot, its radius by the robot's size, looking at the height the robot's arm is at; in
 # front of the wall only (the wall is the floor's x_min edge behind the robot).
 radius=1.8 center="[0, 0]" arc=300 start=180
-declare -A look=([floor]=0.4 [table]=1.0 [pedestal]=0.8 [wall]=0.4 [ceiling]=1.6 [wallmount]=1.0 [tilted]=0.8)
-if [ "$size" = large ]; then radius=2.4; look=([floor]=0.6 [table]=1.3 [pedestal]=1.1 [wall]=0.6 [ceiling]=2.1 [wallmount]=1.3 [tilted]=1.1); fi
+declare -A look=([floor]=0.4 [table]=1.0 [pedestal]=0.8 [wall]=0.4 [ceiling]=1.6 [wallmount]=1.0 [tilted]=0.8 [riser]=0.4)
+if [ "$size" = large ]; then radius=2.4; look=([floor]=0.6 [table]=1.3 [pedestal]=1.1 [wall]=0.6 [ceiling]=2.1 [wallmount]=1.3 [tilted]=1.1 [riser]=0.6); fi
 if [ "$placement" = wall ] || [ "$placement" = wallmount ]; then
   arc=150 start=-75 center="[0.3, 0]"
   [ "$size" = large ] && arc=170 start=-85 center="[0.5, 0]"
