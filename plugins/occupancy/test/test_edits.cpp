@@ -16,10 +16,18 @@ using namespace cellmap::occupancy;
 
 namespace {
 
+// This process's folder, removed at its exit (each run left its own behind).
 std::filesystem::path tmpdir() {
-  auto d = std::filesystem::temp_directory_path() / ("occupancy_test_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(d);
-  return d;
+  static const struct Folder {
+    std::filesystem::path path =
+        std::filesystem::temp_directory_path() / ("occupancy_test_" + std::to_string(::getpid()));
+    Folder() { std::filesystem::create_directories(path); }
+    ~Folder() {
+      std::error_code ec;
+      std::filesystem::remove_all(path, ec);
+    }
+  } folder;
+  return folder.path;
 }
 
 std::string write(const std::string& name, const std::string& text) {

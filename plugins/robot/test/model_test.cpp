@@ -38,9 +38,18 @@ std::string error_of(const std::function<void()>& f) {
   return "(no error)";
 }
 
+// One folder per name and process, removed when the tests end (each run left its own behind).
 fs::path temp_dir(const std::string& name) {
+  struct Made {
+    std::vector<fs::path> dirs;
+    ~Made() {
+      std::error_code ec;
+      for (const auto& d : dirs) fs::remove_all(d, ec);
+    }
+  };
+  static Made made;
   const fs::path d = fs::temp_directory_path() / ("cellmap_robot_" + name + "_" + std::to_string(::getpid()));
-  fs::create_directories(d);
+  if (fs::create_directories(d)) made.dirs.push_back(d);
   return d;
 }
 
