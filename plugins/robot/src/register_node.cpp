@@ -131,9 +131,11 @@ void RegisterNode::params(ParamBinder& b) {
                 "base's underside, take no part in the fit"));
   b.real("max_support_gap", opt_.max_support_gap, 0.005).range(0, 1).with_unit("m")
       .describe("support: when the robot's own points, fitted without the support, put its base farther than this "
-                "from standing on the surface found under it (either way) and more than max_support_gap_sigmas of "
-                "that height's sigma, it stands on something its URDF does not hold (a plate, a riser, wheels): the surface is "
-                "left out of the fit, with a warning (a mesh map: a doubt); metrics support_gap, support_gap_sigma");
+                "from the fit held on the surface found under it (either way) and more than max_support_gap_sigmas "
+                "of that height's sigma, it stands on something its URDF does not hold (a plate, a riser, wheels): the "
+                "surface is left out of the fit, with a warning. On a mesh the sigma holds the mesh's field "
+                "(map_error), which a few cm stay within; left out there, it is a doubt. Metrics support_gap, "
+                "support_gap_sigma, support_left_out");
   b.real("max_support_gap_sigmas", opt_.max_support_gap_sigmas, 4).range(0, 100).describe("see max_support_gap");
   unless_preset(b.boolean("surface_inset", opt_.surface_inset, true)
       .describe("with a support: the refinement also estimates how far the map's surfaces lie inside "
@@ -273,9 +275,9 @@ void RegisterNode::run(Context& ctx) {
   opt.threads = ctx.threads();
   opt.progress = [&ctx](double f) { ctx.progress(f); };
   RegistrationResult r = register_robot(*map, *robot, seed, opt);
-  if (r.support_left_out)
+  if (r.support_left_out && !opt.doubt_without_support)  // else the doubt says it
     ctx.log().warn("robot.register: the robot's own points, fitted without the surface found under its base, put "
-                   "it {:.1f} mm {} than standing on it ({:.1f} sigmas), so it stands on something its URDF does not "
+                   "it {:.1f} mm {} than the fit held on it ({:.1f} sigmas), so it stands on something its URDF does not "
                    "hold (a plate, a riser, wheels): that surface is left out of the fit; add what the robot stands "
                    "on to its URDF (its base link or a link fixed to it) to have it hold the base's height and tilt",
                    std::abs(r.support_gap) * 1e3, r.support_gap > 0 ? "higher" : "lower",

@@ -85,6 +85,10 @@ void apply_mesh_preset(RegistrationOptions& opt, double mesh_error) {
   // A mesh's fits are judged at 1.5 deg, not 0.3: the Jaco's 0.8-1.8 deg on meshes were right against the pose the
   // mesh shows.
   opt.max_fit_turn_sigma = 2.0 * M_PI / 180.0;
+  // The field is not the same at the robot and at the floor beside it: the robot's height above the support is
+  // as uncertain as the field (on the corpus's 1-3 cm meshes the robot's own points put it up to 25 mm off a
+  // support it does stand on, and 26-30 mm off a floor 4 cm under it).
+  opt.map_error_common = false;
 }
 
 double kernel_score(const KdTree& map_tree, const ModelIndex& model, const Eigen::Isometry3d& base_from_map,
@@ -405,11 +409,16 @@ class Registration {
     alone.prior = false;
     alone.surface_inset = false;
     RefineResult free = refine_ceres(fit_map_, model_, fine_.base_from_map, alone);
-    if (!free.covariance_ok) return;
+    if (!free.covariance_ok) return;  // the robot's points alone do not pin its pose: the support stays
     res_.support_gap = height_above_support(free.base_from_map) - height_above_support(fine_.base_from_map);
-    // The base origin moves by -R^T dt for a shift dt of base_from_map's translation (base frame).
+    // The base origin is o = -R^T t; with R <- exp(w) R and t <- t + dt (the covariance's tangent, base frame) its
+    // height n.o moves by w.(t x n_b) - n_b.dt, n_b = R n. The map's origin may lie metres from the robot (a
+    // headset's world starts where its app did), so the turn's lever arm and its correlation with t both count.
     const Eigen::Vector3d n_base = free.base_from_map.linear() * sp_.normal;
-    res_.support_gap_sigma = std::sqrt(std::max(0.0, n_base.dot(free.covariance.bottomRightCorner<3, 3>() * n_base)));
+    Eigen::Matrix<double, 6, 1> J;
+    J << free.base_from_map.translation().cross(n_base), -n_base;
+    const double field = opt_.map_error_common ? 0.0 : opt_.map_error;
+    res_.support_gap_sigma = std::sqrt(std::max(0.0, J.dot(free.covariance * J)) + field * field);
     const double gap = std::abs(res_.support_gap);
     if (gap <= opt_.max_support_gap || gap <= opt_.max_support_gap_sigmas * res_.support_gap_sigma) return;
     res_.support_left_out = true;

@@ -46,6 +46,9 @@ struct RegistrationOptions {
   SupportOptions support_search;
   double map_error = 0.005;       // m, RMS error of the map itself at the robot (a smooth field a fit cannot see:
                                   // the long-throw range bias, ~5 mm; a spatial mesh's field); added to the covariance
+  // The map's own error moves the robot and the surface it stands on alike (a range bias), so it is no part of the
+  // gap between them (max_support_gap); false (a mesh's field): it is, at map_error.
+  bool map_error_common = true;
   double doubt_distance = 0.03;   // m: a rival pose is one this far from the best ...
   double doubt_angle = 0.0524;    // rad (3°): ... or turned this much
   double min_margin = 0.02;       // doubtful when the best score beats the rival's by less than this
@@ -88,9 +91,10 @@ struct RegistrationResult {
   double rival_distance = 0, rival_angle = 0;  // m, rad from the winner
   int rivals_merged = 0;          // close rivals the fine fit, started there, brought back to the best pose
   double inset = 0;               // m, the surface inset the refinement estimated (surface_inset)
-  // With the support prior: how far above the fit the robot's own points put its base along the support's normal
-  // when the prior is left out (m; a robot on something its URDF does not hold, a plate or wheels, stands off the
-  // surface found under it), and that height's sigma in the fit without it. 0: no support prior.
+  // With the support prior: how far above the fit held on the support the robot's own points put its base along the
+  // support's normal when the prior is left out (m; a robot on something its URDF does not hold, a plate or
+  // wheels, stands off the surface found under it), and that height's sigma in the fit without it. Both 0: not
+  // measured (no support prior, or the robot's points alone do not pin its pose, and the support stays).
   double support_gap = 0, support_gap_sigma = 0;
   bool support_left_out = false;  // the gap was beyond both bounds: the fine fit is the one without the support
   // rad, 1 sigma: the fit alone's widest turn (the rotation block of its covariance before map_error; its largest

@@ -56,8 +56,8 @@ std::vector<std::string> doubts_of(const RegistrationResult& res, const Registra
   }
   if (opt.doubt_without_support && res.support_left_out)
     doubts.push_back(fmt::format(
-        "the robot's own points, fitted without the surface found under its base, put it {:.1f} mm {} than "
-        "standing on it ({:.1f} sigmas of that height; max_support_gap {:.1f} mm, max_support_gap_sigmas {:.1f}), so "
+        "the robot's own points, fitted without the surface found under its base, put it {:.1f} mm {} than the "
+        "fit held on it ({:.1f} sigmas of that height; max_support_gap {:.1f} mm, max_support_gap_sigmas {:.1f}), so "
         "it stands on something its URDF does not hold (a plate, a riser, wheels) and nothing checks the map's "
         "error off the base's height and tilt; add what it stands on to the URDF, or reference the robot in depth "
         "frames (cell_mesh_frames.yaml)",

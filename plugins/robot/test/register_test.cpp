@@ -421,8 +421,9 @@ TEST(Register, ARobotHangingOnAWallOrOnASlopeIsFoundOnItsMount) {
 }
 
 // A robot on something its URDF does not hold (a 4 cm riser, or wheels under a chassis) floats above the surface
-// found under its foot. The support prior would pull it into that surface (sim's corpus cells: 8-10 mm low, and
-// accepted); the robot's own points put it higher, so the surface is left out, and on a mesh map that is a doubt.
+// found under its foot. The support prior would pull it into that surface (sim's corpus cells: 8-24 mm low, and
+// accepted); the robot's own points put it higher, so the surface is left out. Each bound alone keeps it; on a mesh
+// map the gap is as uncertain as the mesh's field, and 4 cm is within it.
 TEST(Register, ARobotStandingOnWhatItsUrdfLacksIsNotPulledOntoTheSurfaceBelow) {
   const auto s = scenarios()[0];
   Fixture f = make_fixture(s);
@@ -439,20 +440,27 @@ TEST(Register, ARobotStandingOnWhatItsUrdfLacksIsNotPulledOntoTheSurfaceBelow) {
     double et, er;
     pose_error(r.base_from_map, truth, et, er);
     EXPECT_TRUE(r.support_left_out) << "trial " << k << ": gap " << r.support_gap << " sigma " << r.support_gap_sigma;
-    EXPECT_FALSE(r.support);
     EXPECT_GT(r.support_gap, 0.005);
+    EXPECT_GT(r.support_gap_sigma, 0);
     EXPECT_TRUE(r.ok && et < 0.005 && er < 0.3) << "trial " << k << ": " << et << " m " << er << " deg";
     EXPECT_FALSE(r.doubtful) << r.doubt;
+    for (const bool by_sigmas : {false, true}) {
+      RegistrationOptions loose = test_options();
+      (by_sigmas ? loose.max_support_gap_sigmas : loose.max_support_gap) = by_sigmas ? 100 : 0.05;
+      const auto kept = register_robot(map, *f.model_cloud, seed, loose);
+      EXPECT_TRUE(kept.support && !kept.support_left_out) << "trial " << k << (by_sigmas ? " sigmas" : " metres");
+    }
     RegistrationOptions mesh = test_options();
     apply_mesh_preset(mesh, 0.02);
     const auto m = register_robot(map, *f.model_cloud, seed, mesh);
-    EXPECT_TRUE(m.doubtful);
-    EXPECT_NE(m.doubt.find("so it stands on something its URDF does not hold"), std::string::npos) << m.doubt;
+    EXPECT_FALSE(m.support_left_out) << m.support_gap << " sigma " << m.support_gap_sigma;
+    EXPECT_GE(m.support_gap_sigma, 0.02);
   }
-  // Standing on the surface, the same fit keeps it.
+  // Standing on the surface, the same fit keeps it, the gap measured.
   const auto on = register_robot(f.cell.map, *f.model_cloud, s.base_in_map, test_options());
   EXPECT_TRUE(on.support);
   EXPECT_FALSE(on.support_left_out) << on.support_gap << " sigma " << on.support_gap_sigma;
+  EXPECT_GT(on.support_gap_sigma, 0);
   EXPECT_LT(std::abs(on.support_gap), 0.003);
 }
 

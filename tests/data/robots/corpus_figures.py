@@ -17,6 +17,7 @@ import struct
 import subprocess
 import sys
 import tempfile
+import urllib.parse
 import xml.etree.ElementTree as ET
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -97,7 +98,7 @@ def gltf_triangles(path):
             return chunks[1]
         if uri.startswith("data:"):
             return base64.b64decode(uri.split(",", 1)[1])
-        return open(os.path.join(os.path.dirname(path), uri), "rb").read()
+        return open(os.path.join(os.path.dirname(path), urllib.parse.unquote(uri)), "rb").read()
 
     def accessor(i):
         a = doc["accessors"][i]
@@ -139,7 +140,11 @@ def gltf_triangles(path):
         for child in node.get("children", []):
             visit(child, m)
 
-    for i in doc["scenes"][doc.get("scene", 0)]["nodes"]:
+    # Without scenes, every node no other node holds is a root.
+    held = {c for n in doc.get("nodes", []) for c in n.get("children", [])}
+    roots = (doc["scenes"][doc.get("scene", 0)]["nodes"] if doc.get("scenes")
+             else [i for i in range(len(doc.get("nodes", []))) if i not in held])
+    for i in roots:
         visit(i, [[float(r == c) for c in range(4)] for r in range(4)])
     return tris
 

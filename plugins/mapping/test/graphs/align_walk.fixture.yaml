@@ -29,9 +29,9 @@ expect:
     both.icp_mean_translation: {min: 0.0105, max: 0.0165, measured: 0.01339}
     distance_both.mean: {min: 0.0058, max: 0.0069, measured: 0.00632}
   files:
-    # No overlap sees the frames moved as a whole, so the prior holds their mean shift at 0; their mean turn is not
-    # held so (turning every frame alike about its own centre is not a rigid move of the map). Vector metrics are
-    # read by index from the report.
+    # No overlap sees the frames moved as a whole, so the prior holds their mean shift at 0. A rigid turn of the
+    # whole walk is unseen too, but it turns every frame alike and shifts each about the walk's centre, and the
+    # prior weighs the two together, so the mean turn is not held at 0. Vector metrics are read by index.
     - path: run-report.json
       keys:
         metrics.fuse.align_common_shift.0: {min: -1.0e-5, max: 1.0e-5, measured: -8.4e-9, spread: 6.0e-6}  # the solver's tolerance
