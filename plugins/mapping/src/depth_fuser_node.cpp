@@ -275,8 +275,8 @@ void DepthFuserNode::align(Context& ctx, Fused& f, std::shared_ptr<const DepthSe
     fusion.range_bias[px] += a.range_bias[px];
   fusion.range_table.add(a.range_table);
   auto adjusted = std::make_shared<DepthSequence>(*seq);
-  // How far the alignment moved the aligned frames as a whole (their camera centres' mean move, in the walk's
-  // world frame): no overlap sees that, so the prior decides it, unless the field's terms trade against it.
+  // How far the alignment moved and turned the aligned frames as a whole (their camera centres' mean move and their
+  // mean turn, in the walk's world frame): no overlap sees either, so the prior decides them.
   Eigen::Vector3d common = Eigen::Vector3d::Zero(), turn = Eigen::Vector3d::Zero();
   for (std::size_t i = 0; i < adjusted->frames.size(); ++i) {
     const Eigen::Isometry3d& device = adjusted->frames[i].camera_to_world;
@@ -287,7 +287,8 @@ void DepthFuserNode::align(Context& ctx, Fused& f, std::shared_ptr<const DepthSe
   }
   if (a.aligned > 0) common /= static_cast<double>(a.aligned), turn /= static_cast<double>(a.aligned);
   ctx.metric("align_common_shift", std::vector<double>{common.x(), common.y(), common.z()});
-  ctx.metric("align_common_turn_deg", std::vector<double>{turn.x() * 180 / M_PI, turn.y() * 180 / M_PI, turn.z() * 180 / M_PI});
+  const Eigen::Vector3d turn_deg = turn * 180 / M_PI;
+  ctx.metric("align_common_turn_deg", std::vector<double>{turn_deg.x(), turn_deg.y(), turn_deg.z()});
   seq = std::move(adjusted);
   // Over the aligned frames: the others' entries are 0.
   const auto mean = [&a](const std::vector<double>& v) {

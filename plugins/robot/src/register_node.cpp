@@ -277,9 +277,10 @@ void RegisterNode::run(Context& ctx) {
   RegistrationResult r = register_robot(*map, *robot, seed, opt);
   if (r.support_left_out && !opt.doubt_without_support)  // else the doubt says it
     ctx.log().warn("robot.register: the robot's own points, fitted without the surface found under its base, put "
-                   "it {:.1f} mm {} than the fit held on it ({:.1f} sigmas), so it stands on something its URDF does not "
-                   "hold (a plate, a riser, wheels): that surface is left out of the fit; add what the robot stands "
-                   "on to its URDF (its base link or a link fixed to it) to have it hold the base's height and tilt",
+                   "it {:.1f} mm {} than the fit held on it ({:.1f} sigmas), so it stands on something its URDF "
+                   "does not hold (a plate, a riser, wheels): that surface is left out of the fit; add what the "
+                   "robot stands on to its URDF (its base link or a link fixed to it) to have it hold the base's "
+                   "height and tilt",
                    std::abs(r.support_gap) * 1e3, r.support_gap > 0 ? "higher" : "lower",
                    std::abs(r.support_gap) / std::max(1e-9, r.support_gap_sigma));
   std::vector<std::pair<std::string, MetricValue>> seen;
