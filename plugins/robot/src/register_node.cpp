@@ -6,6 +6,7 @@
 
 #include "frames.hpp"
 #include "see_through.hpp"
+#include "verdict.hpp"
 
 #include <spdlog/spdlog.h>
 
@@ -276,13 +277,10 @@ void RegisterNode::run(Context& ctx) {
   opt.progress = [&ctx](double f) { ctx.progress(f); };
   RegistrationResult r = register_robot(*map, *robot, seed, opt);
   if (r.support_left_out && !opt.doubt_without_support)  // else the doubt says it
-    ctx.log().warn("robot.register: the robot's own points, fitted without the surface found under its base, put "
-                   "it {:.1f} mm {} than the fit held on it ({:.1f} sigmas), so it stands on something its URDF "
-                   "does not hold (a plate, a riser, wheels): that surface is left out of the fit; add what the "
-                   "robot stands on to its URDF (its base link or a link fixed to it) to have it hold the base's "
-                   "height and tilt",
-                   std::abs(r.support_gap) * 1e3, r.support_gap > 0 ? "higher" : "lower",
-                   std::abs(r.support_gap) / std::max(1e-9, r.support_gap_sigma));
+    ctx.log().warn("robot.register: {}, so it stands on something its URDF does not hold (a plate, a riser, "
+                   "wheels): that surface is left out of the fit; add what the robot stands on to its URDF (its "
+                   "base link or a link fixed to it) to have it hold the base's height and tilt",
+                   support_gap_clause(r));
   std::vector<std::pair<std::string, MetricValue>> seen;
   if (scans && r.ok) check_against_scans(ctx, *scans, *map, *robot, r, seen);
 

@@ -56,14 +56,10 @@ std::vector<std::string> doubts_of(const RegistrationResult& res, const Registra
   }
   if (opt.doubt_without_support && res.support_left_out)
     doubts.push_back(fmt::format(
-        "the robot's own points, fitted without the surface found under its base, put it {:.1f} mm {} than the "
-        "fit held on it ({:.1f} sigmas of that height; max_support_gap {:.1f} mm, max_support_gap_sigmas {:.1f}), so "
-        "it stands on something its URDF does not hold (a plate, a riser, wheels) and nothing checks the map's "
-        "error off the base's height and tilt; add what it stands on to the URDF, or reference the robot in depth "
-        "frames (cell_mesh_frames.yaml)",
-        std::abs(res.support_gap) * 1e3, res.support_gap > 0 ? "higher" : "lower",
-        std::abs(res.support_gap) / std::max(1e-9, res.support_gap_sigma), opt.max_support_gap * 1e3,
-        opt.max_support_gap_sigmas));
+        "{} (max_support_gap {:.1f} mm, max_support_gap_sigmas {:.1f}), so it stands on something its URDF does not "
+        "hold (a plate, a riser, wheels) and nothing checks the map's error off the base's height and tilt; add "
+        "what it stands on to the URDF, or reference the robot in depth frames (cell_mesh_frames.yaml)",
+        support_gap_clause(res), opt.max_support_gap * 1e3, opt.max_support_gap_sigmas));
   if (opt.doubt_without_support && opt.support && !res.support && !res.support_left_out)
     doubts.push_back(fmt::format(
         "no surface the robot stands on was found under its base (at ({:.3f}, {:.3f}, {:.3f}) m in the map, within "
@@ -74,6 +70,13 @@ std::vector<std::string> doubts_of(const RegistrationResult& res, const Registra
   return doubts;
 }
 }  // namespace
+
+std::string support_gap_clause(const RegistrationResult& res) {
+  return fmt::format("the robot's own points, fitted without the surface found under its base, put it {:.1f} mm {} "
+                     "than the fit held on it ({:.1f} sigmas)",
+                     std::abs(res.support_gap) * 1e3, res.support_gap > 0 ? "higher" : "lower",
+                     std::abs(res.support_gap) / std::max(1e-9, res.support_gap_sigma));
+}
 
 void judge_fit(RegistrationResult& res, const RegistrationOptions& opt, const Eigen::Vector3d& foot) {
   res.failure = failure_of(res, opt);
