@@ -14,6 +14,7 @@ cellmap_add_plugin(robot
     src/icp.cpp
     src/grid_search.cpp
     src/support.cpp
+    src/attached_parts.cpp
     src/refine.cpp
     src/registration.cpp
     src/rival.cpp

@@ -14,6 +14,13 @@ bool inside(const GtSolid& s, const Eigen::Vector3d& p) {
   return q.head<2>().norm() <= s.size.x() && std::abs(q.z()) <= 0.5 * s.size.y();
 }
 
+double distance(const GtSolid& s, const Eigen::Vector3d& p) {
+  const Eigen::Vector3d q = s.pose.inverse() * p;
+  if (!s.cylinder) return (q.cwiseAbs() - 0.5 * s.size).cwiseMax(0.0).norm();
+  return Eigen::Vector2d(std::max(0.0, q.head<2>().norm() - s.size.x()), std::max(0.0, std::abs(q.z()) - 0.5 * s.size.y()))
+      .norm();
+}
+
 void bounds(const GtSolid& s, Eigen::Vector3d& lo, Eigen::Vector3d& hi) {
   const Eigen::Vector3d h = s.cylinder ? Eigen::Vector3d(s.size.x(), s.size.x(), 0.5 * s.size.y()) : Eigen::Vector3d(0.5 * s.size);
   lo = Eigen::Vector3d::Constant(1e300);

@@ -20,6 +20,8 @@ struct GtObject {
 };
 
 bool inside(const GtSolid& s, const Eigen::Vector3d& p);
+// 0 inside.
+double distance(const GtSolid& s, const Eigen::Vector3d& p);
 void bounds(const GtSolid& s, Eigen::Vector3d& lo, Eigen::Vector3d& hi);
 
 // The objects YAML sim.cell writes (frame, objects: name, category, parts: shape, center, quaternion_xyzw, size |

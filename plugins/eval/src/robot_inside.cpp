@@ -156,12 +156,12 @@ bool RobotInsideOracle::inside(const Eigen::Vector3d& p_base) const {
   return false;
 }
 
-std::size_t voxels_inside_robot(const octomap::OcTree& tree, const RobotInsideOracle& robot, int samples) {
-  const Eigen::AlignedBox3d& box = robot.bounds();
-  if (box.isEmpty()) return 0;
+namespace {
+
+// The low corners of the map's occupied voxels (finest resolution, pruned leaves split) that meet `box`.
+std::vector<Eigen::Vector3d> occupied_corners(const octomap::OcTree& tree, const Eigen::AlignedBox3d& box) {
   const double res = tree.getResolution();
-  const int n = std::max(1, samples);
-  std::vector<Eigen::Vector3d> corners;  // each candidate voxel's low corner
+  std::vector<Eigen::Vector3d> corners;
   const octomap::point3d lo(box.min().x() - res, box.min().y() - res, box.min().z() - res);
   const octomap::point3d hi(box.max().x() + res, box.max().y() + res, box.max().z() + res);
   for (auto it = tree.begin_leafs_bbx(lo, hi), end = tree.end_leafs_bbx(); it != end; ++it) {
@@ -176,15 +176,55 @@ std::size_t voxels_inside_robot(const octomap::OcTree& tree, const RobotInsideOr
           if (Eigen::AlignedBox3d(c, c + Eigen::Vector3d::Constant(res)).intersects(box)) corners.push_back(c);
         }
   }
+  return corners;
+}
+
+// Whether one of the voxel's samples³ cell-centred points satisfies `hit`.
+template <class Hit>
+bool any_sample(const Eigen::Vector3d& corner, double res, int n, Hit&& hit) {
+  for (int a = 0; a < n; ++a)
+    for (int b = 0; b < n; ++b)
+      for (int d = 0; d < n; ++d)
+        if (hit(corner + res / n * Eigen::Vector3d(a + 0.5, b + 0.5, d + 0.5))) return true;
+  return false;
+}
+
+}  // namespace
+
+std::size_t voxels_inside_robot(const octomap::OcTree& tree, const RobotInsideOracle& robot, int samples) {
+  const Eigen::AlignedBox3d& box = robot.bounds();
+  if (box.isEmpty()) return 0;
+  const double res = tree.getResolution();
+  const int n = std::max(1, samples);
+  const auto corners = occupied_corners(tree, box);
+  std::size_t count = 0;
+#pragma omp parallel for schedule(dynamic, 16) reduction(+ : count)
+  for (long v = 0; v < static_cast<long>(corners.size()); ++v)
+    count += any_sample(corners[v], res, n, [&](const Eigen::Vector3d& p) { return robot.inside(p); }) ? 1 : 0;
+  return count;
+}
+
+std::size_t voxels_near_robot(const octomap::OcTree& tree, const RobotInsideOracle& robot,
+                              const Eigen::AlignedBox3d& arm, const std::vector<GtObject>& objects, double margin,
+                              double object_margin, int samples) {
+  Eigen::AlignedBox3d box = arm;
+  if (box.isEmpty()) return 0;
+  box.min().array() -= margin;
+  box.max().array() += margin;
+  const double res = tree.getResolution();
+  const int n = std::max(1, samples);
+  const auto corners = occupied_corners(tree, box);
   std::size_t count = 0;
 #pragma omp parallel for schedule(dynamic, 16) reduction(+ : count)
   for (long v = 0; v < static_cast<long>(corners.size()); ++v) {
-    bool hit = false;
-    for (int a = 0; a < n && !hit; ++a)
-      for (int b = 0; b < n && !hit; ++b)
-        for (int d = 0; d < n && !hit; ++d)
-          hit = robot.inside(corners[v] + res / n * Eigen::Vector3d(a + 0.5, b + 0.5, d + 0.5));
-    count += hit ? 1 : 0;
+    const Eigen::Vector3d centre = corners[v].array() + res / 2;
+    if (!box.contains(centre)) continue;
+    if (any_sample(corners[v], res, n, [&](const Eigen::Vector3d& p) { return robot.inside(p); })) continue;
+    // A voxel this near an object is the object's, as the planner's leaf and the padding quantise it.
+    bool of_object = false;
+    for (const auto& o : objects)
+      for (const auto& s : o.solids) of_object = of_object || distance(s, centre) <= object_margin + res * std::sqrt(3.0) / 2;
+    count += of_object ? 0 : 1;
   }
   return count;
 }

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "cellmap/types/robot.hpp"
+#include "objects.hpp"
 
 namespace octomap {
 class OcTree;
@@ -58,5 +59,14 @@ class RobotInsideOracle {
 // one of samples³ points spread through the voxel (cell-centred, so a voxel that only touches the robot on a face
 // does not count) inside the robot's true shapes.
 std::size_t voxels_inside_robot(const octomap::OcTree& tree, const RobotInsideOracle& robot, int samples);
+
+// The map's occupied voxels (as above) whose centre lies within `arm` (the bounds of the links not held to the
+// base) grown by `margin`, none of whose points lies inside the robot, nor within one voxel of a ground-truth
+// object (the map's padding): phantoms around the arm, what is left of its own points beyond the self filter or a
+// tool the URDF lacks. eval_voxels' regions around the evaluated objects do not see them, and a planner meets
+// them as soon as the arm moves.
+std::size_t voxels_near_robot(const octomap::OcTree& tree, const RobotInsideOracle& robot,
+                              const Eigen::AlignedBox3d& arm, const std::vector<GtObject>& objects, double margin,
+                              double object_margin, int samples);
 
 }  // namespace cellmap::eval

@@ -22,7 +22,8 @@ NodeSpec VoxelsNode::spec() {
       .input(kObjects, "ground-truth objects as zones (sim.cell `objects`)")
       .input(kRobot, "the posed robot (robot.model), base frame: counts the occupied "
                      "voxels with a point inside its true shapes (robot_inside), by "
-                     "ray parity, a test apart from robot.clear_self's")
+                     "ray parity, a test apart from robot.clear_self's; and those no object fills "
+                     "within robot_margin of its bounds (robot_near)")
       .output(kMetrics, "the counts, for a report node");
   return s;
 }
@@ -33,6 +34,11 @@ void VoxelsNode::params(ParamBinder& b) {
   b.real("margin", params_.margin, 0.1).range(0, 10).with_unit("m").describe("how far from an object's box a false positive still belongs to it");
   b.integer("samples", params_.samples, 4).range(1, 16).describe("samples per voxel axis to decide whether an object fills a voxel");
   b.real("min_overlap", params_.min_overlap, 0.0).range(0, 0.999).describe("fraction of a voxel an object must fill (strictly more) to count as truly occupied");
+  b.real("robot_margin", robot_margin_, 0.1).range(0, 1).with_unit("m")
+      .describe("robot_near counts the occupied voxels inside neither the robot nor near an object (object_margin) "
+                "within the bounds of the links not held to the base, grown by this");
+  b.real("object_margin", object_margin_, 0.075).range(0, 1).with_unit("m")
+      .describe("robot_near leaves out voxels this near an object: the planner's leaf and one padding level");
   b.output_path("csv", csv_).make_optional().describe("per-object table CSV; unset: not written");
 }
 
@@ -66,9 +72,17 @@ void VoxelsNode::run(Context& ctx) {
   put("fp_elsewhere", static_cast<std::int64_t>(r.fp_elsewhere));
   for (const auto& c : r.objects) counts(c.name + ".", c);
   ctx.metric("resolution", r.resolution);
-  if (const auto robot = ctx.input(kRobot))
+  if (const auto robot = ctx.input(kRobot)) {
+    const RobotInsideOracle oracle(*robot);
     // Voxels inside the robot: what puts a planner's start state in collision.
-    put("robot_inside", static_cast<std::int64_t>(voxels_inside_robot(*map->tree, RobotInsideOracle(*robot), params_.samples)));
+    put("robot_inside", static_cast<std::int64_t>(voxels_inside_robot(*map->tree, oracle, params_.samples)));
+    RobotModel arm;
+    for (const auto& l : robot->links)
+      if (!l.on_base) arm.links.push_back(l);
+    put("robot_near", static_cast<std::int64_t>(voxels_near_robot(
+                          *map->tree, oracle, RobotInsideOracle(arm).bounds(), objects, robot_margin_, object_margin_,
+                          params_.samples)));
+  }
   if (!csv_.empty()) {
     std::ofstream out(ctx.stage_file(csv_));
     out << "object,truth,fp,fn,fn_reachable,fn_hidden,fn_unknown\n";

@@ -24,6 +24,8 @@ class VoxelsNode final : public Node {
   std::optional<std::filesystem::path> objects_file_;
   VoxelParams params_;
   std::string csv_;
+  double robot_margin_ = 0.1;
+  double object_margin_ = 0.075;
 };
 
 }  // namespace cellmap::eval

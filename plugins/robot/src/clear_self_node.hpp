@@ -16,8 +16,11 @@ class ClearSelfNode final : public Node {
   void run(Context& ctx) override;
 
  private:
+  enum class Attached { Keep, Warn, Free };
   double padding_ = 0.02;
   int samples_ = 5;
+  Attached attached_ = Attached::Free;
+  double attached_extent_ = 0.4;
 };
 
 }  // namespace cellmap::robot

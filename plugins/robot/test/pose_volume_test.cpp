@@ -62,6 +62,7 @@ std::shared_ptr<RobotModel> cube_robot() {
   r->base_frame = "base_link";
   RobotLink l;
   l.name = "base_link";
+  l.on_base = true;
   LinkShape s;
   s.kind = LinkShape::Kind::Box;
   s.size = Eigen::Vector3d(0.1, 0.1, 0.1);
@@ -104,6 +105,59 @@ TEST(ClearSelf, FreesEveryVoxelMeetingTheGrownRobotAndNoFarOne) {
   EXPECT_TRUE(occupied(0.19, 0.01, 0.05));
   // The table right under the robot met the padded base and was freed.
   EXPECT_FALSE(occupied(0.01, 0.01, -0.01));
+}
+
+// The cube base and an arm link 10 cm square, 0.3-0.4 m up, in a 2 cm map: a floor slab, a tool blob 4-12 cm off
+// the arm's +x face, a column from the floor up to the arm's -x face, a blob beside the base, a bar 0.6 m long
+// off the arm's +y face.
+TEST(ClearSelf, FreesWhatTouchesTheArmAndNothingElse) {
+  auto robot = cube_robot();
+  RobotLink arm;
+  arm.name = "forearm";
+  LinkShape s;
+  s.kind = LinkShape::Kind::Box;
+  s.size = Eigen::Vector3d(0.1, 0.1, 0.1);
+  s.origin.translation() = Eigen::Vector3d(0, 0, 0.35);
+  arm.shapes.push_back(s);
+  robot->links.push_back(arm);
+  auto tree = std::make_shared<octomap::OcTree>(0.02);
+  auto fill = [&](Eigen::Vector3d lo, Eigen::Vector3d hi) {
+    for (double x = lo.x(); x < hi.x() - 1e-9; x += 0.02)
+      for (double y = lo.y(); y < hi.y() - 1e-9; y += 0.02)
+        for (double z = lo.z(); z < hi.z() - 1e-9; z += 0.02) tree->updateNode(octomap::point3d(x + 0.01, y + 0.01, z + 0.01), true);
+  };
+  fill({-0.4, -0.4, -0.04}, {0.4, 0.4, 0.0});     // floor
+  fill({0.06, -0.04, 0.32}, {0.14, 0.04, 0.38});  // tool: 4 x 4 x 3 voxels, the first layer within the padding
+  fill({-0.14, -0.02, 0.0}, {-0.06, 0.02, 0.36}); // column on the floor
+  fill({0.06, 0.06, 0.04}, {0.12, 0.12, 0.08});   // beside the base
+  fill({-0.3, 0.06, 0.36}, {0.3, 0.1, 0.38});     // bar
+  auto occupied = [](const octomap::OcTree& t, double x, double y, double z) {
+    const auto* n = t.search(x, y, z);
+    return n && t.isNodeOccupied(n);
+  };
+  auto run = [&](const std::string& attached) {
+    TestContext ctx;
+    auto map = std::make_shared<OccupancyMap>();
+    map->tree = tree;
+    map->frame = robot->base_frame;
+    ctx.set(ClearSelfNode::kOccupancy, map);
+    ctx.set(ClearSelfNode::kRobot, robot);
+    const auto node = make_node<ClearSelfNode>(std::map<std::string, ParamValue>{{"attached", attached}});
+    node->run(ctx);
+    const auto out = ctx.out(ClearSelfNode::kOccupancyOut);
+    return std::pair{out->tree, ctx.metrics};
+  };
+  const auto [freed, m] = run("free");
+  // One part: the tool, less its layer within 2 cm of the arm (3 x 4 x 3 voxels).
+  EXPECT_EQ(std::get<std::int64_t>(m.at("attached_parts")), 1);
+  EXPECT_EQ(std::get<std::int64_t>(m.at("attached_voxels")), 36);
+  EXPECT_FALSE(occupied(*freed, 0.11, 0.01, 0.35));
+  EXPECT_TRUE(occupied(*freed, -0.11, 0.01, 0.2));   // the column stands on the floor
+  EXPECT_TRUE(occupied(*freed, 0.09, 0.09, 0.05));   // beside the base
+  EXPECT_TRUE(occupied(*freed, 0.25, 0.07, 0.37));   // the bar is longer than attached_extent
+  const auto [kept, k] = run("keep");
+  EXPECT_EQ(std::get<std::int64_t>(k.at("attached_voxels")), 36);
+  EXPECT_TRUE(occupied(*kept, 0.11, 0.01, 0.35));
 }
 
 }  // namespace

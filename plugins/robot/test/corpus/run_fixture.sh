@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
 # CI: one corpus cell end to end through the shipped pipeline as a user runs it, then its fixture.
-# run_fixture.sh CELLMAP fixtures/ROBOT-PLACEMENT[-mesh|-frames|-nojoints|-table1|-wiggle|-wiggle3|-scale|-coverage].fixture.yaml
+# run_fixture.sh CELLMAP fixtures/ROBOT-PLACEMENT[-mesh|-frames|-nojoints|-table1|-wiggle|-wiggle3|-scale|-coverage|-tool].fixture.yaml
 # Simulates ROBOT in PLACEMENT (cell.sh: 12 frames, the seed 6.4 cm / 6 deg off), writes the cell with
 # `cellmap new-cell` (the recording; -mesh: the spatial mesh; -frames: both; -nojoints: the recording, the cell's
 # robot.yaml without the joint values, as new-cell writes it when --joint is forgotten; -table1: the recording, sim's
 # range bias of the paper's Table I instead of the radial default; -wiggle, -wiggle3: the recording, sim's wiggle
 # form, 5 or 3 mm over a 1.2 m period of the range; -scale: the recording, every range 0.7% too long; -coverage: the
-# recording, the cell switched to cell_raw_depth_coverage.yaml and its standpoints cropped) and
+# recording, the cell switched to cell_raw_depth_coverage.yaml and its standpoints cropped; -tool: the recording of
+# the robot carrying a gripper on its last link, which the URDF the cell is made from does not hold) and
 # `cellmap check`s the fixture on check.yaml, which runs the new cell's cell.yaml and measures it against the truth.
 set -euo pipefail
 cellmap=$(realpath "$1") fixture=$(realpath "$2")
@@ -23,6 +24,22 @@ bias_form=radial
 [ "$variant" = wiggle3 ] && input=recording bias_form=wiggle:0.003:1.2
 [ "$variant" = scale ] && input=recording bias_form=scale:0.014
 [ "$variant" = coverage ] && input=recording
+if [ "$variant" = tool ]; then
+  input=recording
+  data=$here/../../../../tests/data/robots
+  urdf=$(cd "$data" && realpath "$(grep "^$robot|" "$here/robots.txt" | cut -d'|' -f2)")
+  # The last link: a child no joint has as its parent. The gripper: an 8 x 9 x 7 cm body and two fingers along its x.
+  tip=$(tr -s '\r\n\t ' ' ' <"$urdf" | grep -o '<\(parent\|child\) *link="[^"]*"' |
+    awk -F'"' '/parent/ { p[$2] = 1 } /child/ { c[$2] = 1 } END { for (l in c) if (!(l in p)) print l }' | head -1)
+  gripper='<link name="gripper_not_in_urdf">'
+  for b in "0.06 0 0|0.08 0.09 0.07" "0.13 0.03 0|0.06 0.015 0.03" "0.13 -0.03 0|0.06 0.015 0.03"; do
+    gripper+="<visual><origin xyz=\"${b%|*}\"/><geometry><box size=\"${b#*|}\"/></geometry></visual>"
+  done
+  gripper+="</link><joint name=\"gripper_mount\" type=\"fixed\"><parent link=\"$tip\"/><child link=\"gripper_not_in_urdf\"/></joint>"
+  # Relative mesh paths made absolute, since the copy lives in the work folder.
+  sed "s#filename=\"meshes/#filename=\"$(dirname "$urdf")/meshes/#; s#</robot>#$gripper</robot>#" "$urdf" >"$work/tool.urdf"
+  export SIM_URDF=$work/tool.urdf
+fi
 bash "$here/cell.sh" "$cellmap" "$robot" "$placement" "$work" 12 1 0.05 -0.04 6 0.02 "${input:-recording}" "$bias_form" >/dev/null
 [ "$variant" = nojoints ] && sed -i 's/^\(      joints: \).*/\1{}/' "$work/cell/robot.yaml"
 if [ "$variant" = coverage ]; then

@@ -5,7 +5,8 @@
 # wallmount (on the wall's face), tilted (on a plate tilted 30 deg), riser (4 cm up on a block narrower than the
 # base, which the URDF does not hold). Writes OUT/robot.yaml (the robot
 # as rendered: visual geometry, posed, in the base link the pipeline's map is in) and OUT/sim/ (sim.cell's
-# recording, spatial_mesh.obj and ground_truth/), and prints the robot's line of robots.txt.
+# recording, spatial_mesh.obj and ground_truth/), and prints the robot's line of robots.txt. SIM_URDF, when set,
+# is the URDF sim renders instead of the robot's own (run_fixture.sh's -tool: the robot carrying what its URDF lacks).
 set -euo pipefail
 cellmap=$1 robot=$2 placement=$3 out=$(realpath -m "$4") frames=${5:-12} seed=${6:-1} mesh_error=${7:-0.02}
 bias_form=${8:-radial}  # sim.cell's bias_form: radial (sim's default), table1, smooth, rows, scale, wiggle
@@ -41,7 +42,7 @@ nodes:
   - id: model
     type: robot.model
     params:
-      urdf: "$data/$urdf"
+      urdf: "${SIM_URDF:-$data/$urdf}"
       packages: {$packages}
       use_ros_package_path: false
       geometry: visual

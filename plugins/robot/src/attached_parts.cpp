@@ -1,0 +1,144 @@
+#include "attached_parts.hpp"
+
+#include <octomap/OcTreeKey.h>
+
+#include <cmath>
+#include <deque>
+
+#include <fmt/format.h>
+
+#include "cellmap/kit/robot_shapes.hpp"
+
+namespace cellmap::robot {
+namespace {
+
+Eigen::Vector3d centre(const octomap::OcTree& tree, const octomap::OcTreeKey& k) {
+  const auto c = tree.keyToCoord(k);
+  return {c.x(), c.y(), c.z()};
+}
+
+// The occupied voxels in `box`, at the finest resolution.
+octomap::KeySet occupied_in(const octomap::OcTree& tree, const Eigen::AlignedBox3d& box) {
+  octomap::KeySet out;
+  const double res = tree.getResolution();
+  const octomap::point3d lo(box.min().x(), box.min().y(), box.min().z());
+  const octomap::point3d hi(box.max().x(), box.max().y(), box.max().z());
+  for (auto it = tree.begin_leafs_bbx(lo, hi), end = tree.end_leafs_bbx(); it != end; ++it) {
+    if (!tree.isNodeOccupied(*it)) continue;
+    const double size = it.getSize();
+    const int m = std::max(1, static_cast<int>(std::lround(size / res)));
+    const octomap::point3d c = it.getCoordinate();
+    for (int i = 0; i < m; ++i)
+      for (int j = 0; j < m; ++j)
+        for (int k = 0; k < m; ++k) {
+          const Eigen::Vector3d v(c.x() - size / 2 + (i + 0.5) * res, c.y() - size / 2 + (j + 0.5) * res,
+                                  c.z() - size / 2 + (k + 0.5) * res);
+          if (box.contains(v)) out.insert(tree.coordToKey(v.x(), v.y(), v.z()));
+        }
+  }
+  return out;
+}
+
+template <class F>
+void for_neighbours(const octomap::OcTreeKey& k, F&& f) {
+  for (int dx = -1; dx <= 1; ++dx)
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dz = -1; dz <= 1; ++dz) {
+        if (dx == 0 && dy == 0 && dz == 0) continue;
+        f(octomap::OcTreeKey(static_cast<octomap::key_type>(k[0] + dx), static_cast<octomap::key_type>(k[1] + dy),
+                             static_cast<octomap::key_type>(k[2] + dz)));
+      }
+}
+
+RobotModel only_links(const RobotModel& robot, bool on_base) {
+  RobotModel part;
+  part.base_frame = robot.base_frame;
+  for (const auto& l : robot.links)
+    if (l.on_base == on_base && !l.shapes.empty()) part.links.push_back(l);
+  return part;
+}
+
+bool inside_any(const std::vector<kit::InflatedShape>& shapes, const Eigen::Vector3d& p) {
+  for (const auto& s : shapes)
+    if (s.contains(p)) return true;
+  return false;
+}
+
+}  // namespace
+
+std::vector<AttachedPart> attached_parts(const octomap::OcTree& tree, const std::vector<octomap::OcTreeKey>& freed,
+                                         const RobotModel& robot, double padding, double max_extent,
+                                         double base_margin) {
+  if (freed.empty()) return {};
+  const double res = tree.getResolution();
+  Eigen::AlignedBox3d region = kit::robot_bounds(robot);
+  if (region.isEmpty()) return {};
+  region.min().array() -= max_extent + 2 * res;
+  region.max().array() += max_extent + 2 * res;
+  const octomap::KeySet occupied = occupied_in(tree, region);
+  const octomap::KeySet freed_set(freed.begin(), freed.end());
+  const auto base_shapes = kit::inflate_robot(only_links(robot, true), base_margin, 1.0);
+  // A freed voxel met a link grown by the node's padding; grown by a voxel's diagonal more, the link holds its
+  // centre. Which one is only for the message.
+  std::vector<std::pair<std::string, std::vector<kit::InflatedShape>>> arm;
+  for (const auto& l : robot.links)
+    if (!l.on_base && !l.shapes.empty()) {
+      RobotModel one;
+      one.links.push_back(l);
+      arm.emplace_back(l.name, kit::inflate_robot(one, padding + res * std::sqrt(3.0), 1.0));
+    }
+
+  std::vector<AttachedPart> parts;
+  octomap::KeySet seen;
+  for (const auto& f : freed) {
+    for_neighbours(f, [&](const octomap::OcTreeKey& start) {
+      if (!occupied.count(start) || freed_set.count(start) || !seen.insert(start).second) return;
+      AttachedPart part;
+      bool held = false;  // by the environment (too big) or by the base
+      std::deque<octomap::OcTreeKey> queue{start};
+      while (!queue.empty()) {
+        const auto k = queue.front();
+        queue.pop_front();
+        const Eigen::Vector3d c = centre(tree, k);
+        part.box.extend(c);
+        if (!held) {
+          held = (part.box.sizes().array() + res > max_extent).any() || inside_any(base_shapes, c);
+          if (!held) part.keys.push_back(k);
+        }
+        for_neighbours(k, [&](const octomap::OcTreeKey& n) {
+          if (occupied.count(n) && !freed_set.count(n) && seen.insert(n).second) queue.push_back(n);
+        });
+      }
+      if (held) return;
+      const Eigen::Vector3d at = centre(tree, f);
+      for (const auto& [name, shapes] : arm)
+        if (inside_any(shapes, at)) {
+          part.link = name;
+          break;
+        }
+      part.box.min().array() -= res / 2;
+      part.box.max().array() += res / 2;
+      parts.push_back(std::move(part));
+    });
+  }
+  return parts;
+}
+
+std::string attached_summary(const std::vector<AttachedPart>& parts, double resolution) {
+  std::size_t voxels = 0;
+  std::string where;
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    const auto& p = parts[i];
+    voxels += p.keys.size();
+    if (i == 3) where += fmt::format("; {} more", parts.size() - i);
+    if (i >= 3) continue;
+    const Eigen::Vector3d s = p.box.sizes();
+    where += fmt::format("{}{} at link '{}', {:.2f} x {:.2f} x {:.2f} m", i ? "; " : "", p.keys.size(),
+                         p.link.empty() ? "?" : p.link, s.x(), s.y(), s.z());
+  }
+  return fmt::format("{} occupied {:g} m voxels in {} part{} that touch the robot's arm and nothing else ({}): "
+                     "what is left of its own points, or a tool, a held part or a dress pack the URDF does not "
+                     "hold, which move with the robot",
+                     voxels, resolution, parts.size(), parts.size() == 1 ? "" : "s", where);
+}
+}  // namespace cellmap::robot
