@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "cellmap/kit/robot_shapes.hpp"
+#include "cellmap/kit/robot_volume.hpp"
 
 namespace cellmap::robot {
 namespace {
@@ -20,22 +21,7 @@ Eigen::Vector3d centre(const octomap::OcTree& tree, const octomap::OcTreeKey& k)
 // The occupied voxels in `box`, at the finest resolution.
 octomap::KeySet occupied_in(const octomap::OcTree& tree, const Eigen::AlignedBox3d& box) {
   octomap::KeySet out;
-  const double res = tree.getResolution();
-  const octomap::point3d lo(box.min().x(), box.min().y(), box.min().z());
-  const octomap::point3d hi(box.max().x(), box.max().y(), box.max().z());
-  for (auto it = tree.begin_leafs_bbx(lo, hi), end = tree.end_leafs_bbx(); it != end; ++it) {
-    if (!tree.isNodeOccupied(*it)) continue;
-    const double size = it.getSize();
-    const int m = std::max(1, static_cast<int>(std::lround(size / res)));
-    const octomap::point3d c = it.getCoordinate();
-    for (int i = 0; i < m; ++i)
-      for (int j = 0; j < m; ++j)
-        for (int k = 0; k < m; ++k) {
-          const Eigen::Vector3d v(c.x() - size / 2 + (i + 0.5) * res, c.y() - size / 2 + (j + 0.5) * res,
-                                  c.z() - size / 2 + (k + 0.5) * res);
-          if (box.contains(v)) out.insert(tree.coordToKey(v.x(), v.y(), v.z()));
-        }
-  }
+  kit::for_each_occupied_voxel(tree, box, [&](const Eigen::Vector3d& v) { out.insert(tree.coordToKey(v.x(), v.y(), v.z())); });
   return out;
 }
 

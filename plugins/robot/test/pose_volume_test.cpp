@@ -57,19 +57,44 @@ TEST(WritePose, YamlAndJsonReadBackAsTheSameSeedPose) {
 }
 
 // A 10 cm cube robot at the origin and a 2 cm map: occupied voxels inside it, touching it, and clear of it.
-std::shared_ptr<RobotModel> cube_robot() {
-  auto r = std::make_shared<RobotModel>();
-  r->base_frame = "base_link";
+RobotLink cube_link(const std::string& name, double z_centre, bool on_base) {
   RobotLink l;
-  l.name = "base_link";
-  l.on_base = true;
+  l.name = name;
+  l.on_base = on_base;
   LinkShape s;
   s.kind = LinkShape::Kind::Box;
   s.size = Eigen::Vector3d(0.1, 0.1, 0.1);
-  s.origin.translation() = Eigen::Vector3d(0, 0, 0.05);
+  s.origin.translation() = Eigen::Vector3d(0, 0, z_centre);
   l.shapes.push_back(s);
-  r->links.push_back(l);
+  return l;
+}
+
+std::shared_ptr<RobotModel> cube_robot() {
+  auto r = std::make_shared<RobotModel>();
+  r->base_frame = "base_link";
+  r->links.push_back(cube_link("base_link", 0.05, true));
   return r;
+}
+
+// robot.clear_self on `tree` with `params`: the tree it writes and its metrics.
+std::pair<std::shared_ptr<const octomap::OcTree>, std::map<std::string, MetricValue>> clear_self(
+    const std::shared_ptr<octomap::OcTree>& tree, const std::shared_ptr<RobotModel>& robot,
+    const std::map<std::string, ParamValue>& params) {
+  TestContext ctx;
+  auto map = std::make_shared<OccupancyMap>();
+  map->tree = tree;
+  map->frame = robot->base_frame;
+  ctx.set(ClearSelfNode::kOccupancy, map);
+  ctx.set(ClearSelfNode::kRobot, robot);
+  make_node<ClearSelfNode>(params)->run(ctx);
+  const auto out = ctx.out(ClearSelfNode::kOccupancyOut);
+  EXPECT_TRUE(out && out->tree);
+  return {out ? out->tree : nullptr, ctx.metrics};
+}
+
+bool occupied(const octomap::OcTree& t, double x, double y, double z) {
+  const auto* n = t.search(x, y, z);
+  return n && t.isNodeOccupied(n);
 }
 
 TEST(ClearSelf, FreesEveryVoxelMeetingTheGrownRobotAndNoFarOne) {
@@ -84,27 +109,15 @@ TEST(ClearSelf, FreesEveryVoxelMeetingTheGrownRobotAndNoFarOne) {
   const auto inside0 = robot_voxels(*tree, *robot, 0.0, 5).meeting;
   EXPECT_EQ(inside0.size(), 39u);
 
-  TestContext ctx;
-  auto map = std::make_shared<OccupancyMap>();
-  map->tree = tree;
-  map->frame = robot->base_frame;
-  ctx.set(ClearSelfNode::kOccupancy, map);
-  ctx.set(ClearSelfNode::kRobot, robot);
-  const auto node = make_node<ClearSelfNode>(std::map<std::string, ParamValue>{{"self_padding", 0.03}});
-  node->run(ctx);
-  const auto out = ctx.out(ClearSelfNode::kOccupancyOut);
-  ASSERT_TRUE(out && out->tree);
-  EXPECT_EQ(robot_voxels(*out->tree, *robot, 0.03, 8).meeting.size(), 0u);
-  EXPECT_GT(std::get<std::int64_t>(ctx.metrics.at("voxels_cleared")), 0);
+  const auto [out, metrics] = clear_self(tree, robot, {{"self_padding", 0.03}});
+  ASSERT_TRUE(out);
+  EXPECT_EQ(robot_voxels(*out, *robot, 0.03, 8).meeting.size(), 0u);
+  EXPECT_GT(std::get<std::int64_t>(metrics.at("voxels_cleared")), 0);
   // Far voxels stay: a table voxel 0.2 m from the cube and the wall's end.
-  auto occupied = [&](double x, double y, double z) {
-    const auto* n = out->tree->search(x, y, z);
-    return n && out->tree->isNodeOccupied(n);
-  };
-  EXPECT_TRUE(occupied(0.25, 0.25, -0.01));
-  EXPECT_TRUE(occupied(0.19, 0.01, 0.05));
+  EXPECT_TRUE(occupied(*out, 0.25, 0.25, -0.01));
+  EXPECT_TRUE(occupied(*out, 0.19, 0.01, 0.05));
   // The table right under the robot met the padded base and was freed.
-  EXPECT_FALSE(occupied(0.01, 0.01, -0.01));
+  EXPECT_FALSE(occupied(*out, 0.01, 0.01, -0.01));
 }
 
 // The cube base and an arm link 10 cm square, 0.3-0.4 m up, in a 2 cm map: a floor slab, a tool blob 4-12 cm off
@@ -112,14 +125,7 @@ TEST(ClearSelf, FreesEveryVoxelMeetingTheGrownRobotAndNoFarOne) {
 // off the arm's +y face.
 TEST(ClearSelf, FreesWhatTouchesTheArmAndNothingElse) {
   auto robot = cube_robot();
-  RobotLink arm;
-  arm.name = "forearm";
-  LinkShape s;
-  s.kind = LinkShape::Kind::Box;
-  s.size = Eigen::Vector3d(0.1, 0.1, 0.1);
-  s.origin.translation() = Eigen::Vector3d(0, 0, 0.35);
-  arm.shapes.push_back(s);
-  robot->links.push_back(arm);
+  robot->links.push_back(cube_link("forearm", 0.35, false));
   auto tree = std::make_shared<octomap::OcTree>(0.02);
   auto fill = [&](Eigen::Vector3d lo, Eigen::Vector3d hi) {
     for (double x = lo.x(); x < hi.x() - 1e-9; x += 0.02)
@@ -131,23 +137,7 @@ TEST(ClearSelf, FreesWhatTouchesTheArmAndNothingElse) {
   fill({-0.14, -0.02, 0.0}, {-0.06, 0.02, 0.36}); // column on the floor
   fill({0.06, 0.06, 0.04}, {0.12, 0.12, 0.08});   // beside the base
   fill({-0.3, 0.06, 0.36}, {0.3, 0.1, 0.38});     // bar
-  auto occupied = [](const octomap::OcTree& t, double x, double y, double z) {
-    const auto* n = t.search(x, y, z);
-    return n && t.isNodeOccupied(n);
-  };
-  auto run = [&](const std::string& attached) {
-    TestContext ctx;
-    auto map = std::make_shared<OccupancyMap>();
-    map->tree = tree;
-    map->frame = robot->base_frame;
-    ctx.set(ClearSelfNode::kOccupancy, map);
-    ctx.set(ClearSelfNode::kRobot, robot);
-    const auto node = make_node<ClearSelfNode>(std::map<std::string, ParamValue>{{"attached", attached}});
-    node->run(ctx);
-    const auto out = ctx.out(ClearSelfNode::kOccupancyOut);
-    return std::pair{out->tree, ctx.metrics};
-  };
-  const auto [freed, m] = run("free");
+  const auto [freed, m] = clear_self(tree, robot, {{"attached", std::string("free")}});
   // One part: the tool, less its layer within 2 cm of the arm (3 x 4 x 3 voxels).
   EXPECT_EQ(std::get<std::int64_t>(m.at("attached_parts")), 1);
   EXPECT_EQ(std::get<std::int64_t>(m.at("attached_voxels")), 36);
@@ -155,7 +145,7 @@ TEST(ClearSelf, FreesWhatTouchesTheArmAndNothingElse) {
   EXPECT_TRUE(occupied(*freed, -0.11, 0.01, 0.2));   // the column stands on the floor
   EXPECT_TRUE(occupied(*freed, 0.09, 0.09, 0.05));   // beside the base
   EXPECT_TRUE(occupied(*freed, 0.25, 0.07, 0.37));   // the bar is longer than attached_extent
-  const auto [kept, k] = run("keep");
+  const auto [kept, k] = clear_self(tree, robot, {{"attached", std::string("keep")}});
   EXPECT_EQ(std::get<std::int64_t>(k.at("attached_voxels")), 36);
   EXPECT_TRUE(occupied(*kept, 0.11, 0.01, 0.35));
 }

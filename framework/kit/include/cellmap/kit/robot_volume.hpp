@@ -80,6 +80,27 @@ inline bool voxel_meets(const std::vector<InflatedShape>& shapes, const Eigen::V
 
 }  // namespace detail
 
+// Calls f(centre) for each finest-resolution voxel of the occupied leaves whose centre lies in `box`: a pruned
+// leaf stands for (size / res)³ finest voxels.
+template <class F>
+void for_each_occupied_voxel(const octomap::OcTree& tree, const Eigen::AlignedBox3d& box, F&& f) {
+  const double res = tree.getResolution();
+  const octomap::point3d lo(box.min().x(), box.min().y(), box.min().z()), hi(box.max().x(), box.max().y(), box.max().z());
+  for (auto it = tree.begin_leafs_bbx(lo, hi), end = tree.end_leafs_bbx(); it != end; ++it) {
+    if (!tree.isNodeOccupied(*it)) continue;
+    const double size = it.getSize();
+    const int m = std::max(1, static_cast<int>(std::lround(size / res)));
+    const octomap::point3d c = it.getCoordinate();
+    for (int i = 0; i < m; ++i)
+      for (int j = 0; j < m; ++j)
+        for (int k = 0; k < m; ++k) {
+          const Eigen::Vector3d vc(c.x() - size / 2 + (i + 0.5) * res, c.y() - size / 2 + (j + 0.5) * res,
+                                   c.z() - size / 2 + (k + 0.5) * res);
+          if (box.contains(vc)) f(vc);
+        }
+  }
+}
+
 inline RobotVoxels robot_voxels(const octomap::OcTree& tree, const RobotModel& robot, double padding, int samples) {
   const double res = tree.getResolution();
   const int n = std::max(2, samples);
@@ -94,21 +115,7 @@ inline RobotVoxels robot_voxels(const octomap::OcTree& tree, const RobotModel& r
   box.max().array() += grow + res;
 
   std::vector<octomap::OcTreeKey> keys;
-  const octomap::point3d lo(box.min().x(), box.min().y(), box.min().z()), hi(box.max().x(), box.max().y(), box.max().z());
-  for (auto it = tree.begin_leafs_bbx(lo, hi), end = tree.end_leafs_bbx(); it != end; ++it) {
-    if (!tree.isNodeOccupied(*it)) continue;
-    // A pruned leaf stands for (size / res)³ finest voxels: test each.
-    const double size = it.getSize();
-    const int m = std::max(1, static_cast<int>(std::lround(size / res)));
-    const octomap::point3d c = it.getCoordinate();
-    for (int i = 0; i < m; ++i)
-      for (int j = 0; j < m; ++j)
-        for (int k = 0; k < m; ++k) {
-          const octomap::point3d vc(c.x() - size / 2 + (i + 0.5) * res, c.y() - size / 2 + (j + 0.5) * res,
-                                    c.z() - size / 2 + (k + 0.5) * res);
-          if (box.contains(Eigen::Vector3d(vc.x(), vc.y(), vc.z()))) keys.push_back(tree.coordToKey(vc));
-        }
-  }
+  for_each_occupied_voxel(tree, box, [&](const Eigen::Vector3d& c) { keys.push_back(tree.coordToKey(c.x(), c.y(), c.z())); });
   std::sort(keys.begin(), keys.end(), [](const octomap::OcTreeKey& a, const octomap::OcTreeKey& b) {
     return std::lexicographical_compare(&a.k[0], &a.k[3], &b.k[0], &b.k[3]);
   });
