@@ -6,6 +6,7 @@ description: >
 params:
   pad_levels: 1
   self_padding: 0.02    # no occupied voxel may meet the robot's shapes grown by this [m]
+  reach: 0              # the radius about the base the map was cropped to (0: not cropped) [m]
   zones: ../cells/demo_zones.yaml
   edits: ../cells/demo_edits.yaml
 inputs:
@@ -35,11 +36,12 @@ nodes:
     type: occupancy.apply_zones
     inputs: {occupancy: pad.occupancy, zones: zones.zones}
   # Last, after padding, edits and zones: the robot's own volume is free, so the planner does not start in
-  # collision (the table's padding grows up into the base).
+  # collision (the table's padding grows up into the base), and so is what moves with the arm, but not what the
+  # user's edits added.
   - id: self_free
     type: robot.clear_self
-    inputs: {occupancy: contact.occupancy, robot: graph.robot}
-    params: {self_padding: "${self_padding}"}
+    inputs: {occupancy: contact.occupancy, robot: graph.robot, voxel_edits: edits.voxel_edits}
+    params: {self_padding: "${self_padding}", reach: "${reach}"}
   - id: write_bt
     type: io.write_octomap
     inputs: {map: self_free.occupancy}

@@ -60,7 +60,7 @@ nodes:
     params: {mode: mark, leaf: "${leaf}", base_snap: "${base_snap}"}
   - id: finish
     include: finish.yaml
-    params: {pad_levels: "${pad_levels}", self_padding: "${self_padding}", zones: "${zones}", edits: "${edits}"}
+    params: {reach: "${reach}", pad_levels: "${pad_levels}", self_padding: "${self_padding}", zones: "${zones}", edits: "${edits}"}
     inputs: {occupancy: build.occupancy, robot: graph.robot}
   - id: write_cloud
     type: io.write_cloud

@@ -51,5 +51,5 @@ nodes:
     params: {mode: raycast, leaf: "${leaf}", max_range: "${max_range}", keep_radius: "${reach}"}
   - id: finish
     include: finish.yaml
-    params: {pad_levels: "${pad_levels}", self_padding: "${self_padding}", zones: "${zones}", edits: "${edits}"}
+    params: {reach: "${reach}", pad_levels: "${pad_levels}", self_padding: "${self_padding}", zones: "${zones}", edits: "${edits}"}
     inputs: {occupancy: build.occupancy, robot: graph.robot}

@@ -61,8 +61,9 @@ class RobotInsideOracle {
 std::size_t voxels_inside_robot(const octomap::OcTree& tree, const RobotInsideOracle& robot, int samples);
 
 // The map's occupied voxels (as above) whose centre lies within `arm` (the bounds of the links not held to the
-// base) grown by `margin`, none of whose points lies inside the robot, nor within one voxel of a ground-truth
-// object (the map's padding): phantoms around the arm, what is left of its own points beyond the self filter or a
+// base) grown by `margin`, none of whose points lies inside the robot, and whose centre lies farther than
+// `object_margin` and half the voxel's diagonal from every ground-truth solid (what the map's leaf and padding add
+// to an object): phantoms around the arm, what is left of its own points beyond the self filter or a
 // tool the URDF lacks. eval_voxels' regions around the evaluated objects do not see them, and a planner meets
 // them as soon as the arm moves.
 std::size_t voxels_near_robot(const octomap::OcTree& tree, const RobotInsideOracle& robot,

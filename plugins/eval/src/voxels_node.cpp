@@ -6,6 +6,7 @@
 
 #include <fstream>
 
+#include "cellmap/kit/robot_shapes.hpp"
 #include "robot_inside.hpp"
 
 namespace cellmap::eval {
@@ -38,7 +39,8 @@ void VoxelsNode::params(ParamBinder& b) {
       .describe("robot_near counts the occupied voxels inside neither the robot nor near an object (object_margin) "
                 "within the bounds of the links not held to the base, grown by this");
   b.real("object_margin", object_margin_, 0.075).range(0, 1).with_unit("m")
-      .describe("robot_near leaves out voxels this near an object: the planner's leaf and one padding level");
+      .describe("robot_near leaves out voxels whose centre is this (and half a voxel's diagonal) near an object: "
+                "the planner's leaf and one padding level");
   b.output_path("csv", csv_).make_optional().describe("per-object table CSV; unset: not written");
 }
 
@@ -80,7 +82,7 @@ void VoxelsNode::run(Context& ctx) {
     for (const auto& l : robot->links)
       if (!l.on_base) arm.links.push_back(l);
     put("robot_near", static_cast<std::int64_t>(voxels_near_robot(
-                          *map->tree, oracle, RobotInsideOracle(arm).bounds(), objects, robot_margin_, object_margin_,
+                          *map->tree, oracle, kit::robot_bounds(arm), objects, robot_margin_, object_margin_,
                           params_.samples)));
   }
   if (!csv_.empty()) {

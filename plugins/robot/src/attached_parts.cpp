@@ -53,55 +53,64 @@ bool inside_any(const std::vector<kit::InflatedShape>& shapes, const Eigen::Vect
 }  // namespace
 
 std::vector<AttachedPart> attached_parts(const octomap::OcTree& tree, const std::vector<octomap::OcTreeKey>& freed,
-                                         const RobotModel& robot, double padding, double max_extent,
-                                         double base_margin) {
-  if (freed.empty()) return {};
+                                         const RobotModel& robot, const AttachedLimits& limits) {
   const double res = tree.getResolution();
-  Eigen::AlignedBox3d region = kit::robot_bounds(robot);
-  if (region.isEmpty()) return {};
-  region.min().array() -= max_extent + 2 * res;
-  region.max().array() += max_extent + 2 * res;
-  const octomap::KeySet occupied = occupied_in(tree, region);
-  const octomap::KeySet freed_set(freed.begin(), freed.end());
-  const auto base_shapes = kit::inflate_robot(only_links(robot, true), base_margin, 1.0);
-  // A freed voxel met a link grown by the node's padding; grown by a voxel's diagonal more, the link holds its
-  // centre. Which one is only for the message.
+  // A voxel freed for a link met it grown by the padding; grown by a voxel's diagonal more, the link holds its
+  // centre. Only those start a set: one next to the base's freed voxels is the base's neighbour.
   std::vector<std::pair<std::string, std::vector<kit::InflatedShape>>> arm;
   for (const auto& l : robot.links)
     if (!l.on_base && !l.shapes.empty()) {
       RobotModel one;
       one.links.push_back(l);
-      arm.emplace_back(l.name, kit::inflate_robot(one, padding + res * std::sqrt(3.0), 1.0));
+      arm.emplace_back(l.name, kit::inflate_robot(one, limits.padding + res * std::sqrt(3.0), 1.0));
     }
+  Eigen::AlignedBox3d region = kit::robot_bounds(robot);
+  if (freed.empty() || arm.empty() || region.isEmpty()) return {};
+  region.min().array() -= limits.max_extent + 2 * res;
+  region.max().array() += limits.max_extent + 2 * res;
+  // A set cut off by the region's edge may be longer than it looks there.
+  Eigen::AlignedBox3d inner = region;
+  inner.min().array() += 1.5 * res;
+  inner.max().array() -= 1.5 * res;
+  const octomap::KeySet occupied = occupied_in(tree, region);
+  const octomap::KeySet freed_set(freed.begin(), freed.end());
+  const auto base_shapes = kit::inflate_robot(only_links(robot, true), limits.base_margin, 1.0);
+  auto holds = [&](const Eigen::Vector3d& c, const Eigen::AlignedBox3d& box) {
+    if (box.sizes().norm() + res > limits.max_extent || !inner.contains(c) || inside_any(base_shapes, c)) return true;
+    if (limits.reach > 0 && c.norm() > limits.reach - 1.5 * res) return true;
+    for (const auto& u : limits.user)
+      if (u.contains(c)) return true;
+    return false;
+  };
 
   std::vector<AttachedPart> parts;
   octomap::KeySet seen;
   for (const auto& f : freed) {
+    const Eigen::Vector3d at = centre(tree, f);
+    const std::string* link = nullptr;
+    // The links come root first: the last that holds the voxel is the one farthest out, where a tool hangs.
+    for (auto it = arm.rbegin(); it != arm.rend() && !link; ++it)
+      if (inside_any(it->second, at)) link = &it->first;
+    if (!link) continue;
     for_neighbours(f, [&](const octomap::OcTreeKey& start) {
       if (!occupied.count(start) || freed_set.count(start) || !seen.insert(start).second) return;
       AttachedPart part;
-      bool held = false;  // by the environment (too big) or by the base
+      part.link = *link;
+      bool held = false;
       std::deque<octomap::OcTreeKey> queue{start};
       while (!queue.empty()) {
         const auto k = queue.front();
         queue.pop_front();
         const Eigen::Vector3d c = centre(tree, k);
         part.box.extend(c);
-        if (!held) {
-          held = (part.box.sizes().array() + res > max_extent).any() || inside_any(base_shapes, c);
-          if (!held) part.keys.push_back(k);
-        }
+        // Followed to its end even when held, so that its other voxels do not start a set of their own.
+        held = held || holds(c, part.box);
+        if (!held) part.keys.push_back(k);
         for_neighbours(k, [&](const octomap::OcTreeKey& n) {
           if (occupied.count(n) && !freed_set.count(n) && seen.insert(n).second) queue.push_back(n);
         });
       }
       if (held) return;
-      const Eigen::Vector3d at = centre(tree, f);
-      for (const auto& [name, shapes] : arm)
-        if (inside_any(shapes, at)) {
-          part.link = name;
-          break;
-        }
       part.box.min().array() -= res / 2;
       part.box.max().array() += res / 2;
       parts.push_back(std::move(part));
@@ -119,8 +128,8 @@ std::string attached_summary(const std::vector<AttachedPart>& parts, double reso
     if (i == 3) where += fmt::format("; {} more", parts.size() - i);
     if (i >= 3) continue;
     const Eigen::Vector3d s = p.box.sizes();
-    where += fmt::format("{}{} at link '{}', {:.2f} x {:.2f} x {:.2f} m", i ? "; " : "", p.keys.size(),
-                         p.link.empty() ? "?" : p.link, s.x(), s.y(), s.z());
+    where += fmt::format("{}{} at link '{}', {:.2f} x {:.2f} x {:.2f} m", i ? "; " : "", p.keys.size(), p.link,
+                         s.x(), s.y(), s.z());
   }
   return fmt::format("{} occupied {:g} m voxels in {} part{} that touch the robot's arm and nothing else ({}): "
                      "what is left of its own points, or a tool, a held part or a dress pack the URDF does not "

@@ -18,12 +18,20 @@ struct AttachedPart {
   std::string link;                      // a link whose freed voxels it adjoins
 };
 
+// What holds a set of voxels in place, so that it is the cell's and stays.
+struct AttachedLimits {
+  double padding = 0.02;     // robot.clear_self's: a freed voxel met a link grown by this
+  double max_extent = 0.5;   // a set whose box's diagonal is longer
+  double base_margin = 0.1;  // a set within this of the links held to the base (RobotLink::on_base)
+  double reach = 0;          // a set reaching this far from the base's origin, the map's crop (0: none)
+  // A set meeting one of these: what the user's edits added (an `add` or `fill_box`), which no sensor saw.
+  std::vector<Eigen::AlignedBox3d> user;
+};
+
 // The 26-connected sets of occupied voxels (tree after clearing, finest resolution, pruned leaves split) that
-// adjoin a voxel of `freed` and stay within `max_extent` on every axis without reaching a link held to the base
-// (RobotLink::on_base) grown by `base_margin`: a thing on the base is a mount or a neighbour, not a tool.
+// adjoin a voxel `freed` for a link not held to the base, and that nothing in `limits` holds.
 std::vector<AttachedPart> attached_parts(const octomap::OcTree& tree, const std::vector<octomap::OcTreeKey>& freed,
-                                         const RobotModel& robot, double padding, double max_extent,
-                                         double base_margin);
+                                         const RobotModel& robot, const AttachedLimits& limits);
 
 // One sentence for the log: how many voxels, at which links, how large.
 std::string attached_summary(const std::vector<AttachedPart>& parts, double resolution);

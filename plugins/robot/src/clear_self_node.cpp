@@ -4,13 +4,27 @@
 
 #include "attached_parts.hpp"
 #include "cellmap/kit/robot_volume.hpp"
+#include "cellmap/types/edits.hpp"
 #include "cellmap/types/occupancy.hpp"
 
 namespace cellmap::robot {
 namespace {
-// A blob within this of the base's own links (grown by the padding) is a mount, a cable duct or a neighbour the
-// base stands against, not something the arm carries.
+// A set within this of the base's own links (grown by the padding and a voxel) is a mount, a cable duct or a
+// neighbour the base stands against, not something the arm carries.
 constexpr double kBaseMargin = 0.05;
+// What a user's edit added lies within this of where the edit put it: snapped to the planner's leaf, then padded.
+constexpr double kEditMargin = 0.1;
+
+std::vector<Eigen::AlignedBox3d> added_by(const VoxelEditSet& edits) {
+  std::vector<Eigen::AlignedBox3d> out;
+  const Eigen::Vector3d m = Eigen::Vector3d::Constant(kEditMargin);
+  for (const auto& e : edits.edits) {
+    if (e.op == VoxelEdit::Op::Add) out.emplace_back(e.a - m, e.a + m);
+    if (e.op == VoxelEdit::Op::Move) out.emplace_back(e.b - m, e.b + m);
+    if (e.op == VoxelEdit::Op::FillBox) out.emplace_back(e.a.cwiseMin(e.b) - m, e.a.cwiseMax(e.b) + m);
+  }
+  return out;
+}
 }  // namespace
 
 NodeSpec ClearSelfNode::spec() {
@@ -21,12 +35,14 @@ NodeSpec ClearSelfNode::spec() {
           "resolution) that meets a link shape of `robot` grown by self_padding is set free. Each voxel is tested "
           "at samples³ points with the shapes grown by a further half diagonal of the sample spacing, so no "
           "voxel that meets the grown shapes stays occupied (a voxel up to that much farther may be freed too). "
-          "Then the occupied voxels left touching a freed one, 26-connected to nothing else within "
-          "attached_extent and not within 5 cm of the base's grown links, are what moves with the arm (`attached`). "
+          "Then what moves with the arm (`attached`): a set of occupied voxels, 26-connected, that adjoins a voxel "
+          "freed for a link not held to the base, stays within attached_extent, and comes near neither the base's "
+          "links nor the reach crop nor what the user's edits added. "
           "Metrics: voxels_inside (occupied voxels meeting the grown shapes before), voxels_cleared, "
           "attached_parts, attached_voxels.")
       .input(kOccupancy, "the map, in the robot's base frame")
       .input(kRobot, "the posed robot (robot.model), base frame")
+      .input(kEdits, "the user's voxel edits (occupancy.read_edits): what they added is never freed as attached")
       .output(kOccupancyOut, "the map with the robot's volume free")
 ;
 }
@@ -39,8 +55,11 @@ void ClearSelfNode::params(ParamBinder& b) {
       .describe("occupied voxels that touch the robot's arm and nothing else move with it: what is left of its "
                 "own points beyond the self filter, a tool or a dress pack the URDF does not hold. free frees them "
                 "too and says so, warn keeps them with a warning, keep keeps them silently");
-  b.real("attached_extent", attached_extent_, 0.4).range(0.05, 2).with_unit("m")
-      .describe("a set of such voxels larger than this on some axis is part of the cell, not of the robot");
+  b.real("attached_extent", attached_extent_, 0.5).range(0.05, 2).with_unit("m")
+      .describe("a set of such voxels whose box's diagonal is longer than this is part of the cell, not of the robot");
+  b.real("reach", reach_, 0).range(0, 10).with_unit("m")
+      .describe("the radius about the base the map was cropped to (0: not cropped): a set reaching it may be "
+                "the end of something longer, and stays");
 }
 
 void ClearSelfNode::run(Context& ctx) {
@@ -57,7 +76,13 @@ void ClearSelfNode::run(Context& ctx) {
   const float free_value = tree->getClampingThresMinLog();
   for (const auto& k : keys) tree->setNodeValue(k, free_value);
   ctx.metric("voxels_cleared", static_cast<std::int64_t>(keys.size()));
-  const auto parts = attached_parts(*tree, keys, *robot, padding_, attached_extent_, padding_ + kBaseMargin);
+  AttachedLimits limits;
+  limits.padding = padding_;
+  limits.max_extent = attached_extent_;
+  limits.base_margin = padding_ + kBaseMargin + tree->getResolution();
+  limits.reach = reach_;
+  if (const auto edits = ctx.input(kEdits)) limits.user = added_by(*edits);
+  const auto parts = attached_parts(*tree, keys, *robot, limits);
   std::size_t voxels = 0;
   for (const auto& p : parts) voxels += p.keys.size();
   ctx.metric("attached_parts", static_cast<std::int64_t>(parts.size()));

@@ -9,6 +9,7 @@ class ClearSelfNode final : public Node {
  public:
   static constexpr Input<OccupancyMap> kOccupancy{"occupancy"};
   static constexpr Input<RobotModel> kRobot{"robot"};
+  static constexpr OptionalInput<VoxelEditSet> kEdits{"voxel_edits"};
   static constexpr Output<OccupancyMap> kOccupancyOut{"occupancy"};
 
   static NodeSpec spec();
@@ -20,7 +21,8 @@ class ClearSelfNode final : public Node {
   double padding_ = 0.02;
   int samples_ = 5;
   Attached attached_ = Attached::Free;
-  double attached_extent_ = 0.4;
+  double attached_extent_ = 0.5;
+  double reach_ = 0;
 };
 
 }  // namespace cellmap::robot

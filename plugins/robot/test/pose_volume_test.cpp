@@ -79,13 +79,14 @@ std::shared_ptr<RobotModel> cube_robot() {
 // robot.clear_self on `tree` with `params`: the tree it writes and its metrics.
 std::pair<std::shared_ptr<const octomap::OcTree>, std::map<std::string, MetricValue>> clear_self(
     const std::shared_ptr<octomap::OcTree>& tree, const std::shared_ptr<RobotModel>& robot,
-    const std::map<std::string, ParamValue>& params) {
+    const std::map<std::string, ParamValue>& params, std::shared_ptr<VoxelEditSet> edits = nullptr) {
   TestContext ctx;
   auto map = std::make_shared<OccupancyMap>();
   map->tree = tree;
   map->frame = robot->base_frame;
   ctx.set(ClearSelfNode::kOccupancy, map);
   ctx.set(ClearSelfNode::kRobot, robot);
+  if (edits) ctx.set(ClearSelfNode::kEdits, edits);
   make_node<ClearSelfNode>(params)->run(ctx);
   const auto out = ctx.out(ClearSelfNode::kOccupancyOut);
   EXPECT_TRUE(out && out->tree);
@@ -145,6 +146,14 @@ TEST(ClearSelf, FreesWhatTouchesTheArmAndNothingElse) {
   EXPECT_TRUE(occupied(*freed, -0.11, 0.01, 0.2));   // the column stands on the floor
   EXPECT_TRUE(occupied(*freed, 0.09, 0.09, 0.05));   // beside the base
   EXPECT_TRUE(occupied(*freed, 0.25, 0.07, 0.37));   // the bar is longer than attached_extent
+  // A map cropped 0.4 m about the base: the tool's far corner (0.39 m out) lies within a voxel and a half of the
+  // crop, so it may be the end of something the crop cut; at 0.45 m it is the tool.
+  EXPECT_TRUE(occupied(*clear_self(tree, robot, {{"reach", 0.4}}).first, 0.11, 0.01, 0.35));
+  EXPECT_FALSE(occupied(*clear_self(tree, robot, {{"reach", 0.45}}).first, 0.11, 0.01, 0.35));
+  // What the user added by hand stays: no sensor saw its support either.
+  auto edits = std::make_shared<VoxelEditSet>();
+  edits->edits.push_back({VoxelEdit::Op::Add, Eigen::Vector3d(0.13, 0.0, 0.35), {}, "edits.yaml:2"});
+  EXPECT_TRUE(occupied(*clear_self(tree, robot, {}, edits).first, 0.11, 0.01, 0.35));
   const auto [kept, k] = clear_self(tree, robot, {{"attached", std::string("keep")}});
   EXPECT_EQ(std::get<std::int64_t>(k.at("attached_voxels")), 36);
   EXPECT_TRUE(occupied(*kept, 0.11, 0.01, 0.35));

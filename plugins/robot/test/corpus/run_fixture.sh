@@ -28,20 +28,35 @@ if [ "$variant" = tool ]; then
   input=recording
   data=$here/../../../../tests/data/robots
   urdf=$(cd "$data" && realpath "$(grep "^$robot|" "$here/robots.txt" | cut -d'|' -f2)")
-  # The last link: a child no joint has as its parent. The gripper: an 8 x 9 x 7 cm body and two fingers along its x.
+  # The last link: the one child no joint has as its parent. The gripper: an 8 x 9 x 7 cm body and two fingers
+  # along its x.
   tip=$(tr -s '\r\n\t ' ' ' <"$urdf" | grep -o '<\(parent\|child\) *link="[^"]*"' |
-    awk -F'"' '/parent/ { p[$2] = 1 } /child/ { c[$2] = 1 } END { for (l in c) if (!(l in p)) print l }' | head -1)
+    awk -F'"' '/parent/ { p[$2] = 1 } /child/ { c[$2] = 1 } END { for (l in c) if (!(l in p)) print l }')
+  [ "$(wc -w <<<"$tip")" = 1 ] || { echo "run_fixture.sh: -tool needs one last link in $urdf, not '$tip'" >&2; exit 2; }
   gripper='<link name="gripper_not_in_urdf">'
   for b in "0.06 0 0|0.08 0.09 0.07" "0.13 0.03 0|0.06 0.015 0.03" "0.13 -0.03 0|0.06 0.015 0.03"; do
     gripper+="<visual><origin xyz=\"${b%|*}\"/><geometry><box size=\"${b#*|}\"/></geometry></visual>"
   done
   gripper+="</link><joint name=\"gripper_mount\" type=\"fixed\"><parent link=\"$tip\"/><child link=\"gripper_not_in_urdf\"/></joint>"
-  # Relative mesh paths made absolute, since the copy lives in the work folder.
-  sed "s#filename=\"meshes/#filename=\"$(dirname "$urdf")/meshes/#; s#</robot>#$gripper</robot>#" "$urdf" >"$work/tool.urdf"
-  export SIM_URDF=$work/tool.urdf
+  # The copy sits beside links to everything in the URDF's folder, so its relative mesh paths still resolve.
+  mkdir "$work/tool"
+  ln -s "$(dirname "$urdf")"/* "$work/tool/"
+  sed "s#</robot>#$gripper</robot>#" "$urdf" >"$work/tool/tool.urdf"
+  export SIM_URDF=$work/tool/tool.urdf
 fi
 bash "$here/cell.sh" "$cellmap" "$robot" "$placement" "$work" 12 1 0.05 -0.04 6 0.02 "${input:-recording}" "$bias_form" >/dev/null
 [ "$variant" = nojoints ] && sed -i 's/^\(      joints: \).*/\1{}/' "$work/cell/robot.yaml"
+if [ "$variant" = tool ]; then
+  # The written map against the robot as sim rendered it, gripper and all: none of its voxels may be left.
+  cat >>"$work/check.yaml" <<EOF
+  - id: carried
+    include: robot.yaml
+  - id: voxels_carried
+    type: eval.voxels
+    inputs: {map: cell.occupancy, robot: carried.robot}
+    params: {objects_file: sim/ground_truth/objects.yaml, evaluate: [cuboid]}
+EOF
+fi
 if [ "$variant" = coverage ]; then
   # The cell measuring its coverage as cell_raw_depth_coverage.yaml's description says a user's cell does. Its
   # standpoints are put in the world by the true base pose (y up) and cropped to eyes 1.2-2.0 m above the floor,
