@@ -136,4 +136,5 @@ std::string attached_summary(const std::vector<AttachedPart>& parts, double reso
                      "hold, which move with the robot",
                      voxels, resolution, parts.size(), parts.size() == 1 ? "" : "s", where);
 }
+
 }  // namespace cellmap::robot

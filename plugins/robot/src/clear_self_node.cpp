@@ -81,7 +81,12 @@ void ClearSelfNode::run(Context& ctx) {
   limits.max_extent = attached_extent_;
   limits.base_margin = padding_ + kBaseMargin + tree->getResolution();
   limits.reach = reach_;
-  if (const auto edits = ctx.input(kEdits)) limits.user = added_by(*edits);
+  if (const auto edits = ctx.input(kEdits)) {
+    if (!edits->frame.empty() && edits->frame != in->frame)
+      throw Error("robot.clear_self: the voxel edits are in frame '" + edits->frame + "', the map in '" + in->frame +
+                  "'");
+    limits.user = added_by(*edits);
+  }
   const auto parts = attached_parts(*tree, keys, *robot, limits);
   std::size_t voxels = 0;
   for (const auto& p : parts) voxels += p.keys.size();

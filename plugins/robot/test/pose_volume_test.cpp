@@ -154,6 +154,13 @@ TEST(ClearSelf, FreesWhatTouchesTheArmAndNothingElse) {
   auto edits = std::make_shared<VoxelEditSet>();
   edits->edits.push_back({VoxelEdit::Op::Add, Eigen::Vector3d(0.13, 0.0, 0.35), {}, "edits.yaml:2"});
   EXPECT_TRUE(occupied(*clear_self(tree, robot, {}, edits).first, 0.11, 0.01, 0.35));
+  edits->frame = "world";
+  try {
+    clear_self(tree, robot, {}, edits);
+    ADD_FAILURE() << "edits in another frame than the map's were taken";
+  } catch (const Error& e) {
+    EXPECT_STREQ(e.what(), "robot.clear_self: the voxel edits are in frame 'world', the map in 'base_link'");
+  }
   const auto [kept, k] = clear_self(tree, robot, {{"attached", std::string("keep")}});
   EXPECT_EQ(std::get<std::int64_t>(k.at("attached_voxels")), 36);
   EXPECT_TRUE(occupied(*kept, 0.11, 0.01, 0.35));
