@@ -8,6 +8,7 @@ description: >
   workspace (cell_raw_depth_coverage.yaml: with the coverage too); cell_live_replay.yaml follows it again live.
 params:
   on_doubt: fail           # a doubtful registration fails the run (warn: goes on, the fit flagged in the report and the pose file)
+  attached: free           # what touches the arm and nothing else (its leftover points, a tool): free, warn or keep
   host: 127.0.0.1        # the headset (cellmap live --hl2ss HOST[:PORT] sets host and port)
   port: 3805
   reconnect_for: 10      # the walk ends after this long without a frame (s): a Wi-Fi drop shorter than it is ridden out
@@ -50,4 +51,4 @@ nodes:
              scan_view_cell: "${scan_view_cell}",
              final_refit_frames: "${final_refit_frames}",
              seed_file: "${seed_file}", robot: "${robot}", urdf: "${urdf}", zones: "${zones}", edits: "${edits}",
-             clean: "${clean}", workspace: "${workspace}", on_doubt: "${on_doubt}"}
+             clean: "${clean}", workspace: "${workspace}", on_doubt: "${on_doubt}", attached: "${attached}"}

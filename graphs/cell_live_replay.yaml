@@ -6,6 +6,7 @@ description: >
   (common/walk_cell.yaml). The walk's last pass writes what cell_raw_depth.yaml writes from the same recording.
 params:
   on_doubt: fail           # a doubtful registration fails the run (warn: goes on, the fit flagged in the report and the pose file)
+  attached: free           # what touches the arm and nothing else (its leftover points, a tool): free, warn or keep
   recording: ../cellmap-out/demo/cell/recording
   pace: 1                  # 1: the recording's own rate; 2: twice as fast; 0: every frame at once (one pass)
   calibrate_range: auto    # the range bias, fitted on the floor where it fits (floor: fail if not; off: as recorded)
@@ -38,4 +39,4 @@ nodes:
     params: {calibrate_range: "${calibrate_range}", range_offset: "${range_offset}", range_edge: "${range_edge}", range_scale: "${range_scale}",
              final_refit_frames: "${final_refit_frames}", align: "${align}", align_frames: "${align_frames}",
              seed_file: "${seed_file}", robot: "${robot}", urdf: "${urdf}", zones: "${zones}", edits: "${edits}",
-             on_doubt: "${on_doubt}"}
+             on_doubt: "${on_doubt}", attached: "${attached}"}

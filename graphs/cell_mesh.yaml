@@ -4,6 +4,7 @@ description: >
   z-up, cleaned, and made into the robot's workspace. Identical to cell_raw_depth.yaml after the mapping nodes.
 params:
   on_doubt: fail           # a doubtful registration fails the run (warn: goes on, the fit flagged in the report and the pose file)
+  attached: free           # what touches the arm and nothing else (its leftover points, a tool): free, warn or keep
   mesh: ../cellmap-out/demo/cell/spatial_mesh.obj
   density: 40000        # points per square metre of mesh
   sample_seed: 1
@@ -44,7 +45,7 @@ nodes:
     params: {file: "${seed_file}"}
   - id: workspace
     include: common/workspace.yaml
-    params: {zones: "${zones}", edits: "${edits}", map: mesh, map_error: "${map_error}", on_doubt: "${on_doubt}"}
+    params: {zones: "${zones}", edits: "${edits}", map: mesh, map_error: "${map_error}", on_doubt: "${on_doubt}", attached: "${attached}"}
     inputs: {cloud: clean.cloud, register_map: clean.cloud, robot_cloud: robot.cloud, robot: robot.robot, seed: seed.transform}
   - id: write_map
     type: io.write_cloud

@@ -10,6 +10,7 @@ description: >
   session.
 params:
   on_doubt: fail           # a doubtful registration fails the run (warn: goes on, the fit flagged in the report and the pose file)
+  attached: free           # what touches the arm and nothing else (its leftover points, a tool): free, warn or keep
   mesh: ../cellmap-out/demo/cell/spatial_mesh.obj
   recording: ../cellmap-out/demo/cell/recording
   frame_step: 3         # every 3rd long-throw frame (30 of the demo's 90) for referencing
@@ -74,7 +75,7 @@ nodes:
     params: {file: "${seed_file}"}
   - id: workspace
     include: common/workspace.yaml
-    params: {zones: "${zones}", edits: "${edits}", map: depth, map_error: 0.005, on_doubt: "${on_doubt}"}
+    params: {zones: "${zones}", edits: "${edits}", map: depth, map_error: 0.005, on_doubt: "${on_doubt}", attached: "${attached}"}
     inputs: {cloud: clean.cloud, register_map: ref_clean.cloud, robot_cloud: robot.cloud, robot: robot.robot, seed: seed.transform, scans: ref_zup.scans}
   - id: write_map
     type: io.write_cloud

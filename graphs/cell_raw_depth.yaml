@@ -5,6 +5,7 @@ description: >
   after the mapping nodes.
 params:
   on_doubt: fail           # a doubtful registration fails the run (warn: goes on, the fit flagged in the report and the pose file)
+  attached: free           # what touches the arm and nothing else (its leftover points, a tool): free, warn or keep
   recording: ../cellmap-out/demo/cell/recording
   frames: 0               # map the recording's first this many frames (a walk cut short); 0: all
   stride: 1
@@ -61,7 +62,7 @@ nodes:
     params: {file: "${seed_file}"}
   - id: workspace
     include: "${workspace}"
-    params: {zones: "${zones}", edits: "${edits}", on_doubt: "${on_doubt}"}
+    params: {zones: "${zones}", edits: "${edits}", on_doubt: "${on_doubt}", attached: "${attached}"}
     inputs: {cloud: clean.cloud, register_map: clean.cloud, robot_cloud: robot.cloud, robot: robot.robot, seed: seed.transform, scans: zup.scans}
   - id: write_map
     type: io.write_cloud

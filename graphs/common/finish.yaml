@@ -6,7 +6,8 @@ description: >
 params:
   pad_levels: 1
   self_padding: 0.02    # no occupied voxel may meet the robot's shapes grown by this [m]
-  reach: 0              # the radius about the base the map was cropped to (0: not cropped) [m]
+  reach: 0              # the radius the map was cropped to about the base; pass it for a cropped map (0: none) [m]
+  attached: free        # what touches the robot's arm and nothing else: free, warn or keep (robot.clear_self)
   zones: ../cells/demo_zones.yaml
   edits: ../cells/demo_edits.yaml
 inputs:
@@ -37,11 +38,11 @@ nodes:
     inputs: {occupancy: pad.occupancy, zones: zones.zones}
   # Last, after padding, edits and zones: the robot's own volume is free, so the planner does not start in
   # collision (the table's padding grows up into the base), and so is what moves with the arm, but not what the
-  # user's edits added.
+  # user's edits added or what they and the zones cut off something (the sensed map, before them, tells).
   - id: self_free
     type: robot.clear_self
-    inputs: {occupancy: contact.occupancy, robot: graph.robot, voxel_edits: edits.voxel_edits}
-    params: {self_padding: "${self_padding}", reach: "${reach}"}
+    inputs: {occupancy: contact.occupancy, robot: graph.robot, voxel_edits: edits.voxel_edits, sensed: graph.occupancy}
+    params: {self_padding: "${self_padding}", reach: "${reach}", attached: "${attached}"}
   - id: write_bt
     type: io.write_octomap
     inputs: {map: self_free.occupancy}

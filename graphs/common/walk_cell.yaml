@@ -6,6 +6,7 @@ description: >
   source, the fuser integrates each frame as it comes and the rest runs on the schedule (docs/live.md).
 params:
   on_doubt: fail           # a doubtful registration fails the run (warn: goes on, the fit flagged in the report and the pose file)
+  attached: free           # what touches the arm and nothing else (its leftover points, a tool): free, warn or keep
   stride: 1
   icp: false
   align: joint            # the frames' poses and the walk's leftover range bias adjusted together (mapping.depth_fuser; none: as recorded)
@@ -58,7 +59,7 @@ nodes:
     params: {file: "${seed_file}"}
   - id: workspace
     include: "${workspace}"
-    params: {zones: "${zones}", edits: "${edits}", on_doubt: "${on_doubt}"}
+    params: {zones: "${zones}", edits: "${edits}", on_doubt: "${on_doubt}", attached: "${attached}"}
     inputs: {cloud: clean.cloud, register_map: clean.cloud, robot_cloud: robot.cloud, robot: robot.robot, seed: seed.transform, scans: zup.scans}
   - id: write_map
     type: io.write_cloud

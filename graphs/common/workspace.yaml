@@ -15,6 +15,7 @@ params:
   map: depth            # what the map was made from: depth or mesh (robot.register's defaults for it)
   map_error: 0.005      # RMS error of the map itself at the robot [m] (raw depth's range bias; a mesh's field)
   on_doubt: fail        # a doubtful registration fails the run (warn: goes on, flagged in the report)
+  attached: free           # what touches the arm and nothing else (its leftover points, a tool): free, warn or keep
   zones: ../cells/demo_zones.yaml
   edits: ../cells/demo_edits.yaml
 inputs:
@@ -60,7 +61,7 @@ nodes:
     params: {mode: mark, leaf: "${leaf}", base_snap: "${base_snap}"}
   - id: finish
     include: finish.yaml
-    params: {reach: "${reach}", pad_levels: "${pad_levels}", self_padding: "${self_padding}", zones: "${zones}", edits: "${edits}"}
+    params: {reach: "${reach}", attached: "${attached}", pad_levels: "${pad_levels}", self_padding: "${self_padding}", zones: "${zones}", edits: "${edits}"}
     inputs: {occupancy: build.occupancy, robot: graph.robot}
   - id: write_cloud
     type: io.write_cloud

@@ -23,8 +23,8 @@ NodeSpec VoxelsNode::spec() {
       .input(kObjects, "ground-truth objects as zones (sim.cell `objects`)")
       .input(kRobot, "the posed robot (robot.model), base frame: counts the occupied "
                      "voxels with a point inside its true shapes (robot_inside), by "
-                     "ray parity, a test apart from robot.clear_self's; and those no object fills "
-                     "within robot_margin of its bounds (robot_near)")
+                     "ray parity, a test apart from robot.clear_self's; and those in the arm links' bounds "
+                     "grown by robot_margin, inside neither it nor object_margin of an object (robot_near)")
       .output(kMetrics, "the counts, for a report node");
   return s;
 }

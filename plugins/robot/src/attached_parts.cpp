@@ -2,6 +2,7 @@
 
 #include <octomap/OcTreeKey.h>
 
+#include <algorithm>
 #include <cmath>
 #include <deque>
 
@@ -75,12 +76,26 @@ std::vector<AttachedPart> attached_parts(const octomap::OcTree& tree, const std:
   const octomap::KeySet occupied = occupied_in(tree, region);
   const octomap::KeySet freed_set(freed.begin(), freed.end());
   const auto base_shapes = kit::inflate_robot(only_links(robot, true), limits.base_margin, 1.0);
-  auto holds = [&](const Eigen::Vector3d& c, const Eigen::AlignedBox3d& box) {
-    if (box.sizes().norm() + res > limits.max_extent || !inner.contains(c) || inside_any(base_shapes, c)) return true;
-    if (limits.reach > 0 && c.norm() > limits.reach - 1.5 * res) return true;
+  // The crop cuts at the sensed map's leaf, and a step to a diagonal neighbour moves a centre by a leaf's diagonal.
+  const double leaf = limits.sensed ? std::max(res, limits.sensed->getResolution()) : res;
+  auto cut_beside = [&](const octomap::OcTreeKey& k) {
+    bool cut = false;
+    for_neighbours(k, [&](const octomap::OcTreeKey& n) {
+      if (cut || occupied.count(n) || freed_set.count(n)) return;
+      const auto p = tree.keyToCoord(n);
+      const auto* was = limits.sensed->search(p);
+      cut = was && limits.sensed->isNodeOccupied(was);
+    });
+    return cut;
+  };
+  auto holds = [&](const octomap::OcTreeKey& k, const Eigen::Vector3d& c, const Eigen::AlignedBox3d& box) {
+    if ((box.sizes().array() + res).matrix().norm() > limits.max_extent || !inner.contains(c) ||
+        inside_any(base_shapes, c))
+      return true;
+    if (limits.reach > 0 && c.norm() > limits.reach - std::sqrt(3.0) * leaf - res) return true;
     for (const auto& u : limits.user)
       if (u.contains(c)) return true;
-    return false;
+    return limits.sensed && cut_beside(k);
   };
 
   std::vector<AttachedPart> parts;
@@ -88,7 +103,8 @@ std::vector<AttachedPart> attached_parts(const octomap::OcTree& tree, const std:
   for (const auto& f : freed) {
     const Eigen::Vector3d at = centre(tree, f);
     const std::string* link = nullptr;
-    // The links come root first: the last that holds the voxel is the one farthest out, where a tool hangs.
+    // The links come depth-first from the root: on a chain the last that holds the voxel is the one farthest out,
+    // where a tool hangs.
     for (auto it = arm.rbegin(); it != arm.rend() && !link; ++it)
       if (inside_any(it->second, at)) link = &it->first;
     if (!link) continue;
@@ -104,7 +120,7 @@ std::vector<AttachedPart> attached_parts(const octomap::OcTree& tree, const std:
         const Eigen::Vector3d c = centre(tree, k);
         part.box.extend(c);
         // Followed to its end even when held, so that its other voxels do not start a set of their own.
-        held = held || holds(c, part.box);
+        held = held || holds(k, c, part.box);
         if (!held) part.keys.push_back(k);
         for_neighbours(k, [&](const octomap::OcTreeKey& n) {
           if (occupied.count(n) && !freed_set.count(n) && seen.insert(n).second) queue.push_back(n);

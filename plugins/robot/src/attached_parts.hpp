@@ -26,6 +26,9 @@ struct AttachedLimits {
   double reach = 0;          // a set reaching this far from the base's origin, the map's crop (0: none)
   // A set meeting one of these: what the user's edits added (an `add` or `fill_box`), which no sensor saw.
   std::vector<Eigen::AlignedBox3d> user;
+  // The map as the sensors made it, before edits and zones (optional): a set next to a voxel it holds that is free
+  // now was cut off something by a `clear_box`, a `remove` or an allowed-contact zone, and stays.
+  const octomap::OcTree* sensed = nullptr;
 };
 
 // The 26-connected sets of occupied voxels (tree after clearing, finest resolution, pruned leaves split) that

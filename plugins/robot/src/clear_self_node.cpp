@@ -28,7 +28,7 @@ std::vector<Eigen::AlignedBox3d> added_by(const VoxelEditSet& edits) {
 }  // namespace
 
 NodeSpec ClearSelfNode::spec() {
-  return NodeSpec("robot.clear_self", "Frees the map's occupied voxels that meet the robot's own shapes")
+  return NodeSpec("robot.clear_self", "Frees the map's occupied voxels that meet the robot's own shapes, and what moves with its arm")
       .describe(
           "After padding and edits, an occupied voxel inside the robot puts the planner's start state in "
           "collision (a table's padding grows up into the base). Every occupied voxel (at the tree's finest "
@@ -37,14 +37,14 @@ NodeSpec ClearSelfNode::spec() {
           "voxel that meets the grown shapes stays occupied (a voxel up to that much farther may be freed too). "
           "Then what moves with the arm (`attached`): a set of occupied voxels, 26-connected, that adjoins a voxel "
           "freed for a link not held to the base, stays within attached_extent, and comes near neither the base's "
-          "links nor the reach crop nor what the user's edits added. "
+          "links nor the reach crop nor what the user's edits added or cut. "
           "Metrics: voxels_inside (occupied voxels meeting the grown shapes before), voxels_cleared, "
           "attached_parts, attached_voxels.")
       .input(kOccupancy, "the map, in the robot's base frame")
       .input(kRobot, "the posed robot (robot.model), base frame")
       .input(kEdits, "the user's voxel edits (occupancy.read_edits): what they added is never freed as attached")
-      .output(kOccupancyOut, "the map with the robot's volume free")
-;
+      .input(kSensed, "the map before edits and zones: what they cut off something is never freed as attached")
+      .output(kOccupancyOut, "the map with the robot's volume and what moves with its arm free");
 }
 
 void ClearSelfNode::params(ParamBinder& b) {
@@ -86,6 +86,13 @@ void ClearSelfNode::run(Context& ctx) {
       throw Error("robot.clear_self: the voxel edits are in frame '" + edits->frame + "', the map in '" + in->frame +
                   "'");
     limits.user = added_by(*edits);
+  }
+  const auto sensed = ctx.input(kSensed);
+  if (sensed && sensed->tree) {
+    if (!sensed->frame.empty() && sensed->frame != in->frame)
+      throw Error("robot.clear_self: the sensed map is in frame '" + sensed->frame + "', the map in '" + in->frame +
+                  "'");
+    limits.sensed = sensed->tree.get();
   }
   const auto parts = attached_parts(*tree, keys, *robot, limits);
   std::size_t voxels = 0;

@@ -4,12 +4,13 @@
 namespace cellmap::robot {
 
 // robot.clear_self: frees the occupied voxels that meet the robot's own shapes, so a planner does not start
-// in collision.
+// in collision, and what moves with the arm, so that it does not meet it as soon as the arm moves.
 class ClearSelfNode final : public Node {
  public:
   static constexpr Input<OccupancyMap> kOccupancy{"occupancy"};
   static constexpr Input<RobotModel> kRobot{"robot"};
   static constexpr OptionalInput<VoxelEditSet> kEdits{"voxel_edits"};
+  static constexpr OptionalInput<OccupancyMap> kSensed{"sensed"};
   static constexpr Output<OccupancyMap> kOccupancyOut{"occupancy"};
 
   static NodeSpec spec();

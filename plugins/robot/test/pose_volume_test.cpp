@@ -79,7 +79,8 @@ std::shared_ptr<RobotModel> cube_robot() {
 // robot.clear_self on `tree` with `params`: the tree it writes and its metrics.
 std::pair<std::shared_ptr<const octomap::OcTree>, std::map<std::string, MetricValue>> clear_self(
     const std::shared_ptr<octomap::OcTree>& tree, const std::shared_ptr<RobotModel>& robot,
-    const std::map<std::string, ParamValue>& params, std::shared_ptr<VoxelEditSet> edits = nullptr) {
+    const std::map<std::string, ParamValue>& params, std::shared_ptr<VoxelEditSet> edits = nullptr,
+    std::shared_ptr<octomap::OcTree> sensed = nullptr) {
   TestContext ctx;
   auto map = std::make_shared<OccupancyMap>();
   map->tree = tree;
@@ -87,6 +88,12 @@ std::pair<std::shared_ptr<const octomap::OcTree>, std::map<std::string, MetricVa
   ctx.set(ClearSelfNode::kOccupancy, map);
   ctx.set(ClearSelfNode::kRobot, robot);
   if (edits) ctx.set(ClearSelfNode::kEdits, edits);
+  if (sensed) {
+    auto before = std::make_shared<OccupancyMap>();
+    before->tree = sensed;
+    before->frame = robot->base_frame;
+    ctx.set(ClearSelfNode::kSensed, before);
+  }
   make_node<ClearSelfNode>(params)->run(ctx);
   const auto out = ctx.out(ClearSelfNode::kOccupancyOut);
   EXPECT_TRUE(out && out->tree);
@@ -154,6 +161,23 @@ TEST(ClearSelf, FreesWhatTouchesTheArmAndNothingElse) {
   auto edits = std::make_shared<VoxelEditSet>();
   edits->edits.push_back({VoxelEdit::Op::Add, Eigen::Vector3d(0.13, 0.0, 0.35), {}, "edits.yaml:2"});
   EXPECT_TRUE(occupied(*clear_self(tree, robot, {}, edits).first, 0.11, 0.01, 0.35));
+  // A fill_box the user drew over the tool holds it too.
+  auto boxes = std::make_shared<VoxelEditSet>();
+  boxes->edits.push_back({VoxelEdit::Op::FillBox, Eigen::Vector3d(0.1, -0.02, 0.33), Eigen::Vector3d(0.12, 0.02, 0.37), "edits.yaml:3"});
+  EXPECT_TRUE(occupied(*clear_self(tree, robot, {}, boxes).first, 0.11, 0.01, 0.35));
+  // The sensors saw a strut from the tool down to the floor, which a clear_box or a zone took out: the tool is the
+  // end of something, and stays.
+  auto sensed = std::make_shared<octomap::OcTree>(*tree);
+  for (double z = 0.01; z < 0.32; z += 0.02) sensed->updateNode(octomap::point3d(0.13, 0.01, z), true);
+  EXPECT_TRUE(occupied(*clear_self(tree, robot, {}, nullptr, sensed).first, 0.11, 0.01, 0.35));
+  EXPECT_FALSE(occupied(*clear_self(tree, robot, {}, nullptr, std::make_shared<octomap::OcTree>(*tree)).first, 0.11, 0.01, 0.35));
+  // A blob bridging the arm and the base is the base's neighbour.
+  auto bridged = std::make_shared<octomap::OcTree>(*tree);
+  for (double z = 0.11; z < 0.3; z += 0.02) bridged->updateNode(octomap::point3d(-0.07, 0.07, z), true);
+  const auto [kept_bridge, bm] = clear_self(bridged, robot, {});
+  EXPECT_FALSE(occupied(*kept_bridge, -0.07, 0.07, 0.29));  // its top met the arm: freed with it
+  EXPECT_TRUE(occupied(*kept_bridge, -0.07, 0.07, 0.21));
+  EXPECT_EQ(std::get<std::int64_t>(bm.at("attached_parts")), 1);  // the tool alone
   edits->frame = "world";
   try {
     clear_self(tree, robot, {}, edits);
