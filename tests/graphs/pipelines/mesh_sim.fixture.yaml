@@ -10,6 +10,12 @@ expect:
     voxels.cuboid.truth: {equals: 144}
     sample.points: {min: 1000000, max: 1600000, measured: 1297296}
     workspace/finish/self_free.voxels_cleared: {min: 510, max: 845, measured: 676}
+    # What touched the arm and nothing else, freed after it (robot.clear_self `attached`): none of it is left round
+    # the arm in the written map (eval.voxels robot_near). With `attached: keep` the same 220 stay round the
+    # arm (robot_near) and the FN over every demo object is the same (8116), the FP far from them 220 more.
+    workspace/finish/self_free.attached_voxels: {min: 165, max: 275, measured: 220}
+    workspace/finish/self_free.attached_parts: {equals: 3}
+    voxels_final.robot_near: {equals: 0}
     # robot_inside: occupied voxels with a point inside the robot's true shapes, by eval.voxels' ray parity (not the
     # kit's test robot.clear_self frees voxels with). The unpadded map, before clear_self: measured 15.
     voxels.robot_inside: {min: 12, max: 18, measured: 15}

@@ -25,6 +25,11 @@ expect:
     workspace/finish/contact.zones: {equals: 1}
     # The robot's own volume is free in the final map; the registration is written.
     workspace/finish/self_free.voxels_cleared: {min: 395, max: 593, measured: 494}
+    # What touched the arm and nothing else, freed after it (robot.clear_self `attached`): none of it is left round
+    # the arm in the written map (eval.voxels robot_near).
+    workspace/finish/self_free.attached_voxels: {min: 186, max: 310, measured: 248}
+    workspace/finish/self_free.attached_parts: {equals: 3}
+    voxels_final.robot_near: {equals: 0}
     # robot_inside: occupied voxels with a point inside the robot's true shapes, by eval.voxels' ray parity (not the
     # kit's test robot.clear_self frees voxels with). The unpadded map, before clear_self: measured 1 (6 before
     # occupancy.build's base_snap: the floor under the robot's foot also filled the layer above z = 0).
