@@ -17,8 +17,8 @@ bool inside(const GtSolid& s, const Eigen::Vector3d& p) {
 double distance(const GtSolid& s, const Eigen::Vector3d& p) {
   const Eigen::Vector3d q = s.pose.inverse() * p;
   if (!s.cylinder) return (q.cwiseAbs() - 0.5 * s.size).cwiseMax(0.0).norm();
-  return Eigen::Vector2d(std::max(0.0, q.head<2>().norm() - s.size.x()), std::max(0.0, std::abs(q.z()) - 0.5 * s.size.y()))
-      .norm();
+  const double radial = std::max(0.0, q.head<2>().norm() - s.size.x());
+  return Eigen::Vector2d(radial, std::max(0.0, std::abs(q.z()) - 0.5 * s.size.y())).norm();
 }
 
 void bounds(const GtSolid& s, Eigen::Vector3d& lo, Eigen::Vector3d& hi) {

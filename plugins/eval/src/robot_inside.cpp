@@ -223,7 +223,8 @@ std::size_t voxels_near_robot(const octomap::OcTree& tree, const RobotInsideOrac
     // A voxel this near an object is the object's, as the planner's leaf and the padding quantise it.
     bool of_object = false;
     for (const auto& o : objects)
-      for (const auto& s : o.solids) of_object = of_object || distance(s, centre) <= object_margin + res * std::sqrt(3.0) / 2;
+      for (const auto& s : o.solids)
+        of_object = of_object || distance(s, centre) <= object_margin + res * std::sqrt(3.0) / 2;
     count += of_object ? 0 : 1;
   }
   return count;

@@ -74,7 +74,8 @@ for pipe, t in tot.items():
           f"free {t['free near']}; freed as attached {t['free attached']} voxels in {t['free parts']} parts "
           f"({t['cells with parts']} cells); inside the robot keep {t['keep inside']}, free {t['free inside']}; "
           f"the cuboid's FN keep {t['keep fn_cuboid']}, free {t['free fn_cuboid']}; FN over the "
-          f"{t['free truth_all']} voxels of the true objects keep {t['keep fn_all']}, free {t['free fn_all']}; FP near them keep "
+          f"{t['free truth_all']} voxels of the true objects keep {t['keep fn_all']}, free {t['free fn_all']}; "
+          f"FP near them keep "
           f"{t['keep fp_all']}, free {t['free fp_all']}; FP elsewhere keep {t['keep fp_elsewhere']}, free "
           f"{t['free fp_elsewhere']}")
 PY

@@ -22,7 +22,8 @@ Eigen::Vector3d centre(const octomap::OcTree& tree, const octomap::OcTreeKey& k)
 // The occupied voxels in `box`, at the finest resolution.
 octomap::KeySet occupied_in(const octomap::OcTree& tree, const Eigen::AlignedBox3d& box) {
   octomap::KeySet out;
-  kit::for_each_occupied_voxel(tree, box, [&](const Eigen::Vector3d& v) { out.insert(tree.coordToKey(v.x(), v.y(), v.z())); });
+  kit::for_each_occupied_voxel(tree, box,
+                               [&](const Eigen::Vector3d& v) { out.insert(tree.coordToKey(v.x(), v.y(), v.z())); });
   return out;
 }
 

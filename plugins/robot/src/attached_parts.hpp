@@ -1,7 +1,8 @@
 #pragma once
-// What is left occupied after the robot's volume is freed, touching it and held by nothing else: a tool on the
-// flange, a part in the gripper, a dress pack the URDF does not hold. Such a blob moves with the robot, so left in
-// the map it is an obstacle where the tool happened to be during the walk (robot.clear_self's `attached`).
+// What is left occupied after the robot's volume is freed, touching its arm and held by nothing else: the rest of
+// a leaf that held one of the robot's own points the self filter missed, a tool on the flange, a part in the
+// gripper, a dress pack the URDF does not hold. It moves with the robot, so left in the map it is an obstacle where
+// the arm happened to be during the walk (robot.clear_self's `attached`).
 #include <octomap/OcTree.h>
 
 #include <Eigen/Geometry>

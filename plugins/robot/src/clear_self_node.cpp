@@ -28,16 +28,17 @@ std::vector<Eigen::AlignedBox3d> added_by(const VoxelEditSet& edits) {
 }  // namespace
 
 NodeSpec ClearSelfNode::spec() {
-  return NodeSpec("robot.clear_self", "Frees the map's occupied voxels that meet the robot's own shapes, and what moves with its arm")
+  return NodeSpec("robot.clear_self",
+                  "Frees the map's occupied voxels that meet the robot's own shapes, and what moves with its arm")
       .describe(
           "After padding and edits, an occupied voxel inside the robot puts the planner's start state in "
           "collision (a table's padding grows up into the base). Every occupied voxel (at the tree's finest "
           "resolution) that meets a link shape of `robot` grown by self_padding is set free. Each voxel is tested "
           "at samples³ points with the shapes grown by a further half diagonal of the sample spacing, so no "
           "voxel that meets the grown shapes stays occupied (a voxel up to that much farther may be freed too). "
-          "Then what moves with the arm (`attached`): a set of occupied voxels, 26-connected, that adjoins a voxel "
-          "freed for a link not held to the base, stays within attached_extent, and comes near neither the base's "
-          "links nor the reach crop nor what the user's edits added or cut. "
+          "Then what moves with the arm (`attached`): a set of occupied voxels, 26-connected, that adjoins a "
+          "voxel freed for a link not held to the base, whose box's diagonal is within attached_extent, and that "
+          "comes near neither the base's links nor the reach crop nor what the user's edits added or cut. "
           "Metrics: voxels_inside (occupied voxels meeting the grown shapes before), voxels_cleared, "
           "attached_parts, attached_voxels.")
       .input(kOccupancy, "the map, in the robot's base frame")
@@ -51,7 +52,8 @@ void ClearSelfNode::params(ParamBinder& b) {
   b.real("self_padding", padding_, 0.02).range(0, 0.5).with_unit("m")
       .describe("the shapes are grown by this before the test");
   b.integer("samples", samples_, 5).range(2, 16).describe("test points per voxel axis");
-  b.choice("attached", attached_, "free", {{"free", Attached::Free}, {"warn", Attached::Warn}, {"keep", Attached::Keep}})
+  b.choice("attached", attached_, "free",
+           {{"free", Attached::Free}, {"warn", Attached::Warn}, {"keep", Attached::Keep}})
       .describe("occupied voxels that touch the robot's arm and nothing else move with it: what is left of its "
                 "own points beyond the self filter, a tool or a dress pack the URDF does not hold. free frees them "
                 "too and says so, warn keeps them with a warning, keep keeps them silently");

@@ -138,7 +138,8 @@ TEST(ClearSelf, FreesWhatTouchesTheArmAndNothingElse) {
   auto fill = [&](Eigen::Vector3d lo, Eigen::Vector3d hi) {
     for (double x = lo.x(); x < hi.x() - 1e-9; x += 0.02)
       for (double y = lo.y(); y < hi.y() - 1e-9; y += 0.02)
-        for (double z = lo.z(); z < hi.z() - 1e-9; z += 0.02) tree->updateNode(octomap::point3d(x + 0.01, y + 0.01, z + 0.01), true);
+        for (double z = lo.z(); z < hi.z() - 1e-9; z += 0.02)
+          tree->updateNode(octomap::point3d(x + 0.01, y + 0.01, z + 0.01), true);
   };
   fill({-0.4, -0.4, -0.04}, {0.4, 0.4, 0.0});     // floor
   fill({0.06, -0.04, 0.32}, {0.14, 0.04, 0.38});  // tool: 4 x 4 x 3 voxels, the first layer within the padding
@@ -163,14 +164,16 @@ TEST(ClearSelf, FreesWhatTouchesTheArmAndNothingElse) {
   EXPECT_TRUE(occupied(*clear_self(tree, robot, {}, edits).first, 0.11, 0.01, 0.35));
   // A fill_box the user drew over the tool holds it too.
   auto boxes = std::make_shared<VoxelEditSet>();
-  boxes->edits.push_back({VoxelEdit::Op::FillBox, Eigen::Vector3d(0.1, -0.02, 0.33), Eigen::Vector3d(0.12, 0.02, 0.37), "edits.yaml:3"});
+  boxes->edits.push_back(
+      {VoxelEdit::Op::FillBox, Eigen::Vector3d(0.1, -0.02, 0.33), Eigen::Vector3d(0.12, 0.02, 0.37), "edits.yaml:3"});
   EXPECT_TRUE(occupied(*clear_self(tree, robot, {}, boxes).first, 0.11, 0.01, 0.35));
   // The sensors saw a strut from the tool down to the floor, which a clear_box or a zone took out: the tool is the
   // end of something, and stays.
   auto sensed = std::make_shared<octomap::OcTree>(*tree);
   for (double z = 0.01; z < 0.32; z += 0.02) sensed->updateNode(octomap::point3d(0.13, 0.01, z), true);
   EXPECT_TRUE(occupied(*clear_self(tree, robot, {}, nullptr, sensed).first, 0.11, 0.01, 0.35));
-  EXPECT_FALSE(occupied(*clear_self(tree, robot, {}, nullptr, std::make_shared<octomap::OcTree>(*tree)).first, 0.11, 0.01, 0.35));
+  const auto unchanged = std::make_shared<octomap::OcTree>(*tree);
+  EXPECT_FALSE(occupied(*clear_self(tree, robot, {}, nullptr, unchanged).first, 0.11, 0.01, 0.35));
   // A blob bridging the arm and the base is the base's neighbour.
   auto bridged = std::make_shared<octomap::OcTree>(*tree);
   for (double z = 0.11; z < 0.3; z += 0.02) bridged->updateNode(octomap::point3d(-0.07, 0.07, z), true);

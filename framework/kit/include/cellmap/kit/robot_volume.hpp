@@ -85,7 +85,8 @@ inline bool voxel_meets(const std::vector<InflatedShape>& shapes, const Eigen::V
 template <class F>
 void for_each_occupied_voxel(const octomap::OcTree& tree, const Eigen::AlignedBox3d& box, F&& f) {
   const double res = tree.getResolution();
-  const octomap::point3d lo(box.min().x(), box.min().y(), box.min().z()), hi(box.max().x(), box.max().y(), box.max().z());
+  const octomap::point3d lo(box.min().x(), box.min().y(), box.min().z());
+  const octomap::point3d hi(box.max().x(), box.max().y(), box.max().z());
   for (auto it = tree.begin_leafs_bbx(lo, hi), end = tree.end_leafs_bbx(); it != end; ++it) {
     if (!tree.isNodeOccupied(*it)) continue;
     const double size = it.getSize();
