@@ -54,9 +54,8 @@ void ClearSelfNode::params(ParamBinder& b) {
   b.integer("samples", samples_, 5).range(2, 16).describe("test points per voxel axis");
   b.choice("attached", attached_, "free",
            {{"free", Attached::Free}, {"warn", Attached::Warn}, {"keep", Attached::Keep}})
-      .describe("occupied voxels that touch the robot's arm and nothing else move with it: what is left of its "
-                "own points beyond the self filter, a tool or a dress pack the URDF does not hold. free frees them "
-                "too and says so, warn keeps them with a warning, keep keeps them silently");
+      .describe("what touches the arm and nothing else moves with it (its leftover points, a tool the URDF lacks): "
+                "free frees it and says so, warn keeps it with a warning, keep keeps it silently");
   b.real("attached_extent", attached_extent_, 0.5).range(0.05, 2).with_unit("m")
       .describe("a set of such voxels whose box's diagonal is longer than this is part of the cell, not of the robot");
   b.real("reach", reach_, 0).range(0, 10).with_unit("m")
