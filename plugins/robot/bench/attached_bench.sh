@@ -17,7 +17,8 @@ for session in "$sessions"/*/; do
   for input in ${PIPES:-recording frames mesh}; do
     o=$out/$name-$input
     rm -rf "$o" && mkdir -p "$o" && ln -s "$session/sim" "$o/sim"
-    bash "$corpus/cell.sh" "$cellmap" "$robot" "$placement" "$o" 30 1 0.05 -0.04 6 0.02 "$input" >/dev/null
+    bash "$corpus/cell.sh" "$cellmap" "$robot" "$placement" "$o" 30 1 0.05 -0.04 6 0.02 "$input" >/dev/null \
+      2>"$o/new-cell.err" || { echo "attached_bench.sh: $name-$input: cell.sh failed: $(tail -1 "$o/new-cell.err")" >&2; exit 1; }
     # The same cell with `attached: keep` among the params it gives the shipped graph, as a user would set it.
     sed 's/^    params:$/&\n      attached: keep/' "$o/cell/cell.yaml" >"$o/cell/cell_keep.yaml"
     grep -q '^      attached: keep$' "$o/cell/cell_keep.yaml" ||
