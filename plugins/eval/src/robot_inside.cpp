@@ -7,6 +7,8 @@
 #include <map>
 #include <numeric>
 
+#include "cellmap/kit/robot_volume.hpp"
+
 namespace cellmap::eval {
 
 namespace {
@@ -158,24 +160,14 @@ bool RobotInsideOracle::inside(const Eigen::Vector3d& p_base) const {
 
 namespace {
 
-// The low corners of the map's occupied voxels (finest resolution, pruned leaves split) that meet `box`.
-std::vector<Eigen::Vector3d> occupied_corners(const octomap::OcTree& tree, const Eigen::AlignedBox3d& box) {
+// The low corners of the map's occupied voxels (finest resolution, pruned leaves split) that meet `box`: those
+// whose centre lies in it grown by half a voxel. Only the inside test is this file's own; the walk is the kit's.
+std::vector<Eigen::Vector3d> occupied_corners(const octomap::OcTree& tree, Eigen::AlignedBox3d box) {
   const double res = tree.getResolution();
+  box.min().array() -= res / 2;
+  box.max().array() += res / 2;
   std::vector<Eigen::Vector3d> corners;
-  const octomap::point3d lo(box.min().x() - res, box.min().y() - res, box.min().z() - res);
-  const octomap::point3d hi(box.max().x() + res, box.max().y() + res, box.max().z() + res);
-  for (auto it = tree.begin_leafs_bbx(lo, hi), end = tree.end_leafs_bbx(); it != end; ++it) {
-    if (!tree.isNodeOccupied(*it)) continue;
-    const double size = it.getSize();
-    const int m = std::max(1, static_cast<int>(std::lround(size / res)));
-    const Eigen::Vector3d low = Eigen::Vector3d(it.getX(), it.getY(), it.getZ()) - Eigen::Vector3d::Constant(size / 2);
-    for (int i = 0; i < m; ++i)
-      for (int j = 0; j < m; ++j)
-        for (int k = 0; k < m; ++k) {
-          const Eigen::Vector3d c = low + res * Eigen::Vector3d(i, j, k);
-          if (Eigen::AlignedBox3d(c, c + Eigen::Vector3d::Constant(res)).intersects(box)) corners.push_back(c);
-        }
-  }
+  kit::for_each_occupied_voxel(tree, box, [&](const Eigen::Vector3d& c) { corners.push_back(c.array() - res / 2); });
   return corners;
 }
 
