@@ -8,12 +8,16 @@
 #   BIAS_FORMS="radial" (sim.cell's range-bias forms, cycled over the cells as the mesh errors are: e.g.
 #   "table1 smooth rows"; a session already in OUT/sessions keeps the form it was made with)
 #   WALK_SEED=1: sim.cell's seed for the sessions made (the walk, its pose drift, the noise)
+#   SIM_SET="walk_radius=1.2": simulate.yaml's params for the sessions made (test/corpus/simulate.sh: other walks,
+#   sensors and tracking than the corpus's)
+#   SEED_M=0.2 SEED_DEG=20: how far the seed stands off the true base (m) and off its yaw (deg)
 #   TABLE_ONLY=1: print the table of what OUT/trials.tsv holds, run nothing
 #   CELL_PARAMS="icp: true": lines added to the params of the shipped graph each new cell includes (a variant
 #   of the pipeline, measured as a user would set it in cell.yaml; use a new OUT per variant)
-# Per trial k the seed stands 20 cm off the true base in the direction 36k deg and 20 deg off in yaw, alternately
-# + and -. raw: cell_raw_depth.yaml (new-cell --recording); mesh: cell_mesh.yaml (new-cell --mesh); frames: the
-# mesh referenced with the recording's frames (cell_mesh_frames.yaml: new-cell --mesh --recording).
+# Per trial k the seed stands SEED_M (20 cm) off the true base in the direction 36k deg and SEED_DEG (20 deg) off
+# in yaw, alternately + and -. raw: cell_raw_depth.yaml (new-cell --recording); mesh: cell_mesh.yaml (new-cell
+# --mesh); frames: the mesh referenced with the recording's frames (cell_mesh_frames.yaml: new-cell --mesh
+# --recording).
 # Writes OUT/trials.tsv (one line a trial) and prints the table: accepted-right, accepted-wrong, refused per
 # robot x placement x pipeline; right is <= 5 mm / 0.3 deg from the truth (raw, frames), or <= 15 mm / 1.5 deg
 # from the pose the mesh itself shows (mesh: "vs map", below); 3 sigma coverage is the share of accepted trials
@@ -30,6 +34,7 @@ corpus=$here/../test/corpus
 robots=${ROBOTS:-$(grep -v '^#' "$corpus/robots.txt" | cut -d'|' -f1 | tr '\n' ' ')}
 places=${PLACES:-floor table pedestal wall} pipes=${PIPES:-raw mesh frames}
 trials=${TRIALS:-10} frames=${FRAMES:-30} mesh_errors=(${MESH_ERRORS:-0.01 0.02 0.03}) bias_forms=(${BIAS_FORMS:-radial})
+seed_m=${SEED_M:-0.2} seed_deg=${SEED_DEG:-20}
 mkdir -p "$out"
 tsv=$out/trials.tsv
 header='robot\tplacement\tpipeline\ttrial\tmesh_error\texit\terr_mm\terr_deg\tsigma_mm\tsigma_deg\tseconds\tvs_mm\tvs_deg\tinside\treason'
@@ -49,9 +54,9 @@ for robot in $robots; do
     mesh_error=${mesh_errors[$(((ri * 4 + pi) % ${#mesh_errors[@]}))]}
     bias_form=${bias_forms[$(((ri * 4 + pi) % ${#bias_forms[@]}))]}
     for k in $(seq 0 $((trials - 1))); do
-      dx=$(awk -v k=$k 'BEGIN { printf "%.4f", 0.2 * cos(k * 36 * atan2(1, 1) / 45) }')
-      dy=$(awk -v k=$k 'BEGIN { printf "%.4f", 0.2 * sin(k * 36 * atan2(1, 1) / 45) }')
-      dyaw=$(( k % 2 ? -20 : 20 ))
+      dx=$(awk -v k=$k -v m="$seed_m" 'BEGIN { printf "%.4f", m * cos(k * 36 * atan2(1, 1) / 45) }')
+      dy=$(awk -v k=$k -v m="$seed_m" 'BEGIN { printf "%.4f", m * sin(k * 36 * atan2(1, 1) / 45) }')
+      dyaw=$(awk -v k=$k -v d="$seed_deg" 'BEGIN { printf "%g", k % 2 ? -d : d }')
       for pipe in $pipes; do
         grep -q "^$robot	$place	$pipe	$k	" "$tsv" && continue
         cell=$out/$robot-$place-$pipe-$k

@@ -7,6 +7,8 @@
 # as rendered: visual geometry, posed, in the base link the pipeline's map is in) and OUT/sim/ (sim.cell's
 # recording, spatial_mesh.obj and ground_truth/), and prints the robot's line of robots.txt. SIM_URDF, when set,
 # is the URDF sim renders instead of the robot's own (run_fixture.sh's -tool: the robot carrying what its URDF lacks).
+# SIM_SET, when set, overrides simulate.yaml's params as NAME=VALUE words, after what this script sets: e.g.
+# "walk_radius=1.2 head_height=1.45" or "range_std=0.005 dropout=0.1", walks and sensors the corpus was not tuned on.
 set -euo pipefail
 cellmap=$1 robot=$2 placement=$3 out=$(realpath -m "$4") frames=${5:-12} seed=${6:-1} mesh_error=${7:-0.02}
 bias_form=${8:-radial}  # sim.cell's bias_form: radial (sim's default), table1, smooth, rows, scale, wiggle
@@ -31,6 +33,9 @@ if [ "$placement" = wall ] || [ "$placement" = wallmount ]; then
   [ "$size" = large ] && arc=170 start=-85 center="[0.5, 0]"
 fi
 
+overrides=()
+for w in ${SIM_SET:-}; do overrides+=(--set "$w"); done
+
 packages=""; [ -n "$package" ] && packages="${package%%=*}: \"$data/${package#*=}\""
 mkdir -p "$out"
 cat > "$out/robot.yaml" <<YAML
@@ -52,5 +57,5 @@ YAML
 "$cellmap" -q run "$here/simulate.yaml" --set robot="$out/robot.yaml" --set cell="$cells/$placement.yaml" \
   --set frames="$frames" --set seed="$seed" --set mesh_error="$mesh_error" --set bias_form="$bias_form" "${amplitude[@]}" --set walk_radius=$radius \
   --set "walk_center=$center" --set arc=$arc --set start_angle=$start --set look_height=${look[$placement]} \
-  --out "$out/sim" >/dev/null
+  "${overrides[@]}" --out "$out/sim" >/dev/null
 echo "$line"
