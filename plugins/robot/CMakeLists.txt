@@ -20,6 +20,7 @@ cellmap_add_plugin(robot
     src/rival.cpp
     src/verdict.cpp
     src/see_through.cpp
+    src/joint_fit.cpp
     src/self_filter.cpp
     src/model_node.cpp
     src/seed_node.cpp
@@ -46,6 +47,7 @@ cellmap_add_plugin_test(robot
     test/self_filter_test.cpp
     test/pose_volume_test.cpp
     test/see_through_test.cpp
+    test/joint_fit_test.cpp
   LIBRARIES cellmap_robot cellmap::testing)
 if(TARGET test_robot)
   target_include_directories(test_robot PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/test)

@@ -24,8 +24,10 @@ std::string DepthSequence::summary() const {
 
 std::size_t RobotModel::bytes() const {
   std::size_t b = 0;
-  for (const auto& l : links)
+  for (const auto& l : links) {
     for (const auto& s : l.shapes) b += s.mesh ? s.mesh->bytes() : 0;
+    for (const auto& s : l.surface) b += s.mesh ? s.mesh->bytes() : 0;
+  }
   return b;
 }
 

@@ -101,6 +101,33 @@ std::shared_ptr<RobotModel> pose_robot(const RobotDescription& d, const std::map
   for (const auto& j : d.joints)
     if (j.type == JointDesc::Type::Fixed && on_base.count(j.parent)) on_base.insert(j.child);
 
+  // Each link's movable joints from the root, less those that move the base as well (they move nothing relative to
+  // it), as motions in the base frame; a mimic joint's motion is counted to its leader.
+  std::map<std::string, std::vector<JointMotion>> from_root{{d.root, {}}};
+  for (const auto& j : d.joints) {
+    auto chain = from_root.at(j.parent);
+    if (j.movable()) {
+      const Eigen::Isometry3d frame = base_inv * pose.at(j.parent) * j.origin;
+      JointMotion jm;
+      jm.joint = j.name;
+      jm.prismatic = j.type == JointDesc::Type::Prismatic;
+      jm.axis = frame.linear() * j.axis.normalized();
+      jm.origin = frame.translation();
+      for (const JointDesc* lead = &j; !lead->mimic.empty(); lead = by_name.at(lead->mimic)) {
+        jm.joint = lead->mimic;
+        jm.multiplier *= lead->multiplier;
+      }
+      chain.push_back(jm);
+    }
+    from_root[j.child] = std::move(chain);
+  }
+  const auto& base_chain = from_root.at(base);
+  const auto moves_base = [&](const JointMotion& jm) {
+    return std::any_of(base_chain.begin(), base_chain.end(), [&](const JointMotion& b) {
+      return b.joint == jm.joint && b.origin.isApprox(jm.origin) && b.axis.isApprox(jm.axis);
+    });
+  };
+
   auto m = std::make_shared<RobotModel>();
   m->name = d.name;
   m->base_frame = base;
@@ -110,6 +137,9 @@ std::shared_ptr<RobotModel> pose_robot(const RobotDescription& d, const std::map
     RobotLink rl = l;
     rl.pose = base_inv * pose.at(l.name);
     rl.on_base = on_base.count(l.name) > 0;
+    rl.moved_by.clear();
+    for (const auto& jm : from_root.at(l.name))
+      if (!moves_base(jm)) rl.moved_by.push_back(jm);
     m->links.push_back(std::move(rl));
   }
   return m;

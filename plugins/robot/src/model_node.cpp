@@ -71,6 +71,9 @@ void ModelNode::run(Context& ctx) {
     // The foot from what a sensor sees: collision shapes are grown past the robot, and a sphere's bottom lies
     // below the face the robot stands on (Drake's UR3e: 58 mm).
     model->foot = foot_point(*surface);
+    for (auto& link : model->links)
+      for (const auto& seen_link : surface->links)
+        if (seen_link.name == link.name) link.surface = seen_link.shapes;
   }
   SampleStats stats;
   auto cloud = sample_robot(*surface, density_, seed_, &stats);

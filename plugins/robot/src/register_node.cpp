@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "frames.hpp"
+#include "joint_fit.hpp"
 #include "see_through.hpp"
 #include "verdict.hpp"
 
@@ -67,12 +68,20 @@ void RegisterNode::params(ParamBinder& b) {
   };
   b.choice("map", [this](const std::string& m) {
      mesh_ = m == "mesh";
-     if (mesh_) apply_mesh_preset(opt_, 0.02);
+     if (!mesh_) return;
+     apply_mesh_preset(opt_, 0.02);
+     // The mesh's field moves a link's faces by centimetres (right models of the corpus read up to 3 deg off on
+     // 1-3 cm meshes, and 1 deg at 4 sigma): its pairs as the fit's, and only a joint far off is a doubt.
+     joint_fit_.max_distance = opt_.refine.max_distance;
+     joint_fit_.loss_scale = opt_.refine.loss_scale;
+     joint_fit_.correlation_cell = opt_.refine.correlation_cell;
+     max_joint_offset_ = 5 * M_PI / 180.0;
    }, "depth", {"depth", "mesh"})
       .describe("what the map was made from. mesh (a spatial mapping mesh: coarse triangles, a smooth "
                 "error field) changes these defaults: inlier_distance 0.02, max_rmse 0.014, "
                 "refine_distance 0.03, loss_scale 0.01, correlation_cell 0.12, support_clearance 0.025, "
-                "map_error 0.02, surface_inset false, max_fit_turn_sigma 2; a parameter set explicitly still wins");
+                "map_error 0.02, surface_inset false, max_fit_turn_sigma 2, max_joint_offset 5; a parameter set "
+                "explicitly still wins");
   b.real("crop_radius", opt_.crop_radius, 0).range(0, 100).with_unit("m")
       .describe("map points farther than this from the seed are ignored; 0: the robot cloud's reach "
                 "from its base plus crop_margin");
@@ -178,6 +187,18 @@ void RegisterNode::params(ParamBinder& b) {
       .describe("with scans from an aligned walk: doubtful, too, when that disagreement is more than this many "
                 "times the frames' own noise about their surfaces (the same blur on a less noisy sensor, or one "
                 "too small for max_disagreement on this one); 1000: never");
+  unless_preset(b.real("max_joint_offset", [this](double d) { max_joint_offset_ = d * M_PI / 180.0; }, 0.3)
+      .range(0, 180)
+      .with_unit("deg")
+      .describe("doubtful when the map shows a revolute joint more than this off the value the robot model was "
+                "posed at, and more than joint_offset_sigmas of its sigma (the fit linearised once more with every "
+                "joint free: a joint value that is not the robot's turns the links beyond it, and the rigid fit "
+                "splits the difference); metrics joint_offset_deg, joint_offset_joint; 180: never (mesh: 5)"));
+  b.real("max_joint_shift", max_joint_shift_, 0.005).range(0, 10).with_unit("m")
+      .describe("the same for a prismatic joint (a lift, a linear axis)");
+  b.real("joint_offset_sigmas", joint_offset_sigmas_, 4).range(0, 100)
+      .describe("a joint offset counts only beyond this many of its sigmas (the map's error correlated over "
+                "correlation_cell)");
   b.real("max_seen_through", max_seen_through_, 0.03).range(0, 1)
       .describe("with scans: doubtful when more than this share of the robot's surface samples stands where a "
                 "ray passed through to a point at least 5 cm beyond, with no map point within 2 cm (the posed "
@@ -210,7 +231,7 @@ void RegisterNode::check_against_scans(Context& ctx, const ScanSet& scans, const
   if (scans.range_share >= 0) figures.emplace_back("map_range_share", scans.range_share);
   // Read against the frames' own noise as well: a sensor twice as noisy spreads the frames' surfaces twice as far
   // apart on a right map, while a blur of a bias the fuser did not model stands out of the noise at any level.
-  const bool over_noise = scans.noise > 0 && scans.disagreement > max_disagreement_ratio_ * scans.noise;
+  const bool over_noise = disagrees_over_noise(scans);
   if (scans.disagreement > max_disagreement_ || over_noise) {
     const std::string bound =
         scans.disagreement > max_disagreement_
@@ -248,6 +269,46 @@ void RegisterNode::check_against_scans(Context& ctx, const ScanSet& scans, const
   doubt_first(r, why);
 }
 
+bool RegisterNode::disagrees_over_noise(const ScanSet& scans) const {
+  return scans.noise > 0 && scans.disagreement > max_disagreement_ratio_ * scans.noise;
+}
+
+bool RegisterNode::blurred(const ScanSet& scans) const {
+  return scans.disagreement > max_disagreement_ || disagrees_over_noise(scans) || scans.range_share > max_range_share_;
+}
+
+void RegisterNode::check_joints(Context& ctx, const RobotModel& model, const PointCloud& map, bool judge,
+                                RegistrationResult& r, std::vector<std::pair<std::string, MetricValue>>& figures) {
+  JointFitOptions jo = joint_fit_;
+  jo.hold_tilt = r.support && !r.support_left_out;
+  const auto offsets = joint_offsets(model, map, r.base_from_map, jo);
+  const JointOffset* worst = nullptr;  // the revolute joint farthest off in its own sigmas
+  std::string off, values;
+  for (const auto& o : offsets) {
+    const double unit = o.prismatic ? 1e3 : 180 / M_PI;
+    ctx.log().debug("robot.register: joint '{}': the map shows it {:+.3f} {} off the value given (1 sigma {:.3f}, "
+                    "{} pairs)", o.joint, unit * o.offset, o.prismatic ? "mm" : "deg", unit * o.sigma, o.pairs);
+    if (!o.prismatic && (!worst || std::abs(o.offset) * worst->sigma > std::abs(worst->offset) * o.sigma)) worst = &o;
+    const double bound = o.prismatic ? max_joint_shift_ : max_joint_offset_;
+    if (std::abs(o.offset) <= bound || std::abs(o.offset) <= joint_offset_sigmas_ * o.sigma) continue;
+    off += fmt::format("{}'{}' {:+.2f} {} (1 sigma {:.2f})", off.empty() ? "" : ", ", o.joint, unit * o.offset,
+                       o.prismatic ? "mm" : "deg", unit * o.sigma);
+    values += fmt::format(" --joint {}={:.4f}", o.joint, model.joints.at(o.joint) + o.offset);
+  }
+  if (worst) {
+    figures.emplace_back("joint_offset_deg", worst->offset * 180 / M_PI);
+    figures.emplace_back("joint_offset_sigma_deg", worst->sigma * 180 / M_PI);
+    figures.emplace_back("joint_offset_joint", worst->joint);
+  }
+  if (off.empty() || !judge) return;
+  doubt_first(r, fmt::format(
+      "the robot's links stand off the map where its joint values put them: the map shows {} off the values given "
+      "(max_joint_offset {:.2f} deg, max_joint_shift {:.1f} mm, beyond {:.0f} sigma), so the fit, of one rigid "
+      "robot, split the difference and its base is not where the robot is. Are the joint values the robot's as it "
+      "stood during the walk (robot.model joints, new-cell --joint; the map suggests{})?",
+      off, max_joint_offset_ * 180 / M_PI, 1e3 * max_joint_shift_, joint_offset_sigmas_, values));
+}
+
 void RegisterNode::initialize() { opt_.coarse.anneal_iterations = std::max(1, opt_.coarse.max_iterations / 2); }
 
 void RegisterNode::run(Context& ctx) {
@@ -281,9 +342,14 @@ void RegisterNode::run(Context& ctx) {
                    "wheels): that surface is left out of the fit; add what the robot stands on to its URDF (its "
                    "base link or a link fixed to it) to have it hold the base's height and tilt",
                    support_gap_clause(r));
+  // Each doubt goes before those found already: what the frames say of the map and the model before what the
+  // map says of the joint values, and both before a rival's.
   std::vector<std::pair<std::string, MetricValue>> seen;
+  // A map the frames blur shows the links off wherever the blur put them (Table I's bias: the KR 5's elbow 1.6 deg
+  // off the values it stood at), so its joint values are read, not judged.
+  if (auto model = ctx.input(kModel); model && r.ok)
+    check_joints(ctx, *model, *map, !(scans && blurred(*scans)), r, seen);
   if (scans && r.ok) check_against_scans(ctx, *scans, *map, *robot, r, seen);
-
   const double sigma_t = std::sqrt(r.covariance.bottomRightCorner<3, 3>().trace());
   const double sigma_r = std::sqrt(r.covariance.topLeftCorner<3, 3>().trace()) * 180.0 / M_PI;
   std::vector<std::pair<std::string, MetricValue>> figures = {

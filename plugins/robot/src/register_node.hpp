@@ -4,6 +4,7 @@
 #include <string>
 
 #include "cellmap/sdk.hpp"
+#include "joint_fit.hpp"
 #include "registration.hpp"
 
 namespace cellmap::robot {
@@ -33,7 +34,20 @@ class RegisterNode final : public Node {
   void check_against_scans(Context& ctx, const ScanSet& scans, const PointCloud& map, const PointCloud& robot,
                          RegistrationResult& r, std::vector<std::pair<std::string, MetricValue>>& figures);
 
+  // With the posed model: each joint's value as the map shows it (joint_fit.hpp), as figures, and, when `judge`,
+  // a doubt for one beyond max_joint_offset (max_joint_shift) and joint_offset_sigmas.
+  void check_joints(Context& ctx, const RobotModel& model, const PointCloud& map, bool judge, RegistrationResult& r,
+                    std::vector<std::pair<std::string, MetricValue>>& figures);
+  // The frames disagree beyond max_disagreement or max_disagreement_ratio of their noise, or a bias of the range
+  // explains more than max_range_share of it: check_against_scans's doubts about the map itself.
+  bool blurred(const ScanSet& scans) const;
+  bool disagrees_over_noise(const ScanSet& scans) const;
+
   RegistrationOptions opt_;
+  JointFitOptions joint_fit_;
+  double max_joint_offset_ = 0.3 * M_PI / 180.0;
+  double max_joint_shift_ = 0.005;
+  double joint_offset_sigmas_ = 4;
   bool fail_on_doubt_ = true;
   double max_seen_through_ = 0.03;
   double max_disagreement_ = 0.0026;

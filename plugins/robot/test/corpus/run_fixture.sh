@@ -1,10 +1,12 @@
 #!/usr/bin/env bash
 # CI: one corpus cell end to end through the shipped pipeline as a user runs it, then its fixture.
-# run_fixture.sh CELLMAP fixtures/ROBOT-PLACEMENT[-mesh|-frames|-nojoints|-table1|-wiggle|-wiggle3|-scale|-coverage|-tool].fixture.yaml
+# run_fixture.sh CELLMAP fixtures/ROBOT-PLACEMENT[-mesh|-frames|-nojoints|-jointoff|-table1|-wiggle|-wiggle3|-scale|-coverage|-tool].fixture.yaml
 # Simulates ROBOT in PLACEMENT (cell.sh: 12 frames, the seed 6.4 cm / 6 deg off), writes the cell with
 # `cellmap new-cell` (the recording; -mesh: the spatial mesh; -frames: both; -nojoints: the recording, the cell's
-# robot.yaml without the joint values, as new-cell writes it when --joint is forgotten; -table1: the recording, sim's
-# range bias of the paper's Table I instead of the radial default; -wiggle, -wiggle3: the recording, sim's wiggle
+# robot.yaml without the joint values, as new-cell writes it when --joint is forgotten; -jointoff: the recording of the
+# robot standing 0.02 rad (1.15 deg) further on at each joint robots.txt sets than the values the cell is told
+# (SIM_JOINT_ERROR); -table1: the recording, sim's range bias of the paper's Table I instead of the radial
+# default; -wiggle, -wiggle3: the recording, sim's wiggle
 # form, 5 or 3 mm over a 1.2 m period of the range; -scale: the recording, every range 0.7% too long; -coverage: the
 # recording, the cell switched to cell_raw_depth_coverage.yaml and its standpoints cropped; -tool: the recording of
 # the robot carrying a gripper on its last link, which the URDF the cell is made from does not hold) and
@@ -19,6 +21,7 @@ trap 'rm -rf "$work"' EXIT
 variant=${input:-recording}
 bias_form=radial
 [ "$variant" = nojoints ] && input=recording
+[ "$variant" = jointoff ] && input=recording && export SIM_JOINT_ERROR=0.02
 [ "$variant" = table1 ] && input=recording bias_form=table1
 [ "$variant" = wiggle ] && input=recording bias_form=wiggle:0.005:1.2
 [ "$variant" = wiggle3 ] && input=recording bias_form=wiggle:0.003:1.2

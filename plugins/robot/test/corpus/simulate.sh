@@ -9,6 +9,8 @@
 # is the URDF sim renders instead of the robot's own (run_fixture.sh's -tool: the robot carrying what its URDF lacks).
 # SIM_SET, when set, overrides simulate.yaml's params as NAME=VALUE words, after what this script sets: e.g.
 # "walk_radius=1.2 head_height=1.45" or "range_std=0.005 dropout=0.1", walks and sensors the corpus was not tuned on.
+# SIM_JOINT_ERROR (rad), when set, is added to every joint value robots.txt gives before sim renders the robot, so
+# the cell that maps it (cell.sh, with robots.txt's values) is told joint values that are that far off the robot's.
 set -euo pipefail
 cellmap=$1 robot=$2 placement=$3 out=$(realpath -m "$4") frames=${5:-12} seed=${6:-1} mesh_error=${7:-0.02}
 bias_form=${8:-radial}  # sim.cell's bias_form: radial (sim's default), table1, smooth, rows, scale, wiggle
@@ -20,6 +22,10 @@ here=$(cd "$(dirname "$0")" && pwd)
 data=$(cd "$here/../../../../tests/data/robots" && pwd)
 line=$(grep "^$robot|" "$here/robots.txt") || { echo "simulate.sh: no robot '$robot' in $here/robots.txt" >&2; exit 2; }
 IFS='|' read -r _ urdf package base size joints <<<"$line"
+if [ -n "${SIM_JOINT_ERROR:-}" ]; then
+  joints=$(for j in $joints; do awk -v j="$j" -v e="$SIM_JOINT_ERROR" 'BEGIN { split(j, f, "="); printf "%s=%.6f ", f[1], f[2] + e }'; done)
+  joints=${joints% }
+fi
 case $placement in floor|table|pedestal|wall|ceiling|wallmount|tilted|riser) ;; *) echo "simulate.sh: unknown placement '$placement'" >&2; exit 2;; esac
 cells=$here/cells; [ "$size" = large ] && cells=$here/cells/large
 
@@ -58,4 +64,4 @@ YAML
   --set frames="$frames" --set seed="$seed" --set mesh_error="$mesh_error" --set bias_form="$bias_form" "${amplitude[@]}" --set walk_radius=$radius \
   --set "walk_center=$center" --set arc=$arc --set start_angle=$start --set look_height=${look[$placement]} \
   "${overrides[@]}" --out "$out/sim" >/dev/null
-echo "$line"
+echo "$line"  # the values the cell is told, not SIM_JOINT_ERROR's

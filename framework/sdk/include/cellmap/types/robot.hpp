@@ -20,10 +20,26 @@ struct LinkShape {
   std::string source;                              // mesh file, for messages
 };
 
+// How one joint moves a link, at the pose the model is in: the link turns about `axis` through `origin` (a revolute
+// or continuous joint) or slides along `axis` (prismatic), base frame, by `multiplier` times the value of `joint`
+// (a key of RobotModel::joints that no mimic follows: a mimic joint's motion is its leader's).
+struct JointMotion {
+  std::string joint;
+  bool prismatic = false;
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
+  Eigen::Vector3d origin = Eigen::Vector3d::Zero();
+  double multiplier = 1;
+};
+
 struct RobotLink {
   std::string name;
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  // link frame in the base frame, after kinematics
   std::vector<LinkShape> shapes;
+  // The shapes a depth sensor sees, when robot.model loaded that geometry beside `shapes` (the visual beside the
+  // collision geometry); empty: `shapes` are what is seen. robot.register fits each link's own to the map.
+  std::vector<LinkShape> surface;
+  // The movable joints between the base and this link, each as it moves the link relative to the base.
+  std::vector<JointMotion> moved_by;
   // The base link itself and its fixed descendants (children held by fixed joints only, not a mount it hangs from):
   // the rigid body the robot stands on (a pedestal or a mount plate is often a link of its own, fixed below a base
   // link with no geometry).
