@@ -55,7 +55,6 @@ std::vector<JointOffset> joint_offsets(const RobotModel& model, const PointCloud
 
   std::vector<Sample> samples;
   std::vector<bool> prismatic(names.size(), false);
-  std::vector<std::size_t> count(names.size(), 0);  // samples near the map that each joint moves
   for (const auto& link : model.links) {
     RobotModel one;
     one.links.push_back(link);
@@ -70,13 +69,21 @@ std::vector<JointOffset> joint_offsets(const RobotModel& model, const PointCloud
         const Eigen::Vector3d d = jm.prismatic ? jm.axis : Eigen::Vector3d(jm.axis.cross(smp.s - jm.origin));
         smp.joints.emplace_back(it->second, jm.multiplier * d);
       }
-      if (tree.nearest(cloud->points[i], bound2).index < 0) continue;
-      for (const auto& [k, d] : smp.joints)
-        if (d.squaredNorm() > 0) ++count[k];
-      samples.push_back(std::move(smp));
+      if (tree.nearest(cloud->points[i], bound2).index >= 0) samples.push_back(std::move(smp));
     }
   }
+  if (samples.size() > opt.max_samples) {
+    const double stride = static_cast<double>(samples.size()) / static_cast<double>(opt.max_samples);
+    std::vector<Sample> kept;
+    for (std::size_t i = 0; i < opt.max_samples; ++i)
+      kept.push_back(std::move(samples[static_cast<std::size_t>(static_cast<double>(i) * stride)]));
+    samples = std::move(kept);
+  }
   // Only joints whose links hold enough samples near the map are unknowns; the rest stay at their values.
+  std::vector<std::size_t> count(names.size(), 0);
+  for (const auto& smp : samples)
+    for (const auto& [k, d] : smp.joints)
+      if (d.squaredNorm() > 0) ++count[k];
   std::vector<int> column(names.size(), -1);
   std::vector<std::size_t> free;
   for (std::size_t k = 0; k < names.size(); ++k)

@@ -25,6 +25,7 @@ struct JointFitOptions {
   double max_distance = 0.015;     // m: sample-to-map bound
   double loss_scale = 0.003;       // m: Huber threshold
   double density = 20000;          // samples/m² of each link's surface
+  std::size_t max_samples = 20000;  // samples near the map kept (evenly strided beyond this: a large robot's 5 m²)
   double correlation_cell = 0.05;  // m: pairs within one cell of this side count as one observation in sigma
   std::size_t min_pairs = 300;     // a joint whose links hold fewer is not read
   // The base's tilt and height stay the fit's (the surface it stands on held them): a shoulder's turn and the
