@@ -87,6 +87,9 @@ TEST(ValueCodec, ARobotModelComesBackWithItsFoot) {
   cellmap::RobotLink pedestal{"pedestal", Eigen::Isometry3d(Eigen::Translation3d(0, 0, -0.4)), {plate}};
   pedestal.on_base = true;
   cellmap::RobotLink arm{"arm", Eigen::Isometry3d(Eigen::Translation3d(0, 0, 0.3)), {plate}};
+  // What robot.register reads the joint values with: the link's seen surface and the joint that turns it.
+  arm.surface = {plate, plate};
+  arm.moved_by = {{"j1", false, Eigen::Vector3d::UnitY(), Eigen::Vector3d(0, 0, 0.2), -0.5}};
   m.links = {base, pedestal, arm};
   std::string bytes;
   ASSERT_TRUE(eng::encode_value(m, bytes));
@@ -96,6 +99,15 @@ TEST(ValueCodec, ARobotModelComesBackWithItsFoot) {
   EXPECT_TRUE(back->links[0].on_base);
   EXPECT_TRUE(back->links[1].on_base);
   EXPECT_FALSE(back->links[2].on_base);
+  EXPECT_EQ(back->links[2].surface.size(), 2u);
+  EXPECT_TRUE(back->links[0].surface.empty());
+  ASSERT_EQ(back->links[2].moved_by.size(), 1u);
+  const auto& jm = back->links[2].moved_by[0];
+  EXPECT_EQ(jm.joint, "j1");
+  EXPECT_FALSE(jm.prismatic);
+  EXPECT_TRUE(jm.axis.isApprox(Eigen::Vector3d::UnitY()));
+  EXPECT_TRUE(jm.origin.isApprox(Eigen::Vector3d(0, 0, 0.2)));
+  EXPECT_EQ(jm.multiplier, -0.5);
   EXPECT_TRUE(back->links[1].pose.isApprox(m.links[1].pose));
   EXPECT_EQ(back->joints, m.joints);
   EXPECT_NEAR(*cellmap::foot_point(*back), -0.42, 1e-12);

@@ -112,9 +112,9 @@ fs::path absolute_path(const fs::path& p) {
   return ec ? p : a;
 }
 
-// 2: a robot's links carry on_base (session 24); 3: the robot its foot (session 25). An older entry runs its node
-// again.
-constexpr std::string_view kMagic = "cellmap node cache 3\n";
+// 2: a robot's links carry on_base (session 24); 3: the robot its foot (session 25); 4: each link its surface
+// shapes and the joints that move it (session 28). An older entry runs its node again.
+constexpr std::string_view kMagic = "cellmap node cache 4\n";
 
 void put_u64(std::string& s, std::uint64_t v) { s.append(reinterpret_cast<const char*>(&v), sizeof v); }
 void put_str(std::string& s, std::string_view v) {

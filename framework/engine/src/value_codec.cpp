@@ -268,14 +268,24 @@ bool encode_value(const Data& d, std::string& out) {
       w.str(l.name);
       w.iso(l.pose);
       w.pod<std::uint8_t>(l.on_base ? 1 : 0);
-      w.pod<std::uint64_t>(l.shapes.size());
-      for (const auto& sh : l.shapes) {
-        w.pod(static_cast<std::int32_t>(sh.kind));
-        w.iso(sh.origin);
-        w.pod(sh.size);
-        w.pod<std::uint8_t>(sh.mesh ? 1 : 0);
-        if (sh.mesh) put_mesh(w, *sh.mesh);
-        w.str(sh.source);
+      for (const auto* shapes : {&l.shapes, &l.surface}) {
+        w.pod<std::uint64_t>(shapes->size());
+        for (const auto& sh : *shapes) {
+          w.pod(static_cast<std::int32_t>(sh.kind));
+          w.iso(sh.origin);
+          w.pod(sh.size);
+          w.pod<std::uint8_t>(sh.mesh ? 1 : 0);
+          if (sh.mesh) put_mesh(w, *sh.mesh);
+          w.str(sh.source);
+        }
+      }
+      w.pod<std::uint64_t>(l.moved_by.size());
+      for (const auto& jm : l.moved_by) {
+        w.str(jm.joint);
+        w.pod<std::uint8_t>(jm.prismatic ? 1 : 0);
+        w.pod(jm.axis);
+        w.pod(jm.origin);
+        w.pod(jm.multiplier);
       }
     }
     w.pod<std::uint8_t>(rm->foot ? 1 : 0);
@@ -353,13 +363,23 @@ DataPtr decode_value(std::string_view type, std::string_view bytes) {
       l.name = r.str();
       l.pose = r.iso();
       l.on_base = r.pod<std::uint8_t>() != 0;
-      l.shapes.resize(r.count(8));
-      for (auto& sh : l.shapes) {
-        sh.kind = static_cast<LinkShape::Kind>(r.pod<std::int32_t>());
-        sh.origin = r.iso();
-        sh.size = r.pod<Eigen::Vector3d>();
-        if (r.pod<std::uint8_t>()) sh.mesh = get_mesh(r);
-        sh.source = r.str();
+      for (auto* shapes : {&l.shapes, &l.surface}) {
+        shapes->resize(r.count(8));
+        for (auto& sh : *shapes) {
+          sh.kind = static_cast<LinkShape::Kind>(r.pod<std::int32_t>());
+          sh.origin = r.iso();
+          sh.size = r.pod<Eigen::Vector3d>();
+          if (r.pod<std::uint8_t>()) sh.mesh = get_mesh(r);
+          sh.source = r.str();
+        }
+      }
+      l.moved_by.resize(r.count(16));
+      for (auto& jm : l.moved_by) {
+        jm.joint = r.str();
+        jm.prismatic = r.pod<std::uint8_t>() != 0;
+        jm.axis = r.pod<Eigen::Vector3d>();
+        jm.origin = r.pod<Eigen::Vector3d>();
+        jm.multiplier = r.pod<double>();
       }
     }
     if (r.pod<std::uint8_t>()) m->foot = r.pod<double>();

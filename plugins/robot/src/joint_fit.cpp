@@ -3,12 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
-#include <set>
-#include <tuple>
 
 #include "cellmap/kit/kdtree.hpp"
-#include "cellmap/kit/robot_shapes.hpp"
 #include "sampling.hpp"
+#include "support.hpp"
 
 namespace cellmap::robot {
 namespace {
@@ -23,7 +21,7 @@ struct Sample {
 struct Pair {
   Eigen::VectorXd row;  // d(residual)/d(unknowns), negated
   double residual = 0;  // n . (map point - moved sample)
-  std::tuple<int, int, int> cell;
+  Eigen::Vector3d at;   // the map point
 };
 
 double median(std::vector<double> v) {
@@ -40,21 +38,9 @@ std::vector<JointOffset> joint_offsets(const RobotModel& model, const PointCloud
   std::map<std::string, std::size_t> index;
   for (const auto& [name, v] : model.joints) index[name] = names.size(), names.push_back(name);
   if (names.empty()) return {};
-  Eigen::AlignedBox3d near = kit::robot_bounds(model);
-  if (near.isEmpty()) return {};
-  near.min().array() -= 2 * opt.max_distance;
-  near.max().array() += 2 * opt.max_distance;
-  std::vector<Eigen::Vector3f> map_base;
-  for (const auto& p : map.points) {
-    const Eigen::Vector3d q = base_from_map * p.cast<double>();
-    if (near.contains(q)) map_base.push_back(q.cast<float>());
-  }
-  if (map_base.empty()) return {};
-  const kit::KdTree tree(map_base);
-  const float bound2 = static_cast<float>(opt.max_distance * opt.max_distance);
-
   std::vector<Sample> samples;
   std::vector<bool> prismatic(names.size(), false);
+  Eigen::AlignedBox3d near;  // of the samples: a link's seen surface may reach past its collision shapes
   for (const auto& link : model.links) {
     RobotModel one;
     one.links.push_back(link);
@@ -62,6 +48,7 @@ std::vector<JointOffset> joint_offsets(const RobotModel& model, const PointCloud
     const auto cloud = sample_robot(one, opt.density, 1);
     for (std::size_t i = 0; i < cloud->points.size(); ++i) {
       Sample smp{cloud->points[i].cast<double>(), cloud->normals[i].cast<double>(), {}};
+      if (!smp.s.allFinite() || !smp.n.allFinite()) continue;
       for (const auto& jm : link.moved_by) {
         const auto it = index.find(jm.joint);
         if (it == index.end()) continue;
@@ -69,9 +56,24 @@ std::vector<JointOffset> joint_offsets(const RobotModel& model, const PointCloud
         const Eigen::Vector3d d = jm.prismatic ? jm.axis : Eigen::Vector3d(jm.axis.cross(smp.s - jm.origin));
         smp.joints.emplace_back(it->second, jm.multiplier * d);
       }
-      if (tree.nearest(cloud->points[i], bound2).index >= 0) samples.push_back(std::move(smp));
+      near.extend(smp.s);
+      samples.push_back(std::move(smp));
     }
   }
+  if (samples.empty()) return {};
+  near.min().array() -= 2 * opt.max_distance;
+  near.max().array() += 2 * opt.max_distance;
+  std::vector<Eigen::Vector3f> map_base;
+  for (const auto& p : map.points) {
+    const Eigen::Vector3d q = base_from_map * p.cast<double>();
+    if (q.allFinite() && near.contains(q)) map_base.push_back(q.cast<float>());
+  }
+  if (map_base.empty()) return {};
+  const kit::KdTree tree(map_base);
+  const float bound2 = static_cast<float>(opt.max_distance * opt.max_distance);
+  samples.erase(std::remove_if(samples.begin(), samples.end(),
+                               [&](const Sample& smp) { return tree.nearest(smp.s.cast<float>(), bound2).index < 0; }),
+                samples.end());
   if (samples.size() > opt.max_samples) {
     const double stride = static_cast<double>(samples.size()) / static_cast<double>(opt.max_samples);
     std::vector<Sample> kept;
@@ -116,8 +118,7 @@ std::vector<JointOffset> joint_offsets(const RobotModel& model, const PointCloud
       if (hit.index < 0) continue;
       const Eigen::Vector3d q = map_base[hit.index].cast<double>();
       p.residual = smp.n.dot(q - moved);
-      const Eigen::Vector3d c = (q / opt.correlation_cell).array().floor();
-      p.cell = {static_cast<int>(c.x()), static_cast<int>(c.y()), static_cast<int>(c.z())};
+      p.at = q;
       pairs.push_back(std::move(p));
     }
     if (pairs.empty()) return {};
@@ -142,9 +143,10 @@ std::vector<JointOffset> joint_offsets(const RobotModel& model, const PointCloud
       variance = wsum > 0 ? e2 / wsum : 0;
     }
     x += step;
-    std::set<std::tuple<int, int, int>> cells;
-    for (const auto& p : pairs) cells.insert(p.cell);
-    inflation = static_cast<double>(pairs.size()) / static_cast<double>(std::max<std::size_t>(1, cells.size()));
+    std::vector<Eigen::Vector3d> where;
+    for (const auto& p : pairs) where.push_back(p.at);
+    inflation = static_cast<double>(pairs.size()) /
+                static_cast<double>(std::max<std::size_t>(1, distinct_cells(where, opt.correlation_cell)));
   }
   const Eigen::MatrixXd cov = h.ldlt().solve(Eigen::MatrixXd::Identity(dim, dim)) * variance * inflation;
 

@@ -70,17 +70,14 @@ void RegisterNode::params(ParamBinder& b) {
      mesh_ = m == "mesh";
      if (!mesh_) return;
      apply_mesh_preset(opt_, 0.02);
-     // The mesh's field moves a link's faces by centimetres (right models of the corpus read up to 3 deg off on
-     // 1-3 cm meshes, and 1 deg at 4 sigma): its pairs as the fit's, and only a joint far off is a doubt.
-     joint_fit_.max_distance = opt_.refine.max_distance;
-     joint_fit_.loss_scale = opt_.refine.loss_scale;
-     joint_fit_.correlation_cell = opt_.refine.correlation_cell;
-     max_joint_offset_ = 5 * M_PI / 180.0;
+     // The mesh's field moves a link's faces by centimetres: right models of the corpus read up to 5.4 deg off at
+     // 16 sigma on 1-3 cm meshes, so the joint values are read there, not judged.
+     max_joint_offset_ = M_PI;
    }, "depth", {"depth", "mesh"})
       .describe("what the map was made from. mesh (a spatial mapping mesh: coarse triangles, a smooth "
                 "error field) changes these defaults: inlier_distance 0.02, max_rmse 0.014, "
                 "refine_distance 0.03, loss_scale 0.01, correlation_cell 0.12, support_clearance 0.025, "
-                "map_error 0.02, surface_inset false, max_fit_turn_sigma 2, max_joint_offset 5; a parameter set "
+                "map_error 0.02, surface_inset false, max_fit_turn_sigma 2, max_joint_offset 180; a parameter set "
                 "explicitly still wins");
   b.real("crop_radius", opt_.crop_radius, 0).range(0, 100).with_unit("m")
       .describe("map points farther than this from the seed are ignored; 0: the robot cloud's reach "
@@ -193,7 +190,7 @@ void RegisterNode::params(ParamBinder& b) {
       .describe("doubtful when the map shows a revolute joint more than this off the value the robot model was "
                 "posed at, and more than joint_offset_sigmas of its sigma (the fit linearised once more with every "
                 "joint free: a joint value that is not the robot's turns the links beyond it, and the rigid fit "
-                "splits the difference); metrics joint_offset_deg, joint_offset_joint; 180: never (mesh: 5)"));
+                "splits the difference); metrics joint_offset_deg, joint_offset_joint; 180: never (mesh: 180)"));
   b.real("max_joint_shift", max_joint_shift_, 0.005).range(0, 10).with_unit("m")
       .describe("the same for a prismatic joint (a lift, a linear axis)");
   b.real("joint_offset_sigmas", joint_offset_sigmas_, 4).range(0, 100)
@@ -279,8 +276,10 @@ bool RegisterNode::blurred(const ScanSet& scans) const {
 
 void RegisterNode::check_joints(Context& ctx, const RobotModel& model, const PointCloud& map, bool judge,
                                 RegistrationResult& r, std::vector<std::pair<std::string, MetricValue>>& figures) {
-  JointFitOptions jo = joint_fit_;
-  jo.hold_tilt = r.support && !r.support_left_out;
+  JointFitOptions jo;
+  jo.correlation_cell = opt_.refine.correlation_cell;
+  if (mesh_) jo.max_distance = opt_.refine.max_distance, jo.loss_scale = opt_.refine.loss_scale;
+  jo.hold_tilt = r.support;  // a support left out is no support (registration's check_support_gap)
   const auto offsets = joint_offsets(model, map, r.base_from_map, jo);
   const JointOffset* worst = nullptr;  // the revolute joint farthest off in its own sigmas
   std::string off, values;
@@ -305,7 +304,7 @@ void RegisterNode::check_joints(Context& ctx, const RobotModel& model, const Poi
       "the robot's links stand off the map where its joint values put them: the map shows {} off the values given "
       "(max_joint_offset {:.2f} deg, max_joint_shift {:.1f} mm, beyond {:.0f} sigma), so the fit, of one rigid "
       "robot, split the difference and its base is not where the robot is. Are the joint values the robot's as it "
-      "stood during the walk (robot.model joints, new-cell --joint; the map suggests{})?",
+      "stood during the walk (robot.model joints, new-cell --joint; the map reads them at least as far as{})?",
       off, max_joint_offset_ * 180 / M_PI, 1e3 * max_joint_shift_, joint_offset_sigmas_, values));
 }
 

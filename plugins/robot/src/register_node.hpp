@@ -44,7 +44,6 @@ class RegisterNode final : public Node {
   bool disagrees_over_noise(const ScanSet& scans) const;
 
   RegistrationOptions opt_;
-  JointFitOptions joint_fit_;
   double max_joint_offset_ = 0.3 * M_PI / 180.0;
   double max_joint_shift_ = 0.005;
   double joint_offset_sigmas_ = 4;

@@ -1,10 +1,11 @@
 #pragma once
 // The ABI version changes whenever a type, a virtual table or a struct that crosses the plugin boundary changes.
 #define CELLMAP_VERSION "0.1.0"
-#define CELLMAP_ABI_VERSION 6u  // 2: ScanSet keeps one cloud with a range per scan; 3: editor roles in NodeSpec;
+#define CELLMAP_ABI_VERSION 7u  // 2: ScanSet keeps one cloud with a range per scan; 3: editor roles in NodeSpec;
                                 // 4: live runs (NodeSpec::liveness, FrameNode, Context::emit);
                                 // 5: NodeSpec::live_origin (a recording replayed live);
-                                // 6: the robot's foot (RobotLink::on_base, RobotModel::foot)
+                                // 6: the robot's foot (RobotLink::on_base, RobotModel::foot);
+                                // 7: RobotLink::surface and RobotLink::moved_by
 
 #define CELLMAP_STR2_(x) #x
 #define CELLMAP_STR_(x) CELLMAP_STR2_(x)
