@@ -73,12 +73,13 @@ void RegisterNode::params(ParamBinder& b) {
      // The mesh's field moves a link's faces by centimetres: right models of the corpus read up to 5.4 deg off at
      // 16 sigma on 1-3 cm meshes, so the joint values are read there, not judged.
      max_joint_offset_ = M_PI;
+     max_joint_shift_ = 10;  // the TIAGo's torso lift read 22 mm off, at 8.6 sigma, on its riser's mesh
    }, "depth", {"depth", "mesh"})
       .describe("what the map was made from. mesh (a spatial mapping mesh: coarse triangles, a smooth "
                 "error field) changes these defaults: inlier_distance 0.02, max_rmse 0.014, "
                 "refine_distance 0.03, loss_scale 0.01, correlation_cell 0.12, support_clearance 0.025, "
-                "map_error 0.02, surface_inset false, max_fit_turn_sigma 2, max_joint_offset 180; a parameter set "
-                "explicitly still wins");
+                "map_error 0.02, surface_inset false, max_fit_turn_sigma 2, max_joint_offset 180, max_joint_shift 10; a "
+                "parameter set explicitly still wins");
   b.real("crop_radius", opt_.crop_radius, 0).range(0, 100).with_unit("m")
       .describe("map points farther than this from the seed are ignored; 0: the robot cloud's reach "
                 "from its base plus crop_margin");
@@ -191,8 +192,8 @@ void RegisterNode::params(ParamBinder& b) {
                 "posed at, and more than joint_offset_sigmas of its sigma (the fit linearised once more with every "
                 "joint free: a joint value that is not the robot's turns the links beyond it, and the rigid fit "
                 "splits the difference); metrics joint_offset_deg, joint_offset_joint; 180: never (mesh: 180)"));
-  b.real("max_joint_shift", max_joint_shift_, 0.005).range(0, 10).with_unit("m")
-      .describe("the same for a prismatic joint (a lift, a linear axis)");
+  unless_preset(b.real("max_joint_shift", max_joint_shift_, 0.005).range(0, 10).with_unit("m")
+      .describe("the same for a prismatic joint (a lift, a linear axis); 10: never (mesh: 10)"));
   b.real("joint_offset_sigmas", joint_offset_sigmas_, 4).range(0, 100)
       .describe("a joint offset counts only beyond this many of its sigmas (the map's error correlated over "
                 "correlation_cell)");
