@@ -389,6 +389,44 @@ TEST(Model, TheBaseBodyIsTheBaseLinkAndItsFixedChildren) {
   EXPECT_FALSE(link(*wrapped, "panda_link1").on_base);
 }
 
+// What robot.register reads the joint values with: each link's movable joints from the base, as motions in the
+// base frame. A point on the link moves as the joint's motion says (against forward kinematics a hair further on),
+// a mimic joint counts to its leader, and the mount above the base moves with nothing.
+TEST(Model, EachLinkKnowsTheJointsThatMoveIt) {
+  const auto d = load_urdf(ur5_urdf(), Geometry::Collision, example_packages());
+  const std::map<std::string, double> q = {{"shoulder_lift_joint", -1.0}, {"elbow_joint", 1.2}, {"wrist_1_joint", -0.6}};
+  const auto m = pose_robot(d, q);
+  const RobotLink& ee = link(*m, "ee_link");
+  ASSERT_EQ(ee.moved_by.size(), 6u);
+  EXPECT_EQ(ee.moved_by.front().joint, "shoulder_pan_joint");
+  EXPECT_EQ(ee.moved_by.back().joint, "wrist_3_joint");
+  EXPECT_TRUE(link(*m, "base_link").moved_by.empty());
+  const Eigen::Vector3d p = ee.pose * Eigen::Vector3d(0.02, -0.03, 0.05);
+  constexpr double kStep = 1e-6;
+  for (const auto& jm : ee.moved_by) {
+    SCOPED_TRACE(jm.joint);
+    EXPECT_FALSE(jm.prismatic);
+    EXPECT_EQ(jm.multiplier, 1.0);
+    auto on = q;
+    on[jm.joint] += kStep;
+    const Eigen::Vector3d moved = link(*pose_robot(d, on), "ee_link").pose * Eigen::Vector3d(0.02, -0.03, 0.05);
+    EXPECT_LT(((moved - p) / kStep - jm.axis.cross(p - jm.origin)).norm(), 1e-4);
+  }
+  const auto panda = pose_robot(load_urdf(robots_dir().parent_path() / "panda_world/panda_world.urdf",
+                                          Geometry::Collision, example_packages()),
+                                {{"panda_finger_joint1", 0.02}});
+  EXPECT_TRUE(link(*panda, "world").moved_by.empty());
+  EXPECT_TRUE(link(*panda, "panda_link0").moved_by.empty());
+  const auto& right = link(*panda, "panda_rightfinger").moved_by;
+  ASSERT_EQ(right.size(), 8u);
+  EXPECT_EQ(right.back().joint, "panda_finger_joint1");  // panda_finger_joint2 mimics it
+  EXPECT_TRUE(right.back().prismatic);
+  EXPECT_EQ(right.back().multiplier, 1.0);
+  const Eigen::Vector3d hand_y = link(*panda, "panda_hand").pose.linear().col(1);
+  EXPECT_LT((right.back().axis + hand_y).norm(), 1e-9);  // its axis is the hand's -y
+  EXPECT_LT((link(*panda, "panda_leftfinger").moved_by.back().axis - hand_y).norm(), 1e-9);
+}
+
 // The foot is where the base spreads, not its lowest point: a cable hanging below a flat base does not lift the
 // robot off its face, and a sphere's bottom is not a face. On Drake's UR3e the collision spheres alone put it
 // 53 mm below the mounting face (their lowest point 58 mm) and the visual's cable 345 mm; robot.model finds it on
