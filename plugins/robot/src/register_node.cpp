@@ -194,9 +194,10 @@ void RegisterNode::params(ParamBinder& b) {
                 "splits the difference); metrics joint_offset_deg, joint_offset_joint; 180: never (mesh: 180)"));
   unless_preset(b.real("max_joint_shift", max_joint_shift_, 0.005).range(0, 10).with_unit("m")
       .describe("the same for a prismatic joint (a lift, a linear axis); 10: never (mesh: 10)"));
-  b.real("joint_offset_sigmas", joint_offset_sigmas_, 4).range(0, 100)
+  b.real("joint_offset_sigmas", joint_offset_sigmas_, 6).range(0, 100)
       .describe("a joint offset counts only beyond this many of its sigmas (the map's error correlated over "
-                "correlation_cell)");
+                "correlation_cell); right models read up to 4.4 on the live demo's first 13 frames, a walk seen "
+                "from one side");
   b.real("max_seen_through", max_seen_through_, 0.03).range(0, 1)
       .describe("with scans: doubtful when more than this share of the robot's surface samples stands where a "
                 "ray passed through to a point at least 5 cm beyond, with no map point within 2 cm (the posed "

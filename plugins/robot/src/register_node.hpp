@@ -46,7 +46,7 @@ class RegisterNode final : public Node {
   RegistrationOptions opt_;
   double max_joint_offset_ = 0.3 * M_PI / 180.0;
   double max_joint_shift_ = 0.005;
-  double joint_offset_sigmas_ = 4;
+  double joint_offset_sigmas_ = 6;
   bool fail_on_doubt_ = true;
   double max_seen_through_ = 0.03;
   double max_disagreement_ = 0.0026;
