@@ -137,7 +137,6 @@ std::shared_ptr<RobotModel> pose_robot(const RobotDescription& d, const std::map
     RobotLink rl = l;
     rl.pose = base_inv * pose.at(l.name);
     rl.on_base = on_base.count(l.name) > 0;
-    rl.moved_by.clear();
     for (const auto& jm : from_root.at(l.name))
       if (!moves_base(jm)) rl.moved_by.push_back(jm);
     m->links.push_back(std::move(rl));
